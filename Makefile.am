@@ -1,0 +1,89 @@
+ACLOCAL_AMFLAGS = -I m4
+AM_CPPFLAGS = -I$(top_srcdir)/src/theory -I$(top_srcdir)/src/scene \
+	-I$(top_srcdir)/src/shell -I$(top_srcdir)/src
+AM_CFLAGS = -std=gnu11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(GSL_CFLAGS)
+
+noinst_LIBRARIES = libmobtheory.a libmobref.a libmobscene.a libmobshell.a
+
+# Special functions and theory: no printing, no globals, no files.
+libmobtheory_a_SOURCES = \
+	src/theory/result.h \
+	src/theory/params.c src/theory/params.h \
+	src/theory/expint.c src/theory/expint.h \
+	src/theory/quad.c src/theory/quad.h \
+	src/theory/steady.c src/theory/steady.h \
+	src/theory/unsteady.c src/theory/unsteady.h \
+	src/theory/timedomain.c src/theory/timedomain.h \
+	src/theory/fdt.c src/theory/fdt.h \
+	src/theory/model.c src/theory/model.h \
+	src/theory/derived.c src/theory/derived.h
+
+# Arb references (verify and tests).
+libmobref_a_SOURCES = src/theory/reference.h \
+	src/theory/ref_steady.c \
+	src/theory/ref_unsteady.c \
+	src/theory/ref_timedomain.c
+
+# Scene layer: series, tables, bench and verify drivers.
+libmobscene_a_SOURCES = \
+	src/scene/series.c src/scene/series.h \
+	src/scene/table.c src/scene/table.h \
+	src/scene/bench.c src/scene/bench.h \
+	src/scene/verify.c src/scene/verify.h
+
+# Shell: lexer, units, sets, command table, sessions.
+libmobshell_a_SOURCES = \
+	src/shell/lexer.c src/shell/lexer.h \
+	src/shell/units.c src/shell/units.h \
+	src/shell/sets.c src/shell/sets.h \
+	src/shell/errors.c src/shell/errors.h \
+	src/shell/commands.c src/shell/commands.h \
+	src/shell/session.c src/shell/session.h
+
+MOB_LIBS = libmobshell.a libmobscene.a libmobref.a libmobtheory.a \
+	$(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm
+
+bin_PROGRAMS = mobsh
+mobsh_SOURCES = src/main.c
+mobsh_LDADD = $(MOB_LIBS)
+
+dist_man_MANS = man/mobsh.1
+examplesdir = $(pkgdatadir)/examples
+dist_examples_DATA =
+
+EXTRA_DIST = README.md scripts tests/scripts .ci
+
+# Tests: unit tests against Arb (Check) and script tests of the language.
+if HAVE_CHECK
+TEST_UNITS = tests/test_expint tests/test_steady tests/test_unsteady \
+	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units
+else
+TEST_UNITS =
+endif
+check_PROGRAMS = $(TEST_UNITS)
+TEST_LIBS = $(MOB_LIBS) $(CHECK_LIBS)
+TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_test_expint_SOURCES = tests/test_expint.c tests/tol.h
+tests_test_expint_LDADD = $(TEST_LIBS)
+tests_test_expint_CFLAGS = $(TEST_CFLAGS)
+tests_test_steady_SOURCES = tests/test_steady.c tests/tol.h
+tests_test_steady_LDADD = $(TEST_LIBS)
+tests_test_steady_CFLAGS = $(TEST_CFLAGS)
+tests_test_unsteady_SOURCES = tests/test_unsteady.c tests/tol.h
+tests_test_unsteady_LDADD = $(TEST_LIBS)
+tests_test_unsteady_CFLAGS = $(TEST_CFLAGS)
+tests_test_timedomain_SOURCES = tests/test_timedomain.c tests/tol.h
+tests_test_timedomain_LDADD = $(TEST_LIBS)
+tests_test_timedomain_CFLAGS = $(TEST_CFLAGS)
+tests_test_fdt_SOURCES = tests/test_fdt.c tests/tol.h
+tests_test_fdt_LDADD = $(TEST_LIBS)
+tests_test_fdt_CFLAGS = $(TEST_CFLAGS)
+tests_test_model_SOURCES = tests/test_model.c tests/tol.h
+tests_test_model_LDADD = $(TEST_LIBS)
+tests_test_model_CFLAGS = $(TEST_CFLAGS)
+tests_test_units_SOURCES = tests/test_units.c
+tests_test_units_LDADD = $(TEST_LIBS)
+tests_test_units_CFLAGS = $(TEST_CFLAGS)
+
+TESTS = $(TEST_UNITS) tests/scripts/run-scripts.sh
+TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir;
