@@ -23,7 +23,9 @@
 int mob_expint_scaled_e(int n, double complex z, mob_cresult *r);
 
 /* F_n(z) for n = n_lo..n_hi at one z (r has n_hi - n_lo + 1 entries), by a
- * recurrence run in its stable direction; cheaper than separate calls. */
+ * recurrence run in its stable direction; cheaper than separate calls.
+ * GSL_EDOM (and NaN entries when the range is valid) when any n of the
+ * range is, e.g. z = 0 with n_lo = 1. */
 int mob_expint_scaled_range_e(int n_lo, int n_hi, double complex z,
 			      mob_cresult *r);
 
