@@ -268,6 +268,20 @@ START_TEST(test_garbage)
 		     "malformed number '5-3'");
 	assert_fails("1,5nm", &z0, GSL_EINVAL, MOB_UNITS_UNKNOWN, 1, 4,
 		     "unknown unit ',5nm'");
+	{
+		char big[501];
+		mob_units_error e;
+		double v = 0;
+
+		memset(big, '1', 500);
+		big[500] = '\0';
+		assert_fails(big, &z0, GSL_EINVAL, MOB_UNITS_BADNUM, 0, 500,
+			     "number too long (500 characters)");
+		/* a NUL inside the slice is not the end of the unit */
+		ck_assert_int_eq(mob_units_parse("1nm\0x", 5, &z0, &v, &e),
+				 GSL_EINVAL);
+		ck_assert_int_eq(e.code, MOB_UNITS_UNKNOWN);
+	}
 }
 END_TEST
 
@@ -665,6 +679,45 @@ START_TEST(test_round_trip)
 }
 END_TEST
 
+
+/* Random short texts from the characters values are made of: no crash,
+ * the caret stays inside the text, failures say something, successes are
+ * finite (inf is not allowed here). */
+START_TEST(test_fuzz)
+{
+	static const char alphabet[] = "0123456789.eE+-infaNmkuMGTpzsHJKRPa/^3"
+				       "\xc2\xb5 ,x";
+	uint64_t s = 0xC0FFEE;
+	char text[16];
+	int i;
+	mob_dim dims[] = { MOB_DIM_LENGTH, MOB_DIM_NONE, MOB_DIM_ENERGY,
+			   MOB_DIM_TIME };
+
+	for (i = 0; i < 200000; i++) {
+		size_t n = next_u64(&s) % sizeof text, k;
+		mob_units_spec sp = spec_of(dims[i % 4], "x");
+		mob_units_error e;
+		double v = 0;
+		int st;
+
+		for (k = 0; k < n; k++)
+			text[k] = alphabet[next_u64(&s) % (sizeof alphabet - 1)];
+		st = mob_units_parse(text, n, &sp, &v, &e);
+		if (st == GSL_SUCCESS) {
+			ck_assert_msg(isfinite(v), "'%.*s' gave %g", (int)n,
+				      text, v);
+			ck_assert_int_eq(e.code, MOB_UNITS_OK);
+		} else {
+			ck_assert_msg(e.code != MOB_UNITS_OK && e.msg[0] &&
+				      e.off + e.len <= n,
+				      "'%.*s': code %d caret %zu+%zu msg '%s'",
+				      (int)n, text, e.code, e.off, e.len,
+				      e.msg);
+		}
+	}
+}
+END_TEST
+
 /* ---- counts ---------------------------------------------------------- */
 
 static void assert_count_fails(const char *text, long max, int status,
@@ -797,6 +850,7 @@ static Suite *units_suite(void)
 	tcase_add_test(tc, test_format_bad_args);
 	tcase_add_test(tc, test_unit_text);
 	tcase_add_test(tc, test_round_trip);
+	tcase_add_test(tc, test_fuzz);
 	tcase_add_test(tc, test_count);
 	tcase_add_test(tc, test_comma_locale);
 	suite_add_tcase(s, tc);

@@ -51,6 +51,7 @@ enum unit_flag {
 	U_R = 4,      /* times the spec's particle radius */
 };
 
+/* A unit name must not start with e or E: `1e5` is an exponent. */
 struct unit {
 	const char *name;
 	mob_dim dim;
@@ -311,7 +312,7 @@ static size_t normalize_unit(const char *u, size_t n, char *out)
 	size_t i = 0, k = 0;
 
 	while (i < n) {
-		if (k + 1 >= UNIT_NAME_MAX)
+		if (k + 1 >= UNIT_NAME_MAX || u[i] == '\0')
 			return 0;
 		if (i + 1 < n && ((u[i] == '\xc2' && u[i + 1] == '\xb5') ||
 				  (u[i] == '\xce' && u[i + 1] == '\xbc'))) {
@@ -561,10 +562,11 @@ static void put(struct sbuf *b, const char *s, size_t len)
 		b->truncated = 1;
 		len = room;
 	}
+	if (b->size == 0)
+		return;
 	memcpy(b->buf + b->n, s, len);
 	b->n += len;
-	if (b->size)
-		b->buf[b->n] = '\0';
+	b->buf[b->n] = '\0';
 }
 
 static void puts_(struct sbuf *b, const char *s)

@@ -84,7 +84,8 @@ int mob_units_parse_count(const char *text, size_t len, const char *key,
 
 /* Formatting flags. */
 #define MOB_UNITS_COMPACT 1u /* `153nm`: no space, parses back (for save) */
-#define MOB_UNITS_KT      2u /* energies: append ` (48.3 kT)` using T */
+#define MOB_UNITS_KT      2u /* energies: append ` (48.3 kT)` using T;
+			       ignored with COMPACT */
 
 /* Enough for any output of mob_units_format. */
 #define MOB_UNITS_FMT_MAX 96
