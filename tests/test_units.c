@@ -546,6 +546,11 @@ START_TEST(test_format_kT)
 			    arf_get_d(arb_midref(x), ARF_RND_NEAR), 0, 5e-6, 0));
 	arb_clear(x);
 	arb_clear(t);
+	/* kB T so small that the ratio overflows: no garbage */
+	ck_assert_int_eq(mob_units_format(buf, sizeof buf, -1e300,
+					  MOB_DIM_ENERGY, 3, MOB_UNITS_KT,
+					  1e-300), GSL_SUCCESS);
+	ck_assert_str_eq(buf, "-1e300 J (-inf kT)");
 	/* no T: no kT part */
 	mob_units_format(buf, sizeof buf, 2e-19, MOB_DIM_ENERGY, 6,
 			 MOB_UNITS_KT, 0);

@@ -228,7 +228,7 @@ static int bad_number(const char *s, size_t n, mob_units_error *err)
 static int scan_number(const char *s, size_t n, struct num_scan *ns,
 		       mob_units_error *err)
 {
-	size_t i = 0, d0, d1;
+	size_t i = 0, d0, ndigits;
 
 	memset(ns, 0, sizeof *ns);
 	if (i < n && (s[i] == '+' || s[i] == '-'))
@@ -246,10 +246,13 @@ static int scan_number(const char *s, size_t n, struct num_scan *ns,
 	}
 	d0 = i;
 	i = scan_digits(s, n, i, &ns->nonzero);
-	d1 = i;
-	if (i < n && s[i] == '.')
-		i = scan_digits(s, n, i + 1, &ns->nonzero);
-	if (d1 == d0 && i <= d1 + 1) { /* no digit at all */
+	ndigits = i - d0;
+	if (i < n && s[i] == '.') {
+		d0 = i + 1;
+		i = scan_digits(s, n, d0, &ns->nonzero);
+		ndigits += i - d0;
+	}
+	if (ndigits == 0) {
 		if (i < n && !is_numchar(s[i])) {
 			set_error(err, MOB_UNITS_BADNUM, 0, n,
 				  "expected a number before unit '%.*s'",
@@ -705,6 +708,8 @@ static void put_kt(struct sbuf *b, double val, int digits, double T)
 		put_char(b, '-', 1);
 	if (x == 0) {
 		put_char(b, '0', 1);
+	} else if (isinf(x)) { /* kB T underflowed to a subnormal */
+		puts_(b, "inf");
 	} else {
 		to_decimal(fabs(x), digits, &dec);
 		put_general(b, &dec, digits);
