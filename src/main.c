@@ -1,0 +1,144 @@
+/* main.c - mobsh: options, batch versus interactive, exit status. */
+#include <getopt.h>
+#include <locale.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <gsl/gsl_errno.h>
+#include <readline/history.h>
+#include <readline/readline.h>
+#include "config.h"
+#include "errors.h"
+#include "session.h"
+
+static volatile sig_atomic_t interrupted;
+
+static void on_sigint(int sig)
+{
+	(void)sig;
+	interrupted = 1;
+}
+
+static void usage(FILE *f)
+{
+	fprintf(f,
+		"Usage: mobsh [OPTION]... [SCRIPT.mob]...\n"
+		"Shell for the theory of a particle diffusing near an elastic membrane.\n"
+		"\n"
+		"  -c COMMANDS    run COMMANDS (';' separates them), then exit\n"
+		"  -i             stay interactive after the scripts and -c\n"
+		"  -q             no banner\n"
+		"  -k, --keep-going  go on after a failing command\n"
+		"  -h, --help     show this help and exit\n"
+		"  -V, --version  show the version and exit\n"
+		"\n"
+		"Standard input that is not a terminal is read as a script.\n"
+		"Exit status: 0 success, 1 a command failed, 2 bad usage,\n"
+		"3 a file could not be read or written, 4 a computation failed.\n"
+		"See mobsh(1) and `help` inside the shell.\n");
+}
+
+static int exit_status(const mob_session *s)
+{
+	return mob_error_exit_status(s->worst);
+}
+
+/* The prompt shows the current set: mobsh[rbc]> */
+static void interact(mob_session *s, int quiet)
+{
+	char prompt[64];
+	char *line;
+
+	s->interactive = 1;
+	if (!quiet)
+		printf("mobsh %s - type `help`, Ctrl-D to leave\n",
+		       PACKAGE_VERSION);
+	while (!s->quit) {
+		snprintf(prompt, sizeof prompt, "mobsh[%s]> ",
+			 mob_session_set(s)->name);
+		interrupted = 0;
+		line = readline(prompt);
+		if (!line)
+			break;
+		if (*line)
+			add_history(line);
+		s->file = "-";
+		s->line++;
+		s->worst = MOB_ERR_NONE;
+		mob_session_run_line(s, line);
+		free(line);
+	}
+	s->worst = MOB_ERR_NONE; /* typed errors do not fail the session */
+}
+
+int main(int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{ "help", no_argument, NULL, 'h' },
+		{ "version", no_argument, NULL, 'V' },
+		{ "keep-going", no_argument, NULL, 'k' },
+		{ NULL, 0, NULL, 0 }
+	};
+	const char *commands = NULL;
+	int opt, stay = 0, quiet = 0, status;
+	mob_session s;
+	struct sigaction sa;
+
+	setlocale(LC_ALL, "");
+	setlocale(LC_NUMERIC, "C"); /* tables always use '.' */
+	gsl_set_error_handler_off();
+	mob_session_init(&s);
+	while ((opt = getopt_long(argc, argv, "c:iqkhV", longopts, NULL)) != -1) {
+		switch (opt) {
+		case 'c': commands = optarg; break;
+		case 'i': stay = 1; break;
+		case 'q': quiet = 1; break;
+		case 'k': s.keep_going = 1; break;
+		case 'h': usage(stdout); return MOB_EXIT_OK;
+		case 'V':
+			printf("mobsh %s\n", PACKAGE_VERSION);
+			return MOB_EXIT_OK;
+		default:
+			usage(stderr);
+			return MOB_EXIT_USAGE;
+		}
+	}
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_sigint;
+	sigaction(SIGINT, &sa, NULL);
+	s.cancel = &interrupted;
+	for (int i = optind; i < argc && !s.quit; i++) {
+		mob_error e = { 0 };
+
+		if (mob_session_run_file(&s, argv[i], &e)) {
+			if (e.kind != MOB_ERR_NONE) {
+				fprintf(stderr, "mobsh: %s\n", e.msg);
+				s.worst = e.kind;
+			}
+			if (!s.keep_going)
+				goto done;
+		}
+	}
+	if (commands) {
+		s.file = "-c";
+		s.line = 1;
+		if (mob_session_run_line(&s, commands) && !s.keep_going)
+			goto done;
+	}
+	if (optind == argc && !commands) {
+		if (isatty(STDIN_FILENO))
+			interact(&s, quiet);
+		else
+			mob_session_run_stream(&s, stdin, "-");
+	} else if (stay && !s.quit) {
+		interact(&s, quiet);
+	}
+done:
+	status = exit_status(&s);
+	mob_session_free(&s);
+	if (fflush(stdout) != 0 && status == 0)
+		status = MOB_EXIT_IO;
+	return status;
+}

@@ -1,0 +1,239 @@
+/* bench.c - each method timed on one core over a log range of its
+ * variable, and its error measured against the Arb references on a
+ * sample of the same range, in the same run. */
+#include <math.h>
+#include <time.h>
+#include <gsl/gsl_errno.h>
+#include "bench.h"
+#include "model.h"
+#include "series.h"
+#include "table.h"
+#include "verify.h"
+
+typedef struct bench_case {
+	const char *name;
+	long points;     /* timed points at scale 1 */
+	double lo, hi;   /* log range of the variable */
+	long samples;    /* points compared with the reference */
+	int (*run)(const mob_params *p, double x, double *acc);
+	int (*error)(const mob_params *p, double x, double *relerr);
+} bench_case;
+
+static double now(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* All four parts, both directions, at frequency x (Hz). */
+static int run_mobility(const mob_params *p, double f, double *acc)
+{
+	mob_mobility a, b;
+	int s1 = mob_model_mobility(p, MOB_PAR, 2 * M_PI * f, MOB_STEADY, &a);
+	int s2 = mob_model_mobility(p, MOB_PERP, 2 * M_PI * f, MOB_STEADY, &b);
+
+	*acc += creal(a.total.val) + cimag(b.total.val);
+	return s1 ? s1 : s2;
+}
+
+static double part_err(mob_cresult got, double complex want)
+{
+	return fmax(mob_verify_relerr(creal(got.val), creal(want)),
+		    mob_verify_relerr(cimag(got.val), cimag(want)));
+}
+
+static int mobility_err_dir(const mob_params *p, mob_dir dir, double omega,
+			    mob_model_kind model, double *err)
+{
+	double complex rs, rb;
+	mob_mobility m;
+	int status = mob_model_mobility(p, dir, omega, model, &m);
+
+	if (!status)
+		status = mob_verify_ref_mobility(p, dir, omega, model, &rs, &rb);
+	*err = fmax(part_err(m.shear, rs), part_err(m.bending, rb));
+	return status;
+}
+
+static int err_mobility(const mob_params *p, double f, double *err)
+{
+	double e1, e2;
+	int s1 = mobility_err_dir(p, MOB_PAR, 2 * M_PI * f, MOB_STEADY, &e1);
+	int s2 = mobility_err_dir(p, MOB_PERP, 2 * M_PI * f, MOB_STEADY, &e2);
+
+	*err = fmax(e1, e2);
+	return s1 ? s1 : s2;
+}
+
+static int run_unsteady(const mob_params *p, double f, double *acc)
+{
+	mob_mobility m;
+	int s = mob_model_mobility(p, MOB_PERP, 2 * M_PI * f, MOB_UNSTEADY, &m);
+
+	*acc += creal(m.total.val);
+	return s;
+}
+
+static int err_unsteady(const mob_params *p, double f, double *err)
+{
+	return mobility_err_dir(p, MOB_PERP, 2 * M_PI * f, MOB_UNSTEADY, err);
+}
+
+static int run_msd(const mob_params *p, mob_dir dir, mob_bending_kind b,
+		   double t, double *acc)
+{
+	mob_msd m;
+	int s = mob_model_msd(p, dir, t, b, MOB_STEADY, &m);
+
+	*acc += m.alpha.val;
+	return s;
+}
+
+/* Relative error of Delta and absolute error of alpha, the larger. */
+static int err_msd(const mob_params *p, mob_dir dir, mob_bending_kind b,
+		   double t, double *err)
+{
+	double delta, tdp;
+	mob_msd m;
+	int status = mob_model_msd(p, dir, t, b, MOB_STEADY, &m);
+
+	if (!status)
+		status = mob_verify_ref_delta(p, dir, t, &delta, &tdp);
+	*err = fmax(mob_verify_relerr(m.delta.val, delta),
+		    fabs(m.alpha.val - (1 - tdp / (1 - delta))));
+	return status;
+}
+
+static int run_msd_par(const mob_params *p, double t, double *acc)
+{
+	return run_msd(p, MOB_PAR, MOB_BEND_EXACT, t, acc);
+}
+static int err_msd_par(const mob_params *p, double t, double *err)
+{
+	return err_msd(p, MOB_PAR, MOB_BEND_EXACT, t, err);
+}
+static int run_msd_perp(const mob_params *p, double t, double *acc)
+{
+	return run_msd(p, MOB_PERP, MOB_BEND_EXACT, t, acc);
+}
+static int err_msd_perp(const mob_params *p, double t, double *err)
+{
+	return err_msd(p, MOB_PERP, MOB_BEND_EXACT, t, err);
+}
+static int run_msd_fit(const mob_params *p, double t, double *acc)
+{
+	return run_msd(p, MOB_PERP, MOB_BEND_FIT, t, acc);
+}
+static int err_msd_fit(const mob_params *p, double t, double *err)
+{
+	return err_msd(p, MOB_PERP, MOB_BEND_FIT, t, err);
+}
+
+static int run_vacf(const mob_params *p, double t, double *acc)
+{
+	mob_vacf v;
+	int s = mob_model_vacf(p, MOB_PERP, t, MOB_BEND_EXACT, &v);
+
+	*acc += v.phi.val;
+	return s;
+}
+
+static int err_vacf(const mob_params *p, double t, double *err)
+{
+	double phi;
+	mob_vacf v;
+	int status = mob_model_vacf(p, MOB_PERP, t, MOB_BEND_EXACT, &v);
+
+	if (!status)
+		status = mob_verify_ref_vacf(p, MOB_PERP, t, &phi);
+	*err = mob_verify_relerr(v.phi.val, phi);
+	return status;
+}
+
+static int run_psd(const mob_params *p, double f, double *acc)
+{
+	mob_psd s;
+	int st = mob_model_psd(p, MOB_PAR, 2 * M_PI * f, p->K, MOB_STEADY, &s);
+
+	*acc += s.psd.val;
+	return st;
+}
+
+static int err_psd(const mob_params *p, double f, double *err)
+{
+	double complex rs, rb;
+	double omega = 2 * M_PI * f;
+	mob_psd s;
+	int status = mob_model_psd(p, MOB_PAR, omega, p->K, MOB_STEADY, &s);
+
+	if (!status)
+		status = mob_verify_ref_mobility(p, MOB_PAR, omega, MOB_STEADY,
+						 &rs, &rb);
+	*err = mob_verify_relerr(s.psd.val,
+				 mob_model_psd_of(p, omega, p->K, 1 + rs + rb));
+	return status;
+}
+
+static const bench_case cases[] = {
+	{ "mobility", 200000, 1e-2, 1e10, 60, run_mobility, err_mobility },
+	{ "msd_par", 20000, 1e-9, 1e2, 30, run_msd_par, err_msd_par },
+	{ "msd_perp", 20000, 1e-9, 1e2, 30, run_msd_perp, err_msd_perp },
+	{ "msd_perp_fit", 200000, 1e-9, 1e2, 30, run_msd_fit, err_msd_fit },
+	{ "vacf_perp", 20000, 1e-9, 1e2, 30, run_vacf, err_vacf },
+	{ "psd", 200000, 1e-1, 1e7, 30, run_psd, err_psd },
+	{ "unsteady", 400, 1, 1e8, 6, run_unsteady, err_unsteady },
+};
+
+static int bench_one(const bench_case *c, const mob_params *p, double scale,
+		     double *row)
+{
+	long n = (long)fmax(1, c->points * scale);
+	mob_range r = { c->lo, c->hi, n, 0 };
+	mob_range rs = { c->lo, c->hi, c->samples, 0 };
+	double acc = 0, t0, t1, maxerr = 0;
+
+	t0 = now();
+	for (long i = 0; i < n; i++)
+		if (c->run(p, mob_range_at(&r, i), &acc))
+			return -1;
+	t1 = now();
+	for (long i = 0; i < c->samples; i++) {
+		double err;
+
+		if (c->error(p, mob_range_at(&rs, i), &err))
+			return -1;
+		maxerr = fmax(maxerr, err);
+	}
+	row[0] = (double)n;
+	row[1] = 1e9 * (t1 - t0) / (double)n + 0 * acc;
+	row[2] = maxerr;
+	return 0;
+}
+
+int mob_bench_run(FILE *out, int precision, int first_table, double scale)
+{
+	static const char *cols[] = { "name", "points", "ns_per_point",
+				      "maxrelerr" };
+	mob_params p = mob_params_default();
+	char buf[3][64];
+
+	(void)first_table;
+	if (!first_table)
+		fputc('\n', out);
+	fprintf(out, "# %s\t%s\t%s\t%s\n", cols[0], cols[1], cols[2], cols[3]);
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		double row[3];
+
+		if (bench_one(&cases[i], &p, scale, row))
+			return -1;
+		for (int k = 0; k < 3; k++)
+			mob_table_format(buf[k], sizeof buf[k], row[k],
+					 k == 2 ? 3 : precision < 6 ? precision : 6);
+		fprintf(out, "%s\t%s\t%s\t%s\n", cases[i].name, buf[0], buf[1],
+			buf[2]);
+		fflush(out);
+	}
+	return 0;
+}

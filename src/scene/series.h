@@ -1,0 +1,79 @@
+/* series.h - the evaluator: turns a request (quantity, direction, model,
+ * range) into rows of numbers, computing only the columns of that request,
+ * in chunks spread over the cores, streaming to a sink so that a table of
+ * a million rows runs in constant memory. */
+#ifndef MOB_SERIES_H
+#define MOB_SERIES_H
+
+#include <signal.h>
+#include <stddef.h>
+#include "model.h"
+
+typedef enum mob_quantity {
+	MOB_Q_MOBILITY, MOB_Q_MSD, MOB_Q_VACF, MOB_Q_PSD, MOB_Q_TD,
+	MOB_Q_MINALPHA
+} mob_quantity;
+
+/* What the range variable of a table is. */
+typedef enum mob_axis {
+	MOB_AX_F, MOB_AX_OMEGA, MOB_AX_BETA, MOB_AX_BETAB, MOB_AX_T,
+	MOB_AX_NONE
+} mob_axis;
+
+/* A range A..B with n points, log-spaced unless lin; n = 1 is one value. */
+typedef struct mob_range {
+	double lo, hi;
+	long n;
+	int lin;
+} mob_range;
+
+double mob_range_at(const mob_range *r, long i);
+
+/* A parameter that a scan varies (its setter writes one field). */
+typedef struct mob_scan_key {
+	const char *name;
+	void (*set)(mob_params *p, double v);
+} mob_scan_key;
+
+typedef struct mob_request {
+	mob_quantity q;
+	mob_dir dir;
+	mob_model_kind model;
+	mob_bending_kind bending;
+	mob_axis axis;
+	mob_range range;
+	double K;                   /* psd: trap stiffness */
+	const mob_scan_key *scan;   /* non-NULL: scan this key over range */
+} mob_request;
+
+#define MOB_MAX_COLUMNS 20
+
+/* Column names of a request's table, in order; returns the count. */
+int mob_series_columns(const mob_request *rq, const char **names);
+
+/* Receives one row (ncol values); returns nonzero to stop (e.g. a write
+ * error).  Rows arrive in order. */
+typedef int (*mob_row_sink)(const double *row, int ncol, void *ctx);
+
+/* Why a row failed: its index and the theory's GSL status. */
+typedef struct mob_series_failure {
+	long row;
+	double x;
+	int status;
+} mob_series_failure;
+
+/* Evaluates every row and passes it to sink.  Returns GSL_SUCCESS, the
+ * theory's status (with *fail filled), GSL_EINTR-like -1 when *cancel
+ * became nonzero, or the sink's nonzero value.  *max_err receives the
+ * largest err column seen (for `time on`). */
+int mob_series_run(const mob_params *p, const mob_request *rq,
+		   mob_row_sink sink, void *ctx,
+		   volatile sig_atomic_t *cancel,
+		   void (*progress)(long done, long total, void *ctx),
+		   mob_series_failure *fail, double *max_err);
+
+/* One row (used by run, verify and bench). */
+int mob_series_row(const mob_params *p, const mob_request *rq, double x,
+		   double *row);
+
+#endif

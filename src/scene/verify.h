@@ -1,0 +1,40 @@
+/* verify.h - recompute a table through the Arb references (reference.h)
+ * and print, per value, the observed error of the fast path next to its
+ * error estimate: the user's own proof that the digits are right. */
+#ifndef MOB_VERIFY_H
+#define MOB_VERIFY_H
+
+#include <complex.h>
+#include <stdio.h>
+#include "series.h"
+
+typedef struct mob_verify_summary {
+	int status;        /* GSL status of the first failure, or 0 */
+	long values;       /* values compared */
+	long above;        /* values whose observed error exceeds the estimate */
+	double max_obs;    /* largest observed relative error */
+	double max_est;    /* largest estimated relative error */
+	char message[160];
+} mob_verify_summary;
+
+int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
+		   int precision, int first_table,
+		   volatile sig_atomic_t *cancel, mob_verify_summary *sum);
+
+/* Reference parts with R/z0 included (steady or unsteady). */
+int mob_verify_ref_mobility(const mob_params *p, mob_dir dir, double omega,
+			    mob_model_kind model, double complex *shear,
+			    double complex *bending);
+
+/* Reference Delta and t Delta' (exact bending), R/z0 included. */
+int mob_verify_ref_delta(const mob_params *p, mob_dir dir, double t,
+			 double *delta, double *tdp);
+
+/* Reference VACF phi(t) in m^2/s^2 (exact bending). */
+int mob_verify_ref_vacf(const mob_params *p, mob_dir dir, double t,
+			double *phi);
+
+/* Relative error of got against want (absolute when want is 0). */
+double mob_verify_relerr(double got, double want);
+
+#endif

@@ -1,0 +1,1112 @@
+/* commands.c - the command table and its handlers.  Handlers parse their
+ * words, build a request and hand it to the scene layer; they do no
+ * numerics themselves. */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include <gsl/gsl_errno.h>
+#include "bench.h"
+#include "commands.h"
+#include "model.h"
+#include "series.h"
+#include "table.h"
+#include "units.h"
+#include "verify.h"
+
+#define MOB_MAX_ROWS 100000000L /* rows of one table (they stream) */
+#define MOB_MAX_SCAN 100000L    /* points of one scan (each is a solve) */
+
+/* ---- words ------------------------------------------------------------ */
+
+/* Length of the key of a key=value word. */
+static size_t key_len(const mob_word *w)
+{
+	return (size_t)(w->value - 1 - w->text);
+}
+
+static int key_is(const mob_word *w, const char *key)
+{
+	return w->value && key_len(w) == strlen(key) &&
+	       !strncmp(w->text, key, key_len(w));
+}
+
+static int bad_word(mob_error *e, const mob_word *w, const char *fmt,
+		    const char *allowed)
+{
+	return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len, fmt, w->text,
+			    allowed);
+}
+
+/* The line offset of the value of w, for carets. */
+static void value_error(mob_error *e, const mob_word *w, size_t off,
+			size_t len, const char *msg)
+{
+	mob_error_at(e, MOB_ERR_COMMAND, w->value_off + off, len, "%s in %s",
+		     msg, w->text);
+}
+
+static mob_units_spec spec_for(mob_session *s, const char *key, mob_dim dim,
+			       int allow_inf)
+{
+	mob_set *set = mob_session_set(s);
+	mob_units_spec spec = { dim, key, allow_inf, set->p.T, set->p.R };
+
+	return spec;
+}
+
+/* Parses text (a part of w's value at offset off) in the given dimension. */
+static int parse_number(mob_session *s, const mob_word *w, const char *text,
+			size_t len, size_t off, mob_dim dim, int allow_inf,
+			double *v, mob_error *e)
+{
+	char key[32];
+	mob_units_error ue;
+	mob_units_spec spec;
+
+	snprintf(key, sizeof key, "%.*s", (int)key_len(w), w->text);
+	spec = spec_for(s, key, dim, allow_inf);
+	if (mob_units_parse(text, len, &spec, v, &ue)) {
+		value_error(e, w, off + ue.off, ue.len, ue.msg);
+		return -1;
+	}
+	return 0;
+}
+
+/* A range value `A..B` or a single value `A`. */
+static int parse_range(mob_session *s, const mob_word *w, mob_dim dim,
+		       mob_range *r, int *is_range, mob_error *e)
+{
+	const char *v = w->value, *dots = strstr(v, "..");
+
+	*is_range = dots != NULL;
+	if (!dots) {
+		if (parse_number(s, w, v, strlen(v), 0, dim, 0, &r->lo, e))
+			return -1;
+		r->hi = r->lo;
+		return 0;
+	}
+	if (parse_number(s, w, v, (size_t)(dots - v), 0, dim, 0, &r->lo, e) ||
+	    parse_number(s, w, dots + 2, strlen(dots + 2),
+			 (size_t)(dots + 2 - v), dim, 0, &r->hi, e))
+		return -1;
+	return 0;
+}
+
+static int parse_dir(const mob_word *w, mob_dir *dir, mob_error *e)
+{
+	if (!strcmp(w->text, "par"))
+		*dir = MOB_PAR;
+	else if (!strcmp(w->text, "perp"))
+		*dir = MOB_PERP;
+	else
+		return bad_word(e, w, "unknown direction '%s' (allowed: %s)",
+				"par, perp");
+	return 0;
+}
+
+static int parse_choice(const mob_word *w, const char *const *choices,
+			int *out, const char *allowed, mob_error *e)
+{
+	for (int i = 0; choices[i]; i++) {
+		if (!strcmp(w->value, choices[i])) {
+			*out = i;
+			return 0;
+		}
+	}
+	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+			    strlen(w->value),
+			    "unknown value '%s' in %s (allowed: %s)", w->value,
+			    w->text, allowed);
+}
+
+/* ---- quantity requests -------------------------------------------------- */
+
+/* One range key a quantity accepts. */
+typedef struct axis_key {
+	const char *key;
+	mob_axis axis;
+	mob_dim dim;
+} axis_key;
+
+static const axis_key freq_axes[] = {
+	{ "f", MOB_AX_F, MOB_DIM_FREQUENCY },
+	{ "omega", MOB_AX_OMEGA, MOB_DIM_ANGFREQ },
+	{ "beta", MOB_AX_BETA, MOB_DIM_NONE },
+	{ "betab", MOB_AX_BETAB, MOB_DIM_NONE },
+	{ NULL, 0, 0 }
+};
+static const axis_key psd_axes[] = {
+	{ "f", MOB_AX_F, MOB_DIM_FREQUENCY },
+	{ "omega", MOB_AX_OMEGA, MOB_DIM_ANGFREQ },
+	{ NULL, 0, 0 }
+};
+static const axis_key time_axes[] = {
+	{ "t", MOB_AX_T, MOB_DIM_TIME },
+	{ NULL, 0, 0 }
+};
+static const axis_key no_axes[] = { { NULL, 0, 0 } };
+
+/* What a quantity command accepts, and its default range. */
+typedef struct quantity_info {
+	mob_quantity q;
+	const axis_key *axes;
+	mob_range def;
+	int has_model, has_bending, has_K;
+} quantity_info;
+
+static const quantity_info quantities[] = {
+	{ MOB_Q_MOBILITY, freq_axes, { 1, 1e8, 81, 0 }, 1, 0, 0 },
+	{ MOB_Q_MSD, time_axes, { 1e-7, 10, 81, 0 }, 1, 1, 0 },
+	{ MOB_Q_VACF, time_axes, { 1e-7, 0.1, 61, 0 }, 0, 1, 0 },
+	{ MOB_Q_PSD, psd_axes, { 1, 1e6, 61, 0 }, 1, 0, 1 },
+	{ MOB_Q_TD, no_axes, { 0, 0, 1, 0 }, 1, 1, 0 },
+	{ MOB_Q_MINALPHA, no_axes, { 0, 0, 1, 0 }, 1, 1, 0 },
+};
+
+static const char *const model_names[] = { "steady", "unsteady", NULL };
+static const char *const bending_names[] = { "exact", "fit", NULL };
+
+/* Scan setters: one per parameter (C keeps ka = C ks). */
+static void scan_R(mob_params *p, double v) { p->R = v; }
+static void scan_z0(mob_params *p, double v) { p->z0 = v; }
+static void scan_eta(mob_params *p, double v) { p->eta = v; }
+static void scan_rho(mob_params *p, double v) { p->rho = v; }
+static void scan_T(mob_params *p, double v) { p->T = v; }
+static void scan_ks(mob_params *p, double v) { double C = p->ka / p->ks; p->ks = v; if (isfinite(C)) p->ka = C * v; }
+static void scan_ka(mob_params *p, double v) { p->ka = v; }
+static void scan_C(mob_params *p, double v) { p->ka = v * p->ks; }
+static void scan_kb(mob_params *p, double v) { p->kb = v; }
+static void scan_K(mob_params *p, double v) { p->K = v; }
+
+static const mob_scan_key scan_keys[] = {
+	{ "R", scan_R }, { "z0", scan_z0 }, { "eta", scan_eta },
+	{ "rho", scan_rho }, { "T", scan_T }, { "ks", scan_ks },
+	{ "ka", scan_ka }, { "C", scan_C }, { "kb", scan_kb }, { "K", scan_K },
+};
+
+static const mob_scan_key *scan_key_find(const mob_word *w)
+{
+	for (size_t i = 0; i < sizeof scan_keys / sizeof scan_keys[0]; i++)
+		if (key_is(w, scan_keys[i].name))
+			return &scan_keys[i];
+	return NULL;
+}
+
+static const axis_key *axis_find(const axis_key *axes, const mob_word *w)
+{
+	for (; axes->key; axes++)
+		if (key_is(w, axes->key))
+			return axes;
+	return NULL;
+}
+
+/* Parsed options of a quantity or scan command. */
+typedef struct qparse {
+	mob_request rq;
+	const mob_word *range_word, *n_word;
+	int is_range, n_given, lin_given;
+	long max_rows;
+} qparse;
+
+static int check_range(const qparse *qp, mob_error *e)
+{
+	const mob_range *r = &qp->rq.range;
+	const mob_word *w = qp->range_word;
+
+	if (qp->n_given && !qp->is_range && r->n > 1)
+		return mob_error_at(e, MOB_ERR_COMMAND, qp->n_word->off,
+				    qp->n_word->len,
+				    "%s needs a range A..B for more than one point",
+				    qp->n_word->text);
+	if (!w)
+		return 0;
+	if (!r->lin && (!(r->lo > 0) || !(r->hi > 0)))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s: a log-spaced range needs values > 0 (use lin for a linear one from 0)",
+				    w->text);
+	if (r->lin && (!(r->lo >= 0) || !(r->hi >= 0)))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s: values must be >= 0", w->text);
+	if (qp->rq.axis == MOB_AX_T && !(r->lo > 0 && r->hi > 0))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s: times must be > 0", w->text);
+	return 0;
+}
+
+/* An option common to quantity commands (model, bending, K, n, lin). */
+static int parse_common(mob_session *s, const quantity_info *qi,
+			const mob_word *w, qparse *qp, mob_error *e)
+{
+	int choice;
+
+	if (!w->value && (!strcmp(w->text, "lin") || !strcmp(w->text, "log"))) {
+		qp->rq.range.lin = !strcmp(w->text, "lin");
+		qp->lin_given = 1;
+		return 0;
+	}
+	if (key_is(w, "n")) {
+		if (mob_units_parse_count(w->value, strlen(w->value), "n",
+					  qp->max_rows, &qp->rq.range.n, NULL)) {
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "n = %s must be a whole number from 1 to %ld",
+					    w->value, qp->max_rows);
+		}
+		qp->n_given = 1;
+		qp->n_word = w;
+		return 0;
+	}
+	if (qi->has_model && key_is(w, "model")) {
+		if (parse_choice(w, model_names, &choice, "steady, unsteady", e))
+			return -1;
+		qp->rq.model = (mob_model_kind)choice;
+		return 0;
+	}
+	if (qi->has_bending && key_is(w, "bending")) {
+		if (parse_choice(w, bending_names, &choice, "exact, fit", e))
+			return -1;
+		qp->rq.bending = (mob_bending_kind)choice;
+		return 0;
+	}
+	if (qi->has_K && key_is(w, "K"))
+		return parse_number(s, w, w->value, strlen(w->value), 0,
+				    MOB_DIM_TENSION, 0, &qp->rq.K, e);
+	return 1; /* not a common option */
+}
+
+/* Allowed option keys of a quantity, for messages. */
+static void allowed_keys(const quantity_info *qi, int scan, char *buf,
+			 size_t n)
+{
+	size_t used = 0;
+
+	buf[0] = '\0';
+	for (const axis_key *a = qi->axes; a->key && !scan; a++)
+		used += (size_t)snprintf(buf + used, n - used, "%s=, ", a->key);
+	if (scan)
+		used += (size_t)snprintf(buf + used, n - used, "a parameter=A..B, ");
+	used += (size_t)snprintf(buf + used, n - used, "n=");
+	if (qi->has_model)
+		used += (size_t)snprintf(buf + used, n - used, ", model=");
+	if (qi->has_bending)
+		used += (size_t)snprintf(buf + used, n - used, ", bending=");
+	if (qi->has_K)
+		snprintf(buf + used, n - used, ", K=");
+}
+
+static int parse_options(mob_session *s, mob_command_line *cl, int first,
+			 const quantity_info *qi, int scan, qparse *qp,
+			 mob_error *e)
+{
+	char allowed[160];
+
+	for (int i = first; i < cl->n; i++) {
+		const mob_word *w = &cl->w[i];
+		const axis_key *ax = scan ? NULL : axis_find(qi->axes, w);
+		int r;
+
+		if (ax || (scan && w->value && scan_key_find(w))) {
+			mob_dim dim = ax ? ax->dim : MOB_DIM_NONE;
+
+			if (qp->range_word)
+				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
+						    w->len,
+						    "%s: only one range may be given (already %s)",
+						    w->text, qp->range_word->text);
+			if (scan) {
+				const mob_param_info *pi =
+					mob_param_find(w->text, key_len(w));
+
+				qp->rq.scan = scan_key_find(w);
+				dim = pi->dim;
+			} else {
+				qp->rq.axis = ax->axis;
+			}
+			qp->range_word = w;
+			if (parse_range(s, w, dim, &qp->rq.range, &qp->is_range,
+					e))
+				return -1;
+			continue;
+		}
+		r = parse_common(s, qi, w, qp, e);
+		if (r <= 0) {
+			if (r < 0)
+				return -1;
+			continue;
+		}
+		allowed_keys(qi, scan, allowed, sizeof allowed);
+		return bad_word(e, w, w->value ? "unknown option '%s' (allowed: %s)"
+					       : "unexpected word '%s' (allowed: %s)",
+				allowed);
+	}
+	return 0;
+}
+
+/* Fills qp from words[first..] with the quantity's defaults. */
+static int parse_quantity(mob_session *s, mob_command_line *cl, int first,
+			  const quantity_info *qi, int scan, qparse *qp,
+			  mob_error *e)
+{
+	mob_range given;
+
+	memset(qp, 0, sizeof *qp);
+	qp->rq.q = qi->q;
+	qp->rq.axis = qi->axes[0].key ? qi->axes[0].axis : MOB_AX_NONE;
+	qp->rq.range = qi->def;
+	qp->rq.K = mob_session_set(s)->p.K;
+	qp->max_rows = scan ? MOB_MAX_SCAN : MOB_MAX_ROWS;
+	if (first >= cl->n)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len,
+				    "%s needs a direction (par or perp)",
+				    cl->w[0].text);
+	if (parse_dir(&cl->w[first], &qp->rq.dir, e))
+		return -1;
+	given = qp->rq.range;
+	if (parse_options(s, cl, first + 1, qi, scan, qp, e))
+		return -1;
+	if (qp->range_word && !qp->is_range && !qp->n_given)
+		qp->rq.range.n = 1;
+	if (scan && !qp->range_word)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[first].off + cl->w[first].len -
+					    cl->w[0].off,
+				    "scan needs a parameter range, e.g. z0=1.5R..20R");
+	if (!qp->range_word && qp->lin_given)
+		qp->rq.range.lin = given.lin || qp->rq.range.lin;
+	return check_range(qp, e);
+}
+
+/* ---- running a request -------------------------------------------------- */
+
+typedef struct table_sink {
+	mob_table table;
+} table_sink;
+
+static int write_row(const double *row, int ncol, void *ctx)
+{
+	table_sink *t = ctx;
+
+	return mob_table_row(&t->table, row, ncol);
+}
+
+static void show_progress(long done, long total, void *ctx)
+{
+	(void)ctx;
+	fprintf(stderr, "\r%ld/%ld", done, total);
+	if (done == total)
+		fputs("\r          \r", stderr);
+}
+
+/* Prints the set's validity warnings once. */
+static void warn_once(mob_session *s, mob_set *set)
+{
+	const mob_params *p = &set->p;
+
+	if (set->warned)
+		return;
+	set->warned = 1;
+	if (mob_params_beyond_validated(p))
+		fprintf(s->msg,
+			"warning: set %s: R/z0 = %.4g exceeds 2/3, beyond the R/z0 = 100/153 the paper validated\n",
+			set->name, mob_ratio(p));
+	if (1 + mob_wall_coefficient(MOB_PERP) * mob_ratio(p) <= 0)
+		fprintf(s->msg,
+			"warning: set %s: z0 <= 9R/8, the first-order theory gives a non-positive perpendicular mobility\n",
+			set->name);
+}
+
+static const char *axis_unit(mob_axis a)
+{
+	switch (a) {
+	case MOB_AX_F: return "Hz";
+	case MOB_AX_OMEGA: return "rad/s";
+	case MOB_AX_T: return "s";
+	default: return "";
+	}
+}
+
+static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
+{
+	const char *names[MOB_MAX_COLUMNS];
+	mob_set *set = mob_session_set(s);
+	int ncol = mob_series_columns(rq, names), status;
+	int tty = isatty(STDERR_FILENO) && rq->range.n > 1 &&
+		  (rq->scan || rq->range.n > 100000);
+	table_sink sink;
+	mob_series_failure fail = { 0, 0, 0 };
+
+	if (rq->axis == MOB_AX_BETA && !(mob_beta(&set->p, 1) > 0 &&
+					 isfinite(mob_beta(&set->p, 1))))
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "beta= needs 0 < ks + ka < inf in set %s",
+				     set->name);
+	if (rq->axis == MOB_AX_BETAB && !(mob_beta_b(&set->p, 1) > 0 &&
+					  isfinite(mob_beta_b(&set->p, 1))))
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "betab= needs 0 < kb < inf in set %s",
+				     set->name);
+	warn_once(s, set);
+	mob_table_begin(&sink.table, s->out, s->precision, names, ncol,
+			s->tables++ == 0);
+	status = mob_series_run(&set->p, rq, write_row, &sink, s->cancel,
+				tty ? show_progress : NULL, &fail, &s->last_err);
+	if (status == -1 && s->cancel && *s->cancel)
+		return mob_error_set(e, MOB_ERR_COMMAND, "interrupted");
+	if (status && ferror(s->out))
+		return mob_error_set(e, MOB_ERR_IO, "cannot write the table");
+	if (status == GSL_ENOMEM)
+		return mob_error_set(e, MOB_ERR_NUMERIC, "out of memory");
+	if (status) {
+		char x[64];
+
+		mob_table_format(x, sizeof x, fail.x, 6);
+		return mob_error_set(e, MOB_ERR_NUMERIC,
+				     "the computation failed at row %ld (%s%s%s): %s",
+				     fail.row + 1,
+				     rq->scan ? rq->scan->name : "x", " = ", x,
+				     gsl_strerror(fail.status));
+	}
+	(void)axis_unit;
+	return fflush(s->out) ? mob_error_set(e, MOB_ERR_IO,
+					       "cannot write the table")
+			      : 0;
+}
+
+static const quantity_info *quantity_of(mob_quantity q)
+{
+	for (size_t i = 0; i < sizeof quantities / sizeof quantities[0]; i++)
+		if (quantities[i].q == q)
+			return &quantities[i];
+	return NULL;
+}
+
+static int run_quantity(mob_session *s, mob_command_line *cl, mob_error *e,
+			mob_quantity q)
+{
+	qparse qp;
+
+	if (parse_quantity(s, cl, 1, quantity_of(q), 0, &qp, e))
+		return -1;
+	return run_request(s, &qp.rq, e);
+}
+
+static int cmd_mobility(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	return run_quantity(s, cl, e, MOB_Q_MOBILITY);
+}
+
+static int cmd_msd(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	return run_quantity(s, cl, e, MOB_Q_MSD);
+}
+
+static int cmd_vacf(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	return run_quantity(s, cl, e, MOB_Q_VACF);
+}
+
+static int cmd_psd(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	return run_quantity(s, cl, e, MOB_Q_PSD);
+}
+
+static int cmd_td(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	return run_quantity(s, cl, e, MOB_Q_TD);
+}
+
+static int cmd_minalpha(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	return run_quantity(s, cl, e, MOB_Q_MINALPHA);
+}
+
+static int cmd_scan(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	qparse qp;
+	const quantity_info *qi;
+
+	if (cl->n < 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len,
+				    "scan needs a quantity (td, minalpha)");
+	if (!strcmp(cl->w[1].text, "td"))
+		qi = quantity_of(MOB_Q_TD);
+	else if (!strcmp(cl->w[1].text, "minalpha"))
+		qi = quantity_of(MOB_Q_MINALPHA);
+	else
+		return bad_word(e, &cl->w[1],
+				"scan cannot derive '%s' (allowed: %s)",
+				"td, minalpha");
+	if (parse_quantity(s, cl, 2, qi, 1, &qp, e))
+		return -1;
+	return run_request(s, &qp.rq, e);
+}
+
+/* verify QUANTITY ...: the same syntax as the quantity command. */
+static int cmd_verify(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	static const struct { const char *name; mob_quantity q; } vq[] = {
+		{ "mobility", MOB_Q_MOBILITY }, { "msd", MOB_Q_MSD },
+		{ "vacf", MOB_Q_VACF }, { "psd", MOB_Q_PSD },
+	};
+	mob_verify_summary sum;
+	qparse qp;
+	size_t i;
+
+	if (cl->n < 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len,
+				    "verify needs a quantity (mobility, msd, vacf, psd)");
+	for (i = 0; i < sizeof vq / sizeof vq[0]; i++)
+		if (!strcmp(cl->w[1].text, vq[i].name))
+			break;
+	if (i == sizeof vq / sizeof vq[0])
+		return bad_word(e, &cl->w[1],
+				"verify cannot check '%s' (allowed: %s)",
+				"mobility, msd, vacf, psd");
+	if (parse_quantity(s, cl, 2, quantity_of(vq[i].q), 0, &qp, e))
+		return -1;
+	if (!qp.n_given && qp.rq.range.n > 21)
+		qp.rq.range.n = 21; /* Arb is slow: a sample unless asked */
+	warn_once(s, mob_session_set(s));
+	if (mob_verify_run(&mob_session_set(s)->p, &qp.rq, s->out,
+			   s->precision, s->tables++ == 0, s->cancel, &sum))
+		return mob_error_set(e, sum.status == GSL_ETOL ? MOB_ERR_NUMERIC
+							       : MOB_ERR_IO,
+				     "verify failed: %s", sum.message);
+	s->last_err = sum.max_est;
+	return 0;
+}
+
+static int cmd_bench(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	double scale = 1;
+
+	for (int i = 1; i < cl->n; i++) {
+		const mob_word *w = &cl->w[i];
+
+		if (key_is(w, "scale")) {
+			char *end;
+
+			scale = strtod(w->value, &end);
+			if (*end || !(scale > 0 && scale <= 100))
+				return mob_error_at(e, MOB_ERR_COMMAND,
+						    w->value_off,
+						    strlen(w->value),
+						    "scale = %s must be a number in (0, 100]",
+						    w->value);
+		} else {
+			return bad_word(e, w, "unknown option '%s' (allowed: %s)",
+					"scale=");
+		}
+	}
+	if (mob_bench_run(s->out, s->precision, s->tables++ == 0, scale))
+		return mob_error_set(e, MOB_ERR_NUMERIC,
+				     "bench: a computation failed");
+	return 0;
+}
+
+/* ---- sets --------------------------------------------------------------- */
+
+/* Applies key=value words[first..] to a copy of set; commits only when
+ * all are valid.  NAME.KEY= addresses another set. */
+static int apply_assignments(mob_session *s, mob_command_line *cl, int first,
+			     mob_set *target, mob_error *e)
+{
+	mob_set copy = *target;
+	const mob_word *by_param[16] = { 0 };
+	const char *which;
+	int n;
+	const mob_param_info *table = mob_param_table(&n);
+
+	for (int i = first; i < cl->n; i++) {
+		const mob_word *w = &cl->w[i];
+		const mob_param_info *pi;
+		double v;
+
+		if (!w->value)
+			return bad_word(e, w,
+					"expected KEY=VALUE, got '%s' (keys: %s)",
+					"R z0 eta rho T ks ka C kb K");
+		pi = mob_param_find(w->text, key_len(w));
+		if (!pi)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->off,
+					    key_len(w),
+					    "unknown parameter '%.*s' (allowed: R z0 eta rho T ks ka C kb K)",
+					    (int)key_len(w), w->text);
+		if (parse_number(s, w, w->value, strlen(w->value), 0, pi->dim,
+				 pi->allow_inf, &v, e))
+			return -1;
+		mob_set_assign(&copy, pi, v);
+		by_param[pi - table] = w;
+	}
+	if (mob_set_check(&copy, e, &which)) {
+		const mob_param_info *pi = mob_param_find(which, strlen(which));
+		const mob_word *w = pi ? by_param[pi - table] : NULL;
+
+		if (!w && !strcmp(which, "ka"))
+			w = by_param[mob_param_find("C", 1) - table];
+		if (!w && !strcmp(which, "z0"))
+			w = by_param[mob_param_find("R", 1) - table];
+		if (w) {
+			e->has_pos = 1;
+			e->off = w->off;
+			e->len = w->len;
+		}
+		return -1;
+	}
+	copy.warned = 0;
+	*target = copy;
+	return 0;
+}
+
+static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	const mob_preset *preset = NULL;
+	mob_set fresh;
+	int first = 2;
+
+	if (cl->n < 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "new needs a set name");
+	if (!mob_set_name_ok(cl->w[1].text))
+		return bad_word(e, &cl->w[1],
+				"bad set name '%s' (%s)",
+				"a letter, then letters, digits, _ or -, at most 31");
+	if (mob_session_find(s, cl->w[1].text))
+		return bad_word(e, &cl->w[1], "set '%s' exists already (%s)",
+				"use it, or drop it first");
+	if (s->nsets == MOB_MAX_SETS)
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "too many sets (the limit is %d)",
+				     MOB_MAX_SETS);
+	mob_set_init(&fresh, cl->w[1].text, NULL);
+	if (cl->n > 2 && !strcmp(cl->w[2].text, "from")) {
+		const mob_set *other;
+
+		if (cl->n < 4)
+			return mob_error_at(e, MOB_ERR_COMMAND, cl->w[2].off,
+					    cl->w[2].len,
+					    "from needs a set or preset name");
+		other = mob_session_find(s, cl->w[3].text);
+		preset = mob_preset_find(cl->w[3].text);
+		if (other) {
+			fresh = *other;
+			snprintf(fresh.name, sizeof fresh.name, "%s",
+				 cl->w[1].text);
+		} else if (preset) {
+			mob_set_init(&fresh, cl->w[1].text, preset);
+		} else {
+			return bad_word(e, &cl->w[3],
+					"no set or preset named '%s' (presets: %s)",
+					"rbc, guv, wall");
+		}
+		first = 4;
+	}
+	s->sets[s->nsets] = fresh;
+	if (apply_assignments(s, cl, first, &s->sets[s->nsets], e))
+		return -1;
+	s->cur = s->nsets++;
+	return 0;
+}
+
+static int find_set_word(mob_session *s, const mob_word *w, mob_set **set,
+			 mob_error *e)
+{
+	*set = mob_session_find(s, w->text);
+	if (!*set)
+		return bad_word(e, w, "no set named '%s' (%s)",
+				"see `sets`");
+	return 0;
+}
+
+static int cmd_use(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_set *set;
+
+	if (cl->n != 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "usage: use NAME");
+	if (find_set_word(s, &cl->w[1], &set, e))
+		return -1;
+	s->cur = (int)(set - s->sets);
+	return 0;
+}
+
+/* set KEY=VALUE ... or set NAME.KEY=VALUE ... (one set per command). */
+static int cmd_set(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_set *target = mob_session_set(s);
+	size_t skip = 0;
+
+	if (cl->n < 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len,
+				    "usage: set KEY=VALUE ... (keys: R z0 eta rho T ks ka C kb K)");
+	for (int i = 1; i < cl->n; i++) {
+		mob_word *w = &cl->w[i];
+		const char *dot = w->value ? memchr(w->text, '.', key_len(w))
+					   : NULL;
+
+		if (!dot)
+			continue;
+		{
+			char name[MOB_SET_NAME_MAX];
+			size_t n = (size_t)(dot - w->text);
+			mob_set *named;
+
+			snprintf(name, sizeof name, "%.*s", (int)n, w->text);
+			named = mob_session_find(s, name);
+			if (!named)
+				return mob_error_at(e, MOB_ERR_COMMAND, w->off, n,
+						    "no set named '%s' (see `sets`)",
+						    name);
+			if (skip && named != target)
+				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
+						    w->len,
+						    "one set per set command");
+			target = named;
+			skip = n + 1;
+			w->text += skip;
+			w->off += skip;
+			w->len -= skip;
+		}
+	}
+	return apply_assignments(s, cl, 1, target, e);
+}
+
+static void show_line(FILE *out, const char *name, const char *value,
+		      const char *help)
+{
+	fprintf(out, "  %-6s = %-16s %s\n", name, value, help);
+}
+
+static void show_scale(FILE *out, const char *name, double v, mob_dim dim,
+		       const char *help)
+{
+	char buf[MOB_UNITS_FMT_MAX];
+
+	mob_units_format(buf, sizeof buf, v, dim, 4, 0, 0);
+	show_line(out, name, buf, help);
+}
+
+static void show_set(mob_session *s, const mob_set *set)
+{
+	const mob_params *p = &set->p;
+	const mob_preset *pr = mob_preset_find(set->preset);
+	char buf[MOB_UNITS_FMT_MAX];
+	int n;
+	const mob_param_info *table = mob_param_table(&n);
+
+	fprintf(s->out, "set %s%s (from preset %s: %s)\n", set->name,
+		set == mob_session_set(s) ? " [current]" : "", set->preset,
+		pr ? pr->source : "?");
+	for (int i = 0; i < n; i++) {
+		mob_units_format(buf, sizeof buf, mob_set_value(set, &table[i]),
+				 table[i].dim, 6,
+				 table[i].dim == MOB_DIM_ENERGY ? MOB_UNITS_KT : 0,
+				 p->T);
+		show_line(s->out, table[i].name, buf, table[i].help);
+	}
+	fprintf(s->out, "derived:\n");
+	snprintf(buf, sizeof buf, "%.4g", mob_ratio(p));
+	show_line(s->out, "R/z0", buf, "first-order parameter of the theory");
+	snprintf(buf, sizeof buf, "%.4g s/kg", mob_mu0(p));
+	show_line(s->out, "mu0", buf, "bulk mobility 1/(6 pi eta R)");
+	snprintf(buf, sizeof buf, "%.4g m^2/s", mob_D0(p));
+	show_line(s->out, "D0", buf, "bulk diffusion coefficient kB T mu0");
+	show_scale(s->out, "T_s", mob_T_s(p), MOB_DIM_TIME, "shear time 6 z0 eta/ks");
+	show_scale(s->out, "T_l", mob_T_l(p), MOB_DIM_TIME, "area time 12 z0 eta/(ks + ka)");
+	show_scale(s->out, "T_b", mob_T_b(p), MOB_DIM_TIME, "bending time 4 eta z0^3/kb");
+	show_scale(s->out, "tau_s", mob_tau_s(p), MOB_DIM_TIME, "eta z0/ks (the paper's ~37 us)");
+	show_scale(s->out, "tau_b", mob_tau_b(p), MOB_DIM_TIME, "eta z0^3/kb (the paper's ~22 us)");
+	fprintf(s->out, "notes:\n");
+	if (mob_params_beyond_validated(p))
+		fprintf(s->out, "  R/z0 > 2/3: beyond the R/z0 = 100/153 the paper validated\n");
+	else
+		fprintf(s->out, "  R/z0 <= 2/3: within the range the paper validated against simulations\n");
+	if (1 + mob_wall_coefficient(MOB_PERP) * mob_ratio(p) <= 0)
+		fprintf(s->out, "  z0 <= 9R/8: the first-order perpendicular mobility is not positive\n");
+}
+
+static int cmd_show(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_set *set = mob_session_set(s);
+
+	if (cl->n > 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[2].off,
+				    cl->w[2].len, "usage: show [NAME]");
+	if (cl->n == 2 && find_set_word(s, &cl->w[1], &set, e))
+		return -1;
+	show_set(s, set);
+	return fflush(s->out) ? mob_error_set(e, MOB_ERR_IO, "cannot write") : 0;
+}
+
+static int cmd_sets(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	if (cl->n > 1)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[1].off,
+				    cl->w[1].len, "usage: sets");
+	for (int i = 0; i < s->nsets; i++)
+		fprintf(s->out, "%c %s\n", i == s->cur ? '*' : ' ',
+			s->sets[i].name);
+	return 0;
+}
+
+static int cmd_drop(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_set *set;
+	int i;
+
+	if (cl->n != 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "usage: drop NAME");
+	if (find_set_word(s, &cl->w[1], &set, e))
+		return -1;
+	if (s->nsets == 1)
+		return bad_word(e, &cl->w[1], "cannot drop '%s', %s",
+				"the only set");
+	i = (int)(set - s->sets);
+	memmove(&s->sets[i], &s->sets[i + 1],
+		sizeof s->sets[0] * (size_t)(s->nsets - i - 1));
+	s->nsets--;
+	if (s->cur == i)
+		s->cur = 0;
+	else if (s->cur > i)
+		s->cur--;
+	return 0;
+}
+
+static int cmd_rename(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_set *set;
+
+	if (cl->n != 3)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "usage: rename OLD NEW");
+	if (find_set_word(s, &cl->w[1], &set, e))
+		return -1;
+	if (!mob_set_name_ok(cl->w[2].text))
+		return bad_word(e, &cl->w[2], "bad set name '%s' (%s)",
+				"a letter, then letters, digits, _ or -");
+	if (mob_session_find(s, cl->w[2].text))
+		return bad_word(e, &cl->w[2], "set '%s' exists already (%s)",
+				"choose another name");
+	snprintf(set->name, sizeof set->name, "%s", cl->w[2].text);
+	return 0;
+}
+
+/* ---- session settings --------------------------------------------------- */
+
+static int cmd_precision(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	long n;
+
+	if (cl->n != 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "usage: precision N (1..17)");
+	if (mob_units_parse_count(cl->w[1].text, strlen(cl->w[1].text),
+				  "precision", 17, &n, NULL))
+		return bad_word(e, &cl->w[1],
+				"precision '%s' must be a whole number %s",
+				"from 1 to 17");
+	s->precision = (int)n;
+	return 0;
+}
+
+static int cmd_time(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	if (cl->n != 2 || (strcmp(cl->w[1].text, "on") &&
+			   strcmp(cl->w[1].text, "off")))
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "usage: time on|off");
+	s->time_on = !strcmp(cl->w[1].text, "on");
+	return 0;
+}
+
+static int cmd_source(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	if (cl->n != 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "usage: source FILE");
+	if (s->depth >= MOB_MAX_DEPTH)
+		return bad_word(e, &cl->w[1],
+				"cannot source '%s': %s",
+				"nesting deeper than 16 (a script that sources itself?)");
+	if (mob_session_run_file(s, cl->w[1].text, e)) {
+		if (e->kind == MOB_ERR_IO) {
+			e->has_pos = 1;
+			e->off = cl->w[1].off;
+			e->len = cl->w[1].len;
+		} else {
+			e->kind = MOB_ERR_NONE; /* reported inside */
+		}
+		return -1;
+	}
+	return 0;
+}
+
+static int cmd_quit(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	(void)cl;
+	(void)e;
+	s->quit = 1;
+	return 0;
+}
+
+static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e);
+
+/* ---- the table ---------------------------------------------------------- */
+
+static const mob_option_doc range_f_opts[] = {
+	{ "f", "1..1e8 Hz", "frequency range A..B (or one value)" },
+	{ "omega", "", "angular frequency range instead of f" },
+	{ "beta", "", "range of the dimensionless beta instead of f" },
+	{ "betab", "", "range of beta_b instead of f" },
+	{ "n", "81", "number of points" },
+	{ "lin", "log", "linear instead of log spacing (bare word)" },
+	{ "model", "steady", "steady | unsteady (fluid inertia)" },
+	{ NULL, NULL, NULL }
+};
+static const mob_option_doc msd_opts[] = {
+	{ "t", "1e-7..10 s", "time range" },
+	{ "n", "81", "number of points" },
+	{ "bending", "exact", "exact | fit (the paper's Batchelor fit)" },
+	{ "model", "steady", "steady | unsteady (through the FDT integral)" },
+	{ NULL, NULL, NULL }
+};
+static const mob_option_doc vacf_opts[] = {
+	{ "t", "1e-7..0.1 s", "time range (t > 0)" },
+	{ "n", "61", "number of points" },
+	{ "bending", "exact", "exact | fit" },
+	{ NULL, NULL, NULL }
+};
+static const mob_option_doc psd_opts[] = {
+	{ "f", "1..1e6 Hz", "frequency range" },
+	{ "n", "61", "number of points" },
+	{ "K", "the set's K", "trap stiffness" },
+	{ "model", "steady", "steady | unsteady" },
+	{ NULL, NULL, NULL }
+};
+static const mob_option_doc derived_opts[] = {
+	{ "bending", "exact", "exact | fit" },
+	{ "model", "steady", "steady | unsteady" },
+	{ NULL, NULL, NULL }
+};
+static const mob_option_doc scan_opts[] = {
+	{ "KEY", "", "a parameter and its range, e.g. z0=1.5R..20R" },
+	{ "n", "81", "number of points" },
+	{ "bending", "exact", "exact | fit" },
+	{ "model", "steady", "steady | unsteady" },
+	{ NULL, NULL, NULL }
+};
+static const mob_option_doc bench_opts[] = {
+	{ "scale", "1", "multiply the number of points timed" },
+	{ NULL, NULL, NULL }
+};
+
+static const mob_command commands[] = {
+	{ "new", cmd_new, "new NAME [from SET|PRESET] [KEY=VALUE ...]",
+	  "create a parameter set (default: the paper's red-blood-cell set) and make it current",
+	  NULL, "new guv1 from guv z0=200nm", 0 },
+	{ "use", cmd_use, "use NAME", "make a set current", NULL, "use rbc", 0 },
+	{ "set", cmd_set, "set KEY=VALUE ... | set NAME.KEY=VALUE ...",
+	  "change parameters of the current (or the named) set; keys R z0 eta rho T ks ka C kb K",
+	  NULL, "set z0=2R ks=5uN/m kb=50kT", 0 },
+	{ "show", cmd_show, "show [NAME]",
+	  "print a set with units, derived scales and validity notes", NULL,
+	  "show", 1 },
+	{ "sets", cmd_sets, "sets", "list the sets, * marks the current one",
+	  NULL, "sets", 1 },
+	{ "drop", cmd_drop, "drop NAME", "delete a set", NULL, "drop guv1", 0 },
+	{ "rename", cmd_rename, "rename OLD NEW", "rename a set", NULL,
+	  "rename guv1 vesicle", 0 },
+	{ "mobility", cmd_mobility, "mobility DIR [f=A..B|omega=|beta=|betab=] [n=N] [lin] [model=steady|unsteady]",
+	  "membrane corrections to the mobility, shear and bending parts, divided by mu0",
+	  range_f_opts, "mobility perp f=1..1e9 n=91", 1 },
+	{ "msd", cmd_msd, "msd DIR [t=A..B] [n=N] [bending=exact|fit] [model=steady|unsteady]",
+	  "mean-square displacement, Delta = 1 - MSD/(2 D0 t) and the local exponent",
+	  msd_opts, "msd par t=1us..1s n=61", 1 },
+	{ "vacf", cmd_vacf, "vacf DIR [t=A..B] [n=N] [bending=exact|fit]",
+	  "velocity autocorrelation for t > 0 and the paper's scaled form",
+	  vacf_opts, "vacf perp t=1us..10ms", 1 },
+	{ "psd", cmd_psd, "psd DIR [f=A..B] [n=N] [K=STIFFNESS] [model=steady|unsteady]",
+	  "power spectral density of a trapped bead, with bulk and hard-wall references",
+	  psd_opts, "psd par f=1..1e5 K=1e-5N/m", 1 },
+	{ "td", cmd_td, "td DIR [bending=exact|fit] [model=steady|unsteady]",
+	  "time T_D to diffuse one radius, MSD(T_D) = R^2, and its bulk value",
+	  derived_opts, "td perp", 1 },
+	{ "minalpha", cmd_minalpha, "minalpha DIR [bending=exact|fit] [model=steady|unsteady]",
+	  "minimum of the local exponent and the time where it occurs",
+	  derived_opts, "minalpha par", 1 },
+	{ "scan", cmd_scan, "scan td|minalpha DIR KEY=A..B [n=N] [lin] [bending=] [model=]",
+	  "a derived quantity over a parameter range (parallel over the cores)",
+	  scan_opts, "scan minalpha perp z0=1.5R..20R n=40", 1 },
+	{ "verify", cmd_verify, "verify mobility|msd|vacf|psd DIR [range and options as the quantity]",
+	  "recompute a table in Arb ball arithmetic and print the observed error next to the estimate",
+	  NULL, "verify mobility perp f=1..1e9 n=10", 1 },
+	{ "bench", cmd_bench, "bench [scale=S]",
+	  "time each method and measure its error against Arb in the same run",
+	  bench_opts, "bench", 1 },
+	{ "precision", cmd_precision, "precision N",
+	  "significant digits in tables (1..17; 17 round-trips doubles)", NULL,
+	  "precision 17", 0 },
+	{ "time", cmd_time, "time on|off",
+	  "after each command print its wall time and largest error estimate",
+	  NULL, "time on", 0 },
+	{ "source", cmd_source, "source FILE", "run a script (nests up to 16 deep)",
+	  NULL, "source fig1.mob", 0 },
+	{ "help", cmd_help, "help [COMMAND]", "list commands, or explain one",
+	  NULL, "help msd", 1 },
+	{ "quit", cmd_quit, "quit", "leave mobsh (also: exit, Ctrl-D)", NULL,
+	  "quit", 0 },
+	{ "exit", cmd_quit, "exit", "leave mobsh", NULL, "exit", 0 },
+};
+
+const mob_command *mob_command_table(int *n)
+{
+	*n = (int)(sizeof commands / sizeof commands[0]);
+	return commands;
+}
+
+const mob_command *mob_command_find(const char *name)
+{
+	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+		if (!strcmp(commands[i].name, name))
+			return &commands[i];
+	return NULL;
+}
+
+static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	const mob_command *c;
+
+	if (cl->n == 1) {
+		for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+			fprintf(s->out, "  %-10s %s\n", commands[i].name,
+				commands[i].help);
+		fprintf(s->out, "help COMMAND gives its usage, options and an example.\n");
+		return 0;
+	}
+	c = mob_command_find(cl->w[1].text);
+	if (!c)
+		return bad_word(e, &cl->w[1], "no command '%s' (%s)",
+				"see `help`");
+	fprintf(s->out, "usage: %s\n  %s\n", c->usage, c->help);
+	if (c->options) {
+		fprintf(s->out, "options:\n");
+		for (const mob_option_doc *o = c->options; o->key; o++)
+			fprintf(s->out, "  %-8s %-14s %s\n", o->key,
+				o->def[0] ? o->def : "-", o->help);
+	}
+	fprintf(s->out, "example:\n  %s\n", c->example);
+	return 0;
+}

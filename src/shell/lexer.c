@@ -1,0 +1,124 @@
+/* lexer.c - commands and words with their positions. */
+#include <ctype.h>
+#include <string.h>
+#include "lexer.h"
+
+int mob_lex_next_command(const char *line, size_t *pos, size_t *start,
+			 size_t *end)
+{
+	size_t i = *pos;
+	int quoted = 0;
+
+	if (!line[i])
+		return 0;
+	*start = i;
+	for (; line[i]; i++) {
+		if (line[i] == '"')
+			quoted = !quoted;
+		else if (!quoted && (line[i] == ';' || line[i] == '#'))
+			break;
+	}
+	*end = i;
+	if (line[i] == '#') /* a comment ends the line */
+		i += strlen(line + i);
+	else if (line[i] == ';')
+		i++;
+	*pos = i;
+	return 1;
+}
+
+/* Copies one word (quotes removed) into out; returns the line index after
+ * it, or 0 on an unterminated quote. */
+static size_t scan_word(const char *line, size_t i, size_t end, char *out,
+			size_t *out_len)
+{
+	int quoted = 0;
+	size_t n = 0;
+
+	for (; i < end; i++) {
+		char c = line[i];
+
+		if (c == '"') {
+			quoted = !quoted;
+			continue;
+		}
+		if (!quoted && isspace((unsigned char)c))
+			break;
+		out[n++] = c;
+	}
+	out[n] = '\0';
+	*out_len = n;
+	return quoted ? 0 : i;
+}
+
+static void set_value(mob_word *w, const char *line)
+{
+	const char *eq = strchr(w->text, '=');
+
+	w->value = NULL;
+	if (eq && eq != w->text && w->text[0] != '"') {
+		const char *raw = memchr(line + w->off, '=', w->len);
+
+		w->value = eq + 1;
+		w->value_off = raw ? (size_t)(raw - line) + 1 : w->off;
+	}
+}
+
+int mob_lex_words(const char *line, size_t start, size_t end,
+		  mob_command_line *cl, mob_error *e)
+{
+	char *buf = cl->buf;
+	size_t i = start, len;
+	int want_redirect = 0;
+
+	cl->n = 0;
+	cl->redirect = NULL;
+	if (end - start > MOB_MAX_LINE)
+		return mob_error_at(e, MOB_ERR_COMMAND, start, end - start,
+				    "line too long (%zu bytes; the limit is %d)",
+				    end - start, MOB_MAX_LINE);
+	while (i < end) {
+		size_t wstart, next;
+
+		while (i < end && isspace((unsigned char)line[i]))
+			i++;
+		if (i >= end)
+			break;
+		wstart = i;
+		if (line[i] == '>' && !want_redirect && !cl->redirect) {
+			want_redirect = 1;
+			i++;
+			continue;
+		}
+		next = scan_word(line, i, end, buf, &len);
+		if (!next)
+			return mob_error_at(e, MOB_ERR_COMMAND, wstart,
+					    end - wstart,
+					    "unterminated quote");
+		if (want_redirect) {
+			cl->redirect = buf;
+			cl->redirect_off = wstart;
+			cl->redirect_len = next - wstart;
+			want_redirect = 0;
+		} else {
+			mob_word *w;
+
+			if (cl->n == MOB_MAX_WORDS)
+				return mob_error_at(e, MOB_ERR_COMMAND, wstart,
+						    end - wstart,
+						    "too many words (the limit is %d)",
+						    MOB_MAX_WORDS);
+			w = &cl->w[cl->n++];
+			w->text = buf;
+			w->off = wstart;
+			w->len = next - wstart;
+			set_value(w, line);
+		}
+		buf += len + 1;
+		i = next;
+	}
+	if (want_redirect)
+		return mob_error_at(e, MOB_ERR_COMMAND, end ? end - 1 : 0, 1,
+				    "'>' needs a file name");
+	return 0;
+}

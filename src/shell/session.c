@@ -1,0 +1,310 @@
+/* session.c - one reader for every input (keyboard, -c, scripts, stdin,
+ * source), dispatch through the command table, and error reports with
+ * FILE:LINE: and a caret. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include "commands.h"
+#include "lexer.h"
+#include "session.h"
+
+void mob_session_init(mob_session *s)
+{
+	memset(s, 0, sizeof *s);
+	mob_set_init(&s->sets[0], "rbc", NULL);
+	s->nsets = 1;
+	s->precision = 10;
+	s->out = stdout;
+	s->msg = stderr;
+	s->file = "-";
+}
+
+void mob_session_free(mob_session *s)
+{
+	if (s->out_tmp) {
+		mob_error e;
+
+		if (mob_atomic_commit(s->out, s->out_tmp, s->out_path, &e))
+			fprintf(s->msg, "mobsh: %s\n", e.msg);
+		s->out = stdout;
+	}
+	free(s->out_tmp);
+	free(s->out_path);
+	s->out_tmp = s->out_path = NULL;
+}
+
+mob_set *mob_session_set(mob_session *s)
+{
+	return &s->sets[s->cur];
+}
+
+mob_set *mob_session_find(mob_session *s, const char *name)
+{
+	for (int i = 0; i < s->nsets; i++)
+		if (!strcmp(s->sets[i].name, name))
+			return &s->sets[i];
+	return NULL;
+}
+
+void mob_session_report(mob_session *s, const char *line, const mob_error *e)
+{
+	if (e->kind == MOB_ERR_NONE)
+		return; /* already reported where it happened */
+	if (s->interactive && s->depth == 0)
+		fprintf(s->msg, "error: %s\n", e->msg);
+	else
+		fprintf(s->msg, "%s:%ld: %s\n", s->file, s->line, e->msg);
+	if (e->has_pos && line) {
+		size_t n = strcspn(line, "\n");
+
+		fprintf(s->msg, "    %.*s\n    ", (int)n, line);
+		for (size_t i = 0; i < e->off && i < n; i++)
+			fputc(line[i] == '\t' ? '\t' : ' ', s->msg);
+		fputc('^', s->msg);
+		for (size_t i = 1; i < e->len && e->off + i < n; i++)
+			fputc('~', s->msg);
+		fputc('\n', s->msg);
+	}
+}
+
+/* ---- atomic output ------------------------------------------------------ */
+
+FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e)
+{
+	size_t n = strlen(path) + 16;
+	FILE *f;
+	int fd;
+
+	*tmp = malloc(n);
+	if (!*tmp) {
+		mob_error_set(e, MOB_ERR_IO, "out of memory");
+		return NULL;
+	}
+	snprintf(*tmp, n, "%s.tmpXXXXXX", path);
+	fd = mkstemp(*tmp);
+	if (fd < 0 || !(f = fdopen(fd, "w"))) {
+		mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s", path,
+			      strerror(errno));
+		if (fd >= 0) {
+			close(fd);
+			unlink(*tmp);
+		}
+		free(*tmp);
+		*tmp = NULL;
+		return NULL;
+	}
+	return f;
+}
+
+int mob_atomic_commit(FILE *f, const char *tmp, const char *path,
+		      mob_error *e)
+{
+	int bad = fflush(f) != 0 || ferror(f) || fsync(fileno(f)) != 0;
+	int err = errno;
+
+	if (fclose(f) != 0 && !bad) {
+		bad = 1;
+		err = errno;
+	}
+	if (!bad && rename(tmp, path) != 0) {
+		bad = 1;
+		err = errno;
+	}
+	if (bad) {
+		unlink(tmp);
+		return mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s",
+				     path, strerror(err));
+	}
+	return 0;
+}
+
+void mob_atomic_abort(FILE *f, const char *tmp)
+{
+	fclose(f);
+	unlink(tmp);
+}
+
+/* ---- running commands --------------------------------------------------- */
+
+static double now(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* `output FILE` / `output -`: tables go to FILE (atomically, committed
+ * when output changes again or the session ends). */
+static int set_output(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	char *tmp;
+	FILE *f;
+
+	if (cl->n != 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "usage: output FILE|-");
+	if (strcmp(cl->w[1].text, "-")) {
+		f = mob_atomic_open(cl->w[1].text, &tmp, e);
+		if (!f) {
+			e->has_pos = 1;
+			e->off = cl->w[1].off;
+			e->len = cl->w[1].len;
+			return -1;
+		}
+	}
+	mob_session_free(s);
+	if (strcmp(cl->w[1].text, "-")) {
+		s->out = f;
+		s->out_tmp = tmp;
+		s->out_path = strdup(cl->w[1].text);
+	}
+	s->tables = 0;
+	return 0;
+}
+
+/* Runs one command with its redirection, if any. */
+static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	const mob_command *c;
+	FILE *saved = s->out, *f = NULL;
+	int saved_tables = s->tables, status;
+	char *tmp = NULL;
+
+	if (!strcmp(cl->w[0].text, "output"))
+		return set_output(s, cl, e);
+	c = mob_command_find(cl->w[0].text);
+	if (!c)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len,
+				    "unknown command '%s' (try `help`)",
+				    cl->w[0].text);
+	if (cl->redirect) {
+		if (!c->writes_table)
+			return mob_error_at(e, MOB_ERR_COMMAND,
+					    cl->redirect_off, cl->redirect_len,
+					    "%s writes no table to redirect",
+					    c->name);
+		f = mob_atomic_open(cl->redirect, &tmp, e);
+		if (!f) {
+			e->has_pos = 1;
+			e->off = cl->redirect_off;
+			e->len = cl->redirect_len;
+			return -1;
+		}
+		s->out = f;
+		s->tables = 0;
+	}
+	s->last_err = 0;
+	status = c->run(s, cl, e);
+	if (f) {
+		s->out = saved;
+		s->tables = saved_tables;
+		if (status)
+			mob_atomic_abort(f, tmp);
+		else if (mob_atomic_commit(f, tmp, cl->redirect, e))
+			status = -1;
+		free(tmp);
+	}
+	return status;
+}
+
+int mob_session_run_line(mob_session *s, const char *line)
+{
+	static mob_command_line cl; /* large; the shell is single-threaded */
+	size_t pos = 0, start, end;
+	int failed = 0;
+
+	while (!failed && !s->quit &&
+	       mob_lex_next_command(line, &pos, &start, &end)) {
+		mob_error e = { 0 };
+		double t0 = now();
+
+		if (mob_lex_words(line, start, end, &cl, &e) == 0 && cl.n == 0)
+			continue;
+		if (e.kind == MOB_ERR_NONE && run_command(s, &cl, &e) == 0) {
+			if (s->time_on)
+				fprintf(s->msg, "time: %.3f s, largest error estimate %.3g\n",
+					now() - t0, s->last_err);
+			continue;
+		}
+		if (e.kind != MOB_ERR_NONE) {
+			mob_session_report(s, line, &e);
+			if (e.kind > s->worst || s->worst == MOB_ERR_NONE)
+				s->worst = e.kind;
+		} else if (s->worst == MOB_ERR_NONE) {
+			s->worst = MOB_ERR_COMMAND;
+		}
+		failed = 1;
+	}
+	return failed ? -1 : 0;
+}
+
+/* Reads one line of any length into *buf; returns its length or -1. */
+static ssize_t read_line(FILE *in, char **buf, size_t *cap)
+{
+	ssize_t n = getline(buf, cap, in);
+
+	if (n > 0 && (*buf)[n - 1] == '\n')
+		(*buf)[--n] = '\0';
+	if (n > 0 && (*buf)[n - 1] == '\r')
+		(*buf)[--n] = '\0';
+	return n;
+}
+
+int mob_session_run_stream(mob_session *s, FILE *in, const char *name)
+{
+	const char *saved_file = s->file;
+	long saved_line = s->line;
+	char *buf = NULL;
+	size_t cap = 0;
+	int failed = 0;
+
+	s->file = name;
+	s->line = 0;
+	ssize_t n;
+
+	while (!s->quit && (n = read_line(in, &buf, &cap)) >= 0) {
+		s->line++;
+		if (strlen(buf) != (size_t)n) {
+			mob_error e;
+
+			mob_error_at(&e, MOB_ERR_COMMAND, strlen(buf), 1,
+				     "NUL byte in the line");
+			mob_session_report(s, buf, &e);
+			s->worst = MOB_ERR_COMMAND;
+			failed = 1;
+			if (!s->keep_going)
+				break;
+			continue;
+		}
+		if (mob_session_run_line(s, buf)) {
+			failed = 1;
+			if (!s->keep_going)
+				break;
+		}
+	}
+	free(buf);
+	s->file = saved_file;
+	s->line = saved_line;
+	return failed ? -1 : 0;
+}
+
+int mob_session_run_file(mob_session *s, const char *path, mob_error *e)
+{
+	FILE *in = fopen(path, "r");
+	int status;
+
+	if (!in)
+		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
+				     strerror(errno));
+	s->depth++;
+	status = mob_session_run_stream(s, in, path);
+	s->depth--;
+	fclose(in);
+	return status;
+}

@@ -1,0 +1,59 @@
+/* session.h - the state of one mobsh session and the line reader that
+ * keyboard, -c, scripts, standard input and `source` all go through. */
+#ifndef MOB_SESSION_H
+#define MOB_SESSION_H
+
+#include <signal.h>
+#include <stdio.h>
+#include "errors.h"
+#include "sets.h"
+
+#define MOB_MAX_DEPTH 16
+
+typedef struct mob_session {
+	mob_set sets[MOB_MAX_SETS];
+	int nsets, cur;
+	int precision;        /* significant digits in tables */
+	int time_on;          /* report wall time and largest err */
+	int keep_going;       /* continue a script after an error */
+	int interactive;      /* a person is typing */
+	int quit;             /* `quit` was given */
+	int depth;            /* source nesting */
+	int tables;           /* tables written to out so far */
+	FILE *out;            /* where tables go */
+	FILE *msg;            /* where errors and warnings go */
+	char *out_path;       /* `output FILE`: final name ... */
+	char *out_tmp;        /* ... and the temporary being written */
+	const char *file;     /* name of the current input, for messages */
+	long line;            /* its line number */
+	mob_errkind worst;    /* most serious error so far */
+	double last_err;      /* largest error estimate of the last command */
+	volatile sig_atomic_t *cancel;
+} mob_session;
+
+void mob_session_init(mob_session *s);
+void mob_session_free(mob_session *s);
+
+/* The current set. */
+mob_set *mob_session_set(mob_session *s);
+mob_set *mob_session_find(mob_session *s, const char *name);
+
+/* Runs one line of input (may hold several commands). Returns 0, or -1
+ * when a command failed (already reported on s->msg). */
+int mob_session_run_line(mob_session *s, const char *line);
+
+/* Runs a whole stream as a script; name is used in messages. Stops at the
+ * first error unless keep_going. Returns 0 or -1. */
+int mob_session_run_stream(mob_session *s, FILE *in, const char *name);
+int mob_session_run_file(mob_session *s, const char *path, mob_error *e);
+
+/* Prints an error as FILE:LINE: message, the line, and a caret. */
+void mob_session_report(mob_session *s, const char *line, const mob_error *e);
+
+/* Atomic output: open a temporary beside path; commit renames it. */
+FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e);
+int mob_atomic_commit(FILE *f, const char *tmp, const char *path,
+		      mob_error *e);
+void mob_atomic_abort(FILE *f, const char *tmp);
+
+#endif

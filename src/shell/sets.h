@@ -1,0 +1,56 @@
+/* sets.h - named parameter sets, the parameter table (name, dimension,
+ * help) and the presets.  A change is made on a copy and committed only
+ * when the whole command is valid, so a rejected command changes nothing. */
+#ifndef MOB_SETS_H
+#define MOB_SETS_H
+
+#include "errors.h"
+#include "params.h"
+#include "units.h"
+
+#define MOB_SET_NAME_MAX 32
+#define MOB_MAX_SETS 64
+
+typedef struct mob_set {
+	char name[MOB_SET_NAME_MAX];
+	mob_params p;
+	double C;       /* ka/ks as the user gave it; NAN when ka was given */
+	char preset[16];
+	int warned;     /* validity warnings already printed */
+} mob_set;
+
+/* One parameter a user can set. */
+typedef struct mob_param_info {
+	const char *name;
+	mob_dim dim;
+	int allow_inf;
+	const char *help;
+} mob_param_info;
+
+const mob_param_info *mob_param_table(int *n);
+const mob_param_info *mob_param_find(const char *name, size_t len);
+
+/* Presets for `new NAME from PRESET`. */
+typedef struct mob_preset {
+	const char *name;
+	const char *source; /* where the values come from */
+	void (*fill)(mob_set *s);
+} mob_preset;
+
+const mob_preset *mob_preset_find(const char *name);
+const mob_preset *mob_preset_table(int *n);
+
+void mob_set_init(mob_set *s, const char *name, const mob_preset *preset);
+
+/* Assigns one parameter (value in SI) to s; C keeps ka = C ks. */
+void mob_set_assign(mob_set *s, const mob_param_info *pi, double v);
+double mob_set_value(const mob_set *s, const mob_param_info *pi);
+
+/* Checks s; on failure fills e naming the value and the allowed range,
+ * and *which with the parameter at fault. */
+int mob_set_check(const mob_set *s, mob_error *e, const char **which);
+
+/* A set name: letters, digits, _ and -, starting with a letter. */
+int mob_set_name_ok(const char *name);
+
+#endif

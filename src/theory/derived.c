@@ -1,0 +1,183 @@
+/* derived.c - T_D and the minimum local exponent, by one-dimensional root
+ * finding and minimisation in log t (GSL's Brent solvers). */
+#include <math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+#include <gsl/gsl_roots.h>
+#include "derived.h"
+
+typedef struct msd_ctx {
+	const mob_params *p;
+	mob_dir dir;
+	mob_bending_kind bending;
+	mob_model_kind model;
+	int status;      /* first failure seen inside a GSL callback */
+	mob_result last; /* the quantity at the last evaluation */
+} msd_ctx;
+
+static mob_msd eval_msd(msd_ctx *c, double log_t)
+{
+	mob_msd m = { 0 };
+	int status = mob_model_msd(c->p, c->dir, exp(log_t), c->bending,
+				   c->model, &m);
+
+	if (status && !c->status)
+		c->status = status;
+	return m;
+}
+
+/* log(MSD/R^2): zero at T_D, increasing in t. */
+static double td_residual(double log_t, void *vctx)
+{
+	msd_ctx *c = vctx;
+	mob_msd m = eval_msd(c, log_t);
+
+	c->last.val = m.msd;
+	c->last.err = m.err;
+	return log(m.msd / (c->p->R * c->p->R));
+}
+
+/* The root lies between the bulk time and the time at the strongest
+ * possible slow-down (hard wall; the membrane never slows more). */
+int mob_derived_td(const mob_params *p, mob_dir dir, mob_bending_kind bending,
+		   mob_model_kind model, mob_td_result *out)
+{
+	double td_bulk = p->R * p->R / (2 * mob_D0(p));
+	double wall = 1 + mob_wall_coefficient(dir) * mob_ratio(p);
+	msd_ctx c = { p, dir, bending, model, 0, { 0, 0 } };
+	gsl_function f = { td_residual, &c };
+	gsl_root_fsolver *s;
+	double lo, hi, root = 0, slope;
+	int status, iter = 0;
+
+	if (wall <= 0)
+		return GSL_EDOM;
+	lo = log(td_bulk) - 1e-3;
+	hi = log(td_bulk / wall) + 1e-3;
+	if (model == MOB_UNSTEADY) /* inertia can delay the bulk time */
+		lo -= 1, hi += 1;
+	if (td_residual(lo, &c) > 0 || td_residual(hi, &c) < 0)
+		return c.status ? c.status : GSL_EDOM;
+	s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+	if (!s)
+		return GSL_ENOMEM;
+	gsl_root_fsolver_set(s, &f, lo, hi);
+	do {
+		status = gsl_root_fsolver_iterate(s);
+		root = gsl_root_fsolver_root(s);
+		lo = gsl_root_fsolver_x_lower(s);
+		hi = gsl_root_fsolver_x_upper(s);
+		if (!status)
+			status = gsl_root_test_interval(lo, hi, 0, 1e-14);
+	} while (status == GSL_CONTINUE && ++iter < 200 && !c.status);
+	gsl_root_fsolver_free(s);
+	if (c.status)
+		return c.status;
+	if (status)
+		return status;
+	td_residual(root, &c);
+	/* error in log t from the MSD's relative error over the log slope,
+	 * which is alpha (>= ~0.5 in this theory), plus the bracket width */
+	slope = 0.5;
+	out->td.val = exp(root);
+	out->td.err = out->td.val *
+		      (c.last.err / fabs(c.last.val) / slope + (hi - lo));
+	out->td_bulk = td_bulk;
+	out->ratio = out->td.val / td_bulk;
+	return GSL_SUCCESS;
+}
+
+static double alpha_at(double log_t, void *vctx)
+{
+	msd_ctx *c = vctx;
+	mob_msd m = eval_msd(c, log_t);
+
+	c->last = m.alpha;
+	return m.alpha.val;
+}
+
+/* The log-time window where the membrane acts: six decades either side of
+ * its finite time scales (a default window when it has none). */
+static void time_window(const mob_params *p, double *lo, double *hi)
+{
+	double T[3] = { mob_T_s(p), mob_T_l(p), mob_T_b(p) };
+	double tmin = INFINITY, tmax = 0;
+
+	for (int i = 0; i < 3; i++) {
+		if (T[i] > 0 && isfinite(T[i])) {
+			tmin = fmin(tmin, T[i]);
+			tmax = fmax(tmax, T[i]);
+		}
+	}
+	if (tmax == 0)
+		tmin = tmax = 1e-4;
+	*lo = log(tmin) - 6 * M_LN10;
+	*hi = log(tmax) + 6 * M_LN10;
+}
+
+#define MINALPHA_GRID 97
+
+int mob_derived_minalpha(const mob_params *p, mob_dir dir,
+			 mob_bending_kind bending, mob_model_kind model,
+			 mob_minalpha *out)
+{
+	msd_ctx c = { p, dir, bending, model, 0, { 0, 0 } };
+	gsl_function f = { alpha_at, &c };
+	gsl_min_fminimizer *s;
+	double lo, hi, step, x[MINALPHA_GRID], a[MINALPHA_GRID];
+	int imin = 0, status, iter = 0;
+
+	time_window(p, &lo, &hi);
+	step = (hi - lo) / (MINALPHA_GRID - 1);
+	for (int i = 0; i < MINALPHA_GRID; i++) {
+		x[i] = lo + i * step;
+		a[i] = alpha_at(x[i], &c);
+		if (a[i] < a[imin])
+			imin = i;
+	}
+	if (c.status)
+		return c.status;
+	if (imin == 0 || imin == MINALPHA_GRID - 1 ||
+	    !(a[imin] < a[imin - 1] && a[imin] < a[imin + 1])) {
+		/* flat (no membrane effect) or monotone: report the grid's */
+		out->alpha.val = a[imin];
+		out->alpha.err = c.last.err;
+		out->t = exp(x[imin]);
+		return GSL_SUCCESS;
+	}
+	s = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+	if (!s)
+		return GSL_ENOMEM;
+	status = gsl_min_fminimizer_set_with_values(s, &f, x[imin], a[imin],
+						    x[imin - 1], a[imin - 1],
+						    x[imin + 1], a[imin + 1]);
+	while (!status) {
+		status = gsl_min_fminimizer_iterate(s);
+		if (status || c.status)
+			break;
+		status = gsl_min_test_interval(
+			gsl_min_fminimizer_x_lower(s),
+			gsl_min_fminimizer_x_upper(s), 1e-7, 0);
+		if (status == GSL_CONTINUE && ++iter < 200)
+			status = 0;
+		else
+			break;
+	}
+	if (status == GSL_SUCCESS || status == GSL_CONTINUE) {
+		double xm = gsl_min_fminimizer_x_minimum(s);
+		double width = gsl_min_fminimizer_x_upper(s) -
+			       gsl_min_fminimizer_x_lower(s);
+		double am = alpha_at(xm, &c);
+		/* alpha is quadratic near its minimum: the bracket's
+		 * half-width costs at most curvature * width^2 / 8 */
+		double curv = (a[imin + 1] - 2 * a[imin] + a[imin - 1]) /
+			      (step * step);
+
+		out->alpha.val = am;
+		out->alpha.err = c.last.err + fabs(curv) * width * width / 8;
+		out->t = exp(xm);
+		status = GSL_SUCCESS;
+	}
+	gsl_min_fminimizer_free(s);
+	return c.status ? c.status : status;
+}

@@ -1,0 +1,304 @@
+/* model.c - sums the parts of the theory for one parameter set and one
+ * direction, scaled by R/z0, in SI units. */
+#include <math.h>
+#include <gsl/gsl_errno.h>
+#include "model.h"
+#include "steady.h"
+#include "unsteady.h"
+#include "timedomain.h"
+#include "fdt.h"
+
+double mob_wall_coefficient(mob_dir dir)
+{
+	return dir == MOB_PAR ? -9.0 / 16 : -9.0 / 8;
+}
+
+static void scale_cresult(mob_cresult *r, double s)
+{
+	r->val *= s;
+	r->err_re *= s;
+	r->err_im *= s;
+}
+
+/* total = shear + bending, with the rounding of the sum added. */
+static mob_cresult add_cresult(mob_cresult a, mob_cresult b)
+{
+	mob_cresult s;
+
+	s.val = a.val + b.val;
+	s.err_re = a.err_re + b.err_re + MOB_EPS * fabs(creal(s.val));
+	s.err_im = a.err_im + b.err_im + MOB_EPS * fabs(cimag(s.val));
+	return s;
+}
+
+static int steady_parts(mob_dir dir, const mob_mobility *m, mob_cresult *shear,
+			mob_cresult *bending)
+{
+	int s1, s2;
+
+	if (dir == MOB_PAR) {
+		s1 = mob_steady_par_shear_e(m->beta, m->beta_t, shear);
+		s2 = mob_steady_par_bending_e(m->beta_b, bending);
+	} else {
+		s1 = mob_steady_perp_shear_e(m->beta, shear);
+		s2 = mob_steady_perp_bending_e(m->beta_b, bending);
+	}
+	return s1 ? s1 : s2;
+}
+
+static int unsteady_parts(mob_dir dir, const mob_mobility *m,
+			  mob_cresult *shear, mob_cresult *bending)
+{
+	const double tol = MOB_UNSTEADY_TOL;
+	int s1, s2;
+
+	if (dir == MOB_PAR) {
+		s1 = mob_unsteady_par_shear_e(m->beta, m->beta_t, m->sigma, tol,
+					      shear);
+		s2 = mob_unsteady_par_bending_e(m->beta_b, m->sigma, tol,
+						bending);
+	} else {
+		s1 = mob_unsteady_perp_shear_e(m->beta, m->sigma, tol, shear);
+		s2 = mob_unsteady_perp_bending_e(m->beta_b, m->sigma, tol,
+						 bending);
+	}
+	return s1 ? s1 : s2;
+}
+
+int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
+		       mob_model_kind model, mob_mobility *out)
+{
+	double ratio = mob_ratio(p);
+	int status;
+
+	if (!(omega >= 0) || isinf(omega))
+		return GSL_EDOM;
+	out->beta = mob_beta(p, omega);
+	out->beta_t = mob_beta_t(p, omega);
+	out->beta_b = mob_beta_b(p, omega);
+	out->sigma = model == MOB_UNSTEADY ? mob_sigma(p, omega) : 0;
+	if (model == MOB_UNSTEADY) {
+		status = unsteady_parts(dir, out, &out->shear, &out->bending);
+		out->bulk = mob_unsteady_bulk(p->R * sqrt(p->rho * omega / p->eta));
+	} else {
+		status = steady_parts(dir, out, &out->shear, &out->bending);
+		out->bulk = 0;
+	}
+	if (status)
+		return status;
+	scale_cresult(&out->shear, ratio);
+	scale_cresult(&out->bending, ratio);
+	out->total = add_cresult(out->shear, out->bending);
+	return GSL_SUCCESS;
+}
+
+double complex mob_model_mobility_ratio(const mob_mobility *m, double *err)
+{
+	if (err)
+		*err = fmax(m->total.err_re, m->total.err_im) + 4 * MOB_EPS;
+	return 1 + m->bulk + m->total.val;
+}
+
+/* Sum of two time-domain parts, with the rounding of the sums. */
+static void add_td(const mob_td *a, const mob_td *b, mob_result *delta,
+		   mob_result *tdp)
+{
+	delta->val = a->delta.val + b->delta.val;
+	delta->err = a->delta.err + b->delta.err + MOB_EPS * fabs(delta->val);
+	tdp->val = a->tdp.val + b->tdp.val;
+	tdp->err = a->tdp.err + b->tdp.err + MOB_EPS * fabs(tdp->val);
+}
+
+int mob_model_delta(const mob_params *p, mob_dir dir, double t,
+		    mob_bending_kind bending, mob_result *delta,
+		    mob_result *tdp)
+{
+	double ratio = mob_ratio(p), T_b = mob_T_b(p);
+	mob_td shear, bend;
+	int s1, s2;
+
+	if (!(t >= 0) || isinf(t))
+		return GSL_EDOM;
+	if (dir == MOB_PAR) {
+		s1 = mob_td_par_shear_e(t, mob_T_s(p), mob_T_l(p), &shear);
+		s2 = bending == MOB_BEND_FIT
+			     ? mob_td_par_bending_fit_e(t, T_b, &bend)
+			     : mob_td_par_bending_e(t, T_b, &bend);
+	} else {
+		s1 = mob_td_perp_shear_e(t, mob_T_l(p), &shear);
+		s2 = bending == MOB_BEND_FIT
+			     ? mob_td_perp_bending_fit_e(t, T_b, &bend)
+			     : mob_td_perp_bending_e(t, T_b, &bend);
+	}
+	if (s1 || s2)
+		return s1 ? s1 : s2;
+	add_td(&shear, &bend, delta, tdp);
+	delta->val *= ratio;
+	delta->err *= ratio;
+	tdp->val *= ratio;
+	tdp->err *= ratio;
+	return GSL_SUCCESS;
+}
+
+/* Context of the FDT callback: one set, one direction, with or without
+ * the membrane. */
+typedef struct fdt_ctx {
+	const mob_params *p;
+	mob_dir dir;
+	int membrane;
+} fdt_ctx;
+
+static int fdt_mobility(double omega, void *vctx, double complex *m,
+			double *err)
+{
+	const fdt_ctx *c = vctx;
+	mob_mobility mob;
+	int status;
+
+	if (!c->membrane) {
+		*m = 1 + mob_unsteady_bulk(c->p->R * sqrt(c->p->rho * omega /
+							  c->p->eta));
+		*err = 4 * MOB_EPS;
+		return GSL_SUCCESS;
+	}
+	status = mob_model_mobility(c->p, c->dir, omega, MOB_UNSTEADY, &mob);
+	if (status)
+		return status;
+	*m = mob_model_mobility_ratio(&mob, err);
+	return GSL_SUCCESS;
+}
+
+static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
+			mob_msd *out)
+{
+	fdt_ctx with = { p, dir, 1 }, bulk = { p, dir, 0 };
+	mob_result ratio, alpha, bratio, balpha;
+	double two_d0t = 2 * mob_D0(p) * t;
+	int status;
+
+	status = mob_fdt_msd_e(fdt_mobility, &with, t, MOB_FDT_TOL, &ratio,
+			       &alpha);
+	if (!status)
+		status = mob_fdt_msd_e(fdt_mobility, &bulk, t, MOB_FDT_TOL,
+				       &bratio, &balpha);
+	if (status)
+		return status;
+	out->delta.val = 1 - ratio.val;
+	out->delta.err = ratio.err + MOB_EPS;
+	out->alpha = alpha;
+	out->msd = two_d0t * ratio.val;
+	out->msd_bulk = two_d0t * bratio.val;
+	out->err = two_d0t * ratio.err;
+	return GSL_SUCCESS;
+}
+
+static int msd_steady(const mob_params *p, mob_dir dir, double t,
+		      mob_bending_kind bending, mob_msd *out)
+{
+	double two_d0t = 2 * mob_D0(p) * t, one_minus;
+	mob_result delta, tdp;
+	int status = mob_model_delta(p, dir, t, bending, &delta, &tdp);
+
+	if (status)
+		return status;
+	one_minus = 1 - delta.val;
+	out->delta = delta;
+	out->alpha.val = 1 - tdp.val / one_minus;
+	out->alpha.err = (tdp.err + fabs(1 - out->alpha.val) * delta.err) /
+				 fabs(one_minus) +
+			 2 * MOB_EPS;
+	out->msd = two_d0t * one_minus;
+	out->msd_bulk = two_d0t;
+	out->err = two_d0t * (delta.err + MOB_EPS);
+	return GSL_SUCCESS;
+}
+
+int mob_model_msd(const mob_params *p, mob_dir dir, double t,
+		  mob_bending_kind bending, mob_model_kind model, mob_msd *out)
+{
+	int status;
+
+	if (!(t > 0) || isinf(t))
+		return GSL_EDOM;
+	status = model == MOB_UNSTEADY ? msd_unsteady(p, dir, t, out)
+				       : msd_steady(p, dir, t, bending, out);
+	out->msd_wall = 2 * mob_D0(p) * t *
+			(1 + mob_wall_coefficient(dir) * mob_ratio(p));
+	return status;
+}
+
+/* The time scale used for the paper's scaled VACF: T_s, or T_b when the
+ * membrane has no finite nonzero shear time. */
+static double vacf_scale(const mob_params *p)
+{
+	double T_s = mob_T_s(p), T_b = mob_T_b(p);
+
+	if (T_s > 0 && isfinite(T_s))
+		return T_s;
+	return T_b > 0 && isfinite(T_b) ? T_b : 0;
+}
+
+int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
+		   mob_bending_kind bending, mob_vacf *out)
+{
+	double T_b = mob_T_b(p), D0 = mob_D0(p), ratio = mob_ratio(p);
+	mob_result shear, bend;
+	int s1, s2;
+
+	if (!(t > 0) || isinf(t))
+		return GSL_EDOM;
+	if (dir == MOB_PAR) {
+		s1 = mob_vacf_par_shear_e(t, mob_T_s(p), mob_T_l(p), &shear);
+		s2 = bending == MOB_BEND_FIT
+			     ? mob_vacf_par_bending_fit_e(t, T_b, &bend)
+			     : mob_vacf_par_bending_e(t, T_b, &bend);
+	} else {
+		s1 = mob_vacf_perp_shear_e(t, mob_T_l(p), &shear);
+		s2 = bending == MOB_BEND_FIT
+			     ? mob_vacf_perp_bending_fit_e(t, T_b, &bend)
+			     : mob_vacf_perp_bending_e(t, T_b, &bend);
+	}
+	if (s1 || s2)
+		return s1 ? s1 : s2;
+	out->phi.val = D0 * ratio * (shear.val + bend.val);
+	out->phi.err = D0 * ratio * (shear.err + bend.err) +
+		       2 * MOB_EPS * fabs(out->phi.val);
+	out->scaled = -out->phi.val * vacf_scale(p) / D0;
+	return GSL_SUCCESS;
+}
+
+/* The paper's S(omega) for mobility mu = mu0 m. */
+double mob_model_psd_of(const mob_params *p, double omega, double K,
+		     double complex m)
+{
+	double complex inv = 1 / (mob_mu0(p) * m);
+	double a = omega * creal(inv), b = omega * cimag(inv) + K;
+
+	return 2 * MOB_KB * p->T * creal(inv) / (a * a + b * b);
+}
+
+int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
+		  mob_model_kind model, mob_psd *out)
+{
+	mob_mobility mob;
+	double complex m;
+	double err, s, s_re, s_im;
+	int status;
+
+	if (!(omega > 0) || isinf(omega) || !(K >= 0) || isinf(K))
+		return GSL_EDOM;
+	status = mob_model_mobility(p, dir, omega, model, &mob);
+	if (status)
+		return status;
+	m = mob_model_mobility_ratio(&mob, &err);
+	s = mob_model_psd_of(p, omega, K, m);
+	/* first-order propagation of the mobility's error, each part */
+	s_re = mob_model_psd_of(p, omega, K, m + mob.total.err_re);
+	s_im = mob_model_psd_of(p, omega, K, m + I * mob.total.err_im);
+	out->psd.val = s;
+	out->psd.err = fabs(s_re - s) + fabs(s_im - s) + 16 * MOB_EPS * s;
+	out->psd_bulk = mob_model_psd_of(p, omega, K, 1 + mob.bulk);
+	out->psd_wall = mob_model_psd_of(p, omega, K,
+			       1 + mob_wall_coefficient(dir) * mob_ratio(p));
+	return GSL_SUCCESS;
+}

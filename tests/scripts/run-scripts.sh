@@ -1,0 +1,3 @@
+#!/bin/sh
+# placeholder until the script tests land
+exit 0
