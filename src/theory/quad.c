@@ -1,2 +1,49 @@
-/* PLACEHOLDER: being written. */
+/* quad.c - quadrature rules for the theory layer (see quad.h). */
+#include <gsl/gsl_errno.h>
+#include <math.h>
 #include "quad.h"
+
+/* Trapezoid in u = ln x.  Odd and even nodes are summed apart, so that
+ * T_{2h} = 2 h (even sum) comes for free as the error check of T_h. */
+int mob_quad_logtrap_e(mob_quad_vfn f, void *ctx, int nf, double x_lo,
+		       double x_hi, double h, mob_result *res)
+{
+	double even[MOB_QUAD_MAXF] = { 0 }, odd[MOB_QUAD_MAXF] = { 0 };
+	double absum[MOB_QUAD_MAXF] = { 0 }, v[MOB_QUAD_MAXF];
+	double step, x;
+	long k, n;
+	int i;
+
+	if (nf < 1 || nf > MOB_QUAD_MAXF || !(x_lo > 0) || !(x_hi > x_lo) ||
+	    !(h > 0) || !isfinite(x_hi))
+		return GSL_EINVAL;
+	n = (long)ceil(log(x_hi / x_lo) / h);
+	if (n > 100000)
+		return GSL_EINVAL;
+	step = exp(h);
+	for (k = 0, x = x_lo; k <= n; k++) {
+		/* recompute now and then so the product does not drift */
+		if ((k & 31) == 0)
+			x = x_lo * exp(k * h);
+		f(x, ctx, v);
+		for (i = 0; i < nf; i++) {
+			double fx = v[i] * x;
+
+			if (k & 1)
+				odd[i] += fx;
+			else
+				even[i] += fx;
+			absum[i] += fabs(fx);
+		}
+		x *= step;
+	}
+	for (i = 0; i < nf; i++) {
+		double t1 = h * (even[i] + odd[i]);
+		double t2 = 2 * h * even[i];
+
+		res[i].val = t1;
+		/* rounding: the sum, the nodes (a few ulp each) and f itself */
+		res[i].err = fabs(t1 - t2) + 16 * MOB_EPS * h * absum[i];
+	}
+	return GSL_SUCCESS;
+}

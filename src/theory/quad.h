@@ -1,4 +1,28 @@
-/* quad.h - quadrature for the theory layer (being written). */
+/* quad.h - quadrature rules for the theory layer.
+ *
+ * mob_quad_logtrap_e: the trapezoidal rule after x = e^u on [x_lo, x_hi],
+ *   int f(x) dx = int f(e^u) e^u du ~ h sum_k f(x_k) x_k,  x_k = x_lo e^{k h}.
+ * For f analytic in the sector |arg x| < d the error of the infinite rule
+ * is ~ e^{-2 pi d/h}, so it resolves features at every scale of x (layers
+ * at x ~ 1e-6 and at x ~ 10 cost the same) with one uniform step.  The
+ * integrand is vector-valued (nf <= MOB_QUAD_MAXF components share the
+ * nodes).  err = |T_h - T_{2h}| (T_{2h} uses every other node, and errs by
+ * about the square root of T_h's error, so this is pessimistic) plus the
+ * rounding of the sum.  The caller chooses x_lo, x_hi so that the parts of
+ * the integral outside are negligible, and adds its bounds for them.
+ * No allocation; f must not fail (it returns values only).
+ */
 #ifndef MOB_QUAD_H
 #define MOB_QUAD_H
+
+#include "result.h"
+
+#define MOB_QUAD_MAXF 4
+
+/* Fill out[0..nf-1] with the integrand at x. */
+typedef void (*mob_quad_vfn)(double x, void *ctx, double *out);
+
+int mob_quad_logtrap_e(mob_quad_vfn f, void *ctx, int nf, double x_lo,
+		       double x_hi, double h, mob_result *res);
+
 #endif
