@@ -81,7 +81,7 @@ tests_test_fdt_CFLAGS = $(TEST_CFLAGS)
 tests_test_model_SOURCES = tests/test_model.c tests/tol.h
 tests_test_model_LDADD = $(TEST_LIBS)
 tests_test_model_CFLAGS = $(TEST_CFLAGS)
-tests_test_units_SOURCES = tests/test_units.c
+tests_test_units_SOURCES = tests/test_units.c tests/tol.h
 tests_test_units_LDADD = $(TEST_LIBS)
 tests_test_units_CFLAGS = $(TEST_CFLAGS)
 

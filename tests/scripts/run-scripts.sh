@@ -1,3 +1,80 @@
 #!/bin/sh
-# placeholder until the script tests land
-exit 0
+# Script tests: each tests/scripts/cases/*.mob is run by mobsh in a scratch
+# directory, and its "#>" directives are checked:
+#   #> status N         exit status (default 0)
+#   #> stdout TEXT      TEXT occurs in standard output
+#   #> stderr TEXT      TEXT occurs in standard error
+#   #> nostdout TEXT    TEXT does not occur in standard output
+#   #> rows N           data rows (lines not blank and not starting with #)
+#   #> golden FILE      standard output equals cases/FILE exactly
+#   #> exists FILE      FILE was written;   #> absent FILE   it was not
+#   #> args ARGS        extra mobsh arguments (before the script)
+#   #> stdin            feed the script on standard input instead
+# Prints "scripts: P passed, F failed".
+set -u
+MOBSH=${MOBSH:-$(pwd)/mobsh}
+srcdir=${srcdir:-.}
+cases="$srcdir/tests/scripts/cases"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+directive() { # directive FILE NAME -> values, one per line
+	sed -n "s/^#> $2 \{0,1\}//p" "$1"
+}
+
+fail() {
+	echo "FAIL $name: $*"
+	ok=0
+}
+
+for mob in "$cases"/*.mob; do
+	name=$(basename "$mob" .mob)
+	dir="$work/$name"
+	mkdir -p "$dir"
+	cp "$mob" "$dir/"
+	ok=1
+	want=$(directive "$mob" status)
+	want=${want:-0}
+	args=$(directive "$mob" args)
+	if [ -n "$(directive "$mob" stdin)" ] || grep -q '^#> stdin' "$mob"; then
+		(cd "$dir" && eval "\"$MOBSH\" $args" <"$name.mob" >out 2>err)
+	else
+		(cd "$dir" && eval "\"$MOBSH\" $args \"$name.mob\"" </dev/null >out 2>err)
+	fi
+	got=$?
+	[ "$got" = "$want" ] || fail "exit status $got, expected $want"
+	directive "$mob" stdout | while IFS= read -r text; do
+		grep -qF -- "$text" "$dir/out" || { echo "FAIL $name: stdout lacks: $text"; echo x >"$dir/bad"; }
+	done
+	directive "$mob" stderr | while IFS= read -r text; do
+		grep -qF -- "$text" "$dir/err" || { echo "FAIL $name: stderr lacks: $text"; echo x >"$dir/bad"; }
+	done
+	directive "$mob" nostdout | while IFS= read -r text; do
+		grep -qF -- "$text" "$dir/out" && { echo "FAIL $name: stdout has: $text"; echo x >"$dir/bad"; }
+	done
+	[ -f "$dir/bad" ] && ok=0
+	rows=$(directive "$mob" rows)
+	if [ -n "$rows" ]; then
+		n=$(grep -cv -e '^#' -e '^$' "$dir/out")
+		[ "$n" = "$rows" ] || fail "$n data rows, expected $rows"
+	fi
+	for g in $(directive "$mob" golden); do
+		cmp -s "$cases/$g" "$dir/out" || fail "stdout differs from $g"
+	done
+	for f in $(directive "$mob" exists); do
+		[ -f "$dir/$f" ] || fail "$f was not written"
+	done
+	for f in $(directive "$mob" absent); do
+		[ ! -e "$dir/$f" ] || fail "$f was written"
+	done
+	if [ $ok = 1 ]; then
+		passed=$((passed + 1))
+	else
+		failed=$((failed + 1))
+		echo "--- stderr of $name:"; head -n 20 "$dir/err"
+	fi
+done
+echo "scripts: $passed passed, $failed failed"
+[ $failed -eq 0 ]
