@@ -77,6 +77,18 @@ static int is_inner(double complex z)
 	return fabs(carg(z)) <= 5.0 * M_PI / 6.0 * (1.0 + 1e-12);
 }
 
+/* Stricter than tol_err_honest's 4 eps slack: the only allowance is the
+ * rounding of the reference to double, half an ulp of the wanted part. */
+static int strictly_honest(const char *what, double diff, double err,
+			   double want)
+{
+	if (diff <= err + 0.5 * TOL_EPS * fabs(want))
+		return 1;
+	fprintf(stderr, "DISHONEST (strict) %s\n  err est %.3g < actual "
+		"%.3g\n", what, err, diff);
+	return 0;
+}
+
 /* Compare one computed result against its reference; 1 when all is well. */
 static int check_value(const char *what, int n, double complex z,
 		       const mob_cresult *r, double complex want,
@@ -100,6 +112,8 @@ static int check_value(const char *what, int n, double complex z,
 	}
 	ok &= tol_err_honest(buf, creal(r->val), creal(want), r->err_re);
 	ok &= tol_err_honest(buf, cimag(r->val), cimag(want), r->err_im);
+	ok &= strictly_honest(buf, dre, r->err_re, creal(want));
+	ok &= strictly_honest(buf, dim, r->err_im, cimag(want));
 	if (is_inner(z))
 		t->worst_inner = fmax(t->worst_inner, rel);
 	else

@@ -3,18 +3,22 @@
  * Regimes (z first reflected into the closed upper half plane, since
  * F_n(conj z) = conj F_n(z); the sign of Im z picks the side of the cut):
  *
- *   asymptotic  |z| >= 30, when the series sum (-1)^k (n)_k / z^(k+1)
- *               reaches eps with n + K <= |z|/2 terms and the Stokes term
- *               2 pi i (-z)^(n-1) e^z / (n-1)! that it misses is negligible;
- *   power       |z| <= 1, or the strip around the negative real axis with
- *   series      |z| + Re z <= 2, where the terms of E_n's series cancel by
- *               at most e^2 (they have one sign on the axis itself);
- *   continued   everywhere else (the CF converges like
- *   fraction    exp(-4 sqrt(k |z|) cos(arg z / 2)), fast off the strip).
+ *   asymptotic  |z| >= asym_min[n] (51..89), where the series
+ *               sum (-1)^k (n)_k / z^(k+1) reaches eps with n + K <= |z|/2
+ *               terms, unless the Stokes term 2 pi i (-z)^(n-1) e^z/(n-1)!
+ *               that it misses is not negligible (near the cut);
+ *   power       |z| + Re z <= 2 (|z| <= 1 at least, a strip around the
+ *   series      negative real axis), where the terms of E_n's series,
+ *               summing to ~e^|z|/|z| against |E_n| ~ e^-Re z/|z|, cancel
+ *               by at most e^2 (on the axis itself they have one sign);
+ *   continued   everywhere else, evaluated backwards (the approximants
+ *   fraction    converge like exp(-4 Re sqrt(k z)), so the strip bounds
+ *               the depth by ~110).
  *
  * Error bounds count the rounding of each step, the truncation of the
- * series and the convergence of the CF; they are bounds on |error| of the
- * complex value and are reported for both parts.
+ * series and the convergence of the CF; they bound |error| of the complex
+ * value and are reported for both parts.  Magnitudes in the loops are l1
+ * norms, |a| <= |re a| + |im a| <= sqrt(2) |a|, to avoid hypot.
  */
 #include <float.h>
 #include <math.h>
@@ -42,6 +46,12 @@ static const double log_fact[MOB_EXPINT_NMAX] = {
 	1.51044125730755153e+01, 1.75023078458738858e+01,
 };
 
+/* Smallest |z| at which the asymptotic series reaches 0.03 eps relative
+ * with n + K <= |z|/2 terms (computed with mpmath, index n - 1). */
+static const double asym_min[MOB_EXPINT_NMAX] = {
+	51, 56, 60, 64, 68, 71, 74, 78, 80, 84, 86, 89,
+};
+
 static void set_result(mob_cresult *r, double complex val, double err)
 {
 	r->val = val;
@@ -49,39 +59,77 @@ static void set_result(mob_cresult *r, double complex val, double err)
 	r->err_im = err;
 }
 
-/* Asymptotic series; returns 0 (and leaves r alone) when it cannot reach
- * full accuracy at this z.  Remainder = t_K z F_{n+K}(z) (from the
- * recurrence F_m = (1 - m F_{m+1})/z) and |z F_m| <= 2 for |z| >= 2m away
- * from the Stokes line; near it the Stokes term is added to the bound. */
+static double l1(double complex a)
+{
+	return fabs(creal(a)) + fabs(cimag(a));
+}
+
+/* 1/w by Smith's method: no overflow for any finite nonzero w. */
+static double complex inverse(double complex w)
+{
+	double a = creal(w), b = cimag(w), q, d;
+
+	if (fabs(a) >= fabs(b)) {
+		q = b / a;
+		d = 1.0 / (a + b * q);
+		return CMPLX(d, -q * d);
+	}
+	q = a / b;
+	d = 1.0 / (a * q + b);
+	return CMPLX(q * d, -d);
+}
+
+/* u * v without the NaN-checking library call (__muldc3). */
+static double complex cmul(double complex u, double complex v)
+{
+	return CMPLX(creal(u) * creal(v) - cimag(u) * cimag(v),
+		     creal(u) * cimag(v) + cimag(u) * creal(v));
+}
+
+/* Asymptotic series; returns 0 (and leaves r alone) when the Stokes term
+ * is not negligible.  Remainder = t_K z F_{n+K}(z) (from the recurrence
+ * F_m = (1 - m F_{m+1})/z), |z F_m| <= 1 for Re z >= 0 and ~1 + m/|z| <= 2
+ * otherwise for |z| >= 2m; near the cut the Stokes term is added.  The
+ * terms fall by >= 2 each, so |sum| >= (1 - 2n/|z|)/|z| >= 0.7/|z|. */
 static int asymptotic(int n, double complex z, double az, mob_cresult *r)
 {
 	double log_stokes = 0.0;
-	double complex w = 1.0 / z, t = w, sum = w;
-	double roundoff = 0.0, at = 1.0 / az;
+	double complex w = inverse(z), t = w, sum = w;
+	double roundoff = 0.0, at = 1.0 / az, stop = 0.03 * EPS / az;
 	int k, kmax = (int)(0.5 * az) - n;
 
 	if (creal(z) < 0.0) {
-		/* Stokes term relative to |F| ~ 1/|z| */
-		log_stokes = log(2.0 * M_PI) + n * log(az) + creal(z)
+		/* log of the Stokes term relative to |F| ~ 1/|z|, first with
+		 * log|z| <= e ln 2 (|z| = f 2^e, f < 1) to skip log and exp */
+		int e;
+
+		frexp(az, &e);
+		log_stokes = 1.8378770664093453 + n * e * M_LN2 + creal(z)
 			     - log_fact[n - 1];
-		if (log_stokes > log(EPS / 16))
+		if (log_stokes > -40.0)
+			log_stokes = 1.8378770664093453 + n * log(az)
+				     + creal(z) - log_fact[n - 1];
+		if (log_stokes > -40.0)		/* e^-40 = 4e-18 */
 			return 0;
 	}
 	for (k = 1; k <= kmax; k++) {
-		t *= -(double)(n + k - 1) * w;
-		at *= (n + k - 1) / az;
-		if (at <= 0.0625 * EPS * cabs(sum)) {
-			double err = 2.0 * at + roundoff
-				     + 2.0 * EPS * cabs(sum);
-			if (creal(z) < 0.0)
-				err += exp(log_stokes) / az;
-			set_result(r, sum, err);
-			return 1;
-		}
+		double m = n + k - 1;
+
+		t = -m * cmul(t, w);
+		at *= m / az;
+		if (at <= stop)
+			break;
 		sum += t;
-		roundoff += (2.0 * k + 2.0) * EPS * at;
+		roundoff += (2.0 * k + 2.0) * at;
 	}
-	return 0;
+	if (k > kmax)		/* cannot happen for |z| >= asym_min[n] */
+		return 0;
+	/* terms' recurrence, the summation, and the final rounding */
+	roundoff = 2.0 * at + EPS * (roundoff + 4.0 * l1(sum));
+	if (creal(z) < 0.0)
+		roundoff += 4.3e-18 / az;	/* >= e^log_stokes / |z| */
+	set_result(r, sum, roundoff);
+	return 1;
 }
 
 /* E_n(z) by its power series (A&S 5.1.12),
@@ -95,30 +143,31 @@ static void series(int n, double complex z, double az, mob_cresult *r)
 	int k;
 
 	for (k = 0;; k++) {
-		double at = cabs(t);
+		double at = l1(t);
 
 		if (k == n - 1) {
-			sum += t * (psi_int[n - 1] - logz);
-			abssum += at * (fabs(psi_int[n - 1]) + cabs(logz))
+			sum += cmul(t, psi_int[n - 1] - logz);
+			abssum += at * (fabs(psi_int[n - 1]) + l1(logz))
 				  * (2.0 * k + 4.0);
 		} else {
-			double a = at / fabs(k - n + 1.0);
-			double tail;
+			double rk = 1.0 / (k - n + 1.0);
+			double a = at * fabs(rk), tail;
 
-			sum -= t / (double)(k - n + 1);
+			sum -= rk * t;
 			abssum += a * (2.0 * k + 3.0);
-			/* the rest is below a geometric series of ratio az/(k+2) */
+			/* the rest is below a geometric series of ratio az/(k+2);
+			 * l1 norms over- and under-state by sqrt 2 at most */
 			tail = a * (k + 2.0) / (k + 2.0 - az);
 			if (k > n - 1 && k + 2.0 > 2.0 * az
-			    && tail <= 0.0625 * EPS * cabs(sum)) {
-				abssum += tail / EPS;
+			    && tail <= 0.03 * EPS * l1(sum)) {
+				abssum += 2.0 * tail / EPS;
 				break;
 			}
 		}
-		t *= -z / (double)(k + 1);
+		t = cmul(t, z) * (-1.0 / (k + 1));
 	}
 	ez = cexp(z);
-	val = ez * sum;
+	val = cmul(ez, sum);
 	err = cabs(ez) * EPS * abssum + 4.0 * EPS * cabs(val);
 	set_result(r, val, err);
 }
@@ -126,53 +175,53 @@ static void series(int n, double complex z, double az, mob_cresult *r)
 /* The CF's tail from depth N down, backwards (far more stable than
  * Lentz's forward product: measured <= ~7 eps against ~200 eps at depth
  * 1000).  Run from two starting tails, 0 and the next approximant, whose
- * results differ by about one step of convergence. */
+ * results differ by about one step of convergence.  |w| >= ~1 here. */
 static void cf_backward(int n, double complex z, int depth,
 			double complex *h0, double complex *h1)
 {
-	double complex t0 = 0.0, t1, zn = z + n;
+	double complex zn = z + n, t0 = 0.0, t1, w;
+	double a, x;
 	int i;
 
-	t1 = -(double)(depth + 1) * (n + depth) / (zn + 2.0 * (depth + 1));
+	w = zn + 2.0 * (depth + 1);
+	t1 = -(double)(depth + 1) * (n + depth) * inverse(w);
 	for (i = depth; i >= 1; i--) {
-		double an = -(double)i * (n - 1 + i);
-
-		t0 = an / (zn + 2.0 * i + t0);
-		t1 = an / (zn + 2.0 * i + t1);
+		a = -(double)i * (n - 1 + i);
+		w = zn + 2.0 * i + t0;
+		x = a / (creal(w) * creal(w) + cimag(w) * cimag(w));
+		t0 = CMPLX(x * creal(w), -x * cimag(w));
+		w = zn + 2.0 * i + t1;
+		x = a / (creal(w) * creal(w) + cimag(w) * cimag(w));
+		t1 = CMPLX(x * creal(w), -x * cimag(w));
 	}
-	*h0 = 1.0 / (zn + t0);
-	*h1 = 1.0 / (zn + t1);
+	*h0 = inverse(zn + t0);
+	*h1 = inverse(zn + t1);
 }
 
 /* F_n(z) by the even contraction of E_n's continued fraction (A&S 5.1.22):
  *   F_n = 1/(z + n - 1 n/(z + n + 2 - 2 (n + 1)/(z + n + 4 - ...))).
- * Approximant k errs by ~exp(-4 s sqrt(k)), s = Re sqrt(z), so k ~
- * (39/4s)^2 reaches eps; the step-to-step change times 1/(1 - ratio)
- * bounds the truncation, and the depth is doubled until it is small. */
+ * Approximant k errs by ~exp(-4 s sqrt(k)), s = Re sqrt(z); the depth
+ * 1.1 (9.75/s)^2 + 6 + n/2 was fitted to the depth that passes the check
+ * (the step-to-step change times 1/(1 - ratio) bounds the truncation). */
 static int cont_frac(int n, double complex z, double az, mob_cresult *r)
 {
 	double s = sqrt(0.5 * (az + creal(z))), q = 9.75 / s;
-	int depth = (int)(q * q) + 4, tries;
+	double complex h0 = 0.0, h1;
+	double trunc = 0.0, ah = 0.0;
+	int depth = (int)(1.1 * q * q + 6.0 + 0.5 * n), tries;
 
-	for (tries = 0; tries < 6; tries++, depth *= 2) {
-		double complex h0, h1;
-		double trunc, ah;
-
+	for (tries = 0; tries < 8; tries++, depth += depth / 2) {
 		cf_backward(n, z, depth, &h0, &h1);
 		ah = cabs(h0);
-		trunc = cabs(h1 - h0)
-			* (1.0 + 0.5 * sqrt((double)depth) / s);
+		trunc = cabs(h1 - h0) * (1.0 + 0.5 * sqrt((double)depth) / s);
 		if (trunc <= 0.25 * EPS * ah) {
 			/* rounding measured below ~7 eps; bound it by depth */
 			set_result(r, h0, trunc + (8.0 + 0.5 * sqrt(depth))
 					      * EPS * ah);
 			return GSL_SUCCESS;
 		}
-		if (tries == 5) {
-			set_result(r, h0, trunc + ah * EPS);
-			break;
-		}
 	}
+	set_result(r, h0, trunc + ah * EPS);
 	return GSL_EMAXITER;
 }
 
@@ -191,9 +240,9 @@ static int scaled_upper(int n, double complex z, mob_cresult *r)
 		set_result(r, 1.0 / (n - 1), 0.5 * EPS / (n - 1));
 		return GSL_SUCCESS;
 	}
-	if (az >= 30.0 && asymptotic(n, z, az, r))
+	if (az >= asym_min[n - 1] && asymptotic(n, z, az, r))
 		return GSL_SUCCESS;
-	if (az <= 1.0 || (creal(z) < 0.0 && az + creal(z) <= 2.0)) {
+	if (az + creal(z) <= 2.0) {
 		series(n, z, az, r);
 		return GSL_SUCCESS;
 	}
