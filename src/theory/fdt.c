@@ -1,9 +1,499 @@
-/* PLACEHOLDER: being written; every function reports GSL_EUNIMPL. */
-#include <gsl/gsl_errno.h>
+/* fdt.c - the MSD of a mobility model through the fluctuation-dissipation
+ * theorem.
+ *
+ * With u = omega t and F(u) = Re m(u/t), the two integrals
+ *
+ *   C = int_0^inf F(u) (1 - cos u)/u^2 du,   ratio = (2/pi) C,
+ *   S = int_0^inf F(u) sin u/u du,           alpha = S/C
+ *
+ * (t dMSD/dt is (4 kB T mu0/pi) t S and MSD the same with C, so alpha needs
+ * no differencing; F = 1 gives C = S = pi/2).  The range is split in three:
+ *
+ *   [0, u_lo]   the kernels are 1/2 and 1 there: one integral of F;
+ *   [u_lo, 10]  a Gauss-Kronrod panel per decade of s = ln u, since the
+ *               features of F have a fixed width in s wherever they are;
+ *   [10, inf)   C = int F/u^2 - int F cos u/u^2, S = int F sin u/u: the
+ *               first per decade of s, the oscillatory ones by QAWO
+ *               (Chebyshev moments, any number of periods) on half-decade
+ *               panels.  Each stops at the first grid point A beyond which
+ *               F is flat enough: there F is replaced by F(A), whose tail
+ *               integral is known (Si), and the rest is bounded by parts
+ *               through the variation of F sampled per half-decade over
+ *               the next ten decades.
+ *
+ * Every panel adds its GSL error estimate, the sums their rounding and the
+ * callback's own error, so err bounds the actual error.
+ */
+#include <float.h>
 #include <math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_expint.h>
 #include "fdt.h"
 
-int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol, mob_result *ratio, mob_result *alpha)
+#define LIMIT 200	/* subintervals per adaptive integral */
+#define QAWO_LEVELS 3	/* bisections with cached QAWO moments */
+#define NGRID 72	/* half-decade grid u_j = 10^(j/2) */
+#define J_START 2	/* u = 10: a little over a period */
+#define J_AHEAD 20	/* ten decades of samples for the flatness test */
+#define MEMO 256	/* evaluations shared by the C and S panels */
+
+enum memo_mode { MEMO_OFF, MEMO_RECORD, MEMO_REPLAY };
+
+/* What an integrand needs, what the callback told it, and F on the grid. */
+struct fdt_eval {
+	mob_fdt_mobility f;
+	void *ctx;
+	double t;
+	int status;	/* first failure of the callback */
+	double max_err;	/* largest error the callback reported on Re m */
+	double grid_f[NGRID];
+	unsigned char have[NGRID];
+	/* the C panel records F at its nodes, the S panel over the same
+	 * interval asks for the same nodes in the same order */
+	enum memo_mode memo;
+	int memo_n, memo_pos;
+	double memo_x[MEMO], memo_f[MEMO];
+};
+
+/* A sum of pieces with its error bound. */
+struct fdt_sum {
+	double val;
+	double err;
+	double abs;	/* sum of |piece|, for the rounding of the sum */
+};
+
+/* Scratch space of one call. */
+struct fdt_work {
+	gsl_integration_workspace *w;
+	gsl_integration_qawo_table *cos_tab;
+	gsl_integration_qawo_table *sin_tab;
+};
+
+/* F(u) = Re m(u/t); a failing callback is recorded and contributes 0, so
+ * that GSL finishes quickly and the status is returned afterwards. */
+static double re_m(double u, struct fdt_eval *e)
 {
-	return GSL_EUNIMPL;
+	double complex m;
+	double err = 0;
+	int status;
+
+	if (e->status != GSL_SUCCESS)
+		return 0;
+	status = e->f(u / e->t, e->ctx, &m, &err);
+	if (status == GSL_SUCCESS && !(isfinite(creal(m)) && err >= 0))
+		status = GSL_ERANGE;
+	if (status != GSL_SUCCESS) {
+		e->status = status;
+		return 0;
+	}
+	if (err > e->max_err)
+		e->max_err = err;
+	return creal(m);
+}
+
+static double grid_u(int j)
+{
+	return pow(10, 0.5 * j);
+}
+
+static double grid_f(struct fdt_eval *e, int j)
+{
+	if (!e->have[j]) {
+		e->grid_f[j] = re_m(grid_u(j), e);
+		e->have[j] = 1;
+	}
+	return e->grid_f[j];
+}
+
+/* Sampled max |F(u) - F(u_j)| over the next ten decades, and sup |F|. */
+static double variation_after(struct fdt_eval *e, int j, double *sup)
+{
+	double fa = grid_f(e, j), var = 0;
+	int i;
+
+	*sup = fabs(fa);
+	for (i = j + 1; i <= j + J_AHEAD; i++) {
+		var = fmax(var, fabs(grid_f(e, i) - fa));
+		*sup = fmax(*sup, fabs(grid_f(e, i)));
+	}
+	return var;
+}
+
+/* (1 - cos u)/u^2 = 2 sin^2(u/2)/u^2 without cancellation near 0. */
+static double one_minus_cos_over_u2(double u)
+{
+	double h = 0.5 * u;
+	double sinc = h == 0 ? 1 : sin(h) / h;
+
+	return 0.5 * sinc * sinc;
+}
+
+static double plain_f(double u, void *p)
+{
+	return re_m(u, p);
+}
+
+static void memo_set(struct fdt_eval *e, enum memo_mode mode)
+{
+	e->memo = mode;
+	e->memo_pos = 0;
+	if (mode == MEMO_RECORD)
+		e->memo_n = 0;
+}
+
+/* F(u) for the integrand argument x (u or ln u), through the memo. */
+static double re_m_memo(double x, double u, struct fdt_eval *e)
+{
+	double fx;
+	int i;
+
+	if (e->memo == MEMO_REPLAY) {
+		if (e->memo_pos < e->memo_n && e->memo_x[e->memo_pos] == x)
+			return e->memo_f[e->memo_pos++];
+		for (i = 0; i < e->memo_n; i++)
+			if (e->memo_x[i] == x)
+				return e->memo_f[i];
+	}
+	fx = re_m(u, e);
+	if (e->memo == MEMO_RECORD && e->memo_n < MEMO) {
+		e->memo_x[e->memo_n] = x;
+		e->memo_f[e->memo_n++] = fx;
+	}
+	return fx;
+}
+
+/* The integrands in s = ln u carry the Jacobian u. */
+static double log_c(double s, void *p)
+{
+	double u = exp(s);
+
+	return re_m_memo(s, u, p) * one_minus_cos_over_u2(u) * u;
+}
+
+static double log_s(double s, void *p)
+{
+	double u = exp(s);
+
+	return re_m_memo(s, u, p) * sin(u);
+}
+
+static double log_nonosc(double s, void *p)
+{
+	return re_m(exp(s), p) * exp(-s);
+}
+
+static double amp_c(double u, void *p)
+{
+	return re_m_memo(u, u, p) / (u * u);
+}
+
+static double amp_s(double u, void *p)
+{
+	return re_m_memo(u, u, p) / u;
+}
+
+static void sum_add(struct fdt_sum *s, double sign, double val, double err)
+{
+	s->val += sign * val;
+	s->err += err;
+	s->abs += fabs(val);
+}
+
+/* Statuses with which GSL still returns its best estimate and an error
+ * estimate; the final accuracy is checked by the caller. */
+static int integ_ok(int status)
+{
+	return status == GSL_SUCCESS || status == GSL_EROUND ||
+	       status == GSL_EMAXITER || status == GSL_ESING ||
+	       status == GSL_EDIVERGE;
+}
+
+/* One adaptive Gauss-Kronrod panel; floor keeps panels that are negligible
+ * next to the sum from chasing relative accuracy. */
+static int panel_qag(double (*fn)(double, void *), struct fdt_eval *e,
+		     struct fdt_work *wk, double a, double b, double epsrel,
+		     double floor, struct fdt_sum *sum)
+{
+	gsl_function g = { fn, e };
+	double val, err;
+	int status;
+
+	status = gsl_integration_qag(&g, a, b, floor, epsrel, LIMIT,
+				     GSL_INTEG_GAUSS21, wk->w, &val, &err);
+	if (e->status != GSL_SUCCESS)
+		return e->status;
+	if (!integ_ok(status))
+		return status;
+	sum_add(sum, 1, val, err);
+	return GSL_SUCCESS;
+}
+
+/* One panel of int fn(u) w(u) du with w = cos or sin (the table's).  The
+ * table caches moments for QAWO_LEVELS bisections only (recomputing them is
+ * most of the cost); a panel that needs more is split in two. */
+static int panel_qawo(double (*fn)(double, void *), struct fdt_eval *e,
+		      struct fdt_work *wk, gsl_integration_qawo_table *tab,
+		      double a, double b, double epsrel, double floor,
+		      double sign, struct fdt_sum *sum, int depth)
+{
+	gsl_function g = { fn, e };
+	double val, err, m = 0.5 * (a + b);
+	int status;
+
+	status = gsl_integration_qawo_table_set_length(tab, b - a);
+	if (status != GSL_SUCCESS)
+		return status;
+	status = gsl_integration_qawo(&g, a, floor, epsrel, LIMIT, wk->w, tab,
+				      &val, &err);
+	if (e->status != GSL_SUCCESS)
+		return e->status;
+	if (status == GSL_ECACHE && depth < 4) {
+		status = panel_qawo(fn, e, wk, tab, a, m, epsrel, floor / 2,
+				    sign, sum, depth + 1);
+		if (!status)
+			status = panel_qawo(fn, e, wk, tab, m, b, epsrel,
+					    floor / 2, sign, sum, depth + 1);
+		return status;
+	}
+	if (!integ_ok(status) && status != GSL_ECACHE)
+		return status;
+	sum_add(sum, sign, val, err);
+	return GSL_SUCCESS;
+}
+
+/* Accuracy goal of a sum: relative to its value, or to the size of its
+ * pieces when they cancel (nothing better is possible then). */
+static double goal(const struct fdt_sum *s, double tol)
+{
+	return tol / 16 * fmax(fabs(s->val), 1e-2 * s->abs);
+}
+
+/* Last grid index the tails may run to: there a variation of order sup|F|
+ * costs ~ 1e-3 tol sup|F| in S. */
+static int grid_cap(double tol)
+{
+	int j = J_START;
+
+	while (grid_u(j) < 3e3 / tol && j + J_AHEAD < NGRID - 1)
+		j++;
+	return j;
+}
+
+/* [0, 10]: decade panels top down (so that the floor follows the largest
+ * panel), then [0, u_lo] where the kernels are constant. */
+static int low_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
+		    int want_s, struct fdt_sum *c, struct fdt_sum *s)
+{
+	double u_lo = 1e-3 * tol;	/* [0, u_lo] adds < u_lo sup|F| */
+	double epsrel = tol / 16, b = grid_u(J_START);
+	struct fdt_sum f0 = { 0, 0, 0 };
+	int status;
+
+	while (b > u_lo) {
+		double a = fmax(b / 10, u_lo);
+
+		memo_set(e, MEMO_RECORD);
+		status = panel_qag(log_c, e, wk, log(a), log(b), epsrel,
+				   1e-2 * epsrel * c->abs, c);
+		memo_set(e, MEMO_REPLAY);
+		if (!status && want_s)
+			status = panel_qag(log_s, e, wk, log(a), log(b), epsrel,
+					   1e-2 * epsrel * s->abs, s);
+		memo_set(e, MEMO_OFF);
+		if (status)
+			return status;
+		b = a;
+	}
+	status = panel_qag(plain_f, e, wk, 0, u_lo, epsrel,
+			   1e-2 * epsrel * fmax(c->abs, s->abs), &f0);
+	if (status)
+		return status;
+	/* kernels 1/2 - u^2/24 and 1 - u^2/6 */
+	sum_add(c, 1, 0.5 * f0.val, 0.5 * f0.err + u_lo * u_lo * fabs(f0.val));
+	if (want_s)
+		sum_add(s, 1, f0.val, f0.err + u_lo * u_lo * fabs(f0.val));
+	return GSL_SUCCESS;
+}
+
+/* int_10^inf F/u^2 du per decade of s, until F is flat beyond u = A:
+ * there int_A^inf (F - F(A))/u^2 <= sup|F - F(A)|/A. */
+static int nonosc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
+		       double goal_c, struct fdt_sum *c)
+{
+	int j, cap = grid_cap(tol);
+	double var, sup, a, bound;
+	int status;
+
+	for (j = J_START;; j += 2) {
+		a = grid_u(j);
+		var = variation_after(e, j, &sup);
+		/* twice the sampled variation, and 2 sup|F| past the samples */
+		bound = 2 * var / a + 2 * sup / grid_u(j + J_AHEAD);
+		if (e->status)
+			return e->status;
+		if (bound <= goal_c || j + 2 > cap)
+			break;
+		status = panel_qag(log_nonosc, e, wk, log(a),
+				   log(grid_u(j + 2)), tol / 16, goal_c / 32, c);
+		if (status)
+			return status;
+	}
+	sum_add(c, 1, grid_f(e, j) / a, bound + 2 * DBL_EPSILON / a * sup);
+	return GSL_SUCCESS;
+}
+
+/* int_A^inf cos u/u^2 du and int_A^inf sin u/u du (absolute error ~eps). */
+static double cos_tail(double a)
+{
+	return cos(a) / a - (M_PI_2 - gsl_sf_Si(a));
+}
+
+static double sin_tail(double a)
+{
+	return M_PI_2 - gsl_sf_Si(a);
+}
+
+/* Closes an oscillatory sum at u_j if F is flat enough beyond (or the
+ * cap is reached): F(u_j) times the known tail, and by parts the rest is
+ * <= (TV(F) + sup|F - F(A)|)/A^n (n = 2 for C, 1 for S), with TV taken as
+ * twice the sampled variation.  Returns whether it closed. */
+static int osc_close(struct fdt_eval *e, int j, int is_s, int cap,
+		     double goal_x, struct fdt_sum *x)
+{
+	double a = grid_u(j), var, sup, bound, fa;
+	int n = is_s ? 1 : 2;
+
+	var = variation_after(e, j, &sup);
+	bound = 3 * var / pow(a, n) + 4 * sup / pow(grid_u(j + J_AHEAD), n);
+	if (e->status || (bound > goal_x && j + 1 <= cap))
+		return 0;
+	fa = grid_f(e, j);
+	if (is_s)
+		sum_add(x, 1, fa * sin_tail(a), bound + 4 * DBL_EPSILON * fabs(fa));
+	else
+		sum_add(x, -1, fa * cos_tail(a), bound + 4 * DBL_EPSILON * fabs(fa));
+	return 1;
+}
+
+/* -int F cos u/u^2 (into C) and int F sin u/u (into S) over [10, inf):
+ * half-decade QAWO panels, both on the same nodes, until each closes. */
+static int osc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
+		    int want_s, double goal_c, double goal_s,
+		    struct fdt_sum *c, struct fdt_sum *s)
+{
+	int j, cap = grid_cap(tol), done_c = 0, done_s = !want_s;
+	int status = GSL_SUCCESS;
+
+	for (j = J_START; !(done_c && done_s); j++) {
+		double a = grid_u(j), b = grid_u(j + 1);
+
+		if (j >= J_START + 2) {	/* past a few periods */
+			done_c = done_c || osc_close(e, j, 0, cap, goal_c, c);
+			done_s = done_s || osc_close(e, j, 1, cap, goal_s, s);
+			if (e->status)
+				return e->status;
+		}
+		memo_set(e, MEMO_RECORD);
+		if (!done_c)
+			status = panel_qawo(amp_c, e, wk, wk->cos_tab, a, b,
+					    tol / 16, goal_c / 32, -1, c, 0);
+		memo_set(e, done_c ? MEMO_RECORD : MEMO_REPLAY);
+		if (!status && !done_s)
+			status = panel_qawo(amp_s, e, wk, wk->sin_tab, a, b,
+					    tol / 16, goal_s / 32, 1, s, 0);
+		memo_set(e, MEMO_OFF);
+		if (status)
+			return status;
+	}
+	return GSL_SUCCESS;
+}
+
+static void work_free(struct fdt_work *wk)
+{
+	if (wk->w)
+		gsl_integration_workspace_free(wk->w);
+	if (wk->cos_tab)
+		gsl_integration_qawo_table_free(wk->cos_tab);
+	if (wk->sin_tab)
+		gsl_integration_qawo_table_free(wk->sin_tab);
+}
+
+static int work_alloc(struct fdt_work *wk)
+{
+	wk->w = gsl_integration_workspace_alloc(LIMIT);
+	wk->cos_tab = gsl_integration_qawo_table_alloc(1, 1, GSL_INTEG_COSINE,
+						       QAWO_LEVELS);
+	wk->sin_tab = gsl_integration_qawo_table_alloc(1, 1, GSL_INTEG_SINE,
+						       QAWO_LEVELS);
+	if (!wk->w || !wk->cos_tab || !wk->sin_tab) {
+		work_free(wk);
+		return GSL_ENOMEM;
+	}
+	return GSL_SUCCESS;
+}
+
+static int integrate(struct fdt_eval *e, double tol, int want_s,
+		     struct fdt_sum *c, struct fdt_sum *s)
+{
+	struct fdt_work wk = { 0, 0, 0 };
+	double goal_c, goal_s;
+	int status = work_alloc(&wk);
+
+	if (status)
+		return status;
+	status = low_part(e, &wk, tol, want_s, c, s);
+	goal_c = goal(c, tol);
+	goal_s = goal(s, tol);
+	if (!status)
+		status = nonosc_part(e, &wk, tol, goal_c, c);
+	if (!status)
+		status = osc_part(e, &wk, tol, want_s, goal_c, goal_s, c, s);
+	work_free(&wk);
+	return status;
+}
+
+/* Final error of a sum: the pieces', the rounding of the sum, and the
+ * callback's error err_m times a bound on int |kernel| du. */
+static double sum_error(const struct fdt_sum *s, double err_m, double kernel)
+{
+	return s->err + 4 * DBL_EPSILON * s->abs + err_m * kernel;
+}
+
+int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
+		  mob_result *ratio, mob_result *alpha)
+{
+	struct fdt_eval e = { .f = f, .ctx = ctx, .t = t };
+	struct fdt_sum c = { 0, 0, 0 }, s = { 0, 0, 0 };
+	double err_c, err_s;
+	int status;
+
+	if (!f || !ratio || !(t > 0) || !isfinite(t) || !(tol > 0))
+		return GSL_EDOM;
+	/* QAG needs epsrel >= 50 eps; beyond 0.1 nothing is gained */
+	tol = fmin(fmax(tol, 2e-13), 0.1);
+	status = integrate(&e, tol, alpha != NULL, &c, &s);
+	if (status)
+		return status;
+	/* int_0^inf (1 - cos u)/u^2 = pi/2; int_0^U |sin u|/u <= 1 + ln U
+	 * with U = 3e5/tol past the last sample */
+	err_c = sum_error(&c, e.max_err, M_PI_2);
+	ratio->val = M_2_PI * c.val;
+	ratio->err = M_2_PI * err_c + DBL_EPSILON * fabs(ratio->val);
+	if (!(ratio->err <= tol * fabs(ratio->val)))
+		status = GSL_ETOL;
+	if (!alpha)
+		return status;
+	err_s = sum_error(&s, e.max_err, 1 + log(3e13 / tol));
+	if (c.val == 0) {
+		alpha->val = 0;
+		alpha->err = INFINITY;
+		return GSL_ETOL;
+	}
+	alpha->val = s.val / c.val;
+	alpha->err = (err_s + fabs(alpha->val) * err_c) / fabs(c.val) +
+		     2 * DBL_EPSILON * fabs(alpha->val);
+	if (!(alpha->err <= tol * fabs(alpha->val)))
+		status = GSL_ETOL;
+	return status;
 }
