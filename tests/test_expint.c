@@ -291,6 +291,32 @@ START_TEST(test_cut)
 }
 END_TEST
 
+/* Extreme magnitudes: the scaling must keep F_n finite and accurate. */
+START_TEST(test_extremes)
+{
+	static const double mags[] = { 5e-324, 1e-300, 1e-200, 1e20, 1e100,
+				       1e300, 1.7e308 };
+	static const double args[] = { 0.0, M_PI / 6, M_PI / 2, 5 * M_PI / 6,
+				       M_PI };
+	int n = _i + 1, j, k, ok = 1;
+	struct tally t = { 0 };
+	char what[32];
+
+	for (j = 0; j < 7; j++)
+		for (k = 0; k < 5; k++) {
+			double complex z = mags[j] * cexp(I * args[k]);
+
+			if (k == 4)	/* exactly on the cut, both sides */
+				z = CMPLX(-mags[j], 0.0);
+			ok &= check_point(n, z, &t);
+			ok &= check_point(n, conj(z), &t);
+		}
+	snprintf(what, sizeof what, "extreme%d", n);
+	report(what, &t);
+	ck_assert(ok);
+}
+END_TEST
+
 /* The range form against Arb, every n of the range, at random points. */
 START_TEST(test_range)
 {
@@ -336,6 +362,7 @@ static Suite *expint_suite(void)
 	tcase_add_loop_test(tc, test_random, 0, MOB_EXPINT_NMAX);
 	tcase_add_loop_test(tc, test_rays, 0, MOB_EXPINT_NMAX);
 	tcase_add_loop_test(tc, test_cut, 0, MOB_EXPINT_NMAX);
+	tcase_add_loop_test(tc, test_extremes, 0, MOB_EXPINT_NMAX);
 	tcase_add_test(tc, test_range);
 	suite_add_tcase(s, tc);
 	return s;

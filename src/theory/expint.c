@@ -52,11 +52,12 @@ static const double asym_min[MOB_EXPINT_NMAX] = {
 	51, 56, 60, 64, 68, 71, 74, 78, 80, 84, 86, 89,
 };
 
+/* A subnormal result is rounded absolutely: allow a few of its ulps. */
 static void set_result(mob_cresult *r, double complex val, double err)
 {
 	r->val = val;
-	r->err_re = err;
-	r->err_im = err;
+	r->err_re = err + 4 * DBL_TRUE_MIN;
+	r->err_im = err + 4 * DBL_TRUE_MIN;
 }
 
 static double l1(double complex a)
@@ -64,11 +65,17 @@ static double l1(double complex a)
 	return fabs(creal(a)) + fabs(cimag(a));
 }
 
-/* 1/w by Smith's method: no overflow for any finite nonzero w. */
+/* 1/w by Smith's method, rescaled near the overflow threshold: no
+ * overflow for any finite nonzero w (the result may be subnormal). */
 static double complex inverse(double complex w)
 {
 	double a = creal(w), b = cimag(w), q, d;
 
+	if (fabs(a) > 1e300 || fabs(b) > 1e300) {
+		double complex v = inverse(CMPLX(ldexp(a, -64), ldexp(b, -64)));
+
+		return CMPLX(ldexp(creal(v), -64), ldexp(cimag(v), -64));
+	}
 	if (fabs(a) >= fabs(b)) {
 		q = b / a;
 		d = 1.0 / (a + b * q);
@@ -96,7 +103,8 @@ static int asymptotic(int n, double complex z, double az, mob_cresult *r)
 	double log_stokes = 0.0;
 	double complex w = inverse(z), t = w, sum = w;
 	double roundoff = 0.0, at = 1.0 / az, stop = 0.03 * EPS / az;
-	int k, kmax = (int)(0.5 * az) - n;
+	/* n + K <= |z|/2; beyond 1e4 a few terms reach eps anyway */
+	int k, kmax = (az < 1e4 ? (int)(0.5 * az) : 5000) - n;
 
 	if (creal(z) < 0.0) {
 		/* log of the Stokes term relative to |F| ~ 1/|z|, first with
