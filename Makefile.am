@@ -51,7 +51,7 @@ dist_man_MANS = man/mobsh.1
 examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA =
 
-EXTRA_DIST = README.md scripts tests/scripts .ci
+EXTRA_DIST = README.md scripts tests/scripts .ci man/mobsh.1.in
 
 # Tests: unit tests against Arb (Check) and script tests of the language.
 if HAVE_CHECK

@@ -10,6 +10,7 @@
 #include <readline/history.h>
 #include <readline/readline.h>
 #include "config.h"
+#include "commands.h"
 #include "errors.h"
 #include "session.h"
 
@@ -79,6 +80,7 @@ int main(int argc, char **argv)
 		{ "help", no_argument, NULL, 'h' },
 		{ "version", no_argument, NULL, 'V' },
 		{ "keep-going", no_argument, NULL, 'k' },
+		{ "commands-man", no_argument, NULL, 'M' },
 		{ NULL, 0, NULL, 0 }
 	};
 	const char *commands = NULL;
@@ -96,6 +98,9 @@ int main(int argc, char **argv)
 		case 'i': stay = 1; break;
 		case 'q': quiet = 1; break;
 		case 'k': s.keep_going = 1; break;
+		case 'M': /* for scripts/gen-man: the man page's command list */
+			mob_commands_write_man(stdout);
+			return MOB_EXIT_OK;
 		case 'h': usage(stdout); return MOB_EXIT_OK;
 		case 'V':
 			printf("mobsh %s\n", PACKAGE_VERSION);

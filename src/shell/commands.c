@@ -217,7 +217,7 @@ static int check_range(const qparse *qp, mob_error *e)
 	const mob_range *r = &qp->rq.range;
 	const mob_word *w = qp->range_word;
 
-	if (qp->n_given && !qp->is_range && r->n > 1)
+	if (qp->n_given && w && !qp->is_range && r->n > 1)
 		return mob_error_at(e, MOB_ERR_COMMAND, qp->n_word->off,
 				    qp->n_word->len,
 				    "%s needs a range A..B for more than one point",
@@ -579,8 +579,8 @@ static int cmd_verify(mob_session *s, mob_command_line *cl, mob_error *e)
 	warn_once(s, mob_session_set(s));
 	if (mob_verify_run(&mob_session_set(s)->p, &qp.rq, s->out,
 			   s->precision, s->tables++ == 0, s->cancel, &sum))
-		return mob_error_set(e, sum.status == GSL_ETOL ? MOB_ERR_NUMERIC
-							       : MOB_ERR_IO,
+		return mob_error_set(e, sum.status == GSL_EINVAL ? MOB_ERR_COMMAND
+				     : sum.status ? MOB_ERR_NUMERIC : MOB_ERR_IO,
 				     "verify failed: %s", sum.message);
 	s->last_err = sum.max_est;
 	return 0;
@@ -786,7 +786,7 @@ static int cmd_set(mob_session *s, mob_command_line *cl, mob_error *e)
 static void show_line(FILE *out, const char *name, const char *value,
 		      const char *help)
 {
-	fprintf(out, "  %-6s = %-16s %s\n", name, value, help);
+	fprintf(out, "  %-6s = %-22s %s\n", name, value, help);
 }
 
 static void show_scale(FILE *out, const char *name, double v, mob_dim dim,
@@ -1109,4 +1109,49 @@ static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e)
 	}
 	fprintf(s->out, "example:\n  %s\n", c->example);
 	return 0;
+}
+
+/* roff needs backslashes and leading dots escaped. */
+static void roff_text(FILE *out, const char *s)
+{
+	if (*s == '.' || *s == '\'')
+		fputs("\\&", out);
+	for (; *s; s++) {
+		if (*s == '\\')
+			fputs("\\e", out);
+		else if (*s == '-')
+			fputs("\\-", out);
+		else
+			fputc(*s, out);
+	}
+}
+
+void mob_commands_write_man(FILE *out)
+{
+	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++) {
+		const mob_command *c = &commands[i];
+
+		fputs(".TP\n.B ", out);
+		roff_text(out, c->usage);
+		fputc('\n', out);
+		roff_text(out, c->help);
+		fputs(".\n", out);
+		if (c->options) {
+			for (const mob_option_doc *o = c->options; o->key; o++) {
+				fputs(".br\n\\fB", out);
+				roff_text(out, o->key);
+				fputs("\\fR ", out);
+				if (o->def[0]) {
+					fputs("(default ", out);
+					roff_text(out, o->def);
+					fputs(") ", out);
+				}
+				roff_text(out, o->help);
+				fputc('\n', out);
+			}
+		}
+		fputs(".br\nExample: \\fB", out);
+		roff_text(out, c->example);
+		fputs("\\fR\n", out);
+	}
 }

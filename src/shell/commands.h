@@ -4,6 +4,7 @@
 #ifndef MOB_COMMANDS_H
 #define MOB_COMMANDS_H
 
+#include <stdio.h>
 #include "errors.h"
 #include "lexer.h"
 #include "session.h"
@@ -26,5 +27,8 @@ typedef struct mob_command {
 
 const mob_command *mob_command_table(int *n);
 const mob_command *mob_command_find(const char *name);
+
+/* The man page's COMMANDS section (roff), generated from the table. */
+void mob_commands_write_man(FILE *out);
 
 #endif

@@ -76,5 +76,13 @@ for mob in "$cases"/*.mob; do
 		echo "--- stderr of $name:"; head -n 20 "$dir/err"
 	fi
 done
+# The man page's command list is generated from the command table.
+MOBSH="$MOBSH" sh "$srcdir/scripts/gen-man" "$work/mobsh.1"
+if cmp -s "$work/mobsh.1" "$srcdir/man/mobsh.1"; then
+	passed=$((passed + 1))
+else
+	echo "FAIL man page: man/mobsh.1 is not in step with the command table (run scripts/gen-man)"
+	failed=$((failed + 1))
+fi
 echo "scripts: $passed passed, $failed failed"
 [ $failed -eq 0 ]
