@@ -246,7 +246,8 @@ END_TEST
 
 START_TEST(test_debye)
 {
-	/* one relaxation, a = 0.6, tau = 0.1 ms; the brief's 1e-8 targets */
+	/* one relaxation, a = 0.6, tau = 0.1 ms; 1e-8 is what the shell
+	 * asks for, so the result must meet it */
 	struct debye d = { 1, { 0.6, 0 }, { 1e-4, 0 } };
 	double lx, want_r, want_a;
 	mob_result r, al;
@@ -274,7 +275,7 @@ END_TEST
 
 START_TEST(test_two_debye)
 {
-	/* tau 1e3 apart: two features, a plateau between; same targets */
+	/* tau 1e3 apart: two features, a plateau between; same 1e-8 */
 	struct debye d = { 2, { 0.3, 0.45 }, { 1e-6, 1e-3 } };
 	double lt, want_r, want_a;
 	mob_result r, al;
@@ -303,7 +304,7 @@ END_TEST
 START_TEST(test_power)
 {
 	/* 1 - a/(1 + sqrt(i omega tau)): a slow t^{-1/2} approach to 1 - a
-	 * at long times and to 1 at short ones; same targets */
+	 * at long times and to 1 at short ones; same 1e-8 */
 	struct power p = { 0.5, 1e-5 };
 	double lx, want_r, want_a;
 	mob_result r, al;
@@ -334,7 +335,8 @@ END_TEST
 
 START_TEST(test_bulk)
 {
-	/* where the MSD is not exponentially small the brief's targets hold */
+	/* where the MSD is not exponentially small (t >= 0.05 tau_f) the
+	 * integrand cancels by < 1e3 and 1e-8 holds */
 	static const double xs[] = { 0.05, 0.1, 0.3, 1, 3, 10, 100, 1e3 };
 	double tau = TAU_F, want_r, want_a;
 	mob_result r, al;
@@ -371,8 +373,9 @@ START_TEST(test_bulk_limits)
 	lead = 2 * sqrt(1 / (M_PI * x));
 	ck_assert(tol_check("bulk 1 - ratio, t = 1e6 tau_f", 1 - r.val, lead,
 			    r.err, 1e-3, 0));
-	ck_assert(tol_check("bulk alpha, t = 1e6 tau_f", al.val, 1, al.err,
-			    0, 2e-3));
+	/* alpha - 1 = sqrt(tau_f/(pi t)) (1 + O(y)), O(y) ~ 1e-4 here */
+	ck_assert(tol_check("bulk alpha - 1, t = 1e6 tau_f", al.val - 1,
+			    sqrt(1 / (M_PI * x)), al.err, 1e-3, 0));
 
 	/* short times: ratio = e^{-y^2}/(sqrt(pi) y^3) (1 - 3/y^2 + O(y^-4)),
 	 * y^2 = tau_f/(4t): exponentially small, not ballistic (m -> 0 too
@@ -519,6 +522,46 @@ START_TEST(test_bulk_integral)
 }
 END_TEST
 
+START_TEST(test_tight)
+{
+	/* at tol = 1e-12 a SUCCESS must mean what it says: within 1e-12
+	 * relative on ratio (and absolute on alpha, ~1), and honest */
+	struct debye d = { 1, { 0.6, 0 }, { 1e-4, 0 } };
+	struct power p = { 0.5, 1e-5 };
+	double lx, want_r, want_a;
+	mob_result r, al;
+	arb_t ratio, tdr;
+	int status;
+
+	arb_init(ratio); arb_init(tdr);
+	failures = 0;
+	for (lx = -6; lx <= 6.001; lx += 1.5) {
+		double x = pow(10, lx);
+
+		status = mob_fdt_msd_e(mob_one, NULL, x, 1e-12, &r, &al);
+		compare("m=1 tight", x, status, &r, &al, 1, 1, 1e-12, 1e-12);
+		arb_one(ratio);
+		arb_zero(tdr);
+		debye_ref_add(d.a[0], x, ratio, tdr);
+		ref_out(ratio, tdr, &want_r, &want_a);
+		status = mob_fdt_msd_e(mob_debye, &d, x * d.tau[0], 1e-12, &r,
+				       &al);
+		compare("debye tight", x, status, &r, &al, want_r, want_a,
+			1e-12, 1e-12);
+		arb_one(ratio);
+		arb_zero(tdr);
+		power_ref_add(p.a, x, ratio, tdr);
+		ref_out(ratio, tdr, &want_r, &want_a);
+		status = mob_fdt_msd_e(mob_power, &p, x * p.tau, 1e-12, &r,
+				       &al);
+		compare("power tight", x, status, &r, &al, want_r, want_a,
+			1e-12, 1e-12);
+	}
+	arb_clear(ratio); arb_clear(tdr);
+	ck_assert_int_eq(failures, 0);
+}
+END_TEST
+
 START_TEST(test_alpha_optional)
 {
 	/* alpha = NULL skips S; the ratio is the same computation */
@@ -596,6 +639,7 @@ static Suite *fdt_suite(void)
 	tcase_add_test(tc, test_bulk);
 	tcase_add_test(tc, test_bulk_limits);
 	tcase_add_test(tc, test_bulk_integral);
+	tcase_add_test(tc, test_tight);
 	tcase_add_test(tc, test_alpha_optional);
 	tcase_add_test(tc, test_callback_error);
 	tcase_add_test(tc, test_domain);

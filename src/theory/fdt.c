@@ -239,7 +239,7 @@ static int panel_qawo(double (*fn)(double, void *), struct fdt_eval *e,
 {
 	gsl_function g = { fn, e };
 	double val, err, m = 0.5 * (a + b);
-	int status;
+	int status, out_of_table;
 
 	status = gsl_integration_qawo_table_set_length(tab, b - a);
 	if (status != GSL_SUCCESS)
@@ -248,7 +248,9 @@ static int panel_qawo(double (*fn)(double, void *), struct fdt_eval *e,
 				      &val, &err);
 	if (e->status != GSL_SUCCESS)
 		return e->status;
-	if (status == GSL_ECACHE && depth < 4) {
+	/* GSL_ETABLE (GSL_ECACHE in some versions): the table is exhausted */
+	out_of_table = status == GSL_ETABLE || status == GSL_ECACHE;
+	if (out_of_table && depth < 4) {
 		status = panel_qawo(fn, e, wk, tab, a, m, epsrel, floor / 2,
 				    sign, sum, depth + 1);
 		if (!status)
@@ -256,7 +258,7 @@ static int panel_qawo(double (*fn)(double, void *), struct fdt_eval *e,
 					    floor / 2, sign, sum, depth + 1);
 		return status;
 	}
-	if (!integ_ok(status) && status != GSL_ECACHE)
+	if (!integ_ok(status) && !out_of_table)
 		return status;
 	sum_add(sum, sign, val, err);
 	return GSL_SUCCESS;
