@@ -1,25 +1,690 @@
-/* PLACEHOLDER: being written; every function reports GSL_EUNIMPL. */
+/* unsteady.c - membrane corrections with fluid inertia (the paper's
+ * main-text s-integrals) and the bulk inertial term.
+ *
+ * With r = sqrt(s^2 + i sigma^2), q = r + s, d = r - s = i sigma^2/q and
+ * E = expm1(-d)/d, the differences of exponentials in the paper's integrands
+ * are  r e^{-r} - s e^{-s} = d e^{-s} a  (a = s E + e^{-d}),
+ *      e^{-r} - e^{-s}     = d e^{-s} E,
+ *      s e^{-r} - r e^{-s} = d e^{-s} b  (b = s E - 1),
+ * and every denominator carries one factor d (sigma^2 = -i d q).  Dividing
+ * out d^2/(sigma^2 d) = i/q gives, per R/z0 (Delta mu/mu0 over R/z0):
+ *   par shear  -3 s^3 e^{-2s} a^2 / (q (4 s^2 + i beta q))
+ *            + (3i/4) s^3 e^{-2s} e^{-2d} / (r (beta_t r/2 - i s^2))
+ *   par bend   -12 r s^7 e^{-2s} E^2 / (q (16 s^5 + i beta_b^3 r q))
+ *   perp shear -6 s^5 e^{-2s} E^2 / (q (4 s^2 + i beta q))
+ *   perp bend  -24 s^7 e^{-2s} b^2 / (r q (16 s^5 + i beta_b^3 r q))
+ * Nothing divides by sigma^2, and at sigma = 0 (r = s, E = -1) these are
+ * the steady integrands of DESIGN.md §3, so sigma = 0 is the steady value.
+ *
+ * Quadrature: adaptive Gauss-Kronrod (10/21 points) on the complex
+ * integrand, in u = ln s away from 0 (the integrands vary on the scale of s
+ * between their features), with breakpoints at the features: s ~ sigma,
+ * beta/2, beta_t/2, beta_b/2, the inertial bending resonance (below), 1.
+ * Error per interval: |K21 - G10| per part plus the rounding of the
+ * integrand (scaled by the condition of its denominator); the pieces cut
+ * off at s < S_MIN and s > L are bounded from the inequalities
+ * |E| <= 1, |e^{-d}| <= 1 (Re d >= 0), |q| >= 2s, |r| >= s and the angle
+ * between the two terms of each denominator (<= 3 pi/4, so |A + B| >=
+ * 0.541 max(|A|, |B|)).
+ */
+#include <float.h>
 #include <gsl/gsl_errno.h>
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 #include "unsteady.h"
 
-int mob_unsteady_par_shear_e(double beta, double beta_t, double sigma, double tol, mob_cresult *r)
+enum upart { U_PAR_SHEAR, U_PAR_BEND, U_PERP_SHEAR, U_PERP_BEND };
+
+/* Integrand parameters, with large groups scaled out so that nothing
+ * overflows: a denominator c4 s^2 + i cb q stands for (4 s^2 + i beta q)
+ * times 1/scale. */
+struct uparams {
+	enum upart part;
+	double sig2;
+	int has_sh, has_t, has_b;
+	double sh_c4, sh_cb, sh_scale;   /* 4 s^2 + i beta q          */
+	double t_cr, t_cs, t_scale;      /* beta_t r/2 - i s^2        */
+	double b_c16, b_cb, b_scale;     /* 16 s^5 + i beta_b^3 r q   */
+	double beta, beta_t, beta_b;     /* unscaled, for bounds      */
+};
+
+#define S_MIN 1e-40     /* [0, S_MIN] is bounded, not integrated */
+#define NMAX 600        /* intervals */
+#ifndef FILL
+#define FILL 32         /* widest ratio b/a of an initial interval */
+#endif
+#define LOWER_ANGLE 0.541 /* sin(pi/8)*sqrt(2): |A+B| >= this max(|A|,|B|) */
+
+/* 1/z without the library's slow complex division; scaled so that
+ * |z|^2 neither overflows nor underflows. */
+static inline double complex recip(double complex z)
 {
-	return GSL_EUNIMPL;
+	double m = fmax(fabs(creal(z)), fabs(cimag(z)));
+	double im = 1 / m, a = creal(z) * im, b = cimag(z) * im;
+
+	return CMPLX(a, -b) * (im / (a * a + b * b));
 }
-int mob_unsteady_par_bending_e(double beta_b, double sigma, double tol, mob_cresult *r)
+
+/* |z| <= l1(z) <= sqrt(2) |z| */
+static inline double l1(double complex z)
 {
-	return GSL_EUNIMPL;
+	return fabs(creal(z)) + fabs(cimag(z));
 }
-int mob_unsteady_perp_shear_e(double beta, double sigma, double tol, mob_cresult *r)
+
+/* expm1(-d)/d and e^{-d}: the Taylor series of E for small |d| (as many
+ * terms as |d| needs for a truncation below eps/4), else through cexp (the
+ * cancellation in e^{-d} - 1 then costs at most a factor 20 of eps). */
+static void expm1_ratio(double complex d, double complex *E,
+			double complex *emd)
 {
-	return GSL_EUNIMPL;
+	static const double inv[14] = {
+		0, 1, 1. / 2, 1. / 3, 1. / 4, 1. / 5, 1. / 6, 1. / 7, 1. / 8,
+		1. / 9, 1. / 10, 1. / 11, 1. / 12, 1. / 13
+	};
+	double ad = l1(d);
+
+	if (ad < 0.1) {
+		/* E = -(1 - d/2 (1 - d/3 (1 - d/4 (...)))), terms to d^{n-1}:
+		 * remainder < |d|^n/(n+1)! */
+		double complex t = 1.0;
+		int k, n = ad < 1e-4 ? 5 : ad < 1e-2 ? 8 : 13;
+
+		for (k = n; k >= 2; k--)
+			t = 1.0 - d * t * inv[k];
+		*E = -t;
+		*emd = 1.0 + d * *E;
+	} else {
+		*emd = cexp(-d);
+		*E = (*emd - 1.0) * recip(d);
+	}
 }
-int mob_unsteady_perp_bending_e(double beta_b, double sigma, double tol, mob_cresult *r)
+
+/* sqrt(x + i y) for x, y >= 0 (no cancellation: Re^2 = (|z| + x)/2). */
+static inline double complex sqrt_q1(double x, double y)
 {
-	return GSL_EUNIMPL;
+	double m = fmax(x, y), n = fmin(x, y), az, re;
+
+	if (m == 0)
+		return 0;
+	n /= m;
+	az = m * sqrt(1 + n * n);
+	re = sqrt(0.5 * (az + x));
+	return CMPLX(re, 0.5 * y / re);
 }
+
+/* The integrand at s; *fa gets a bound on |f| times the condition number
+ * of its denominator A + B, 1.5 (|A| + |B|)/|A + B| in l1 norms (what the
+ * rounding error of one evaluation scales with). */
+static double complex integrand(const struct uparams *p, double s,
+				double *fa)
+{
+	double s2 = s * s, e2s = exp(-2 * s);
+	double complex r = sqrt_q1(s2, p->sig2);
+	double complex q = r + s, iq = recip(q);
+	double complex d = CMPLX(0, p->sig2) * iq;
+	double complex E, emd, f = 0, A, B, den;
+
+	expm1_ratio(d, &E, &emd);
+	switch (p->part) {
+	case U_PAR_SHEAR:
+		*fa = 0;
+		if (p->has_sh) {
+			double complex a = s * E + emd;
+
+			A = p->sh_c4 * s2;
+			B = I * p->sh_cb * q;
+			den = A + B;
+			f = -3 * s * s2 * e2s * p->sh_scale * a * a * iq *
+			    recip(den);
+			*fa = l1(f) * 1.5 * (l1(A) + l1(B)) / l1(den);
+		}
+		if (p->has_t) {
+			double complex g;
+
+			A = p->t_cr * r;
+			B = -I * p->t_cs * s2;
+			den = A + B;
+			g = 0.75 * I * s * s2 * e2s * p->t_scale * emd * emd *
+			    recip(r * den);
+			f += g;
+			*fa += l1(g) * 1.5 * (l1(A) + l1(B)) / l1(den);
+		}
+		return f;
+	case U_PERP_SHEAR:
+		A = p->sh_c4 * s2;
+		B = I * p->sh_cb * q;
+		den = A + B;
+		f = -6 * s2 * s2 * s * e2s * p->sh_scale * E * E * iq *
+		    recip(den);
+		break;
+	case U_PAR_BEND:
+		A = p->b_c16 * s2 * s2 * s;
+		B = I * p->b_cb * r * q;
+		den = A + B;
+		f = -12 * s2 * s2 * s2 * s * e2s * p->b_scale * r * E * E * iq *
+		    recip(den);
+		break;
+	case U_PERP_BEND: {
+		double complex b = s * E - 1.0;
+
+		A = p->b_c16 * s2 * s2 * s;
+		B = I * p->b_cb * r * q;
+		den = A + B;
+		f = -24 * s2 * s2 * s2 * s * e2s * p->b_scale * b * b * iq *
+		    recip(r * den);
+		break;
+	}
+	default:
+		*fa = 0;
+		return 0;
+	}
+	*fa = l1(f) * 1.5 * (l1(A) + l1(B)) / l1(den);
+	return f;
+}
+
+/* Upper bound of |f(s)| e^{2s} (for the tail) from the inequalities in the
+ * header comment; valid for all s for shear, for s >= sigma for bending.
+ * Each bound is s^m times a function that does not increase. */
+static double bound_noexp(const struct uparams *p, double s, int *m)
+{
+	double s2 = s * s, v = 0;
+
+	switch (p->part) {
+	case U_PAR_SHEAR:
+		*m = 4;
+		if (p->has_sh)
+			v += 3 * s2 * (1 + s) * (1 + s) /
+			     (2 * LOWER_ANGLE * fmax(4 * s2, 2 * p->beta * s));
+		if (p->has_t)
+			v += 0.75 * s2 /
+			     (LOWER_ANGLE * fmax(p->beta_t * s / 2, s2));
+		return v;
+	case U_PERP_SHEAR:
+		*m = 4;
+		return 3 * s2 * s2 /
+		       (LOWER_ANGLE * fmax(4 * s2, 2 * p->beta * s));
+	case U_PAR_BEND:
+		*m = 7;
+		return 6 * s2 * s2 * s /
+		       (LOWER_ANGLE * fmax(8 * s * s2, pow(p->beta_b, 3)));
+	case U_PERP_BEND:
+		*m = 9;
+		return 6 * s2 * s * (1 + s) * (1 + s) /
+		       (LOWER_ANGLE * fmax(8 * s * s2, pow(p->beta_b, 3)));
+	}
+	return INFINITY;
+}
+
+/* int_L^inf |f| <= bound(L) e^{-2L}/(2 - m/L) for L > m/2. */
+static double tail_bound(const struct uparams *p, double L)
+{
+	int m;
+	double b = bound_noexp(p, L, &m);
+
+	return 2 * b * exp(-2 * L) / (2 - m / L);
+}
+
+/* sup |f| on [0, S_MIN] (S_MIN tiny): shear <= 3, bending <= 2(1+s)^2
+ * max(1.5 s^2, 3.2 s sigma) + ... (case split on the resonance). */
+static double head_bound(const struct uparams *p)
+{
+	double sig = sqrt(p->sig2);
+
+	if (p->part == U_PAR_SHEAR || p->part == U_PERP_SHEAR)
+		return 3.0;
+	return 2 * fmax(1.5, 6.4 * (1 + S_MIN * sig));
+}
+
+static const double xgk[11] = {
+	0.995657163025808080735527280689003,
+	0.973906528517171720077964012084452,
+	0.930157491355708226001207180059508,
+	0.865063366688984510732096688423493,
+	0.780817726586416897063717578345042,
+	0.679409568299024406234327365114874,
+	0.562757134668604683339000099272694,
+	0.433395394129247190799265943165784,
+	0.294392862701460198131126603103866,
+	0.148874338981631210884826001129720,
+	0.000000000000000000000000000000000
+};
+
+static const double wg[5] = {
+	0.066671344308688137593568809893332,
+	0.149451349150580593145776339657697,
+	0.219086362515982043995534934228163,
+	0.269266719309996355091226921569469,
+	0.295524224714752870173892994651338
+};
+
+static const double wgk[11] = {
+	0.011694638867371874278064396062192,
+	0.032558162307964727478818972459390,
+	0.054755896574351996031381300244580,
+	0.075039674810919952767043140916190,
+	0.093125454583697605535065465083366,
+	0.109387158802297641899210590325805,
+	0.123491976262065851077958109831074,
+	0.134709217311473325928054001771707,
+	0.142775938577060080797094273138717,
+	0.147739104901338491374841515972068,
+	0.149445554002916905664936468389821
+};
+
+struct ival {
+	double a, b;
+	double complex v;
+	double er, ei;
+	int logmode;  /* integrate in u = ln s */
+};
+
+/* f times ds/dx at node x in [-1, 1]; c, h are the centre and half-width
+ * in s, or in u = ln s in log mode. */
+static double complex node(const struct uparams *p, int logmode, double c,
+			   double h, double x, double *fa)
+{
+	double complex f;
+	double s, jac;
+
+	if (logmode) {
+		s = exp(c + h * x);
+		jac = h * s;
+	} else {
+		s = c + h * x;
+		jac = h;
+	}
+	f = integrand(p, s, fa);
+	*fa *= jac;
+	return f * jac;
+}
+
+/* Gauss-Kronrod 10/21 on one interval; error |K - G| per part plus 50 eps
+ * times the integral of |f| cond (rounding of the evaluations and sum). */
+static void gk21(const struct uparams *p, struct ival *iv)
+{
+	double complex k = 0, g = 0, f1, f2;
+	double fa1, fa2, ra = 0, rnd, c, h;
+	int j;
+
+	if (iv->logmode) {
+		c = 0.5 * (log(iv->a) + log(iv->b));
+		h = 0.5 * (log(iv->b) - log(iv->a));
+	} else {
+		c = 0.5 * (iv->a + iv->b);
+		h = 0.5 * (iv->b - iv->a);
+	}
+	f1 = node(p, iv->logmode, c, h, 0, &fa1);
+	k = wgk[10] * f1;
+	ra = wgk[10] * fa1;
+	for (j = 0; j < 10; j++) {
+		f1 = node(p, iv->logmode, c, h, -xgk[j], &fa1);
+		f2 = node(p, iv->logmode, c, h, xgk[j], &fa2);
+		k += wgk[j] * (f1 + f2);
+		ra += wgk[j] * (fa1 + fa2);
+		if (j % 2 == 1)
+			g += wg[j / 2] * (f1 + f2);
+	}
+	rnd = 50 * DBL_EPSILON * ra;
+	iv->v = k;
+	iv->er = fabs(creal(k - g)) + rnd;
+	iv->ei = fabs(cimag(k - g)) + rnd;
+}
+
+static int cmp_double(const void *x, const void *y)
+{
+	double a = *(const double *)x, b = *(const double *)y;
+
+	return (a > b) - (a < b);
+}
+
+/* Where 16 s^5 = beta_b^3 (sigma^2 + s Im r) (real part of the bending
+ * denominator vanishes; the imaginary part is beta_b^3 (s^2 + s Re r)), and
+ * the resulting half-width.  Returns 0 when there is no such point. */
+static int bending_resonance(const struct uparams *p, double *s_res,
+			     double *w)
+{
+	double s = 0, lb3 = 3 * log(p->beta_b);
+	int k;
+	double complex r;
+
+	if (p->sig2 == 0 || !isfinite(p->beta_b) || p->beta_b == 0)
+		return 0;
+	for (k = 0; k < 8; k++) {
+		r = csqrt(CMPLX(s * s, p->sig2));
+		s = exp((log(p->sig2 + s * cimag(r)) + lb3 - log(16.0)) / 5);
+	}
+	r = csqrt(CMPLX(s * s, p->sig2));
+	/* half-width = Im(den) / (d Re(den)/ds ~ 80 s^4) */
+	*w = exp(lb3 + log(s * s + s * creal(r)) - log(80.0) - 4 * log(s));
+	*s_res = s;
+	return 1;
+}
+
+/* Breakpoints lo < ... < L: the features in (lo, L) and, around a sharp
+ * resonance, a grading s_res +- w 3^k; gaps wider than a factor 8 are
+ * filled geometrically.  Returns the count. */
+static int breakpoints(const struct uparams *p, double lo, double L,
+		       double *pt, int cap)
+{
+	double f[6], sres, w;
+	int nf = 0, n = 0, i, k;
+
+	if (p->sig2 > 0)
+		f[nf++] = sqrt(p->sig2);
+	if (p->has_sh && p->beta > 0)
+		f[nf++] = p->beta / 2;
+	if (p->has_t && p->beta_t > 0)
+		f[nf++] = p->beta_t / 2;
+	if (p->has_b && p->beta_b > 0)
+		f[nf++] = p->beta_b / 2;
+	f[nf++] = 1;
+	pt[n++] = lo;
+	pt[n++] = L;
+	for (i = 0; i < nf; i++)
+		if (f[i] > lo && f[i] < L)
+			pt[n++] = f[i];
+	if (p->has_b && bending_resonance(p, &sres, &w) && sres > lo &&
+	    sres < L) {
+		pt[n++] = sres;
+		for (k = 0; w < 0.3 * sres && n < cap / 2 - 2; k++, w *= 3) {
+			pt[n++] = sres - w;
+			pt[n++] = sres + w;
+		}
+	}
+	qsort(pt, n, sizeof(double), cmp_double);
+	for (i = 0; i + 1 < n && n < cap; i++) {
+		if (pt[i + 1] > FILL * pt[i]) {
+			memmove(pt + i + 2, pt + i + 1,
+				(n - i - 1) * sizeof(double));
+			pt[i + 1] = FILL * pt[i];
+			n++;
+		}
+	}
+	return n;
+}
+
+/* The smallest feature, below which the integrand is a smooth function of
+ * s (not of ln s). */
+static double smallest_feature(const struct uparams *p)
+{
+	double m = 1;
+
+	if (p->sig2 > 0)
+		m = fmin(m, sqrt(p->sig2));
+	if (p->has_sh && p->beta > 0)
+		m = fmin(m, p->beta / 2);
+	if (p->has_t && p->beta_t > 0)
+		m = fmin(m, p->beta_t / 2);
+	if (p->has_b && p->beta_b > 0)
+		m = fmin(m, p->beta_b / 2);
+	return m;
+}
+
+static void part_target(double complex v, double tol, double *t_re,
+			double *t_im)
+{
+	/* relative per part, relative to |v| for a part below 1% of |v| */
+	double a = cabs(v);
+
+	*t_re = fmax(tol * fmax(fabs(creal(v)), 1e-2 * a), DBL_MIN);
+	*t_im = fmax(tol * fmax(fabs(cimag(v)), 1e-2 * a), DBL_MIN);
+}
+
+static int worst_interval(const struct ival *iv, int n, double t_re,
+			  double t_im)
+{
+	int i, w = 0;
+	double m = -1;
+
+	for (i = 0; i < n; i++) {
+		double e = iv[i].er / t_re + iv[i].ei / t_im;
+
+		if (e > m) {
+			m = e;
+			w = i;
+		}
+	}
+	return w;
+}
+
+/* Split iv[w] in two (geometric midpoint in log mode), the right half
+ * going to iv[n]. */
+static int bisect(const struct uparams *p, struct ival *iv, int w, int n)
+{
+	double a = iv[w].a, b = iv[w].b;
+	double m = iv[w].logmode ? sqrt(a) * sqrt(b) : 0.5 * (a + b);
+
+	if (!(m > a && m < b) || (b - a) < 64 * DBL_EPSILON * b)
+		return 0;
+	iv[n] = iv[w];
+	iv[w].b = m;
+	iv[n].a = m;
+	gk21(p, &iv[w]);
+	gk21(p, &iv[n]);
+	return 1;
+}
+
+/* Global adaptive GK21 over [0, L], L grown until the tail is negligible. */
+static int integrate(const struct uparams *p, double tol, mob_cresult *res)
+{
+	struct ival iv[NMAX];
+	double pt[NMAX / 2];
+	double L = 30, lo, head = 0, tail, sre, sim, t_re, t_im;
+	double complex v;
+	int n = 0, np, i, status = GSL_SUCCESS;
+
+	if (p->has_b)
+		L = fmax(L, 1.01 * sqrt(p->sig2));
+	lo = fmin(smallest_feature(p) / 8, 0.1);
+	if (lo > 1e3 * S_MIN) {
+		iv[n].a = 0;
+		iv[n].b = lo;
+		iv[n].logmode = 0;
+		gk21(p, &iv[n++]);
+	} else {
+		lo = S_MIN;
+		head = head_bound(p) * S_MIN;
+	}
+	np = breakpoints(p, lo, L, pt, NMAX / 2);
+	for (i = 0; i + 1 < np; i++) {
+		iv[n].a = pt[i];
+		iv[n].b = pt[i + 1];
+		iv[n].logmode = 1;
+		gk21(p, &iv[n++]);
+	}
+	tail = tail_bound(p, L);
+	for (;;) {
+		v = 0;
+		sre = head + tail;
+		sim = head + tail;
+		for (i = 0; i < n; i++) {
+			v += iv[i].v;
+			sre += iv[i].er;
+			sim += iv[i].ei;
+		}
+		part_target(v, tol, &t_re, &t_im);
+		if (sre <= t_re && sim <= t_im)
+			break;
+		if (n >= NMAX) {
+			status = GSL_EMAXITER;
+			break;
+		}
+		if (tail > 0.1 * fmin(t_re, t_im) && L < 1e6) {
+			iv[n].a = L;
+			iv[n].b = 2 * L;
+			iv[n].logmode = 1;
+			gk21(p, &iv[n++]);
+			L *= 2;
+			tail = tail_bound(p, L);
+			continue;
+		}
+		if (!bisect(p, iv, worst_interval(iv, n, t_re, t_im), n)) {
+			status = GSL_EROUND;
+			break;
+		}
+		n++;
+	}
+	/* summation rounding, and an absolute floor for values that
+	 * underflow (beta_b^-3 below DBL_MIN) */
+	res->val = v;
+	res->err_re = sre + 2 * n * DBL_EPSILON * fabs(creal(v)) + 1e-300;
+	res->err_im = sim + 2 * n * DBL_EPSILON * fabs(cimag(v)) + 1e-300;
+	return status;
+}
+
+static int bad_group(double x)
+{
+	return isnan(x) || x < 0;
+}
+
+static int bad_args(double sigma, double tol, mob_cresult *r)
+{
+	if (isnan(sigma) || sigma < 0 || sigma > 1e100 || !(tol > 0)) {
+		r->val = CMPLX(NAN, NAN);
+		r->err_re = r->err_im = INFINITY;
+		return 1;
+	}
+	return 0;
+}
+
+static void set_zero(mob_cresult *r)
+{
+	r->val = 0;
+	r->err_re = r->err_im = 0;
+}
+
+/* Fill the denominator scalings (large groups divided out). */
+static void init_params(struct uparams *p, enum upart part, double beta,
+			double beta_t, double beta_b, double sigma)
+{
+	memset(p, 0, sizeof(*p));
+	p->part = part;
+	p->sig2 = sigma * sigma;
+	p->beta = beta;
+	p->beta_t = beta_t;
+	p->beta_b = beta_b;
+	if (beta <= 1) {
+		p->sh_c4 = 4;
+		p->sh_cb = beta;
+		p->sh_scale = 1;
+	} else {
+		p->sh_c4 = 4 / beta;
+		p->sh_cb = 1;
+		p->sh_scale = 1 / beta;
+	}
+	if (beta_t <= 2) {
+		p->t_cr = beta_t / 2;
+		p->t_cs = 1;
+		p->t_scale = 1;
+	} else {
+		p->t_cr = 1;
+		p->t_cs = 2 / beta_t;
+		p->t_scale = 2 / beta_t;
+	}
+	if (beta_b <= 1) {
+		p->b_c16 = 16;
+		p->b_cb = beta_b * beta_b * beta_b;
+		p->b_scale = 1;
+	} else {
+		double g = pow(1 / beta_b, 3);
+
+		p->b_c16 = 16 * g;
+		p->b_cb = 1;
+		p->b_scale = g;
+	}
+}
+
+static double clamp_tol(double tol)
+{
+	return fmin(fmax(tol, 1e-14), 1e-2);
+}
+
+int mob_unsteady_par_shear_e(double beta, double beta_t, double sigma,
+			     double tol, mob_cresult *r)
+{
+	struct uparams p;
+
+	if (bad_args(sigma, tol, r))
+		return GSL_EDOM;
+	if (bad_group(beta) || bad_group(beta_t)) {
+		bad_args(NAN, tol, r);
+		return GSL_EDOM;
+	}
+	init_params(&p, U_PAR_SHEAR, beta, beta_t, 0, sigma);
+	p.has_sh = isfinite(beta);
+	p.has_t = isfinite(beta_t);
+	if (!p.has_sh && !p.has_t) {
+		set_zero(r);
+		return GSL_SUCCESS;
+	}
+	return integrate(&p, clamp_tol(tol), r);
+}
+
+int mob_unsteady_perp_shear_e(double beta, double sigma, double tol,
+			      mob_cresult *r)
+{
+	struct uparams p;
+
+	if (bad_args(sigma, tol, r))
+		return GSL_EDOM;
+	if (bad_group(beta)) {
+		bad_args(NAN, tol, r);
+		return GSL_EDOM;
+	}
+	if (isinf(beta)) {
+		set_zero(r);
+		return GSL_SUCCESS;
+	}
+	init_params(&p, U_PERP_SHEAR, beta, 0, 0, sigma);
+	p.has_sh = 1;
+	return integrate(&p, clamp_tol(tol), r);
+}
+
+static int bending(enum upart part, double beta_b, double sigma, double tol,
+		   mob_cresult *r)
+{
+	struct uparams p;
+
+	if (bad_args(sigma, tol, r))
+		return GSL_EDOM;
+	if (bad_group(beta_b)) {
+		bad_args(NAN, tol, r);
+		return GSL_EDOM;
+	}
+	if (isinf(beta_b)) {
+		set_zero(r);
+		return GSL_SUCCESS;
+	}
+	init_params(&p, part, 0, 0, beta_b, sigma);
+	p.has_b = 1;
+	return integrate(&p, clamp_tol(tol), r);
+}
+
+int mob_unsteady_par_bending_e(double beta_b, double sigma, double tol,
+			       mob_cresult *r)
+{
+	return bending(U_PAR_BEND, beta_b, sigma, tol, r);
+}
+
+int mob_unsteady_perp_bending_e(double beta_b, double sigma, double tol,
+				mob_cresult *r)
+{
+	return bending(U_PERP_BEND, beta_b, sigma, tol, r);
+}
+
+/* exp(z) - 1 with z = -x e^{-i pi/4} = (-x + i x)/sqrt(2):
+ * Re = expm1(a) cos b - 2 sin^2(b/2), Im = e^a sin b (no cancellation). */
 double complex mob_unsteady_bulk(double R_lambda)
 {
-	return NAN;
+	double a, b, sh;
+
+	if (isnan(R_lambda))
+		return CMPLX(NAN, NAN);
+	if (R_lambda > 1600)
+		return CMPLX(-1, 0);    /* e^{-1131} underflows */
+	a = -R_lambda * M_SQRT1_2;
+	b = R_lambda * M_SQRT1_2;
+	sh = sin(0.5 * b);
+	return CMPLX(expm1(a) * cos(b) - 2 * sh * sh, exp(a) * sin(b));
 }
