@@ -272,16 +272,17 @@ int mob_expint_scaled_e(int n, double complex z, mob_cresult *r)
 	return status;
 }
 
-/* One step down, F_n = (1 - n F_{n+1}) / z, with its error. */
-static void step_down(int n, double complex z, double az,
+/* One step down, F_n = (1 - n F_{n+1}) / z, with its error; w = 1/z
+ * (carrying ~2 eps), l1 norms bound the moduli from above. */
+static void step_down(int n, double complex w, double aw,
 		      double complex f1, double e1,
 		      double complex *f, double *e)
 {
 	double complex q = 1.0 - n * f1;
 
-	*f = q / z;
-	*e = (n * e1 + EPS * (n * cabs(f1) + cabs(q))) / az
-	     + 3.0 * EPS * cabs(*f);
+	*f = cmul(q, w);
+	*e = (n * e1 + EPS * (n * l1(f1) + l1(q))) * aw
+	     + 4.0 * EPS * l1(*f);
 }
 
 /* One step up, F_{n+1} = (1 - z F_n) / n, with its error. */
@@ -289,11 +290,11 @@ static void step_up(int n, double complex z, double az,
 		    double complex f0, double e0,
 		    double complex *f, double *e)
 {
-	double complex q = 1.0 - z * f0;
+	double complex q = 1.0 - cmul(z, f0);
 
-	*f = q / n;
-	*e = (az * e0 + EPS * (2.0 * az * cabs(f0) + cabs(q))) / n
-	     + EPS * cabs(*f);
+	*f = q * (1.0 / n);
+	*e = (az * e0 + EPS * (2.0 * l1(z) * l1(f0) + l1(q))) / n
+	     + 2.0 * EPS * l1(*f);
 }
 
 /* The recurrence is run away from m ~ |z| in both directions: downwards
@@ -315,19 +316,28 @@ int mob_expint_scaled_range_e(int n_lo, int n_hi, double complex z,
 	m = az < n_lo ? n_lo : (az > n_hi ? n_hi : (int)az);
 	status = mob_expint_scaled_e(m, z, &r[m - n_lo]);
 	if (status || az == 0.0) {
-		for (n = n_lo; n <= n_hi; n++)
-			if (n != m)
-				status = mob_expint_scaled_e(n, z, &r[n - n_lo]);
+		/* each n on its own; report the first failure */
+		for (n = n_lo; n <= n_hi; n++) {
+			int s = n == m ? status
+				       : mob_expint_scaled_e(n, z, &r[n - n_lo]);
+
+			if (s && !status)
+				status = s;
+		}
 		return status;
 	}
 	f = r[m - n_lo].val;
-	e = hypot(r[m - n_lo].err_re, r[m - n_lo].err_im);
-	for (n = m - 1; n >= n_lo; n--) {
-		step_down(n, z, az, f, e, &f, &e);
-		set_result(&r[n - n_lo], f, e);
+	e = r[m - n_lo].err_re + r[m - n_lo].err_im;
+	if (m > n_lo) {
+		double complex w = inverse(z);
+
+		for (n = m - 1; n >= n_lo; n--) {
+			step_down(n, w, 1.0 / az, f, e, &f, &e);
+			set_result(&r[n - n_lo], f, e);
+		}
 	}
 	f = r[m - n_lo].val;
-	e = hypot(r[m - n_lo].err_re, r[m - n_lo].err_im);
+	e = r[m - n_lo].err_re + r[m - n_lo].err_im;
 	for (n = m; n < n_hi; n++) {
 		step_up(n, z, az, f, e, &f, &e);
 		set_result(&r[n + 1 - n_lo], f, e);
