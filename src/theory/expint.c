@@ -94,10 +94,11 @@ static double complex cmul(double complex u, double complex v)
 }
 
 /* Asymptotic series; returns 0 (and leaves r alone) when the Stokes term
- * is not negligible.  Remainder = t_K z F_{n+K}(z) (from the recurrence
- * F_m = (1 - m F_{m+1})/z), |z F_m| <= 1 for Re z >= 0 and ~1 + m/|z| <= 2
- * otherwise for |z| >= 2m; near the cut the Stokes term is added.  The
- * terms fall by >= 2 each, so |sum| >= (1 - 2n/|z|)/|z| >= 0.7/|z|. */
+ * is not negligible.  The remainder is at most the first neglected term
+ * for Re z >= 0, and (1 + chi(n + K)) times it up to the cut, with
+ * chi(p) = sqrt(pi) Gamma(p/2 + 1)/Gamma(p/2 + 1/2) <= sqrt(pi (p/2 + 1))
+ * (Olver's bounds, DLMF 2.11(ii), 8.20(i)); the Stokes term is added too.
+ * The terms fall by >= 2 each, so |sum| >= (1 - 2n/|z|)/|z| >= 0.7/|z|. */
 static int asymptotic(int n, double complex z, double az, mob_cresult *r)
 {
 	double log_stokes = 0.0;
@@ -133,9 +134,10 @@ static int asymptotic(int n, double complex z, double az, mob_cresult *r)
 	if (k > kmax)		/* cannot happen for |z| >= asym_min[n] */
 		return 0;
 	/* terms' recurrence, the summation, and the final rounding */
-	roundoff = 2.0 * at + EPS * (roundoff + 4.0 * l1(sum));
-	if (creal(z) < 0.0)
-		roundoff += 4.3e-18 / az;	/* >= e^log_stokes / |z| */
+	roundoff = at + EPS * (roundoff + 4.0 * l1(sum));
+	if (creal(z) < 0.0)	/* 4.3e-18 >= e^log_stokes */
+		roundoff += at * sqrt(M_PI * (0.5 * (n + k) + 1.0))
+			    + 4.3e-18 / az;
 	set_result(r, sum, roundoff);
 	return 1;
 }
