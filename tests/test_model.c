@@ -150,10 +150,11 @@ START_TEST(test_mobility_frequency_limits)
 		double want = mob_wall_coefficient((mob_dir)d) * mob_ratio(&p);
 		mob_mobility lo, hi;
 
-		mob_model_mobility(&p, (mob_dir)d, 2 * M_PI * 1e-6, MOB_STEADY, &lo);
+		mob_model_mobility(&p, (mob_dir)d, 2 * M_PI * 1e-15, MOB_STEADY, &lo);
 		mob_model_mobility(&p, (mob_dir)d, 2 * M_PI * 1e12, MOB_STEADY, &hi);
-		/* the approach is like beta_b ~ omega^(1/3): 1e-4 at 1 uHz */
-		ck_assert(tol_check("low f", creal(lo.total.val), want, 0, 1e-4, 0));
+		/* the approach is linear in beta_b ~ omega^(1/3) (0.35 beta_b
+		 * relative for perp): 6e-7 at 1e-15 Hz */
+		ck_assert(tol_check("low f", creal(lo.total.val), want, 0, 1e-5, 0));
 		ck_assert(cabs(hi.total.val) < 1e-5);
 	}
 }
@@ -205,8 +206,10 @@ START_TEST(test_long_time_wall)
 		mob_model_msd(&p, (mob_dir)d, 1e8, MOB_BEND_EXACT, MOB_STEADY, &b);
 		ck_assert(fabs(b.msd / b.msd_bulk - wall) <
 			  fabs(a.msd / a.msd_bulk - wall));
+		/* the bending part approaches like (T_b/t)^(1/3) ~ 1e-4 at
+		 * 1e8 s, with an O(1) coefficient */
 		ck_assert(tol_check("D(1e8 s)/D0", b.msd / b.msd_bulk, wall, 0,
-				    1e-4, 0));
+				    1e-3, 0));
 		/* short times: bulk */
 		mob_model_msd(&p, (mob_dir)d, 1e-10, MOB_BEND_EXACT, MOB_STEADY, &a);
 		ck_assert(fabs(a.msd / a.msd_bulk - 1) < 1e-3);

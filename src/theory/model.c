@@ -267,14 +267,20 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
 	return GSL_SUCCESS;
 }
 
-/* The paper's S(omega) for mobility mu = mu0 m. */
+/* S(omega) = 2 kB T Re g/|K + i omega g|^2 with g = 1/mu: the position
+ * response of the trapped bead is x = F/(K + i omega g) in this paper's
+ * e^{i omega t} convention.  The paper prints (omega Im g + K)^2, the form
+ * for the opposite convention (Franosch et al.); with this paper's mobility
+ * (Im Delta mu > 0) that form breaks equipartition, int S domega/(2 pi) =
+ * kB T/K, by 14 % (par) and 29 % (perp), while this one keeps it to 1e-9
+ * (tests/test_model.c). */
 double mob_model_psd_of(const mob_params *p, double omega, double K,
-		     double complex m)
+			double complex m)
 {
-	double complex inv = 1 / (mob_mu0(p) * m);
-	double a = omega * creal(inv), b = omega * cimag(inv) + K;
+	double complex g = 1 / (mob_mu0(p) * m);
+	double a = omega * creal(g), b = K - omega * cimag(g);
 
-	return 2 * MOB_KB * p->T * creal(inv) / (a * a + b * b);
+	return 2 * MOB_KB * p->T * creal(g) / (a * a + b * b);
 }
 
 int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
