@@ -1,7 +1,7 @@
 /* test_fdt.c - the FDT route to the MSD against closed forms evaluated
  * in Arb, for mobilities whose time-domain kernel k(s) is known:
  * m(omega) = int_0^inf k(s) e^{-i omega s} ds gives
- *   ratio = (1/t) int_0^t (t - s) k(s) ds,   t ratio' = (1/t) int_0^t s k(s) ds.
+ *   ratio = (1/t) int_0^t (t - s) k(s) ds,  t ratio' = (1/t) int_0^t s k ds.
  * Kernels: Debye a e^{-s/tau}/tau; 1/(1 + sqrt(i omega tau)) <- (1/tau)
  * [1/sqrt(pi x) - e^x erfc(sqrt x)], x = s/tau; and the bulk inertial
  * exp(-sqrt(i omega tau_f)) <- the Levy density sqrt(tau_f/(4 pi s^3))
@@ -132,7 +132,8 @@ static void debye_ref_add(double a_d, double x_d, arb_t ratio, arb_t tdr)
 
 /* 1/(1 + sqrt(i omega tau)): with X = e^x erfc(sqrt x),
  * int_0^t k = 1 - X and int_0^t (t - s) k = tau (x + 1 - 2 sqrt(x/pi) - X),
- * so ratio -= a G, t ratio' -= a (1 - X - G), G = (x + 1 - 2 sqrt(x/pi) - X)/x. */
+ * so ratio -= a G, t ratio' -= a (1 - X - G),
+ * G = (x + 1 - 2 sqrt(x/pi) - X)/x. */
 static void power_ref_add(double a_d, double x_d, arb_t ratio, arb_t tdr)
 {
 	arb_t x, a, big_x, g, y;
@@ -156,11 +157,13 @@ static void power_ref_add(double a_d, double x_d, arb_t ratio, arb_t tdr)
 	arb_sub_si(y, big_x, 1, PREC);
 	arb_add(y, y, g, PREC);			/* -(1 - X - G) */
 	arb_addmul(tdr, a, y, PREC);
-	arb_clear(x); arb_clear(a); arb_clear(big_x); arb_clear(g); arb_clear(y);
+	arb_clear(x); arb_clear(a); arb_clear(big_x); arb_clear(g);
+	arb_clear(y);
 }
 
 /* Bulk with inertia, y = sqrt(tau_f/(4 t)): int_0^t k = erfc y and
- * ratio = (1 + 2y^2) erfc y - 2y e^{-y^2}/sqrt(pi), t ratio' = erfc y - ratio. */
+ * ratio = (1 + 2y^2) erfc y - 2y e^{-y^2}/sqrt(pi),
+ * t ratio' = erfc y - ratio. */
 static void bulk_ref(double x_d, arb_t ratio, arb_t tdr)
 {
 	arb_t y, ec, q;

@@ -209,17 +209,17 @@ static int integ_ok(int status)
 	       status == GSL_EDIVERGE;
 }
 
-/* One adaptive Gauss-Kronrod panel; floor keeps panels that are negligible
- * next to the sum from chasing relative accuracy. */
+/* One adaptive Gauss-Kronrod panel; abs_goal keeps panels that are
+ * negligible next to the sum from chasing relative accuracy. */
 static int panel_qag(double (*fn)(double, void *), struct fdt_eval *e,
 		     struct fdt_work *wk, double a, double b, double epsrel,
-		     double floor, struct fdt_sum *sum)
+		     double abs_goal, struct fdt_sum *sum)
 {
 	gsl_function g = { fn, e };
 	double val, err;
 	int status;
 
-	status = gsl_integration_qag(&g, a, b, floor, epsrel, LIMIT,
+	status = gsl_integration_qag(&g, a, b, abs_goal, epsrel, LIMIT,
 				     GSL_INTEG_GAUSS21, wk->w, &val, &err);
 	if (e->status != GSL_SUCCESS)
 		return e->status;
@@ -234,7 +234,7 @@ static int panel_qag(double (*fn)(double, void *), struct fdt_eval *e,
  * most of the cost); a panel that needs more is split in two. */
 static int panel_qawo(double (*fn)(double, void *), struct fdt_eval *e,
 		      struct fdt_work *wk, gsl_integration_qawo_table *tab,
-		      double a, double b, double epsrel, double floor,
+		      double a, double b, double epsrel, double abs_goal,
 		      double sign, struct fdt_sum *sum, int depth)
 {
 	gsl_function g = { fn, e };
@@ -244,18 +244,18 @@ static int panel_qawo(double (*fn)(double, void *), struct fdt_eval *e,
 	status = gsl_integration_qawo_table_set_length(tab, b - a);
 	if (status != GSL_SUCCESS)
 		return status;
-	status = gsl_integration_qawo(&g, a, floor, epsrel, LIMIT, wk->w, tab,
-				      &val, &err);
+	status = gsl_integration_qawo(&g, a, abs_goal, epsrel, LIMIT, wk->w,
+				      tab, &val, &err);
 	if (e->status != GSL_SUCCESS)
 		return e->status;
 	/* GSL_ETABLE (GSL_ECACHE in some versions): the table is exhausted */
 	out_of_table = status == GSL_ETABLE || status == GSL_ECACHE;
 	if (out_of_table && depth < 4) {
-		status = panel_qawo(fn, e, wk, tab, a, m, epsrel, floor / 2,
+		status = panel_qawo(fn, e, wk, tab, a, m, epsrel, abs_goal / 2,
 				    sign, sum, depth + 1);
 		if (!status)
 			status = panel_qawo(fn, e, wk, tab, m, b, epsrel,
-					    floor / 2, sign, sum, depth + 1);
+					    abs_goal / 2, sign, sum, depth + 1);
 		return status;
 	}
 	if (!integ_ok(status) && !out_of_table)
@@ -282,7 +282,7 @@ static int grid_cap(double tol)
 	return j;
 }
 
-/* [0, 10]: decade panels top down (so that the floor follows the largest
+/* [0, 10]: decade panels top down (so that abs_goal follows the largest
  * panel), then [0, u_lo] where the kernels are constant. */
 static int low_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 		    int want_s, struct fdt_sum *c, struct fdt_sum *s)
@@ -337,7 +337,8 @@ static int nonosc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 		if (bound <= goal_c || j + 2 > cap)
 			break;
 		status = panel_qag(log_nonosc, e, wk, log(a),
-				   log(grid_u(j + 2)), tol / 16, goal_c / 32, c);
+				   log(grid_u(j + 2)), tol / 16, goal_c / 32,
+				   c);
 		if (status)
 			return status;
 	}
@@ -371,10 +372,11 @@ static int osc_close(struct fdt_eval *e, int j, int is_s, int cap,
 	if (e->status || (bound > goal_x && j + 1 <= cap))
 		return 0;
 	fa = grid_f(e, j);
+	bound += 4 * DBL_EPSILON * fabs(fa);
 	if (is_s)
-		sum_add(x, 1, fa * sin_tail(a), bound + 4 * DBL_EPSILON * fabs(fa));
+		sum_add(x, 1, fa * sin_tail(a), bound);
 	else
-		sum_add(x, -1, fa * cos_tail(a), bound + 4 * DBL_EPSILON * fabs(fa));
+		sum_add(x, -1, fa * cos_tail(a), bound);
 	return 1;
 }
 
@@ -400,7 +402,7 @@ static int osc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 		if (!done_c)
 			status = panel_qawo(amp_c, e, wk, wk->cos_tab, a, b,
 					    tol / 16, goal_c / 32, -1, c, 0);
-		memo_set(e, done_c ? MEMO_RECORD : MEMO_REPLAY);
+		memo_set(e, done_c ? MEMO_OFF : MEMO_REPLAY);
 		if (!status && !done_s)
 			status = panel_qawo(amp_s, e, wk, wk->sin_tab, a, b,
 					    tol / 16, goal_s / 32, 1, s, 0);
@@ -477,8 +479,8 @@ int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 	status = integrate(&e, tol, alpha != NULL, &c, &s);
 	if (status)
 		return status;
-	/* int_0^inf (1 - cos u)/u^2 = pi/2; int_0^U |sin u|/u <= 1 + ln U
-	 * with U = 3e5/tol past the last sample */
+	/* int_0^inf (1 - cos u)/u^2 = pi/2; int_0^U |sin u|/u <= 1 + ln U,
+	 * U = 3e13/tol the last sample (the cap 3e3/tol, ten decades on) */
 	err_c = sum_error(&c, e.max_err, M_PI_2);
 	ratio->val = M_2_PI * c.val;
 	ratio->err = M_2_PI * err_c + DBL_EPSILON * fabs(ratio->val);
