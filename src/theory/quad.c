@@ -9,7 +9,8 @@ int mob_quad_logtrap_e(mob_quad_vfn f, void *ctx, int nf, double x_lo,
 		       double x_hi, double h, mob_result *res)
 {
 	double even[MOB_QUAD_MAXF] = { 0 }, odd[MOB_QUAD_MAXF] = { 0 };
-	double absum[MOB_QUAD_MAXF] = { 0 }, v[MOB_QUAD_MAXF];
+	double absum[MOB_QUAD_MAXF] = { 0 }, ends[MOB_QUAD_MAXF] = { 0 };
+	double v[MOB_QUAD_MAXF];
 	double step, x;
 	long k, n;
 	int i;
@@ -34,6 +35,8 @@ int mob_quad_logtrap_e(mob_quad_vfn f, void *ctx, int nf, double x_lo,
 			else
 				even[i] += fx;
 			absum[i] += fabs(fx);
+			if (k == 0 || k == n)
+				ends[i] += fabs(fx);
 		}
 		x *= step;
 	}
@@ -43,7 +46,10 @@ int mob_quad_logtrap_e(mob_quad_vfn f, void *ctx, int nf, double x_lo,
 
 		res[i].val = t1;
 		/* rounding: the sum, the nodes (a few ulp each) and f itself */
-		res[i].err = fabs(t1 - t2) + 16 * MOB_EPS * h * absum[i];
+		/* beyond an end where |f x| falls like e^{-|u|} or faster, the
+		 * cut part is below |f x| at the end node */
+		res[i].err = fabs(t1 - t2) + 16 * MOB_EPS * h * absum[i] +
+			     ends[i];
 	}
 	return GSL_SUCCESS;
 }

@@ -1,15 +1,18 @@
 /* quad.h - quadrature rules for the theory layer.
  *
- * mob_quad_logtrap_e: the trapezoidal rule after x = e^u on [x_lo, x_hi],
- *   int f(x) dx = int f(e^u) e^u du ~ h sum_k f(x_k) x_k,  x_k = x_lo e^{k h}.
+ * mob_quad_logtrap_e: the trapezoidal rule after x = e^u,
+ *   int_0^inf f(x) dx = int f(e^u) e^u du ~ h sum_k f(x_k) x_k,
+ * over the nodes x_k = x_lo e^{k h} from x_lo up to the first >= x_hi.
  * For f analytic in the sector |arg x| < d the error of the infinite rule
  * is ~ e^{-2 pi d/h}, so it resolves features at every scale of x (layers
  * at x ~ 1e-6 and at x ~ 10 cost the same) with one uniform step.  The
  * integrand is vector-valued (nf <= MOB_QUAD_MAXF components share the
- * nodes).  err = |T_h - T_{2h}| (T_{2h} uses every other node, and errs by
- * about the square root of T_h's error, so this is pessimistic) plus the
- * rounding of the sum.  The caller chooses x_lo, x_hi so that the parts of
- * the integral outside are negligible, and adds its bounds for them.
+ * nodes; res[0..nf-1] receive the integrals).  err = |T_h - T_{2h}| (T_{2h}
+ * uses every other node, and errs by about the square root of T_h's error,
+ * so this is pessimistic) plus the rounding of the sum plus the end nodes'
+ * |f x| (what is cut off when |f x| falls like e^{-|u|} or faster beyond).
+ * The caller chooses x_lo, x_hi so that the integral outside is
+ * negligible, and adds its own bounds for it.
  * No allocation; f must not fail (it returns values only).
  */
 #ifndef MOB_QUAD_H

@@ -5,7 +5,7 @@
  * computed by acb_calc_integrate on [0, X] in ball arithmetic (split at
  * the layer x = c^{-1/p}), plus a rigorous bound of the tail beyond X
  * added to the radius.  g and h go through M(1; 2; -y) = (1 - e^{-y})/y,
- * which Arb evaluates on balls containing 0.  The precision is raised until
+ * evaluated on balls containing 0 by its Taylor series.  The precision is raised until
  * the relative radius is below 1e-20.
  */
 #include <acb.h>
@@ -47,34 +47,64 @@ static void w_eval(acb_t r, const acb_t x, enum w_kind w, slong prec)
 	}
 }
 
-/* phi(y): g = 1 - M(1,2,-y), h = M(1,2,-y) - e^{-y}, or e^{-y}. */
+/* M(y) = (1 - e^{-y})/y = 1F1(1; 2; -y), analytic on balls containing 0:
+ * Taylor sum_k (-y)^k/(k+1)! for |y| <= 1/2 (remainder below twice the
+ * first omitted term), else the quotient (the ball then excludes 0). */
+static void m_eval(acb_t r, const acb_t y, slong prec)
+{
+	mag_t my, bound;
+	acb_t term;
+	slong k;
+
+	mag_init(my);
+	mag_init(bound);
+	acb_get_mag(my, y);
+	if (mag_cmp_2exp_si(my, -1) <= 0) {
+		acb_init(term);
+		acb_one(term);
+		acb_one(r);
+		for (k = 1; k < prec; k++) {
+			acb_mul(term, term, y, prec);
+			acb_div_si(term, term, -(k + 1), prec);
+			acb_add(r, r, term, prec);
+			acb_get_mag(bound, term);
+			if (mag_cmp_2exp_si(bound, -prec - 4) < 0)
+				break;
+		}
+		/* the omitted terms: each at most |y|/2 of the one before */
+		mag_mul_2exp_si(bound, bound, 1);
+		acb_add_error_mag(r, bound);
+		acb_clear(term);
+	} else {
+		acb_neg(r, y);
+		acb_expm1(r, r, prec);
+		acb_neg(r, r);
+		acb_div(r, r, y, prec);
+	}
+	mag_clear(my);
+	mag_clear(bound);
+}
+
+/* phi(y): g = 1 - M(y), h = M(y) - e^{-y}, or e^{-y}. */
 static void phi_eval(acb_t r, const acb_t y, enum phi_kind phi, slong prec)
 {
-	acb_t my, m, one, two;
+	acb_t e;
 
-	acb_init(my);
-	acb_init(m);
-	acb_init(one);
-	acb_init(two);
-	acb_neg(my, y);
+	acb_init(e);
+	acb_neg(e, y);
+	acb_exp(e, e, prec);
 	if (phi == PHI_EXP) {
-		acb_exp(r, my, prec);
+		acb_set(r, e);
 	} else {
-		acb_set_ui(one, 1);
-		acb_set_ui(two, 2);
-		acb_hypgeom_m(m, one, two, my, 0, prec);
+		m_eval(r, y, prec);
 		if (phi == PHI_G) {
-			acb_sub_ui(r, m, 1, prec);
+			acb_sub_ui(r, r, 1, prec);
 			acb_neg(r, r);
 		} else {
-			acb_exp(r, my, prec);
-			acb_sub(r, m, r, prec);
+			acb_sub(r, r, e, prec);
 		}
 	}
-	acb_clear(my);
-	acb_clear(m);
-	acb_clear(one);
-	acb_clear(two);
+	acb_clear(e);
 }
 
 /* The integrand: entire in x, so there is nothing to check for order 1. */
@@ -129,7 +159,8 @@ static int integrate_piece(arb_t out, ref_int *ri, double a, double b,
 	acb_set_d(lo, a);
 	acb_set_d(hi, b);
 	mag_set_ui_2exp_si(tol, 1, -prec - 40);
-	st = acb_calc_integrate(r, integrand, ri, lo, hi, prec, tol, NULL,
+	/* 2^-(prec-24) relative: the 67 bits of 1e-20 at the first precision */
+	st = acb_calc_integrate(r, integrand, ri, lo, hi, prec - 24, tol, NULL,
 				prec);
 	arb_set(out, acb_realref(r));
 	acb_clear(lo);
