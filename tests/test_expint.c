@@ -214,6 +214,7 @@ START_TEST(test_reference_side)
 {
 	double complex w = ref_F(1, CMPLX(-1.0, 0.0));
 
+	/* 4 eps: the roundings of M_PI, M_E, their quotient and Arb's value */
 	ck_assert(tol_check("Im F_1(-1+0i) = -pi/e", cimag(w), -M_PI / M_E,
 			    0.0, 4 * TOL_EPS, 0.0));
 }
@@ -337,7 +338,8 @@ START_TEST(test_range)
 	}
 	/* regime boundaries of the recurrence: m ~ |z| near n */
 	for (k = 0; k < 60; k++) {
-		double complex z = (0.5 + 0.2 * k) * cexp(I * (k % 7 - 3) * 0.5);
+		double complex z = (0.5 + 0.2 * k)
+				   * cexp(I * (k % 7 - 3) * 0.5);
 
 		ck_assert_int_eq(mob_expint_scaled_range_e(1, MOB_EXPINT_NMAX,
 							   z, r), GSL_SUCCESS);

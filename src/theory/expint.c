@@ -26,6 +26,8 @@
 #include "expint.h"
 
 #define EPS MOB_EPS
+#define PI 3.14159265358979323846	/* M_PI and M_LN2 are not C11 */
+#define LN2 0.69314718055994530942
 
 /* psi(n) = -gamma + sum_{j<n} 1/j, n = 1..12 (index n - 1). */
 static const double psi_int[MOB_EXPINT_NMAX] = {
@@ -113,7 +115,7 @@ static int asymptotic(int n, double complex z, double az, mob_cresult *r)
 		int e;
 
 		frexp(az, &e);
-		log_stokes = 1.8378770664093453 + n * e * M_LN2 + creal(z)
+		log_stokes = 1.8378770664093453 + n * e * LN2 + creal(z)
 			     - log_fact[n - 1];
 		if (log_stokes > -40.0)
 			log_stokes = 1.8378770664093453 + n * log(az)
@@ -136,7 +138,7 @@ static int asymptotic(int n, double complex z, double az, mob_cresult *r)
 	/* terms' recurrence, the summation, and the final rounding */
 	roundoff = at + EPS * (roundoff + 4.0 * l1(sum));
 	if (creal(z) < 0.0)	/* 4.3e-18 >= e^log_stokes */
-		roundoff += at * sqrt(M_PI * (0.5 * (n + k) + 1.0))
+		roundoff += at * sqrt(PI * (0.5 * (n + k) + 1.0))
 			    + 4.3e-18 / az;
 	set_result(r, sum, roundoff);
 	return 1;
@@ -165,8 +167,8 @@ static void series(int n, double complex z, double az, mob_cresult *r)
 
 			sum -= rk * t;
 			abssum += a * (2.0 * k + 3.0);
-			/* the rest is below a geometric series of ratio az/(k+2);
-			 * l1 norms over- and under-state by sqrt 2 at most */
+			/* the rest is below a geometric series of ratio
+			 * az/(k+2); l1 norms misstate by sqrt 2 at most */
 			tail = a * (k + 2.0) / (k + 2.0 - az);
 			if (k > n - 1 && k + 2.0 > 2.0 * az
 			    && tail <= 0.03 * EPS * l1(sum)) {
@@ -320,8 +322,8 @@ int mob_expint_scaled_range_e(int n_lo, int n_hi, double complex z,
 	if (status || az == 0.0) {
 		/* each n on its own; report the first failure */
 		for (n = n_lo; n <= n_hi; n++) {
-			int s = n == m ? status
-				       : mob_expint_scaled_e(n, z, &r[n - n_lo]);
+			int s = n == m ? status : mob_expint_scaled_e(n, z,
+							&r[n - n_lo]);
 
 			if (s && !status)
 				status = s;
