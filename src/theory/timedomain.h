@@ -20,6 +20,17 @@
  *
  * The *_fit functions are the paper's Batchelor parametrisation of the
  * bending parts (tau = (5/2) t/T_b for par, (9 pi/4) t/T_b for perp).
+ *
+ * Conventions: t >= 0 (t < 0, NaN or a negative or NaN time scale give
+ * GSL_EDOM).  Delta(0) is the limit t -> 0+: 0 for T > 0, the hard-wall
+ * constant for T = 0; t = INFINITY gives the hard wall.  The VACF is the
+ * t > 0 part: a hard wall (T = 0) contributes 0 (its correction sits in
+ * the delta at t = 0), T = INFINITY contributes 0; at t = 0 with T > 0 it
+ * is the finite limit (e.g. -(45/64)/T_b for par bending).
+ * Methods (timedomain.c): shear by elementary closed forms of the
+ * x-integrals (series where they cancel), bending by a moment series for
+ * t/T_b <= 1e-4 and the trapezoidal rule in ln x (quad.h) beyond, the
+ * hard-wall value with a bound above t/T_b = 1e40.
  */
 #ifndef MOB_TIMEDOMAIN_H
 #define MOB_TIMEDOMAIN_H
