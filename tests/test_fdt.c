@@ -421,6 +421,59 @@ START_TEST(test_bulk_limits)
 }
 END_TEST
 
+/* bulk with inertia plus two Debye terms: the shape of model=unsteady */
+struct bulk_debye {
+	double tau_f;
+	struct debye d;
+};
+
+static int mob_bulk_debye(double w, void *ctx, double complex *m, double *err)
+{
+	struct bulk_debye *b = ctx;
+	double complex mb, md;
+	double eb, ed;
+
+	mob_bulk(w, &b->tau_f, &mb, &eb);
+	mob_debye(w, &b->d, &md, &ed);
+	*m = mb + (md - 1);
+	*err = eb + ed;
+	return GSL_SUCCESS;
+}
+
+START_TEST(test_bulk_debye)
+{
+	/* the paper's scales: tau_f ~ 8 ns, membrane times 1 us and 0.1 ms,
+	 * t over the shell's 1e-9..1e2 s; Re m oscillates under a decaying
+	 * envelope past omega ~ 1/tau_f (bounding the tail needs the dense
+	 * panel nodes, not only the half-decade samples); 1e-8 as above */
+	struct bulk_debye b = { TAU_F, { 2, { 0.2, 0.3 }, { 1e-6, 1e-4 } } };
+	double lt, want_r, want_a;
+	mob_result r, al;
+	arb_t ratio, tdr, r2, t2;
+	int status, i;
+
+	arb_init(ratio); arb_init(tdr); arb_init(r2); arb_init(t2);
+	failures = 0;
+	for (lt = -9; lt <= 2.001; lt += 0.125) {
+		double t = pow(10, lt);
+
+		bulk_ref(t / b.tau_f, ratio, tdr);
+		arb_zero(r2);
+		arb_zero(t2);
+		for (i = 0; i < b.d.n; i++)
+			debye_ref_add(b.d.a[i], t / b.d.tau[i], r2, t2);
+		arb_add(ratio, ratio, r2, PREC);
+		arb_add(tdr, tdr, t2, PREC);
+		ref_out(ratio, tdr, &want_r, &want_a);
+		status = mob_fdt_msd_e(mob_bulk_debye, &b, t, TOL_REQ, &r, &al);
+		compare("bulk+debye", t / b.tau_f, status, &r, &al, want_r,
+			want_a, 1e-8, 1e-8);
+	}
+	arb_clear(ratio); arb_clear(tdr); arb_clear(r2); arb_clear(t2);
+	ck_assert_int_eq(failures, 0);
+}
+END_TEST
+
 /* (2x/pi) e^{-v/sqrt2} cos(v/sqrt2) v sinc^2(x v^2/2)   (kind 0, C) or
  * (2x/pi) e^{-v/sqrt2} cos(v/sqrt2) v sinc(x v^2)       (kind 1, S):
  * the frequency integrals for the bulk in v = sqrt(omega tau_f), entire. */
@@ -642,6 +695,7 @@ static Suite *fdt_suite(void)
 	tcase_add_test(tc, test_bulk);
 	tcase_add_test(tc, test_bulk_limits);
 	tcase_add_test(tc, test_bulk_integral);
+	tcase_add_test(tc, test_bulk_debye);
 	tcase_add_test(tc, test_tight);
 	tcase_add_test(tc, test_alpha_optional);
 	tcase_add_test(tc, test_callback_error);

@@ -47,6 +47,7 @@ struct fdt_eval {
 	double t;
 	int status;	/* first failure of the callback */
 	double max_err;	/* largest error the callback reported on Re m */
+	double f_lo, f_hi;	/* range of F since panel_start() */
 	double grid_f[NGRID];
 	unsigned char have[NGRID];
 	/* the C panel records F at its nodes, the S panel over the same
@@ -89,7 +90,16 @@ static double re_m(double u, struct fdt_eval *e)
 	}
 	if (err > e->max_err)
 		e->max_err = err;
+	e->f_lo = fmin(e->f_lo, creal(m));
+	e->f_hi = fmax(e->f_hi, creal(m));
 	return creal(m);
+}
+
+/* Starts recording the range of F over one panel's nodes. */
+static void panel_start(struct fdt_eval *e)
+{
+	e->f_lo = INFINITY;
+	e->f_hi = -INFINITY;
 }
 
 static double grid_u(int j)
@@ -106,13 +116,20 @@ static double grid_f(struct fdt_eval *e, int j)
 	return e->grid_f[j];
 }
 
-/* Sampled max |F(u) - F(u_j)| over the next ten decades, and sup |F|. */
+/* max |F(u) - F(u_j)| over the nodes of the panel just done left of u_j
+ * (dense: an F that oscillates under a decaying envelope, like the bulk
+ * term, is seen there) and over the grid for ten decades on (sparse: a
+ * feature still to come is seen there); and the largest |F| of those. */
 static double variation_after(struct fdt_eval *e, int j, double *sup)
 {
 	double fa = grid_f(e, j), var = 0;
 	int i;
 
 	*sup = fabs(fa);
+	if (e->f_lo <= e->f_hi) {
+		var = fmax(e->f_hi - fa, fa - e->f_lo);
+		*sup = fmax(*sup, fmax(fabs(e->f_lo), fabs(e->f_hi)));
+	}
 	for (i = j + 1; i <= j + J_AHEAD; i++) {
 		var = fmax(var, fabs(grid_f(e, i) - fa));
 		*sup = fmax(*sup, fabs(grid_f(e, i)));
@@ -327,6 +344,7 @@ static int nonosc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 	double var, sup, a, bound;
 	int status;
 
+	panel_start(e);
 	for (j = J_START;; j += 2) {
 		a = grid_u(j);
 		var = variation_after(e, j, &sup);
@@ -334,8 +352,9 @@ static int nonosc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 		bound = 2 * var / a + 2 * sup / grid_u(j + J_AHEAD);
 		if (e->status)
 			return e->status;
-		if (bound <= goal_c || j + 2 > cap)
+		if ((bound <= goal_c && j > J_START) || j + 2 > cap)
 			break;
+		panel_start(e);
 		status = panel_qag(log_nonosc, e, wk, log(a),
 				   log(grid_u(j + 2)), tol / 16, goal_c / 32,
 				   c);
@@ -398,6 +417,7 @@ static int osc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 			if (e->status)
 				return e->status;
 		}
+		panel_start(e);
 		memo_set(e, MEMO_RECORD);
 		if (!done_c)
 			status = panel_qawo(amp_c, e, wk, wk->cos_tab, a, b,
@@ -467,7 +487,8 @@ static double sum_error(const struct fdt_sum *s, double err_m, double kernel)
 int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 		  mob_result *ratio, mob_result *alpha)
 {
-	struct fdt_eval e = { .f = f, .ctx = ctx, .t = t };
+	struct fdt_eval e = { .f = f, .ctx = ctx, .t = t, .f_lo = INFINITY,
+			      .f_hi = -INFINITY };
 	struct fdt_sum c = { 0, 0, 0 }, s = { 0, 0, 0 };
 	double err_c, err_s;
 	int status;
