@@ -615,6 +615,12 @@ START_TEST(test_tight)
 	}
 	arb_clear(ratio); arb_clear(tdr);
 	ck_assert_int_eq(failures, 0);
+	/* below the 2e-13 the integrators can work to, the status says so
+	 * (the value is still the best there is: rounding level, 1e-12) */
+	status = mob_fdt_msd_e(mob_one, NULL, 1, 1e-15, &r, &al);
+	ck_assert_int_eq(status, GSL_ETOL);
+	ck_assert(r.err > 1e-15);
+	ck_assert(tol_check("m=1 at tol 1e-15", r.val, 1, r.err, 1e-12, 0));
 }
 END_TEST
 

@@ -18,8 +18,10 @@
  *               panels.  Each stops at the first grid point A beyond which
  *               F is flat enough: there F is replaced by F(A), whose tail
  *               integral is known (Si), and the rest is bounded by parts
- *               through the variation of F sampled per half-decade over
- *               the next ten decades.
+ *               through the variation of F, taken over the nodes of the
+ *               last panel and per half-decade over the next ten decades
+ *               (a heuristic bound: F is assumed to have no feature
+ *               narrower than a half-decade that these samples miss).
  *
  * Every panel adds its GSL error estimate, the sums their rounding and the
  * callback's own error, so err bounds the actual error.
@@ -490,14 +492,14 @@ int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 	struct fdt_eval e = { .f = f, .ctx = ctx, .t = t, .f_lo = INFINITY,
 			      .f_hi = -INFINITY };
 	struct fdt_sum c = { 0, 0, 0 }, s = { 0, 0, 0 };
-	double err_c, err_s;
+	double err_c, err_s, tol_int;
 	int status;
 
 	if (!f || !ratio || !(t > 0) || !isfinite(t) || !(tol > 0))
 		return GSL_EDOM;
 	/* QAG needs epsrel >= 50 eps; beyond 0.1 nothing is gained */
-	tol = fmin(fmax(tol, 2e-13), 0.1);
-	status = integrate(&e, tol, alpha != NULL, &c, &s);
+	tol_int = fmin(fmax(tol, 2e-13), 0.1);
+	status = integrate(&e, tol_int, alpha != NULL, &c, &s);
 	if (status)
 		return status;
 	/* int_0^inf (1 - cos u)/u^2 = pi/2; int_0^U |sin u|/u <= 1 + ln U,
@@ -509,15 +511,12 @@ int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 		status = GSL_ETOL;
 	if (!alpha)
 		return status;
-	err_s = sum_error(&s, e.max_err, 1 + log(3e13 / tol));
-	if (c.val == 0) {
-		alpha->val = 0;
-		alpha->err = INFINITY;
-		return GSL_ETOL;
-	}
-	alpha->val = s.val / c.val;
-	alpha->err = (err_s + fabs(alpha->val) * err_c) / fabs(c.val) +
-		     2 * DBL_EPSILON * fabs(alpha->val);
+	err_s = sum_error(&s, e.max_err, 1 + log(3e13 / tol_int));
+	alpha->val = c.val != 0 ? s.val / c.val : 0;
+	/* S/C - (S - dS)/(C - dC) <= (|dS| + |S/C| |dC|)/(|C| - |dC|) */
+	alpha->err = err_c < fabs(c.val) ?
+		(err_s + fabs(alpha->val) * err_c) / (fabs(c.val) - err_c) +
+		2 * DBL_EPSILON * fabs(alpha->val) : INFINITY;
 	if (!(alpha->err <= tol * fabs(alpha->val)))
 		status = GSL_ETOL;
 	return status;

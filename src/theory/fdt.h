@@ -23,7 +23,7 @@ typedef int (*mob_fdt_mobility)(double omega, void *ctx, double complex *m,
 				double *err);
 
 /* ratio (and alpha unless alpha is NULL, which saves ~40 % of the time)
- * at time t > 0, relative accuracy tol (clamped to [2e-13, 0.1]).
+ * at time t > 0, relative accuracy tol (worked to within [2e-13, 0.1]).
  * Returns GSL_SUCCESS when err <= tol |val| for both; GSL_ETOL with the
  * values and honest errors filled when not (e.g. the bulk inertial MSD at
  * t << tau_f, exponentially small under an integrand of size ~t/tau_f);
