@@ -225,15 +225,15 @@ static double tail_bound(const struct uparams *p, double L)
 	return 2 * b * exp(-2 * L) / (2 - m / L);
 }
 
-/* sup |f| on [0, S_MIN] (S_MIN tiny): shear <= 3, bending <= 2(1+s)^2
- * max(1.5 s^2, 3.2 s sigma) + ... (case split on the resonance). */
+/* sup |f| on [0, S_MIN]: shear <= 2.1 (par: 0.69 (1+s)^2 + 1.39; perp:
+ * 1.39 s^2); bending <= 4.5 (1+s)^2 + 3.2 s sigma (split at whether
+ * 16 s^5 exceeds twice beta_b^3 (sigma^2 + s Im r); |Im den| >=
+ * beta_b^3 (s^2 + s Re r) otherwise). */
 static double head_bound(const struct uparams *p)
 {
-	double sig = sqrt(p->sig2);
-
 	if (p->part == U_PAR_SHEAR || p->part == U_PERP_SHEAR)
 		return 3.0;
-	return 2 * fmax(1.5, 6.4 * (1 + S_MIN * sig));
+	return 5.0 + 3.2 * S_MIN * sqrt(p->sig2);
 }
 
 static const double xgk[11] = {
@@ -276,6 +276,7 @@ struct ival {
 	double a, b;
 	double complex v;
 	double er, ei;
+	double rnd;   /* the rounding part of er and ei */
 	int logmode;  /* integrate in u = ln s */
 };
 
@@ -327,6 +328,7 @@ static void gk21(const struct uparams *p, struct ival *iv)
 	}
 	rnd = 50 * DBL_EPSILON * ra;
 	iv->v = k;
+	iv->rnd = rnd;
 	iv->er = fabs(creal(k - g)) + rnd;
 	iv->ei = fabs(cimag(k - g)) + rnd;
 }
@@ -470,7 +472,7 @@ static int integrate(const struct uparams *p, double tol, mob_cresult *res)
 {
 	struct ival iv[NMAX];
 	double pt[NMAX / 2];
-	double L = 30, lo, head = 0, tail, sre, sim, t_re, t_im;
+	double L = 30, lo, head = 0, tail, sre, sim, srnd, t_re, t_im;
 	double complex v;
 	int n = 0, np, i, status = GSL_SUCCESS;
 
@@ -498,14 +500,24 @@ static int integrate(const struct uparams *p, double tol, mob_cresult *res)
 		v = 0;
 		sre = head + tail;
 		sim = head + tail;
+		srnd = 0;
 		for (i = 0; i < n; i++) {
 			v += iv[i].v;
 			sre += iv[i].er;
 			sim += iv[i].ei;
+			srnd += iv[i].rnd;
 		}
 		part_target(v, tol, &t_re, &t_im);
-		if (sre <= t_re && sim <= t_im)
+		/* bisection does not reduce rounding: when the integrand's
+		 * conditioning forbids tol, settle for twice the rounding */
+		t_re = fmax(t_re, 2 * srnd);
+		t_im = fmax(t_im, 2 * srnd);
+		if (sre <= t_re && sim <= t_im) {
+			part_target(v, tol, &t_re, &t_im);
+			if (sre > t_re || sim > t_im)
+				status = GSL_EROUND;
 			break;
+		}
 		if (n >= NMAX) {
 			status = GSL_EMAXITER;
 			break;

@@ -7,6 +7,15 @@
  * results tend continuously to the steady ones as sigma -> 0 (sigma = 0
  * gives the steady value).  tol is the requested relative accuracy (1e-8
  * is the default used by the shell); err_re/err_im are honest bounds.
+ *
+ * A group of INFINITY means no resistance of that kind: that part is
+ * exactly 0 (par shear: each of its two terms separately, so ks = 0,
+ * beta_t = INFINITY, leaves the beta term); 0 is the hard-wall limit.
+ * tol is clamped to [1e-14, 1e-2].  Status: GSL_SUCCESS when err is within
+ * tol (per part; relative to |val| for a part below 1e-2 |val|); GSL_EDOM
+ * for NaN or negative arguments, sigma > 1e100 or tol <= 0 (val NaN);
+ * GSL_EMAXITER or GSL_EROUND when the target was not reached (val and the
+ * honest err are still filled in).
  */
 #ifndef MOB_UNSTEADY_H
 #define MOB_UNSTEADY_H
