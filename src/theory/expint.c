@@ -186,28 +186,48 @@ static void series(int n, double complex z, double az, mob_cresult *r)
 
 /* The CF's tail from depth N down, backwards (far more stable than
  * Lentz's forward product: measured <= ~7 eps against ~200 eps at depth
- * 1000).  Run from two starting tails, 0 and the next approximant, whose
- * results differ by about one step of convergence.  |w| >= ~1 here. */
+ * 1000), as a ratio P/Q so that a step, P <- a Q, Q <- b Q + P, needs no
+ * division (it is the same map, t = a/(b + t), on P/Q); rescaled every
+ * 8 steps.  Two starting tails, 0 and the next approximant: their results
+ * differ by about one step of convergence, and that difference is known
+ * without rounding noise from det = p0 q1 - p1 q0, which a step multiplies
+ * by -a: t0 - t1 = det/(q0 q1), h0 - h1 = (t1 - t0) h0 h1.  *dh gets
+ * |h0 - h1|. */
 static void cf_backward(int n, double complex z, int depth,
-			double complex *h0, double complex *h1)
+			double complex *h0, double *dh)
 {
-	double complex zn = z + n, t0 = 0.0, t1, w;
-	double a, x;
+	double complex zn = z + n, p0 = 0.0, q0 = 1.0, p1, q1, b, tmp, h1;
+	double det;
 	int i;
 
-	w = zn + 2.0 * (depth + 1);
-	t1 = -(double)(depth + 1) * (n + depth) * inverse(w);
+	p1 = -(double)(depth + 1) * (n + depth);
+	q1 = zn + 2.0 * (depth + 1);
+	det = -creal(p1);
 	for (i = depth; i >= 1; i--) {
-		a = -(double)i * (n - 1 + i);
-		w = zn + 2.0 * i + t0;
-		x = a / (creal(w) * creal(w) + cimag(w) * cimag(w));
-		t0 = CMPLX(x * creal(w), -x * cimag(w));
-		w = zn + 2.0 * i + t1;
-		x = a / (creal(w) * creal(w) + cimag(w) * cimag(w));
-		t1 = CMPLX(x * creal(w), -x * cimag(w));
+		double a = -(double)i * (n - 1 + i);
+
+		b = zn + 2.0 * i;
+		tmp = a * q0;
+		q0 = cmul(b, q0) + p0;
+		p0 = tmp;
+		tmp = a * q1;
+		q1 = cmul(b, q1) + p1;
+		p1 = tmp;
+		det *= -a;
+		if ((i & 7) == 0) {	/* |b|^8 < 1e21: no overflow between */
+			double s0 = 1.0 / l1(q0), s1 = 1.0 / l1(q1);
+
+			p0 *= s0;
+			q0 *= s0;
+			p1 *= s1;
+			q1 *= s1;
+			det *= s0 * s1;
+		}
 	}
-	*h0 = inverse(zn + t0);
-	*h1 = inverse(zn + t1);
+	/* h = 1/(zn + p/q) = q/(zn q + p) */
+	*h0 = cmul(q0, inverse(cmul(zn, q0) + p0));
+	h1 = cmul(q1, inverse(cmul(zn, q1) + p1));
+	*dh = fabs(det) / (cabs(q0) * cabs(q1)) * cabs(*h0) * cabs(h1);
 }
 
 /* F_n(z) by the even contraction of E_n's continued fraction (A&S 5.1.22):
@@ -218,14 +238,14 @@ static void cf_backward(int n, double complex z, int depth,
 static int cont_frac(int n, double complex z, double az, mob_cresult *r)
 {
 	double s = sqrt(0.5 * (az + creal(z))), q = 9.75 / s;
-	double complex h0 = 0.0, h1;
-	double trunc = 0.0, ah = 0.0;
+	double complex h0 = 0.0;
+	double trunc = 0.0, ah = 0.0, dh;
 	int depth = (int)(1.1 * q * q + 6.0 + 0.5 * n), tries;
 
 	for (tries = 0; tries < 8; tries++, depth += depth / 2) {
-		cf_backward(n, z, depth, &h0, &h1);
+		cf_backward(n, z, depth, &h0, &dh);
 		ah = cabs(h0);
-		trunc = cabs(h1 - h0) * (1.0 + 0.5 * sqrt((double)depth) / s);
+		trunc = dh * (1.0 + 0.5 * sqrt((double)depth) / s);
 		if (trunc <= 0.25 * EPS * ah) {
 			/* rounding measured below ~7 eps; bound it by depth */
 			set_result(r, h0, trunc + (8.0 + 0.5 * sqrt(depth))
