@@ -216,6 +216,13 @@ static long double paper_vacf_perp_shear(long double tau, long double B)
 	return -9.0L / 16 * B * B * B / powl(tau + B, 4);
 }
 
+/* Tolerance 1e-13: the Arb value is exact to 1e-20, the long-double forms
+ * lose at most ~1e-15; the rest is the rounding of tau/B in double. */
+static int paper_agrees(const char *what, long double paper, double integral)
+{
+	return tol_check(what, (double)paper, integral, 0, 1e-13, 0);
+}
+
 START_TEST(test_paper_shear_forms)
 {
 	/* C = 0, 1, 100 as B = T_l/T_s = 2/(1+C) */
@@ -228,18 +235,18 @@ START_TEST(test_paper_shear_forms)
 			 * double (1e-19) that is < 1e-15 here */
 			double tau = pow(10, -3 + k / 4.0), B = Bs[i], d, dp, v;
 
-			/* tolerance 1e-13: the Arb value is exact to 1e-20, the
-			 * long-double forms lose at most ~1e-15; the rest is the
-			 * rounding of tau/B in double */
 			mob_ref_td_par_shear(tau, 1, B, &d, &dp);
-			fails += !tol_check("excessPara", (double)paper_par_shear(tau, B), d, 0, 1e-13, 0);
+			fails += !paper_agrees("excessPara", paper_par_shear(tau, B), d);
 			mob_ref_td_perp_shear(tau, B, &d, &dp);
-			fails += !tol_check("DeltaDiffusionPerpShear", (double)paper_perp_shear(tau, B), d, 0, 1e-13, 0);
+			fails += !paper_agrees("DeltaDiffusionPerpShear",
+					       paper_perp_shear(tau, B), d);
 			mob_ref_vacf_par_shear(tau, 1, B, &v);
-			fails += !tol_check("DeltaMuTimeParaShear", (double)paper_vacf_par_shear(tau, B), v, 0, 1e-13, 0);
-			mob_ref_vacf_perp_shear(tau, B, &v);
+			fails += !paper_agrees("DeltaMuTimeParaShear",
+					       paper_vacf_par_shear(tau, B), v);
 			/* the paper writes it per T_s: -(9/16) B^3/(tau+B)^4 / T_s */
-			fails += !tol_check("DeltaMuTimePerpShear", (double)paper_vacf_perp_shear(tau, B), v, 0, 1e-13, 0);
+			mob_ref_vacf_perp_shear(tau, B, &v);
+			fails += !paper_agrees("DeltaMuTimePerpShear",
+					       paper_vacf_perp_shear(tau, B), v);
 		}
 	}
 	ck_assert_int_eq(fails, 0);
