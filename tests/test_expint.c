@@ -347,6 +347,17 @@ START_TEST(test_range)
 			ok &= check_value("range", n, z, &r[n - 1],
 					  ref_F(n, z), &t);
 	}
+	/* both sides of the cut, where the recurrence runs through F ~ 1/z */
+	for (k = 0; k < 8; k++) {
+		static const double x[] = { 0.5, 3.0, 20.0, 150.0 };
+		double complex z = CMPLX(-x[k / 2], k % 2 ? -0.0 : 0.0);
+
+		ck_assert_int_eq(mob_expint_scaled_range_e(1, MOB_EXPINT_NMAX,
+							   z, r), GSL_SUCCESS);
+		for (n = 1; n <= MOB_EXPINT_NMAX; n++)
+			ok &= check_value("range", n, z, &r[n - 1],
+					  ref_F(n, z), &t);
+	}
 	report("range", &t);
 	ck_assert(ok);
 }
