@@ -364,12 +364,12 @@ static int bending_resonance(const struct uparams *p, double *s_res,
 }
 
 /* Breakpoints lo < ... < L: the features in (lo, L) and, around a sharp
- * resonance, a grading s_res +- w 3^k; gaps wider than a factor 8 are
+ * resonance, a grading s_res +- w 5^k; gaps wider than a factor FILL are
  * filled geometrically.  Returns the count. */
 static int breakpoints(const struct uparams *p, double lo, double L,
 		       double *pt, int cap)
 {
-	double f[6], sres, w;
+	double f[7], sres, w;
 	int nf = 0, n = 0, i, k;
 
 	if (p->sig2 > 0)
@@ -381,6 +381,7 @@ static int breakpoints(const struct uparams *p, double lo, double L,
 	if (p->has_b && p->beta_b > 0)
 		f[nf++] = p->beta_b / 2;
 	f[nf++] = 1;
+	f[nf++] = 5;   /* e^{-2s}: splits [1, 30] where it falls by e^{-58} */
 	pt[n++] = lo;
 	pt[n++] = L;
 	for (i = 0; i < nf; i++)
@@ -389,7 +390,7 @@ static int breakpoints(const struct uparams *p, double lo, double L,
 	if (p->has_b && bending_resonance(p, &sres, &w) && sres > lo &&
 	    sres < L) {
 		pt[n++] = sres;
-		for (k = 0; w < 0.3 * sres && n < cap / 2 - 2; k++, w *= 3) {
+		for (k = 0; w < 0.3 * sres && n < cap / 2 - 2; k++, w *= 5) {
 			pt[n++] = sres - w;
 			pt[n++] = sres + w;
 		}
