@@ -19,7 +19,9 @@
 #define MOB_EXPINT_NMAX 12
 
 /* F_n(z).  GSL_EDOM for n < 1, n > MOB_EXPINT_NMAX, z = 0 with n = 1, or a
- * non-finite z. err_re/err_im bound the error of each part. */
+ * non-finite z. err_re/err_im bound the error of each part; both are the
+ * same bound on |error| of the complex value, so a part much smaller than
+ * |F_n| (Re F_n(i b) ~ n/b^2) is better had from a recurrence. */
 int mob_expint_scaled_e(int n, double complex z, mob_cresult *r);
 
 /* F_n(z) for n = n_lo..n_hi at one z (r has n_hi - n_lo + 1 entries), by a
