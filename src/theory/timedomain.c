@@ -50,6 +50,10 @@ static void g_and_h(double y, double *g, double *h)
 		}
 		*g = sg * y;
 		*h = sh * y;
+	} else if (y > 50) {
+		/* e^{-y} (1 + y) < 1e-20: drop it and save the exp */
+		*g = 1 - 1 / y;
+		*h = 1 / y;
 	} else {
 		double e = exp(-y), q = (1 - e) / y;
 
@@ -278,9 +282,10 @@ static void bend_delta_fn(double x, void *ctx, double *out)
 static void bend_vacf_fn(double x, void *ctx, double *out)
 {
 	const bend_ctx *c = ctx;
-	double x3 = x * x * x;
+	double x3 = x * x * x, arg = 2 * x + c->lam * x3;
 
-	out[0] = bend_weight(c, x) * x3 * exp(-2 * x - c->lam * x3);
+	/* e^{-750} underflows: skip the exp */
+	out[0] = arg > 750 ? 0 : bend_weight(c, x) * x3 * exp(-arg);
 }
 
 /* int_0^{x_lo} w x^3 dx: bounds what lies below the quadrature's range
