@@ -181,6 +181,16 @@ START_TEST(test_vacf_vs_arb)
 			fails += !tol_err_honest(what, r.val, v, r.err);
 			max_rel_vacf = fmax(max_rel_vacf, fabs(r.val - v) / fabs(v));
 		}
+		/* beyond the target range: honest errors */
+		for (k = 0; k < 3; k++) {
+			const double beyond[] = { 1e15, 3e41, 1e60 };
+			double v;
+			mob_result r;
+
+			parts[i].vf(beyond[k], parts[i].T, &r);
+			parts[i].vref(beyond[k], parts[i].T, &v);
+			fails += !tol_err_honest(parts[i].name, r.val, v, r.err);
+		}
 	}
 	ck_assert_int_eq(fails, 0);
 }
