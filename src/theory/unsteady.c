@@ -60,9 +60,14 @@ struct uparams {
  * |z|^2 neither overflows nor underflows. */
 static inline double complex recip(double complex z)
 {
-	double m = fmax(fabs(creal(z)), fabs(cimag(z)));
-	double im = 1 / m, a = creal(z) * im, b = cimag(z) * im;
+	double x = creal(z), y = cimag(z);
+	double m = fmax(fabs(x), fabs(y)), im, a, b;
 
+	if (m > 1e-140 && m < 1e140)
+		return CMPLX(x, -y) * (1 / (x * x + y * y));
+	im = 1 / m;
+	a = x * im;
+	b = y * im;
 	return CMPLX(a, -b) * (im / (a * a + b * b));
 }
 
@@ -73,8 +78,9 @@ static inline double l1(double complex z)
 }
 
 /* expm1(-d)/d and e^{-d}: the Taylor series of E for small |d| (as many
- * terms as |d| needs for a truncation below eps/4), else through cexp (the
- * cancellation in e^{-d} - 1 then costs at most a factor 20 of eps). */
+ * terms as |d| needs for a truncation below eps/4), else through e^{-d}
+ * (the cancellation in e^{-d} - 1 then costs at most a factor 20 of eps).
+ * Written in real arithmetic: this is the hot loop. */
 static void expm1_ratio(double complex d, double complex *E,
 			double complex *emd)
 {
@@ -82,33 +88,46 @@ static void expm1_ratio(double complex d, double complex *E,
 		0, 1, 1. / 2, 1. / 3, 1. / 4, 1. / 5, 1. / 6, 1. / 7, 1. / 8,
 		1. / 9, 1. / 10, 1. / 11, 1. / 12, 1. / 13
 	};
-	double ad = l1(d);
+	double dr = creal(d), di = cimag(d), ad = fabs(dr) + fabs(di);
 
 	if (ad < 0.1) {
 		/* E = -(1 - d/2 (1 - d/3 (1 - d/4 (...)))), terms to d^{n-1}:
 		 * remainder < |d|^n/(n+1)! */
-		double complex t = 1.0;
+		double tr = 1, ti = 0, ur, ui;
 		int k, n = ad < 1e-4 ? 5 : ad < 1e-2 ? 8 : 13;
 
-		for (k = n; k >= 2; k--)
-			t = 1.0 - d * t * inv[k];
-		*E = -t;
-		*emd = 1.0 + d * *E;
+		for (k = n; k >= 2; k--) {
+			ur = (dr * tr - di * ti) * inv[k];
+			ui = (dr * ti + di * tr) * inv[k];
+			tr = 1 - ur;
+			ti = -ui;
+		}
+		*E = CMPLX(-tr, -ti);
+		/* e^{-d} = 1 + d E */
+		*emd = CMPLX(1 - (dr * tr - di * ti), -(dr * ti + di * tr));
 	} else {
-		*emd = cexp(-d);
+		double m = exp(-dr);
+
+		*emd = CMPLX(m * cos(di), -m * sin(di));
 		*E = (*emd - 1.0) * recip(d);
 	}
 }
 
-/* sqrt(x + i y) for x, y >= 0 (no cancellation: Re^2 = (|z| + x)/2). */
+/* sqrt(x + i y) for x, y >= 0 (no cancellation: Re^2 = (|z| + x)/2);
+ * x = s^2 >= 1e-80 here, so x^2 + y^2 cannot underflow. */
 static inline double complex sqrt_q1(double x, double y)
 {
-	double m = fmax(x, y), n = fmin(x, y), az, re;
+	double az, re;
 
-	if (m == 0)
+	if (y < 1e150 && x < 1e150) {
+		az = sqrt(x * x + y * y);
+	} else {
+		double m = fmax(x, y), n = fmin(x, y) / m;
+
+		az = m * sqrt(1 + n * n);
+	}
+	if (az == 0)
 		return 0;
-	n /= m;
-	az = m * sqrt(1 + n * n);
 	re = sqrt(0.5 * (az + x));
 	return CMPLX(re, 0.5 * y / re);
 }
@@ -280,49 +299,43 @@ struct ival {
 	int logmode;  /* integrate in u = ln s */
 };
 
-/* f times ds/dx at node x in [-1, 1]; c, h are the centre and half-width
- * in s, or in u = ln s in log mode. */
-static double complex node(const struct uparams *p, int logmode, double c,
-			   double h, double x, double *fa)
-{
-	double complex f;
-	double s, jac;
-
-	if (logmode) {
-		s = exp(c + h * x);
-		jac = h * s;
-	} else {
-		s = c + h * x;
-		jac = h;
-	}
-	f = integrand(p, s, fa);
-	*fa *= jac;
-	return f * jac;
-}
-
-/* Gauss-Kronrod 10/21 on one interval; error |K - G| per part plus 50 eps
- * times the integral of |f| cond (rounding of the evaluations and sum). */
+/* Gauss-Kronrod 10/21 on one interval (in u = ln s in log mode, where a
+ * node pair is s = e^c e^{+-h x}, one exp for both); error |K - G| per
+ * part plus 50 eps times the integral of |f| cond (rounding of the
+ * evaluations and the sum). */
 static void gk21(const struct uparams *p, struct ival *iv)
 {
-	double complex k = 0, g = 0, f1, f2;
-	double fa1, fa2, ra = 0, rnd, c, h;
+	double complex k, g = 0, f1, f2;
+	double fa1, fa2, ra, rnd, c, h, s1, s2, j1, j2;
 	int j;
 
 	if (iv->logmode) {
-		c = 0.5 * (log(iv->a) + log(iv->b));
+		c = exp(0.5 * (log(iv->a) + log(iv->b)));
 		h = 0.5 * (log(iv->b) - log(iv->a));
 	} else {
 		c = 0.5 * (iv->a + iv->b);
 		h = 0.5 * (iv->b - iv->a);
 	}
-	f1 = node(p, iv->logmode, c, h, 0, &fa1);
-	k = wgk[10] * f1;
-	ra = wgk[10] * fa1;
+	j1 = iv->logmode ? h * c : h;
+	k = wgk[10] * j1 * integrand(p, c, &fa1);
+	ra = wgk[10] * j1 * fa1;
 	for (j = 0; j < 10; j++) {
-		f1 = node(p, iv->logmode, c, h, -xgk[j], &fa1);
-		f2 = node(p, iv->logmode, c, h, xgk[j], &fa2);
+		if (iv->logmode) {
+			double e = exp(h * xgk[j]);
+
+			s1 = c / e;
+			s2 = c * e;
+			j1 = h * s1;
+			j2 = h * s2;
+		} else {
+			s1 = c - h * xgk[j];
+			s2 = c + h * xgk[j];
+			j1 = j2 = h;
+		}
+		f1 = j1 * integrand(p, s1, &fa1);
+		f2 = j2 * integrand(p, s2, &fa2);
 		k += wgk[j] * (f1 + f2);
-		ra += wgk[j] * (fa1 + fa2);
+		ra += wgk[j] * (j1 * fa1 + j2 * fa2);
 		if (j % 2 == 1)
 			g += wg[j / 2] * (f1 + f2);
 	}
