@@ -11,7 +11,7 @@
  * (d = i sigma^2/(r + s), expm1); it only enters the error radii.  sigma = 0
  * uses the steady integrands of DESIGN.md §3.  [0, inf) is cut at L with
  * the tail bound of unsteady.c added to the radius.  Precision starts at
- * 128 bits and is raised until the relative radius is below 1e-15.
+ * 128 bits and is raised until the relative radius is below 1e-20.
  */
 #include <math.h>
 #include <gsl/gsl_errno.h>
@@ -29,7 +29,7 @@ struct rparams {
 	double sigma;
 };
 
-#define REL_GOAL 1e-15
+#define REL_GOAL 1e-20     /* reference.h */
 
 /* A ball is "wide" (an enclosure, not a node) when its radius is above
  * 2^(-prec/2) of its magnitude. */
