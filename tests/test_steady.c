@@ -116,11 +116,11 @@ START_TEST(test_vs_arb_other)
 }
 END_TEST
 
-/* Around the regime switches (1, 60 for shear; 2, 70 for bending), on
- * both sides, where errors are largest. */
+/* Around the regime switches of steady.c (0.03, 250 for shear; 0.1, 70
+ * for bending), on both sides, and where the error was largest (22). */
 START_TEST(test_vs_arb_switches)
 {
-	static const double at[] = { 0.25, 1, 2, 60, 70 };
+	static const double at[] = { 0.03, 0.1, 22, 70, 250 };
 	int fails = 0;
 
 	for (int fn = 0; fn < F_COUNT; fn++)
