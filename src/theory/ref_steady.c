@@ -264,10 +264,17 @@ static void ref_perp_bending(acb_t res, double bb, slong prec)
 	arb_clear(r3);
 }
 
+/* Relative radius below 1e-20, or absolute below 1e-300 (reference.h). */
+static int ref_part_accurate(const arb_t x)
+{
+	return arb_rel_accuracy_bits(x) >= REF_GOAL_BITS ||
+	       mag_cmp_2exp_si(arb_radref(x), -997) < 0;
+}
+
 static int ref_accurate(const acb_t v)
 {
-	return arb_rel_accuracy_bits(acb_realref(v)) >= REF_GOAL_BITS &&
-	       arb_rel_accuracy_bits(acb_imagref(v)) >= REF_GOAL_BITS;
+	return ref_part_accurate(acb_realref(v)) &&
+	       ref_part_accurate(acb_imagref(v));
 }
 
 static double complex ref_mid(const acb_t v)
