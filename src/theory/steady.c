@@ -49,11 +49,15 @@
  * WHAT = series, perp_shear, trans_shear, long_shear, par_bend, perp_bend;
  * the table initialisers' third field, 1/h, was added by hand).
  */
+#include <float.h>
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include "steady.h"
 
 #define EPS MOB_EPS
+/* Results below the normal range lose precision as they underflow; every
+ * error bound includes this floor. */
+#define ERR_FLOOR DBL_MIN
 
 #define SHEAR_SMALL 0.03
 #define SHEAR_LARGE 250.0
@@ -1719,8 +1723,8 @@ static void series_eval(const double (*rows)[4], int len, double x,
 		last *= 1e3;	/* table exhausted: never for x <= 1/4 */
 	g = (j + 5.0) * EPS;
 	r->val = re + I * im;
-	r->err_re = g * sr + 2 * last;
-	r->err_im = g * si + 2 * last;
+	r->err_re = g * sr + 2 * last + ERR_FLOOR;
+	r->err_im = g * si + 2 * last + ERR_FLOOR;
 }
 
 /* ---------------------------------------------------------------------
@@ -1833,8 +1837,8 @@ static int asymptotic(const poly *p, int step, double inv, mob_cresult *r)
 	/* still decreasing: each part's first omitted term is below its last
 	 * kept one */
 	r->val = re + I * im;
-	r->err_re = fmax(last_re, grown) + 4 * EPS * fabs(re);
-	r->err_im = fmax(last_im, grown) + 4 * EPS * fabs(im);
+	r->err_re = fmax(last_re, grown) + 4 * EPS * fabs(re) + ERR_FLOOR;
+	r->err_im = fmax(last_im, grown) + 4 * EPS * fabs(im) + ERR_FLOOR;
 	return k < ASYMP_KMAX ? GSL_SUCCESS : GSL_EMAXITER;
 }
 
