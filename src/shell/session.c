@@ -142,13 +142,15 @@ static double now(void)
  * when output changes again or the session ends). */
 static int set_output(mob_session *s, mob_command_line *cl, mob_error *e)
 {
-	char *tmp;
-	FILE *f;
+	char *tmp = NULL;
+	FILE *f = NULL;
+	int to_file;
 
 	if (cl->n != 2)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len, "usage: output FILE|-");
-	if (strcmp(cl->w[1].text, "-")) {
+	to_file = strcmp(cl->w[1].text, "-") != 0;
+	if (to_file) {
 		f = mob_atomic_open(cl->w[1].text, &tmp, e);
 		if (!f) {
 			e->has_pos = 1;
@@ -158,7 +160,7 @@ static int set_output(mob_session *s, mob_command_line *cl, mob_error *e)
 		}
 	}
 	mob_session_free(s);
-	if (strcmp(cl->w[1].text, "-")) {
+	if (to_file) {
 		s->out = f;
 		s->out_tmp = tmp;
 		s->out_path = strdup(cl->w[1].text);
