@@ -85,5 +85,5 @@ tests_test_units_SOURCES = tests/test_units.c tests/tol.h
 tests_test_units_LDADD = $(TEST_LIBS)
 tests_test_units_CFLAGS = $(TEST_CFLAGS)
 
-TESTS = $(TEST_UNITS) tests/scripts/run-scripts.sh
+TESTS = $(TEST_UNITS) tests/run-scripts.sh
 TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir;
