@@ -12,6 +12,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/expint.c src/theory/expint.h \
 	src/theory/quad.c src/theory/quad.h \
 	src/theory/steady.c src/theory/steady.h \
+	src/theory/closed.c src/theory/closed.h \
 	src/theory/unsteady.c src/theory/unsteady.h \
 	src/theory/timedomain.c src/theory/timedomain.h \
 	src/theory/fdt.c src/theory/fdt.h \
@@ -55,7 +56,7 @@ EXTRA_DIST = README.md scripts tests/scripts .ci man/mobsh.1.in
 
 # Tests: unit tests against Arb (Check) and script tests of the language.
 if HAVE_CHECK
-TEST_UNITS = tests/test_expint tests/test_steady tests/test_unsteady \
+TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units
 else
 TEST_UNITS =
@@ -69,6 +70,9 @@ tests_test_expint_CFLAGS = $(TEST_CFLAGS)
 tests_test_steady_SOURCES = tests/test_steady.c tests/tol.h
 tests_test_steady_LDADD = $(TEST_LIBS)
 tests_test_steady_CFLAGS = $(TEST_CFLAGS)
+tests_test_closed_SOURCES = tests/test_closed.c tests/tol.h
+tests_test_closed_LDADD = $(TEST_LIBS)
+tests_test_closed_CFLAGS = $(TEST_CFLAGS)
 tests_test_unsteady_SOURCES = tests/test_unsteady.c tests/tol.h
 tests_test_unsteady_LDADD = $(TEST_LIBS)
 tests_test_unsteady_CFLAGS = $(TEST_CFLAGS)

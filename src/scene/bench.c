@@ -5,6 +5,9 @@
 #include <time.h>
 #include <gsl/gsl_errno.h>
 #include "bench.h"
+#include "closed.h"
+#include "reference.h"
+#include "unsteady.h"
 #include "model.h"
 #include "series.h"
 #include "table.h"
@@ -66,6 +69,85 @@ static int err_mobility(const mob_params *p, double f, double *err)
 	*err = fmax(e1, e2);
 	return s1 ? s1 : s2;
 }
+
+/* The same four parts through the closed forms and expint (closed.h). */
+static int closed_parts(const mob_params *p, double f, mob_cresult *r)
+{
+	double w = 2 * M_PI * f, b = mob_beta(p, w), bb = mob_beta_b(p, w);
+	int s[4];
+
+	s[0] = mob_closed_par_shear_e(b, mob_beta_t(p, w), &r[0]);
+	s[1] = mob_closed_par_bending_e(bb, &r[1]);
+	s[2] = mob_closed_perp_shear_e(b, &r[2]);
+	s[3] = mob_closed_perp_bending_e(bb, &r[3]);
+	return s[0] ? s[0] : s[1] ? s[1] : s[2] ? s[2] : s[3];
+}
+
+static int run_closed(const mob_params *p, double f, double *acc)
+{
+	mob_cresult r[4];
+	int s = closed_parts(p, f, r);
+
+	*acc += creal(r[0].val) + cimag(r[3].val);
+	return s;
+}
+
+static int err_closed(const mob_params *p, double f, double *err)
+{
+	double w = 2 * M_PI * f, b = mob_beta(p, w), bb = mob_beta_b(p, w);
+	double complex v[4];
+	mob_cresult r[4];
+	int s = closed_parts(p, f, r);
+
+	s = s ? s : mob_ref_steady_par_shear(b, mob_beta_t(p, w), &v[0]);
+	s = s ? s : mob_ref_steady_par_bending(bb, &v[1]);
+	s = s ? s : mob_ref_steady_perp_shear(b, &v[2]);
+	s = s ? s : mob_ref_steady_perp_bending(bb, &v[3]);
+	*err = 0;
+	for (int k = 0; k < 4; k++)
+		*err = fmax(*err, part_err(r[k], v[k]));
+	return s;
+}
+
+/* The perpendicular unsteady parts at a given quadrature tolerance. */
+static int unsteady_at(const mob_params *p, double f, double tol,
+		       mob_cresult *shear, mob_cresult *bend)
+{
+	double w = 2 * M_PI * f, sigma = mob_sigma(p, w);
+	int s1 = mob_unsteady_perp_shear_e(mob_beta(p, w), sigma, tol, shear);
+	int s2 = mob_unsteady_perp_bending_e(mob_beta_b(p, w), sigma, tol, bend);
+
+	return s1 ? s1 : s2;
+}
+
+static int unsteady_err_at(const mob_params *p, double f, double tol,
+			   double *err)
+{
+	double w = 2 * M_PI * f, sigma = mob_sigma(p, w);
+	double complex vs, vb;
+	mob_cresult s, b;
+	int st = unsteady_at(p, f, tol, &s, &b);
+
+	st = st ? st : mob_ref_unsteady_perp_shear(mob_beta(p, w), sigma, &vs);
+	st = st ? st : mob_ref_unsteady_perp_bending(mob_beta_b(p, w), sigma, &vb);
+	*err = fmax(part_err(s, vs), part_err(b, vb));
+	return st;
+}
+
+#define UNSTEADY_AT(name, tol)                                               \
+	static int run_##name(const mob_params *p, double f, double *acc)     \
+	{                                                                     \
+		mob_cresult s, b;                                             \
+		int st = unsteady_at(p, f, tol, &s, &b);                      \
+		*acc += creal(s.val + b.val);                                 \
+		return st;                                                    \
+	}                                                                     \
+	static int err_##name(const mob_params *p, double f, double *err)     \
+	{                                                                     \
+		return unsteady_err_at(p, f, tol, err);                       \
+	}
+UNSTEADY_AT(unsteady_1e6, 1e-6)
+UNSTEADY_AT(unsteady_1e10, 1e-10)
 
 static int run_unsteady(const mob_params *p, double f, double *acc)
 {
@@ -184,6 +266,9 @@ static const bench_case cases[] = {
 	{ "vacf_perp", 20000, 1e-9, 1e2, 30, run_vacf, err_vacf },
 	{ "psd", 200000, 1e-1, 1e7, 30, run_psd, err_psd },
 	{ "unsteady", 400, 1, 1e8, 6, run_unsteady, err_unsteady },
+	{ "unsteady_tol1e-6", 400, 1, 1e8, 6, run_unsteady_1e6, err_unsteady_1e6 },
+	{ "unsteady_tol1e-10", 400, 1, 1e8, 6, run_unsteady_1e10, err_unsteady_1e10 },
+	{ "mobility_closed", 20000, 1e-2, 1e10, 60, run_closed, err_closed },
 };
 
 static int bench_one(const bench_case *c, const mob_params *p, double scale,
