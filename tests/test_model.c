@@ -192,6 +192,35 @@ START_TEST(test_time_extremes)
 }
 END_TEST
 
+/* VACF, PSD and the unsteady mobility of every extreme: finite. */
+START_TEST(test_other_extremes_finite)
+{
+	for (int i = 0; i < N_EXTREMES; i++) {
+		mob_params p = extreme(i);
+
+		for (int d = 0; d < 2; d++) {
+			for (double x = 1e-9; x < 1e7; x *= 100) {
+				mob_vacf v;
+				mob_psd s;
+				mob_mobility m;
+				mob_dir dir = (mob_dir)d;
+
+				ck_assert_int_eq(mob_model_vacf(&p, dir, x, MOB_BEND_EXACT, &v), 0);
+				ck_assert_int_eq(mob_model_vacf(&p, dir, x, MOB_BEND_FIT, &v), 0);
+				ck_assert_msg(isfinite(v.phi.val) && isfinite(v.scaled),
+					      "vacf extreme %d dir %d t %g", i, d, x);
+				ck_assert_int_eq(mob_model_psd(&p, dir, 1 / x, p.K, MOB_STEADY, &s), 0);
+				ck_assert_msg(isfinite(s.psd.val) && s.psd.val > 0,
+					      "psd extreme %d dir %d f %g", i, d, 1 / x);
+				ck_assert_int_eq(mob_model_mobility(&p, dir, 1 / x, MOB_UNSTEADY, &m), 0);
+				ck_assert_msg(isfinite(creal(m.total.val)) && isfinite(cimag(m.total.val)),
+					      "unsteady extreme %d dir %d omega %g", i, d, 1 / x);
+			}
+		}
+	}
+}
+END_TEST
+
 /* Long times: the hard-wall diffusion D0 (1 - 9/16 R/z0), D0 (1 - 9/8 R/z0)
  * (the paper's statement); the slowest part approaches like t^(-1/3). */
 START_TEST(test_long_time_wall)
@@ -332,6 +361,7 @@ static Suite *model_suite(void)
 	tcase_add_test(tc, test_mobility_wall_exact);
 	tcase_add_test(tc, test_mobility_frequency_limits);
 	tcase_add_test(tc, test_time_extremes);
+	tcase_add_test(tc, test_other_extremes_finite);
 	tcase_add_test(tc, test_long_time_wall);
 	tcase_add_test(tc, test_paper_minalpha);
 	tcase_add_test(tc, test_td);
