@@ -52,7 +52,7 @@ dist_man_MANS = man/mobsh.1
 examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA =
 
-EXTRA_DIST = README.md scripts tests/scripts .ci man/mobsh.1.in
+EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh .ci man/mobsh.1.in tools
 
 # Tests: unit tests against Arb (Check) and script tests of the language.
 if HAVE_CHECK
