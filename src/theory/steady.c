@@ -1778,67 +1778,90 @@ static void mid_eval(const poly_set *ps, double b, mob_cresult *r)
  *   i int p e^{-2x}/(b - 2ix) dx = sum_k i^{k+1} sum_m a_m (m+k)!/(2^{m+1} b^{k+1})
  *   i int p e^{-2x}/(B - i x^3) dx = sum_k i^{k+1} sum_m a_m (m+3k)! 2^{2-m}/bb^{3k+3}
  * Terms k odd are real, k even imaginary; summed to optimal truncation.
+ * The m sum is a polynomial in base = lo + step k (hi - lo <= 2 here):
+ *   sum_m w_m a_m (m + step k)! = base! q(base),
+ *   q(base) = q_0 + (base+1) (q_1 + (base+2) q_2),  q_j = w_{lo+j} a_{lo+j},
+ * w_m = 2^-(m+1) (shear) or 2^(2-m) (bending); term k = u_k q(base) with
+ * the one loop-carried chain u_k = base!/b^{k+1} (or /bb^{3k+3}).  This
+ * replaced a generic loop over m per term (~50 instructions a term, then
+ * 28 % of the mobility bench) by ~15.
  */
-#define POLY_MAX 6
 
-/* 2^-(m+1) (shear) and 2^(2-m) (bending) */
-static const double shear_w[POLY_MAX] = {
-	0.5, 0.25, 0.125, 0.0625, 0.03125, 0.015625 };
-static const double bend_w[POLY_MAX] = { 4, 2, 1, 0.5, 0.25, 0.125 };
+/* One part's asymptotic series: lo, lo! and the q_j above. */
+typedef struct asym {
+	double lo, lo_fact, q[3];
+} asym;
 
-/* A polynomial weight a_m x^m, m = lo..hi. */
-typedef struct poly {
-	int lo, hi;
-	double a[POLY_MAX];
-} poly;
-
-/* step = 1 (shear, x^k) or 3 (bending, x^{3k}); inv = 1/b or 1/bb.
- * Term k = u_k sum_m w_m a_m prod_{i=lo+1..m} (i + step k) with the one
- * loop-carried chain u_k = (lo + step k)!/b^{k+1} (or /bb^{3k+3}). */
-static int asymptotic(const poly *p, int step, double inv, mob_cresult *r)
+static inline double asym_q(const asym *p, double base)
 {
-	const double *w = step == 1 ? shear_w : bend_w;
+	return p->q[0] + (base + 1) * (p->q[1] + (base + 2) * p->q[2]);
+}
+
+/* u_{k+1}/u_k */
+static inline double asym_ratio(int step, double base, double invp)
+{
+	return step == 1 ? (base + 1) * invp
+			 : (base + 1) * (base + 2) * (base + 3) * invp;
+}
+
+/* step = 1 (shear, x^k) or 3 (bending, x^{3k}); inv = 1/b or 1/bb.  Two
+ * terms per pass, the imaginary (k even) then the real one (k + 1); each
+ * part stops when its terms grow (optimal truncation, the grown term is
+ * omitted) or both have fallen below 2^-56 of their sums.  Inlined into
+ * the two callers below, so step is a constant. */
+static inline int asym_sum(const asym *p, int step, double inv,
+			   mob_cresult *r)
+{
+	double invp = step == 1 ? inv : inv * inv * inv;
+	double u = p->lo_fact * invp, base = p->lo;
 	double re = 0, im = 0, grown = 0, last_re = INFINITY,
-	       last_im = INFINITY, invp = step == 1 ? inv : inv * inv * inv;
-	double u = invp, base = p->lo;	/* base = lo + step k */
-	int k, m;
+	       last_im = INFINITY, e_re, e_im;
+	int k;
 
-	for (m = 2; m <= p->lo; m++)
-		u *= m;
-	for (k = 0; k < ASYMP_KMAX; k++, base += step) {
-		double t = 0, prod = 1, at;
+	for (k = 0; k < ASYMP_KMAX; k += 2) {
+		double t = u * asym_q(p, base), at = fabs(t);
 
-		for (m = p->lo; m <= p->hi; m++) {
-			if (m > p->lo)
-				prod *= base + (m - p->lo);
-			t += w[m] * p->a[m] * prod;
-		}
-		t *= u;
-		u *= step == 1 ? (base + 1) * inv
-			       : (base + 1) * (base + 2) * (base + 3) * invp;
-		at = fabs(t);
-		if (at > ((k & 1) ? last_re : last_im)) {
-			/* terms grow: optimal truncation; at is omitted */
+		u *= asym_ratio(step, base, invp);
+		base += step;
+		if (at > last_im) {
 			grown = at;
 			break;
 		}
-		if (k & 1) {
-			last_re = at;
-			re += (k & 2) ? t : -t;	/* i^{k+1} = (-1)^{(k+1)/2} */
-		} else {
-			last_im = at;
-			im += (k & 2) ? -t : t;	/* i^{k+1} = i (-1)^{k/2} */
+		last_im = at;
+		im += (k & 2) ? -t : t;		/* i^{k+1} = i (-1)^{k/2} */
+
+		t = u * asym_q(p, base);
+		at = fabs(t);
+		u *= asym_ratio(step, base, invp);
+		base += step;
+		if (at > last_re) {
+			grown = at;
+			break;
 		}
-		if (k >= 1 && last_re <= 0x1p-56 * fabs(re)
+		last_re = at;
+		re += (k & 2) ? t : -t;		/* i^{k+2} = (-1)^{k/2+1} */
+		if (last_re <= 0x1p-56 * fabs(re)
 		    && last_im <= 0x1p-56 * fabs(im))
 			break;
 	}
 	/* still decreasing: each part's first omitted term is below its last
-	 * kept one */
+	 * kept one (fmax is a library call at -O2) */
+	e_re = last_re > grown ? last_re : grown;
+	e_im = last_im > grown ? last_im : grown;
 	r->val = re + I * im;
-	r->err_re = fmax(last_re, grown) + 4 * EPS * fabs(re) + ERR_FLOOR;
-	r->err_im = fmax(last_im, grown) + 4 * EPS * fabs(im) + ERR_FLOOR;
+	r->err_re = e_re + 4 * EPS * fabs(re) + ERR_FLOOR;
+	r->err_im = e_im + 4 * EPS * fabs(im) + ERR_FLOOR;
 	return k < ASYMP_KMAX ? GSL_SUCCESS : GSL_EMAXITER;
+}
+
+static int asym_shear(const asym *p, double b, mob_cresult *r)
+{
+	return asym_sum(p, 1, 1 / b, r);
+}
+
+static int asym_bend(const asym *p, double bb, mob_cresult *r)
+{
+	return asym_sum(p, 3, 1 / bb, r);
 }
 
 /* ---------------------------------------------------------------------
@@ -1865,7 +1888,7 @@ static void set_exact(mob_cresult *r, double v)
 
 /* One shear term, i int p(x) e^{-2x}/(b - 2ix) dx, for 0 < b < inf. */
 static int shear_term(const double (*ser)[4], const poly_set *cs,
-		      const poly *p, double b, mob_cresult *r)
+		      const asym *p, double b, mob_cresult *r)
 {
 	if (b <= SHEAR_SMALL) {
 		series_eval(ser, 28, b, r);
@@ -1875,18 +1898,18 @@ static int shear_term(const double (*ser)[4], const poly_set *cs,
 		mid_eval(cs, b, r);
 		return GSL_SUCCESS;
 	}
-	return asymptotic(p, 1, 1 / b, r);
+	return asym_shear(p, b, r);
 }
 
 /* One bending part, i int p(x) e^{-2x}/(B - ix^3) dx, for 0 < bb < inf;
  * the series gives X with value = i X. */
 static int bend_part(const double (*ser)[4], const poly_set *cs,
-		     const poly *p, double bb, mob_cresult *r)
+		     const asym *p, double bb, mob_cresult *r)
 {
 	mob_cresult x;
 
 	if (bb >= BEND_LARGE)
-		return asymptotic(p, 3, 1 / bb, r);
+		return asym_bend(p, bb, r);
 	if (bb > BEND_SMALL) {
 		mid_eval(cs, bb, r);
 		return GSL_SUCCESS;
@@ -1901,7 +1924,7 @@ static int bend_part(const double (*ser)[4], const poly_set *cs,
 /* -(3/8) F_2(i bt) = (3/4) i int x e^{-2x}/(bt/2 - ix) dx. */
 static int par_shear_transverse(double bt, mob_cresult *r)
 {
-	static const poly p = { 1, 1, { 0, 1.5 } };
+	static const asym p = { 1, 1, { 0.25 * 1.5, 0, 0 } };	/* a_1 = 3/2 */
 
 	if (bt == 0 || isinf(bt)) {
 		set_exact(r, bt == 0 ? -0.375 : 0);
@@ -1914,7 +1937,9 @@ static int par_shear_transverse(double bt, mob_cresult *r)
  *   = (3/4) i int x (1-x)^2 e^{-2x}/(b - 2ix) dx. */
 static int par_shear_longitudinal(double b, mob_cresult *r)
 {
-	static const poly p = { 1, 3, { 0, 0.75, -1.5, 0.75 } };
+	/* a_1..3 = 3/4, -3/2, 3/4 */
+	static const asym p = { 1, 1, { 0.25 * 0.75, 0.125 * -1.5,
+					 0.0625 * 0.75 } };
 
 	if (b == 0 || isinf(b)) {
 		set_exact(r, b == 0 ? -3.0 / 32 : 0);
@@ -1946,7 +1971,7 @@ int mob_steady_par_shear_e(double beta, double beta_t, mob_cresult *r)
 
 int mob_steady_perp_shear_e(double beta, mob_cresult *r)
 {
-	static const poly p = { 3, 3, { 0, 0, 0, 1.5 } };
+	static const asym p = { 3, 6, { 0.0625 * 1.5, 0, 0 } };	/* a_3 = 3/2 */
 
 	if (bad_arg(beta))
 		return domain_error(r);
@@ -1959,7 +1984,7 @@ int mob_steady_perp_shear_e(double beta, mob_cresult *r)
 
 int mob_steady_par_bending_e(double beta_b, mob_cresult *r)
 {
-	static const poly p = { 5, 5, { 0, 0, 0, 0, 0, 0.375 } };
+	static const asym p = { 5, 120, { 0.125 * 0.375, 0, 0 } };	/* a_5 = 3/8 */
 
 	if (bad_arg(beta_b))
 		return domain_error(r);
@@ -1972,7 +1997,9 @@ int mob_steady_par_bending_e(double beta_b, mob_cresult *r)
 
 int mob_steady_perp_bending_e(double beta_b, mob_cresult *r)
 {
-	static const poly p = { 3, 5, { 0, 0, 0, 0.75, 1.5, 0.75 } };
+	/* a_3..5 = 3/4, 3/2, 3/4 */
+	static const asym p = { 3, 6, { 0.5 * 0.75, 0.25 * 1.5,
+					 0.125 * 0.75 } };
 
 	if (bad_arg(beta_b))
 		return domain_error(r);
