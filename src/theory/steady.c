@@ -65,6 +65,10 @@
 
 #define ASYMP_KMAX 200
 
+/* coefficients per interval of the middle tables */
+#define SHEAR_NCOEF 17
+#define BEND_NCOEF 20
+
 /* Piecewise polynomials of both parts on nint equal intervals of
  * t = log b starting at t0, ncoef power-basis coefficients per interval;
  * err_* bound each interval's fit (4x the largest error seen against
@@ -1730,30 +1734,46 @@ static void series_eval(const double (*rows)[4], int len, double x,
  * Middle: piecewise polynomials in t = log b.
  */
 
-/* sum_m c_m x^m as four chains in x^4 (Estrin), latency ~N/4 steps. */
-static double poly4(const double *c, int n, double x)
+/* Both parts' sum_m c_m x^m, each as four chains in x^4 (Estrin), latency
+ * ~N/4 steps.  Inlined with n a constant (SHEAR_NCOEF, BEND_NCOEF), so
+ * the loops unroll and the eight chains interleave. */
+static inline void poly4x2(const double *cr, const double *ci, int n,
+			   double x, double *re, double *im)
 {
-	double x2 = x * x, x4 = x2 * x2, p0 = 0, p1 = 0, p2 = 0, p3 = 0;
+	double x2 = x * x, x4 = x2 * x2;
+	double r0 = 0, r1 = 0, r2 = 0, r3 = 0, i0 = 0, i1 = 0, i2 = 0, i3 = 0;
 	int m = n - 1;
 
-	for (; m % 4 != 3; m--) {
-		/* top coefficients beyond a multiple of 4 */
-		switch (m % 4) {
-		case 0: p0 = p0 * x4 + c[m]; break;
-		case 1: p1 = p1 * x4 + c[m]; break;
-		default: p2 = p2 * x4 + c[m]; break;
-		}
+	/* top coefficients beyond a multiple of 4 */
+	if (m % 4 >= 2) {
+		r2 = cr[m - m % 4 + 2];
+		i2 = ci[m - m % 4 + 2];
+	}
+	if (m % 4 >= 1) {
+		r1 = cr[m - m % 4 + 1];
+		i1 = ci[m - m % 4 + 1];
+	}
+	if (m % 4 != 3) {
+		r0 = cr[m - m % 4];
+		i0 = ci[m - m % 4];
+		m -= m % 4 + 1;
 	}
 	for (; m >= 3; m -= 4) {
-		p3 = p3 * x4 + c[m];
-		p2 = p2 * x4 + c[m - 1];
-		p1 = p1 * x4 + c[m - 2];
-		p0 = p0 * x4 + c[m - 3];
+		r3 = r3 * x4 + cr[m];
+		i3 = i3 * x4 + ci[m];
+		r2 = r2 * x4 + cr[m - 1];
+		i2 = i2 * x4 + ci[m - 1];
+		r1 = r1 * x4 + cr[m - 2];
+		i1 = i1 * x4 + ci[m - 2];
+		r0 = r0 * x4 + cr[m - 3];
+		i0 = i0 * x4 + ci[m - 3];
 	}
-	return (p0 + x * p1) + x2 * (p2 + x * p3);
+	*re = (r0 + x * r1) + x2 * (r2 + x * r3);
+	*im = (i0 + x * i1) + x2 * (i2 + x * i3);
 }
 
-static void mid_eval(const poly_set *ps, double b, mob_cresult *r)
+static inline void mid_eval(const poly_set *ps, int ncoef, double b,
+			    mob_cresult *r)
 {
 	double t = log(b), x, re, im;
 	int i = (int)((t - ps->t0) * ps->inv_h);
@@ -1763,8 +1783,7 @@ static void mid_eval(const poly_set *ps, double b, mob_cresult *r)
 	if (i >= ps->nint)
 		i = ps->nint - 1;
 	x = 2 * (t - (ps->t0 + i * ps->h)) * ps->inv_h - 1;
-	re = poly4(ps->re + i * ps->ncoef, ps->ncoef, x);
-	im = poly4(ps->im + i * ps->ncoef, ps->ncoef, x);
+	poly4x2(ps->re + i * ncoef, ps->im + i * ncoef, ncoef, x, &re, &im);
 	r->val = re + I * im;
 	/* 4 err: the evaluation's rounding (< ~(N/4 + 3) eps sum |c_k|) on
 	 * top of the fit; 40 eps: log b's rounding, |d log|part|/dt| <= 6
@@ -1895,7 +1914,7 @@ static int shear_term(const double (*ser)[4], const poly_set *cs,
 		return GSL_SUCCESS;
 	}
 	if (b < SHEAR_LARGE) {
-		mid_eval(cs, b, r);
+		mid_eval(cs, SHEAR_NCOEF, b, r);
 		return GSL_SUCCESS;
 	}
 	return asym_shear(p, b, r);
@@ -1911,7 +1930,7 @@ static int bend_part(const double (*ser)[4], const poly_set *cs,
 	if (bb >= BEND_LARGE)
 		return asym_bend(p, bb, r);
 	if (bb > BEND_SMALL) {
-		mid_eval(cs, bb, r);
+		mid_eval(cs, BEND_NCOEF, bb, r);
 		return GSL_SUCCESS;
 	}
 	series_eval(ser, 34, bb, &x);
