@@ -39,7 +39,8 @@ libmobshell_a_SOURCES = \
 	src/shell/sets.c src/shell/sets.h \
 	src/shell/errors.c src/shell/errors.h \
 	src/shell/commands.c src/shell/commands.h \
-	src/shell/session.c src/shell/session.h
+	src/shell/session.c src/shell/session.h \
+	src/shell/state.c src/shell/state.h
 
 MOB_LIBS = libmobshell.a libmobscene.a libmobref.a libmobtheory.a \
 	$(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm

@@ -10,6 +10,9 @@
 #   #> exists FILE      FILE was written;   #> absent FILE   it was not
 #   #> args ARGS        extra mobsh arguments (before the script)
 #   #> stdin            feed the script on standard input instead
+#   #> after CMD        then run the shell command CMD in the same directory
+#                       ($MOBSH is the mobsh under test)
+#   #> same F1 F2       files F1 and F2 are identical
 # Prints "scripts: P passed, F failed".
 set -u
 MOBSH=${MOBSH:-$(pwd)/mobsh}
@@ -45,6 +48,13 @@ for mob in "$cases"/*.mob; do
 	fi
 	got=$?
 	[ "$got" = "$want" ] || fail "exit status $got, expected $want"
+	directive "$mob" after | while IFS= read -r cmd; do
+		(cd "$dir" && MOBSH="$MOBSH" eval "$cmd") >/dev/null 2>&1 ||
+			{ echo "FAIL $name: after-command failed: $cmd"; echo x >"$dir/bad"; }
+	done
+	directive "$mob" same | while read -r f1 f2; do
+		cmp -s "$dir/$f1" "$dir/$f2" || { echo "FAIL $name: $f1 and $f2 differ"; echo x >"$dir/bad"; }
+	done
 	directive "$mob" stdout | while IFS= read -r text; do
 		grep -qF -- "$text" "$dir/out" || { echo "FAIL $name: stdout lacks: $text"; echo x >"$dir/bad"; }
 	done

@@ -2,6 +2,7 @@
  * words, build a request and hand it to the scene layer; they do no
  * numerics themselves. */
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +14,7 @@
 #include "commands.h"
 #include "model.h"
 #include "series.h"
+#include "state.h"
 #include "table.h"
 #include "units.h"
 #include "verify.h"
@@ -954,6 +956,85 @@ static int cmd_source(mob_session *s, mob_command_line *cl, mob_error *e)
 	return 0;
 }
 
+/* Points e at word w (for I/O errors found below the command). */
+static int at_word(mob_error *e, const mob_word *w)
+{
+	e->has_pos = 1;
+	e->off = w->off;
+	e->len = w->len;
+	return -1;
+}
+
+static int cmd_save(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	char *tmp;
+	FILE *f;
+
+	if (cl->n != 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "usage: save FILE");
+	f = mob_atomic_open(cl->w[1].text, &tmp, e);
+	if (!f)
+		return at_word(e, &cl->w[1]);
+	if (mob_state_write(s, f)) {
+		mob_atomic_abort(f, tmp);
+		free(tmp);
+		mob_error_set(e, MOB_ERR_IO, "cannot write '%s'", cl->w[1].text);
+		return at_word(e, &cl->w[1]);
+	}
+	if (mob_atomic_commit(f, tmp, cl->w[1].text, e)) {
+		free(tmp);
+		return at_word(e, &cl->w[1]);
+	}
+	free(tmp);
+	return 0;
+}
+
+/* record FILE: the state now, then every command that succeeds, each
+ * flushed at once; record off: stop. */
+static int cmd_record(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	FILE *f;
+
+	if (cl->n != 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "usage: record FILE | record off");
+	if (!strcmp(cl->w[1].text, "off")) {
+		if (s->record && fclose(s->record) != 0) {
+			s->record = NULL;
+			return mob_error_set(e, MOB_ERR_IO,
+					     "cannot finish the record file");
+		}
+		s->record = NULL;
+		return 0;
+	}
+	f = fopen(cl->w[1].text, "w");
+	if (!f) {
+		mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s",
+			      cl->w[1].text, strerror(errno));
+		return at_word(e, &cl->w[1]);
+	}
+	if (mob_state_write(s, f) || fflush(f) != 0) {
+		fclose(f);
+		mob_error_set(e, MOB_ERR_IO, "cannot write '%s'", cl->w[1].text);
+		return at_word(e, &cl->w[1]);
+	}
+	if (s->record)
+		fclose(s->record);
+	s->record = f;
+	s->record_depth = s->depth;
+	return 0;
+}
+
+static int cmd_reset(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	if (cl->n != 1)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[1].off,
+				    cl->w[1].len, "usage: reset");
+	mob_state_reset(s);
+	return 0;
+}
+
 static int cmd_quit(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	(void)cl;
@@ -1064,6 +1145,18 @@ static const mob_command commands[] = {
 	  NULL, "time on", 0 },
 	{ "source", cmd_source, "source FILE", "run a script (nests up to 16 deep)",
 	  NULL, "source fig1.mob", 0 },
+	{ "save", cmd_save, "save FILE",
+	  "write the whole session (sets, current set, settings) as a script, atomically",
+	  NULL, "save session.mob", 0 },
+	{ "record", cmd_record, "record FILE | record off",
+	  "write the session's state to FILE, then append every command that succeeds",
+	  NULL, "record fig.mob", 0 },
+	{ "reset", cmd_reset, "reset",
+	  "back to a new session's state: the set rbc only, default settings",
+	  NULL, "reset", 0 },
+	{ "output", NULL, "output FILE | output -",
+	  "send tables to FILE (written atomically when output changes or mobsh ends), or back to standard output",
+	  NULL, "output tables.dat", 0 },
 	{ "help", cmd_help, "help [COMMAND]", "list commands, or explain one",
 	  NULL, "help msd", 1 },
 	{ "quit", cmd_quit, "quit", "leave mobsh (also: exit, Ctrl-D)", NULL,

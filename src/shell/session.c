@@ -23,7 +23,8 @@ void mob_session_init(mob_session *s)
 	s->file = "-";
 }
 
-void mob_session_free(mob_session *s)
+/* Commits an `output FILE` in progress and returns tables to stdout. */
+static void close_output(mob_session *s)
 {
 	if (s->out_tmp) {
 		mob_error e;
@@ -35,6 +36,15 @@ void mob_session_free(mob_session *s)
 	free(s->out_tmp);
 	free(s->out_path);
 	s->out_tmp = s->out_path = NULL;
+}
+
+void mob_session_free(mob_session *s)
+{
+	if (s->record) {
+		fclose(s->record);
+		s->record = NULL;
+	}
+	close_output(s);
 }
 
 mob_set *mob_session_set(mob_session *s)
@@ -159,7 +169,7 @@ static int set_output(mob_session *s, mob_command_line *cl, mob_error *e)
 			return -1;
 		}
 	}
-	mob_session_free(s);
+	close_output(s);
 	if (to_file) {
 		s->out = f;
 		s->out_tmp = tmp;
@@ -215,11 +225,38 @@ static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 	return status;
 }
 
+/* Appends a command that succeeded to the record file, flushed at once
+ * so a crash loses nothing.  Only commands at the level where `record`
+ * was given (a sourced script is recorded as its `source` line), and not
+ * the commands that manage files themselves. */
+static void record_command(mob_session *s, const char *line, size_t start,
+			   size_t end, const mob_command_line *cl)
+{
+	static const char *const skip[] = { "record", "save", "quit", "exit",
+					     "output", NULL };
+
+	if (!s->record || s->depth != s->record_depth)
+		return;
+	for (int i = 0; skip[i]; i++)
+		if (!strcmp(cl->w[0].text, skip[i]))
+			return;
+	while (start < end && (line[start] == ' ' || line[start] == '\t'))
+		start++;
+	while (end > start && (line[end - 1] == ' ' || line[end - 1] == '\t'))
+		end--;
+	fprintf(s->record, "%.*s\n", (int)(end - start), line + start);
+	if (fflush(s->record) != 0)
+		fprintf(s->msg, "warning: cannot write the record file\n");
+}
+
 int mob_session_run_line(mob_session *s, const char *line)
 {
-	static mob_command_line cl; /* large; the shell is single-threaded */
+	/* one per nesting level: `source` runs lines inside a command */
+	static mob_command_line lines[MOB_MAX_DEPTH + 1];
+	mob_command_line *clp = &lines[s->depth];
 	size_t pos = 0, start, end;
 	int failed = 0;
+#define cl (*clp)
 
 	while (!failed && !s->quit &&
 	       mob_lex_next_command(line, &pos, &start, &end)) {
@@ -229,6 +266,7 @@ int mob_session_run_line(mob_session *s, const char *line)
 		if (mob_lex_words(line, start, end, &cl, &e) == 0 && cl.n == 0)
 			continue;
 		if (e.kind == MOB_ERR_NONE && run_command(s, &cl, &e) == 0) {
+			record_command(s, line, start, end, &cl);
 			if (s->time_on)
 				fprintf(s->msg, "time: %.3f s, largest error estimate %.3g\n",
 					now() - t0, s->last_err);
@@ -243,6 +281,7 @@ int mob_session_run_line(mob_session *s, const char *line)
 		}
 		failed = 1;
 	}
+#undef cl
 	return failed ? -1 : 0;
 }
 

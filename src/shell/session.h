@@ -28,6 +28,8 @@ typedef struct mob_session {
 	long line;            /* its line number */
 	mob_errkind worst;    /* most serious error so far */
 	double last_err;      /* largest error estimate of the last command */
+	FILE *record;         /* `record FILE`: commands that succeeded */
+	int record_depth;     /* the source level `record` was given at */
 	volatile sig_atomic_t *cancel;
 } mob_session;
 
