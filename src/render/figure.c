@@ -1,0 +1,45 @@
+/* figure.c - palette, reference styles and sizes. */
+#include <math.h>
+
+#include "figure.h"
+
+const unsigned mob_figure_palette[MOB_COLOUR_COUNT] = {
+	0x000000, 0xE69F00, 0x56B4E9, 0x009E73,
+	0xF0E442, 0x0072B2, 0xD55E00, 0xCC79A7,
+};
+
+mob_style mob_figure_style_bulk(void)
+{
+	return (mob_style){.colour = MOB_COLOUR_BLACK, .dash = MOB_DASH_DASHED};
+}
+
+mob_style mob_figure_style_wall(void)
+{
+	return (mob_style){.colour = MOB_COLOUR_BLUE, .dash = MOB_DASH_DASHDOT};
+}
+
+static double figure_dpi(const mob_figure *fig)
+{
+	return fig->dpi > 0 ? fig->dpi : 96;
+}
+
+void mob_figure_size_pt(const mob_figure *fig, double *w, double *h)
+{
+	double fw = fig->width > 0 ? fig->width : 800;
+	double fh = fig->height > 0 ? fig->height : 600;
+	if (fig->unit == MOB_SIZE_INCHES && fig->width > 0 && fig->height > 0) {
+		*w = fw * 72;
+		*h = fh * 72;
+	} else {
+		*w = fw * 72 / figure_dpi(fig);
+		*h = fh * 72 / figure_dpi(fig);
+	}
+}
+
+void mob_figure_size_px(const mob_figure *fig, int *w, int *h)
+{
+	double pw, ph;
+	mob_figure_size_pt(fig, &pw, &ph);
+	*w = (int)lround(pw * figure_dpi(fig) / 72);
+	*h = (int)lround(ph * figure_dpi(fig) / 72);
+}
