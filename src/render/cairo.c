@@ -1,0 +1,346 @@
+/* cairo.c - the Cairo backend: PNG, PDF and SVG, text through Pango in
+ * DejaVu Sans, written atomically (a temporary file beside the target,
+ * renamed when complete). */
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cairo.h>
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <pango/pangocairo.h>
+
+#include "backend.h"
+#include "markup.h"
+
+#define MOB_CAIRO_FONT "DejaVu Sans"
+
+typedef struct cairo_ctx {
+	cairo_surface_t *surface;
+	cairo_t *cr;
+	PangoLayout *layout;
+	PangoFontDescription *font;
+	mob_render_format fmt;
+	FILE *fp;
+	char path[PATH_MAX];
+	char tmp[PATH_MAX];
+	char markup[4096];      /* scratch for converted labels */
+} cairo_ctx;
+
+static cairo_status_t write_stream(void *closure, const unsigned char *data,
+	unsigned int n)
+{
+	return fwrite(data, 1, n, closure) == n ? CAIRO_STATUS_SUCCESS
+		: CAIRO_STATUS_WRITE_ERROR;
+}
+
+/* A temporary file in the target's directory, so rename is atomic. */
+static int open_temp(cairo_ctx *c, const char *path, mob_render_error *err)
+{
+	const char *slash = strrchr(path, '/');
+	int dirlen = slash ? (int)(slash - path + 1) : 0;
+	if (snprintf(c->path, sizeof c->path, "%s", path) >= (int)sizeof c->path
+	    || snprintf(c->tmp, sizeof c->tmp, "%.*s.%s.XXXXXX", dirlen, path,
+		    slash ? slash + 1 : path) >= (int)sizeof c->tmp)
+		return mob_render_fail(err, "output path '%.200s' is too long", path);
+	int fd = mkstemp(c->tmp);
+	if (fd < 0) {
+		c->tmp[0] = '\0';
+		return mob_render_fail(err, "cannot write '%s': %s", path,
+			strerror(errno));
+	}
+	fchmod(fd, 0644);
+	c->fp = fdopen(fd, "wb");
+	if (!c->fp) {
+		close(fd);
+		unlink(c->tmp);
+		c->tmp[0] = '\0';
+		return mob_render_fail(err, "cannot write '%s': %s", path,
+			strerror(errno));
+	}
+	return 0;
+}
+
+static cairo_surface_t *make_surface(cairo_ctx *c, double w, double h,
+	double s)
+{
+	if (!c->fp)
+		return cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+	switch (c->fmt) {
+	case MOB_FORMAT_PDF:
+		return cairo_pdf_surface_create_for_stream(write_stream, c->fp, w, h);
+	case MOB_FORMAT_SVG: {
+		cairo_surface_t *sf = cairo_svg_surface_create_for_stream(write_stream,
+			c->fp, w, h);
+		cairo_svg_surface_set_document_unit(sf, CAIRO_SVG_UNIT_PT);
+		return sf;
+	}
+	default:
+		return cairo_image_surface_create(CAIRO_FORMAT_ARGB32,
+			(int)lround(w * s), (int)lround(h * s));
+	}
+}
+
+/* Pango text with hinting off so that output does not depend on the
+ * machine's font settings. */
+static int setup_text(cairo_ctx *c)
+{
+	cairo_font_options_t *fo = cairo_font_options_create();
+	cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+	cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+	cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
+	c->layout = pango_cairo_create_layout(c->cr);
+	PangoContext *pc = pango_layout_get_context(c->layout);
+	pango_cairo_context_set_font_options(pc, fo);
+	pango_cairo_context_set_resolution(pc, 72);
+	cairo_font_options_destroy(fo);
+	pango_layout_context_changed(c->layout);
+	c->font = pango_font_description_from_string(MOB_CAIRO_FONT);
+	return c->layout && c->font ? 0 : -1;
+}
+
+static void destroy(cairo_ctx *c)
+{
+	if (c->font) pango_font_description_free(c->font);
+	if (c->layout) g_object_unref(c->layout);
+	if (c->cr) cairo_destroy(c->cr);
+	if (c->surface) cairo_surface_destroy(c->surface);
+	if (c->fp) fclose(c->fp);
+	if (c->tmp[0]) unlink(c->tmp);
+	free(c);
+}
+
+static int cr_open(mob_device *dev, const char *path, mob_render_format fmt,
+	double w, double h, double s, mob_render_error *err)
+{
+	cairo_ctx *c = calloc(1, sizeof *c);
+	if (!c)
+		return mob_render_fail(err, "out of memory opening '%s'", path);
+	c->fmt = fmt;
+	if (path && open_temp(c, path, err)) {
+		free(c);
+		return -1;
+	}
+	c->surface = make_surface(c, w, h, s);
+	if (cairo_surface_status(c->surface) == CAIRO_STATUS_SUCCESS)
+		c->cr = cairo_create(c->surface);
+	if (!c->cr || cairo_status(c->cr) != CAIRO_STATUS_SUCCESS
+	    || setup_text(c)) {
+		mob_render_fail(err, "cannot create a %.0f x %.0f pt drawing for "
+			"'%s': %s", w, h, path ? path : "measuring",
+			cairo_status_to_string(cairo_surface_status(c->surface)));
+		destroy(c);
+		return -1;
+	}
+	if (fmt == MOB_FORMAT_PNG && path)
+		cairo_scale(c->cr, s, s);
+	pango_cairo_update_layout(c->cr, c->layout);
+	dev->ctx = c;
+	return 0;
+}
+
+/* Finish the file and rename it over the target; discard when !commit. */
+static int cr_close(mob_device *dev, int commit, mob_render_error *err)
+{
+	cairo_ctx *c = dev->ctx;
+	cairo_status_t st = CAIRO_STATUS_SUCCESS;
+	dev->ctx = NULL;
+	if (commit && c->fp) {
+		st = cairo_status(c->cr);
+		if (st == CAIRO_STATUS_SUCCESS && c->fmt == MOB_FORMAT_PNG)
+			st = cairo_surface_write_to_png_stream(c->surface, write_stream,
+				c->fp);
+		cairo_surface_finish(c->surface);
+		if (st == CAIRO_STATUS_SUCCESS)
+			st = cairo_surface_status(c->surface);
+		FILE *fp = c->fp;
+		c->fp = NULL;
+		if ((fclose(fp) != 0 || st != CAIRO_STATUS_SUCCESS)
+		    || rename(c->tmp, c->path) != 0) {
+			int e = errno;
+			mob_render_fail(err, "cannot write '%s': %s", c->path,
+				st != CAIRO_STATUS_SUCCESS ? cairo_status_to_string(st)
+				: strerror(e));
+			destroy(c);
+			return -1;
+		}
+		c->tmp[0] = '\0';
+	}
+	destroy(c);
+	return 0;
+}
+
+static void set_colour(cairo_t *cr, int colour)
+{
+	unsigned rgb = mob_figure_palette[colour >= 0 && colour < MOB_COLOUR_COUNT
+		? colour : 0];
+	cairo_set_source_rgb(cr, (rgb >> 16 & 255) / 255.0,
+		(rgb >> 8 & 255) / 255.0, (rgb & 255) / 255.0);
+}
+
+static void set_line(cairo_t *cr, const mob_style *st)
+{
+	static const double dashed[] = {6, 3}, dashdot[] = {6, 2.5, 1.2, 2.5},
+		dotted[] = {0.1, 2.5};
+	double w = st->width > 0 ? st->width : 1.5, k = w > 1.5 ? w / 1.5 : 1;
+	double d[4];
+	const double *pat = NULL;
+	int n = 0;
+	switch (st->dash) {
+	case MOB_DASH_DASHED: pat = dashed; n = 2; break;
+	case MOB_DASH_DASHDOT: pat = dashdot; n = 4; break;
+	case MOB_DASH_DOTTED: pat = dotted; n = 2; break;
+	default: break;
+	}
+	for (int i = 0; i < n; i++)
+		d[i] = pat[i] * k;
+	set_colour(cr, st->colour);
+	cairo_set_line_width(cr, w);
+	cairo_set_dash(cr, d, n, 0);
+	cairo_set_line_cap(cr, st->dash == MOB_DASH_DOTTED ? CAIRO_LINE_CAP_ROUND
+		: CAIRO_LINE_CAP_BUTT);
+	cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+}
+
+static int cr_polyline(mob_device *dev, const double *x, const double *y,
+	size_t n, const mob_style *st)
+{
+	cairo_t *cr = ((cairo_ctx *)dev->ctx)->cr;
+	if (n < 2)
+		return 0;
+	set_line(cr, st);
+	cairo_move_to(cr, x[0], y[0]);
+	for (size_t i = 1; i < n; i++)
+		cairo_line_to(cr, x[i], y[i]);
+	cairo_stroke(cr);
+	return cairo_status(cr) == CAIRO_STATUS_SUCCESS ? 0 : -1;
+}
+
+static void marker_path(cairo_t *cr, mob_marker m, double x, double y,
+	double r)
+{
+	switch (m) {
+	case MOB_MARKER_SQUARE:
+		cairo_rectangle(cr, x - r * 0.85, y - r * 0.85, 1.7 * r, 1.7 * r);
+		break;
+	case MOB_MARKER_TRIANGLE:
+		cairo_move_to(cr, x, y - r * 1.1);
+		cairo_line_to(cr, x + r, y + r * 0.7);
+		cairo_line_to(cr, x - r, y + r * 0.7);
+		cairo_close_path(cr);
+		break;
+	case MOB_MARKER_CROSS:
+		cairo_move_to(cr, x - r, y - r);
+		cairo_line_to(cr, x + r, y + r);
+		cairo_move_to(cr, x - r, y + r);
+		cairo_line_to(cr, x + r, y - r);
+		break;
+	default:
+		cairo_new_sub_path(cr);
+		cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+	}
+}
+
+static int cr_markers(mob_device *dev, const double *x, const double *y,
+	size_t n, const mob_style *st)
+{
+	cairo_t *cr = ((cairo_ctx *)dev->ctx)->cr;
+	double r = (st->marker_size > 0 ? st->marker_size : 5) / 2;
+	mob_style line = *st;
+	line.dash = MOB_DASH_SOLID;
+	line.width = 1;
+	set_line(cr, &line);
+	for (size_t i = 0; i < n; i++)
+		marker_path(cr, st->marker, x[i], y[i], r);
+	cairo_stroke(cr);
+	return cairo_status(cr) == CAIRO_STATUS_SUCCESS ? 0 : -1;
+}
+
+/* Load markup into the layout at a size; 0 on success. */
+static int set_text(cairo_ctx *c, const char *markup, double size, int bold)
+{
+	if (mob_markup_to_pango(markup, c->markup, sizeof c->markup, NULL))
+		return -1;
+	pango_font_description_set_absolute_size(c->font, size * PANGO_SCALE);
+	pango_font_description_set_weight(c->font, bold ? PANGO_WEIGHT_BOLD
+		: PANGO_WEIGHT_NORMAL);
+	pango_layout_set_font_description(c->layout, c->font);
+	pango_layout_set_markup(c->layout, c->markup, -1);
+	return 0;
+}
+
+static int cr_text_extent(mob_device *dev, const char *markup, double size,
+	double *w, double *h)
+{
+	cairo_ctx *c = dev->ctx;
+	PangoRectangle logical;
+	if (set_text(c, markup, size, 0))
+		return -1;
+	pango_layout_get_extents(c->layout, NULL, &logical);
+	*w = (double)logical.width / PANGO_SCALE;
+	*h = (double)logical.height / PANGO_SCALE;
+	return 0;
+}
+
+static int cr_text(mob_device *dev, double x, double y, const char *markup,
+	const mob_text_style *ts)
+{
+	cairo_ctx *c = dev->ctx;
+	PangoRectangle logical;
+	if (set_text(c, markup, ts->size, ts->bold))
+		return -1;
+	pango_layout_get_extents(c->layout, NULL, &logical);
+	double w = (double)logical.width / PANGO_SCALE;
+	double h = (double)logical.height / PANGO_SCALE;
+	cairo_save(c->cr);
+	cairo_translate(c->cr, x, y);
+	cairo_rotate(c->cr, -ts->angle * M_PI / 180);
+	cairo_move_to(c->cr, -ts->halign * w - (double)logical.x / PANGO_SCALE,
+		-ts->valign * h - (double)logical.y / PANGO_SCALE);
+	set_colour(c->cr, ts->colour);
+	pango_cairo_update_layout(c->cr, c->layout);
+	pango_cairo_show_layout(c->cr, c->layout);
+	cairo_restore(c->cr);
+	return cairo_status(c->cr) == CAIRO_STATUS_SUCCESS ? 0 : -1;
+}
+
+static int cr_clip(mob_device *dev, double x, double y, double w, double h)
+{
+	cairo_t *cr = ((cairo_ctx *)dev->ctx)->cr;
+	cairo_reset_clip(cr);
+	if (w > 0 && h > 0) {
+		cairo_rectangle(cr, x, y, w, h);
+		cairo_clip(cr);
+	}
+	return 0;
+}
+
+static int cr_fill_rect(mob_device *dev, double x, double y, double w,
+	double h, unsigned rgb)
+{
+	cairo_t *cr = ((cairo_ctx *)dev->ctx)->cr;
+	cairo_set_source_rgb(cr, (rgb >> 16 & 255) / 255.0,
+		(rgb >> 8 & 255) / 255.0, (rgb & 255) / 255.0);
+	cairo_rectangle(cr, x, y, w, h);
+	cairo_fill(cr);
+	return cairo_status(cr) == CAIRO_STATUS_SUCCESS ? 0 : -1;
+}
+
+const mob_backend mob_backend_cairo = {
+	.name = "cairo",
+	.caps = MOB_CAP_PNG | MOB_CAP_PDF | MOB_CAP_SVG | MOB_CAP_ROTATE
+		| MOB_CAP_MEASURE,
+	.open = cr_open,
+	.close = cr_close,
+	.polyline = cr_polyline,
+	.text = cr_text,
+	.text_extent = cr_text_extent,
+	.markers = cr_markers,
+	.clip = cr_clip,
+	.fill_rect = cr_fill_rect,
+};

@@ -1,0 +1,569 @@
+/* gnuplot.c - the gnuplot backend: a readable FILE.gp and its data
+ * FILE.dat beside the output, run by gnuplot found on PATH (fork/exec, no
+ * shell).  It draws whole figures from the shared layout: the plot areas
+ * (as screen margins), ranges and ticks (set xtics explicitly) are those
+ * the Cairo backend draws.  Every string is written as a quoted gnuplot
+ * constant (mob_markup_gnuplot_quote), so titles and file names stay text.
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "backend.h"
+#include "layout.h"
+#include "markup.h"
+
+typedef struct gp_ctx {
+	mob_render_format fmt;
+	double w, h, s;
+	char dir[PATH_MAX];             /* "" for the current directory */
+	char base[NAME_MAX + 1];        /* output file name */
+	char stem[NAME_MAX + 1];        /* without its extension */
+	char tmp_out[NAME_MAX + 1], tmp_gp[NAME_MAX + 1], tmp_dat[NAME_MAX + 1];
+	FILE *gp;
+	int failed;                     /* a write to the script failed */
+} gp_ctx;
+
+/* ---- files ---- */
+
+static void dir_file(const gp_ctx *c, const char *name, char *out, size_t n)
+{
+	snprintf(out, n, "%s%s", c->dir, name);
+}
+
+static void remove_file(const gp_ctx *c, char *name)
+{
+	char p[PATH_MAX + NAME_MAX + 2];
+	if (!name[0])
+		return;
+	dir_file(c, name, p, sizeof p);
+	unlink(p);
+	name[0] = '\0';
+}
+
+/* An empty temporary file named after suffix in the output directory. */
+static int make_temp(gp_ctx *c, const char *suffix, char *name,
+	mob_render_error *err)
+{
+	char p[PATH_MAX + NAME_MAX + 2];
+	int n = snprintf(p, sizeof p, "%s.%s%s.XXXXXX", c->dir, c->stem, suffix);
+	if (n >= (int)sizeof p || strlen(p) - strlen(c->dir) > NAME_MAX)
+		return mob_render_fail(err, "output name '%s' is too long", c->base);
+	int fd = mkstemp(p);
+	if (fd < 0)
+		return mob_render_fail(err, "cannot write in '%s': %s",
+			c->dir[0] ? c->dir : ".", strerror(errno));
+	fchmod(fd, 0644);
+	close(fd);
+	snprintf(name, NAME_MAX + 1, "%s", p + strlen(c->dir));
+	return 0;
+}
+
+static int rename_into_place(const gp_ctx *c, char *tmp, const char *final,
+	mob_render_error *err)
+{
+	char a[PATH_MAX + NAME_MAX + 2], b[PATH_MAX + NAME_MAX + 2];
+	dir_file(c, tmp, a, sizeof a);
+	dir_file(c, final, b, sizeof b);
+	if (rename(a, b) != 0)
+		return mob_render_fail(err, "cannot write '%s': %s", b,
+			strerror(errno));
+	tmp[0] = '\0';
+	return 0;
+}
+
+/* ---- the gnuplot program ---- */
+
+/* gnuplot's full path from PATH, or -1. */
+static int find_gnuplot(char *out, size_t n)
+{
+	const char *path = getenv("PATH");
+	while (path && *path) {
+		const char *end = strchr(path, ':');
+		size_t len = end ? (size_t)(end - path) : strlen(path);
+		struct stat st;
+		snprintf(out, n, "%.*s/gnuplot", len ? (int)len : 1,
+			len ? path : ".");
+		if (stat(out, &st) == 0 && S_ISREG(st.st_mode)
+		    && access(out, X_OK) == 0)
+			return 0;
+		path = end ? end + 1 : NULL;
+	}
+	return -1;
+}
+
+/* The child: run gnuplot in the output directory, stderr to the pipe. */
+static void run_child(const gp_ctx *c, const char *prog, char *const argv[],
+	int fd)
+{
+	dup2(fd, STDOUT_FILENO);
+	dup2(fd, STDERR_FILENO);
+	close(fd);
+	int null = open("/dev/null", O_RDONLY);
+	if (null >= 0) {
+		dup2(null, STDIN_FILENO);
+		close(null);
+	}
+	if (c->dir[0] && chdir(c->dir) != 0)
+		_exit(126);
+	execv(prog, argv);
+	_exit(127);
+}
+
+/* First line of gnuplot's messages, for the error. */
+static void first_line(char *buf)
+{
+	char *p = buf;
+	while (*p == '\n' || *p == ' ')
+		p++;
+	memmove(buf, p, strlen(p) + 1);
+	for (p = buf; *p; p++)
+		if (*p == '\n' && p[1] != ' ' && p[1] != '\t' && p[1] != '\0'
+		    && p - buf > 40) {
+			*p = '\0';
+			break;
+		}
+}
+
+static int run_gnuplot(const gp_ctx *c, const char *prog, const char *setup,
+	mob_render_error *err)
+{
+	char *argv[] = {"gnuplot", "-e", (char *)setup, (char *)c->tmp_gp, NULL};
+	char msg[2048] = "";
+	int fds[2], status;
+	if (pipe(fds) != 0)
+		return mob_render_fail(err, "cannot start gnuplot: %s", strerror(errno));
+	pid_t pid = fork();
+	if (pid < 0) {
+		close(fds[0]);
+		close(fds[1]);
+		return mob_render_fail(err, "cannot start gnuplot: %s", strerror(errno));
+	}
+	if (pid == 0) {
+		close(fds[0]);
+		run_child(c, prog, argv, fds[1]);
+	}
+	close(fds[1]);
+	size_t len = 0;
+	ssize_t r;
+	char sink[512];
+	while ((r = read(fds[0], len + 1 < sizeof msg ? msg + len : sink,
+		    len + 1 < sizeof msg ? sizeof msg - 1 - len : sizeof sink)) != 0) {
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r < 0)
+			break;
+		if (len + 1 < sizeof msg)
+			len += (size_t)r;
+	}
+	msg[len] = '\0';
+	close(fds[0]);
+	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+		;
+	if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+		return 0;
+	first_line(msg);
+	return mob_render_fail(err, "gnuplot failed on '%s%s' (%s %d)%s%s",
+		c->dir, c->stem, WIFEXITED(status) ? "exit status" : "signal",
+		WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status),
+		msg[0] ? ": " : "", msg);
+}
+
+/* ---- writing the script ---- */
+
+static void emit(gp_ctx *c, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+
+static void emit(gp_ctx *c, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	if (vfprintf(c->gp, fmt, ap) < 0)
+		c->failed = 1;
+	va_end(ap);
+}
+
+/* A label (markup) as a quoted gnuplot string, converted for the format. */
+static const char *qlabel(const gp_ctx *c, const char *markup, char *out,
+	size_t n)
+{
+	char conv[2048];
+	int st = c->fmt == MOB_FORMAT_TEX
+		? mob_markup_to_latex(markup ? markup : "", conv, sizeof conv, NULL)
+		: mob_markup_to_gnuplot(markup ? markup : "", conv, sizeof conv, NULL);
+	if (st || mob_markup_gnuplot_quote(conv, out, n, NULL))
+		snprintf(out, n, "\"\"");
+	return out;
+}
+
+static const char *qstring(const char *s, char *out, size_t n)
+{
+	if (mob_markup_gnuplot_quote(s, out, n, NULL))
+		snprintf(out, n, "\"\"");
+	return out;
+}
+
+static void emit_terminal(gp_ctx *c, const mob_layout *lay)
+{
+	char q[512];
+	double f = lay->font;
+	switch (c->fmt) {
+	case MOB_FORMAT_PDF:
+		emit(c, "set terminal pdfcairo size %.4gin,%.4gin enhanced "
+			"font \"DejaVu Sans,%g\"\n", c->w / 72, c->h / 72, f);
+		break;
+	case MOB_FORMAT_SVG:
+		emit(c, "set terminal svg size %.0f,%.0f enhanced "
+			"font \"DejaVu Sans,%g\" background rgb \"white\"\n",
+			c->w, c->h, f);
+		break;
+	case MOB_FORMAT_TEX:
+		emit(c, "set terminal cairolatex pdf size %.4gin,%.4gin\n",
+			c->w / 72, c->h / 72);
+		break;
+	default:
+		emit(c, "set terminal pngcairo size %d,%d enhanced "
+			"font \"DejaVu Sans,%g\" background rgb \"white\"\n",
+			lay->width_px, lay->height_px, f * c->s * 72 / 96);
+	}
+	emit(c, "if (!exists(\"outfile\")) outfile = %s\n",
+		qstring(c->base, q, sizeof q));
+	snprintf(q, sizeof q, "%s.dat", c->stem);
+	char q2[512];
+	emit(c, "if (!exists(\"datafile\")) datafile = %s\n",
+		qstring(q, q2, sizeof q2));
+	emit(c, "set output outfile\nset encoding utf8\n");
+}
+
+/* Ticks exactly as the layout computed them: (label value level). */
+static void emit_tics(gp_ctx *c, const char *axis, const mob_ticks *t)
+{
+	char q[256];
+	emit(c, "set %stics in mirror scale 1,0.55 (", axis);
+	for (int i = 0; i < t->n; i++)
+		emit(c, "%s%s %.12g %d", i ? ", " : "",
+			t->tick[i].label[0] ? qlabel(c, t->tick[i].label, q, sizeof q)
+			: "\"\"", t->tick[i].value, !t->tick[i].major);
+	emit(c, ")\nset m%stics 1\n", axis);
+}
+
+static void emit_axis(gp_ctx *c, const char *axis, const mob_axis *ax,
+	double lo, double hi, const mob_ticks *t)
+{
+	char q[1024];
+	if (ax->scale == MOB_AXIS_LOG)
+		emit(c, "set logscale %s 10\n", axis);
+	else
+		emit(c, "unset logscale %s\n", axis);
+	emit(c, "set %srange [%.12g:%.12g]\n", axis, lo, hi);
+	emit_tics(c, axis, t);
+	emit(c, "set %slabel %s\n", axis, qlabel(c, ax->label, q, sizeof q));
+}
+
+static void emit_margins(gp_ctx *c, const mob_layout *lay,
+	const mob_panel_layout *pl)
+{
+	emit(c, "set lmargin at screen %.6f\nset rmargin at screen %.6f\n",
+		pl->x / lay->width, (pl->x + pl->w) / lay->width);
+	emit(c, "set tmargin at screen %.6f\nset bmargin at screen %.6f\n",
+		1 - pl->y / lay->height, 1 - (pl->y + pl->h) / lay->height);
+}
+
+static void emit_key(gp_ctx *c, const mob_panel_layout *pl)
+{
+	static const char *const pos[] = {"top right", "top left", "bottom left",
+		"bottom right"};
+	if (pl->legend_n == 0 || pl->panel->legend >= MOB_LEGEND_NONE)
+		emit(c, "unset key\n");
+	else
+		emit(c, "set key %s Left reverse opaque nobox samplen 2.5\n",
+			pos[pl->panel->legend]);
+}
+
+static void emit_labels(gp_ctx *c, const mob_layout *lay,
+	const mob_panel_layout *pl)
+{
+	char q[1024];
+	emit(c, "set title %s\n", qlabel(c, pl->panel->title, q, sizeof q));
+	emit(c, "unset label\n");
+	if (pl->panel->label && pl->panel->label[0])
+		emit(c, "set label 1 %s at screen %.6f,%.6f left front\n",
+			qlabel(c, pl->panel->label, q, sizeof q),
+			(pl->cell[0] + 0.2 * pl->font) / lay->width,
+			1 - (pl->cell[1] + 0.9 * pl->font) / lay->height);
+	emit(c, "set tics font \",%g\"\nset xlabel font \",%g\"\n"
+		"set ylabel font \",%g\"\nset key font \",%g\"\n",
+		pl->font * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1),
+		pl->font * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1),
+		pl->font * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1),
+		pl->font * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1));
+}
+
+static int curve_drawable(const mob_panel *p, const mob_curve *cv)
+{
+	for (size_t i = 0; i < cv->n; i++)
+		if (isfinite(cv->x[i]) && isfinite(cv->y[i])
+		    && (p->x.scale != MOB_AXIS_LOG || cv->x[i] > 0)
+		    && (p->y.scale != MOB_AXIS_LOG || cv->y[i] > 0))
+			return 1;
+	return 0;
+}
+
+static void emit_curve_style(gp_ctx *c, const mob_style *st)
+{
+	static const int dt[] = {1, 2, 4, 3};
+	static const int pt[] = {0, 6, 4, 8, 2};
+	unsigned rgb = mob_figure_palette[st->colour >= 0
+		&& st->colour < MOB_COLOUR_COUNT ? st->colour : 0];
+	int marks = st->marker != MOB_MARKER_NONE;
+	const char *with = marks ? (st->no_line ? "points" : "linespoints")
+		: "lines";
+	emit(c, " with %s lc rgb \"#%06X\" lw %.3g dt %d", with, rgb,
+		(st->width > 0 ? st->width : 1.5), dt[st->dash & 3]);
+	if (marks)
+		emit(c, " pt %d ps %.3g", pt[st->marker <= 4 ? st->marker : 1],
+			(st->marker_size > 0 ? st->marker_size : 5) / 5);
+}
+
+/* The plot command of a panel; *index counts data blocks. */
+static void emit_plot(gp_ctx *c, const mob_panel *p, int *index)
+{
+	char q[1024];
+	int any = 0;
+	for (size_t i = 0; i < p->ncurves; i++) {
+		const mob_curve *cv = &p->curves[i];
+		if (!curve_drawable(p, cv))
+			continue;
+		emit(c, "%s datafile index %d using 1:2", any ? ", \\\n     "
+			: "plot", (*index)++);
+		emit_curve_style(c, &cv->style);
+		if (cv->title && cv->title[0])
+			emit(c, " title %s", qlabel(c, cv->title, q, sizeof q));
+		else
+			emit(c, " notitle");
+		any = 1;
+	}
+	emit(c, any ? "\n" : "plot 1/0 notitle\n");
+}
+
+static void emit_panel(gp_ctx *c, const mob_layout *lay, size_t i,
+	int *index)
+{
+	const mob_panel_layout *pl = &lay->panel[i];
+	emit(c, "\n# ---- %s %zu ----\n", pl->is_inset ? "inset of panel" : "panel",
+		pl->is_inset ? (size_t)0 : i + 1);
+	emit_margins(c, lay, pl);
+	emit_axis(c, "x", &pl->panel->x, pl->xlo, pl->xhi, &pl->xt);
+	emit_axis(c, "y", &pl->panel->y, pl->ylo, pl->yhi, &pl->yt);
+	emit_key(c, pl);
+	emit_labels(c, lay, pl);
+	if (pl->is_inset)
+		emit(c, "set object 1 rectangle from screen %.6f,%.6f to screen "
+			"%.6f,%.6f fillcolor rgb \"white\" fillstyle solid 1.0 noborder "
+			"behind\n", pl->cell[0] / lay->width,
+			1 - (pl->cell[1] + pl->cell[3]) / lay->height,
+			(pl->cell[0] + pl->cell[2]) / lay->width,
+			1 - pl->cell[1] / lay->height);
+	emit_plot(c, pl->panel, index);
+	if (pl->is_inset)
+		emit(c, "unset object 1\n");
+	if (pl->inset >= 0)
+		emit_panel(c, lay, (size_t)pl->inset, index);
+}
+
+static int write_script(gp_ctx *c, const mob_figure *fig,
+	const mob_layout *lay)
+{
+	char q[1024];
+	int index = 0;
+	emit(c, "# %s: a mobsh figure for gnuplot, written by mobsh's gnuplot "
+		"backend.\n# Edit freely; remake it with `gnuplot %s.gp` in this "
+		"directory.\n# Data: %s.dat, one block per curve (index N), "
+		"columns x y.\n# Plot areas, ranges and ticks are those of the "
+		"Cairo backend.\n\n", c->base, c->stem, c->stem);
+	emit_terminal(c, lay);
+	emit(c, "set border lw 0.8\nset samples 2\n");
+	if (fig->title && fig->title[0])
+		emit(c, "set multiplot title %s font \",%g\"\n",
+			qlabel(c, fig->title, q, sizeof q), 1.2 * lay->font
+			* (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1));
+	else
+		emit(c, "set multiplot\n");
+	for (int i = 0; i < fig->rows * fig->cols; i++)
+		emit_panel(c, lay, (size_t)i, &index);
+	emit(c, "\nunset multiplot\nset output\n");
+	return c->failed ? -1 : 0;
+}
+
+/* ---- the data file ---- */
+
+static int write_panel_data(FILE *f, const mob_panel *p, int panel)
+{
+	for (size_t i = 0; i < p->ncurves; i++) {
+		const mob_curve *cv = &p->curves[i];
+		if (!curve_drawable(p, cv))
+			continue;
+		fprintf(f, "# panel %d curve %zu\n", panel, i + 1);
+		for (size_t j = 0; j < cv->n; j++) {
+			double x = cv->x[j], y = cv->y[j];
+			if (!isfinite(x) || !isfinite(y)
+			    || (p->x.scale == MOB_AXIS_LOG && x <= 0)
+			    || (p->y.scale == MOB_AXIS_LOG && y <= 0))
+				fputc('\n', f);
+			else
+				fprintf(f, "%.10g %.10g\n", x, y);
+		}
+		fputs("\n\n", f);
+	}
+	return ferror(f) ? -1 : 0;
+}
+
+/* Blocks in the order emit_plot numbers them (panels, each then its inset). */
+static int write_data(const gp_ctx *c, const mob_figure *fig,
+	mob_render_error *err)
+{
+	char p[PATH_MAX + NAME_MAX + 2];
+	dir_file(c, c->tmp_dat, p, sizeof p);
+	FILE *f = fopen(p, "w");
+	if (!f)
+		return mob_render_fail(err, "cannot write '%s': %s", p, strerror(errno));
+	int st = 0;
+	for (int i = 0; st == 0 && i < fig->rows * fig->cols; i++) {
+		st = write_panel_data(f, &fig->panels[i], i + 1);
+		if (st == 0 && fig->panels[i].inset)
+			st = write_panel_data(f, fig->panels[i].inset, i + 1);
+	}
+	if (fclose(f) != 0 || st)
+		return mob_render_fail(err, "cannot write '%s': %s", p, strerror(errno));
+	return 0;
+}
+
+/* ---- the backend entries ---- */
+
+static int gp_open(mob_device *dev, const char *path, mob_render_format fmt,
+	double w, double h, double s, mob_render_error *err)
+{
+	gp_ctx *c = calloc(1, sizeof *c);
+	if (!c)
+		return mob_render_fail(err, "out of memory");
+	c->fmt = fmt;
+	c->w = w;
+	c->h = h;
+	c->s = s;
+	if (path) {
+		const char *slash = strrchr(path, '/');
+		const char *base = slash ? slash + 1 : path;
+		const char *dot = strrchr(base, '.');
+		if ((size_t)(base - path) >= sizeof c->dir || strlen(base) > NAME_MAX
+		    || !dot || dot == base) {
+			free(c);
+			return mob_render_fail(err, "output '%s': need a file name with "
+				"an extension", path);
+		}
+		snprintf(c->dir, sizeof c->dir, "%.*s", (int)(base - path), path);
+		snprintf(c->base, sizeof c->base, "%s", base);
+		snprintf(c->stem, sizeof c->stem, "%.*s", (int)(dot - base), base);
+	}
+	dev->ctx = c;
+	return 0;
+}
+
+static void discard(gp_ctx *c)
+{
+	if (c->gp)
+		fclose(c->gp);
+	c->gp = NULL;
+	remove_file(c, c->tmp_gp);
+	remove_file(c, c->tmp_dat);
+	remove_file(c, c->tmp_out);
+}
+
+static int gp_close(mob_device *dev, int commit, mob_render_error *err)
+{
+	gp_ctx *c = dev->ctx;
+	(void)commit;
+	(void)err;
+	discard(c);
+	free(c);
+	dev->ctx = NULL;
+	return 0;
+}
+
+/* The setup passed with -e: where gnuplot writes and reads. */
+static int setup_line(const gp_ctx *c, char *out, size_t n,
+	mob_render_error *err)
+{
+	char a[NAME_MAX * 4 + 8], b[NAME_MAX * 4 + 8];
+	if (mob_markup_gnuplot_quote(c->fmt == MOB_FORMAT_TEX ? c->base : c->tmp_out,
+		    a, sizeof a, err)
+	    || mob_markup_gnuplot_quote(c->tmp_dat, b, sizeof b, err))
+		return -1;
+	if (snprintf(out, n, "outfile=%s; datafile=%s", a, b) >= (int)n)
+		return mob_render_fail(err, "output name '%s' is too long", c->base);
+	return 0;
+}
+
+/* Remove what cairolatex may have left of a failed .tex render. */
+static void remove_tex(gp_ctx *c)
+{
+	char name[NAME_MAX + 8];
+	snprintf(name, sizeof name, "%s", c->base);
+	remove_file(c, name);
+	snprintf(name, sizeof name, "%s.pdf", c->stem);
+	remove_file(c, name);
+}
+
+static int gp_figure(mob_device *dev, const mob_figure *fig,
+	const mob_layout *lay, mob_render_error *err)
+{
+	gp_ctx *c = dev->ctx;
+	char prog[PATH_MAX], setup[8 * NAME_MAX + 64], p[PATH_MAX + NAME_MAX + 2];
+	char gp_name[NAME_MAX + 8], dat_name[NAME_MAX + 8];
+	if (find_gnuplot(prog, sizeof prog))
+		return mob_render_fail(err, "gnuplot not found on PATH: install the "
+			"package gnuplot-nox (apt-get install gnuplot-nox), or use "
+			"backend=cairo");
+	if ((c->fmt != MOB_FORMAT_TEX && make_temp(c, "", c->tmp_out, err))
+	    || make_temp(c, ".gp", c->tmp_gp, err)
+	    || make_temp(c, ".dat", c->tmp_dat, err)
+	    || write_data(c, fig, err) || setup_line(c, setup, sizeof setup, err))
+		return -1;
+	dir_file(c, c->tmp_gp, p, sizeof p);
+	c->gp = fopen(p, "w");
+	if (!c->gp)
+		return mob_render_fail(err, "cannot write '%s': %s", p, strerror(errno));
+	int st = write_script(c, fig, lay);
+	if (fclose(c->gp) != 0 || st) {
+		c->gp = NULL;
+		return mob_render_fail(err, "cannot write '%s'", p);
+	}
+	c->gp = NULL;
+	if (run_gnuplot(c, prog, setup, err)) {
+		if (c->fmt == MOB_FORMAT_TEX)
+			remove_tex(c);
+		return -1;
+	}
+	snprintf(gp_name, sizeof gp_name, "%s.gp", c->stem);
+	snprintf(dat_name, sizeof dat_name, "%s.dat", c->stem);
+	return (c->fmt != MOB_FORMAT_TEX
+		&& rename_into_place(c, c->tmp_out, c->base, err))
+		|| rename_into_place(c, c->tmp_dat, dat_name, err)
+		|| rename_into_place(c, c->tmp_gp, gp_name, err) ? -1 : 0;
+}
+
+const mob_backend mob_backend_gnuplot = {
+	.name = "gnuplot",
+	.caps = MOB_CAP_PNG | MOB_CAP_PDF | MOB_CAP_SVG | MOB_CAP_TEX
+		| MOB_CAP_ROTATE | MOB_CAP_FIGURE,
+	.open = gp_open,
+	.close = gp_close,
+	.figure = gp_figure,
+};
