@@ -1734,60 +1734,58 @@ static void series_eval(const double (*rows)[4], int len, double x,
  * Middle: piecewise polynomials in t = log b.
  */
 
-/* Both parts' sum_m c_m x^m, each as four chains in x^4 (Estrin), latency
- * ~N/4 steps.  Inlined with n a constant (SHEAR_NCOEF, BEND_NCOEF), so
- * the loops unroll and the eight chains interleave. */
-static inline void poly4x2(const double *cr, const double *ci, int n,
-			   double x, double *re, double *im)
+/* c_0 + c_1 x + ... with len = 1..4 coefficients, depth <= 2. */
+static inline double block4(const double *c, int len, double x, double x2)
 {
-	double x2 = x * x, x4 = x2 * x2;
-	double r0 = 0, r1 = 0, r2 = 0, r3 = 0, i0 = 0, i1 = 0, i2 = 0, i3 = 0;
-	int m = n - 1;
-
-	/* top coefficients beyond a multiple of 4 */
-	if (m % 4 >= 2) {
-		r2 = cr[m - m % 4 + 2];
-		i2 = ci[m - m % 4 + 2];
+	switch (len) {
+	case 1: return c[0];
+	case 2: return c[0] + x * c[1];
+	case 3: return (c[0] + x * c[1]) + x2 * c[2];
+	default: return (c[0] + x * c[1]) + x2 * (c[2] + x * c[3]);
 	}
-	if (m % 4 >= 1) {
-		r1 = cr[m - m % 4 + 1];
-		i1 = ci[m - m % 4 + 1];
-	}
-	if (m % 4 != 3) {
-		r0 = cr[m - m % 4];
-		i0 = ci[m - m % 4];
-		m -= m % 4 + 1;
-	}
-	for (; m >= 3; m -= 4) {
-		r3 = r3 * x4 + cr[m];
-		i3 = i3 * x4 + ci[m];
-		r2 = r2 * x4 + cr[m - 1];
-		i2 = i2 * x4 + ci[m - 1];
-		r1 = r1 * x4 + cr[m - 2];
-		i1 = i1 * x4 + ci[m - 2];
-		r0 = r0 * x4 + cr[m - 3];
-		i0 = i0 * x4 + ci[m - 3];
-	}
-	*re = (r0 + x * r1) + x2 * (r2 + x * r3);
-	*im = (i0 + x * i1) + x2 * (i2 + x * i3);
 }
 
+/* sum_m c_m x^m for 17 <= n <= 20 (both table families), Estrin's tree
+ * on blocks of four: depth 5 multiply-adds (a Horner chain has n - 1).
+ * Inlined with n a constant, so the switch folds. */
+static inline double estrin(const double *c, int n, const double *xp)
+{
+	double q0 = block4(c, 4, xp[0], xp[1]);
+	double q1 = block4(c + 4, 4, xp[0], xp[1]);
+	double q2 = block4(c + 8, 4, xp[0], xp[1]);
+	double q3 = block4(c + 12, 4, xp[0], xp[1]);
+	double q4 = block4(c + 16, n - 16, xp[0], xp[1]);
+
+	return ((q0 + xp[2] * q1) + xp[3] * (q2 + xp[2] * q3)) + xp[4] * q4;
+}
+
+/* The table evaluation is latency-bound (~100 cycles from b to the parts
+ * with a Horner-like chain), so the chain is kept short: log, the index,
+ * x from the interval's midpoint, then the depth-5 tree for both parts. */
 static inline void mid_eval(const poly_set *ps, int ncoef, double b,
 			    mob_cresult *r)
 {
-	double t = log(b), x, re, im;
+	double t = log(b), xp[5], re, im;
+	double mid0 = ps->t0 + 0.5 * ps->h, scale = 2 * ps->inv_h;
 	int i = (int)((t - ps->t0) * ps->inv_h);
 
 	if (i < 0)
 		i = 0;
 	if (i >= ps->nint)
 		i = ps->nint - 1;
-	x = 2 * (t - (ps->t0 + i * ps->h)) * ps->inv_h - 1;
-	poly4x2(ps->re + i * ncoef, ps->im + i * ncoef, ncoef, x, &re, &im);
+	/* x = 2 (t - (t0 + i h))/h - 1, rounded as before */
+	xp[0] = (t - (mid0 + i * ps->h)) * scale;
+	xp[1] = xp[0] * xp[0];
+	xp[2] = xp[1] * xp[1];
+	xp[3] = xp[2] * xp[2];
+	xp[4] = xp[3] * xp[3];
+	re = estrin(ps->re + i * ncoef, ncoef, xp);
+	im = estrin(ps->im + i * ncoef, ncoef, xp);
 	r->val = re + I * im;
-	/* 4 err: the evaluation's rounding (< ~(N/4 + 3) eps sum |c_k|) on
-	 * top of the fit; 40 eps: log b's rounding, |d log|part|/dt| <= 6
-	 * and |t| <= 5.6 */
+	/* 4 err: the evaluation's rounding on top of the fit (the err column
+	 * holds 3 eps sum |c_k|; the tree's rounding is below ~12 eps |c_0|
+	 * + ~25 eps |c_k| for k >= 1, and |c_k| falls ~10x per degree); 40
+	 * eps: log b's rounding, |d log|part|/dt| <= 6 and |t| <= 5.6 */
 	r->err_re = 4 * ps->err_re[i] + 40 * EPS * fabs(re);
 	r->err_im = 4 * ps->err_im[i] + 40 * EPS * fabs(im);
 }
