@@ -16,12 +16,13 @@ Each run prints C initialisers on stdout; replace the arrays of the same
 names in src/theory/steady.c with them (whole arrays, in place: the series
 tables before the mid_ tables, each mid_ set as one block ending with its
 poly_set).  The middle tables also report their worst relative fit error
-(over both parts, 41 points per interval) on stderr; it must stay well
-below the 1e-12 contract (the tables so far hold < 1e-15).  If the ranges
-or interval counts below change (S_LO, S_HI, NSI, ...), the matching
-SHEAR_SMALL / SHEAR_LARGE / BEND_SMALL / BEND_LARGE in steady.c (and the
-table sizes, which the initialisers carry) must change with them; then
-run tests/test_steady.
+(41 points per interval; overall, per part, and in the two end intervals)
+on stderr; it must stay well below the 1e-12 contract (the tables so far
+hold < 1e-15).  If the ranges or interval counts below change (S_LO,
+S_HI, NSI, ...), the matching SHEAR_SMALL / SHEAR_LARGE / BEND_SMALL /
+BEND_LARGE in steady.c must change with them (the table sizes come with
+the initialisers; NS and NB are SHEAR_NCOEF and BEND_NCOEF); then run
+tests/test_steady.
 
 The forms evaluated are those of steady.c's header comment: F_n(z) =
 e^z E_n(z) for shear, partial fractions over the roots of x^3 = -i B for
@@ -142,7 +143,7 @@ def mono_eval(co, x):
 def table(name, f, t0, t1, nint, N):
     h = (t1 - t0)/nint
     re, im, ere, eim = [], [], [], []
-    worst = 0
+    worst = [[0, 0] for i in range(nint)]   # per interval: re, im
     eps = mp.mpf(2)**-52
     for i in range(nint):
         a, b = t0 + i*h, t0 + (i+1)*h
@@ -154,10 +155,16 @@ def table(name, f, t0, t1, nint, N):
             v = f(mp.exp((a+b)/2 + (b-a)/2*x))
             er = abs(mono_eval(cr, x) - v.real); ei = abs(mono_eval(ci, x) - v.imag)
             mr = max(mr, er); mi = max(mi, ei)
-            worst = max(worst, er/abs(v.real), ei/abs(v.imag))
+            worst[i] = [max(worst[i][0], er/abs(v.real)),
+                        max(worst[i][1], ei/abs(v.imag))]
         ere.append(4*mr + 3*eps*sum(abs(c) for c in cr)); eim.append(4*mi + 3*eps*sum(abs(c) for c in ci))
         re += cr; im += ci
-    sys.stderr.write('%s: worst rel fit error %.3g\n' % (name, float(worst)))
+    w = lambda ivs, k: float(max(worst[i][k] for i in ivs))
+    ends = (0, nint - 1)
+    sys.stderr.write('%s: worst rel fit error %.3g (real %.3g, imaginary %.3g;'
+                     ' end intervals: real %.3g, imaginary %.3g)\n'
+                     % (name, max(w(range(nint), 0), w(range(nint), 1)),
+                        w(range(nint), 0), w(range(nint), 1), w(ends, 0), w(ends, 1)))
     arr(name + '_re', re); arr(name + '_im', im)
     arr(name + '_err_re', ere); arr(name + '_err_im', eim)
     out.append('static const poly_set %s = {\n\t%.17g, %.17g, 1 / %.17g, %d, %d,\n\t%s_re, %s_im, %s_err_re, %s_err_im\n};'
@@ -177,6 +184,9 @@ if which == 'series':
     series('ser_par_bend', bend_series_table([6], [15/mp.mpf(8)], JB))
     series('ser_perp_bend', bend_series_table([4,5,6], [F3/4, 3, 15/mp.mpf(4)], JB))
 else:
+    # coefficients per interval and intervals: shear 0.03..250 in widths
+    # 0.5 of log b, bending 0.1..70 in widths 0.25 (steady.c's SHEAR_SMALL,
+    # SHEAR_LARGE, BEND_SMALL, BEND_LARGE)
     NS, NSI, NB, NBI = 17, 18, 20, 26
     S_LO, S_HI, B_LO, B_HI = mp.mpf(3)/100, 250, mp.mpf(1)/10, 70
     if which == 'perp_shear':
