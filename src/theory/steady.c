@@ -1692,42 +1692,48 @@ static const poly_set mid_perp_bend = {
  * Small arguments: the series tables summed forward.
  */
 
+/* Running sums of series_eval. */
+typedef struct ser_sum {
+	double re, im, sr, si, last, prev;
+} ser_sum;
+
+static inline void ser_row(ser_sum *s, const double *c, double xp, double L)
+{
+	double tr = xp * (c[0] + c[1] * L), ti = xp * (c[2] + c[3] * L);
+
+	s->re += tr;
+	s->im += ti;
+	s->sr += fabs(tr);
+	s->si += fabs(ti);
+	s->prev = s->last;
+	s->last = fabs(tr) + fabs(ti);
+}
+
 /* For x <= 1/4 (the callers use x <= 0.1).  Stops once two successive
- * terms past row 5 are below 2^-58 of both parts; the rows then fall
- * faster than 1/2 per step, so the tail is below twice the last term.
- * Rounding: (j + 5) eps times the sum of |terms|. */
+ * terms past row 5 sum below 2^-58 of both parts (taken at row 5: the
+ * later rows change them by < x^2); the rows then fall faster than 1/2
+ * per step, so the tail is below twice the last term.  Rounding: (j + 5)
+ * eps times the sum of |terms|, j rows.  Rows 0..5 go unchecked and the
+ * check is one comparison: a row itself is only ~20 instructions. */
 static void series_eval(const double (*rows)[4], int len, double x,
 			mob_cresult *r)
 {
-	double L = log(x), xp = 1, re = 0, im = 0, sr = 0, si = 0, last = 0,
-	       prev = 0, g;
+	double L = log(x), xp = 1, thr, g;
+	ser_sum s = { 0, 0, 0, 0, 0, 0 };
 	int j;
 
-	for (j = 0; j < len; j++, xp *= x) {
-		const double *c = rows[j];
-		double tr = xp * (c[0] + c[1] * L), ti = xp * (c[2] + c[3] * L);
-
-		re += tr;
-		im += ti;
-		sr += fabs(tr);
-		si += fabs(ti);
-		prev = last;
-		last = fabs(tr) + fabs(ti);
-		if (j >= 5) {
-			/* (fmin/fmax are library calls at -O2) */
-			double big = last > prev ? last : prev;
-			double small = fabs(re) < fabs(im) ? fabs(re) : fabs(im);
-
-			if (big <= 0x1p-58 * small)
-				break;
-		}
-	}
-	if (j == len)
-		last *= 1e3;	/* table exhausted: never for x <= 1/4 */
+	for (j = 0; j <= 5; j++, xp *= x)
+		ser_row(&s, rows[j], xp, L);
+	/* (fmin is a library call at -O2) */
+	thr = 0x1p-58 * (fabs(s.re) < fabs(s.im) ? fabs(s.re) : fabs(s.im));
+	for (j = 6; j < len && s.last + s.prev > thr; j++, xp *= x)
+		ser_row(&s, rows[j], xp, L);
+	if (s.last + s.prev > thr)
+		s.last *= 1e3;	/* table exhausted: never for x <= 1/4 */
 	g = (j + 5.0) * EPS;
-	r->val = re + I * im;
-	r->err_re = g * sr + 2 * last + ERR_FLOOR;
-	r->err_im = g * si + 2 * last + ERR_FLOOR;
+	r->val = s.re + I * s.im;
+	r->err_re = g * s.sr + 2 * s.last + ERR_FLOOR;
+	r->err_im = g * s.si + 2 * s.last + ERR_FLOOR;
 }
 
 /* ---------------------------------------------------------------------
