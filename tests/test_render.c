@@ -1,0 +1,799 @@
+/* test_render.c - the render layer: rendered PNGs decoded and checked
+ * pixel by pixel (size, frame, ticks, curves through the pixels their data
+ * predict, legend text, superscripts), SVG and PDF structure, the gnuplot
+ * script and its run, inert hostile titles and file names, atomic output,
+ * the markup converters on a table, and the speed goal.
+ *
+ * Pixel positions come from mob_render_layout, the same transform the
+ * renderer uses; each test states its tolerance in pixels.
+ */
+#include <check.h>
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cairo.h>
+
+#include "axes.h"
+#include "layout.h"
+#include "markup.h"
+#include "render.h"
+
+/* ---- helpers --------------------------------------------------------- */
+
+static char tmpdir[256];
+
+static void make_tmpdir(void)
+{
+	snprintf(tmpdir, sizeof tmpdir, "/tmp/test_render.XXXXXX");
+	ck_assert_ptr_nonnull(mkdtemp(tmpdir));
+}
+
+/* Remove the test directory and what is in it (one level). */
+static void remove_tmpdir(void)
+{
+	DIR *d = opendir(tmpdir);
+	struct dirent *e;
+	char p[600];
+	while (d && (e = readdir(d)))
+		if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+			snprintf(p, sizeof p, "%s/%s", tmpdir, e->d_name);
+			unlink(p);
+		}
+	if (d)
+		closedir(d);
+	rmdir(tmpdir);
+}
+
+static const char *tmp_path(const char *name)
+{
+	static char p[4][1200];
+	static int k;
+	k = (k + 1) % 4;
+	snprintf(p[k], sizeof p[k], "%s/%s", tmpdir, name);
+	return p[k];
+}
+
+static int count_files(void)
+{
+	DIR *d = opendir(tmpdir);
+	struct dirent *e;
+	int n = 0;
+	while (d && (e = readdir(d)))
+		n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
+	if (d)
+		closedir(d);
+	return n;
+}
+
+static int exists(const char *path)
+{
+	struct stat st;
+	return stat(path, &st) == 0;
+}
+
+static char *read_all(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	ck_assert_msg(f != NULL, "cannot open %s", path);
+	fseek(f, 0, SEEK_END);
+	long n = ftell(f);
+	fseek(f, 0, SEEK_SET);
+	char *buf = malloc((size_t)n + 1);
+	ck_assert_uint_eq(fread(buf, 1, (size_t)n, f), (size_t)n);
+	buf[n] = '\0';
+	fclose(f);
+	if (len)
+		*len = (size_t)n;
+	return buf;
+}
+
+typedef struct image {
+	cairo_surface_t *s;
+	int w, h, stride;
+	const unsigned char *data;
+} image;
+
+static image load_png(const char *path)
+{
+	image im;
+	im.s = cairo_image_surface_create_from_png(path);
+	ck_assert_msg(cairo_surface_status(im.s) == CAIRO_STATUS_SUCCESS,
+		"cannot decode %s", path);
+	cairo_surface_flush(im.s);
+	im.w = cairo_image_surface_get_width(im.s);
+	im.h = cairo_image_surface_get_height(im.s);
+	im.stride = cairo_image_surface_get_stride(im.s);
+	im.data = cairo_image_surface_get_data(im.s);
+	return im;
+}
+
+/* 0xRRGGBB of a pixel (the figures are opaque). */
+static unsigned pixel(const image *im, int x, int y)
+{
+	if (x < 0 || y < 0 || x >= im->w || y >= im->h)
+		return 0xffffff;
+	uint32_t v = *(const uint32_t *)(im->data + (size_t)y * im->stride + 4 * (size_t)x);
+	return v & 0xffffff;
+}
+
+static int luma(unsigned rgb)
+{
+	return ((rgb >> 16 & 255) * 3 + (rgb >> 8 & 255) * 6 + (rgb & 255)) / 10;
+}
+
+static int near_colour(unsigned a, unsigned b, int tol)
+{
+	for (int sh = 0; sh <= 16; sh += 8)
+		if (abs((int)(a >> sh & 255) - (int)(b >> sh & 255)) > tol)
+			return 0;
+	return 1;
+}
+
+/* A pixel within r pixels of (x, y) satisfying pred. */
+static int found_near(const image *im, double x, double y, int r,
+	int (*pred)(unsigned, unsigned), unsigned arg)
+{
+	int cx = (int)floor(x), cy = (int)floor(y);
+	for (int dy = -r; dy <= r; dy++)
+		for (int dx = -r; dx <= r; dx++)
+			if (pred(pixel(im, cx + dx, cy + dy), arg))
+				return 1;
+	return 0;
+}
+
+static int is_dark(unsigned rgb, unsigned limit)
+{
+	return luma(rgb) < (int)limit;
+}
+
+static int is_colour(unsigned rgb, unsigned want)
+{
+	return near_colour(rgb, want, 70);
+}
+
+/* Ink bounding box of non-white pixels in a rectangle. */
+static int ink_box(const image *im, int x0, int y0, int x1, int y1, int box[4])
+{
+	int n = 0;
+	box[0] = box[1] = 1 << 30;
+	box[2] = box[3] = -1;
+	for (int y = y0; y < y1; y++)
+		for (int x = x0; x < x1; x++)
+			if (luma(pixel(im, x, y)) < 200) {
+				n++;
+				if (x < box[0]) box[0] = x;
+				if (y < box[1]) box[1] = y;
+				if (x > box[2]) box[2] = x;
+				if (y > box[3]) box[3] = y;
+			}
+	return n;
+}
+
+#define NPT 101
+static double lx[NPT], ly[NPT];
+
+/* A one-panel figure of the line y = x over 0..10 (linear, fixed ranges). */
+static mob_figure line_figure(mob_panel *p, mob_curve *c)
+{
+	for (int i = 0; i < NPT; i++)
+		lx[i] = ly[i] = 10.0 * i / (NPT - 1);
+	*c = (mob_curve){lx, ly, NPT, "reference curve",
+		{.colour = MOB_COLOUR_VERMILION, .width = 2}};
+	*p = (mob_panel){.x = {.has_range = 1, .min = 0, .max = 10, .label = "x"},
+		.y = {.has_range = 1, .min = 0, .max = 10, .label = "y"},
+		.curves = c, .ncurves = 1, .legend = MOB_LEGEND_BOTTOM_RIGHT};
+	return (mob_figure){.width = 640, .height = 480, .rows = 1, .cols = 1,
+		.panels = p};
+}
+
+/* ---- markup ------------------------------------------------------------ */
+
+typedef struct markup_case {
+	const char *in, *pango, *gnuplot;
+} markup_case;
+
+static const markup_case markup_cases[] = {
+	{"t (s)", "t (s)", "t (s)"},
+	{"\\Delta\\mu_\\parallel/\\mu_0", "\xce\x94\xce\xbc<sub>\xe2\x88\xa5</sub>/"
+		"\xce\xbc<sub>0</sub>", "\xce\x94\xce\xbc_{\xe2\x88\xa5}/\xce\xbc_{0}"},
+	{"\\langle x^2\\rangle", "\xe2\x9f\xa8x<sup>2</sup>\xe2\x9f\xa9",
+		"\xe2\x9f\xa8x^{2}\xe2\x9f\xa9"},
+	{"10^{-6}", "10<sup>\xe2\x88\x92" "6</sup>", "10^{-6}"},
+	{"a-b -1", "a-b \xe2\x88\x92" "1", "a-b -1"},
+	{"a & b < c > d", "a &amp; b &lt; c &gt; d", "a \\& b < c > d"},
+	{"it's \"q\"", "it&apos;s &quot;q&quot;", "it's \"q\""},
+	{"x_{\\perp,s}", "x<sub>\xe2\x8a\xa5,s</sub>", "x_{\xe2\x8a\xa5,s}"},
+	{"50% @home ~x", "50% @home ~x", "50% \\@home \\~x"},
+	{"\\{a\\} \\_ \\^ \\\\", "{a} _ ^ \\", "\\{a\\} \\_ \\^ \\\\"},
+	{"{ab}c", "abc", "abc"},
+	{"\\omega\\tau \\sigma\\eta\\kappa\\phi\\beta\\alpha",
+		"\xcf\x89\xcf\x84\xcf\x83\xce\xb7\xce\xba\xcf\x86\xce\xb2\xce\xb1",
+		"\xcf\x89\xcf\x84\xcf\x83\xce\xb7\xce\xba\xcf\x86\xce\xb2\xce\xb1"},
+	{"e^{i\\omega t}", "e<sup>i\xcf\x89t</sup>", "e^{i\xcf\x89t}"},
+	{"", "", ""},
+};
+
+START_TEST(test_markup_table)
+{
+	char out[512];
+	mob_render_error err;
+	for (size_t i = 0; i < sizeof markup_cases / sizeof markup_cases[0]; i++) {
+		const markup_case *c = &markup_cases[i];
+		ck_assert_int_eq(mob_markup_to_pango(c->in, out, sizeof out, &err), 0);
+		ck_assert_msg(strcmp(out, c->pango) == 0, "pango(%s) = '%s', want '%s'",
+			c->in, out, c->pango);
+		ck_assert_int_eq(mob_markup_to_gnuplot(c->in, out, sizeof out, &err), 0);
+		ck_assert_msg(strcmp(out, c->gnuplot) == 0,
+			"gnuplot(%s) = '%s', want '%s'", c->in, out, c->gnuplot);
+	}
+}
+END_TEST
+
+START_TEST(test_markup_latex_and_quote)
+{
+	char out[512];
+	mob_render_error err;
+	ck_assert_int_eq(mob_markup_to_latex("\\Delta\\mu_\\parallel/\\mu_0 (50%)",
+		out, sizeof out, &err), 0);
+	ck_assert_str_eq(out, "$\\Delta{}\\mu{}_{\\parallel{}}$/$\\mu{}_{0}$ (50\\%)");
+	ck_assert_int_eq(mob_markup_gnuplot_quote("a`b$c\"d'e\\f\ng;h#i@j",
+		out, sizeof out, &err), 0);
+	ck_assert_str_eq(out,
+		"\"a\\140b\\044c\\042d\\047e\\\\f\\ng\\073h\\043i\\100j\"");
+}
+END_TEST
+
+START_TEST(test_markup_errors)
+{
+	static const char *const bad[] = {"\\foo", "x_", "x^}", "{a", "a}", "\\"};
+	char out[64];
+	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+		mob_render_error err = {""};
+		ck_assert_int_eq(mob_markup_to_pango(bad[i], out, sizeof out, &err), -1);
+		ck_assert_msg(strstr(err.msg, "label") != NULL, "message for '%s': %s",
+			bad[i], err.msg);
+	}
+	mob_render_error err = {""};
+	ck_assert_int_eq(mob_markup_to_pango("&&&&&&&&&&&&&&&&&&&&", out, 32, &err),
+		-1);
+	ck_assert_ptr_nonnull(strstr(err.msg, "too long"));
+}
+END_TEST
+
+/* ---- ticks ------------------------------------------------------------- */
+
+static int estimate(void *ctx, const char *s, double size, double *w, double *h)
+{
+	(void)ctx;
+	*w = 0.6 * size * mob_markup_width_em(s);
+	*h = size;
+	return 0;
+}
+
+START_TEST(test_ticks_log)
+{
+	mob_axes_measure m = {estimate, NULL, 10};
+	mob_ticks t;
+	mob_render_error err;
+	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LOG, 1e-6, 1, 400, 1, &m, &t, &err), 0);
+	int majors = 0, minors = 0;
+	for (int i = 0; i < t.n; i++) {
+		majors += t.tick[i].label[0] != 0;
+		minors += !t.tick[i].major;
+	}
+	ck_assert_int_eq(majors, 7);
+	ck_assert_int_eq(minors, 6 * 8);        /* 2..9 in each decade */
+	ck_assert_str_eq(t.tick[0].label, "10^{-6}");
+	ck_assert_str_eq(t.tick[t.n - 1].label, "10^{0}");
+
+	/* 40 decades on 200 pt: labels thinned so that none overlap. */
+	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LOG, 1e-20, 1e20, 200, 1, &m, &t,
+		&err), 0);
+	double last = -1e9, lastw = 0;
+	int labels = 0;
+	for (int i = 0; i < t.n; i++) {
+		if (!t.tick[i].label[0])
+			continue;
+		double pos = mob_axes_frac(MOB_AXIS_LOG, 1e-20, 1e20, t.tick[i].value) * 200;
+		double w = 0.6 * 10 * mob_markup_width_em(t.tick[i].label);
+		ck_assert_msg(pos - last >= (w + lastw) / 2, "labels overlap at %s",
+			t.tick[i].label);
+		last = pos;
+		lastw = w;
+		labels++;
+	}
+	ck_assert_int_ge(labels, 3);
+	ck_assert_int_le(labels, 9);
+}
+END_TEST
+
+START_TEST(test_ticks_linear)
+{
+	mob_axes_measure m = {estimate, NULL, 10};
+	mob_ticks t;
+	mob_render_error err;
+	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LINEAR, 0, 1, 400, 1, &m, &t, &err), 0);
+	int k = 0;
+	double step = 0;
+	for (int i = 0; i < t.n; i++)
+		if (t.tick[i].label[0]) {
+			if (k == 1)
+				step = t.tick[i].value;
+			k++;
+		}
+	/* A 1-2-5 step: 0.1 or 0.2 on 400 pt. */
+	ck_assert_msg(fabs(step - 0.1) < 1e-12 || fabs(step - 0.2) < 1e-12,
+		"step %g", step);
+	ck_assert_str_eq(t.tick[0].label, "0");
+	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LINEAR, -3e-7, 3e-7, 300, 1, &m,
+		&t, &err), 0);
+	ck_assert_ptr_nonnull(strstr(t.tick[0].label, "\\times10^{-7}"));
+
+	double lo, hi;
+	mob_axis ax = {.scale = MOB_AXIS_LOG, .has_range = 1, .min = 0, .max = 1};
+	ck_assert_int_eq(mob_axes_range(&ax, NULL, 0, 0, &lo, &hi, &err), -1);
+	ck_assert_ptr_nonnull(strstr(err.msg, "positive"));
+}
+END_TEST
+
+/* ---- PNG output ---------------------------------------------------------- */
+
+START_TEST(test_png_size)
+{
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = line_figure(&p, &c);
+	mob_render_error err = {""};
+	make_tmpdir();
+	ck_assert_msg(mob_render(&fig, tmp_path("a.png"), NULL, &err) == 0, "%s",
+		err.msg);
+	image im = load_png(tmp_path("a.png"));
+	ck_assert_int_eq(im.w, 640);
+	ck_assert_int_eq(im.h, 480);
+	cairo_surface_destroy(im.s);
+	fig.unit = MOB_SIZE_INCHES;
+	fig.width = 4;
+	fig.height = 3;
+	fig.dpi = 100;
+	ck_assert_msg(mob_render(&fig, tmp_path("b.png"), "cairo", &err) == 0, "%s",
+		err.msg);
+	im = load_png(tmp_path("b.png"));
+	ck_assert_int_eq(im.w, 400);
+	ck_assert_int_eq(im.h, 300);
+	cairo_surface_destroy(im.s);
+	remove_tmpdir();
+}
+END_TEST
+
+/* Frame and ticks: dark pixels within 1 px of where the layout puts them. */
+START_TEST(test_png_frame_ticks)
+{
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = line_figure(&p, &c);
+	mob_render_error err = {""};
+	mob_layout *lay;
+	make_tmpdir();
+	ck_assert_int_eq(mob_render(&fig, tmp_path("f.png"), NULL, &err), 0);
+	ck_assert_msg(mob_render_layout(&fig, NULL, &lay, &err) == 0, "%s", err.msg);
+	image im = load_png(tmp_path("f.png"));
+	const mob_panel_layout *pl = &lay->panel[0];
+	double s = lay->px_per_pt;
+	for (int k = 1; k < 10; k++) {
+		double f = k / 10.0;
+		ck_assert(found_near(&im, (pl->x + f * pl->w) * s, pl->y * s, 1, is_dark, 128));
+		ck_assert(found_near(&im, (pl->x + f * pl->w) * s, (pl->y + pl->h) * s, 1, is_dark, 128));
+		ck_assert(found_near(&im, pl->x * s, (pl->y + f * pl->h) * s, 1, is_dark, 128));
+		ck_assert(found_near(&im, (pl->x + pl->w) * s, (pl->y + f * pl->h) * s, 1, is_dark, 128));
+	}
+	int ticks = 0;
+	for (int i = 0; i < pl->xt.n; i++) {
+		double x, y;
+		if (!pl->xt.tick[i].major)
+			continue;
+		mob_layout_map(pl, pl->xt.tick[i].value, 0, &x, &y);
+		/* Inside the frame, half a tick length above the bottom edge. */
+		ck_assert_msg(found_near(&im, x * s, (y - pl->tick_major / 2) * s, 1,
+			is_dark, 160), "no tick at x = %g", pl->xt.tick[i].value);
+		ticks++;
+	}
+	ck_assert_int_ge(ticks, 3);
+	/* And nothing dark in the middle of an empty stretch of the frame. */
+	ck_assert(!found_near(&im, (pl->x + 0.2 * pl->w) * s,
+		(pl->y + 0.2 * pl->h) * s, 2, is_dark, 200));
+	cairo_surface_destroy(im.s);
+	mob_layout_free(lay);
+	remove_tmpdir();
+}
+END_TEST
+
+/* The line y = x passes within 2 px of the pixels its data predict. */
+START_TEST(test_png_curve_pixels)
+{
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = line_figure(&p, &c);
+	mob_render_error err = {""};
+	mob_layout *lay;
+	make_tmpdir();
+	ck_assert_int_eq(mob_render(&fig, tmp_path("c.png"), NULL, &err), 0);
+	ck_assert_int_eq(mob_render_layout(&fig, NULL, &lay, &err), 0);
+	image im = load_png(tmp_path("c.png"));
+	const mob_panel_layout *pl = &lay->panel[0];
+	double s = lay->px_per_pt;
+	unsigned want = mob_figure_palette[MOB_COLOUR_VERMILION];
+	for (double v = 0.5; v < 6; v += 0.7) {
+		double x, y;
+		mob_layout_map(pl, v, v, &x, &y);
+		ck_assert_msg(found_near(&im, x * s, y * s, 2, is_colour, want),
+			"curve missing at data (%g, %g) = pixel (%.1f, %.1f)", v, v,
+			x * s, y * s);
+		/* Off the line (data (v, v + 2) is >= 20 px away) there is none. */
+		mob_layout_map(pl, v, v + 2, &x, &y);
+		ck_assert(!found_near(&im, x * s, y * s, 2, is_colour, want));
+	}
+	cairo_surface_destroy(im.s);
+	mob_layout_free(lay);
+	remove_tmpdir();
+}
+END_TEST
+
+/* The legend box holds its entry's text (> 30 ink pixels right of the
+ * sample line) and the sample line in the curve colour. */
+START_TEST(test_png_legend)
+{
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = line_figure(&p, &c);
+	mob_render_error err = {""};
+	mob_layout *lay;
+	make_tmpdir();
+	ck_assert_int_eq(mob_render(&fig, tmp_path("l.png"), NULL, &err), 0);
+	ck_assert_int_eq(mob_render_layout(&fig, NULL, &lay, &err), 0);
+	image im = load_png(tmp_path("l.png"));
+	const mob_panel_layout *pl = &lay->panel[0];
+	double s = lay->px_per_pt;
+	ck_assert_uint_eq(pl->legend_n, 1);
+	ck_assert(pl->legend[2] > 0);
+	int box[4];
+	double tx = pl->legend[0] + pl->legend_sample + 0.4 * pl->font;
+	int ink = ink_box(&im, (int)(tx * s), (int)(pl->legend[1] * s),
+		(int)((pl->legend[0] + pl->legend[2]) * s),
+		(int)((pl->legend[1] + pl->legend[3]) * s), box);
+	ck_assert_int_gt(ink, 30);
+	double yc = pl->legend[1] + 0.2 * pl->font + pl->legend_row / 2;
+	ck_assert(found_near(&im, (pl->legend[0] + 0.4 * pl->font + pl->legend_sample / 2) * s,
+		yc * s, 2, is_colour, mob_figure_palette[MOB_COLOUR_VERMILION]));
+	cairo_surface_destroy(im.s);
+	mob_layout_free(lay);
+	p.legend = MOB_LEGEND_NONE;
+	ck_assert_int_eq(mob_render_layout(&fig, NULL, &lay, &err), 0);
+	ck_assert_uint_eq(lay->panel[0].legend_n, 0);
+	mob_layout_free(lay);
+	remove_tmpdir();
+}
+END_TEST
+
+/* "10^{-6}" draws a raised, smaller "-6": its ink reaches at least 2 px
+ * above the top of "10" drawn alone, while plain "10-6" does not (1 px). */
+START_TEST(test_png_superscript)
+{
+	mob_backend be = mob_backend_cairo;
+	mob_device dev = {&be, NULL};
+	mob_render_error err = {""};
+	mob_text_style ts = {.size = 20};
+	make_tmpdir();
+	mob_backend_complete(&be);
+	ck_assert_int_eq(be.open(&dev, tmp_path("s.png"), MOB_FORMAT_PNG, 300, 60,
+		1, &err), 0);
+	ck_assert_int_eq(be.fill_rect(&dev, 0, 0, 300, 60, 0xffffff), 0);
+	ck_assert_int_eq(be.text(&dev, 10, 20, "10", &ts), 0);
+	ck_assert_int_eq(be.text(&dev, 110, 20, "10^{-6}", &ts), 0);
+	ck_assert_int_eq(be.text(&dev, 210, 20, "10-6", &ts), 0);
+	ck_assert_int_eq(be.close(&dev, 1, &err), 0);
+	image im = load_png(tmp_path("s.png"));
+	int a[4], b[4], c[4];
+	ck_assert_int_gt(ink_box(&im, 0, 0, 100, 60, a), 0);
+	ck_assert_int_gt(ink_box(&im, 100, 0, 200, 60, b), 0);
+	ck_assert_int_gt(ink_box(&im, 200, 0, 300, 60, c), 0);
+	ck_assert_msg(b[1] <= a[1] - 2, "superscript top %d, base top %d", b[1], a[1]);
+	ck_assert_msg(abs(c[1] - a[1]) <= 1, "plain top %d, base top %d", c[1], a[1]);
+	ck_assert_int_gt(b[2] - b[0], a[2] - a[0] + 8);
+	/* Raised: the superscript's ink ends above the baseline's ink end. */
+	int sup[4];
+	ck_assert_int_gt(ink_box(&im, a[2] + 100 + 2, 0, 200, 60, sup), 0);
+	ck_assert_msg(sup[3] < a[3] - 3, "superscript bottom %d, base bottom %d",
+		sup[3], a[3]);
+	cairo_surface_destroy(im.s);
+	remove_tmpdir();
+}
+END_TEST
+
+/* ---- SVG and PDF ------------------------------------------------------- */
+
+START_TEST(test_svg_pdf)
+{
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = line_figure(&p, &c);
+	mob_render_error err = {""};
+	make_tmpdir();
+	ck_assert_msg(mob_render(&fig, tmp_path("v.svg"), NULL, &err) == 0, "%s",
+		err.msg);
+	char *svg = read_all(tmp_path("v.svg"), NULL);
+	ck_assert_ptr_nonnull(strstr(svg, "<svg"));
+	ck_assert_ptr_nonnull(strstr(svg, "width=\"480pt\""));    /* 640 px at 96 dpi */
+	ck_assert_ptr_nonnull(strstr(svg, "<path"));
+	ck_assert_ptr_nonnull(strstr(svg, "</svg>"));
+	/* The curve colour appears as a stroke. */
+	ck_assert_ptr_nonnull(strstr(svg, "rgb(83.529412%,36.862745%,0%)"));
+	free(svg);
+	ck_assert_int_eq(mob_render(&fig, tmp_path("v.pdf"), NULL, &err), 0);
+	size_t n;
+	char *pdf = read_all(tmp_path("v.pdf"), &n);
+	ck_assert(n > 100 && memcmp(pdf, "%PDF-", 5) == 0);
+	ck_assert_ptr_nonnull(strstr(pdf + n - 8, "%%EOF"));
+	free(pdf);
+	ck_assert_int_eq(mob_render(&fig, tmp_path("v.jpg"), NULL, &err), -1);
+	ck_assert_ptr_nonnull(strstr(err.msg, ".png"));
+	ck_assert_int_eq(mob_render(&fig, tmp_path("v.tex"), NULL, &err), -1);
+	ck_assert_ptr_nonnull(strstr(err.msg, "cairo"));
+	remove_tmpdir();
+}
+END_TEST
+
+/* ---- atomic output -------------------------------------------------------- */
+
+static int fail_end_page(mob_device *dev, mob_render_error *err)
+{
+	(void)dev;
+	return mob_render_fail(err, "injected failure");
+}
+
+START_TEST(test_atomic)
+{
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = line_figure(&p, &c);
+	mob_render_error err = {""};
+	make_tmpdir();
+	/* An unwritable place: a missing directory, a file as directory. */
+	ck_assert_int_eq(mob_render(&fig, tmp_path("no/such/dir/x.png"), NULL,
+		&err), -1);
+	ck_assert_ptr_nonnull(strstr(err.msg, "x.png"));
+	FILE *f = fopen(tmp_path("old.png"), "w");
+	fputs("old", f);
+	fclose(f);
+	ck_assert_int_eq(mob_render(&fig, tmp_path("old.png/x.png"), NULL, &err), -1);
+	ck_assert_int_eq(count_files(), 1);
+	/* Failing after everything is drawn: the old file stays, no temp. */
+	mob_backend be = mob_backend_cairo;
+	be.end_page = fail_end_page;
+	ck_assert_int_eq(mob_render_with(&fig, tmp_path("old.png"), &be, &err), -1);
+	ck_assert_str_eq(err.msg, "injected failure");
+	ck_assert_int_eq(count_files(), 1);
+	char *old = read_all(tmp_path("old.png"), NULL);
+	ck_assert_str_eq(old, "old");
+	free(old);
+	/* A bad label fails before anything is written. */
+	fig.title = "\\nosuchname";
+	ck_assert_int_eq(mob_render(&fig, tmp_path("t.png"), NULL, &err), -1);
+	ck_assert_ptr_nonnull(strstr(err.msg, "unknown name"));
+	ck_assert_int_eq(count_files(), 1);
+	/* And a good render replaces the old file. */
+	fig.title = NULL;
+	ck_assert_int_eq(mob_render(&fig, tmp_path("old.png"), NULL, &err), 0);
+	image im = load_png(tmp_path("old.png"));
+	ck_assert_int_eq(im.w, 640);
+	cairo_surface_destroy(im.s);
+	ck_assert_int_eq(count_files(), 1);
+	remove_tmpdir();
+}
+END_TEST
+
+/* ---- gnuplot ------------------------------------------------------------- */
+
+static int have_gnuplot(void)
+{
+	char buf[1024];
+	const char *path = getenv("PATH");
+	while (path && *path) {
+		const char *end = strchr(path, ':');
+		size_t len = end ? (size_t)(end - path) : strlen(path);
+		snprintf(buf, sizeof buf, "%.*s/gnuplot", (int)len, path);
+		if (access(buf, X_OK) == 0)
+			return 1;
+		path = end ? end + 1 : NULL;
+	}
+	return 0;
+}
+
+START_TEST(test_gnuplot_script)
+{
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = line_figure(&p, &c);
+	mob_render_error err = {""};
+	if (!have_gnuplot())
+		return;         /* nothing to run; test_gnuplot_missing covers this */
+	make_tmpdir();
+	fig.title = "Fig. \\Delta\\mu_\\parallel{} \"quoted\"";
+	ck_assert_msg(mob_render(&fig, tmp_path("g.png"), "gnuplot", &err) == 0,
+		"%s", err.msg);
+	char *gp = read_all(tmp_path("g.gp"), NULL);
+	ck_assert_ptr_nonnull(strstr(gp, "set multiplot title \"Fig. \xce\x94\xce\xbc_{"
+		"\xe2\x88\xa5} \\042quoted\\042\""));
+	ck_assert_ptr_nonnull(strstr(gp, "set xtics in mirror"));
+	ck_assert_ptr_nonnull(strstr(gp, "set terminal pngcairo size 640,480"));
+	ck_assert_ptr_nonnull(strstr(gp, "title \"reference curve\""));
+	free(gp);
+	ck_assert(exists(tmp_path("g.dat")));
+	image im = load_png(tmp_path("g.png"));
+	ck_assert_int_eq(im.w, 640);
+	ck_assert_int_eq(im.h, 480);
+	/* gnuplot draws the curve through the same plot area (3 px). */
+	mob_layout *lay;
+	ck_assert_int_eq(mob_render_layout(&fig, "gnuplot", &lay, &err), 0);
+	double x, y, s = lay->px_per_pt;
+	mob_layout_map(&lay->panel[0], 5, 5, &x, &y);
+	ck_assert(found_near(&im, x * s, y * s, 3, is_colour,
+		mob_figure_palette[MOB_COLOUR_VERMILION]));
+	mob_layout_free(lay);
+	cairo_surface_destroy(im.s);
+	ck_assert_int_eq(count_files(), 3);
+	/* The other formats run too. */
+	ck_assert_msg(mob_render(&fig, tmp_path("g.svg"), "gnuplot", &err) == 0,
+		"%s", err.msg);
+	ck_assert_msg(mob_render(&fig, tmp_path("g.pdf"), "gnuplot", &err) == 0,
+		"%s", err.msg);
+	ck_assert_msg(mob_render(&fig, tmp_path("h.tex"), "gnuplot", &err) == 0,
+		"%s", err.msg);
+	ck_assert(exists(tmp_path("h.tex")) && exists(tmp_path("h.pdf")));
+	remove_tmpdir();
+}
+END_TEST
+
+/* Hostile strings in titles, labels and the file name stay text: none of
+ * the files they try to create appears, and the figure is still made. */
+START_TEST(test_gnuplot_inert)
+{
+	char t1[700], t2[700], t3[700], t4[700], t5[700], name[700];
+	mob_render_error err = {""};
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = line_figure(&p, &c);
+	if (!have_gnuplot())
+		return;
+	make_tmpdir();
+	snprintf(t1, sizeof t1, "`touch %s/bq`", tmpdir);
+	snprintf(t2, sizeof t2, "\"; system(\"touch %s/sys\"); print \"", tmpdir);
+	snprintf(t3, sizeof t3, "$(touch %s/dollar) '; system('touch %s/sq'); '",
+		tmpdir, tmpdir);
+	snprintf(t4, sizeof t4, "a\nsystem(\"touch %s/nl\")\n@x", tmpdir);
+	snprintf(t5, sizeof t5, "system(\"touch %s/x\")", tmpdir);
+	fig.title = t1;
+	p.x.label = t2;
+	p.y.label = t3;
+	p.label = t4;
+	c.title = t5;
+	snprintf(name, sizeof name, "q\"`touch %s/fn`';$(touch x).png", tmpdir);
+	for (char *q = name; *q; q++)
+		if (*q == '/')
+			*q = '_';       /* keep it one file name in tmpdir */
+	ck_assert_msg(mob_render(&fig, tmp_path(name), "gnuplot", &err) == 0, "%s",
+		err.msg);
+	static const char *const bad[] = {"bq", "sys", "dollar", "sq", "nl", "x",
+		"fn"};
+	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+		ck_assert_msg(!exists(tmp_path(bad[i])), "%s was created", bad[i]);
+	ck_assert(!exists("x"));
+	image im = load_png(tmp_path(name));
+	ck_assert_int_eq(im.w, 640);
+	cairo_surface_destroy(im.s);
+	remove_tmpdir();
+}
+END_TEST
+
+START_TEST(test_gnuplot_missing)
+{
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = line_figure(&p, &c);
+	mob_render_error err = {""};
+	make_tmpdir();
+	setenv("PATH", tmpdir, 1);      /* this test runs in its own process */
+	ck_assert_int_eq(mob_render(&fig, tmp_path("m.png"), "gnuplot", &err), -1);
+	ck_assert_ptr_nonnull(strstr(err.msg, "gnuplot-nox"));
+	ck_assert_ptr_nonnull(strstr(err.msg, "backend=cairo"));
+	ck_assert_int_eq(count_files(), 0);
+	ck_assert_int_eq(mob_render(&fig, tmp_path("m.png"), "gnuplott", &err), -1);
+	ck_assert_ptr_nonnull(strstr(err.msg, "known: cairo, gnuplot"));
+	remove_tmpdir();
+}
+END_TEST
+
+/* ---- speed --------------------------------------------------------------- */
+
+/* Four 500-point log-log curves with an inset to PNG: best of 3 runs under
+ * 150 ms (the goal from command to file; the render is most of it). */
+START_TEST(test_speed)
+{
+	enum { N = 500 };
+	static double x[N], y[4][N];
+	mob_curve c[4];
+	for (int i = 0; i < N; i++) {
+		x[i] = pow(10, -8 + 8.0 * i / (N - 1));
+		for (int k = 0; k < 4; k++)
+			y[k][i] = x[i] / (1 + k * sqrt(x[i]));
+	}
+	for (int k = 0; k < 4; k++)
+		c[k] = (mob_curve){x, y[k], N, "curve", {.colour = k + 1, .dash = k}};
+	mob_panel inset = {.x = {.scale = MOB_AXIS_LOG}, .curves = c, .ncurves = 1,
+		.legend = MOB_LEGEND_NONE};
+	mob_panel p = {.x = {.scale = MOB_AXIS_LOG, .label = "t (s)"},
+		.y = {.scale = MOB_AXIS_LOG, .label = "\\langle\\Delta x^2\\rangle"},
+		.curves = c, .ncurves = 4, .inset = &inset, .label = "(a)"};
+	mob_figure fig = {.width = 800, .height = 600, .rows = 1, .cols = 1,
+		.panels = &p, .title = "speed"};
+	mob_render_error err = {""};
+	double best = 1e9;
+	make_tmpdir();
+	for (int r = 0; r < 3; r++) {
+		struct timespec t0, t1;
+		clock_gettime(CLOCK_MONOTONIC, &t0);
+		ck_assert_int_eq(mob_render(&fig, tmp_path("speed.png"), NULL, &err), 0);
+		clock_gettime(CLOCK_MONOTONIC, &t1);
+		double ms = (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) / 1e6;
+		if (ms < best)
+			best = ms;
+	}
+	ck_assert_msg(best < 150, "render took %.1f ms", best);
+	remove_tmpdir();
+}
+END_TEST
+
+static Suite *render_suite(void)
+{
+	Suite *s = suite_create("render");
+	TCase *m = tcase_create("markup");
+	tcase_add_test(m, test_markup_table);
+	tcase_add_test(m, test_markup_latex_and_quote);
+	tcase_add_test(m, test_markup_errors);
+	tcase_add_test(m, test_ticks_log);
+	tcase_add_test(m, test_ticks_linear);
+	suite_add_tcase(s, m);
+	TCase *c = tcase_create("cairo");
+	tcase_set_timeout(c, 30);
+	tcase_add_test(c, test_png_size);
+	tcase_add_test(c, test_png_frame_ticks);
+	tcase_add_test(c, test_png_curve_pixels);
+	tcase_add_test(c, test_png_legend);
+	tcase_add_test(c, test_png_superscript);
+	tcase_add_test(c, test_svg_pdf);
+	tcase_add_test(c, test_atomic);
+	tcase_add_test(c, test_speed);
+	suite_add_tcase(s, c);
+	TCase *g = tcase_create("gnuplot");
+	tcase_set_timeout(g, 60);
+	tcase_add_test(g, test_gnuplot_script);
+	tcase_add_test(g, test_gnuplot_inert);
+	tcase_add_test(g, test_gnuplot_missing);
+	suite_add_tcase(s, g);
+	return s;
+}
+
+int main(void)
+{
+	SRunner *sr = srunner_create(render_suite());
+	srunner_run_all(sr, CK_NORMAL);
+	int failed = srunner_ntests_failed(sr);
+	srunner_free(sr);
+	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
