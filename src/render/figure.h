@@ -4,7 +4,8 @@
  * axes, curves, a legend, a label and an optional inset.  All pointers are
  * borrowed: the render layer reads them during mob_render() and keeps
  * nothing.  A zero-initialised struct is a valid default everywhere
- * (auto ranges, linear axes, solid black lines, legend top right).
+ * (auto ranges, linear axes, solid black lines, legend placed where
+ * it hides the fewest points).
  */
 #ifndef MOB_RENDER_FIGURE_H
 #define MOB_RENDER_FIGURE_H
@@ -72,8 +73,11 @@ typedef struct mob_curve {
 	mob_style style;
 } mob_curve;
 
+/* AUTO picks the corner that hides the fewest data points (and not the
+ * inset), preferring top right. */
 typedef enum mob_legend_pos {
-	MOB_LEGEND_TOP_RIGHT = 0,
+	MOB_LEGEND_AUTO = 0,
+	MOB_LEGEND_TOP_RIGHT,
 	MOB_LEGEND_TOP_LEFT,
 	MOB_LEGEND_BOTTOM_LEFT,
 	MOB_LEGEND_BOTTOM_RIGHT,

@@ -279,13 +279,13 @@ static void emit_margins(gp_ctx *c, const mob_layout *lay,
 
 static void emit_key(gp_ctx *c, const mob_panel_layout *pl)
 {
-	static const char *const pos[] = {"top right", "top left", "bottom left",
-		"bottom right"};
-	if (pl->legend_n == 0 || pl->panel->legend >= MOB_LEGEND_NONE)
+	static const char *const pos[] = {"top right", "top right", "top left",
+		"bottom left", "bottom right"};
+	if (pl->legend_n == 0 || pl->legend_pos >= MOB_LEGEND_NONE)
 		emit(c, "unset key\n");
 	else
 		emit(c, "set key %s Left reverse opaque nobox samplen 2.5\n",
-			pos[pl->panel->legend]);
+			pos[pl->legend_pos]);
 }
 
 static void emit_labels(gp_ctx *c, const mob_layout *lay,

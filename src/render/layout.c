@@ -33,6 +33,54 @@ static int measure(const measurer *m, const char *s, double size, double *w,
 	return 0;
 }
 
+static void inset_cell(const mob_panel_layout *parent, double cell[4]);
+
+/* The legend's box of size w x h in a corner of the plot area. */
+static void legend_box(const mob_panel_layout *pl, mob_legend_pos pos,
+	double w, double h, double box[4])
+{
+	double pad = 0.4 * pl->font;
+	int right = pos == MOB_LEGEND_TOP_RIGHT || pos == MOB_LEGEND_BOTTOM_RIGHT;
+	int top = pos == MOB_LEGEND_TOP_RIGHT || pos == MOB_LEGEND_TOP_LEFT;
+	box[0] = right ? pl->x + pl->w - w - pad : pl->x + pad;
+	box[1] = top ? pl->y + pad : pl->y + pl->h - h - pad;
+	box[2] = w;
+	box[3] = h;
+}
+
+static int in_box(const double b[4], double x, double y)
+{
+	return x >= b[0] && x <= b[0] + b[2] && y >= b[1] && y <= b[1] + b[3];
+}
+
+/* How much a legend box would hide: data points under it, and the inset
+ * (which counts as more than any number of points). */
+static double legend_cost(const mob_panel_layout *pl, const double box[4])
+{
+	const mob_panel *p = pl->panel;
+	double cost = 0;
+	if (p->inset) {
+		double c[4];
+		inset_cell(pl, c);
+		if (c[0] < box[0] + box[2] && box[0] < c[0] + c[2]
+		    && c[1] < box[1] + box[3] && box[1] < c[1] + c[3])
+			cost += 1e12;
+	}
+	for (size_t i = 0; i < p->ncurves; i++) {
+		const mob_curve *cv = &p->curves[i];
+		for (size_t j = 0; j < cv->n; j++) {
+			double x, y;
+			if (!isfinite(cv->x[j]) || !isfinite(cv->y[j])
+			    || (p->x.scale == MOB_AXIS_LOG && cv->x[j] <= 0)
+			    || (p->y.scale == MOB_AXIS_LOG && cv->y[j] <= 0))
+				continue;
+			mob_layout_map(pl, cv->x[j], cv->y[j], &x, &y);
+			cost += in_box(box, x, y);
+		}
+	}
+	return cost;
+}
+
 /* Legend box of a panel's titled curves in the corner it asks for. */
 static int layout_legend(const measurer *m, mob_panel_layout *pl)
 {
@@ -58,14 +106,23 @@ static int layout_legend(const measurer *m, mob_panel_layout *pl)
 	pl->legend_sample = 2.2 * pl->font;
 	double w = 3 * pad + pl->legend_sample + mw;
 	double h = pl->legend_n * pl->legend_row + pad;
-	int right = p->legend == MOB_LEGEND_TOP_RIGHT
-		|| p->legend == MOB_LEGEND_BOTTOM_RIGHT;
-	int top = p->legend == MOB_LEGEND_TOP_RIGHT
-		|| p->legend == MOB_LEGEND_TOP_LEFT;
-	pl->legend[0] = right ? pl->x + pl->w - w - pad : pl->x + pad;
-	pl->legend[1] = top ? pl->y + pad : pl->y + pl->h - h - pad;
-	pl->legend[2] = w;
-	pl->legend[3] = h;
+	mob_legend_pos pos = p->legend;
+	if (pos == MOB_LEGEND_AUTO) {
+		static const mob_legend_pos order[] = {MOB_LEGEND_TOP_RIGHT,
+			MOB_LEGEND_TOP_LEFT, MOB_LEGEND_BOTTOM_RIGHT,
+			MOB_LEGEND_BOTTOM_LEFT};
+		double best = INFINITY, box[4];
+		for (int i = 0; i < 4; i++) {
+			legend_box(pl, order[i], w, h, box);
+			double cost = legend_cost(pl, box);
+			if (cost < best) {
+				best = cost;
+				pos = order[i];
+			}
+		}
+	}
+	pl->legend_pos = pos;
+	legend_box(pl, pos, w, h, pl->legend);
 	return 0;
 }
 

@@ -21,6 +21,7 @@ typedef struct mob_panel_layout {
 	double legend_row;      /* height of one legend entry */
 	double legend_sample;   /* length of the sample line */
 	size_t legend_n;
+	mob_legend_pos legend_pos;  /* the corner used (AUTO resolved) */
 	long inset;             /* index of the inset's layout, -1 for none */
 } mob_panel_layout;
 
