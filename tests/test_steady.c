@@ -142,6 +142,42 @@ START_TEST(test_vs_arb_switches)
 }
 END_TEST
 
+/* At the ends of every middle-table interval (x = +-1 of the polynomial,
+ * where the index can land in either neighbour): steady.c's shear tables
+ * split 0.03..250 into 18 intervals of log b, the bending ones 0.1..70
+ * into 26. */
+START_TEST(test_vs_arb_table_edges)
+{
+	static const struct { double lo, hi; int n; } tab[2] = {
+		{ 0.03, 250, 18 }, { 0.1, 70, 26 }
+	};
+	int fails = 0;
+
+	for (int fn = 0; fn < F_COUNT; fn++) {
+		int bend = fn == F_PAR_BEND || fn == F_PERP_BEND;
+
+		for (int i = 0; i <= tab[bend].n; i++)
+			for (int k = -1; k <= 1; k++) {
+				double x = tab[bend].lo
+					   * pow(tab[bend].hi / tab[bend].lo,
+						 (double)i / tab[bend].n)
+					   * (1 + k * 1e-12);
+				double complex want;
+				mob_cresult r;
+				char what[120];
+
+				ck_assert_int_eq(ref(fn, x, 1, &want), 0);
+				ck_assert_int_eq(fast(fn, x, 1, &r), 0);
+				snprintf(what, sizeof what, "%s x=%.17g (edge)",
+					 fn_name[fn], x);
+				fails += !check_parts(what, &r, want,
+						      TOL_TARGET);
+			}
+	}
+	ck_assert_int_eq(fails, 0);
+}
+END_TEST
+
 /* ks = 0: beta_t = INFINITY with beta finite leaves the longitudinal
  * part alone. */
 START_TEST(test_vs_arb_fluid_membrane)
@@ -493,6 +529,7 @@ static Suite *steady_suite(void)
 	tcase_add_loop_test(arb, test_vs_arb_par_shear, 0, 4);
 	tcase_add_loop_test(arb, test_vs_arb_other, 0, 3);
 	tcase_add_test(arb, test_vs_arb_switches);
+	tcase_add_test(arb, test_vs_arb_table_edges);
 	tcase_add_test(arb, test_vs_arb_fluid_membrane);
 	tcase_add_loop_test(quad, test_closed_forms_vs_quadrature, 0, F_COUNT);
 	tcase_add_test(lim, test_exact_limits);

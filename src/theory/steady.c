@@ -20,7 +20,7 @@
  *          unless 3 | p (bending: this removes the ~bb^-2 cancellation of
  *          the partial fractions), are folded into real tables, so each
  *          part is sum_j x^j (a_j + b_j log x), summed forward until two
- *          successive terms are below 2^-58 of both parts;
+ *          successive terms sum below 2^-58 of both parts;
  *   middle: piecewise polynomials in t = log b for each part (interpolants
  *          at Chebyshev nodes of the F_n forms above, evaluated at 32
  *          digits with mpmath, in the power basis of the interval's
@@ -34,13 +34,21 @@
  *          arithmetic.  Each part's error is below its first omitted term
  *          (|1/(1-u)| <= 1 and 0 < Re 1/(1-u) <= 1 for imaginary u).
  * Switch points (SHEAR_SMALL = 0.03, SHEAR_LARGE = 250, BEND_SMALL = 0.1,
- * BEND_LARGE = 70) are chosen for speed: the tables cost ~33 ns anywhere,
- * the series ~10 terms (~27 ns) below the small ones, the asymptotic sums
- * ~10 terms above the large ones.  Their accuracy: the smallest asymptotic
- * term is below 1e-18 of the real part from b = 60 ((k+3)!/(24 b^(k-1)))
- * and bb = 70 ((m+3k)!/((m+3)! bb^(3k-3))).  Measured against Arb on
- * 3000-point grids over 1e-10..1e12, both parts of all four stay within
- * 7.3e-15 (the largest from log b's rounding in the bending tables).
+ * BEND_LARGE = 70).  A table lookup is latency-bound (log, index, x, a
+ * depth-5 tree): ~26 ns per part anywhere for ~300 instructions.  The
+ * series take ~19 ns (b <= 1e-4) to ~25 ns (b = 0.03, ~12 rows) and ~29
+ * ns at bb = 0.1; the asymptotic sums ~22 ns at b = 250 and ~24 ns at
+ * bb = 70 (12-16 terms), ~14 ns far above (single-core sweeps, min of 7
+ * runs).  Moving the switch points inward would gain < 1 ns per
+ * frequency on the bench; widening the tables (tried: 1e-4..2000,
+ * 0.01..150) costs time, as a lookup is slower than the asymptotic sums
+ * above b = 250 (16-22 ns up to 2000) and no faster than the series
+ * below 0.03.  Accuracy: the smallest
+ * asymptotic term is below 1e-18 of the real part from b = 60
+ * ((k+3)!/(24 b^(k-1))) and bb = 70 ((m+3k)!/((m+3)! bb^(3k-3))).
+ * Measured against Arb on 3000-point grids over 1e-10..1e12, both parts
+ * of all four stay within 8.7e-15 (the largest from log b's rounding in
+ * the bending tables, at bb ~ 62).
  *
  * expint.c is not called: through it the middle regime took ~4.8 us for
  * the four parts (continued fraction depth ~300 on the 5pi/6 ray), far
