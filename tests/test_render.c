@@ -243,6 +243,8 @@ START_TEST(test_markup_latex_and_quote)
 	ck_assert_int_eq(mob_markup_to_latex("\\Delta\\mu_\\parallel/\\mu_0 (50%)",
 		out, sizeof out, &err), 0);
 	ck_assert_str_eq(out, "$\\Delta{}\\mu{}_{\\parallel{}}$/$\\mu{}_{0}$ (50\\%)");
+	ck_assert_int_eq(mob_markup_to_latex("a<b>c", out, sizeof out, &err), 0);
+	ck_assert_str_eq(out, "a\\textless{}b\\textgreater{}c");
 	ck_assert_int_eq(mob_markup_gnuplot_quote("a`b$c\"d'e\\f\ng;h#i@j",
 		out, sizeof out, &err), 0);
 	ck_assert_str_eq(out,
@@ -516,6 +518,56 @@ START_TEST(test_png_superscript)
 }
 END_TEST
 
+/* Two panels and an inset: the inset sits inside its parent's plot area
+ * and its white background hides the parent's curve (no curve-coloured
+ * pixel more than 2 px inside the inset's frame). */
+START_TEST(test_panels_inset)
+{
+	mob_panel p[2];
+	mob_curve c;
+	mob_figure fig = line_figure(&p[0], &c);
+	mob_panel inset = {.x = {.has_range = 1, .min = 0, .max = 1},
+		.y = {.has_range = 1, .min = 0, .max = 1}};
+	mob_render_error err = {""};
+	mob_layout *lay;
+	p[0].inset = &inset;
+	p[0].label = "(a)";
+	p[1] = p[0];
+	p[1].inset = NULL;
+	p[1].label = "(b)";
+	fig.cols = 2;
+	fig.width = 1000;
+	fig.panels = p;
+	make_tmpdir();
+	ck_assert_msg(mob_render(&fig, tmp_path("p.png"), NULL, &err) == 0, "%s",
+		err.msg);
+	ck_assert_int_eq(mob_render_layout(&fig, NULL, &lay, &err), 0);
+	ck_assert_uint_eq(lay->n, 3);
+	const mob_panel_layout *a = &lay->panel[0], *in = mob_layout_inset(lay, 0);
+	ck_assert_ptr_nonnull(in);
+	ck_assert_ptr_null(mob_layout_inset(lay, 1));
+	ck_assert(in->cell[0] >= a->x && in->cell[0] + in->cell[2] <= a->x + a->w);
+	ck_assert(in->cell[1] >= a->y && in->cell[1] + in->cell[3] <= a->y + a->h);
+	ck_assert(lay->panel[1].x > a->x + a->w);
+	image im = load_png(tmp_path("p.png"));
+	double s = lay->px_per_pt;
+	unsigned want = mob_figure_palette[MOB_COLOUR_VERMILION];
+	int hits = 0;
+	for (int y = (int)(in->y * s) + 2; y < (int)((in->y + in->h) * s) - 2; y++)
+		for (int x = (int)(in->x * s) + 2; x < (int)((in->x + in->w) * s) - 2; x++)
+			hits += is_colour(pixel(&im, x, y), want);
+	ck_assert_int_eq(hits, 0);
+	double x, y;
+	mob_layout_map(a, 2, 2, &x, &y);
+	ck_assert(found_near(&im, x * s, y * s, 2, is_colour, want));
+	mob_layout_map(&lay->panel[1], 6, 6, &x, &y);
+	ck_assert(found_near(&im, x * s, y * s, 2, is_colour, want));
+	cairo_surface_destroy(im.s);
+	mob_layout_free(lay);
+	remove_tmpdir();
+}
+END_TEST
+
 /* ---- SVG and PDF ------------------------------------------------------- */
 
 START_TEST(test_svg_pdf)
@@ -713,6 +765,14 @@ START_TEST(test_gnuplot_missing)
 	ck_assert_ptr_nonnull(strstr(err.msg, "gnuplot-nox"));
 	ck_assert_ptr_nonnull(strstr(err.msg, "backend=cairo"));
 	ck_assert_int_eq(count_files(), 0);
+	/* A gnuplot that fails: its message is reported, nothing is left. */
+	FILE *f = fopen(tmp_path("gnuplot"), "w");
+	fputs("#!/bin/sh\necho 'line 3: boom' >&2\nexit 1\n", f);
+	fclose(f);
+	chmod(tmp_path("gnuplot"), 0755);
+	ck_assert_int_eq(mob_render(&fig, tmp_path("m.png"), "gnuplot", &err), -1);
+	ck_assert_msg(strstr(err.msg, "boom") != NULL, "%s", err.msg);
+	ck_assert_int_eq(count_files(), 1);
 	ck_assert_int_eq(mob_render(&fig, tmp_path("m.png"), "gnuplott", &err), -1);
 	ck_assert_ptr_nonnull(strstr(err.msg, "known: cairo, gnuplot"));
 	remove_tmpdir();
@@ -776,6 +836,7 @@ static Suite *render_suite(void)
 	tcase_add_test(c, test_png_curve_pixels);
 	tcase_add_test(c, test_png_legend);
 	tcase_add_test(c, test_png_superscript);
+	tcase_add_test(c, test_panels_inset);
 	tcase_add_test(c, test_svg_pdf);
 	tcase_add_test(c, test_atomic);
 	tcase_add_test(c, test_speed);

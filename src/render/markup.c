@@ -159,7 +159,8 @@ static void tex_lit(emitter *e, const char *s, size_t n, int minus)
 		{"#", "\\#"}, {"$", "\\$"}, {"%", "\\%"}, {"&", "\\&"},
 		{"_", "\\_"}, {"{", "\\{"}, {"}", "\\}"},
 		{"~", "\\textasciitilde{}"}, {"^", "\\textasciicircum{}"},
-		{"\\", "\\textbackslash{}"},
+		{"\\", "\\textbackslash{}"}, {"<", "\\textless{}"},
+		{">", "\\textgreater{}"}, {"|", "\\textbar{}"},
 	};
 	(void)minus;
 	if (e->depth == 0)
