@@ -47,7 +47,7 @@
  * asymptotic term is below 1e-18 of the real part from b = 60
  * ((k+3)!/(24 b^(k-1))) and bb = 70 ((m+3k)!/((m+3)! bb^(3k-3))).
  * Measured against Arb on 3000-point grids over 1e-10..1e12, both parts
- * of all four stay within 8.7e-15 (the largest from log b's rounding in
+ * of all four stay within 8.8e-15 (the largest from log b's rounding in
  * the bending tables, at bb ~ 62).
  *
  * expint.c is not called: through it the middle regime took ~4.8 us for
