@@ -12,6 +12,7 @@
 #include "config.h"
 #include "commands.h"
 #include "errors.h"
+#include "interactive.h"
 #include "session.h"
 
 static volatile sig_atomic_t interrupted;
@@ -46,34 +47,6 @@ static int exit_status(const mob_session *s)
 	return mob_error_exit_status(s->worst);
 }
 
-/* The prompt shows the current set: mobsh[rbc]> */
-static void interact(mob_session *s, int quiet)
-{
-	char prompt[64];
-	char *line;
-
-	s->interactive = 1;
-	if (!quiet)
-		printf("mobsh %s - type `help`, Ctrl-D to leave\n",
-		       PACKAGE_VERSION);
-	while (!s->quit) {
-		snprintf(prompt, sizeof prompt, "mobsh[%s]> ",
-			 mob_session_set(s)->name);
-		interrupted = 0;
-		line = readline(prompt);
-		if (!line)
-			break;
-		if (*line)
-			add_history(line);
-		s->file = "-";
-		s->line++;
-		s->worst = MOB_ERR_NONE;
-		mob_session_run_line(s, line);
-		free(line);
-	}
-	s->worst = MOB_ERR_NONE; /* typed errors do not fail the session */
-}
-
 int main(int argc, char **argv)
 {
 	static const struct option longopts[] = {
@@ -103,9 +76,7 @@ int main(int argc, char **argv)
 			return MOB_EXIT_OK;
 		case 'h': usage(stdout); return MOB_EXIT_OK;
 		case 'V':
-			printf("mobsh (mobsh) %s\n"
-			       "Written by the mobsh developers.\n",
-			       PACKAGE_VERSION);
+			printf("mobsh %s\n", PACKAGE_VERSION);
 			return MOB_EXIT_OK;
 		default:
 			usage(stderr);
@@ -136,11 +107,11 @@ int main(int argc, char **argv)
 	}
 	if (optind == argc && !commands) {
 		if (isatty(STDIN_FILENO))
-			interact(&s, quiet);
+			mob_interactive_run(&s, quiet);
 		else
 			mob_session_run_stream(&s, stdin, "-");
 	} else if (stay && !s.quit) {
-		interact(&s, quiet);
+		mob_interactive_run(&s, quiet);
 	}
 done:
 	status = exit_status(&s);
