@@ -76,7 +76,9 @@ int main(int argc, char **argv)
 			return MOB_EXIT_OK;
 		case 'h': usage(stdout); return MOB_EXIT_OK;
 		case 'V':
-			printf("mobsh %s\n", PACKAGE_VERSION);
+			printf("mobsh (mobsh) %s\n"
+			       "Written by the mobsh developers.\n",
+			       PACKAGE_VERSION);
 			return MOB_EXIT_OK;
 		default:
 			usage(stderr);
