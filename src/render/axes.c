@@ -216,7 +216,7 @@ static int log_ticks(double lo, double hi, double length, int stride,
 				continue;
 			if (lab)
 				log_label(mant, k, buf, sizeof buf);
-			if (add_tick(t, v, mant == 1 && (on || decade >= 8), buf))
+			if (add_tick(t, v, lab || (mant == 1 && (on || decade >= 8)), buf))
 				return -1;
 		}
 	}

@@ -30,6 +30,8 @@ typedef struct gp_ctx {
 	char tmp_out[NAME_MAX + 1], tmp_gp[NAME_MAX + 1], tmp_dat[NAME_MAX + 1];
 	FILE *gp;
 	int failed;                     /* a write to the script failed */
+	mob_device measure;             /* Cairo, measuring only: gnuplot's
+	                                 * cairo terminals draw with Pango too */
 } gp_ctx;
 
 /* ---- files ---- */
@@ -258,14 +260,18 @@ static void emit_tics(gp_ctx *c, const char *axis, const mob_ticks *t)
 static void emit_axis(gp_ctx *c, const char *axis, const mob_axis *ax,
 	double lo, double hi, const mob_ticks *t)
 {
-	char q[1024];
 	if (ax->scale == MOB_AXIS_LOG)
 		emit(c, "set logscale %s 10\n", axis);
 	else
 		emit(c, "unset logscale %s\n", axis);
-	emit(c, "set %srange [%.12g:%.12g]\n", axis, lo, hi);
+	/* Widened by 1e-9 so that gnuplot keeps the ticks at the ends. */
+	if (ax->scale == MOB_AXIS_LOG)
+		emit(c, "set %srange [%.12g:%.12g]\n", axis, lo * (1 - 1e-9),
+			hi * (1 + 1e-9));
+	else
+		emit(c, "set %srange [%.12g:%.12g]\n", axis, lo - (hi - lo) * 1e-9,
+			hi + (hi - lo) * 1e-9);
 	emit_tics(c, axis, t);
-	emit(c, "set %slabel %s\n", axis, qlabel(c, ax->label, q, sizeof q));
 }
 
 static void emit_margins(gp_ctx *c, const mob_layout *lay,
@@ -288,23 +294,53 @@ static void emit_key(gp_ctx *c, const mob_panel_layout *pl)
 			pos[pl->legend_pos]);
 }
 
+/* Font size for gnuplot: the PNG terminal counts points at 96 dpi. */
+static double gp_font(const gp_ctx *c, double pt)
+{
+	return pt * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1);
+}
+
+/* Height of a label as measured for the layout (0 when empty). */
+static double label_height(gp_ctx *c, const char *markup, double size)
+{
+	double w = 0, h = 0;
+	if (markup && *markup)
+		c->measure.be->text_extent(&c->measure, markup, size, &w, &h);
+	return h;
+}
+
+/* Axis labels and the panel label at the places the Cairo backend puts
+ * them (screen coordinates, centred), not where gnuplot would. */
 static void emit_labels(gp_ctx *c, const mob_layout *lay,
 	const mob_panel_layout *pl)
 {
+	const mob_panel *p = pl->panel;
+	const double *cell = pl->cell;
+	double pad = 0.4 * pl->font, W = lay->width, H = lay->height;
 	char q[1024];
-	emit(c, "set title %s\n", qlabel(c, pl->panel->title, q, sizeof q));
-	emit(c, "unset label\n");
-	if (pl->panel->label && pl->panel->label[0])
-		emit(c, "set label 1 %s at screen %.6f,%.6f left front\n",
-			qlabel(c, pl->panel->label, q, sizeof q),
-			(pl->cell[0] + 0.2 * pl->font) / lay->width,
-			1 - (pl->cell[1] + 0.9 * pl->font) / lay->height);
-	emit(c, "set tics font \",%g\"\nset xlabel font \",%g\"\n"
-		"set ylabel font \",%g\"\nset key font \",%g\"\n",
-		pl->font * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1),
-		pl->font * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1),
-		pl->font * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1),
-		pl->font * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1));
+	emit(c, "set title %s\nunset label\nset xlabel \"\"\nset ylabel \"\"\n",
+		qlabel(c, p->title, q, sizeof q));
+	if (p->x.label && p->x.label[0])
+		emit(c, "set label 2 %s at screen %.6f,%.6f center front\n",
+			qlabel(c, p->x.label, q, sizeof q), (pl->x + pl->w / 2) / W,
+			1 - (cell[1] + cell[3] - pad / 2
+				- label_height(c, p->x.label, pl->font) / 2) / H);
+	if (p->y.label && p->y.label[0])
+		emit(c, "set label 3 %s at screen %.6f,%.6f center rotate by 90 "
+			"front\n", qlabel(c, p->y.label, q, sizeof q),
+			(cell[0] + pad / 2 + label_height(c, p->y.label, pl->font) / 2) / W,
+			1 - (pl->y + pl->h / 2) / H);
+	if (p->label && p->label[0])
+		emit(c, "set label 1 %s at screen %.6f,%.6f left front font "
+			"\"%s,%g\"\n", qlabel(c, p->label, q, sizeof q),
+			(cell[0] + pad / 2) / W,
+			1 - (cell[1] + pad / 2
+				+ label_height(c, p->label, pl->font) / 2) / H,
+			c->fmt == MOB_FORMAT_TEX ? "" : "DejaVu Sans Bold",
+			gp_font(c, pl->font));
+	emit(c, "set tics font \",%g\"\nset label font \",%g\"\n"
+		"set key font \",%g\"\n", gp_font(c, pl->font), gp_font(c, pl->font),
+		gp_font(c, pl->font));
 }
 
 static int curve_drawable(const mob_panel *p, const mob_curve *cv)
@@ -393,8 +429,7 @@ static int write_script(gp_ctx *c, const mob_figure *fig,
 	emit(c, "set border lw 0.8\nset samples 2\n");
 	if (fig->title && fig->title[0])
 		emit(c, "set multiplot title %s font \",%g\"\n",
-			qlabel(c, fig->title, q, sizeof q), 1.2 * lay->font
-			* (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1));
+			qlabel(c, fig->title, q, sizeof q), gp_font(c, 1.2 * lay->font));
 	else
 		emit(c, "set multiplot\n");
 	for (int i = 0; i < fig->rows * fig->cols; i++)
@@ -458,12 +493,18 @@ static int gp_open(mob_device *dev, const char *path, mob_render_format fmt,
 	c->w = w;
 	c->h = h;
 	c->s = s;
+	if (mob_backend_cairo.open(&c->measure, NULL, fmt, w, h, s, err)) {
+		free(c);
+		return -1;
+	}
+	c->measure.be = &mob_backend_cairo;
 	if (path) {
 		const char *slash = strrchr(path, '/');
 		const char *base = slash ? slash + 1 : path;
 		const char *dot = strrchr(base, '.');
 		if ((size_t)(base - path) >= sizeof c->dir || strlen(base) > NAME_MAX
 		    || !dot || dot == base) {
+			mob_backend_cairo.close(&c->measure, 0, err);
 			free(c);
 			return mob_render_fail(err, "output '%s': need a file name with "
 				"an extension", path);
@@ -492,9 +533,18 @@ static int gp_close(mob_device *dev, int commit, mob_render_error *err)
 	(void)commit;
 	(void)err;
 	discard(c);
+	mob_backend_cairo.close(&c->measure, 0, err);
 	free(c);
 	dev->ctx = NULL;
 	return 0;
+}
+
+/* Labels measured as gnuplot's cairo terminals will draw them. */
+static int gp_text_extent(mob_device *dev, const char *markup, double size,
+	double *w, double *h)
+{
+	gp_ctx *c = dev->ctx;
+	return c->measure.be->text_extent(&c->measure, markup, size, w, h);
 }
 
 /* The setup passed with -e: where gnuplot writes and reads. */
@@ -562,8 +612,9 @@ static int gp_figure(mob_device *dev, const mob_figure *fig,
 const mob_backend mob_backend_gnuplot = {
 	.name = "gnuplot",
 	.caps = MOB_CAP_PNG | MOB_CAP_PDF | MOB_CAP_SVG | MOB_CAP_TEX
-		| MOB_CAP_ROTATE | MOB_CAP_FIGURE,
+		| MOB_CAP_ROTATE | MOB_CAP_MEASURE | MOB_CAP_FIGURE,
 	.open = gp_open,
 	.close = gp_close,
+	.text_extent = gp_text_extent,
 	.figure = gp_figure,
 };

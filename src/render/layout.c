@@ -143,10 +143,12 @@ static int layout_ticks(const measurer *m, mob_panel_layout *pl, double *xw,
 	return 0;
 }
 
-/* Plot area inside cell: margins grow until the labels fit (two passes
- * suffice: ticks depend on the area only through label thinning). */
+/* Plot area inside cell: margins (at least min: left, top, right, bottom)
+ * grow until the labels fit; three passes suffice, since ticks depend on
+ * the area only through label thinning. */
 static int layout_panel(const measurer *m, const mob_panel *p,
-	const double cell[4], double font, int is_inset, mob_panel_layout *pl)
+	const double cell[4], double font, int is_inset, const double min[4],
+	mob_panel_layout *pl)
 {
 	double xl_w, xl_h, yl_w, yl_h, t_w, t_h, l_w, l_h;
 	double pad = 0.4 * font;
@@ -189,6 +191,10 @@ static int layout_panel(const measurer *m, const mob_panel *p,
 			top += t_h + pad;
 		if (l_h > 0)
 			top = fmax(top, l_h + yh / 2 + pad);
+		left = fmax(left, min[0]);
+		top = fmax(top, min[1]);
+		right = fmax(right, min[2]);
+		bottom = fmax(bottom, min[3]);
 	}
 	return layout_legend(m, pl);
 }
@@ -232,25 +238,66 @@ static void inset_cell(const mob_panel_layout *parent, double cell[4])
 	cell[3] = b[3] * parent->h;
 }
 
+/* The cell of grid panel i. */
+static void grid_cell(const mob_figure *fig, const mob_layout *lay, int i,
+	double cell[4])
+{
+	double cw = lay->width / fig->cols;
+	double ch = (lay->height - lay->title_h) / fig->rows;
+	cell[0] = (i % fig->cols) * cw;
+	cell[1] = lay->title_h + (i / fig->cols) * ch;
+	cell[2] = cw;
+	cell[3] = ch;
+}
+
+/* Margins shared along rows (top, bottom) and columns (left, right), so
+ * that the plot areas of a grid line up. */
+static void shared_margins(const mob_figure *fig, const mob_layout *lay,
+	int i, double min[4])
+{
+	min[0] = min[1] = min[2] = min[3] = 0;
+	for (int j = 0; j < fig->rows * fig->cols; j++) {
+		const mob_panel_layout *q = &lay->panel[j];
+		if (j % fig->cols == i % fig->cols) {
+			min[0] = fmax(min[0], q->x - q->cell[0]);
+			min[2] = fmax(min[2], q->cell[0] + q->cell[2] - q->x - q->w);
+		}
+		if (j / fig->cols == i / fig->cols) {
+			min[1] = fmax(min[1], q->y - q->cell[1]);
+			min[3] = fmax(min[3], q->cell[1] + q->cell[3] - q->y - q->h);
+		}
+	}
+}
+
 static int layout_grid(const measurer *m, const mob_figure *fig,
 	mob_layout *lay)
 {
+	static const double none[4] = {0, 0, 0, 0};
 	int np = fig->rows * fig->cols;
-	double cw = lay->width / fig->cols;
-	double ch = (lay->height - lay->title_h) / fig->rows;
+	double cell[4], min[MOB_LAYOUT_MAX_PANELS][4];
 	size_t next = (size_t)np;
 	for (int i = 0; i < np; i++) {
-		double cell[4] = {(i % fig->cols) * cw,
-			lay->title_h + (i / fig->cols) * ch, cw, ch};
-		mob_panel_layout *pl = &lay->panel[i];
-		if (layout_panel(m, &fig->panels[i], cell, lay->font, 0, pl))
+		grid_cell(fig, lay, i, cell);
+		if (layout_panel(m, &fig->panels[i], cell, lay->font, 0, none,
+			    &lay->panel[i]))
 			return -1;
+	}
+	for (int i = 0; np > 1 && i < np; i++)
+		shared_margins(fig, lay, i, min[i]);
+	for (int i = 0; np > 1 && i < np; i++) {
+		grid_cell(fig, lay, i, cell);
+		if (layout_panel(m, &fig->panels[i], cell, lay->font, 0, min[i],
+			    &lay->panel[i]))
+			return -1;
+	}
+	for (int i = 0; i < np; i++) {
+		mob_panel_layout *pl = &lay->panel[i];
 		if (!fig->panels[i].inset)
 			continue;
 		inset_cell(pl, cell);
 		pl->inset = (long)next;
 		if (layout_panel(m, fig->panels[i].inset, cell, 0.8 * lay->font, 1,
-			    &lay->panel[next++]))
+			    none, &lay->panel[next++]))
 			return -1;
 	}
 	return 0;
