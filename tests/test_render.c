@@ -193,6 +193,21 @@ static mob_figure line_figure(mob_panel *p, mob_curve *c)
 		.panels = p};
 }
 
+static int have_gnuplot(void)
+{
+	char buf[1024];
+	const char *path = getenv("PATH");
+	while (path && *path) {
+		const char *end = strchr(path, ':');
+		size_t len = end ? (size_t)(end - path) : strlen(path);
+		snprintf(buf, sizeof buf, "%.*s/gnuplot", (int)len, path);
+		if (access(buf, X_OK) == 0)
+			return 1;
+		path = end ? end + 1 : NULL;
+	}
+	return 0;
+}
+
 /* ---- markup ------------------------------------------------------------ */
 
 typedef struct markup_case {
@@ -568,6 +583,47 @@ START_TEST(test_panels_inset)
 }
 END_TEST
 
+/* Awkward data draws without failing: NaN and infinities, zeros and
+ * negatives on log axes, a constant curve, huge values, no curves at all,
+ * an all-NaN curve; and the same figure twice gives the same bytes. */
+START_TEST(test_awkward_data)
+{
+	static double x[6] = {0, 1, NAN, 3, INFINITY, 5};
+	static double y[6] = {-1, 1e300, 2, -INFINITY, 4, 0};
+	static double k[6] = {2, 2, 2, 2, 2, 2}, nan6[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
+	mob_curve c[3] = {{x, y, 6, "awkward", {.marker = MOB_MARKER_SQUARE}},
+		{k, k, 6, "constant", {.colour = 1}}, {nan6, nan6, 6, "nan", {0}}};
+	mob_panel p[4] = {
+		{.x = {.scale = MOB_AXIS_LOG}, .y = {.scale = MOB_AXIS_LOG}, .curves = c,
+			.ncurves = 3},
+		{.curves = c, .ncurves = 3},
+		{.curves = c + 1, .ncurves = 1, .x = {.scale = MOB_AXIS_LOG}},
+		{.label = "(d) empty"},
+	};
+	mob_figure fig = {.rows = 2, .cols = 2, .panels = p, .title = "awkward"};
+	mob_render_error err = {""};
+	make_tmpdir();
+	ck_assert_msg(mob_render(&fig, tmp_path("w1.png"), NULL, &err) == 0, "%s",
+		err.msg);
+	ck_assert_int_eq(mob_render(&fig, tmp_path("w2.png"), NULL, &err), 0);
+	size_t n1, n2;
+	char *a = read_all(tmp_path("w1.png"), &n1), *b = read_all(tmp_path("w2.png"), &n2);
+	ck_assert(n1 == n2 && memcmp(a, b, n1) == 0);
+	free(a);
+	free(b);
+	if (have_gnuplot())
+		ck_assert_msg(mob_render(&fig, tmp_path("w3.png"), "gnuplot", &err) == 0,
+			"%s", err.msg);
+	/* A panel too small for its labels is an error, not a mess. */
+	fig.width = 60;
+	fig.height = 40;
+	ck_assert_int_eq(mob_render(&fig, tmp_path("w4.png"), NULL, &err), -1);
+	ck_assert_ptr_nonnull(strstr(err.msg, "too small"));
+	ck_assert(!exists(tmp_path("w4.png")));
+	remove_tmpdir();
+}
+END_TEST
+
 /* ---- SVG and PDF ------------------------------------------------------- */
 
 START_TEST(test_svg_pdf)
@@ -651,21 +707,6 @@ START_TEST(test_atomic)
 END_TEST
 
 /* ---- gnuplot ------------------------------------------------------------- */
-
-static int have_gnuplot(void)
-{
-	char buf[1024];
-	const char *path = getenv("PATH");
-	while (path && *path) {
-		const char *end = strchr(path, ':');
-		size_t len = end ? (size_t)(end - path) : strlen(path);
-		snprintf(buf, sizeof buf, "%.*s/gnuplot", (int)len, path);
-		if (access(buf, X_OK) == 0)
-			return 1;
-		path = end ? end + 1 : NULL;
-	}
-	return 0;
-}
 
 START_TEST(test_gnuplot_script)
 {
@@ -804,6 +845,8 @@ START_TEST(test_speed)
 		.panels = &p, .title = "speed"};
 	mob_render_error err = {""};
 	double best = 1e9;
+	if (getenv("MOB_TEST_NO_TIMING"))
+		return;         /* under valgrind and the like */
 	make_tmpdir();
 	for (int r = 0; r < 3; r++) {
 		struct timespec t0, t1;
@@ -837,6 +880,7 @@ static Suite *render_suite(void)
 	tcase_add_test(c, test_png_legend);
 	tcase_add_test(c, test_png_superscript);
 	tcase_add_test(c, test_panels_inset);
+	tcase_add_test(c, test_awkward_data);
 	tcase_add_test(c, test_svg_pdf);
 	tcase_add_test(c, test_atomic);
 	tcase_add_test(c, test_speed);
