@@ -40,7 +40,8 @@ libmobshell_a_SOURCES = \
 	src/shell/errors.c src/shell/errors.h \
 	src/shell/commands.c src/shell/commands.h \
 	src/shell/session.c src/shell/session.h \
-	src/shell/state.c src/shell/state.h
+	src/shell/state.c src/shell/state.h \
+	src/shell/interactive.c src/shell/interactive.h
 
 MOB_LIBS = libmobshell.a libmobscene.a libmobref.a libmobtheory.a \
 	$(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm
@@ -62,7 +63,9 @@ TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_un
 else
 TEST_UNITS =
 endif
-check_PROGRAMS = $(TEST_UNITS)
+check_PROGRAMS = $(TEST_UNITS) tests/pty_harness
+tests_pty_harness_SOURCES = tests/pty_harness.c
+tests_pty_harness_LDADD = -lutil
 TEST_LIBS = $(MOB_LIBS) $(CHECK_LIBS)
 TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_test_expint_SOURCES = tests/test_expint.c tests/tol.h
@@ -90,5 +93,5 @@ tests_test_units_SOURCES = tests/test_units.c tests/tol.h
 tests_test_units_LDADD = $(TEST_LIBS)
 tests_test_units_CFLAGS = $(TEST_CFLAGS)
 
-TESTS = $(TEST_UNITS) tests/run-scripts.sh
+TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness
 TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir;

@@ -7,8 +7,6 @@
 #include <string.h>
 #include <unistd.h>
 #include <gsl/gsl_errno.h>
-#include <readline/history.h>
-#include <readline/readline.h>
 #include "config.h"
 #include "commands.h"
 #include "errors.h"

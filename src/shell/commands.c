@@ -460,6 +460,8 @@ static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
 			s->tables++ == 0);
 	status = mob_series_run(&set->p, rq, write_row, &sink, s->cancel,
 				tty ? show_progress : NULL, &fail, &s->last_err);
+	if (tty && status)
+		fputs("\r                         \r", stderr);
 	if (status == -1 && s->cancel && *s->cancel)
 		return mob_error_set(e, MOB_ERR_COMMAND, "interrupted");
 	if (status && ferror(s->out))
