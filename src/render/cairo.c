@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cairo.h>
@@ -66,14 +67,34 @@ static int open_temp(cairo_ctx *c, const char *path, mob_render_error *err)
 	return 0;
 }
 
+/* PDFs carry a creation date; SOURCE_DATE_EPOCH (the reproducible-builds
+ * convention) fixes it so that `make figures` gives identical files. */
+static void pdf_date(cairo_surface_t *sf)
+{
+	const char *e = getenv("SOURCE_DATE_EPOCH");
+	char *end, buf[32];
+	struct tm tm;
+	if (!e || !*e)
+		return;
+	time_t t = (time_t)strtoll(e, &end, 10);
+	if (*end || !gmtime_r(&t, &tm))
+		return;
+	strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+	cairo_pdf_surface_set_metadata(sf, CAIRO_PDF_METADATA_CREATE_DATE, buf);
+}
+
 static cairo_surface_t *make_surface(cairo_ctx *c, double w, double h,
 	double s)
 {
 	if (!c->fp)
 		return cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
 	switch (c->fmt) {
-	case MOB_FORMAT_PDF:
-		return cairo_pdf_surface_create_for_stream(write_stream, c->fp, w, h);
+	case MOB_FORMAT_PDF: {
+		cairo_surface_t *sf = cairo_pdf_surface_create_for_stream(write_stream,
+			c->fp, w, h);
+		pdf_date(sf);
+		return sf;
+	}
 	case MOB_FORMAT_SVG: {
 		cairo_surface_t *sf = cairo_svg_surface_create_for_stream(write_stream,
 			c->fp, w, h);
