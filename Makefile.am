@@ -1,9 +1,9 @@
 ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/src/theory -I$(top_srcdir)/src/scene \
-	-I$(top_srcdir)/src/shell -I$(top_srcdir)/src
+	-I$(top_srcdir)/src/shell -I$(top_srcdir)/src/render -I$(top_srcdir)/src
 AM_CFLAGS = -std=gnu11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(GSL_CFLAGS)
 
-noinst_LIBRARIES = libmobtheory.a libmobref.a libmobscene.a libmobshell.a
+noinst_LIBRARIES = libmobtheory.a libmobref.a libmobscene.a libmobshell.a libmobrender.a
 
 # Special functions and theory: no printing, no globals, no files.
 libmobtheory_a_SOURCES = \
@@ -30,7 +30,22 @@ libmobscene_a_SOURCES = \
 	src/scene/series.c src/scene/series.h \
 	src/scene/table.c src/scene/table.h \
 	src/scene/bench.c src/scene/bench.h \
-	src/scene/verify.c src/scene/verify.h
+	src/scene/verify.c src/scene/verify.h \
+	src/scene/scene.c src/scene/scene.h
+libmobscene_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
+
+# Render: figure description, backend table, ticks and layout, Cairo and
+# gnuplot backends.  Knows nothing of physics.
+libmobrender_a_SOURCES = \
+	src/render/figure.c src/render/figure.h \
+	src/render/backend.h \
+	src/render/markup.c src/render/markup.h \
+	src/render/axes.c src/render/axes.h \
+	src/render/layout.c src/render/layout.h \
+	src/render/render.c src/render/render.h \
+	src/render/cairo.c \
+	src/render/gnuplot.c
+libmobrender_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 
 # Shell: lexer, units, sets, command table, sessions.
 libmobshell_a_SOURCES = \
@@ -43,8 +58,8 @@ libmobshell_a_SOURCES = \
 	src/shell/state.c src/shell/state.h \
 	src/shell/interactive.c src/shell/interactive.h
 
-MOB_LIBS = libmobshell.a libmobscene.a libmobref.a libmobtheory.a \
-	$(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm
+MOB_LIBS = libmobshell.a libmobscene.a libmobrender.a libmobref.a libmobtheory.a \
+	$(CAIRO_LIBS) $(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm
 
 bin_PROGRAMS = mobsh
 mobsh_SOURCES = src/main.c
@@ -59,7 +74,8 @@ EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh .ci man/mobsh.
 # Tests: unit tests against Arb (Check) and script tests of the language.
 if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
-	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units
+	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
+	tests/test_render
 else
 TEST_UNITS =
 endif
@@ -92,6 +108,10 @@ tests_test_model_CFLAGS = $(TEST_CFLAGS)
 tests_test_units_SOURCES = tests/test_units.c tests/tol.h
 tests_test_units_LDADD = $(TEST_LIBS)
 tests_test_units_CFLAGS = $(TEST_CFLAGS)
+
+tests_test_render_SOURCES = tests/test_render.c
+tests_test_render_LDADD = libmobrender.a $(CAIRO_LIBS) $(CHECK_LIBS) -lm
+tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(CHECK_CFLAGS)
 
 TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness
 TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir;

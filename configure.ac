@@ -20,6 +20,8 @@ AC_SUBST([WARN_CFLAGS])
 
 PKG_PROG_PKG_CONFIG
 PKG_CHECK_MODULES([GSL], [gsl])
+PKG_CHECK_MODULES([CAIRO], [cairo pangocairo], [],
+  [AC_MSG_ERROR([Cairo/Pango not found (Debian: libcairo2-dev libpango1.0-dev)])])
 PKG_CHECK_MODULES([READLINE], [readline], [],
   [AC_CHECK_LIB([readline], [readline], [READLINE_LIBS=-lreadline],
      [AC_MSG_ERROR([GNU Readline not found (Debian: libreadline-dev)])])])

@@ -60,7 +60,7 @@ int mob_series_columns(const mob_request *rq, const char **names)
 	return n;
 }
 
-static double omega_of(const mob_params *p, mob_axis axis, double x)
+static double omega_of(const mob_params *p, mob_xaxis axis, double x)
 {
 	switch (axis) {
 	case MOB_AX_OMEGA: return x;

@@ -15,10 +15,10 @@ typedef enum mob_quantity {
 } mob_quantity;
 
 /* What the range variable of a table is. */
-typedef enum mob_axis {
+typedef enum mob_xaxis {
 	MOB_AX_F, MOB_AX_OMEGA, MOB_AX_BETA, MOB_AX_BETAB, MOB_AX_T,
 	MOB_AX_NONE
-} mob_axis;
+} mob_xaxis;
 
 /* A range A..B with n points, log-spaced unless lin; n = 1 is one value. */
 typedef struct mob_range {
@@ -40,7 +40,7 @@ typedef struct mob_request {
 	mob_dir dir;
 	mob_model_kind model;
 	mob_bending_kind bending;
-	mob_axis axis;
+	mob_xaxis axis;
 	mob_range range;
 	double K;                   /* psd: trap stiffness */
 	const mob_scan_key *scan;   /* non-NULL: scan this key over range */

@@ -12,7 +12,9 @@
 #include <gsl/gsl_errno.h>
 #include "bench.h"
 #include "commands.h"
+#include "figure.h"
 #include "model.h"
+#include "scene.h"
 #include "series.h"
 #include "state.h"
 #include "table.h"
@@ -130,7 +132,7 @@ static int parse_choice(const mob_word *w, const char *const *choices,
 /* One range key a quantity accepts. */
 typedef struct axis_key {
 	const char *key;
-	mob_axis axis;
+	mob_xaxis axis;
 	mob_dim dim;
 } axis_key;
 
@@ -425,7 +427,7 @@ static void warn_once(mob_session *s, mob_set *set)
 			set->name);
 }
 
-static const char *axis_unit(mob_axis a)
+static const char *axis_unit(mob_xaxis a)
 {
 	switch (a) {
 	case MOB_AX_F: return "Hz";
@@ -1037,6 +1039,448 @@ static int cmd_reset(mob_session *s, mob_command_line *cl, mob_error *e)
 	return 0;
 }
 
+/* ---- figures ------------------------------------------------------------ */
+
+/* Options of plot/panel that are not the quantity's own. */
+typedef struct plot_words {
+	const char *to;          /* `to FILE` */
+	size_t to_off, to_len;
+	const char *backend;
+	const mob_word *size;    /* size=WxH[in] */
+	const mob_word *dpi;
+} plot_words;
+
+static int is_plot_key(const mob_word *w)
+{
+	static const char *const keys[] = { "sets", "ref", "inset", "part",
+		"component", "title", "xlabel", "ylabel", "xrange", "yrange",
+		"legend", "backend", "size", "dpi", NULL };
+
+	for (int i = 0; keys[i]; i++)
+		if (key_is(w, keys[i]))
+			return 1;
+	return 0;
+}
+
+/* A comma-separated list: is item one of its entries? */
+static int list_has(const char *list, const char *item)
+{
+	size_t n = strlen(item);
+
+	for (const char *p = list; p && *p; p = strchr(p, ',') ? strchr(p, ',') + 1 : NULL)
+		if (!strncmp(p, item, n) && (p[n] == ',' || p[n] == '\0'))
+			return 1;
+	return 0;
+}
+
+/* Every entry of list must be one of allowed (comma-separated too). */
+static int list_check(const mob_word *w, const char *allowed, mob_error *e)
+{
+	char item[64];
+	const char *p = w->value;
+
+	while (*p) {
+		size_t n = strcspn(p, ",");
+
+		snprintf(item, sizeof item, "%.*s", (int)n, p);
+		if (!list_has(allowed, item))
+			return mob_error_at(e, MOB_ERR_COMMAND,
+					    w->value_off + (size_t)(p - w->value),
+					    n, "unknown entry '%s' in %s (allowed: %s)",
+					    item, w->text, allowed);
+		p += n + (p[n] == ',');
+	}
+	return 0;
+}
+
+static int parse_pair(const mob_word *w, double *a, double *b, mob_error *e)
+{
+	char *end;
+	const char *dots = strstr(w->value, "..");
+
+	if (dots) {
+		*a = strtod(w->value, &end);
+		if (end == dots) {
+			*b = strtod(dots + 2, &end);
+			if (!*end && isfinite(*a) && isfinite(*b) && *a < *b)
+				return 0;
+		}
+	}
+	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
+			    "%s needs A..B with A < B (SI numbers)", w->text);
+}
+
+static int copy_text(char *dst, size_t n, const mob_word *w, mob_error *e)
+{
+	if (strlen(w->value) >= n)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%.*s is too long (at most %zu bytes)",
+				    (int)key_len(w), w->text, n - 1);
+	snprintf(dst, n, "%s", w->value);
+	return 0;
+}
+
+static int plot_sets(mob_session *s, const mob_word *w, mob_plot_spec *ps,
+		     mob_error *e)
+{
+	const char *p = w->value;
+
+	ps->nsets = 0;
+	while (*p) {
+		size_t n = strcspn(p, ",");
+		char name[MOB_SET_NAME_MAX];
+		mob_set *set;
+
+		snprintf(name, sizeof name, "%.*s", (int)n, p);
+		set = mob_session_find(s, name);
+		if (!set)
+			return mob_error_at(e, MOB_ERR_COMMAND,
+					    w->value_off + (size_t)(p - w->value),
+					    n, "no set named '%s' (see `sets`)", name);
+		if (ps->nsets == MOB_SCENE_MAX_SETS)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+					    "at most %d sets in one plot",
+					    MOB_SCENE_MAX_SETS);
+		warn_once(s, set);
+		ps->sets[ps->nsets] = set->p;
+		snprintf(ps->set_names[ps->nsets++], 32, "%s", set->name);
+		p += n + (p[n] == ',');
+	}
+	return 0;
+}
+
+static int plot_legend(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+{
+	static const char *const names[] = { "auto", "topright", "topleft",
+		"bottomleft", "bottomright", "none", NULL };
+	int choice;
+
+	if (parse_choice(w, names, &choice,
+			 "auto, topright, topleft, bottomleft, bottomright, none", e))
+		return -1;
+	ps->legend = choice == 0 ? MOB_LEGEND_AUTO : choice == 1 ? MOB_LEGEND_TOP_RIGHT
+		   : choice == 2 ? MOB_LEGEND_TOP_LEFT : choice == 3 ? MOB_LEGEND_BOTTOM_LEFT
+		   : choice == 4 ? MOB_LEGEND_BOTTOM_RIGHT : MOB_LEGEND_NONE;
+	return 0;
+}
+
+/* Applies one plot-only option to the spec. */
+static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
+		       plot_words *pw, mob_error *e)
+{
+	if (key_is(w, "sets"))
+		return plot_sets(s, w, ps, e);
+	if (key_is(w, "ref")) {
+		if (list_check(w, "bulk,wall,none", e))
+			return -1;
+		ps->ref_bulk = list_has(w->value, "bulk");
+		ps->ref_wall = list_has(w->value, "wall");
+		return 0;
+	}
+	if (key_is(w, "inset")) {
+		if (list_check(w, "alpha,none", e))
+			return -1;
+		ps->inset_alpha = list_has(w->value, "alpha");
+		return 0;
+	}
+	if (key_is(w, "part") || key_is(w, "component")) {
+		int part = key_is(w, "part");
+
+		if (list_check(w, part ? "shear,bending,total" : "re,im", e))
+			return -1;
+		ps->show &= part ? (MOB_SHOW_RE | MOB_SHOW_IM)
+				 : (MOB_SHOW_SHEAR | MOB_SHOW_BENDING | MOB_SHOW_TOTAL);
+		ps->show |= part ? (list_has(w->value, "shear") * MOB_SHOW_SHEAR |
+				    list_has(w->value, "bending") * MOB_SHOW_BENDING |
+				    list_has(w->value, "total") * MOB_SHOW_TOTAL)
+				 : (list_has(w->value, "re") * MOB_SHOW_RE |
+				    list_has(w->value, "im") * MOB_SHOW_IM);
+		return 0;
+	}
+	if (key_is(w, "title"))
+		return copy_text(ps->title, sizeof ps->title, w, e);
+	if (key_is(w, "xlabel"))
+		return copy_text(ps->xlabel, sizeof ps->xlabel, w, e);
+	if (key_is(w, "ylabel"))
+		return copy_text(ps->ylabel, sizeof ps->ylabel, w, e);
+	if (key_is(w, "xrange")) {
+		ps->has_xrange = 1;
+		return parse_pair(w, &ps->xrange[0], &ps->xrange[1], e);
+	}
+	if (key_is(w, "yrange")) {
+		ps->has_yrange = 1;
+		return parse_pair(w, &ps->yrange[0], &ps->yrange[1], e);
+	}
+	if (key_is(w, "legend"))
+		return plot_legend(w, ps, e);
+	if (key_is(w, "backend")) {
+		if (strcmp(w->value, "cairo") && strcmp(w->value, "gnuplot"))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "unknown backend '%s' (allowed: cairo, gnuplot)",
+					    w->value);
+		pw->backend = w->value;
+		return 0;
+	}
+	if (key_is(w, "size"))
+		pw->size = w;
+	else
+		pw->dpi = w;
+	return 0;
+}
+
+/* Takes the plot-only words (and `to FILE`) out of cl, applying them. */
+static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
+			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
+{
+	int n = first;
+
+	for (int i = first; i < cl->n; i++) {
+		mob_word *w = &cl->w[i];
+
+		if (!w->value && !strcmp(w->text, "to")) {
+			if (i + 1 >= cl->n)
+				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
+						    w->len, "to needs a file name");
+			pw->to = cl->w[i + 1].text;
+			pw->to_off = cl->w[i + 1].off;
+			pw->to_len = cl->w[i + 1].len;
+			i++;
+			continue;
+		}
+		if (w->value && is_plot_key(w)) {
+			if (plot_option(s, w, ps, pw, e))
+				return -1;
+			continue;
+		}
+		cl->w[n++] = *w;
+	}
+	cl->n = n;
+	return 0;
+}
+
+/* QUANTITY DIR [options] into ps (the words after the command name). */
+static int parse_plot_spec(mob_session *s, mob_command_line *cl,
+			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
+{
+	static const struct { const char *name; mob_quantity q; } pq[] = {
+		{ "mobility", MOB_Q_MOBILITY }, { "msd", MOB_Q_MSD },
+		{ "psd", MOB_Q_PSD }, { "vacf", MOB_Q_VACF },
+	};
+	const quantity_info *qi = NULL;
+	int first = 2, scan = 0;
+	mob_set *cur = mob_session_set(s);
+	qparse qp;
+
+	memset(ps, 0, sizeof *ps);
+	ps->nsets = 1;
+	ps->sets[0] = cur->p;
+	snprintf(ps->set_names[0], 32, "%s", cur->name);
+	ps->show = MOB_SHOW_TOTAL | MOB_SHOW_RE | MOB_SHOW_IM;
+	ps->x_scale = 1;
+	if (cl->n < 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len,
+				    "%s needs a quantity (mobility, msd, psd, vacf, scan)",
+				    cl->w[0].text);
+	for (size_t i = 0; i < sizeof pq / sizeof pq[0]; i++)
+		if (!strcmp(cl->w[1].text, pq[i].name))
+			qi = quantity_of(pq[i].q);
+	if (!qi && !strcmp(cl->w[1].text, "scan") && cl->n > 2) {
+		scan = 1;
+		first = 3;
+		if (!strcmp(cl->w[2].text, "td"))
+			qi = quantity_of(MOB_Q_TD);
+		else if (!strcmp(cl->w[2].text, "minalpha"))
+			qi = quantity_of(MOB_Q_MINALPHA);
+		else
+			return bad_word(e, &cl->w[2],
+					"cannot plot a scan of '%s' (allowed: %s)",
+					"td, minalpha");
+	}
+	if (!qi)
+		return bad_word(e, &cl->w[1], "cannot plot '%s' (allowed: %s)",
+				"mobility, msd, psd, vacf, scan td|minalpha");
+	warn_once(s, cur);
+	if (take_plot_words(s, cl, first, ps, pw, e) ||
+	    parse_quantity(s, cl, first, qi, scan, &qp, e))
+		return -1;
+	ps->rq = qp.rq;
+	if (scan && !strcmp(qp.rq.scan->name, "z0"))
+		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
+	return 0;
+}
+
+/* size=WxH (pixels) or WxHin (inches), dpi=N. */
+static int apply_size(mob_scene *sc, const plot_words *pw, mob_error *e)
+{
+	if (pw->size) {
+		const mob_word *w = pw->size;
+		char *end;
+		double wd = strtod(w->value, &end), ht;
+
+		if (*end != 'x')
+			goto bad;
+		ht = strtod(end + 1, &end);
+		sc->inches = !strcmp(end, "in");
+		if ((*end && !sc->inches) || !(wd > 0 && ht > 0) ||
+		    (sc->inches ? wd > 100 || ht > 100 : wd > 20000 || ht > 20000))
+			goto bad;
+		sc->width = wd;
+		sc->height = ht;
+	}
+	if (pw->dpi) {
+		char *end;
+
+		sc->dpi = strtod(pw->dpi->value, &end);
+		if (*end || !(sc->dpi >= 10 && sc->dpi <= 2400))
+			return mob_error_at(e, MOB_ERR_COMMAND, pw->dpi->value_off,
+					    strlen(pw->dpi->value),
+					    "dpi = %s must be a number from 10 to 2400",
+					    pw->dpi->value);
+	}
+	return 0;
+bad:
+	return mob_error_at(e, MOB_ERR_COMMAND, pw->size->value_off,
+			    strlen(pw->size->value),
+			    "size = %s must be WxH pixels (at most 20000) or WxHin inches (at most 100)",
+			    pw->size->value);
+}
+
+static void report_stats(mob_session *s, const mob_scene_stats *st)
+{
+	static const char *names[] = { "mobility", "msd", "vacf", "psd", "td",
+				       "minalpha" };
+
+	if (!s->time_on)
+		return;
+	fprintf(s->msg, "evaluated:");
+	for (int q = 0; q <= MOB_Q_MINALPHA; q++)
+		if (st->points[q])
+			fprintf(s->msg, " %s %ld points", names[q], st->points[q]);
+	fprintf(s->msg, " (%ld series, %ld reused)\n", st->series, st->reused);
+}
+
+static int render_scene(mob_session *s, const mob_scene *sc,
+			const plot_words *pw, mob_error *e)
+{
+	mob_scene_stats st;
+	char msg[600];
+
+	if (!pw->to)
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "the figure needs `to FILE` (.png, .pdf, .svg; .tex with backend=gnuplot)");
+	if (mob_scene_render(sc, pw->to, pw->backend, s->cancel, &st, msg,
+			     sizeof msg)) {
+		mob_error_at(e, strstr(msg, "computation") ? MOB_ERR_NUMERIC
+				: strstr(msg, "interrupted") ? MOB_ERR_COMMAND
+				: MOB_ERR_IO, pw->to_off, pw->to_len, "%s", msg);
+		return -1;
+	}
+	report_stats(s, &st);
+	return 0;
+}
+
+/* plot QUANTITY DIR [options] to FILE: a one-panel figure. */
+static int cmd_plot(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	static mob_scene sc;
+	plot_words pw = { 0 };
+
+	mob_scene_init(&sc);
+	if (parse_plot_spec(s, cl, &sc.panel[0], &pw, e) ||
+	    apply_size(&sc, &pw, e))
+		return -1;
+	sc.npanels = 1;
+	return render_scene(s, &sc, &pw, e);
+}
+
+/* scene [rows=R] [cols=C] [size=] [dpi=] [title=]: start a figure. */
+static int cmd_scene(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_scene *sc = &s->scene;
+	plot_words pw = { 0 };
+	long n;
+
+	mob_scene_init(sc);
+	for (int i = 1; i < cl->n; i++) {
+		const mob_word *w = &cl->w[i];
+
+		if (key_is(w, "rows") || key_is(w, "cols")) {
+			if (mob_units_parse_count(w->value, strlen(w->value),
+						  "rows", 3, &n, NULL))
+				return mob_error_at(e, MOB_ERR_COMMAND,
+						    w->value_off, strlen(w->value),
+						    "%s must be 1, 2 or 3", w->text);
+			*(key_is(w, "rows") ? &sc->rows : &sc->cols) = (int)n;
+		} else if (key_is(w, "title")) {
+			if (strlen(w->value) >= sizeof sc->title)
+				return bad_word(e, w, "%s is too long (%s)",
+						"at most 159 bytes");
+			snprintf(sc->title, sizeof sc->title, "%s", w->value);
+		} else if (key_is(w, "size")) {
+			pw.size = w;
+		} else if (key_is(w, "dpi")) {
+			pw.dpi = w;
+		} else {
+			return bad_word(e, w, "unknown option '%s' (allowed: %s)",
+					"rows=, cols=, size=, dpi=, title=");
+		}
+	}
+	return apply_size(sc, &pw, e);
+}
+
+/* panel QUANTITY DIR [options]: the next panel of the scene. */
+static int cmd_panel(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_scene *sc = &s->scene;
+	mob_plot_spec spec;
+	plot_words pw = { 0 };
+
+	if (sc->npanels >= sc->rows * sc->cols)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len,
+				    "the scene's %dx%d grid is full (start one with `scene rows=R cols=C`)",
+				    sc->rows, sc->cols);
+	if (parse_plot_spec(s, cl, &spec, &pw, e))
+		return -1;
+	if (pw.to || pw.backend || pw.size)
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "panel takes no to/backend/size (give them to scene and render)");
+	sc->panel[sc->npanels++] = spec;
+	return 0;
+}
+
+/* render [backend=] to FILE: draws the scene. */
+static int cmd_render(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	plot_words pw = { 0 };
+
+	for (int i = 1; i < cl->n; i++) {
+		const mob_word *w = &cl->w[i];
+
+		if (!w->value && !strcmp(w->text, "to") && i + 1 < cl->n) {
+			pw.to = cl->w[i + 1].text;
+			pw.to_off = cl->w[i + 1].off;
+			pw.to_len = cl->w[i + 1].len;
+			i++;
+		} else if (key_is(w, "backend")) {
+			mob_plot_spec dummy;
+
+			if (plot_option(s, w, &dummy, &pw, e))
+				return -1;
+		} else {
+			return bad_word(e, w, "unexpected word '%s' (%s)",
+					"usage: render [backend=cairo|gnuplot] to FILE");
+		}
+	}
+	if (s->scene.npanels == 0)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "the scene has no panels (add them with `panel`)");
+	return render_scene(s, &s->scene, &pw, e);
+}
+
 static int cmd_quit(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	(void)cl;
@@ -1091,6 +1535,23 @@ static const mob_option_doc scan_opts[] = {
 	{ "model", "steady", "steady | unsteady" },
 	{ NULL, NULL, NULL }
 };
+static const mob_option_doc plot_opts[] = {
+	{ "sets", "current set", "sets to draw, comma-separated" },
+	{ "ref", "none", "bulk,wall: reference curves (msd, psd; wall for mobility)" },
+	{ "inset", "none", "alpha: the local exponent in an inset (msd)" },
+	{ "part", "total", "shear,bending,total (mobility)" },
+	{ "component", "re,im", "re,im (mobility)" },
+	{ "title", "", "panel title (markup: \\alpha, x_0, x^2)" },
+	{ "xlabel", "by quantity", "x-axis label (markup)" },
+	{ "ylabel", "by quantity", "y-axis label (markup)" },
+	{ "xrange", "auto", "A..B in the plotted units" },
+	{ "yrange", "auto", "A..B" },
+	{ "legend", "auto", "auto | topright | topleft | bottomleft | bottomright | none" },
+	{ "size", "800x600", "WxH pixels or WxHin inches" },
+	{ "dpi", "96", "dots per inch for sizes in inches" },
+	{ "backend", "cairo", "cairo | gnuplot (also writes FILE.gp and FILE.dat)" },
+	{ NULL, NULL, NULL }
+};
 static const mob_option_doc bench_opts[] = {
 	{ "scale", "1", "multiply the number of points timed" },
 	{ NULL, NULL, NULL }
@@ -1133,6 +1594,17 @@ static const mob_command commands[] = {
 	{ "scan", cmd_scan, "scan td|minalpha DIR KEY=A..B [n=N] [lin] [bending=] [model=]",
 	  "a derived quantity over a parameter range (parallel over the cores)",
 	  scan_opts, "scan minalpha perp z0=1.5R..20R n=40", 1 },
+	{ "plot", cmd_plot, "plot QUANTITY DIR [range and options of the quantity] [sets=a,b] [ref=bulk,wall] [inset=alpha] [part=shear,bending,total] [component=re,im] [title=] [xlabel=] [ylabel=] [xrange=A..B] [yrange=A..B] [legend=] [size=WxH[in]] [dpi=] [backend=cairo|gnuplot] to FILE",
+	  "draw a one-panel figure of mobility, msd, psd, vacf or a scan (scan td|minalpha DIR KEY=A..B) to PNG, PDF or SVG",
+	  plot_opts, "plot msd perp t=1us..1s ref=bulk,wall inset=alpha to msd.png", 0 },
+	{ "scene", cmd_scene, "scene [rows=R] [cols=C] [size=WxH[in]] [dpi=N] [title=TEXT]",
+	  "start a multi-panel figure (panels are filled row by row)", NULL,
+	  "scene rows=2 cols=1 size=6x8in", 0 },
+	{ "panel", cmd_panel, "panel QUANTITY DIR [options of plot, without to/backend/size]",
+	  "add the next panel to the scene", NULL,
+	  "panel msd par ref=bulk,wall inset=alpha", 0 },
+	{ "render", cmd_render, "render [backend=cairo|gnuplot] to FILE",
+	  "draw the scene", NULL, "render to fig1.png", 0 },
 	{ "verify", cmd_verify, "verify mobility|msd|vacf|psd DIR [range and options as the quantity]",
 	  "recompute a table in Arb ball arithmetic and print the observed error next to the estimate",
 	  NULL, "verify mobility perp f=1..1e9 n=10", 1 },

@@ -13,7 +13,9 @@ int mob_lex_next_command(const char *line, size_t *pos, size_t *start,
 		return 0;
 	*start = i;
 	for (; line[i]; i++) {
-		if (line[i] == '"')
+		if (quoted && line[i] == '\\' && (line[i + 1] == '"' || line[i + 1] == '\\'))
+			i++; /* an escaped quote or backslash inside quotes */
+		else if (line[i] == '"')
 			quoted = !quoted;
 		else if (!quoted && (line[i] == ';' || line[i] == '#'))
 			break;
@@ -38,6 +40,11 @@ static size_t scan_word(const char *line, size_t i, size_t end, char *out,
 	for (; i < end; i++) {
 		char c = line[i];
 
+		if (quoted && c == '\\' && i + 1 < end &&
+		    (line[i + 1] == '"' || line[i + 1] == '\\')) {
+			out[n++] = line[++i];
+			continue;
+		}
 		if (c == '"') {
 			quoted = !quoted;
 			continue;

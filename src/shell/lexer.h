@@ -1,7 +1,8 @@
 /* lexer.h - splits a line into commands (`;`, `#` comments) and a command
  * into words, keeping every word's byte offset in the line so errors can
  * point at it.  "..." groups a word with spaces (quotes removed into the
- * word's own buffer).  A word `>` (or `>FILE`) starts a redirection. */
+ * word's own buffer; inside quotes \" and \\ stand for " and \).  A word
+ * `>` (or `>FILE`) starts a redirection. */
 #ifndef MOB_LEXER_H
 #define MOB_LEXER_H
 

@@ -21,6 +21,7 @@ void mob_session_init(mob_session *s)
 	s->out = stdout;
 	s->msg = stderr;
 	s->file = "-";
+	mob_scene_init(&s->scene);
 }
 
 /* Commits an `output FILE` in progress and returns tables to stdout. */

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <stdio.h>
 #include "errors.h"
+#include "scene.h"
 #include "sets.h"
 
 #define MOB_MAX_DEPTH 16
@@ -31,6 +32,7 @@ typedef struct mob_session {
 	FILE *record;         /* `record FILE`: commands that succeeded */
 	int record_depth;     /* the source level `record` was given at */
 	volatile sig_atomic_t *cancel;
+	mob_scene scene;      /* the figure `scene`/`panel` build, `render` draws */
 } mob_session;
 
 void mob_session_init(mob_session *s);

@@ -1,0 +1,456 @@
+/* scene.c - panels of the theory to a render-layer figure.  Each series
+ * (set, request) is computed once per render, in parallel rows, into a
+ * cache that the panel's curves, references and inset all read. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include "model.h"
+#include "render.h"
+#include "scene.h"
+
+#define MAX_SERIES (MOB_SCENE_MAX_PANELS * MOB_SCENE_MAX_SETS)
+#define MAX_CURVES 24
+
+/* The rows of one request for one set. */
+typedef struct series_data {
+	mob_params p;
+	mob_request rq;
+	const char *names[MOB_MAX_COLUMNS];
+	int ncol;
+	long n;
+	double *rows;
+} series_data;
+
+typedef struct cache {
+	series_data s[MAX_SERIES];
+	int n;
+	mob_scene_stats *stats;
+	volatile sig_atomic_t *cancel;
+} cache;
+
+void mob_scene_init(mob_scene *sc)
+{
+	memset(sc, 0, sizeof *sc);
+	sc->rows = sc->cols = 1;
+}
+
+static int same_request(const mob_request *a, const mob_request *b)
+{
+	return a->q == b->q && a->dir == b->dir && a->model == b->model &&
+	       a->bending == b->bending && a->axis == b->axis &&
+	       a->range.lo == b->range.lo && a->range.hi == b->range.hi &&
+	       a->range.n == b->range.n && a->range.lin == b->range.lin &&
+	       a->K == b->K && a->scan == b->scan;
+}
+
+static int same_params(const mob_params *a, const mob_params *b)
+{
+	return a->R == b->R && a->z0 == b->z0 && a->eta == b->eta &&
+	       a->rho == b->rho && a->T == b->T && a->ks == b->ks &&
+	       a->ka == b->ka && a->kb == b->kb && a->K == b->K;
+}
+
+typedef struct fill_ctx {
+	double *rows;
+	long at;
+} fill_ctx;
+
+static int store_row(const double *row, int ncol, void *vctx)
+{
+	fill_ctx *c = vctx;
+
+	memcpy(c->rows + c->at * ncol, row, sizeof(double) * (size_t)ncol);
+	c->at++;
+	return 0;
+}
+
+/* The series of (p, rq), computed on first use. */
+static const series_data *series_get(cache *c, const mob_params *p,
+				     const mob_request *rq, char *msg,
+				     size_t msglen)
+{
+	series_data *s;
+	mob_series_failure fail;
+	fill_ctx fc;
+	int status;
+
+	for (int i = 0; i < c->n; i++) {
+		if (same_params(&c->s[i].p, p) && same_request(&c->s[i].rq, rq)) {
+			c->stats->reused++;
+			return &c->s[i];
+		}
+	}
+	if (c->n == MAX_SERIES) {
+		snprintf(msg, msglen, "too many series in one figure");
+		return NULL;
+	}
+	s = &c->s[c->n];
+	s->p = *p;
+	s->rq = *rq;
+	s->ncol = mob_series_columns(rq, s->names);
+	s->n = rq->range.n;
+	s->rows = malloc(sizeof(double) * (size_t)(s->n * s->ncol));
+	if (!s->rows) {
+		snprintf(msg, msglen, "out of memory for %ld points", s->n);
+		return NULL;
+	}
+	fc.rows = s->rows;
+	fc.at = 0;
+	status = mob_series_run(p, rq, store_row, &fc, c->cancel, NULL, &fail,
+				NULL);
+	if (status) {
+		free(s->rows);
+		if (status == -1)
+			snprintf(msg, msglen, "interrupted");
+		else
+			snprintf(msg, msglen, "the computation failed at x = %g: %s",
+				 fail.x, gsl_strerror(status));
+		return NULL;
+	}
+	c->n++;
+	c->stats->series++;
+	c->stats->points[rq->q] += s->n;
+	return s;
+}
+
+static int column(const series_data *s, const char *name)
+{
+	for (int i = 0; i < s->ncol; i++)
+		if (!strcmp(s->names[i], name))
+			return i;
+	return -1;
+}
+
+/* x and y columns of a series copied into fresh arrays (the figure
+ * borrows them; freed after the render). */
+typedef struct arrays {
+	double *mem[MAX_CURVES * 2 * MOB_SCENE_MAX_PANELS * 2];
+	int n;
+} arrays;
+
+static double *column_copy(arrays *a, const series_data *s, int col,
+			   double scale)
+{
+	double *v = malloc(sizeof(double) * (size_t)s->n);
+
+	if (!v || a->n == (int)(sizeof a->mem / sizeof a->mem[0])) {
+		free(v);
+		return NULL;
+	}
+	for (long i = 0; i < s->n; i++)
+		v[i] = s->rows[i * s->ncol + col] / scale;
+	a->mem[a->n++] = v;
+	return v;
+}
+
+static const char *x_column(const mob_request *rq)
+{
+	if (rq->scan)
+		return rq->scan->name;
+	switch (rq->axis) {
+	case MOB_AX_OMEGA: return "omega";
+	case MOB_AX_BETA: return "beta";
+	case MOB_AX_BETAB: return "betab";
+	case MOB_AX_T: return "t";
+	default: return "f";
+	}
+}
+
+/* The quantity's own y column. */
+static const char *y_column(mob_quantity q)
+{
+	switch (q) {
+	case MOB_Q_MSD: return "msd";
+	case MOB_Q_PSD: return "psd";
+	case MOB_Q_VACF: return "scaled";
+	case MOB_Q_TD: return "td";
+	case MOB_Q_MINALPHA: return "alpha";
+	default: return "total.im";
+	}
+}
+
+static const char *default_xlabel(const mob_plot_spec *ps)
+{
+	if (ps->rq.scan)
+		return !strcmp(ps->rq.scan->name, "z0") && ps->x_scale != 1
+			       ? "z_0/R" : ps->rq.scan->name;
+	switch (ps->rq.axis) {
+	case MOB_AX_OMEGA: return "\\omega (rad/s)";
+	case MOB_AX_BETA: return "\\beta";
+	case MOB_AX_BETAB: return "\\beta_b";
+	case MOB_AX_T: return "t (s)";
+	default: return "f (Hz)";
+	}
+}
+
+static const char *default_ylabel(const mob_plot_spec *ps)
+{
+	int par = ps->rq.dir == MOB_PAR;
+
+	switch (ps->rq.q) {
+	case MOB_Q_MSD: return par ? "\\langle x^2\\rangle{} (m^2)"
+				   : "\\langle z^2\\rangle{} (m^2)";
+	case MOB_Q_PSD: return "S(\\omega) (m^2 s)";
+	case MOB_Q_VACF: return "-\\phi T_s/D_0";
+	case MOB_Q_TD: return "T_D (s)";
+	case MOB_Q_MINALPHA: return "min \\alpha";
+	default: return par ? "\\Delta\\mu_\\parallel/\\mu_0"
+			    : "\\Delta\\mu_\\perp/\\mu_0";
+	}
+}
+
+/* Everything one panel needs while the figure is alive. */
+typedef struct panel_build {
+	mob_curve curves[MAX_CURVES], inset_curves[MOB_SCENE_MAX_SETS];
+	char titles[MAX_CURVES][64];
+	mob_panel inset;
+} panel_build;
+
+static int add_curve(mob_panel *pn, mob_curve *curves, const double *x,
+		     const double *y, long n, const char *title,
+		     mob_style style)
+{
+	mob_curve *c;
+
+	if (pn->ncurves == MAX_CURVES || !x || !y)
+		return -1;
+	c = &curves[pn->ncurves++];
+	c->x = x;
+	c->y = y;
+	c->n = (size_t)n;
+	c->title = title;
+	c->style = style;
+	return 0;
+}
+
+static mob_style colour_style(int colour, mob_dash dash)
+{
+	mob_style st = { 0 };
+
+	st.colour = colour;
+	st.dash = dash;
+	return st;
+}
+
+/* Mobility panel: the parts and components asked for, per set. */
+static int mobility_curves(const mob_plot_spec *ps, const series_data *s,
+			   int set, mob_panel *pn, panel_build *pb, arrays *a,
+			   const double *x)
+{
+	static const char *parts[3] = { "total", "shear", "bending" };
+	static const unsigned bits[3] = { MOB_SHOW_TOTAL, MOB_SHOW_SHEAR,
+					  MOB_SHOW_BENDING };
+	static const int colours[3] = { MOB_COLOUR_BLACK, MOB_COLOUR_GREEN,
+					MOB_COLOUR_VERMILION };
+
+	for (int k = 0; k < 3; k++) {
+		for (int im = 0; im < 2; im++) {
+			char col[32];
+			size_t t = pn->ncurves;
+
+			if (!(ps->show & bits[k]) ||
+			    !(ps->show & (im ? MOB_SHOW_IM : MOB_SHOW_RE)))
+				continue;
+			snprintf(col, sizeof col, "%s.%s", parts[k], im ? "im" : "re");
+			if (t < MAX_CURVES)
+				snprintf(pb->titles[t], sizeof pb->titles[t],
+					 "%s%s%s %s", ps->nsets > 1 ? ps->set_names[set] : "",
+					 ps->nsets > 1 ? " " : "", parts[k],
+					 im ? "Im" : "Re");
+			if (add_curve(pn, pb->curves, x,
+				      column_copy(a, s, column(s, col), 1), s->n,
+				      pb->titles[t],
+				      colour_style(ps->nsets > 1 ? set + 1 : colours[k],
+						   im ? MOB_DASH_SOLID : MOB_DASH_DASHED)))
+				return -1;
+		}
+	}
+	return 0;
+}
+
+/* A constant curve over the series' x range (the hard-wall mobility). */
+static int constant_curve(mob_panel *pn, panel_build *pb, arrays *a,
+			  const series_data *s, const double *x, double v,
+			  const char *title, mob_style st)
+{
+	double *y = column_copy(a, s, 0, 1);
+
+	if (!y)
+		return -1;
+	for (long i = 0; i < s->n; i++)
+		y[i] = v;
+	return add_curve(pn, pb->curves, x, y, s->n, title, st);
+}
+
+static int references(const mob_plot_spec *ps, const series_data *s,
+		      mob_panel *pn, panel_build *pb, arrays *a,
+		      const double *x)
+{
+	const char *bulk = ps->rq.q == MOB_Q_MSD ? "msd_bulk"
+			 : ps->rq.q == MOB_Q_PSD ? "psd_bulk" : NULL;
+	const char *wall = ps->rq.q == MOB_Q_MSD ? "msd_wall"
+			 : ps->rq.q == MOB_Q_PSD ? "psd_wall" : NULL;
+
+	if (ps->ref_bulk && bulk &&
+	    add_curve(pn, pb->curves, x, column_copy(a, s, column(s, bulk), 1),
+		      s->n, "bulk", mob_figure_style_bulk()))
+		return -1;
+	if (ps->ref_wall && wall &&
+	    add_curve(pn, pb->curves, x, column_copy(a, s, column(s, wall), 1),
+		      s->n, "hard wall", mob_figure_style_wall()))
+		return -1;
+	if (ps->ref_wall && ps->rq.q == MOB_Q_MOBILITY &&
+	    constant_curve(pn, pb, a, s, x,
+			   mob_wall_coefficient(ps->rq.dir) * mob_ratio(&s->p),
+			   "hard wall", mob_figure_style_wall()))
+		return -1;
+	return 0;
+}
+
+static void set_axes(const mob_plot_spec *ps, mob_panel *pn)
+{
+	int logy = ps->rq.q == MOB_Q_MSD || ps->rq.q == MOB_Q_PSD ||
+		   ps->rq.q == MOB_Q_VACF || ps->rq.q == MOB_Q_TD;
+
+	pn->x.scale = ps->rq.range.lin ? MOB_AXIS_LINEAR : MOB_AXIS_LOG;
+	pn->y.scale = logy ? MOB_AXIS_LOG : MOB_AXIS_LINEAR;
+	pn->x.label = ps->xlabel[0] ? ps->xlabel : default_xlabel(ps);
+	pn->y.label = ps->ylabel[0] ? ps->ylabel : default_ylabel(ps);
+	pn->x.has_range = ps->has_xrange;
+	pn->x.min = ps->xrange[0];
+	pn->x.max = ps->xrange[1];
+	pn->y.has_range = ps->has_yrange;
+	pn->y.min = ps->yrange[0];
+	pn->y.max = ps->yrange[1];
+	pn->legend = (mob_legend_pos)ps->legend;
+	pn->title = ps->title[0] ? ps->title : NULL;
+}
+
+/* The inset of the local exponent for an MSD panel. */
+static void alpha_inset(const mob_plot_spec *ps, mob_panel *pn,
+			panel_build *pb)
+{
+	pb->inset.x.scale = MOB_AXIS_LOG;
+	pb->inset.y.scale = MOB_AXIS_LINEAR;
+	pb->inset.x.label = "t (s)";
+	pb->inset.y.label = "\\alpha";
+	pb->inset.curves = pb->inset_curves;
+	pb->inset.legend = MOB_LEGEND_NONE;
+	(void)ps;
+	pn->inset = &pb->inset;
+	pn->inset_box[0] = 0.5;
+	pn->inset_box[1] = 0.12;
+	pn->inset_box[2] = 0.45;
+	pn->inset_box[3] = 0.42;
+}
+
+static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
+		       panel_build *pb, arrays *a, char *msg, size_t msglen)
+{
+	memset(pn, 0, sizeof *pn);
+	memset(pb, 0, sizeof *pb);
+	pn->curves = pb->curves;
+	set_axes(ps, pn);
+	if (ps->inset_alpha && ps->rq.q == MOB_Q_MSD)
+		alpha_inset(ps, pn, pb);
+	for (int k = 0; k < ps->nsets; k++) {
+		const series_data *s = series_get(c, &ps->sets[k], &ps->rq, msg,
+						  msglen);
+		double *x;
+
+		if (!s)
+			return -1;
+		x = column_copy(a, s, column(s, x_column(&ps->rq)),
+				ps->x_scale > 0 ? ps->x_scale : 1);
+		if (!x)
+			goto full;
+		if (ps->rq.q == MOB_Q_MOBILITY) {
+			if (mobility_curves(ps, s, k, pn, pb, a, x))
+				goto full;
+		} else if (add_curve(pn, pb->curves, x,
+				     column_copy(a, s, column(s, y_column(ps->rq.q)), 1),
+				     s->n, ps->set_names[k],
+				     colour_style(ps->nsets > 1 ? k + 1 : MOB_COLOUR_VERMILION,
+						  MOB_DASH_SOLID))) {
+			goto full;
+		}
+		if (k == 0 && references(ps, s, pn, pb, a, x))
+			goto full;
+		if (pn->inset && pb->inset.ncurves < MOB_SCENE_MAX_SETS) {
+			mob_curve *ic = &pb->inset_curves[pb->inset.ncurves++];
+
+			ic->x = x;
+			ic->y = column_copy(a, s, column(s, "alpha"), 1);
+			ic->n = (size_t)s->n;
+			ic->style = colour_style(ps->nsets > 1 ? k + 1 : MOB_COLOUR_VERMILION,
+						 MOB_DASH_SOLID);
+			if (!ic->y)
+				goto full;
+		}
+	}
+	return 0;
+full:
+	snprintf(msg, msglen, "out of memory or too many curves in one panel");
+	return -1;
+}
+
+static void free_all(cache *c, arrays *a)
+{
+	for (int i = 0; i < c->n; i++)
+		free(c->s[i].rows);
+	for (int i = 0; i < a->n; i++)
+		free(a->mem[i]);
+}
+
+static void figure_from(const mob_scene *sc, mob_figure *fig,
+			const mob_panel *panels)
+{
+	memset(fig, 0, sizeof *fig);
+	fig->width = sc->width;
+	fig->height = sc->height;
+	fig->unit = sc->inches ? MOB_SIZE_INCHES : MOB_SIZE_PIXELS;
+	fig->dpi = sc->dpi;
+	fig->title = sc->title[0] ? sc->title : NULL;
+	fig->rows = sc->rows;
+	fig->cols = sc->cols;
+	fig->panels = panels;
+}
+
+int mob_scene_render(const mob_scene *sc, const char *path,
+		     const char *backend, volatile sig_atomic_t *cancel,
+		     mob_scene_stats *stats, char *msg, size_t msglen)
+{
+	static cache c;          /* large: kept off the stack */
+	static arrays a;
+	static panel_build pb[MOB_SCENE_MAX_PANELS];
+	mob_panel panels[MOB_SCENE_MAX_PANELS];
+	mob_figure fig;
+	mob_render_error err;
+	int status = 0;
+
+	memset(stats, 0, sizeof *stats);
+	memset(&c, 0, sizeof c);
+	a.n = 0;
+	c.stats = stats;
+	c.cancel = cancel;
+	if (sc->npanels < 1 || sc->npanels > sc->rows * sc->cols) {
+		snprintf(msg, msglen, "the scene has %d panels for a %dx%d grid",
+			 sc->npanels, sc->rows, sc->cols);
+		return -1;
+	}
+	memset(panels, 0, sizeof panels);
+	for (int i = 0; i < sc->npanels && !status; i++)
+		status = build_panel(&sc->panel[i], &c, &panels[i], &pb[i], &a,
+				     msg, msglen);
+	if (!status) {
+		figure_from(sc, &fig, panels);
+		if (mob_render(&fig, path, backend, &err)) {
+			snprintf(msg, msglen, "%s", err.msg);
+			status = -1;
+		}
+	}
+	free_all(&c, &a);
+	return status;
+}

@@ -1,0 +1,62 @@
+/* scene.h - figures of the theory: what each panel shows (quantity,
+ * direction, sets, references, inset) turned into series and then into a
+ * render-layer figure.  The evaluator computes only the series a panel
+ * shows, each once per render (a panel's curve and its inset share the
+ * rows of one series), and counts the points it evaluated. */
+#ifndef MOB_SCENE_H
+#define MOB_SCENE_H
+
+#include <signal.h>
+#include <stddef.h>
+#include "series.h"
+
+#define MOB_SCENE_MAX_SETS 8
+#define MOB_SCENE_MAX_PANELS 9
+
+/* Mobility parts and components a panel shows (bits). */
+enum {
+	MOB_SHOW_SHEAR = 1, MOB_SHOW_BENDING = 2, MOB_SHOW_TOTAL = 4,
+	MOB_SHOW_RE = 8, MOB_SHOW_IM = 16
+};
+
+typedef struct mob_plot_spec {
+	mob_request rq;
+	int nsets;
+	mob_params sets[MOB_SCENE_MAX_SETS];
+	char set_names[MOB_SCENE_MAX_SETS][32];
+	int ref_bulk, ref_wall;
+	int inset_alpha;           /* msd: the local exponent in an inset */
+	unsigned show;             /* mobility: MOB_SHOW_* bits */
+	char title[160], xlabel[160], ylabel[160];
+	int has_xrange, has_yrange;
+	double xrange[2], yrange[2];
+	int legend;                /* a mob_legend_pos */
+	double x_scale;            /* divide x by this (z0 in units of R) */
+} mob_plot_spec;
+
+typedef struct mob_scene {
+	int rows, cols;
+	int npanels;               /* filled row by row */
+	mob_plot_spec panel[MOB_SCENE_MAX_PANELS];
+	double width, height;      /* 0: default */
+	int inches;                /* size in inches (else pixels) */
+	double dpi;
+	char title[160];
+} mob_scene;
+
+/* Points evaluated by the last render, per quantity. */
+typedef struct mob_scene_stats {
+	long points[MOB_Q_MINALPHA + 1];
+	long series;               /* distinct series computed */
+	long reused;               /* series served from the render's cache */
+} mob_scene_stats;
+
+void mob_scene_init(mob_scene *sc);
+
+/* Computes and renders; 0, or -1 with msg set (the theory's or the
+ * renderer's reason).  backend: "cairo" (default) or "gnuplot". */
+int mob_scene_render(const mob_scene *sc, const char *path,
+		     const char *backend, volatile sig_atomic_t *cancel,
+		     mob_scene_stats *stats, char *msg, size_t msglen);
+
+#endif
