@@ -204,7 +204,7 @@ static const char *default_ylabel(const mob_plot_spec *ps)
 /* Everything one panel needs while the figure is alive. */
 typedef struct panel_build {
 	mob_curve curves[MAX_CURVES], inset_curves[MOB_SCENE_MAX_SETS];
-	char titles[MAX_CURVES][64];
+	char titles[MAX_CURVES][96];
 	mob_panel inset;
 } panel_build;
 
@@ -234,36 +234,62 @@ static mob_style colour_style(int colour, mob_dash dash)
 	return st;
 }
 
-/* Mobility panel: the parts and components asked for, per set. */
-static int mobility_curves(const mob_plot_spec *ps, const series_data *s,
-			   int set, mob_panel *pn, panel_build *pb, arrays *a,
-			   const double *x)
+/* The name of a curve: set, variant and part, each only when the panel
+ * has more than one of them. */
+static void curve_title(char *buf, size_t n, const mob_plot_spec *ps, int set,
+			const char *variant, const char *part)
+{
+	snprintf(buf, n, "%s%s%s%s%s", ps->nsets > 1 || (!variant && !part)
+		 ? ps->set_names[set] : "",
+		 ps->nsets > 1 && (variant || part) ? " " : "",
+		 variant ? variant : "", variant && part ? " " : "",
+		 part ? part : "");
+}
+
+/* Parts (mobility, vacf) and components (mobility) asked for, per set. */
+static int part_curves(const mob_plot_spec *ps, const series_data *s,
+		       int set, const char *variant, int variant_i,
+		       mob_panel *pn, panel_build *pb, arrays *a,
+		       const double *x)
 {
 	static const char *parts[3] = { "total", "shear", "bending" };
 	static const unsigned bits[3] = { MOB_SHOW_TOTAL, MOB_SHOW_SHEAR,
 					  MOB_SHOW_BENDING };
 	static const int colours[3] = { MOB_COLOUR_BLACK, MOB_COLOUR_GREEN,
 					MOB_COLOUR_VERMILION };
+	int mobility = ps->rq.q == MOB_Q_MOBILITY;
 
 	for (int k = 0; k < 3; k++) {
 		for (int im = 0; im < 2; im++) {
-			char col[32];
+			char col[32], part[32];
 			size_t t = pn->ncurves;
+			int colour = ps->nsets > 1 ? set + 1 : colours[k];
+			mob_dash dash;
 
-			if (!(ps->show & bits[k]) ||
-			    !(ps->show & (im ? MOB_SHOW_IM : MOB_SHOW_RE)))
+			if (!(ps->show & bits[k]))
 				continue;
-			snprintf(col, sizeof col, "%s.%s", parts[k], im ? "im" : "re");
+			if (mobility && !(ps->show & (im ? MOB_SHOW_IM : MOB_SHOW_RE)))
+				continue;
+			if (!mobility && im)
+				continue;
+			if (mobility)
+				snprintf(col, sizeof col, "%s.%s", parts[k], im ? "im" : "re");
+			else
+				snprintf(col, sizeof col, "%s", k ? (k == 1 ? "shear.scaled"
+						: "bending.scaled") : "scaled");
+			snprintf(part, sizeof part, "%s%s", parts[k],
+				 mobility ? (im ? " Im" : " Re") : "");
 			if (t < MAX_CURVES)
-				snprintf(pb->titles[t], sizeof pb->titles[t],
-					 "%s%s%s %s", ps->nsets > 1 ? ps->set_names[set] : "",
-					 ps->nsets > 1 ? " " : "", parts[k],
-					 im ? "Im" : "Re");
+				curve_title(pb->titles[t], sizeof pb->titles[t], ps,
+					    set, variant, part);
+			dash = mobility ? (im ? MOB_DASH_SOLID : MOB_DASH_DASHED)
+					: MOB_DASH_SOLID;
+			if (variant_i > 0)
+				dash = MOB_DASH_DOTTED;
 			if (add_curve(pn, pb->curves, x,
 				      column_copy(a, s, column(s, col), 1), s->n,
-				      pb->titles[t],
-				      colour_style(ps->nsets > 1 ? set + 1 : colours[k],
-						   im ? MOB_DASH_SOLID : MOB_DASH_DASHED)))
+				      t < MAX_CURVES ? pb->titles[t] : NULL,
+				      colour_style(colour, dash)))
 				return -1;
 		}
 	}
@@ -346,9 +372,59 @@ static void alpha_inset(const mob_plot_spec *ps, mob_panel *pn,
 	pn->inset_box[3] = 0.42;
 }
 
+/* The model/bending variants of a panel: one request each. */
+static int variants(const mob_plot_spec *ps, mob_request *rq,
+		    const char **names)
+{
+	static const char *model_names[2] = { "steady", "unsteady" };
+	static const char *bending_names[2] = { "exact", "fit" };
+	int n = 0;
+
+	for (int m = 0; m < (ps->nmodels ? ps->nmodels : 1); m++) {
+		for (int b = 0; b < (ps->nbendings ? ps->nbendings : 1); b++) {
+			rq[n] = ps->rq;
+			names[n] = NULL;
+			if (ps->nmodels) {
+				rq[n].model = (mob_model_kind)ps->models[m];
+				names[n] = model_names[ps->models[m]];
+			}
+			if (ps->nbendings) {
+				rq[n].bending = (mob_bending_kind)ps->bendings[b];
+				names[n] = bending_names[ps->bendings[b]];
+			}
+			n++;
+		}
+	}
+	return n;
+}
+
+static int main_curve(const mob_plot_spec *ps, const series_data *s, int k,
+		      const char *variant, int v, mob_panel *pn,
+		      panel_build *pb, arrays *a, const double *x)
+{
+	size_t t = pn->ncurves;
+
+	if (ps->rq.q == MOB_Q_MOBILITY ||
+	    (ps->rq.q == MOB_Q_VACF && ps->show != (MOB_SHOW_TOTAL | MOB_SHOW_RE | MOB_SHOW_IM)))
+		return part_curves(ps, s, k, variant, v, pn, pb, a, x);
+	if (t < MAX_CURVES)
+		curve_title(pb->titles[t], sizeof pb->titles[t], ps, k, variant,
+			    NULL);
+	return add_curve(pn, pb->curves, x,
+			 column_copy(a, s, column(s, y_column(ps->rq.q)), 1),
+			 s->n, t < MAX_CURVES ? pb->titles[t] : NULL,
+			 colour_style(ps->nsets > 1 ? k + 1 : v ? MOB_COLOUR_SKYBLUE
+							    : MOB_COLOUR_VERMILION,
+				      v ? MOB_DASH_DASHED : MOB_DASH_SOLID));
+}
+
 static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
 		       panel_build *pb, arrays *a, char *msg, size_t msglen)
 {
+	mob_request rq[4];
+	const char *names[4];
+	int nv = variants(ps, rq, names);
+
 	memset(pn, 0, sizeof *pn);
 	memset(pb, 0, sizeof *pb);
 	pn->curves = pb->curves;
@@ -356,38 +432,32 @@ static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
 	if (ps->inset_alpha && ps->rq.q == MOB_Q_MSD)
 		alpha_inset(ps, pn, pb);
 	for (int k = 0; k < ps->nsets; k++) {
-		const series_data *s = series_get(c, &ps->sets[k], &ps->rq, msg,
-						  msglen);
-		double *x;
+		for (int v = 0; v < nv; v++) {
+			const series_data *s = series_get(c, &ps->sets[k], &rq[v],
+							  msg, msglen);
+			double *x;
 
-		if (!s)
-			return -1;
-		x = column_copy(a, s, column(s, x_column(&ps->rq)),
-				ps->x_scale > 0 ? ps->x_scale : 1);
-		if (!x)
-			goto full;
-		if (ps->rq.q == MOB_Q_MOBILITY) {
-			if (mobility_curves(ps, s, k, pn, pb, a, x))
+			if (!s)
+				return -1;
+			x = column_copy(a, s, column(s, x_column(&ps->rq)),
+					ps->x_scale > 0 ? ps->x_scale : 1);
+			if (!x || main_curve(ps, s, k, names[v], v, pn, pb, a, x))
 				goto full;
-		} else if (add_curve(pn, pb->curves, x,
-				     column_copy(a, s, column(s, y_column(ps->rq.q)), 1),
-				     s->n, ps->set_names[k],
-				     colour_style(ps->nsets > 1 ? k + 1 : MOB_COLOUR_VERMILION,
-						  MOB_DASH_SOLID))) {
-			goto full;
-		}
-		if (k == 0 && references(ps, s, pn, pb, a, x))
-			goto full;
-		if (pn->inset && pb->inset.ncurves < MOB_SCENE_MAX_SETS) {
-			mob_curve *ic = &pb->inset_curves[pb->inset.ncurves++];
+			if (k == 0 && v == 0 && references(ps, s, pn, pb, a, x))
+				goto full;
+			if (pn->inset && pb->inset.ncurves < MOB_SCENE_MAX_SETS) {
+				mob_curve *ic = &pb->inset_curves[pb->inset.ncurves++];
 
-			ic->x = x;
-			ic->y = column_copy(a, s, column(s, "alpha"), 1);
-			ic->n = (size_t)s->n;
-			ic->style = colour_style(ps->nsets > 1 ? k + 1 : MOB_COLOUR_VERMILION,
-						 MOB_DASH_SOLID);
-			if (!ic->y)
-				goto full;
+				ic->x = x;
+				ic->y = column_copy(a, s, column(s, "alpha"), 1);
+				ic->n = (size_t)s->n;
+				ic->style = colour_style(ps->nsets > 1 ? k + 1
+							 : v ? MOB_COLOUR_SKYBLUE
+							     : MOB_COLOUR_VERMILION,
+							 v ? MOB_DASH_DASHED : MOB_DASH_SOLID);
+				if (!ic->y)
+					goto full;
+			}
 		}
 	}
 	return 0;

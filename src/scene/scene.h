@@ -32,6 +32,8 @@ typedef struct mob_plot_spec {
 	double xrange[2], yrange[2];
 	int legend;                /* a mob_legend_pos */
 	double x_scale;            /* divide x by this (z0 in units of R) */
+	int nmodels, nbendings;    /* models=/bendings= lists: one curve each */
+	int models[2], bendings[2];
 } mob_plot_spec;
 
 typedef struct mob_scene {

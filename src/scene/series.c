@@ -28,7 +28,8 @@ static const char *mobility_cols[] = {
 static const char *msd_cols[] = {
 	"t", "msd", "delta", "alpha", "msd_bulk", "msd_wall", "err", NULL
 };
-static const char *vacf_cols[] = { "t", "vacf", "scaled", "err", NULL };
+static const char *vacf_cols[] = { "t", "vacf", "scaled", "err",
+				   "shear.scaled", "bending.scaled", NULL };
 static const char *psd_cols[] = {
 	"f", "psd", "psd_bulk", "psd_wall", "err", NULL
 };
@@ -127,6 +128,8 @@ static int vacf_row(const mob_params *p, const mob_request *rq, double t,
 	row[1] = v.phi.val;
 	row[2] = v.scaled;
 	row[3] = v.phi.err;
+	row[4] = v.scaled_shear;
+	row[5] = v.scaled_bending;
 	return GSL_SUCCESS;
 }
 

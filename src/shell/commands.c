@@ -1054,7 +1054,7 @@ static int is_plot_key(const mob_word *w)
 {
 	static const char *const keys[] = { "sets", "ref", "inset", "part",
 		"component", "title", "xlabel", "ylabel", "xrange", "yrange",
-		"legend", "backend", "size", "dpi", NULL };
+		"legend", "backend", "size", "dpi", "models", "bendings", NULL };
 
 	for (int i = 0; keys[i]; i++)
 		if (key_is(w, keys[i]))
@@ -1196,6 +1196,21 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 				    list_has(w->value, "total") * MOB_SHOW_TOTAL)
 				 : (list_has(w->value, "re") * MOB_SHOW_RE |
 				    list_has(w->value, "im") * MOB_SHOW_IM);
+		return 0;
+	}
+	if (key_is(w, "models") || key_is(w, "bendings")) {
+		int m = key_is(w, "models");
+		const char *a = m ? "steady" : "exact", *b = m ? "unsteady" : "fit";
+		int *n = m ? &ps->nmodels : &ps->nbendings;
+		int *list = m ? ps->models : ps->bendings;
+
+		if (list_check(w, m ? "steady,unsteady" : "exact,fit", e))
+			return -1;
+		*n = 0;
+		if (list_has(w->value, a))
+			list[(*n)++] = 0;
+		if (list_has(w->value, b))
+			list[(*n)++] = 1;
 		return 0;
 	}
 	if (key_is(w, "title"))
@@ -1539,7 +1554,9 @@ static const mob_option_doc plot_opts[] = {
 	{ "sets", "current set", "sets to draw, comma-separated" },
 	{ "ref", "none", "bulk,wall: reference curves (msd, psd; wall for mobility)" },
 	{ "inset", "none", "alpha: the local exponent in an inset (msd)" },
-	{ "part", "total", "shear,bending,total (mobility)" },
+	{ "part", "total", "shear,bending,total (mobility, vacf)" },
+	{ "models", "", "steady,unsteady: one curve per model" },
+	{ "bendings", "", "exact,fit: one curve per bending form" },
 	{ "component", "re,im", "re,im (mobility)" },
 	{ "title", "", "panel title (markup: \\alpha, x_0, x^2)" },
 	{ "xlabel", "by quantity", "x-axis label (markup)" },
@@ -1594,7 +1611,7 @@ static const mob_command commands[] = {
 	{ "scan", cmd_scan, "scan td|minalpha DIR KEY=A..B [n=N] [lin] [bending=] [model=]",
 	  "a derived quantity over a parameter range (parallel over the cores)",
 	  scan_opts, "scan minalpha perp z0=1.5R..20R n=40", 1 },
-	{ "plot", cmd_plot, "plot QUANTITY DIR [range and options of the quantity] [sets=a,b] [ref=bulk,wall] [inset=alpha] [part=shear,bending,total] [component=re,im] [title=] [xlabel=] [ylabel=] [xrange=A..B] [yrange=A..B] [legend=] [size=WxH[in]] [dpi=] [backend=cairo|gnuplot] to FILE",
+	{ "plot", cmd_plot, "plot QUANTITY DIR [range and options of the quantity] [sets=a,b] [ref=bulk,wall] [inset=alpha] [part=shear,bending,total] [component=re,im] [models=steady,unsteady] [bendings=exact,fit] [title=] [xlabel=] [ylabel=] [xrange=A..B] [yrange=A..B] [legend=] [size=WxH[in]] [dpi=] [backend=cairo|gnuplot] to FILE",
 	  "draw a one-panel figure of mobility, msd, psd, vacf or a scan (scan td|minalpha DIR KEY=A..B) to PNG, PDF or SVG",
 	  plot_opts, "plot msd perp t=1us..1s ref=bulk,wall inset=alpha to msd.png", 0 },
 	{ "scene", cmd_scene, "scene [rows=R] [cols=C] [size=WxH[in]] [dpi=N] [title=TEXT]",

@@ -264,6 +264,8 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
 	out->phi.err = D0 * ratio * (shear.err + bend.err) +
 		       2 * MOB_EPS * fabs(out->phi.val);
 	out->scaled = -out->phi.val * vacf_scale(p) / D0;
+	out->scaled_shear = -ratio * shear.val * vacf_scale(p);
+	out->scaled_bending = -ratio * bend.val * vacf_scale(p);
 	return GSL_SUCCESS;
 }
 

@@ -52,10 +52,10 @@ int mob_model_delta(const mob_params *p, mob_dir dir, double t,
 		    mob_result *tdp);
 
 /* VACF for t > 0: phi(t) = D0 Delta mu(t)/mu0 (m^2/s^2) and the paper's
- * scaled form -phi T_s/D0. */
+ * scaled form -phi T_s/D0, in total and per part. */
 typedef struct mob_vacf {
 	mob_result phi;
-	double scaled;
+	double scaled, scaled_shear, scaled_bending;
 } mob_vacf;
 
 int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
