@@ -67,7 +67,17 @@ mobsh_LDADD = $(MOB_LIBS)
 
 dist_man_MANS = man/mobsh.1
 examplesdir = $(pkgdatadir)/examples
-dist_examples_DATA =
+dist_examples_DATA = examples/fig1_msd.mob examples/fig2_distance.mob \
+	examples/fig3_psd.mob examples/fig4_artificial.mob examples/fig5_rbc.mob \
+	examples/fig6_unsteady.mob examples/fig7_bulk_inertia.mob \
+	examples/fig8_vacf.mob examples/fig9_fit.mob
+
+# The figures of the README, made by the examples from this very build.
+figures: mobsh$(EXEEXT)
+	$(MKDIR_P) $(srcdir)/docs
+	cd $(srcdir)/docs && for f in $(abs_srcdir)/examples/*.mob; do \
+		$(abs_builddir)/mobsh$(EXEEXT) "$$f" || exit 1; done
+.PHONY: figures
 
 EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh .ci man/mobsh.1.in tools
 

@@ -1095,14 +1095,16 @@ static int list_check(const mob_word *w, const char *allowed, mob_error *e)
 
 static int parse_pair(const mob_word *w, double *a, double *b, mob_error *e)
 {
-	char *end;
 	const char *dots = strstr(w->value, "..");
+	char lo[64], *end;
 
-	if (dots) {
-		*a = strtod(w->value, &end);
-		if (end == dots) {
+	/* the low end alone: strtod would read "1." of "1..30" */
+	if (dots && (size_t)(dots - w->value) < sizeof lo) {
+		snprintf(lo, sizeof lo, "%.*s", (int)(dots - w->value), w->value);
+		*a = strtod(lo, &end);
+		if (*lo && !*end) {
 			*b = strtod(dots + 2, &end);
-			if (!*end && isfinite(*a) && isfinite(*b) && *a < *b)
+			if (dots[2] && !*end && isfinite(*a) && isfinite(*b) && *a < *b)
 				return 0;
 		}
 	}
