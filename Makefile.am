@@ -56,7 +56,8 @@ libmobshell_a_SOURCES = \
 	src/shell/commands.c src/shell/commands.h \
 	src/shell/session.c src/shell/session.h \
 	src/shell/state.c src/shell/state.h \
-	src/shell/interactive.c src/shell/interactive.h
+	src/shell/interactive.c src/shell/interactive.h \
+	src/shell/datafile.c src/shell/datafile.h
 
 MOB_LIBS = libmobshell.a libmobscene.a libmobrender.a libmobref.a libmobtheory.a \
 	$(CAIRO_LIBS) $(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm
@@ -70,7 +71,7 @@ examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA = examples/fig1_msd.mob examples/fig2_distance.mob \
 	examples/fig3_psd.mob examples/fig4_artificial.mob examples/fig5_rbc.mob \
 	examples/fig6_unsteady.mob examples/fig7_bulk_inertia.mob \
-	examples/fig8_vacf.mob examples/fig9_fit.mob
+	examples/fig8_vacf.mob examples/fig9_fit.mob examples/fig10_work_precision.mob
 
 # The figures of the README, made by the examples from this very build.
 figures: mobsh$(EXEEXT)

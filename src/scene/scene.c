@@ -342,8 +342,16 @@ static void set_axes(const mob_plot_spec *ps, mob_panel *pn)
 
 	pn->x.scale = ps->rq.range.lin ? MOB_AXIS_LINEAR : MOB_AXIS_LOG;
 	pn->y.scale = logy ? MOB_AXIS_LOG : MOB_AXIS_LINEAR;
-	pn->x.label = ps->xlabel[0] ? ps->xlabel : default_xlabel(ps);
-	pn->y.label = ps->ylabel[0] ? ps->ylabel : default_ylabel(ps);
+	if (ps->data_only)
+		pn->x.scale = pn->y.scale = MOB_AXIS_LOG;
+	if (ps->xscale)
+		pn->x.scale = ps->xscale == 2 ? MOB_AXIS_LOG : MOB_AXIS_LINEAR;
+	if (ps->yscale)
+		pn->y.scale = ps->yscale == 2 ? MOB_AXIS_LOG : MOB_AXIS_LINEAR;
+	pn->x.label = ps->xlabel[0] ? ps->xlabel
+		    : ps->data_only ? NULL : default_xlabel(ps);
+	pn->y.label = ps->ylabel[0] ? ps->ylabel
+		    : ps->data_only ? NULL : default_ylabel(ps);
 	pn->x.has_range = ps->has_xrange;
 	pn->x.min = ps->xrange[0];
 	pn->x.max = ps->xrange[1];
@@ -431,7 +439,7 @@ static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
 	set_axes(ps, pn);
 	if (ps->inset_alpha && ps->rq.q == MOB_Q_MSD)
 		alpha_inset(ps, pn, pb);
-	for (int k = 0; k < ps->nsets; k++) {
+	for (int k = 0; k < ps->nsets && !ps->data_only; k++) {
 		for (int v = 0; v < nv; v++) {
 			const series_data *s = series_get(c, &ps->sets[k], &rq[v],
 							  msg, msglen);
@@ -459,6 +467,15 @@ static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
 					goto full;
 			}
 		}
+	}
+	if (ps->data_n) {
+		mob_style st = colour_style(MOB_COLOUR_BLACK, MOB_DASH_SOLID);
+
+		st.marker = MOB_MARKER_CIRCLE;
+		st.no_line = 1;
+		if (add_curve(pn, pb->curves, ps->data_x, ps->data_y,
+			      (long)ps->data_n, ps->data_title, st))
+			goto full;
 	}
 	return 0;
 full:

@@ -34,6 +34,12 @@ typedef struct mob_plot_spec {
 	double x_scale;            /* divide x by this (z0 in units of R) */
 	int nmodels, nbendings;    /* models=/bendings= lists: one curve each */
 	int models[2], bendings[2];
+	int xscale, yscale;        /* 0 by quantity, 1 linear, 2 log */
+	/* measured or simulated points drawn as markers (borrowed arrays) */
+	const double *data_x, *data_y;
+	size_t data_n;
+	char data_title[64];
+	int data_only;             /* a panel of data alone, no theory */
 } mob_plot_spec;
 
 typedef struct mob_scene {

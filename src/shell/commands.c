@@ -12,6 +12,7 @@
 #include <gsl/gsl_errno.h>
 #include "bench.h"
 #include "commands.h"
+#include "datafile.h"
 #include "figure.h"
 #include "model.h"
 #include "scene.h"
@@ -1043,6 +1044,8 @@ static int cmd_reset(mob_session *s, mob_command_line *cl, mob_error *e)
 
 /* Options of plot/panel that are not the quantity's own. */
 typedef struct plot_words {
+	const mob_word *data;    /* data=FILE (or plot data FILE) */
+	int using_x, using_y;
 	const char *to;          /* `to FILE` */
 	size_t to_off, to_len;
 	const char *backend;
@@ -1054,7 +1057,8 @@ static int is_plot_key(const mob_word *w)
 {
 	static const char *const keys[] = { "sets", "ref", "inset", "part",
 		"component", "title", "xlabel", "ylabel", "xrange", "yrange",
-		"legend", "backend", "size", "dpi", "models", "bendings", NULL };
+		"legend", "backend", "size", "dpi", "models", "bendings",
+		"xscale", "yscale", "data", "using", "datatitle", NULL };
 
 	for (int i = 0; keys[i]; i++)
 		if (key_is(w, keys[i]))
@@ -1215,6 +1219,38 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 			list[(*n)++] = 1;
 		return 0;
 	}
+	if (key_is(w, "xscale") || key_is(w, "yscale")) {
+		int *sc = key_is(w, "xscale") ? &ps->xscale : &ps->yscale;
+
+		if (strcmp(w->value, "lin") && strcmp(w->value, "log"))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "unknown value '%s' in %s (allowed: lin, log)",
+					    w->value, w->text);
+		*sc = strcmp(w->value, "lin") ? 2 : 1;
+		return 0;
+	}
+	if (key_is(w, "data")) {
+		pw->data = w;
+		return 0;
+	}
+	if (key_is(w, "using")) {
+		char *end;
+		long a = strtol(w->value, &end, 10), b = 0;
+
+		if (*end == ':')
+			b = strtol(end + 1, &end, 10);
+		if (*end || a < 1 || b < 1 || a > 64 || b > 64)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "using = %s must be X:Y, two column numbers from 1 to 64",
+					    w->value);
+		pw->using_x = (int)a;
+		pw->using_y = (int)b;
+		return 0;
+	}
+	if (key_is(w, "datatitle"))
+		return copy_text(ps->data_title, sizeof ps->data_title, w, e);
 	if (key_is(w, "title"))
 		return copy_text(ps->title, sizeof ps->title, w, e);
 	if (key_is(w, "xlabel"))
@@ -1301,6 +1337,20 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 				    cl->w[0].len,
 				    "%s needs a quantity (mobility, msd, psd, vacf, scan)",
 				    cl->w[0].text);
+	if (!strcmp(cl->w[1].text, "data")) {
+		/* plot data FILE [using=X:Y] ...: measurements alone */
+		if (cl->n < 3)
+			return mob_error_at(e, MOB_ERR_COMMAND, cl->w[1].off,
+					    cl->w[1].len, "data needs a file name");
+		ps->data_only = 1;
+		pw->data = &cl->w[2];
+		if (take_plot_words(s, cl, 3, ps, pw, e))
+			return -1;
+		if (cl->n > 3)
+			return bad_word(e, &cl->w[3], "unexpected word '%s' (%s)",
+					"a data panel takes plot options only");
+		return 0;
+	}
 	for (size_t i = 0; i < sizeof pq / sizeof pq[0]; i++)
 		if (!strcmp(cl->w[1].text, pq[i].name))
 			qi = quantity_of(pq[i].q);
@@ -1399,18 +1449,59 @@ static int render_scene(mob_session *s, const mob_scene *sc,
 	return 0;
 }
 
+/* Reads the data overlay of a panel (data=FILE using=X:Y). */
+static int load_data(const plot_words *pw, mob_plot_spec *ps, mob_error *e)
+{
+	double *x, *y;
+	size_t n;
+	const char *path;
+
+	if (!pw->data)
+		return 0;
+	path = pw->data->value ? pw->data->value : pw->data->text;
+	if (mob_datafile_read(path, pw->using_x ? pw->using_x : 1,
+			      pw->using_y ? pw->using_y : 2, &x, &y, &n, e)) {
+		e->has_pos = 1;
+		e->off = pw->data->off;
+		e->len = pw->data->len;
+		return -1;
+	}
+	ps->data_x = x;
+	ps->data_y = y;
+	ps->data_n = n;
+	return 0;
+}
+
+static void free_data(mob_plot_spec *ps)
+{
+	free((void *)ps->data_x);
+	free((void *)ps->data_y);
+	ps->data_x = ps->data_y = NULL;
+	ps->data_n = 0;
+}
+
+/* Frees the data overlays of the session's scene (before a new one). */
+static void free_scene_data(mob_scene *sc)
+{
+	for (int i = 0; i < sc->npanels; i++)
+		free_data(&sc->panel[i]);
+}
+
 /* plot QUANTITY DIR [options] to FILE: a one-panel figure. */
 static int cmd_plot(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	static mob_scene sc;
 	plot_words pw = { 0 };
+	int status;
 
 	mob_scene_init(&sc);
 	if (parse_plot_spec(s, cl, &sc.panel[0], &pw, e) ||
-	    apply_size(&sc, &pw, e))
+	    apply_size(&sc, &pw, e) || load_data(&pw, &sc.panel[0], e))
 		return -1;
 	sc.npanels = 1;
-	return render_scene(s, &sc, &pw, e);
+	status = render_scene(s, &sc, &pw, e);
+	free_data(&sc.panel[0]);
+	return status;
 }
 
 /* scene [rows=R] [cols=C] [size=] [dpi=] [title=]: start a figure. */
@@ -1420,6 +1511,7 @@ static int cmd_scene(mob_session *s, mob_command_line *cl, mob_error *e)
 	plot_words pw = { 0 };
 	long n;
 
+	free_scene_data(sc);
 	mob_scene_init(sc);
 	for (int i = 1; i < cl->n; i++) {
 		const mob_word *w = &cl->w[i];
@@ -1465,6 +1557,8 @@ static int cmd_panel(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (pw.to || pw.backend || pw.size)
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "panel takes no to/backend/size (give them to scene and render)");
+	if (load_data(&pw, &spec, e))
+		return -1;
 	sc->panel[sc->npanels++] = spec;
 	return 0;
 }
@@ -1558,6 +1652,11 @@ static const mob_option_doc plot_opts[] = {
 	{ "inset", "none", "alpha: the local exponent in an inset (msd)" },
 	{ "part", "total", "shear,bending,total (mobility, vacf)" },
 	{ "models", "", "steady,unsteady: one curve per model" },
+	{ "data", "", "FILE: points to overlay as markers (also: plot data FILE ...)" },
+	{ "using", "1:2", "X:Y: the columns of the data file" },
+	{ "datatitle", "", "legend entry of the data" },
+	{ "xscale", "by quantity", "lin | log" },
+	{ "yscale", "by quantity", "lin | log" },
 	{ "bendings", "", "exact,fit: one curve per bending form" },
 	{ "component", "re,im", "re,im (mobility)" },
 	{ "title", "", "panel title (markup: \\alpha, x_0, x^2)" },
@@ -1613,7 +1712,7 @@ static const mob_command commands[] = {
 	{ "scan", cmd_scan, "scan td|minalpha DIR KEY=A..B [n=N] [lin] [bending=] [model=]",
 	  "a derived quantity over a parameter range (parallel over the cores)",
 	  scan_opts, "scan minalpha perp z0=1.5R..20R n=40", 1 },
-	{ "plot", cmd_plot, "plot QUANTITY DIR [range and options of the quantity] [sets=a,b] [ref=bulk,wall] [inset=alpha] [part=shear,bending,total] [component=re,im] [models=steady,unsteady] [bendings=exact,fit] [title=] [xlabel=] [ylabel=] [xrange=A..B] [yrange=A..B] [legend=] [size=WxH[in]] [dpi=] [backend=cairo|gnuplot] to FILE",
+	{ "plot", cmd_plot, "plot QUANTITY DIR | plot data FILE [range and options of the quantity] [sets=a,b] [ref=bulk,wall] [inset=alpha] [part=shear,bending,total] [component=re,im] [models=steady,unsteady] [bendings=exact,fit] [title=] [xlabel=] [ylabel=] [xrange=A..B] [yrange=A..B] [legend=] [size=WxH[in]] [dpi=] [backend=cairo|gnuplot] to FILE",
 	  "draw a one-panel figure of mobility, msd, psd, vacf or a scan (scan td|minalpha DIR KEY=A..B) to PNG, PDF or SVG",
 	  plot_opts, "plot msd perp t=1us..1s ref=bulk,wall inset=alpha to msd.png", 0 },
 	{ "scene", cmd_scene, "scene [rows=R] [cols=C] [size=WxH[in]] [dpi=N] [title=TEXT]",
