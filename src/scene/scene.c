@@ -173,6 +173,16 @@ static const char *y_column(mob_quantity q)
 
 static const char *default_xlabel(const mob_plot_spec *ps)
 {
+	static char buf[MOB_SCENE_MAX_PANELS][40];
+	static int next;
+
+	if (ps->x_unit[0]) {
+		char *b = buf[next++ % MOB_SCENE_MAX_PANELS];
+
+		snprintf(b, sizeof buf[0], "%s/%s", x_column(&ps->rq)[0] == 't'
+			 ? "t" : x_column(&ps->rq), ps->x_unit);
+		return b;
+	}
 	if (ps->rq.scan)
 		return !strcmp(ps->rq.scan->name, "z0") && ps->x_scale != 1
 			       ? "z_0/R" : ps->rq.scan->name;
@@ -359,6 +369,7 @@ static void set_axes(const mob_plot_spec *ps, mob_panel *pn)
 	pn->y.min = ps->yrange[0];
 	pn->y.max = ps->yrange[1];
 	pn->legend = (mob_legend_pos)ps->legend;
+	pn->label = ps->label[0] ? ps->label : NULL;
 	pn->title = ps->title[0] ? ps->title : NULL;
 }
 

@@ -27,7 +27,8 @@ typedef struct mob_plot_spec {
 	int ref_bulk, ref_wall;
 	int inset_alpha;           /* msd: the local exponent in an inset */
 	unsigned show;             /* mobility: MOB_SHOW_* bits */
-	char title[160], xlabel[160], ylabel[160];
+	char title[160], xlabel[160], ylabel[160], label[16];
+	char x_unit[16];           /* x divided by this scale ("T_s"), or "" */
 	int has_xrange, has_yrange;
 	double xrange[2], yrange[2];
 	int legend;                /* a mob_legend_pos */

@@ -1058,7 +1058,8 @@ static int is_plot_key(const mob_word *w)
 	static const char *const keys[] = { "sets", "ref", "inset", "part",
 		"component", "title", "xlabel", "ylabel", "xrange", "yrange",
 		"legend", "backend", "size", "dpi", "models", "bendings",
-		"xscale", "yscale", "data", "using", "datatitle", NULL };
+		"xscale", "yscale", "data", "using", "datatitle", "label", "xover",
+		NULL };
 
 	for (int i = 0; keys[i]; i++)
 		if (key_is(w, keys[i]))
@@ -1249,6 +1250,17 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		pw->using_y = (int)b;
 		return 0;
 	}
+	if (key_is(w, "label"))
+		return copy_text(ps->label, sizeof ps->label, w, e);
+	if (key_is(w, "xover")) {
+		static const char *const names[] = { "T_s", "T_l", "T_b", "R", NULL };
+		int choice;
+
+		if (parse_choice(w, names, &choice, "T_s, T_l, T_b, R", e))
+			return -1;
+		snprintf(ps->x_unit, sizeof ps->x_unit, "%s", names[choice]);
+		return 0;
+	}
 	if (key_is(w, "datatitle"))
 		return copy_text(ps->data_title, sizeof ps->data_title, w, e);
 	if (key_is(w, "title"))
@@ -1376,6 +1388,18 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 	ps->rq = qp.rq;
 	if (scan && !strcmp(qp.rq.scan->name, "z0"))
 		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
+	if (ps->x_unit[0]) {
+		const mob_params *p = &ps->sets[0];
+		double u = !strcmp(ps->x_unit, "T_s") ? mob_T_s(p)
+			 : !strcmp(ps->x_unit, "T_l") ? mob_T_l(p)
+			 : !strcmp(ps->x_unit, "T_b") ? mob_T_b(p) : p->R;
+
+		if (!(u > 0 && isfinite(u)))
+			return mob_error_set(e, MOB_ERR_COMMAND,
+					     "xover=%s: the scale is %g in set %s (need 0 < scale < inf)",
+					     ps->x_unit, u, ps->set_names[0]);
+		ps->x_scale = u;
+	}
 	return 0;
 }
 
@@ -1655,6 +1679,8 @@ static const mob_option_doc plot_opts[] = {
 	{ "data", "", "FILE: points to overlay as markers (also: plot data FILE ...)" },
 	{ "using", "1:2", "X:Y: the columns of the data file" },
 	{ "datatitle", "", "legend entry of the data" },
+	{ "label", "", "panel label, e.g. (a)" },
+	{ "xover", "", "T_s | T_l | T_b | R: plot x in units of the first set's scale" },
 	{ "xscale", "by quantity", "lin | log" },
 	{ "yscale", "by quantity", "lin | log" },
 	{ "bendings", "", "exact,fit: one curve per bending form" },
