@@ -651,8 +651,8 @@ static void complete_word(const char *text, int start)
 	context_read(&c, rl_line_buffer, start);
 	if (c.comment)
 		return;
-	if (c.after_redirect) {
-		cands.files = 1;
+	if (c.after_redirect || (c.n > 0 && !strcmp(c.w[c.n - 1], "to"))) {
+		cands.files = 1; /* `> FILE`, and a figure's `to FILE` */
 		return;
 	}
 	if (c.n == 0) {
