@@ -437,6 +437,30 @@ static int main_curve(const mob_plot_spec *ps, const series_data *s, int k,
 				      v ? MOB_DASH_DASHED : MOB_DASH_SOLID));
 }
 
+/* A slope guide over the panel's range, a decade and a half either side
+ * of its anchor, titled by its power. */
+static int guide_curve(const mob_plot_spec *ps, int g, mob_panel *pn,
+		       panel_build *pb, arrays *a)
+{
+	const double *gd = ps->guide[g];
+	double *xy;
+	size_t t = pn->ncurves;
+
+	if (a->n == (int)(sizeof a->mem / sizeof a->mem[0]) ||
+	    !(xy = malloc(4 * sizeof *xy)))
+		return -1;
+	a->mem[a->n++] = xy;
+	xy[0] = gd[1] / 30;
+	xy[1] = gd[1] * 30;
+	xy[2] = gd[2] * pow(xy[0] / gd[1], gd[0]);
+	xy[3] = gd[2] * pow(xy[1] / gd[1], gd[0]);
+	if (t < MAX_CURVES)
+		snprintf(pb->titles[t], sizeof pb->titles[t], "x^{%g}", gd[0]);
+	return add_curve(pn, pb->curves, xy, xy + 2, 2,
+			 t < MAX_CURVES ? pb->titles[t] : NULL,
+			 colour_style(MOB_COLOUR_PURPLE, MOB_DASH_DOTTED));
+}
+
 static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
 		       panel_build *pb, arrays *a, char *msg, size_t msglen)
 {
@@ -479,6 +503,9 @@ static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
 			}
 		}
 	}
+	for (int g = 0; g < ps->nguides; g++)
+		if (guide_curve(ps, g, pn, pb, a))
+			goto full;
 	if (ps->data_n) {
 		mob_style st = colour_style(MOB_COLOUR_BLACK, MOB_DASH_SOLID);
 

@@ -41,6 +41,9 @@ typedef struct mob_plot_spec {
 	size_t data_n;
 	char data_title[64];
 	int data_only;             /* a panel of data alone, no theory */
+	/* power-law guides y = y0 (x/x0)^slope, drawn dashed grey-free */
+	int nguides;
+	double guide[4][3];        /* slope, x0, y0 */
 } mob_plot_spec;
 
 typedef struct mob_scene {

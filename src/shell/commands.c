@@ -1059,7 +1059,7 @@ static int is_plot_key(const mob_word *w)
 		"component", "title", "xlabel", "ylabel", "xrange", "yrange",
 		"legend", "backend", "size", "dpi", "models", "bendings",
 		"xscale", "yscale", "data", "using", "datatitle", "label", "xover",
-		NULL };
+		"guides", NULL };
 
 	for (int i = 0; keys[i]; i++)
 		if (key_is(w, keys[i]))
@@ -1172,6 +1172,40 @@ static int plot_legend(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 	return 0;
 }
 
+/* guides=SLOPE@X:Y,...: power-law guide lines through (X, Y), in the
+ * plotted units. */
+static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+{
+	const char *p = w->value;
+
+	ps->nguides = 0;
+	while (*p) {
+		double *g = ps->guide[ps->nguides];
+		char *end;
+
+		if (ps->nguides == 4)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+					    "at most 4 guides");
+		g[0] = strtod(p, &end);
+		if (*end != '@')
+			goto bad;
+		g[1] = strtod(end + 1, &end);
+		if (*end != ':')
+			goto bad;
+		g[2] = strtod(end + 1, &end);
+		if ((*end && *end != ',') || !isfinite(g[0]) || !(g[1] > 0) ||
+		    !(g[2] > 0) || !isfinite(g[1]) || !isfinite(g[2]))
+			goto bad;
+		ps->nguides++;
+		p = *end ? end + 1 : end;
+	}
+	return 0;
+bad:
+	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
+			    "guides = %s must be SLOPE@X:Y[,...] with X, Y > 0",
+			    w->value);
+}
+
 /* Applies one plot-only option to the spec. */
 static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		       plot_words *pw, mob_error *e)
@@ -1250,6 +1284,8 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		pw->using_y = (int)b;
 		return 0;
 	}
+	if (key_is(w, "guides"))
+		return plot_guides(w, ps, e);
 	if (key_is(w, "label"))
 		return copy_text(ps->label, sizeof ps->label, w, e);
 	if (key_is(w, "xover")) {
@@ -1680,6 +1716,7 @@ static const mob_option_doc plot_opts[] = {
 	{ "using", "1:2", "X:Y: the columns of the data file" },
 	{ "datatitle", "", "legend entry of the data" },
 	{ "label", "", "panel label, e.g. (a)" },
+	{ "guides", "", "SLOPE@X:Y,...: power-law guide lines through (X, Y)" },
 	{ "xover", "", "T_s | T_l | T_b | R: plot x in units of the first set's scale" },
 	{ "xscale", "by quantity", "lin | log" },
 	{ "yscale", "by quantity", "lin | log" },
