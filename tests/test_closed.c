@@ -7,6 +7,7 @@
 #include "closed.h"
 #include "reference.h"
 #include "tol.h"
+#include "check_run.h"
 
 typedef int (*closed_fn)(double, mob_cresult *);
 typedef int (*ref_fn)(double, double complex *);
@@ -83,21 +84,19 @@ START_TEST(test_closed_limits)
 }
 END_TEST
 
-int main(void)
+static Suite *closed_suite(void)
 {
 	Suite *s = suite_create("closed");
 	TCase *tc = tcase_create("closed");
-	SRunner *sr;
-	int failed;
 
-	gsl_set_error_handler_off();
 	tcase_set_timeout(tc, 120);
 	tcase_add_loop_test(tc, test_closed_vs_arb, 0, 4);
 	tcase_add_test(tc, test_closed_limits);
 	suite_add_tcase(s, tc);
-	sr = srunner_create(s);
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
-	return failed ? 1 : 0;
+	return s;
+}
+
+int main(void)
+{
+	return mob_check_run(closed_suite());
 }

@@ -17,6 +17,7 @@
 #include <acb_hypgeom.h>
 #include "expint.h"
 #include "tol.h"
+#include "check_run.h"
 
 /* The brief's accuracy targets, relative error of the complex value. */
 #define TOL_INNER 1e-14		/* |arg z| <= 5 pi/6 */
@@ -383,13 +384,8 @@ static Suite *expint_suite(void)
 
 int main(void)
 {
-	SRunner *sr = srunner_create(expint_suite());
-	int failed;
+	int status = mob_check_run(expint_suite());
 
-	gsl_set_error_handler_off();
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
 	flint_cleanup();
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return status;
 }

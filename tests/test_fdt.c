@@ -19,6 +19,7 @@
 #include <acb_calc.h>
 #include "fdt.h"
 #include "tol.h"
+#include "check_run.h"
 
 #define PREC 256
 #define TOL_REQ 1e-8	/* the accuracy the shell asks for */
@@ -712,13 +713,8 @@ static Suite *fdt_suite(void)
 
 int main(void)
 {
-	SRunner *sr = srunner_create(fdt_suite());
-	int failed;
+	int status = mob_check_run(fdt_suite());
 
-	gsl_set_error_handler_off();
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
 	flint_cleanup();
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return status;
 }

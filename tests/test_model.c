@@ -10,6 +10,7 @@
 #include "model.h"
 #include "params.h"
 #include "tol.h"
+#include "check_run.h"
 
 static mob_params with(double ks, double ka, double kb)
 {
@@ -372,12 +373,5 @@ static Suite *model_suite(void)
 
 int main(void)
 {
-	SRunner *sr = srunner_create(model_suite());
-	int failed;
-
-	gsl_set_error_handler_off();
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
-	return failed ? 1 : 0;
+	return mob_check_run(model_suite());
 }

@@ -24,6 +24,7 @@
 #include "layout.h"
 #include "markup.h"
 #include "render.h"
+#include "check_run.h"
 
 /* ---- helpers --------------------------------------------------------- */
 
@@ -896,9 +897,5 @@ static Suite *render_suite(void)
 
 int main(void)
 {
-	SRunner *sr = srunner_create(render_suite());
-	srunner_run_all(sr, CK_NORMAL);
-	int failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return mob_check_run(render_suite());
 }

@@ -19,6 +19,7 @@
 #include "steady.h"
 #include "reference.h"
 #include "tol.h"
+#include "check_run.h"
 
 /* The project's target for both parts of every function. */
 #define TOL_TARGET 1e-12
@@ -545,12 +546,5 @@ static Suite *steady_suite(void)
 
 int main(void)
 {
-	SRunner *sr = srunner_create(steady_suite());
-	int failed;
-
-	gsl_set_error_handler_off();
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return mob_check_run(steady_suite());
 }

@@ -22,6 +22,7 @@
 #include "params.h"
 #include "tol.h"
 #include "units.h"
+#include "check_run.h"
 
 /* ---- helpers --------------------------------------------------------- */
 
@@ -864,11 +865,5 @@ static Suite *units_suite(void)
 
 int main(void)
 {
-	SRunner *sr = srunner_create(units_suite());
-	int failed;
-
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return mob_check_run(units_suite());
 }

@@ -12,6 +12,7 @@
 #include "unsteady.h"
 #include "reference.h"
 #include "tol.h"
+#include "check_run.h"
 
 /* The issue's target: 1e-8 relative per part, relative to |value| for a
  * part below 1e-2 |value| (the same rule unsteady.c aims at). */
@@ -295,12 +296,8 @@ static Suite *unsteady_suite(void)
 
 int main(void)
 {
-	SRunner *sr = srunner_create(unsteady_suite());
-	int failed;
+	int status = mob_check_run(unsteady_suite());
 
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
 	flint_cleanup();
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return status;
 }
