@@ -18,6 +18,15 @@ WARN_CFLAGS="-Wall -Wextra"
 AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
 AC_SUBST([WARN_CFLAGS])
 
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers],
+     [build with AddressSanitizer and UndefinedBehaviorSanitizer])],
+  [], [enable_sanitizers=no])
+AS_IF([test "x$enable_sanitizers" = xyes], [
+  SANITIZE_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer"
+  CFLAGS="$CFLAGS $SANITIZE_FLAGS"
+  LDFLAGS="$LDFLAGS $SANITIZE_FLAGS"])
+
 PKG_PROG_PKG_CONFIG
 PKG_CHECK_MODULES([GSL], [gsl])
 PKG_CHECK_MODULES([CAIRO], [cairo pangocairo], [],
