@@ -506,13 +506,18 @@ static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
 	for (int g = 0; g < ps->nguides; g++)
 		if (guide_curve(ps, g, pn, pb, a))
 			goto full;
-	if (ps->data_n) {
-		mob_style st = colour_style(MOB_COLOUR_BLACK, MOB_DASH_SOLID);
+	for (int g = 0; g < ps->ndata; g++) {
+		/* one group alone is black circles; groups cycle through the
+		 * palette (yellow last: faint on white) and the markers */
+		static const int colours[] = { MOB_COLOUR_BLACK, MOB_COLOUR_BLUE,
+			MOB_COLOUR_VERMILION, MOB_COLOUR_GREEN, MOB_COLOUR_PURPLE,
+			MOB_COLOUR_ORANGE, MOB_COLOUR_SKYBLUE, MOB_COLOUR_YELLOW };
+		mob_style st = colour_style(colours[g % 8], MOB_DASH_SOLID);
 
-		st.marker = MOB_MARKER_CIRCLE;
+		st.marker = (mob_marker)(MOB_MARKER_CIRCLE + (g + g / 8) % 4);
 		st.no_line = 1;
-		if (add_curve(pn, pb->curves, ps->data_x, ps->data_y,
-			      (long)ps->data_n, ps->data_title, st))
+		if (add_curve(pn, pb->curves, ps->data_x[g], ps->data_y[g],
+			      (long)ps->data_n[g], ps->data_title[g], st))
 			goto full;
 	}
 	return 0;

@@ -12,6 +12,7 @@
 
 #define MOB_SCENE_MAX_SETS 8
 #define MOB_SCENE_MAX_PANELS 9
+#define MOB_SCENE_MAX_DATA 12
 
 /* Mobility parts and components a panel shows (bits). */
 enum {
@@ -36,10 +37,12 @@ typedef struct mob_plot_spec {
 	int nmodels, nbendings;    /* models=/bendings= lists: one curve each */
 	int models[2], bendings[2];
 	int xscale, yscale;        /* 0 by quantity, 1 linear, 2 log */
-	/* measured or simulated points drawn as markers (borrowed arrays) */
-	const double *data_x, *data_y;
-	size_t data_n;
-	char data_title[64];
+	/* measured or simulated points drawn as markers (borrowed arrays),
+	 * one curve per group of the data file */
+	int ndata;
+	const double *data_x[MOB_SCENE_MAX_DATA], *data_y[MOB_SCENE_MAX_DATA];
+	size_t data_n[MOB_SCENE_MAX_DATA];
+	char data_title[MOB_SCENE_MAX_DATA][48];
 	int data_only;             /* a panel of data alone, no theory */
 	/* power-law guides y = y0 (x/x0)^slope, drawn dashed grey-free */
 	int nguides;

@@ -1046,6 +1046,7 @@ static int cmd_reset(mob_session *s, mob_command_line *cl, mob_error *e)
 typedef struct plot_words {
 	const mob_word *data;    /* data=FILE (or plot data FILE) */
 	int using_x, using_y;
+	int by;                  /* by=N: one curve per text of column N */
 	const char *to;          /* `to FILE` */
 	size_t to_off, to_len;
 	const char *backend;
@@ -1059,7 +1060,7 @@ static int is_plot_key(const mob_word *w)
 		"component", "title", "xlabel", "ylabel", "xrange", "yrange",
 		"legend", "backend", "size", "dpi", "models", "bendings",
 		"xscale", "yscale", "data", "using", "datatitle", "label", "xover",
-		"guides", NULL };
+		"guides", "by", NULL };
 
 	for (int i = 0; keys[i]; i++)
 		if (key_is(w, keys[i]))
@@ -1298,7 +1299,19 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		return 0;
 	}
 	if (key_is(w, "datatitle"))
-		return copy_text(ps->data_title, sizeof ps->data_title, w, e);
+		return copy_text(ps->data_title[0], sizeof ps->data_title[0], w, e);
+	if (key_is(w, "by")) {
+		char *end;
+		long k = strtol(w->value, &end, 10);
+
+		if (*end || k < 1 || k > 64)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "by = %s must be a column number from 1 to 64",
+					    w->value);
+		pw->by = (int)k;
+		return 0;
+	}
 	if (key_is(w, "title"))
 		return copy_text(ps->title, sizeof ps->title, w, e);
 	if (key_is(w, "xlabel"))
@@ -1509,35 +1522,63 @@ static int render_scene(mob_session *s, const mob_scene *sc,
 	return 0;
 }
 
-/* Reads the data overlay of a panel (data=FILE using=X:Y). */
+/* Text from a data file as label markup that shows it literally
+ * (bench's `msd_par` must not become a subscript). */
+static void markup_literal(char *dst, size_t n, const char *src)
+{
+	size_t k = 0;
+
+	for (; *src && k + 2 < n; src++) {
+		if (strchr("\\_^{}", *src))
+			dst[k++] = '\\';
+		dst[k++] = *src;
+	}
+	dst[k] = '\0';
+}
+
+/* Reads the data overlay of a panel (data=FILE using=X:Y [by=N]). */
 static int load_data(const plot_words *pw, mob_plot_spec *ps, mob_error *e)
 {
-	double *x, *y;
-	size_t n;
+	mob_data_group g[MOB_SCENE_MAX_DATA];
 	const char *path;
+	int n = 0, xc, yc;
 
 	if (!pw->data)
 		return 0;
 	path = pw->data->value ? pw->data->value : pw->data->text;
-	if (mob_datafile_read(path, pw->using_x ? pw->using_x : 1,
-			      pw->using_y ? pw->using_y : 2, &x, &y, &n, e)) {
+	xc = pw->using_x ? pw->using_x : 1;
+	yc = pw->using_y ? pw->using_y : 2;
+	if (pw->by ? mob_datafile_read_groups(path, xc, yc, pw->by, g,
+					      MOB_SCENE_MAX_DATA, &n, e)
+		   : mob_datafile_read(path, xc, yc, &g[0].x, &g[0].y,
+				       &g[0].n, e)) {
 		e->has_pos = 1;
 		e->off = pw->data->off;
 		e->len = pw->data->len;
 		return -1;
 	}
-	ps->data_x = x;
-	ps->data_y = y;
-	ps->data_n = n;
+	if (!pw->by)
+		n = 1;
+	for (int i = 0; i < n; i++) {
+		ps->data_x[i] = g[i].x;
+		ps->data_y[i] = g[i].y;
+		ps->data_n[i] = g[i].n;
+		if (pw->by)
+			markup_literal(ps->data_title[i], sizeof ps->data_title[i],
+				       g[i].name);
+	}
+	ps->ndata = n;
 	return 0;
 }
 
 static void free_data(mob_plot_spec *ps)
 {
-	free((void *)ps->data_x);
-	free((void *)ps->data_y);
-	ps->data_x = ps->data_y = NULL;
-	ps->data_n = 0;
+	for (int i = 0; i < ps->ndata; i++) {
+		free((void *)ps->data_x[i]);
+		free((void *)ps->data_y[i]);
+		ps->data_x[i] = ps->data_y[i] = NULL;
+	}
+	ps->ndata = 0;
 }
 
 /* Frees the data overlays of the session's scene (before a new one). */
@@ -1715,6 +1756,7 @@ static const mob_option_doc plot_opts[] = {
 	{ "data", "", "FILE: points to overlay as markers (also: plot data FILE ...)" },
 	{ "using", "1:2", "X:Y: the columns of the data file" },
 	{ "datatitle", "", "legend entry of the data" },
+	{ "by", "", "N: one marker series per text of column N (e.g. bench's names)" },
 	{ "label", "", "panel label, e.g. (a)" },
 	{ "guides", "", "SLOPE@X:Y,...: power-law guide lines through (X, Y)" },
 	{ "xover", "", "T_s | T_l | T_b | R: plot x in units of the first set's scale" },

@@ -14,4 +14,18 @@
 int mob_datafile_read(const char *path, int xcol, int ycol, double **x,
 		      double **y, size_t *n, mob_error *e);
 
+/* The same, split into groups by the text of column gcol (1-based; the
+ * bench table's method names, say): one group per distinct value in
+ * order of appearance, at most max. */
+typedef struct mob_data_group {
+	char name[48];
+	double *x, *y;
+	size_t n, cap;
+} mob_data_group;
+
+int mob_datafile_read_groups(const char *path, int xcol, int ycol, int gcol,
+			     mob_data_group *groups, int max, int *ngroups,
+			     mob_error *e);
+void mob_datafile_free_groups(mob_data_group *groups, int n);
+
 #endif
