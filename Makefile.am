@@ -53,7 +53,9 @@ libmobshell_a_SOURCES = \
 	src/shell/units.c src/shell/units.h \
 	src/shell/sets.c src/shell/sets.h \
 	src/shell/errors.c src/shell/errors.h \
+	src/shell/args.c src/shell/args.h \
 	src/shell/commands.c src/shell/commands.h \
+	src/shell/figures.c src/shell/figures.h \
 	src/shell/session.c src/shell/session.h \
 	src/shell/state.c src/shell/state.h \
 	src/shell/interactive.c src/shell/interactive.h \

@@ -9,6 +9,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "commands.h"
+#include "model.h"
 #include "lexer.h"
 #include "session.h"
 
@@ -80,6 +81,24 @@ void mob_session_report(mob_session *s, const char *line, const mob_error *e)
 			fputc('~', s->msg);
 		fputc('\n', s->msg);
 	}
+}
+
+/* Prints the set's validity warnings once. */
+void mob_session_warn_once(mob_session *s, mob_set *set)
+{
+	const mob_params *p = &set->p;
+
+	if (set->warned)
+		return;
+	set->warned = 1;
+	if (mob_params_beyond_validated(p))
+		fprintf(s->msg,
+			"warning: set %s: R/z0 = %.4g exceeds 2/3, beyond the R/z0 = 100/153 the paper validated\n",
+			set->name, mob_ratio(p));
+	if (1 + mob_wall_coefficient(MOB_PERP) * mob_ratio(p) <= 0)
+		fprintf(s->msg,
+			"warning: set %s: z0 <= 9R/8, the first-order theory gives a non-positive perpendicular mobility\n",
+			set->name);
 }
 
 /* ---- atomic output ------------------------------------------------------ */

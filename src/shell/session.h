@@ -51,6 +51,9 @@ int mob_session_run_line(mob_session *s, const char *line);
 int mob_session_run_stream(mob_session *s, FILE *in, const char *name);
 int mob_session_run_file(mob_session *s, const char *path, mob_error *e);
 
+/* Prints the validity warnings of a set (DESIGN.md §3) once. */
+void mob_session_warn_once(mob_session *s, mob_set *set);
+
 /* Prints an error as FILE:LINE: message, the line, and a caret. */
 void mob_session_report(mob_session *s, const char *line, const mob_error *e);
 

@@ -1,0 +1,663 @@
+/* figures.c - plot, scene, panel and render: the figure commands.  They
+ * parse a panel's words (args.h for the quantity part), read data
+ * overlays, and hand the scene to the scene layer (scene.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "args.h"
+#include "datafile.h"
+#include "figure.h"
+#include "figures.h"
+#include "scene.h"
+
+/* Options of plot/panel that are not the quantity's own. */
+typedef struct plot_words {
+	const mob_word *data;    /* data=FILE (or plot data FILE) */
+	int using_x, using_y;
+	int by;                  /* by=N: one curve per text of column N */
+	const char *to;          /* `to FILE` */
+	size_t to_off, to_len;
+	const char *backend;
+	const mob_word *size;    /* size=WxH[in] */
+	const mob_word *dpi;
+} plot_words;
+
+static int is_plot_key(const mob_word *w)
+{
+	static const char *const keys[] = { "sets", "ref", "inset", "part",
+		"component", "title", "xlabel", "ylabel", "xrange", "yrange",
+		"legend", "backend", "size", "dpi", "models", "bendings",
+		"xscale", "yscale", "data", "using", "datatitle", "label", "xover",
+		"guides", "by", NULL };
+
+	for (int i = 0; keys[i]; i++)
+		if (mob_args_key_is(w, keys[i]))
+			return 1;
+	return 0;
+}
+
+/* A comma-separated list: is item one of its entries? */
+static int list_has(const char *list, const char *item)
+{
+	size_t n = strlen(item);
+
+	for (const char *p = list; p && *p; p = strchr(p, ',') ? strchr(p, ',') + 1 : NULL)
+		if (!strncmp(p, item, n) && (p[n] == ',' || p[n] == '\0'))
+			return 1;
+	return 0;
+}
+
+/* Every entry of list must be one of allowed (comma-separated too). */
+static int list_check(const mob_word *w, const char *allowed, mob_error *e)
+{
+	char item[64];
+	const char *p = w->value;
+
+	while (*p) {
+		size_t n = strcspn(p, ",");
+
+		snprintf(item, sizeof item, "%.*s", (int)n, p);
+		if (!list_has(allowed, item))
+			return mob_error_at(e, MOB_ERR_COMMAND,
+					    w->value_off + (size_t)(p - w->value),
+					    n, "unknown entry '%s' in %s (allowed: %s)",
+					    item, w->text, allowed);
+		p += n + (p[n] == ',');
+	}
+	return 0;
+}
+
+static int parse_pair(const mob_word *w, double *a, double *b, mob_error *e)
+{
+	const char *dots = strstr(w->value, "..");
+	char lo[64], *end;
+
+	/* the low end alone: strtod would read "1." of "1..30" */
+	if (dots && (size_t)(dots - w->value) < sizeof lo) {
+		snprintf(lo, sizeof lo, "%.*s", (int)(dots - w->value), w->value);
+		*a = strtod(lo, &end);
+		if (*lo && !*end) {
+			*b = strtod(dots + 2, &end);
+			if (dots[2] && !*end && isfinite(*a) && isfinite(*b) && *a < *b)
+				return 0;
+		}
+	}
+	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
+			    "%s needs A..B with A < B (SI numbers)", w->text);
+}
+
+static int copy_text(char *dst, size_t n, const mob_word *w, mob_error *e)
+{
+	if (strlen(w->value) >= n)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%.*s is too long (at most %zu bytes)",
+				    (int)mob_args_key_len(w), w->text, n - 1);
+	snprintf(dst, n, "%s", w->value);
+	return 0;
+}
+
+static int plot_sets(mob_session *s, const mob_word *w, mob_plot_spec *ps,
+		     mob_error *e)
+{
+	const char *p = w->value;
+
+	ps->nsets = 0;
+	while (*p) {
+		size_t n = strcspn(p, ",");
+		char name[MOB_SET_NAME_MAX];
+		mob_set *set;
+
+		snprintf(name, sizeof name, "%.*s", (int)n, p);
+		set = mob_session_find(s, name);
+		if (!set)
+			return mob_error_at(e, MOB_ERR_COMMAND,
+					    w->value_off + (size_t)(p - w->value),
+					    n, "no set named '%s' (see `sets`)", name);
+		if (ps->nsets == MOB_SCENE_MAX_SETS)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+					    "at most %d sets in one plot",
+					    MOB_SCENE_MAX_SETS);
+		mob_session_warn_once(s, set);
+		ps->sets[ps->nsets] = set->p;
+		snprintf(ps->set_names[ps->nsets++], 32, "%s", set->name);
+		p += n + (p[n] == ',');
+	}
+	return 0;
+}
+
+static int plot_legend(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+{
+	static const char *const names[] = { "auto", "topright", "topleft",
+		"bottomleft", "bottomright", "none", NULL };
+	int choice;
+
+	if (mob_args_parse_choice(w, names, &choice,
+			 "auto, topright, topleft, bottomleft, bottomright, none", e))
+		return -1;
+	ps->legend = choice == 0 ? MOB_LEGEND_AUTO : choice == 1 ? MOB_LEGEND_TOP_RIGHT
+		   : choice == 2 ? MOB_LEGEND_TOP_LEFT : choice == 3 ? MOB_LEGEND_BOTTOM_LEFT
+		   : choice == 4 ? MOB_LEGEND_BOTTOM_RIGHT : MOB_LEGEND_NONE;
+	return 0;
+}
+
+/* guides=SLOPE@X:Y,...: power-law guide lines through (X, Y), in the
+ * plotted units. */
+static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+{
+	const char *p = w->value;
+
+	ps->nguides = 0;
+	while (*p) {
+		double *g = ps->guide[ps->nguides];
+		char *end;
+
+		if (ps->nguides == 4)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+					    "at most 4 guides");
+		g[0] = strtod(p, &end);
+		if (*end != '@')
+			goto bad;
+		g[1] = strtod(end + 1, &end);
+		if (*end != ':')
+			goto bad;
+		g[2] = strtod(end + 1, &end);
+		if ((*end && *end != ',') || !isfinite(g[0]) || !(g[1] > 0) ||
+		    !(g[2] > 0) || !isfinite(g[1]) || !isfinite(g[2]))
+			goto bad;
+		ps->nguides++;
+		p = *end ? end + 1 : end;
+	}
+	return 0;
+bad:
+	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
+			    "guides = %s must be SLOPE@X:Y[,...] with X, Y > 0",
+			    w->value);
+}
+
+/* Applies one plot-only option to the spec. */
+static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
+		       plot_words *pw, mob_error *e)
+{
+	if (mob_args_key_is(w, "sets"))
+		return plot_sets(s, w, ps, e);
+	if (mob_args_key_is(w, "ref")) {
+		if (list_check(w, "bulk,wall,none", e))
+			return -1;
+		ps->ref_bulk = list_has(w->value, "bulk");
+		ps->ref_wall = list_has(w->value, "wall");
+		return 0;
+	}
+	if (mob_args_key_is(w, "inset")) {
+		if (list_check(w, "alpha,none", e))
+			return -1;
+		ps->inset_alpha = list_has(w->value, "alpha");
+		return 0;
+	}
+	if (mob_args_key_is(w, "part") || mob_args_key_is(w, "component")) {
+		int part = mob_args_key_is(w, "part");
+
+		if (list_check(w, part ? "shear,bending,total" : "re,im", e))
+			return -1;
+		ps->show &= part ? (MOB_SHOW_RE | MOB_SHOW_IM)
+				 : (MOB_SHOW_SHEAR | MOB_SHOW_BENDING | MOB_SHOW_TOTAL);
+		ps->show |= part ? (list_has(w->value, "shear") * MOB_SHOW_SHEAR |
+				    list_has(w->value, "bending") * MOB_SHOW_BENDING |
+				    list_has(w->value, "total") * MOB_SHOW_TOTAL)
+				 : (list_has(w->value, "re") * MOB_SHOW_RE |
+				    list_has(w->value, "im") * MOB_SHOW_IM);
+		return 0;
+	}
+	if (mob_args_key_is(w, "models") || mob_args_key_is(w, "bendings")) {
+		int m = mob_args_key_is(w, "models");
+		const char *a = m ? "steady" : "exact", *b = m ? "unsteady" : "fit";
+		int *n = m ? &ps->nmodels : &ps->nbendings;
+		int *list = m ? ps->models : ps->bendings;
+
+		if (list_check(w, m ? "steady,unsteady" : "exact,fit", e))
+			return -1;
+		*n = 0;
+		if (list_has(w->value, a))
+			list[(*n)++] = 0;
+		if (list_has(w->value, b))
+			list[(*n)++] = 1;
+		return 0;
+	}
+	if (mob_args_key_is(w, "xscale") || mob_args_key_is(w, "yscale")) {
+		int *sc = mob_args_key_is(w, "xscale") ? &ps->xscale : &ps->yscale;
+
+		if (strcmp(w->value, "lin") && strcmp(w->value, "log"))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "unknown value '%s' in %s (allowed: lin, log)",
+					    w->value, w->text);
+		*sc = strcmp(w->value, "lin") ? 2 : 1;
+		return 0;
+	}
+	if (mob_args_key_is(w, "data")) {
+		pw->data = w;
+		return 0;
+	}
+	if (mob_args_key_is(w, "using")) {
+		char *end;
+		long a = strtol(w->value, &end, 10), b = 0;
+
+		if (*end == ':')
+			b = strtol(end + 1, &end, 10);
+		if (*end || a < 1 || b < 1 || a > 64 || b > 64)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "using = %s must be X:Y, two column numbers from 1 to 64",
+					    w->value);
+		pw->using_x = (int)a;
+		pw->using_y = (int)b;
+		return 0;
+	}
+	if (mob_args_key_is(w, "guides"))
+		return plot_guides(w, ps, e);
+	if (mob_args_key_is(w, "label"))
+		return copy_text(ps->label, sizeof ps->label, w, e);
+	if (mob_args_key_is(w, "xover")) {
+		static const char *const names[] = { "T_s", "T_l", "T_b", "R", NULL };
+		int choice;
+
+		if (mob_args_parse_choice(w, names, &choice, "T_s, T_l, T_b, R", e))
+			return -1;
+		snprintf(ps->x_unit, sizeof ps->x_unit, "%s", names[choice]);
+		return 0;
+	}
+	if (mob_args_key_is(w, "datatitle"))
+		return copy_text(ps->data_title[0], sizeof ps->data_title[0], w, e);
+	if (mob_args_key_is(w, "by")) {
+		char *end;
+		long k = strtol(w->value, &end, 10);
+
+		if (*end || k < 1 || k > 64)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "by = %s must be a column number from 1 to 64",
+					    w->value);
+		pw->by = (int)k;
+		return 0;
+	}
+	if (mob_args_key_is(w, "title"))
+		return copy_text(ps->title, sizeof ps->title, w, e);
+	if (mob_args_key_is(w, "xlabel"))
+		return copy_text(ps->xlabel, sizeof ps->xlabel, w, e);
+	if (mob_args_key_is(w, "ylabel"))
+		return copy_text(ps->ylabel, sizeof ps->ylabel, w, e);
+	if (mob_args_key_is(w, "xrange")) {
+		ps->has_xrange = 1;
+		return parse_pair(w, &ps->xrange[0], &ps->xrange[1], e);
+	}
+	if (mob_args_key_is(w, "yrange")) {
+		ps->has_yrange = 1;
+		return parse_pair(w, &ps->yrange[0], &ps->yrange[1], e);
+	}
+	if (mob_args_key_is(w, "legend"))
+		return plot_legend(w, ps, e);
+	if (mob_args_key_is(w, "backend")) {
+		if (strcmp(w->value, "cairo") && strcmp(w->value, "gnuplot"))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "unknown backend '%s' (allowed: cairo, gnuplot)",
+					    w->value);
+		pw->backend = w->value;
+		return 0;
+	}
+	if (mob_args_key_is(w, "size"))
+		pw->size = w;
+	else
+		pw->dpi = w;
+	return 0;
+}
+
+/* Takes the plot-only words (and `to FILE`) out of cl, applying them. */
+static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
+			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
+{
+	int n = first;
+
+	for (int i = first; i < cl->n; i++) {
+		mob_word *w = &cl->w[i];
+
+		if (!w->value && !strcmp(w->text, "to")) {
+			if (i + 1 >= cl->n)
+				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
+						    w->len, "to needs a file name");
+			pw->to = cl->w[i + 1].text;
+			pw->to_off = cl->w[i + 1].off;
+			pw->to_len = cl->w[i + 1].len;
+			i++;
+			continue;
+		}
+		if (w->value && is_plot_key(w)) {
+			if (plot_option(s, w, ps, pw, e))
+				return -1;
+			continue;
+		}
+		cl->w[n++] = *w;
+	}
+	cl->n = n;
+	return 0;
+}
+
+/* QUANTITY DIR [options] into ps (the words after the command name). */
+static int parse_plot_spec(mob_session *s, mob_command_line *cl,
+			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
+{
+	static const struct { const char *name; mob_quantity q; } pq[] = {
+		{ "mobility", MOB_Q_MOBILITY }, { "msd", MOB_Q_MSD },
+		{ "psd", MOB_Q_PSD }, { "vacf", MOB_Q_VACF },
+	};
+	const mob_quantity_info *qi = NULL;
+	int first = 2, scan = 0;
+	mob_set *cur = mob_session_set(s);
+	mob_qparse qp;
+
+	memset(ps, 0, sizeof *ps);
+	ps->nsets = 1;
+	ps->sets[0] = cur->p;
+	snprintf(ps->set_names[0], 32, "%s", cur->name);
+	ps->show = MOB_SHOW_TOTAL | MOB_SHOW_RE | MOB_SHOW_IM;
+	ps->x_scale = 1;
+	if (cl->n < 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len,
+				    "%s needs a quantity (mobility, msd, psd, vacf, scan)",
+				    cl->w[0].text);
+	if (!strcmp(cl->w[1].text, "data")) {
+		/* plot data FILE [using=X:Y] ...: measurements alone */
+		if (cl->n < 3)
+			return mob_error_at(e, MOB_ERR_COMMAND, cl->w[1].off,
+					    cl->w[1].len, "data needs a file name");
+		ps->data_only = 1;
+		pw->data = &cl->w[2];
+		if (take_plot_words(s, cl, 3, ps, pw, e))
+			return -1;
+		if (cl->n > 3)
+			return mob_args_bad_word(e, &cl->w[3], "unexpected word '%s' (%s)",
+					"a data panel takes plot options only");
+		return 0;
+	}
+	for (size_t i = 0; i < sizeof pq / sizeof pq[0]; i++)
+		if (!strcmp(cl->w[1].text, pq[i].name))
+			qi = mob_args_quantity_of(pq[i].q);
+	if (!qi && !strcmp(cl->w[1].text, "scan") && cl->n > 2) {
+		scan = 1;
+		first = 3;
+		if (!strcmp(cl->w[2].text, "td"))
+			qi = mob_args_quantity_of(MOB_Q_TD);
+		else if (!strcmp(cl->w[2].text, "minalpha"))
+			qi = mob_args_quantity_of(MOB_Q_MINALPHA);
+		else
+			return mob_args_bad_word(e, &cl->w[2],
+					"cannot plot a scan of '%s' (allowed: %s)",
+					"td, minalpha");
+	}
+	if (!qi)
+		return mob_args_bad_word(e, &cl->w[1], "cannot plot '%s' (allowed: %s)",
+				"mobility, msd, psd, vacf, scan td|minalpha");
+	mob_session_warn_once(s, cur);
+	if (take_plot_words(s, cl, first, ps, pw, e) ||
+	    mob_args_parse_quantity(s, cl, first, qi, scan, &qp, e))
+		return -1;
+	ps->rq = qp.rq;
+	if (scan && !strcmp(qp.rq.scan->name, "z0"))
+		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
+	if (ps->x_unit[0]) {
+		const mob_params *p = &ps->sets[0];
+		double u = !strcmp(ps->x_unit, "T_s") ? mob_T_s(p)
+			 : !strcmp(ps->x_unit, "T_l") ? mob_T_l(p)
+			 : !strcmp(ps->x_unit, "T_b") ? mob_T_b(p) : p->R;
+
+		if (!(u > 0 && isfinite(u)))
+			return mob_error_set(e, MOB_ERR_COMMAND,
+					     "xover=%s: the scale is %g in set %s (need 0 < scale < inf)",
+					     ps->x_unit, u, ps->set_names[0]);
+		ps->x_scale = u;
+	}
+	return 0;
+}
+
+/* size=WxH (pixels) or WxHin (inches), dpi=N. */
+static int apply_size(mob_scene *sc, const plot_words *pw, mob_error *e)
+{
+	if (pw->size) {
+		const mob_word *w = pw->size;
+		char *end;
+		double wd = strtod(w->value, &end), ht;
+
+		if (*end != 'x')
+			goto bad;
+		ht = strtod(end + 1, &end);
+		sc->inches = !strcmp(end, "in");
+		if ((*end && !sc->inches) || !(wd > 0 && ht > 0) ||
+		    (sc->inches ? wd > 100 || ht > 100 : wd > 20000 || ht > 20000))
+			goto bad;
+		sc->width = wd;
+		sc->height = ht;
+	}
+	if (pw->dpi) {
+		char *end;
+
+		sc->dpi = strtod(pw->dpi->value, &end);
+		if (*end || !(sc->dpi >= 10 && sc->dpi <= 2400))
+			return mob_error_at(e, MOB_ERR_COMMAND, pw->dpi->value_off,
+					    strlen(pw->dpi->value),
+					    "dpi = %s must be a number from 10 to 2400",
+					    pw->dpi->value);
+	}
+	return 0;
+bad:
+	return mob_error_at(e, MOB_ERR_COMMAND, pw->size->value_off,
+			    strlen(pw->size->value),
+			    "size = %s must be WxH pixels (at most 20000) or WxHin inches (at most 100)",
+			    pw->size->value);
+}
+
+static void report_stats(mob_session *s, const mob_scene_stats *st)
+{
+	static const char *names[] = { "mobility", "msd", "vacf", "psd", "td",
+				       "minalpha" };
+
+	if (!s->time_on)
+		return;
+	fprintf(s->msg, "evaluated:");
+	for (int q = 0; q <= MOB_Q_MINALPHA; q++)
+		if (st->points[q])
+			fprintf(s->msg, " %s %ld points", names[q], st->points[q]);
+	fprintf(s->msg, " (%ld series, %ld reused)\n", st->series, st->reused);
+}
+
+static int render_scene(mob_session *s, const mob_scene *sc,
+			const plot_words *pw, mob_error *e)
+{
+	mob_scene_stats st;
+	char msg[600];
+
+	if (!pw->to)
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "the figure needs `to FILE` (.png, .pdf, .svg; .tex with backend=gnuplot)");
+	if (mob_scene_render(sc, pw->to, pw->backend, s->cancel, &st, msg,
+			     sizeof msg)) {
+		mob_error_at(e, strstr(msg, "computation") ? MOB_ERR_NUMERIC
+				: strstr(msg, "interrupted") ? MOB_ERR_COMMAND
+				: MOB_ERR_IO, pw->to_off, pw->to_len, "%s", msg);
+		return -1;
+	}
+	report_stats(s, &st);
+	return 0;
+}
+
+/* Text from a data file as label markup that shows it literally
+ * (bench's `msd_par` must not become a subscript). */
+static void markup_literal(char *dst, size_t n, const char *src)
+{
+	size_t k = 0;
+
+	for (; *src && k + 2 < n; src++) {
+		if (strchr("\\_^{}", *src))
+			dst[k++] = '\\';
+		dst[k++] = *src;
+	}
+	dst[k] = '\0';
+}
+
+/* Reads the data overlay of a panel (data=FILE using=X:Y [by=N]). */
+static int load_data(const plot_words *pw, mob_plot_spec *ps, mob_error *e)
+{
+	mob_data_group g[MOB_SCENE_MAX_DATA];
+	const char *path;
+	int n = 0, xc, yc;
+
+	if (!pw->data)
+		return 0;
+	path = pw->data->value ? pw->data->value : pw->data->text;
+	xc = pw->using_x ? pw->using_x : 1;
+	yc = pw->using_y ? pw->using_y : 2;
+	if (pw->by ? mob_datafile_read_groups(path, xc, yc, pw->by, g,
+					      MOB_SCENE_MAX_DATA, &n, e)
+		   : mob_datafile_read(path, xc, yc, &g[0].x, &g[0].y,
+				       &g[0].n, e)) {
+		e->has_pos = 1;
+		e->off = pw->data->off;
+		e->len = pw->data->len;
+		return -1;
+	}
+	if (!pw->by)
+		n = 1;
+	for (int i = 0; i < n; i++) {
+		ps->data_x[i] = g[i].x;
+		ps->data_y[i] = g[i].y;
+		ps->data_n[i] = g[i].n;
+		if (pw->by)
+			markup_literal(ps->data_title[i], sizeof ps->data_title[i],
+				       g[i].name);
+	}
+	ps->ndata = n;
+	return 0;
+}
+
+static void free_data(mob_plot_spec *ps)
+{
+	for (int i = 0; i < ps->ndata; i++) {
+		free((void *)ps->data_x[i]);
+		free((void *)ps->data_y[i]);
+		ps->data_x[i] = ps->data_y[i] = NULL;
+	}
+	ps->ndata = 0;
+}
+
+/* Frees the data overlays of the session's scene (before a new one). */
+static void free_scene_data(mob_scene *sc)
+{
+	for (int i = 0; i < sc->npanels; i++)
+		free_data(&sc->panel[i]);
+}
+
+/* plot QUANTITY DIR [options] to FILE: a one-panel figure. */
+int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	static mob_scene sc;
+	plot_words pw = { 0 };
+	int status;
+
+	mob_scene_init(&sc);
+	if (parse_plot_spec(s, cl, &sc.panel[0], &pw, e) ||
+	    apply_size(&sc, &pw, e) || load_data(&pw, &sc.panel[0], e))
+		return -1;
+	sc.npanels = 1;
+	status = render_scene(s, &sc, &pw, e);
+	free_data(&sc.panel[0]);
+	return status;
+}
+
+/* scene [rows=R] [cols=C] [size=] [dpi=] [title=]: start a figure. */
+int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_scene *sc = &s->scene;
+	plot_words pw = { 0 };
+	long n;
+
+	free_scene_data(sc);
+	mob_scene_init(sc);
+	for (int i = 1; i < cl->n; i++) {
+		const mob_word *w = &cl->w[i];
+
+		if (mob_args_key_is(w, "rows") || mob_args_key_is(w, "cols")) {
+			if (mob_units_parse_count(w->value, strlen(w->value),
+						  "rows", 3, &n, NULL))
+				return mob_error_at(e, MOB_ERR_COMMAND,
+						    w->value_off, strlen(w->value),
+						    "%s must be 1, 2 or 3", w->text);
+			*(mob_args_key_is(w, "rows") ? &sc->rows : &sc->cols) = (int)n;
+		} else if (mob_args_key_is(w, "title")) {
+			if (strlen(w->value) >= sizeof sc->title)
+				return mob_args_bad_word(e, w, "%s is too long (%s)",
+						"at most 159 bytes");
+			snprintf(sc->title, sizeof sc->title, "%s", w->value);
+		} else if (mob_args_key_is(w, "size")) {
+			pw.size = w;
+		} else if (mob_args_key_is(w, "dpi")) {
+			pw.dpi = w;
+		} else {
+			return mob_args_bad_word(e, w, "unknown option '%s' (allowed: %s)",
+					"rows=, cols=, size=, dpi=, title=");
+		}
+	}
+	return apply_size(sc, &pw, e);
+}
+
+/* panel QUANTITY DIR [options]: the next panel of the scene. */
+int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_scene *sc = &s->scene;
+	mob_plot_spec spec;
+	plot_words pw = { 0 };
+
+	if (sc->npanels >= sc->rows * sc->cols)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len,
+				    "the scene's %dx%d grid is full (start one with `scene rows=R cols=C`)",
+				    sc->rows, sc->cols);
+	if (parse_plot_spec(s, cl, &spec, &pw, e))
+		return -1;
+	if (pw.to || pw.backend || pw.size)
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "panel takes no to/backend/size (give them to scene and render)");
+	if (load_data(&pw, &spec, e))
+		return -1;
+	sc->panel[sc->npanels++] = spec;
+	return 0;
+}
+
+/* render [backend=] to FILE: draws the scene. */
+int mob_figures_render(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	plot_words pw = { 0 };
+
+	for (int i = 1; i < cl->n; i++) {
+		const mob_word *w = &cl->w[i];
+
+		if (!w->value && !strcmp(w->text, "to") && i + 1 < cl->n) {
+			pw.to = cl->w[i + 1].text;
+			pw.to_off = cl->w[i + 1].off;
+			pw.to_len = cl->w[i + 1].len;
+			i++;
+		} else if (mob_args_key_is(w, "backend")) {
+			mob_plot_spec dummy;
+
+			if (plot_option(s, w, &dummy, &pw, e))
+				return -1;
+		} else {
+			return mob_args_bad_word(e, w, "unexpected word '%s' (%s)",
+					"usage: render [backend=cairo|gnuplot] to FILE");
+		}
+	}
+	if (s->scene.npanels == 0)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[0].len, "the scene has no panels (add them with `panel`)");
+	return render_scene(s, &s->scene, &pw, e);
+}

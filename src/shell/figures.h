@@ -1,0 +1,14 @@
+/* figures.h - the figure commands of the command table (figures.c). */
+#ifndef MOB_FIGURES_H
+#define MOB_FIGURES_H
+
+#include "errors.h"
+#include "lexer.h"
+#include "session.h"
+
+int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e);
+int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e);
+int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e);
+int mob_figures_render(mob_session *s, mob_command_line *cl, mob_error *e);
+
+#endif
