@@ -239,6 +239,21 @@ static size_t utf8_len(unsigned char c)
 	return 1;
 }
 
+/* Whether the n-byte sequence at s is well-formed UTF-8 (no overlong
+ * forms, surrogates or code points past U+10FFFF), as Pango requires. */
+static int utf8_valid(const unsigned char *s, size_t n)
+{
+	if (s[0] < 0x80)
+		return 1;
+	if (n == 1 || s[0] == 0xc0 || s[0] == 0xc1 || s[0] > 0xf4)
+		return 0;
+	for (size_t i = 1; i < n; i++)
+		if ((s[i] & 0xc0) != 0x80)
+			return 0;
+	return !((s[0] == 0xe0 && s[1] < 0xa0) || (s[0] == 0xed && s[1] >= 0xa0)
+		 || (s[0] == 0xf0 && s[1] < 0x90) || (s[0] == 0xf4 && s[1] >= 0x90));
+}
+
 /* One literal character (UTF-8 sequence) at ps->p. */
 static int parse_char(parser *ps)
 {
@@ -246,6 +261,8 @@ static int parse_char(parser *ps)
 	for (size_t i = 1; i < n; i++)
 		if (ps->p[i] == '\0')
 			return parse_fail(ps, "truncated UTF-8 sequence");
+	if (!utf8_valid((const unsigned char *)ps->p, n))
+		return parse_fail(ps, "invalid UTF-8");
 	int c = (unsigned char)*ps->p;
 	int next = (unsigned char)ps->p[1];
 	int minus = c == '-' && (isdigit(next) || next == '.')

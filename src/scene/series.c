@@ -16,7 +16,10 @@ double mob_range_at(const mob_range *r, long i)
 		return r->hi; /* exactly the end the user typed */
 	u = (double)i / (double)(r->n - 1);
 	if (r->lin)
-		return r->lo + u * (r->hi - r->lo);
+		return isfinite(r->hi - r->lo) ? r->lo + u * (r->hi - r->lo)
+					       : r->lo * (1 - u) + r->hi * u;
+	if (!isfinite(r->hi / r->lo)) /* e.g. 1e-300..1e300 */
+		return exp(log(r->lo) + u * (log(r->hi) - log(r->lo)));
 	return r->lo * pow(r->hi / r->lo, u);
 }
 

@@ -71,13 +71,23 @@ void mob_session_report(mob_session *s, const char *line, const mob_error *e)
 	else
 		fprintf(s->msg, "%s:%ld: %s\n", s->file, s->line, e->msg);
 	if (e->has_pos && line) {
-		size_t n = strcspn(line, "\n");
+		/* a long line is shown as a window of it around the caret */
+		enum { W = 160 };
+		size_t n = strcspn(line, "\n"), a = 0, b = n;
 
-		fprintf(s->msg, "    %.*s\n    ", (int)n, line);
-		for (size_t i = 0; i < e->off && i < n; i++)
+		if (n > W) {
+			a = e->off > W / 2 ? e->off - W / 2 : 0;
+			if (a > n - W)
+				a = n - W;
+			b = a + W;
+		}
+		fprintf(s->msg, "    %s%.*s%s\n    %s", a ? "..." : "",
+			(int)(b - a), line + a, b < n ? "..." : "",
+			a ? "   " : "");
+		for (size_t i = a; i < e->off && i < b; i++)
 			fputc(line[i] == '\t' ? '\t' : ' ', s->msg);
 		fputc('^', s->msg);
-		for (size_t i = 1; i < e->len && e->off + i < n; i++)
+		for (size_t i = 1; i < e->len && e->off + i < b; i++)
 			fputc('~', s->msg);
 		fputc('\n', s->msg);
 	}
