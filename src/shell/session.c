@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include "commands.h"
 #include "model.h"
@@ -113,15 +114,31 @@ void mob_session_warn_once(mob_session *s, mob_set *set)
 
 /* ---- atomic output ------------------------------------------------------ */
 
+/* A path that exists and is no regular file (/dev/full, /dev/stdout, a
+ * FIFO) is written in place: renaming a temporary over it would replace
+ * the device.  Its *tmp is then "", which commit and abort know. */
 FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e)
 {
 	size_t n = strlen(path) + 16;
+	struct stat st;
 	FILE *f;
 	int fd;
 
 	*tmp = malloc(n);
 	if (!*tmp) {
 		mob_error_set(e, MOB_ERR_IO, "out of memory");
+		return NULL;
+	}
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+		**tmp = '\0';
+		if (S_ISDIR(st.st_mode))
+			errno = EISDIR;
+		else if ((f = fopen(path, "w")))
+			return f;
+		mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s", path,
+			      strerror(errno));
+		free(*tmp);
+		*tmp = NULL;
 		return NULL;
 	}
 	snprintf(*tmp, n, "%s.tmpXXXXXX", path);
@@ -143,8 +160,19 @@ FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e)
 int mob_atomic_commit(FILE *f, const char *tmp, const char *path,
 		      mob_error *e)
 {
-	int bad = fflush(f) != 0 || ferror(f) || fsync(fileno(f)) != 0;
+	int bad = fflush(f) != 0 || ferror(f) || (*tmp && fsync(fileno(f)) != 0);
 	int err = errno;
+
+	if (!*tmp) { /* written in place */
+		if (fclose(f) != 0 && !bad) {
+			bad = 1;
+			err = errno;
+		}
+		if (bad)
+			return mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s",
+					     path, strerror(err));
+		return 0;
+	}
 
 	if (fclose(f) != 0 && !bad) {
 		bad = 1;
@@ -165,7 +193,8 @@ int mob_atomic_commit(FILE *f, const char *tmp, const char *path,
 void mob_atomic_abort(FILE *f, const char *tmp)
 {
 	fclose(f);
-	unlink(tmp);
+	if (*tmp)
+		unlink(tmp);
 }
 
 /* ---- running commands --------------------------------------------------- */
