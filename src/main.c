@@ -14,11 +14,47 @@
 #include "session.h"
 
 static volatile sig_atomic_t interrupted;
+static volatile sig_atomic_t ending; /* SIGTERM or SIGHUP number */
+static mob_session *volatile the_session;
 
 static void on_sigint(int sig)
 {
 	(void)sig;
 	interrupted = 1;
+}
+
+/* SIGTERM, SIGHUP in a script: stop the running computation (its `> FILE`
+ * temporary is removed) and run no further command. */
+static void on_end(int sig)
+{
+	ending = sig;
+	interrupted = 1;
+	if (the_session)
+		the_session->quit = 1;
+}
+
+/* After a signal an `output FILE` in progress holds a cut table: it is
+ * dropped, not committed. */
+static void drop_output(mob_session *s)
+{
+	if (s->out_tmp) {
+		mob_atomic_abort(s->out, s->out_tmp);
+		free(s->out_tmp);
+		free(s->out_path);
+		s->out_tmp = s->out_path = NULL;
+		s->out = stdout;
+	}
+}
+
+/* After SIGTERM/SIGHUP: die of the signal, as a shell expects. */
+static void end_by_signal(mob_session *s, int sig)
+{
+	drop_output(s);
+	mob_session_free(s);
+	fflush(stdout);
+	signal(sig, SIG_DFL);
+	raise(sig);
+	exit(128 + sig);
 }
 
 static void usage(FILE *f)
@@ -86,6 +122,10 @@ int main(int argc, char **argv)
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = on_sigint;
 	sigaction(SIGINT, &sa, NULL);
+	the_session = &s;
+	sa.sa_handler = on_end;
+	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
 	s.cancel = &interrupted;
 	for (int i = optind; i < argc && !s.quit; i++) {
 		mob_error e = { 0 };
@@ -114,6 +154,10 @@ int main(int argc, char **argv)
 		mob_interactive_run(&s, quiet);
 	}
 done:
+	if (ending)
+		end_by_signal(&s, ending);
+	if (interrupted)
+		drop_output(&s);
 	status = exit_status(&s);
 	mob_session_free(&s);
 	if (fflush(stdout) != 0 && status == 0)
