@@ -1,7 +1,7 @@
 /* fuzz_session.c - libFuzzer harness: arbitrary bytes, split into lines,
  * run by a fresh session through mob_session_run_line, as a script run
  * with keep_going would.  Tables and messages go to /dev/null; the
- * process works in a fresh temporary directory, so files that a script
+ * process works in a fresh directory under $TMPDIR, so files that a script
  * names (output, > FILE, render ... to FILE, record, save) stay inside
  * it, and PATH points there too, so no gnuplot is run.  Each input gets
  * MOB_FUZZ_CPU_SECONDS of CPU time, after which its commands are
@@ -38,10 +38,12 @@ static void budget(int seconds)
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
-	char tmpl[] = "/tmp/mobsh-fuzz.XXXXXX";
+	const char *dir = getenv("TMPDIR");
+	char tmpl[4096];
 
 	(void)argc;
 	(void)argv;
+	snprintf(tmpl, sizeof tmpl, "%s/mobsh-fuzz.XXXXXX", dir ? dir : "/tmp");
 	if (!mkdtemp(tmpl) || chdir(tmpl) != 0) {
 		perror("mobsh fuzz: temporary directory");
 		exit(1);
