@@ -171,17 +171,14 @@ static const char *y_column(mob_quantity q)
 	}
 }
 
-static const char *default_xlabel(const mob_plot_spec *ps)
+/* The x label by quantity; a composed one ("t/T_s") is written to buf. */
+static const char *default_xlabel(const mob_plot_spec *ps, char *buf,
+				  size_t n)
 {
-	static char buf[MOB_SCENE_MAX_PANELS][40];
-	static int next;
-
 	if (ps->x_unit[0]) {
-		char *b = buf[next++ % MOB_SCENE_MAX_PANELS];
-
-		snprintf(b, sizeof buf[0], "%s/%s", x_column(&ps->rq)[0] == 't'
+		snprintf(buf, n, "%s/%s", x_column(&ps->rq)[0] == 't'
 			 ? "t" : x_column(&ps->rq), ps->x_unit);
-		return b;
+		return buf;
 	}
 	if (ps->rq.scan)
 		return !strcmp(ps->rq.scan->name, "z0") && ps->x_scale != 1
@@ -215,6 +212,7 @@ static const char *default_ylabel(const mob_plot_spec *ps)
 typedef struct panel_build {
 	mob_curve curves[MAX_CURVES], inset_curves[MOB_SCENE_MAX_SETS];
 	char titles[MAX_CURVES][96];
+	char xlabel[40];
 	mob_panel inset;
 } panel_build;
 
@@ -345,7 +343,7 @@ static int references(const mob_plot_spec *ps, const series_data *s,
 	return 0;
 }
 
-static void set_axes(const mob_plot_spec *ps, mob_panel *pn)
+static void set_axes(const mob_plot_spec *ps, mob_panel *pn, panel_build *pb)
 {
 	int logy = ps->rq.q == MOB_Q_MSD || ps->rq.q == MOB_Q_PSD ||
 		   ps->rq.q == MOB_Q_VACF || ps->rq.q == MOB_Q_TD;
@@ -359,7 +357,8 @@ static void set_axes(const mob_plot_spec *ps, mob_panel *pn)
 	if (ps->yscale)
 		pn->y.scale = ps->yscale == 2 ? MOB_AXIS_LOG : MOB_AXIS_LINEAR;
 	pn->x.label = ps->xlabel[0] ? ps->xlabel
-		    : ps->data_only ? NULL : default_xlabel(ps);
+		    : ps->data_only ? NULL
+				    : default_xlabel(ps, pb->xlabel, sizeof pb->xlabel);
 	pn->y.label = ps->ylabel[0] ? ps->ylabel
 		    : ps->data_only ? NULL : default_ylabel(ps);
 	pn->x.has_range = ps->has_xrange;
@@ -471,7 +470,7 @@ static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
 	memset(pn, 0, sizeof *pn);
 	memset(pb, 0, sizeof *pb);
 	pn->curves = pb->curves;
-	set_axes(ps, pn);
+	set_axes(ps, pn, pb);
 	if (ps->inset_alpha && ps->rq.q == MOB_Q_MSD)
 		alpha_inset(ps, pn, pb);
 	for (int k = 0; k < ps->nsets && !ps->data_only; k++) {
@@ -548,39 +547,48 @@ static void figure_from(const mob_scene *sc, mob_figure *fig,
 	fig->panels = panels;
 }
 
+/* Everything one render needs, on the heap (large, and no static state
+ * below the shell layer). */
+typedef struct render_state {
+	cache c;
+	arrays a;
+	panel_build pb[MOB_SCENE_MAX_PANELS];
+	mob_panel panels[MOB_SCENE_MAX_PANELS];
+} render_state;
+
 int mob_scene_render(const mob_scene *sc, const char *path,
 		     const char *backend, volatile sig_atomic_t *cancel,
 		     mob_scene_stats *stats, char *msg, size_t msglen)
 {
-	static cache c;          /* large: kept off the stack */
-	static arrays a;
-	static panel_build pb[MOB_SCENE_MAX_PANELS];
-	mob_panel panels[MOB_SCENE_MAX_PANELS];
+	render_state *st;
 	mob_figure fig;
 	mob_render_error err;
 	int status = 0;
 
 	memset(stats, 0, sizeof *stats);
-	memset(&c, 0, sizeof c);
-	a.n = 0;
-	c.stats = stats;
-	c.cancel = cancel;
 	if (sc->npanels < 1 || sc->npanels > sc->rows * sc->cols) {
 		snprintf(msg, msglen, "the scene has %d panels for a %dx%d grid",
 			 sc->npanels, sc->rows, sc->cols);
 		return -1;
 	}
-	memset(panels, 0, sizeof panels);
+	st = calloc(1, sizeof *st);
+	if (!st) {
+		snprintf(msg, msglen, "out of memory");
+		return -1;
+	}
+	st->c.stats = stats;
+	st->c.cancel = cancel;
 	for (int i = 0; i < sc->npanels && !status; i++)
-		status = build_panel(&sc->panel[i], &c, &panels[i], &pb[i], &a,
-				     msg, msglen);
+		status = build_panel(&sc->panel[i], &st->c, &st->panels[i],
+				     &st->pb[i], &st->a, msg, msglen);
 	if (!status) {
-		figure_from(sc, &fig, panels);
+		figure_from(sc, &fig, st->panels);
 		if (mob_render(&fig, path, backend, &err)) {
 			snprintf(msg, msglen, "%s", err.msg);
 			status = -1;
 		}
 	}
-	free_all(&c, &a);
+	free_all(&st->c, &st->a);
+	free(st);
 	return status;
 }
