@@ -271,8 +271,15 @@ static const bench_case cases[] = {
 	{ "mobility_closed", 20000, 1e-2, 1e10, 60, run_closed, err_closed },
 };
 
+static int cancelled(volatile sig_atomic_t *cancel)
+{
+	return cancel && *cancel;
+}
+
+/* The flag is read every 64 points: a few microseconds to milliseconds
+ * (unsteady) apart, and too rare to show in the timing. */
 static int bench_one(const bench_case *c, const mob_params *p, double scale,
-		     double *row)
+		     volatile sig_atomic_t *cancel, double *row)
 {
 	long n = (long)fmax(1, c->points * scale);
 	mob_range r = { c->lo, c->hi, n, 0 };
@@ -280,15 +287,20 @@ static int bench_one(const bench_case *c, const mob_params *p, double scale,
 	double acc = 0, t0, t1, maxerr = 0;
 
 	t0 = now();
-	for (long i = 0; i < n; i++)
+	for (long i = 0; i < n; i++) {
+		if (i % 64 == 0 && cancelled(cancel))
+			return MOB_BENCH_CANCELLED;
 		if (c->run(p, mob_range_at(&r, i), &acc))
-			return -1;
+			return MOB_BENCH_FAILED;
+	}
 	t1 = now();
 	for (long i = 0; i < c->samples; i++) {
 		double err;
 
+		if (cancelled(cancel))
+			return MOB_BENCH_CANCELLED;
 		if (c->error(p, mob_range_at(&rs, i), &err))
-			return -1;
+			return MOB_BENCH_FAILED;
 		maxerr = fmax(maxerr, err);
 	}
 	row[0] = (double)n;
@@ -297,22 +309,23 @@ static int bench_one(const bench_case *c, const mob_params *p, double scale,
 	return 0;
 }
 
-int mob_bench_run(FILE *out, int precision, int first_table, double scale)
+int mob_bench_run(FILE *out, int precision, int first_table, double scale,
+		  volatile sig_atomic_t *cancel)
 {
 	static const char *cols[] = { "name", "points", "ns_per_point",
 				      "maxrelerr" };
 	mob_params p = mob_params_default();
 	char buf[3][64];
 
-	(void)first_table;
 	if (!first_table)
 		fputc('\n', out);
 	fprintf(out, "# %s\t%s\t%s\t%s\n", cols[0], cols[1], cols[2], cols[3]);
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
 		double row[3];
+		int status = bench_one(&cases[i], &p, scale, cancel, row);
 
-		if (bench_one(&cases[i], &p, scale, row))
-			return -1;
+		if (status)
+			return status;
 		for (int k = 0; k < 3; k++)
 			mob_table_format(buf[k], sizeof buf[k], row[k],
 					 k == 2 ? 3 : precision < 6 ? precision : 6);

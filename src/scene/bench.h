@@ -4,10 +4,16 @@
 #ifndef MOB_BENCH_H
 #define MOB_BENCH_H
 
+#include <signal.h>
 #include <stdio.h>
 
-/* scale multiplies the number of timed points.  Returns 0, or -1 when a
- * computation failed. */
-int mob_bench_run(FILE *out, int precision, int first_table, double scale);
+enum { MOB_BENCH_FAILED = -1, MOB_BENCH_CANCELLED = -2 };
+
+/* scale multiplies the number of timed points.  Returns 0, MOB_BENCH_FAILED
+ * when a computation failed, or MOB_BENCH_CANCELLED when *cancel (may be
+ * NULL) became nonzero; it is looked at every few points, so Ctrl-C stops
+ * even the longest case at once.  Rows already printed stay printed. */
+int mob_bench_run(FILE *out, int precision, int first_table, double scale,
+		  volatile sig_atomic_t *cancel);
 
 #endif

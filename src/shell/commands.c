@@ -215,9 +215,18 @@ static int cmd_bench(mob_session *s, mob_command_line *cl, mob_error *e)
 					"scale=");
 		}
 	}
-	if (mob_bench_run(s->out, s->precision, s->tables++ == 0, scale))
+	switch (mob_bench_run(s->out, s->precision, s->tables++ == 0, scale,
+			      s->cancel)) {
+	case 0:
+		break;
+	case MOB_BENCH_CANCELLED:
+		return mob_error_set(e, MOB_ERR_COMMAND, "interrupted");
+	default:
 		return mob_error_set(e, MOB_ERR_NUMERIC,
 				     "bench: a computation failed");
+	}
+	if (ferror(s->out))
+		return mob_error_set(e, MOB_ERR_IO, "cannot write the bench table");
 	return 0;
 }
 
