@@ -126,6 +126,10 @@ int main(int argc, char **argv)
 	sa.sa_handler = on_end;
 	sigaction(SIGTERM, &sa, NULL);
 	sigaction(SIGHUP, &sa, NULL);
+	/* Past a file size limit (ulimit -f) a write then fails with EFBIG
+	 * and is reported like a full disk, instead of killing mobsh with
+	 * its temporary files left behind. */
+	signal(SIGXFSZ, SIG_IGN);
 	s.cancel = &interrupted;
 	for (int i = optind; i < argc && !s.quit; i++) {
 		mob_error e = { 0 };

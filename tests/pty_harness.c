@@ -89,6 +89,22 @@ static const char *tail(const term *t)
 /* Starts mobsh -q on a new pty with a clean, known environment: a dumb
  * terminal (no escape sequences to parse), no ~/.inputrc, the given state
  * directory (NULL: unset, so HOME is used). */
+/* In the child: the gnuplot on PATH is tests/scripts/fakes/gnuplot in its
+ * "slow" mode (it never ends; its sleeping child's pid goes to
+ * TMPDIR/gnuplot.pid).  No other case draws with gnuplot. */
+static void gnuplot_never_ends(void)
+{
+	const char *src = getenv("srcdir"), *path = getenv("PATH");
+	char buf[4096], pidfile[300];
+
+	snprintf(buf, sizeof buf, "%s/tests/scripts/fakes:%s",
+		 src && *src ? src : ".", path ? path : "/usr/bin:/bin");
+	setenv("PATH", buf, 1);
+	setenv("FAKE_GNUPLOT", "slow", 1);
+	snprintf(pidfile, sizeof pidfile, "%s/gnuplot.pid", tmpdir);
+	setenv("FAKE_GNUPLOT_PIDFILE", pidfile, 1);
+}
+
 static int term_start(term *t, const char *state)
 {
 	struct winsize ws = { 24, 200, 0, 0 }; /* wide: no line wrapping */
@@ -102,6 +118,7 @@ static int term_start(term *t, const char *state)
 		setenv("INPUTRC", "/dev/null", 1);
 		setenv("LC_ALL", "C", 1);
 		setenv("HOME", tmpdir, 1);
+		gnuplot_never_ends();
 		if (state)
 			setenv("XDG_STATE_HOME", state, 1);
 		else
@@ -434,6 +451,71 @@ static int case_ctrl_c_running(term *t)
 	return expect_prompt(t, "rbc");
 }
 
+/* bench at 100 times its points runs for minutes; Ctrl-C stops it as
+ * it stops a table (the flag is read every 64 points). */
+static int case_ctrl_c_bench(term *t)
+{
+	long t0;
+
+	send(t, "bench scale=100\r");
+	if (expect(t, "# name\t"))
+		return -1;
+	t0 = now_ms();
+	send(t, "\003");
+	if (expect_in(t, "interrupted", CANCEL_MS, NULL, 0)
+	    || expect_in(t, "mobsh[rbc]> ", CANCEL_MS, NULL, 0))
+		return -1;
+	if (now_ms() - t0 > CANCEL_MS)
+		return fail("took %ld ms", now_ms() - t0);
+	send(t, "sets\r");
+	if (expect(t, "rbc"))
+		return -1;
+	return expect_prompt(t, "rbc");
+}
+
+/* Ctrl-C while gnuplot draws a figure (one that never ends): gnuplot runs
+ * in its own process group, so the terminal's SIGINT reaches mobsh only,
+ * which kills gnuplot and what it started and leaves no file. */
+static int case_ctrl_c_gnuplot(term *t)
+{
+	char cmd[600], pidfile[300], left[600];
+	long t0, pid;
+	int i;
+
+	snprintf(pidfile, sizeof pidfile, "%s/gnuplot.pid", tmpdir);
+	unlink(pidfile);
+	snprintf(cmd, sizeof cmd, "plot msd perp n=20 backend=gnuplot to %s/g.png\r",
+		 tmpdir);
+	send(t, cmd);
+	for (i = 0; i < WAIT_MS / 50 && !*slurp(pidfile); i++)
+		pump(t, 50);
+	if (!*slurp(pidfile))
+		return fail("gnuplot did not start");
+	t0 = now_ms();
+	send(t, "\003");
+	if (expect_in(t, "interrupted while gnuplot drew", CANCEL_MS, NULL, 0)
+	    || expect_in(t, "mobsh[rbc]> ", CANCEL_MS, NULL, 0))
+		return -1;
+	if (now_ms() - t0 > CANCEL_MS)
+		return fail("took %ld ms", now_ms() - t0);
+	pid = atol(slurp(pidfile));
+	if (pid > 0 && kill((pid_t)pid, 0) == 0) { /* a zombie is dead too */
+		char stat[64];
+
+		snprintf(stat, sizeof stat, "/proc/%ld/stat", pid);
+		if (!strstr(slurp(stat), ") Z"))
+			return fail("gnuplot's child %ld still runs", pid);
+	}
+	for (i = 0; i < 3; i++) {
+		static const char *names[] = { "g.png", "g.gp", "g.dat" };
+
+		snprintf(left, sizeof left, "%s/%s", tmpdir, names[i]);
+		if (access(left, F_OK) == 0)
+			return fail("%s was left", left);
+	}
+	return 0;
+}
+
 /* Ctrl-D at an empty prompt exits with status 0, and without
  * XDG_STATE_HOME the history goes to ~/.local/state/mobsh/history. */
 static int case_ctrl_d(term *t)
@@ -580,6 +662,8 @@ static const test_case cases[] = {
 	{ "completes a file name after source", case_complete_file, 1 },
 	{ "Ctrl-C at the prompt clears the line", case_ctrl_c_prompt, 1 },
 	{ "Ctrl-C cancels a computation within 2 s", case_ctrl_c_running, 1 },
+	{ "Ctrl-C cancels bench within 2 s", case_ctrl_c_bench, 1 },
+	{ "Ctrl-C stops gnuplot drawing, no file left", case_ctrl_c_gnuplot, 1 },
 	{ "Ctrl-D exits with status 0", case_ctrl_d, 1 },
 	{ "history written and recalled by the next session", case_history, 0 },
 	{ "history stays bounded", case_history_bounded, 0 },

@@ -13,11 +13,14 @@
 #   #> after CMD        then run the shell command CMD in the same directory
 #                       ($MOBSH is the mobsh under test)
 #   #> same F1 F2       files F1 and F2 are identical
+# The after-commands also see $MOBSH_FAKES, the absolute path of
+# tests/scripts/fakes (stand-ins for gnuplot that misbehave).
 # Prints "scripts: P passed, F failed".
 set -u
 MOBSH=${MOBSH:-$(pwd)/mobsh}
 srcdir=${srcdir:-.}
 cases="$srcdir/tests/scripts/cases"
+MOBSH_FAKES=$(cd "$srcdir/tests/scripts/fakes" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0
@@ -49,7 +52,7 @@ for mob in "$cases"/*.mob; do
 	got=$?
 	[ "$got" = "$want" ] || fail "exit status $got, expected $want"
 	directive "$mob" after | while IFS= read -r cmd; do
-		(cd "$dir" && MOBSH="$MOBSH" eval "$cmd") >/dev/null 2>&1 ||
+		(cd "$dir" && MOBSH="$MOBSH" MOBSH_FAKES="$MOBSH_FAKES" eval "$cmd") >/dev/null 2>&1 ||
 			{ echo "FAIL $name: after-command failed: $cmd"; echo x >"$dir/bad"; }
 	done
 	directive "$mob" same | while read -r f1 f2; do

@@ -10,12 +10,16 @@
 #ifndef MOB_RENDER_BACKEND_H
 #define MOB_RENDER_BACKEND_H
 
+#include <signal.h>
 #include <stddef.h>
 #include "figure.h"
 
-/* Errors are data: a message, filled by the layer that failed. */
+/* Errors are data: a message, filled by the layer that failed.  note is
+ * a warning for the caller to show, set even when the render succeeds
+ * (the font was substituted); empty when there is none. */
 typedef struct mob_render_error {
 	char msg[512];
+	char note[256];
 } mob_render_error;
 
 typedef enum mob_render_format {
@@ -52,9 +56,12 @@ typedef struct mob_backend mob_backend;
 /* An open backend: its (completed) table and its private state.  Every
  * entry gets the device, so defaults can call the backend's own
  * primitives (a default marker is drawn with the backend's polyline). */
+/* One output being drawn.  cancel (may be NULL) is raised by a signal
+ * handler; backends that wait on another program (gnuplot) watch it. */
 typedef struct mob_device {
 	const mob_backend *be;
 	void *ctx;
+	volatile sig_atomic_t *cancel;
 } mob_device;
 
 struct mob_backend {
@@ -104,6 +111,10 @@ extern const mob_backend mob_backend_gnuplot;
 
 /* Format from a file name's extension; -1 when unknown. */
 int mob_render_format_from_path(const char *path);
+
+/* The mode for a new output file: 0666 less the umask (a temporary from
+ * mkstemp is 0600 and keeps that through the rename). */
+unsigned mob_render_file_mode(void);
 
 /* Set err->msg like printf (err may be NULL); returns -1. */
 int mob_render_fail(mob_render_error *err, const char *fmt, ...)

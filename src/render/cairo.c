@@ -28,16 +28,23 @@ typedef struct cairo_ctx {
 	PangoFontDescription *font;
 	mob_render_format fmt;
 	FILE *fp;
+	int write_errno;        /* the first failed write, or 0 */
 	char path[PATH_MAX];
 	char tmp[PATH_MAX];
 	char markup[4096];      /* scratch for converted labels */
 } cairo_ctx;
 
+/* Cairo's PDF surface does not always pass a write error on to its
+ * status, so the stream remembers it (close looks at the FILE too). */
 static cairo_status_t write_stream(void *closure, const unsigned char *data,
 	unsigned int n)
 {
-	return fwrite(data, 1, n, closure) == n ? CAIRO_STATUS_SUCCESS
-		: CAIRO_STATUS_WRITE_ERROR;
+	cairo_ctx *c = closure;
+	if (fwrite(data, 1, n, c->fp) == n)
+		return CAIRO_STATUS_SUCCESS;
+	if (!c->write_errno)
+		c->write_errno = errno ? errno : EIO;
+	return CAIRO_STATUS_WRITE_ERROR;
 }
 
 /* A temporary file in the target's directory, so rename is atomic. */
@@ -55,7 +62,7 @@ static int open_temp(cairo_ctx *c, const char *path, mob_render_error *err)
 		return mob_render_fail(err, "cannot write '%s': %s", path,
 			strerror(errno));
 	}
-	fchmod(fd, 0644);
+	fchmod(fd, (mode_t)mob_render_file_mode());
 	c->fp = fdopen(fd, "wb");
 	if (!c->fp) {
 		close(fd);
@@ -91,13 +98,13 @@ static cairo_surface_t *make_surface(cairo_ctx *c, double w, double h,
 	switch (c->fmt) {
 	case MOB_FORMAT_PDF: {
 		cairo_surface_t *sf = cairo_pdf_surface_create_for_stream(write_stream,
-			c->fp, w, h);
+			c, w, h);
 		pdf_date(sf);
 		return sf;
 	}
 	case MOB_FORMAT_SVG: {
 		cairo_surface_t *sf = cairo_svg_surface_create_for_stream(write_stream,
-			c->fp, w, h);
+			c, w, h);
 		cairo_svg_surface_set_document_unit(sf, CAIRO_SVG_UNIT_PT);
 		return sf;
 	}
@@ -105,6 +112,34 @@ static cairo_surface_t *make_surface(cairo_ctx *c, double w, double h,
 		return cairo_image_surface_create(CAIRO_FORMAT_ARGB32,
 			(int)lround(w * s), (int)lround(h * s));
 	}
+}
+
+/* The font text will really be drawn in.  Fontconfig substitutes a
+ * missing family silently (the figure then differs from the reference
+ * images: a note says so), and with no font at all Pango would crash in
+ * the first drawing call: refuse that here. */
+static int check_font(cairo_ctx *c, mob_render_error *err)
+{
+	PangoContext *pc = pango_layout_get_context(c->layout);
+	PangoFont *f;
+	PangoFontDescription *d;
+	const char *family;
+
+	pango_font_description_set_absolute_size(c->font, 10 * PANGO_SCALE);
+	f = pango_context_load_font(pc, c->font);
+	if (!f)
+		return mob_render_fail(err, "no font to draw text with: fontconfig "
+			"finds none (install fonts-dejavu-core)");
+	d = pango_font_describe(f);
+	family = d ? pango_font_description_get_family(d) : NULL;
+	if (err && (!family || g_ascii_strcasecmp(family, MOB_CAIRO_FONT)))
+		snprintf(err->note, sizeof err->note, "font '%s' not found, text "
+			"is drawn in '%s' (install fonts-dejavu-core)",
+			MOB_CAIRO_FONT, family ? family : "an unnamed font");
+	if (d)
+		pango_font_description_free(d);
+	g_object_unref(f);
+	return 0;
 }
 
 /* Pango text with hinting off so that output does not depend on the
@@ -158,6 +193,10 @@ static int cr_open(mob_device *dev, const char *path, mob_render_format fmt,
 		destroy(c);
 		return -1;
 	}
+	if (check_font(c, err)) {
+		destroy(c);
+		return -1;
+	}
 	if (fmt == MOB_FORMAT_PNG && path)
 		cairo_scale(c->cr, s, s);
 	pango_cairo_update_layout(c->cr, c->layout);
@@ -165,35 +204,42 @@ static int cr_open(mob_device *dev, const char *path, mob_render_format fmt,
 	return 0;
 }
 
+/* Closes the temporary and renames it over the target: 0, or errno
+ * (the first failed write's, which a later fclose may not report). */
+static int finish_file(cairo_ctx *c)
+{
+	FILE *fp = c->fp;
+	int bad = ferror(fp);
+	c->fp = NULL;
+	if (fclose(fp) != 0 || bad || c->write_errno)
+		return c->write_errno ? c->write_errno : errno ? errno : EIO;
+	if (rename(c->tmp, c->path) != 0)
+		return errno;
+	c->tmp[0] = '\0';
+	return 0;
+}
+
 /* Finish the file and rename it over the target; discard when !commit. */
 static int cr_close(mob_device *dev, int commit, mob_render_error *err)
 {
 	cairo_ctx *c = dev->ctx;
-	cairo_status_t st = CAIRO_STATUS_SUCCESS;
+	int status = 0;
 	dev->ctx = NULL;
 	if (commit && c->fp) {
-		st = cairo_status(c->cr);
+		cairo_status_t st = cairo_status(c->cr);
 		if (st == CAIRO_STATUS_SUCCESS && c->fmt == MOB_FORMAT_PNG)
 			st = cairo_surface_write_to_png_stream(c->surface, write_stream,
-				c->fp);
+				c);
 		cairo_surface_finish(c->surface);
 		if (st == CAIRO_STATUS_SUCCESS)
 			st = cairo_surface_status(c->surface);
-		FILE *fp = c->fp;
-		c->fp = NULL;
-		if ((fclose(fp) != 0 || st != CAIRO_STATUS_SUCCESS)
-		    || rename(c->tmp, c->path) != 0) {
-			int e = errno;
-			mob_render_fail(err, "cannot write '%s': %s", c->path,
-				st != CAIRO_STATUS_SUCCESS ? cairo_status_to_string(st)
-				: strerror(e));
-			destroy(c);
-			return -1;
-		}
-		c->tmp[0] = '\0';
+		int e = finish_file(c);
+		if (e || st != CAIRO_STATUS_SUCCESS)
+			status = mob_render_fail(err, "cannot write '%s': %s", c->path,
+				e ? strerror(e) : cairo_status_to_string(st));
 	}
 	destroy(c);
-	return 0;
+	return status;
 }
 
 static void set_colour(cairo_t *cr, int colour)

@@ -4,17 +4,28 @@
  * (as screen margins), ranges and ticks (set xtics explicitly) are those
  * the Cairo backend draws.  Every string is written as a quoted gnuplot
  * constant (mob_markup_gnuplot_quote), so titles and file names stay text.
+ *
+ * Everything is written under temporary names and renamed when gnuplot
+ * succeeded; .tex output (FILE.tex and FILE.pdf, which refer to each
+ * other by name) is made in a private temporary directory beside the
+ * target.  gnuplot runs in its own process group, at most
+ * MOBSH_GNUPLOT_TIMEOUT seconds (default 60), and is killed when the
+ * device's cancel flag is raised.
  */
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
 #include <math.h>
+#include <poll.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "backend.h"
@@ -28,6 +39,7 @@ typedef struct gp_ctx {
 	char base[NAME_MAX + 1];        /* output file name */
 	char stem[NAME_MAX + 1];        /* without its extension */
 	char tmp_out[NAME_MAX + 1], tmp_gp[NAME_MAX + 1], tmp_dat[NAME_MAX + 1];
+	char tmp_dir[NAME_MAX + 1];     /* .tex: where gnuplot runs, or "" */
 	FILE *gp;
 	int failed;                     /* a write to the script failed */
 	mob_device measure;             /* Cairo, measuring only: gnuplot's
@@ -63,16 +75,59 @@ static int make_temp(gp_ctx *c, const char *suffix, char *name,
 	if (fd < 0)
 		return mob_render_fail(err, "cannot write in '%s': %s",
 			c->dir[0] ? c->dir : ".", strerror(errno));
-	fchmod(fd, 0644);
+	fchmod(fd, (mode_t)mob_render_file_mode());
 	close(fd);
 	snprintf(name, NAME_MAX + 1, "%s", p + strlen(c->dir));
 	return 0;
 }
 
+/* The private directory a .tex render is made in (see the top). */
+static int make_temp_dir(gp_ctx *c, mob_render_error *err)
+{
+	char p[PATH_MAX + NAME_MAX + 2];
+	int n = snprintf(p, sizeof p, "%s.%s.tex.XXXXXX", c->dir, c->stem);
+	if (n >= (int)sizeof p || strlen(p) - strlen(c->dir) > NAME_MAX)
+		return mob_render_fail(err, "output name '%s' is too long", c->base);
+	if (!mkdtemp(p))
+		return mob_render_fail(err, "cannot write in '%s': %s",
+			c->dir[0] ? c->dir : ".", strerror(errno));
+	snprintf(c->tmp_dir, sizeof c->tmp_dir, "%s", p + strlen(c->dir));
+	return 0;
+}
+
+/* NAME inside the temporary directory, relative to the output's. */
+static void in_tmp_dir(const gp_ctx *c, const char *name, char *out, size_t n)
+{
+	snprintf(out, n, "%s/%s", c->tmp_dir, name);
+}
+
+/* The temporary directory and whatever gnuplot left in it: it is ours
+ * (mkdtemp, mode 0700), and gnuplot makes no subdirectories. */
+static void remove_tmp_dir(gp_ctx *c)
+{
+	char p[PATH_MAX + 2 * NAME_MAX + 16];
+	if (!c->tmp_dir[0])
+		return;
+	dir_file(c, c->tmp_dir, p, sizeof p);
+	DIR *d = opendir(p);
+	struct dirent *e;
+	while (d && (e = readdir(d)) != NULL) {
+		char f[sizeof p + NAME_MAX + 2];
+		if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
+			continue;
+		if (snprintf(f, sizeof f, "%s/%s", p, e->d_name) < (int)sizeof f)
+			unlink(f);
+	}
+	if (d)
+		closedir(d);
+	rmdir(p);
+	c->tmp_dir[0] = '\0';
+}
+
 static int rename_into_place(const gp_ctx *c, char *tmp, const char *final,
 	mob_render_error *err)
 {
-	char a[PATH_MAX + NAME_MAX + 2], b[PATH_MAX + NAME_MAX + 2];
+	char a[PATH_MAX + 2 * NAME_MAX + 16], b[PATH_MAX + 2 * NAME_MAX + 16];
 	dir_file(c, tmp, a, sizeof a);
 	dir_file(c, final, b, sizeof b);
 	if (rename(a, b) != 0)
@@ -102,10 +157,18 @@ static int find_gnuplot(char *out, size_t n)
 	return -1;
 }
 
-/* The child: run gnuplot in the output directory, stderr to the pipe. */
+/* The child: run gnuplot in the output directory (the temporary one for
+ * .tex), stderr to the pipe, in a process group of its own so that a
+ * timeout or a cancel can kill whatever it started. */
 static void run_child(const gp_ctx *c, const char *prog, char *const argv[],
 	int fd)
 {
+	setpgid(0, 0);
+	signal(SIGINT, SIG_DFL);
+	signal(SIGTERM, SIG_DFL);
+	signal(SIGHUP, SIG_DFL);
+	signal(SIGPIPE, SIG_DFL);
+	signal(SIGXFSZ, SIG_DFL); /* a write past ulimit -f kills, not truncates */
 	dup2(fd, STDOUT_FILENO);
 	dup2(fd, STDERR_FILENO);
 	close(fd);
@@ -114,7 +177,8 @@ static void run_child(const gp_ctx *c, const char *prog, char *const argv[],
 		dup2(null, STDIN_FILENO);
 		close(null);
 	}
-	if (c->dir[0] && chdir(c->dir) != 0)
+	if ((c->dir[0] && chdir(c->dir) != 0)
+	    || (c->tmp_dir[0] && chdir(c->tmp_dir) != 0))
 		_exit(126);
 	execv(prog, argv);
 	_exit(127);
@@ -135,12 +199,64 @@ static void first_line(char *buf)
 		}
 }
 
-static int run_gnuplot(const gp_ctx *c, const char *prog, const char *setup,
-	mob_render_error *err)
+static double now_s(void)
 {
-	char *argv[] = {"gnuplot", "-e", (char *)setup, (char *)c->tmp_gp, NULL};
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* MOBSH_GNUPLOT_TIMEOUT in seconds (default 60; a drawing takes well under
+ * a second, so this only bounds a gnuplot that hangs). */
+static double gnuplot_timeout(void)
+{
+	const char *v = getenv("MOBSH_GNUPLOT_TIMEOUT");
+	char *end;
+	double t = v ? strtod(v, &end) : 0;
+	return v && *v && !*end && t > 0 && t <= 86400 ? t : 60;
+}
+
+/* Reads gnuplot's messages into msg until it closes the pipe; stops early
+ * (returning why) when the deadline passes or *cancel is raised. */
+static const char *collect(int fd, char *msg, size_t n,
+	volatile sig_atomic_t *cancel, double timeout)
+{
+	double deadline = now_s() + timeout;
+	size_t len = 0;
+	char sink[512];
+	for (;;) {
+		if (cancel && *cancel)
+			return "interrupted";
+		double left = deadline - now_s();
+		if (left <= 0)
+			return "timeout";
+		struct pollfd pf = {fd, POLLIN, 0};
+		int r = poll(&pf, 1, left < 0.1 ? (int)(left * 1000) + 1 : 100);
+		if (r <= 0)
+			continue; /* EINTR or the 100 ms tick: look at the flags */
+		ssize_t got = read(fd, len + 1 < n ? msg + len : sink,
+			len + 1 < n ? n - 1 - len : sizeof sink);
+		if (got < 0 && errno == EINTR)
+			continue;
+		if (got <= 0)
+			break;
+		if (len + 1 < n)
+			len += (size_t)got;
+		msg[len] = '\0';
+	}
+	return NULL;
+}
+
+static int run_gnuplot(const gp_ctx *c, const char *prog, const char *setup,
+	volatile sig_atomic_t *cancel, mob_render_error *err)
+{
+	char script[2 * NAME_MAX + 16];
+	char *argv[] = {"gnuplot", "-e", (char *)setup, script, NULL};
 	char msg[2048] = "";
 	int fds[2], status;
+	double timeout = gnuplot_timeout();
+	snprintf(script, sizeof script, "%s%s", c->tmp_dir[0] ? "../" : "",
+		c->tmp_gp);
 	if (pipe(fds) != 0)
 		return mob_render_fail(err, "cannot start gnuplot: %s", strerror(errno));
 	pid_t pid = fork();
@@ -153,30 +269,31 @@ static int run_gnuplot(const gp_ctx *c, const char *prog, const char *setup,
 		close(fds[0]);
 		run_child(c, prog, argv, fds[1]);
 	}
+	setpgid(pid, pid); /* also here: the child may not have run yet */
 	close(fds[1]);
-	size_t len = 0;
-	ssize_t r;
-	char sink[512];
-	while ((r = read(fds[0], len + 1 < sizeof msg ? msg + len : sink,
-		    len + 1 < sizeof msg ? sizeof msg - 1 - len : sizeof sink)) != 0) {
-		if (r < 0 && errno == EINTR)
-			continue;
-		if (r < 0)
-			break;
-		if (len + 1 < sizeof msg)
-			len += (size_t)r;
-	}
-	msg[len] = '\0';
+	const char *stopped = collect(fds[0], msg, sizeof msg, cancel, timeout);
 	close(fds[0]);
+	if (stopped)
+		kill(-pid, SIGKILL);
 	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
 		;
+	if (stopped && !strcmp(stopped, "interrupted"))
+		return mob_render_fail(err, "interrupted while gnuplot drew '%s%s'",
+			c->dir, c->base);
+	if (stopped)
+		return mob_render_fail(err, "gnuplot did not finish '%s%s' within "
+			"%g s (MOBSH_GNUPLOT_TIMEOUT) and was stopped", c->dir,
+			c->base, timeout);
 	if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
 		return 0;
 	first_line(msg);
-	return mob_render_fail(err, "gnuplot failed on '%s%s' (%s %d)%s%s",
-		c->dir, c->stem, WIFEXITED(status) ? "exit status" : "signal",
-		WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status),
-		msg[0] ? ": " : "", msg);
+	if (WIFSIGNALED(status))
+		return mob_render_fail(err, "gnuplot failed on '%s%s' (killed by "
+			"signal %d, %s)%s%s", c->dir, c->base, WTERMSIG(status),
+			strsignal(WTERMSIG(status)), msg[0] ? ": " : "", msg);
+	return mob_render_fail(err, "gnuplot failed on '%s%s' (exit status "
+		"%d)%s%s", c->dir, c->base, WEXITSTATUS(status), msg[0] ? ": " : "",
+		msg);
 }
 
 /* ---- writing the script ---- */
@@ -461,6 +578,25 @@ static int write_panel_data(FILE *f, const mob_panel *p, int panel)
 	return ferror(f) ? -1 : 0;
 }
 
+/* Closes a file written through stdio: 0, or the errno of a failed write
+ * (failed is nonzero when the writer already saw one). */
+static int close_written(FILE *f, int failed)
+{
+	int e = failed || ferror(f) ? (errno ? errno : EIO) : 0;
+	if (fclose(f) != 0 && !e)
+		e = errno ? errno : EIO;
+	return e;
+}
+
+/* The error for the .gp or .dat beside the output, by its final name
+ * (the temporary's is of no use to the reader); 0 when e is 0. */
+static int written(const gp_ctx *c, const char *suffix, int e,
+	mob_render_error *err)
+{
+	return e ? mob_render_fail(err, "cannot write '%s%s%s': %s", c->dir,
+		c->stem, suffix, strerror(e)) : 0;
+}
+
 /* Blocks in the order emit_plot numbers them (panels, each then its inset). */
 static int write_data(const gp_ctx *c, const mob_figure *fig,
 	mob_render_error *err)
@@ -469,16 +605,14 @@ static int write_data(const gp_ctx *c, const mob_figure *fig,
 	dir_file(c, c->tmp_dat, p, sizeof p);
 	FILE *f = fopen(p, "w");
 	if (!f)
-		return mob_render_fail(err, "cannot write '%s': %s", p, strerror(errno));
+		return written(c, ".dat", errno, err);
 	int st = 0;
 	for (int i = 0; st == 0 && i < fig->rows * fig->cols; i++) {
 		st = write_panel_data(f, &fig->panels[i], i + 1);
 		if (st == 0 && fig->panels[i].inset)
 			st = write_panel_data(f, fig->panels[i].inset, i + 1);
 	}
-	if (fclose(f) != 0 || st)
-		return mob_render_fail(err, "cannot write '%s': %s", p, strerror(errno));
-	return 0;
+	return written(c, ".dat", close_written(f, st), err);
 }
 
 /* ---- the backend entries ---- */
@@ -525,6 +659,7 @@ static void discard(gp_ctx *c)
 	remove_file(c, c->tmp_gp);
 	remove_file(c, c->tmp_dat);
 	remove_file(c, c->tmp_out);
+	remove_tmp_dir(c);
 }
 
 static int gp_close(mob_device *dev, int commit, mob_render_error *err)
@@ -551,24 +686,71 @@ static int gp_text_extent(mob_device *dev, const char *markup, double size,
 static int setup_line(const gp_ctx *c, char *out, size_t n,
 	mob_render_error *err)
 {
-	char a[NAME_MAX * 4 + 8], b[NAME_MAX * 4 + 8];
+	char a[NAME_MAX * 4 + 8], b[NAME_MAX * 8 + 16], dat[NAME_MAX + 8];
+	snprintf(dat, sizeof dat, "%s%s", c->tmp_dir[0] ? "../" : "", c->tmp_dat);
 	if (mob_markup_gnuplot_quote(c->fmt == MOB_FORMAT_TEX ? c->base : c->tmp_out,
 		    a, sizeof a, err)
-	    || mob_markup_gnuplot_quote(c->tmp_dat, b, sizeof b, err))
+	    || mob_markup_gnuplot_quote(dat, b, sizeof b, err))
 		return -1;
 	if (snprintf(out, n, "outfile=%s; datafile=%s", a, b) >= (int)n)
 		return mob_render_fail(err, "output name '%s' is too long", c->base);
 	return 0;
 }
 
-/* Remove what cairolatex may have left of a failed .tex render. */
-static void remove_tex(gp_ctx *c)
+/* Whether a file gnuplot wrote ends as a whole file of its format does:
+ * gnuplot may exit 0 having written part of it (a full disk). */
+static int ends_with(const char *path, const char *tail, size_t tlen)
 {
-	char name[NAME_MAX + 8];
-	snprintf(name, sizeof name, "%s", c->base);
-	remove_file(c, name);
-	snprintf(name, sizeof name, "%s.pdf", c->stem);
-	remove_file(c, name);
+	char buf[64];
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return 0;
+	long size = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
+	size_t n = 0;
+	if (size > 0 && fseek(f, size > (long)sizeof buf ? size - (long)sizeof buf
+		    : 0, SEEK_SET) == 0)
+		n = fread(buf, 1, sizeof buf, f);
+	fclose(f);
+	while (n > 0 && (buf[n - 1] == '\n' || buf[n - 1] == '\r'
+		    || buf[n - 1] == ' '))
+		n--; /* trailing white space */
+	return n >= tlen && memcmp(buf + n - tlen, tail, tlen) == 0;
+}
+
+static int check_complete(const gp_ctx *c, const char *name,
+	mob_render_format fmt, mob_render_error *err)
+{
+	static const char png_end[] = "IEND\xae\x42\x60\x82";
+	char p[PATH_MAX + 2 * NAME_MAX + 16];
+	int ok;
+	dir_file(c, name, p, sizeof p);
+	switch (fmt) {
+	case MOB_FORMAT_PNG: ok = ends_with(p, png_end, 8); break;
+	case MOB_FORMAT_PDF: ok = ends_with(p, "%%EOF", 5); break;
+	case MOB_FORMAT_SVG: ok = ends_with(p, "</svg>", 6); break;
+	default: ok = ends_with(p, "\\endgroup", 9); break;
+	}
+	return ok ? 0 : mob_render_fail(err, "gnuplot ended without finishing "
+		"'%s%s' (the file it wrote is cut short or missing)", c->dir, c->base);
+}
+
+/* Moves cairolatex's FILE.pdf, then FILE.tex, out of the temporary
+ * directory (the .tex last: it is what a document includes). */
+static int commit_tex(gp_ctx *c, mob_render_error *err)
+{
+	char pdf[NAME_MAX + 8], tmp[2 * NAME_MAX + 16];
+	snprintf(pdf, sizeof pdf, "%s.pdf", c->stem);
+	in_tmp_dir(c, pdf, tmp, sizeof tmp);
+	if (rename_into_place(c, tmp, pdf, err))
+		return -1;
+	in_tmp_dir(c, c->base, tmp, sizeof tmp);
+	if (rename_into_place(c, tmp, c->base, err)) {
+		char p[PATH_MAX + 2 * NAME_MAX + 16];
+		dir_file(c, pdf, p, sizeof p);
+		unlink(p);
+		return -1;
+	}
+	return 0;
 }
 
 static int gp_figure(mob_device *dev, const mob_figure *fig,
@@ -582,6 +764,7 @@ static int gp_figure(mob_device *dev, const mob_figure *fig,
 			"package gnuplot-nox (apt-get install gnuplot-nox), or use "
 			"backend=cairo");
 	if ((c->fmt != MOB_FORMAT_TEX && make_temp(c, "", c->tmp_out, err))
+	    || (c->fmt == MOB_FORMAT_TEX && make_temp_dir(c, err))
 	    || make_temp(c, ".gp", c->tmp_gp, err)
 	    || make_temp(c, ".dat", c->tmp_dat, err)
 	    || write_data(c, fig, err) || setup_line(c, setup, sizeof setup, err))
@@ -589,22 +772,28 @@ static int gp_figure(mob_device *dev, const mob_figure *fig,
 	dir_file(c, c->tmp_gp, p, sizeof p);
 	c->gp = fopen(p, "w");
 	if (!c->gp)
-		return mob_render_fail(err, "cannot write '%s': %s", p, strerror(errno));
+		return written(c, ".gp", errno, err);
 	int st = write_script(c, fig, lay);
-	if (fclose(c->gp) != 0 || st) {
-		c->gp = NULL;
-		return mob_render_fail(err, "cannot write '%s'", p);
-	}
+	FILE *gp = c->gp;
 	c->gp = NULL;
-	if (run_gnuplot(c, prog, setup, err)) {
-		if (c->fmt == MOB_FORMAT_TEX)
-			remove_tex(c);
+	if (written(c, ".gp", close_written(gp, st), err))
+		return -1;
+	if (run_gnuplot(c, prog, setup, dev->cancel, err))
+		return -1;
+	if (c->fmt == MOB_FORMAT_TEX) {
+		char tex[2 * NAME_MAX + 16], pdf[2 * NAME_MAX + 16];
+		in_tmp_dir(c, c->base, tex, sizeof tex);
+		snprintf(pdf, sizeof pdf, "%s/%s.pdf", c->tmp_dir, c->stem);
+		if (check_complete(c, tex, MOB_FORMAT_TEX, err)
+		    || check_complete(c, pdf, MOB_FORMAT_PDF, err))
+			return -1;
+	} else if (check_complete(c, c->tmp_out, c->fmt, err)) {
 		return -1;
 	}
 	snprintf(gp_name, sizeof gp_name, "%s.gp", c->stem);
 	snprintf(dat_name, sizeof dat_name, "%s.dat", c->stem);
-	return (c->fmt != MOB_FORMAT_TEX
-		&& rename_into_place(c, c->tmp_out, c->base, err))
+	return (c->fmt == MOB_FORMAT_TEX ? commit_tex(c, err)
+		: rename_into_place(c, c->tmp_out, c->base, err))
 		|| rename_into_place(c, c->tmp_dat, dat_name, err)
 		|| rename_into_place(c, c->tmp_gp, gp_name, err) ? -1 : 0;
 }

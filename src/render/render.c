@@ -6,6 +6,7 @@
 #include <string.h>
 #include <stdlib.h>
 #include <strings.h>
+#include <sys/stat.h>
 
 #include "markup.h"
 #include "render.h"
@@ -19,6 +20,13 @@ int mob_render_fail(mob_render_error *err, const char *fmt, ...)
 		va_end(ap);
 	}
 	return -1;
+}
+
+unsigned mob_render_file_mode(void)
+{
+	mode_t mask = umask(0);
+	umask(mask);
+	return 0666u & ~(unsigned)mask;
 }
 
 int mob_render_format_from_path(const char *path)
@@ -432,15 +440,17 @@ static int check_format(const mob_backend *be, const char *path, int *fmt,
 	return 0;
 }
 
-int mob_render_with(const mob_figure *fig, const char *path,
-	const mob_backend *table, mob_render_error *err)
+static int render_on(const mob_figure *fig, const char *path,
+	const mob_backend *table, volatile sig_atomic_t *cancel,
+	mob_render_error *err)
 {
 	mob_backend be = *table;
-	mob_device dev = {&be, NULL};
+	mob_device dev = {&be, NULL, cancel};
 	mob_render_error scratch;
 	mob_layout *lay;
 	int fmt = 0;
 	mob_backend_complete(&be);
+	err->note[0] = '\0';
 	if (check_format(&be, path, &fmt, err) || check_labels(fig, err))
 		return -1;
 	double w, h;
@@ -463,11 +473,23 @@ int mob_render_with(const mob_figure *fig, const char *path,
 	return be.close(&dev, 1, err);
 }
 
+int mob_render_with(const mob_figure *fig, const char *path,
+	const mob_backend *table, mob_render_error *err)
+{
+	return render_on(fig, path, table, NULL, err);
+}
+
+int mob_render_stoppable(const mob_figure *fig, const char *path,
+	const char *backend, volatile sig_atomic_t *cancel, mob_render_error *err)
+{
+	const mob_backend *be = mob_render_backend(backend, err);
+	return be ? render_on(fig, path, be, cancel, err) : -1;
+}
+
 int mob_render(const mob_figure *fig, const char *path, const char *backend,
 	mob_render_error *err)
 {
-	const mob_backend *be = mob_render_backend(backend, err);
-	return be ? mob_render_with(fig, path, be, err) : -1;
+	return mob_render_stoppable(fig, path, backend, NULL, err);
 }
 
 int mob_render_layout(const mob_figure *fig, const char *backend,
@@ -479,7 +501,7 @@ int mob_render_layout(const mob_figure *fig, const char *backend,
 	if (!table)
 		return -1;
 	mob_backend be = *table;
-	mob_device dev = {&be, NULL};
+	mob_device dev = {&be, NULL, NULL};
 	mob_backend_complete(&be);
 	if (check_labels(fig, err))
 		return -1;

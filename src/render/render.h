@@ -16,6 +16,11 @@
 int mob_render(const mob_figure *fig, const char *path, const char *backend,
 	mob_render_error *err);
 
+/* The same, stopped (no file left, err says "interrupted") when *cancel
+ * becomes nonzero while the backend waits on another program. */
+int mob_render_stoppable(const mob_figure *fig, const char *path,
+	const char *backend, volatile sig_atomic_t *cancel, mob_render_error *err);
+
 /* The same with an explicit backend table (completed with defaults on a
  * private copy; the table itself is not changed). */
 int mob_render_with(const mob_figure *fig, const char *path,

@@ -562,7 +562,7 @@ int mob_scene_render(const mob_scene *sc, const char *path,
 {
 	render_state *st;
 	mob_figure fig;
-	mob_render_error err;
+	mob_render_error err = { "", "" };
 	int status = 0;
 
 	memset(stats, 0, sizeof *stats);
@@ -583,10 +583,11 @@ int mob_scene_render(const mob_scene *sc, const char *path,
 				     &st->pb[i], &st->a, msg, msglen);
 	if (!status) {
 		figure_from(sc, &fig, st->panels);
-		if (mob_render(&fig, path, backend, &err)) {
+		if (mob_render_stoppable(&fig, path, backend, cancel, &err)) {
 			snprintf(msg, msglen, "%s", err.msg);
 			status = -1;
 		}
+		snprintf(stats->note, sizeof stats->note, "%s", err.note);
 	}
 	free_all(&st->c, &st->a);
 	free(st);

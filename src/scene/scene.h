@@ -64,6 +64,7 @@ typedef struct mob_scene_stats {
 	long points[MOB_Q_MINALPHA + 1];
 	long series;               /* distinct series computed */
 	long reused;               /* series served from the render's cache */
+	char note[256];            /* the renderer's warning, or "" */
 } mob_scene_stats;
 
 void mob_scene_init(mob_scene *sc);

@@ -480,8 +480,14 @@ static int render_scene(mob_session *s, const mob_scene *sc,
 	if (!pw->to)
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "the figure needs `to FILE` (.png, .pdf, .svg; .tex with backend=gnuplot)");
-	if (mob_scene_render(sc, pw->to, pw->backend, s->cancel, &st, msg,
-			     sizeof msg)) {
+	int status = mob_scene_render(sc, pw->to, pw->backend, s->cancel, &st,
+				      msg, sizeof msg);
+
+	if (st.note[0] && !s->render_noted) {
+		s->render_noted = 1;
+		fprintf(s->msg, "warning: %s\n", st.note);
+	}
+	if (status) {
 		mob_error_at(e, strstr(msg, "computation") ? MOB_ERR_NUMERIC
 				: strstr(msg, "interrupted") ? MOB_ERR_COMMAND
 				: MOB_ERR_IO, pw->to_off, pw->to_len, "%s", msg);

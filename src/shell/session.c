@@ -114,6 +114,15 @@ void mob_session_warn_once(mob_session *s, mob_set *set)
 
 /* ---- atomic output ------------------------------------------------------ */
 
+/* The mode open(2) would give a new file: 0666 less the umask. */
+static mode_t new_file_mode(void)
+{
+	mode_t mask = umask(0);
+
+	umask(mask);
+	return 0666 & ~mask;
+}
+
 /* A path that exists and is no regular file (/dev/full, /dev/stdout, a
  * FIFO) is written in place: renaming a temporary over it would replace
  * the device.  Its *tmp is then "", which commit and abort know. */
@@ -143,6 +152,8 @@ FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e)
 	}
 	snprintf(*tmp, n, "%s.tmpXXXXXX", path);
 	fd = mkstemp(*tmp);
+	if (fd >= 0)
+		fchmod(fd, new_file_mode()); /* mkstemp's 0600 is for secrets */
 	if (fd < 0 || !(f = fdopen(fd, "w"))) {
 		mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s", path,
 			      strerror(errno));

@@ -32,6 +32,7 @@ typedef struct mob_session {
 	FILE *record;         /* `record FILE`: commands that succeeded */
 	int record_depth;     /* the source level `record` was given at */
 	volatile sig_atomic_t *cancel;
+	int render_noted;     /* the renderer's warning was shown */
 	mob_scene scene;      /* the figure `scene`/`panel` build, `render` draws */
 } mob_session;
 
