@@ -440,6 +440,26 @@ static int check_format(const mob_backend *be, const char *path, int *fmt,
 	return 0;
 }
 
+/* A PNG is a pixel buffer in memory (4 bytes a pixel): bounded so that a
+ * size= and dpi= from a script cannot ask for gigabytes.  Cairo's own
+ * limit is 32767 a side. */
+#define MAX_PX_SIDE 20000
+#define MAX_PX_AREA 1e8
+
+static int check_pixels(const mob_figure *fig, int fmt, mob_render_error *err)
+{
+	int w, h;
+	if (fmt != MOB_FORMAT_PNG)
+		return 0;
+	mob_figure_size_px(fig, &w, &h);
+	if (w < 1 || h < 1 || w > MAX_PX_SIDE || h > MAX_PX_SIDE
+	    || (double)w * h > MAX_PX_AREA)
+		return mob_render_fail(err, "the PNG would be %d x %d pixels: at most "
+			"%d a side and %.0e in all (lower size= or dpi=)", w, h,
+			MAX_PX_SIDE, MAX_PX_AREA);
+	return 0;
+}
+
 static int render_on(const mob_figure *fig, const char *path,
 	const mob_backend *table, volatile sig_atomic_t *cancel,
 	mob_render_error *err)
@@ -451,7 +471,8 @@ static int render_on(const mob_figure *fig, const char *path,
 	int fmt = 0;
 	mob_backend_complete(&be);
 	err->note[0] = '\0';
-	if (check_format(&be, path, &fmt, err) || check_labels(fig, err))
+	if (check_format(&be, path, &fmt, err) || check_pixels(fig, fmt, err)
+	    || check_labels(fig, err))
 		return -1;
 	double w, h;
 	int wpx, hpx;
