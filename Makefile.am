@@ -59,7 +59,8 @@ libmobshell_a_SOURCES = \
 	src/shell/session.c src/shell/session.h \
 	src/shell/state.c src/shell/state.h \
 	src/shell/interactive.c src/shell/interactive.h \
-	src/shell/datafile.c src/shell/datafile.h
+	src/shell/datafile.c src/shell/datafile.h \
+	src/shell/lines.c src/shell/lines.h
 
 MOB_LIBS = libmobshell.a libmobscene.a libmobrender.a libmobref.a libmobtheory.a \
 	$(CAIRO_LIBS) $(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm

@@ -13,6 +13,8 @@
 #   #> after CMD        then run the shell command CMD in the same directory
 #                       ($MOBSH is the mobsh under test)
 #   #> same F1 F2       files F1 and F2 are identical
+#   #> heavy            the case reads hundreds of MB: skipped (and not
+#                       counted) when MOBSH_SKIP_HEAVY is set (valgrind)
 # The after-commands also see $MOBSH_FAKES, the absolute path of
 # tests/scripts/fakes (stand-ins for gnuplot that misbehave).
 # Prints "scripts: P passed, F failed".
@@ -37,6 +39,10 @@ fail() {
 
 for mob in "$cases"/*.mob; do
 	name=$(basename "$mob" .mob)
+	if [ -n "${MOBSH_SKIP_HEAVY:-}" ] && grep -q '^#> heavy' "$mob"; then
+		echo "skip $name (heavy)"
+		continue
+	fi
 	dir="$work/$name"
 	mkdir -p "$dir"
 	cp "$mob" "$dir/"

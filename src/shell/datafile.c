@@ -3,7 +3,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include "datafile.h"
+#include "lines.h"
 
 /* Field k (1-based) of a line split on blanks, as a number. */
 static int field(const char *line, int k, double *v)
@@ -39,45 +41,123 @@ static int grow(double **x, double **y, size_t *cap)
 	return 0;
 }
 
-int mob_datafile_read(const char *path, int xcol, int ycol, double **x,
-		      double **y, size_t *n, mob_error *e)
+/* Calls row(ctx, x, y, line) for every line with numbers in both
+ * columns, in bounded memory: a file of more than MOB_DATA_MAX_BYTES, a
+ * line longer than MOB_MAX_LINE or one holding a NUL byte (no text
+ * table: /dev/zero, a binary file) is an error, as is a directory.  row
+ * returns 0 to go on, else it has set *e and reading stops. */
+typedef int (*row_fn)(void *ctx, double x, double y, const char *line,
+		      mob_error *e);
+
+static int each_row(const char *path, int xcol, int ycol, row_fn row,
+		    void *ctx, mob_error *e)
 {
 	FILE *f = fopen(path, "r");
-	char *line = NULL;
-	size_t cap = 0, lcap = 0;
+	mob_lines *r;
+	struct stat st;
+	int status = 0;
 
-	*x = *y = NULL;
-	*n = 0;
 	if (!f)
 		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
 				     strerror(errno));
-	while (getline(&line, &lcap, f) > 0) {
+	if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+		fclose(f);
+		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
+				     strerror(EISDIR));
+	}
+	r = malloc(sizeof *r);
+	if (!r) {
+		fclose(f);
+		return mob_error_set(e, MOB_ERR_IO, "out of memory reading '%s'",
+				     path);
+	}
+	mob_lines_init(r, f);
+	while (!status) {
+		mob_line_status ls = mob_lines_next(r);
 		double a, b;
 
-		if (line[0] == '#' || field(line, xcol, &a) || field(line, ycol, &b))
-			continue;
-		if (*n == MOB_DATA_MAX_POINTS ||
-		    (*n == cap && grow(x, y, &cap))) {
-			fclose(f);
-			free(line);
-			free(*x);
-			free(*y);
-			*x = *y = NULL;
-			return mob_error_set(e, MOB_ERR_IO,
-					     "'%s' has more than %d points or memory ran out",
-					     path, MOB_DATA_MAX_POINTS);
-		}
-		(*x)[*n] = a;
-		(*y)[*n] = b;
-		(*n)++;
+		if (ls == MOB_LINE_END)
+			break;
+		if (ls == MOB_LINE_ERROR)
+			status = mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s",
+					       path, strerror(errno));
+		else if (ls == MOB_LINE_NO_END || r->total > r->len)
+			status = mob_error_set(e, MOB_ERR_IO,
+					       "'%s' line %ld is longer than %d bytes: not a text table",
+					       path, r->number + (ls != MOB_LINE_OK),
+					       MOB_MAX_LINE);
+		else if (strlen(r->buf) != r->len)
+			status = mob_error_set(e, MOB_ERR_IO,
+					       "'%s' line %ld holds a NUL byte: not a text table",
+					       path, r->number);
+		else if (r->bytes > MOB_DATA_MAX_BYTES)
+			status = mob_error_set(e, MOB_ERR_IO,
+					       "'%s' is longer than %d MiB, the limit of a data file",
+					       path, MOB_DATA_MAX_BYTES >> 20);
+		else if (r->buf[0] != '#' && !field(r->buf, xcol, &a) &&
+			 !field(r->buf, ycol, &b))
+			status = row(ctx, a, b, r->buf, e);
 	}
-	free(line);
+	free(r);
 	fclose(f);
-	if (*n == 0)
-		return mob_error_set(e, MOB_ERR_IO,
-				     "'%s' has no rows with numbers in columns %d and %d",
-				     path, xcol, ycol);
+	return status;
+}
+
+typedef struct points {
+	const char *path;
+	double *x, *y;
+	size_t n, cap;
+} points;
+
+static int too_many(const char *path, mob_error *e)
+{
+	return mob_error_set(e, MOB_ERR_IO,
+			     "'%s' has more than %d points or memory ran out",
+			     path, MOB_DATA_MAX_POINTS);
+}
+
+static int add_point(points *p, double a, double b, mob_error *e)
+{
+	if (p->n == MOB_DATA_MAX_POINTS ||
+	    (p->n == p->cap && grow(&p->x, &p->y, &p->cap)))
+		return too_many(p->path, e);
+	p->x[p->n] = a;
+	p->y[p->n++] = b;
 	return 0;
+}
+
+static int one_row(void *ctx, double a, double b, const char *line,
+		   mob_error *e)
+{
+	(void)line;
+	return add_point(ctx, a, b, e);
+}
+
+static int no_rows(const char *path, int xcol, int ycol, mob_error *e)
+{
+	return mob_error_set(e, MOB_ERR_IO,
+			     "'%s' has no rows with numbers in columns %d and %d",
+			     path, xcol, ycol);
+}
+
+int mob_datafile_read(const char *path, int xcol, int ycol, double **x,
+		      double **y, size_t *n, mob_error *e)
+{
+	points p = { path, NULL, NULL, 0, 0 };
+	int status = each_row(path, xcol, ycol, one_row, &p, e);
+
+	if (!status && p.n == 0)
+		status = no_rows(path, xcol, ycol, e);
+	if (status) {
+		free(p.x);
+		free(p.y);
+		p.x = p.y = NULL;
+		p.n = 0;
+	}
+	*x = p.x;
+	*y = p.y;
+	*n = p.n;
+	return status;
 }
 
 /* Field k of a line as text (up to n - 1 bytes). */
@@ -121,48 +201,48 @@ void mob_datafile_free_groups(mob_data_group *groups, int n)
 	}
 }
 
+typedef struct groups {
+	const char *path;
+	int gcol, max, n;
+	size_t total;
+	mob_data_group *g;
+} groups;
+
+static int group_row(void *ctx, double a, double b, const char *line,
+		     mob_error *e)
+{
+	groups *gs = ctx;
+	char name[48];
+	mob_data_group *g;
+
+	if (field_text(line, gs->gcol, name, sizeof name))
+		return 0; /* no group column: not a data row */
+	g = group_of(gs->g, gs->max, &gs->n, name);
+	if (!g)
+		return mob_error_set(e, MOB_ERR_IO,
+				     "'%s' has more than %d groups in column %d",
+				     gs->path, gs->max, gs->gcol);
+	if (++gs->total > MOB_DATA_MAX_POINTS ||
+	    (g->n == g->cap && grow(&g->x, &g->y, &g->cap)))
+		return too_many(gs->path, e);
+	g->x[g->n] = a;
+	g->y[g->n++] = b;
+	return 0;
+}
+
 int mob_datafile_read_groups(const char *path, int xcol, int ycol, int gcol,
-			     mob_data_group *groups, int max, int *ngroups,
+			     mob_data_group *groups_out, int max, int *ngroups,
 			     mob_error *e)
 {
-	FILE *f = fopen(path, "r");
-	char *line = NULL, name[48];
-	size_t lcap = 0, total = 0;
-	int status = 0;
+	groups gs = { path, gcol, max, 0, 0, groups_out };
+	int status = each_row(path, xcol, ycol, group_row, &gs, e);
 
-	*ngroups = 0;
-	if (!f)
-		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
-				     strerror(errno));
-	while (!status && getline(&line, &lcap, f) > 0) {
-		mob_data_group *g;
-		double a, b;
-
-		if (line[0] == '#' || field(line, xcol, &a) ||
-		    field(line, ycol, &b) || field_text(line, gcol, name, sizeof name))
-			continue;
-		g = group_of(groups, max, ngroups, name);
-		if (!g)
-			status = mob_error_set(e, MOB_ERR_IO,
-					       "'%s' has more than %d groups in column %d",
-					       path, max, gcol);
-		else if (++total > MOB_DATA_MAX_POINTS ||
-			 (g->n == g->cap && grow(&g->x, &g->y, &g->cap)))
-			status = mob_error_set(e, MOB_ERR_IO,
-					       "'%s' has more than %d points or memory ran out",
-					       path, MOB_DATA_MAX_POINTS);
-		else {
-			g->x[g->n] = a;
-			g->y[g->n++] = b;
-		}
+	if (!status && gs.n == 0)
+		status = no_rows(path, xcol, ycol, e);
+	if (status) {
+		mob_datafile_free_groups(groups_out, gs.n);
+		gs.n = 0;
 	}
-	free(line);
-	fclose(f);
-	if (!status && *ngroups == 0)
-		status = mob_error_set(e, MOB_ERR_IO,
-				       "'%s' has no rows with numbers in columns %d and %d",
-				       path, xcol, ycol);
-	if (status)
-		mob_datafile_free_groups(groups, *ngroups), *ngroups = 0;
+	*ngroups = gs.n;
 	return status;
 }

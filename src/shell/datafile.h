@@ -7,10 +7,14 @@
 #include "errors.h"
 
 #define MOB_DATA_MAX_POINTS 1000000
+#define MOB_DATA_MAX_BYTES (256 << 20)
 
 /* Columns xcol and ycol (1-based) of every line that is not blank and
  * does not start with '#'; lines where either column is not a number are
- * skipped (a header, a text column).  *x and *y are malloc'd. */
+ * skipped (a header, a text column).  *x and *y are malloc'd.  A file is
+ * read in bounded memory: at most MOB_DATA_MAX_POINTS points and
+ * MOB_DATA_MAX_BYTES bytes, lines of at most MOB_MAX_LINE bytes and no
+ * NUL bytes (anything else is no text table, and an error). */
 int mob_datafile_read(const char *path, int xcol, int ycol, double **x,
 		      double **y, size_t *n, mob_error *e);
 

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "commands.h"
+#include "lines.h"
 #include "model.h"
 #include "lexer.h"
 #include "session.h"
@@ -63,14 +64,84 @@ mob_set *mob_session_find(mob_session *s, const char *name)
 	return NULL;
 }
 
+/* Length of the printable UTF-8 character at p (n bytes left), or 0 when
+ * the byte is shown as '?': a control character (C0 but tab, DEL, C1), or
+ * a malformed, overlong or surrogate sequence.  A script's text reaches
+ * the terminal in error reports, and must not carry escape sequences. */
+static size_t visible_len(const unsigned char *p, size_t n)
+{
+	unsigned c = p[0];
+	size_t k;
+
+	if (c == '\t' || (c >= 0x20 && c < 0x7f))
+		return 1;
+	if (c < 0xc2 || c > 0xf4)
+		return 0;
+	k = c < 0xe0 ? 2 : c < 0xf0 ? 3 : 4;
+	if (k > n)
+		return 0;
+	for (size_t i = 1; i < k; i++)
+		if ((p[i] & 0xc0) != 0x80)
+			return 0;
+	if ((c == 0xc2 && p[1] < 0xa0) || (c == 0xe0 && p[1] < 0xa0) ||
+	    (c == 0xed && p[1] > 0x9f) || (c == 0xf0 && p[1] < 0x90) ||
+	    (c == 0xf4 && p[1] > 0x8f))
+		return 0;
+	return k;
+}
+
+/* Writes n bytes of text with what visible_len refuses as '?'. */
+static void put_visible(FILE *f, const char *text, size_t n)
+{
+	const unsigned char *p = (const unsigned char *)text;
+
+	for (size_t i = 0; i < n;) {
+		size_t k = visible_len(p + i, n - i);
+
+		if (k)
+			fwrite(p + i, 1, k, f);
+		else
+			fputc('?', f);
+		i += k ? k : 1;
+	}
+}
+
+static void put_visible_str(FILE *f, const char *text)
+{
+	put_visible(f, text, strlen(text));
+}
+
+/* The caret line under bytes a..b of line: one column per character. */
+static void put_caret(FILE *f, const char *line, size_t a, size_t b,
+		      const mob_error *e)
+{
+	const unsigned char *p = (const unsigned char *)line;
+
+	for (size_t i = a; i < e->off && i < b;) {
+		size_t k = visible_len(p + i, b - i);
+
+		fputc(line[i] == '\t' ? '\t' : ' ', f);
+		i += k ? k : 1;
+	}
+	fputc('^', f);
+	for (size_t i = 1; i < e->len && e->off + i < b; i++)
+		if ((p[e->off + i] & 0xc0) != 0x80) /* not a continuation */
+			fputc('~', f);
+	fputc('\n', f);
+}
+
 void mob_session_report(mob_session *s, const char *line, const mob_error *e)
 {
 	if (e->kind == MOB_ERR_NONE)
 		return; /* already reported where it happened */
-	if (s->interactive && s->depth == 0)
-		fprintf(s->msg, "error: %s\n", e->msg);
-	else
-		fprintf(s->msg, "%s:%ld: %s\n", s->file, s->line, e->msg);
+	if (s->interactive && s->depth == 0) {
+		fputs("error: ", s->msg);
+	} else {
+		put_visible_str(s->msg, s->file);
+		fprintf(s->msg, ":%ld: ", s->line);
+	}
+	put_visible_str(s->msg, e->msg);
+	fputc('\n', s->msg);
 	if (e->has_pos && line) {
 		/* a long line is shown as a window of it around the caret */
 		enum { W = 160 };
@@ -82,15 +153,10 @@ void mob_session_report(mob_session *s, const char *line, const mob_error *e)
 				a = n - W;
 			b = a + W;
 		}
-		fprintf(s->msg, "    %s%.*s%s\n    %s", a ? "..." : "",
-			(int)(b - a), line + a, b < n ? "..." : "",
-			a ? "   " : "");
-		for (size_t i = a; i < e->off && i < b; i++)
-			fputc(line[i] == '\t' ? '\t' : ' ', s->msg);
-		fputc('^', s->msg);
-		for (size_t i = 1; i < e->len && e->off + i < b; i++)
-			fputc('~', s->msg);
-		fputc('\n', s->msg);
+		fprintf(s->msg, "    %s", a ? "..." : "");
+		put_visible(s->msg, line + a, b - a);
+		fprintf(s->msg, "%s\n    %s", b < n ? "..." : "", a ? "   " : "");
+		put_caret(s->msg, line, a, b, e);
 	}
 }
 
@@ -355,51 +421,85 @@ int mob_session_run_line(mob_session *s, const char *line)
 	return failed ? -1 : 0;
 }
 
-/* Reads one line of any length into *buf; returns its length or -1. */
-static ssize_t read_line(FILE *in, char **buf, size_t *cap)
+/* Reports a line that cannot be run: a read error, a line without end,
+ * one too long or holding a NUL byte.  Returns 1 when the rest of the
+ * input is still worth reading (with --keep-going): only after a line too
+ * long, as binary input (/dev/urandom) would give errors without end. */
+static int bad_input(mob_session *s, const mob_lines *r, mob_line_status st,
+		     const char *name)
 {
-	ssize_t n = getline(buf, cap, in);
+	mob_error e = { 0 };
+	int go_on = 0;
 
-	if (n > 0 && (*buf)[n - 1] == '\n')
-		(*buf)[--n] = '\0';
-	if (n > 0 && (*buf)[n - 1] == '\r')
-		(*buf)[--n] = '\0';
-	return n;
+	if (st == MOB_LINE_ERROR) {
+		mob_error_set(&e, MOB_ERR_IO, "cannot read '%s': %s", name,
+			      strerror(errno));
+	} else if (st == MOB_LINE_NO_END) {
+		mob_error_at(&e, MOB_ERR_COMMAND, 0, r->len,
+			     "line longer than %ld bytes: the rest of '%s' is not read",
+			     MOB_LINE_ENDLESS, name);
+	} else if (r->total > r->len) {
+		mob_error_at(&e, MOB_ERR_COMMAND, 0, r->len,
+			     "line too long (%zu bytes; the limit is %d)",
+			     r->total, MOB_MAX_LINE);
+		go_on = 1;
+	} else {
+		mob_error_at(&e, MOB_ERR_COMMAND, strlen(r->buf), 1,
+			     "NUL byte in the line: '%s' is no text script, the rest is not read",
+			     name);
+	}
+	mob_session_report(s, r->buf, &e);
+	if (e.kind > s->worst || s->worst == MOB_ERR_NONE)
+		s->worst = e.kind;
+	return go_on;
 }
+
+/* With --keep-going a stream is given up after this many failed lines
+ * (random text would give errors without end). */
+#define MOB_MAX_ERRORS 100
 
 int mob_session_run_stream(mob_session *s, FILE *in, const char *name)
 {
 	const char *saved_file = s->file;
 	long saved_line = s->line;
-	char *buf = NULL;
-	size_t cap = 0;
-	int failed = 0;
+	mob_lines *r = malloc(sizeof *r);
+	int failed = 0, errors = 0;
 
+	if (!r) {
+		fprintf(s->msg, "%s: out of memory\n", name);
+		s->worst = MOB_ERR_IO;
+		return -1;
+	}
 	s->file = name;
-	s->line = 0;
-	ssize_t n;
+	mob_lines_init(r, in);
+	while (!s->quit) {
+		mob_line_status st = mob_lines_next(r);
 
-	while (!s->quit && (n = read_line(in, &buf, &cap)) >= 0) {
-		s->line++;
-		if (strlen(buf) != (size_t)n) {
-			mob_error e;
-
-			mob_error_at(&e, MOB_ERR_COMMAND, strlen(buf), 1,
-				     "NUL byte in the line");
-			mob_session_report(s, buf, &e);
-			s->worst = MOB_ERR_COMMAND;
-			failed = 1;
-			if (!s->keep_going)
+		if (st == MOB_LINE_END)
+			break;
+		s->line = r->number + (st != MOB_LINE_OK);
+		if (st == MOB_LINE_ERROR && errno == EINTR && s->cancel &&
+		    *s->cancel)
+			break; /* a signal ended the read: no error of the file */
+		if (st != MOB_LINE_OK || r->total > r->len ||
+		    strlen(r->buf) != r->len) {
+			if (!bad_input(s, r, st, name)) {
+				failed = 1;
 				break;
+			}
+		} else if (!mob_session_run_line(s, r->buf)) {
 			continue;
 		}
-		if (mob_session_run_line(s, buf)) {
-			failed = 1;
-			if (!s->keep_going)
-				break;
+		failed = 1;
+		if (!s->keep_going)
+			break;
+		if (++errors == MOB_MAX_ERRORS) {
+			fprintf(s->msg, "%s: %d errors, the rest is not read\n",
+				name, MOB_MAX_ERRORS);
+			break;
 		}
 	}
-	free(buf);
+	free(r);
 	s->file = saved_file;
 	s->line = saved_line;
 	return failed ? -1 : 0;
@@ -408,11 +508,17 @@ int mob_session_run_stream(mob_session *s, FILE *in, const char *name)
 int mob_session_run_file(mob_session *s, const char *path, mob_error *e)
 {
 	FILE *in = fopen(path, "r");
+	struct stat st;
 	int status;
 
 	if (!in)
 		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
 				     strerror(errno));
+	if (fstat(fileno(in), &st) == 0 && S_ISDIR(st.st_mode)) {
+		fclose(in);
+		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
+				     strerror(EISDIR));
+	}
 	s->depth++;
 	status = mob_session_run_stream(s, in, path);
 	s->depth--;
