@@ -116,6 +116,11 @@ int mob_render_format_from_path(const char *path);
  * mkstemp is 0600 and keeps that through the rename). */
 unsigned mob_render_file_mode(void);
 
+/* The file an output path names: the target of a symbolic link that
+ * leads to a regular file (written there, the link kept), else path.
+ * buf holds PATH_MAX bytes. */
+const char *mob_render_follow(const char *path, char *buf);
+
 /* Set err->msg like printf (err may be NULL); returns -1. */
 int mob_render_fail(mob_render_error *err, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));

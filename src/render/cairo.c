@@ -48,18 +48,20 @@ static cairo_status_t write_stream(void *closure, const unsigned char *data,
 }
 
 /* A temporary file in the target's directory, so rename is atomic. */
-static int open_temp(cairo_ctx *c, const char *path, mob_render_error *err)
+static int open_temp(cairo_ctx *c, const char *named, mob_render_error *err)
 {
+	char real[PATH_MAX];
+	const char *path = mob_render_follow(named, real);
 	const char *slash = strrchr(path, '/');
 	int dirlen = slash ? (int)(slash - path + 1) : 0;
 	if (snprintf(c->path, sizeof c->path, "%s", path) >= (int)sizeof c->path
 	    || snprintf(c->tmp, sizeof c->tmp, "%.*s.%s.XXXXXX", dirlen, path,
 		    slash ? slash + 1 : path) >= (int)sizeof c->tmp)
-		return mob_render_fail(err, "output path '%.200s' is too long", path);
+		return mob_render_fail(err, "output path '%.200s' is too long", named);
 	int fd = mkstemp(c->tmp);
 	if (fd < 0) {
 		c->tmp[0] = '\0';
-		return mob_render_fail(err, "cannot write '%s': %s", path,
+		return mob_render_fail(err, "cannot write '%s': %s", named,
 			strerror(errno));
 	}
 	fchmod(fd, (mode_t)mob_render_file_mode());

@@ -632,7 +632,9 @@ static int gp_open(mob_device *dev, const char *path, mob_render_format fmt,
 		return -1;
 	}
 	c->measure.be = &mob_backend_cairo;
+	char real[PATH_MAX];
 	if (path) {
+		path = mob_render_follow(path, real); /* write beside a link's target */
 		const char *slash = strrchr(path, '/');
 		const char *base = slash ? slash + 1 : path;
 		const char *dot = strrchr(base, '.');

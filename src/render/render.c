@@ -1,5 +1,6 @@
 /* render.c - backend selection and the generic drawing of a laid-out
  * figure through a backend's primitives. */
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -20,6 +21,16 @@ int mob_render_fail(mob_render_error *err, const char *fmt, ...)
 		va_end(ap);
 	}
 	return -1;
+}
+
+const char *mob_render_follow(const char *path, char *buf)
+{
+	struct stat st;
+	if (lstat(path, &st) != 0 || !S_ISLNK(st.st_mode)
+	    || stat(path, &st) != 0 || !S_ISREG(st.st_mode)
+	    || !realpath(path, buf))
+		return path;
+	return buf;
 }
 
 unsigned mob_render_file_mode(void)

@@ -2,6 +2,7 @@
  * source), dispatch through the command table, and error reports with
  * FILE:LINE: and a caret. */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -189,20 +190,42 @@ static mode_t new_file_mode(void)
 	return 0666 & ~mask;
 }
 
+/* The regular file a symbolic link path leads to (malloc'd), or NULL when
+ * path is no link or leads to no regular file: a table written to a link
+ * replaces its target, not the link. */
+static char *followed(const char *path)
+{
+	struct stat st;
+	char *real;
+
+	if (lstat(path, &st) != 0 || !S_ISLNK(st.st_mode) ||
+	    stat(path, &st) != 0 || !S_ISREG(st.st_mode))
+		return NULL;
+	real = realpath(path, NULL);
+	return real;
+}
+
 /* A path that exists and is no regular file (/dev/full, /dev/stdout, a
  * FIFO) is written in place: renaming a temporary over it would replace
  * the device.  Its *tmp is then "", which commit and abort know. */
 FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e)
 {
-	size_t n = strlen(path) + 16;
+	char *real = followed(path);
+	size_t n = strlen(real ? real : path) + 16;
 	struct stat st;
 	FILE *f;
 	int fd;
 
 	*tmp = malloc(n);
 	if (!*tmp) {
+		free(real);
 		mob_error_set(e, MOB_ERR_IO, "out of memory");
 		return NULL;
+	}
+	if (real) { /* the temporary goes beside the link's target */
+		snprintf(*tmp, n, "%s.tmpXXXXXX", real);
+		free(real);
+		goto make_temp;
 	}
 	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
 		**tmp = '\0';
@@ -217,6 +240,7 @@ FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e)
 		return NULL;
 	}
 	snprintf(*tmp, n, "%s.tmpXXXXXX", path);
+make_temp:
 	fd = mkstemp(*tmp);
 	if (fd >= 0)
 		fchmod(fd, new_file_mode()); /* mkstemp's 0600 is for secrets */
@@ -239,6 +263,7 @@ int mob_atomic_commit(FILE *f, const char *tmp, const char *path,
 {
 	int bad = fflush(f) != 0 || ferror(f) || (*tmp && fsync(fileno(f)) != 0);
 	int err = errno;
+	char target[PATH_MAX];
 
 	if (!*tmp) { /* written in place */
 		if (fclose(f) != 0 && !bad) {
@@ -251,11 +276,14 @@ int mob_atomic_commit(FILE *f, const char *tmp, const char *path,
 		return 0;
 	}
 
+	/* the final name is the temporary's without its ".tmpXXXXXX" (for
+	 * a symbolic link, its target's) */
+	snprintf(target, sizeof target, "%.*s", (int)(strlen(tmp) - 10), tmp);
 	if (fclose(f) != 0 && !bad) {
 		bad = 1;
 		err = errno;
 	}
-	if (!bad && rename(tmp, path) != 0) {
+	if (!bad && rename(tmp, target) != 0) {
 		bad = 1;
 		err = errno;
 	}
