@@ -624,6 +624,30 @@ static int case_sigterm(term *t)
 	return 0;
 }
 
+/* SIGKILL (or a crash) gives mobsh no chance to write anything: each line
+ * is in the history file as soon as it was entered. */
+static int case_sigkill(term *t)
+{
+	char state[512], hist[600];
+
+	path_in(state, sizeof state, "state-k");
+	snprintf(hist, sizeof hist, "%s/mobsh/history", state);
+	if (term_start(t, state) || expect_prompt(t, "rbc"))
+		return -1;
+	send(t, "new killset\r");
+	if (expect_prompt(t, "killset"))
+		return -1;
+	send(t, "show\r");
+	if (expect_prompt(t, "killset"))
+		return -1;
+	kill(t->pid, SIGKILL);
+	if (wait_exit(t, WAIT_MS))
+		return -1;
+	if (strcmp(slurp(hist), "new killset\nshow\n"))
+		return fail("history file holds '%s'", slurp(hist));
+	return 0;
+}
+
 /* SIGHUP during a computation: ends within 2 s, history written, 129. */
 static int case_sighup_running(term *t)
 {
@@ -668,6 +692,7 @@ static const test_case cases[] = {
 	{ "history written and recalled by the next session", case_history, 0 },
 	{ "history stays bounded", case_history_bounded, 0 },
 	{ "SIGTERM writes the history, exit 143", case_sigterm, 0 },
+	{ "SIGKILL loses no history line", case_sigkill, 0 },
 	{ "SIGHUP during a computation, exit 129", case_sighup_running, 0 },
 };
 

@@ -130,6 +130,30 @@ fail:
 		strerror(errno));
 }
 
+/* Appends one line to the history file as soon as it is entered, so
+ * that a crash or SIGKILL loses nothing typed; history_save rewrites (and
+ * bounds) the file at the end.  Errors are left to history_save. */
+static void history_append(const char *line)
+{
+	char path[PATH_MAX];
+	FILE *f;
+	int fd;
+
+	if (mob_interactive_history_path(path, sizeof path) ||
+	    make_parent_dirs(path))
+		return;
+	fd = open(path, O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0600);
+	if (fd < 0)
+		return;
+	f = fdopen(fd, "a");
+	if (!f) {
+		close(fd);
+		return;
+	}
+	fprintf(f, "%s\n", line);
+	fclose(f);
+}
+
 /* Only non-empty lines, and not the same line twice in a row. */
 static void history_add(const char *line)
 {
@@ -142,6 +166,7 @@ static void history_add(const char *line)
 	if (last && !strcmp(last->line, line))
 		return;
 	add_history(line);
+	history_append(line);
 }
 
 /* ---- completion: candidates --------------------------------------------- */
