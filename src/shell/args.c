@@ -31,26 +31,26 @@ static void value_error(mob_error *e, const mob_word *w, size_t off,
 		     msg, w->text);
 }
 
-static mob_units_spec spec_for(mob_session *s, const char *key, mob_dim dim,
-			       int allow_inf)
-{
-	mob_set *set = mob_session_set(s);
-	mob_units_spec spec = { dim, key, allow_inf, set->p.T, set->p.R };
-
-	return spec;
-}
-
 /* Parses text (a part of w's value at offset off) in the given dimension. */
 int mob_args_parse_number(mob_session *s, const mob_word *w, const char *text,
 			size_t len, size_t off, mob_dim dim, int allow_inf,
 			double *v, mob_error *e)
 {
+	const mob_params *p = &mob_session_set(s)->p;
+
+	return mob_args_parse_number_of(p, w, text, len, off, dim, allow_inf, v,
+					e);
+}
+
+int mob_args_parse_number_of(const mob_params *p, const mob_word *w,
+			     const char *text, size_t len, size_t off,
+			     mob_dim dim, int allow_inf, double *v, mob_error *e)
+{
 	char key[32];
 	mob_units_error ue;
-	mob_units_spec spec;
+	mob_units_spec spec = { dim, key, allow_inf, p->T, p->R };
 
 	snprintf(key, sizeof key, "%.*s", (int)mob_args_key_len(w), w->text);
-	spec = spec_for(s, key, dim, allow_inf);
 	if (mob_units_parse(text, len, &spec, v, &ue)) {
 		value_error(e, w, off + ue.off, ue.len, ue.msg);
 		return -1;

@@ -46,10 +46,15 @@ int mob_args_key_is(const mob_word *w, const char *key);
 int mob_args_bad_word(mob_error *e, const mob_word *w, const char *fmt,
 		      const char *allowed);
 
-/* text[0..len) (a part of w's value at offset off) in dimension dim. */
+/* text[0..len) (a part of w's value at offset off) in dimension dim;
+ * kT and lengths in units of R are those of the current set ... */
 int mob_args_parse_number(mob_session *s, const mob_word *w, const char *text,
 			  size_t len, size_t off, mob_dim dim, int allow_inf,
 			  double *v, mob_error *e);
+/* ... or of the parameters p (a set being changed). */
+int mob_args_parse_number_of(const mob_params *p, const mob_word *w,
+			     const char *text, size_t len, size_t off,
+			     mob_dim dim, int allow_inf, double *v, mob_error *e);
 /* w's value as A..B (is_range) or a single value. */
 int mob_args_parse_range(mob_session *s, const mob_word *w, mob_dim dim,
 			 mob_range *r, int *is_range, mob_error *e);

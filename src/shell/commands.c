@@ -243,10 +243,10 @@ static int apply_assignments(mob_session *s, mob_command_line *cl, int first,
 	int n;
 	const mob_param_info *table = mob_param_table(&n);
 
+	(void)s;
 	for (int i = first; i < cl->n; i++) {
 		const mob_word *w = &cl->w[i];
 		const mob_param_info *pi;
-		double v;
 
 		if (!w->value)
 			return mob_args_bad_word(e, w,
@@ -258,12 +258,28 @@ static int apply_assignments(mob_session *s, mob_command_line *cl, int first,
 					    mob_args_key_len(w),
 					    "unknown parameter '%.*s' (allowed: R z0 eta rho T ks ka C kb K)",
 					    (int)mob_args_key_len(w), w->text);
-		if (mob_args_parse_number(s, w, w->value, strlen(w->value), 0, pi->dim,
-				 pi->allow_inf, &v, e))
-			return -1;
-		mob_set_assign(&copy, pi, v);
 		by_param[pi - table] = w;
 	}
+	/* T and R first: kT and lengths in units of R mean the set's own,
+	 * as changed by this command (`new a R=200nm z0=2R` puts z0 at 400
+	 * nm), whatever the order of the words and the current set */
+	for (int pass = 0; pass < 2; pass++)
+		for (int i = first; i < cl->n; i++) {
+			const mob_word *w = &cl->w[i];
+			const mob_param_info *pi =
+				mob_param_find(w->text, mob_args_key_len(w));
+			int first_pass = !strcmp(pi->name, "T") ||
+					 !strcmp(pi->name, "R");
+			double v;
+
+			if (first_pass != (pass == 0))
+				continue;
+			if (mob_args_parse_number_of(&copy.p, w, w->value,
+						     strlen(w->value), 0, pi->dim,
+						     pi->allow_inf, &v, e))
+				return -1;
+			mob_set_assign(&copy, pi, v);
+		}
 	if (mob_set_check(&copy, e, &which)) {
 		const mob_param_info *pi = mob_param_find(which, strlen(which));
 		const mob_word *w = pi ? by_param[pi - table] : NULL;
