@@ -739,7 +739,7 @@ static const mob_option_doc plot_opts[] = {
 	{ "title", "", "panel title (markup: \\alpha, x_0, x^2)" },
 	{ "xlabel", "by quantity", "x-axis label (markup)" },
 	{ "ylabel", "by quantity", "y-axis label (markup)" },
-	{ "xrange", "auto", "A..B in the plotted units" },
+	{ "xrange", "auto", "A..B in the units of the x axis (1us..1s, 10Hz..1MHz) or SI; in units of the scale with xover=" },
 	{ "yrange", "auto", "A..B" },
 	{ "legend", "auto", "auto | topright | topleft | bottomleft | bottomright | none" },
 	{ "size", "800x600", "WxH pixels or WxHin inches" },

@@ -12,6 +12,9 @@
 #include "scene.h"
 
 /* Options of plot/panel that are not the quantity's own. */
+/* The words are kept as copies: take_plot_words compacts the command's
+ * word array, so a pointer into it would come to name another word (the
+ * word's text lives in the line's buffer and stays). */
 typedef struct plot_words {
 	const mob_word *data;    /* data=FILE (or plot data FILE) */
 	int using_x, using_y;
@@ -21,7 +24,16 @@ typedef struct plot_words {
 	const char *backend;
 	const mob_word *size;    /* size=WxH[in] */
 	const mob_word *dpi;
+	const mob_word *xrange;  /* parsed once the x axis is known */
+	mob_word data_w, size_w, dpi_w, xrange_w;
 } plot_words;
+
+/* Keeps a copy of w in *copy and points *slot at it. */
+static void keep_word(const mob_word **slot, mob_word *copy, const mob_word *w)
+{
+	*copy = *w;
+	*slot = copy;
+}
 
 static int is_plot_key(const mob_word *w)
 {
@@ -85,6 +97,44 @@ static int parse_pair(const mob_word *w, double *a, double *b, mob_error *e)
 	}
 	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
 			    "%s needs A..B with A < B (SI numbers)", w->text);
+}
+
+/* The dimension of the plotted x axis: what xrange= is typed in. */
+static mob_dim x_dim(const mob_plot_spec *ps)
+{
+	if (ps->x_unit[0])
+		return MOB_DIM_NONE; /* xover=: in units of a time or of R */
+	if (ps->rq.scan) {
+		const mob_param_info *pi = mob_param_find(ps->rq.scan->name,
+							  strlen(ps->rq.scan->name));
+
+		return !pi || !strcmp(pi->name, "z0") ? MOB_DIM_NONE : pi->dim;
+	}
+	switch (ps->rq.axis) {
+	case MOB_AX_F: return MOB_DIM_FREQUENCY;
+	case MOB_AX_OMEGA: return MOB_DIM_ANGFREQ;
+	case MOB_AX_T: return MOB_DIM_TIME;
+	default: return MOB_DIM_NONE;
+	}
+}
+
+/* xrange=A..B in the x axis's units (xrange=1us..1s, xrange=10Hz..1MHz),
+ * bare numbers in SI or in the axis's own scale (z0/R, t/T_s). */
+static int parse_xrange(mob_session *s, const mob_word *w, mob_plot_spec *ps,
+			mob_error *e)
+{
+	mob_range r;
+	int is_range;
+
+	if (mob_args_parse_range(s, w, x_dim(ps), &r, &is_range, e))
+		return -1;
+	if (!is_range || !(r.lo < r.hi) || !isfinite(r.lo) || !isfinite(r.hi))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s needs A..B with A < B", w->text);
+	ps->xrange[0] = r.lo;
+	ps->xrange[1] = r.hi;
+	return 0;
 }
 
 static int copy_text(char *dst, size_t n, const mob_word *w, mob_error *e)
@@ -236,7 +286,7 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		return 0;
 	}
 	if (mob_args_key_is(w, "data")) {
-		pw->data = w;
+		keep_word(&pw->data, &pw->data_w, w);
 		return 0;
 	}
 	if (mob_args_key_is(w, "using")) {
@@ -289,7 +339,8 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		return copy_text(ps->ylabel, sizeof ps->ylabel, w, e);
 	if (mob_args_key_is(w, "xrange")) {
 		ps->has_xrange = 1;
-		return parse_pair(w, &ps->xrange[0], &ps->xrange[1], e);
+		keep_word(&pw->xrange, &pw->xrange_w, w);
+		return 0;
 	}
 	if (mob_args_key_is(w, "yrange")) {
 		ps->has_yrange = 1;
@@ -307,9 +358,9 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		return 0;
 	}
 	if (mob_args_key_is(w, "size"))
-		pw->size = w;
+		keep_word(&pw->size, &pw->size_w, w);
 	else
-		pw->dpi = w;
+		keep_word(&pw->dpi, &pw->dpi_w, w);
 	return 0;
 }
 
@@ -379,7 +430,8 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 		if (cl->n > 3)
 			return mob_args_bad_word(e, &cl->w[3], "unexpected word '%s' (%s)",
 					"a data panel takes plot options only");
-		return 0;
+		return pw->xrange ? parse_pair(pw->xrange, &ps->xrange[0],
+					       &ps->xrange[1], e) : 0;
 	}
 	for (size_t i = 0; i < sizeof pq / sizeof pq[0]; i++)
 		if (!strcmp(cl->w[1].text, pq[i].name))
@@ -418,7 +470,7 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 					     ps->x_unit, u, ps->set_names[0]);
 		ps->x_scale = u;
 	}
-	return 0;
+	return pw->xrange ? parse_xrange(s, pw->xrange, ps, e) : 0;
 }
 
 /* size=WxH (pixels) or WxHin (inches), dpi=N. */
