@@ -234,8 +234,8 @@ static int cmd_bench(mob_session *s, mob_command_line *cl, mob_error *e)
 
 /* Applies key=value words[first..] to a copy of set; commits only when
  * all are valid.  NAME.KEY= addresses another set. */
-static int apply_assignments(mob_session *s, mob_command_line *cl, int first,
-			     mob_set *target, mob_error *e)
+static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
+			     mob_error *e)
 {
 	mob_set copy = *target;
 	const mob_word *by_param[16] = { 0 };
@@ -243,7 +243,6 @@ static int apply_assignments(mob_session *s, mob_command_line *cl, int first,
 	int n;
 	const mob_param_info *table = mob_param_table(&n);
 
-	(void)s;
 	for (int i = first; i < cl->n; i++) {
 		const mob_word *w = &cl->w[i];
 		const mob_param_info *pi;
@@ -344,7 +343,7 @@ static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
 		first = 4;
 	}
 	s->sets[s->nsets] = fresh;
-	if (apply_assignments(s, cl, first, &s->sets[s->nsets], e))
+	if (apply_assignments(cl, first, &s->sets[s->nsets], e))
 		return -1;
 	s->cur = s->nsets++;
 	return 0;
@@ -412,7 +411,7 @@ static int cmd_set(mob_session *s, mob_command_line *cl, mob_error *e)
 			w->len -= skip;
 		}
 	}
-	return apply_assignments(s, cl, 1, target, e);
+	return apply_assignments(cl, 1, target, e);
 }
 
 static void show_line(FILE *out, const char *name, const char *value,
