@@ -432,16 +432,15 @@ static int case_ctrl_c_prompt(term *t)
 
 /* Ctrl-C during a long computation: back at the prompt within 2 s, the
  * session intact, the next command works. */
-static int case_ctrl_c_running(term *t)
+/* Ctrl-C to a running command: back at the prompt within CANCEL_MS
+ * (having said `said` first, unless NULL), and the session still works. */
+static int ctrl_c_returns(term *t, const char *said)
 {
-	long t0;
+	long t0 = now_ms();
 
-	send(t, LONG_RUN);
-	if (expect(t, "# f\t") || expect(t, "\n1"))
-		return -1; /* rows are streaming */
-	t0 = now_ms();
 	send(t, "\003");
-	if (expect_in(t, "mobsh[rbc]> ", CANCEL_MS, NULL, 0))
+	if ((said && expect_in(t, said, CANCEL_MS, NULL, 0))
+	    || expect_in(t, "mobsh[rbc]> ", CANCEL_MS, NULL, 0))
 		return -1;
 	if (now_ms() - t0 > CANCEL_MS)
 		return fail("took %ld ms", now_ms() - t0);
@@ -451,26 +450,22 @@ static int case_ctrl_c_running(term *t)
 	return expect_prompt(t, "rbc");
 }
 
+static int case_ctrl_c_running(term *t)
+{
+	send(t, LONG_RUN);
+	if (expect(t, "# f\t") || expect(t, "\n1"))
+		return -1; /* rows are streaming */
+	return ctrl_c_returns(t, NULL);
+}
+
 /* bench at 100 times its points runs for minutes; Ctrl-C stops it as
  * it stops a table (the flag is read every 64 points). */
 static int case_ctrl_c_bench(term *t)
 {
-	long t0;
-
 	send(t, "bench scale=100\r");
 	if (expect(t, "# name\t"))
 		return -1;
-	t0 = now_ms();
-	send(t, "\003");
-	if (expect_in(t, "interrupted", CANCEL_MS, NULL, 0)
-	    || expect_in(t, "mobsh[rbc]> ", CANCEL_MS, NULL, 0))
-		return -1;
-	if (now_ms() - t0 > CANCEL_MS)
-		return fail("took %ld ms", now_ms() - t0);
-	send(t, "sets\r");
-	if (expect(t, "rbc"))
-		return -1;
-	return expect_prompt(t, "rbc");
+	return ctrl_c_returns(t, "interrupted");
 }
 
 /* Ctrl-C while gnuplot draws a figure (one that never ends): gnuplot runs
@@ -479,7 +474,7 @@ static int case_ctrl_c_bench(term *t)
 static int case_ctrl_c_gnuplot(term *t)
 {
 	char cmd[600], pidfile[300], left[600];
-	long t0, pid;
+	long pid;
 	int i;
 
 	snprintf(pidfile, sizeof pidfile, "%s/gnuplot.pid", tmpdir);
@@ -491,13 +486,8 @@ static int case_ctrl_c_gnuplot(term *t)
 		pump(t, 50);
 	if (!*slurp(pidfile))
 		return fail("gnuplot did not start");
-	t0 = now_ms();
-	send(t, "\003");
-	if (expect_in(t, "interrupted while gnuplot drew", CANCEL_MS, NULL, 0)
-	    || expect_in(t, "mobsh[rbc]> ", CANCEL_MS, NULL, 0))
+	if (ctrl_c_returns(t, "interrupted while gnuplot drew"))
 		return -1;
-	if (now_ms() - t0 > CANCEL_MS)
-		return fail("took %ld ms", now_ms() - t0);
 	pid = atol(slurp(pidfile));
 	if (pid > 0 && kill((pid_t)pid, 0) == 0) { /* a zombie is dead too */
 		char stat[64];
