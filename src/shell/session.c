@@ -10,6 +10,7 @@
 #include <time.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include "backend.h"
 #include "commands.h"
 #include "lines.h"
 #include "model.h"
@@ -181,50 +182,27 @@ void mob_session_warn_once(mob_session *s, mob_set *set)
 
 /* ---- atomic output ------------------------------------------------------ */
 
-/* The mode open(2) would give a new file: 0666 less the umask. */
-static mode_t new_file_mode(void)
-{
-	mode_t mask = umask(0);
-
-	umask(mask);
-	return 0666 & ~mask;
-}
-
-/* The regular file a symbolic link path leads to (malloc'd), or NULL when
- * path is no link or leads to no regular file: a table written to a link
- * replaces its target, not the link. */
-static char *followed(const char *path)
-{
-	struct stat st;
-	char *real;
-
-	if (lstat(path, &st) != 0 || !S_ISLNK(st.st_mode) ||
-	    stat(path, &st) != 0 || !S_ISREG(st.st_mode))
-		return NULL;
-	real = realpath(path, NULL);
-	return real;
-}
-
 /* A path that exists and is no regular file (/dev/full, /dev/stdout, a
  * FIFO) is written in place: renaming a temporary over it would replace
  * the device.  Its *tmp is then "", which commit and abort know. */
 FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e)
 {
-	char *real = followed(path);
-	size_t n = strlen(real ? real : path) + 16;
+	/* a symbolic link: the temporary goes beside its target, which the
+	 * rename replaces (the render layer's helpers serve tables too) */
+	char real[PATH_MAX];
+	const char *target = mob_render_follow(path, real);
+	size_t n = strlen(target) + 16;
 	struct stat st;
 	FILE *f;
 	int fd;
 
 	*tmp = malloc(n);
 	if (!*tmp) {
-		free(real);
 		mob_error_set(e, MOB_ERR_IO, "out of memory");
 		return NULL;
 	}
-	if (real) { /* the temporary goes beside the link's target */
-		snprintf(*tmp, n, "%s.tmpXXXXXX", real);
-		free(real);
+	if (target != path) {
+		snprintf(*tmp, n, "%s.tmpXXXXXX", target);
 		goto make_temp;
 	}
 	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
@@ -243,7 +221,7 @@ FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e)
 make_temp:
 	fd = mkstemp(*tmp);
 	if (fd >= 0)
-		fchmod(fd, new_file_mode()); /* mkstemp's 0600 is for secrets */
+		fchmod(fd, (mode_t)mob_render_file_mode()); /* not mkstemp's 0600 */
 	if (fd < 0 || !(f = fdopen(fd, "w"))) {
 		mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s", path,
 			      strerror(errno));
