@@ -45,13 +45,6 @@ static int same_request(const mob_request *a, const mob_request *b)
 	       a->K == b->K && a->scan == b->scan;
 }
 
-static int same_params(const mob_params *a, const mob_params *b)
-{
-	return a->R == b->R && a->z0 == b->z0 && a->eta == b->eta &&
-	       a->rho == b->rho && a->T == b->T && a->ks == b->ks &&
-	       a->ka == b->ka && a->kb == b->kb && a->K == b->K;
-}
-
 typedef struct fill_ctx {
 	double *rows;
 	long at;
@@ -77,7 +70,7 @@ static const series_data *series_get(cache *c, const mob_params *p,
 	int status;
 
 	for (int i = 0; i < c->n; i++) {
-		if (same_params(&c->s[i].p, p) && same_request(&c->s[i].rq, rq)) {
+		if (mob_params_equal(&c->s[i].p, p) && same_request(&c->s[i].rq, rq)) {
 			c->stats->reused++;
 			return &c->s[i];
 		}

@@ -205,7 +205,7 @@ int mob_series_row(const mob_params *p, const mob_request *rq, double x,
 	if (!rq->scan)
 		return quantity_row(p, rq, x, row);
 	q = *p;
-	rq->scan->set(&q, x);
+	mob_params_scan_set(&q, rq->scan, x);
 	if (mob_params_check(&q, NULL))
 		return GSL_EDOM;
 	row[0] = x;

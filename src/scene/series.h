@@ -29,12 +29,6 @@ typedef struct mob_range {
 
 double mob_range_at(const mob_range *r, long i);
 
-/* A parameter that a scan varies (its setter writes one field). */
-typedef struct mob_scan_key {
-	const char *name;
-	void (*set)(mob_params *p, double v);
-} mob_scan_key;
-
 typedef struct mob_request {
 	mob_quantity q;
 	mob_dir dir;
@@ -43,7 +37,7 @@ typedef struct mob_request {
 	mob_xaxis axis;
 	mob_range range;
 	double K;                   /* psd: trap stiffness */
-	const mob_scan_key *scan;   /* non-NULL: scan this key over range */
+	const mob_param_desc *scan; /* non-NULL: scan this parameter over range */
 } mob_request;
 
 #define MOB_MAX_COLUMNS 20

@@ -139,30 +139,11 @@ static const mob_quantity_info quantities[] = {
 static const char *const model_names[] = { "steady", "unsteady", NULL };
 static const char *const bending_names[] = { "exact", "fit", NULL };
 
-/* Scan setters: one per parameter (C keeps ka = C ks). */
-static void scan_R(mob_params *p, double v) { p->R = v; }
-static void scan_z0(mob_params *p, double v) { p->z0 = v; }
-static void scan_eta(mob_params *p, double v) { p->eta = v; }
-static void scan_rho(mob_params *p, double v) { p->rho = v; }
-static void scan_T(mob_params *p, double v) { p->T = v; }
-static void scan_ks(mob_params *p, double v) { double C = p->ka / p->ks; p->ks = v; if (isfinite(C)) p->ka = C * v; }
-static void scan_ka(mob_params *p, double v) { p->ka = v; }
-static void scan_C(mob_params *p, double v) { p->ka = v * p->ks; }
-static void scan_kb(mob_params *p, double v) { p->kb = v; }
-static void scan_K(mob_params *p, double v) { p->K = v; }
-
-static const mob_scan_key scan_keys[] = {
-	{ "R", scan_R }, { "z0", scan_z0 }, { "eta", scan_eta },
-	{ "rho", scan_rho }, { "T", scan_T }, { "ks", scan_ks },
-	{ "ka", scan_ka }, { "C", scan_C }, { "kb", scan_kb }, { "K", scan_K },
-};
-
-static const mob_scan_key *scan_key_find(const mob_word *w)
+/* The parameter a scan word names (w is KEY=A..B), or NULL. */
+static const mob_param_desc *scan_key_find(const mob_word *w)
 {
-	for (size_t i = 0; i < sizeof scan_keys / sizeof scan_keys[0]; i++)
-		if (mob_args_key_is(w, scan_keys[i].name))
-			return &scan_keys[i];
-	return NULL;
+	return w->value ? mob_param_desc_find(w->text, mob_args_key_len(w))
+			: NULL;
 }
 
 static const mob_axis_key *axis_find(const mob_axis_key *axes, const mob_word *w)
@@ -283,11 +264,8 @@ static int parse_options(mob_session *s, mob_command_line *cl, int first,
 						    "%s: only one range may be given (already %s)",
 						    w->text, qp->range_word->text);
 			if (scan) {
-				const mob_param_info *pi =
-					mob_param_find(w->text, mob_args_key_len(w));
-
 				qp->rq.scan = scan_key_find(w);
-				dim = pi->dim;
+				dim = qp->rq.scan->dim;
 			} else {
 				qp->rq.axis = ax->axis;
 			}

@@ -238,10 +238,8 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 			     mob_error *e)
 {
 	mob_set copy = *target;
-	const mob_word *by_param[16] = { 0 };
+	const mob_word *by_param[MOB_SET_PARAMS] = { 0 };
 	const char *which;
-	int n;
-	const mob_param_info *table = mob_param_table(&n);
 
 	for (int i = first; i < cl->n; i++) {
 		const mob_word *w = &cl->w[i];
@@ -250,14 +248,20 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 		if (!w->value)
 			return mob_args_bad_word(e, w,
 					"expected KEY=VALUE, got '%s' (keys: %s)",
-					"R z0 eta rho T ks ka C kb K");
+					mob_param_names());
 		pi = mob_param_find(w->text, mob_args_key_len(w));
 		if (!pi)
 			return mob_error_at(e, MOB_ERR_COMMAND, w->off,
 					    mob_args_key_len(w),
-					    "unknown parameter '%.*s' (allowed: R z0 eta rho T ks ka C kb K)",
-					    (int)mob_args_key_len(w), w->text);
-		by_param[pi - table] = w;
+					    "unknown parameter '%.*s' (allowed: %s)",
+					    (int)mob_args_key_len(w), w->text,
+					    mob_param_names());
+		if (by_param[mob_param_index(pi)])
+			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+					    "%s is given twice (first as %s)",
+					    pi->name,
+					    by_param[mob_param_index(pi)]->text);
+		by_param[mob_param_index(pi)] = w;
 	}
 	/* T and R first: kT and lengths in units of R mean the set's own,
 	 * as changed by this command (`new a R=200nm z0=2R` puts z0 at 400
@@ -275,18 +279,18 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 				continue;
 			if (mob_args_parse_number_of(&copy.p, w, w->value,
 						     strlen(w->value), 0, pi->dim,
-						     pi->allow_inf, &v, e))
+						     pi->rule == MOB_RULE_MODULUS, &v, e))
 				return -1;
 			mob_set_assign(&copy, pi, v);
 		}
 	if (mob_set_check(&copy, e, &which)) {
 		const mob_param_info *pi = mob_param_find(which, strlen(which));
-		const mob_word *w = pi ? by_param[pi - table] : NULL;
+		const mob_word *w = pi ? by_param[mob_param_index(pi)] : NULL;
 
 		if (!w && !strcmp(which, "ka"))
-			w = by_param[mob_param_find("C", 1) - table];
+			w = by_param[mob_param_index(mob_param_find("C", 1))];
 		if (!w && !strcmp(which, "z0"))
-			w = by_param[mob_param_find("R", 1) - table];
+			w = by_param[mob_param_index(mob_param_find("R", 1))];
 		if (w) {
 			e->has_pos = 1;
 			e->off = w->off;
@@ -434,18 +438,18 @@ static void show_set(mob_session *s, const mob_set *set)
 	const mob_params *p = &set->p;
 	const mob_preset *pr = mob_preset_find(set->preset);
 	char buf[MOB_UNITS_FMT_MAX];
-	int n;
-	const mob_param_info *table = mob_param_table(&n);
 
 	fprintf(s->out, "set %s%s (from preset %s: %s)\n", set->name,
 		set == mob_session_set(s) ? " [current]" : "", set->preset,
 		pr ? pr->source : "?");
-	for (int i = 0; i < n; i++) {
-		mob_units_format(buf, sizeof buf, mob_set_value(set, &table[i]),
-				 table[i].dim, 6,
-				 table[i].dim == MOB_DIM_ENERGY ? MOB_UNITS_KT : 0,
+	for (int i = 0; i < MOB_SET_PARAMS; i++) {
+		const mob_param_info *pi = mob_param_at(i);
+
+		mob_units_format(buf, sizeof buf, mob_set_value(set, pi),
+				 pi->dim, 6,
+				 pi->dim == MOB_DIM_ENERGY ? MOB_UNITS_KT : 0,
 				 p->T);
-		show_line(s->out, table[i].name, buf, table[i].help);
+		show_line(s->out, pi->name, buf, pi->help);
 	}
 	fprintf(s->out, "derived:\n");
 	snprintf(buf, sizeof buf, "%.4g", mob_ratio(p));

@@ -252,11 +252,8 @@ static void add_presets(void)
 /* Parameter names as `before` NAME `=`, for set, new and scan. */
 static void add_params(const char *before)
 {
-	int n;
-	const mob_param_info *p = mob_param_table(&n);
-
-	for (int i = 0; i < n; i++)
-		cand_add("%s%s=", before, p[i].name);
+	for (int i = 0; i < MOB_SET_PARAMS; i++)
+		cand_add("%s%s=", before, mob_param_at(i)->name);
 }
 
 /* ---- completion: units ---------------------------------------------------- */

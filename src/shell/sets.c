@@ -5,32 +5,49 @@
 #include <string.h>
 #include "sets.h"
 
-static const mob_param_info params[] = {
-	{ "R", MOB_DIM_LENGTH, 0, "particle radius" },
-	{ "z0", MOB_DIM_LENGTH, 0, "distance from the particle centre to the membrane" },
-	{ "eta", MOB_DIM_VISCOSITY, 0, "fluid viscosity" },
-	{ "rho", MOB_DIM_DENSITY, 0, "fluid density (model=unsteady)" },
-	{ "T", MOB_DIM_TEMPERATURE, 0, "temperature" },
-	{ "ks", MOB_DIM_TENSION, 1, "membrane shear modulus (Skalak)" },
-	{ "ka", MOB_DIM_TENSION, 1, "membrane area-dilatation modulus" },
-	{ "C", MOB_DIM_NONE, 1, "ka/ks (sets ka = C ks, kept when ks changes)" },
-	{ "kb", MOB_DIM_ENERGY, 1, "membrane bending modulus (Helfrich)" },
-	{ "K", MOB_DIM_TENSION, 0, "optical-trap stiffness (psd)" },
-};
-
-const mob_param_info *mob_param_table(int *n)
+const mob_param_info *mob_param_at(int i)
 {
-	*n = (int)(sizeof params / sizeof params[0]);
-	return params;
+	int n;
+	const mob_param_desc *d = mob_param_descs(&n);
+
+	if (i == MOB_P_KA + 1)
+		return mob_param_C();
+	return i <= MOB_P_KA ? &d[i] : &d[i - 1];
+}
+
+int mob_param_index(const mob_param_info *pi)
+{
+	mob_param_id id = mob_param_desc_id(pi);
+
+	if (pi == mob_param_C())
+		return MOB_P_KA + 1;
+	return id <= MOB_P_KA ? (int)id : (int)id + 1;
+}
+
+int mob_param_is_C(const mob_param_info *pi)
+{
+	return pi == mob_param_C();
 }
 
 const mob_param_info *mob_param_find(const char *name, size_t len)
 {
-	for (size_t i = 0; i < sizeof params / sizeof params[0]; i++)
-		if (strlen(params[i].name) == len &&
-		    !strncmp(params[i].name, name, len))
-			return &params[i];
-	return NULL;
+	return mob_param_desc_find(name, len);
+}
+
+const char *mob_param_names(void)
+{
+	static char names[128]; /* the same text every time: set once */
+
+	if (!names[0]) {
+		size_t used = 0;
+
+		for (int i = 0; i < MOB_SET_PARAMS; i++)
+			used += (size_t)snprintf(names + used,
+						 sizeof names - used, "%s%s",
+						 i ? " " : "",
+						 mob_param_at(i)->name);
+	}
+	return names;
 }
 
 static void fill_rbc(mob_set *s)
@@ -96,37 +113,22 @@ static double ka_from_C(double C, double ks)
 
 void mob_set_assign(mob_set *s, const mob_param_info *pi, double v)
 {
-	const char *n = pi->name;
-
-	if (!strcmp(n, "R")) s->p.R = v;
-	else if (!strcmp(n, "z0")) s->p.z0 = v;
-	else if (!strcmp(n, "eta")) s->p.eta = v;
-	else if (!strcmp(n, "rho")) s->p.rho = v;
-	else if (!strcmp(n, "T")) s->p.T = v;
-	else if (!strcmp(n, "ks")) s->p.ks = v;
-	else if (!strcmp(n, "ka")) { s->p.ka = v; s->C = NAN; }
-	else if (!strcmp(n, "C")) s->C = v;
-	else if (!strcmp(n, "kb")) s->p.kb = v;
-	else if (!strcmp(n, "K")) s->p.K = v;
+	if (mob_param_is_C(pi)) {
+		s->C = v;
+	} else {
+		mob_param_put(&s->p, pi, v);
+		if (mob_param_desc_id(pi) == MOB_P_KA)
+			s->C = NAN;
+	}
 	if (!isnan(s->C))
 		s->p.ka = ka_from_C(s->C, s->p.ks);
 }
 
 double mob_set_value(const mob_set *s, const mob_param_info *pi)
 {
-	const char *n = pi->name;
-
-	if (!strcmp(n, "R")) return s->p.R;
-	if (!strcmp(n, "z0")) return s->p.z0;
-	if (!strcmp(n, "eta")) return s->p.eta;
-	if (!strcmp(n, "rho")) return s->p.rho;
-	if (!strcmp(n, "T")) return s->p.T;
-	if (!strcmp(n, "ks")) return s->p.ks;
-	if (!strcmp(n, "ka")) return s->p.ka;
-	if (!strcmp(n, "C"))
+	if (mob_param_is_C(pi))
 		return isnan(s->C) ? s->p.ka / s->p.ks : s->C;
-	if (!strcmp(n, "kb")) return s->p.kb;
-	return s->p.K;
+	return mob_param_get(&s->p, pi);
 }
 
 static void fmt(char *buf, size_t n, double v, mob_dim dim)
@@ -139,54 +141,27 @@ int mob_set_check(const mob_set *s, mob_error *e, const char **which)
 	char a[MOB_UNITS_FMT_MAX], b[MOB_UNITS_FMT_MAX];
 	mob_param_id bad;
 	const mob_params *p = &s->p;
-
-	static const char *names[] = { "R", "z0", "eta", "rho", "T",
-				       "ks", "ka", "kb", "K" };
+	const mob_param_desc *d;
+	int n;
 
 	*which = "C";
-	if (!isnan(s->C) && !(s->C >= 0))
+	if (!isnan(s->C) && !mob_param_allowed(mob_param_C(), s->C, 0))
 		return mob_error_set(e, MOB_ERR_COMMAND,
-				     "C = %g must be >= 0 (or inf)", s->C);
+				     "C = %g %s", s->C,
+				     mob_param_rule_text(mob_param_C()));
 	if (!mob_params_check(p, &bad))
 		return 0;
-	*which = names[bad];
-	switch (bad) {
-	case MOB_P_Z0:
-		fmt(a, sizeof a, p->z0, MOB_DIM_LENGTH);
+	d = mob_param_descs(&n) + bad;
+	*which = d->name;
+	fmt(a, sizeof a, mob_param_get(p, d), d->dim);
+	if (d->rule == MOB_RULE_ABOVE_R) {
 		fmt(b, sizeof b, p->R, MOB_DIM_LENGTH);
 		return mob_error_set(e, MOB_ERR_COMMAND,
-				     "z0 = %s must exceed R = %s (the particle would touch the membrane)",
-				     a, b);
-	case MOB_P_R:
-		fmt(a, sizeof a, p->R, MOB_DIM_LENGTH);
-		return mob_error_set(e, MOB_ERR_COMMAND,
-				     "R = %s must be positive and finite", a);
-	case MOB_P_ETA:
-		fmt(a, sizeof a, p->eta, MOB_DIM_VISCOSITY);
-		return mob_error_set(e, MOB_ERR_COMMAND,
-				     "eta = %s must be positive and finite", a);
-	case MOB_P_RHO:
-		fmt(a, sizeof a, p->rho, MOB_DIM_DENSITY);
-		return mob_error_set(e, MOB_ERR_COMMAND,
-				     "rho = %s must be >= 0 and finite", a);
-	case MOB_P_T:
-		fmt(a, sizeof a, p->T, MOB_DIM_TEMPERATURE);
-		return mob_error_set(e, MOB_ERR_COMMAND,
-				     "T = %s must be positive and finite", a);
-	case MOB_P_KS: case MOB_P_KA: case MOB_P_KB: {
-		const char *name = bad == MOB_P_KS ? "ks" : bad == MOB_P_KA ? "ka" : "kb";
-		double v = bad == MOB_P_KS ? p->ks : bad == MOB_P_KA ? p->ka : p->kb;
-
-		fmt(a, sizeof a, v, bad == MOB_P_KB ? MOB_DIM_ENERGY : MOB_DIM_TENSION);
-		return mob_error_set(e, MOB_ERR_COMMAND,
-				     "%s = %s must be >= 0 (0 and inf are allowed)",
-				     name, a);
+				     "%s = %s must exceed R = %s (the particle would touch the membrane)",
+				     d->name, a, b);
 	}
-	default:
-		fmt(a, sizeof a, p->K, MOB_DIM_TENSION);
-		return mob_error_set(e, MOB_ERR_COMMAND,
-				     "K = %s must be >= 0 and finite", a);
-	}
+	return mob_error_set(e, MOB_ERR_COMMAND, "%s = %s %s", d->name, a,
+			     mob_param_rule_text(d));
 }
 
 int mob_set_name_ok(const char *name)

@@ -19,16 +19,21 @@ typedef struct mob_set {
 	int warned;     /* validity warnings already printed */
 } mob_set;
 
-/* One parameter a user can set. */
-typedef struct mob_param_info {
-	const char *name;
-	mob_dim dim;
-	int allow_inf;
-	const char *help;
-} mob_param_info;
+/* The parameters a user can set: the rows of the theory's parameter
+ * table (params.h), and C = ka/ks, which a set keeps as given. */
+typedef mob_param_desc mob_param_info;
 
-const mob_param_info *mob_param_table(int *n);
+#define MOB_SET_PARAMS (MOB_P_COUNT_ + 1)
+
+/* Row i (0 <= i < MOB_SET_PARAMS) in the order `show` lists them; the
+ * index of a row; a row by name (NULL). */
+const mob_param_info *mob_param_at(int i);
+int mob_param_index(const mob_param_info *pi);
 const mob_param_info *mob_param_find(const char *name, size_t len);
+int mob_param_is_C(const mob_param_info *pi);
+
+/* Names of every parameter, "R z0 eta ...", for messages. */
+const char *mob_param_names(void);
 
 /* Presets for `new NAME from PRESET`. */
 typedef struct mob_preset {

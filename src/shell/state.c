@@ -26,19 +26,17 @@ static void exact_text(char *buf, size_t n, double v, mob_dim dim)
  * user fixed the ratio. */
 static void write_params(FILE *out, const mob_set *set)
 {
-	int n;
-	const mob_param_info *table = mob_param_table(&n);
 	char buf[MOB_UNITS_FMT_MAX];
 
-	for (int i = 0; i < n; i++) {
-		const char *name = table[i].name;
+	for (int i = 0; i < MOB_SET_PARAMS; i++) {
+		const mob_param_info *pi = mob_param_at(i);
+		const char *name = pi->name;
 
-		if (!strcmp(name, "C") && isnan(set->C))
+		if (mob_param_is_C(pi) && isnan(set->C))
 			continue;
-		if (!strcmp(name, "ka") && !isnan(set->C))
+		if (mob_param_desc_id(pi) == MOB_P_KA && !isnan(set->C))
 			continue;
-		exact_text(buf, sizeof buf, mob_set_value(set, &table[i]),
-			   table[i].dim);
+		exact_text(buf, sizeof buf, mob_set_value(set, pi), pi->dim);
 		fprintf(out, " %s=%s", name, buf);
 	}
 	fputc('\n', out);

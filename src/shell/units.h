@@ -17,20 +17,7 @@
 
 #include <stddef.h>
 
-/* The dimension a parameter or a column has. */
-typedef enum mob_dim {
-	MOB_DIM_NONE = 0,   /* dimensionless */
-	MOB_DIM_LENGTH,     /* m */
-	MOB_DIM_VISCOSITY,  /* Pa.s */
-	MOB_DIM_DENSITY,    /* kg/m^3 */
-	MOB_DIM_TEMPERATURE,/* K */
-	MOB_DIM_TENSION,    /* N/m: ks, ka and the trap stiffness K */
-	MOB_DIM_ENERGY,     /* J: kb */
-	MOB_DIM_FREQUENCY,  /* Hz */
-	MOB_DIM_ANGFREQ,    /* rad/s */
-	MOB_DIM_TIME,       /* s */
-	MOB_DIM_COUNT_      /* number of dimensions, not a dimension */
-} mob_dim;
+#include "dims.h" /* mob_dim */
 
 /* What a parse failed on (the GSL status says the category). */
 typedef enum mob_units_errcode {

@@ -5,52 +5,146 @@
  * which the mobility and time-domain functions take as exact limits.
  */
 #include <math.h>
+#include <string.h>
 #include <gsl/gsl_errno.h>
 #include "params.h"
 
+#define FIELD(f) offsetof(mob_params, f)
+
+/* Typical ranges are wide on purpose: they only decide whether a bare
+ * number (read as SI) gets a warning that names the unit assumed. */
+static const mob_param_desc descs[MOB_P_COUNT_] = {
+	[MOB_P_R] = { "R", FIELD(R), MOB_DIM_LENGTH, MOB_RULE_POSITIVE,
+		      1e-10, 1e-3, 100e-9, "particle radius" },
+	[MOB_P_Z0] = { "z0", FIELD(z0), MOB_DIM_LENGTH, MOB_RULE_ABOVE_R,
+		       1e-10, 1e-2, 153e-9,
+		       "distance from the particle centre to the membrane" },
+	[MOB_P_ETA] = { "eta", FIELD(eta), MOB_DIM_VISCOSITY, MOB_RULE_POSITIVE,
+			1e-6, 1e3, 1.2e-3, "fluid viscosity" },
+	[MOB_P_RHO] = { "rho", FIELD(rho), MOB_DIM_DENSITY,
+			MOB_RULE_NONNEGATIVE, 1e-1, 1e5, 1000.0,
+			"fluid density (model=unsteady)" },
+	[MOB_P_T] = { "T", FIELD(T), MOB_DIM_TEMPERATURE, MOB_RULE_POSITIVE,
+		      1e-3, 1e5, 300.0, "temperature" },
+	[MOB_P_KS] = { "ks", FIELD(ks), MOB_DIM_TENSION, MOB_RULE_MODULUS,
+		       1e-12, 1e2, 5e-6, "membrane shear modulus (Skalak)" },
+	[MOB_P_KA] = { "ka", FIELD(ka), MOB_DIM_TENSION, MOB_RULE_MODULUS,
+		       1e-12, 1e2, 100 * 5e-6,
+		       "membrane area-dilatation modulus" },
+	[MOB_P_KB] = { "kb", FIELD(kb), MOB_DIM_ENERGY, MOB_RULE_MODULUS,
+		       1e-24, 1e-14, 2e-19,
+		       "membrane bending modulus (Helfrich)" },
+	[MOB_P_K] = { "K", FIELD(K), MOB_DIM_TENSION, MOB_RULE_NONNEGATIVE,
+		      1e-12, 1e2, 1e-5, "optical-trap stiffness (psd)" },
+};
+
+static const mob_param_desc ratio_C = {
+	"C", MOB_PARAM_RATIO_C, MOB_DIM_NONE, MOB_RULE_MODULUS, 1e-3, 1e6, 100,
+	"ka/ks (sets ka = C ks, kept when ks changes)"
+};
+
+const mob_param_desc *mob_param_C(void)
+{
+	return &ratio_C;
+}
+
+const mob_param_desc *mob_param_descs(int *n)
+{
+	*n = MOB_P_COUNT_;
+	return descs;
+}
+
+const mob_param_desc *mob_param_desc_find(const char *name, size_t len)
+{
+	for (int i = 0; i < MOB_P_COUNT_; i++)
+		if (strlen(descs[i].name) == len &&
+		    !strncmp(descs[i].name, name, len))
+			return &descs[i];
+	return len == 1 && name[0] == 'C' ? &ratio_C : NULL;
+}
+
+mob_param_id mob_param_desc_id(const mob_param_desc *d)
+{
+	return d >= descs && d < descs + MOB_P_COUNT_
+		       ? (mob_param_id)(d - descs) : MOB_P_NONE;
+}
+
+double mob_param_get(const mob_params *p, const mob_param_desc *d)
+{
+	double v;
+
+	if (d->offset == MOB_PARAM_RATIO_C)
+		return p->ka / p->ks;
+	memcpy(&v, (const char *)p + d->offset, sizeof v);
+	return v;
+}
+
+void mob_param_put(mob_params *p, const mob_param_desc *d, double v)
+{
+	if (d->offset == MOB_PARAM_RATIO_C)
+		p->ka = v * p->ks;
+	else
+		memcpy((char *)p + d->offset, &v, sizeof v);
+}
+
+void mob_params_scan_set(mob_params *p, const mob_param_desc *d, double v)
+{
+	double C = p->ka / p->ks;
+
+	mob_param_put(p, d, v);
+	if (d == &descs[MOB_P_KS] && isfinite(C))
+		p->ka = C * v;
+}
+
+int mob_param_allowed(const mob_param_desc *d, double v, double R)
+{
+	switch (d->rule) {
+	case MOB_RULE_POSITIVE: return isfinite(v) && v > 0;
+	case MOB_RULE_NONNEGATIVE: return isfinite(v) && v >= 0;
+	case MOB_RULE_MODULUS: return !isnan(v) && v >= 0;
+	case MOB_RULE_ABOVE_R: return isfinite(v) && v > R;
+	}
+	return 0;
+}
+
+const char *mob_param_rule_text(const mob_param_desc *d)
+{
+	switch (d->rule) {
+	case MOB_RULE_POSITIVE: return "must be positive and finite";
+	case MOB_RULE_NONNEGATIVE: return "must be >= 0 and finite";
+	case MOB_RULE_MODULUS: return "must be >= 0 (0 and inf are allowed)";
+	case MOB_RULE_ABOVE_R: return "must exceed R";
+	}
+	return "";
+}
+
+int mob_params_equal(const mob_params *a, const mob_params *b)
+{
+	for (int i = 0; i < MOB_P_COUNT_; i++)
+		if (mob_param_get(a, &descs[i]) != mob_param_get(b, &descs[i]))
+			return 0;
+	return 1;
+}
+
 mob_params mob_params_default(void)
 {
-	mob_params p = {
-		.R = 100e-9, .z0 = 153e-9, .eta = 1.2e-3, .rho = 1000.0,
-		.T = 300.0, .ks = 5e-6, .ka = 100 * 5e-6, .kb = 2e-19,
-		.K = 1e-5,
-	};
+	mob_params p;
+
+	memset(&p, 0, sizeof p);
+	for (int i = 0; i < MOB_P_COUNT_; i++)
+		mob_param_put(&p, &descs[i], descs[i].def);
 	return p;
 }
 
-/* A modulus may be any value in [0, inf]. */
-static int modulus_ok(double k)
-{
-	return !isnan(k) && k >= 0;
-}
-
-static int positive_finite(double v)
-{
-	return isfinite(v) && v > 0;
-}
-
+/* In the order of the table: R before z0, whose rule needs it. */
 int mob_params_check(const mob_params *p, mob_param_id *bad)
 {
 	mob_param_id id = MOB_P_NONE;
 
-	if (!positive_finite(p->R))
-		id = MOB_P_R;
-	else if (!positive_finite(p->z0) || p->z0 <= p->R)
-		id = MOB_P_Z0;
-	else if (!positive_finite(p->eta))
-		id = MOB_P_ETA;
-	else if (!(isfinite(p->rho) && p->rho >= 0))
-		id = MOB_P_RHO;
-	else if (!positive_finite(p->T))
-		id = MOB_P_T;
-	else if (!modulus_ok(p->ks))
-		id = MOB_P_KS;
-	else if (!modulus_ok(p->ka))
-		id = MOB_P_KA;
-	else if (!modulus_ok(p->kb))
-		id = MOB_P_KB;
-	else if (!(isfinite(p->K) && p->K >= 0))
-		id = MOB_P_K;
+	for (int i = 0; i < MOB_P_COUNT_ && id == MOB_P_NONE; i++)
+		if (!mob_param_allowed(&descs[i], mob_param_get(p, &descs[i]),
+				       p->R))
+			id = (mob_param_id)i;
 	if (bad)
 		*bad = id;
 	return id == MOB_P_NONE ? GSL_SUCCESS : GSL_EDOM;

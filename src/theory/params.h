@@ -8,6 +8,7 @@
 #define MOB_PARAMS_H
 
 #include <stddef.h>
+#include "dims.h"
 
 #define MOB_KB 1.380649e-23 /* Boltzmann constant, J/K (exact, SI 2019) */
 
@@ -23,12 +24,60 @@ typedef struct mob_params {
 	double K;    /* trap stiffness, N/m */
 } mob_params;
 
-/* Which parameter a check rejected, so the caller can point at it. */
+/* The parameters, one row each, in the order of mob_params; every layer
+ * that names, parses, checks, compares, scans or saves a parameter
+ * iterates this table (its index is a mob_param_id). */
 typedef enum mob_param_id {
 	MOB_P_NONE = -1,
 	MOB_P_R, MOB_P_Z0, MOB_P_ETA, MOB_P_RHO, MOB_P_T,
-	MOB_P_KS, MOB_P_KA, MOB_P_KB, MOB_P_K
+	MOB_P_KS, MOB_P_KA, MOB_P_KB, MOB_P_K,
+	MOB_P_COUNT_
 } mob_param_id;
+
+/* What values a parameter takes. */
+typedef enum mob_param_rule {
+	MOB_RULE_POSITIVE,     /* 0 < v < inf */
+	MOB_RULE_NONNEGATIVE,  /* 0 <= v < inf */
+	MOB_RULE_MODULUS,      /* 0 <= v <= inf: 0 and inf are exact limits */
+	MOB_RULE_ABOVE_R       /* R < v < inf (z0) */
+} mob_param_rule;
+
+typedef struct mob_param_desc {
+	const char *name;   /* as typed: "z0" */
+	size_t offset;      /* of its double in mob_params */
+	mob_dim dim;
+	mob_param_rule rule;
+	double typical_lo, typical_hi; /* a physical range, SI: a bare number
+					  outside it is probably a unit slip */
+	double def;         /* the paper's red-blood-cell value */
+	const char *help;
+} mob_param_desc;
+
+/* C = ka/ks is no field but a ratio: its row has this offset, and
+ * get/put read and write ka through it (put: ka = C ks). */
+#define MOB_PARAM_RATIO_C ((size_t)-1)
+const mob_param_desc *mob_param_C(void);
+
+/* The table (n rows, n = MOB_P_COUNT_; C is not among them), and a row
+ * by name, C included (NULL). */
+const mob_param_desc *mob_param_descs(int *n);
+const mob_param_desc *mob_param_desc_find(const char *name, size_t len);
+mob_param_id mob_param_desc_id(const mob_param_desc *d);
+
+/* The field of p that d describes. */
+double mob_param_get(const mob_params *p, const mob_param_desc *d);
+void mob_param_put(mob_params *p, const mob_param_desc *d, double v);
+
+/* Sets d to v as a scan over d does: ks keeps a finite ratio ka/ks. */
+void mob_params_scan_set(mob_params *p, const mob_param_desc *d, double v);
+
+/* Whether v is allowed by d's rule (R: the radius, for MOB_RULE_ABOVE_R);
+ * and the rule as words for messages ("must be > 0 and finite"). */
+int mob_param_allowed(const mob_param_desc *d, double v, double R);
+const char *mob_param_rule_text(const mob_param_desc *d);
+
+/* Whether two sets of parameters are the same, field by field. */
+int mob_params_equal(const mob_params *a, const mob_params *b);
 
 /* The paper's red-blood-cell set (R = 100 nm, z0 = 153 nm, ...). */
 mob_params mob_params_default(void);
