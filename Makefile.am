@@ -7,7 +7,7 @@ noinst_LIBRARIES = libmobtheory.a libmobref.a libmobscene.a libmobshell.a libmob
 
 # Special functions and theory: no printing, no globals, no files.
 libmobtheory_a_SOURCES = \
-	src/theory/result.h \
+	src/theory/result.h src/theory/dims.h \
 	src/theory/params.c src/theory/params.h \
 	src/theory/expint.c src/theory/expint.h \
 	src/theory/quad.c src/theory/quad.h \
@@ -17,7 +17,8 @@ libmobtheory_a_SOURCES = \
 	src/theory/timedomain.c src/theory/timedomain.h \
 	src/theory/fdt.c src/theory/fdt.h \
 	src/theory/model.c src/theory/model.h \
-	src/theory/derived.c src/theory/derived.h
+	src/theory/derived.c src/theory/derived.h \
+	src/theory/friction.c src/theory/friction.h
 
 # Arb references (verify and tests).
 libmobref_a_SOURCES = src/theory/reference.h \
@@ -27,6 +28,7 @@ libmobref_a_SOURCES = src/theory/reference.h \
 
 # Scene layer: series, tables, bench and verify drivers.
 libmobscene_a_SOURCES = \
+	src/scene/quantity.c src/scene/quantity.h \
 	src/scene/series.c src/scene/series.h \
 	src/scene/table.c src/scene/table.h \
 	src/scene/bench.c src/scene/bench.h \
@@ -53,6 +55,7 @@ libmobshell_a_SOURCES = \
 	src/shell/units.c src/shell/units.h \
 	src/shell/sets.c src/shell/sets.h \
 	src/shell/errors.c src/shell/errors.h \
+	src/shell/options.c src/shell/options.h \
 	src/shell/args.c src/shell/args.h \
 	src/shell/commands.c src/shell/commands.h \
 	src/shell/figures.c src/shell/figures.h \

@@ -8,6 +8,7 @@
 #include <gsl/gsl_errno.h>
 #include "model.h"
 #include "render.h"
+#include "quantity.h"
 #include "scene.h"
 
 #define MAX_SERIES (MOB_SCENE_MAX_PANELS * MOB_SCENE_MAX_SETS)
@@ -82,7 +83,7 @@ static const series_data *series_get(cache *c, const mob_params *p,
 	s = &c->s[c->n];
 	s->p = *p;
 	s->rq = *rq;
-	s->ncol = mob_series_columns(rq, s->names);
+	s->ncol = mob_series_columns(rq, s->names, NULL);
 	s->n = rq->range.n;
 	s->rows = malloc(sizeof(double) * (size_t)(s->n * s->ncol));
 	if (!s->rows) {
@@ -138,36 +139,24 @@ static double *column_copy(arrays *a, const series_data *s, int col,
 	return v;
 }
 
+/* The column of the x axis: the scanned parameter or the range key. */
 static const char *x_column(const mob_request *rq)
 {
+	const mob_axis_key *ax =
+		mob_quantity_axis(mob_quantity_of(rq->q), rq->axis);
+
 	if (rq->scan)
 		return rq->scan->name;
-	switch (rq->axis) {
-	case MOB_AX_OMEGA: return "omega";
-	case MOB_AX_BETA: return "beta";
-	case MOB_AX_BETAB: return "betab";
-	case MOB_AX_T: return "t";
-	default: return "f";
-	}
-}
-
-/* The quantity's own y column. */
-static const char *y_column(mob_quantity q)
-{
-	switch (q) {
-	case MOB_Q_MSD: return "msd";
-	case MOB_Q_PSD: return "psd";
-	case MOB_Q_VACF: return "scaled";
-	case MOB_Q_TD: return "td";
-	case MOB_Q_MINALPHA: return "alpha";
-	default: return "total.im";
-	}
+	return ax ? ax->key : "f";
 }
 
 /* The x label by quantity; a composed one ("t/T_s") is written to buf. */
 static const char *default_xlabel(const mob_plot_spec *ps, char *buf,
 				  size_t n)
 {
+	const mob_axis_key *ax =
+		mob_quantity_axis(mob_quantity_of(ps->rq.q), ps->rq.axis);
+
 	if (ps->x_unit[0]) {
 		snprintf(buf, n, "%s/%s", x_column(&ps->rq)[0] == 't'
 			 ? "t" : x_column(&ps->rq), ps->x_unit);
@@ -176,29 +165,14 @@ static const char *default_xlabel(const mob_plot_spec *ps, char *buf,
 	if (ps->rq.scan)
 		return !strcmp(ps->rq.scan->name, "z0") && ps->x_scale != 1
 			       ? "z_0/R" : ps->rq.scan->name;
-	switch (ps->rq.axis) {
-	case MOB_AX_OMEGA: return "\\omega (rad/s)";
-	case MOB_AX_BETA: return "\\beta";
-	case MOB_AX_BETAB: return "\\beta_b";
-	case MOB_AX_T: return "t (s)";
-	default: return "f (Hz)";
-	}
+	return ax ? ax->label : "f (Hz)";
 }
 
 static const char *default_ylabel(const mob_plot_spec *ps)
 {
-	int par = ps->rq.dir == MOB_PAR;
+	const mob_quantity_desc *qd = mob_quantity_of(ps->rq.q);
 
-	switch (ps->rq.q) {
-	case MOB_Q_MSD: return par ? "\\langle x^2\\rangle{} (m^2)"
-				   : "\\langle z^2\\rangle{} (m^2)";
-	case MOB_Q_PSD: return "S(\\omega) (m^2 s)";
-	case MOB_Q_VACF: return "-\\phi T_s/D_0";
-	case MOB_Q_TD: return "T_D (s)";
-	case MOB_Q_MINALPHA: return "min \\alpha";
-	default: return par ? "\\Delta\\mu_\\parallel/\\mu_0"
-			    : "\\Delta\\mu_\\perp/\\mu_0";
-	}
+	return ps->rq.dir == MOB_PAR ? qd->ylabel_par : qd->ylabel_perp;
 }
 
 /* Everything one panel needs while the figure is alive. */
@@ -315,10 +289,8 @@ static int references(const mob_plot_spec *ps, const series_data *s,
 		      mob_panel *pn, panel_build *pb, arrays *a,
 		      const double *x)
 {
-	const char *bulk = ps->rq.q == MOB_Q_MSD ? "msd_bulk"
-			 : ps->rq.q == MOB_Q_PSD ? "psd_bulk" : NULL;
-	const char *wall = ps->rq.q == MOB_Q_MSD ? "msd_wall"
-			 : ps->rq.q == MOB_Q_PSD ? "psd_wall" : NULL;
+	const mob_quantity_desc *qd = mob_quantity_of(ps->rq.q);
+	const char *bulk = qd->bulk_col, *wall = qd->wall_col;
 
 	if (ps->ref_bulk && bulk &&
 	    add_curve(pn, pb->curves, x, column_copy(a, s, column(s, bulk), 1),
@@ -338,8 +310,7 @@ static int references(const mob_plot_spec *ps, const series_data *s,
 
 static void set_axes(const mob_plot_spec *ps, mob_panel *pn, panel_build *pb)
 {
-	int logy = ps->rq.q == MOB_Q_MSD || ps->rq.q == MOB_Q_PSD ||
-		   ps->rq.q == MOB_Q_VACF || ps->rq.q == MOB_Q_TD;
+	int logy = mob_quantity_of(ps->rq.q)->logy;
 
 	pn->x.scale = ps->rq.range.lin ? MOB_AXIS_LINEAR : MOB_AXIS_LOG;
 	pn->y.scale = logy ? MOB_AXIS_LOG : MOB_AXIS_LINEAR;
@@ -422,7 +393,7 @@ static int main_curve(const mob_plot_spec *ps, const series_data *s, int k,
 		curve_title(pb->titles[t], sizeof pb->titles[t], ps, k, variant,
 			    NULL);
 	return add_curve(pn, pb->curves, x,
-			 column_copy(a, s, column(s, y_column(ps->rq.q)), 1),
+			 column_copy(a, s, column(s, mob_quantity_of(ps->rq.q)->ycol), 1),
 			 s->n, t < MAX_CURVES ? pb->titles[t] : NULL,
 			 colour_style(ps->nsets > 1 ? k + 1 : v ? MOB_COLOUR_SKYBLUE
 							    : MOB_COLOUR_VERMILION,

@@ -61,7 +61,7 @@ typedef struct mob_scene {
 
 /* Points evaluated by the last render, per quantity. */
 typedef struct mob_scene_stats {
-	long points[MOB_Q_MINALPHA + 1];
+	long points[MOB_Q_COUNT_];
 	long series;               /* distinct series computed */
 	long reused;               /* series served from the render's cache */
 	char note[256];            /* the renderer's warning, or "" */

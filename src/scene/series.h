@@ -9,9 +9,11 @@
 #include <stddef.h>
 #include "model.h"
 
+/* The quantities; quantity.h has a row for each. */
 typedef enum mob_quantity {
 	MOB_Q_MOBILITY, MOB_Q_MSD, MOB_Q_VACF, MOB_Q_PSD, MOB_Q_TD,
-	MOB_Q_MINALPHA
+	MOB_Q_MINALPHA, MOB_Q_FRICTION,
+	MOB_Q_COUNT_
 } mob_quantity;
 
 /* What the range variable of a table is. */
@@ -42,8 +44,19 @@ typedef struct mob_request {
 
 #define MOB_MAX_COLUMNS 20
 
-/* Column names of a request's table, in order; returns the count. */
-int mob_series_columns(const mob_request *rq, const char **names);
+/* Column names and units of a request's table, in order (units may be
+ * NULL); returns the count. */
+int mob_series_columns(const mob_request *rq, const char **names,
+		       const char **units);
+
+/* Index of the column called name in a request's table, or -1. */
+int mob_series_column(const mob_request *rq, const char *name);
+
+/* Checks what rows cannot: the first-order theory holds for p (and, for
+ * a scan, at both ends of the range).  GSL_SUCCESS, or GSL_EDOM with a
+ * message naming the cause in msg. */
+int mob_series_check(const mob_params *p, const mob_request *rq, char *msg,
+		     size_t n);
 
 /* Receives one row (ncol values); returns nonzero to stop (e.g. a write
  * error).  Rows arrive in order. */

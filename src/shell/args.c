@@ -65,6 +65,12 @@ int mob_args_parse_range(mob_session *s, const mob_word *w, mob_dim dim,
 	const char *v = w->value, *dots = strstr(v, "..");
 
 	*is_range = dots != NULL;
+	if (dots && dots[2] == '.') /* 1us...1s would read as 1us .. .1s */
+		return mob_error_at(e, MOB_ERR_COMMAND,
+				    w->value_off + (size_t)(dots - v),
+				    strspn(dots, "."),
+				    "'%.*s' in %s: a range is A..B with two dots",
+				    (int)strspn(dots, "."), dots, w->text);
 	if (!dots) {
 		if (mob_args_parse_number(s, w, v, strlen(v), 0, dim, 0, &r->lo, e))
 			return -1;
@@ -107,53 +113,94 @@ int mob_args_parse_choice(const mob_word *w, const char *const *choices,
 
 /* ---- quantity requests -------------------------------------------------- */
 
-
-static const mob_axis_key freq_axes[] = {
-	{ "f", MOB_AX_F, MOB_DIM_FREQUENCY },
-	{ "omega", MOB_AX_OMEGA, MOB_DIM_ANGFREQ },
-	{ "beta", MOB_AX_BETA, MOB_DIM_NONE },
-	{ "betab", MOB_AX_BETAB, MOB_DIM_NONE },
-	{ NULL, 0, 0 }
-};
-static const mob_axis_key psd_axes[] = {
-	{ "f", MOB_AX_F, MOB_DIM_FREQUENCY },
-	{ "omega", MOB_AX_OMEGA, MOB_DIM_ANGFREQ },
-	{ NULL, 0, 0 }
-};
-static const mob_axis_key time_axes[] = {
-	{ "t", MOB_AX_T, MOB_DIM_TIME },
-	{ NULL, 0, 0 }
-};
-static const mob_axis_key no_axes[] = { { NULL, 0, 0 } };
-
-
-static const mob_quantity_info quantities[] = {
-	{ MOB_Q_MOBILITY, freq_axes, { 1, 1e8, 81, 0 }, 1, 0, 0 },
-	{ MOB_Q_MSD, time_axes, { 1e-7, 10, 81, 0 }, 1, 1, 0 },
-	{ MOB_Q_VACF, time_axes, { 1e-7, 0.1, 61, 0 }, 0, 1, 0 },
-	{ MOB_Q_PSD, psd_axes, { 1, 1e6, 61, 0 }, 1, 0, 1 },
-	{ MOB_Q_TD, no_axes, { 0, 0, 1, 0 }, 1, 1, 0 },
-	{ MOB_Q_MINALPHA, no_axes, { 0, 0, 1, 0 }, 1, 1, 0 },
-};
+/* What an option of a quantity sets (mob_option_spec.id). */
+enum { Q_RANGE, Q_N, Q_LIN, Q_LOG, Q_MODEL, Q_BENDING, Q_K, Q_SCAN };
 
 static const char *const model_names[] = { "steady", "unsteady", NULL };
 static const char *const bending_names[] = { "exact", "fit", NULL };
 
-/* The parameter a scan word names (w is KEY=A..B), or NULL. */
-static const mob_param_desc *scan_key_find(const mob_word *w)
+/* The options every quantity shares, by MOB_QOPT_* bit. */
+static const mob_option_spec lin_spec = {
+	"lin", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "log",
+	"linear instead of log spacing", Q_LIN };
+static const mob_option_spec log_spec = {
+	"log", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "",
+	"log spacing (the default)", Q_LOG };
+static const mob_option_spec model_spec = {
+	"model", MOB_OPT_CHOICE, model_names, MOB_DIM_NONE, "steady",
+	"steady | unsteady (fluid inertia)", Q_MODEL };
+static const mob_option_spec bending_spec = {
+	"bending", MOB_OPT_CHOICE, bending_names, MOB_DIM_NONE, "exact",
+	"exact | fit (the paper's Batchelor fit)", Q_BENDING };
+static const mob_option_spec K_spec = {
+	"K", MOB_OPT_NUMBER, NULL, MOB_DIM_TENSION, "the set's K",
+	"trap stiffness", Q_K };
+static const mob_option_spec scan_spec = {
+	"PARAMETER", MOB_OPT_PARAM_RANGE, NULL, MOB_DIM_NONE, "",
+	"the parameter to scan and its range, e.g. z0=1.5R..20R", Q_SCAN };
+
+static void add_spec(mob_qspecs *qs, const mob_option_spec *o)
 {
-	return w->value ? mob_param_desc_find(w->text, mob_args_key_len(w))
-			: NULL;
+	if (qs->n < MOB_QSPECS_MAX - 1)
+		qs->spec[qs->n++] = *o;
+	qs->spec[qs->n].key = NULL;
 }
 
-static const mob_axis_key *axis_find(const mob_axis_key *axes, const mob_word *w)
+void mob_args_quantity_specs(const mob_quantity_desc *qd, int scan,
+			     mob_qspecs *qs)
+{
+	const mob_range *d = &qd->def;
+
+	memset(qs, 0, sizeof *qs);
+	if (scan) {
+		add_spec(qs, &scan_spec);
+	} else if (qd->options & MOB_QOPT_RANGE) {
+		for (const mob_axis_key *a = qd->axes; a->key; a++) {
+			mob_option_spec o = { a->key, MOB_OPT_RANGE, NULL, a->dim,
+					      "", "", Q_RANGE };
+
+			if (a == qd->axes) {
+				snprintf(qs->def, sizeof qs->def, "%g..%g%s%s",
+					 d->lo, d->hi,
+					 a->dim == MOB_DIM_NONE ? "" : " ",
+					 mob_dim_si_unit(a->dim));
+				o.def = qs->def;
+				o.doc = "range A..B (or one value)";
+			} else {
+				snprintf(qs->doc[a - qd->axes], sizeof qs->doc[0],
+					 "range of %s instead of %s", a->key,
+					 qd->axes[0].key);
+				o.doc = qs->doc[a - qd->axes];
+			}
+			add_spec(qs, &o);
+		}
+	}
+	if (scan || (qd->options & MOB_QOPT_RANGE)) {
+		mob_option_spec n = { "n", MOB_OPT_COUNT, NULL, MOB_DIM_NONE,
+				      qs->n_def, "number of points", Q_N };
+
+		snprintf(qs->n_def, sizeof qs->n_def, "%ld",
+			 scan ? 81L : d->n);
+		add_spec(qs, &n);
+		add_spec(qs, &lin_spec);
+		add_spec(qs, &log_spec);
+	}
+	if (qd->options & MOB_QOPT_BENDING)
+		add_spec(qs, &bending_spec);
+	if (qd->options & MOB_QOPT_MODEL)
+		add_spec(qs, &model_spec);
+	if (qd->options & MOB_QOPT_K)
+		add_spec(qs, &K_spec);
+}
+
+static const mob_axis_key *axis_find(const mob_axis_key *axes,
+				     const char *key)
 {
 	for (; axes->key; axes++)
-		if (mob_args_key_is(w, axes->key))
+		if (!strcmp(axes->key, key))
 			return axes;
 	return NULL;
 }
-
 
 static int check_range(const mob_qparse *qp, mob_error *e)
 {
@@ -183,134 +230,205 @@ static int check_range(const mob_qparse *qp, mob_error *e)
 	return 0;
 }
 
-/* An option common to quantity commands (model, bending, K, n, lin). */
-static int parse_common(mob_session *s, const mob_quantity_info *qi,
-			const mob_word *w, mob_qparse *qp, mob_error *e)
+/* A scan's parameters must be valid at both ends of its range (the
+ * parameters are monotonic in the scanned one, so the ends bound it). */
+static int check_scan_ends(mob_session *s, const mob_qparse *qp,
+			   mob_error *e)
 {
+	const mob_params *p = &mob_session_set(s)->p;
+	const mob_word *w = qp->range_word;
+
+	for (int end = 0; end < 2; end++) {
+		mob_params q = *p;
+		mob_param_id bad;
+		const mob_param_desc *d;
+		char v[MOB_UNITS_FMT_MAX], r[MOB_UNITS_FMT_MAX];
+		int n;
+
+		mob_params_scan_set(&q, qp->rq.scan,
+				    end ? qp->rq.range.hi : qp->rq.range.lo);
+		if (!mob_params_check(&q, &bad))
+			continue;
+		d = mob_param_descs(&n) + bad;
+		mob_units_format(v, sizeof v, mob_param_get(&q, d), d->dim, 6,
+				 0, 0);
+		mob_units_format(r, sizeof r, q.R, MOB_DIM_LENGTH, 6, 0, 0);
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s: at the %s of the scan %s = %s %s%s%s",
+				    w->text, end ? "end" : "start", d->name, v,
+				    mob_param_rule_text(d),
+				    d->rule == MOB_RULE_ABOVE_R ? " = " : "",
+				    d->rule == MOB_RULE_ABOVE_R ? r : "");
+	}
+	return 0;
+}
+
+/* The range word: an axis of the quantity or, in a scan, a parameter. */
+static int take_range(mob_session *s, const mob_word *w,
+		      const mob_quantity_desc *qd,
+		      const mob_param_desc *scan_param, mob_qparse *qp,
+		      mob_error *e)
+{
+	mob_dim dim;
+	char key[32];
+
+	snprintf(key, sizeof key, "%.*s", (int)mob_args_key_len(w), w->text);
+	if (qp->range_word)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+				    "%s: only one range may be given (already %s)",
+				    w->text, qp->range_word->text);
+	if (scan_param) {
+		qp->rq.scan = scan_param;
+		dim = scan_param->dim;
+	} else {
+		const mob_axis_key *ax = axis_find(qd->axes, key);
+
+		qp->rq.axis = ax->axis;
+		dim = ax->dim;
+	}
+	qp->range_word = w;
+	return mob_args_parse_range(s, w, dim, &qp->rq.range, &qp->is_range,
+				    e);
+}
+
+/* Applies one option word whose spec is o. */
+static int take_option(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, const mob_quantity_desc *qd,
+		       mob_qparse *qp, mob_error *e)
+{
+	const mob_param_desc *K = mob_param_desc_find("K", 1);
 	int choice;
 
-	if (!w->value && (!strcmp(w->text, "lin") || !strcmp(w->text, "log"))) {
-		qp->rq.range.lin = !strcmp(w->text, "lin");
-		qp->lin_given = 1;
-		return 0;
-	}
-	if (mob_args_key_is(w, "n")) {
+	switch (o->id) {
+	case Q_RANGE:
+		return take_range(s, w, qd, NULL, qp, e);
+	case Q_N:
 		if (mob_units_parse_count(w->value, strlen(w->value), "n",
-					  qp->max_rows, &qp->rq.range.n, NULL)) {
+					  qp->max_rows, &qp->rq.range.n, NULL))
 			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
 					    strlen(w->value),
 					    "n = %s must be a whole number from 1 to %ld",
 					    w->value, qp->max_rows);
-		}
 		qp->n_given = 1;
 		qp->n_word = w;
 		return 0;
-	}
-	if (qi->has_model && mob_args_key_is(w, "model")) {
-		if (mob_args_parse_choice(w, model_names, &choice, "steady, unsteady", e))
+	case Q_LIN:
+	case Q_LOG:
+		qp->rq.range.lin = o->id == Q_LIN;
+		qp->lin_given = 1;
+		return 0;
+	case Q_MODEL:
+	case Q_BENDING: {
+		char allowed[64];
+
+		mob_option_choices_text(o, ", ", allowed, sizeof allowed);
+		if (mob_args_parse_choice(w, o->choices, &choice, allowed, e))
 			return -1;
-		qp->rq.model = (mob_model_kind)choice;
+		if (o->id == Q_MODEL)
+			qp->rq.model = (mob_model_kind)choice;
+		else
+			qp->rq.bending = (mob_bending_kind)choice;
 		return 0;
 	}
-	if (qi->has_bending && mob_args_key_is(w, "bending")) {
-		if (mob_args_parse_choice(w, bending_names, &choice, "exact, fit", e))
+	case Q_K:
+		if (mob_args_parse_number(s, w, w->value, strlen(w->value), 0,
+					  o->dim, 0, &qp->rq.K, e))
 			return -1;
-		qp->rq.bending = (mob_bending_kind)choice;
+		if (!mob_param_allowed(K, qp->rq.K, 0))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "K = %s %s", w->value,
+					    mob_param_rule_text(K));
 		return 0;
 	}
-	if (qi->has_K && mob_args_key_is(w, "K"))
-		return mob_args_parse_number(s, w, w->value, strlen(w->value), 0,
-				    MOB_DIM_TENSION, 0, &qp->rq.K, e);
-	return 1; /* not a common option */
+	return 0;
 }
 
-/* Allowed option keys of a quantity, for messages. */
-static void allowed_keys(const mob_quantity_info *qi, int scan, char *buf,
-			 size_t n)
+/* The spec a word stands for: a key=value or a bare word of specs, or
+ * in a scan a parameter; NULL when none. */
+static const mob_option_spec *spec_of(const mob_option_spec *specs,
+				      const mob_word *w,
+				      const mob_param_desc **param)
 {
-	size_t used = 0;
+	const mob_option_spec *o;
 
-	buf[0] = '\0';
-	for (const mob_axis_key *a = qi->axes; a->key && !scan; a++)
-		used += (size_t)snprintf(buf + used, n - used, "%s=, ", a->key);
-	if (scan)
-		used += (size_t)snprintf(buf + used, n - used, "a parameter=A..B, ");
-	used += (size_t)snprintf(buf + used, n - used, "n=");
-	if (qi->has_model)
-		used += (size_t)snprintf(buf + used, n - used, ", model=");
-	if (qi->has_bending)
-		used += (size_t)snprintf(buf + used, n - used, ", bending=");
-	if (qi->has_K)
-		snprintf(buf + used, n - used, ", K=");
+	*param = NULL;
+	if (!w->value) {
+		o = mob_option_find(specs, w->text, strlen(w->text));
+		return o && !mob_option_has_value(o) ? o : NULL;
+	}
+	o = mob_option_find(specs, w->text, mob_args_key_len(w));
+	if (o)
+		return mob_option_has_value(o) ? o : NULL;
+	for (o = specs; o->key; o++)
+		if (o->kind == MOB_OPT_PARAM_RANGE) {
+			*param = mob_param_desc_find(w->text, mob_args_key_len(w));
+			return *param ? o : NULL;
+		}
+	return NULL;
 }
 
 static int parse_options(mob_session *s, mob_command_line *cl, int first,
-			 const mob_quantity_info *qi, int scan, mob_qparse *qp,
-			 mob_error *e)
+			 const mob_quantity_desc *qd, const mob_qspecs *qs,
+			 mob_qparse *qp, mob_error *e)
 {
-	char allowed[160];
+	const mob_word *given[MOB_QSPECS_MAX] = { 0 };
+	char allowed[200];
 
 	for (int i = first; i < cl->n; i++) {
 		const mob_word *w = &cl->w[i];
-		const mob_axis_key *ax = scan ? NULL : axis_find(qi->axes, w);
-		int r;
+		const mob_param_desc *param;
+		const mob_option_spec *o = spec_of(qs->spec, w, &param);
+		int k;
 
-		if (ax || (scan && w->value && scan_key_find(w))) {
-			mob_dim dim = ax ? ax->dim : MOB_DIM_NONE;
-
-			if (qp->range_word)
-				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
-						    w->len,
-						    "%s: only one range may be given (already %s)",
-						    w->text, qp->range_word->text);
-			if (scan) {
-				qp->rq.scan = scan_key_find(w);
-				dim = qp->rq.scan->dim;
-			} else {
-				qp->rq.axis = ax->axis;
-			}
-			qp->range_word = w;
-			if (mob_args_parse_range(s, w, dim, &qp->rq.range, &qp->is_range,
-					e))
-				return -1;
-			continue;
+		if (!o) {
+			mob_option_keys_text(qs->spec, allowed, sizeof allowed);
+			return mob_args_bad_word(e, w, w->value
+					? "unknown option '%s' (allowed: %s)"
+					: "unexpected word '%s' (allowed: %s)",
+					allowed);
 		}
-		r = parse_common(s, qi, w, qp, e);
-		if (r <= 0) {
-			if (r < 0)
-				return -1;
-			continue;
-		}
-		allowed_keys(qi, scan, allowed, sizeof allowed);
-		return mob_args_bad_word(e, w, w->value ? "unknown option '%s' (allowed: %s)"
-					       : "unexpected word '%s' (allowed: %s)",
-				allowed);
+		k = (int)(o - qs->spec);
+		if (given[k] && o->id != Q_RANGE && o->id != Q_SCAN)
+			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+					    "%s is given twice (first as %s)",
+					    w->text, given[k]->text);
+		given[k] = w;
+		if (param ? take_range(s, w, qd, param, qp, e)
+			  : take_option(s, w, o, qd, qp, e))
+			return -1;
 	}
 	return 0;
 }
 
 /* Fills qp from words[first..] with the quantity's defaults. */
 int mob_args_parse_quantity(mob_session *s, mob_command_line *cl, int first,
-			  const mob_quantity_info *qi, int scan, mob_qparse *qp,
-			  mob_error *e)
+			    const mob_quantity_desc *qd, int scan,
+			    mob_qparse *qp, mob_error *e)
 {
+	mob_qspecs qs;
 	mob_range given;
 
 	memset(qp, 0, sizeof *qp);
-	qp->rq.q = qi->q;
-	qp->rq.axis = qi->axes[0].key ? qi->axes[0].axis : MOB_AX_NONE;
-	qp->rq.range = qi->def;
+	qp->rq.q = qd->q;
+	qp->rq.axis = qd->axes[0].key ? qd->axes[0].axis : MOB_AX_NONE;
+	qp->rq.range = qd->def;
+	if (scan)
+		qp->rq.range.n = 81;
 	qp->rq.K = mob_session_set(s)->p.K;
 	qp->max_rows = scan ? MOB_MAX_SCAN : MOB_MAX_ROWS;
 	if (first >= cl->n)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
-				    cl->w[0].len,
+				    cl->w[first - 1].off + cl->w[first - 1].len -
+					    cl->w[0].off,
 				    "%s needs a direction (par or perp)",
-				    cl->w[0].text);
+				    qd->name);
 	if (mob_args_parse_dir(&cl->w[first], &qp->rq.dir, e))
 		return -1;
 	given = qp->rq.range;
-	if (parse_options(s, cl, first + 1, qi, scan, qp, e))
+	mob_args_quantity_specs(qd, scan, &qs);
+	if (parse_options(s, cl, first + 1, qd, &qs, qp, e))
 		return -1;
 	if (qp->range_word && !qp->is_range && !qp->n_given)
 		qp->rq.range.n = 1;
@@ -321,13 +439,21 @@ int mob_args_parse_quantity(mob_session *s, mob_command_line *cl, int first,
 				    "scan needs a parameter range, e.g. z0=1.5R..20R");
 	if (!qp->range_word && qp->lin_given)
 		qp->rq.range.lin = given.lin || qp->rq.range.lin;
-	return check_range(qp, e);
+	if (check_range(qp, e))
+		return -1;
+	return scan ? check_scan_ends(s, qp, e) : 0;
 }
 
-const mob_quantity_info *mob_args_quantity_of(mob_quantity q)
+const mob_quantity_desc *mob_args_quantity_word(const mob_word *w,
+						unsigned use, const char *what,
+						mob_error *e)
 {
-	for (size_t i = 0; i < sizeof quantities / sizeof quantities[0]; i++)
-		if (quantities[i].q == q)
-			return &quantities[i];
+	const mob_quantity_desc *qd = mob_quantity_find(w->text);
+	char names[160];
+
+	if (qd && (qd->uses & use) == use)
+		return qd;
+	mob_quantity_names(use, names, sizeof names);
+	mob_args_bad_word(e, w, what, names);
 	return NULL;
 }

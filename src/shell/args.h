@@ -8,6 +8,8 @@
 #include <stddef.h>
 #include "errors.h"
 #include "lexer.h"
+#include "options.h"
+#include "quantity.h"
 #include "series.h"
 #include "session.h"
 #include "units.h"
@@ -15,20 +17,17 @@
 #define MOB_MAX_ROWS 100000000L /* rows of one table (they stream) */
 #define MOB_MAX_SCAN 100000L    /* points of one scan (each is a solve) */
 
-/* One range key a quantity accepts. */
-typedef struct mob_axis_key {
-	const char *key;
-	mob_xaxis axis;
-	mob_dim dim;
-} mob_axis_key;
+/* The option specs of a quantity command, built from its row of the
+ * quantity table (with the texts they point to). */
+#define MOB_QSPECS_MAX 16
+typedef struct mob_qspecs {
+	mob_option_spec spec[MOB_QSPECS_MAX]; /* NULL-key terminated */
+	int n;
+	char def[64], n_def[16], doc[8][48];
+} mob_qspecs;
 
-/* What a quantity command accepts, and its default range. */
-typedef struct mob_quantity_info {
-	mob_quantity q;
-	const mob_axis_key *axes;
-	mob_range def;
-	int has_model, has_bending, has_K;
-} mob_quantity_info;
+void mob_args_quantity_specs(const mob_quantity_desc *qd, int scan,
+			     mob_qspecs *qs);
 
 /* Parsed options of a quantity or scan command. */
 typedef struct mob_qparse {
@@ -63,11 +62,17 @@ int mob_args_parse_dir(const mob_word *w, mob_dir *dir, mob_error *e);
 int mob_args_parse_choice(const mob_word *w, const char *const *choices,
 			  int *out, const char *allowed, mob_error *e);
 
-/* The quantity's description, and its options from words[first] (the
- * direction) on, with the defaults of qi; scan: a parameter range. */
-const mob_quantity_info *mob_args_quantity_of(mob_quantity q);
+/* The quantity named by w that has all bits of use (MOB_QUSE_*), or
+ * NULL with e filled from what (a format: %s the word, %s the names). */
+const mob_quantity_desc *mob_args_quantity_word(const mob_word *w,
+						unsigned use, const char *what,
+						mob_error *e);
+
+/* The options of quantity qd from words[first] (the direction) on, with
+ * its defaults; scan: a parameter range instead of the x range.  Every
+ * value is checked here, before the first row is computed. */
 int mob_args_parse_quantity(mob_session *s, mob_command_line *cl, int first,
-			    const mob_quantity_info *qi, int scan,
+			    const mob_quantity_desc *qd, int scan,
 			    mob_qparse *qp, mob_error *e);
 
 #endif

@@ -46,15 +46,50 @@ static void show_progress(long done, long total, void *ctx)
 }
 
 
+/* What a failed row was computed at: "f = 1000" or, for td and the
+ * like, nothing; a scan names its parameter. */
+static void failure_place(const mob_request *rq, const mob_series_failure *f,
+			  char *buf, size_t n)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
+	const mob_axis_key *ax = mob_quantity_axis(qd, rq->axis);
+	char x[64];
+
+	mob_table_format(x, sizeof x, f->x, 6);
+	if (rq->scan)
+		snprintf(buf, n, " at %s = %s", rq->scan->name, x);
+	else if (ax && rq->range.n > 1)
+		snprintf(buf, n, " at %s = %s (row %ld)", ax->key, x, f->row + 1);
+	else if (ax)
+		snprintf(buf, n, " at %s = %s", ax->key, x);
+	else
+		buf[0] = '\0';
+}
+
+/* Warns once per command when a scan passes R/z0 > 2/3. */
+static void warn_scan_validity(mob_session *s, const mob_request *rq)
+{
+	mob_params lo = mob_session_set(s)->p, hi = lo;
+
+	if (!rq->scan)
+		return;
+	mob_params_scan_set(&lo, rq->scan, rq->range.lo);
+	mob_params_scan_set(&hi, rq->scan, rq->range.hi);
+	if (mob_params_beyond_validated(&lo) || mob_params_beyond_validated(&hi))
+		fprintf(s->msg,
+			"warning: the scan passes R/z0 > 2/3, beyond the R/z0 = 100/153 the paper validated\n");
+}
+
 static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
 {
-	const char *names[MOB_MAX_COLUMNS];
+	const char *names[MOB_MAX_COLUMNS], *units[MOB_MAX_COLUMNS];
 	mob_set *set = mob_session_set(s);
-	int ncol = mob_series_columns(rq, names), status;
+	int ncol = mob_series_columns(rq, names, units), status;
 	int tty = isatty(STDERR_FILENO) && rq->range.n > 1 &&
 		  (rq->scan || rq->range.n > 100000);
 	table_sink sink;
 	mob_series_failure fail = { 0, 0, 0 };
+	char why[300];
 
 	if (rq->axis == MOB_AX_BETA && !(mob_beta(&set->p, 1) > 0 &&
 					 isfinite(mob_beta(&set->p, 1))))
@@ -66,7 +101,12 @@ static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "betab= needs 0 < kb < inf in set %s",
 				     set->name);
+	if (mob_series_check(&set->p, rq, why, sizeof why))
+		return mob_error_set(e, MOB_ERR_NUMERIC, "%s: %s",
+				     mob_quantity_of(rq->q)->name, why);
 	mob_session_warn_once(s, set);
+	warn_scan_validity(s, rq);
+	(void)units; /* the table writer learns units with the format work */
 	mob_table_begin(&sink.table, s->out, s->precision, names, ncol,
 			s->tables++ == 0);
 	status = mob_series_run(&set->p, rq, write_row, &sink, s->cancel,
@@ -80,13 +120,10 @@ static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
 	if (status == GSL_ENOMEM)
 		return mob_error_set(e, MOB_ERR_NUMERIC, "out of memory");
 	if (status) {
-		char x[64];
-
-		mob_table_format(x, sizeof x, fail.x, 6);
+		failure_place(rq, &fail, why, sizeof why);
 		return mob_error_set(e, MOB_ERR_NUMERIC,
-				     "the computation failed at row %ld (%s%s%s): %s",
-				     fail.row + 1,
-				     rq->scan ? rq->scan->name : "x", " = ", x,
+				     "%s failed%s: %s",
+				     mob_quantity_of(rq->q)->name, why,
 				     gsl_strerror(fail.status));
 	}
 	return fflush(s->out) ? mob_error_set(e, MOB_ERR_IO,
@@ -94,65 +131,32 @@ static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
 			      : 0;
 }
 
-
-static int run_quantity(mob_session *s, mob_command_line *cl, mob_error *e,
-			mob_quantity q)
+/* Every quantity command: its row of the quantity table says the rest. */
+static int cmd_quantity(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	mob_qparse qp;
 
-	if (mob_args_parse_quantity(s, cl, 1, mob_args_quantity_of(q), 0, &qp, e))
+	if (mob_args_parse_quantity(s, cl, 1, mob_quantity_find(cl->w[0].text),
+				    0, &qp, e))
 		return -1;
 	return run_request(s, &qp.rq, e);
 }
 
-static int cmd_mobility(mob_session *s, mob_command_line *cl, mob_error *e)
-{
-	return run_quantity(s, cl, e, MOB_Q_MOBILITY);
-}
-
-static int cmd_msd(mob_session *s, mob_command_line *cl, mob_error *e)
-{
-	return run_quantity(s, cl, e, MOB_Q_MSD);
-}
-
-static int cmd_vacf(mob_session *s, mob_command_line *cl, mob_error *e)
-{
-	return run_quantity(s, cl, e, MOB_Q_VACF);
-}
-
-static int cmd_psd(mob_session *s, mob_command_line *cl, mob_error *e)
-{
-	return run_quantity(s, cl, e, MOB_Q_PSD);
-}
-
-static int cmd_td(mob_session *s, mob_command_line *cl, mob_error *e)
-{
-	return run_quantity(s, cl, e, MOB_Q_TD);
-}
-
-static int cmd_minalpha(mob_session *s, mob_command_line *cl, mob_error *e)
-{
-	return run_quantity(s, cl, e, MOB_Q_MINALPHA);
-}
-
 static int cmd_scan(mob_session *s, mob_command_line *cl, mob_error *e)
 {
+	const mob_quantity_desc *qd;
+	char names[160];
 	mob_qparse qp;
-	const mob_quantity_info *qi;
 
-	if (cl->n < 2)
+	if (cl->n < 2) {
+		mob_quantity_names(MOB_QUSE_SCAN, names, sizeof names);
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
-				    cl->w[0].len,
-				    "scan needs a quantity (td, minalpha)");
-	if (!strcmp(cl->w[1].text, "td"))
-		qi = mob_args_quantity_of(MOB_Q_TD);
-	else if (!strcmp(cl->w[1].text, "minalpha"))
-		qi = mob_args_quantity_of(MOB_Q_MINALPHA);
-	else
-		return mob_args_bad_word(e, &cl->w[1],
-				"scan cannot derive '%s' (allowed: %s)",
-				"td, minalpha");
-	if (mob_args_parse_quantity(s, cl, 2, qi, 1, &qp, e))
+				    cl->w[0].len, "scan needs a quantity (%s)",
+				    names);
+	}
+	qd = mob_args_quantity_word(&cl->w[1], MOB_QUSE_SCAN,
+				    "scan cannot derive '%s' (allowed: %s)", e);
+	if (!qd || mob_args_parse_quantity(s, cl, 2, qd, 1, &qp, e))
 		return -1;
 	return run_request(s, &qp.rq, e);
 }
@@ -160,26 +164,20 @@ static int cmd_scan(mob_session *s, mob_command_line *cl, mob_error *e)
 /* verify QUANTITY ...: the same syntax as the quantity command. */
 static int cmd_verify(mob_session *s, mob_command_line *cl, mob_error *e)
 {
-	static const struct { const char *name; mob_quantity q; } vq[] = {
-		{ "mobility", MOB_Q_MOBILITY }, { "msd", MOB_Q_MSD },
-		{ "vacf", MOB_Q_VACF }, { "psd", MOB_Q_PSD },
-	};
+	const mob_quantity_desc *qd;
 	mob_verify_summary sum;
 	mob_qparse qp;
-	size_t i;
+	char names[160];
 
-	if (cl->n < 2)
+	if (cl->n < 2) {
+		mob_quantity_names(MOB_QUSE_VERIFY, names, sizeof names);
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len,
-				    "verify needs a quantity (mobility, msd, vacf, psd)");
-	for (i = 0; i < sizeof vq / sizeof vq[0]; i++)
-		if (!strcmp(cl->w[1].text, vq[i].name))
-			break;
-	if (i == sizeof vq / sizeof vq[0])
-		return mob_args_bad_word(e, &cl->w[1],
-				"verify cannot check '%s' (allowed: %s)",
-				"mobility, msd, vacf, psd");
-	if (mob_args_parse_quantity(s, cl, 2, mob_args_quantity_of(vq[i].q), 0, &qp, e))
+				    "verify needs a quantity (%s)", names);
+	}
+	qd = mob_args_quantity_word(&cl->w[1], MOB_QUSE_VERIFY,
+				    "verify cannot check '%s' (allowed: %s)", e);
+	if (!qd || mob_args_parse_quantity(s, cl, 2, qd, 0, &qp, e))
 		return -1;
 	if (!qp.n_given && qp.rq.range.n > 21)
 		qp.rq.range.n = 21; /* Arb is slow: a sample unless asked */
@@ -680,79 +678,10 @@ static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e);
 
 /* ---- the table ---------------------------------------------------------- */
 
-static const mob_option_doc range_f_opts[] = {
-	{ "f", "1..1e8 Hz", "frequency range A..B (or one value)" },
-	{ "omega", "", "angular frequency range instead of f" },
-	{ "beta", "", "range of the dimensionless beta instead of f" },
-	{ "betab", "", "range of beta_b instead of f" },
-	{ "n", "81", "number of points" },
-	{ "lin", "log", "linear instead of log spacing (bare word)" },
-	{ "model", "steady", "steady | unsteady (fluid inertia)" },
-	{ NULL, NULL, NULL }
-};
-static const mob_option_doc msd_opts[] = {
-	{ "t", "1e-7..10 s", "time range" },
-	{ "n", "81", "number of points" },
-	{ "bending", "exact", "exact | fit (the paper's Batchelor fit)" },
-	{ "model", "steady", "steady | unsteady (through the FDT integral)" },
-	{ NULL, NULL, NULL }
-};
-static const mob_option_doc vacf_opts[] = {
-	{ "t", "1e-7..0.1 s", "time range (t > 0)" },
-	{ "n", "61", "number of points" },
-	{ "bending", "exact", "exact | fit" },
-	{ NULL, NULL, NULL }
-};
-static const mob_option_doc psd_opts[] = {
-	{ "f", "1..1e6 Hz", "frequency range" },
-	{ "n", "61", "number of points" },
-	{ "K", "the set's K", "trap stiffness" },
-	{ "model", "steady", "steady | unsteady" },
-	{ NULL, NULL, NULL }
-};
-static const mob_option_doc derived_opts[] = {
-	{ "bending", "exact", "exact | fit" },
-	{ "model", "steady", "steady | unsteady" },
-	{ NULL, NULL, NULL }
-};
-static const mob_option_doc scan_opts[] = {
-	{ "KEY", "", "a parameter and its range, e.g. z0=1.5R..20R" },
-	{ "n", "81", "number of points" },
-	{ "bending", "exact", "exact | fit" },
-	{ "model", "steady", "steady | unsteady" },
-	{ NULL, NULL, NULL }
-};
-static const mob_option_doc plot_opts[] = {
-	{ "sets", "current set", "sets to draw, comma-separated" },
-	{ "ref", "none", "bulk,wall: reference curves (msd, psd; wall for mobility)" },
-	{ "inset", "none", "alpha: the local exponent in an inset (msd)" },
-	{ "part", "total", "shear,bending,total (mobility, vacf)" },
-	{ "models", "", "steady,unsteady: one curve per model" },
-	{ "data", "", "FILE: points to overlay as markers (also: plot data FILE ...)" },
-	{ "using", "1:2", "X:Y: the columns of the data file" },
-	{ "datatitle", "", "legend entry of the data" },
-	{ "by", "", "N: one marker series per text of column N (e.g. bench's names)" },
-	{ "label", "", "panel label, e.g. (a)" },
-	{ "guides", "", "SLOPE@X:Y,...: power-law guide lines through (X, Y)" },
-	{ "xover", "", "T_s | T_l | T_b | R: plot x in units of the first set's scale" },
-	{ "xscale", "by quantity", "lin | log" },
-	{ "yscale", "by quantity", "lin | log" },
-	{ "bendings", "", "exact,fit: one curve per bending form" },
-	{ "component", "re,im", "re,im (mobility)" },
-	{ "title", "", "panel title (markup: \\alpha, x_0, x^2)" },
-	{ "xlabel", "by quantity", "x-axis label (markup)" },
-	{ "ylabel", "by quantity", "y-axis label (markup)" },
-	{ "xrange", "auto", "A..B in the units of the x axis (1us..1s, 10Hz..1MHz) or SI; in units of the scale with xover=" },
-	{ "yrange", "auto", "A..B" },
-	{ "legend", "auto", "auto | topright | topleft | bottomleft | bottomright | none" },
-	{ "size", "800x600", "WxH pixels or WxHin inches" },
-	{ "dpi", "96", "dots per inch for sizes in inches" },
-	{ "backend", "cairo", "cairo | gnuplot (also writes FILE.gp and FILE.dat)" },
-	{ NULL, NULL, NULL }
-};
-static const mob_option_doc bench_opts[] = {
-	{ "scale", "1", "multiply the number of points timed" },
-	{ NULL, NULL, NULL }
+static const mob_option_spec bench_opts[] = {
+	{ "scale", MOB_OPT_NUMBER, NULL, MOB_DIM_NONE, "1",
+	  "multiply the number of points timed", 0 },
+	{ NULL, 0, NULL, 0, NULL, NULL, 0 }
 };
 
 static const mob_command commands[] = {
@@ -771,30 +700,10 @@ static const mob_command commands[] = {
 	{ "drop", cmd_drop, "drop NAME", "delete a set", NULL, "drop guv1", 0 },
 	{ "rename", cmd_rename, "rename OLD NEW", "rename a set", NULL,
 	  "rename guv1 vesicle", 0 },
-	{ "mobility", cmd_mobility, "mobility DIR [f=A..B|omega=|beta=|betab=] [n=N] [lin] [model=steady|unsteady]",
-	  "membrane corrections to the mobility, shear and bending parts, divided by mu0",
-	  range_f_opts, "mobility perp f=1..1e9 n=91", 1 },
-	{ "msd", cmd_msd, "msd DIR [t=A..B] [n=N] [bending=exact|fit] [model=steady|unsteady]",
-	  "mean-square displacement, Delta = 1 - MSD/(2 D0 t) and the local exponent",
-	  msd_opts, "msd par t=1us..1s n=61", 1 },
-	{ "vacf", cmd_vacf, "vacf DIR [t=A..B] [n=N] [bending=exact|fit]",
-	  "velocity autocorrelation for t > 0 and the paper's scaled form",
-	  vacf_opts, "vacf perp t=1us..10ms", 1 },
-	{ "psd", cmd_psd, "psd DIR [f=A..B] [n=N] [K=STIFFNESS] [model=steady|unsteady]",
-	  "power spectral density of a trapped bead, with bulk and hard-wall references",
-	  psd_opts, "psd par f=1..1e5 K=1e-5N/m", 1 },
-	{ "td", cmd_td, "td DIR [bending=exact|fit] [model=steady|unsteady]",
-	  "time T_D to diffuse one radius, MSD(T_D) = R^2, and its bulk value",
-	  derived_opts, "td perp", 1 },
-	{ "minalpha", cmd_minalpha, "minalpha DIR [bending=exact|fit] [model=steady|unsteady]",
-	  "minimum of the local exponent and the time where it occurs",
-	  derived_opts, "minalpha par", 1 },
-	{ "scan", cmd_scan, "scan td|minalpha DIR KEY=A..B [n=N] [lin] [bending=] [model=]",
-	  "a derived quantity over a parameter range (parallel over the cores)",
-	  scan_opts, "scan minalpha perp z0=1.5R..20R n=40", 1 },
+	/* the quantities and scan come here, from the quantity table */
 	{ "plot", mob_figures_plot, "plot QUANTITY DIR | plot data FILE [range and options of the quantity] [sets=a,b] [ref=bulk,wall] [inset=alpha] [part=shear,bending,total] [component=re,im] [models=steady,unsteady] [bendings=exact,fit] [title=] [xlabel=] [ylabel=] [xrange=A..B] [yrange=A..B] [legend=] [size=WxH[in]] [dpi=] [backend=cairo|gnuplot] to FILE",
 	  "draw a one-panel figure of mobility, msd, psd, vacf or a scan (scan td|minalpha DIR KEY=A..B) to PNG, PDF or SVG",
-	  plot_opts, "plot msd perp t=1us..1s ref=bulk,wall inset=alpha to msd.png", 0 },
+	  NULL, "plot msd perp t=1us..1s ref=bulk,wall inset=alpha to msd.png", 0 },
 	{ "scene", mob_figures_scene, "scene [rows=R] [cols=C] [size=WxH[in]] [dpi=N] [title=TEXT]",
 	  "start a multi-panel figure (panels are filled row by row)", NULL,
 	  "scene rows=2 cols=1 size=6x8in", 0 },
@@ -836,18 +745,120 @@ static const mob_command commands[] = {
 	{ "exit", cmd_quit, "exit", "leave mobsh", NULL, "exit", 0 },
 };
 
+/* The command table: the fixed commands with, after `rename`, one
+ * command per quantity that has one and `scan`, their usage and options
+ * built from the quantity table once. */
+#define NFIXED (sizeof commands / sizeof commands[0])
+#define NQCMDS (MOB_Q_COUNT_ + 1)
+
+typedef struct built_table {
+	mob_command cmd[NFIXED + NQCMDS];
+	int n;
+	mob_qspecs specs[NQCMDS];
+	char usage[NQCMDS][240], help[160];
+} built_table;
+
+static built_table built; /* constant once made: the same every time */
+
+/* "msd DIR [t=A..B] [n=N] [lin] [bending=exact|fit]" from the specs. */
+static void quantity_usage(const char *head, const mob_qspecs *qs,
+			   char *buf, size_t n)
+{
+	size_t used = (size_t)snprintf(buf, n, "%s DIR", head);
+	int axes = 0;
+
+	for (const mob_option_spec *o = qs->spec; o->key && used < n; o++) {
+		char v[64];
+
+		mob_option_value_text(o, v, sizeof v);
+		if (o->kind == MOB_OPT_RANGE) {
+			used += (size_t)snprintf(buf + used, n - used, "%s%s=%s",
+						 axes ? "|" : " [", o->key,
+						 axes ? "" : v);
+			axes++;
+			if (!o[1].key || o[1].kind != MOB_OPT_RANGE)
+				used += (size_t)snprintf(buf + used, n - used, "]");
+		} else if (o->kind == MOB_OPT_PARAM_RANGE) {
+			used += (size_t)snprintf(buf + used, n - used, " KEY=A..B");
+		} else if (o->kind == MOB_OPT_BARE) {
+			used += (size_t)snprintf(buf + used, n - used, " [%s]", o->key);
+		} else {
+			used += (size_t)snprintf(buf + used, n - used, " [%s=%s]",
+						 o->key, v);
+		}
+	}
+}
+
+static void add_quantity_commands(built_table *t)
+{
+	int nq, k = 0;
+	const mob_quantity_desc *q = mob_quantity_table(&nq), *scan = NULL;
+	char names[120];
+
+	for (int i = 0; i < nq; i++) {
+		if (!(q[i].uses & MOB_QUSE_TABLE))
+			continue;
+		if (!scan && (q[i].uses & MOB_QUSE_SCAN))
+			scan = &q[i];
+		mob_args_quantity_specs(&q[i], 0, &t->specs[k]);
+		quantity_usage(q[i].name, &t->specs[k], t->usage[k],
+			       sizeof t->usage[k]);
+		t->cmd[t->n++] = (mob_command){ q[i].name, cmd_quantity, t->usage[k],
+				    q[i].summary, t->specs[k].spec,
+				    q[i].example, 1 };
+		k++;
+	}
+	if (!scan)
+		return;
+	mob_quantity_names(MOB_QUSE_SCAN, names, sizeof names);
+	for (char *c = names; (c = strstr(c, ", ")); )
+		memmove(c + 1, c + 2, strlen(c + 2) + 1), *c = '|';
+	mob_args_quantity_specs(scan, 1, &t->specs[k]);
+	quantity_usage(names, &t->specs[k], t->usage[k] + 5,
+		       sizeof t->usage[k] - 5);
+	memcpy(t->usage[k], "scan ", 5);
+	t->cmd[t->n++] = (mob_command){ "scan", cmd_scan, t->usage[k],
+		"a derived quantity over a parameter range (parallel over the cores)",
+		t->specs[k].spec, "scan minalpha perp z0=1.5R..20R n=40", 1 };
+}
+
 const mob_command *mob_command_table(int *n)
 {
-	*n = (int)(sizeof commands / sizeof commands[0]);
-	return commands;
+	if (!built.n) {
+		for (size_t i = 0; i < NFIXED; i++) {
+			built.cmd[built.n++] = commands[i];
+			if (!strcmp(commands[i].name, "plot"))
+				built.cmd[built.n - 1].options =
+					mob_figures_plot_specs();
+			if (!strcmp(commands[i].name, "rename"))
+				add_quantity_commands(&built);
+		}
+	}
+	*n = built.n;
+	return built.cmd;
 }
 
 const mob_command *mob_command_find(const char *name)
 {
-	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-		if (!strcmp(commands[i].name, name))
-			return &commands[i];
+	int n;
+	const mob_command *t = mob_command_table(&n);
+
+	for (int i = 0; i < n; i++)
+		if (!strcmp(t[i].name, name))
+			return &t[i];
 	return NULL;
+}
+
+/* One option as help shows it: "model=steady|unsteady". */
+static void option_usage(const mob_option_spec *o, char *buf, size_t n)
+{
+	char v[96];
+
+	mob_option_value_text(o, v, sizeof v);
+	if (o->kind == MOB_OPT_BARE)
+		snprintf(buf, n, "%s", o->key);
+	else
+		snprintf(buf, n, "%s=%s", o->key, v);
 }
 
 static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e)
@@ -855,9 +866,11 @@ static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e)
 	const mob_command *c;
 
 	if (cl->n == 1) {
-		for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-			fprintf(s->out, "  %-10s %s\n", commands[i].name,
-				commands[i].help);
+		int n;
+		const mob_command *t = mob_command_table(&n);
+
+		for (int i = 0; i < n; i++)
+			fprintf(s->out, "  %-10s %s\n", t[i].name, t[i].help);
 		fprintf(s->out, "help COMMAND gives its usage, options and an example.\n");
 		return 0;
 	}
@@ -868,9 +881,13 @@ static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e)
 	fprintf(s->out, "usage: %s\n  %s\n", c->usage, c->help);
 	if (c->options) {
 		fprintf(s->out, "options:\n");
-		for (const mob_option_doc *o = c->options; o->key; o++)
-			fprintf(s->out, "  %-8s %-14s %s\n", o->key,
-				o->def[0] ? o->def : "-", o->help);
+		for (const mob_option_spec *o = c->options; o->key; o++) {
+			char u[128];
+
+			option_usage(o, u, sizeof u);
+			fprintf(s->out, "  %-22s %-14s %s\n", u,
+				o->def[0] ? o->def : "-", o->doc);
+		}
 	}
 	fprintf(s->out, "example:\n  %s\n", c->example);
 	return 0;
@@ -893,8 +910,11 @@ static void roff_text(FILE *out, const char *s)
 
 void mob_commands_write_man(FILE *out)
 {
-	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++) {
-		const mob_command *c = &commands[i];
+	int n;
+	const mob_command *t = mob_command_table(&n);
+
+	for (int i = 0; i < n; i++) {
+		const mob_command *c = &t[i];
 
 		fputs(".TP\n.B ", out);
 		roff_text(out, c->usage);
@@ -902,16 +922,19 @@ void mob_commands_write_man(FILE *out)
 		roff_text(out, c->help);
 		fputs(".\n", out);
 		if (c->options) {
-			for (const mob_option_doc *o = c->options; o->key; o++) {
+			for (const mob_option_spec *o = c->options; o->key; o++) {
+				char u[128];
+
+				option_usage(o, u, sizeof u);
 				fputs(".br\n\\fB", out);
-				roff_text(out, o->key);
+				roff_text(out, u);
 				fputs("\\fR ", out);
 				if (o->def[0]) {
 					fputs("(default ", out);
 					roff_text(out, o->def);
 					fputs(") ", out);
 				}
-				roff_text(out, o->help);
+				roff_text(out, o->doc);
 				fputc('\n', out);
 			}
 		}

@@ -7,20 +7,16 @@
 #include <stdio.h>
 #include "errors.h"
 #include "lexer.h"
+#include "options.h"
 #include "session.h"
 
-typedef struct mob_option_doc {
-	const char *key;
-	const char *def;
-	const char *help;
-} mob_option_doc;
 
 typedef struct mob_command {
 	const char *name;
 	int (*run)(mob_session *s, mob_command_line *cl, mob_error *e);
 	const char *usage;
 	const char *help;
-	const mob_option_doc *options; /* NULL-key terminated, or NULL */
+	const mob_option_spec *options; /* NULL-key terminated, or NULL */
 	const char *example;
 	int writes_table;              /* accepts `> FILE` */
 } mob_command;

@@ -35,18 +35,60 @@ static void keep_word(const mob_word **slot, mob_word *copy, const mob_word *w)
 	*slot = copy;
 }
 
+static const char *const ref_names[] = { "bulk", "wall", NULL };
+static const char *const inset_names[] = { "alpha", NULL };
+static const char *const part_names[] = { "shear", "bending", "total", NULL };
+static const char *const component_names[] = { "re", "im", NULL };
+static const char *const model_names[] = { "steady", "unsteady", NULL };
+static const char *const bending_names[] = { "exact", "fit", NULL };
+static const char *const scale_names[] = { "lin", "log", NULL };
+static const char *const xover_names[] = { "T_s", "T_l", "T_b", "R", NULL };
+static const char *const legend_names[] = { "auto", "topright", "topleft",
+	"bottomleft", "bottomright", "none", NULL };
+static const char *const backend_names[] = { "cairo", "gnuplot", NULL };
+
+#define SPEC(key, kind, choices, def, doc) \
+	{ key, kind, choices, MOB_DIM_NONE, def, doc, 0 }
+
+/* The options of plot and panel besides those of the quantity. */
+static const mob_option_spec plot_specs[] = {
+	SPEC("sets", MOB_OPT_SETS, NULL, "current set", "sets to draw, comma-separated"),
+	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves (msd, psd; wall for mobility)"),
+	SPEC("inset", MOB_OPT_CHOICE, inset_names, "none", "the local exponent in an inset (msd)"),
+	SPEC("part", MOB_OPT_LIST, part_names, "total", "parts drawn (mobility, vacf)"),
+	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)"),
+	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model"),
+	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form"),
+	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers (also: plot data FILE ...)"),
+	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y: the columns of the data file"),
+	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data"),
+	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)"),
+	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)"),
+	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y,...: power-law guide lines through (X, Y)"),
+	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale"),
+	SPEC("xscale", MOB_OPT_CHOICE, scale_names, "by quantity", "x axis scale"),
+	SPEC("yscale", MOB_OPT_CHOICE, scale_names, "by quantity", "y axis scale"),
+	SPEC("title", MOB_OPT_TEXT, NULL, "", "panel title (markup: \\alpha, x_0, x^2)"),
+	SPEC("xlabel", MOB_OPT_TEXT, NULL, "by quantity", "x-axis label (markup)"),
+	SPEC("ylabel", MOB_OPT_TEXT, NULL, "by quantity", "y-axis label (markup)"),
+	SPEC("xrange", MOB_OPT_TEXT, NULL, "auto", "A..B in the units of the x axis (1us..1s, 10Hz..1MHz) or SI; in units of the scale with xover="),
+	SPEC("yrange", MOB_OPT_TEXT, NULL, "auto", "A..B"),
+	SPEC("legend", MOB_OPT_CHOICE, legend_names, "auto", "where the legend goes"),
+	SPEC("size", MOB_OPT_TEXT, NULL, "800x600", "WxH pixels or WxHin inches"),
+	SPEC("dpi", MOB_OPT_NUMBER, NULL, "96", "dots per inch for sizes in inches"),
+	SPEC("backend", MOB_OPT_CHOICE, backend_names, "cairo", "cairo | gnuplot (also writes FILE.gp and FILE.dat)"),
+	{ NULL, 0, NULL, 0, NULL, NULL, 0 }
+};
+
+const mob_option_spec *mob_figures_plot_specs(void)
+{
+	return plot_specs;
+}
+
 static int is_plot_key(const mob_word *w)
 {
-	static const char *const keys[] = { "sets", "ref", "inset", "part",
-		"component", "title", "xlabel", "ylabel", "xrange", "yrange",
-		"legend", "backend", "size", "dpi", "models", "bendings",
-		"xscale", "yscale", "data", "using", "datatitle", "label", "xover",
-		"guides", "by", NULL };
-
-	for (int i = 0; keys[i]; i++)
-		if (mob_args_key_is(w, keys[i]))
-			return 1;
-	return 0;
+	return w->value &&
+	       mob_option_find(plot_specs, w->text, mob_args_key_len(w));
 }
 
 /* A comma-separated list: is item one of its entries? */
@@ -398,11 +440,8 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
 {
-	static const struct { const char *name; mob_quantity q; } pq[] = {
-		{ "mobility", MOB_Q_MOBILITY }, { "msd", MOB_Q_MSD },
-		{ "psd", MOB_Q_PSD }, { "vacf", MOB_Q_VACF },
-	};
-	const mob_quantity_info *qi = NULL;
+	const mob_quantity_desc *qd = NULL;
+	char names[160];
 	int first = 2, scan = 0;
 	mob_set *cur = mob_session_set(s);
 	mob_qparse qp;
@@ -413,11 +452,12 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 	snprintf(ps->set_names[0], 32, "%s", cur->name);
 	ps->show = MOB_SHOW_TOTAL | MOB_SHOW_RE | MOB_SHOW_IM;
 	ps->x_scale = 1;
+	mob_quantity_names(MOB_QUSE_PLOT, names, sizeof names);
 	if (cl->n < 2)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len,
-				    "%s needs a quantity (mobility, msd, psd, vacf, scan)",
-				    cl->w[0].text);
+				    "%s needs a quantity (%s, scan, data)",
+				    cl->w[0].text, names);
 	if (!strcmp(cl->w[1].text, "data")) {
 		/* plot data FILE [using=X:Y] ...: measurements alone */
 		if (cl->n < 3)
@@ -433,27 +473,27 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 		return pw->xrange ? parse_pair(pw->xrange, &ps->xrange[0],
 					       &ps->xrange[1], e) : 0;
 	}
-	for (size_t i = 0; i < sizeof pq / sizeof pq[0]; i++)
-		if (!strcmp(cl->w[1].text, pq[i].name))
-			qi = mob_args_quantity_of(pq[i].q);
-	if (!qi && !strcmp(cl->w[1].text, "scan") && cl->n > 2) {
+	if (!strcmp(cl->w[1].text, "scan") && cl->n > 2) {
 		scan = 1;
 		first = 3;
-		if (!strcmp(cl->w[2].text, "td"))
-			qi = mob_args_quantity_of(MOB_Q_TD);
-		else if (!strcmp(cl->w[2].text, "minalpha"))
-			qi = mob_args_quantity_of(MOB_Q_MINALPHA);
-		else
-			return mob_args_bad_word(e, &cl->w[2],
-					"cannot plot a scan of '%s' (allowed: %s)",
-					"td, minalpha");
+		qd = mob_args_quantity_word(&cl->w[2], MOB_QUSE_SCAN,
+					    "cannot plot a scan of '%s' (allowed: %s)", e);
+		if (!qd)
+			return -1;
+	} else {
+		qd = mob_quantity_find(cl->w[1].text);
+		if (!qd || !(qd->uses & MOB_QUSE_PLOT)) {
+			char allowed[200];
+
+			snprintf(allowed, sizeof allowed, "%s, scan QUANTITY, data FILE",
+				 names);
+			return mob_args_bad_word(e, &cl->w[1], "cannot plot '%s' (allowed: %s)",
+					allowed);
+		}
 	}
-	if (!qi)
-		return mob_args_bad_word(e, &cl->w[1], "cannot plot '%s' (allowed: %s)",
-				"mobility, msd, psd, vacf, scan td|minalpha");
 	mob_session_warn_once(s, cur);
 	if (take_plot_words(s, cl, first, ps, pw, e) ||
-	    mob_args_parse_quantity(s, cl, first, qi, scan, &qp, e))
+	    mob_args_parse_quantity(s, cl, first, qd, scan, &qp, e))
 		return -1;
 	ps->rq = qp.rq;
 	if (scan && !strcmp(qp.rq.scan->name, "z0"))
@@ -511,15 +551,14 @@ bad:
 
 static void report_stats(mob_session *s, const mob_scene_stats *st)
 {
-	static const char *names[] = { "mobility", "msd", "vacf", "psd", "td",
-				       "minalpha" };
-
 	if (!s->time_on)
 		return;
 	fprintf(s->msg, "evaluated:");
-	for (int q = 0; q <= MOB_Q_MINALPHA; q++)
+	for (int q = 0; q < MOB_Q_COUNT_; q++)
 		if (st->points[q])
-			fprintf(s->msg, " %s %ld points", names[q], st->points[q]);
+			fprintf(s->msg, " %s %ld points",
+				mob_quantity_of((mob_quantity)q)->name,
+				st->points[q]);
 	fprintf(s->msg, " (%ld series, %ld reused)\n", st->series, st->reused);
 }
 

@@ -4,7 +4,11 @@
 
 #include "errors.h"
 #include "lexer.h"
+#include "options.h"
 #include "session.h"
+
+/* The options of plot and panel besides those of their quantity. */
+const mob_option_spec *mob_figures_plot_specs(void);
 
 int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e);
 int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e);

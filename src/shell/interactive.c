@@ -21,8 +21,11 @@
 #include <readline/history.h>
 #include <readline/readline.h>
 #include "config.h"
+#include "args.h"
 #include "commands.h"
+#include "figures.h"
 #include "interactive.h"
+#include "quantity.h"
 #include "sets.h"
 #include "units.h"
 
@@ -388,32 +391,92 @@ static int word_is_option(const char *w)
 	return strchr(w, '=') != NULL;
 }
 
-/* A doc entry that is a bare word (`lin`), not a key=value. */
-static int doc_is_bare(const mob_option_doc *o)
+/* ---- completion: options, from the option specs ------------------------- */
+
+#define MAX_SPECS 64
+
+/* The options that apply where the cursor is: a command's own specs, or
+ * for a quantity (and plot, panel, verify, scan of one) those built from
+ * its row of the quantity table, with the figure options after them. */
+typedef struct spec_list {
+	mob_option_spec spec[MAX_SPECS]; /* NULL-key terminated */
+	int n;
+	mob_qspecs qs;
+} spec_list;
+
+static void specs_append(spec_list *l, const mob_option_spec *o)
 {
-	return strstr(o->help, "(bare word)") != NULL;
+	for (; o && o->key && l->n < MAX_SPECS - 1; o++)
+		l->spec[l->n++] = *o;
+	l->spec[l->n].key = NULL;
 }
 
-/* The option docs that apply: the command's own, or for `verify
- * mobility ...` (documented "as the quantity") those of the quantity. */
-static const mob_option_doc *docs_for(const mob_command *cmd,
-				      const context *c)
+/* What a command's first words name: which uses its quantity must have,
+ * and whether it is a figure command. */
+static unsigned quantity_use(const mob_command *cmd, int *figure)
 {
-	const mob_command *q;
-
-	if (cmd->options || c->n < 2)
-		return cmd->options;
-	q = mob_command_find(c->w[1]);
-	return q ? q->options : NULL;
+	*figure = !strcmp(cmd->name, "plot") || !strcmp(cmd->name, "panel");
+	if (*figure)
+		return MOB_QUSE_PLOT;
+	if (!strcmp(cmd->name, "verify"))
+		return MOB_QUSE_VERIFY;
+	if (!strcmp(cmd->name, "scan"))
+		return MOB_QUSE_SCAN;
+	return 0;
 }
 
-static const mob_option_doc *doc_find(const mob_option_doc *docs,
-				      const char *key, size_t len)
+/* The quantity the words name, the index of its word, whether a scan. */
+typedef struct quantity_at {
+	const mob_quantity_desc *qd;
+	int word, scan, data;
+} quantity_at;
+
+static void quantity_of_words(const mob_command *cmd, const context *c,
+			      quantity_at *qa)
 {
-	for (const mob_option_doc *o = docs; o && o->key; o++)
-		if (strlen(o->key) == len && !strncmp(o->key, key, len))
-			return o;
-	return NULL;
+	int figure;
+	unsigned use = quantity_use(cmd, &figure);
+
+	memset(qa, 0, sizeof *qa);
+	if (!use) {
+		qa->qd = mob_quantity_find(cmd->name);
+		return;
+	}
+	qa->word = 1;
+	qa->scan = use == MOB_QUSE_SCAN;
+	if (figure && c->n > 1 && !strcmp(c->w[1], "data")) {
+		qa->data = 1;
+		return;
+	}
+	if (figure && c->n > 1 && !strcmp(c->w[1], "scan")) {
+		qa->scan = 1;
+		qa->word = 2;
+		use = MOB_QUSE_SCAN;
+	}
+	if (c->n > qa->word) {
+		qa->qd = mob_quantity_find(c->w[qa->word]);
+		if (qa->qd && (qa->qd->uses & use) != use)
+			qa->qd = NULL;
+	}
+}
+
+static void specs_for(const mob_command *cmd, const context *c, spec_list *l)
+{
+	quantity_at qa;
+	int figure;
+
+	l->n = 0;
+	l->spec[0].key = NULL;
+	quantity_use(cmd, &figure);
+	quantity_of_words(cmd, c, &qa);
+	if (qa.qd) {
+		mob_args_quantity_specs(qa.qd, qa.scan, &l->qs);
+		specs_append(l, l->qs.spec);
+	} else if (!figure && strcmp(cmd->name, "verify")) {
+		specs_append(l, cmd->options);
+	}
+	if (figure)
+		specs_append(l, mob_figures_plot_specs());
 }
 
 /* Has a word before the cursor given this key already? */
@@ -428,53 +491,49 @@ static int key_given(const context *c, const char *key)
 	return 0;
 }
 
-/* The option keys not given yet: `f=`, `model=`, `lin`; a doc key KEY
- * stands for any parameter (scan). */
-static void add_option_keys(const mob_option_doc *docs, const context *c)
+/* The option keys not given yet: `f=`, `model=`, `lin`; a parameter
+ * range stands for every parameter (scan). */
+static void add_option_keys(const spec_list *l, const context *c)
 {
-	for (const mob_option_doc *o = docs; o && o->key; o++) {
-		if (!strcmp(o->key, "KEY"))
+	for (const mob_option_spec *o = l->spec; o->key; o++) {
+		if (o->kind == MOB_OPT_PARAM_RANGE)
 			add_params("");
 		else if (!key_given(c, o->key))
-			cand_add(doc_is_bare(o) ? "%s" : "%s=", o->key);
+			cand_add(o->kind == MOB_OPT_BARE ? "%s" : "%s=", o->key);
 	}
 }
 
-/* The allowed values the help text starts with, as `a | b ...`. */
-static void add_choices(const char *help, const char *before)
+/* The values of a choice (key=steady) or of a list's next item
+ * (ref=bulk,wa -> ref=bulk,wall). */
+static void add_choices(const mob_option_spec *o, const char *text)
 {
-	char buf[256], *save, *w, *alt[16];
-	int n = 0;
+	const char *eq = strchr(text, '='), *comma = strrchr(eq, ',');
+	const char *start = o->kind == MOB_OPT_LIST && comma ? comma + 1
+							   : eq + 1;
 
-	snprintf(buf, sizeof buf, "%s", help);
-	w = strtok_r(buf, " ", &save);
-	while (w && n < 16) {
-		alt[n++] = w;
-		w = strtok_r(NULL, " ", &save);
-		if (!w || strcmp(w, "|"))
-			break;
-		w = strtok_r(NULL, " ", &save);
-	}
-	for (int i = 0; n > 1 && i < n; i++)
-		cand_add("%s%s", before, alt[i]);
+	for (int i = 0; o->choices && o->choices[i]; i++)
+		cand_add("%.*s%s", (int)(start - text), text, o->choices[i]);
 }
 
-/* Completes a key=value word: listed values, set names, units. */
+/* Completes a key=value word: listed values, set names, files, units. */
 static void complete_value(const mob_command *cmd, const context *c,
 			   const char *text)
 {
 	const char *eq = strchr(text, '='), *key = text, *dot;
-	const mob_option_doc *o;
+	const mob_option_spec *o;
 	char before[256];
+	spec_list l;
 
-	snprintf(before, sizeof before, "%.*s", (int)(eq + 1 - text), text);
 	dot = memchr(text, '.', (size_t)(eq - text));
 	if (dot)
 		key = dot + 1; /* set NAME.KEY=VALUE */
-	o = doc_find(docs_for(cmd, c), key, (size_t)(eq - key));
-	if (o)
-		add_choices(o->help, before);
-	if (eq - key == 4 && !strncmp(key, "sets", 4)) {
+	specs_for(cmd, c, &l);
+	o = mob_option_find(l.spec, key, (size_t)(eq - key));
+	if (o && (o->kind == MOB_OPT_CHOICE || o->kind == MOB_OPT_LIST))
+		add_choices(o, text);
+	if (o && o->kind == MOB_OPT_FILE)
+		cands.files = 1; /* readline completes the name after `=` */
+	if (o && o->kind == MOB_OPT_SETS) {
 		const char *comma = strrchr(eq, ',');
 
 		snprintf(before, sizeof before, "%.*s",
@@ -482,6 +541,47 @@ static void complete_value(const mob_command *cmd, const context *c,
 		add_sets(before, "");
 	}
 	add_units(text, key, (size_t)(eq - key));
+}
+
+/* plot, panel, verify, scan and the quantities: QUANTITY (or scan
+ * QUANTITY, or data FILE), DIR, then the options and a figure's `to`. */
+static void complete_on_quantity(const mob_command *cmd, const context *c)
+{
+	int figure;
+	unsigned use = quantity_use(cmd, &figure);
+	quantity_at qa;
+	spec_list l;
+
+	quantity_of_words(cmd, c, &qa);
+	if (use && c->n == qa.word) {
+		int nq;
+		const mob_quantity_desc *q = mob_quantity_table(&nq);
+
+		for (int i = 0; i < nq; i++)
+			if ((q[i].uses & (qa.scan ? MOB_QUSE_SCAN : use)) ==
+			    (qa.scan ? MOB_QUSE_SCAN : use))
+				cand_add("%s", q[i].name);
+		if (figure && qa.word == 1) {
+			cand_add("scan");
+			cand_add("data");
+		}
+		return;
+	}
+	if (qa.data && c->n == 2) {
+		cands.files = 1;
+		return;
+	}
+	if (!qa.data && !qa.qd)
+		return;
+	if (!qa.data && c->n == qa.word + 1) {
+		cand_add("par");
+		cand_add("perp");
+		return;
+	}
+	specs_for(cmd, c, &l);
+	add_option_keys(&l, c);
+	if (!strcmp(cmd->name, "plot"))
+		cand_add("to");
 }
 
 /* One alternative of a usage slot: a placeholder or a literal word. */
@@ -599,19 +699,19 @@ static void usage_read(const char *usage, usage_slots *u)
 
 /* Positional arguments before the cursor: not key=value, not `> FILE`,
  * not a bare option word. */
-static int positional_count(const context *c, const mob_option_doc *docs)
+static int positional_count(const context *c, const spec_list *l)
 {
 	int n = 0;
 
 	for (int i = 1; i < c->n; i++) {
-		const mob_option_doc *o;
+		const mob_option_spec *o;
 
 		if (c->w[i][0] == '>') {
 			i += c->w[i][1] == '\0';
 			continue;
 		}
-		o = doc_find(docs, c->w[i], strlen(c->w[i]));
-		if (!word_is_option(c->w[i]) && !(o && doc_is_bare(o)))
+		o = mob_option_find(l->spec, c->w[i], strlen(c->w[i]));
+		if (!word_is_option(c->w[i]) && !(o && o->kind == MOB_OPT_BARE))
 			n++;
 	}
 	return n;
@@ -621,15 +721,17 @@ static int positional_count(const context *c, const mob_option_doc *docs)
  * the usage line, then, once the required ones are given, option keys. */
 static void complete_generic(const mob_command *cmd, const context *c)
 {
-	const mob_option_doc *docs = docs_for(cmd, c);
+	spec_list l;
 	usage_slots u;
-	int pos = positional_count(c, docs);
+	int pos;
 
+	specs_for(cmd, c, &l);
+	pos = positional_count(c, &l);
 	usage_read(cmd->usage, &u);
 	if (pos < u.n)
 		add_slot(u.slot[pos]);
 	if (pos >= u.required)
-		add_option_keys(docs, c);
+		add_option_keys(&l, c);
 }
 
 /* set KEY=VALUE or NAME.KEY=VALUE. */
@@ -669,6 +771,7 @@ static void complete_word(const char *text, int start)
 {
 	context c;
 	const mob_command *cmd;
+	int figure;
 
 	context_read(&c, rl_line_buffer, start);
 	if (c.comment)
@@ -690,6 +793,8 @@ static void complete_word(const char *text, int start)
 		complete_set(text);
 	else if (!strcmp(cmd->name, "new"))
 		complete_new(&c);
+	else if (quantity_use(cmd, &figure) || mob_quantity_find(cmd->name))
+		complete_on_quantity(cmd, &c);
 	else
 		complete_generic(cmd, &c);
 }

@@ -27,22 +27,20 @@
 struct dim_info {
 	const char *name;   /* "length" */
 	const char *phrase; /* "a length": for messages */
-	const char *unit;   /* SI unit written on output */
 	int pmin, pmax;     /* prefixes used on output; pmin > pmax: none */
 };
 
 static const struct dim_info dims[MOB_DIM_COUNT_] = {
-	[MOB_DIM_NONE] = { "dimensionless", "a dimensionless number", "", 1, 0 },
-	[MOB_DIM_LENGTH] = { "length", "a length", "m", -15, 3 },
-	[MOB_DIM_VISCOSITY] = { "viscosity", "a viscosity", "Pa.s", -6, 3 },
-	[MOB_DIM_DENSITY] = { "density", "a density", "kg/m^3", 1, 0 },
-	[MOB_DIM_TEMPERATURE] = { "temperature", "a temperature", "K", 1, 0 },
-	[MOB_DIM_TENSION] = { "tension", "a tension", "N/m", -12, 3 },
-	[MOB_DIM_ENERGY] = { "energy", "an energy", "J", 1, 0 },
-	[MOB_DIM_FREQUENCY] = { "frequency", "a frequency", "Hz", -3, 12 },
-	[MOB_DIM_ANGFREQ] = { "angular frequency", "an angular frequency",
-			      "rad/s", 1, 0 },
-	[MOB_DIM_TIME] = { "time", "a time", "s", -18, 0 },
+	[MOB_DIM_NONE] = { "dimensionless", "a dimensionless number", 1, 0 },
+	[MOB_DIM_LENGTH] = { "length", "a length", -15, 3 },
+	[MOB_DIM_VISCOSITY] = { "viscosity", "a viscosity", -6, 3 },
+	[MOB_DIM_DENSITY] = { "density", "a density", 1, 0 },
+	[MOB_DIM_TEMPERATURE] = { "temperature", "a temperature", 1, 0 },
+	[MOB_DIM_TENSION] = { "tension", "a tension", -12, 3 },
+	[MOB_DIM_ENERGY] = { "energy", "an energy", 1, 0 },
+	[MOB_DIM_FREQUENCY] = { "frequency", "a frequency", -3, 12 },
+	[MOB_DIM_ANGFREQ] = { "angular frequency", "an angular frequency", 1, 0 },
+	[MOB_DIM_TIME] = { "time", "a time", -18, 0 },
 };
 
 enum unit_flag {
@@ -104,7 +102,7 @@ static int valid_dim(mob_dim d)
 
 const char *mob_units_unit_text(mob_dim dim)
 {
-	return valid_dim(dim) ? dims[dim].unit : "";
+	return mob_dim_si_unit(dim);
 }
 
 const char *mob_units_dim_name(mob_dim dim)
@@ -147,7 +145,7 @@ static void needs_phrase(const mob_units_spec *spec, char *out, size_t n)
 		snprintf(out, n, "%s needs %s", key_name(spec), d->phrase);
 	else
 		snprintf(out, n, "%s needs %s (%s)", key_name(spec), d->phrase,
-			 d->unit);
+			 mob_dim_si_unit(spec->dim));
 }
 
 /* ---- numbers --------------------------------------------------------- */
@@ -687,13 +685,13 @@ static void put_magnitude(struct sbuf *b, double a, mob_dim dim, int digits,
 	p = floor3(dec.e);
 	if (d->pmin <= d->pmax && p >= d->pmin && p <= d->pmax) {
 		put_fixed(b, &dec, dec.e - p);
-		put_unit(b, d->unit, p ? prefix_char(p) : '\0', flags);
+		put_unit(b, mob_dim_si_unit(dim), p ? prefix_char(p) : '\0', flags);
 	} else if (d->pmin <= d->pmax) {
 		put_scientific(b, &dec);
-		put_unit(b, d->unit, '\0', flags);
+		put_unit(b, mob_dim_si_unit(dim), '\0', flags);
 	} else {
 		put_general(b, &dec, digits);
-		put_unit(b, d->unit, '\0', flags);
+		put_unit(b, mob_dim_si_unit(dim), '\0', flags);
 	}
 }
 
@@ -735,10 +733,10 @@ int mob_units_format(char *buf, size_t size, double val, mob_dim dim,
 	if (isinf(val)) {
 		puts_(&b, "inf");
 		if (!(flags & MOB_UNITS_COMPACT))
-			put_unit(&b, dims[dim].unit, '\0', flags);
+			put_unit(&b, mob_dim_si_unit(dim), '\0', flags);
 	} else if (val == 0) {
 		put_char(&b, '0', 1);
-		put_unit(&b, dims[dim].unit, '\0', flags);
+		put_unit(&b, mob_dim_si_unit(dim), '\0', flags);
 	} else {
 		put_magnitude(&b, fabs(val), dim, digits, flags);
 	}

@@ -1,0 +1,76 @@
+/* quantity.h - the quantity table: one row per quantity a table, a scan,
+ * a figure or `verify` can show.  Everything the program knows about a
+ * quantity is written here once: its command name, its x axis keys and
+ * default range, its columns with units, the function that computes a
+ * row, which options it takes, how a figure draws it.  The shell's
+ * parsing, help, man page and completion, the evaluator, the scene and
+ * verify iterate it; a new quantity is its kernel and one row. */
+#ifndef MOB_QUANTITY_H
+#define MOB_QUANTITY_H
+
+#include "series.h"
+
+/* A range key a quantity accepts (the first of a row is its default). */
+typedef struct mob_axis_key {
+	const char *key;     /* "f" */
+	mob_xaxis axis;
+	mob_dim dim;         /* what the value is typed in */
+	const char *label;   /* x label of a figure, markup: "f (Hz)" */
+} mob_axis_key;
+
+/* One column of a quantity's table. */
+typedef struct mob_column {
+	const char *name;    /* "msd" */
+	const char *unit;    /* "m^2"; "1" for a pure number */
+} mob_column;
+
+/* Options a quantity takes besides its range (bits). */
+enum {
+	MOB_QOPT_RANGE = 1,    /* a range key, n=, lin/log */
+	MOB_QOPT_MODEL = 2,    /* model=steady|unsteady */
+	MOB_QOPT_BENDING = 4,  /* bending=exact|fit */
+	MOB_QOPT_K = 8         /* K= trap stiffness */
+};
+
+/* Where a quantity may be used (bits). */
+enum {
+	MOB_QUSE_TABLE = 1,   /* a command of its own */
+	MOB_QUSE_SCAN = 2,    /* scan QUANTITY DIR KEY=A..B */
+	MOB_QUSE_PLOT = 4,    /* plot/panel QUANTITY */
+	MOB_QUSE_VERIFY = 8   /* verify QUANTITY */
+};
+
+typedef int (*mob_row_fn)(const mob_params *p, const mob_request *rq,
+			  double x, double *row);
+
+typedef struct mob_quantity_desc {
+	mob_quantity q;
+	const char *name;          /* the command */
+	const char *summary;       /* one line for help */
+	const char *example;
+	const mob_axis_key *axes;  /* NULL-key terminated; empty: no range */
+	mob_range def;             /* default range */
+	const mob_column *cols;    /* NULL-name terminated */
+	mob_row_fn row;
+	unsigned options;          /* MOB_QOPT_* */
+	unsigned uses;             /* MOB_QUSE_* */
+	int needs_positive_mobility; /* refused where first order fails */
+	/* figures */
+	const char *ycol;          /* the column a plot draws */
+	const char *ylabel_par, *ylabel_perp; /* markup */
+	int logy;
+	const char *bulk_col, *wall_col; /* ref=bulk / ref=wall columns */
+} mob_quantity_desc;
+
+/* The rows (n of them, in the order of mob_quantity). */
+const mob_quantity_desc *mob_quantity_table(int *n);
+const mob_quantity_desc *mob_quantity_of(mob_quantity q);
+/* By command name (NULL when none). */
+const mob_quantity_desc *mob_quantity_find(const char *name);
+/* The names of the quantities with all bits of use, ", "-separated. */
+void mob_quantity_names(unsigned use, char *buf, size_t n);
+/* The axis key of q for axis (NULL when q has no such axis). */
+const mob_axis_key *mob_quantity_axis(const mob_quantity_desc *qd,
+				      mob_xaxis axis);
+
+#endif
