@@ -49,7 +49,7 @@ static size_t scan_word(const char *line, size_t i, size_t end, char *out,
 			quoted = !quoted;
 			continue;
 		}
-		if (!quoted && isspace((unsigned char)c))
+		if (!quoted && (isspace((unsigned char)c) || c == '>'))
 			break;
 		out[n++] = c;
 	}
@@ -71,15 +71,35 @@ static void set_value(mob_word *w, const char *line)
 	}
 }
 
+/* The `>` or `>>` at line[i]: remembered in cl; returns its length. */
+static int scan_redirect(const char *line, size_t i, size_t end,
+			 int want_redirect, mob_command_line *cl, mob_error *e)
+{
+	int n = i + 1 < end && line[i + 1] == '>' ? 2 : 1;
+
+	if (want_redirect) /* `> >x`: the first one has no file */
+		return mob_error_at(e, MOB_ERR_COMMAND, i, (size_t)n,
+				    "'%s' needs a file name, not '%.*s'",
+				    cl->redirect_append ? ">>" : ">", n,
+				    line + i);
+	if (cl->redirect)
+		return mob_error_at(e, MOB_ERR_COMMAND, i, (size_t)n,
+				    "a second '%.*s': a command writes its table to one file",
+				    n, line + i);
+	cl->redirect_append = n == 2;
+	return n;
+}
+
 int mob_lex_words(const char *line, size_t start, size_t end,
 		  mob_command_line *cl, mob_error *e)
 {
 	char *buf = cl->buf;
-	size_t i = start, len;
+	size_t i = start, len, op_off = 0;
 	int want_redirect = 0;
 
 	cl->n = 0;
 	cl->redirect = NULL;
+	cl->redirect_append = 0;
 	if (end - start > MOB_MAX_LINE)
 		return mob_error_at(e, MOB_ERR_COMMAND, start, end - start,
 				    "line too long (%zu bytes; the limit is %d)",
@@ -92,9 +112,14 @@ int mob_lex_words(const char *line, size_t start, size_t end,
 		if (i >= end)
 			break;
 		wstart = i;
-		if (line[i] == '>' && !want_redirect && !cl->redirect) {
+		if (line[i] == '>') {
+			int n = scan_redirect(line, i, end, want_redirect, cl, e);
+
+			if (n < 0)
+				return -1;
 			want_redirect = 1;
-			i++;
+			op_off = i;
+			i += (size_t)n;
 			continue;
 		}
 		next = scan_word(line, i, end, buf, &len);
@@ -125,7 +150,9 @@ int mob_lex_words(const char *line, size_t start, size_t end,
 		i = next;
 	}
 	if (want_redirect)
-		return mob_error_at(e, MOB_ERR_COMMAND, end ? end - 1 : 0, 1,
-				    "'>' needs a file name");
+		return mob_error_at(e, MOB_ERR_COMMAND, op_off,
+				    cl->redirect_append ? 2 : 1,
+				    "'%s' needs a file name",
+				    cl->redirect_append ? ">>" : ">");
 	return 0;
 }

@@ -1,8 +1,9 @@
 /* lexer.h - splits a line into commands (`;`, `#` comments) and a command
  * into words, keeping every word's byte offset in the line so errors can
  * point at it.  "..." groups a word with spaces (quotes removed into the
- * word's own buffer; inside quotes \" and \\ stand for " and \).  A word
- * `>` (or `>FILE`) starts a redirection. */
+ * word's own buffer; inside quotes \" and \\ stand for " and \).  An
+ * unquoted `>` or `>>` ends the word before it and starts a redirection
+ * to the next word, with or without spaces: `td par>x.dat`. */
 #ifndef MOB_LEXER_H
 #define MOB_LEXER_H
 
@@ -23,8 +24,9 @@ typedef struct mob_word {
 typedef struct mob_command_line {
 	mob_word w[MOB_MAX_WORDS];
 	int n;
-	const char *redirect;   /* file after `>`, or NULL */
+	const char *redirect;   /* file after `>` or `>>`, or NULL */
 	size_t redirect_off, redirect_len;
+	int redirect_append;    /* it was `>>` */
 	char buf[MOB_MAX_LINE + MOB_MAX_WORDS]; /* storage for the words */
 } mob_command_line;
 
