@@ -415,6 +415,35 @@ static int case_complete_file(term *t)
 	return expect_prompt(t, "rbc");
 }
 
+/* A file name after `>>`, with and without a space before it. */
+static int case_complete_append(term *t)
+{
+	char path[512], line[600];
+
+	path_in(path, sizeof path, "tabappend.dat");
+	if (write_file(path, ""))
+		return -1;
+	snprintf(line, sizeof line, "td perp >> %s/tabapp\t", tmpdir);
+	send(t, line);
+	if (expect(t, "tabappend.dat "))
+		return -1;
+	send(t, "\r");
+	if (expect_prompt(t, "rbc"))
+		return -1;
+	snprintf(line, sizeof line, "td par>>%s/tabapp\t", tmpdir);
+	send(t, line);
+	if (expect(t, "tabappend.dat "))
+		return -1;
+	send(t, "\r");
+	if (expect_prompt(t, "rbc"))
+		return -1;
+	if (strstr(slurp(path), "# td") == NULL ||
+	    strstr(strstr(slurp(path), "# td") + 1, "# td") == NULL)
+		return fail("%s holds '%s', expected two td tables", path,
+			    slurp(path));
+	return 0;
+}
+
 /* Ctrl-C at the prompt drops the line and shows a fresh prompt. */
 static int case_ctrl_c_prompt(term *t)
 {
@@ -674,6 +703,7 @@ static const test_case cases[] = {
 	{ "completes a unit and a parameter name", case_complete_unit, 1 },
 	{ "completes a set name", case_complete_set, 1 },
 	{ "completes a file name after source", case_complete_file, 1 },
+	{ "completes a file name after >>", case_complete_append, 1 },
 	{ "Ctrl-C at the prompt clears the line", case_ctrl_c_prompt, 1 },
 	{ "Ctrl-C cancels a computation within 2 s", case_ctrl_c_running, 1 },
 	{ "Ctrl-C cancels bench within 2 s", case_ctrl_c_bench, 1 },

@@ -2,6 +2,7 @@
  * source), dispatch through the command table, and error reports with
  * FILE:LINE: and a caret. */
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -280,6 +281,123 @@ void mob_atomic_abort(FILE *f, const char *tmp)
 		unlink(tmp);
 }
 
+/* ---- appending output (`>> FILE`) ---------------------------------------- */
+
+/* The table is written to an anonymous temporary and appended whole when
+ * the command succeeded, so that a command that fails appends nothing. */
+
+static int cannot_write(mob_error *e, const char *path, int err)
+{
+	return mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s", path,
+			     strerror(err));
+}
+
+/* Opens path for appending if it exists, so that a file that cannot be
+ * written is refused before the computation (*fd is -1 for a file that
+ * is still to be made).  *nonempty: it already holds something.  Returns
+ * the temporary the table goes to. */
+static FILE *append_open(const char *path, int *fd, int *nonempty,
+			 mob_error *e)
+{
+	struct stat st;
+	FILE *f;
+
+	*nonempty = 0;
+	*fd = open(path, O_WRONLY | O_APPEND);
+	if (*fd < 0 && errno != ENOENT) {
+		cannot_write(e, path, errno);
+		return NULL;
+	}
+	if (*fd >= 0 && fstat(*fd, &st) == 0 && S_ISREG(st.st_mode))
+		*nonempty = st.st_size > 0;
+	f = tmpfile();
+	if (!f) {
+		mob_error_set(e, MOB_ERR_IO,
+			      "cannot make a temporary file for '%s': %s", path,
+			      strerror(errno));
+		if (*fd >= 0)
+			close(*fd);
+	}
+	return f;
+}
+
+static int write_all(int fd, const char *buf, size_t n)
+{
+	while (n > 0) {
+		ssize_t w = write(fd, buf, n);
+
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w < 0)
+			return -1;
+		buf += w;
+		n -= (size_t)w;
+	}
+	return 0;
+}
+
+/* Copies what was written to tmp to the end of fd. */
+static int copy_to(FILE *tmp, int fd)
+{
+	char buf[1 << 16];
+	size_t n;
+
+	if (fflush(tmp) != 0 || ferror(tmp) || fseek(tmp, 0, SEEK_SET) != 0)
+		return -1;
+	while ((n = fread(buf, 1, sizeof buf, tmp)) > 0)
+		if (write_all(fd, buf, n))
+			return -1;
+	return ferror(tmp) ? -1 : 0;
+}
+
+/* Appends the table in tmp to path (made now if it was not there).  A
+ * write that fails (a full disk) cuts the file back to what it held, or
+ * removes the file it made. */
+static int append_commit(FILE *tmp, int fd, const char *path, mob_error *e)
+{
+	struct stat st;
+	off_t old = -1;
+	int made = 0, err = 0, left = 0;
+
+	if (fd < 0) {
+		fd = open(path, O_WRONLY | O_APPEND | O_CREAT | O_EXCL, 0666);
+		made = fd >= 0;
+		if (fd < 0 && errno == EEXIST) /* made meanwhile */
+			fd = open(path, O_WRONLY | O_APPEND);
+	}
+	if (fd < 0) {
+		err = errno;
+		fclose(tmp);
+		return cannot_write(e, path, err);
+	}
+	if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode))
+		old = st.st_size;
+	if (copy_to(tmp, fd) != 0) {
+		err = errno ? errno : EIO;
+		if (old >= 0 && ftruncate(fd, old) != 0)
+			left = 1;
+	}
+	if (close(fd) != 0 && !err)
+		err = errno;
+	fclose(tmp);
+	if (!err)
+		return 0;
+	if (made)
+		unlink(path);
+	else if (left)
+		return mob_error_set(e, MOB_ERR_IO,
+				     "cannot write '%s': %s (a part of the table is left at its end)",
+				     path, strerror(err));
+	return cannot_write(e, path, err);
+}
+
+static void append_abort(FILE *tmp, int fd)
+{
+	fclose(tmp);
+	if (fd >= 0)
+		close(fd);
+}
+
 /* ---- running commands --------------------------------------------------- */
 
 static double now(void)
@@ -321,13 +439,65 @@ static int set_output(mob_session *s, mob_command_line *cl, mob_error *e)
 	return 0;
 }
 
+/* A command's `> FILE` (a temporary renamed over FILE) or `>> FILE` (a
+ * temporary appended to FILE), each only when the command succeeded. */
+typedef struct redirect {
+	FILE *f;       /* what the command writes its table to */
+	char *tmp;     /* `>`: mob_atomic_open's temporary */
+	int append_fd; /* `>>`: FILE open for appending, or -1 */
+} redirect;
+
+/* Opens cl's redirection; returns whether FILE already holds tables. */
+static int redirect_open(const mob_command_line *cl, redirect *r,
+			 mob_error *e)
+{
+	int nonempty = 0;
+
+	r->tmp = NULL;
+	r->append_fd = -1;
+	if (cl->redirect_append)
+		r->f = append_open(cl->redirect, &r->append_fd, &nonempty, e);
+	else
+		r->f = mob_atomic_open(cl->redirect, &r->tmp, e);
+	if (!r->f) {
+		e->has_pos = 1;
+		e->off = cl->redirect_off;
+		e->len = cl->redirect_len;
+		return -1;
+	}
+	return nonempty;
+}
+
+/* Commits the table (ok) or drops it; returns 0 or -1 (e filled). */
+static int redirect_close(redirect *r, int ok, const mob_command_line *cl,
+			  mob_error *e)
+{
+	int status = 0;
+
+	if (cl->redirect_append) {
+		if (!ok)
+			append_abort(r->f, r->append_fd);
+		else
+			status = append_commit(r->f, r->append_fd,
+					       cl->redirect, e);
+	} else {
+		if (!ok)
+			mob_atomic_abort(r->f, r->tmp);
+		else
+			status = mob_atomic_commit(r->f, r->tmp, cl->redirect,
+						   e);
+		free(r->tmp);
+	}
+	return status;
+}
+
 /* Runs one command with its redirection, if any. */
 static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	const mob_command *c;
-	FILE *saved = s->out, *f = NULL;
+	FILE *saved = s->out;
 	int saved_tables = s->tables, status;
-	char *tmp = NULL;
+	redirect r;
 
 	if (!strcmp(cl->w[0].text, "output"))
 		return set_output(s, cl, e);
@@ -338,31 +508,26 @@ static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 				    "unknown command '%s' (try `help`)",
 				    cl->w[0].text);
 	if (cl->redirect) {
+		int held;
+
 		if (!c->writes_table)
 			return mob_error_at(e, MOB_ERR_COMMAND,
 					    cl->redirect_off, cl->redirect_len,
 					    "%s writes no table to redirect",
 					    c->name);
-		f = mob_atomic_open(cl->redirect, &tmp, e);
-		if (!f) {
-			e->has_pos = 1;
-			e->off = cl->redirect_off;
-			e->len = cl->redirect_len;
+		held = redirect_open(cl, &r, e);
+		if (held < 0)
 			return -1;
-		}
-		s->out = f;
-		s->tables = 0;
+		s->out = r.f;
+		s->tables = held; /* a blank line before an appended table */
 	}
 	s->last_err = 0;
 	status = c->run(s, cl, e);
-	if (f) {
+	if (cl->redirect) {
 		s->out = saved;
 		s->tables = saved_tables;
-		if (status)
-			mob_atomic_abort(f, tmp);
-		else if (mob_atomic_commit(f, tmp, cl->redirect, e))
+		if (redirect_close(&r, status == 0, cl, e))
 			status = -1;
-		free(tmp);
 	}
 	return status;
 }
