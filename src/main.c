@@ -33,23 +33,9 @@ static void on_end(int sig)
 		the_session->quit = 1;
 }
 
-/* After a signal an `output FILE` in progress holds a cut table: it is
- * dropped, not committed. */
-static void drop_output(mob_session *s)
-{
-	if (s->out_tmp) {
-		mob_atomic_abort(s->out, s->out_tmp);
-		free(s->out_tmp);
-		free(s->out_path);
-		s->out_tmp = s->out_path = NULL;
-		s->out = stdout;
-	}
-}
-
 /* After SIGTERM/SIGHUP: die of the signal, as a shell expects. */
 static void end_by_signal(mob_session *s, int sig)
 {
-	drop_output(s);
 	mob_session_free(s);
 	fflush(stdout);
 	signal(sig, SIG_DFL);
@@ -160,8 +146,6 @@ int main(int argc, char **argv)
 done:
 	if (ending)
 		end_by_signal(&s, ending);
-	if (interrupted)
-		drop_output(&s);
 	status = exit_status(&s);
 	mob_session_free(&s);
 	if (fflush(stdout) != 0 && status == 0)

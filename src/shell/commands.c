@@ -823,7 +823,7 @@ static const mob_command commands[] = {
 	  "back to a new session's state: the set rbc only, default settings",
 	  NULL, "reset", 0 },
 	{ "output", NULL, "output FILE | output -",
-	  "send tables to FILE (written atomically when output changes or mobsh ends), or back to standard output",
+	  "send tables to FILE (written as they come and flushed after each command, so `tail -f` follows it; a failed command's part is taken out), or back to standard output",
 	  NULL, "output tables.dat", 0 },
 	{ "help", cmd_help, "help [COMMAND]", "list commands, or explain one",
 	  NULL, "help msd", 1 },

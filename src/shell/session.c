@@ -6,6 +6,7 @@
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdio_ext.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -30,19 +31,17 @@ void mob_session_init(mob_session *s)
 	mob_scene_init(&s->scene);
 }
 
-/* Commits an `output FILE` in progress and returns tables to stdout. */
+/* Closes an `output FILE` and returns tables to stdout. */
 static void close_output(mob_session *s)
 {
-	if (s->out_tmp) {
-		mob_error e;
-
-		if (mob_atomic_commit(s->out, s->out_tmp, s->out_path, &e))
-			fprintf(s->msg, "mobsh: %s\n", e.msg);
+	if (s->out_path) {
+		if (fclose(s->out) != 0)
+			fprintf(s->msg, "mobsh: cannot write '%s': %s\n",
+				s->out_path, strerror(errno));
 		s->out = stdout;
 	}
-	free(s->out_tmp);
 	free(s->out_path);
-	s->out_tmp = s->out_path = NULL;
+	s->out_path = NULL;
 }
 
 void mob_session_free(mob_session *s)
@@ -408,12 +407,13 @@ static double now(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* `output FILE` / `output -`: tables go to FILE (atomically, committed
- * when output changes again or the session ends). */
+/* `output FILE` / `output -`: tables go to FILE, written in place as they
+ * come and flushed after each command (`tail -f` follows it, a crash
+ * loses only the command running), or back to standard output. */
 static int set_output(mob_session *s, mob_command_line *cl, mob_error *e)
 {
-	char *tmp = NULL;
 	FILE *f = NULL;
+	char *path = NULL;
 	int to_file;
 
 	if (cl->n != 2)
@@ -421,22 +421,61 @@ static int set_output(mob_session *s, mob_command_line *cl, mob_error *e)
 				    cl->w[0].len, "usage: output FILE|-");
 	to_file = strcmp(cl->w[1].text, "-") != 0;
 	if (to_file) {
-		f = mob_atomic_open(cl->w[1].text, &tmp, e);
+		path = strdup(cl->w[1].text);
+		f = path ? fopen(path, "w") : NULL;
 		if (!f) {
-			e->has_pos = 1;
-			e->off = cl->w[1].off;
-			e->len = cl->w[1].len;
-			return -1;
+			free(path);
+			return mob_error_at(e, MOB_ERR_IO, cl->w[1].off,
+					    cl->w[1].len,
+					    "cannot write '%s': %s",
+					    cl->w[1].text, strerror(errno));
 		}
 	}
 	close_output(s);
 	if (to_file) {
 		s->out = f;
-		s->out_tmp = tmp;
-		s->out_path = strdup(cl->w[1].text);
+		s->out_path = path;
 	}
 	s->tables = 0;
 	return 0;
+}
+
+/* Where an `output FILE` stands before a command (-1: not a file that
+ * can be cut back, or no `output FILE`). */
+static off_t output_mark(const mob_session *s)
+{
+	struct stat st;
+
+	if (!s->out_path || fstat(fileno(s->out), &st) != 0 ||
+	    !S_ISREG(st.st_mode))
+		return -1;
+	return ftello(s->out);
+}
+
+/* After a command with an `output FILE`: flushes what it wrote, or, when
+ * it failed, cuts FILE back to mark so that it holds whole tables only.
+ * Returns the command's status, or -1 when the flush failed. */
+static int output_settle(mob_session *s, off_t mark, int status,
+			 mob_error *e)
+{
+	if (!s->out_path)
+		return status;
+	if (status && mark >= 0) {
+		/* what is still buffered is the failed command's: drop it
+		 * (the buffer was empty at mark, flushed after the last one) */
+		__fpurge(s->out);
+		clearerr(s->out);
+		if (ftruncate(fileno(s->out), mark) != 0 ||
+		    fseeko(s->out, mark, SEEK_SET) != 0)
+			fprintf(s->msg, "warning: cannot take the failed command's part out of '%s'\n",
+				s->out_path);
+		return status;
+	}
+	if (fflush(s->out) != 0 && !status) {
+		clearerr(s->out);
+		return cannot_write(e, s->out_path, errno);
+	}
+	return status;
 }
 
 /* A command's `> FILE` (a temporary renamed over FILE) or `>> FILE` (a
@@ -497,6 +536,7 @@ static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 	const mob_command *c;
 	FILE *saved = s->out;
 	int saved_tables = s->tables, status;
+	off_t mark;
 	redirect r;
 
 	if (!strcmp(cl->w[0].text, "output"))
@@ -522,12 +562,17 @@ static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 		s->tables = held; /* a blank line before an appended table */
 	}
 	s->last_err = 0;
+	mark = cl->redirect ? -1 : output_mark(s);
 	status = c->run(s, cl, e);
 	if (cl->redirect) {
 		s->out = saved;
 		s->tables = saved_tables;
 		if (redirect_close(&r, status == 0, cl, e))
 			status = -1;
+	} else {
+		if (status)
+			s->tables = saved_tables;
+		status = output_settle(s, mark, status, e);
 	}
 	return status;
 }

@@ -23,8 +23,7 @@ typedef struct mob_session {
 	int tables;           /* tables written to out so far */
 	FILE *out;            /* where tables go */
 	FILE *msg;            /* where errors and warnings go */
-	char *out_path;       /* `output FILE`: final name ... */
-	char *out_tmp;        /* ... and the temporary being written */
+	char *out_path;       /* `output FILE`: its name (out writes to it) */
 	const char *file;     /* name of the current input, for messages */
 	long line;            /* its line number */
 	mob_errkind worst;    /* most serious error so far */
