@@ -610,8 +610,10 @@ int mob_session_run_line(mob_session *s, const char *line)
 	int failed = 0;
 #define cl (*clp)
 
-	while (!failed && !s->quit &&
-	       mob_lex_next_command(line, &pos, &start, &end)) {
+	/* --keep-going goes on to the next command of the line, too, but
+	 * not after Ctrl-C */
+	while ((!failed || (s->keep_going && !(s->cancel && *s->cancel))) &&
+	       !s->quit && mob_lex_next_command(line, &pos, &start, &end)) {
 		mob_error e = { 0 };
 		double t0 = now();
 

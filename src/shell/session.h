@@ -42,8 +42,9 @@ void mob_session_free(mob_session *s);
 mob_set *mob_session_set(mob_session *s);
 mob_set *mob_session_find(mob_session *s, const char *name);
 
-/* Runs one line of input (may hold several commands). Returns 0, or -1
- * when a command failed (already reported on s->msg). */
+/* Runs one line of input (may hold several commands; the first that
+ * fails ends the line unless keep_going). Returns 0, or -1 when a command
+ * failed (already reported on s->msg). */
 int mob_session_run_line(mob_session *s, const char *line);
 
 /* Runs a whole stream as a script; name is used in messages. Stops at the
