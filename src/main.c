@@ -50,7 +50,8 @@ static void usage(FILE *f)
 		"Shell for the theory of a particle diffusing near an elastic membrane.\n"
 		"\n"
 		"  -c COMMANDS    run COMMANDS (';' separates them), then exit\n"
-		"  -i             stay interactive after the scripts and -c\n"
+		"  -i             stay interactive after the scripts and -c (also\n"
+		"                 when one failed)\n"
 		"  -q             no banner\n"
 		"  -k, --keep-going  go on after a failing command\n"
 		"  -h, --help     show this help and exit\n"
@@ -65,6 +66,41 @@ static void usage(FILE *f)
 static int exit_status(const mob_session *s)
 {
 	return mob_error_exit_status(s->worst);
+}
+
+/* Runs the scripts, then the -c commands; the first that fails ends the
+ * run unless --keep-going (s->worst tells). */
+static void run_batch(mob_session *s, char **scripts, int nscripts,
+		     const char *commands)
+{
+	for (int i = 0; i < nscripts && !s->quit; i++) {
+		mob_error e = { 0 };
+
+		if (mob_session_run_file(s, scripts[i], &e)) {
+			if (e.kind != MOB_ERR_NONE) {
+				fprintf(stderr, "mobsh: %s\n", e.msg);
+				s->worst = e.kind;
+			}
+			if (!s->keep_going)
+				return;
+		}
+	}
+	if (commands) {
+		s->file = "-c";
+		s->line = 1;
+		mob_session_run_line(s, commands);
+	}
+}
+
+/* -i: the prompt after the scripts and -c, also when one of them failed
+ * (so the state they left can be looked at); their failure stays in the
+ * exit status, which typed errors do not change. */
+static void stay_interactive(mob_session *s, int quiet)
+{
+	mob_errkind worst = s->worst;
+
+	mob_interactive_run(s, quiet);
+	s->worst = worst;
 }
 
 int main(int argc, char **argv)
@@ -117,33 +153,16 @@ int main(int argc, char **argv)
 	 * its temporary files left behind. */
 	signal(SIGXFSZ, SIG_IGN);
 	s.cancel = &interrupted;
-	for (int i = optind; i < argc && !s.quit; i++) {
-		mob_error e = { 0 };
-
-		if (mob_session_run_file(&s, argv[i], &e)) {
-			if (e.kind != MOB_ERR_NONE) {
-				fprintf(stderr, "mobsh: %s\n", e.msg);
-				s.worst = e.kind;
-			}
-			if (!s.keep_going)
-				goto done;
-		}
-	}
-	if (commands) {
-		s.file = "-c";
-		s.line = 1;
-		if (mob_session_run_line(&s, commands) && !s.keep_going)
-			goto done;
-	}
 	if (optind == argc && !commands) {
 		if (isatty(STDIN_FILENO))
 			mob_interactive_run(&s, quiet);
 		else
 			mob_session_run_stream(&s, stdin, "-");
-	} else if (stay && !s.quit) {
-		mob_interactive_run(&s, quiet);
+	} else {
+		run_batch(&s, argv + optind, argc - optind, commands);
+		if (stay && !s.quit)
+			stay_interactive(&s, quiet);
 	}
-done:
 	if (ending)
 		end_by_signal(&s, ending);
 	status = exit_status(&s);

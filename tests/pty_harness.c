@@ -105,8 +105,15 @@ static void gnuplot_never_ends(void)
 	setenv("FAKE_GNUPLOT_PIDFILE", pidfile, 1);
 }
 
-static int term_start(term *t, const char *state)
+/* Starts mobsh -q with the extra arguments args (NULL-terminated, or
+ * NULL for none) in a fresh pseudo-terminal. */
+static int term_start_with(term *t, const char *state,
+			   const char *const *args)
 {
+	enum { MAX_ARGS = 16 };
+	const char *argv[MAX_ARGS + 3] = { mobsh, "-q" };
+	int n = 2;
+
 	struct winsize ws = { 24, 200, 0, 0 }; /* wide: no line wrapping */
 
 	memset(t, 0, sizeof *t);
@@ -123,12 +130,20 @@ static int term_start(term *t, const char *state)
 			setenv("XDG_STATE_HOME", state, 1);
 		else
 			unsetenv("XDG_STATE_HOME");
-		execl(mobsh, mobsh, "-q", (char *)NULL);
+		for (; args && *args && n < MAX_ARGS + 2; args++)
+			argv[n++] = *args;
+		argv[n] = NULL;
+		execv(mobsh, (char *const *)argv);
 		perror(mobsh);
 		_exit(127);
 	}
 	fcntl(t->fd, F_SETFL, O_NONBLOCK);
 	return 0;
+}
+
+static int term_start(term *t, const char *state)
+{
+	return term_start_with(t, state, NULL);
 }
 
 /* Reads what is there, waiting at most ms; -1 once the child closed it. */
@@ -687,6 +702,41 @@ static int case_sighup_running(term *t)
 	return 0;
 }
 
+/* -i after a failing -c or script: the error is shown, the commands
+ * before it took effect, and the prompt comes; the exit status at the
+ * end still reports the failure. */
+static int stays_after_failure(term *t, const char *const *args)
+{
+	if (term_start_with(t, NULL, args))
+		return fail("cannot start mobsh");
+	if (expect(t, "unknown command 'foo'") || expect(t, "mobsh[aa]> "))
+		return -1;
+	send(t, "show\r");
+	if (expect(t, "z0     = 300 nm") || expect_prompt(t, "aa"))
+		return -1;
+	send(t, "\004");
+	return expect_status(t, WAIT_MS, 1);
+}
+
+static int case_stay_after_c(term *t)
+{
+	static const char *const args[] = { "-i", "-c", "new aa z0=3R; foo",
+					    NULL };
+
+	return stays_after_failure(t, args);
+}
+
+static int case_stay_after_script(term *t)
+{
+	static char path[512];
+	static const char *args[] = { "-i", path, NULL };
+
+	path_in(path, sizeof path, "failing.mob");
+	if (write_file(path, "new aa z0=3R\nfoo\nnew bb\n"))
+		return -1;
+	return stays_after_failure(t, args);
+}
+
 /* ---- running ------------------------------------------------------------ */
 
 typedef struct test_case {
@@ -714,6 +764,8 @@ static const test_case cases[] = {
 	{ "SIGTERM writes the history, exit 143", case_sigterm, 0 },
 	{ "SIGKILL loses no history line", case_sigkill, 0 },
 	{ "SIGHUP during a computation, exit 129", case_sighup_running, 0 },
+	{ "-i: the prompt after a failing -c", case_stay_after_c, 0 },
+	{ "-i: the prompt after a failing script", case_stay_after_script, 0 },
 };
 
 static void report(int i, const char *name, int bad)
