@@ -3,6 +3,10 @@ AM_CPPFLAGS = -I$(top_srcdir)/src/theory -I$(top_srcdir)/src/scene \
 	-I$(top_srcdir)/src/shell -I$(top_srcdir)/src/render -I$(top_srcdir)/src
 AM_CFLAGS = -std=gnu11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(GSL_CFLAGS)
 
+# Automake's default "cru": binutils ar ignores 'u' in its default
+# deterministic mode and says so for every library.
+ARFLAGS = cr
+
 noinst_LIBRARIES = libmobtheory.a libmobref.a libmobscene.a libmobshell.a libmobrender.a
 
 # Special functions and theory: no printing, no globals, no files.
