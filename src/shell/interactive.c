@@ -357,7 +357,7 @@ typedef struct context {
 	char *w[MAX_CWORDS]; /* words of this command before the cursor */
 	int n;
 	int comment;         /* the cursor is in a comment */
-	int after_redirect;  /* the word follows `>` */
+	int after_redirect;  /* the word follows `>` or `>>` */
 } context;
 
 /* Splits line[0..end) into the words of the command the cursor is in. */
@@ -677,7 +677,7 @@ static void complete_word(const char *text, int start)
 	if (c.comment)
 		return;
 	if (c.after_redirect || (c.n > 0 && !strcmp(c.w[c.n - 1], "to"))) {
-		cands.files = 1; /* `> FILE`, and a figure's `to FILE` */
+		cands.files = 1; /* `> FILE`, `>> FILE`, a figure's `to FILE` */
 		return;
 	}
 	if (c.n == 0) {
