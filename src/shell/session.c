@@ -371,6 +371,7 @@ static int append_commit(FILE *tmp, int fd, const char *path, mob_error *e)
 	}
 	if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode))
 		old = st.st_size;
+	errno = 0;
 	if (copy_to(tmp, fd) != 0) {
 		err = errno ? errno : EIO;
 		if (old >= 0 && ftruncate(fd, old) != 0)
@@ -407,6 +408,16 @@ static double now(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Where f stands if it is a regular file (that can be cut back), else -1. */
+static off_t regular_offset(FILE *f)
+{
+	struct stat st;
+
+	if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode))
+		return -1;
+	return ftello(f);
+}
+
 /* `output FILE` / `output -`: tables go to FILE, written in place as they
  * come and flushed after each command (`tail -f` follows it, a crash
  * loses only the command running), or back to standard output. */
@@ -435,38 +446,27 @@ static int set_output(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (to_file) {
 		s->out = f;
 		s->out_path = path;
+		s->out_good = regular_offset(f);
 	}
 	s->tables = 0;
 	return 0;
 }
 
-/* Where an `output FILE` stands before a command (-1: not a file that
- * can be cut back, or no `output FILE`). */
-static off_t output_mark(const mob_session *s)
-{
-	struct stat st;
-
-	if (!s->out_path || fstat(fileno(s->out), &st) != 0 ||
-	    !S_ISREG(st.st_mode))
-		return -1;
-	return ftello(s->out);
-}
-
-/* After a command with an `output FILE`: flushes what it wrote, or, when
- * it failed, cuts FILE back to mark so that it holds whole tables only.
+/* After a command, with an `output FILE`: flushes what it wrote, or, when
+ * it failed, cuts FILE back to the end of the last command that succeeded
+ * (s->out_good), so that FILE holds whole tables only.  A command that
+ * runs others (`source`) finds those that succeeded already settled.
  * Returns the command's status, or -1 when the flush failed. */
-static int output_settle(mob_session *s, off_t mark, int status,
-			 mob_error *e)
+static int output_settle(mob_session *s, int status, mob_error *e)
 {
 	if (!s->out_path)
 		return status;
-	if (status && mark >= 0) {
-		/* what is still buffered is the failed command's: drop it
-		 * (the buffer was empty at mark, flushed after the last one) */
+	if (status && s->out_good >= 0) {
+		/* what is still buffered is the failed command's: drop it */
 		__fpurge(s->out);
 		clearerr(s->out);
-		if (ftruncate(fileno(s->out), mark) != 0 ||
-		    fseeko(s->out, mark, SEEK_SET) != 0)
+		if (ftruncate(fileno(s->out), s->out_good) != 0 ||
+		    fseeko(s->out, s->out_good, SEEK_SET) != 0)
 			fprintf(s->msg, "warning: cannot take the failed command's part out of '%s'\n",
 				s->out_path);
 		return status;
@@ -475,6 +475,8 @@ static int output_settle(mob_session *s, off_t mark, int status,
 		clearerr(s->out);
 		return cannot_write(e, s->out_path, errno);
 	}
+	if (!status && s->out_good >= 0)
+		s->out_good = ftello(s->out);
 	return status;
 }
 
@@ -536,7 +538,6 @@ static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 	const mob_command *c;
 	FILE *saved = s->out;
 	int saved_tables = s->tables, status;
-	off_t mark;
 	redirect r;
 
 	if (!strcmp(cl->w[0].text, "output"))
@@ -562,7 +563,6 @@ static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 		s->tables = held; /* a blank line before an appended table */
 	}
 	s->last_err = 0;
-	mark = cl->redirect ? -1 : output_mark(s);
 	status = c->run(s, cl, e);
 	if (cl->redirect) {
 		s->out = saved;
@@ -572,7 +572,7 @@ static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 	} else {
 		if (status)
 			s->tables = saved_tables;
-		status = output_settle(s, mark, status, e);
+		status = output_settle(s, status, e);
 	}
 	return status;
 }

@@ -5,6 +5,7 @@
 
 #include <signal.h>
 #include <stdio.h>
+#include <sys/types.h>
 #include "errors.h"
 #include "scene.h"
 #include "sets.h"
@@ -24,6 +25,8 @@ typedef struct mob_session {
 	FILE *out;            /* where tables go */
 	FILE *msg;            /* where errors and warnings go */
 	char *out_path;       /* `output FILE`: its name (out writes to it) */
+	off_t out_good;       /* its length after the last command that
+				 succeeded (-1: no regular file to cut) */
 	const char *file;     /* name of the current input, for messages */
 	long line;            /* its line number */
 	mob_errkind worst;    /* most serious error so far */
