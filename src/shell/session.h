@@ -5,6 +5,7 @@
 
 #include <signal.h>
 #include <stdio.h>
+#include <sys/types.h>
 #include "errors.h"
 #include "scene.h"
 #include "sets.h"
@@ -23,8 +24,9 @@ typedef struct mob_session {
 	int tables;           /* tables written to out so far */
 	FILE *out;            /* where tables go */
 	FILE *msg;            /* where errors and warnings go */
-	char *out_path;       /* `output FILE`: final name ... */
-	char *out_tmp;        /* ... and the temporary being written */
+	char *out_path;       /* `output FILE`: its name (out writes to it) */
+	off_t out_good;       /* its length after the last command that
+				 succeeded (-1: no regular file to cut) */
 	const char *file;     /* name of the current input, for messages */
 	long line;            /* its line number */
 	mob_errkind worst;    /* most serious error so far */
@@ -43,8 +45,9 @@ void mob_session_free(mob_session *s);
 mob_set *mob_session_set(mob_session *s);
 mob_set *mob_session_find(mob_session *s, const char *name);
 
-/* Runs one line of input (may hold several commands). Returns 0, or -1
- * when a command failed (already reported on s->msg). */
+/* Runs one line of input (may hold several commands; the first that
+ * fails ends the line unless keep_going). Returns 0, or -1 when a command
+ * failed (already reported on s->msg). */
 int mob_session_run_line(mob_session *s, const char *line);
 
 /* Runs a whole stream as a script; name is used in messages. Stops at the
