@@ -96,7 +96,7 @@ EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh .ci man/mobsh.
 if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
-	tests/test_render
+	tests/test_render tests/test_friction
 else
 TEST_UNITS =
 endif
@@ -123,6 +123,9 @@ tests_test_timedomain_CFLAGS = $(TEST_CFLAGS)
 tests_test_fdt_SOURCES = tests/test_fdt.c tests/tol.h tests/check_run.h
 tests_test_fdt_LDADD = $(TEST_LIBS)
 tests_test_fdt_CFLAGS = $(TEST_CFLAGS)
+tests_test_friction_SOURCES = tests/test_friction.c tests/tol.h tests/check_run.h
+tests_test_friction_LDADD = $(TEST_LIBS)
+tests_test_friction_CFLAGS = $(TEST_CFLAGS)
 tests_test_model_SOURCES = tests/test_model.c tests/tol.h tests/check_run.h
 tests_test_model_LDADD = $(TEST_LIBS)
 tests_test_model_CFLAGS = $(TEST_CFLAGS)
