@@ -273,12 +273,12 @@ START_TEST(test_markup_errors)
 	static const char *const bad[] = {"\\foo", "x_", "x^}", "{a", "a}", "\\"};
 	char out[64];
 	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-		mob_render_error err = {"", ""};
+		mob_render_error err = {0};
 		ck_assert_int_eq(mob_markup_to_pango(bad[i], out, sizeof out, &err), -1);
 		ck_assert_msg(strstr(err.msg, "label") != NULL, "message for '%s': %s",
 			bad[i], err.msg);
 	}
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	ck_assert_int_eq(mob_markup_to_pango("&&&&&&&&&&&&&&&&&&&&", out, 32, &err),
 		-1);
 	ck_assert_ptr_nonnull(strstr(err.msg, "too long"));
@@ -368,7 +368,7 @@ START_TEST(test_png_size)
 	mob_panel p;
 	mob_curve c;
 	mob_figure fig = line_figure(&p, &c);
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	make_tmpdir();
 	ck_assert_msg(mob_render(&fig, tmp_path("a.png"), NULL, &err) == 0, "%s",
 		err.msg);
@@ -396,7 +396,7 @@ START_TEST(test_png_frame_ticks)
 	mob_panel p;
 	mob_curve c;
 	mob_figure fig = line_figure(&p, &c);
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	mob_layout *lay;
 	make_tmpdir();
 	ck_assert_int_eq(mob_render(&fig, tmp_path("f.png"), NULL, &err), 0);
@@ -438,7 +438,7 @@ START_TEST(test_png_curve_pixels)
 	mob_panel p;
 	mob_curve c;
 	mob_figure fig = line_figure(&p, &c);
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	mob_layout *lay;
 	make_tmpdir();
 	ck_assert_int_eq(mob_render(&fig, tmp_path("c.png"), NULL, &err), 0);
@@ -470,7 +470,7 @@ START_TEST(test_png_legend)
 	mob_panel p;
 	mob_curve c;
 	mob_figure fig = line_figure(&p, &c);
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	mob_layout *lay;
 	make_tmpdir();
 	ck_assert_int_eq(mob_render(&fig, tmp_path("l.png"), NULL, &err), 0);
@@ -505,7 +505,7 @@ START_TEST(test_png_superscript)
 {
 	mob_backend be = mob_backend_cairo;
 	mob_device dev = {&be, NULL, NULL};
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	mob_text_style ts = {.size = 20};
 	make_tmpdir();
 	mob_backend_complete(&be);
@@ -544,7 +544,7 @@ START_TEST(test_panels_inset)
 	mob_figure fig = line_figure(&p[0], &c);
 	mob_panel inset = {.x = {.has_range = 1, .min = 0, .max = 1},
 		.y = {.has_range = 1, .min = 0, .max = 1}};
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	mob_layout *lay;
 	p[0].inset = &inset;
 	p[0].label = "(a)";
@@ -602,7 +602,7 @@ START_TEST(test_awkward_data)
 		{.label = "(d) empty"},
 	};
 	mob_figure fig = {.rows = 2, .cols = 2, .panels = p, .title = "awkward"};
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	make_tmpdir();
 	ck_assert_msg(mob_render(&fig, tmp_path("w1.png"), NULL, &err) == 0, "%s",
 		err.msg);
@@ -632,7 +632,7 @@ START_TEST(test_svg_pdf)
 	mob_panel p;
 	mob_curve c;
 	mob_figure fig = line_figure(&p, &c);
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	make_tmpdir();
 	ck_assert_msg(mob_render(&fig, tmp_path("v.svg"), NULL, &err) == 0, "%s",
 		err.msg);
@@ -671,7 +671,7 @@ START_TEST(test_atomic)
 	mob_panel p;
 	mob_curve c;
 	mob_figure fig = line_figure(&p, &c);
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	make_tmpdir();
 	/* An unwritable place: a missing directory, a file as directory. */
 	ck_assert_int_eq(mob_render(&fig, tmp_path("no/such/dir/x.png"), NULL,
@@ -714,7 +714,7 @@ START_TEST(test_gnuplot_script)
 	mob_panel p;
 	mob_curve c;
 	mob_figure fig = line_figure(&p, &c);
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	if (!have_gnuplot())
 		return;         /* nothing to run; test_gnuplot_missing covers this */
 	make_tmpdir();
@@ -759,7 +759,7 @@ END_TEST
 START_TEST(test_gnuplot_inert)
 {
 	char t1[700], t2[700], t3[700], t4[700], t5[700], name[700];
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	mob_panel p;
 	mob_curve c;
 	mob_figure fig = line_figure(&p, &c);
@@ -800,7 +800,7 @@ START_TEST(test_gnuplot_missing)
 	mob_panel p;
 	mob_curve c;
 	mob_figure fig = line_figure(&p, &c);
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	make_tmpdir();
 	setenv("PATH", tmpdir, 1);      /* this test runs in its own process */
 	ck_assert_int_eq(mob_render(&fig, tmp_path("m.png"), "gnuplot", &err), -1);
@@ -844,7 +844,7 @@ START_TEST(test_speed)
 		.curves = c, .ncurves = 4, .inset = &inset, .label = "(a)"};
 	mob_figure fig = {.width = 800, .height = 600, .rows = 1, .cols = 1,
 		.panels = &p, .title = "speed"};
-	mob_render_error err = {"", ""};
+	mob_render_error err = {0};
 	double best = 1e9;
 	if (getenv("MOB_TEST_NO_TIMING"))
 		return;         /* under valgrind and the like */

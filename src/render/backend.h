@@ -14,12 +14,25 @@
 #include <stddef.h>
 #include "figure.h"
 
-/* Errors are data: a message, filled by the layer that failed.  note is
- * a warning for the caller to show, set even when the render succeeds
- * (the font was substituted); empty when there is none. */
+/* What failed, so that the caller can tell its user (mobsh's exit
+ * status): the figure cannot be drawn as asked (an extension no backend
+ * writes, a panel too small for its labels, a label that is not UTF-8,
+ * a backend that is not installed: the default); a file cannot be
+ * written or read (the output, its temporary, the fonts, or the gnuplot
+ * run that writes the output failing); or the render was interrupted. */
+typedef enum mob_render_errkind {
+	MOB_RENDER_ERR_REQUEST = 0,
+	MOB_RENDER_ERR_FILE,
+	MOB_RENDER_ERR_INTERRUPTED
+} mob_render_errkind;
+
+/* Errors are data: a message and its kind, filled by the layer that
+ * failed.  note is a warning for the caller to show, set even when the
+ * render succeeds (the font was substituted); empty when there is none. */
 typedef struct mob_render_error {
 	char msg[512];
 	char note[256];
+	mob_render_errkind kind;
 } mob_render_error;
 
 typedef enum mob_render_format {
@@ -121,8 +134,12 @@ unsigned mob_render_file_mode(void);
  * buf holds PATH_MAX bytes. */
 const char *mob_render_follow(const char *path, char *buf);
 
-/* Set err->msg like printf (err may be NULL); returns -1. */
+/* Set err->msg like printf (err may be NULL), err->kind to
+ * MOB_RENDER_ERR_REQUEST; returns -1. */
 int mob_render_fail(mob_render_error *err, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
+/* The same with another kind (a file, an interruption). */
+int mob_render_fail_as(mob_render_error *err, mob_render_errkind kind,
+	const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 #endif

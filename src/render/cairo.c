@@ -57,11 +57,13 @@ static int open_temp(cairo_ctx *c, const char *named, mob_render_error *err)
 	if (snprintf(c->path, sizeof c->path, "%s", path) >= (int)sizeof c->path
 	    || snprintf(c->tmp, sizeof c->tmp, "%.*s.%s.XXXXXX", dirlen, path,
 		    slash ? slash + 1 : path) >= (int)sizeof c->tmp)
-		return mob_render_fail(err, "output path '%.200s' is too long", named);
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"output path '%.200s' is too long", named);
 	int fd = mkstemp(c->tmp);
 	if (fd < 0) {
 		c->tmp[0] = '\0';
-		return mob_render_fail(err, "cannot write '%s': %s", named,
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"cannot write '%s': %s", named,
 			strerror(errno));
 	}
 	fchmod(fd, (mode_t)mob_render_file_mode());
@@ -70,7 +72,8 @@ static int open_temp(cairo_ctx *c, const char *named, mob_render_error *err)
 		close(fd);
 		unlink(c->tmp);
 		c->tmp[0] = '\0';
-		return mob_render_fail(err, "cannot write '%s': %s", path,
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"cannot write '%s': %s", path,
 			strerror(errno));
 	}
 	return 0;
@@ -130,7 +133,8 @@ static int check_font(cairo_ctx *c, mob_render_error *err)
 	pango_font_description_set_absolute_size(c->font, 10 * PANGO_SCALE);
 	f = pango_context_load_font(pc, c->font);
 	if (!f)
-		return mob_render_fail(err, "no font to draw text with: fontconfig "
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"no font to draw text with: fontconfig "
 			"finds none (install fonts-dejavu-core)");
 	d = pango_font_describe(f);
 	family = d ? pango_font_description_get_family(d) : NULL;
@@ -237,7 +241,8 @@ static int cr_close(mob_device *dev, int commit, mob_render_error *err)
 			st = cairo_surface_status(c->surface);
 		int e = finish_file(c);
 		if (e || st != CAIRO_STATUS_SUCCESS)
-			status = mob_render_fail(err, "cannot write '%s': %s", c->path,
+			status = mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+				"cannot write '%s': %s", c->path,
 				e ? strerror(e) : cairo_status_to_string(st));
 	}
 	destroy(c);

@@ -70,10 +70,12 @@ static int make_temp(gp_ctx *c, const char *suffix, char *name,
 	char p[PATH_MAX + NAME_MAX + 2];
 	int n = snprintf(p, sizeof p, "%s.%s%s.XXXXXX", c->dir, c->stem, suffix);
 	if (n >= (int)sizeof p || strlen(p) - strlen(c->dir) > NAME_MAX)
-		return mob_render_fail(err, "output name '%s' is too long", c->base);
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"output name '%s' is too long", c->base);
 	int fd = mkstemp(p);
 	if (fd < 0)
-		return mob_render_fail(err, "cannot write in '%s': %s",
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"cannot write in '%s': %s",
 			c->dir[0] ? c->dir : ".", strerror(errno));
 	fchmod(fd, (mode_t)mob_render_file_mode());
 	close(fd);
@@ -87,9 +89,11 @@ static int make_temp_dir(gp_ctx *c, mob_render_error *err)
 	char p[PATH_MAX + NAME_MAX + 2];
 	int n = snprintf(p, sizeof p, "%s.%s.tex.XXXXXX", c->dir, c->stem);
 	if (n >= (int)sizeof p || strlen(p) - strlen(c->dir) > NAME_MAX)
-		return mob_render_fail(err, "output name '%s' is too long", c->base);
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"output name '%s' is too long", c->base);
 	if (!mkdtemp(p))
-		return mob_render_fail(err, "cannot write in '%s': %s",
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"cannot write in '%s': %s",
 			c->dir[0] ? c->dir : ".", strerror(errno));
 	snprintf(c->tmp_dir, sizeof c->tmp_dir, "%s", p + strlen(c->dir));
 	return 0;
@@ -131,7 +135,8 @@ static int rename_into_place(const gp_ctx *c, char *tmp, const char *final,
 	dir_file(c, tmp, a, sizeof a);
 	dir_file(c, final, b, sizeof b);
 	if (rename(a, b) != 0)
-		return mob_render_fail(err, "cannot write '%s': %s", b,
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"cannot write '%s': %s", b,
 			strerror(errno));
 	tmp[0] = '\0';
 	return 0;
@@ -278,20 +283,24 @@ static int run_gnuplot(const gp_ctx *c, const char *prog, const char *setup,
 	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
 		;
 	if (stopped && !strcmp(stopped, "interrupted"))
-		return mob_render_fail(err, "interrupted while gnuplot drew '%s%s'",
+		return mob_render_fail_as(err, MOB_RENDER_ERR_INTERRUPTED,
+			"interrupted while gnuplot drew '%s%s'",
 			c->dir, c->base);
 	if (stopped)
-		return mob_render_fail(err, "gnuplot did not finish '%s%s' within "
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"gnuplot did not finish '%s%s' within "
 			"%g s (MOBSH_GNUPLOT_TIMEOUT) and was stopped", c->dir,
 			c->base, timeout);
 	if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
 		return 0;
 	first_line(msg);
 	if (WIFSIGNALED(status))
-		return mob_render_fail(err, "gnuplot failed on '%s%s' (killed by "
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"gnuplot failed on '%s%s' (killed by "
 			"signal %d, %s)%s%s", c->dir, c->base, WTERMSIG(status),
 			strsignal(WTERMSIG(status)), msg[0] ? ": " : "", msg);
-	return mob_render_fail(err, "gnuplot failed on '%s%s' (exit status "
+	return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+		"gnuplot failed on '%s%s' (exit status "
 		"%d)%s%s", c->dir, c->base, WEXITSTATUS(status), msg[0] ? ": " : "",
 		msg);
 }
@@ -593,7 +602,8 @@ static int close_written(FILE *f, int failed)
 static int written(const gp_ctx *c, const char *suffix, int e,
 	mob_render_error *err)
 {
-	return e ? mob_render_fail(err, "cannot write '%s%s%s': %s", c->dir,
+	return e ? mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+		"cannot write '%s%s%s': %s", c->dir,
 		c->stem, suffix, strerror(e)) : 0;
 }
 
@@ -695,7 +705,8 @@ static int setup_line(const gp_ctx *c, char *out, size_t n,
 	    || mob_markup_gnuplot_quote(dat, b, sizeof b, err))
 		return -1;
 	if (snprintf(out, n, "outfile=%s; datafile=%s", a, b) >= (int)n)
-		return mob_render_fail(err, "output name '%s' is too long", c->base);
+		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+			"output name '%s' is too long", c->base);
 	return 0;
 }
 
@@ -732,7 +743,8 @@ static int check_complete(const gp_ctx *c, const char *name,
 	case MOB_FORMAT_SVG: ok = ends_with(p, "</svg>", 6); break;
 	default: ok = ends_with(p, "\\endgroup", 9); break;
 	}
-	return ok ? 0 : mob_render_fail(err, "gnuplot ended without finishing "
+	return ok ? 0 : mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
+		"gnuplot ended without finishing "
 		"'%s%s' (the file it wrote is cut short or missing)", c->dir, c->base);
 }
 

@@ -178,8 +178,8 @@ static int layout_panel(const measurer *m, const mob_panel *p,
 		pl->w = cell[2] - left - right;
 		pl->h = cell[3] - top - bottom;
 		if (pl->w < 2 * font || pl->h < 2 * font)
-			return mob_render_fail(m->err, "a %s of %.0f x %.0f pt is too "
-				"small for its labels", is_inset ? "inset" : "panel",
+			return mob_render_fail(m->err, "%s of %.0f x %.0f pt is too "
+				"small for its labels", is_inset ? "an inset" : "a panel",
 				cell[2], cell[3]);
 		if (layout_ticks(m, pl, &xw, &xh, &yw, &yh))
 			return -1;

@@ -12,14 +12,31 @@
 #include "markup.h"
 #include "render.h"
 
-int mob_render_fail(mob_render_error *err, const char *fmt, ...)
+static void fill_error(mob_render_error *err, mob_render_errkind kind,
+	const char *fmt, va_list ap)
 {
 	if (err) {
-		va_list ap;
-		va_start(ap, fmt);
 		vsnprintf(err->msg, sizeof err->msg, fmt, ap);
-		va_end(ap);
+		err->kind = kind;
 	}
+}
+
+int mob_render_fail(mob_render_error *err, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	fill_error(err, MOB_RENDER_ERR_REQUEST, fmt, ap);
+	va_end(ap);
+	return -1;
+}
+
+int mob_render_fail_as(mob_render_error *err, mob_render_errkind kind,
+	const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	fill_error(err, kind, fmt, ap);
+	va_end(ap);
 	return -1;
 }
 

@@ -102,6 +102,8 @@ static const series_data *series_get(cache *c, const mob_params *p,
 				NULL);
 	if (status) {
 		free(s->rows);
+		c->stats->failure = status == -1 ? MOB_SCENE_FAIL_INTERRUPTED
+						 : MOB_SCENE_FAIL_COMPUTATION;
 		if (status == -1)
 			snprintf(msg, msglen, "interrupted");
 		else
@@ -547,6 +549,15 @@ static void figure_from(const mob_scene *sc, mob_figure *fig,
 	fig->panels = panels;
 }
 
+static mob_scene_failure failure_of(mob_render_errkind kind)
+{
+	switch (kind) {
+	case MOB_RENDER_ERR_FILE: return MOB_SCENE_FAIL_FILE;
+	case MOB_RENDER_ERR_INTERRUPTED: return MOB_SCENE_FAIL_INTERRUPTED;
+	default: return MOB_SCENE_FAIL_REQUEST;
+	}
+}
+
 /* Everything one render needs, on the heap (large, and no static state
  * below the shell layer). */
 typedef struct render_state {
@@ -562,7 +573,7 @@ int mob_scene_render(const mob_scene *sc, const char *path,
 {
 	render_state *st;
 	mob_figure fig;
-	mob_render_error err = { "", "" };
+	mob_render_error err = { 0 };
 	int status = 0;
 
 	memset(stats, 0, sizeof *stats);
@@ -585,6 +596,7 @@ int mob_scene_render(const mob_scene *sc, const char *path,
 		figure_from(sc, &fig, st->panels);
 		if (mob_render_stoppable(&fig, path, backend, cancel, &err)) {
 			snprintf(msg, msglen, "%s", err.msg);
+			stats->failure = failure_of(err.kind);
 			status = -1;
 		}
 		snprintf(stats->note, sizeof stats->note, "%s", err.note);

@@ -59,12 +59,21 @@ typedef struct mob_scene {
 	char title[160];
 } mob_scene;
 
+/* Why a render failed (the shell's exit status follows it). */
+typedef enum mob_scene_failure {
+	MOB_SCENE_FAIL_REQUEST = 0, /* the figure cannot be drawn as asked */
+	MOB_SCENE_FAIL_FILE,        /* a file could not be written or read */
+	MOB_SCENE_FAIL_COMPUTATION, /* the theory could not compute a point */
+	MOB_SCENE_FAIL_INTERRUPTED
+} mob_scene_failure;
+
 /* Points evaluated by the last render, per quantity. */
 typedef struct mob_scene_stats {
 	long points[MOB_Q_MINALPHA + 1];
 	long series;               /* distinct series computed */
 	long reused;               /* series served from the render's cache */
 	char note[256];            /* the renderer's warning, or "" */
+	mob_scene_failure failure; /* when the render failed: why */
 } mob_scene_stats;
 
 void mob_scene_init(mob_scene *sc);

@@ -14,13 +14,14 @@ enum {
 	MOB_EXIT_OK = 0,
 	MOB_EXIT_COMMAND = 1, /* a command in a script failed */
 	MOB_EXIT_USAGE = 2,   /* bad command line */
-	MOB_EXIT_IO = 3,      /* a file could not be read or written */
+	MOB_EXIT_IO = 3,      /* a file could not be read or written, only */
 	MOB_EXIT_NUMERIC = 4  /* a computation failed */
 };
 
 typedef enum mob_errkind {
 	MOB_ERR_NONE = 0,
-	MOB_ERR_COMMAND,  /* unknown command, bad option, bad value */
+	MOB_ERR_COMMAND,  /* unknown command, bad option, bad value, a
+			   * figure that cannot be drawn as asked */
 	MOB_ERR_IO,       /* cannot open, read or write a file */
 	MOB_ERR_NUMERIC   /* the theory could not compute a point */
 } mob_errkind;

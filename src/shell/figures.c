@@ -523,6 +523,17 @@ static void report_stats(mob_session *s, const mob_scene_stats *st)
 	fprintf(s->msg, " (%ld series, %ld reused)\n", st->series, st->reused);
 }
 
+/* Status 3 is for files alone: a figure that cannot be drawn as asked
+ * (a .jpg, .tex with Cairo, an inset too small) is a failed command. */
+static mob_errkind error_kind_of(mob_scene_failure failure)
+{
+	switch (failure) {
+	case MOB_SCENE_FAIL_FILE: return MOB_ERR_IO;
+	case MOB_SCENE_FAIL_COMPUTATION: return MOB_ERR_NUMERIC;
+	default: return MOB_ERR_COMMAND;
+	}
+}
+
 static int render_scene(mob_session *s, const mob_scene *sc,
 			const plot_words *pw, mob_error *e)
 {
@@ -540,9 +551,8 @@ static int render_scene(mob_session *s, const mob_scene *sc,
 		fprintf(s->msg, "warning: %s\n", st.note);
 	}
 	if (status) {
-		mob_error_at(e, strstr(msg, "computation") ? MOB_ERR_NUMERIC
-				: strstr(msg, "interrupted") ? MOB_ERR_COMMAND
-				: MOB_ERR_IO, pw->to_off, pw->to_len, "%s", msg);
+		mob_error_at(e, error_kind_of(st.failure), pw->to_off, pw->to_len,
+			     "%s", msg);
 		return -1;
 	}
 	report_stats(s, &st);
