@@ -299,8 +299,37 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 	return 0;
 }
 
+/* The presets' names, comma-separated, from the preset table. */
+static const char *preset_names(char *buf, size_t n)
+{
+	int np;
+	const mob_preset *pr = mob_preset_table(&np);
+	size_t k = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; i < np && k < n; i++)
+		k += (size_t)snprintf(buf + k, n - k, "%s%s", i ? ", " : "",
+				      pr[i].name);
+	return buf;
+}
+
+/* A set named like a preset would hide it in `new X from NAME`.  The
+ * session's first set, rbc, is the exception: it is made (by the session
+ * and by `reset`) from that very preset, never by `new` or `rename`. */
+static int refuse_preset_name(const mob_word *w, mob_error *e)
+{
+	char names[64];
+
+	if (!mob_preset_find(w->text))
+		return 0;
+	return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+			    "'%s' is the name of a preset (presets: %s); a set of that name would hide it: choose another name",
+			    w->text, preset_names(names, sizeof names));
+}
+
 static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
 {
+	char names[64];
 	const mob_preset *preset = NULL;
 	mob_set fresh;
 	int first = 2;
@@ -315,6 +344,8 @@ static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (mob_session_find(s, cl->w[1].text))
 		return mob_args_bad_word(e, &cl->w[1], "set '%s' exists already (%s)",
 				"use it, or drop it first");
+	if (refuse_preset_name(&cl->w[1], e))
+		return -1;
 	if (s->nsets == MOB_MAX_SETS)
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "too many sets (the limit is %d)",
@@ -338,7 +369,7 @@ static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
 		} else {
 			return mob_args_bad_word(e, &cl->w[3],
 					"no set or preset named '%s' (presets: %s)",
-					"rbc, guv, wall");
+					preset_names(names, sizeof names));
 		}
 		first = 4;
 	}
@@ -531,6 +562,8 @@ static int cmd_rename(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (mob_session_find(s, cl->w[2].text))
 		return mob_args_bad_word(e, &cl->w[2], "set '%s' exists already (%s)",
 				"choose another name");
+	if (refuse_preset_name(&cl->w[2], e))
+		return -1;
 	snprintf(set->name, sizeof set->name, "%s", cl->w[2].text);
 	return 0;
 }
@@ -753,7 +786,7 @@ static const mob_option_doc bench_opts[] = {
 
 static const mob_command commands[] = {
 	{ "new", cmd_new, "new NAME [from SET|PRESET] [KEY=VALUE ...]",
-	  "create a parameter set (default: the paper's red-blood-cell set) and make it current",
+	  "create a parameter set (default: the paper's red-blood-cell set) and make it current; NAME may not be a preset's",
 	  NULL, "new guv1 from guv z0=200nm", 0 },
 	{ "use", cmd_use, "use NAME", "make a set current", NULL, "use rbc", 0 },
 	{ "set", cmd_set, "set KEY=VALUE ... | set NAME.KEY=VALUE ...",
@@ -765,7 +798,8 @@ static const mob_command commands[] = {
 	{ "sets", cmd_sets, "sets", "list the sets, * marks the current one",
 	  NULL, "sets", 1 },
 	{ "drop", cmd_drop, "drop NAME", "delete a set", NULL, "drop guv1", 0 },
-	{ "rename", cmd_rename, "rename OLD NEW", "rename a set", NULL,
+	{ "rename", cmd_rename, "rename OLD NEW",
+	  "rename a set (NEW may not be a preset's name)", NULL,
 	  "rename guv1 vesicle", 0 },
 	{ "mobility", cmd_mobility, "mobility DIR [f=A..B|omega=|beta=|betab=] [n=N] [lin] [model=steady|unsteady]",
 	  "membrane corrections to the mobility, shear and bending parts, divided by mu0",
