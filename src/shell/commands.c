@@ -3,6 +3,7 @@
  * parsing in args.c).  Handlers build a request and hand it to the scene
  * layer; they do no numerics themselves. */
 #include <ctype.h>
+#include <limits.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -596,8 +597,13 @@ static int cmd_time(mob_session *s, mob_command_line *cl, mob_error *e)
 	return 0;
 }
 
+/* source FILE: FILE is relative to the sourcing script's directory (see
+ * mob_session_path). */
 static int cmd_source(mob_session *s, mob_command_line *cl, mob_error *e)
 {
+	char buf[PATH_MAX];
+	const char *path;
+
 	if (cl->n != 2)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len, "usage: source FILE");
@@ -605,7 +611,8 @@ static int cmd_source(mob_session *s, mob_command_line *cl, mob_error *e)
 		return mob_args_bad_word(e, &cl->w[1],
 				"cannot source '%s': %s",
 				"nesting deeper than 16 (a script that sources itself?)");
-	if (mob_session_run_file(s, cl->w[1].text, e)) {
+	path = mob_session_path(s, cl->w[1].text, buf, sizeof buf, e);
+	if (!path || mob_session_run_file(s, path, e)) {
 		if (e->kind == MOB_ERR_IO) {
 			e->has_pos = 1;
 			e->off = cl->w[1].off;
@@ -757,7 +764,7 @@ static const mob_option_doc plot_opts[] = {
 	{ "inset", "none", "alpha: the local exponent in an inset (msd)" },
 	{ "part", "total", "shear,bending,total (mobility, vacf)" },
 	{ "models", "", "steady,unsteady: one curve per model" },
-	{ "data", "", "FILE: points to overlay as markers (also: plot data FILE ...)" },
+	{ "data", "", "FILE: points to overlay as markers (also: plot data FILE ...); in a script relative to it, as source" },
 	{ "using", "1:2", "X:Y: the columns of the data file" },
 	{ "datatitle", "", "legend entry of the data" },
 	{ "by", "", "N: one marker series per text of column N (e.g. bench's names)" },
@@ -845,7 +852,8 @@ static const mob_command commands[] = {
 	{ "time", cmd_time, "time on|off",
 	  "after each command print its wall time and largest error estimate",
 	  NULL, "time on", 0 },
-	{ "source", cmd_source, "source FILE", "run a script (nests up to 16 deep)",
+	{ "source", cmd_source, "source FILE",
+	  "run a script (nests up to 16 deep); in a script FILE is relative to that script's directory (then to the current one), typed it is relative to the current directory",
 	  NULL, "source fig1.mob", 0 },
 	{ "save", cmd_save, "save FILE",
 	  "write the whole session (sets, current set, settings) as a script, atomically",

@@ -1,6 +1,7 @@
 /* figures.c - plot, scene, panel and render: the figure commands.  They
  * parse a panel's words (args.h for the quantity part), read data
  * overlays, and hand the scene to the scene layer (scene.h). */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -573,22 +574,27 @@ static void markup_literal(char *dst, size_t n, const char *src)
 	dst[k] = '\0';
 }
 
-/* Reads the data overlay of a panel (data=FILE using=X:Y [by=N]). */
-static int load_data(const plot_words *pw, mob_plot_spec *ps, mob_error *e)
+/* Reads the data overlay of a panel (data=FILE using=X:Y [by=N]); FILE
+ * is relative to the script, as `source` (mob_session_path). */
+static int load_data(mob_session *s, const plot_words *pw, mob_plot_spec *ps,
+		     mob_error *e)
 {
 	mob_data_group g[MOB_SCENE_MAX_DATA];
+	char buf[PATH_MAX];
 	const char *path;
 	int n = 0, xc, yc;
 
 	if (!pw->data)
 		return 0;
-	path = pw->data->value ? pw->data->value : pw->data->text;
+	path = mob_session_path(s, pw->data->value ? pw->data->value
+				   : pw->data->text, buf, sizeof buf, e);
 	xc = pw->using_x ? pw->using_x : 1;
 	yc = pw->using_y ? pw->using_y : 2;
-	if (pw->by ? mob_datafile_read_groups(path, xc, yc, pw->by, g,
-					      MOB_SCENE_MAX_DATA, &n, e)
-		   : mob_datafile_read(path, xc, yc, &g[0].x, &g[0].y,
-				       &g[0].n, e)) {
+	if (!path ||
+	    (pw->by ? mob_datafile_read_groups(path, xc, yc, pw->by, g,
+					       MOB_SCENE_MAX_DATA, &n, e)
+		    : mob_datafile_read(path, xc, yc, &g[0].x, &g[0].y,
+					&g[0].n, e))) {
 		e->has_pos = 1;
 		e->off = pw->data->off;
 		e->len = pw->data->len;
@@ -634,7 +640,7 @@ int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e)
 
 	mob_scene_init(&sc);
 	if (parse_plot_spec(s, cl, &sc.panel[0], &pw, e) ||
-	    apply_size(&sc, &pw, e) || load_data(&pw, &sc.panel[0], e))
+	    apply_size(&sc, &pw, e) || load_data(s, &pw, &sc.panel[0], e))
 		return -1;
 	sc.npanels = 1;
 	status = render_scene(s, &sc, &pw, e);
@@ -695,7 +701,7 @@ int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (pw.to || pw.backend || pw.size)
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "panel takes no to/backend/size (give them to scene and render)");
-	if (load_data(&pw, &spec, e))
+	if (load_data(s, &pw, &spec, e))
 		return -1;
 	sc->panel[sc->npanels++] = spec;
 	return 0;

@@ -511,10 +511,51 @@ int mob_session_run_stream(mob_session *s, FILE *in, const char *name)
 	return failed ? -1 : 0;
 }
 
+const char *mob_session_path(const mob_session *s, const char *path,
+			     char *buf, size_t n, mob_error *e)
+{
+	struct stat st;
+
+	if (!s->dir || path[0] == '/')
+		return path;
+	size_t k = strlen(s->dir);
+
+	if ((size_t)snprintf(buf, n, "%s%s%s", s->dir,
+			     k && s->dir[k - 1] == '/' ? "" : "/", path) >= n) {
+		mob_error_set(e, MOB_ERR_IO, "cannot read '%s/%s': %s", s->dir,
+			      path, strerror(ENAMETOOLONG));
+		return NULL;
+	}
+	/* beside the script first, then the current directory (C's
+	 * #include "..." too looks on after the includer's directory):
+	 * `bench > b.dat; plot data b.dat` writes and reads the same file */
+	if (stat(buf, &st) != 0 && stat(path, &st) == 0)
+		return path;
+	return buf;
+}
+
+/* The directory part of path ("sub" of "sub/a.mob", NULL for "a.mob":
+ * the current directory needs no prefix), or "/" for "/a.mob". */
+static char *directory_of(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	char *dir;
+
+	if (!slash)
+		return NULL;
+	if (slash == path)
+		return strdup("/");
+	dir = malloc((size_t)(slash - path) + 1);
+	if (dir)
+		snprintf(dir, (size_t)(slash - path) + 1, "%s", path);
+	return dir;
+}
+
 int mob_session_run_file(mob_session *s, const char *path, mob_error *e)
 {
 	FILE *in = fopen(path, "r");
 	struct stat st;
+	char *saved_dir = s->dir;
 	int status;
 
 	if (!in)
@@ -525,9 +566,18 @@ int mob_session_run_file(mob_session *s, const char *path, mob_error *e)
 		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
 				     strerror(EISDIR));
 	}
+	s->dir = directory_of(path);
+	if (strchr(path, '/') && !s->dir) {
+		fclose(in);
+		s->dir = saved_dir;
+		return mob_error_set(e, MOB_ERR_IO, "out of memory reading '%s'",
+				     path);
+	}
 	s->depth++;
 	status = mob_session_run_stream(s, in, path);
 	s->depth--;
+	free(s->dir);
+	s->dir = saved_dir;
 	fclose(in);
 	return status;
 }

@@ -26,6 +26,9 @@ typedef struct mob_session {
 	char *out_path;       /* `output FILE`: final name ... */
 	char *out_tmp;        /* ... and the temporary being written */
 	const char *file;     /* name of the current input, for messages */
+	char *dir;            /* the directory of the script being read, where
+			       * its relative `source` and data= paths start;
+			       * NULL for the keyboard, -c and standard input */
 	long line;            /* its line number */
 	mob_errkind worst;    /* most serious error so far */
 	double last_err;      /* largest error estimate of the last command */
@@ -50,7 +53,18 @@ int mob_session_run_line(mob_session *s, const char *line);
 /* Runs a whole stream as a script; name is used in messages. Stops at the
  * first error unless keep_going. Returns 0 or -1. */
 int mob_session_run_stream(mob_session *s, FILE *in, const char *name);
+/* Runs the script at path (as given: see mob_session_path); while it
+ * runs, its directory is s->dir. */
 int mob_session_run_file(mob_session *s, const char *path, mob_error *e);
+
+/* The path a script names for a file it reads (`source`, data=): a
+ * relative path is looked up in the directory of the script being read,
+ * then (when it is not there) in the current directory, as C's
+ * #include "..."; for the keyboard, -c and standard input it is taken
+ * from the current directory; an absolute path stays.  Returns path or
+ * buf (of n bytes), or NULL with e set when the joined path does not fit. */
+const char *mob_session_path(const mob_session *s, const char *path,
+			     char *buf, size_t n, mob_error *e);
 
 /* Prints the validity warnings of a set (DESIGN.md §3) once. */
 void mob_session_warn_once(mob_session *s, mob_set *set);
