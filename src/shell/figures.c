@@ -11,6 +11,7 @@
 #include "figure.h"
 #include "figures.h"
 #include "scene.h"
+#include "state.h"
 
 /* Options of plot/panel that are not the quantity's own. */
 /* The words are kept as copies: take_plot_words compacts the command's
@@ -575,9 +576,10 @@ static void markup_literal(char *dst, size_t n, const char *src)
 }
 
 /* Reads the data overlay of a panel (data=FILE using=X:Y [by=N]); FILE
- * is relative to the script, as `source` (mob_session_path). */
+ * is relative to the script, as `source` (mob_session_path).  read gets
+ * the path that was read. */
 static int load_data(mob_session *s, const plot_words *pw, mob_plot_spec *ps,
-		     mob_error *e)
+		     char read[PATH_MAX], mob_error *e)
 {
 	mob_data_group g[MOB_SCENE_MAX_DATA];
 	char buf[PATH_MAX];
@@ -588,6 +590,8 @@ static int load_data(mob_session *s, const plot_words *pw, mob_plot_spec *ps,
 		return 0;
 	path = mob_session_path(s, pw->data->value ? pw->data->value
 				   : pw->data->text, buf, sizeof buf, e);
+	if (path)
+		snprintf(read, PATH_MAX, "%s", path);
 	xc = pw->using_x ? pw->using_x : 1;
 	yc = pw->using_y ? pw->using_y : 2;
 	if (!path ||
@@ -636,11 +640,13 @@ int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	static mob_scene sc;
 	plot_words pw = { 0 };
+	char read[PATH_MAX];
 	int status;
 
 	mob_scene_init(&sc);
+
 	if (parse_plot_spec(s, cl, &sc.panel[0], &pw, e) ||
-	    apply_size(&sc, &pw, e) || load_data(s, &pw, &sc.panel[0], e))
+	    apply_size(&sc, &pw, e) || load_data(s, &pw, &sc.panel[0], read, e))
 		return -1;
 	sc.npanels = 1;
 	status = render_scene(s, &sc, &pw, e);
@@ -648,14 +654,28 @@ int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e)
 	return status;
 }
 
-/* scene [rows=R] [cols=C] [size=] [dpi=] [title=]: start a figure. */
+void mob_figures_clear(mob_session *s)
+{
+	free_scene_data(&s->scene);
+	for (int i = 0; i < s->scene.npanels; i++) {
+		free(s->panel_source[i].command);
+		s->panel_source[i].command = NULL;
+	}
+	free(s->scene_command);
+	s->scene_command = NULL;
+	mob_scene_init(&s->scene);
+}
+
+/* scene [rows=R] [cols=C] [size=] [dpi=] [title=]: start a figure (the
+ * one being built is replaced only when the command is valid). */
 int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e)
 {
-	mob_scene *sc = &s->scene;
+	static mob_scene fresh;
+	mob_scene *sc = &fresh;
 	plot_words pw = { 0 };
+	char *command;
 	long n;
 
-	free_scene_data(sc);
 	mob_scene_init(sc);
 	for (int i = 1; i < cl->n; i++) {
 		const mob_word *w = &cl->w[i];
@@ -681,7 +701,74 @@ int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e)
 					"rows=, cols=, size=, dpi=, title=");
 		}
 	}
-	return apply_size(sc, &pw, e);
+	if (apply_size(sc, &pw, e))
+		return -1;
+	command = mob_state_command_text(cl->w, cl->n);
+	if (!command)
+		return mob_error_set(e, MOB_ERR_COMMAND, "out of memory");
+	mob_figures_clear(s);
+	s->scene = *sc;
+	s->scene_command = command;
+	return 0;
+}
+
+/* The words of a panel command with each data file replaced by the
+ * absolute path of the file that was read (words of plot_words' kind:
+ * data=FILE, or `panel data FILE`), so that a saved session finds it
+ * from wherever it is replayed.  texts holds the new words' text. */
+static void with_data_path(mob_word *words, int n, const char *read,
+			   char texts[2][PATH_MAX + 8])
+{
+	char abs[PATH_MAX];
+	const char *path = realpath(read, abs) ? abs : read;
+
+	for (int i = 1; i < n; i++) {
+		mob_word *w = &words[i];
+
+		if (w->value && mob_args_key_is(w, "data")) {
+			snprintf(texts[0], sizeof texts[0], "data=%s", path);
+			w->text = texts[0];
+			w->value = texts[0] + 5;
+		} else if (i == 2 && !w->value && !words[1].value &&
+			   !strcmp(words[1].text, "data")) {
+			snprintf(texts[1], sizeof texts[1], "%s", path);
+			w->text = texts[1];
+		}
+	}
+}
+
+/* Adds a set's name and state to src, once. */
+static void remember_set(mob_panel_source *src, const mob_set *set)
+{
+	for (int i = 0; i < src->nsets; i++)
+		if (!strcmp(src->sets[i].name, set->name))
+			return;
+	src->sets[src->nsets++] = *set;
+}
+
+/* Keeps how the panel spec was made in src (see mob_panel_source):
+ * words are the command's words as given, read the data file read. */
+static int remember_panel(mob_session *s, mob_panel_source *src,
+			  mob_word *words, int n, const mob_plot_spec *spec,
+			  const char *read)
+{
+	char texts[2][PATH_MAX + 8];
+
+	if (spec->ndata)
+		with_data_path(words, n, read, texts);
+	src->command = mob_state_command_text(words, n);
+	if (!src->command)
+		return -1;
+	snprintf(src->cur, sizeof src->cur, "%s", mob_session_set(s)->name);
+	src->nsets = 0;
+	remember_set(src, mob_session_set(s));
+	for (int k = 0; k < spec->nsets; k++) {
+		const mob_set *set = mob_session_find(s, spec->set_names[k]);
+
+		if (set)
+			remember_set(src, set);
+	}
+	return 0;
 }
 
 /* panel QUANTITY DIR [options]: the next panel of the scene. */
@@ -690,7 +777,12 @@ int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e)
 	mob_scene *sc = &s->scene;
 	mob_plot_spec spec;
 	plot_words pw = { 0 };
+	mob_word words[MOB_MAX_WORDS];
+	int nwords = cl->n;
+	char read[PATH_MAX];
 
+	/* parsing takes words out of cl: keep them as given for `save` */
+	memcpy(words, cl->w, sizeof words[0] * (size_t)nwords);
 	if (sc->npanels >= sc->rows * sc->cols)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len,
@@ -701,8 +793,13 @@ int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (pw.to || pw.backend || pw.size)
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "panel takes no to/backend/size (give them to scene and render)");
-	if (load_data(s, &pw, &spec, e))
+	if (load_data(s, &pw, &spec, read, e))
 		return -1;
+	if (remember_panel(s, &s->panel_source[sc->npanels], words, nwords,
+			   &spec, read)) {
+		free_data(&spec);
+		return mob_error_set(e, MOB_ERR_COMMAND, "out of memory");
+	}
 	sc->panel[sc->npanels++] = spec;
 	return 0;
 }

@@ -11,4 +11,8 @@ int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e);
 int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e);
 int mob_figures_render(mob_session *s, mob_command_line *cl, mob_error *e);
 
+/* Drops the scene being built (its data and how it was made): an empty
+ * 1x1 scene, as in a new session. */
+void mob_figures_clear(mob_session *s);
+
 #endif

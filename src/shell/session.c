@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include "backend.h"
 #include "commands.h"
+#include "figures.h"
 #include "lines.h"
 #include "model.h"
 #include "lexer.h"
@@ -51,6 +52,7 @@ void mob_session_free(mob_session *s)
 		s->record = NULL;
 	}
 	close_output(s);
+	mob_figures_clear(s);
 }
 
 mob_set *mob_session_set(mob_session *s)
@@ -369,13 +371,14 @@ static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 
 /* Appends a command that succeeded to the record file, flushed at once
  * so a crash loses nothing.  Only commands at the level where `record`
- * was given (a sourced script is recorded as its `source` line), and not
- * the commands that manage files themselves. */
+ * was given (a sourced script is recorded as its `source` line); not
+ * record, save (it changes nothing) and quit, but `output`: where the
+ * tables go is part of what a replay must remake. */
 static void record_command(mob_session *s, const char *line, size_t start,
 			   size_t end, const mob_command_line *cl)
 {
 	static const char *const skip[] = { "record", "save", "quit", "exit",
-					     "output", NULL };
+					     NULL };
 
 	if (!s->record || s->depth != s->record_depth)
 		return;

@@ -11,6 +11,16 @@
 
 #define MOB_MAX_DEPTH 16
 
+/* How a panel of the scene being built was made, for `save` and `record`
+ * (state.c): its command (a data file as the absolute path that was
+ * read), the set current then and the sets it drew, as they were then. */
+typedef struct mob_panel_source {
+	char *command;
+	char cur[MOB_SET_NAME_MAX];
+	int nsets;
+	mob_set sets[MOB_SCENE_MAX_SETS + 1];
+} mob_panel_source;
+
 typedef struct mob_session {
 	mob_set sets[MOB_MAX_SETS];
 	int nsets, cur;
@@ -37,6 +47,8 @@ typedef struct mob_session {
 	volatile sig_atomic_t *cancel;
 	int render_noted;     /* the renderer's warning was shown */
 	mob_scene scene;      /* the figure `scene`/`panel` build, `render` draws */
+	char *scene_command;  /* the `scene` that started it, or NULL */
+	mob_panel_source panel_source[MOB_SCENE_MAX_PANELS]; /* one a panel */
 } mob_session;
 
 void mob_session_init(mob_session *s);

@@ -1,8 +1,11 @@
 /* state.c - writing the session as a replayable script. */
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "config.h"
+#include "figures.h"
 #include "state.h"
 #include "units.h"
 
@@ -22,9 +25,20 @@ static void exact_text(char *buf, size_t n, double v, mob_dim dim)
 	snprintf(buf, n, "%.17g", v); /* bare SI always round-trips */
 }
 
-/* KEY=VALUE for every parameter of the set; C rather than ka when the
- * user fixed the ratio. */
-static void write_params(FILE *out, const mob_set *set)
+/* Whether the parameter is written: C rather than ka when the user fixed
+ * the ratio. */
+static int param_written(const mob_set *set, const char *name)
+{
+	if (!strcmp(name, "C"))
+		return !isnan(set->C);
+	if (!strcmp(name, "ka"))
+		return isnan(set->C);
+	return 1;
+}
+
+/* [PREFIX.]KEY=VALUE for every parameter of the set (PREFIX names the
+ * set in `set NAME.KEY=VALUE`; NULL for none). */
+static void write_params(FILE *out, const char *prefix, const mob_set *set)
 {
 	int n;
 	const mob_param_info *table = mob_param_table(&n);
@@ -33,15 +47,138 @@ static void write_params(FILE *out, const mob_set *set)
 	for (int i = 0; i < n; i++) {
 		const char *name = table[i].name;
 
-		if (!strcmp(name, "C") && isnan(set->C))
-			continue;
-		if (!strcmp(name, "ka") && !isnan(set->C))
+		if (!param_written(set, name))
 			continue;
 		exact_text(buf, sizeof buf, mob_set_value(set, &table[i]),
 			   table[i].dim);
-		fprintf(out, " %s=%s", name, buf);
+		fprintf(out, " %s%s%s=%s", prefix ? prefix : "",
+			prefix ? "." : "", name, buf);
 	}
 	fputc('\n', out);
+}
+
+/* Whether replaying a and b's parameters gives the same set. */
+static int same_params(const mob_set *a, const mob_set *b)
+{
+	int n;
+	const mob_param_info *table = mob_param_table(&n);
+
+	if (isnan(a->C) != isnan(b->C) || strcmp(a->preset, b->preset))
+		return 0;
+	for (int i = 0; i < n; i++)
+		if (param_written(a, table[i].name) &&
+		    mob_set_value(a, &table[i]) != mob_set_value(b, &table[i]))
+			return 0;
+	return 1;
+}
+
+/* Text that the lexer reads back as the one word text: in quotes (with
+ * \" and \\ inside) when it is empty or holds a space, a quote, a
+ * backslash, ; or #, or begins with > (a redirection). */
+static void put_text(FILE *out, const char *text)
+{
+	int quote = !*text || *text == '>';
+
+	for (const char *p = text; *p && !quote; p++)
+		quote = isspace((unsigned char)*p) || strchr("\"\\;#", *p);
+	if (!quote) {
+		fputs(text, out);
+		return;
+	}
+	fputc('"', out);
+	for (const char *p = text; *p; p++) {
+		if (*p == '"' || *p == '\\')
+			fputc('\\', out);
+		fputc(*p, out);
+	}
+	fputc('"', out);
+}
+
+char *mob_state_command_text(const mob_word *w, int n)
+{
+	char *text = NULL;
+	size_t len = 0;
+	FILE *out = open_memstream(&text, &len);
+
+	if (!out)
+		return NULL;
+	for (int i = 0; i < n; i++) {
+		if (i)
+			fputc(' ', out);
+		if (w[i].value) { /* KEY= as it is, the value quoted if need be */
+			fprintf(out, "%.*s", (int)(w[i].value - w[i].text),
+				w[i].text);
+			put_text(out, w[i].value);
+		} else {
+			put_text(out, w[i].text);
+		}
+	}
+	if (fclose(out) != 0) {
+		free(text);
+		return NULL;
+	}
+	return text;
+}
+
+/* The set name as the saved script has made it by the scene's turn: the
+ * session's set, or (the set rbc dropped later) rbc as `reset` makes it. */
+static const mob_set *set_as_written(mob_session *s, const char *name,
+				     mob_set *rbc)
+{
+	const mob_set *set = mob_session_find(s, name);
+
+	if (!set && !strcmp(name, "rbc")) {
+		mob_set_init(rbc, "rbc", NULL);
+		return rbc;
+	}
+	return set;
+}
+
+/* A panel with the sets it drew as they were when it was added: each is
+ * made or changed to that state, the panel command given, and the set
+ * put back (or dropped) after it. */
+static void write_panel(mob_session *s, const mob_panel_source *src,
+			FILE *out)
+{
+	const mob_set *now[MOB_SCENE_MAX_SETS + 1];
+	mob_set rbc;
+
+	for (int k = 0; k < src->nsets; k++) {
+		const mob_set *then = &src->sets[k];
+
+		now[k] = set_as_written(s, then->name, &rbc);
+		if (!now[k]) {
+			fprintf(out, "new %s from %s", then->name, then->preset);
+			write_params(out, NULL, then);
+		} else if (!same_params(now[k], then)) {
+			fprintf(out, "set");
+			write_params(out, then->name, then);
+		}
+	}
+	fprintf(out, "use %s\n%s\n", src->cur, src->command);
+	for (int k = 0; k < src->nsets; k++) {
+		const mob_set *then = &src->sets[k];
+
+		if (!now[k]) {
+			fprintf(out, "drop %s\n", then->name);
+		} else if (!same_params(now[k], then)) {
+			fprintf(out, "set");
+			write_params(out, then->name, now[k]);
+		}
+	}
+}
+
+/* The scene being built, if any: `scene` as it was given, then every
+ * panel. */
+static void write_scene(mob_session *s, FILE *out)
+{
+	if (!s->scene_command && s->scene.npanels == 0)
+		return;
+	fprintf(out, "# the scene being built (each panel with its sets as they were)\n");
+	if (s->scene_command)
+		fprintf(out, "%s\n", s->scene_command);
+	for (int i = 0; i < s->scene.npanels; i++)
+		write_panel(s, &s->panel_source[i], out);
 }
 
 int mob_state_write(mob_session *s, FILE *out)
@@ -50,21 +187,24 @@ int mob_state_write(mob_session *s, FILE *out)
 
 	fprintf(out, "# mobsh %s session: `source` this file to restore it\n",
 		PACKAGE_VERSION);
-	fprintf(out, "reset\nprecision %d\ntime %s\nuse rbc\n", s->precision,
+	fprintf(out, "reset\nprecision %d\ntime %s\noutput ", s->precision,
 		s->time_on ? "on" : "off");
+	put_text(out, s->out_path ? s->out_path : "-");
+	fprintf(out, "\nuse rbc\n");
 	/* rbc first: replaying puts it first, so a second save is equal */
 	if (has_rbc) {
 		fprintf(out, "set");
-		write_params(out, mob_session_find(s, "rbc"));
+		write_params(out, NULL, mob_session_find(s, "rbc"));
 	}
 	for (int i = 0; i < s->nsets; i++) {
 		const mob_set *set = &s->sets[i];
 
 		if (strcmp(set->name, "rbc")) {
 			fprintf(out, "new %s from %s", set->name, set->preset);
-			write_params(out, set);
+			write_params(out, NULL, set);
 		}
 	}
+	write_scene(s, out);
 	if (!has_rbc)
 		fprintf(out, "drop rbc\n");
 	fprintf(out, "use %s\n", mob_session_set(s)->name);
@@ -78,4 +218,5 @@ void mob_state_reset(mob_session *s)
 	s->cur = 0;
 	s->precision = 10;
 	s->time_on = 0;
+	mob_figures_clear(s);
 }
