@@ -644,7 +644,6 @@ int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e)
 	int status;
 
 	mob_scene_init(&sc);
-
 	if (parse_plot_spec(s, cl, &sc.panel[0], &pw, e) ||
 	    apply_size(&sc, &pw, e) || load_data(s, &pw, &sc.panel[0], read, e))
 		return -1;
@@ -670,7 +669,7 @@ void mob_figures_clear(mob_session *s)
  * one being built is replaced only when the command is valid). */
 int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e)
 {
-	static mob_scene fresh;
+	static mob_scene fresh; /* large: not on the stack */
 	mob_scene *sc = &fresh;
 	plot_words pw = { 0 };
 	char *command;
