@@ -3,6 +3,7 @@
  * parsing in args.c).  Handlers build a request and hand it to the scene
  * layer; they do no numerics themselves. */
 #include <ctype.h>
+#include <limits.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -301,8 +302,37 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 	return 0;
 }
 
+/* The presets' names, comma-separated, from the preset table. */
+static const char *preset_names(char *buf, size_t n)
+{
+	int np;
+	const mob_preset *pr = mob_preset_table(&np);
+	size_t k = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; i < np && k < n; i++)
+		k += (size_t)snprintf(buf + k, n - k, "%s%s", i ? ", " : "",
+				      pr[i].name);
+	return buf;
+}
+
+/* A set named like a preset would hide it in `new X from NAME`.  The
+ * session's first set, rbc, is the exception: it is made (by the session
+ * and by `reset`) from that very preset, never by `new` or `rename`. */
+static int refuse_preset_name(const mob_word *w, mob_error *e)
+{
+	char names[64];
+
+	if (!mob_preset_find(w->text))
+		return 0;
+	return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+			    "'%s' is the name of a preset (presets: %s); a set of that name would hide it: choose another name",
+			    w->text, preset_names(names, sizeof names));
+}
+
 static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
 {
+	char names[64];
 	const mob_preset *preset = NULL;
 	mob_set fresh;
 	int first = 2;
@@ -317,6 +347,8 @@ static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (mob_session_find(s, cl->w[1].text))
 		return mob_args_bad_word(e, &cl->w[1], "set '%s' exists already (%s)",
 				"use it, or drop it first");
+	if (refuse_preset_name(&cl->w[1], e))
+		return -1;
 	if (s->nsets == MOB_MAX_SETS)
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "too many sets (the limit is %d)",
@@ -340,7 +372,7 @@ static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
 		} else {
 			return mob_args_bad_word(e, &cl->w[3],
 					"no set or preset named '%s' (presets: %s)",
-					"rbc, guv, wall");
+					preset_names(names, sizeof names));
 		}
 		first = 4;
 	}
@@ -533,6 +565,8 @@ static int cmd_rename(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (mob_session_find(s, cl->w[2].text))
 		return mob_args_bad_word(e, &cl->w[2], "set '%s' exists already (%s)",
 				"choose another name");
+	if (refuse_preset_name(&cl->w[2], e))
+		return -1;
 	snprintf(set->name, sizeof set->name, "%s", cl->w[2].text);
 	return 0;
 }
@@ -565,8 +599,13 @@ static int cmd_time(mob_session *s, mob_command_line *cl, mob_error *e)
 	return 0;
 }
 
+/* source FILE: FILE is relative to the sourcing script's directory (see
+ * mob_session_path). */
 static int cmd_source(mob_session *s, mob_command_line *cl, mob_error *e)
 {
+	char buf[PATH_MAX];
+	const char *path;
+
 	if (cl->n != 2)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len, "usage: source FILE");
@@ -574,7 +613,8 @@ static int cmd_source(mob_session *s, mob_command_line *cl, mob_error *e)
 		return mob_args_bad_word(e, &cl->w[1],
 				"cannot source '%s': %s",
 				"nesting deeper than 16 (a script that sources itself?)");
-	if (mob_session_run_file(s, cl->w[1].text, e)) {
+	path = mob_session_path(s, cl->w[1].text, buf, sizeof buf, e);
+	if (!path || mob_session_run_file(s, path, e)) {
 		if (e->kind == MOB_ERR_IO) {
 			e->has_pos = 1;
 			e->off = cl->w[1].off;
@@ -686,7 +726,7 @@ static const mob_option_spec bench_opts[] = {
 
 static const mob_command commands[] = {
 	{ "new", cmd_new, "new NAME [from SET|PRESET] [KEY=VALUE ...]",
-	  "create a parameter set (default: the paper's red-blood-cell set) and make it current",
+	  "create a parameter set (default: the paper's red-blood-cell set) and make it current; NAME may not be a preset's",
 	  NULL, "new guv1 from guv z0=200nm", 0 },
 	{ "use", cmd_use, "use NAME", "make a set current", NULL, "use rbc", 0 },
 	{ "set", cmd_set, "set KEY=VALUE ... | set NAME.KEY=VALUE ...",
@@ -698,7 +738,8 @@ static const mob_command commands[] = {
 	{ "sets", cmd_sets, "sets", "list the sets, * marks the current one",
 	  NULL, "sets", 1 },
 	{ "drop", cmd_drop, "drop NAME", "delete a set", NULL, "drop guv1", 0 },
-	{ "rename", cmd_rename, "rename OLD NEW", "rename a set", NULL,
+	{ "rename", cmd_rename, "rename OLD NEW",
+	  "rename a set (NEW may not be a preset's name)", NULL,
 	  "rename guv1 vesicle", 0 },
 	/* the quantities and scan come here, from the quantity table */
 	{ "plot", mob_figures_plot, "plot QUANTITY DIR | plot data FILE [range and options of the quantity] [sets=a,b] [ref=bulk,wall] [inset=alpha] [part=shear,bending,total] [component=re,im] [models=steady,unsteady] [bendings=exact,fit] [title=] [xlabel=] [ylabel=] [xrange=A..B] [yrange=A..B] [legend=] [size=WxH[in]] [dpi=] [backend=cairo|gnuplot] to FILE",
@@ -724,16 +765,17 @@ static const mob_command commands[] = {
 	{ "time", cmd_time, "time on|off",
 	  "after each command print its wall time and largest error estimate",
 	  NULL, "time on", 0 },
-	{ "source", cmd_source, "source FILE", "run a script (nests up to 16 deep)",
+	{ "source", cmd_source, "source FILE",
+	  "run a script (nests up to 16 deep); in a script FILE is relative to that script's directory (then to the current one), typed it is relative to the current directory",
 	  NULL, "source fig1.mob", 0 },
 	{ "save", cmd_save, "save FILE",
-	  "write the whole session (sets, current set, settings) as a script, atomically",
+	  "write the whole session as a script, atomically: precision, time, output, the sets, the scene being built, the current set",
 	  NULL, "save session.mob", 0 },
 	{ "record", cmd_record, "record FILE | record off",
-	  "write the session's state to FILE, then append every command that succeeds",
+	  "write the session's state to FILE (as save), then append every command that succeeds, output included",
 	  NULL, "record fig.mob", 0 },
 	{ "reset", cmd_reset, "reset",
-	  "back to a new session's state: the set rbc only, default settings",
+	  "back to a new session's state: the set rbc only, default settings, no scene (output stays)",
 	  NULL, "reset", 0 },
 	{ "output", NULL, "output FILE | output -",
 	  "send tables to FILE (written as they come and flushed after each command, so `tail -f` follows it; a failed command's part is taken out), or back to standard output",

@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include "backend.h"
 #include "commands.h"
+#include "figures.h"
 #include "lines.h"
 #include "model.h"
 #include "lexer.h"
@@ -51,6 +52,7 @@ void mob_session_free(mob_session *s)
 		s->record = NULL;
 	}
 	close_output(s);
+	mob_figures_clear(s);
 }
 
 mob_set *mob_session_set(mob_session *s)
@@ -579,13 +581,14 @@ static int run_command(mob_session *s, mob_command_line *cl, mob_error *e)
 
 /* Appends a command that succeeded to the record file, flushed at once
  * so a crash loses nothing.  Only commands at the level where `record`
- * was given (a sourced script is recorded as its `source` line), and not
- * the commands that manage files themselves. */
+ * was given (a sourced script is recorded as its `source` line); not
+ * record, save (it changes nothing) and quit, but `output`: where the
+ * tables go is part of what a replay must remake. */
 static void record_command(mob_session *s, const char *line, size_t start,
 			   size_t end, const mob_command_line *cl)
 {
 	static const char *const skip[] = { "record", "save", "quit", "exit",
-					     "output", NULL };
+					     NULL };
 
 	if (!s->record || s->depth != s->record_depth)
 		return;
@@ -723,10 +726,51 @@ int mob_session_run_stream(mob_session *s, FILE *in, const char *name)
 	return failed ? -1 : 0;
 }
 
+const char *mob_session_path(const mob_session *s, const char *path,
+			     char *buf, size_t n, mob_error *e)
+{
+	struct stat st;
+
+	if (!s->dir || path[0] == '/')
+		return path;
+	size_t k = strlen(s->dir);
+
+	if ((size_t)snprintf(buf, n, "%s%s%s", s->dir,
+			     k && s->dir[k - 1] == '/' ? "" : "/", path) >= n) {
+		mob_error_set(e, MOB_ERR_IO, "cannot read '%s/%s': %s", s->dir,
+			      path, strerror(ENAMETOOLONG));
+		return NULL;
+	}
+	/* beside the script first, then the current directory (C's
+	 * #include "..." too looks on after the includer's directory):
+	 * `bench > b.dat; plot data b.dat` writes and reads the same file */
+	if (stat(buf, &st) != 0 && stat(path, &st) == 0)
+		return path;
+	return buf;
+}
+
+/* The directory part of path ("sub" of "sub/a.mob", NULL for "a.mob":
+ * the current directory needs no prefix), or "/" for "/a.mob". */
+static char *directory_of(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	char *dir;
+
+	if (!slash)
+		return NULL;
+	if (slash == path)
+		return strdup("/");
+	dir = malloc((size_t)(slash - path) + 1);
+	if (dir)
+		snprintf(dir, (size_t)(slash - path) + 1, "%s", path);
+	return dir;
+}
+
 int mob_session_run_file(mob_session *s, const char *path, mob_error *e)
 {
 	FILE *in = fopen(path, "r");
 	struct stat st;
+	char *saved_dir = s->dir;
 	int status;
 
 	if (!in)
@@ -737,9 +781,18 @@ int mob_session_run_file(mob_session *s, const char *path, mob_error *e)
 		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
 				     strerror(EISDIR));
 	}
+	s->dir = directory_of(path);
+	if (strchr(path, '/') && !s->dir) {
+		fclose(in);
+		s->dir = saved_dir;
+		return mob_error_set(e, MOB_ERR_IO, "out of memory reading '%s'",
+				     path);
+	}
 	s->depth++;
 	status = mob_session_run_stream(s, in, path);
 	s->depth--;
+	free(s->dir);
+	s->dir = saved_dir;
 	fclose(in);
 	return status;
 }
