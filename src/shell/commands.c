@@ -231,10 +231,79 @@ static int cmd_bench(mob_session *s, mob_command_line *cl, mob_error *e)
 
 /* ---- sets --------------------------------------------------------------- */
 
+/* A unit a user may have meant, for the warning about a bare number. */
+static const char *unit_example(mob_dim dim)
+{
+	switch (dim) {
+	case MOB_DIM_LENGTH: return "nm";
+	case MOB_DIM_VISCOSITY: return "mPa.s";
+	case MOB_DIM_TENSION: return "uN/m";
+	case MOB_DIM_ENERGY: return "kT";
+	default: return mob_dim_si_unit(dim);
+	}
+}
+
+/* A bare number is SI: where that gives a value no experiment has (z0
+ * beyond 1000 R, a modulus of 20 J), the unit was probably forgotten. */
+static void warn_bare_number(FILE *msg, const mob_set *set,
+			     const mob_param_info *pi, const mob_word *w)
+{
+	double v = mob_set_value(set, pi);
+	char *end, shown[MOB_UNITS_FMT_MAX], why[160];
+
+	strtod(w->value, &end);
+	if (*end || pi->dim == MOB_DIM_NONE || v == 0 || !isfinite(v))
+		return;
+	if (mob_param_desc_id(pi) == MOB_P_Z0) {
+		if (!(v > 1e3 * set->p.R))
+			return;
+		snprintf(why, sizeof why, "more than 1000 R");
+	} else if (v >= pi->typical_lo && v <= pi->typical_hi) {
+		return;
+	} else {
+		snprintf(why, sizeof why, "outside %g..%g %s, the range of a %s",
+			 pi->typical_lo, pi->typical_hi, mob_dim_si_unit(pi->dim),
+			 pi->help);
+	}
+	mob_units_format(shown, sizeof shown, v, pi->dim, 6, 0, 0);
+	fprintf(msg, "warning: %s: a bare number is SI, so %s = %s, %s",
+		w->text, pi->name, shown, why);
+	if (v >= 1) /* a forgotten unit, not a forgotten exponent */
+		fprintf(msg, " (write the unit, e.g. %s=%s%s)", pi->name,
+			w->value, unit_example(pi->dim));
+	fputc('\n', msg);
+}
+
+/* ka = C ks is 0 when ks is 0: the membrane loses its area resistance,
+ * which a user who set a fluid membrane (ks=0) rarely means. */
+static int area_lost_with_ks(const mob_set *set)
+{
+	return !isnan(set->C) && set->C > 0 && set->p.ks == 0 &&
+	       set->p.ka == 0;
+}
+
+/* What a set command should tell about the values it stored. */
+static void assignment_notes(FILE *msg, const mob_set *set,
+			     const mob_word *const *by_param, int is_new)
+{
+	const mob_param_info *ks = mob_param_find("ks", 2);
+	const mob_param_info *C = mob_param_find("C", 1);
+
+	for (int i = 0; i < MOB_SET_PARAMS; i++)
+		if (by_param[i])
+			warn_bare_number(msg, set, mob_param_at(i), by_param[i]);
+	if (area_lost_with_ks(set) &&
+	    (is_new || by_param[mob_param_index(ks)] ||
+	     by_param[mob_param_index(C)]))
+		fprintf(msg, "note: set %s: ks = 0 with C = %g gives ka = C ks = 0: the membrane has no area resistance (give ka=VALUE to keep one)\n",
+			set->name, set->C);
+}
+
 /* Applies key=value words[first..] to a copy of set; commits only when
- * all are valid.  NAME.KEY= addresses another set. */
+ * all are valid, then tells what msg should know of the values (NULL:
+ * nothing).  NAME.KEY= addresses another set. */
 static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
-			     mob_error *e)
+			     FILE *msg, int is_new, mob_error *e)
 {
 	mob_set copy = *target;
 	const mob_word *by_param[MOB_SET_PARAMS] = { 0 };
@@ -270,8 +339,8 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 			const mob_word *w = &cl->w[i];
 			const mob_param_info *pi =
 				mob_param_find(w->text, mob_args_key_len(w));
-			int first_pass = !strcmp(pi->name, "T") ||
-					 !strcmp(pi->name, "R");
+			mob_param_id id = mob_param_desc_id(pi);
+			int first_pass = id == MOB_P_T || id == MOB_P_R;
 			double v;
 
 			if (first_pass != (pass == 0))
@@ -299,6 +368,8 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 	}
 	copy.warned = 0;
 	*target = copy;
+	if (msg)
+		assignment_notes(msg, target, by_param, is_new);
 	return 0;
 }
 
@@ -377,7 +448,7 @@ static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
 		first = 4;
 	}
 	s->sets[s->nsets] = fresh;
-	if (apply_assignments(cl, first, &s->sets[s->nsets], e))
+	if (apply_assignments(cl, first, &s->sets[s->nsets], s->msg, 1, e))
 		return -1;
 	s->cur = s->nsets++;
 	return 0;
@@ -415,7 +486,8 @@ static int cmd_set(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (cl->n < 2)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len,
-				    "usage: set KEY=VALUE ... (keys: R z0 eta rho T ks ka C kb K)");
+				    "usage: set KEY=VALUE ... (keys: %s)",
+				    mob_param_names());
 	for (int i = 1; i < cl->n; i++) {
 		mob_word *w = &cl->w[i];
 		const char *dot = w->value ? memchr(w->text, '.', mob_args_key_len(w))
@@ -445,7 +517,7 @@ static int cmd_set(mob_session *s, mob_command_line *cl, mob_error *e)
 			w->len -= skip;
 		}
 	}
-	return apply_assignments(cl, 1, target, e);
+	return apply_assignments(cl, 1, target, s->msg, 0, e);
 }
 
 static void show_line(FILE *out, const char *name, const char *value,
@@ -500,6 +572,9 @@ static void show_set(mob_session *s, const mob_set *set)
 		fprintf(s->out, "  R/z0 <= 2/3: within the range the paper validated against simulations\n");
 	if (1 + mob_wall_coefficient(MOB_PERP) * mob_ratio(p) <= 0)
 		fprintf(s->out, "  z0 <= 9R/8: the first-order perpendicular mobility is not positive\n");
+	if (area_lost_with_ks(set))
+		fprintf(s->out, "  ks = 0 with C = %g: ka = C ks = 0, no area resistance (give ka= to keep one)\n",
+			set->C);
 }
 
 static int cmd_show(mob_session *s, mob_command_line *cl, mob_error *e)
