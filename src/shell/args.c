@@ -128,10 +128,10 @@ static const mob_option_spec log_spec = {
 	"log spacing (the default)", Q_LOG };
 static const mob_option_spec model_spec = {
 	"model", MOB_OPT_CHOICE, model_names, MOB_DIM_NONE, "steady",
-	"steady | unsteady (fluid inertia)", Q_MODEL };
+	"unsteady: with fluid inertia", Q_MODEL };
 static const mob_option_spec bending_spec = {
 	"bending", MOB_OPT_CHOICE, bending_names, MOB_DIM_NONE, "exact",
-	"exact | fit (the paper's Batchelor fit)", Q_BENDING };
+	"fit: the paper's Batchelor fit of the bending part", Q_BENDING };
 static const mob_option_spec K_spec = {
 	"K", MOB_OPT_NUMBER, NULL, MOB_DIM_TENSION, "the set's K",
 	"trap stiffness", Q_K };
