@@ -29,6 +29,7 @@ libmobref_a_SOURCES = src/theory/reference.h \
 libmobscene_a_SOURCES = \
 	src/scene/series.c src/scene/series.h \
 	src/scene/table.c src/scene/table.h \
+	src/scene/units_of.c src/scene/units_of.h \
 	src/scene/bench.c src/scene/bench.h \
 	src/scene/verify.c src/scene/verify.h \
 	src/scene/scene.c src/scene/scene.h

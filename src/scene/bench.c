@@ -2,6 +2,7 @@
  * variable, and its error measured against the Arb references on a
  * sample of the same range, in the same run. */
 #include <math.h>
+#include <string.h>
 #include <time.h>
 #include <gsl/gsl_errno.h>
 #include "bench.h"
@@ -309,18 +310,35 @@ static int bench_one(const bench_case *c, const mob_params *p, double scale,
 	return 0;
 }
 
-int mob_bench_run(FILE *out, int precision, int first_table, double scale,
+/* The longest case name: the width of the text column. */
+static int longest_name(void)
+{
+	int w = 0;
+
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+		if ((int)strlen(cases[i].name) > w)
+			w = (int)strlen(cases[i].name);
+	return w;
+}
+
+int mob_bench_run(FILE *out, mob_table_fmt fmt, int precision,
+		  int first_table, double scale,
 		  volatile sig_atomic_t *cancel)
 {
 	static const char *cols[] = { "name", "points", "ns_per_point",
 				      "maxrelerr" };
+	static const char *units[] = { "-", "1", "ns", "1" };
+	int digits = precision < 6 ? precision : 6;
+	int widths[4] = { longest_name(), 0, 0, mob_table_number_width(3) };
 	mob_params p = mob_params_default();
 	char buf[3][64];
+	mob_table t;
 
-	if (!first_table)
-		fputc('\n', out);
-	fprintf(out, "# %s\t%s\t%s\t%s\n", cols[0], cols[1], cols[2], cols[3]);
+	/* the numbers have at most 6 digits: the columns are as narrow */
+	mob_table_begin_widths(&t, out, fmt, digits, cols, units, widths, 4,
+			       first_table);
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		const char *cells[4] = { cases[i].name, buf[0], buf[1], buf[2] };
 		double row[3];
 		int status = bench_one(&cases[i], &p, scale, cancel, row);
 
@@ -328,9 +346,8 @@ int mob_bench_run(FILE *out, int precision, int first_table, double scale,
 			return status;
 		for (int k = 0; k < 3; k++)
 			mob_table_format(buf[k], sizeof buf[k], row[k],
-					 k == 2 ? 3 : precision < 6 ? precision : 6);
-		fprintf(out, "%s\t%s\t%s\t%s\n", cases[i].name, buf[0], buf[1],
-			buf[2]);
+					 k == 2 ? 3 : digits);
+		mob_table_row_cells(&t, cells, 4);
 		fflush(out);
 	}
 	return 0;

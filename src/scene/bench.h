@@ -6,6 +6,7 @@
 
 #include <signal.h>
 #include <stdio.h>
+#include "table.h"
 
 enum { MOB_BENCH_FAILED = -1, MOB_BENCH_CANCELLED = -2 };
 
@@ -13,7 +14,8 @@ enum { MOB_BENCH_FAILED = -1, MOB_BENCH_CANCELLED = -2 };
  * when a computation failed, or MOB_BENCH_CANCELLED when *cancel (may be
  * NULL) became nonzero; it is looked at every few points, so Ctrl-C stops
  * even the longest case at once.  Rows already printed stay printed. */
-int mob_bench_run(FILE *out, int precision, int first_table, double scale,
+int mob_bench_run(FILE *out, mob_table_fmt fmt, int precision,
+		  int first_table, double scale,
 		  volatile sig_atomic_t *cancel);
 
 #endif

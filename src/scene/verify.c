@@ -4,6 +4,7 @@
 #include <gsl/gsl_errno.h>
 #include "reference.h"
 #include "table.h"
+#include "units_of.h"
 #include "unsteady.h"
 #include "verify.h"
 
@@ -192,10 +193,10 @@ static int verify_psd_row(const mob_params *p, const mob_request *rq,
 }
 
 int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
-		   int precision, int first_table,
+		   mob_table_fmt fmt, int precision, int first_table,
 		   volatile sig_atomic_t *cancel, mob_verify_summary *sum)
 {
-	const char **cols;
+	const char **cols, *units[16];
 	int ncol;
 	double row[16];
 	mob_table t;
@@ -215,7 +216,8 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 	case MOB_Q_VACF: cols = vacf_cols; ncol = 4; break;
 	default: cols = psd_cols; ncol = 4; break;
 	}
-	mob_table_begin(&t, out, precision, cols, ncol, first_table);
+	mob_series_column_units(cols, ncol, units);
+	mob_table_begin(&t, out, fmt, precision, cols, units, ncol, first_table);
 	for (long i = 0; i < rq->range.n; i++) {
 		double x = mob_range_at(&rq->range, i);
 		int status;

@@ -7,6 +7,7 @@
 #include <complex.h>
 #include <stdio.h>
 #include "series.h"
+#include "table.h"
 
 typedef struct mob_verify_summary {
 	int status;        /* GSL status of the first failure, or 0 */
@@ -18,7 +19,7 @@ typedef struct mob_verify_summary {
 } mob_verify_summary;
 
 int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
-		   int precision, int first_table,
+		   mob_table_fmt fmt, int precision, int first_table,
 		   volatile sig_atomic_t *cancel, mob_verify_summary *sum);
 
 /* Reference parts with R/z0 included (steady or unsteady). */

@@ -21,6 +21,7 @@
 #include "state.h"
 #include "table.h"
 #include "units.h"
+#include "units_of.h"
 #include "verify.h"
 
 
@@ -48,7 +49,7 @@ static void show_progress(long done, long total, void *ctx)
 
 static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
 {
-	const char *names[MOB_MAX_COLUMNS];
+	const char *names[MOB_MAX_COLUMNS], *units[MOB_MAX_COLUMNS];
 	mob_set *set = mob_session_set(s);
 	int ncol = mob_series_columns(rq, names), status;
 	int tty = isatty(STDERR_FILENO) && rq->range.n > 1 &&
@@ -67,8 +68,9 @@ static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
 				     "betab= needs 0 < kb < inf in set %s",
 				     set->name);
 	mob_session_warn_once(s, set);
-	mob_table_begin(&sink.table, s->out, s->precision, names, ncol,
-			s->tables++ == 0);
+	mob_series_column_units(names, ncol, units);
+	mob_table_begin(&sink.table, s->out, s->table_format, s->precision,
+			names, units, ncol, s->tables++ == 0);
 	status = mob_series_run(&set->p, rq, write_row, &sink, s->cancel,
 				tty ? show_progress : NULL, &fail, &s->last_err);
 	if (tty && status)
@@ -185,7 +187,8 @@ static int cmd_verify(mob_session *s, mob_command_line *cl, mob_error *e)
 		qp.rq.range.n = 21; /* Arb is slow: a sample unless asked */
 	mob_session_warn_once(s, mob_session_set(s));
 	if (mob_verify_run(&mob_session_set(s)->p, &qp.rq, s->out,
-			   s->precision, s->tables++ == 0, s->cancel, &sum))
+			   s->table_format, s->precision, s->tables++ == 0,
+			   s->cancel, &sum))
 		return mob_error_set(e, sum.status == GSL_EINVAL ? MOB_ERR_COMMAND
 				     : sum.status ? MOB_ERR_NUMERIC : MOB_ERR_IO,
 				     "verify failed: %s", sum.message);
@@ -215,8 +218,8 @@ static int cmd_bench(mob_session *s, mob_command_line *cl, mob_error *e)
 					"scale=");
 		}
 	}
-	switch (mob_bench_run(s->out, s->precision, s->tables++ == 0, scale,
-			      s->cancel)) {
+	switch (mob_bench_run(s->out, s->table_format, s->precision,
+			      s->tables++ == 0, scale, s->cancel)) {
 	case 0:
 		break;
 	case MOB_BENCH_CANCELLED:
@@ -553,6 +556,33 @@ static int cmd_precision(mob_session *s, mob_command_line *cl, mob_error *e)
 	return 0;
 }
 
+/* format tsv|csv|column|auto; bare `format` says which one tables get. */
+static int cmd_format(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_table_fmt f = s->table_format;
+	char allowed[64];
+
+	mob_table_fmt_list(allowed, sizeof allowed);
+	if (cl->n == 1) {
+		fprintf(s->out, "%s", mob_table_fmt_name(f));
+		if (f == MOB_FMT_AUTO)
+			fprintf(s->out, " (here %s: the output is %sa terminal)",
+				mob_table_fmt_name(mob_table_fmt_resolve(f, s->out)),
+				isatty(fileno(s->out)) ? "" : "not ");
+		fputc('\n', s->out);
+		return 0;
+	}
+	if (cl->n > 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[2].off,
+				    cl->w[2].len, "usage: format [%s]", allowed);
+	if (mob_table_fmt_parse(cl->w[1].text, &f))
+		return mob_args_bad_word(e, &cl->w[1],
+				"unknown table format '%s' (allowed: %s)",
+				allowed);
+	s->table_format = f;
+	return 0;
+}
+
 static int cmd_time(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	if (cl->n != 2 || (strcmp(cl->w[1].text, "on") &&
@@ -746,6 +776,14 @@ static const mob_option_doc plot_opts[] = {
 	{ "backend", "cairo", "cairo | gnuplot (also writes FILE.gp and FILE.dat)" },
 	{ NULL, NULL, NULL }
 };
+/* The formats are bare words, documented (and completed) as options. */
+static const mob_option_doc format_opts[] = {
+	{ "tsv", "", "'# name<TAB>...', '# units: s<TAB>m^2...', rows tab-separated (bare word)" },
+	{ "csv", "", "'name,...' (no #: pandas' header), '# units: s,m^2,...' (a comment to read_csv(comment='#') and gnuplot), rows comma-separated (bare word)" },
+	{ "column", "", "the tsv lines right-aligned in fixed widths (from the names, units and precision), two spaces apart (bare word)" },
+	{ "auto", "", "the default: column when tables go to a terminal, tsv to files and pipes (bare word)" },
+	{ NULL, NULL, NULL }
+};
 static const mob_option_doc bench_opts[] = {
 	{ "scale", "1", "multiply the number of points timed" },
 	{ NULL, NULL, NULL }
@@ -808,6 +846,9 @@ static const mob_command commands[] = {
 	{ "precision", cmd_precision, "precision N",
 	  "significant digits in tables (1..17; 17 round-trips doubles)", NULL,
 	  "precision 17", 0 },
+	{ "format", cmd_format, "format [tsv|csv|column|auto]",
+	  "how tables are laid out (bare: show it); every table has a names line, then '# units: ...' with a token per column (1: dimensionless, -: text; err has the unit of the value it bounds: total, msd, vacf, psd, td or alpha)",
+	  format_opts, "format csv", 0 },
 	{ "time", cmd_time, "time on|off",
 	  "after each command print its wall time and largest error estimate",
 	  NULL, "time on", 0 },

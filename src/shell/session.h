@@ -8,6 +8,7 @@
 #include "errors.h"
 #include "scene.h"
 #include "sets.h"
+#include "table.h"
 
 #define MOB_MAX_DEPTH 16
 
@@ -15,6 +16,7 @@ typedef struct mob_session {
 	mob_set sets[MOB_MAX_SETS];
 	int nsets, cur;
 	int precision;        /* significant digits in tables */
+	mob_table_fmt table_format; /* `format`; MOB_FMT_AUTO (0) by default */
 	int time_on;          /* report wall time and largest err */
 	int keep_going;       /* continue a script after an error */
 	int interactive;      /* a person is typing */

@@ -52,6 +52,7 @@ int mob_state_write(mob_session *s, FILE *out)
 		PACKAGE_VERSION);
 	fprintf(out, "reset\nprecision %d\ntime %s\nuse rbc\n", s->precision,
 		s->time_on ? "on" : "off");
+	fprintf(out, "format %s\n", mob_table_fmt_name(s->table_format));
 	/* rbc first: replaying puts it first, so a second save is equal */
 	if (has_rbc) {
 		fprintf(out, "set");
@@ -78,4 +79,5 @@ void mob_state_reset(mob_session *s)
 	s->cur = 0;
 	s->precision = 10;
 	s->time_on = 0;
+	s->table_format = MOB_FMT_AUTO;
 }
