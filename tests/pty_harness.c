@@ -190,6 +190,19 @@ static int expect(term *t, const char *s)
 	return expect_in(t, s, WAIT_MS, NULL, 0);
 }
 
+/* A table's header has come (its units line: the layout on a terminal
+ * is aligned columns, elsewhere tsv). */
+static int expect_table(term *t)
+{
+	return expect(t, "# units:");
+}
+
+/* ... and its first row: the units line ended, then one more line. */
+static int expect_rows(term *t)
+{
+	return expect_table(t) || expect(t, "\n") || expect(t, "\n");
+}
+
 /* Waits for the prompt of set name and checks that no error came first. */
 static int expect_prompt(term *t, const char *name)
 {
@@ -329,7 +342,7 @@ static int case_complete_command(term *t)
 	if (expect(t, "mobility "))
 		return -1;
 	send(t, "perp f=1e3\r");
-	if (expect(t, "# f\t"))
+	if (expect_table(t))
 		return -1;
 	return expect_prompt(t, "rbc");
 }
@@ -347,7 +360,7 @@ static int case_complete_option(term *t)
 	if (expect(t, "unsteady "))
 		return -1;
 	send(t, "\r");
-	if (expect(t, "# f\t"))
+	if (expect_table(t))
 		return -1;
 	return expect_prompt(t, "rbc");
 }
@@ -359,7 +372,7 @@ static int case_complete_unit(term *t)
 	if (expect(t, "f=1kHz "))
 		return -1;
 	send(t, "\r");
-	if (expect(t, "# f\t") || expect_prompt(t, "rbc"))
+	if (expect_table(t) || expect_prompt(t, "rbc"))
 		return -1;
 	send(t, "new units1\r");
 	if (expect_prompt(t, "units1"))
@@ -430,6 +443,72 @@ static int case_ctrl_c_prompt(term *t)
 	return expect_prompt(t, "rbc");
 }
 
+/* Where the columns of a table line end ("12 31 ..."), the "#" and
+ * "units:" leads left out. */
+static void column_ends(const char *line, size_t len, char *out, size_t size)
+{
+	size_t i = 0, used = 0;
+
+	out[0] = '\0';
+	while (i < len) {
+		size_t start;
+
+		while (i < len && line[i] == ' ')
+			i++;
+		start = i;
+		while (i < len && line[i] != ' ')
+			i++;
+		if (i > start && !(i - start == 1 && line[start] == '#') &&
+		    !(i - start == 6 && !memcmp(line + start, "units:", 6)) &&
+		    used < size)
+			used += (size_t)snprintf(out + used, size - used, " %zu", i);
+	}
+}
+
+/* A table typed at the prompt comes in aligned columns: every line ends
+ * its columns where the names line does, and no tab; the same table sent
+ * to a file (not a terminal) is tsv. */
+#define TSV_NAMES "# t\tmsd\tdelta\t"
+static int case_table_columns(term *t)
+{
+	char before[8192], want[512] = "", got[512], file[300], line[400];
+	const char *p, *end;
+	int lines = 0;
+
+	send(t, "msd par t=1us..1s n=4\r");
+	if (expect_in(t, "mobsh[rbc]> ", WAIT_MS, before, sizeof before))
+		return -1;
+	p = strstr(before, "\n#");
+	if (!p)
+		return fail("no table in '%s'", before);
+	for (p++; *p && *p != '\r' && *p != '\n'; p = end + strspn(end, "\r\n")) {
+		end = p + strcspn(p, "\r\n");
+		if (memchr(p, '\t', (size_t)(end - p)))
+			return fail("a tab in '%.*s'", (int)(end - p), p);
+		column_ends(p, (size_t)(end - p), got, sizeof got);
+		if (lines++ == 0)
+			snprintf(want, sizeof want, "%s", got);
+		else if (strcmp(got, want))
+			return fail("'%.*s' is not aligned with the names line",
+				    (int)(end - p), p);
+		if (end[0] == '\r' && end[1] == '\n' && end[2] == '\r')
+			break; /* a blank line: the table ended */
+	}
+	if (lines != 6)
+		return fail("%d lines of table, expected 2 header lines and 4 "
+			    "rows, in '%s'", lines, before);
+	path_in(file, sizeof file, "cols.tsv");
+	snprintf(line, sizeof line, "msd par t=1us..1s n=4 > %s\r", file);
+	send(t, line);
+	if (expect_prompt(t, "rbc"))
+		return -1;
+	p = slurp(file);
+	if (strncmp(p, TSV_NAMES, strlen(TSV_NAMES)) ||
+	    !strstr(p, "\n# units: s\tm^2\t"))
+		return fail("cols.tsv is not tsv: '%.60s'", p);
+	return 0;
+}
+
 /* Ctrl-C during a long computation: back at the prompt within 2 s, the
  * session intact, the next command works. */
 /* Ctrl-C to a running command: back at the prompt within CANCEL_MS
@@ -453,7 +532,7 @@ static int ctrl_c_returns(term *t, const char *said)
 static int case_ctrl_c_running(term *t)
 {
 	send(t, LONG_RUN);
-	if (expect(t, "# f\t") || expect(t, "\n1"))
+	if (expect_rows(t))
 		return -1; /* rows are streaming */
 	return ctrl_c_returns(t, NULL);
 }
@@ -463,7 +542,7 @@ static int case_ctrl_c_running(term *t)
 static int case_ctrl_c_bench(term *t)
 {
 	send(t, "bench scale=100\r");
-	if (expect(t, "# name\t"))
+	if (expect(t, "ns_per_point"))
 		return -1;
 	return ctrl_c_returns(t, "interrupted");
 }
@@ -648,7 +727,7 @@ static int case_sighup_running(term *t)
 	if (term_start(t, state) || expect_prompt(t, "rbc"))
 		return -1;
 	send(t, LONG_RUN);
-	if (expect(t, "# f\t") || expect(t, "\n1"))
+	if (expect_rows(t))
 		return -1;
 	kill(t->pid, SIGHUP);
 	if (expect_status(t, CANCEL_MS, 128 + SIGHUP))
@@ -674,6 +753,8 @@ static const test_case cases[] = {
 	{ "completes a unit and a parameter name", case_complete_unit, 1 },
 	{ "completes a set name", case_complete_set, 1 },
 	{ "completes a file name after source", case_complete_file, 1 },
+	{ "a table at the prompt comes in aligned columns, to a file in tsv",
+	  case_table_columns, 1 },
 	{ "Ctrl-C at the prompt clears the line", case_ctrl_c_prompt, 1 },
 	{ "Ctrl-C cancels a computation within 2 s", case_ctrl_c_running, 1 },
 	{ "Ctrl-C cancels bench within 2 s", case_ctrl_c_bench, 1 },
