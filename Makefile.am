@@ -90,7 +90,7 @@ EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh .ci man/mobsh.
 if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
-	tests/test_render
+	tests/test_render tests/test_table
 else
 TEST_UNITS =
 endif
@@ -123,6 +123,10 @@ tests_test_model_CFLAGS = $(TEST_CFLAGS)
 tests_test_units_SOURCES = tests/test_units.c tests/tol.h tests/check_run.h
 tests_test_units_LDADD = $(TEST_LIBS)
 tests_test_units_CFLAGS = $(TEST_CFLAGS)
+
+tests_test_table_SOURCES = tests/test_table.c tests/check_run.h
+tests_test_table_LDADD = $(TEST_LIBS)
+tests_test_table_CFLAGS = $(TEST_CFLAGS)
 
 tests_test_render_SOURCES = tests/test_render.c tests/check_run.h
 tests_test_render_LDADD = libmobrender.a $(CAIRO_LIBS) $(CHECK_LIBS) $(GSL_LIBS) -lm
