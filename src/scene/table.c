@@ -127,7 +127,7 @@ static void put_header_line(const mob_table *t, const char *lead,
 	int i = 0;
 
 	fputs(lead, t->out);
-	if (t->fmt == MOB_FMT_COLUMN) {
+	if (t->fmt == MOB_FMT_COLUMN && t->ncol > 0) {
 		fprintf(t->out, "%*s", t->width[0] - (int)strlen(lead), words[0]);
 		i = 1;
 	} else if (*lead) {
