@@ -191,11 +191,27 @@ static int verify_psd_row(const mob_params *p, const mob_request *rq,
 	return 0;
 }
 
+/* The units of verify's columns: those of the quantity's own columns of
+ * the same name; obs.* and est.* are relative errors. */
+static void column_units(const mob_request *rq, const char **cols, int ncol,
+			 const char **units)
+{
+	const char *names[MOB_MAX_COLUMNS], *qunits[MOB_MAX_COLUMNS];
+	int n = mob_series_columns(rq, names, qunits);
+
+	for (int i = 0; i < ncol; i++) {
+		units[i] = "1";
+		for (int k = 0; k < n; k++)
+			if (!strcmp(cols[i], names[k]))
+				units[i] = qunits[k];
+	}
+}
+
 int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
-		   int precision, int first_table,
+		   mob_table_fmt fmt, int precision, int first_table,
 		   volatile sig_atomic_t *cancel, mob_verify_summary *sum)
 {
-	const char **cols;
+	const char **cols, *units[16];
 	int ncol;
 	double row[16];
 	mob_table t;
@@ -215,7 +231,8 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 	case MOB_Q_VACF: cols = vacf_cols; ncol = 4; break;
 	default: cols = psd_cols; ncol = 4; break;
 	}
-	mob_table_begin(&t, out, precision, cols, ncol, first_table);
+	column_units(rq, cols, ncol, units);
+	mob_table_begin(&t, out, fmt, precision, cols, units, ncol, first_table);
 	for (long i = 0; i < rq->range.n; i++) {
 		double x = mob_range_at(&rq->range, i);
 		int status;

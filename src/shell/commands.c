@@ -107,9 +107,8 @@ static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
 				     mob_quantity_of(rq->q)->name, why);
 	mob_session_warn_once(s, set);
 	warn_scan_validity(s, rq);
-	(void)units; /* the table writer learns units with the format work */
-	mob_table_begin(&sink.table, s->out, s->precision, names, ncol,
-			s->tables++ == 0);
+	mob_table_begin(&sink.table, s->out, s->table_format, s->precision,
+			names, units, ncol, s->tables++ == 0);
 	status = mob_series_run(&set->p, rq, write_row, &sink, s->cancel,
 				tty ? show_progress : NULL, &fail, &s->last_err);
 	if (tty && status)
@@ -184,7 +183,8 @@ static int cmd_verify(mob_session *s, mob_command_line *cl, mob_error *e)
 		qp.rq.range.n = 21; /* Arb is slow: a sample unless asked */
 	mob_session_warn_once(s, mob_session_set(s));
 	if (mob_verify_run(&mob_session_set(s)->p, &qp.rq, s->out,
-			   s->precision, s->tables++ == 0, s->cancel, &sum))
+			   s->table_format, s->precision, s->tables++ == 0,
+			   s->cancel, &sum))
 		return mob_error_set(e, sum.status == GSL_EINVAL ? MOB_ERR_COMMAND
 				     : sum.status ? MOB_ERR_NUMERIC : MOB_ERR_IO,
 				     "verify failed: %s", sum.message);
@@ -214,8 +214,8 @@ static int cmd_bench(mob_session *s, mob_command_line *cl, mob_error *e)
 					"scale=");
 		}
 	}
-	switch (mob_bench_run(s->out, s->precision, s->tables++ == 0, scale,
-			      s->cancel)) {
+	switch (mob_bench_run(s->out, s->table_format, s->precision,
+			      s->tables++ == 0, scale, s->cancel)) {
 	case 0:
 		break;
 	case MOB_BENCH_CANCELLED:
@@ -664,6 +664,33 @@ static int cmd_precision(mob_session *s, mob_command_line *cl, mob_error *e)
 	return 0;
 }
 
+/* format tsv|csv|column|auto; bare `format` says which one tables get. */
+static int cmd_format(mob_session *s, mob_command_line *cl, mob_error *e)
+{
+	mob_table_fmt f = s->table_format;
+	char allowed[64];
+
+	mob_table_fmt_list(allowed, sizeof allowed);
+	if (cl->n == 1) {
+		fprintf(s->out, "%s", mob_table_fmt_name(f));
+		if (f == MOB_FMT_AUTO)
+			fprintf(s->out, " (here %s: the output is %sa terminal)",
+				mob_table_fmt_name(mob_table_fmt_resolve(f, s->out)),
+				isatty(fileno(s->out)) ? "" : "not ");
+		fputc('\n', s->out);
+		return 0;
+	}
+	if (cl->n > 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[2].off,
+				    cl->w[2].len, "usage: format [%s]", allowed);
+	if (mob_table_fmt_parse(cl->w[1].text, &f))
+		return mob_args_bad_word(e, &cl->w[1],
+				"unknown table format '%s' (allowed: %s)",
+				allowed);
+	s->table_format = f;
+	return 0;
+}
+
 static int cmd_time(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	if (cl->n != 2 || (strcmp(cl->w[1].text, "on") &&
@@ -798,6 +825,18 @@ static const mob_option_spec bench_opts[] = {
 	  "multiply the number of points timed", 0 },
 	{ NULL, 0, NULL, 0, NULL, NULL, 0 }
 };
+/* The formats are bare words, documented (and completed) as options. */
+static const mob_option_spec format_opts[] = {
+	{ "tsv", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "",
+	  "'# name<TAB>...', '# units: s<TAB>m^2...', rows tab-separated", 0 },
+	{ "csv", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "",
+	  "'name,...' (no #: pandas' header), '# units: s,m^2,...' (a comment to read_csv(comment='#') and gnuplot), rows comma-separated", 0 },
+	{ "column", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "",
+	  "the tsv lines right-aligned in fixed widths (from the names, units and precision), two spaces apart", 0 },
+	{ "auto", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "",
+	  "the default: column when tables go to a terminal, tsv to files and pipes", 0 },
+	{ NULL, 0, NULL, 0, NULL, NULL, 0 }
+};
 
 static const mob_command commands[] = {
 	{ "new", cmd_new, "new NAME [from SET|PRESET] [KEY=VALUE ...]",
@@ -837,6 +876,9 @@ static const mob_command commands[] = {
 	{ "precision", cmd_precision, "precision N",
 	  "significant digits in tables (1..17; 17 round-trips doubles)", NULL,
 	  "precision 17", 0 },
+	{ "format", cmd_format, "format [tsv|csv|column|auto]",
+	  "how tables are laid out (bare: show it); every table has a names line, then '# units: ...' with a token per column (1: dimensionless, -: text; err has the unit of the value it bounds: total, msd, vacf, psd, td or alpha)",
+	  format_opts, "format csv", 0 },
 	{ "time", cmd_time, "time on|off",
 	  "after each command print its wall time and largest error estimate",
 	  NULL, "time on", 0 },

@@ -189,6 +189,7 @@ int mob_state_write(mob_session *s, FILE *out)
 		s->time_on ? "on" : "off");
 	put_text(out, s->out_path ? s->out_path : "-");
 	fprintf(out, "\nuse rbc\n");
+	fprintf(out, "format %s\n", mob_table_fmt_name(s->table_format));
 	/* rbc first: replaying puts it first, so a second save is equal */
 	if (has_rbc) {
 		fprintf(out, "set");
@@ -217,4 +218,5 @@ void mob_state_reset(mob_session *s)
 	s->precision = 10;
 	s->time_on = 0;
 	mob_figures_clear(s);
+	s->table_format = MOB_FMT_AUTO;
 }
