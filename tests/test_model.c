@@ -6,6 +6,7 @@
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <acb.h>
 #include "derived.h"
 #include "model.h"
 #include "params.h"
@@ -308,11 +309,16 @@ START_TEST(test_td)
 END_TEST
 
 /* Equipartition: (1/pi) int_0^inf S(omega) domega = kB T/K for any
- * mobility, an identity that checks the PSD assembly independently. */
+ * causal mobility (x = F/(K + i omega/mu) is analytic in the lower half
+ * plane in the e^{+i omega t} convention), an identity that checks the PSD
+ * assembly and the time convention of every term independently.  With the
+ * bulk term of the other convention, exp(-R lambda sqrt(-i)), the unsteady
+ * model misses it by 6e-3 to 1.2e-2 (psd and psd_bulk, every set). */
 typedef struct psd_ctx {
 	mob_params p;
 	mob_dir dir;
-	int which; /* 0 membrane, 1 bulk, 2 wall */
+	mob_model_kind model;
+	int which; /* 0 membrane (psd), 1 bulk (psd_bulk), 2 wall (psd_wall) */
 } psd_ctx;
 
 static double psd_integrand(double u, void *v)
@@ -321,32 +327,179 @@ static double psd_integrand(double u, void *v)
 	double omega = exp(u);
 	mob_psd s;
 
-	mob_model_psd(&c->p, c->dir, omega, c->p.K, MOB_STEADY, &s);
+	mob_model_psd(&c->p, c->dir, omega, c->p.K, c->model, &s);
 	return omega * (c->which == 0 ? s.psd.val
 			: c->which == 1 ? s.psd_bulk : s.psd_wall) / M_PI;
 }
 
+static mob_params preset_guv(void)
+{
+	mob_params p = mob_params_default();
+
+	p.ks = 0;
+	p.ka = 0.24;
+	p.kb = 20 * MOB_KB * p.T;
+	return p;
+}
+
+/* The integral in s = ln omega over [1e-10, 1e20] rad/s by QAG at 1e-12.
+ * The tails are below 1e-13 kT/K: at low omega S -> S(0), which adds S(0)
+ * 1e-10/pi ~ 1e-14 kT/K (omega_c = K mu0 Re m ~ 1e3 s^-1); at high omega S
+ * <= 2 kT mu0 |m|/omega^2, which adds < 2 mu0 K/(pi 1e20) ~ 1e-16.  The
+ * mobility is accurate to far better than the 1e-8 asked of the unsteady
+ * parts where S matters (omega ~ omega_c, sigma ~ 1e-2: the parts are
+ * nearly steady there), and the integrals come out within 1e-13; 1e-8
+ * relative leaves room for the quadrature, and the old bulk sign misses by
+ * 6e-3 or more. */
 START_TEST(test_psd_equipartition)
 {
-	gsl_integration_workspace *w = gsl_integration_workspace_alloc(2000);
-	psd_ctx c = { mob_params_default(), MOB_PAR, 0 };
+	gsl_integration_workspace *w = gsl_integration_workspace_alloc(4000);
+	mob_params sets[3] = { mob_params_default(), preset_guv(),
+			       with(INFINITY, INFINITY, INFINITY) };
+	static const char *set_name[3] = { "rbc", "guv", "wall" };
+	static const char *col[3] = { "psd", "psd_bulk", "psd_wall" };
+	psd_ctx c;
 	gsl_function f = { psd_integrand, &c };
-	double want = MOB_KB * c.p.T / c.p.K;
+	int ok = 1;
 
-	for (int d = 0; d < 2; d++) {
-		for (int which = 0; which < 3; which++) {
-			double val, err;
+	for (int i = 0; i < 3; i++) {
+		double want = MOB_KB * sets[i].T / sets[i].K;
 
-			c.dir = (mob_dir)d;
-			c.which = which;
-			gsl_integration_qag(&f, log(1e-6), log(1e14), 0, 1e-10,
-					    2000, GSL_INTEG_GAUSS41, w, &val, &err);
-			/* the tails beyond 1e-6 and 1e14 rad/s are < 1e-9 */
-			ck_assert(tol_check("equipartition", val, want, err,
-					    1e-7, 0));
-		}
+		c.p = sets[i];
+		for (int m = 0; m < 2; m++)
+			for (int d = 0; d < 2; d++)
+				for (int which = 0; which < 3; which++) {
+					double val, err;
+					char what[96];
+
+					c.dir = (mob_dir)d;
+					c.model = (mob_model_kind)m;
+					c.which = which;
+					gsl_integration_qag(&f, log(1e-10), log(1e20),
+							    0, 1e-12, 4000,
+							    GSL_INTEG_GAUSS41, w,
+							    &val, &err);
+					snprintf(what, sizeof what,
+						 "equipartition %s %s %s %s",
+						 set_name[i], m ? "unsteady" : "steady",
+						 d ? "perp" : "par", col[which]);
+					ok &= tol_check(what, val, want, err,
+							1e-8, 0);
+				}
 	}
 	gsl_integration_workspace_free(w);
+	ck_assert_msg(ok, "equipartition");
+}
+END_TEST
+
+/* x op= d for a double d (exact in Arb), op one of arb_mul, arb_div, arb_add. */
+static void arb_op_d(void (*op)(arb_t, const arb_t, const arb_t, slong),
+		     arb_t x, double d, slong prec)
+{
+	arb_t t;
+
+	arb_init(t);
+	arb_set_d(t, d);
+	op(x, x, t, prec);
+	arb_clear(t);
+}
+
+/* S(omega) = 2 kB T mu0 Re m/|K mu0 m + i omega|^2 in Arb at 256 bits,
+ * with m = exp(-x sqrt(i)) + total, x = R (rho omega/eta)^(1/2) and mu0 =
+ * 1/(6 pi eta R) from the parameters' exact binary values. */
+static double arb_psd(const mob_params *p, double omega, double complex total)
+{
+	const slong prec = 256;
+	arb_t x, h, mu0, k;
+	acb_t m, z, tot;
+	double out;
+
+	arb_init(x), arb_init(h), arb_init(mu0), arb_init(k);
+	acb_init(m), acb_init(z), acb_init(tot);
+	arb_set_d(x, p->rho);
+	arb_op_d(arb_mul, x, omega, prec);
+	arb_op_d(arb_div, x, p->eta, prec);
+	arb_sqrt(x, x, prec);
+	arb_op_d(arb_mul, x, p->R, prec);			/* x = R lambda */
+	arb_set_ui(h, 2);
+	arb_rsqrt(h, h, prec);
+	arb_mul(h, h, x, prec);
+	arb_neg(acb_realref(m), h);
+	arb_neg(acb_imagref(m), h);
+	acb_exp(m, m, prec);				/* exp(-x sqrt(i)) */
+	acb_set_d_d(tot, creal(total), cimag(total));
+	acb_add(m, m, tot, prec);
+	arb_const_pi(mu0, prec);
+	arb_mul_ui(mu0, mu0, 6, prec);
+	arb_op_d(arb_mul, mu0, p->eta, prec);
+	arb_op_d(arb_mul, mu0, p->R, prec);
+	arb_inv(mu0, mu0, prec);			/* mu0 */
+	arb_set(k, mu0);
+	arb_op_d(arb_mul, k, p->K, prec);
+	acb_mul_arb(z, m, k, prec);
+	arb_op_d(arb_add, acb_imagref(z), omega, prec);
+	acb_abs(h, z, prec);
+	arb_sqr(h, h, prec);				/* D */
+	arb_mul(x, acb_realref(m), mu0, prec);
+	arb_op_d(arb_mul, x, 2 * MOB_KB, prec);
+	arb_op_d(arb_mul, x, p->T, prec);
+	arb_div(x, x, h, prec);
+	out = arf_get_d(arb_midref(x), ARF_RND_NEAR);
+	arb_clear(x), arb_clear(h), arb_clear(mu0), arb_clear(k);
+	acb_clear(m), acb_clear(z), acb_clear(tot);
+	return out;
+}
+
+/* psd and psd_bulk of model=unsteady against Arb from f = 1e3 to 1e15 Hz
+ * (R lambda up to 7e3, where exp(-R lambda/sqrt 2) underflows).  psd_bulk
+ * (m = exp(-x sqrt(i)), computed directly, not as 1 + (x - 1)) within
+ * 1e-12 + 3 x eps relative (the rounding of x, amplified by the
+ * exponential and the phase) or below the smallest double; psd within its
+ * own err (never negative, never NaN) for m = bulk + the fast membrane
+ * total, whose own accuracy test_unsteady.c checks against Arb: this
+ * checks the assembly and the error bound.  The old 1 + (x - 1) left
+ * psd_bulk ~1e-16 mu0 kT/omega^2 of noise (1.03e-51 for 3.46e-58 at
+ * 1e11 Hz) and gave negative err. */
+START_TEST(test_psd_unsteady_vs_arb)
+{
+	mob_params sets[2] = { mob_params_default(),
+			       with(INFINITY, INFINITY, INFINITY) };
+	int ok = 1;
+
+	for (int i = 0; i < 2; i++)
+		for (int d = 0; d < 2; d++)
+			for (double f = 1e3; f <= 1.001e15; f *= sqrt(10)) {
+				const mob_params *p = &sets[i];
+				double omega = 2 * M_PI * f;
+				double x = p->R * sqrt(p->rho * omega / p->eta);
+				double tol = 1e-12 + 3 * x * TOL_EPS;
+				mob_mobility mob;
+				mob_psd s;
+				char what[96];
+				double want_bulk, want;
+
+				ck_assert_int_eq(mob_model_psd(p, (mob_dir)d, omega,
+							       p->K, MOB_UNSTEADY,
+							       &s), 0);
+				ck_assert_int_eq(mob_model_mobility(p, (mob_dir)d,
+								    omega,
+								    MOB_UNSTEADY,
+								    &mob), 0);
+				want_bulk = arb_psd(p, omega, 0);
+				want = arb_psd(p, omega, mob.total.val);
+				snprintf(what, sizeof what, "psd_bulk f=%g", f);
+				ok &= tol_check(what, s.psd_bulk, want_bulk, 0,
+						tol, 1e-300);
+				snprintf(what, sizeof what, "psd %s %s f=%g",
+					 i ? "wall" : "rbc", d ? "perp" : "par", f);
+				ok &= s.psd.err >= 0 && isfinite(s.psd.err) &&
+				      isfinite(s.psd.val);
+				ok &= tol_err_honest(what, s.psd.val, want,
+						     s.psd.err);
+				ok &= tol_check(what, s.psd.val, want, s.psd.err,
+						1e-6, 1e-300);
+			}
+	ck_assert_msg(ok, "unsteady psd vs Arb");
 }
 END_TEST
 
@@ -367,6 +520,7 @@ static Suite *model_suite(void)
 	tcase_add_test(tc, test_paper_minalpha);
 	tcase_add_test(tc, test_td);
 	tcase_add_test(tc, test_psd_equipartition);
+	tcase_add_test(tc, test_psd_unsteady_vs_arb);
 	suite_add_tcase(s, tc);
 	return s;
 }

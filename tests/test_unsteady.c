@@ -184,43 +184,197 @@ START_TEST(test_sigma_to_zero)
 }
 END_TEST
 
-/* mu0^u/mu0 = exp(-x e^{-i pi/4}) - 1 against acb_exp at 256 bits; 1e-14
- * relative (to |value| for a tiny part): a closed form, a few roundings. */
+/* c = -x sqrt(i) = x (-1 - i)/sqrt(2) in Arb at 256 bits, and e^c. */
+static void arb_bulk_exponent(acb_t c, double x)
+{
+	arb_t h, xb;
+
+	arb_init(h);
+	arb_init(xb);
+	arb_set_d(xb, x);
+	arb_set_ui(h, 2);
+	arb_rsqrt(h, h, 256);
+	arb_mul(h, h, xb, 256);
+	arb_neg(acb_realref(c), h);
+	arb_neg(acb_imagref(c), h);
+	arb_clear(h);
+	arb_clear(xb);
+}
+
+static double complex acb_to_c(const acb_t c)
+{
+	return CMPLX(arf_get_d(arb_midref(acb_realref(c)), ARF_RND_NEAR),
+		     arf_get_d(arb_midref(acb_imagref(c)), ARF_RND_NEAR));
+}
+
+/* mu0^u/mu0 - 1 = exp(-x sqrt(i)) - 1 (the e^{+i omega t} convention of
+ * unsteady.h) against acb_exp at 256 bits; 1e-14 relative (to |value| for
+ * a tiny part): a closed form, a few roundings.  The old sign, sqrt(-i),
+ * fails at once (Im has the other sign). */
 START_TEST(test_bulk)
 {
 	static const double xs[] = { 1e-8, 1e-3, 0.5, 1, 3, 30, 1e3 };
 	int ok = 1;
 	size_t i;
-	acb_t z, c;
+	acb_t c;
 
-	acb_init(z);
 	acb_init(c);
 	for (i = 0; i < sizeof(xs) / sizeof(xs[0]); i++) {
 		double complex got = mob_unsteady_bulk(xs[i]), want;
 		char what[64];
 
-		/* c = x (-1 + i)/sqrt(2) */
-		arb_set_ui(acb_realref(z), 2);
-		arb_rsqrt(acb_realref(z), acb_realref(z), 256);
-		arb_set_d(acb_imagref(z), xs[i]);
-		arb_mul(acb_realref(z), acb_realref(z), acb_imagref(z), 256);
-		arb_neg(acb_realref(c), acb_realref(z));
-		arb_set(acb_imagref(c), acb_realref(z));
+		arb_bulk_exponent(c, xs[i]);
 		acb_exp(c, c, 256);
 		acb_sub_ui(c, c, 1, 256);
-		want = CMPLX(arf_get_d(arb_midref(acb_realref(c)), ARF_RND_NEAR),
-			     arf_get_d(arb_midref(acb_imagref(c)), ARF_RND_NEAR));
+		want = acb_to_c(c);
 		snprintf(what, sizeof(what), "bulk(%g)", xs[i]);
 		ok &= tol_check(what, creal(got), creal(want), 0, 1e-14,
 				1e-14 * cabs(want));
 		ok &= tol_check(what, cimag(got), cimag(want), 0, 1e-14,
 				1e-14 * cabs(want));
 	}
-	acb_clear(z);
 	acb_clear(c);
 	ck_assert(mob_unsteady_bulk(0) == 0);
 	ck_assert(creal(mob_unsteady_bulk(INFINITY)) == -1);
 	ck_assert_msg(ok, "bulk term vs acb_exp");
+}
+END_TEST
+
+/* mu0^u/mu0 = exp(-x sqrt(i)) itself, computed without 1 + (x - 1): each
+ * part within 4e-15 + 4 x eps relative to |value| of Arb at 256 bits (the
+ * phase x/sqrt(2) carries the rounding of x, which the cos and sin turn
+ * into an absolute error ~x eps), the err honest, from x = 1e-8 to 1e3
+ * (f up to ~2e13 Hz for R = 100 nm in water), where the value is ~1e-307;
+ * beyond the underflow (x > ~1055) exactly 0 with an err that covers the
+ * true value, never NaN (INFINITY too). */
+START_TEST(test_bulk_ratio)
+{
+	static const double xs[] = { 0, 1e-8, 1e-3, 0.5, 1, 3, 30, 72.36,
+				     300, 1e3, 1050, 1060, 1600, 1e4, 1e8 };
+	int ok = 1;
+	size_t i;
+	acb_t c;
+
+	acb_init(c);
+	for (i = 0; i < sizeof(xs) / sizeof(xs[0]); i++) {
+		mob_cresult got = mob_unsteady_bulk_ratio(xs[i]);
+		double complex want;
+		double tol = 4e-15 + 4 * xs[i] * TOL_EPS;
+		char what[64];
+
+		arb_bulk_exponent(c, xs[i]);
+		acb_exp(c, c, 256);
+		want = acb_to_c(c);
+		snprintf(what, sizeof(what), "bulk_ratio(%g)", xs[i]);
+		ok &= isfinite(creal(got.val)) && isfinite(cimag(got.val));
+		ok &= got.err_re >= 0 && got.err_im >= 0;
+		ok &= tol_check(what, creal(got.val), creal(want), got.err_re,
+				tol, tol * cabs(want) + 0x1p-1074);
+		ok &= tol_check(what, cimag(got.val), cimag(want), got.err_im,
+				tol, tol * cabs(want) + 0x1p-1074);
+		ok &= tol_err_honest(what, creal(got.val), creal(want),
+				     got.err_re);
+		ok &= tol_err_honest(what, cimag(got.val), cimag(want),
+				     got.err_im);
+	}
+	acb_clear(c);
+	ck_assert(mob_unsteady_bulk_ratio(0).val == 1);
+	ck_assert(mob_unsteady_bulk_ratio(INFINITY).val == 0);
+	ck_assert(isnan(creal(mob_unsteady_bulk_ratio(NAN).val)));
+	ck_assert_msg(ok, "bulk ratio vs acb_exp");
+}
+END_TEST
+
+/* The sqrt(omega) terms at low frequency.  The bulk gives mu0^u/mu0 - 1 =
+ * -x sqrt(i) + O(x^2), x = R lambda.  The membrane parts' first term in
+ * sigma = z0 lambda comes from s ~ sigma, where (s = sigma y, rho =
+ * sqrt(y^2 + i), E -> -1, e^{-d} -> 1, e^{-2s} -> 1), per R/z0:
+ *   par shear, beta term   -(3/4) sigma int_0^inf [y/(rho+y) - 1/2] dy
+ *                          = sigma sqrt(i)/4
+ *   par shear, beta_t term -(3/4) sigma int_0^inf [y/rho - 1] dy
+ *                          = 3 sigma sqrt(i)/4
+ *   perp bending           -(3/2) sigma int_0^inf [y^2/(rho(rho+y)) - 1/2] dy
+ *                          = sigma sqrt(i)
+ * (antiderivatives in rho; the par bending and perp shear integrands are
+ * O(sigma^2) there and start at sigma^2 or later).  A part counts only if
+ * the membrane is rigid on the scale s ~ sigma: beta, beta_t << sigma
+ * (shear) and beta_b << sigma (bending) - at low frequency beta, beta_t ~
+ * omega fall below sigma ~ omega^(1/2), but beta_b ~ omega^(1/3) never
+ * does.  So (R/z0) sigma = x and the coefficient w of x sqrt(i) in total is
+ *   wall: 1 (par), 1 (perp): total + bulk has no sqrt(omega) term
+ *         (Felderhof, J. Phys. Chem. B 109, 21406 (2005));
+ *   rbc:  1 (par: shear rigid), 0 (perp: bending soft at s ~ sigma);
+ *   guv:  1/4 (par: ks = 0, only the beta term), 0 (perp).
+ * Measured: the sigma-dependent part of total (unsteady minus sigma = 0 at
+ * the same beta's, which removes the omega^(1/3), omega log omega... terms
+ * of the steady membrane) over x sqrt(i) is w, and Im(that part + bulk)/x
+ * is (w - 1)/sqrt(2): 0 where the terms cancel, within 1e-3 (the next
+ * terms are O(sigma log sigma), O(beta_t/sigma), O(sigma/beta_b)^k, small
+ * at the frequencies chosen; the quadratures are asked for 1e-12).  With
+ * the bulk term of the other convention, Im(bulk)/x = +1/sqrt(2), and the
+ * wall's terms add to 2/sqrt(2) instead of cancelling. */
+struct sqrt_case {
+	const char *name;
+	double ks, ka, kb;	/* the preset's moduli */
+	double omega;		/* low enough for the next terms < 1e-3 */
+	double w_par, w_perp;	/* derived coefficients */
+};
+
+static double complex sigma_part(int perp, double beta, double beta_t,
+				 double beta_b, double sigma)
+{
+	mob_cresult a, b;
+
+	if (!perp) {
+		mob_unsteady_par_shear_e(beta, beta_t, sigma, 1e-12, &a);
+		mob_unsteady_par_bending_e(beta_b, sigma, 1e-12, &b);
+	} else {
+		mob_unsteady_perp_shear_e(beta, sigma, 1e-12, &a);
+		mob_unsteady_perp_bending_e(beta_b, sigma, 1e-12, &b);
+	}
+	return a.val + b.val;
+}
+
+START_TEST(test_sqrt_omega)
+{
+	const double kT = 1.380649e-23 * 300;
+	const struct sqrt_case cases[] = {
+		{ "wall", INFINITY, INFINITY, INFINITY, 1e-4, 1, 1 },
+		{ "rbc", 5e-6, 5e-4, 2e-19, 1e-8, 1, 0 },
+		{ "guv", 0, 0.24, 20 * kT, 1e-6, 0.25, 0 },
+	};
+	/* R = 100 nm, z0 = 153 nm, eta = 1.2 mPa s, rho = 1000 kg/m^3 */
+	const double R = 1e-7, z0 = 1.53e-7, eta = 1.2e-3, rho = 1000;
+	int ok = 1;
+
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		const struct sqrt_case *c = &cases[i];
+		double w = c->omega, lam = sqrt(rho * w / eta);
+		double x = R * lam, sigma = z0 * lam;
+		double beta = 12 * z0 * eta * w / (c->ks + c->ka);
+		double beta_t = 12 * z0 * eta * w / c->ks;
+		double beta_b = 2 * z0 * cbrt(4 * eta * w / c->kb);
+
+		for (int perp = 0; perp < 2; perp++) {
+			double wd = perp ? c->w_perp : c->w_par;
+			double complex d = R / z0 *
+				(sigma_part(perp, beta, beta_t, beta_b, sigma) -
+				 sigma_part(perp, beta, beta_t, beta_b, 0));
+			double complex coef = d / (x * csqrt(I));
+			double im_sum = cimag(d + mob_unsteady_bulk(x)) / x;
+			char what[80];
+
+			snprintf(what, sizeof what, "%s %s sqrt(omega) coefficient",
+				 c->name, perp ? "perp" : "par");
+			ok &= tol_check(what, creal(coef), wd, 0, 0, 1e-3);
+			ok &= tol_check(what, cimag(coef), 0, 0, 0, 1e-3);
+			snprintf(what, sizeof what, "%s %s Im(total + bulk)/x",
+				 c->name, perp ? "perp" : "par");
+			ok &= tol_check(what, im_sum, (wd - 1) * M_SQRT1_2, 0, 0,
+					1e-3);
+		}
+	}
+	ck_assert_msg(ok, "sqrt(omega) terms of membrane and bulk");
 }
 END_TEST
 
@@ -286,6 +440,8 @@ static Suite *unsteady_suite(void)
 
 	tcase_set_timeout(tc, 120);
 	tcase_add_test(tc, test_bulk);
+	tcase_add_test(tc, test_bulk_ratio);
+	tcase_add_test(tc, test_sqrt_omega);
 	tcase_add_test(tc, test_no_nan);
 	tcase_add_test(tc, test_sigma_to_zero);
 	tcase_add_test(tc, test_physical_vs_arb);

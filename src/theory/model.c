@@ -78,11 +78,15 @@ int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 	out->beta_b = mob_beta_b(p, omega);
 	out->sigma = model == MOB_UNSTEADY ? mob_sigma(p, omega) : 0;
 	if (model == MOB_UNSTEADY) {
+		double R_lambda = p->R * sqrt(p->rho * omega / p->eta);
+
 		status = unsteady_parts(dir, out, &out->shear, &out->bending);
-		out->bulk = mob_unsteady_bulk(p->R * sqrt(p->rho * omega / p->eta));
+		out->bulk = mob_unsteady_bulk(R_lambda);
+		out->bulk_ratio = mob_unsteady_bulk_ratio(R_lambda);
 	} else {
 		status = steady_parts(dir, out, &out->shear, &out->bending);
 		out->bulk = 0;
+		out->bulk_ratio = (mob_cresult){ 1, 0, 0 };
 	}
 	if (status)
 		return status;
@@ -92,11 +96,25 @@ int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 	return GSL_SUCCESS;
 }
 
+mob_cresult mob_model_mobility_ratio_e(const mob_mobility *m)
+{
+	mob_cresult r;
+
+	r.val = m->bulk_ratio.val + m->total.val;
+	r.err_re = m->bulk_ratio.err_re + m->total.err_re +
+		   MOB_EPS * fabs(creal(r.val));
+	r.err_im = m->bulk_ratio.err_im + m->total.err_im +
+		   MOB_EPS * fabs(cimag(r.val));
+	return r;
+}
+
 double complex mob_model_mobility_ratio(const mob_mobility *m, double *err)
 {
+	mob_cresult r = mob_model_mobility_ratio_e(m);
+
 	if (err)
-		*err = fmax(m->total.err_re, m->total.err_im) + 4 * MOB_EPS;
-	return 1 + m->bulk + m->total.val;
+		*err = fmax(r.err_re, r.err_im);
+	return r.val;
 }
 
 /* Sum of two time-domain parts, with the rounding of the sums. */
@@ -156,9 +174,11 @@ static int fdt_mobility(double omega, void *vctx, double complex *m,
 	int status;
 
 	if (!c->membrane) {
-		*m = 1 + mob_unsteady_bulk(c->p->R * sqrt(c->p->rho * omega /
-							  c->p->eta));
-		*err = 4 * MOB_EPS;
+		mob_cresult b = mob_unsteady_bulk_ratio(
+			c->p->R * sqrt(c->p->rho * omega / c->p->eta));
+
+		*m = b.val;
+		*err = b.err_re;
 		return GSL_SUCCESS;
 	}
 	status = mob_model_mobility(c->p, c->dir, omega, MOB_UNSTEADY, &mob);
@@ -274,23 +294,73 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
  * e^{i omega t} convention.  The paper prints (omega Im g + K)^2, the form
  * for the opposite convention (Franosch et al.); with this paper's mobility
  * (Im Delta mu > 0) that form breaks equipartition, int S domega/(2 pi) =
- * kB T/K, by 14 % (par) and 29 % (perp), while this one keeps it to 1e-9
- * (tests/test_model.c). */
+ * kB T/K, by 14 % (par) and 29 % (perp), while this one keeps it
+ * (tests/test_model.c).  Multiplied by mu0^2 |m|^2 it is
+ * S = c u/D, c = 2 kB T mu0, D = (k u)^2 + (omega + k v)^2, k = K mu0,
+ * u + i v = m: no reciprocal of m, so a tiny m (fluid inertia at high
+ * frequency) keeps its relative accuracy. */
+struct psd_terms {
+	double c, k, u, v, w, D;
+};
+
+static struct psd_terms psd_terms(const mob_params *p, double omega,
+				  double K, double complex m)
+{
+	struct psd_terms t;
+	double mu0 = mob_mu0(p), kv;
+
+	t.c = 2 * MOB_KB * p->T * mu0;
+	t.k = K * mu0;
+	t.u = creal(m);
+	t.v = cimag(m);
+	kv = omega + t.k * t.v;
+	t.w = omega;
+	t.D = t.k * t.u * (t.k * t.u) + kv * kv;
+	return t;
+}
+
+static double psd_value(const struct psd_terms *t)
+{
+	return t->D > 0 ? t->c * t->u / t->D : 0;
+}
+
 double mob_model_psd_of(const mob_params *p, double omega, double K,
 			double complex m)
 {
-	double complex g = 1 / (mob_mu0(p) * m);
-	double a = omega * creal(g), b = K - omega * cimag(g);
+	struct psd_terms t = psd_terms(p, omega, K, m);
 
-	return 2 * MOB_KB * p->T * creal(g) / (a * a + b * b);
+	return psd_value(&t);
+}
+
+/* |dS/du| err_u + |dS/dv| err_v, with dS/du = (c/D)(1 - 2 k^2 u^2/D) and
+ * dS/dv = -2 c u k (omega + k v)/D^2, plus the rounding: ~8 eps in c u
+ * and the divisions, and 6 eps [(k u)^2 + (omega + k |v|)^2] in D. */
+double mob_model_psd_err(const mob_params *p, double omega, double K,
+			 mob_cresult m, double *err)
+{
+	struct psd_terms t = psd_terms(p, omega, K, m.val);
+	double s = psd_value(&t), ku, kv, big, dsdu, dsdv;
+
+	if (!(t.D > 0)) {	/* omega = 0 and K m = 0: no spectrum */
+		*err = 0;
+		return s;
+	}
+	ku = t.k * t.u;
+	kv = t.w + t.k * t.v;
+	big = ku * ku + (t.w + t.k * fabs(t.v)) * (t.w + t.k * fabs(t.v));
+	dsdu = t.c / t.D * fabs(1 - 2 * ku * ku / t.D);
+	dsdv = 2 * t.c * fabs(t.u) * t.k * fabs(kv) / t.D / t.D;
+	*err = dsdu * m.err_re + dsdv * m.err_im +
+	       fabs(s) * (8 * MOB_EPS + 6 * MOB_EPS * big / t.D);
+	if (!isfinite(*err))
+		*err = INFINITY;
+	return s;
 }
 
 int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 		  mob_model_kind model, mob_psd *out)
 {
 	mob_mobility mob;
-	double complex m;
-	double err, s, s_re, s_im;
 	int status;
 
 	if (!(omega > 0) || isinf(omega) || !(K >= 0) || isinf(K))
@@ -298,14 +368,10 @@ int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 	status = mob_model_mobility(p, dir, omega, model, &mob);
 	if (status)
 		return status;
-	m = mob_model_mobility_ratio(&mob, &err);
-	s = mob_model_psd_of(p, omega, K, m);
-	/* first-order propagation of the mobility's error, each part */
-	s_re = mob_model_psd_of(p, omega, K, m + mob.total.err_re);
-	s_im = mob_model_psd_of(p, omega, K, m + I * mob.total.err_im);
-	out->psd.val = s;
-	out->psd.err = fabs(s_re - s) + fabs(s_im - s) + 16 * MOB_EPS * s;
-	out->psd_bulk = mob_model_psd_of(p, omega, K, 1 + mob.bulk);
+	out->psd.val = mob_model_psd_err(p, omega, K,
+					 mob_model_mobility_ratio_e(&mob),
+					 &out->psd.err);
+	out->psd_bulk = mob_model_psd_of(p, omega, K, mob.bulk_ratio.val);
 	out->psd_wall = mob_model_psd_of(p, omega, K,
 			       1 + mob_wall_coefficient(dir) * mob_ratio(p));
 	return GSL_SUCCESS;

@@ -699,7 +699,8 @@ int mob_unsteady_perp_bending_e(double beta_b, double sigma, double tol,
 	return bending(U_PERP_BEND, beta_b, sigma, tol, r);
 }
 
-/* exp(z) - 1 with z = -x e^{-i pi/4} = (-x + i x)/sqrt(2):
+/* exp(z) - 1 with z = -x sqrt(i) = -x (1 + i)/sqrt(2) (unsteady.h: the
+ * e^{+i omega t} convention): with a = b = -x/sqrt(2),
  * Re = expm1(a) cos b - 2 sin^2(b/2), Im = e^a sin b (no cancellation). */
 double complex mob_unsteady_bulk(double R_lambda)
 {
@@ -710,7 +711,36 @@ double complex mob_unsteady_bulk(double R_lambda)
 	if (R_lambda > 1600)
 		return CMPLX(-1, 0);    /* e^{-1131} underflows */
 	a = -R_lambda * M_SQRT1_2;
-	b = R_lambda * M_SQRT1_2;
+	b = a;
 	sh = sin(0.5 * b);
 	return CMPLX(expm1(a) * cos(b) - 2 * sh * sh, exp(a) * sin(b));
+}
+
+/* e^{a} (cos b + i sin b), a = b = -x/sqrt(2).  Rounding: x carries 2 eps
+ * (R times a square root), a and b one more, so e^a is off by (|a| 3 + 1)
+ * eps relative and the phase by 3 |b| eps absolute; cos, sin and the
+ * products add 3 eps. */
+mob_cresult mob_unsteady_bulk_ratio(double R_lambda)
+{
+	mob_cresult r = { CMPLX(NAN, NAN), NAN, NAN };
+	double a, m, c, s, rel;
+
+	if (isnan(R_lambda) || R_lambda < 0)
+		return r;
+	a = -R_lambda * M_SQRT1_2;
+	m = exp(a);
+	if (m == 0) {	/* underflow (and R_lambda = INFINITY): exactly 0 */
+		r.val = 0;
+		r.err_re = r.err_im = 0x1p-1074;
+		return r;
+	}
+	c = cos(a);
+	s = sin(a);
+	rel = (3 * fabs(a) + 4) * DBL_EPSILON;
+	r.val = CMPLX(m * c, m * s);
+	r.err_re = m * (rel * fabs(c) + 3 * fabs(a) * DBL_EPSILON * fabs(s)) +
+		   0x1p-1074;
+	r.err_im = m * (rel * fabs(s) + 3 * fabs(a) * DBL_EPSILON * fabs(c)) +
+		   0x1p-1074;
+	return r;
 }

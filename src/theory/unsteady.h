@@ -31,8 +31,23 @@ int mob_unsteady_perp_shear_e(double beta, double sigma, double tol,
 int mob_unsteady_perp_bending_e(double beta_b, double sigma, double tol,
 				mob_cresult *r);
 
-/* mu0^u/mu0 = exp(-R lambda sqrt(-i)) - 1 with R lambda = R (rho w/eta)^(1/2)
- * (computed with expm1, exact to rounding). */
+/* Time convention, one for the whole theory: e^{+i omega t} (a velocity
+ * v e^{i omega t}; Im Delta mu > 0 for the elastic membrane).  The bulk
+ * term of the paper, exp(-R lambda sqrt(-i)) - 1, was copied from work in
+ * the e^{-i omega t} convention; here it is exp(-R lambda sqrt(+i)) - 1,
+ * its complex conjugate, with R lambda = R (rho omega/eta)^(1/2).  Only
+ * with this sign does every PSD integrate to kB T/K and do the sqrt(omega)
+ * terms of wall and bulk cancel at a hard wall (Felderhof 2005).
+ *
+ * mob_unsteady_bulk: mu0^u/mu0 - 1 = exp(-R lambda sqrt(i)) - 1 (the table's
+ * bulk column; expm1, exact to rounding).  mob_unsteady_bulk_ratio:
+ * mu0^u/mu0 = exp(-R lambda sqrt(i)) itself, the factor the mobility is
+ * built from: never formed as 1 + (x - 1), so it keeps its relative
+ * accuracy where it is tiny, is exactly 0 where it underflows (R lambda >
+ * ~1055; INFINITY included) and never NaN for R lambda >= 0.  err_re and
+ * err_im bound the rounding, including that of R lambda itself (relative
+ * 2 eps), which the exponential and the phase amplify by R lambda. */
 double complex mob_unsteady_bulk(double R_lambda);
+mob_cresult mob_unsteady_bulk_ratio(double R_lambda);
 
 #endif
