@@ -18,6 +18,7 @@
 #include <arb_hypgeom.h>
 #include <acb_calc.h>
 #include "fdt.h"
+#include "unsteady.h"
 #include "tol.h"
 #include "check_run.h"
 
@@ -53,6 +54,26 @@ static int mob_debye(double w, void *ctx, double complex *m, double *err)
 	return GSL_SUCCESS;
 }
 
+/* -sum a_i/(1 + i omega tau_i): a correction alone (no 1), with the
+ * rounding of its real part (each term's real part a few eps relative) */
+static int mob_debye_corr(double w, void *ctx, double complex *m,
+			  double *err)
+{
+	const struct debye *d = ctx;
+	double sum_abs = 0;
+	int i;
+
+	*m = 0;
+	for (i = 0; i < d->n; i++) {
+		double complex term = d->a[i] / (1 + I * w * d->tau[i]);
+
+		*m -= term;
+		sum_abs += fabs(creal(term));
+	}
+	*err = 8 * TOL_EPS * sum_abs;
+	return GSL_SUCCESS;
+}
+
 /* 1 - a/(1 + sqrt(i omega tau)) */
 struct power {
 	double a, tau;
@@ -67,12 +88,13 @@ static int mob_power(double w, void *ctx, double complex *m, double *err)
 	return GSL_SUCCESS;
 }
 
-/* bulk with fluid inertia: exp(-x e^{-i pi/4}), x = sqrt(omega tau_f) */
+/* bulk with fluid inertia: exp(-x e^{i pi/4}) = exp(-sqrt(i omega tau_f)),
+ * x = sqrt(omega tau_f) (the e^{+i omega t} convention of unsteady.h) */
 static int mob_bulk(double w, void *ctx, double complex *m, double *err)
 {
 	double x = sqrt(w * *(double *)ctx);
 
-	*m = cexp(-x * cexp(-I * M_PI / 4));
+	*m = cexp(-x * cexp(I * M_PI / 4));
 	*err = 4 * TOL_EPS * (1 + x) * cabs(*m);
 	return GSL_SUCCESS;
 }
@@ -118,6 +140,29 @@ static void debye_ref_add(double a_d, double x_d, arb_t ratio, arb_t tdr)
 
 	arb_init(x); arb_init(a); arb_init(e); arb_init(q); arb_init(y);
 	arb_set_d(x, x_d);
+	arb_set_d(a, a_d);
+	arb_neg(e, x);
+	arb_exp(e, e, PREC);
+	arb_sub_si(q, e, 1, PREC);
+	arb_neg(q, q);
+	arb_div(q, q, x, PREC);
+	arb_sub_si(y, q, 1, PREC);		/* -g */
+	arb_addmul(ratio, a, y, PREC);
+	arb_sub(y, q, e, PREC);			/* h */
+	arb_submul(tdr, a, y, PREC);
+	arb_clear(x); arb_clear(a); arb_clear(e); arb_clear(q); arb_clear(y);
+}
+
+/* The same with x = t/tau formed in Arb (exact for the doubles t, tau). */
+static void debye_ref_add_t(double a_d, double t_d, double tau_d, arb_t ratio,
+			    arb_t tdr)
+{
+	arb_t x, a, e, q, y;
+
+	arb_init(x); arb_init(a); arb_init(e); arb_init(q); arb_init(y);
+	arb_set_d(x, t_d);
+	arb_set_d(y, tau_d);
+	arb_div(x, x, y, PREC);
 	arb_set_d(a, a_d);
 	arb_neg(e, x);
 	arb_exp(e, e, PREC);
@@ -689,6 +734,121 @@ START_TEST(test_domain)
 }
 END_TEST
 
+/* The bulk inertial MSD in closed form (mob_unsteady_bulk_msd_e, which
+ * model=unsteady now uses instead of the FDT integral) against the Arb
+ * closed form: 1e-12 relative from t = 0.01 tau_f (ratio ~1e-11; Arb's
+ * 256 bits still hold 50 digits through its cancellation) to 1e6 tau_f;
+ * errors honest; below, the asymptote e^{-y^2}/(sqrt(pi) y^3) (1 - 3/y^2
+ * + 11.25/y^4 - 52.5/y^6 ...) within 100/y^6 relative, and exactly 0 once
+ * e^{-y^2} underflows (never NaN). */
+START_TEST(test_bulk_closed_form)
+{
+	static const double xs[] = { 0.01, 0.02, 0.05, 0.1, 0.3, 1, 3, 10,
+				     100, 1e3, 1e6 };
+	static const double small[] = { 1e-3, 4e-4 };
+	arb_t ratio, tdr;
+	mob_result r, q;
+	size_t i;
+	int ok = 1;
+
+	arb_init(ratio); arb_init(tdr);
+	for (i = 0; i < sizeof xs / sizeof xs[0]; i++) {
+		double want_r, want_q;
+		char buf[80];
+
+		bulk_ref(xs[i], ratio, tdr);
+		arb_add(tdr, tdr, ratio, PREC);
+		want_r = arb_d(ratio);
+		want_q = arb_d(tdr);
+		ok &= mob_unsteady_bulk_msd_e(xs[i], &r, &q) == GSL_SUCCESS;
+		snprintf(buf, sizeof buf, "bulk closed ratio t/tau=%g", xs[i]);
+		ok &= tol_check(buf, r.val, want_r, r.err, 1e-12, 0);
+		ok &= tol_err_honest(buf, r.val, want_r, r.err);
+		snprintf(buf, sizeof buf, "bulk closed rate t/tau=%g", xs[i]);
+		ok &= tol_check(buf, q.val, want_q, q.err, 1e-12, 0);
+		ok &= tol_err_honest(buf, q.val, want_q, q.err);
+	}
+	arb_clear(ratio); arb_clear(tdr);
+	for (i = 0; i < sizeof small / sizeof small[0]; i++) {
+		double y2 = 0.25 / small[i];
+		double lead = exp(-y2) / (sqrt(M_PI) * y2 * sqrt(y2));
+
+		mob_unsteady_bulk_msd_e(small[i], &r, &q);
+		ok &= tol_check("bulk closed ratio, asymptote", r.val,
+				lead * (1 - 3 / y2 + 11.25 / (y2 * y2)), r.err,
+				100 / (y2 * y2 * y2), 0);
+		ok &= tol_check("bulk closed alpha ~ 1 + y^2", q.val / r.val,
+				1 + y2, 0, 3 / y2, 0);
+	}
+	ok &= mob_unsteady_bulk_msd_e(1e-6, &r, &q) == GSL_SUCCESS;
+	ok &= r.val == 0 && q.val == 0 && r.err >= 0 && q.err >= 0;
+	ok &= mob_unsteady_bulk_msd_e(INFINITY, &r, &q) == GSL_SUCCESS &&
+	      r.val == 1 && q.val == 1;
+	ok &= mob_unsteady_bulk_msd_e(0, &r, &q) == GSL_EDOM;
+	ok &= mob_unsteady_bulk_msd_e(NAN, &r, &q) == GSL_EDOM;
+	ck_assert_msg(ok, "bulk MSD closed form");
+}
+END_TEST
+
+/* mob_fdt_msd_rate_e (no_jump) on a correction whose VACF has no jump at 0:
+ * -a1/(1 + i w tau1) - a2/(1 + i w tau2) with a1/tau1 + a2/tau2 = 0 (the
+ * kernel a1 e^{-s/tau1}/tau1 + a2 e^{-s/tau2}/tau2 vanishes at s = 0; tau
+ * binary so that the sum rule holds exactly in doubles too), so
+ * ratio ~ t^2 at short times under an integrand ~ t^0: at t = 1e-9 tau1
+ * the plain route (mob_fdt_msd_e) cancels by 1e9 and misses 1e-8; the
+ * sum-rule route must reach 1e-8 relative (ratio and rate = ratio + t
+ * ratio') from 1e-9 to 1e3 tau1, errors honest, reference in Arb. */
+START_TEST(test_no_jump)
+{
+	struct debye d = { 2, { 1, -3 }, { 0x1p-20, 3 * 0x1p-20 } };
+	double lt, want_r, want_q;
+	mob_result r, q, plain, al;
+	arb_t ratio, tdr;
+	int status, i, plain_failed = 0;
+
+	arb_init(ratio); arb_init(tdr);
+	failures = 0;
+	for (lt = -9; lt <= 3.001; lt += 0.5) {
+		double t = pow(10, lt) * d.tau[0];
+		char buf[96];
+		int ok = 1;
+
+		arb_zero(ratio);
+		arb_zero(tdr);
+		for (i = 0; i < d.n; i++)
+			debye_ref_add_t(d.a[i], t, d.tau[i], ratio, tdr);
+		arb_add(tdr, tdr, ratio, PREC);		/* rate */
+		want_r = arb_d(ratio);
+		want_q = arb_d(tdr);
+		status = mob_fdt_msd_rate_e(mob_debye_corr, &d, t, TOL_REQ, 1,
+					    &r, &q);
+		snprintf(buf, sizeof buf, "no-jump ratio t/tau=%g", t / d.tau[0]);
+		ok &= tol_check(buf, r.val, want_r, r.err, TOL_REQ, 0);
+		ok &= tol_err_honest(buf, r.val, want_r, r.err);
+		snprintf(buf, sizeof buf, "no-jump rate t/tau=%g", t / d.tau[0]);
+		ok &= tol_check(buf, q.val, want_q, q.err, TOL_REQ, 0);
+		ok &= tol_err_honest(buf, q.val, want_q, q.err);
+		if (status != GSL_SUCCESS) {
+			fprintf(stderr, "FAIL no-jump t/tau=%g: status %d\n",
+				t / d.tau[0], status);
+			ok = 0;
+		}
+		failures += !ok;
+		if (lt <= -8.999) {
+			status = mob_fdt_msd_e(mob_debye_corr, &d, t, TOL_REQ,
+					       &plain, &al);
+			plain_failed = status == GSL_ETOL &&
+				       plain.err > 1e-6 * fabs(want_r);
+		}
+	}
+	arb_clear(ratio); arb_clear(tdr);
+	ck_assert_msg(plain_failed, "the plain route should cancel at 1e-9 tau");
+	ck_assert_int_eq(failures, 0);
+	ck_assert_int_eq(mob_fdt_msd_rate_e(mob_debye_corr, &d, 1, 1e-8, 1,
+					    &r, NULL), GSL_EDOM);
+}
+END_TEST
+
 static Suite *fdt_suite(void)
 {
 	Suite *s = suite_create("fdt");
@@ -700,6 +860,8 @@ static Suite *fdt_suite(void)
 	tcase_add_test(tc, test_two_debye);
 	tcase_add_test(tc, test_power);
 	tcase_add_test(tc, test_bulk);
+	tcase_add_test(tc, test_no_jump);
+	tcase_add_test(tc, test_bulk_closed_form);
 	tcase_add_test(tc, test_bulk_limits);
 	tcase_add_test(tc, test_bulk_integral);
 	tcase_add_test(tc, test_bulk_debye);

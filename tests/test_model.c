@@ -503,6 +503,154 @@ START_TEST(test_psd_unsteady_vs_arb)
 }
 END_TEST
 
+/* omega^n Re Delta mu/mu0 of the unsteady model, in s = ln omega. */
+struct moment_ctx {
+	const mob_params *p;
+	mob_dir dir;
+	int n;
+	int absolute;
+};
+
+static double moment_integrand(double s, void *v)
+{
+	const struct moment_ctx *c = v;
+	double omega = exp(s), re;
+	mob_mobility m;
+
+	mob_model_mobility(c->p, c->dir, omega, MOB_UNSTEADY, &m);
+	re = creal(m.total.val);
+	return pow(omega, c->n + 1) * (c->absolute ? fabs(re) : re);
+}
+
+static double moment(const mob_params *p, mob_dir dir, int n, int absolute)
+{
+	gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+	struct moment_ctx c = { p, dir, n, absolute };
+	gsl_function f = { moment_integrand, &c };
+	double val, err;
+
+	gsl_integration_qag(&f, log(1e-2), log(1e24), 0, 1e-9, 1000,
+			    GSL_INTEG_GAUSS41, w, &val, &err);
+	gsl_integration_workspace_free(w);
+	return val;
+}
+
+/* The unsteady MSD at short times (issue 14 item 5): down to 1e-12 s for
+ * every preset and direction it succeeds, with a finite err below 1e-6
+ * relative.  Independently: for a membrane with finite moduli Delta mu =
+ * O(omega^-3) at high frequency, so its VACF has no jump, int_0^inf Re
+ * Delta mu domega = 0 (checked here to 1e-7 of int |Re Delta mu|), and
+ * with (1 - cos u)/u^2 = 1/2 - u^2/24 + O(u^4) the membrane's MSD ratio
+ * is -(t^3/(12 pi)) int omega^2 Re Delta mu domega + O(t^4.5) (Re Delta mu
+ * ~ omega^-4.5, whose u^4 moment diverges); at t = 1e-12 s the bulk term
+ * is e^{-2083} = 0 and the O(t^1.5) relative correction ~1e-4, so the
+ * MSD ratio must match that asymptote within 1e-3.  Before the fix the
+ * FDT integral failed its tolerance for t below ~5e-10 s. */
+START_TEST(test_unsteady_msd_short_times)
+{
+	mob_params sets[3] = { mob_params_default(), preset_guv(),
+			       with(INFINITY, INFINITY, INFINITY) };
+	static const char *name[3] = { "rbc", "guv", "wall" };
+	static const double ts[] = { 1e-12, 1e-11, 1e-10, 5e-10, 1e-9 };
+	int ok = 1;
+
+	for (int i = 0; i < 3; i++)
+		for (int d = 0; d < 2; d++) {
+			for (size_t k = 0; k < sizeof ts / sizeof ts[0]; k++) {
+				mob_msd m;
+				int st = mob_model_msd(&sets[i], (mob_dir)d, ts[k],
+						       MOB_BEND_EXACT,
+						       MOB_UNSTEADY, &m);
+
+				if (st || !(m.err >= 0) ||
+				    !(m.err <= 1e-6 * fabs(m.msd)) ||
+				    !isfinite(m.alpha.val)) {
+					fprintf(stderr, "FAIL unsteady msd %s %s "
+						"t=%g: status %d msd %g err %g\n",
+						name[i], d ? "perp" : "par", ts[k],
+						st, m.msd, m.err);
+					ok = 0;
+				}
+			}
+			if (i < 2) {
+				const mob_params *p = &sets[i];
+				double t = 1e-12, two_d0t = 2 * mob_D0(p) * t;
+				double m0 = moment(p, (mob_dir)d, 0, 0);
+				double a0 = moment(p, (mob_dir)d, 0, 1);
+				double m2 = moment(p, (mob_dir)d, 2, 0);
+				char what[80];
+				mob_msd m;
+
+				snprintf(what, sizeof what, "%s %s sum rule",
+					 name[i], d ? "perp" : "par");
+				ok &= tol_check(what, m0, 0, 0, 0, 1e-7 * a0);
+				mob_model_msd(p, (mob_dir)d, t, MOB_BEND_EXACT,
+					      MOB_UNSTEADY, &m);
+				snprintf(what, sizeof what, "%s %s t^3 asymptote",
+					 name[i], d ? "perp" : "par");
+				ok &= tol_check(what, m.msd / two_d0t,
+						-t * t * t / (12 * M_PI) * m2,
+						m.err / two_d0t, 1e-3, 0);
+			}
+		}
+	ck_assert_msg(ok, "unsteady msd at short times");
+}
+END_TEST
+
+/* minalpha DIR model=unsteady for every preset: succeeds, a finite err,
+ * and a true minimum: alpha at t/2 and 2t (computed directly) is not
+ * below it by more than the errors.  The inertial regime (t < tau_f) is
+ * left out of the window: alpha > 1 there.  For the hard wall alpha -> 1
+ * from above (the sqrt(omega) terms cancel). */
+START_TEST(test_minalpha_unsteady)
+{
+	mob_params sets[3] = { mob_params_default(), preset_guv(),
+			       with(INFINITY, INFINITY, INFINITY) };
+	static const char *name[3] = { "rbc", "guv", "wall" };
+	int ok = 1;
+
+	for (int i = 0; i < 3; i++)
+		for (int d = 0; d < 2; d++) {
+			mob_minalpha r;
+			mob_msd lo, hi;
+			int st = mob_derived_minalpha(&sets[i], (mob_dir)d,
+						      MOB_BEND_EXACT,
+						      MOB_UNSTEADY, &r);
+			char what[80];
+
+			snprintf(what, sizeof what, "minalpha %s %s unsteady",
+				 name[i], d ? "perp" : "par");
+			if (st || !isfinite(r.alpha.val) ||
+			    !(r.alpha.err >= 0 && r.alpha.err < 1e-6)) {
+				fprintf(stderr, "FAIL %s: status %d alpha %g err %g\n",
+					what, st, r.alpha.val, r.alpha.err);
+				ok = 0;
+				continue;
+			}
+			if (i == 2) {
+				ok &= tol_check(what, r.alpha.val, 1, r.alpha.err,
+						1e-6, 0);
+				continue;
+			}
+			mob_model_msd(&sets[i], (mob_dir)d, r.t / 2,
+				      MOB_BEND_EXACT, MOB_UNSTEADY, &lo);
+			mob_model_msd(&sets[i], (mob_dir)d, r.t * 2,
+				      MOB_BEND_EXACT, MOB_UNSTEADY, &hi);
+			if (!(lo.alpha.val >= r.alpha.val - r.alpha.err -
+						      lo.alpha.err &&
+			      hi.alpha.val >= r.alpha.val - r.alpha.err -
+						      hi.alpha.err &&
+			      r.alpha.val < 1)) {
+				fprintf(stderr, "FAIL %s: %g at %g, neighbours %g %g\n",
+					what, r.alpha.val, r.t, lo.alpha.val,
+					hi.alpha.val);
+				ok = 0;
+			}
+		}
+	ck_assert_msg(ok, "minalpha model=unsteady");
+}
+END_TEST
+
 static Suite *model_suite(void)
 {
 	Suite *s = suite_create("model");
@@ -521,6 +669,8 @@ static Suite *model_suite(void)
 	tcase_add_test(tc, test_td);
 	tcase_add_test(tc, test_psd_equipartition);
 	tcase_add_test(tc, test_psd_unsteady_vs_arb);
+	tcase_add_test(tc, test_unsteady_msd_short_times);
+	tcase_add_test(tc, test_minalpha_unsteady);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -97,8 +97,13 @@ static double alpha_at(double log_t, void *vctx)
 }
 
 /* The log-time window where the membrane acts: six decades either side of
- * its finite time scales (a default window when it has none). */
-static void time_window(const mob_params *p, double *lo, double *hi)
+ * its finite time scales (a default window when it has none).  With fluid
+ * inertia it starts no earlier than tau_f = rho R^2/eta: below, the MSD is
+ * in its inertial regime (alpha > 1, growing as tau_f/(4 t)), and below
+ * ~tau_f/50 this model's MSD is the membrane's negative t^4 term (the bulk
+ * term has no added mass), where alpha crosses a pole and means nothing. */
+static void time_window(const mob_params *p, mob_model_kind model,
+			double *lo, double *hi)
 {
 	double T[3] = { mob_T_s(p), mob_T_l(p), mob_T_b(p) };
 	double tmin = INFINITY, tmax = 0;
@@ -113,9 +118,19 @@ static void time_window(const mob_params *p, double *lo, double *hi)
 		tmin = tmax = 1e-4;
 	*lo = log(tmin) - 6 * M_LN10;
 	*hi = log(tmax) + 6 * M_LN10;
+	if (model == MOB_UNSTEADY && p->rho > 0) {
+		double tau_f = p->rho * p->R * p->R / p->eta;
+
+		*lo = fmax(*lo, log(tau_f));
+		*hi = fmax(*hi, *lo + 2 * M_LN10);
+	}
 }
 
 #define MINALPHA_GRID 97
+/* The unsteady MSD costs ~50 ms a point (an FDT integral of quadratures):
+ * a coarser start, ~3 points a decade (alpha's features are a decade or
+ * more wide), Brent does the rest. */
+#define MINALPHA_GRID_UNSTEADY 33
 
 int mob_derived_minalpha(const mob_params *p, mob_dir dir,
 			 mob_bending_kind bending, mob_model_kind model,
@@ -124,20 +139,23 @@ int mob_derived_minalpha(const mob_params *p, mob_dir dir,
 	msd_ctx c = { p, dir, bending, model, 0, { 0, 0 } };
 	gsl_function f = { alpha_at, &c };
 	gsl_min_fminimizer *s;
-	double lo, hi, step, x[MINALPHA_GRID], a[MINALPHA_GRID];
+	double lo, hi, step, x[MINALPHA_GRID], a[MINALPHA_GRID], ea[MINALPHA_GRID];
+	double curv, tol_x;
 	int imin = 0, status, iter = 0;
+	int n = model == MOB_UNSTEADY ? MINALPHA_GRID_UNSTEADY : MINALPHA_GRID;
 
-	time_window(p, &lo, &hi);
-	step = (hi - lo) / (MINALPHA_GRID - 1);
-	for (int i = 0; i < MINALPHA_GRID; i++) {
+	time_window(p, model, &lo, &hi);
+	step = (hi - lo) / (n - 1);
+	for (int i = 0; i < n; i++) {
 		x[i] = lo + i * step;
 		a[i] = alpha_at(x[i], &c);
+		ea[i] = c.last.err;
 		if (a[i] < a[imin])
 			imin = i;
 	}
 	if (c.status)
 		return c.status;
-	if (imin == 0 || imin == MINALPHA_GRID - 1 ||
+	if (imin == 0 || imin == n - 1 ||
 	    !(a[imin] < a[imin - 1] && a[imin] < a[imin + 1])) {
 		/* flat (no membrane effect) or monotone: report the grid's */
 		out->alpha.val = a[imin];
@@ -145,6 +163,12 @@ int mob_derived_minalpha(const mob_params *p, mob_dir dir,
 		out->t = exp(x[imin]);
 		return GSL_SUCCESS;
 	}
+	/* alpha is quadratic near its minimum: a bracket of width w costs at
+	 * most curv w^2/8, so a bracket narrower than sqrt(8 err/curv) (err
+	 * of one alpha) gains nothing; Brent cannot get there through the
+	 * noise of alpha anyway */
+	curv = (a[imin + 1] - 2 * a[imin] + a[imin - 1]) / (step * step);
+	tol_x = fmax(1e-7, sqrt(8 * ea[imin] / fabs(curv)));
 	s = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
 	if (!s)
 		return GSL_ENOMEM;
@@ -157,7 +181,7 @@ int mob_derived_minalpha(const mob_params *p, mob_dir dir,
 			break;
 		status = gsl_min_test_interval(
 			gsl_min_fminimizer_x_lower(s),
-			gsl_min_fminimizer_x_upper(s), 1e-7, 0);
+			gsl_min_fminimizer_x_upper(s), tol_x, 0);
 		if (status == GSL_CONTINUE && ++iter < 200)
 			status = 0;
 		else
@@ -168,10 +192,6 @@ int mob_derived_minalpha(const mob_params *p, mob_dir dir,
 		double width = gsl_min_fminimizer_x_upper(s) -
 			       gsl_min_fminimizer_x_lower(s);
 		double am = alpha_at(xm, &c);
-		/* alpha is quadratic near its minimum: the bracket's
-		 * half-width costs at most curvature * width^2 / 8 */
-		double curv = (a[imin + 1] - 2 * a[imin] + a[imin - 1]) /
-			      (step * step);
 
 		out->alpha.val = am;
 		out->alpha.err = c.last.err + fabs(curv) * width * width / 8;

@@ -23,8 +23,16 @@
  *               (a heuristic bound: F is assumed to have no feature
  *               narrower than a half-decade that these samples miss).
  *
- * Every panel adds its GSL error estimate, the sums their rounding and the
- * callback's own error, so err bounds the actual error.
+ * Every panel adds its GSL error estimate and the callback's largest error
+ * over the panel times a bound on the kernel's integral there (so that at
+ * short times, where F's features sit at u << 1 under little kernel, the
+ * callback's error counts only where it acts), the sums their rounding,
+ * so err bounds the actual error.
+ *
+ * Sum-rule route (mob_fdt_msd_rate_e with no_jump): when int_0^inf F du
+ * = 0, C = int_0^10 F (k_C - 1/2) - (1/2) int_10^inf F + the [10, inf)
+ * parts above, and S likewise with k_S - 1; the subtracted kernels are
+ * O(u^2) at 0, so a short-time MSD ~ t^4 under F ~ m(0) does not cancel.
  */
 #include <float.h>
 #include <math.h>
@@ -49,8 +57,9 @@ struct fdt_eval {
 	double t;
 	int status;	/* first failure of the callback */
 	double max_err;	/* largest error the callback reported on Re m */
+	double seg_err;	/* largest such error since seg_start() */
 	double f_lo, f_hi;	/* range of F since panel_start() */
-	double grid_f[NGRID];
+	double grid_f[NGRID], grid_err[NGRID];
 	unsigned char have[NGRID];
 	/* the C panel records F at its nodes, the S panel over the same
 	 * interval asks for the same nodes in the same order */
@@ -92,6 +101,8 @@ static double re_m(double u, struct fdt_eval *e)
 	}
 	if (err > e->max_err)
 		e->max_err = err;
+	if (err > e->seg_err)
+		e->seg_err = err;
 	e->f_lo = fmin(e->f_lo, creal(m));
 	e->f_hi = fmax(e->f_hi, creal(m));
 	return creal(m);
@@ -104,6 +115,15 @@ static void panel_start(struct fdt_eval *e)
 	e->f_hi = -INFINITY;
 }
 
+/* Starts recording the callback's error over one interval: that error
+ * times a bound on int |kernel| over the interval is added to the sum
+ * (so that at short times, where F's features sit at u << 1 under a small
+ * kernel mass, the callback's error counts only where it acts). */
+static void seg_start(struct fdt_eval *e)
+{
+	e->seg_err = 0;
+}
+
 static double grid_u(int j)
 {
 	return pow(10, 0.5 * j);
@@ -112,7 +132,12 @@ static double grid_u(int j)
 static double grid_f(struct fdt_eval *e, int j)
 {
 	if (!e->have[j]) {
+		double saved = e->seg_err;
+
+		e->seg_err = 0;
 		e->grid_f[j] = re_m(grid_u(j), e);
+		e->grid_err[j] = e->seg_err;
+		e->seg_err = fmax(saved, e->seg_err);
 		e->have[j] = 1;
 	}
 	return e->grid_f[j];
@@ -146,6 +171,76 @@ static double one_minus_cos_over_u2(double u)
 	double sinc = h == 0 ? 1 : sin(h) / h;
 
 	return 0.5 * sinc * sinc;
+}
+
+/* (1 - cos u)/u^2 - 1/2 and sin u/u - 1 (the kernels minus their values
+ * at 0, for mobilities with int_0^inf F du = 0): Taylor series below 0.5
+ * (remainders < 1e-17 relative), directly above (cancellation < 50x). */
+static double kc_sub(double u)
+{
+	double v = u * u;
+
+	if (u < 0.5)
+		return -v / 24 * (1 - v / 30 * (1 - v / 56 * (1 - v / 90 *
+			(1 - v / 132 * (1 - v / 182)))));
+	return one_minus_cos_over_u2(u) - 0.5;
+}
+
+static double ks_sub(double u)
+{
+	double v = u * u;
+
+	if (u < 0.5)
+		return -v / 6 * (1 - v / 20 * (1 - v / 42 * (1 - v / 72 *
+			(1 - v / 110 * (1 - v / 156)))));
+	return sin(u) / u - 1;
+}
+
+/* Bounds on int_a^b |kernel| du: (1 - cos u)/u^2 <= min(1/2, 2/u^2),
+ * |sin u/u| <= min(1, 1/u), |kc_sub| <= min(u^2/24, 1/2),
+ * |ks_sub| <= min(u^2/6, 2). */
+/* int_a^b min(c0, c2 u^2) du (the switch at u = sqrt(c0/c2)) */
+static double mass_min_sq(double a, double b, double c0, double c2)
+{
+	double sw = sqrt(c0 / c2), lo = fmin(b, sw), m = 0;
+
+	if (a < lo)
+		m += c2 * (lo * lo * lo - a * a * a) / 3;
+	if (b > sw)
+		m += c0 * (b - fmax(a, sw));
+	return m;
+}
+
+static double mass_kc(double a, double b)
+{
+	double m = 0;
+
+	if (a < 2)
+		m += 0.5 * (fmin(b, 2) - a);
+	if (b > 2)
+		m += 2 / fmax(a, 2) - 2 / b;
+	return m;
+}
+
+static double mass_ks(double a, double b)
+{
+	double m = 0;
+
+	if (a < 1)
+		m += fmin(b, 1) - a;
+	if (b > 1)
+		m += log(b / fmax(a, 1));
+	return m;
+}
+
+static double mass_kc_sub(double a, double b)
+{
+	return mass_min_sq(a, b, 0.5, 1.0 / 24);
+}
+
+static double mass_ks_sub(double a, double b)
+{
+	return mass_min_sq(a, b, 2, 1.0 / 6);
 }
 
 static double plain_f(double u, void *p)
@@ -195,6 +290,27 @@ static double log_s(double s, void *p)
 	double u = exp(s);
 
 	return re_m_memo(s, u, p) * sin(u);
+}
+
+static double log_c_sub(double s, void *p)
+{
+	double u = exp(s);
+
+	return re_m_memo(s, u, p) * kc_sub(u) * u;
+}
+
+static double log_s_sub(double s, void *p)
+{
+	double u = exp(s);
+
+	return re_m_memo(s, u, p) * ks_sub(u) * u;
+}
+
+static double log_plain(double s, void *p)
+{
+	double u = exp(s);
+
+	return re_m(u, p) * u;
 }
 
 static double log_nonosc(double s, void *p)
@@ -314,6 +430,7 @@ static int low_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 	while (b > u_lo) {
 		double a = fmax(b / 10, u_lo);
 
+		seg_start(e);
 		memo_set(e, MEMO_RECORD);
 		status = panel_qag(log_c, e, wk, log(a), log(b), epsrel,
 				   1e-2 * epsrel * c->abs, c);
@@ -324,12 +441,17 @@ static int low_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 		memo_set(e, MEMO_OFF);
 		if (status)
 			return status;
+		c->err += e->seg_err * mass_kc(a, b);
+		s->err += e->seg_err * mass_ks(a, b);
 		b = a;
 	}
+	seg_start(e);
 	status = panel_qag(plain_f, e, wk, 0, u_lo, epsrel,
 			   1e-2 * epsrel * fmax(c->abs, s->abs), &f0);
 	if (status)
 		return status;
+	c->err += e->seg_err * 0.5 * u_lo;
+	s->err += e->seg_err * u_lo;
 	/* kernels 1/2 - u^2/24 and 1 - u^2/6 */
 	sum_add(c, 1, 0.5 * f0.val, 0.5 * f0.err + u_lo * u_lo * fabs(f0.val));
 	if (want_s)
@@ -357,13 +479,16 @@ static int nonosc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 		if ((bound <= goal_c && j > J_START) || j + 2 > cap)
 			break;
 		panel_start(e);
+		seg_start(e);
 		status = panel_qag(log_nonosc, e, wk, log(a),
 				   log(grid_u(j + 2)), tol / 16, goal_c / 32,
 				   c);
 		if (status)
 			return status;
+		c->err += e->seg_err * (1 / a - 1 / grid_u(j + 2));
 	}
-	sum_add(c, 1, grid_f(e, j) / a, bound + 2 * DBL_EPSILON / a * sup);
+	sum_add(c, 1, grid_f(e, j) / a,
+		bound + 2 * DBL_EPSILON / a * sup + e->grid_err[j] / a);
 	return GSL_SUCCESS;
 }
 
@@ -395,9 +520,11 @@ static int osc_close(struct fdt_eval *e, int j, int is_s, int cap,
 	fa = grid_f(e, j);
 	bound += 4 * DBL_EPSILON * fabs(fa);
 	if (is_s)
-		sum_add(x, 1, fa * sin_tail(a), bound);
+		sum_add(x, 1, fa * sin_tail(a),
+			bound + e->grid_err[j] * fabs(sin_tail(a)));
 	else
-		sum_add(x, -1, fa * cos_tail(a), bound);
+		sum_add(x, -1, fa * cos_tail(a),
+			bound + e->grid_err[j] * fabs(cos_tail(a)));
 	return 1;
 }
 
@@ -420,6 +547,7 @@ static int osc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 				return e->status;
 		}
 		panel_start(e);
+		seg_start(e);
 		memo_set(e, MEMO_RECORD);
 		if (!done_c)
 			status = panel_qawo(amp_c, e, wk, wk->cos_tab, a, b,
@@ -431,6 +559,10 @@ static int osc_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 		memo_set(e, MEMO_OFF);
 		if (status)
 			return status;
+		if (!done_c)
+			c->err += e->seg_err * (1 / a - 1 / b);
+		if (!done_s)
+			s->err += e->seg_err * log(b / a);
 	}
 	return GSL_SUCCESS;
 }
@@ -459,7 +591,96 @@ static int work_alloc(struct fdt_work *wk)
 	return GSL_SUCCESS;
 }
 
-static int integrate(struct fdt_eval *e, double tol, int want_s,
+/* [0, 10] with the sum rule int_0^inf F du = 0 used: the kernels minus
+ * their values at 0 (kc_sub, ks_sub ~ u^2 there), so that at short times,
+ * where F ~ F(0) over u << 1 and int F du cancels to nothing, no
+ * cancellation is left.  Decade panels top down until the rest, [0, a],
+ * is below the goal: |kc_sub| <= u^2/24 gives <= sup|F| a^3/72 (S: a^3/18),
+ * with sup|F| on [0, a] taken as twice that of the last panel (heuristic:
+ * F has no feature below the panels that sampled it). */
+static int low_part_sub(struct fdt_eval *e, struct fdt_work *wk, double tol,
+			int want_s, struct fdt_sum *c, struct fdt_sum *s)
+{
+	/* the panels of F kc_sub partly cancel (F changes sign): a finer epsrel */
+	double epsrel = tol / 256, b = grid_u(J_START), a, sup = 0, rc, rs;
+	int status, n;
+
+	for (n = 0; n < 400; n++, b = a) {
+		a = b / 10;
+		panel_start(e);
+		seg_start(e);
+		memo_set(e, MEMO_RECORD);
+		status = panel_qag(log_c_sub, e, wk, log(a), log(b), epsrel,
+				   1e-2 * epsrel * c->abs, c);
+		memo_set(e, MEMO_REPLAY);
+		if (!status && want_s)
+			status = panel_qag(log_s_sub, e, wk, log(a), log(b),
+					   epsrel, 1e-2 * epsrel * s->abs, s);
+		memo_set(e, MEMO_OFF);
+		if (status)
+			return status;
+		c->err += e->seg_err * mass_kc_sub(a, b);
+		s->err += e->seg_err * mass_ks_sub(a, b);
+		if (e->f_lo <= e->f_hi)
+			sup = 2 * fmax(fabs(e->f_lo), fabs(e->f_hi));
+		rc = sup * a * a * a / 72;
+		rs = sup * a * a * a / 18;
+		if (rc <= goal(c, tol) / 64 && (!want_s || rs <= goal(s, tol) / 64))
+			break;
+	}
+	c->err += rc;
+	if (want_s)
+		s->err += rs;
+	return GSL_SUCCESS;
+}
+
+/* int_10^inf F du per decade (the sum rule's other half: -1/2 of it goes
+ * into C, -1 into S), until the rest, taken as the geometric series of
+ * the last decade's ratio q to the one before (q <= 1/2; heuristic: past
+ * its last feature F decays at least that fast, as a power law does), is
+ * below the goal: twice last q/(1 - q) is then added to the error.  At
+ * most MEAN_DECADES decades (the callback is then asked for omega up to
+ * 10^(MEAN_DECADES + 1)/t). */
+#define MEAN_DECADES 40
+
+static int mean_tail_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
+			  int want_s, struct fdt_sum *c, struct fdt_sum *s)
+{
+	struct fdt_sum m = { 0, 0, 0 };
+	double prev = INFINITY, rest = INFINITY, goal_m;
+	int k, status;
+
+	goal_m = fmin(2 * goal(c, tol), want_s ? goal(s, tol) : INFINITY);
+	for (k = 0; k < MEAN_DECADES; k++) {
+		double a = grid_u(J_START + 2 * k), b = 10 * a, before = m.val;
+		double last, q;
+
+		seg_start(e);
+		status = panel_qag(log_plain, e, wk, log(a), log(b), tol / 16,
+				   goal_m / 32, &m);
+		if (status)
+			return status;
+		m.err += e->seg_err * (b - a);
+		last = fabs(m.val - before);
+		q = last / prev;
+		prev = last;
+		if (k > 0 && (last == 0 || q <= 0.5)) {
+			rest = last == 0 ? 0 : 2 * last * q / (1 - q);
+			if (rest <= goal_m / 64)
+				break;
+		}
+		rest = INFINITY;
+	}
+	m.err += rest;
+	sum_add(c, -0.5, m.val, 0.5 * m.err);
+	if (want_s)
+		sum_add(s, -1, m.val, m.err);
+	return GSL_SUCCESS;
+}
+
+/* C and S; with sub, the low part uses the sum rule (low_part_sub) and
+ * the mean tail is added. */
+static int integrate(struct fdt_eval *e, double tol, int want_s, int sub,
 		     struct fdt_sum *c, struct fdt_sum *s)
 {
 	struct fdt_work wk = { 0, 0, 0 };
@@ -468,9 +689,12 @@ static int integrate(struct fdt_eval *e, double tol, int want_s,
 
 	if (status)
 		return status;
-	status = low_part(e, &wk, tol, want_s, c, s);
+	status = sub ? low_part_sub(e, &wk, tol, want_s, c, s)
+		     : low_part(e, &wk, tol, want_s, c, s);
 	goal_c = goal(c, tol);
 	goal_s = goal(s, tol);
+	if (!status && sub)
+		status = mean_tail_part(e, &wk, tol, want_s, c, s);
 	if (!status)
 		status = nonosc_part(e, &wk, tol, goal_c, c);
 	if (!status)
@@ -479,45 +703,108 @@ static int integrate(struct fdt_eval *e, double tol, int want_s,
 	return status;
 }
 
-/* Final error of a sum: the pieces', the rounding of the sum, and the
- * callback's error err_m times a bound on int |kernel| du. */
-static double sum_error(const struct fdt_sum *s, double err_m, double kernel)
+/* Final error of a sum: the pieces' (each with the callback's error over
+ * its interval times its kernel mass) and the rounding of the sum. */
+static double sum_error(const struct fdt_sum *s)
 {
-	return s->err + 4 * DBL_EPSILON * s->abs + err_m * kernel;
+	return s->err + 4 * DBL_EPSILON * s->abs;
+}
+
+/* C and S with their errors, by one of the two routes. */
+static int fdt_sums(mob_fdt_mobility f, void *ctx, double t, double tol,
+		    int want_s, int sub, mob_result *c, mob_result *s)
+{
+	struct fdt_eval e = { .f = f, .ctx = ctx, .t = t, .f_lo = INFINITY,
+			      .f_hi = -INFINITY };
+	struct fdt_sum cs = { 0, 0, 0 }, ss = { 0, 0, 0 };
+	int status = integrate(&e, tol, want_s, sub, &cs, &ss);
+
+	c->val = cs.val;
+	c->err = sum_error(&cs);
+	s->val = ss.val;
+	s->err = sum_error(&ss);
+	return status;
+}
+
+static int check_args(mob_fdt_mobility f, double t, double tol,
+		      mob_result *ratio, double *tol_int)
+{
+	if (!f || !ratio || !(t > 0) || !isfinite(t) || !(tol > 0))
+		return GSL_EDOM;
+	/* QAG needs epsrel >= 50 eps; beyond 0.1 nothing is gained */
+	*tol_int = fmin(fmax(tol, 2e-13), 0.1);
+	return GSL_SUCCESS;
 }
 
 int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 		  mob_result *ratio, mob_result *alpha)
 {
-	struct fdt_eval e = { .f = f, .ctx = ctx, .t = t, .f_lo = INFINITY,
-			      .f_hi = -INFINITY };
-	struct fdt_sum c = { 0, 0, 0 }, s = { 0, 0, 0 };
-	double err_c, err_s, tol_int;
-	int status;
+	mob_result c, s;
+	double tol_int;
+	int status = check_args(f, t, tol, ratio, &tol_int);
 
-	if (!f || !ratio || !(t > 0) || !isfinite(t) || !(tol > 0))
-		return GSL_EDOM;
-	/* QAG needs epsrel >= 50 eps; beyond 0.1 nothing is gained */
-	tol_int = fmin(fmax(tol, 2e-13), 0.1);
-	status = integrate(&e, tol_int, alpha != NULL, &c, &s);
 	if (status)
 		return status;
-	/* int_0^inf (1 - cos u)/u^2 = pi/2; int_0^U |sin u|/u <= 1 + ln U,
-	 * U = 3e13/tol the last sample (the cap 3e3/tol, ten decades on) */
-	err_c = sum_error(&c, e.max_err, M_PI_2);
+	status = fdt_sums(f, ctx, t, tol_int, alpha != NULL, 0, &c, &s);
+	if (status)
+		return status;
 	ratio->val = M_2_PI * c.val;
-	ratio->err = M_2_PI * err_c + DBL_EPSILON * fabs(ratio->val);
+	ratio->err = M_2_PI * c.err + DBL_EPSILON * fabs(ratio->val);
 	if (!(ratio->err <= tol * fabs(ratio->val)))
 		status = GSL_ETOL;
 	if (!alpha)
 		return status;
-	err_s = sum_error(&s, e.max_err, 1 + log(3e13 / tol_int));
 	alpha->val = c.val != 0 ? s.val / c.val : 0;
 	/* S/C - (S - dS)/(C - dC) <= (|dS| + |S/C| |dC|)/(|C| - |dC|) */
-	alpha->err = err_c < fabs(c.val) ?
-		(err_s + fabs(alpha->val) * err_c) / (fabs(c.val) - err_c) +
+	alpha->err = c.err < fabs(c.val) ?
+		(s.err + fabs(alpha->val) * c.err) / (fabs(c.val) - c.err) +
 		2 * DBL_EPSILON * fabs(alpha->val) : INFINITY;
 	if (!(alpha->err <= tol * fabs(alpha->val)))
 		status = GSL_ETOL;
 	return status;
+}
+
+/* ratio = (2/pi) C and rate = (2/pi) S, and whether both are within tol. */
+static int rate_result(const mob_result *c, const mob_result *s,
+			  double tol, mob_result *ratio, mob_result *rate)
+{
+	int ok;
+
+	ratio->val = M_2_PI * c->val;
+	ratio->err = M_2_PI * c->err + DBL_EPSILON * fabs(ratio->val);
+	rate->val = M_2_PI * s->val;
+	rate->err = M_2_PI * s->err + DBL_EPSILON * fabs(rate->val);
+	ok = ratio->err <= tol * fabs(ratio->val) &&
+	     rate->err <= tol * fabs(rate->val);
+	return ok ? GSL_SUCCESS : GSL_ETOL;
+}
+
+int mob_fdt_msd_rate_e(mob_fdt_mobility f, void *ctx, double t, double tol,
+		       int no_jump, mob_result *ratio, mob_result *rate)
+{
+	mob_result c, s, c2, s2, r2, q2;
+	double tol_int;
+	int status = check_args(f, t, tol, ratio, &tol_int);
+
+	if (status || !rate)
+		return status ? status : GSL_EDOM;
+	status = fdt_sums(f, ctx, t, tol_int, 1, 0, &c, &s);
+	if (status)
+		return status;
+	status = rate_result(&c, &s, tol, ratio, rate);
+	if (status != GSL_ETOL || !no_jump)
+		return status;
+	/* short times: the sum-rule route, kept if it is more accurate */
+	status = fdt_sums(f, ctx, t, tol_int, 1, 1, &c2, &s2);
+	if (status)
+		return status;
+	status = rate_result(&c2, &s2, tol, &r2, &q2);
+	if (r2.err + q2.err * fabs(ratio->val / rate->val) <
+	    ratio->err + rate->err * fabs(ratio->val / rate->val) ||
+	    !isfinite(ratio->err)) {
+		*ratio = r2;
+		*rate = q2;
+		return status;
+	}
+	return GSL_ETOL;
 }

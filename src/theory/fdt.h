@@ -17,8 +17,9 @@
 
 /* Fills *m = mu(omega)/mu0 and *err a bound on |error of Re m|.  It is
  * called for omega from ~1e-6 tol/t to ~3e13/(tol t) (far beyond any
- * feature: the flatness of Re m there is sampled), so large arguments must
- * work.  A non-GSL_SUCCESS return aborts the integration. */
+ * feature: the flatness of Re m there is sampled; mob_fdt_msd_rate_e's
+ * sum-rule route goes lower and higher), so large arguments must work.
+ * err is used per frequency: the kernel's weight where it is large.  A non-GSL_SUCCESS return aborts the integration. */
 typedef int (*mob_fdt_mobility)(double omega, void *ctx, double complex *m,
 				double *err);
 
@@ -33,5 +34,21 @@ typedef int (*mob_fdt_mobility)(double omega, void *ctx, double complex *m,
  * report through the GSL error handler: switch it off first. */
 int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 		  mob_result *ratio, mob_result *alpha);
+
+/* ratio = MSD(t)/(2 D0 t) and rate = (dMSD/dt)/(2 D0) (alpha =
+ * rate/ratio; rates of two parts add where alphas do not), each with an
+ * honest error, for a mobility or a correction to one.  With no_jump the
+ * caller asserts that the VACF of m has no jump at t = 0: m(omega) causal
+ * and o(1/omega) at high frequency, so that by the initial-value theorem
+ * int_0^inf Re m domega = (pi/2) phi(0+) = 0 (true of the unsteady
+ * membrane corrections with finite moduli; not of a hard wall, whose
+ * Delta mu ~ 1/omega, nor of m = 1).  Where the plain route cancels
+ * (short times: F ~ m(0) over u << 1 while the MSD ~ t^4) the sum rule
+ * then subtracts the kernels' values at 0, which leaves no cancellation;
+ * the callback is then also called up to omega ~ 1e41/t.  The more
+ * accurate of the two results is returned.  Statuses as mob_fdt_msd_e
+ * (rate must not be NULL). */
+int mob_fdt_msd_rate_e(mob_fdt_mobility f, void *ctx, double t, double tol,
+		       int no_jump, mob_result *ratio, mob_result *rate);
 
 #endif

@@ -46,10 +46,9 @@ static int steady_parts(mob_dir dir, const mob_mobility *m, mob_cresult *shear,
 	return s1 ? s1 : s2;
 }
 
-static int unsteady_parts(mob_dir dir, const mob_mobility *m,
+static int unsteady_parts(mob_dir dir, const mob_mobility *m, double tol,
 			  mob_cresult *shear, mob_cresult *bending)
 {
-	const double tol = MOB_UNSTEADY_TOL;
 	int s1, s2;
 
 	if (dir == MOB_PAR) {
@@ -65,8 +64,9 @@ static int unsteady_parts(mob_dir dir, const mob_mobility *m,
 	return s1 ? s1 : s2;
 }
 
-int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
-		       mob_model_kind model, mob_mobility *out)
+/* The mobility with the unsteady parts asked for relative accuracy tol. */
+static int mobility_at(const mob_params *p, mob_dir dir, double omega,
+		       mob_model_kind model, double tol, mob_mobility *out)
 {
 	double ratio = mob_ratio(p);
 	int status;
@@ -80,7 +80,8 @@ int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 	if (model == MOB_UNSTEADY) {
 		double R_lambda = p->R * sqrt(p->rho * omega / p->eta);
 
-		status = unsteady_parts(dir, out, &out->shear, &out->bending);
+		status = unsteady_parts(dir, out, tol, &out->shear,
+					&out->bending);
 		out->bulk = mob_unsteady_bulk(R_lambda);
 		out->bulk_ratio = mob_unsteady_bulk_ratio(R_lambda);
 	} else {
@@ -106,6 +107,12 @@ mob_cresult mob_model_mobility_ratio_e(const mob_mobility *m)
 	r.err_im = m->bulk_ratio.err_im + m->total.err_im +
 		   MOB_EPS * fabs(cimag(r.val));
 	return r;
+}
+
+int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
+		       mob_model_kind model, mob_mobility *out)
+{
+	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, out);
 }
 
 double complex mob_model_mobility_ratio(const mob_mobility *m, double *err)
@@ -158,58 +165,85 @@ int mob_model_delta(const mob_params *p, mob_dir dir, double t,
 	return GSL_SUCCESS;
 }
 
-/* Context of the FDT callback: one set, one direction, with or without
- * the membrane. */
+/* Context of the FDT callback: one set, one direction. */
 typedef struct fdt_ctx {
 	const mob_params *p;
 	mob_dir dir;
-	int membrane;
 } fdt_ctx;
 
-static int fdt_mobility(double omega, void *vctx, double complex *m,
+/* The membrane's Delta mu/mu0 of the unsteady model (R/z0 included), its
+ * parts asked for MOB_FDT_MOBILITY_TOL: where Re Delta mu is far below
+ * |Delta mu| (sigma >> 1, which at short times carries the MSD) their
+ * error bound is relative to |Delta mu|, and 1e-8 of it would cost the
+ * MSD ~1e-6. */
+#define MOB_FDT_MOBILITY_TOL 1e-10
+
+static int fdt_membrane(double omega, void *vctx, double complex *m,
 			double *err)
 {
 	const fdt_ctx *c = vctx;
 	mob_mobility mob;
-	int status;
+	int status = mobility_at(c->p, c->dir, omega, MOB_UNSTEADY,
+				 MOB_FDT_MOBILITY_TOL, &mob);
 
-	if (!c->membrane) {
-		mob_cresult b = mob_unsteady_bulk_ratio(
-			c->p->R * sqrt(c->p->rho * omega / c->p->eta));
-
-		*m = b.val;
-		*err = b.err_re;
-		return GSL_SUCCESS;
-	}
-	status = mob_model_mobility(c->p, c->dir, omega, MOB_UNSTEADY, &mob);
 	if (status)
 		return status;
-	*m = mob_model_mobility_ratio(&mob, err);
+	*m = mob.total.val;
+	*err = mob.total.err_re;
 	return GSL_SUCCESS;
 }
 
+/* Whether no part of the membrane stays rigid at high frequency. */
+static int membrane_softens(const mob_params *p)
+{
+	return isfinite(p->ks) && isfinite(p->ka) && isfinite(p->kb);
+}
+
+/* MSD = bulk + membrane: the bulk inertial term in closed form
+ * (mob_unsteady_bulk_msd_e), the membrane's correction through the FDT.
+ * With finite moduli the membrane softens at high frequency (Delta mu =
+ * O(omega^-3), measured), its VACF has no jump at t = 0, and the FDT may
+ * use the sum rule that keeps the short-time MSD (~ t^4, under an
+ * integrand ~ t^0) free of cancellation; a rigid part (a modulus inf:
+ * Delta mu ~ 1/omega, MSD ~ t^2) has a jump and takes the plain route.  At t <<
+ * tau_f the bulk MSD is exponentially small (this bulk term has no added
+ * mass) and the membrane's negative t^4 term is all that is left: the
+ * model's MSD turns negative there (t below ~0.02 tau_f for the rbc set);
+ * it is reported as computed, with its error.  Accuracy: MOB_FDT_TOL
+ * relative to the MSD, or to the size of its two parts where they cancel. */
 static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
 			mob_msd *out)
 {
-	fdt_ctx with = { p, dir, 1 }, bulk = { p, dir, 0 };
-	mob_result ratio, alpha, bratio, balpha;
-	double two_d0t = 2 * mob_D0(p) * t;
-	int status;
+	fdt_ctx ctx = { p, dir };
+	mob_result rb, qb, rm, qm, ratio, rate;
+	double two_d0t = 2 * mob_D0(p) * t, tau_f = p->rho * p->R * p->R / p->eta;
+	double size;
+	int sb, sm;
 
-	status = mob_fdt_msd_e(fdt_mobility, &with, t, MOB_FDT_TOL, &ratio,
-			       &alpha);
-	if (!status)
-		status = mob_fdt_msd_e(fdt_mobility, &bulk, t, MOB_FDT_TOL,
-				       &bratio, &balpha);
-	if (status)
-		return status;
+	sb = mob_unsteady_bulk_msd_e(tau_f > 0 ? t / tau_f : INFINITY, &rb, &qb);
+	if (sb && sb != GSL_ETOL)
+		return sb;
+	sm = mob_fdt_msd_rate_e(fdt_membrane, &ctx, t, MOB_FDT_TOL,
+				membrane_softens(p), &rm, &qm);
+	if (sm && sm != GSL_ETOL)
+		return sm;
+	ratio.val = rb.val + rm.val;
+	ratio.err = rb.err + rm.err + MOB_EPS * fabs(ratio.val);
+	rate.val = qb.val + qm.val;
+	rate.err = qb.err + qm.err + MOB_EPS * fabs(rate.val);
 	out->delta.val = 1 - ratio.val;
 	out->delta.err = ratio.err + MOB_EPS;
-	out->alpha = alpha;
+	out->alpha.val = ratio.val != 0 ? rate.val / ratio.val : 0;
+	out->alpha.err = ratio.err < fabs(ratio.val)
+		? (rate.err + fabs(out->alpha.val) * ratio.err) /
+			  (fabs(ratio.val) - ratio.err) +
+			  2 * MOB_EPS * fabs(out->alpha.val)
+		: INFINITY;
 	out->msd = two_d0t * ratio.val;
-	out->msd_bulk = two_d0t * bratio.val;
+	out->msd_bulk = two_d0t * rb.val;
 	out->err = two_d0t * ratio.err;
-	return GSL_SUCCESS;
+	size = fmax(fabs(ratio.val), fabs(rb.val) + fabs(rm.val));
+	return ratio.err <= MOB_FDT_TOL * size ? GSL_SUCCESS : GSL_ETOL;
 }
 
 static int msd_steady(const mob_params *p, mob_dir dir, double t,

@@ -29,6 +29,7 @@
  */
 #include <float.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -743,4 +744,70 @@ mob_cresult mob_unsteady_bulk_ratio(double R_lambda)
 	r.err_im = m * (rel * fabs(s) + 3 * fabs(a) * DBL_EPSILON * fabs(c)) +
 		   0x1p-1074;
 	return r;
+}
+
+/* J_n(a) = int_0^inf v^n e^{-v (2a + v)} dv (n = 1, 2): i^n erfc(a) =
+ * (2/sqrt(pi)) e^{-a^2} J_n(a)/n!. */
+struct jn_params {
+	double a;
+	int n;
+};
+
+static double jn_integrand(double v, void *vp)
+{
+	const struct jn_params *q = vp;
+
+	return (q->n == 1 ? v : v * v) * exp(-v * (2 * q->a + v));
+}
+
+static int bulk_jn(gsl_integration_workspace *w, double a, int n, mob_result *r)
+{
+	struct jn_params q = { a, n };
+	gsl_function f = { jn_integrand, &q };
+	int status = gsl_integration_qagiu(&f, 0, 0, 1e-13, 100, w, &r->val,
+					   &r->err);
+
+	r->err += 4 * DBL_EPSILON * r->val;
+	return status;
+}
+
+int mob_unsteady_bulk_msd_e(double t_over_tau, mob_result *ratio,
+			    mob_result *rate)
+{
+	gsl_integration_workspace *w;
+	mob_result j1, j2;
+	double a2, a, ea, rel;
+	int s1, s2;
+
+	if (!(t_over_tau > 0))
+		return GSL_EDOM;
+	if (isinf(t_over_tau)) {
+		*ratio = *rate = (mob_result){ 1, 0 };
+		return GSL_SUCCESS;
+	}
+	a2 = 0.25 / t_over_tau;
+	a = sqrt(a2);
+	w = gsl_integration_workspace_alloc(100);
+	if (!w)
+		return GSL_ENOMEM;
+	s1 = bulk_jn(w, a, 1, &j1);
+	s2 = bulk_jn(w, a, 2, &j2);
+	gsl_integration_workspace_free(w);
+	/* e^{-a^2}: a^2 carries ~3 eps relative (t/tau_f and the division) */
+	ea = exp(-a2);
+	rel = (3 * a2 + 2) * DBL_EPSILON;
+	/* ratio = 4 i^2erfc = (4/sqrt(pi)) e^{-a^2} J2; 2 a ierfc =
+	 * (4 a/sqrt(pi)) e^{-a^2} J1 */
+	ratio->val = 2 * M_2_SQRTPI * ea * j2.val;
+	ratio->err = 2 * M_2_SQRTPI * ea * (j2.err + rel * j2.val);
+	rate->val = ratio->val + 2 * M_2_SQRTPI * ea * a * j1.val;
+	rate->err = ratio->err +
+		    2 * M_2_SQRTPI * ea * a * (j1.err + rel * j1.val) +
+		    2 * DBL_EPSILON * rate->val;
+	if (s1 || s2)
+		return s1 ? s1 : s2;
+	return ratio->err <= 1e-12 * ratio->val &&
+			       rate->err <= 1e-12 * rate->val
+		       ? GSL_SUCCESS
+		       : GSL_ETOL;
 }

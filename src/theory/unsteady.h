@@ -50,4 +50,18 @@ int mob_unsteady_perp_bending_e(double beta_b, double sigma, double tol,
 double complex mob_unsteady_bulk(double R_lambda);
 mob_cresult mob_unsteady_bulk_ratio(double R_lambda);
 
+/* The MSD of the bulk inertial term in closed form: exp(-sqrt(i omega
+ * tau_f)), tau_f = rho R^2/eta, is the Laplace transform of the VACF
+ * D0 sqrt(tau_f/(4 pi s^3)) e^{-tau_f/(4 s)}, so with a^2 = tau_f/(4 t)
+ *   ratio = MSD/(2 D0 t) = 4 i^2erfc(a),
+ *   rate  = (dMSD/dt)/(2 D0) = ratio + 2 a ierfc(a)
+ * (i^n erfc the repeated integrals of erfc, here as e^{-a^2} times
+ * integrals of positive functions, so no cancellation at large a: ratio
+ * is e^{-a^2}/(sqrt(pi) a^3) (1 + O(a^-2)), exponentially small and exactly 0
+ * once e^{-a^2} underflows; rate/ratio = alpha ~ 1 + a^2).  t_over_tau =
+ * t/tau_f > 0 (INFINITY: ratio = rate = 1).  GSL_EDOM for t_over_tau <= 0
+ * or NaN; GSL_ETOL if the integrals miss 1e-13. */
+int mob_unsteady_bulk_msd_e(double t_over_tau, mob_result *ratio,
+			    mob_result *rate);
+
 #endif
