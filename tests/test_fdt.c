@@ -747,7 +747,7 @@ START_TEST(test_bulk_closed_form)
 				     100, 1e3, 1e6 };
 	static const double small[] = { 1e-3, 4e-4 };
 	arb_t ratio, tdr;
-	mob_result r, q;
+	mob_result r, q, al;
 	size_t i;
 	int ok = 1;
 
@@ -760,7 +760,7 @@ START_TEST(test_bulk_closed_form)
 		arb_add(tdr, tdr, ratio, PREC);
 		want_r = arb_d(ratio);
 		want_q = arb_d(tdr);
-		ok &= mob_unsteady_bulk_msd_e(xs[i], &r, &q) == GSL_SUCCESS;
+		ok &= mob_unsteady_bulk_msd_e(xs[i], &r, &q, &al) == GSL_SUCCESS;
 		snprintf(buf, sizeof buf, "bulk closed ratio t/tau=%g", xs[i]);
 		ok &= tol_check(buf, r.val, want_r, r.err, 1e-12, 0);
 		ok &= tol_err_honest(buf, r.val, want_r, r.err);
@@ -773,19 +773,21 @@ START_TEST(test_bulk_closed_form)
 		double y2 = 0.25 / small[i];
 		double lead = exp(-y2) / (sqrt(M_PI) * y2 * sqrt(y2));
 
-		mob_unsteady_bulk_msd_e(small[i], &r, &q);
+		mob_unsteady_bulk_msd_e(small[i], &r, &q, &al);
 		ok &= tol_check("bulk closed ratio, asymptote", r.val,
 				lead * (1 - 3 / y2 + 11.25 / (y2 * y2)), r.err,
 				100 / (y2 * y2 * y2), 0);
 		ok &= tol_check("bulk closed alpha ~ 1 + y^2", q.val / r.val,
 				1 + y2, 0, 3 / y2, 0);
 	}
-	ok &= mob_unsteady_bulk_msd_e(1e-6, &r, &q) == GSL_SUCCESS;
+	ok &= mob_unsteady_bulk_msd_e(1e-6, &r, &q, &al) == GSL_SUCCESS;
 	ok &= r.val == 0 && q.val == 0 && r.err >= 0 && q.err >= 0;
-	ok &= mob_unsteady_bulk_msd_e(INFINITY, &r, &q) == GSL_SUCCESS &&
+	ok &= tol_check("bulk closed alpha, underflowed", al.val, 1 + 0.25e6,
+			0, 1e-5, 0);
+	ok &= mob_unsteady_bulk_msd_e(INFINITY, &r, &q, &al) == GSL_SUCCESS &&
 	      r.val == 1 && q.val == 1;
-	ok &= mob_unsteady_bulk_msd_e(0, &r, &q) == GSL_EDOM;
-	ok &= mob_unsteady_bulk_msd_e(NAN, &r, &q) == GSL_EDOM;
+	ok &= mob_unsteady_bulk_msd_e(0, &r, &q, &al) == GSL_EDOM;
+	ok &= mob_unsteady_bulk_msd_e(NAN, &r, &q, &al) == GSL_EDOM;
 	ck_assert_msg(ok, "bulk MSD closed form");
 }
 END_TEST

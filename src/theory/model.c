@@ -215,12 +215,13 @@ static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
 			mob_msd *out)
 {
 	fdt_ctx ctx = { p, dir };
-	mob_result rb, qb, rm, qm, ratio, rate;
+	mob_result rb, qb, ab, rm, qm, ratio, rate;
 	double two_d0t = 2 * mob_D0(p) * t, tau_f = p->rho * p->R * p->R / p->eta;
 	double size;
 	int sb, sm;
 
-	sb = mob_unsteady_bulk_msd_e(tau_f > 0 ? t / tau_f : INFINITY, &rb, &qb);
+	sb = mob_unsteady_bulk_msd_e(tau_f > 0 ? t / tau_f : INFINITY, &rb, &qb,
+				     &ab);
 	if (sb && sb != GSL_ETOL)
 		return sb;
 	sm = mob_fdt_msd_rate_e(fdt_membrane, &ctx, t, MOB_FDT_TOL,
@@ -233,12 +234,16 @@ static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
 	rate.err = qb.err + qm.err + MOB_EPS * fabs(rate.val);
 	out->delta.val = 1 - ratio.val;
 	out->delta.err = ratio.err + MOB_EPS;
-	out->alpha.val = ratio.val != 0 ? rate.val / ratio.val : 0;
-	out->alpha.err = ratio.err < fabs(ratio.val)
-		? (rate.err + fabs(out->alpha.val) * ratio.err) /
-			  (fabs(ratio.val) - ratio.err) +
-			  2 * MOB_EPS * fabs(out->alpha.val)
-		: INFINITY;
+	if (rb.val == 0 && rm.val == 0 && qm.val == 0) {
+		out->alpha = ab;	/* the bulk alone, underflowed */
+	} else {
+		out->alpha.val = ratio.val != 0 ? rate.val / ratio.val : 0;
+		out->alpha.err = ratio.err < fabs(ratio.val)
+			? (rate.err + fabs(out->alpha.val) * ratio.err) /
+				  (fabs(ratio.val) - ratio.err) +
+				  2 * MOB_EPS * fabs(out->alpha.val)
+			: INFINITY;
+	}
 	out->msd = two_d0t * ratio.val;
 	out->msd_bulk = two_d0t * rb.val;
 	out->err = two_d0t * ratio.err;

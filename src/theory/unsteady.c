@@ -772,7 +772,7 @@ static int bulk_jn(gsl_integration_workspace *w, double a, int n, mob_result *r)
 }
 
 int mob_unsteady_bulk_msd_e(double t_over_tau, mob_result *ratio,
-			    mob_result *rate)
+			    mob_result *rate, mob_result *alpha)
 {
 	gsl_integration_workspace *w;
 	mob_result j1, j2;
@@ -783,6 +783,8 @@ int mob_unsteady_bulk_msd_e(double t_over_tau, mob_result *ratio,
 		return GSL_EDOM;
 	if (isinf(t_over_tau)) {
 		*ratio = *rate = (mob_result){ 1, 0 };
+		if (alpha)
+			*alpha = (mob_result){ 1, 0 };
 		return GSL_SUCCESS;
 	}
 	a2 = 0.25 / t_over_tau;
@@ -804,6 +806,13 @@ int mob_unsteady_bulk_msd_e(double t_over_tau, mob_result *ratio,
 	rate->err = ratio->err +
 		    2 * M_2_SQRTPI * ea * a * (j1.err + rel * j1.val) +
 		    2 * DBL_EPSILON * rate->val;
+	if (alpha) {
+		double q = a * j1.val / j2.val;
+
+		alpha->val = 1 + q;
+		alpha->err = q * (j1.err / j1.val + j2.err / j2.val +
+				  4 * DBL_EPSILON) + DBL_EPSILON * alpha->val;
+	}
 	if (s1 || s2)
 		return s1 ? s1 : s2;
 	return ratio->err <= 1e-12 * ratio->val &&

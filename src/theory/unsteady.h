@@ -58,10 +58,12 @@ mob_cresult mob_unsteady_bulk_ratio(double R_lambda);
  * (i^n erfc the repeated integrals of erfc, here as e^{-a^2} times
  * integrals of positive functions, so no cancellation at large a: ratio
  * is e^{-a^2}/(sqrt(pi) a^3) (1 + O(a^-2)), exponentially small and exactly 0
- * once e^{-a^2} underflows; rate/ratio = alpha ~ 1 + a^2).  t_over_tau =
- * t/tau_f > 0 (INFINITY: ratio = rate = 1).  GSL_EDOM for t_over_tau <= 0
- * or NaN; GSL_ETOL if the integrals miss 1e-13. */
+ * once e^{-a^2} underflows; rate/ratio = alpha = 1 + a J1/J2 ~ 1 + a^2,
+ * filled into *alpha unless NULL, finite also where the two underflow).
+ * t_over_tau = t/tau_f > 0 (INFINITY: ratio = rate = alpha = 1).
+ * GSL_EDOM for t_over_tau <= 0 or NaN; GSL_ETOL if the integrals miss
+ * 1e-12. */
 int mob_unsteady_bulk_msd_e(double t_over_tau, mob_result *ratio,
-			    mob_result *rate);
+			    mob_result *rate, mob_result *alpha);
 
 #endif
