@@ -779,6 +779,17 @@ static int rate_result(const mob_result *c, const mob_result *s,
 	return ok ? GSL_SUCCESS : GSL_ETOL;
 }
 
+/* The larger relative error of the two (INFINITY for an error on 0 or a
+ * NaN). */
+static double worst_rel(const mob_result *a, const mob_result *b)
+{
+	double ra = a->err / fabs(a->val), rb = b->err / fabs(b->val);
+
+	if (!(ra >= 0) || !(rb >= 0))
+		return INFINITY;
+	return fmax(ra, rb);
+}
+
 int mob_fdt_msd_rate_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 		       int no_jump, mob_result *ratio, mob_result *rate)
 {
@@ -795,13 +806,10 @@ int mob_fdt_msd_rate_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 	if (status != GSL_ETOL || !no_jump)
 		return status;
 	/* short times: the sum-rule route, kept if it is more accurate */
-	status = fdt_sums(f, ctx, t, tol_int, 1, 1, &c2, &s2);
-	if (status)
-		return status;
+	if (fdt_sums(f, ctx, t, tol_int, 1, 1, &c2, &s2))
+		return GSL_ETOL;	/* the plain route's result stands */
 	status = rate_result(&c2, &s2, tol, &r2, &q2);
-	if (r2.err + q2.err * fabs(ratio->val / rate->val) <
-	    ratio->err + rate->err * fabs(ratio->val / rate->val) ||
-	    !isfinite(ratio->err)) {
+	if (worst_rel(&r2, &q2) < worst_rel(ratio, rate)) {
 		*ratio = r2;
 		*rate = q2;
 		return status;

@@ -19,7 +19,8 @@
  * called for omega from ~1e-6 tol/t to ~3e13/(tol t) (far beyond any
  * feature: the flatness of Re m there is sampled; mob_fdt_msd_rate_e's
  * sum-rule route goes lower and higher), so large arguments must work.
- * err is used per frequency: the kernel's weight where it is large.  A non-GSL_SUCCESS return aborts the integration. */
+ * err counts where it is reported: times the kernel's weight there.  A
+ * non-GSL_SUCCESS return aborts the integration. */
 typedef int (*mob_fdt_mobility)(double omega, void *ctx, double complex *m,
 				double *err);
 
