@@ -351,6 +351,16 @@ static mob_params preset_guv(void)
  * nearly steady there), and the integrals come out within 1e-13; 1e-8
  * relative leaves room for the quadrature, and the old bulk sign misses by
  * 6e-3 or more. */
+static double psd_integral(gsl_integration_workspace *w, psd_ctx *c)
+{
+	gsl_function f = { psd_integrand, c };
+	double val, err;
+
+	gsl_integration_qag(&f, log(1e-10), log(1e20), 0, 1e-12, 4000,
+			    GSL_INTEG_GAUSS41, w, &val, &err);
+	return val;
+}
+
 START_TEST(test_psd_equipartition)
 {
 	gsl_integration_workspace *w = gsl_integration_workspace_alloc(4000);
@@ -358,34 +368,18 @@ START_TEST(test_psd_equipartition)
 			       with(INFINITY, INFINITY, INFINITY) };
 	static const char *set_name[3] = { "rbc", "guv", "wall" };
 	static const char *col[3] = { "psd", "psd_bulk", "psd_wall" };
-	psd_ctx c;
-	gsl_function f = { psd_integrand, &c };
 	int ok = 1;
 
-	for (int i = 0; i < 3; i++) {
+	for (int k = 0; k < 3 * 2 * 2 * 3; k++) {
+		int i = k / 12, m = k / 6 % 2, d = k / 3 % 2, which = k % 3;
+		psd_ctx c = { sets[i], (mob_dir)d, (mob_model_kind)m, which };
 		double want = MOB_KB * sets[i].T / sets[i].K;
+		char what[96];
 
-		c.p = sets[i];
-		for (int m = 0; m < 2; m++)
-			for (int d = 0; d < 2; d++)
-				for (int which = 0; which < 3; which++) {
-					double val, err;
-					char what[96];
-
-					c.dir = (mob_dir)d;
-					c.model = (mob_model_kind)m;
-					c.which = which;
-					gsl_integration_qag(&f, log(1e-10), log(1e20),
-							    0, 1e-12, 4000,
-							    GSL_INTEG_GAUSS41, w,
-							    &val, &err);
-					snprintf(what, sizeof what,
-						 "equipartition %s %s %s %s",
-						 set_name[i], m ? "unsteady" : "steady",
-						 d ? "perp" : "par", col[which]);
-					ok &= tol_check(what, val, want, err,
-							1e-8, 0);
-				}
+		snprintf(what, sizeof what, "equipartition %s %s %s %s",
+			 set_name[i], m ? "unsteady" : "steady",
+			 d ? "perp" : "par", col[which]);
+		ok &= tol_check(what, psd_integral(w, &c), want, 0, 1e-8, 0);
 	}
 	gsl_integration_workspace_free(w);
 	ck_assert_msg(ok, "equipartition");

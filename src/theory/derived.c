@@ -139,7 +139,8 @@ int mob_derived_minalpha(const mob_params *p, mob_dir dir,
 	msd_ctx c = { p, dir, bending, model, 0, { 0, 0 } };
 	gsl_function f = { alpha_at, &c };
 	gsl_min_fminimizer *s;
-	double lo, hi, step, x[MINALPHA_GRID], a[MINALPHA_GRID], ea[MINALPHA_GRID];
+	double lo, hi, step, x[MINALPHA_GRID], a[MINALPHA_GRID];
+	double ea[MINALPHA_GRID];
 	double curv, tol_x;
 	int imin = 0, status, iter = 0;
 	int n = model == MOB_UNSTEADY ? MINALPHA_GRID_UNSTEADY : MINALPHA_GRID;

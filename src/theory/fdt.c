@@ -601,7 +601,7 @@ static int work_alloc(struct fdt_work *wk)
 static int low_part_sub(struct fdt_eval *e, struct fdt_work *wk, double tol,
 			int want_s, struct fdt_sum *c, struct fdt_sum *s)
 {
-	/* the panels of F kc_sub partly cancel (F changes sign): a finer epsrel */
+	/* the panels of F kc_sub partly cancel (F changes sign): finer */
 	double epsrel = tol / 256, b = grid_u(J_START), a, sup = 0, rc, rs;
 	int status, n;
 
@@ -625,7 +625,8 @@ static int low_part_sub(struct fdt_eval *e, struct fdt_work *wk, double tol,
 			sup = 2 * fmax(fabs(e->f_lo), fabs(e->f_hi));
 		rc = sup * a * a * a / 72;
 		rs = sup * a * a * a / 18;
-		if (rc <= goal(c, tol) / 64 && (!want_s || rs <= goal(s, tol) / 64))
+		if (rc <= goal(c, tol) / 64 &&
+		    (!want_s || rs <= goal(s, tol) / 64))
 			break;
 	}
 	c->err += rc;

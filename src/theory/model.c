@@ -205,9 +205,9 @@ static int membrane_softens(const mob_params *p)
  * O(omega^-3), measured), its VACF has no jump at t = 0, and the FDT may
  * use the sum rule that keeps the short-time MSD (~ t^4, under an
  * integrand ~ t^0) free of cancellation; a rigid part (a modulus inf:
- * Delta mu ~ 1/omega, MSD ~ t^2) has a jump and takes the plain route.  At t <<
- * tau_f the bulk MSD is exponentially small (this bulk term has no added
- * mass) and the membrane's negative t^4 term is all that is left: the
+ * Delta mu ~ 1/omega, MSD ~ t^2) has a jump and takes the plain route.
+ * At t << tau_f the bulk MSD is exponentially small (this bulk term has no
+ * added mass) and the membrane's negative t^4 term is all that is left: the
  * model's MSD turns negative there (t below ~0.02 tau_f for the rbc set);
  * it is reported as computed, with its error.  Accuracy: MOB_FDT_TOL
  * relative to the MSD, or to the size of its two parts where they cancel. */
@@ -216,7 +216,8 @@ static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
 {
 	fdt_ctx ctx = { p, dir };
 	mob_result rb, qb, ab, rm, qm, ratio, rate;
-	double two_d0t = 2 * mob_D0(p) * t, tau_f = p->rho * p->R * p->R / p->eta;
+	double two_d0t = 2 * mob_D0(p) * t;
+	double tau_f = p->rho * p->R * p->R / p->eta;
 	double size;
 	int sb, sm;
 
