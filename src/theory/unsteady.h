@@ -31,8 +31,39 @@ int mob_unsteady_perp_shear_e(double beta, double sigma, double tol,
 int mob_unsteady_perp_bending_e(double beta_b, double sigma, double tol,
 				mob_cresult *r);
 
-/* mu0^u/mu0 = exp(-R lambda sqrt(-i)) - 1 with R lambda = R (rho w/eta)^(1/2)
- * (computed with expm1, exact to rounding). */
+/* Time convention, one for the whole theory: e^{+i omega t} (a velocity
+ * v e^{i omega t}; Im Delta mu > 0 for the elastic membrane).  The bulk
+ * term of the paper, exp(-R lambda sqrt(-i)) - 1, was copied from work in
+ * the e^{-i omega t} convention; here it is exp(-R lambda sqrt(+i)) - 1,
+ * its complex conjugate, with R lambda = R (rho omega/eta)^(1/2).  Only
+ * with this sign does every PSD integrate to kB T/K and do the sqrt(omega)
+ * terms of wall and bulk cancel at a hard wall (Felderhof 2005).
+ *
+ * mob_unsteady_bulk: mu0^u/mu0 - 1 = exp(-R lambda sqrt(i)) - 1 (the table's
+ * bulk column; expm1, exact to rounding).  mob_unsteady_bulk_ratio:
+ * mu0^u/mu0 = exp(-R lambda sqrt(i)) itself, the factor the mobility is
+ * built from: never formed as 1 + (x - 1), so it keeps its relative
+ * accuracy where it is tiny, is exactly 0 where it underflows (R lambda >
+ * ~1055; INFINITY included) and never NaN for R lambda >= 0.  err_re and
+ * err_im bound the rounding, including that of R lambda itself (relative
+ * 2 eps), which the exponential and the phase amplify by R lambda. */
 double complex mob_unsteady_bulk(double R_lambda);
+mob_cresult mob_unsteady_bulk_ratio(double R_lambda);
+
+/* The MSD of the bulk inertial term in closed form: exp(-sqrt(i omega
+ * tau_f)), tau_f = rho R^2/eta, is the Laplace transform of the VACF
+ * D0 sqrt(tau_f/(4 pi s^3)) e^{-tau_f/(4 s)}, so with a^2 = tau_f/(4 t)
+ *   ratio = MSD/(2 D0 t) = 4 i^2erfc(a),
+ *   rate  = (dMSD/dt)/(2 D0) = ratio + 2 a ierfc(a)
+ * (i^n erfc the repeated integrals of erfc, here as e^{-a^2} times
+ * integrals of positive functions, so no cancellation at large a: ratio
+ * is e^{-a^2}/(sqrt(pi) a^3) (1 + O(a^-2)), exponentially small and exactly 0
+ * once e^{-a^2} underflows; rate/ratio = alpha = 1 + a J1/J2 ~ 1 + a^2,
+ * filled into *alpha unless NULL, finite also where the two underflow).
+ * t_over_tau = t/tau_f > 0 (INFINITY: ratio = rate = alpha = 1).
+ * GSL_EDOM for t_over_tau <= 0 or NaN; GSL_ETOL if the integrals miss
+ * 1e-12. */
+int mob_unsteady_bulk_msd_e(double t_over_tau, mob_result *ratio,
+			    mob_result *rate, mob_result *alpha);
 
 #endif
