@@ -183,9 +183,9 @@ static int verify_psd_row(const mob_params *p, const mob_request *rq,
 	if (status)
 		return status;
 	ref = mob_model_psd_of(p, omega, rq->K,
-			       1 + (rq->model == MOB_UNSTEADY
-					    ? mob_unsteady_bulk(p->R * sqrt(p->rho * omega / p->eta))
-					    : 0) + rs + rb);
+			       (rq->model == MOB_UNSTEADY
+					? mob_unsteady_bulk_ratio(p->R * sqrt(p->rho * omega / p->eta)).val
+					: 1) + rs + rb);
 	row[0] = omega / (2 * M_PI), row[1] = ref;
 	compare(sum, s.psd.val, ref, s.psd.err, row + 2);
 	return 0;
