@@ -22,7 +22,8 @@ libmobtheory_a_SOURCES = \
 	src/theory/fdt.c src/theory/fdt.h \
 	src/theory/model.c src/theory/model.h \
 	src/theory/derived.c src/theory/derived.h \
-	src/theory/friction.c src/theory/friction.h
+	src/theory/friction.c src/theory/friction.h \
+	src/theory/parts.c src/theory/parts.h
 
 # Arb references (verify and tests).
 libmobref_a_SOURCES = src/theory/reference.h \

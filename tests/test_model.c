@@ -10,6 +10,7 @@
 #include "derived.h"
 #include "model.h"
 #include "params.h"
+#include "parts.h"
 #include "tol.h"
 #include "check_run.h"
 
@@ -645,6 +646,42 @@ START_TEST(test_minalpha_unsteady)
 }
 END_TEST
 
+/* The part table: each part reaches its own hard-wall limit as it
+ * stiffens (steady mobility at beta, beta_b -> 0, and the time domain at
+ * t >> every time scale, where Delta -> -limit), and the limits sum to
+ * the wall coefficient.  The kernels are checked against Arb elsewhere;
+ * this checks that the table wires each to its direction and limit. */
+START_TEST(test_part_table_limits)
+{
+	for (int d = 0; d < 2; d++) {
+		int n;
+		const mob_part *parts = mob_parts((mob_dir)d, &n);
+		double sum = 0;
+
+		ck_assert_int_ge(n, 2);
+		for (int i = 0; i < n; i++) {
+			mob_groups g = { 1, 1, 1, 1, 1e-12, 1e-12, 1e-12, 0 };
+			mob_cresult r;
+			mob_td td;
+
+			ck_assert_int_eq(parts[i].dir, d);
+			ck_assert_int_eq(parts[i].steady(&g, &r), 0);
+			ck_assert(tol_check(parts[i].name, creal(r.val),
+					    parts[i].wall, r.err_re, 1e-6, 0));
+			ck_assert_int_eq(parts[i].td(&g, 1e15, MOB_BEND_EXACT,
+						     &td), 0);
+			ck_assert(tol_check(parts[i].name, td.delta.val,
+					    -parts[i].wall, td.delta.err, 1e-4,
+					    0));
+			sum += parts[i].wall;
+		}
+		ck_assert(sum == mob_wall_coefficient((mob_dir)d));
+	}
+	ck_assert(mob_wall_coefficient(MOB_PAR) == -9.0 / 16);
+	ck_assert(mob_wall_coefficient(MOB_PERP) == -9.0 / 8);
+}
+END_TEST
+
 static Suite *model_suite(void)
 {
 	Suite *s = suite_create("model");
@@ -652,6 +689,7 @@ static Suite *model_suite(void)
 
 	tcase_set_timeout(tc, 120);
 	tcase_add_test(tc, test_params_checks);
+	tcase_add_test(tc, test_part_table_limits);
 	tcase_add_test(tc, test_groups_limits);
 	tcase_add_test(tc, test_mobility_extremes_finite);
 	tcase_add_test(tc, test_mobility_wall_exact);

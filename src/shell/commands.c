@@ -16,6 +16,7 @@
 #include "bench.h"
 #include "commands.h"
 #include "figures.h"
+#include "friction.h"
 #include "model.h"
 #include "scene.h"
 #include "series.h"
@@ -570,7 +571,7 @@ static void show_set(mob_session *s, const mob_set *set)
 		fprintf(s->out, "  R/z0 > 2/3: beyond the R/z0 = 100/153 the paper validated\n");
 	else
 		fprintf(s->out, "  R/z0 <= 2/3: within the range the paper validated against simulations\n");
-	if (1 + mob_wall_coefficient(MOB_PERP) * mob_ratio(p) <= 0)
+	if (!(mob_friction_static_mobility(p, MOB_PERP) > 0))
 		fprintf(s->out, "  z0 <= 9R/8: the first-order perpendicular mobility is not positive\n");
 	if (area_lost_with_ks(set))
 		fprintf(s->out, "  ks = 0 with C = %g: ka = C ks = 0, no area resistance (give ka= to keep one)\n",

@@ -3,15 +3,11 @@
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include "model.h"
+#include "parts.h"
 #include "steady.h"
 #include "unsteady.h"
 #include "timedomain.h"
 #include "fdt.h"
-
-double mob_wall_coefficient(mob_dir dir)
-{
-	return dir == MOB_PAR ? -9.0 / 16 : -9.0 / 8;
-}
 
 static void scale_cresult(mob_cresult *r, double s)
 {
@@ -31,69 +27,67 @@ static mob_cresult add_cresult(mob_cresult a, mob_cresult b)
 	return s;
 }
 
-static int steady_parts(mob_dir dir, const mob_mobility *m, mob_cresult *shear,
-			mob_cresult *bending)
+/* Where part i of the part table goes in a result (shear, bending). */
+static mob_cresult *mobility_slot(mob_mobility *m, int i)
 {
-	int s1, s2;
-
-	if (dir == MOB_PAR) {
-		s1 = mob_steady_par_shear_e(m->beta, m->beta_t, shear);
-		s2 = mob_steady_par_bending_e(m->beta_b, bending);
-	} else {
-		s1 = mob_steady_perp_shear_e(m->beta, shear);
-		s2 = mob_steady_perp_bending_e(m->beta_b, bending);
-	}
-	return s1 ? s1 : s2;
+	return i == 0 ? &m->shear : &m->bending;
 }
 
-static int unsteady_parts(mob_dir dir, const mob_mobility *m, double tol,
-			  mob_cresult *shear, mob_cresult *bending)
+static double *vacf_slot(mob_vacf *v, int i)
 {
-	int s1, s2;
+	return i == 0 ? &v->scaled_shear : &v->scaled_bending;
+}
 
-	if (dir == MOB_PAR) {
-		s1 = mob_unsteady_par_shear_e(m->beta, m->beta_t, m->sigma, tol,
-					      shear);
-		s2 = mob_unsteady_par_bending_e(m->beta_b, m->sigma, tol,
-						bending);
-	} else {
-		s1 = mob_unsteady_perp_shear_e(m->beta, m->sigma, tol, shear);
-		s2 = mob_unsteady_perp_bending_e(m->beta_b, m->sigma, tol,
-						 bending);
+/* Every part of the direction, steady or with fluid inertia. */
+static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
+			  double tol, mob_mobility *out)
+{
+	int n;
+	const mob_part *parts = mob_parts(dir, &n);
+
+	for (int i = 0; i < n; i++) {
+		mob_cresult *r = mobility_slot(out, i);
+		int status = unsteady ? parts[i].unsteady(g, tol, r)
+				      : parts[i].steady(g, r);
+
+		if (status)
+			return status;
 	}
-	return s1 ? s1 : s2;
+	return GSL_SUCCESS;
 }
 
 /* The mobility with the unsteady parts asked for relative accuracy tol. */
 static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, double tol, mob_mobility *out)
 {
-	double ratio = mob_ratio(p);
-	int status;
+	mob_groups g;
+	int status, n;
 
 	if (!(omega >= 0) || isinf(omega))
 		return GSL_EDOM;
-	out->beta = mob_beta(p, omega);
-	out->beta_t = mob_beta_t(p, omega);
-	out->beta_b = mob_beta_b(p, omega);
-	out->sigma = model == MOB_UNSTEADY ? mob_sigma(p, omega) : 0;
+	mob_groups_at(p, omega, model == MOB_UNSTEADY, &g);
+	out->beta = g.beta;
+	out->beta_t = g.beta_t;
+	out->beta_b = g.beta_b;
+	out->sigma = g.sigma;
+	status = mobility_parts(dir, &g, model == MOB_UNSTEADY, tol, out);
 	if (model == MOB_UNSTEADY) {
 		double R_lambda = p->R * sqrt(p->rho * omega / p->eta);
 
-		status = unsteady_parts(dir, out, tol, &out->shear,
-					&out->bending);
 		out->bulk = mob_unsteady_bulk(R_lambda);
 		out->bulk_ratio = mob_unsteady_bulk_ratio(R_lambda);
 	} else {
-		status = steady_parts(dir, out, &out->shear, &out->bending);
 		out->bulk = 0;
 		out->bulk_ratio = (mob_cresult){ 1, 0, 0 };
 	}
 	if (status)
 		return status;
-	scale_cresult(&out->shear, ratio);
-	scale_cresult(&out->bending, ratio);
-	out->total = add_cresult(out->shear, out->bending);
+	mob_parts(dir, &n);
+	out->total = (mob_cresult){ 0, 0, 0 };
+	for (int i = 0; i < n; i++) {
+		scale_cresult(mobility_slot(out, i), g.ratio);
+		out->total = add_cresult(out->total, *mobility_slot(out, i));
+	}
 	return GSL_SUCCESS;
 }
 
@@ -124,44 +118,39 @@ double complex mob_model_mobility_ratio(const mob_mobility *m, double *err)
 	return r.val;
 }
 
-/* Sum of two time-domain parts, with the rounding of the sums. */
-static void add_td(const mob_td *a, const mob_td *b, mob_result *delta,
-		   mob_result *tdp)
+/* Adds a time-domain part to a sum, with the rounding of the sums. */
+static void add_td(const mob_td *a, mob_result *delta, mob_result *tdp)
 {
-	delta->val = a->delta.val + b->delta.val;
-	delta->err = a->delta.err + b->delta.err + MOB_EPS * fabs(delta->val);
-	tdp->val = a->tdp.val + b->tdp.val;
-	tdp->err = a->tdp.err + b->tdp.err + MOB_EPS * fabs(tdp->val);
+	delta->val += a->delta.val;
+	delta->err += a->delta.err + MOB_EPS * fabs(delta->val);
+	tdp->val += a->tdp.val;
+	tdp->err += a->tdp.err + MOB_EPS * fabs(tdp->val);
 }
 
 int mob_model_delta(const mob_params *p, mob_dir dir, double t,
 		    mob_bending_kind bending, mob_result *delta,
 		    mob_result *tdp)
 {
-	double ratio = mob_ratio(p), T_b = mob_T_b(p);
-	mob_td shear, bend;
-	int s1, s2;
+	mob_groups g;
+	int n;
+	const mob_part *parts = mob_parts(dir, &n);
 
 	if (!(t >= 0) || isinf(t))
 		return GSL_EDOM;
-	if (dir == MOB_PAR) {
-		s1 = mob_td_par_shear_e(t, mob_T_s(p), mob_T_l(p), &shear);
-		s2 = bending == MOB_BEND_FIT
-			     ? mob_td_par_bending_fit_e(t, T_b, &bend)
-			     : mob_td_par_bending_e(t, T_b, &bend);
-	} else {
-		s1 = mob_td_perp_shear_e(t, mob_T_l(p), &shear);
-		s2 = bending == MOB_BEND_FIT
-			     ? mob_td_perp_bending_fit_e(t, T_b, &bend)
-			     : mob_td_perp_bending_e(t, T_b, &bend);
+	mob_groups_at(p, 0, 0, &g);
+	*delta = *tdp = (mob_result){ 0, 0 };
+	for (int i = 0; i < n; i++) {
+		mob_td part;
+		int status = parts[i].td(&g, t, bending, &part);
+
+		if (status)
+			return status;
+		add_td(&part, delta, tdp);
 	}
-	if (s1 || s2)
-		return s1 ? s1 : s2;
-	add_td(&shear, &bend, delta, tdp);
-	delta->val *= ratio;
-	delta->err *= ratio;
-	tdp->val *= ratio;
-	tdp->err *= ratio;
+	delta->val *= g.ratio;
+	delta->err *= g.ratio;
+	tdp->val *= g.ratio;
+	tdp->err *= g.ratio;
 	return GSL_SUCCESS;
 }
 
@@ -301,31 +290,27 @@ static double vacf_scale(const mob_params *p)
 int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
 		   mob_bending_kind bending, mob_vacf *out)
 {
-	double T_b = mob_T_b(p), D0 = mob_D0(p), ratio = mob_ratio(p);
-	mob_result shear, bend;
-	int s1, s2;
+	double D0 = mob_D0(p), scale = vacf_scale(p), sum = 0, err = 0;
+	mob_groups g;
+	int n;
+	const mob_part *parts = mob_parts(dir, &n);
 
 	if (!(t > 0) || isinf(t))
 		return GSL_EDOM;
-	if (dir == MOB_PAR) {
-		s1 = mob_vacf_par_shear_e(t, mob_T_s(p), mob_T_l(p), &shear);
-		s2 = bending == MOB_BEND_FIT
-			     ? mob_vacf_par_bending_fit_e(t, T_b, &bend)
-			     : mob_vacf_par_bending_e(t, T_b, &bend);
-	} else {
-		s1 = mob_vacf_perp_shear_e(t, mob_T_l(p), &shear);
-		s2 = bending == MOB_BEND_FIT
-			     ? mob_vacf_perp_bending_fit_e(t, T_b, &bend)
-			     : mob_vacf_perp_bending_e(t, T_b, &bend);
+	mob_groups_at(p, 0, 0, &g);
+	for (int i = 0; i < n; i++) {
+		mob_result part;
+		int status = parts[i].vacf(&g, t, bending, &part);
+
+		if (status)
+			return status;
+		sum += part.val;
+		err += part.err;
+		*vacf_slot(out, i) = -g.ratio * part.val * scale;
 	}
-	if (s1 || s2)
-		return s1 ? s1 : s2;
-	out->phi.val = D0 * ratio * (shear.val + bend.val);
-	out->phi.err = D0 * ratio * (shear.err + bend.err) +
-		       2 * MOB_EPS * fabs(out->phi.val);
-	out->scaled = -out->phi.val * vacf_scale(p) / D0;
-	out->scaled_shear = -ratio * shear.val * vacf_scale(p);
-	out->scaled_bending = -ratio * bend.val * vacf_scale(p);
+	out->phi.val = D0 * g.ratio * sum;
+	out->phi.err = D0 * g.ratio * err + n * MOB_EPS * fabs(out->phi.val);
+	out->scaled = -out->phi.val * scale / D0;
 	return GSL_SUCCESS;
 }
 

@@ -12,17 +12,15 @@
 
 #include <complex.h>
 #include "params.h"
+#include "parts.h"  /* mob_bending_kind, mob_wall_coefficient */
 #include "result.h"
 
 typedef enum mob_model_kind { MOB_STEADY = 0, MOB_UNSTEADY = 1 } mob_model_kind;
-typedef enum mob_bending_kind { MOB_BEND_EXACT = 0, MOB_BEND_FIT = 1 } mob_bending_kind;
 
 /* Requested relative accuracy of the quadratures of the unsteady model. */
 #define MOB_UNSTEADY_TOL 1e-8
 #define MOB_FDT_TOL 1e-6
 
-/* Hard-wall limit of Delta mu/mu0 per R/z0: -9/16 (par), -9/8 (perp). */
-double mob_wall_coefficient(mob_dir dir);
 
 /* The mobility at angular frequency omega: membrane corrections Delta
  * mu/mu0 with R/z0 included, and the bulk inertial term: bulk = mu0^u/mu0

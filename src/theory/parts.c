@@ -1,0 +1,155 @@
+/* parts.c - the part table (parts.h): each part's kernels called with
+ * the groups they need. */
+#include <gsl/gsl_errno.h>
+#include "parts.h"
+#include "steady.h"
+#include "unsteady.h"
+
+void mob_groups_at(const mob_params *p, double omega, int unsteady,
+		   mob_groups *g)
+{
+	g->ratio = mob_ratio(p);
+	g->T_s = mob_T_s(p);
+	g->T_l = mob_T_l(p);
+	g->T_b = mob_T_b(p);
+	g->beta = mob_beta(p, omega);
+	g->beta_t = mob_beta_t(p, omega);
+	g->beta_b = mob_beta_b(p, omega);
+	g->sigma = unsteady ? mob_sigma(p, omega) : 0;
+}
+
+/* ---- parallel ------------------------------------------------------------ */
+
+static int par_shear_steady(const mob_groups *g, mob_cresult *r)
+{
+	return mob_steady_par_shear_e(g->beta, g->beta_t, r);
+}
+
+static int par_shear_unsteady(const mob_groups *g, double tol, mob_cresult *r)
+{
+	return mob_unsteady_par_shear_e(g->beta, g->beta_t, g->sigma, tol, r);
+}
+
+/* The shear parts are exact closed forms: bending= does not apply. */
+static int par_shear_td(const mob_groups *g, double t, mob_bending_kind b,
+			mob_td *r)
+{
+	(void)b;
+	return mob_td_par_shear_e(t, g->T_s, g->T_l, r);
+}
+
+static int par_shear_vacf(const mob_groups *g, double t, mob_bending_kind b,
+			  mob_result *r)
+{
+	(void)b;
+	return mob_vacf_par_shear_e(t, g->T_s, g->T_l, r);
+}
+
+static int par_bending_steady(const mob_groups *g, mob_cresult *r)
+{
+	return mob_steady_par_bending_e(g->beta_b, r);
+}
+
+static int par_bending_unsteady(const mob_groups *g, double tol,
+				mob_cresult *r)
+{
+	return mob_unsteady_par_bending_e(g->beta_b, g->sigma, tol, r);
+}
+
+static int par_bending_td(const mob_groups *g, double t, mob_bending_kind b,
+			  mob_td *r)
+{
+	return b == MOB_BEND_FIT ? mob_td_par_bending_fit_e(t, g->T_b, r)
+				 : mob_td_par_bending_e(t, g->T_b, r);
+}
+
+static int par_bending_vacf(const mob_groups *g, double t, mob_bending_kind b,
+			    mob_result *r)
+{
+	return b == MOB_BEND_FIT ? mob_vacf_par_bending_fit_e(t, g->T_b, r)
+				 : mob_vacf_par_bending_e(t, g->T_b, r);
+}
+
+/* ---- perpendicular ------------------------------------------------------- */
+
+static int perp_shear_steady(const mob_groups *g, mob_cresult *r)
+{
+	return mob_steady_perp_shear_e(g->beta, r);
+}
+
+static int perp_shear_unsteady(const mob_groups *g, double tol,
+			       mob_cresult *r)
+{
+	return mob_unsteady_perp_shear_e(g->beta, g->sigma, tol, r);
+}
+
+static int perp_shear_td(const mob_groups *g, double t, mob_bending_kind b,
+			 mob_td *r)
+{
+	(void)b;
+	return mob_td_perp_shear_e(t, g->T_l, r);
+}
+
+static int perp_shear_vacf(const mob_groups *g, double t, mob_bending_kind b,
+			   mob_result *r)
+{
+	(void)b;
+	return mob_vacf_perp_shear_e(t, g->T_l, r);
+}
+
+static int perp_bending_steady(const mob_groups *g, mob_cresult *r)
+{
+	return mob_steady_perp_bending_e(g->beta_b, r);
+}
+
+static int perp_bending_unsteady(const mob_groups *g, double tol,
+				 mob_cresult *r)
+{
+	return mob_unsteady_perp_bending_e(g->beta_b, g->sigma, tol, r);
+}
+
+static int perp_bending_td(const mob_groups *g, double t, mob_bending_kind b,
+			   mob_td *r)
+{
+	return b == MOB_BEND_FIT ? mob_td_perp_bending_fit_e(t, g->T_b, r)
+				 : mob_td_perp_bending_e(t, g->T_b, r);
+}
+
+static int perp_bending_vacf(const mob_groups *g, double t,
+			     mob_bending_kind b, mob_result *r)
+{
+	return b == MOB_BEND_FIT ? mob_vacf_perp_bending_fit_e(t, g->T_b, r)
+				 : mob_vacf_perp_bending_e(t, g->T_b, r);
+}
+
+/* Hard-wall limits per R/z0 (DESIGN.md §3): par -15/32 shear, -3/32
+ * bending; perp -3/16 shear, -15/16 bending. */
+static const mob_part par_parts[] = {
+	{ "shear", MOB_PAR, -15.0 / 32, par_shear_steady, par_shear_unsteady,
+	  par_shear_td, par_shear_vacf },
+	{ "bending", MOB_PAR, -3.0 / 32, par_bending_steady,
+	  par_bending_unsteady, par_bending_td, par_bending_vacf },
+};
+static const mob_part perp_parts[] = {
+	{ "shear", MOB_PERP, -3.0 / 16, perp_shear_steady, perp_shear_unsteady,
+	  perp_shear_td, perp_shear_vacf },
+	{ "bending", MOB_PERP, -15.0 / 16, perp_bending_steady,
+	  perp_bending_unsteady, perp_bending_td, perp_bending_vacf },
+};
+
+const mob_part *mob_parts(mob_dir dir, int *n)
+{
+	*n = 2;
+	return dir == MOB_PAR ? par_parts : perp_parts;
+}
+
+double mob_wall_coefficient(mob_dir dir)
+{
+	int n;
+	const mob_part *parts = mob_parts(dir, &n);
+	double c = 0;
+
+	for (int i = 0; i < n; i++)
+		c += parts[i].wall;
+	return c;
+}

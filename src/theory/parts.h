@@ -1,0 +1,51 @@
+/* parts.h - the part table: each membrane part (shear with area
+ * dilatation, bending) of each direction, with its steady and unsteady
+ * mobility, its time-domain Delta and VACF, and its hard-wall limit, all
+ * called through the dimensionless groups of one parameter set computed
+ * once.  model.c sums the parts by looping over this table; a new
+ * membrane part (tension, surface viscosity) is its kernels and a row. */
+#ifndef MOB_PARTS_H
+#define MOB_PARTS_H
+
+#include "params.h"
+#include "result.h"
+#include "timedomain.h"
+
+typedef enum mob_bending_kind { MOB_BEND_EXACT = 0, MOB_BEND_FIT = 1 } mob_bending_kind;
+
+/* The dimensionless groups and scales of DESIGN.md §3 for one set at one
+ * angular frequency (omega = 0 for the time domain). */
+typedef struct mob_groups {
+	double ratio;                     /* R/z0 */
+	double T_s, T_l, T_b;             /* shear, area, bending times, s */
+	double beta, beta_t, beta_b, sigma;
+} mob_groups;
+
+/* The groups of p at omega; sigma only with fluid inertia (else 0). */
+void mob_groups_at(const mob_params *p, double omega, int unsteady,
+		   mob_groups *g);
+
+typedef struct mob_part {
+	const char *name;   /* "shear", "bending": the table columns' prefix */
+	mob_dir dir;
+	double wall;        /* Delta mu/mu0 per R/z0 as the part stiffens */
+	int (*steady)(const mob_groups *g, mob_cresult *r);
+	int (*unsteady)(const mob_groups *g, double tol, mob_cresult *r);
+	/* Delta and t Delta' (per R/z0) at time t */
+	int (*td)(const mob_groups *g, double t, mob_bending_kind b,
+		  mob_td *r);
+	/* Delta mu(t)/mu0 per R/z0, t > 0 (1/s) */
+	int (*vacf)(const mob_groups *g, double t, mob_bending_kind b,
+		    mob_result *r);
+} mob_part;
+
+/* The parts of direction dir in table order (shear, then bending), n of
+ * them (at most MOB_MAX_PARTS). */
+#define MOB_MAX_PARTS 4
+const mob_part *mob_parts(mob_dir dir, int *n);
+
+/* The hard-wall limit of Delta mu/mu0 per R/z0: the sum of the parts'
+ * (-9/16 par, -9/8 perp). */
+double mob_wall_coefficient(mob_dir dir);
+
+#endif
