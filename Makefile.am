@@ -102,7 +102,8 @@ TEST_UNITS =
 endif
 check_PROGRAMS = $(TEST_UNITS) tests/pty_harness
 tests_pty_harness_SOURCES = tests/pty_harness.c
-tests_pty_harness_LDADD = -lutil
+# linked against the libraries: completion is checked against their tables
+tests_pty_harness_LDADD = $(MOB_LIBS) -lutil
 TEST_LIBS = $(MOB_LIBS) $(CHECK_LIBS)
 TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_test_expint_SOURCES = tests/test_expint.c tests/tol.h tests/check_run.h

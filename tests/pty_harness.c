@@ -25,6 +25,13 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#include <dirent.h>
+#include <limits.h>
+#include "args.h"
+#include "commands.h"
+#include "figures.h"
+#include "quantity.h"
+#include "sets.h"
 
 #define WAIT_MS 20000      /* generous: a loaded machine is not a failure */
 #define CANCEL_MS 2000     /* Ctrl-C must be back at the prompt this fast */
@@ -42,7 +49,9 @@ typedef struct term {
 
 static const char *mobsh;
 static char tmpdir[256];
-static char why[512];
+static char workdir[300]; /* mobsh's working directory: its files are known */
+static char inputrc[300];
+static char why[4096];
 static int passed, failed;
 
 /* ---- clocks and messages ---------------------------------------------- */
@@ -86,17 +95,17 @@ static const char *tail(const term *t)
 
 /* ---- the terminal ----------------------------------------------------- */
 
-/* Starts mobsh -q on a new pty with a clean, known environment: a dumb
- * terminal (no escape sequences to parse), no ~/.inputrc, the given state
- * directory (NULL: unset, so HOME is used). */
 /* In the child: the gnuplot on PATH is tests/scripts/fakes/gnuplot in its
  * "slow" mode (it never ends; its sleeping child's pid goes to
  * TMPDIR/gnuplot.pid).  No other case draws with gnuplot. */
 static void gnuplot_never_ends(void)
 {
 	const char *src = getenv("srcdir"), *path = getenv("PATH");
-	char buf[4096], pidfile[300];
+	char buf[4096 + PATH_MAX], pidfile[300], here[PATH_MAX];
 
+	/* absolute: mobsh runs in workdir */
+	if (!(src && *src) && realpath(".", here))
+		src = here;
 	snprintf(buf, sizeof buf, "%s/tests/scripts/fakes:%s",
 		 src && *src ? src : ".", path ? path : "/usr/bin:/bin");
 	setenv("PATH", buf, 1);
@@ -106,7 +115,10 @@ static void gnuplot_never_ends(void)
 }
 
 /* Starts mobsh -q with the extra arguments args (NULL-terminated, or
- * NULL for none) in a fresh pseudo-terminal. */
+ * NULL for none) in a fresh pseudo-terminal with a clean, known
+ * environment: a dumb terminal (no escape sequences to parse), the
+ * harness's inputrc, the working directory workdir, the given state
+ * directory (NULL: unset, so HOME is used). */
 static int term_start_with(term *t, const char *state,
 			   const char *const *args)
 {
@@ -122,7 +134,7 @@ static int term_start_with(term *t, const char *state,
 		return -1;
 	if (t->pid == 0) {
 		setenv("TERM", "dumb", 1);
-		setenv("INPUTRC", "/dev/null", 1);
+		setenv("INPUTRC", inputrc, 1);
 		setenv("LC_ALL", "C", 1);
 		setenv("HOME", tmpdir, 1);
 		gnuplot_never_ends();
@@ -133,6 +145,8 @@ static int term_start_with(term *t, const char *state,
 		for (; args && *args && n < MAX_ARGS + 2; args++)
 			argv[n++] = *args;
 		argv[n] = NULL;
+		if (chdir(workdir))
+			_exit(126);
 		execv(mobsh, (char *const *)argv);
 		perror(mobsh);
 		_exit(127);
@@ -737,6 +751,555 @@ static int case_stay_after_script(term *t)
 	return stays_after_failure(t, args);
 }
 
+/* ---- completion lists, checked against the program's tables -------------- */
+
+/* The files mobsh's working directory holds (and no other). */
+static const char *const work_files[] = { "alpha.dat", "beta.mob", NULL };
+
+/* The working directory, and an inputrc that lists every completion
+ * without asking or paging. */
+static int make_workdir(void)
+{
+	char path[400];
+
+	snprintf(workdir, sizeof workdir, "%s/work", tmpdir);
+	snprintf(inputrc, sizeof inputrc, "%s/inputrc", tmpdir);
+	if (mkdir(workdir, 0700))
+		return -1;
+	for (int i = 0; work_files[i]; i++) {
+		snprintf(path, sizeof path, "%s/%s", workdir, work_files[i]);
+		if (write_file(path, "1 2\n"))
+			return -1;
+	}
+	return write_file(inputrc, "set completion-query-items 10000\n"
+			  "set page-completions off\n");
+}
+
+#define WORDS_MAX 200
+
+/* A set of words: what was offered, or what should be. */
+typedef struct words {
+	char w[WORDS_MAX][96];
+	int n;
+} words;
+
+static int words_has(const words *l, const char *s)
+{
+	for (int i = 0; i < l->n; i++)
+		if (!strcmp(l->w[i], s))
+			return 1;
+	return 0;
+}
+
+static void words_add(words *l, const char *fmt, ...)
+{
+	char buf[96];
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(buf, sizeof buf, fmt, ap);
+	va_end(ap);
+	if (l->n < WORDS_MAX && !words_has(l, buf))
+		snprintf(l->w[l->n++], sizeof l->w[0], "%s", buf);
+}
+
+/* The words of a not in b, space-separated, into buf. */
+static void words_minus(const words *a, const words *b, char *buf, size_t n)
+{
+	size_t used = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; i < a->n && used < n; i++)
+		if (!words_has(b, a->w[i]))
+			used += (size_t)snprintf(buf + used, n - used, " %s",
+						 a->w[i]);
+}
+
+/* Mismatches of a case, collected so that one run shows them all. */
+static char mismatch_log[3500];
+static int mismatches;
+
+static void mismatch(const char *fmt, ...)
+{
+	size_t used = strlen(mismatch_log);
+	va_list ap;
+
+	mismatches++;
+	if (used + 8 >= sizeof mismatch_log)
+		return;
+	va_start(ap, fmt);
+	vsnprintf(mismatch_log + used, sizeof mismatch_log - used, fmt, ap);
+	va_end(ap);
+}
+
+static int mismatches_reset(void)
+{
+	mismatch_log[0] = '\0';
+	mismatches = 0;
+	return 0;
+}
+
+static int mismatches_result(void)
+{
+	return mismatches ? fail("%d wrong:%s", mismatches, mismatch_log) : 0;
+}
+
+/* The words of readline's list of completions in text (the output
+ * between the typed line and the next prompt; none if it only rang). */
+static void read_list(const char *text, words *got)
+{
+	const char *p = strchr(text, '\n'), *stop;
+
+	got->n = 0;
+	if (!p)
+		return;
+	stop = strstr(p, "mobsh[");
+	if (!stop)
+		stop = p + strlen(p);
+	while (p < stop) {
+		size_t n;
+
+		p += strspn(p, " \t\r\n\a");
+		n = strcspn(p, " \t\r\n\a");
+		if (p + n > stop)
+			n = (size_t)(stop - p);
+		if (n)
+			words_add(got, "%.*s", (int)n, p);
+		p += n;
+	}
+}
+
+/* What readline offers for line (possible-completions, M-?), without
+ * running it: the line is killed and a numbered comment entered, whose
+ * echo marks where the list ends. */
+static int offered(term *t, const char *line, words *got)
+{
+	static int sync;
+	char end[32], before[1 << 15];
+
+	send(t, line);
+	if (expect(t, line))
+		return -1;
+	snprintf(end, sizeof end, "#sync%d", ++sync);
+	send(t, "\033?\025");
+	send(t, end);
+	send(t, "\r");
+	if (expect_in(t, end, WAIT_MS, before, sizeof before))
+		return -1;
+	read_list(before, got);
+	return expect_prompt(t, "rbc");
+}
+
+/* Checks what line offers against want; a mismatch is noted, only a
+ * broken session is an error. */
+static int offers(term *t, const char *line, const words *want)
+{
+	words got;
+	char missing[1000], extra[1000];
+
+	if (offered(t, line, &got))
+		return -1;
+	words_minus(want, &got, missing, sizeof missing);
+	words_minus(&got, want, extra, sizeof extra);
+	if (*missing || *extra)
+		mismatch(" [`%s<Tab>` lacks {%s } offers {%s }]", line, missing,
+			 extra);
+	return 0;
+}
+
+/* ---- what completion should offer, from the tables ---------------------- */
+
+/* The sets of the completion session (made by completion_session). */
+static const char *const session_sets[] = { "rbc", "tabset1", "tabset2",
+					    NULL };
+
+static void want_sets(words *w, const char *before, const char *after)
+{
+	for (int i = 0; session_sets[i]; i++)
+		words_add(w, "%s%s%s", before, session_sets[i], after);
+}
+
+static void want_files(words *w, const char *before)
+{
+	for (int i = 0; work_files[i]; i++)
+		words_add(w, "%s%s", before, work_files[i]);
+}
+
+static void want_commands(words *w)
+{
+	int n;
+	const mob_command *c = mob_command_table(&n);
+
+	for (int i = 0; i < n; i++)
+		words_add(w, "%s", c[i].name);
+}
+
+static void want_params(words *w)
+{
+	for (int i = 0; i < MOB_SET_PARAMS; i++)
+		words_add(w, "%s=", mob_param_at(i)->name);
+}
+
+/* The quantities with all bits of use. */
+static void want_quantities(words *w, unsigned use)
+{
+	int n;
+	const mob_quantity_desc *q = mob_quantity_table(&n);
+
+	for (int i = 0; i < n; i++)
+		if ((q[i].uses & use) == use)
+			words_add(w, "%s", q[i].name);
+}
+
+/* Options a panel refuses although plot takes them (figures.c's
+ * mob_figures_panel: they belong to scene and render). */
+static const char *const panel_refuses[] = { "backend", "size", NULL };
+
+static int refused(const char *const *skip, const char *key)
+{
+	for (; skip && *skip; skip++)
+		if (!strcmp(*skip, key))
+			return 1;
+	return 0;
+}
+
+/* The keys of specs as completion offers them: `n=`, `lin`, and every
+ * parameter for a parameter range. */
+static void want_keys(words *w, const mob_option_spec *o,
+		      const char *const *skip)
+{
+	for (; o && o->key; o++) {
+		if (refused(skip, o->key))
+			continue;
+		if (o->kind == MOB_OPT_PARAM_RANGE)
+			want_params(w);
+		else
+			words_add(w, o->kind == MOB_OPT_BARE ? "%s" : "%s=",
+				  o->key);
+	}
+}
+
+/* The option keys a command's usage line shows in brackets, for a
+ * command without option specs (scene, render). */
+static void want_usage_keys(words *w, const char *usage)
+{
+	for (const char *p = strchr(usage, '['); p; p = strchr(p + 1, '[')) {
+		size_t n = strcspn(p + 1, "=] ");
+
+		if (p[1 + n] == '=')
+			words_add(w, "%.*s=", (int)n, p + 1);
+	}
+}
+
+static int is_figure(const mob_command *c)
+{
+	return !strcmp(c->name, "plot") || !strcmp(c->name, "panel");
+}
+
+/* One alternative of a usage slot, as the words it stands for. */
+static void want_alternative(const mob_command *c, const char *a, words *w)
+{
+	if (!strcmp(a, "DIR")) {
+		words_add(w, "par");
+		words_add(w, "perp");
+	} else if (!strcmp(a, "NAME") && !strcmp(c->name, "new")) {
+		/* a new set's name: nothing to offer */
+	} else if (!strcmp(a, "NAME") || !strcmp(a, "OLD") ||
+		   !strcmp(a, "SET")) {
+		want_sets(w, "", "");
+	} else if (!strcmp(a, "NAME.KEY=VALUE")) {
+		want_sets(w, "", ".");
+	} else if (!strcmp(a, "KEY=VALUE")) {
+		want_params(w);
+	} else if (!strcmp(a, "COMMAND")) {
+		want_commands(w);
+	} else if (!strcmp(a, "FILE")) {
+		want_files(w, "");
+	} else if (!strcmp(a, "QUANTITY")) {
+		/* plot and panel read the same words: also `scan QUANTITY
+		 * DIR KEY=A..B` and `data FILE` */
+		want_quantities(w, MOB_QUSE_PLOT);
+		words_add(w, "scan");
+		words_add(w, "data");
+	} else if (a[0] < 'A' || a[0] > 'Z') {
+		words_add(w, "%s", a); /* a literal word: on, off, td, - */
+	} /* N, NEW: nothing */
+}
+
+/* What `CMD <Tab>` should offer: the first positional slot of each form
+ * of its usage line (`record FILE | record off`), and the options when
+ * they come first (`bench [scale=S]`, `render [backend=..] to FILE`). */
+static void want_second_word(const mob_command *c, words *w)
+{
+	size_t nlen = strlen(c->name);
+	const char *p = c->usage + nlen;
+
+	while (p && *p) {
+		char tok[128], *save;
+		size_t n;
+
+		p += strspn(p, " ");
+		n = strcspn(p, " ");
+		if (*p == '[' && memchr(p, '=', n)) {
+			if (c->options)
+				want_keys(w, c->options, NULL);
+			else
+				want_usage_keys(w, c->usage);
+			p = strchr(p, ']'); /* an option: the slot is still to come */
+			p = p ? p + 1 + strspn(p + 1, "]") : NULL;
+			continue;
+		}
+		snprintf(tok, sizeof tok, "%.*s", (int)n, p + (*p == '['));
+		tok[strcspn(tok, "]")] = '\0';
+		if (strcmp(tok, "|")) {
+			for (char *a = strtok_r(tok, "|", &save); a;
+			     a = strtok_r(NULL, "|", &save))
+				want_alternative(c, a, w);
+			if (*p == '[' && c->options)
+				want_keys(w, c->options, NULL); /* [NAME] */
+		}
+		/* the next form: `| NAME ...` */
+		p = strstr(p, "| ");
+		while (p && strncmp(p + 2, c->name, nlen))
+			p = strstr(p + 1, "| ");
+		if (p)
+			p += 2 + nlen;
+	}
+}
+
+/* ---- the completion cases ------------------------------------------------ */
+
+/* A session in workdir with the sets of session_sets, at the rbc prompt. */
+static int completion_session(term *t)
+{
+	if (term_start(t, NULL) || expect_prompt(t, "rbc"))
+		return -1;
+	for (int i = 1; session_sets[i]; i++) {
+		char line[64];
+
+		snprintf(line, sizeof line, "new %s\r", session_sets[i]);
+		send(t, line);
+		if (expect_prompt(t, session_sets[i]))
+			return -1;
+	}
+	send(t, "use rbc\r");
+	return expect_prompt(t, "rbc") || mismatches_reset();
+}
+
+/* `<Tab>` on an empty line (and after `;`) offers every command. */
+static int case_tab_first_word(term *t)
+{
+	words want = { .n = 0 };
+
+	if (completion_session(t))
+		return -1;
+	want_commands(&want);
+	if (offers(t, "", &want) || offers(t, "sets; ", &want))
+		return -1;
+	return mismatches_result();
+}
+
+/* `CMD <Tab>` offers what the first slot of CMD's usage line names, for
+ * every command of the table. */
+static int case_tab_second_word(term *t)
+{
+	int n;
+	const mob_command *c = mob_command_table(&n);
+
+	if (completion_session(t))
+		return -1;
+	for (int i = 0; i < n; i++) {
+		words want = { .n = 0 };
+		char line[64];
+
+		want_second_word(&c[i], &want);
+		snprintf(line, sizeof line, "%s ", c[i].name);
+		if (offers(t, line, &want))
+			return -1;
+	}
+	return mismatches_result();
+}
+
+/* Where options are typed: the words before them and the specs that
+ * apply there (a quantity's, a figure's, a command's own). */
+typedef struct option_place {
+	char line[128];
+	const mob_option_spec *specs[2];
+	const char *const *skip; /* keys of specs[1] refused here */
+	int to;                  /* a figure's `to FILE` */
+} option_place;
+
+/* The values of one key=value option: choices, a list's next entry,
+ * set names, file names. */
+static int check_values(term *t, const option_place *pl,
+			const mob_option_spec *o)
+{
+	words want = { .n = 0 };
+	char line[256];
+
+	snprintf(line, sizeof line, "%s%s=", pl->line, o->key);
+	switch (o->kind) {
+	case MOB_OPT_CHOICE:
+	case MOB_OPT_LIST:
+		for (int i = 0; o->choices[i]; i++)
+			words_add(&want, "%s=%s", o->key, o->choices[i]);
+		break;
+	case MOB_OPT_SETS:
+		want_sets(&want, line + strlen(pl->line), "");
+		break;
+	case MOB_OPT_FILE:
+		want_files(&want, line + strlen(pl->line));
+		break;
+	default:
+		return 0; /* numbers and text: units are checked elsewhere */
+	}
+	if (offers(t, line, &want))
+		return -1;
+	if (o->kind != MOB_OPT_LIST && o->kind != MOB_OPT_SETS)
+		return 0;
+	/* after a comma, the entries not given yet */
+	want.n = 0;
+	snprintf(line, sizeof line, "%s%s=%s,", pl->line, o->key,
+		 o->kind == MOB_OPT_LIST ? o->choices[0] : session_sets[0]);
+	for (int i = 1; o->kind == MOB_OPT_LIST && o->choices[i]; i++)
+		words_add(&want, "%s%s", line + strlen(pl->line), o->choices[i]);
+	for (int i = 1; o->kind == MOB_OPT_SETS && session_sets[i]; i++)
+		words_add(&want, "%s%s", line + strlen(pl->line), session_sets[i]);
+	return offers(t, line, &want);
+}
+
+/* At pl: every key, then every key's values. */
+static int check_place(term *t, const option_place *pl)
+{
+	words want = { .n = 0 };
+
+	want_keys(&want, pl->specs[0], NULL);
+	want_keys(&want, pl->specs[1], pl->skip);
+	if (pl->to)
+		words_add(&want, "to");
+	if (offers(t, pl->line, &want))
+		return -1;
+	for (int k = 0; k < 2; k++)
+		for (const mob_option_spec *o = pl->specs[k]; o && o->key; o++)
+			if (!(k && refused(pl->skip, o->key)) &&
+			    check_values(t, pl, o))
+				return -1;
+	return 0;
+}
+
+/* plot and panel: each plottable quantity, each scan, data FILE; the
+ * quantity's options, then the figure's. */
+static int check_figure_places(term *t, const mob_command *c)
+{
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+	option_place pl = { .specs = { NULL, mob_figures_plot_specs() },
+			    .to = !strcmp(c->name, "plot") };
+	mob_qspecs qs;
+
+	if (strcmp(c->name, "plot"))
+		pl.skip = panel_refuses;
+	for (int i = 0; i < nq; i++) {
+		for (int scan = 0; scan < 2; scan++) {
+			if (!(q[i].uses & (scan ? MOB_QUSE_SCAN : MOB_QUSE_PLOT)))
+				continue;
+			mob_args_quantity_specs(&q[i], scan, &qs);
+			pl.specs[0] = qs.spec;
+			snprintf(pl.line, sizeof pl.line, "%s %s%s perp ", c->name,
+				 scan ? "scan " : "", q[i].name);
+			if (check_place(t, &pl))
+				return -1;
+		}
+	}
+	pl.specs[0] = NULL;
+	snprintf(pl.line, sizeof pl.line, "%s data %s ", c->name, work_files[0]);
+	return check_place(t, &pl);
+}
+
+/* verify and scan: each quantity they take, with its options. */
+static int check_quantity_places(term *t, const mob_command *c, unsigned use)
+{
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+	option_place pl = { .specs = { NULL, NULL } };
+	mob_qspecs qs;
+
+	for (int i = 0; i < nq; i++) {
+		if ((q[i].uses & use) != use)
+			continue;
+		mob_args_quantity_specs(&q[i], use == MOB_QUSE_SCAN, &qs);
+		pl.specs[0] = qs.spec;
+		snprintf(pl.line, sizeof pl.line, "%s %s perp ", c->name,
+			 q[i].name);
+		if (check_place(t, &pl))
+			return -1;
+	}
+	return 0;
+}
+
+/* Every option key and every listed value of every command, at every
+ * place it is typed, from the option specs. */
+static int case_tab_options(term *t)
+{
+	int n;
+	const mob_command *c = mob_command_table(&n);
+
+	if (completion_session(t))
+		return -1;
+	for (int i = 0; i < n; i++) {
+		option_place pl = { .specs = { c[i].options, NULL } };
+		int bad;
+
+		if (is_figure(&c[i]))
+			bad = check_figure_places(t, &c[i]);
+		else if (!strcmp(c[i].name, "verify"))
+			bad = check_quantity_places(t, &c[i], MOB_QUSE_VERIFY);
+		else if (!strcmp(c[i].name, "scan"))
+			bad = check_quantity_places(t, &c[i], MOB_QUSE_SCAN);
+		else if (!c[i].options)
+			bad = 0;
+		else {
+			/* a quantity's options come after its direction */
+			snprintf(pl.line, sizeof pl.line, "%s %s", c[i].name,
+				 mob_quantity_find(c[i].name) ? "perp " : "");
+			bad = check_place(t, &pl);
+		}
+		if (bad)
+			return -1;
+	}
+	return mismatches_result();
+}
+
+/* The examples of the issue: a prefix, a list after a comma, and the
+ * keys given already not offered again. */
+static int case_tab_plot(term *t)
+{
+	static const char *const given[] = { "t", "sets", NULL };
+	words want = { .n = 0 };
+	mob_qspecs qs;
+
+	if (completion_session(t))
+		return -1;
+	want_quantities(&want, MOB_QUSE_PLOT);
+	for (int i = want.n - 1; i >= 0; i--)
+		if (want.w[i][0] != 'm')
+			memcpy(want.w[i], want.w[--want.n], sizeof want.w[0]);
+	if (offers(t, "plot m", &want))
+		return -1;
+	want.n = 0;
+	words_add(&want, "ref=bulk,wall");
+	if (offers(t, "plot msd perp ref=bulk,", &want))
+		return -1;
+	want.n = 0;
+	mob_args_quantity_specs(mob_quantity_find("msd"), 0, &qs);
+	want_keys(&want, qs.spec, given);
+	want_keys(&want, mob_figures_plot_specs(), given);
+	words_add(&want, "to");
+	if (offers(t, "plot msd perp t=1us..1s sets=rbc ", &want))
+		return -1;
+	return mismatches_result();
+}
+
 /* ---- running ------------------------------------------------------------ */
 
 typedef struct test_case {
@@ -766,6 +1329,12 @@ static const test_case cases[] = {
 	{ "SIGHUP during a computation, exit 129", case_sighup_running, 0 },
 	{ "-i: the prompt after a failing -c", case_stay_after_c, 0 },
 	{ "-i: the prompt after a failing script", case_stay_after_script, 0 },
+	{ "Tab on an empty line offers every command", case_tab_first_word, 0 },
+	{ "Tab after each command offers its usage's first slot",
+	  case_tab_second_word, 0 },
+	{ "Tab offers every option key and listed value, from the specs",
+	  case_tab_options, 0 },
+	{ "Tab after plot: prefixes, lists, keys given", case_tab_plot, 0 },
 };
 
 static void report(int i, const char *name, int bad)
@@ -792,14 +1361,17 @@ int main(int argc, char **argv)
 	static term shared, own;
 	int ncases = (int)(sizeof cases / sizeof cases[0]), fresh = 1;
 	const char *tmp = getenv("TMPDIR");
+	static char program[PATH_MAX];
 
 	mobsh = argc > 1 ? argv[1] : getenv("MOBSH") ? getenv("MOBSH")
 						      : "./mobsh";
+	if (realpath(mobsh, program))
+		mobsh = program; /* it runs in workdir */
 	signal(SIGPIPE, SIG_IGN);
 	snprintf(tmpdir, sizeof tmpdir, "%s/mobsh-pty.XXXXXX",
 		 tmp && *tmp ? tmp : "/tmp");
-	if (!mkdtemp(tmpdir)) {
-		perror("mkdtemp");
+	if (!mkdtemp(tmpdir) || make_workdir()) {
+		perror(tmpdir);
 		return 99;
 	}
 	if (term_start(&shared, NULL)) {
