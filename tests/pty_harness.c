@@ -757,7 +757,7 @@ static int case_stay_after_script(term *t)
 static const char *const work_files[] = { "alpha.dat", "beta.mob", NULL };
 
 /* The working directory, and an inputrc that lists every completion
- * without asking or paging. */
+ * without asking or paging, on Ctrl-O. */
 static int make_workdir(void)
 {
 	char path[400];
@@ -772,7 +772,8 @@ static int make_workdir(void)
 			return -1;
 	}
 	return write_file(inputrc, "set completion-query-items 10000\n"
-			  "set page-completions off\n");
+			  "set page-completions off\n"
+			  "\"\\C-o\": possible-completions\n");
 }
 
 #define WORDS_MAX 200
@@ -844,14 +845,15 @@ static int mismatches_result(void)
 	return mismatches ? fail("%d wrong:%s", mismatches, mismatch_log) : 0;
 }
 
-/* The words of readline's list of completions in text (the output
- * between the typed line and the next prompt; none if it only rang). */
+/* The words of readline's list of completions in text, the output
+ * after the typed line: a list starts on a new line and ends at the
+ * prompt; none if readline only rang. */
 static void read_list(const char *text, words *got)
 {
-	const char *p = strchr(text, '\n'), *stop;
+	const char *p = text, *stop;
 
 	got->n = 0;
-	if (!p)
+	if (strncmp(p, "\r\n", 2))
 		return;
 	stop = strstr(p, "mobsh[");
 	if (!stop)
@@ -869,9 +871,12 @@ static void read_list(const char *text, words *got)
 	}
 }
 
-/* What readline offers for line (possible-completions, M-?), without
- * running it: the line is killed and a numbered comment entered, whose
- * echo marks where the list ends. */
+/* What readline offers for line (possible-completions, Ctrl-O here),
+ * without running it: the line is killed and a numbered comment entered,
+ * whose echo marks where the output ends.  Readline (8.1 on) inserts a
+ * single match instead of listing it when the completion before failed
+ * (until one finds a common prefix), so `he` is completed between two
+ * probes. */
 static int offered(term *t, const char *line, words *got)
 {
 	static int sync;
@@ -881,7 +886,7 @@ static int offered(term *t, const char *line, words *got)
 	if (expect(t, line))
 		return -1;
 	snprintf(end, sizeof end, "#sync%d", ++sync);
-	send(t, "\033?\025");
+	send(t, "\017\025he\017\025");
 	send(t, end);
 	send(t, "\r");
 	if (expect_in(t, end, WAIT_MS, before, sizeof before))

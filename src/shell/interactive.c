@@ -635,6 +635,19 @@ static const char *next_form(const char *p, const char *name, size_t nlen)
 	return NULL;
 }
 
+/* The `]` that closes the `[` at p (`[size=WxH[in]]`: the last), or NULL. */
+static const char *closing_bracket(const char *p)
+{
+	int depth = 0;
+
+	for (; *p; p++) {
+		depth += *p == '[';
+		if (*p == ']' && --depth == 0)
+			return p;
+	}
+	return NULL;
+}
+
 /* Adds the positional slots of one form, [p, end), to u: the i-th slot of
  * every form is one slot with alternatives.  A bracketed placeholder
  * (`[NAME]`) is optional; key=value items and bare words are options,
@@ -654,7 +667,7 @@ static void form_read(const char *p, const char *end, usage_slots *u,
 			break;
 		opt = *p == '[';
 		b = p + opt;
-		e = opt ? strchr(p, ']') : p + strcspn(p, " ");
+		e = opt ? closing_bracket(p) : p + strcspn(p, " ");
 		if (!e || e > end)
 			break;
 		p = e + opt;
