@@ -959,6 +959,10 @@ static void want_quantities(words *w, unsigned use)
 /* Options a panel refuses although plot takes them (figures.c's
  * mob_figures_panel: they belong to scene and render). */
 static const char *const panel_refuses[] = { "backend", "size", NULL };
+/* ... and after `data FILE`, which gives data= (the first for panel). */
+static const char *const data_gives[] = { "data", NULL };
+static const char *const panel_data_gives[] = { "data", "backend", "size",
+					       NULL };
 
 static int refused(const char *const *skip, const char *key)
 {
@@ -1217,6 +1221,7 @@ static int check_figure_places(term *t, const mob_command *c)
 		}
 	}
 	pl.specs[0] = NULL;
+	pl.skip = pl.skip ? panel_data_gives : data_gives;
 	snprintf(pl.line, sizeof pl.line, "%s data %s ", c->name, work_files[0]);
 	return check_place(t, &pl);
 }
@@ -1242,6 +1247,29 @@ static int check_quantity_places(term *t, const mob_command *c, unsigned use)
 	return 0;
 }
 
+/* A command without option specs (scene, render): the values its usage
+ * line lists, `[backend=cairo|gnuplot]`, at `CMD backend=`. */
+static int check_usage_values(term *t, const mob_command *c)
+{
+	for (const char *p = strchr(c->usage, '['); p; p = strchr(p + 1, '[')) {
+		size_t k = strcspn(p + 1, "=] "), n;
+		const char *v = p + 2 + k;
+		words want = { .n = 0 };
+		char line[128];
+
+		n = strspn(v, "abcdefghijklmnopqrstuvwxyz|");
+		if (p[1 + k] != '=' || !n || v[n] != ']')
+			continue; /* not key=a|b */
+		for (const char *a = v; a < v + n; a += strcspn(a, "|]") + 1)
+			words_add(&want, "%.*s=%.*s", (int)k, p + 1,
+				  (int)strcspn(a, "|]"), a);
+		snprintf(line, sizeof line, "%s %.*s=", c->name, (int)k, p + 1);
+		if (offers(t, line, &want))
+			return -1;
+	}
+	return 0;
+}
+
 /* Every option key and every listed value of every command, at every
  * place it is typed, from the option specs. */
 static int case_tab_options(term *t)
@@ -1262,7 +1290,7 @@ static int case_tab_options(term *t)
 		else if (!strcmp(c[i].name, "scan"))
 			bad = check_quantity_places(t, &c[i], MOB_QUSE_SCAN);
 		else if (!c[i].options)
-			bad = 0;
+			bad = check_usage_values(t, &c[i]);
 		else {
 			/* a quantity's options come after its direction */
 			snprintf(pl.line, sizeof pl.line, "%s %s", c[i].name,

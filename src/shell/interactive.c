@@ -180,6 +180,7 @@ static struct {
 	char *v[MAX_CANDS];
 	int n;
 	int files;          /* also offer file names */
+	int file_from;      /* ... of the text from here on (data=FILE) */
 	const char *prefix; /* the text being completed */
 } cands;
 
@@ -189,6 +190,7 @@ static void cands_clear(const char *prefix)
 		free(cands.v[i]);
 	cands.n = 0;
 	cands.files = 0;
+	cands.file_from = 0;
 	cands.prefix = prefix;
 }
 
@@ -212,10 +214,30 @@ static void cand_add(const char *fmt, ...)
 		cands.n++;
 }
 
+/* A file name completed after key= (data=FILE): key= before it, and
+ * `/` after a directory, as readline adds it only to whole words. */
+static char *file_value(const char *text, char *name)
+{
+	struct stat st;
+	size_t k = (size_t)cands.file_from, n = strlen(name);
+	char *m = malloc(k + n + 2);
+
+	if (m) {
+		int dir = stat(name, &st) == 0 && S_ISDIR(st.st_mode);
+
+		memcpy(m, text, k);
+		memcpy(m + k, name, n);
+		strcpy(m + k + n, dir ? "/" : "");
+	}
+	free(name);
+	return m;
+}
+
 /* Readline's generator: our candidates, then file names if wanted. */
 static char *generator(const char *text, int state)
 {
 	static int i, file_state;
+	char *name;
 
 	if (!state)
 		i = file_state = 0;
@@ -223,7 +245,9 @@ static char *generator(const char *text, int state)
 		return strdup(cands.v[i++]);
 	if (!cands.files)
 		return NULL;
-	return rl_filename_completion_function(text, file_state++);
+	name = rl_filename_completion_function(text + cands.file_from,
+					       file_state++);
+	return name && cands.file_from ? file_value(text, name) : name;
 }
 
 static void add_commands(void)
@@ -394,20 +418,93 @@ static int word_is_option(const char *w)
 /* ---- completion: options, from the option specs ------------------------- */
 
 #define MAX_SPECS 64
+#define MAX_USAGE_SPECS 8
+#define MAX_USAGE_CHOICES 8
 
 /* The options that apply where the cursor is: a command's own specs, or
  * for a quantity (and plot, panel, verify, scan of one) those built from
- * its row of the quantity table, with the figure options after them. */
+ * its row of the quantity table, with the figure options after them; for
+ * a command without specs, those its usage line shows. */
 typedef struct spec_list {
 	mob_option_spec spec[MAX_SPECS]; /* NULL-key terminated */
 	int n;
 	mob_qspecs qs;
+	int nusage;                      /* specs read from the usage line */
+	char text[MAX_USAGE_SPECS][64];
+	const char *choice[MAX_USAGE_SPECS][MAX_USAGE_CHOICES + 1];
 } spec_list;
 
-static void specs_append(spec_list *l, const mob_option_spec *o)
+/* Options plot takes and a panel refuses: figures.c's mob_figures_panel
+ * leaves them to scene and render. */
+static const char *const panel_refuses[] = { "backend", "size", NULL };
+
+static int listed(const char *const *list, const char *key)
+{
+	for (; list && *list; list++)
+		if (!strcmp(*list, key))
+			return 1;
+	return 0;
+}
+
+/* Appends the specs o, less the keys of skip (NULL: none). */
+static void specs_append(spec_list *l, const mob_option_spec *o,
+			 const char *const *skip)
 {
 	for (; o && o->key && l->n < MAX_SPECS - 1; o++)
-		l->spec[l->n++] = *o;
+		if (!listed(skip, o->key))
+			l->spec[l->n++] = *o;
+	l->spec[l->n].key = NULL;
+}
+
+static const char *closing_bracket(const char *p);
+
+/* Whether a usage item's value lists its choices, `cairo|gnuplot` (a
+ * placeholder such as `R` or `WxH[in]` has capitals). */
+static int usage_value_is_choices(const char *v)
+{
+	return *v && !v[strspn(v, "abcdefghijklmnopqrstuvwxyz0123456789|")];
+}
+
+/* One usage item `key=VALUE` (text, changed in place) as a spec. */
+static void spec_from_item(spec_list *l, char *text)
+{
+	mob_option_spec *o = &l->spec[l->n++];
+	const char **choice = l->choice[l->nusage++];
+	char *value = strchr(text, '='), *save;
+	int n = 0;
+
+	*value++ = '\0';
+	memset(o, 0, sizeof *o);
+	o->key = text;
+	o->kind = MOB_OPT_TEXT;
+	o->def = o->doc = "";
+	if (!usage_value_is_choices(value))
+		return;
+	for (char *a = strtok_r(value, "|", &save); a && n < MAX_USAGE_CHOICES;
+	     a = strtok_r(NULL, "|", &save))
+		choice[n++] = a;
+	choice[n] = NULL;
+	o->kind = MOB_OPT_CHOICE;
+	o->choices = choice;
+}
+
+/* For a command without option specs (scene, render): the bracketed
+ * `[key=VALUE]` items of its usage line, `key=a|b` a choice. */
+static void specs_from_usage(spec_list *l, const char *usage)
+{
+	for (const char *p = strchr(usage, '['); p; p = strchr(p + 1, '[')) {
+		const char *end = closing_bracket(p);
+		size_t n = end ? (size_t)(end - p - 1) : 0;
+
+		if (!end || p[1] < 'a' || p[1] > 'z' ||
+		    !memchr(p + 1, '=', n) || n >= sizeof l->text[0] ||
+		    l->nusage == MAX_USAGE_SPECS || l->n == MAX_SPECS - 1)
+			continue;
+		memcpy(l->text[l->nusage], p + 1, n);
+		l->text[l->nusage][n] = '\0';
+		spec_from_item(l, l->text[l->nusage]);
+		p = end; /* past a nested [in] */
+	}
 	l->spec[l->n].key = NULL;
 }
 
@@ -465,18 +562,22 @@ static void specs_for(const mob_command *cmd, const context *c, spec_list *l)
 	quantity_at qa;
 	int figure;
 
-	l->n = 0;
+	l->n = l->nusage = 0;
 	l->spec[0].key = NULL;
 	quantity_use(cmd, &figure);
 	quantity_of_words(cmd, c, &qa);
 	if (qa.qd) {
 		mob_args_quantity_specs(qa.qd, qa.scan, &l->qs);
-		specs_append(l, l->qs.spec);
+		specs_append(l, l->qs.spec, NULL);
 	} else if (!figure && strcmp(cmd->name, "verify")) {
-		specs_append(l, cmd->options);
+		if (cmd->options)
+			specs_append(l, cmd->options, NULL);
+		else
+			specs_from_usage(l, cmd->usage);
 	}
 	if (figure)
-		specs_append(l, mob_figures_plot_specs());
+		specs_append(l, mob_figures_plot_specs(),
+			     strcmp(cmd->name, "panel") ? NULL : panel_refuses);
 }
 
 /* Has a word before the cursor given this key already? */
@@ -503,16 +604,49 @@ static void add_option_keys(const spec_list *l, const context *c)
 	}
 }
 
-/* The values of a choice (key=steady) or of a list's next item
- * (ref=bulk,wa -> ref=bulk,wall). */
-static void add_choices(const mob_option_spec *o, const char *text)
+/* Is item one of the entries of the list [from, to) (`bulk,wall,`)? */
+static int list_has(const char *from, const char *to, const char *item)
+{
+	size_t n = strlen(item);
+
+	for (const char *p = from; p < to; p += strcspn(p, ",") + 1)
+		if (!strncmp(p, item, n) && (p + n == to || p[n] == ','))
+			return 1;
+	return 0;
+}
+
+/* Where the value being typed starts: after `=`, or for a list after
+ * its last comma (ref=bulk,wa: at wa). */
+static const char *value_start(const mob_option_spec *o, const char *text)
 {
 	const char *eq = strchr(text, '='), *comma = strrchr(eq, ',');
-	const char *start = o->kind == MOB_OPT_LIST && comma ? comma + 1
-							   : eq + 1;
+
+	return (o->kind == MOB_OPT_LIST || o->kind == MOB_OPT_SETS) && comma
+	       ? comma + 1 : eq + 1;
+}
+
+/* The values of a choice (key=steady) or of a list's next entry, one
+ * not given yet (ref=bulk,wa -> ref=bulk,wall). */
+static void add_choices(const mob_option_spec *o, const char *text)
+{
+	const char *eq = strchr(text, '='), *start = value_start(o, text);
 
 	for (int i = 0; o->choices && o->choices[i]; i++)
-		cand_add("%.*s%s", (int)(start - text), text, o->choices[i]);
+		if (!list_has(eq + 1, start, o->choices[i]))
+			cand_add("%.*s%s", (int)(start - text), text,
+				 o->choices[i]);
+}
+
+/* The set names for sets=a,b: those not given yet. */
+static void add_set_values(const mob_option_spec *o, const char *text)
+{
+	const char *eq = strchr(text, '='), *start = value_start(o, text);
+	mob_session *s = the_session;
+
+	for (int i = 0; s && i < s->nsets; i++)
+		if (!list_has(eq + 1, start, s->sets[i].name))
+			cand_add("%.*s%s", (int)(start - text), text,
+				 s->sets[i].name);
 }
 
 /* Completes a key=value word: listed values, set names, files, units. */
@@ -521,7 +655,6 @@ static void complete_value(const mob_command *cmd, const context *c,
 {
 	const char *eq = strchr(text, '='), *key = text, *dot;
 	const mob_option_spec *o;
-	char before[256];
 	spec_list l;
 
 	dot = memchr(text, '.', (size_t)(eq - text));
@@ -531,15 +664,12 @@ static void complete_value(const mob_command *cmd, const context *c,
 	o = mob_option_find(l.spec, key, (size_t)(eq - key));
 	if (o && (o->kind == MOB_OPT_CHOICE || o->kind == MOB_OPT_LIST))
 		add_choices(o, text);
-	if (o && o->kind == MOB_OPT_FILE)
-		cands.files = 1; /* readline completes the name after `=` */
-	if (o && o->kind == MOB_OPT_SETS) {
-		const char *comma = strrchr(eq, ',');
-
-		snprintf(before, sizeof before, "%.*s",
-			 (int)((comma ? comma : eq) + 1 - text), text);
-		add_sets(before, "");
+	if (o && o->kind == MOB_OPT_FILE) {
+		cands.files = 1;
+		cands.file_from = (int)(eq + 1 - text); /* the name after `=` */
 	}
+	if (o && o->kind == MOB_OPT_SETS)
+		add_set_values(o, text);
 	add_units(text, key, (size_t)(eq - key));
 }
 
@@ -620,6 +750,7 @@ static void add_slot(const char *slot)
 typedef struct usage_slots {
 	char slot[MAX_SLOTS][64];
 	int n, required;
+	int options_first; /* options shown before the first slot (render) */
 } usage_slots;
 
 /* Where the next form of a usage line starts (`record FILE | record off`:
@@ -671,6 +802,8 @@ static void form_read(const char *p, const char *end, usage_slots *u,
 		if (!e || e > end)
 			break;
 		p = e + opt;
+		if (opt && i == 0 && memchr(b, '=', (size_t)(e - b)))
+			u->options_first = 1;
 		if (memchr(b, '=', (size_t)(e - b)) || memchr(b, ' ', (size_t)(e - b)) ||
 		    (opt && (*b < 'A' || *b > 'Z')) || !strncmp(b, "...", 3))
 			continue;
@@ -731,7 +864,8 @@ static int positional_count(const context *c, const spec_list *l)
 }
 
 /* A word that is neither the command nor key=value: positional slots from
- * the usage line, then, once the required ones are given, option keys. */
+ * the usage line, then, once the required ones are given (or where the
+ * usage shows options first), option keys. */
 static void complete_generic(const mob_command *cmd, const context *c)
 {
 	spec_list l;
@@ -743,7 +877,7 @@ static void complete_generic(const mob_command *cmd, const context *c)
 	usage_read(cmd->usage, &u);
 	if (pos < u.n)
 		add_slot(u.slot[pos]);
-	if (pos >= u.required)
+	if (pos >= u.required || u.options_first)
 		add_option_keys(&l, c);
 }
 
@@ -824,10 +958,12 @@ static char **complete(const char *text, int start, int end)
 	cands_clear(text);
 	complete_word(text, start);
 	m = rl_completion_matches(text, generator);
-	/* `model=`, `rbc.`: the user goes on typing, so no space */
+	/* `model=`, `rbc.`, `data=dir/`: the user goes on typing, so no
+	 * space */
 	if (m && !m[1] && (len = strlen(m[0])) &&
-	    (m[0][len - 1] == '=' || m[0][len - 1] == '.') &&
-	    !rl_filename_completion_desired)
+	    (((m[0][len - 1] == '=' || m[0][len - 1] == '.') &&
+	      !rl_filename_completion_desired) ||
+	     (cands.file_from && m[0][len - 1] == '/')))
 		rl_completion_suppress_append = 1;
 	return m;
 }
