@@ -1,6 +1,9 @@
 /* pty_harness.c - runs mobsh in a pseudo-terminal and checks the terminal
  * experience: prompt, tab completion, history across sessions, Ctrl-C,
- * Ctrl-D, SIGTERM and SIGHUP.
+ * Ctrl-D, SIGTERM and SIGHUP.  It is linked against mobsh's libraries so
+ * that the completion cases take what should be offered from the command,
+ * quantity, option and parameter tables: a new command or option is
+ * checked without a new case.
  *
  * Usage: pty_harness [MOBSH]   (default $MOBSH, else ./mobsh)
  *
@@ -1333,6 +1336,55 @@ static int case_tab_plot(term *t)
 	return mismatches_result();
 }
 
+/* Tab after data= completes a file name: a directory with its `/` and
+ * no space, so the name goes on, then the file with a space. */
+static int case_tab_file_value(term *t)
+{
+	char line[600];
+
+	if (completion_session(t))
+		return -1;
+	snprintf(line, sizeof line, "plot msd perp data=%s/wor\t", tmpdir);
+	send(t, line);
+	send(t, "alp\t");
+	if (expect(t, "ha.dat "))
+		return -1;
+	send(t, "\025#done\r");
+	return expect_prompt(t, "rbc");
+}
+
+/* `help CMD` lists each option of CMD's specs with its values, in the
+ * order of the specs, for every command that has specs. */
+static int case_help_options(term *t)
+{
+	int n;
+	const mob_command *c = mob_command_table(&n);
+
+	if (completion_session(t))
+		return -1;
+	for (int i = 0; i < n; i++) {
+		char line[64], item[200], v[120];
+
+		if (!c[i].options)
+			continue;
+		snprintf(line, sizeof line, "help %s\r", c[i].name);
+		send(t, line);
+		if (expect(t, "options:"))
+			return -1;
+		for (const mob_option_spec *o = c[i].options; o->key; o++) {
+			mob_option_value_text(o, v, sizeof v);
+			snprintf(item, sizeof item, "\n  %s%s%s ", o->key,
+				 o->kind == MOB_OPT_BARE ? "" : "=", v);
+			if (expect(t, item))
+				return fail("help %s lists no '%s'", c[i].name,
+					    item + 3);
+		}
+		if (expect_prompt(t, "rbc"))
+			return -1;
+	}
+	return 0;
+}
+
 /* ---- running ------------------------------------------------------------ */
 
 typedef struct test_case {
@@ -1368,6 +1420,9 @@ static const test_case cases[] = {
 	{ "Tab offers every option key and listed value, from the specs",
 	  case_tab_options, 0 },
 	{ "Tab after plot: prefixes, lists, keys given", case_tab_plot, 0 },
+	{ "Tab after data= completes a directory, then a file",
+	  case_tab_file_value, 0 },
+	{ "help CMD lists every option with its values", case_help_options, 0 },
 };
 
 static void report(int i, const char *name, int bad)
