@@ -1132,6 +1132,59 @@ static int case_tab_second_word(term *t)
 	return mismatches_result();
 }
 
+/* What `line` should offer: the directions. */
+static int offers_dirs(term *t, const char *line)
+{
+	words want = { .n = 0 };
+
+	want_alternative(mob_command_find("msd"), "DIR", &want);
+	return offers(t, line, &want);
+}
+
+/* The words after a quantity's place: for plot and panel `Q DIR`, `scan
+ * Q DIR`, `data FILE`, `to FILE` (plot); for verify and scan `Q DIR`. */
+static int case_tab_quantity_words(term *t)
+{
+	static const char *const cmds[] = { "plot", "panel", "verify", "scan",
+					    NULL };
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+	char line[128];
+
+	if (completion_session(t))
+		return -1;
+	for (int k = 0; cmds[k]; k++) {
+		int figure = k < 2;
+		unsigned use = figure ? MOB_QUSE_PLOT : !strcmp(cmds[k], "verify")
+			       ? MOB_QUSE_VERIFY : MOB_QUSE_SCAN;
+		words want = { .n = 0 };
+
+		for (int i = 0; i < nq; i++) {
+			for (int scan = 0; scan < 1 + figure; scan++) {
+				if (!(q[i].uses & (scan ? MOB_QUSE_SCAN : use)))
+					continue;
+				snprintf(line, sizeof line, "%s %s%s ", cmds[k],
+					 scan ? "scan " : "", q[i].name);
+				if (offers_dirs(t, line))
+					return -1;
+			}
+		}
+		if (!figure)
+			continue;
+		want_quantities(&want, MOB_QUSE_SCAN);
+		snprintf(line, sizeof line, "%s scan ", cmds[k]);
+		if (offers(t, line, &want))
+			return -1;
+		want.n = 0;
+		want_files(&want, "");
+		snprintf(line, sizeof line, "%s data ", cmds[k]);
+		if (offers(t, line, &want) ||
+		    offers(t, "plot msd perp to ", &want))
+			return -1;
+	}
+	return mismatches_result();
+}
+
 /* Where options are typed: the words before them and the specs that
  * apply there (a quantity's, a figure's, a command's own). */
 typedef struct option_place {
@@ -1417,6 +1470,8 @@ static const test_case cases[] = {
 	{ "Tab on an empty line offers every command", case_tab_first_word, 0 },
 	{ "Tab after each command offers its usage's first slot",
 	  case_tab_second_word, 0 },
+	{ "Tab after a quantity, scan, data and to", case_tab_quantity_words,
+	  0 },
 	{ "Tab offers every option key and listed value, from the specs",
 	  case_tab_options, 0 },
 	{ "Tab after plot: prefixes, lists, keys given", case_tab_plot, 0 },
