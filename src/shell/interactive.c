@@ -417,6 +417,19 @@ static int word_is_option(const char *w)
 
 /* ---- completion: options, from the option specs ------------------------- */
 
+/* The `]` that closes the `[` at p (`[size=WxH[in]]`: the last), or NULL. */
+static const char *closing_bracket(const char *p)
+{
+	int depth = 0;
+
+	for (; *p; p++) {
+		depth += *p == '[';
+		if (*p == ']' && --depth == 0)
+			return p;
+	}
+	return NULL;
+}
+
 #define MAX_SPECS 64
 #define MAX_USAGE_SPECS 8
 #define MAX_USAGE_CHOICES 8
@@ -455,8 +468,6 @@ static void specs_append(spec_list *l, const mob_option_spec *o,
 			l->spec[l->n++] = *o;
 	l->spec[l->n].key = NULL;
 }
-
-static const char *closing_bracket(const char *p);
 
 /* Whether a usage item's value lists its choices, `cairo|gnuplot` (a
  * placeholder such as `R` or `WxH[in]` has capitals). */
@@ -761,19 +772,6 @@ static const char *next_form(const char *p, const char *name, size_t nlen)
 		const char *w = p + 1 + strspn(p + 1, " ");
 
 		if (!strncmp(w, name, nlen) && (w[nlen] == ' ' || !w[nlen]))
-			return p;
-	}
-	return NULL;
-}
-
-/* The `]` that closes the `[` at p (`[size=WxH[in]]`: the last), or NULL. */
-static const char *closing_bracket(const char *p)
-{
-	int depth = 0;
-
-	for (; *p; p++) {
-		depth += *p == '[';
-		if (*p == ']' && --depth == 0)
 			return p;
 	}
 	return NULL;

@@ -1,6 +1,6 @@
 /* interactive.h - the terminal side of mobsh: a GNU Readline prompt that
- * shows the current set, tab completion driven by the command, parameter
- * and set tables, Ctrl-C that cancels a computation (or clears the line at
+ * shows the current set, tab completion driven by the command, quantity,
+ * option-spec, parameter and set tables, Ctrl-C that cancels a computation (or clears the line at
  * the prompt), and history kept across sessions in
  * $XDG_STATE_HOME/mobsh/history (default ~/.local/state/mobsh/history). */
 #ifndef MOB_INTERACTIVE_H
