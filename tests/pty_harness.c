@@ -962,7 +962,7 @@ static void want_quantities(words *w, unsigned use)
 /* Options a panel refuses although plot takes them (figures.c's
  * mob_figures_panel: they belong to scene and render). */
 static const char *const panel_refuses[] = { "backend", "size", NULL };
-/* ... and after `data FILE`, which gives data= (the first for panel). */
+/* ... and after `data FILE`, which gives data= (with panel's refusals). */
 static const char *const data_gives[] = { "data", NULL };
 static const char *const panel_data_gives[] = { "data", "backend", "size",
 					       NULL };
