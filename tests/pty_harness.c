@@ -1106,6 +1106,9 @@ static void want_alternative(const mob_command *c, const char *a, words *w)
 		want_commands(w);
 	} else if (!strcmp(a, "FILE")) {
 		want_files(w, "");
+	} else if (!strcmp(a, "QUANTITY") && !is_figure(c)) {
+		/* verify QUANTITY: the quantities that have a reference */
+		want_quantities(w, MOB_QUSE_VERIFY);
 	} else if (!strcmp(a, "QUANTITY")) {
 		/* plot and panel read the same words: also `scan QUANTITY
 		 * DIR KEY=A..B` and `data FILE` */
