@@ -392,7 +392,9 @@ static int parse_options(mob_session *s, mob_command_line *cl, int first,
 		k = (int)(o - qs->spec);
 		if (given[k] && o->id != Q_RANGE && o->id != Q_SCAN)
 			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
-					    "%s is given twice (first as %s)",
+					    "%.*s is given twice (first as %s)",
+					    (int)(w->value ? mob_args_key_len(w)
+							   : strlen(w->text)),
 					    w->text, given[k]->text);
 		given[k] = w;
 		if (param ? take_range(s, w, qd, param, qp, e)

@@ -413,11 +413,19 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
 {
 	int n = first;
+	const mob_word *given[sizeof plot_specs / sizeof plot_specs[0]] = { 0 };
+	const mob_word *to = NULL;
 
 	for (int i = first; i < cl->n; i++) {
 		mob_word *w = &cl->w[i];
 
 		if (!w->value && !strcmp(w->text, "to")) {
+			if (to)
+				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
+						    w->len,
+						    "to is given twice (first at column %zu)",
+						    to->off + 1);
+			to = w;
 			if (i + 1 >= cl->n)
 				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
 						    w->len, "to needs a file name");
@@ -428,6 +436,17 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 			continue;
 		}
 		if (w->value && is_plot_key(w)) {
+			size_t k = (size_t)(mob_option_find(plot_specs, w->text,
+							    mob_args_key_len(w)) -
+					    plot_specs);
+
+			if (given[k])
+				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
+						    w->len,
+						    "%.*s is given twice (first as %s)",
+						    (int)mob_args_key_len(w), w->text,
+						    given[k]->text);
+			given[k] = w;
 			if (plot_option(s, w, ps, pw, e))
 				return -1;
 			continue;
