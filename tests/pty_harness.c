@@ -1038,13 +1038,8 @@ static void want_quantities(words *w, unsigned use)
 			words_add(w, "%s", q[i].name);
 }
 
-/* Options a panel refuses although plot takes them (figures.c's
- * mob_figures_panel: they belong to scene and render). */
-static const char *const panel_refuses[] = { "backend", "size", NULL };
-/* ... and after `data FILE`, which gives data= (with panel's refusals). */
+/* After `data FILE`, which gives data=. */
 static const char *const data_gives[] = { "data", NULL };
-static const char *const panel_data_gives[] = { "data", "backend", "size",
-					       NULL };
 
 static int refused(const char *const *skip, const char *key)
 {
@@ -1340,12 +1335,11 @@ static int check_figure_places(term *t, const mob_command *c)
 {
 	int nq;
 	const mob_quantity_desc *q = mob_quantity_table(&nq);
-	option_place pl = { .specs = { NULL, mob_figures_plot_specs() },
+	/* the command's own figure options: plot's, or those panel takes */
+	option_place pl = { .specs = { NULL, c->options },
 			    .to = !strcmp(c->name, "plot") };
 	mob_qspecs qs;
 
-	if (strcmp(c->name, "plot"))
-		pl.skip = panel_refuses;
 	for (int i = 0; i < nq; i++) {
 		for (int scan = 0; scan < 2; scan++) {
 			if (!(q[i].uses & (scan ? MOB_QUSE_SCAN : MOB_QUSE_PLOT)))
@@ -1359,7 +1353,7 @@ static int check_figure_places(term *t, const mob_command *c)
 		}
 	}
 	pl.specs[0] = NULL;
-	pl.skip = pl.skip ? panel_data_gives : data_gives;
+	pl.skip = data_gives;
 	snprintf(pl.line, sizeof pl.line, "%s data %s ", c->name, work_files[0]);
 	return check_place(t, &pl);
 }

@@ -121,10 +121,10 @@ static const char *const bending_names[] = { "exact", "fit", NULL };
 
 /* The options every quantity shares, by MOB_QOPT_* bit. */
 static const mob_option_spec lin_spec = {
-	"lin", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "log",
+	"lin", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "",
 	"linear instead of log spacing", Q_LIN };
 static const mob_option_spec log_spec = {
-	"log", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "",
+	"log", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "on",
 	"log spacing (the default)", Q_LOG };
 static const mob_option_spec model_spec = {
 	"model", MOB_OPT_CHOICE, model_names, MOB_DIM_NONE, "steady",

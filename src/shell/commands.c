@@ -863,7 +863,7 @@ static const mob_command commands[] = {
 	{ "scene", mob_figures_scene, "scene [rows=R] [cols=C] [size=WxH[in]] [dpi=N] [title=TEXT]",
 	  "start a multi-panel figure (panels are filled row by row)", NULL,
 	  "scene rows=2 cols=1 size=6x8in", 0 },
-	{ "panel", mob_figures_panel, "panel QUANTITY DIR [options of plot, without to/backend/size]",
+	{ "panel", mob_figures_panel, "panel QUANTITY DIR [options of the quantity] [figure options] | panel scan QUANTITY DIR KEY=A..B [options] | panel data FILE [figure options]",
 	  "add the next panel to the scene", NULL,
 	  "panel msd par ref=bulk,wall inset=alpha", 0 },
 	{ "render", mob_figures_render, "render [backend=cairo|gnuplot] to FILE",
@@ -915,6 +915,7 @@ typedef struct built_table {
 	mob_command cmd[NFIXED + NQCMDS];
 	int n;
 	mob_qspecs specs[NQCMDS];
+	mob_option_spec panel[48];
 	char usage[NQCMDS][240], help[160];
 } built_table;
 
@@ -982,6 +983,19 @@ static void add_quantity_commands(built_table *t)
 		t->specs[k].spec, "scan minalpha perp z0=1.5R..20R n=40", 1 };
 }
 
+/* The figure options that panel takes, into out (NULL-key ended). */
+static const mob_option_spec *panel_specs(mob_option_spec *out, size_t max)
+{
+	size_t k = 0;
+
+	for (const mob_option_spec *o = mob_figures_plot_specs();
+	     o->key && k + 1 < max; o++)
+		if (mob_figures_panel_takes(o))
+			out[k++] = *o;
+	out[k].key = NULL;
+	return out;
+}
+
 const mob_command *mob_command_table(int *n)
 {
 	if (!built.n) {
@@ -990,6 +1004,11 @@ const mob_command *mob_command_table(int *n)
 			if (!strcmp(commands[i].name, "plot"))
 				built.cmd[built.n - 1].options =
 					mob_figures_plot_specs();
+			if (!strcmp(commands[i].name, "panel"))
+				built.cmd[built.n - 1].options =
+					panel_specs(built.panel,
+						    sizeof built.panel /
+							    sizeof built.panel[0]);
 			if (!strcmp(commands[i].name, "rename"))
 				add_quantity_commands(&built);
 		}

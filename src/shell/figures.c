@@ -87,6 +87,12 @@ const mob_option_spec *mob_figures_plot_specs(void)
 	return plot_specs;
 }
 
+int mob_figures_panel_takes(const mob_option_spec *o)
+{
+	return strcmp(o->key, "size") && strcmp(o->key, "dpi") &&
+	       strcmp(o->key, "backend");
+}
+
 static int is_plot_key(const mob_word *w)
 {
 	return w->value &&
@@ -847,9 +853,9 @@ int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e)
 				    sc->rows, sc->cols);
 	if (parse_plot_spec(s, cl, &spec, &pw, e))
 		return -1;
-	if (pw.to || pw.backend || pw.size)
+	if (pw.to || pw.backend || pw.size || pw.dpi)
 		return mob_error_set(e, MOB_ERR_COMMAND,
-				     "panel takes no to/backend/size (give them to scene and render)");
+				     "panel takes no to/backend/size/dpi (give them to scene and render)");
 	if (load_data(s, &pw, &spec, read, e))
 		return -1;
 	if (remember_panel(s, &s->panel_source[sc->npanels], words, nwords,

@@ -9,6 +9,9 @@
 
 /* The options of plot and panel besides those of their quantity. */
 const mob_option_spec *mob_figures_plot_specs(void);
+/* Whether panel takes it too (size, dpi and backend belong to the scene
+ * and to render). */
+int mob_figures_panel_takes(const mob_option_spec *o);
 
 int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e);
 int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e);

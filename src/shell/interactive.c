@@ -447,25 +447,10 @@ typedef struct spec_list {
 	const char *choice[MAX_USAGE_SPECS][MAX_USAGE_CHOICES + 1];
 } spec_list;
 
-/* Options plot takes and a panel refuses: figures.c's mob_figures_panel
- * leaves them to scene and render. */
-static const char *const panel_refuses[] = { "backend", "size", NULL };
-
-static int listed(const char *const *list, const char *key)
-{
-	for (; list && *list; list++)
-		if (!strcmp(*list, key))
-			return 1;
-	return 0;
-}
-
-/* Appends the specs o, less the keys of skip (NULL: none). */
-static void specs_append(spec_list *l, const mob_option_spec *o,
-			 const char *const *skip)
+static void specs_append(spec_list *l, const mob_option_spec *o)
 {
 	for (; o && o->key && l->n < MAX_SPECS - 1; o++)
-		if (!listed(skip, o->key))
-			l->spec[l->n++] = *o;
+		l->spec[l->n++] = *o;
 	l->spec[l->n].key = NULL;
 }
 
@@ -579,16 +564,15 @@ static void specs_for(const mob_command *cmd, const context *c, spec_list *l)
 	quantity_of_words(cmd, c, &qa);
 	if (qa.qd) {
 		mob_args_quantity_specs(qa.qd, qa.scan, &l->qs);
-		specs_append(l, l->qs.spec, NULL);
+		specs_append(l, l->qs.spec);
 	} else if (!figure && strcmp(cmd->name, "verify")) {
 		if (cmd->options)
-			specs_append(l, cmd->options, NULL);
+			specs_append(l, cmd->options);
 		else
 			specs_from_usage(l, cmd->usage);
 	}
-	if (figure)
-		specs_append(l, mob_figures_plot_specs(),
-			     strcmp(cmd->name, "panel") ? NULL : panel_refuses);
+	if (figure) /* plot's figure options, or those panel takes */
+		specs_append(l, cmd->options);
 }
 
 /* Has a word before the cursor given this key already? */
