@@ -211,28 +211,33 @@ static int have_gnuplot(void)
 
 /* ---- markup ------------------------------------------------------------ */
 
+/* Pango scripts: a relative size and a baseline shift (see markup.c). */
+#define PSUP "<span size=\"70%\" baseline_shift=\"superscript\">"
+#define PSUB "<span size=\"70%\" baseline_shift=\"subscript\">"
+#define PEND "</span>"
+
 typedef struct markup_case {
 	const char *in, *pango, *gnuplot;
 } markup_case;
 
 static const markup_case markup_cases[] = {
 	{"t (s)", "t (s)", "t (s)"},
-	{"\\Delta\\mu_\\parallel/\\mu_0", "\xce\x94\xce\xbc<sub>\xe2\x88\xa5</sub>/"
-		"\xce\xbc<sub>0</sub>", "\xce\x94\xce\xbc_{\xe2\x88\xa5}/\xce\xbc_{0}"},
-	{"\\langle x^2\\rangle", "\xe2\x9f\xa8x<sup>2</sup>\xe2\x9f\xa9",
+	{"\\Delta\\mu_\\parallel/\\mu_0", "\xce\x94\xce\xbc" PSUB "\xe2\x88\xa5" PEND "/"
+		"\xce\xbc" PSUB "0" PEND, "\xce\x94\xce\xbc_{\xe2\x88\xa5}/\xce\xbc_{0}"},
+	{"\\langle x^2\\rangle", "\xe2\x9f\xa8x" PSUP "2" PEND "\xe2\x9f\xa9",
 		"\xe2\x9f\xa8x^{2}\xe2\x9f\xa9"},
-	{"10^{-6}", "10<sup>\xe2\x88\x92" "6</sup>", "10^{-6}"},
+	{"10^{-6}", "10" PSUP "\xe2\x88\x92" "6" PEND, "10^{-6}"},
 	{"a-b -1", "a-b \xe2\x88\x92" "1", "a-b -1"},
 	{"a & b < c > d", "a &amp; b &lt; c &gt; d", "a \\& b < c > d"},
 	{"it's \"q\"", "it&apos;s &quot;q&quot;", "it's \"q\""},
-	{"x_{\\perp,s}", "x<sub>\xe2\x8a\xa5,s</sub>", "x_{\xe2\x8a\xa5,s}"},
+	{"x_{\\perp,s}", "x" PSUB "\xe2\x8a\xa5,s" PEND, "x_{\xe2\x8a\xa5,s}"},
 	{"50% @home ~x", "50% @home ~x", "50% \\@home \\~x"},
 	{"\\{a\\} \\_ \\^ \\\\", "{a} _ ^ \\", "\\{a\\} \\_ \\^ \\\\"},
 	{"{ab}c", "abc", "abc"},
 	{"\\omega\\tau \\sigma\\eta\\kappa\\phi\\beta\\alpha",
 		"\xcf\x89\xcf\x84\xcf\x83\xce\xb7\xce\xba\xcf\x86\xce\xb2\xce\xb1",
 		"\xcf\x89\xcf\x84\xcf\x83\xce\xb7\xce\xba\xcf\x86\xce\xb2\xce\xb1"},
-	{"e^{i\\omega t}", "e<sup>i\xcf\x89t</sup>", "e^{i\xcf\x89t}"},
+	{"e^{i\\omega t}", "e" PSUP "i\xcf\x89t" PEND, "e^{i\xcf\x89t}"},
 	{"", "", ""},
 };
 
@@ -530,6 +535,136 @@ START_TEST(test_png_superscript)
 	ck_assert_msg(sup[3] < a[3] - 3, "superscript bottom %d, base bottom %d",
 		sup[3], a[3]);
 	cairo_surface_destroy(im.s);
+	remove_tmpdir();
+}
+END_TEST
+
+/* The longest run of ink (luma < 200) along row or column i. */
+static int longest_run(const image *im, int i, int along_row)
+{
+	int best = 0, run = 0, n = along_row ? im->w : im->h;
+	for (int k = 0; k < n; k++) {
+		unsigned px = along_row ? pixel(im, k, i) : pixel(im, i, k);
+		run = luma(px) < 200 ? run + 1 : 0;
+		if (run > best)
+			best = run;
+	}
+	return best;
+}
+
+/* The frame of a one-panel figure found from its pixels, as fractions of
+ * the picture (left, top, right, bottom): the outermost rows and columns
+ * whose ink runs are at least 90 % of the longest (the frame's sides). */
+static void frame_from_pixels(const image *im, double f[4])
+{
+	for (int along_row = 1; along_row >= 0; along_row--) {
+		int n = along_row ? im->h : im->w, max = 0, first = -1, last = -1;
+		for (int i = 0; i < n; i++)
+			if (longest_run(im, i, along_row) > max)
+				max = longest_run(im, i, along_row);
+		for (int i = 0; i < n; i++)
+			if (longest_run(im, i, along_row) >= 0.9 * max) {
+				if (first < 0)
+					first = i;
+				last = i;
+			}
+		/* rows give top and bottom, columns left and right */
+		f[along_row ? 1 : 0] = (first + 0.5) / n;
+		f[along_row ? 3 : 2] = (last + 0.5) / n;
+	}
+}
+
+#define NLOG 61
+static double logx[NLOG], logy[NLOG];
+
+/* A log-log panel with superscripted tick and axis labels at W x H in. */
+static mob_figure log_figure(mob_panel *p, mob_curve *c, double dpi)
+{
+	for (int i = 0; i < NLOG; i++) {
+		logx[i] = pow(10, -7 + 8.0 * i / (NLOG - 1));
+		logy[i] = 1e-12 * logx[i];
+	}
+	*c = (mob_curve){logx, logy, NLOG, "rbc", {.colour = MOB_COLOUR_VERMILION}};
+	*p = (mob_panel){.x = {.scale = MOB_AXIS_LOG, .label = "t (s)"},
+		.y = {.scale = MOB_AXIS_LOG, .label = "\\langle z^2\\rangle (m^2)"},
+		.curves = c, .ncurves = 1};
+	return (mob_figure){.width = 3.5, .height = 2.5, .unit = MOB_SIZE_INCHES,
+		.dpi = dpi, .rows = 1, .cols = 1, .panels = p};
+}
+
+/* Sized in points: the frame sits at the same fractions of the picture
+ * at 96 and at 300 dpi (within 1 %), with Cairo and with gnuplot. */
+START_TEST(test_png_same_at_any_dpi)
+{
+	static const char *const backends[] = {"cairo", "gnuplot"};
+	mob_panel p;
+	mob_curve c;
+	mob_render_error err = {0};
+	make_tmpdir();
+	for (int b = 0; b < 2; b++) {
+		double f[2][4];
+		if (b == 1 && !have_gnuplot())
+			break;
+		for (int k = 0; k < 2; k++) {
+			mob_figure fig = log_figure(&p, &c, k ? 300 : 96);
+			const char *path = tmp_path(k ? "d300.png" : "d96.png");
+			ck_assert_msg(mob_render(&fig, path, backends[b], &err) == 0,
+				"%s", err.msg);
+			image im = load_png(path);
+			ck_assert_int_eq(im.w, (int)lround(3.5 * fig.dpi));
+			frame_from_pixels(&im, f[k]);
+			cairo_surface_destroy(im.s);
+		}
+		for (int i = 0; i < 4; i++)
+			ck_assert_msg(fabs(f[0][i] - f[1][i]) < 0.01, "%s: frame side "
+				"%d at %.4f of the picture at 96 dpi, %.4f at 300 dpi",
+				backends[b], i, f[0][i], f[1][i]);
+	}
+	remove_tmpdir();
+}
+END_TEST
+
+/* The thickness in pixels of the ink crossing column x near row y. */
+static int ink_thickness(const image *im, int x, int y)
+{
+	int top = y, bottom = y;
+	while (top > 0 && luma(pixel(im, x, top - 1)) < 200)
+		top--;
+	while (bottom < im->h - 1 && luma(pixel(im, x, bottom + 1)) < 200)
+		bottom++;
+	return luma(pixel(im, x, y)) < 200 ? bottom - top + 1 : 0;
+}
+
+/* gnuplot draws lines in points too: a 3 pt horizontal line is 4 px
+ * thick at 96 dpi and 12.5 px at 300 dpi (within a pixel). */
+START_TEST(test_gnuplot_lines_in_points)
+{
+	static double x[2] = {0, 10}, y[2] = {5, 5};
+	mob_render_error err = {0};
+	if (!have_gnuplot())
+		return;
+	make_tmpdir();
+	for (int k = 0; k < 2; k++) {
+		double dpi = k ? 300 : 96;
+		mob_curve c = {x, y, 2, NULL, {.colour = MOB_COLOUR_BLACK, .width = 3}};
+		mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 10},
+			.y = {.has_range = 1, .min = 0, .max = 10}, .curves = &c,
+			.ncurves = 1, .legend = MOB_LEGEND_NONE};
+		mob_figure fig = {.width = 3, .height = 2, .unit = MOB_SIZE_INCHES,
+			.dpi = dpi, .rows = 1, .cols = 1, .panels = &p};
+		mob_layout *lay;
+		ck_assert_msg(mob_render(&fig, tmp_path("w.png"), "gnuplot", &err) == 0,
+			"%s", err.msg);
+		ck_assert_int_eq(mob_render_layout(&fig, "gnuplot", &lay, &err), 0);
+		double px, py, s = lay->px_per_pt;
+		mob_layout_map(&lay->panel[0], 5, 5, &px, &py);
+		image im = load_png(tmp_path("w.png"));
+		int t = ink_thickness(&im, (int)(px * s), (int)(py * s));
+		ck_assert_msg(fabs(t - 3 * dpi / 72) <= 1.01, "a 3 pt line is %d px "
+			"thick at %g dpi, want %.1f", t, dpi, 3 * dpi / 72);
+		cairo_surface_destroy(im.s);
+		mob_layout_free(lay);
+	}
 	remove_tmpdir();
 }
 END_TEST
@@ -880,6 +1015,7 @@ static Suite *render_suite(void)
 	tcase_add_test(c, test_png_curve_pixels);
 	tcase_add_test(c, test_png_legend);
 	tcase_add_test(c, test_png_superscript);
+	tcase_add_test(c, test_png_same_at_any_dpi);
 	tcase_add_test(c, test_panels_inset);
 	tcase_add_test(c, test_awkward_data);
 	tcase_add_test(c, test_svg_pdf);
@@ -890,6 +1026,7 @@ static Suite *render_suite(void)
 	tcase_set_timeout(g, 60);
 	tcase_add_test(g, test_gnuplot_script);
 	tcase_add_test(g, test_gnuplot_inert);
+	tcase_add_test(g, test_gnuplot_lines_in_points);
 	tcase_add_test(g, test_gnuplot_missing);
 	suite_add_tcase(s, g);
 	return s;

@@ -339,6 +339,13 @@ static const char *qstring(const char *s, char *out, size_t n)
 	return out;
 }
 
+/* Everything in the script is in points, as in the layout; the terminal
+ * options turn points into what each terminal counts (measured).  The
+ * cairo terminals draw a font point as 96/72 of their unit (pixel, or
+ * point in a PDF), so fontscale, which also sizes the ticks, is the
+ * units per point times 72/96 (pdfcairo's default of 0.5 is overridden);
+ * a line width of 1 is one pixel in pngcairo, 0.5 pt in pdfcairo and
+ * cairolatex. */
 static void emit_terminal(gp_ctx *c, const mob_layout *lay)
 {
 	char q[512];
@@ -346,7 +353,8 @@ static void emit_terminal(gp_ctx *c, const mob_layout *lay)
 	switch (c->fmt) {
 	case MOB_FORMAT_PDF:
 		emit(c, "set terminal pdfcairo size %.4gin,%.4gin enhanced "
-			"font \"DejaVu Sans,%g\"\n", c->w / 72, c->h / 72, f);
+			"font \"DejaVu Sans,%g\" fontscale 0.75 linewidth 2\n",
+			c->w / 72, c->h / 72, f);
 		break;
 	case MOB_FORMAT_SVG:
 		emit(c, "set terminal svg size %.0f,%.0f enhanced "
@@ -354,13 +362,14 @@ static void emit_terminal(gp_ctx *c, const mob_layout *lay)
 			c->w, c->h, f);
 		break;
 	case MOB_FORMAT_TEX:
-		emit(c, "set terminal cairolatex pdf size %.4gin,%.4gin\n",
-			c->w / 72, c->h / 72);
+		emit(c, "set terminal cairolatex pdf size %.4gin,%.4gin "
+			"linewidth 2\n", c->w / 72, c->h / 72);
 		break;
 	default:
 		emit(c, "set terminal pngcairo size %d,%d enhanced "
-			"font \"DejaVu Sans,%g\" background rgb \"white\"\n",
-			lay->width_px, lay->height_px, f * c->s * 72 / 96);
+			"font \"DejaVu Sans,%g\" fontscale %.6g linewidth %.6g "
+			"background rgb \"white\"\n", lay->width_px, lay->height_px,
+			f, c->s * 72 / 96, c->s);
 	}
 	emit(c, "if (!exists(\"outfile\")) outfile = %s\n",
 		qstring(c->base, q, sizeof q));
@@ -420,12 +429,6 @@ static void emit_key(gp_ctx *c, const mob_panel_layout *pl)
 			pos[pl->legend_pos]);
 }
 
-/* Font size for gnuplot: the PNG terminal counts points at 96 dpi. */
-static double gp_font(const gp_ctx *c, double pt)
-{
-	return pt * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1);
-}
-
 /* Height of a label as measured for the layout (0 when empty). */
 static double label_height(gp_ctx *c, const char *markup, double size)
 {
@@ -463,10 +466,10 @@ static void emit_labels(gp_ctx *c, const mob_layout *lay,
 			1 - (cell[1] + pad / 2
 				+ label_height(c, p->label, pl->font) / 2) / H,
 			c->fmt == MOB_FORMAT_TEX ? "" : "DejaVu Sans Bold",
-			gp_font(c, pl->font));
+			pl->font);
 	emit(c, "set tics font \",%g\"\nset label font \",%g\"\n"
-		"set key font \",%g\"\n", gp_font(c, pl->font), gp_font(c, pl->font),
-		gp_font(c, pl->font));
+		"set key font \",%g\"\n", pl->font, pl->font,
+		pl->font);
 }
 
 static int curve_drawable(const mob_panel *p, const mob_curve *cv)
@@ -555,7 +558,7 @@ static int write_script(gp_ctx *c, const mob_figure *fig,
 	emit(c, "set border lw 0.8\nset samples 2\n");
 	if (fig->title && fig->title[0])
 		emit(c, "set multiplot title %s font \",%g\"\n",
-			qlabel(c, fig->title, q, sizeof q), gp_font(c, 1.2 * lay->font));
+			qlabel(c, fig->title, q, sizeof q), 1.2 * lay->font);
 	else
 		emit(c, "set multiplot\n");
 	for (int i = 0; i < fig->rows * fig->cols; i++)

@@ -102,14 +102,19 @@ static void pango_sym(emitter *e, const markup_sym *sym)
 	puts_(e, sym->utf8);
 }
 
+/* A script as a relative size and a baseline shift, not <sup>/<sub>:
+ * Pango 1.50 sizes those (font_scale) in device units, so under the
+ * raster scale of a PNG a superscript grew with the dpi. */
 static void pango_open(emitter *e, int sup)
 {
-	puts_(e, sup ? "<sup>" : "<sub>");
+	puts_(e, sup ? "<span size=\"70%\" baseline_shift=\"superscript\">"
+		: "<span size=\"70%\" baseline_shift=\"subscript\">");
 }
 
 static void pango_close(emitter *e, int sup)
 {
-	puts_(e, sup ? "</sup>" : "</sub>");
+	(void)sup;
+	puts_(e, "</span>");
 }
 
 static void nothing(emitter *e)

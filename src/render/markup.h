@@ -16,7 +16,8 @@
 #include <stddef.h>
 #include "backend.h"
 
-/* Pango markup: &<>'" escaped, <sub>/<sup>, a leading '-' of a number
+/* Pango markup: &<>'" escaped, scripts as 70 % spans with a baseline
+ * shift (sized in points at any raster scale), a leading '-' of a number
  * drawn as the minus sign U+2212. */
 int mob_markup_to_pango(const char *in, char *out, size_t cap,
 	mob_render_error *err);
