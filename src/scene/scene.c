@@ -356,8 +356,14 @@ static void alpha_inset(const mob_plot_spec *ps, mob_panel *pn,
 	pn->inset_box[3] = 0.42;
 }
 
-/* The model/bending variants of a panel: one request each. */
-static int variants(const mob_plot_spec *ps, mob_request *rq,
+/* A curve never needs more points than its figure resolves: at most
+ * this many per horizontal pixel of a panel's cell (which holds its plot
+ * area); the user's n when that is smaller.  A table keeps its n. */
+#define POINTS_PER_PIXEL 4
+
+/* The model/bending variants of a panel: one request each, with at most
+ * cap points. */
+static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 		    const char **names)
 {
 	static const char *model_names[2] = { "steady", "unsteady" };
@@ -367,6 +373,8 @@ static int variants(const mob_plot_spec *ps, mob_request *rq,
 	for (int m = 0; m < (ps->nmodels ? ps->nmodels : 1); m++) {
 		for (int b = 0; b < (ps->nbendings ? ps->nbendings : 1); b++) {
 			rq[n] = ps->rq;
+			if (rq[n].range.n > cap)
+				rq[n].range.n = cap;
 			names[n] = NULL;
 			if (ps->nmodels) {
 				rq[n].model = (mob_model_kind)ps->models[m];
@@ -426,12 +434,13 @@ static int guide_curve(const mob_plot_spec *ps, int g, mob_panel *pn,
 			 colour_style(MOB_COLOUR_PURPLE, MOB_DASH_DOTTED));
 }
 
-static int build_panel(const mob_plot_spec *ps, cache *c, mob_panel *pn,
-		       panel_build *pb, arrays *a, char *msg, size_t msglen)
+static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
+		       mob_panel *pn, panel_build *pb, arrays *a, char *msg,
+		       size_t msglen)
 {
 	mob_request rq[4];
 	const char *names[4];
-	int nv = variants(ps, rq, names);
+	int nv = variants(ps, cap, rq, names);
 
 	memset(pn, 0, sizeof *pn);
 	memset(pb, 0, sizeof *pb);
@@ -513,6 +522,43 @@ static void figure_from(const mob_scene *sc, mob_figure *fig,
 	fig->panels = panels;
 }
 
+/* The most points a curve of the scene needs (POINTS_PER_PIXEL). */
+static long points_cap(const mob_scene *sc)
+{
+	mob_figure fig;
+	int w, h;
+
+	figure_from(sc, &fig, NULL);
+	mob_figure_size_px(&fig, &w, &h);
+	return POINTS_PER_PIXEL * (long)ceil((double)(w > 1 ? w : 1) / sc->cols);
+}
+
+/* Says once that the scene evaluates fewer points than some panel's n. */
+static void note_cap(const mob_scene *sc, long cap, mob_scene_stats *stats)
+{
+	long n = 0;
+
+	for (int i = 0; i < sc->npanels; i++)
+		if (!sc->panel[i].data_only && sc->panel[i].rq.range.n > n)
+			n = sc->panel[i].rq.range.n;
+	if (n > cap)
+		snprintf(stats->note, sizeof stats->note,
+			 "n = %ld is more than the figure shows: each curve is "
+			 "evaluated at %ld points (%d per pixel of its panel; "
+			 "a table keeps n)", n, cap, POINTS_PER_PIXEL);
+}
+
+/* The renderer's note after the scene's own, if any. */
+static void add_note(mob_scene_stats *stats, const char *note)
+{
+	size_t len = strlen(stats->note);
+
+	if (!note[0])
+		return;
+	snprintf(stats->note + len, sizeof stats->note - len, "%s%s",
+		 len ? "; " : "", note);
+}
+
 static mob_scene_failure failure_of(mob_render_errkind kind)
 {
 	switch (kind) {
@@ -539,6 +585,7 @@ int mob_scene_render(const mob_scene *sc, const char *path,
 	mob_figure fig;
 	mob_render_error err = { 0 };
 	int status = 0;
+	long cap;
 
 	memset(stats, 0, sizeof *stats);
 	if (sc->npanels < 1 || sc->npanels > sc->rows * sc->cols) {
@@ -553,8 +600,10 @@ int mob_scene_render(const mob_scene *sc, const char *path,
 	}
 	st->c.stats = stats;
 	st->c.cancel = cancel;
+	cap = points_cap(sc);
+	note_cap(sc, cap, stats);
 	for (int i = 0; i < sc->npanels && !status; i++)
-		status = build_panel(&sc->panel[i], &st->c, &st->panels[i],
+		status = build_panel(&sc->panel[i], cap, &st->c, &st->panels[i],
 				     &st->pb[i], &st->a, msg, msglen);
 	if (!status) {
 		figure_from(sc, &fig, st->panels);
@@ -563,7 +612,7 @@ int mob_scene_render(const mob_scene *sc, const char *path,
 			stats->failure = failure_of(err.kind);
 			status = -1;
 		}
-		snprintf(stats->note, sizeof stats->note, "%s", err.note);
+		add_note(stats, err.note);
 	}
 	free_all(&st->c, &st->a);
 	free(st);

@@ -2,7 +2,9 @@
  * direction, sets, references, inset) turned into series and then into a
  * render-layer figure.  The evaluator computes only the series a panel
  * shows, each once per render (a panel's curve and its inset share the
- * rows of one series), and counts the points it evaluated. */
+ * rows of one series), and counts the points it evaluated.  A curve is
+ * evaluated at no more points than its figure resolves (4 per horizontal
+ * pixel of a panel's cell; the stats' note says so when n was larger). */
 #ifndef MOB_SCENE_H
 #define MOB_SCENE_H
 
@@ -72,7 +74,8 @@ typedef struct mob_scene_stats {
 	long points[MOB_Q_COUNT_];
 	long series;               /* distinct series computed */
 	long reused;               /* series served from the render's cache */
-	char note[256];            /* the renderer's warning, or "" */
+	char note[256];            /* the scene's and the renderer's
+	                            * warnings ("; " between), or "" */
 	mob_scene_failure failure; /* when the render failed: why */
 } mob_scene_stats;
 
