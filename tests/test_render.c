@@ -719,6 +719,164 @@ START_TEST(test_panels_inset)
 }
 END_TEST
 
+/* Whether a curve's drawn line passes through box (grown by 0.5 pt):
+ * sampled every 0.25 pt along each segment, so that the check does not
+ * share the layout's own clipping code. */
+static int curve_hits_box(const mob_panel_layout *pl, const mob_curve *c,
+	const double box[4])
+{
+	for (size_t i = 1; i < c->n; i++) {
+		double x0, y0, x1, y1;
+		mob_layout_map(pl, c->x[i - 1], c->y[i - 1], &x0, &y0);
+		mob_layout_map(pl, c->x[i], c->y[i], &x1, &y1);
+		int k = (int)ceil(hypot(x1 - x0, y1 - y0) / 0.25) + 1;
+		for (int j = 0; j <= k; j++) {
+			double x = x0 + (x1 - x0) * j / k, y = y0 + (y1 - y0) * j / k;
+			if (x < pl->x || x > pl->x + pl->w || y < pl->y || y > pl->y + pl->h)
+				continue;       /* not drawn: outside the plot area */
+			if (x > box[0] - 0.5 && x < box[0] + box[2] + 0.5
+			    && y > box[1] - 0.5 && y < box[1] + box[3] + 0.5)
+				return 1;
+		}
+	}
+	return 0;
+}
+
+/* Pixels of a colour in a picture. */
+static long count_colour(const image *im, unsigned rgb)
+{
+	long n = 0;
+	for (int y = 0; y < im->h; y++)
+		for (int x = 0; x < im->w; x++)
+			n += near_colour(pixel(im, x, y), rgb, 40);
+	return n;
+}
+
+#define NMSD 81
+static double msd_x[NMSD], msd_y[NMSD], msd_flat[NMSD], alpha_y[NMSD];
+
+/* An MSD-like panel: a rising line corner to corner and a flat one at
+ * 3/8 of the height, which the old default inset (lower right) cut. */
+static void msd_like_panel(mob_panel *p, mob_curve c[2], mob_panel *inset,
+	mob_curve *ic)
+{
+	for (int i = 0; i < NMSD; i++) {
+		msd_x[i] = pow(10, -7 + 8.0 * i / (NMSD - 1));
+		msd_y[i] = 1e-12 * msd_x[i];
+		msd_flat[i] = 1e-16;
+		alpha_y[i] = 0.9 + 0.1 * i / (NMSD - 1);
+	}
+	c[0] = (mob_curve){msd_x, msd_y, NMSD, "rbc", {.colour = MOB_COLOUR_VERMILION}};
+	c[1] = (mob_curve){msd_x, msd_flat, NMSD, "flat", {.colour = MOB_COLOUR_BLUE}};
+	*ic = (mob_curve){msd_x, alpha_y, NMSD, NULL, {.colour = MOB_COLOUR_GREEN}};
+	*inset = (mob_panel){.x = {.scale = MOB_AXIS_LOG, .label = "t"},
+		.y = {.label = "\\alpha"}, .curves = ic, .ncurves = 1,
+		.legend = MOB_LEGEND_NONE};
+	*p = (mob_panel){.x = {.scale = MOB_AXIS_LOG, .label = "t (s)"},
+		.y = {.scale = MOB_AXIS_LOG, .label = "MSD"}, .curves = c,
+		.ncurves = 2, .inset = inset};
+}
+
+/* An inset goes where no curve is, and the legend where neither curves
+ * nor the inset are: the layout's boxes meet no segment of the curves,
+ * and drawing the inset loses no pixel of the main panel's curves. */
+START_TEST(test_inset_avoids_curves)
+{
+	mob_panel p, inset;
+	mob_curve c[2], ic;
+	mob_render_error err = {0};
+	mob_layout *lay;
+	msd_like_panel(&p, c, &inset, &ic);
+	mob_figure fig = {.width = 800, .height = 600, .rows = 1, .cols = 1,
+		.panels = &p};
+	ck_assert_msg(mob_render_layout(&fig, NULL, &lay, &err) == 0, "%s", err.msg);
+	const mob_panel_layout *pl = &lay->panel[0], *in = mob_layout_inset(lay, 0);
+	ck_assert_ptr_nonnull(in);
+	for (int i = 0; i < 2; i++) {
+		ck_assert_msg(!curve_hits_box(pl, &c[i], in->cell), "the inset at "
+			"(%.0f, %.0f) %.0f x %.0f pt hides curve %d", in->cell[0],
+			in->cell[1], in->cell[2], in->cell[3], i);
+		ck_assert_msg(!curve_hits_box(pl, &c[i], pl->legend), "the legend "
+			"hides curve %d", i);
+	}
+	ck_assert(pl->legend[2] > 0);
+	ck_assert(pl->legend[0] + pl->legend[2] <= in->cell[0]
+		|| in->cell[0] + in->cell[2] <= pl->legend[0]
+		|| pl->legend[1] + pl->legend[3] <= in->cell[1]
+		|| in->cell[1] + in->cell[3] <= pl->legend[1]);
+	ck_assert_str_eq(err.note, "");
+	mob_layout_free(lay);
+
+	/* The pixels of the main curves, drawn with and without the inset
+	 * (and no legend, whose sample lines would count too). */
+	p.legend = MOB_LEGEND_NONE;
+	make_tmpdir();
+	long with[2], without[2];
+	for (int k = 0; k < 2; k++) {
+		p.inset = k ? NULL : &inset;
+		ck_assert_int_eq(mob_render(&fig, tmp_path("i.png"), NULL, &err), 0);
+		image im = load_png(tmp_path("i.png"));
+		for (int i = 0; i < 2; i++)
+			(k ? without : with)[i] = count_colour(&im,
+				mob_figure_palette[c[i].style.colour]);
+		cairo_surface_destroy(im.s);
+	}
+	for (int i = 0; i < 2; i++)
+		ck_assert_msg(with[i] >= without[i] * 0.99, "curve %d: %ld pixels "
+			"with the inset, %ld without", i, with[i], without[i]);
+	remove_tmpdir();
+}
+END_TEST
+
+/* No empty place: eleven horizontal lines leave none, the inset hides
+ * some of them and the note says so; a forced corner is kept. */
+START_TEST(test_inset_no_room)
+{
+	static double x[2] = {0, 1}, y[11][2];
+	mob_curve c[11];
+	mob_panel inset = {.x = {.has_range = 1, .min = 0, .max = 1},
+		.y = {.has_range = 1, .min = 0, .max = 1}};
+	for (int k = 0; k < 11; k++) {
+		y[k][0] = y[k][1] = k;
+		c[k] = (mob_curve){x, y[k], 2, NULL, {.colour = MOB_COLOUR_BLACK}};
+	}
+	mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 1},
+		.y = {.has_range = 1, .min = -0.5, .max = 10.5}, .curves = c,
+		.ncurves = 11, .inset = &inset, .inset_pos = MOB_INSET_TOP_LEFT};
+	mob_figure fig = {.width = 800, .height = 600, .rows = 1, .cols = 1,
+		.panels = &p};
+	mob_render_error err = {0};
+	mob_layout *lay;
+	ck_assert_msg(mob_render_layout(&fig, NULL, &lay, &err) == 0, "%s", err.msg);
+	ck_assert_msg(strstr(err.note, "inset") && strstr(err.note, "hides"),
+		"note: '%s'", err.note);
+	const mob_panel_layout *pl = &lay->panel[0], *in = mob_layout_inset(lay, 0);
+	ck_assert(in->cell[0] < pl->x + pl->w / 4);
+	ck_assert(in->cell[1] < pl->y + pl->h / 4);
+	mob_layout_free(lay);
+}
+END_TEST
+
+/* A legend=auto legend keeps off a line drawn between two points (the
+ * points alone are outside every corner's box). */
+START_TEST(test_legend_avoids_segments)
+{
+	static double x[2] = {0, 10}, y[2] = {0, 10};
+	mob_curve c = {x, y, 2, "a long legend entry", {.colour = MOB_COLOUR_BLACK}};
+	mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 10},
+		.y = {.has_range = 1, .min = 0, .max = 10}, .curves = &c, .ncurves = 1};
+	mob_figure fig = {.width = 640, .height = 480, .rows = 1, .cols = 1,
+		.panels = &p};
+	mob_render_error err = {0};
+	mob_layout *lay;
+	ck_assert_int_eq(mob_render_layout(&fig, NULL, &lay, &err), 0);
+	ck_assert(lay->panel[0].legend[2] > 0);
+	ck_assert_msg(!curve_hits_box(&lay->panel[0], &c, lay->panel[0].legend),
+		"the legend (corner %d) hides the line", lay->panel[0].legend_pos);
+	mob_layout_free(lay);
+}
+END_TEST
+
 /* Awkward data draws without failing: NaN and infinities, zeros and
  * negatives on log axes, a constant curve, huge values, no curves at all,
  * an all-NaN curve; and the same figure twice gives the same bytes. */
@@ -1017,6 +1175,9 @@ static Suite *render_suite(void)
 	tcase_add_test(c, test_png_superscript);
 	tcase_add_test(c, test_png_same_at_any_dpi);
 	tcase_add_test(c, test_panels_inset);
+	tcase_add_test(c, test_inset_avoids_curves);
+	tcase_add_test(c, test_inset_no_room);
+	tcase_add_test(c, test_legend_avoids_segments);
 	tcase_add_test(c, test_awkward_data);
 	tcase_add_test(c, test_svg_pdf);
 	tcase_add_test(c, test_atomic);

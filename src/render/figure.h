@@ -84,11 +84,27 @@ typedef enum mob_legend_pos {
 	MOB_LEGEND_NONE
 } mob_legend_pos;
 
+/* Where an inset goes.  AUTO: the first place, at the largest of a few
+ * sizes, where it hides no curve and leaves the legend a corner that
+ * hides none (corners first, then the middles of the sides); when there
+ * is none it takes the place that hides least and the render's note says
+ * so.  A corner forces the corner (the size still shrinks to keep clear
+ * of curves).  BOX puts it at inset_box as given. */
+typedef enum mob_inset_pos {
+	MOB_INSET_AUTO = 0,
+	MOB_INSET_TOP_RIGHT,
+	MOB_INSET_TOP_LEFT,
+	MOB_INSET_BOTTOM_LEFT,
+	MOB_INSET_BOTTOM_RIGHT,
+	MOB_INSET_BOX
+} mob_inset_pos;
+
 typedef struct mob_panel mob_panel;
 
 /* A panel: axes, curves, legend, label ("(a)") and an optional inset.
  * The inset box is in fractions of the parent's plot area, measured from
- * its lower left corner; all zero means the default (lower right). */
+ * its lower left corner: x, y are used with MOB_INSET_BOX only, w, h are
+ * the inset's largest size (0 for the default, 0.46 x 0.46). */
 struct mob_panel {
 	mob_axis x, y;
 	const mob_curve *curves;
@@ -98,6 +114,7 @@ struct mob_panel {
 	const char *title;      /* panel title above the plot, NULL for none */
 	const mob_panel *inset;
 	double inset_box[4];    /* x, y, w, h */
+	mob_inset_pos inset_pos;
 };
 
 typedef enum mob_size_unit {

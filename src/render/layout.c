@@ -1,5 +1,6 @@
 /* layout.c - margins from the measured labels, plot areas, legends. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -33,7 +34,64 @@ static int measure(const measurer *m, const char *s, double size, double *w,
 	return 0;
 }
 
-static void inset_cell(const mob_panel_layout *parent, double cell[4]);
+/* Appends a warning to the render's note (err may be NULL). */
+static void add_note(mob_render_error *err, const char *text)
+{
+	size_t len;
+	if (!err)
+		return;
+	len = strlen(err->note);
+	if (len < sizeof err->note - 1 && !strstr(err->note, text))
+		snprintf(err->note + len, sizeof err->note - len, "%s%s",
+			len ? "; " : "", text);
+}
+
+static int boxes_overlap(const double a[4], const double b[4])
+{
+	return a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3]
+		&& b[1] < a[1] + a[3];
+}
+
+static int in_box(const double b[4], double x, double y)
+{
+	return x >= b[0] && x <= b[0] + b[2] && y >= b[1] && y <= b[1] + b[3];
+}
+
+/* How much of a panel's curves a box would hide, in points: the length
+ * of their drawn segments (within the plot area) inside the box grown by
+ * 2 pt (half a line's width and a gap), and the size of each marker in
+ * it.  0 when it hides nothing. */
+static double hidden_ink(const mob_panel_layout *pl, const double box[4])
+{
+	const mob_panel *p = pl->panel;
+	double area[4] = {pl->x, pl->y, pl->w, pl->h};
+	double b[4] = {box[0] - 2, box[1] - 2, box[2] + 4, box[3] + 4};
+	double ink = 0;
+	for (size_t i = 0; i < p->ncurves; i++) {
+		const mob_curve *cv = &p->curves[i];
+		int line = !cv->style.no_line || cv->style.marker == MOB_MARKER_NONE;
+		int have = 0;
+		double px = 0, py = 0;
+		for (size_t j = 0; j < cv->n; j++) {
+			double qx, qy, x0, y0, x1, y1;
+			if (!mob_layout_point(pl, cv, j, &qx, &qy)) {
+				have = 0;
+				continue;
+			}
+			if (cv->style.marker != MOB_MARKER_NONE && in_box(b, qx, qy)
+			    && in_box(area, qx, qy))
+				ink += cv->style.marker_size > 0 ? cv->style.marker_size : 5;
+			x0 = px, y0 = py, x1 = qx, y1 = qy;
+			if (line && have && mob_layout_clip_segment(area, &x0, &y0, &x1, &y1)
+			    && mob_layout_clip_segment(b, &x0, &y0, &x1, &y1))
+				ink += hypot(x1 - x0, y1 - y0) + 1e-3;
+			px = qx;
+			py = qy;
+			have = 1;
+		}
+	}
+	return ink;
+}
 
 /* The legend's box of size w x h in a corner of the plot area. */
 static void legend_box(const mob_panel_layout *pl, mob_legend_pos pos,
@@ -48,82 +106,183 @@ static void legend_box(const mob_panel_layout *pl, mob_legend_pos pos,
 	box[3] = h;
 }
 
-static int in_box(const double b[4], double x, double y)
+/* How much a legend box would hide: the curves under it, and an inset
+ * at inset (w = 0 for none), which counts as more than any curve. */
+static double legend_cost(const mob_panel_layout *pl, const double box[4],
+	const double inset[4])
 {
-	return x >= b[0] && x <= b[0] + b[2] && y >= b[1] && y <= b[1] + b[3];
-}
-
-/* How much a legend box would hide: data points under it, and the inset
- * (which counts as more than any number of points). */
-static double legend_cost(const mob_panel_layout *pl, const double box[4])
-{
-	const mob_panel *p = pl->panel;
-	double cost = 0;
-	if (p->inset) {
-		double c[4];
-		inset_cell(pl, c);
-		if (c[0] < box[0] + box[2] && box[0] < c[0] + c[2]
-		    && c[1] < box[1] + box[3] && box[1] < c[1] + c[3])
-			cost += 1e12;
-	}
-	for (size_t i = 0; i < p->ncurves; i++) {
-		const mob_curve *cv = &p->curves[i];
-		for (size_t j = 0; j < cv->n; j++) {
-			double x, y;
-			if (!isfinite(cv->x[j]) || !isfinite(cv->y[j])
-			    || (p->x.scale == MOB_AXIS_LOG && cv->x[j] <= 0)
-			    || (p->y.scale == MOB_AXIS_LOG && cv->y[j] <= 0))
-				continue;
-			mob_layout_map(pl, cv->x[j], cv->y[j], &x, &y);
-			cost += in_box(box, x, y);
-		}
-	}
+	double cost = hidden_ink(pl, box);
+	if (inset[2] > 0 && boxes_overlap(inset, box))
+		cost += 1e12;
 	return cost;
 }
 
-/* Legend box of a panel's titled curves in the corner it asks for. */
-static int layout_legend(const measurer *m, mob_panel_layout *pl)
+/* The legend's size (w = 0 without a legend); sets the row and sample. */
+static int legend_size(const measurer *m, mob_panel_layout *pl, double *w,
+	double *h)
 {
 	const mob_panel *p = pl->panel;
 	double mw = 0, mh = 0, pad = 0.4 * pl->font;
 	pl->legend_n = 0;
-	pl->legend[2] = pl->legend[3] = 0;
+	*w = *h = 0;
 	if (p->legend == MOB_LEGEND_NONE)
 		return 0;
 	for (size_t i = 0; i < p->ncurves; i++) {
-		double w, h;
+		double tw, th;
 		if (!p->curves[i].title || !p->curves[i].title[0])
 			continue;
-		if (measure(m, p->curves[i].title, pl->font, &w, &h))
+		if (measure(m, p->curves[i].title, pl->font, &tw, &th))
 			return -1;
-		mw = fmax(mw, w);
-		mh = fmax(mh, h);
+		mw = fmax(mw, tw);
+		mh = fmax(mh, th);
 		pl->legend_n++;
 	}
 	if (pl->legend_n == 0)
 		return 0;
 	pl->legend_row = mh * 1.1;
 	pl->legend_sample = 2.2 * pl->font;
-	double w = 3 * pad + pl->legend_sample + mw;
-	double h = pl->legend_n * pl->legend_row + pad;
-	mob_legend_pos pos = p->legend;
-	if (pos == MOB_LEGEND_AUTO) {
-		static const mob_legend_pos order[] = {MOB_LEGEND_TOP_RIGHT,
-			MOB_LEGEND_TOP_LEFT, MOB_LEGEND_BOTTOM_RIGHT,
-			MOB_LEGEND_BOTTOM_LEFT};
-		double best = INFINITY, box[4];
-		for (int i = 0; i < 4; i++) {
-			legend_box(pl, order[i], w, h, box);
-			double cost = legend_cost(pl, box);
-			if (cost < best) {
-				best = cost;
-				pos = order[i];
+	*w = 3 * pad + pl->legend_sample + mw;
+	*h = pl->legend_n * pl->legend_row + pad;
+	return 0;
+}
+
+/* The corner for a w x h legend: the one asked for, or (AUTO) the first
+ * of top right, top left, bottom right, bottom left that hides least,
+ * given an inset at inset.  *cost is what it hides. */
+static mob_legend_pos legend_corner(const mob_panel_layout *pl, double w,
+	double h, const double inset[4], double *cost)
+{
+	static const mob_legend_pos order[] = {MOB_LEGEND_TOP_RIGHT,
+		MOB_LEGEND_TOP_LEFT, MOB_LEGEND_BOTTOM_RIGHT, MOB_LEGEND_BOTTOM_LEFT};
+	mob_legend_pos pos = pl->panel->legend;
+	double box[4];
+	if (pos != MOB_LEGEND_AUTO) {
+		legend_box(pl, pos, w, h, box);
+		*cost = legend_cost(pl, box, inset);
+		return pos;
+	}
+	*cost = INFINITY;
+	for (int i = 0; i < 4 && *cost > 0; i++) {
+		legend_box(pl, order[i], w, h, box);
+		double c = legend_cost(pl, box, inset);
+		if (c < *cost) {
+			*cost = c;
+			pos = order[i];
+		}
+	}
+	return pos;
+}
+
+/* The legend placed for the inset chosen; a legend that has to hide part
+ * of a curve says so in the note. */
+static void place_legend(const measurer *m, mob_panel_layout *pl, double w,
+	double h)
+{
+	double cost;
+	pl->legend[2] = pl->legend[3] = 0;
+	if (pl->legend_n == 0)
+		return;
+	pl->legend_pos = legend_corner(pl, w, h, pl->inset_cell, &cost);
+	legend_box(pl, pl->legend_pos, w, h, pl->legend);
+	if (cost > 0 && pl->panel->legend == MOB_LEGEND_AUTO)
+		add_note(m->err, "no corner of a panel is free for its legend: it "
+			"hides part of a curve");
+}
+
+static int layout_panel(const measurer *m, const mob_panel *p,
+	const double cell[4], double font, int is_inset, const double min[4],
+	mob_panel_layout *pl);
+
+/* Where an inset may go: a fraction of the free range along x and y
+ * (0 left/bottom, 1 right/top). Corners first, the old default (lower
+ * right) leading, then the middles of the sides. */
+static const double inset_anchor[][2] = {
+	{1, 0}, {0, 1}, {1, 1}, {0, 0}, {1, 0.5}, {0.5, 0}, {0.5, 1}, {0, 0.5}
+};
+static const double inset_scale[] = {1, 0.85, 0.7, 0.55};
+
+/* The anchor a forced corner names (inset_anchor's row). */
+static int corner_anchor(mob_inset_pos pos)
+{
+	switch (pos) {
+	case MOB_INSET_TOP_RIGHT: return 2;
+	case MOB_INSET_TOP_LEFT: return 1;
+	case MOB_INSET_BOTTOM_LEFT: return 3;
+	default: return 0;
+	}
+}
+
+/* The cell of an inset w x h points at an anchor of the plot area, kept
+ * off the frame by its ticks. */
+static void anchored_cell(const mob_panel_layout *pl, const double a[2],
+	double w, double h, double cell[4])
+{
+	double gap = pl->tick_major + 0.3 * pl->font;
+	cell[0] = pl->x + gap + a[0] * (pl->w - 2 * gap - w);
+	cell[1] = pl->y + gap + (1 - a[1]) * (pl->h - 2 * gap - h);
+	cell[2] = w;
+	cell[3] = h;
+}
+
+/* Whether an inset fits its labels in a cell of w x h points. */
+static int inset_fits(const measurer *m, const mob_panel_layout *pl,
+	double w, double h)
+{
+	static const double none[4] = {0, 0, 0, 0};
+	mob_panel_layout trial;
+	mob_render_error scratch = {0};
+	measurer quiet = {m->dev, &scratch};
+	double cell[4] = {0, 0, w, h};
+	return layout_panel(&quiet, pl->panel->inset, cell, 0.8 * pl->font, 1,
+		none, &trial) == 0;
+}
+
+/* The inset's cell: at its box (BOX), or the first anchor and largest
+ * size at which it hides no curve and leaves the legend a free corner;
+ * else the place that hides least.  Shrinking or covering is noted. */
+static void place_inset(const measurer *m, mob_panel_layout *pl,
+	double lw, double lh)
+{
+	const mob_panel *p = pl->panel;
+	double w = (p->inset_box[2] > 0 ? p->inset_box[2] : 0.46) * pl->w;
+	double h = (p->inset_box[3] > 0 ? p->inset_box[3] : 0.46) * pl->h;
+	double best[4], best_ink = INFINITY, best_leg = INFINITY, best_scale = 1;
+	int na = sizeof inset_anchor / sizeof inset_anchor[0];
+	if (p->inset_pos == MOB_INSET_BOX) {
+		pl->inset_cell[0] = pl->x + p->inset_box[0] * pl->w;
+		pl->inset_cell[1] = pl->y + pl->h - p->inset_box[1] * pl->h - h;
+		pl->inset_cell[2] = w;
+		pl->inset_cell[3] = h;
+		return;
+	}
+	anchored_cell(pl, inset_anchor[corner_anchor(p->inset_pos)], w, h, best);
+	for (int k = 0; k < 4 && best_ink + best_leg > 0; k++) {
+		double s = inset_scale[k];
+		if (k > 0 && !inset_fits(m, pl, s * w, s * h))
+			break;
+		for (int a = 0; a < na && best_ink + best_leg > 0; a++) {
+			double cell[4], leg = 0;
+			if (p->inset_pos != MOB_INSET_AUTO && a != corner_anchor(p->inset_pos))
+				continue;
+			anchored_cell(pl, inset_anchor[a], s * w, s * h, cell);
+			double ink = hidden_ink(pl, cell);
+			if (pl->legend_n > 0)
+				legend_corner(pl, lw, lh, cell, &leg);
+			if (ink < best_ink || (ink == best_ink && leg < best_leg)) {
+				memcpy(best, cell, sizeof best);
+				best_ink = ink;
+				best_leg = leg;
+				best_scale = s;
 			}
 		}
 	}
-	pl->legend_pos = pos;
-	legend_box(pl, pos, w, h, pl->legend);
-	return 0;
+	memcpy(pl->inset_cell, best, sizeof best);
+	if (best_ink > 0)
+		add_note(m->err, "no place in a panel is free for its inset: it "
+			"hides part of a curve");
+	else if (best_scale < 1)
+		add_note(m->err, "an inset is drawn smaller than asked, to keep "
+			"clear of the curves");
 }
 
 /* Ticks for the current plot area and the label boxes they need. */
@@ -196,7 +355,13 @@ static int layout_panel(const measurer *m, const mob_panel *p,
 		right = fmax(right, min[2]);
 		bottom = fmax(bottom, min[3]);
 	}
-	return layout_legend(m, pl);
+	double lw, lh;
+	if (legend_size(m, pl, &lw, &lh))
+		return -1;
+	if (p->inset && !is_inset)
+		place_inset(m, pl, lw, lh);
+	place_legend(m, pl, lw, lh);
+	return 0;
 }
 
 static size_t count_insets(const mob_figure *fig)
@@ -223,19 +388,6 @@ static int check_figure(const mob_figure *fig, mob_render_error *err)
 					"points but no data", i + 1, j + 1, p->curves[j].n);
 	}
 	return 0;
-}
-
-/* The inset's cell inside its parent's plot area. */
-static void inset_cell(const mob_panel_layout *parent, double cell[4])
-{
-	static const double def[4] = {0.5, 0.1, 0.46, 0.46};
-	const double *b = parent->panel->inset_box;
-	if (b[2] <= 0 || b[3] <= 0)
-		b = def;
-	cell[0] = parent->x + b[0] * parent->w;
-	cell[1] = parent->y + parent->h - (b[1] + b[3]) * parent->h;
-	cell[2] = b[2] * parent->w;
-	cell[3] = b[3] * parent->h;
 }
 
 /* The cell of grid panel i. */
@@ -294,9 +446,9 @@ static int layout_grid(const measurer *m, const mob_figure *fig,
 		mob_panel_layout *pl = &lay->panel[i];
 		if (!fig->panels[i].inset)
 			continue;
-		inset_cell(pl, cell);
 		pl->inset = (long)next;
-		if (layout_panel(m, fig->panels[i].inset, cell, 0.8 * lay->font, 1,
+		if (layout_panel(m, fig->panels[i].inset, pl->inset_cell,
+			    0.8 * lay->font, 1,
 			    none, &lay->panel[next++]))
 			return -1;
 	}
@@ -356,4 +508,43 @@ const mob_panel_layout *mob_layout_inset(const mob_layout *lay, size_t i)
 	if (i >= lay->n || lay->panel[i].inset < 0)
 		return NULL;
 	return &lay->panel[lay->panel[i].inset];
+}
+
+int mob_layout_point(const mob_panel_layout *pl, const mob_curve *c, size_t i,
+	double *px, double *py)
+{
+	double x = c->x[i], y = c->y[i];
+	if (!isfinite(x) || !isfinite(y))
+		return 0;
+	if ((pl->panel->x.scale == MOB_AXIS_LOG && x <= 0)
+	    || (pl->panel->y.scale == MOB_AXIS_LOG && y <= 0))
+		return 0;
+	mob_layout_map(pl, x, y, px, py);
+	return isfinite(*px) && isfinite(*py);
+}
+
+int mob_layout_clip_segment(const double b[4], double *x0, double *y0,
+	double *x1, double *y1)
+{
+	double t0 = 0, t1 = 1, dx = *x1 - *x0, dy = *y1 - *y0;
+	double p[4] = {-dx, dx, -dy, dy};
+	double q[4] = {*x0 - b[0], b[0] + b[2] - *x0, *y0 - b[1], b[1] + b[3] - *y0};
+	for (int i = 0; i < 4; i++) {
+		if (p[i] == 0) {
+			if (q[i] < 0)
+				return 0;
+			continue;
+		}
+		double t = q[i] / p[i];
+		if (p[i] < 0 && t > t0) t0 = t;
+		if (p[i] > 0 && t < t1) t1 = t;
+		if (t0 > t1)
+			return 0;
+	}
+	double ax = *x0 + t0 * dx, ay = *y0 + t0 * dy;
+	*x1 = *x0 + t1 * dx;
+	*y1 = *y0 + t1 * dy;
+	*x0 = ax;
+	*y0 = ay;
+	return 1;
 }

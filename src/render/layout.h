@@ -23,6 +23,7 @@ typedef struct mob_panel_layout {
 	size_t legend_n;
 	mob_legend_pos legend_pos;  /* the corner used (AUTO resolved) */
 	long inset;             /* index of the inset's layout, -1 for none */
+	double inset_cell[4];   /* where the inset goes (w = 0 without) */
 } mob_panel_layout;
 
 typedef struct mob_layout {
@@ -44,6 +45,16 @@ void mob_layout_free(mob_layout *lay);
 /* Data (x, y) to page points within a panel's plot area. */
 void mob_layout_map(const mob_panel_layout *pl, double x, double y,
 	double *px, double *py);
+
+/* Point i of curve c mapped to the page, or 0 when it cannot be drawn
+ * (not finite, or not positive on a log axis). */
+int mob_layout_point(const mob_panel_layout *pl, const mob_curve *c, size_t i,
+	double *px, double *py);
+
+/* Clip segment (x0,y0)-(x1,y1) to the box b (x, y, w, h) in place
+ * (Liang-Barsky); 0 when it lies outside. */
+int mob_layout_clip_segment(const double b[4], double *x0, double *y0,
+	double *x1, double *y1);
 
 /* The inset layout of panel i, or NULL. */
 const mob_panel_layout *mob_layout_inset(const mob_layout *lay, size_t i);

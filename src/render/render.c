@@ -142,47 +142,6 @@ void mob_backend_complete(mob_backend *b)
 
 static const mob_style frame_style = {.colour = MOB_COLOUR_BLACK, .width = 0.8};
 
-/* Clip segment (x0,y0)-(x1,y1) to the box b (Liang-Barsky); 0 if outside. */
-static int clip_segment(const double b[4], double *x0, double *y0, double *x1,
-	double *y1)
-{
-	double t0 = 0, t1 = 1, dx = *x1 - *x0, dy = *y1 - *y0;
-	double p[4] = {-dx, dx, -dy, dy};
-	double q[4] = {*x0 - b[0], b[0] + b[2] - *x0, *y0 - b[1], b[1] + b[3] - *y0};
-	for (int i = 0; i < 4; i++) {
-		if (p[i] == 0) {
-			if (q[i] < 0)
-				return 0;
-			continue;
-		}
-		double t = q[i] / p[i];
-		if (p[i] < 0 && t > t0) t0 = t;
-		if (p[i] > 0 && t < t1) t1 = t;
-		if (t0 > t1)
-			return 0;
-	}
-	double ax = *x0 + t0 * dx, ay = *y0 + t0 * dy;
-	*x1 = *x0 + t1 * dx;
-	*y1 = *y0 + t1 * dy;
-	*x0 = ax;
-	*y0 = ay;
-	return 1;
-}
-
-/* A data point mapped to the page, or 0 when it cannot be drawn. */
-static int map_point(const mob_panel_layout *pl, const mob_curve *c, size_t i,
-	double *px, double *py)
-{
-	double x = c->x[i], y = c->y[i];
-	if (!isfinite(x) || !isfinite(y))
-		return 0;
-	if ((pl->panel->x.scale == MOB_AXIS_LOG && x <= 0)
-	    || (pl->panel->y.scale == MOB_AXIS_LOG && y <= 0))
-		return 0;
-	mob_layout_map(pl, x, y, px, py);
-	return isfinite(*px) && isfinite(*py);
-}
-
 typedef struct run {
 	double *x, *y;
 	size_t n;
@@ -209,7 +168,7 @@ static int add_segment(mob_device *dev, run *r, const double box[4], double px,
 	double py, double qx, double qy, const mob_style *st)
 {
 	double x0 = px, y0 = py, x1 = qx, y1 = qy;
-	if (!clip_segment(box, &x0, &y0, &x1, &y1))
+	if (!mob_layout_clip_segment(box, &x0, &y0, &x1, &y1))
 		return flush_run(dev, r, st);
 	if (r->n == 0 || r->x[r->n - 1] != x0 || r->y[r->n - 1] != y0) {
 		if (flush_run(dev, r, st))
@@ -231,7 +190,7 @@ static int draw_curve_line(mob_device *dev, const mob_panel_layout *pl,
 	int have = 0;
 	for (size_t i = 0; i < c->n; i++) {
 		double qx, qy;
-		if (!map_point(pl, c, i, &qx, &qy)) {
+		if (!mob_layout_point(pl, c, i, &qx, &qy)) {
 			if (flush_run(dev, &r, &c->style))
 				return -1;
 			have = 0;
@@ -252,7 +211,7 @@ static int draw_curve_markers(mob_device *dev, const mob_panel_layout *pl,
 	size_t k = 0;
 	for (size_t i = 0; i < c->n; i++) {
 		double x, y;
-		if (map_point(pl, c, i, &x, &y) && x >= pl->x - 0.5
+		if (mob_layout_point(pl, c, i, &x, &y) && x >= pl->x - 0.5
 		    && x <= pl->x + pl->w + 0.5 && y >= pl->y - 0.5
 		    && y <= pl->y + pl->h + 0.5) {
 			bx[k] = x;
@@ -552,6 +511,7 @@ int mob_render_layout(const mob_figure *fig, const char *backend,
 	mob_backend be = *table;
 	mob_device dev = {&be, NULL, NULL};
 	mob_backend_complete(&be);
+	err->note[0] = '\0';
 	if (check_labels(fig, err))
 		return -1;
 	double w, h;

@@ -348,12 +348,10 @@ static void alpha_inset(const mob_plot_spec *ps, mob_panel *pn,
 	pb->inset.y.label = "\\alpha";
 	pb->inset.curves = pb->inset_curves;
 	pb->inset.legend = MOB_LEGEND_NONE;
-	(void)ps;
 	pn->inset = &pb->inset;
-	pn->inset_box[0] = 0.5;
-	pn->inset_box[1] = 0.12;
 	pn->inset_box[2] = 0.45;
 	pn->inset_box[3] = 0.42;
+	pn->inset_pos = (mob_inset_pos)ps->inset_corner;
 }
 
 /* A curve never needs more points than its figure resolves: at most

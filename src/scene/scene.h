@@ -29,6 +29,7 @@ typedef struct mob_plot_spec {
 	char set_names[MOB_SCENE_MAX_SETS][32];
 	int ref_bulk, ref_wall;
 	int inset_alpha;           /* msd: the local exponent in an inset */
+	int inset_corner;          /* a mob_inset_pos: 0 where no curve is */
 	unsigned show;             /* mobility: MOB_SHOW_* bits */
 	char title[160], xlabel[160], ylabel[160], label[16];
 	char x_unit[16];           /* x divided by this scale ("T_s"), or "" */

@@ -38,7 +38,8 @@ static void keep_word(const mob_word **slot, mob_word *copy, const mob_word *w)
 }
 
 static const char *const ref_names[] = { "bulk", "wall", NULL };
-static const char *const inset_names[] = { "alpha", NULL };
+static const char *const inset_names[] = { "alpha", "alpha@ul", "alpha@ur",
+	"alpha@ll", "alpha@lr", "none", NULL };
 static const char *const part_names[] = { "shear", "bending", "total", NULL };
 static const char *const component_names[] = { "re", "im", NULL };
 static const char *const model_names[] = { "steady", "unsteady", NULL };
@@ -56,7 +57,7 @@ static const char *const backend_names[] = { "cairo", "gnuplot", NULL };
 static const mob_option_spec plot_specs[] = {
 	SPEC("sets", MOB_OPT_SETS, NULL, "current set", "sets to draw, comma-separated"),
 	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves (msd, psd; wall for mobility)"),
-	SPEC("inset", MOB_OPT_CHOICE, inset_names, "none", "the local exponent in an inset (msd)"),
+	SPEC("inset", MOB_OPT_CHOICE, inset_names, "none", "the local exponent in an inset (msd), where it hides no curve, or @ a corner (upper/lower left/right)"),
 	SPEC("part", MOB_OPT_LIST, part_names, "total", "parts drawn (mobility, vacf)"),
 	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)"),
 	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model"),
@@ -270,6 +271,34 @@ bad:
 			    w->value);
 }
 
+/* inset=alpha|none, alpha@ul|ur|ll|lr forcing a corner (values of
+ * mob_inset_pos; without one the layout finds the emptiest place). */
+static int inset_option(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+{
+	static const char *const corners[] = { "ur", "ul", "ll", "lr" };
+	const char *at = strchr(w->value, '@');
+	size_t n = at ? (size_t)(at - w->value) : strlen(w->value);
+
+	if (!(n == 5 && !strncmp(w->value, "alpha", 5)) &&
+	    !(!at && !strcmp(w->value, "none")))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, n,
+				    "unknown inset '%.*s' in %s (allowed: alpha, "
+				    "alpha@ul|ur|ll|lr, none)", (int)n, w->value,
+				    w->text);
+	ps->inset_alpha = n == 5;
+	ps->inset_corner = 0;
+	for (int i = 0; at && i < 4; i++)
+		if (!strcmp(at + 1, corners[i]))
+			ps->inset_corner = i + 1;
+	if (at && !ps->inset_corner)
+		return mob_error_at(e, MOB_ERR_COMMAND,
+				    w->value_off + n + 1, strlen(at + 1),
+				    "unknown corner '%s' in %s (allowed: ul, ur, "
+				    "ll, lr: upper or lower, left or right)", at + 1,
+				    w->text);
+	return 0;
+}
+
 /* Applies one plot-only option to the spec. */
 static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		       plot_words *pw, mob_error *e)
@@ -283,12 +312,8 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		ps->ref_wall = list_has(w->value, "wall");
 		return 0;
 	}
-	if (mob_args_key_is(w, "inset")) {
-		if (list_check(w, "alpha,none", e))
-			return -1;
-		ps->inset_alpha = list_has(w->value, "alpha");
-		return 0;
-	}
+	if (mob_args_key_is(w, "inset"))
+		return inset_option(w, ps, e);
 	if (mob_args_key_is(w, "part") || mob_args_key_is(w, "component")) {
 		int part = mob_args_key_is(w, "part");
 
