@@ -874,6 +874,19 @@ START_TEST(test_legend_avoids_segments)
 	ck_assert_msg(!curve_hits_box(&lay->panel[0], &c, lay->panel[0].legend),
 		"the legend (corner %d) hides the line", lay->panel[0].legend_pos);
 	mob_layout_free(lay);
+
+	/* Lines along the top and the bottom leave no corner free: the
+	 * legend moves in between, and no note is needed. */
+	static double top[2] = {9.6, 9.6}, bottom[2] = {0.4, 0.4};
+	mob_curve two[2] = {{x, top, 2, "top", {0}}, {x, bottom, 2, "bottom", {0}}};
+	p.curves = two;
+	p.ncurves = 2;
+	ck_assert_int_eq(mob_render_layout(&fig, NULL, &lay, &err), 0);
+	for (int i = 0; i < 2; i++)
+		ck_assert_msg(!curve_hits_box(&lay->panel[0], &two[i],
+			lay->panel[0].legend), "the legend hides line %d", i);
+	ck_assert_str_eq(err.note, "");
+	mob_layout_free(lay);
 }
 END_TEST
 

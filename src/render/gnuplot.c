@@ -418,15 +418,16 @@ static void emit_margins(gp_ctx *c, const mob_layout *lay,
 		1 - pl->y / lay->height, 1 - (pl->y + pl->h) / lay->height);
 }
 
-static void emit_key(gp_ctx *c, const mob_panel_layout *pl)
+/* The key at the legend box the layout chose (its top left corner). */
+static void emit_key(gp_ctx *c, const mob_layout *lay,
+	const mob_panel_layout *pl)
 {
-	static const char *const pos[] = {"top right", "top right", "top left",
-		"bottom left", "bottom right"};
-	if (pl->legend_n == 0 || pl->legend_pos >= MOB_LEGEND_NONE)
+	if (pl->legend_n == 0 || pl->legend[2] <= 0)
 		emit(c, "unset key\n");
 	else
-		emit(c, "set key %s Left reverse opaque nobox samplen 2.5\n",
-			pos[pl->legend_pos]);
+		emit(c, "set key at screen %.6f,%.6f left top Left reverse opaque "
+			"nobox samplen 2.5\n", pl->legend[0] / lay->width,
+			1 - pl->legend[1] / lay->height);
 }
 
 /* Height of a label as measured for the layout (0 when empty). */
@@ -528,7 +529,7 @@ static void emit_panel(gp_ctx *c, const mob_layout *lay, size_t i,
 	emit_margins(c, lay, pl);
 	emit_axis(c, "x", &pl->panel->x, pl->xlo, pl->xhi, &pl->xt);
 	emit_axis(c, "y", &pl->panel->y, pl->ylo, pl->yhi, &pl->yt);
-	emit_key(c, pl);
+	emit_key(c, lay, pl);
 	emit_labels(c, lay, pl);
 	if (pl->is_inset)
 		emit(c, "set object 1 rectangle from screen %.6f,%.6f to screen "

@@ -173,20 +173,42 @@ static mob_legend_pos legend_corner(const mob_panel_layout *pl, double w,
 	return pos;
 }
 
-/* The legend placed for the inset chosen; a legend that has to hide part
- * of a curve says so in the note. */
+/* A w x h legend box at fractions (ax, ay) of the plot area's free
+ * range (0 left/bottom, 1 right/top), a pad off the frame. */
+static void legend_at(const mob_panel_layout *pl, double ax, double ay,
+	double w, double h, double box[4])
+{
+	double pad = 0.4 * pl->font;
+	box[0] = pl->x + pad + ax * (pl->w - 2 * pad - w);
+	box[1] = pl->y + pad + (1 - ay) * (pl->h - 2 * pad - h);
+	box[2] = w;
+	box[3] = h;
+}
+
+/* The legend placed for the inset chosen: its corner, or when no corner
+ * is free (AUTO) the first free place of a 5 x 5 grid, column by column
+ * from the right, each from the top;
+ * a legend that has to hide part of a curve says so in the note. */
 static void place_legend(const measurer *m, mob_panel_layout *pl, double w,
 	double h)
 {
-	double cost;
+	double cost, box[4];
 	pl->legend[2] = pl->legend[3] = 0;
 	if (pl->legend_n == 0)
 		return;
 	pl->legend_pos = legend_corner(pl, w, h, pl->inset_cell, &cost);
 	legend_box(pl, pl->legend_pos, w, h, pl->legend);
-	if (cost > 0 && pl->panel->legend == MOB_LEGEND_AUTO)
-		add_note(m->err, "no corner of a panel is free for its legend: it "
-			"hides part of a curve");
+	if (cost == 0 || pl->panel->legend != MOB_LEGEND_AUTO)
+		return;
+	for (int i = 0; i < 25; i++) {
+		legend_at(pl, 1 - (i / 5) / 4.0, 1 - (i % 5) / 4.0, w, h, box);
+		if (legend_cost(pl, box, pl->inset_cell) == 0) {
+			memcpy(pl->legend, box, sizeof box);
+			return;
+		}
+	}
+	add_note(m->err, "no place in a panel is free for its legend: it "
+		"hides part of a curve");
 }
 
 static int layout_panel(const measurer *m, const mob_panel *p,
