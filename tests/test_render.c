@@ -593,32 +593,34 @@ static mob_figure log_figure(mob_panel *p, mob_curve *c, double dpi)
 }
 
 /* Sized in points: the frame sits at the same fractions of the picture
- * at 96 and at 300 dpi (within 1 %), with Cairo and with gnuplot. */
+ * at 72, 150, 300 and 600 dpi as at 96 (within 1 %), with Cairo and with
+ * gnuplot. */
 START_TEST(test_png_same_at_any_dpi)
 {
 	static const char *const backends[] = {"cairo", "gnuplot"};
+	static const double dpi[] = {96, 72, 150, 300, 600};
 	mob_panel p;
 	mob_curve c;
 	mob_render_error err = {0};
 	make_tmpdir();
 	for (int b = 0; b < 2; b++) {
-		double f[2][4];
+		double f[5][4];
 		if (b == 1 && !have_gnuplot())
 			break;
-		for (int k = 0; k < 2; k++) {
-			mob_figure fig = log_figure(&p, &c, k ? 300 : 96);
-			const char *path = tmp_path(k ? "d300.png" : "d96.png");
+		for (int k = 0; k < 5; k++) {
+			mob_figure fig = log_figure(&p, &c, dpi[k]);
+			const char *path = tmp_path("d.png");
 			ck_assert_msg(mob_render(&fig, path, backends[b], &err) == 0,
 				"%s", err.msg);
 			image im = load_png(path);
 			ck_assert_int_eq(im.w, (int)lround(3.5 * fig.dpi));
 			frame_from_pixels(&im, f[k]);
 			cairo_surface_destroy(im.s);
+			for (int i = 0; i < 4; i++)
+				ck_assert_msg(fabs(f[0][i] - f[k][i]) < 0.01, "%s: frame "
+					"side %d at %.4f of the picture at 96 dpi, %.4f at "
+					"%g dpi", backends[b], i, f[0][i], f[k][i], dpi[k]);
 		}
-		for (int i = 0; i < 4; i++)
-			ck_assert_msg(fabs(f[0][i] - f[1][i]) < 0.01, "%s: frame side "
-				"%d at %.4f of the picture at 96 dpi, %.4f at 300 dpi",
-				backends[b], i, f[0][i], f[1][i]);
 	}
 	remove_tmpdir();
 }
@@ -635,21 +637,37 @@ static int ink_thickness(const image *im, int x, int y)
 	return luma(pixel(im, x, y)) < 200 ? bottom - top + 1 : 0;
 }
 
-/* gnuplot draws lines in points too: a 3 pt horizontal line is 4 px
- * thick at 96 dpi and 12.5 px at 300 dpi (within a pixel). */
+/* The width in pixels of the ink along row y around column x. */
+static int ink_width(const image *im, int x, int y, int reach)
+{
+	int lo = x + reach, hi = x - reach;
+	for (int i = x - reach; i <= x + reach; i++)
+		if (luma(pixel(im, i, y)) < 200) {
+			if (i < lo) lo = i;
+			if (i > hi) hi = i;
+		}
+	return hi >= lo ? hi - lo + 1 : 0;
+}
+
+/* gnuplot draws lines and markers in points too: a 3 pt horizontal line
+ * is 4 px thick at 96 dpi and 12.5 px at 300 dpi (within a pixel), and a
+ * marker is 300/96 times as wide at 300 dpi (within 15 %). */
 START_TEST(test_gnuplot_lines_in_points)
 {
-	static double x[2] = {0, 10}, y[2] = {5, 5};
+	static double x[2] = {0, 10}, y[2] = {5, 5}, mx[1] = {5}, my[1] = {2};
 	mob_render_error err = {0};
+	int marker[2];
 	if (!have_gnuplot())
 		return;
 	make_tmpdir();
 	for (int k = 0; k < 2; k++) {
 		double dpi = k ? 300 : 96;
-		mob_curve c = {x, y, 2, NULL, {.colour = MOB_COLOUR_BLACK, .width = 3}};
+		mob_curve c[2] = {{x, y, 2, NULL, {.colour = MOB_COLOUR_BLACK,
+			.width = 3}}, {mx, my, 1, NULL, {.marker = MOB_MARKER_SQUARE,
+			.marker_size = 10, .no_line = 1}}};
 		mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 10},
-			.y = {.has_range = 1, .min = 0, .max = 10}, .curves = &c,
-			.ncurves = 1, .legend = MOB_LEGEND_NONE};
+			.y = {.has_range = 1, .min = 0, .max = 10}, .curves = c,
+			.ncurves = 2, .legend = MOB_LEGEND_NONE};
 		mob_figure fig = {.width = 3, .height = 2, .unit = MOB_SIZE_INCHES,
 			.dpi = dpi, .rows = 1, .cols = 1, .panels = &p};
 		mob_layout *lay;
@@ -662,9 +680,15 @@ START_TEST(test_gnuplot_lines_in_points)
 		int t = ink_thickness(&im, (int)(px * s), (int)(py * s));
 		ck_assert_msg(fabs(t - 3 * dpi / 72) <= 1.01, "a 3 pt line is %d px "
 			"thick at %g dpi, want %.1f", t, dpi, 3 * dpi / 72);
+		mob_layout_map(&lay->panel[0], 5, 2, &px, &py);
+		marker[k] = ink_width(&im, (int)(px * s), (int)(py * s),
+			(int)(20 * s));
 		cairo_surface_destroy(im.s);
 		mob_layout_free(lay);
 	}
+	ck_assert_msg(marker[0] > 0 && fabs((double)marker[1] / marker[0]
+		- 300.0 / 96) < 0.15 * 300 / 96, "a marker is %d px wide at 96 dpi, "
+		"%d px at 300 dpi", marker[0], marker[1]);
 	remove_tmpdir();
 }
 END_TEST

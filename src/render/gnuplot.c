@@ -345,7 +345,8 @@ static const char *qstring(const char *s, char *out, size_t n)
  * point in a PDF), so fontscale, which also sizes the ticks, is the
  * units per point times 72/96 (pdfcairo's default of 0.5 is overridden);
  * a line width of 1 is one pixel in pngcairo, 0.5 pt in pdfcairo and
- * cairolatex. */
+ * cairolatex; pngcairo's points (markers) are sized in pixels, 5 pt at
+ * 96 dpi for ps 1, so pointscale is the fontscale too. */
 static void emit_terminal(gp_ctx *c, const mob_layout *lay)
 {
 	char q[512];
@@ -368,8 +369,8 @@ static void emit_terminal(gp_ctx *c, const mob_layout *lay)
 	default:
 		emit(c, "set terminal pngcairo size %d,%d enhanced "
 			"font \"DejaVu Sans,%g\" fontscale %.6g linewidth %.6g "
-			"background rgb \"white\"\n", lay->width_px, lay->height_px,
-			f, c->s * 72 / 96, c->s);
+			"pointscale %.6g background rgb \"white\"\n", lay->width_px,
+			lay->height_px, f, c->s * 72 / 96, c->s, c->s * 72 / 96);
 	}
 	emit(c, "if (!exists(\"outfile\")) outfile = %s\n",
 		qstring(c->base, q, sizeof q));
