@@ -211,28 +211,33 @@ static int have_gnuplot(void)
 
 /* ---- markup ------------------------------------------------------------ */
 
+/* Pango scripts: a relative size and a baseline shift (see markup.c). */
+#define PSUP "<span size=\"70%\" baseline_shift=\"superscript\">"
+#define PSUB "<span size=\"70%\" baseline_shift=\"subscript\">"
+#define PEND "</span>"
+
 typedef struct markup_case {
 	const char *in, *pango, *gnuplot;
 } markup_case;
 
 static const markup_case markup_cases[] = {
 	{"t (s)", "t (s)", "t (s)"},
-	{"\\Delta\\mu_\\parallel/\\mu_0", "\xce\x94\xce\xbc<sub>\xe2\x88\xa5</sub>/"
-		"\xce\xbc<sub>0</sub>", "\xce\x94\xce\xbc_{\xe2\x88\xa5}/\xce\xbc_{0}"},
-	{"\\langle x^2\\rangle", "\xe2\x9f\xa8x<sup>2</sup>\xe2\x9f\xa9",
+	{"\\Delta\\mu_\\parallel/\\mu_0", "\xce\x94\xce\xbc" PSUB "\xe2\x88\xa5" PEND "/"
+		"\xce\xbc" PSUB "0" PEND, "\xce\x94\xce\xbc_{\xe2\x88\xa5}/\xce\xbc_{0}"},
+	{"\\langle x^2\\rangle", "\xe2\x9f\xa8x" PSUP "2" PEND "\xe2\x9f\xa9",
 		"\xe2\x9f\xa8x^{2}\xe2\x9f\xa9"},
-	{"10^{-6}", "10<sup>\xe2\x88\x92" "6</sup>", "10^{-6}"},
+	{"10^{-6}", "10" PSUP "\xe2\x88\x92" "6" PEND, "10^{-6}"},
 	{"a-b -1", "a-b \xe2\x88\x92" "1", "a-b -1"},
 	{"a & b < c > d", "a &amp; b &lt; c &gt; d", "a \\& b < c > d"},
 	{"it's \"q\"", "it&apos;s &quot;q&quot;", "it's \"q\""},
-	{"x_{\\perp,s}", "x<sub>\xe2\x8a\xa5,s</sub>", "x_{\xe2\x8a\xa5,s}"},
+	{"x_{\\perp,s}", "x" PSUB "\xe2\x8a\xa5,s" PEND, "x_{\xe2\x8a\xa5,s}"},
 	{"50% @home ~x", "50% @home ~x", "50% \\@home \\~x"},
 	{"\\{a\\} \\_ \\^ \\\\", "{a} _ ^ \\", "\\{a\\} \\_ \\^ \\\\"},
 	{"{ab}c", "abc", "abc"},
 	{"\\omega\\tau \\sigma\\eta\\kappa\\phi\\beta\\alpha",
 		"\xcf\x89\xcf\x84\xcf\x83\xce\xb7\xce\xba\xcf\x86\xce\xb2\xce\xb1",
 		"\xcf\x89\xcf\x84\xcf\x83\xce\xb7\xce\xba\xcf\x86\xce\xb2\xce\xb1"},
-	{"e^{i\\omega t}", "e<sup>i\xcf\x89t</sup>", "e^{i\xcf\x89t}"},
+	{"e^{i\\omega t}", "e" PSUP "i\xcf\x89t" PEND, "e^{i\xcf\x89t}"},
 	{"", "", ""},
 };
 
@@ -534,6 +539,160 @@ START_TEST(test_png_superscript)
 }
 END_TEST
 
+/* The longest run of ink (luma < 200) along row or column i. */
+static int longest_run(const image *im, int i, int along_row)
+{
+	int best = 0, run = 0, n = along_row ? im->w : im->h;
+	for (int k = 0; k < n; k++) {
+		unsigned px = along_row ? pixel(im, k, i) : pixel(im, i, k);
+		run = luma(px) < 200 ? run + 1 : 0;
+		if (run > best)
+			best = run;
+	}
+	return best;
+}
+
+/* The frame of a one-panel figure found from its pixels, as fractions of
+ * the picture (left, top, right, bottom): the outermost rows and columns
+ * whose ink runs are at least 90 % of the longest (the frame's sides). */
+static void frame_from_pixels(const image *im, double f[4])
+{
+	for (int along_row = 1; along_row >= 0; along_row--) {
+		int n = along_row ? im->h : im->w, max = 0, first = -1, last = -1;
+		for (int i = 0; i < n; i++)
+			if (longest_run(im, i, along_row) > max)
+				max = longest_run(im, i, along_row);
+		for (int i = 0; i < n; i++)
+			if (longest_run(im, i, along_row) >= 0.9 * max) {
+				if (first < 0)
+					first = i;
+				last = i;
+			}
+		/* rows give top and bottom, columns left and right */
+		f[along_row ? 1 : 0] = (first + 0.5) / n;
+		f[along_row ? 3 : 2] = (last + 0.5) / n;
+	}
+}
+
+#define NLOG 61
+static double logx[NLOG], logy[NLOG];
+
+/* A log-log panel with superscripted tick and axis labels at W x H in. */
+static mob_figure log_figure(mob_panel *p, mob_curve *c, double dpi)
+{
+	for (int i = 0; i < NLOG; i++) {
+		logx[i] = pow(10, -7 + 8.0 * i / (NLOG - 1));
+		logy[i] = 1e-12 * logx[i];
+	}
+	*c = (mob_curve){logx, logy, NLOG, "rbc", {.colour = MOB_COLOUR_VERMILION}};
+	*p = (mob_panel){.x = {.scale = MOB_AXIS_LOG, .label = "t (s)"},
+		.y = {.scale = MOB_AXIS_LOG, .label = "\\langle z^2\\rangle (m^2)"},
+		.curves = c, .ncurves = 1};
+	return (mob_figure){.width = 3.5, .height = 2.5, .unit = MOB_SIZE_INCHES,
+		.dpi = dpi, .rows = 1, .cols = 1, .panels = p};
+}
+
+/* Sized in points: the frame sits at the same fractions of the picture
+ * at 72, 150, 300 and 600 dpi as at 96 (within 1 %), with Cairo and with
+ * gnuplot. */
+START_TEST(test_png_same_at_any_dpi)
+{
+	static const char *const backends[] = {"cairo", "gnuplot"};
+	static const double dpi[] = {96, 72, 150, 300, 600};
+	mob_panel p;
+	mob_curve c;
+	mob_render_error err = {0};
+	make_tmpdir();
+	for (int b = 0; b < 2; b++) {
+		double f[5][4];
+		if (b == 1 && !have_gnuplot())
+			break;
+		for (int k = 0; k < 5; k++) {
+			mob_figure fig = log_figure(&p, &c, dpi[k]);
+			const char *path = tmp_path("d.png");
+			ck_assert_msg(mob_render(&fig, path, backends[b], &err) == 0,
+				"%s", err.msg);
+			image im = load_png(path);
+			ck_assert_int_eq(im.w, (int)lround(3.5 * fig.dpi));
+			frame_from_pixels(&im, f[k]);
+			cairo_surface_destroy(im.s);
+			for (int i = 0; i < 4; i++)
+				ck_assert_msg(fabs(f[0][i] - f[k][i]) < 0.01, "%s: frame "
+					"side %d at %.4f of the picture at 96 dpi, %.4f at "
+					"%g dpi", backends[b], i, f[0][i], f[k][i], dpi[k]);
+		}
+	}
+	remove_tmpdir();
+}
+END_TEST
+
+/* The thickness in pixels of the ink crossing column x near row y. */
+static int ink_thickness(const image *im, int x, int y)
+{
+	int top = y, bottom = y;
+	while (top > 0 && luma(pixel(im, x, top - 1)) < 200)
+		top--;
+	while (bottom < im->h - 1 && luma(pixel(im, x, bottom + 1)) < 200)
+		bottom++;
+	return luma(pixel(im, x, y)) < 200 ? bottom - top + 1 : 0;
+}
+
+/* The width in pixels of the ink along row y around column x. */
+static int ink_width(const image *im, int x, int y, int reach)
+{
+	int lo = x + reach, hi = x - reach;
+	for (int i = x - reach; i <= x + reach; i++)
+		if (luma(pixel(im, i, y)) < 200) {
+			if (i < lo) lo = i;
+			if (i > hi) hi = i;
+		}
+	return hi >= lo ? hi - lo + 1 : 0;
+}
+
+/* gnuplot draws lines and markers in points too: a 3 pt horizontal line
+ * is 4 px thick at 96 dpi and 12.5 px at 300 dpi (within a pixel), and a
+ * marker is 300/96 times as wide at 300 dpi (within 15 %). */
+START_TEST(test_gnuplot_lines_in_points)
+{
+	static double x[2] = {0, 10}, y[2] = {5, 5}, mx[1] = {5}, my[1] = {2};
+	mob_render_error err = {0};
+	int marker[2];
+	if (!have_gnuplot())
+		return;
+	make_tmpdir();
+	for (int k = 0; k < 2; k++) {
+		double dpi = k ? 300 : 96;
+		mob_curve c[2] = {{x, y, 2, NULL, {.colour = MOB_COLOUR_BLACK,
+			.width = 3}}, {mx, my, 1, NULL, {.marker = MOB_MARKER_SQUARE,
+			.marker_size = 10, .no_line = 1}}};
+		mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 10},
+			.y = {.has_range = 1, .min = 0, .max = 10}, .curves = c,
+			.ncurves = 2, .legend = MOB_LEGEND_NONE};
+		mob_figure fig = {.width = 3, .height = 2, .unit = MOB_SIZE_INCHES,
+			.dpi = dpi, .rows = 1, .cols = 1, .panels = &p};
+		mob_layout *lay;
+		ck_assert_msg(mob_render(&fig, tmp_path("w.png"), "gnuplot", &err) == 0,
+			"%s", err.msg);
+		ck_assert_int_eq(mob_render_layout(&fig, "gnuplot", &lay, &err), 0);
+		double px, py, s = lay->px_per_pt;
+		mob_layout_map(&lay->panel[0], 5, 5, &px, &py);
+		image im = load_png(tmp_path("w.png"));
+		int t = ink_thickness(&im, (int)(px * s), (int)(py * s));
+		ck_assert_msg(fabs(t - 3 * dpi / 72) <= 1.01, "a 3 pt line is %d px "
+			"thick at %g dpi, want %.1f", t, dpi, 3 * dpi / 72);
+		mob_layout_map(&lay->panel[0], 5, 2, &px, &py);
+		marker[k] = ink_width(&im, (int)(px * s), (int)(py * s),
+			(int)(20 * s));
+		cairo_surface_destroy(im.s);
+		mob_layout_free(lay);
+	}
+	ck_assert_msg(marker[0] > 0 && fabs((double)marker[1] / marker[0]
+		- 300.0 / 96) < 0.15 * 300 / 96, "a marker is %d px wide at 96 dpi, "
+		"%d px at 300 dpi", marker[0], marker[1]);
+	remove_tmpdir();
+}
+END_TEST
+
 /* Two panels and an inset: the inset sits inside its parent's plot area
  * and its white background hides the parent's curve (no curve-coloured
  * pixel more than 2 px inside the inset's frame). */
@@ -581,6 +740,177 @@ START_TEST(test_panels_inset)
 	cairo_surface_destroy(im.s);
 	mob_layout_free(lay);
 	remove_tmpdir();
+}
+END_TEST
+
+/* Whether a curve's drawn line passes through box (grown by 0.5 pt):
+ * sampled every 0.25 pt along each segment, so that the check does not
+ * share the layout's own clipping code. */
+static int curve_hits_box(const mob_panel_layout *pl, const mob_curve *c,
+	const double box[4])
+{
+	for (size_t i = 1; i < c->n; i++) {
+		double x0, y0, x1, y1;
+		mob_layout_map(pl, c->x[i - 1], c->y[i - 1], &x0, &y0);
+		mob_layout_map(pl, c->x[i], c->y[i], &x1, &y1);
+		int k = (int)ceil(hypot(x1 - x0, y1 - y0) / 0.25) + 1;
+		for (int j = 0; j <= k; j++) {
+			double x = x0 + (x1 - x0) * j / k, y = y0 + (y1 - y0) * j / k;
+			if (x < pl->x || x > pl->x + pl->w || y < pl->y || y > pl->y + pl->h)
+				continue;       /* not drawn: outside the plot area */
+			if (x > box[0] - 0.5 && x < box[0] + box[2] + 0.5
+			    && y > box[1] - 0.5 && y < box[1] + box[3] + 0.5)
+				return 1;
+		}
+	}
+	return 0;
+}
+
+/* Pixels of a colour in a picture. */
+static long count_colour(const image *im, unsigned rgb)
+{
+	long n = 0;
+	for (int y = 0; y < im->h; y++)
+		for (int x = 0; x < im->w; x++)
+			n += near_colour(pixel(im, x, y), rgb, 40);
+	return n;
+}
+
+#define NMSD 81
+static double msd_x[NMSD], msd_y[NMSD], msd_flat[NMSD], alpha_y[NMSD];
+
+/* An MSD-like panel: a rising line corner to corner and a flat one at
+ * 3/8 of the height, which the old default inset (lower right) cut. */
+static void msd_like_panel(mob_panel *p, mob_curve c[2], mob_panel *inset,
+	mob_curve *ic)
+{
+	for (int i = 0; i < NMSD; i++) {
+		msd_x[i] = pow(10, -7 + 8.0 * i / (NMSD - 1));
+		msd_y[i] = 1e-12 * msd_x[i];
+		msd_flat[i] = 1e-16;
+		alpha_y[i] = 0.9 + 0.1 * i / (NMSD - 1);
+	}
+	c[0] = (mob_curve){msd_x, msd_y, NMSD, "rbc", {.colour = MOB_COLOUR_VERMILION}};
+	c[1] = (mob_curve){msd_x, msd_flat, NMSD, "flat", {.colour = MOB_COLOUR_BLUE}};
+	*ic = (mob_curve){msd_x, alpha_y, NMSD, NULL, {.colour = MOB_COLOUR_GREEN}};
+	*inset = (mob_panel){.x = {.scale = MOB_AXIS_LOG, .label = "t"},
+		.y = {.label = "\\alpha"}, .curves = ic, .ncurves = 1,
+		.legend = MOB_LEGEND_NONE};
+	*p = (mob_panel){.x = {.scale = MOB_AXIS_LOG, .label = "t (s)"},
+		.y = {.scale = MOB_AXIS_LOG, .label = "MSD"}, .curves = c,
+		.ncurves = 2, .inset = inset};
+}
+
+/* An inset goes where no curve is, and the legend where neither curves
+ * nor the inset are: the layout's boxes meet no segment of the curves,
+ * and drawing the inset loses no pixel of the main panel's curves. */
+START_TEST(test_inset_avoids_curves)
+{
+	mob_panel p, inset;
+	mob_curve c[2], ic;
+	mob_render_error err = {0};
+	mob_layout *lay;
+	msd_like_panel(&p, c, &inset, &ic);
+	mob_figure fig = {.width = 800, .height = 600, .rows = 1, .cols = 1,
+		.panels = &p};
+	ck_assert_msg(mob_render_layout(&fig, NULL, &lay, &err) == 0, "%s", err.msg);
+	const mob_panel_layout *pl = &lay->panel[0], *in = mob_layout_inset(lay, 0);
+	ck_assert_ptr_nonnull(in);
+	for (int i = 0; i < 2; i++) {
+		ck_assert_msg(!curve_hits_box(pl, &c[i], in->cell), "the inset at "
+			"(%.0f, %.0f) %.0f x %.0f pt hides curve %d", in->cell[0],
+			in->cell[1], in->cell[2], in->cell[3], i);
+		ck_assert_msg(!curve_hits_box(pl, &c[i], pl->legend), "the legend "
+			"hides curve %d", i);
+	}
+	ck_assert(pl->legend[2] > 0);
+	ck_assert(pl->legend[0] + pl->legend[2] <= in->cell[0]
+		|| in->cell[0] + in->cell[2] <= pl->legend[0]
+		|| pl->legend[1] + pl->legend[3] <= in->cell[1]
+		|| in->cell[1] + in->cell[3] <= pl->legend[1]);
+	ck_assert_str_eq(err.note, "");
+	mob_layout_free(lay);
+
+	/* The pixels of the main curves, drawn with and without the inset
+	 * (and no legend, whose sample lines would count too). */
+	p.legend = MOB_LEGEND_NONE;
+	make_tmpdir();
+	long with[2], without[2];
+	for (int k = 0; k < 2; k++) {
+		p.inset = k ? NULL : &inset;
+		ck_assert_int_eq(mob_render(&fig, tmp_path("i.png"), NULL, &err), 0);
+		image im = load_png(tmp_path("i.png"));
+		for (int i = 0; i < 2; i++)
+			(k ? without : with)[i] = count_colour(&im,
+				mob_figure_palette[c[i].style.colour]);
+		cairo_surface_destroy(im.s);
+	}
+	for (int i = 0; i < 2; i++)
+		ck_assert_msg(with[i] >= without[i] * 0.99, "curve %d: %ld pixels "
+			"with the inset, %ld without", i, with[i], without[i]);
+	remove_tmpdir();
+}
+END_TEST
+
+/* No empty place: eleven horizontal lines leave none, the inset hides
+ * some of them and the note says so; a forced corner is kept. */
+START_TEST(test_inset_no_room)
+{
+	static double x[2] = {0, 1}, y[11][2];
+	mob_curve c[11];
+	mob_panel inset = {.x = {.has_range = 1, .min = 0, .max = 1},
+		.y = {.has_range = 1, .min = 0, .max = 1}};
+	for (int k = 0; k < 11; k++) {
+		y[k][0] = y[k][1] = k;
+		c[k] = (mob_curve){x, y[k], 2, NULL, {.colour = MOB_COLOUR_BLACK}};
+	}
+	mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 1},
+		.y = {.has_range = 1, .min = -0.5, .max = 10.5}, .curves = c,
+		.ncurves = 11, .inset = &inset, .inset_pos = MOB_INSET_TOP_LEFT};
+	mob_figure fig = {.width = 800, .height = 600, .rows = 1, .cols = 1,
+		.panels = &p};
+	mob_render_error err = {0};
+	mob_layout *lay;
+	ck_assert_msg(mob_render_layout(&fig, NULL, &lay, &err) == 0, "%s", err.msg);
+	ck_assert_msg(strstr(err.note, "inset") && strstr(err.note, "hides"),
+		"note: '%s'", err.note);
+	const mob_panel_layout *pl = &lay->panel[0], *in = mob_layout_inset(lay, 0);
+	ck_assert(in->cell[0] < pl->x + pl->w / 4);
+	ck_assert(in->cell[1] < pl->y + pl->h / 4);
+	mob_layout_free(lay);
+}
+END_TEST
+
+/* A legend=auto legend keeps off a line drawn between two points (the
+ * points alone are outside every corner's box). */
+START_TEST(test_legend_avoids_segments)
+{
+	static double x[2] = {0, 10}, y[2] = {0, 10};
+	mob_curve c = {x, y, 2, "a long legend entry", {.colour = MOB_COLOUR_BLACK}};
+	mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 10},
+		.y = {.has_range = 1, .min = 0, .max = 10}, .curves = &c, .ncurves = 1};
+	mob_figure fig = {.width = 640, .height = 480, .rows = 1, .cols = 1,
+		.panels = &p};
+	mob_render_error err = {0};
+	mob_layout *lay;
+	ck_assert_int_eq(mob_render_layout(&fig, NULL, &lay, &err), 0);
+	ck_assert(lay->panel[0].legend[2] > 0);
+	ck_assert_msg(!curve_hits_box(&lay->panel[0], &c, lay->panel[0].legend),
+		"the legend (corner %d) hides the line", lay->panel[0].legend_pos);
+	mob_layout_free(lay);
+
+	/* Lines along the top and the bottom leave no corner free: the
+	 * legend moves in between, and no note is needed. */
+	static double top[2] = {9.6, 9.6}, bottom[2] = {0.4, 0.4};
+	mob_curve two[2] = {{x, top, 2, "top", {0}}, {x, bottom, 2, "bottom", {0}}};
+	p.curves = two;
+	p.ncurves = 2;
+	ck_assert_int_eq(mob_render_layout(&fig, NULL, &lay, &err), 0);
+	for (int i = 0; i < 2; i++)
+		ck_assert_msg(!curve_hits_box(&lay->panel[0], &two[i],
+			lay->panel[0].legend), "the legend hides line %d", i);
+	ck_assert_str_eq(err.note, "");
+	mob_layout_free(lay);
 }
 END_TEST
 
@@ -880,7 +1210,11 @@ static Suite *render_suite(void)
 	tcase_add_test(c, test_png_curve_pixels);
 	tcase_add_test(c, test_png_legend);
 	tcase_add_test(c, test_png_superscript);
+	tcase_add_test(c, test_png_same_at_any_dpi);
 	tcase_add_test(c, test_panels_inset);
+	tcase_add_test(c, test_inset_avoids_curves);
+	tcase_add_test(c, test_inset_no_room);
+	tcase_add_test(c, test_legend_avoids_segments);
 	tcase_add_test(c, test_awkward_data);
 	tcase_add_test(c, test_svg_pdf);
 	tcase_add_test(c, test_atomic);
@@ -890,6 +1224,7 @@ static Suite *render_suite(void)
 	tcase_set_timeout(g, 60);
 	tcase_add_test(g, test_gnuplot_script);
 	tcase_add_test(g, test_gnuplot_inert);
+	tcase_add_test(g, test_gnuplot_lines_in_points);
 	tcase_add_test(g, test_gnuplot_missing);
 	suite_add_tcase(s, g);
 	return s;

@@ -339,6 +339,14 @@ static const char *qstring(const char *s, char *out, size_t n)
 	return out;
 }
 
+/* Everything in the script is in points, as in the layout; the terminal
+ * options turn points into what each terminal counts (measured).  The
+ * cairo terminals draw a font point as 96/72 of their unit (pixel, or
+ * point in a PDF), so fontscale, which also sizes the ticks, is the
+ * units per point times 72/96 (pdfcairo's default of 0.5 is overridden);
+ * a line width of 1 is one pixel in pngcairo, 0.5 pt in pdfcairo and
+ * cairolatex; pngcairo's points (markers) are sized in pixels, 5 pt at
+ * 96 dpi for ps 1, so pointscale is the fontscale too. */
 static void emit_terminal(gp_ctx *c, const mob_layout *lay)
 {
 	char q[512];
@@ -346,7 +354,8 @@ static void emit_terminal(gp_ctx *c, const mob_layout *lay)
 	switch (c->fmt) {
 	case MOB_FORMAT_PDF:
 		emit(c, "set terminal pdfcairo size %.4gin,%.4gin enhanced "
-			"font \"DejaVu Sans,%g\"\n", c->w / 72, c->h / 72, f);
+			"font \"DejaVu Sans,%g\" fontscale 0.75 linewidth 2\n",
+			c->w / 72, c->h / 72, f);
 		break;
 	case MOB_FORMAT_SVG:
 		emit(c, "set terminal svg size %.0f,%.0f enhanced "
@@ -354,13 +363,14 @@ static void emit_terminal(gp_ctx *c, const mob_layout *lay)
 			c->w, c->h, f);
 		break;
 	case MOB_FORMAT_TEX:
-		emit(c, "set terminal cairolatex pdf size %.4gin,%.4gin\n",
-			c->w / 72, c->h / 72);
+		emit(c, "set terminal cairolatex pdf size %.4gin,%.4gin "
+			"linewidth 2\n", c->w / 72, c->h / 72);
 		break;
 	default:
 		emit(c, "set terminal pngcairo size %d,%d enhanced "
-			"font \"DejaVu Sans,%g\" background rgb \"white\"\n",
-			lay->width_px, lay->height_px, f * c->s * 72 / 96);
+			"font \"DejaVu Sans,%g\" fontscale %.6g linewidth %.6g "
+			"pointscale %.6g background rgb \"white\"\n", lay->width_px,
+			lay->height_px, f, c->s * 72 / 96, c->s, c->s * 72 / 96);
 	}
 	emit(c, "if (!exists(\"outfile\")) outfile = %s\n",
 		qstring(c->base, q, sizeof q));
@@ -409,21 +419,16 @@ static void emit_margins(gp_ctx *c, const mob_layout *lay,
 		1 - pl->y / lay->height, 1 - (pl->y + pl->h) / lay->height);
 }
 
-static void emit_key(gp_ctx *c, const mob_panel_layout *pl)
+/* The key at the legend box the layout chose (its top left corner). */
+static void emit_key(gp_ctx *c, const mob_layout *lay,
+	const mob_panel_layout *pl)
 {
-	static const char *const pos[] = {"top right", "top right", "top left",
-		"bottom left", "bottom right"};
-	if (pl->legend_n == 0 || pl->legend_pos >= MOB_LEGEND_NONE)
+	if (pl->legend_n == 0 || pl->legend[2] <= 0)
 		emit(c, "unset key\n");
 	else
-		emit(c, "set key %s Left reverse opaque nobox samplen 2.5\n",
-			pos[pl->legend_pos]);
-}
-
-/* Font size for gnuplot: the PNG terminal counts points at 96 dpi. */
-static double gp_font(const gp_ctx *c, double pt)
-{
-	return pt * (c->fmt == MOB_FORMAT_PNG ? c->s * 72 / 96 : 1);
+		emit(c, "set key at screen %.6f,%.6f left top Left reverse opaque "
+			"nobox samplen 2.5\n", pl->legend[0] / lay->width,
+			1 - pl->legend[1] / lay->height);
 }
 
 /* Height of a label as measured for the layout (0 when empty). */
@@ -463,10 +468,10 @@ static void emit_labels(gp_ctx *c, const mob_layout *lay,
 			1 - (cell[1] + pad / 2
 				+ label_height(c, p->label, pl->font) / 2) / H,
 			c->fmt == MOB_FORMAT_TEX ? "" : "DejaVu Sans Bold",
-			gp_font(c, pl->font));
+			pl->font);
 	emit(c, "set tics font \",%g\"\nset label font \",%g\"\n"
-		"set key font \",%g\"\n", gp_font(c, pl->font), gp_font(c, pl->font),
-		gp_font(c, pl->font));
+		"set key font \",%g\"\n", pl->font, pl->font,
+		pl->font);
 }
 
 static int curve_drawable(const mob_panel *p, const mob_curve *cv)
@@ -525,7 +530,7 @@ static void emit_panel(gp_ctx *c, const mob_layout *lay, size_t i,
 	emit_margins(c, lay, pl);
 	emit_axis(c, "x", &pl->panel->x, pl->xlo, pl->xhi, &pl->xt);
 	emit_axis(c, "y", &pl->panel->y, pl->ylo, pl->yhi, &pl->yt);
-	emit_key(c, pl);
+	emit_key(c, lay, pl);
 	emit_labels(c, lay, pl);
 	if (pl->is_inset)
 		emit(c, "set object 1 rectangle from screen %.6f,%.6f to screen "
@@ -555,7 +560,7 @@ static int write_script(gp_ctx *c, const mob_figure *fig,
 	emit(c, "set border lw 0.8\nset samples 2\n");
 	if (fig->title && fig->title[0])
 		emit(c, "set multiplot title %s font \",%g\"\n",
-			qlabel(c, fig->title, q, sizeof q), gp_font(c, 1.2 * lay->font));
+			qlabel(c, fig->title, q, sizeof q), 1.2 * lay->font);
 	else
 		emit(c, "set multiplot\n");
 	for (int i = 0; i < fig->rows * fig->cols; i++)
