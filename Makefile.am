@@ -16,6 +16,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/expint.c src/theory/expint.h \
 	src/theory/quad.c src/theory/quad.h \
 	src/theory/steady.c src/theory/steady.h \
+	src/theory/steady_tables.c src/theory/steady_tables.h \
 	src/theory/closed.c src/theory/closed.h \
 	src/theory/unsteady.c src/theory/unsteady.h \
 	src/theory/timedomain.c src/theory/timedomain.h \
@@ -90,7 +91,8 @@ figures: mobsh$(EXEEXT)
 		$(abs_builddir)/mobsh$(EXEEXT) "$$f" || exit 1; done
 .PHONY: figures
 
-EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh .ci man/mobsh.1.in tools
+EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_tables.sh \
+	.ci man/mobsh.1.in tools
 
 # Tests: unit tests against Arb (Check) and script tests of the language.
 if HAVE_CHECK
@@ -137,5 +139,5 @@ tests_test_render_SOURCES = tests/test_render.c tests/check_run.h
 tests_test_render_LDADD = libmobrender.a $(CAIRO_LIBS) $(CHECK_LIBS) $(GSL_LIBS) -lm
 tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(CHECK_CFLAGS)
 
-TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness
+TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness tests/steady_tables.sh
 TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir;
