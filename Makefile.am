@@ -1,6 +1,13 @@
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir)/src/theory -I$(top_srcdir)/src/scene \
-	-I$(top_srcdir)/src/shell -I$(top_srcdir)/src/render -I$(top_srcdir)/src
+# Each layer's library sees only its own folder and the layers below it
+# (DESIGN.md section 1), so an include across layers does not compile:
+# theory and render are two leaves, scene sees both, the shell everything
+# below it, main and the tests everything.  tests/layers.sh checks it.
+THEORY_CPPFLAGS = -I$(top_srcdir)/src/theory
+RENDER_CPPFLAGS = -I$(top_srcdir)/src/render
+SCENE_CPPFLAGS = -I$(top_srcdir)/src/scene $(THEORY_CPPFLAGS) $(RENDER_CPPFLAGS)
+SHELL_CPPFLAGS = -I$(top_srcdir)/src/shell $(SCENE_CPPFLAGS)
+AM_CPPFLAGS = -I$(top_srcdir)/src $(SHELL_CPPFLAGS)
 AM_CFLAGS = -std=gnu11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(GSL_CFLAGS)
 
 # Automake's default "cru": binutils ar ignores 'u' in its default
@@ -24,12 +31,14 @@ libmobtheory_a_SOURCES = \
 	src/theory/model.c src/theory/model.h \
 	src/theory/derived.c src/theory/derived.h \
 	src/theory/friction.c src/theory/friction.h
+libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
 # Arb references (verify and tests).
 libmobref_a_SOURCES = src/theory/reference.h \
 	src/theory/ref_steady.c \
 	src/theory/ref_unsteady.c \
 	src/theory/ref_timedomain.c
+libmobref_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
 # Scene layer: series, tables, bench and verify drivers.
 libmobscene_a_SOURCES = \
@@ -39,6 +48,7 @@ libmobscene_a_SOURCES = \
 	src/scene/bench.c src/scene/bench.h \
 	src/scene/verify.c src/scene/verify.h \
 	src/scene/scene.c src/scene/scene.h
+libmobscene_a_CPPFLAGS = $(SCENE_CPPFLAGS)
 libmobscene_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 
 # Render: figure description, backend table, ticks and layout, Cairo and
@@ -52,6 +62,7 @@ libmobrender_a_SOURCES = \
 	src/render/render.c src/render/render.h \
 	src/render/cairo.c \
 	src/render/gnuplot.c
+libmobrender_a_CPPFLAGS = $(RENDER_CPPFLAGS)
 libmobrender_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 
 # Shell: lexer, units, sets, command table, sessions.
@@ -69,6 +80,7 @@ libmobshell_a_SOURCES = \
 	src/shell/interactive.c src/shell/interactive.h \
 	src/shell/datafile.c src/shell/datafile.h \
 	src/shell/lines.c src/shell/lines.h
+libmobshell_a_CPPFLAGS = $(SHELL_CPPFLAGS)
 
 MOB_LIBS = libmobshell.a libmobscene.a libmobrender.a libmobref.a libmobtheory.a \
 	$(CAIRO_LIBS) $(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm
@@ -92,7 +104,7 @@ figures: mobsh$(EXEEXT)
 .PHONY: figures
 
 EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_tables.sh \
-	.ci man/mobsh.1.in tools
+	tests/layers.sh .ci man/mobsh.1.in tools
 
 # Tests: unit tests against Arb (Check) and script tests of the language.
 if HAVE_CHECK
@@ -139,5 +151,11 @@ tests_test_render_SOURCES = tests/test_render.c tests/check_run.h
 tests_test_render_LDADD = libmobrender.a $(CAIRO_LIBS) $(CHECK_LIBS) $(GSL_LIBS) -lm
 tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(CHECK_CFLAGS)
 
-TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness tests/steady_tables.sh
-TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir;
+TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness tests/steady_tables.sh \
+	tests/layers.sh
+TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir; \
+	MOB_CC="$(CC)" MOB_CFLAGS="$(AM_CFLAGS) $(CFLAGS) $(CAIRO_CFLAGS)"; \
+	MOB_THEORY_CPPFLAGS="$(THEORY_CPPFLAGS)" MOB_RENDER_CPPFLAGS="$(RENDER_CPPFLAGS)"; \
+	MOB_SCENE_CPPFLAGS="$(SCENE_CPPFLAGS)" MOB_SHELL_CPPFLAGS="$(SHELL_CPPFLAGS)"; \
+	export MOB_CC MOB_CFLAGS MOB_THEORY_CPPFLAGS MOB_RENDER_CPPFLAGS; \
+	export MOB_SCENE_CPPFLAGS MOB_SHELL_CPPFLAGS;
