@@ -8,7 +8,7 @@ RENDER_CPPFLAGS = -I$(top_srcdir)/src/render
 SCENE_CPPFLAGS = -I$(top_srcdir)/src/scene $(THEORY_CPPFLAGS) $(RENDER_CPPFLAGS)
 SHELL_CPPFLAGS = -I$(top_srcdir)/src/shell $(SCENE_CPPFLAGS)
 AM_CPPFLAGS = -I$(top_srcdir)/src $(SHELL_CPPFLAGS)
-AM_CFLAGS = -std=gnu11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(GSL_CFLAGS)
+AM_CFLAGS = -std=gnu11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(GSL_CFLAGS) $(COMPAT_CFLAGS)
 
 # Automake's default "cru": binutils ar ignores 'u' in its default
 # deterministic mode and says so for every library.
@@ -88,6 +88,16 @@ MOB_LIBS = libmobshell.a libmobscene.a libmobrender.a libmobref.a libmobtheory.a
 bin_PROGRAMS = mobsh
 mobsh_SOURCES = src/main.c
 mobsh_LDADD = $(MOB_LIBS)
+
+noinst_HEADERS = src/cmplx_compat.h
+
+# The libFuzzer harness (./configure --enable-fuzzing; scripts/fuzz).
+if ENABLE_FUZZING
+noinst_PROGRAMS = tests/fuzz/fuzz_session
+endif
+tests_fuzz_fuzz_session_SOURCES = tests/fuzz/fuzz_session.c
+tests_fuzz_fuzz_session_LDADD = $(MOB_LIBS)
+tests_fuzz_fuzz_session_LDFLAGS = -fsanitize=fuzzer
 
 dist_man_MANS = man/mobsh.1
 examplesdir = $(pkgdatadir)/examples

@@ -6,6 +6,14 @@ AC_CONFIG_HEADERS([config.h])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
 AM_SILENT_RULES([yes])
 
+AC_ARG_ENABLE([fuzzing],
+  [AS_HELP_STRING([--enable-fuzzing],
+     [also build the libFuzzer harness tests/fuzz/fuzz_session, everything
+      with ASan and UBSan (needs clang, the default CC then); scripts/fuzz
+      uses it])],
+  [], [enable_fuzzing=no])
+AS_IF([test "x$enable_fuzzing" = xyes && test -z "$CC"], [CC=clang])
+
 AC_PROG_CC
 AM_PROG_AR
 AC_PROG_RANLIB
@@ -26,6 +34,35 @@ AS_IF([test "x$enable_sanitizers" = xyes], [
   SANITIZE_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer"
   CFLAGS="$CFLAGS $SANITIZE_FLAGS"
   LDFLAGS="$LDFLAGS $SANITIZE_FLAGS"])
+
+dnl Every object gets libFuzzer's coverage (fuzzer-no-link); only the
+dnl harness links libFuzzer itself (its main).
+AS_IF([test "x$enable_fuzzing" = xyes], [
+  AC_MSG_CHECKING([whether $CC links a libFuzzer harness])
+  save_CFLAGS=$CFLAGS
+  CFLAGS="$CFLAGS -fsanitize=fuzzer"
+  AC_LINK_IFELSE([AC_LANG_SOURCE([[#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n)
+{ (void)d; (void)n; return 0; }]])],
+    [AC_MSG_RESULT([yes])],
+    [AC_MSG_RESULT([no])
+     AC_MSG_ERROR([--enable-fuzzing needs clang's -fsanitize=fuzzer (CC=clang)])])
+  FUZZ_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  CFLAGS="$save_CFLAGS $FUZZ_FLAGS -fsanitize=fuzzer-no-link"
+  LDFLAGS="$LDFLAGS $FUZZ_FLAGS"])
+AM_CONDITIONAL([ENABLE_FUZZING], [test "x$enable_fuzzing" = xyes])
+
+dnl glibc defines CMPLX for GCC only; clang has the builtin it needs.
+AC_MSG_CHECKING([whether <complex.h> defines CMPLX])
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[#include <complex.h>
+#ifndef CMPLX
+#error no CMPLX
+#endif]], [[]])],
+  [AC_MSG_RESULT([yes]); COMPAT_CFLAGS=],
+  [AC_MSG_RESULT([no, src/cmplx_compat.h supplies it])
+   COMPAT_CFLAGS='-include $(top_srcdir)/src/cmplx_compat.h'])
+AC_SUBST([COMPAT_CFLAGS])
 
 PKG_PROG_PKG_CONFIG
 PKG_CHECK_MODULES([GSL], [gsl])

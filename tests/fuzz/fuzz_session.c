@@ -8,7 +8,8 @@
  * cancelled as Ctrl-C would (s->cancel): a table of 10^7 points is a
  * legitimate request, not a hang.
  *
- * Built and run by scripts/fuzz. */
+ * Built by ./configure --enable-fuzzing (tests/fuzz/fuzz_session), which
+ * scripts/fuzz does in build-fuzz/, and run by scripts/fuzz. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
