@@ -55,7 +55,8 @@ libmobscene_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 # gnuplot backends.  Knows nothing of physics.
 libmobrender_a_SOURCES = \
 	src/render/figure.c src/render/figure.h \
-	src/render/backend.h \
+	src/render/backend.h src/render/fail.c \
+	src/render/atomic.c src/render/atomic.h \
 	src/render/markup.c src/render/markup.h \
 	src/render/axes.c src/render/axes.h \
 	src/render/layout.c src/render/layout.h \
@@ -114,7 +115,7 @@ figures: mobsh$(EXEEXT)
 .PHONY: figures
 
 EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_tables.sh \
-	tests/layers.sh .ci man/mobsh.1.in tools
+	tests/layers.sh tests/statics.sh .ci man/mobsh.1.in tools
 
 # Tests: unit tests against Arb (Check) and script tests of the language.
 if HAVE_CHECK
@@ -162,7 +163,7 @@ tests_test_render_LDADD = libmobrender.a $(CAIRO_LIBS) $(CHECK_LIBS) $(GSL_LIBS)
 tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(CHECK_CFLAGS)
 
 TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness tests/steady_tables.sh \
-	tests/layers.sh
+	tests/layers.sh tests/statics.sh
 TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir; \
 	MOB_CC="$(CC)" MOB_CFLAGS="$(AM_CFLAGS) $(CFLAGS) $(CAIRO_CFLAGS)"; \
 	MOB_THEORY_CPPFLAGS="$(THEORY_CPPFLAGS)" MOB_RENDER_CPPFLAGS="$(RENDER_CPPFLAGS)"; \

@@ -70,6 +70,33 @@ START_TEST(test_params_checks)
 }
 END_TEST
 
+/* The validity notes: R/z0 > 2/3, and exactly where the first-order
+ * perpendicular mobility 1 + c R/z0 (c of mob_wall_coefficient) stops
+ * being positive, z0 <= 9R/8. */
+START_TEST(test_params_notes)
+{
+	mob_params p = mob_params_default();
+	double c = mob_wall_coefficient(MOB_PERP);
+
+	ck_assert_uint_eq(mob_params_notes(&p), 0);
+	p.z0 = 1.49 * p.R;
+	ck_assert_uint_eq(mob_params_notes(&p), MOB_NOTE_BEYOND_VALIDATED);
+	p.z0 = 1.51 * p.R;
+	ck_assert_uint_eq(mob_params_notes(&p), 0);
+	for (double z = 1.0; z < 1.3; z += 1.0 / 512) {
+		int perp;
+
+		p.z0 = z * p.R;
+		perp = 1 + c * mob_ratio(&p) <= 0;
+		ck_assert_int_eq(!!(mob_params_notes(&p) & MOB_NOTE_PERP_NOT_POSITIVE),
+				 perp);
+		ck_assert(mob_params_notes(&p) & MOB_NOTE_BEYOND_VALIDATED);
+	}
+	p.z0 = 9.0 / 8 * p.R;
+	ck_assert(mob_params_notes(&p) & MOB_NOTE_PERP_NOT_POSITIVE);
+}
+END_TEST
+
 START_TEST(test_groups_limits)
 {
 	mob_params p = with(0, 0.24, 0);
@@ -357,6 +384,7 @@ static Suite *model_suite(void)
 
 	tcase_set_timeout(tc, 120);
 	tcase_add_test(tc, test_params_checks);
+	tcase_add_test(tc, test_params_notes);
 	tcase_add_test(tc, test_groups_limits);
 	tcase_add_test(tc, test_mobility_extremes_finite);
 	tcase_add_test(tc, test_mobility_wall_exact);

@@ -125,17 +125,8 @@ extern const mob_backend mob_backend_gnuplot;
 /* Format from a file name's extension; -1 when unknown. */
 int mob_render_format_from_path(const char *path);
 
-/* The mode for a new output file: 0666 less the umask (a temporary from
- * mkstemp is 0600 and keeps that through the rename). */
-unsigned mob_render_file_mode(void);
-
-/* The file an output path names: the target of a symbolic link that
- * leads to a regular file (written there, the link kept), else path.
- * buf holds PATH_MAX bytes. */
-const char *mob_render_follow(const char *path, char *buf);
-
 /* Set err->msg like printf (err may be NULL), err->kind to
- * MOB_RENDER_ERR_REQUEST; returns -1. */
+ * MOB_RENDER_ERR_REQUEST; returns -1 (fail.c). */
 int mob_render_fail(mob_render_error *err, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 /* The same with another kind (a file, an interruption). */

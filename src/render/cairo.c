@@ -16,6 +16,7 @@
 #include <cairo-svg.h>
 #include <pango/pangocairo.h>
 
+#include "atomic.h"
 #include "backend.h"
 #include "markup.h"
 
@@ -51,7 +52,7 @@ static cairo_status_t write_stream(void *closure, const unsigned char *data,
 static int open_temp(cairo_ctx *c, const char *named, mob_render_error *err)
 {
 	char real[PATH_MAX];
-	const char *path = mob_render_follow(named, real);
+	const char *path = mob_atomic_follow(named, real);
 	const char *slash = strrchr(path, '/');
 	int dirlen = slash ? (int)(slash - path + 1) : 0;
 	if (snprintf(c->path, sizeof c->path, "%s", path) >= (int)sizeof c->path
@@ -66,7 +67,7 @@ static int open_temp(cairo_ctx *c, const char *named, mob_render_error *err)
 			"cannot write '%s': %s", named,
 			strerror(errno));
 	}
-	fchmod(fd, (mode_t)mob_render_file_mode());
+	fchmod(fd, (mode_t)mob_atomic_file_mode());
 	c->fp = fdopen(fd, "wb");
 	if (!c->fp) {
 		close(fd);

@@ -28,6 +28,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "atomic.h"
 #include "backend.h"
 #include "layout.h"
 #include "markup.h"
@@ -77,7 +78,7 @@ static int make_temp(gp_ctx *c, const char *suffix, char *name,
 		return mob_render_fail_as(err, MOB_RENDER_ERR_FILE,
 			"cannot write in '%s': %s",
 			c->dir[0] ? c->dir : ".", strerror(errno));
-	fchmod(fd, (mode_t)mob_render_file_mode());
+	fchmod(fd, (mode_t)mob_atomic_file_mode());
 	close(fd);
 	snprintf(name, NAME_MAX + 1, "%s", p + strlen(c->dir));
 	return 0;
@@ -644,7 +645,7 @@ static int gp_open(mob_device *dev, const char *path, mob_render_format fmt,
 	c->measure.be = &mob_backend_cairo;
 	char real[PATH_MAX];
 	if (path) {
-		path = mob_render_follow(path, real); /* write beside a link's target */
+		path = mob_atomic_follow(path, real); /* write beside a link's target */
 		const char *slash = strrchr(path, '/');
 		const char *base = slash ? slash + 1 : path;
 		const char *dot = strrchr(base, '.');

@@ -2,60 +2,13 @@
  * figure through a backend's primitives. */
 #include <limits.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include <stdlib.h>
 #include <strings.h>
-#include <sys/stat.h>
 
 #include "markup.h"
 #include "render.h"
-
-static void fill_error(mob_render_error *err, mob_render_errkind kind,
-	const char *fmt, va_list ap)
-{
-	if (err) {
-		vsnprintf(err->msg, sizeof err->msg, fmt, ap);
-		err->kind = kind;
-	}
-}
-
-int mob_render_fail(mob_render_error *err, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	fill_error(err, MOB_RENDER_ERR_REQUEST, fmt, ap);
-	va_end(ap);
-	return -1;
-}
-
-int mob_render_fail_as(mob_render_error *err, mob_render_errkind kind,
-	const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	fill_error(err, kind, fmt, ap);
-	va_end(ap);
-	return -1;
-}
-
-const char *mob_render_follow(const char *path, char *buf)
-{
-	struct stat st;
-	if (lstat(path, &st) != 0 || !S_ISLNK(st.st_mode)
-	    || stat(path, &st) != 0 || !S_ISREG(st.st_mode)
-	    || !realpath(path, buf))
-		return path;
-	return buf;
-}
-
-unsigned mob_render_file_mode(void)
-{
-	mode_t mask = umask(0);
-	umask(mask);
-	return 0666u & ~(unsigned)mask;
-}
 
 int mob_render_format_from_path(const char *path)
 {

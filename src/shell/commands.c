@@ -13,6 +13,7 @@
 #include <unistd.h>
 #include <gsl/gsl_errno.h>
 #include "args.h"
+#include "atomic.h"
 #include "bench.h"
 #include "commands.h"
 #include "figures.h"
@@ -494,11 +495,11 @@ static void show_set(mob_session *s, const mob_set *set)
 	show_scale(s->out, "tau_s", mob_tau_s(p), MOB_DIM_TIME, "eta z0/ks (the paper's ~37 us)");
 	show_scale(s->out, "tau_b", mob_tau_b(p), MOB_DIM_TIME, "eta z0^3/kb (the paper's ~22 us)");
 	fprintf(s->out, "notes:\n");
-	if (mob_params_beyond_validated(p))
+	if (mob_params_notes(p) & MOB_NOTE_BEYOND_VALIDATED)
 		fprintf(s->out, "  R/z0 > 2/3: beyond the R/z0 = 100/153 the paper validated\n");
 	else
 		fprintf(s->out, "  R/z0 <= 2/3: within the range the paper validated against simulations\n");
-	if (1 + mob_wall_coefficient(MOB_PERP) * mob_ratio(p) <= 0)
+	if (mob_params_notes(p) & MOB_NOTE_PERP_NOT_POSITIVE)
 		fprintf(s->out, "  z0 <= 9R/8: the first-order perpendicular mobility is not positive\n");
 }
 
@@ -640,21 +641,27 @@ static int cmd_save(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	char *tmp;
 	FILE *f;
+	int err;
 
 	if (cl->n != 2)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len, "usage: save FILE");
-	f = mob_atomic_open(cl->w[1].text, &tmp, e);
-	if (!f)
+	f = mob_atomic_open(cl->w[1].text, &tmp);
+	if (!f) {
+		mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s",
+			      cl->w[1].text, strerror(errno));
 		return at_word(e, &cl->w[1]);
+	}
 	if (mob_state_write(s, f)) {
 		mob_atomic_abort(f, tmp);
 		free(tmp);
 		mob_error_set(e, MOB_ERR_IO, "cannot write '%s'", cl->w[1].text);
 		return at_word(e, &cl->w[1]);
 	}
-	if (mob_atomic_commit(f, tmp, cl->w[1].text, e)) {
+	if ((err = mob_atomic_commit(f, tmp)) != 0) {
 		free(tmp);
+		mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s",
+			      cl->w[1].text, strerror(err));
 		return at_word(e, &cl->w[1]);
 	}
 	free(tmp);

@@ -677,18 +677,18 @@ static void free_scene_data(mob_scene *sc)
 /* plot QUANTITY DIR [options] to FILE: a one-panel figure. */
 int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e)
 {
-	static mob_scene sc;
+	mob_scene *sc = &s->scratch; /* large: not on the stack */
 	plot_words pw = { 0 };
 	char read[PATH_MAX];
 	int status;
 
-	mob_scene_init(&sc);
-	if (parse_plot_spec(s, cl, &sc.panel[0], &pw, e) ||
-	    apply_size(&sc, &pw, e) || load_data(s, &pw, &sc.panel[0], read, e))
+	mob_scene_init(sc);
+	if (parse_plot_spec(s, cl, &sc->panel[0], &pw, e) ||
+	    apply_size(sc, &pw, e) || load_data(s, &pw, &sc->panel[0], read, e))
 		return -1;
-	sc.npanels = 1;
-	status = render_scene(s, &sc, &pw, e);
-	free_data(&sc.panel[0]);
+	sc->npanels = 1;
+	status = render_scene(s, sc, &pw, e);
+	free_data(&sc->panel[0]);
 	return status;
 }
 
@@ -708,8 +708,7 @@ void mob_figures_clear(mob_session *s)
  * one being built is replaced only when the command is valid). */
 int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e)
 {
-	static mob_scene fresh; /* large: not on the stack */
-	mob_scene *sc = &fresh;
+	mob_scene *sc = &s->scratch; /* large: not on the stack */
 	plot_words pw = { 0 };
 	char *command;
 	long n;

@@ -12,11 +12,10 @@
 #include <time.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "backend.h"
+#include "atomic.h"
 #include "commands.h"
 #include "figures.h"
 #include "lines.h"
-#include "model.h"
 #include "lexer.h"
 #include "session.h"
 
@@ -53,6 +52,10 @@ void mob_session_free(mob_session *s)
 	}
 	close_output(s);
 	mob_figures_clear(s);
+	for (int i = 0; i <= MOB_MAX_DEPTH; i++) {
+		free(s->lines[i]);
+		s->lines[i] = NULL;
+	}
 }
 
 mob_set *mob_session_set(mob_session *s)
@@ -168,118 +171,19 @@ void mob_session_report(mob_session *s, const char *line, const mob_error *e)
 void mob_session_warn_once(mob_session *s, mob_set *set)
 {
 	const mob_params *p = &set->p;
+	unsigned notes = mob_params_notes(p);
 
 	if (set->warned)
 		return;
 	set->warned = 1;
-	if (mob_params_beyond_validated(p))
+	if (notes & MOB_NOTE_BEYOND_VALIDATED)
 		fprintf(s->msg,
 			"warning: set %s: R/z0 = %.4g exceeds 2/3, beyond the R/z0 = 100/153 the paper validated\n",
 			set->name, mob_ratio(p));
-	if (1 + mob_wall_coefficient(MOB_PERP) * mob_ratio(p) <= 0)
+	if (notes & MOB_NOTE_PERP_NOT_POSITIVE)
 		fprintf(s->msg,
 			"warning: set %s: z0 <= 9R/8, the first-order theory gives a non-positive perpendicular mobility\n",
 			set->name);
-}
-
-/* ---- atomic output ------------------------------------------------------ */
-
-/* A path that exists and is no regular file (/dev/full, /dev/stdout, a
- * FIFO) is written in place: renaming a temporary over it would replace
- * the device.  Its *tmp is then "", which commit and abort know. */
-FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e)
-{
-	/* a symbolic link: the temporary goes beside its target, which the
-	 * rename replaces (the render layer's helpers serve tables too) */
-	char real[PATH_MAX];
-	const char *target = mob_render_follow(path, real);
-	size_t n = strlen(target) + 16;
-	struct stat st;
-	FILE *f;
-	int fd;
-
-	*tmp = malloc(n);
-	if (!*tmp) {
-		mob_error_set(e, MOB_ERR_IO, "out of memory");
-		return NULL;
-	}
-	if (target != path) {
-		snprintf(*tmp, n, "%s.tmpXXXXXX", target);
-		goto make_temp;
-	}
-	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-		**tmp = '\0';
-		if (S_ISDIR(st.st_mode))
-			errno = EISDIR;
-		else if ((f = fopen(path, "w")))
-			return f;
-		mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s", path,
-			      strerror(errno));
-		free(*tmp);
-		*tmp = NULL;
-		return NULL;
-	}
-	snprintf(*tmp, n, "%s.tmpXXXXXX", path);
-make_temp:
-	fd = mkstemp(*tmp);
-	if (fd >= 0)
-		fchmod(fd, (mode_t)mob_render_file_mode()); /* not mkstemp's 0600 */
-	if (fd < 0 || !(f = fdopen(fd, "w"))) {
-		mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s", path,
-			      strerror(errno));
-		if (fd >= 0) {
-			close(fd);
-			unlink(*tmp);
-		}
-		free(*tmp);
-		*tmp = NULL;
-		return NULL;
-	}
-	return f;
-}
-
-int mob_atomic_commit(FILE *f, const char *tmp, const char *path,
-		      mob_error *e)
-{
-	int bad = fflush(f) != 0 || ferror(f) || (*tmp && fsync(fileno(f)) != 0);
-	int err = errno;
-	char target[PATH_MAX];
-
-	if (!*tmp) { /* written in place */
-		if (fclose(f) != 0 && !bad) {
-			bad = 1;
-			err = errno;
-		}
-		if (bad)
-			return mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s",
-					     path, strerror(err));
-		return 0;
-	}
-
-	/* the final name is the temporary's without its ".tmpXXXXXX" (for
-	 * a symbolic link, its target's) */
-	snprintf(target, sizeof target, "%.*s", (int)(strlen(tmp) - 10), tmp);
-	if (fclose(f) != 0 && !bad) {
-		bad = 1;
-		err = errno;
-	}
-	if (!bad && rename(tmp, target) != 0) {
-		bad = 1;
-		err = errno;
-	}
-	if (bad) {
-		unlink(tmp);
-		return mob_error_set(e, MOB_ERR_IO, "cannot write '%s': %s",
-				     path, strerror(err));
-	}
-	return 0;
-}
-
-void mob_atomic_abort(FILE *f, const char *tmp)
-{
-	fclose(f);
-	if (*tmp)
-		unlink(tmp);
 }
 
 /* ---- appending output (`>> FILE`) ---------------------------------------- */
@@ -500,8 +404,8 @@ static int redirect_open(const mob_command_line *cl, redirect *r,
 	r->append_fd = -1;
 	if (cl->redirect_append)
 		r->f = append_open(cl->redirect, &r->append_fd, &nonempty, e);
-	else
-		r->f = mob_atomic_open(cl->redirect, &r->tmp, e);
+	else if (!(r->f = mob_atomic_open(cl->redirect, &r->tmp)))
+		cannot_write(e, cl->redirect, errno);
 	if (!r->f) {
 		e->has_pos = 1;
 		e->off = cl->redirect_off;
@@ -526,9 +430,8 @@ static int redirect_close(redirect *r, int ok, const mob_command_line *cl,
 	} else {
 		if (!ok)
 			mob_atomic_abort(r->f, r->tmp);
-		else
-			status = mob_atomic_commit(r->f, r->tmp, cl->redirect,
-						   e);
+		else if ((status = mob_atomic_commit(r->f, r->tmp)) != 0)
+			status = cannot_write(e, cl->redirect, status);
 		free(r->tmp);
 	}
 	return status;
@@ -604,14 +507,33 @@ static void record_command(mob_session *s, const char *line, size_t start,
 		fprintf(s->msg, "warning: cannot write the record file\n");
 }
 
+/* The word buffer of the current source level (~70 KB: made when the
+ * level is first reached), or NULL when out of memory. */
+static mob_command_line *line_words(mob_session *s)
+{
+	mob_command_line **slot = &s->lines[s->depth];
+
+	if (!*slot)
+		*slot = calloc(1, sizeof **slot);
+	return *slot;
+}
+
 int mob_session_run_line(mob_session *s, const char *line)
 {
-	/* one per nesting level: `source` runs lines inside a command */
-	static mob_command_line lines[MOB_MAX_DEPTH + 1];
-	mob_command_line *clp = &lines[s->depth];
+	mob_command_line *clp = line_words(s);
 	size_t pos = 0, start, end;
 	int failed = 0;
 #define cl (*clp)
+
+	if (!clp) {
+		mob_error e = { 0 };
+
+		mob_error_set(&e, MOB_ERR_COMMAND, "out of memory");
+		mob_session_report(s, line, &e);
+		if (s->worst == MOB_ERR_NONE)
+			s->worst = MOB_ERR_COMMAND;
+		return -1;
+	}
 
 	/* --keep-going goes on to the next command of the line, too, but
 	 * not after Ctrl-C */

@@ -51,6 +51,10 @@ typedef struct mob_session {
 	mob_scene scene;      /* the figure `scene`/`panel` build, `render` draws */
 	char *scene_command;  /* the `scene` that started it, or NULL */
 	mob_panel_source panel_source[MOB_SCENE_MAX_PANELS]; /* one a panel */
+	mob_scene scratch;    /* `plot`'s figure, a `scene` being checked */
+	/* the words of the line being run, one a source level (`source`
+	 * runs lines inside a command), allocated on first use */
+	struct mob_command_line *lines[MOB_MAX_DEPTH + 1];
 } mob_session;
 
 void mob_session_init(mob_session *s);
@@ -86,11 +90,5 @@ void mob_session_warn_once(mob_session *s, mob_set *set);
 
 /* Prints an error as FILE:LINE: message, the line, and a caret. */
 void mob_session_report(mob_session *s, const char *line, const mob_error *e);
-
-/* Atomic output: open a temporary beside path; commit renames it. */
-FILE *mob_atomic_open(const char *path, char **tmp, mob_error *e);
-int mob_atomic_commit(FILE *f, const char *tmp, const char *path,
-		      mob_error *e);
-void mob_atomic_abort(FILE *f, const char *tmp);
 
 #endif

@@ -155,6 +155,19 @@ int mob_params_beyond_validated(const mob_params *p)
 	return mob_ratio(p) > 2.0 / 3.0;
 }
 
+unsigned mob_params_notes(const mob_params *p)
+{
+	unsigned notes = 0;
+
+	if (mob_params_beyond_validated(p))
+		notes |= MOB_NOTE_BEYOND_VALIDATED;
+	/* 1 + c R/z0 with the hard-wall coefficient c = -9/8 of
+	 * mob_wall_coefficient (model.c, which depends on this file) */
+	if (1 - 9.0 / 8 * mob_ratio(p) <= 0)
+		notes |= MOB_NOTE_PERP_NOT_POSITIVE;
+	return notes;
+}
+
 /* x / k with the limits k = 0 -> inf (x > 0) and k = inf -> 0. */
 static double over_modulus(double x, double k)
 {

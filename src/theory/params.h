@@ -88,6 +88,14 @@ int mob_params_check(const mob_params *p, mob_param_id *bad);
 /* Validity notes of DESIGN.md §3 (not errors). */
 int mob_params_beyond_validated(const mob_params *p);  /* R/z0 > 2/3 */
 
+/* The notes that apply to p, a mask (what to print is the caller's). */
+enum {
+	MOB_NOTE_BEYOND_VALIDATED = 1, /* R/z0 > 2/3: beyond the paper's 100/153 */
+	MOB_NOTE_PERP_NOT_POSITIVE = 2 /* z0 <= 9R/8: the first-order
+					* perpendicular mobility is <= 0 */
+};
+unsigned mob_params_notes(const mob_params *p);
+
 /* Dimensionless groups at angular frequency omega (rad/s). */
 double mob_beta(const mob_params *p, double omega);   /* 12 z0 eta w/(ks+ka) */
 double mob_beta_t(const mob_params *p, double omega); /* 12 z0 eta w/ks      */
