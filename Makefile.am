@@ -1,7 +1,14 @@
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir)/src/theory -I$(top_srcdir)/src/scene \
-	-I$(top_srcdir)/src/shell -I$(top_srcdir)/src/render -I$(top_srcdir)/src
-AM_CFLAGS = -std=gnu11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(GSL_CFLAGS)
+# Each layer's library sees only its own folder and the layers below it
+# (DESIGN.md section 1), so an include across layers does not compile:
+# theory and render are two leaves, scene sees both, the shell everything
+# below it, main and the tests everything.  tests/layers.sh checks it.
+THEORY_CPPFLAGS = -I$(top_srcdir)/src/theory
+RENDER_CPPFLAGS = -I$(top_srcdir)/src/render
+SCENE_CPPFLAGS = -I$(top_srcdir)/src/scene $(THEORY_CPPFLAGS) $(RENDER_CPPFLAGS)
+SHELL_CPPFLAGS = -I$(top_srcdir)/src/shell $(SCENE_CPPFLAGS)
+AM_CPPFLAGS = -I$(top_srcdir)/src $(SHELL_CPPFLAGS)
+AM_CFLAGS = -std=gnu11 $(WARN_CFLAGS) $(OPENMP_CFLAGS) $(GSL_CFLAGS) $(COMPAT_CFLAGS)
 
 # Automake's default "cru": binutils ar ignores 'u' in its default
 # deterministic mode and says so for every library.
@@ -16,6 +23,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/expint.c src/theory/expint.h \
 	src/theory/quad.c src/theory/quad.h \
 	src/theory/steady.c src/theory/steady.h \
+	src/theory/steady_tables.c src/theory/steady_tables.h \
 	src/theory/closed.c src/theory/closed.h \
 	src/theory/unsteady.c src/theory/unsteady.h \
 	src/theory/timedomain.c src/theory/timedomain.h \
@@ -24,12 +32,14 @@ libmobtheory_a_SOURCES = \
 	src/theory/derived.c src/theory/derived.h \
 	src/theory/friction.c src/theory/friction.h \
 	src/theory/parts.c src/theory/parts.h
+libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
 # Arb references (verify and tests).
 libmobref_a_SOURCES = src/theory/reference.h \
 	src/theory/ref_steady.c \
 	src/theory/ref_unsteady.c \
 	src/theory/ref_timedomain.c
+libmobref_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
 # Scene layer: series, tables, bench and verify drivers.
 libmobscene_a_SOURCES = \
@@ -39,19 +49,22 @@ libmobscene_a_SOURCES = \
 	src/scene/bench.c src/scene/bench.h \
 	src/scene/verify.c src/scene/verify.h \
 	src/scene/scene.c src/scene/scene.h
+libmobscene_a_CPPFLAGS = $(SCENE_CPPFLAGS)
 libmobscene_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 
 # Render: figure description, backend table, ticks and layout, Cairo and
 # gnuplot backends.  Knows nothing of physics.
 libmobrender_a_SOURCES = \
 	src/render/figure.c src/render/figure.h \
-	src/render/backend.h \
+	src/render/backend.h src/render/fail.c \
+	src/render/atomic.c src/render/atomic.h \
 	src/render/markup.c src/render/markup.h \
 	src/render/axes.c src/render/axes.h \
 	src/render/layout.c src/render/layout.h \
 	src/render/render.c src/render/render.h \
 	src/render/cairo.c \
 	src/render/gnuplot.c
+libmobrender_a_CPPFLAGS = $(RENDER_CPPFLAGS)
 libmobrender_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 
 # Shell: lexer, units, sets, command table, sessions.
@@ -69,6 +82,7 @@ libmobshell_a_SOURCES = \
 	src/shell/interactive.c src/shell/interactive.h \
 	src/shell/datafile.c src/shell/datafile.h \
 	src/shell/lines.c src/shell/lines.h
+libmobshell_a_CPPFLAGS = $(SHELL_CPPFLAGS)
 
 MOB_LIBS = libmobshell.a libmobscene.a libmobrender.a libmobref.a libmobtheory.a \
 	$(CAIRO_LIBS) $(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm
@@ -76,6 +90,16 @@ MOB_LIBS = libmobshell.a libmobscene.a libmobrender.a libmobref.a libmobtheory.a
 bin_PROGRAMS = mobsh
 mobsh_SOURCES = src/main.c
 mobsh_LDADD = $(MOB_LIBS)
+
+noinst_HEADERS = src/cmplx_compat.h
+
+# The libFuzzer harness (./configure --enable-fuzzing; scripts/fuzz).
+if ENABLE_FUZZING
+noinst_PROGRAMS = tests/fuzz/fuzz_session
+endif
+tests_fuzz_fuzz_session_SOURCES = tests/fuzz/fuzz_session.c
+tests_fuzz_fuzz_session_LDADD = $(MOB_LIBS)
+tests_fuzz_fuzz_session_LDFLAGS = -fsanitize=fuzzer
 
 dist_man_MANS = man/mobsh.1
 examplesdir = $(pkgdatadir)/examples
@@ -91,7 +115,8 @@ figures: mobsh$(EXEEXT)
 		$(abs_builddir)/mobsh$(EXEEXT) "$$f" || exit 1; done
 .PHONY: figures
 
-EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh .ci man/mobsh.1.in tools
+EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_tables.sh \
+	tests/layers.sh tests/statics.sh .ci man/mobsh.1.in tools
 
 # Tests: unit tests against Arb (Check) and script tests of the language.
 if HAVE_CHECK
@@ -143,5 +168,11 @@ tests_test_render_SOURCES = tests/test_render.c tests/check_run.h
 tests_test_render_LDADD = libmobrender.a $(CAIRO_LIBS) $(CHECK_LIBS) $(GSL_LIBS) -lm
 tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(CHECK_CFLAGS)
 
-TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness
-TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir;
+TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness tests/steady_tables.sh \
+	tests/layers.sh tests/statics.sh
+TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir; \
+	MOB_CC="$(CC)" MOB_CFLAGS="$(AM_CFLAGS) $(CFLAGS) $(CAIRO_CFLAGS)"; \
+	MOB_THEORY_CPPFLAGS="$(THEORY_CPPFLAGS)" MOB_RENDER_CPPFLAGS="$(RENDER_CPPFLAGS)"; \
+	MOB_SCENE_CPPFLAGS="$(SCENE_CPPFLAGS)" MOB_SHELL_CPPFLAGS="$(SHELL_CPPFLAGS)"; \
+	export MOB_CC MOB_CFLAGS MOB_THEORY_CPPFLAGS MOB_RENDER_CPPFLAGS; \
+	export MOB_SCENE_CPPFLAGS MOB_SHELL_CPPFLAGS;

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include "params.h"
+#include "parts.h"
 
 #define FIELD(f) offsetof(mob_params, f)
 
@@ -153,6 +154,19 @@ int mob_params_check(const mob_params *p, mob_param_id *bad)
 int mob_params_beyond_validated(const mob_params *p)
 {
 	return mob_ratio(p) > 2.0 / 3.0;
+}
+
+unsigned mob_params_notes(const mob_params *p)
+{
+	unsigned notes = 0;
+
+	if (mob_params_beyond_validated(p))
+		notes |= MOB_NOTE_BEYOND_VALIDATED;
+	/* the first-order mobility at zero frequency, 1 + c R/z0 with the
+	 * hard-wall coefficient of the part table */
+	if (1 + mob_wall_coefficient(MOB_PERP) * mob_ratio(p) <= 0)
+		notes |= MOB_NOTE_PERP_NOT_POSITIVE;
+	return notes;
 }
 
 /* x / k with the limits k = 0 -> inf (x > 0) and k = inf -> 0. */
