@@ -37,6 +37,7 @@ libmobscene_a_SOURCES = \
 	src/scene/table.c src/scene/table.h \
 	src/scene/bench.c src/scene/bench.h \
 	src/scene/verify.c src/scene/verify.h \
+	src/scene/refrows.c src/scene/refrows.h \
 	src/scene/scene.c src/scene/scene.h
 libmobscene_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 

@@ -6,6 +6,7 @@
 #include "derived.h"
 #include "friction.h"
 #include "quantity.h"
+#include "refrows.h"
 
 static double omega_of(const mob_params *p, mob_xaxis axis, double x)
 {
@@ -213,7 +214,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		freq_axes, { 1, 1e8, 81, 0 }, mobility_cols, mobility_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
-		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL },
+		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility },
 	[MOB_Q_MSD] = {
 		MOB_Q_MSD, "msd",
 		"mean-square displacement, Delta = 1 - MSD/(2 D0 t) and the local exponent",
@@ -222,7 +223,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"msd", "\\langle x^2\\rangle{} (m^2)",
-		"\\langle z^2\\rangle{} (m^2)", 1, "msd_bulk", "msd_wall" },
+		"\\langle z^2\\rangle{} (m^2)", 1, "msd_bulk", "msd_wall",
+		mob_refrow_msd },
 	[MOB_Q_VACF] = {
 		MOB_Q_VACF, "vacf",
 		"velocity autocorrelation for t > 0 and the paper's scaled form",
@@ -230,7 +232,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		time_axes, { 1e-7, 0.1, 61, 0 }, vacf_cols, vacf_row,
 		MOB_QOPT_RANGE | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
-		"scaled", "-\\phi T_s/D_0", "-\\phi T_s/D_0", 1, NULL, NULL },
+		"scaled", "-\\phi T_s/D_0", "-\\phi T_s/D_0", 1, NULL, NULL,
+		mob_refrow_vacf },
 	[MOB_Q_PSD] = {
 		MOB_Q_PSD, "psd",
 		"power spectral density of a trapped bead, with bulk and hard-wall references",
@@ -239,7 +242,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"psd", "S(\\omega) (m^2 s)", "S(\\omega) (m^2 s)", 1,
-		"psd_bulk", "psd_wall" },
+		"psd_bulk", "psd_wall", mob_refrow_psd },
 	[MOB_Q_TD] = {
 		MOB_Q_TD, "td",
 		"time T_D to diffuse one radius, MSD(T_D) = R^2, and its bulk value",
@@ -247,7 +250,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		no_axes, { 0, 0, 1, 0 }, td_cols, td_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
-		"td", "T_D (s)", "T_D (s)", 1, NULL, NULL },
+		"td", "T_D (s)", "T_D (s)", 1, NULL, NULL, NULL },
 	[MOB_Q_MINALPHA] = {
 		MOB_Q_MINALPHA, "minalpha",
 		"minimum of the local exponent and the time where it occurs",
@@ -255,7 +258,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		no_axes, { 0, 0, 1, 0 }, minalpha_cols, minalpha_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
-		"alpha", "min \\alpha", "min \\alpha", 0, NULL, NULL },
+		"alpha", "min \\alpha", "min \\alpha", 0, NULL, NULL, NULL },
 	[MOB_Q_FRICTION] = {
 		MOB_Q_FRICTION, "friction",
 		"friction coefficient gamma/gamma0 = mu0/mu (Re and Im) with its hard-wall value",
@@ -264,7 +267,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT, 1,
 		"friction.re", "\\gamma_\\parallel/\\gamma_0",
-		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall" },
+		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL },
 };
 
 const mob_quantity_desc *mob_quantity_table(int *n)

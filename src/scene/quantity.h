@@ -43,6 +43,11 @@ enum {
 typedef int (*mob_row_fn)(const mob_params *p, const mob_request *rq,
 			  double x, double *row);
 
+/* A reference row (refrows.h): the row recomputed from the raw
+ * parameters in Arb, and per column how verify holds the fast row. */
+typedef int (*mob_ref_row_fn)(const mob_params *p, const mob_request *rq,
+			      double x, double *ref, double *est);
+
 typedef struct mob_quantity_desc {
 	mob_quantity q;
 	const char *name;          /* the command */
@@ -60,6 +65,7 @@ typedef struct mob_quantity_desc {
 	const char *ylabel_par, *ylabel_perp; /* markup */
 	int logy;
 	const char *bulk_col, *wall_col; /* ref=bulk / ref=wall columns */
+	mob_ref_row_fn ref_row;    /* verify's reference (NULL: none) */
 } mob_quantity_desc;
 
 /* The rows (n of them, in the order of mob_quantity). */

@@ -3,6 +3,7 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include "reference.h"
+#include "refrows.h"
 #include "table.h"
 #include "unsteady.h"
 #include "verify.h"
@@ -76,163 +77,150 @@ int mob_verify_ref_vacf(const mob_params *p, mob_dir dir, double t,
 	return s1 ? s1 : s2;
 }
 
-/* Records one comparison in the summary; writes obs and est to row. */
+/* How a request's table is checked: the fast row's columns, their
+ * kinds (refrows.h) as the first reference row gives them, and the
+ * layout of verify's own table. */
+typedef struct verify_plan {
+	mob_row_fn row;
+	mob_ref_row_fn ref_row;
+	int nq;                       /* the quantity's columns */
+	const char *qnames[MOB_MAX_COLUMNS], *qunits[MOB_MAX_COLUMNS];
+	double kind[MOB_MAX_COLUMNS]; /* est of the first row */
+	int errcol;                   /* the row's err column, or -1 */
+	int ycol;                     /* the reference value printed, or -1 */
+	int ncol;                     /* verify's columns */
+	const char *names[MOB_TABLE_MAX_COLUMNS];
+	const char *units[MOB_TABLE_MAX_COLUMNS];
+	char obs[MOB_MAX_COLUMNS][40], est[MOB_MAX_COLUMNS][40];
+} verify_plan;
+
+static int is_compared(double kind)
+{
+	return kind != MOB_REF_EXACT && kind != MOB_REF_SKIP;
+}
+
+/* verify's table: the exact columns (inputs) and the reference value of
+ * the column a plot draws, then obs.NAME and est.NAME (relative errors)
+ * for every other column. */
+static void plan_layout(verify_plan *v, const mob_quantity_desc *qd)
+{
+	v->ncol = 0;
+	v->ycol = -1;
+	for (int c = 0; c < v->nq; c++)
+		if (v->kind[c] == MOB_REF_EXACT) {
+			v->units[v->ncol] = v->qunits[c];
+			v->names[v->ncol++] = v->qnames[c];
+		}
+	for (int c = 0; c < v->nq; c++)
+		if (qd->ycol && !strcmp(v->qnames[c], qd->ycol) &&
+		    is_compared(v->kind[c])) {
+			v->ycol = c;
+			v->units[v->ncol] = v->qunits[c];
+			v->names[v->ncol++] = v->qnames[c];
+		}
+	for (int c = 0; c < v->nq; c++) {
+		if (!is_compared(v->kind[c]))
+			continue;
+		snprintf(v->obs[c], sizeof v->obs[c], "obs.%s", v->qnames[c]);
+		snprintf(v->est[c], sizeof v->est[c], "est.%s", v->qnames[c]);
+		v->units[v->ncol] = "1";
+		v->names[v->ncol++] = v->obs[c];
+		v->units[v->ncol] = "1";
+		v->names[v->ncol++] = v->est[c];
+	}
+}
+
+/* Records one comparison in the summary; writes obs and est to out
+ * (NULL: an exact column, which must be equal). */
 static void compare(mob_verify_summary *sum, double got, double want,
-		    double err, double *row)
+		    double err, double *out)
 {
 	double scale = want != 0 ? fabs(want) : 1;
 	double obs = fabs(got - want) / scale, est = err / scale;
 
-	row[0] = obs;
-	row[1] = est;
 	sum->values++;
-	/* the reference itself is rounded to double: allow one rounding */
-	if (obs > est + 2 * MOB_EPS)
+	if (!out) {
+		if (!(got == want)) {
+			sum->above++;
+			sum->max_obs = fmax(sum->max_obs, obs);
+		}
+		return;
+	}
+	out[0] = obs;
+	out[1] = est;
+	/* the reference itself is rounded to double: allow one rounding;
+	 * a NaN on either side is above */
+	if (!(obs <= est + 2 * MOB_EPS))
 		sum->above++;
 	sum->max_obs = fmax(sum->max_obs, obs);
 	sum->max_est = fmax(sum->max_est, est);
 }
 
-static const char *mobility_cols[] = {
-	"f", "shear.re", "shear.im", "bending.re", "bending.im",
-	"obs.shear.re", "est.shear.re", "obs.shear.im", "est.shear.im",
-	"obs.bending.re", "est.bending.re", "obs.bending.im", "est.bending.im"
-};
-
-static int verify_mobility_row(const mob_params *p, const mob_request *rq,
-			       double x, double *row, mob_verify_summary *sum)
+/* One row of verify's table from the fast row and the reference row. */
+static void verify_row(verify_plan *v, const double *got, const double *ref,
+		       const double *est, double *out,
+		       mob_verify_summary *sum)
 {
-	double omega = rq->axis == MOB_AX_OMEGA ? x
-		     : rq->axis == MOB_AX_BETA ? mob_omega_from_beta(p, x)
-		     : rq->axis == MOB_AX_BETAB ? mob_omega_from_beta_b(p, x)
-		     : 2 * M_PI * x;
-	double complex rs, rb;
-	mob_mobility m;
-	int status = mob_model_mobility(p, rq->dir, omega, rq->model, &m);
+	int k = 0;
 
-	if (!status)
-		status = mob_verify_ref_mobility(p, rq->dir, omega, rq->model,
-						 &rs, &rb);
-	if (status)
-		return status;
-	row[0] = omega / (2 * M_PI);
-	row[1] = creal(rs), row[2] = cimag(rs);
-	row[3] = creal(rb), row[4] = cimag(rb);
-	compare(sum, creal(m.shear.val), creal(rs), m.shear.err_re, row + 5);
-	compare(sum, cimag(m.shear.val), cimag(rs), m.shear.err_im, row + 7);
-	compare(sum, creal(m.bending.val), creal(rb), m.bending.err_re, row + 9);
-	compare(sum, cimag(m.bending.val), cimag(rb), m.bending.err_im, row + 11);
-	return 0;
-}
+	for (int c = 0; c < v->nq; c++)
+		if (v->kind[c] == MOB_REF_EXACT) {
+			out[k++] = ref[c];
+			compare(sum, got[c], ref[c], 0, NULL);
+		}
+	if (v->ycol >= 0)
+		out[k++] = ref[v->ycol];
+	for (int c = 0; c < v->nq; c++) {
+		double err;
 
-static const char *msd_cols[] = {
-	"t", "delta", "alpha", "obs.delta", "est.delta", "obs.alpha",
-	"est.alpha"
-};
-
-static int verify_msd_row(const mob_params *p, const mob_request *rq,
-			  double t, double *row, mob_verify_summary *sum)
-{
-	double delta, tdp, alpha;
-	mob_msd m;
-	int status = mob_model_msd(p, rq->dir, t, MOB_BEND_EXACT, MOB_STEADY,
-				   &m);
-
-	if (!status)
-		status = mob_verify_ref_delta(p, rq->dir, t, &delta, &tdp);
-	if (status)
-		return status;
-	alpha = 1 - tdp / (1 - delta);
-	row[0] = t, row[1] = delta, row[2] = alpha;
-	compare(sum, m.delta.val, delta, m.delta.err, row + 3);
-	compare(sum, m.alpha.val, alpha, m.alpha.err, row + 5);
-	return 0;
-}
-
-static const char *vacf_cols[] = { "t", "vacf", "obs", "est" };
-
-static int verify_vacf_row(const mob_params *p, const mob_request *rq,
-			   double t, double *row, mob_verify_summary *sum)
-{
-	double phi;
-	mob_vacf v;
-	int status = mob_model_vacf(p, rq->dir, t, MOB_BEND_EXACT, &v);
-
-	if (!status)
-		status = mob_verify_ref_vacf(p, rq->dir, t, &phi);
-	if (status)
-		return status;
-	row[0] = t, row[1] = phi;
-	compare(sum, v.phi.val, phi, v.phi.err, row + 2);
-	return 0;
-}
-
-static const char *psd_cols[] = { "f", "psd", "obs", "est" };
-
-static int verify_psd_row(const mob_params *p, const mob_request *rq,
-			  double x, double *row, mob_verify_summary *sum)
-{
-	double omega = rq->axis == MOB_AX_OMEGA ? x : 2 * M_PI * x, ref;
-	double complex rs, rb;
-	mob_psd s;
-	int status = mob_model_psd(p, rq->dir, omega, rq->K, rq->model, &s);
-
-	if (!status)
-		status = mob_verify_ref_mobility(p, rq->dir, omega, rq->model,
-						 &rs, &rb);
-	if (status)
-		return status;
-	ref = mob_model_psd_of(p, omega, rq->K,
-			       (rq->model == MOB_UNSTEADY
-					? mob_unsteady_bulk_ratio(p->R * sqrt(p->rho * omega / p->eta)).val
-					: 1) + rs + rb);
-	row[0] = omega / (2 * M_PI), row[1] = ref;
-	compare(sum, s.psd.val, ref, s.psd.err, row + 2);
-	return 0;
-}
-
-/* The units of verify's columns: those of the quantity's own columns of
- * the same name; obs.* and est.* are relative errors. */
-static void column_units(const mob_request *rq, const char **cols, int ncol,
-			 const char **units)
-{
-	const char *names[MOB_MAX_COLUMNS], *qunits[MOB_MAX_COLUMNS];
-	int n = mob_series_columns(rq, names, qunits);
-
-	for (int i = 0; i < ncol; i++) {
-		units[i] = "1";
-		for (int k = 0; k < n; k++)
-			if (!strcmp(cols[i], names[k]))
-				units[i] = qunits[k];
+		if (!is_compared(v->kind[c]))
+			continue;
+		err = v->kind[c] == MOB_REF_ERRCOL
+			      ? (v->errcol >= 0 ? got[v->errcol] : 0)
+			      : est[c];
+		compare(sum, got[c], ref[c], err, out + k);
+		k += 2;
 	}
 }
 
-int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
-		   mob_table_fmt fmt, int precision, int first_table,
-		   volatile sig_atomic_t *cancel, mob_verify_summary *sum)
+static int plan_init(verify_plan *v, const mob_request *rq, mob_row_fn row,
+		     mob_ref_row_fn ref_row)
 {
-	const char **cols, *units[16];
-	int ncol;
-	double row[16];
+	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
+
+	v->row = row;
+	v->ref_row = ref_row;
+	v->nq = 0;
+	v->errcol = -1;
+	for (const mob_column *c = qd->cols; c->name; c++) {
+		if (!strcmp(c->name, "err"))
+			v->errcol = v->nq;
+		v->qunits[v->nq] = c->unit;
+		v->qnames[v->nq++] = c->name;
+	}
+	return v->nq;
+}
+
+static int row_failed(mob_verify_summary *sum, int status, double x)
+{
+	sum->status = status;
+	snprintf(sum->message, sizeof sum->message, "at %g: %s", x,
+		 gsl_strerror(status));
+	return -1;
+}
+
+int mob_verify_run_with(const mob_params *p, const mob_request *rq,
+			mob_row_fn row, mob_ref_row_fn ref_row, FILE *out,
+			mob_table_fmt fmt, int precision, int first_table,
+			volatile sig_atomic_t *cancel, mob_verify_summary *sum)
+{
+	static verify_plan v;	/* large; verify is not reentrant */
+	double got[MOB_MAX_COLUMNS], ref[MOB_MAX_COLUMNS];
+	double est[MOB_MAX_COLUMNS], line[MOB_TABLE_MAX_COLUMNS];
 	mob_table t;
 
 	memset(sum, 0, sizeof *sum);
-	if (rq->bending == MOB_BEND_FIT ||
-	    (rq->model == MOB_UNSTEADY && rq->q != MOB_Q_MOBILITY &&
-	     rq->q != MOB_Q_PSD)) {
-		sum->status = GSL_EINVAL;
-		snprintf(sum->message, sizeof sum->message,
-			 "only the exact steady time domain has a reference (drop bending=fit / model=unsteady)");
-		return -1;
-	}
-	switch (rq->q) {
-	case MOB_Q_MOBILITY: cols = mobility_cols; ncol = 13; break;
-	case MOB_Q_MSD: cols = msd_cols; ncol = 7; break;
-	case MOB_Q_VACF: cols = vacf_cols; ncol = 4; break;
-	default: cols = psd_cols; ncol = 4; break;
-	}
-	column_units(rq, cols, ncol, units);
-	mob_table_begin(&t, out, fmt, precision, cols, units, ncol, first_table);
+	plan_init(&v, rq, row, ref_row);
 	for (long i = 0; i < rq->range.n; i++) {
 		double x = mob_range_at(&rq->range, i);
 		int status;
@@ -241,19 +229,19 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 			snprintf(sum->message, sizeof sum->message, "interrupted");
 			return -1;
 		}
-		switch (rq->q) {
-		case MOB_Q_MOBILITY: status = verify_mobility_row(p, rq, x, row, sum); break;
-		case MOB_Q_MSD: status = verify_msd_row(p, rq, x, row, sum); break;
-		case MOB_Q_VACF: status = verify_vacf_row(p, rq, x, row, sum); break;
-		default: status = verify_psd_row(p, rq, x, row, sum); break;
+		status = row(p, rq, x, got);
+		if (!status)
+			status = ref_row(p, rq, x, ref, est);
+		if (status)
+			return row_failed(sum, status, x);
+		if (i == 0) {
+			memcpy(v.kind, est, sizeof est);
+			plan_layout(&v, mob_quantity_of(rq->q));
+			mob_table_begin(&t, out, fmt, precision, v.names,
+					v.units, v.ncol, first_table);
 		}
-		if (status) {
-			sum->status = status;
-			snprintf(sum->message, sizeof sum->message,
-				 "at %g: %s", x, gsl_strerror(status));
-			return -1;
-		}
-		if (mob_table_row(&t, row, ncol)) {
+		verify_row(&v, got, ref, est, line, sum);
+		if (mob_table_row(&t, line, v.ncol)) {
 			snprintf(sum->message, sizeof sum->message,
 				 "cannot write the table");
 			return -1;
@@ -266,4 +254,29 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 		fprintf(out, "# verify: %ld values exceed their estimate\n",
 			sum->above);
 	return 0;
+}
+
+int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
+		   mob_table_fmt fmt, int precision, int first_table,
+		   volatile sig_atomic_t *cancel, mob_verify_summary *sum)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
+
+	memset(sum, 0, sizeof *sum);
+	if (rq->bending == MOB_BEND_FIT ||
+	    (rq->model == MOB_UNSTEADY && rq->q != MOB_Q_MOBILITY &&
+	     rq->q != MOB_Q_PSD)) {
+		sum->status = GSL_EINVAL;
+		snprintf(sum->message, sizeof sum->message,
+			 "only the exact steady time domain has a reference (drop bending=fit / model=unsteady)");
+		return -1;
+	}
+	if (!qd->ref_row) {
+		sum->status = GSL_EINVAL;
+		snprintf(sum->message, sizeof sum->message,
+			 "'%s' has no reference", qd->name);
+		return -1;
+	}
+	return mob_verify_run_with(p, rq, qd->row, qd->ref_row, out, fmt,
+				   precision, first_table, cancel, sum);
 }

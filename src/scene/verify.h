@@ -6,6 +6,7 @@
 
 #include <complex.h>
 #include <stdio.h>
+#include "quantity.h"
 #include "series.h"
 #include "table.h"
 
@@ -18,9 +19,19 @@ typedef struct mob_verify_summary {
 	char message[160];
 } mob_verify_summary;
 
+/* Prints verify's table for rq and its summary line: every column of the
+ * quantity's row (quantity.h) against the quantity's reference row
+ * (refrows.h), each against its own estimate. */
 int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 		   mob_table_fmt fmt, int precision, int first_table,
 		   volatile sig_atomic_t *cancel, mob_verify_summary *sum);
+
+/* The same with a given fast row and reference row (the tests feed it a
+ * perturbed fast path). */
+int mob_verify_run_with(const mob_params *p, const mob_request *rq,
+			mob_row_fn row, mob_ref_row_fn ref_row, FILE *out,
+			mob_table_fmt fmt, int precision, int first_table,
+			volatile sig_atomic_t *cancel, mob_verify_summary *sum);
 
 /* Reference parts with R/z0 included (steady or unsteady). */
 int mob_verify_ref_mobility(const mob_params *p, mob_dir dir, double omega,

@@ -171,14 +171,17 @@ static int integrate_piece(arb_t out, ref_int *ri, double a, double b,
 }
 
 /* int_0^inf of ri's integrand into out (a ball that contains it). */
-static int ref_integral(arb_t out, ref_int *ri, slong prec)
+static int ref_integral(arb_t out, ref_int *ri, arb_srcptr cball, slong prec)
 {
 	double layer = pow(ri->c, -1.0 / ri->p), X = 40, tb;
 	arb_t piece;
 	int st = 0;
 
 	arb_init(piece);
-	arb_set_d(ri->cb, ri->c);
+	if (cball)	/* its midpoint, exact (reference.h) */
+		arf_set(arb_midref(ri->cb), arb_midref(cball));
+	else
+		arb_set_d(ri->cb, ri->c);
 	for (;;) {
 		arb_zero(out);
 		if (layer > 1e-300 && layer < X) {
@@ -208,6 +211,8 @@ typedef struct term {
 	double c;     /* the argument's scale a = t/T etc.; 0 or inf allowed */
 	double coef;  /* the term's weight (exact in double) */
 	double divT;  /* divide by this time scale too (0: do not) */
+	arb_srcptr cball;   /* c as a high-precision value (NULL: c) */
+	arb_srcptr inv_T;   /* multiply by this 1/T (NULL: divT) */
 } term;
 
 /* x *= d for a double d (exactly representable as a ball). */
@@ -257,10 +262,12 @@ static void term_integral(const term *tm, arb_t x, slong prec)
 	ri.p = tm->p;
 	ri.c = tm->c;
 	arb_init(ri.cb);
-	ref_integral(x, &ri, prec);
+	ref_integral(x, &ri, tm->cball, prec);
 	arb_clear(ri.cb);
 	mul_double(x, tm->coef, prec);
-	if (tm->divT > 0) {
+	if (tm->inv_T) {
+		arb_mul(x, x, tm->inv_T, prec);
+	} else if (tm->divT > 0) {
 		arb_init(T);
 		arb_set_d(T, tm->divT);
 		arb_div(x, x, T, prec);
@@ -269,13 +276,12 @@ static void term_integral(const term *tm, arb_t x, slong prec)
 }
 
 /* Sum of the terms, precision raised until the relative radius < 1e-20. */
-static int ref_sum(const term *tms, int n, double *v)
+static int ref_sum_ball(const term *tms, int n, arb_t s)
 {
 	slong prec;
-	arb_t s, x;
+	arb_t x;
 	int i, ok = 0;
 
-	arb_init(s);
 	arb_init(x);
 	for (prec = 96; prec <= 1536 && !ok; prec *= 2) {
 		arb_zero(s);
@@ -287,10 +293,20 @@ static int ref_sum(const term *tms, int n, double *v)
 		}
 		ok = arb_is_zero(s) || arb_rel_accuracy_bits(s) >= 67;
 	}
-	*v = arf_get_d(arb_midref(s), ARF_RND_NEAR);
-	arb_clear(s);
 	arb_clear(x);
 	return ok ? GSL_SUCCESS : GSL_ETOL;
+}
+
+static int ref_sum(const term *tms, int n, double *v)
+{
+	arb_t s;
+	int st;
+
+	arb_init(s);
+	st = ref_sum_ball(tms, n, s);
+	*v = arf_get_d(arb_midref(s), ARF_RND_NEAR);
+	arb_clear(s);
+	return st;
 }
 
 /* a = c t/T with the limits of timedomain.h (T = 0: inf, T = inf: 0). */
@@ -317,8 +333,8 @@ int mob_ref_td_par_shear(double t, double T_s, double T_l, double *delta,
 			 double *tdp)
 {
 	term tms[] = {
-		{ PHI_G, W_ONE, 0, 1, scaled(t, T_s, 1), 0.75, 0 },
-		{ PHI_G, W_1MX2, 0, 1, scaled(t, T_l, 2), 0.375, 0 },
+		{ PHI_G, W_ONE, 0, 1, scaled(t, T_s, 1), 0.75, 0, NULL, NULL },
+		{ PHI_G, W_1MX2, 0, 1, scaled(t, T_l, 2), 0.375, 0, NULL, NULL },
 	};
 
 	return td_pair(tms, 2, delta, tdp);
@@ -326,21 +342,21 @@ int mob_ref_td_par_shear(double t, double T_s, double T_l, double *delta,
 
 int mob_ref_td_par_bending(double t, double T_b, double *delta, double *tdp)
 {
-	term tms[] = { { PHI_G, W_SQ, 0, 3, scaled(t, T_b, 1), 0.375, 0 } };
+	term tms[] = { { PHI_G, W_SQ, 0, 3, scaled(t, T_b, 1), 0.375, 0, NULL, NULL } };
 
 	return td_pair(tms, 1, delta, tdp);
 }
 
 int mob_ref_td_perp_shear(double t, double T_l, double *delta, double *tdp)
 {
-	term tms[] = { { PHI_G, W_SQ, 0, 1, scaled(t, T_l, 2), 0.75, 0 } };
+	term tms[] = { { PHI_G, W_SQ, 0, 1, scaled(t, T_l, 2), 0.75, 0, NULL, NULL } };
 
 	return td_pair(tms, 1, delta, tdp);
 }
 
 int mob_ref_td_perp_bending(double t, double T_b, double *delta, double *tdp)
 {
-	term tms[] = { { PHI_G, W_1PX2, 0, 3, scaled(t, T_b, 1), 0.75, 0 } };
+	term tms[] = { { PHI_G, W_1PX2, 0, 3, scaled(t, T_b, 1), 0.75, 0, NULL, NULL } };
 
 	return td_pair(tms, 1, delta, tdp);
 }
@@ -354,8 +370,8 @@ static double vcoef(double c, double T)
 int mob_ref_vacf_par_shear(double t, double T_s, double T_l, double *v)
 {
 	term tms[] = {
-		{ PHI_EXP, W_ONE, 1, 1, scaled(t, T_s, 1), vcoef(-0.75, T_s), T_s },
-		{ PHI_EXP, W_1MX2, 1, 1, scaled(t, T_l, 2), vcoef(-0.75, T_l), T_l },
+		{ PHI_EXP, W_ONE, 1, 1, scaled(t, T_s, 1), vcoef(-0.75, T_s), T_s, NULL, NULL },
+		{ PHI_EXP, W_1MX2, 1, 1, scaled(t, T_l, 2), vcoef(-0.75, T_l), T_l, NULL, NULL },
 	};
 
 	return ref_sum(tms, 2, v);
@@ -364,7 +380,7 @@ int mob_ref_vacf_par_shear(double t, double T_s, double T_l, double *v)
 int mob_ref_vacf_par_bending(double t, double T_b, double *v)
 {
 	term tms[] = {
-		{ PHI_EXP, W_SQ, 3, 3, scaled(t, T_b, 1), vcoef(-0.375, T_b), T_b },
+		{ PHI_EXP, W_SQ, 3, 3, scaled(t, T_b, 1), vcoef(-0.375, T_b), T_b, NULL, NULL },
 	};
 
 	return ref_sum(tms, 1, v);
@@ -373,7 +389,7 @@ int mob_ref_vacf_par_bending(double t, double T_b, double *v)
 int mob_ref_vacf_perp_shear(double t, double T_l, double *v)
 {
 	term tms[] = {
-		{ PHI_EXP, W_ONE, 3, 1, scaled(t, T_l, 2), vcoef(-1.5, T_l), T_l },
+		{ PHI_EXP, W_ONE, 3, 1, scaled(t, T_l, 2), vcoef(-1.5, T_l), T_l, NULL, NULL },
 	};
 
 	return ref_sum(tms, 1, v);
@@ -382,8 +398,154 @@ int mob_ref_vacf_perp_shear(double t, double T_l, double *v)
 int mob_ref_vacf_perp_bending(double t, double T_b, double *v)
 {
 	term tms[] = {
-		{ PHI_EXP, W_1PX2, 3, 3, scaled(t, T_b, 1), vcoef(-0.75, T_b), T_b },
+		{ PHI_EXP, W_1PX2, 3, 3, scaled(t, T_b, 1), vcoef(-0.75, T_b), T_b, NULL, NULL },
 	};
 
 	return ref_sum(tms, 1, v);
+}
+
+/* ---- ball arguments (reference.h) ---------------------------------------- */
+
+/* c = k a for a ball a (k = 1 or 2), as a ball and rounded. */
+typedef struct scale_ball {
+	arb_t b;
+	double d;
+} scale_ball;
+
+static void scale_init(scale_ball *sb, const arb_t a, int k)
+{
+	arb_init(sb->b);
+	if (arf_is_pos_inf(arb_midref(a)))
+		arb_pos_inf(sb->b);
+	else
+		arb_mul_2exp_si(sb->b, a, k == 2 ? 1 : 0);
+	sb->d = arf_get_d(arb_midref(sb->b), ARF_RND_NEAR);
+}
+
+static void scale_clear(scale_ball *sb)
+{
+	arb_clear(sb->b);
+}
+
+/* A term at the ball scale sb. */
+static term term_at(enum phi_kind phi, enum w_kind w, int q, int p,
+		    const scale_ball *sb, double coef, arb_srcptr inv_T)
+{
+	term tm = { phi, w, q, p, sb->d, coef, 0, sb->b, inv_T };
+
+	return tm;
+}
+
+static int td_pair_ball(term *tms, int n, arb_t delta, arb_t tdp)
+{
+	int i, st;
+
+	st = ref_sum_ball(tms, n, delta);
+	for (i = 0; i < n; i++)
+		tms[i].phi = PHI_H;
+	return st | ref_sum_ball(tms, n, tdp);
+}
+
+int mob_ref_td_par_shear_arb(arb_t delta, arb_t tdp, const arb_t a_s,
+			     const arb_t a_l)
+{
+	scale_ball s, l;
+	term tms[2];
+	int st;
+
+	scale_init(&s, a_s, 1);
+	scale_init(&l, a_l, 2);
+	tms[0] = term_at(PHI_G, W_ONE, 0, 1, &s, 0.75, NULL);
+	tms[1] = term_at(PHI_G, W_1MX2, 0, 1, &l, 0.375, NULL);
+	st = td_pair_ball(tms, 2, delta, tdp);
+	scale_clear(&s);
+	scale_clear(&l);
+	return st;
+}
+
+/* One-term parts: w, p and weight per kind. */
+static int td_one_ball(arb_t delta, arb_t tdp, const arb_t a, int k,
+		       enum w_kind w, int p, double coef)
+{
+	scale_ball sb;
+	term tm;
+	int st;
+
+	scale_init(&sb, a, k);
+	tm = term_at(PHI_G, w, 0, p, &sb, coef, NULL);
+	st = td_pair_ball(&tm, 1, delta, tdp);
+	scale_clear(&sb);
+	return st;
+}
+
+int mob_ref_td_par_bending_arb(arb_t delta, arb_t tdp, const arb_t a_b)
+{
+	return td_one_ball(delta, tdp, a_b, 1, W_SQ, 3, 0.375);
+}
+
+int mob_ref_td_perp_shear_arb(arb_t delta, arb_t tdp, const arb_t a_l)
+{
+	return td_one_ball(delta, tdp, a_l, 2, W_SQ, 1, 0.75);
+}
+
+int mob_ref_td_perp_bending_arb(arb_t delta, arb_t tdp, const arb_t a_b)
+{
+	return td_one_ball(delta, tdp, a_b, 1, W_1PX2, 3, 0.75);
+}
+
+/* VACF weight: none where 1/T is 0 or inf (T = inf or 0, t > 0). */
+static double vcoef_ball(double c, const arb_t inv_T)
+{
+	return arb_is_zero(inv_T) || !arb_is_finite(inv_T) ? 0 : c;
+}
+
+int mob_ref_vacf_par_shear_arb(arb_t v, const arb_t a_s, const arb_t a_l,
+			       const arb_t inv_T_s, const arb_t inv_T_l)
+{
+	scale_ball s, l;
+	term tms[2];
+	int st;
+
+	scale_init(&s, a_s, 1);
+	scale_init(&l, a_l, 2);
+	tms[0] = term_at(PHI_EXP, W_ONE, 1, 1, &s, vcoef_ball(-0.75, inv_T_s),
+			 inv_T_s);
+	tms[1] = term_at(PHI_EXP, W_1MX2, 1, 1, &l,
+			 vcoef_ball(-0.75, inv_T_l), inv_T_l);
+	st = ref_sum_ball(tms, 2, v);
+	scale_clear(&s);
+	scale_clear(&l);
+	return st;
+}
+
+static int vacf_one_ball(arb_t v, const arb_t a, const arb_t inv_T, int k,
+			 enum w_kind w, int q, int p, double coef)
+{
+	scale_ball sb;
+	term tm;
+	int st;
+
+	scale_init(&sb, a, k);
+	tm = term_at(PHI_EXP, w, q, p, &sb, vcoef_ball(coef, inv_T), inv_T);
+	st = ref_sum_ball(&tm, 1, v);
+	scale_clear(&sb);
+	return st;
+}
+
+int mob_ref_vacf_par_bending_arb(arb_t v, const arb_t a_b,
+				 const arb_t inv_T_b)
+{
+	return vacf_one_ball(v, a_b, inv_T_b, 1, W_SQ, 3, 3, -0.375);
+}
+
+int mob_ref_vacf_perp_shear_arb(arb_t v, const arb_t a_l,
+				const arb_t inv_T_l)
+{
+	return vacf_one_ball(v, a_l, inv_T_l, 2, W_ONE, 3, 1, -1.5);
+}
+
+int mob_ref_vacf_perp_bending_arb(arb_t v, const arb_t a_b,
+				  const arb_t inv_T_b)
+{
+	return vacf_one_ball(v, a_b, inv_T_b, 1, W_1PX2, 3, 3, -0.75);
 }

@@ -25,8 +25,9 @@ enum rpart { R_PAR_SHEAR1, R_PAR_SHEAR2, R_PAR_BEND, R_PERP_SHEAR,
 
 struct rparams {
 	enum rpart part;
-	double g;      /* beta, beta_t or beta_b */
-	double sigma;
+	arb_srcptr g;      /* beta, beta_t or beta_b (midpoint taken as exact) */
+	arb_srcptr sigma;
+	double gd, sd;     /* the same rounded, for bounds and limits */
 };
 
 #define REL_GOAL 1e-20     /* reference.h */
@@ -47,8 +48,8 @@ static void paper_form(acb_t out, const struct rparams *p, const acb_t s,
 
 	acb_init(t); acb_init(u); acb_init(w); acb_init(num); acb_init(den);
 	acb_init(sig2); arb_init(g);
-	arb_set_d(g, p->g);
-	acb_set_d(sig2, p->sigma);
+	arb_set(g, p->g);
+	acb_set_arb(sig2, p->sigma);
 	acb_sqr(sig2, sig2, prec);
 	acb_sub(w, r, s, prec);                 /* r - s */
 	switch (p->part) {
@@ -137,13 +138,13 @@ static void paper_form(acb_t out, const struct rparams *p, const acb_t s,
 
 /* E = expm1(-d)/d with d = i sigma^2/(r + s); also e^{-d}. */
 static void stable_pieces(acb_t E, acb_t emd, acb_t q, const acb_t s,
-			  const acb_t r, double sigma, slong prec)
+			  const acb_t r, const arb_t sigma, slong prec)
 {
 	acb_t d;
 
 	acb_init(d);
 	acb_add(q, r, s, prec);
-	acb_set_d(d, sigma);
+	acb_set_arb(d, sigma);
 	acb_sqr(d, d, prec);
 	acb_mul_onei(d, d);
 	acb_div(d, d, q, prec);
@@ -162,11 +163,11 @@ static void stable_form(acb_t out, const struct rparams *p, const acb_t s,
 {
 	acb_t E, emd, q, a, t, den;
 	arb_t g;
-	int zero = (p->g == 0);
+	int zero = arb_is_zero(p->g);
 
 	acb_init(E); acb_init(emd); acb_init(q); acb_init(a); acb_init(t);
 	acb_init(den); arb_init(g);
-	arb_set_d(g, p->g);
+	arb_set(g, p->g);
 	stable_pieces(E, emd, q, s, r, p->sigma, prec);
 	acb_neg(t, s);
 	acb_mul_2exp_si(t, t, 1);
@@ -263,10 +264,10 @@ static void steady_form(acb_t out, const struct rparams *p, const acb_t s,
 {
 	acb_t a, t, den;
 	arb_t g;
-	int zero = (p->g == 0);
+	int zero = arb_is_zero(p->g);
 
 	acb_init(a); acb_init(t); acb_init(den); arb_init(g);
-	arb_set_d(g, p->g);
+	arb_set(g, p->g);
 	acb_neg(t, s);
 	acb_mul_2exp_si(t, t, 1);
 	acb_exp(a, t, prec);                    /* e^{-2s} */
@@ -350,14 +351,14 @@ static int integrand(acb_ptr out, const acb_t s, void *param, slong order,
 
 	if (order > 1)
 		flint_abort();
-	if (p->sigma == 0) {
+	if (arb_is_zero(p->sigma)) {
 		steady_form(out, p, s, prec);
 		return 0;
 	}
 	acb_init(r);
 	arb_init(sig2);
 	acb_sqr(r, s, prec);
-	arb_set_d(sig2, p->sigma);
+	arb_set(sig2, p->sigma);
 	arb_sqr(sig2, sig2, prec);
 	arb_add(acb_imagref(r), acb_imagref(r), sig2, prec);
 	acb_sqrt_analytic(r, r, order != 0, prec);
@@ -374,7 +375,7 @@ static int integrand(acb_ptr out, const acb_t s, void *param, slong order,
  * times 2 for the rounding of this double computation. */
 static double tail_bound(const struct rparams *p, double L)
 {
-	double s2 = L * L, b = p->g, v;
+	double s2 = L * L, b = p->gd, v;
 	int m = 9;
 
 	switch (p->part) {
@@ -418,7 +419,7 @@ static int integrate_part(const struct rparams *p, acb_t res)
 	acb_t a, b;
 	mag_t tol;
 	acb_calc_integrate_opt_t opt;
-	double L = fmax(40, 1.01 * p->sigma);
+	double L = fmax(40, 1.01 * p->sd);
 	slong prec;
 	int status = GSL_ETOL;
 
@@ -449,24 +450,103 @@ static int integrate_part(const struct rparams *p, acb_t res)
 	return status;
 }
 
-/* Sum of the given parts (a group of INFINITY contributes exactly 0). */
-static int ref_parts(const struct rparams *ps, int n, double complex *v)
+/* Sum of the given parts into v (a group of INFINITY contributes exactly 0). */
+static int ref_parts_ball(struct rparams *ps, int n, acb_t v)
 {
-	acb_t sum, t;
+	acb_t t;
 	int i, status = GSL_SUCCESS;
 
-	acb_init(sum); acb_init(t);
+	acb_init(t);
+	acb_zero(v);
 	for (i = 0; i < n; i++) {
-		if (isinf(ps[i].g))
+		arb_t gm, sm;
+
+		if (arf_is_pos_inf(arb_midref(ps[i].g)))
 			continue;
+		/* the midpoints, exact (reference.h) */
+		arb_init(gm);
+		arb_init(sm);
+		arf_set(arb_midref(gm), arb_midref(ps[i].g));
+		arf_set(arb_midref(sm), arb_midref(ps[i].sigma));
+		ps[i].g = gm;
+		ps[i].sigma = sm;
+		ps[i].gd = arf_get_d(arb_midref(gm), ARF_RND_NEAR);
+		ps[i].sd = arf_get_d(arb_midref(sm), ARF_RND_NEAR);
 		if (integrate_part(&ps[i], t) != GSL_SUCCESS)
 			status = GSL_ETOL;
-		acb_add(sum, sum, t, 256);
+		acb_add(v, v, t, 256);
+		arb_clear(gm);
+		arb_clear(sm);
 	}
-	*v = CMPLX(arf_get_d(arb_midref(acb_realref(sum)), ARF_RND_NEAR),
-		   arf_get_d(arb_midref(acb_imagref(sum)), ARF_RND_NEAR));
-	acb_clear(sum); acb_clear(t);
+	acb_clear(t);
 	return status;
+}
+
+static int bad_ball(const arb_t g, const arb_t sigma)
+{
+	int g_ok = arf_is_pos_inf(arb_midref(g)) ||
+		   (arb_is_finite(g) && arf_sgn(arb_midref(g)) >= 0);
+
+	return !g_ok || !arb_is_finite(sigma) ||
+	       arf_sgn(arb_midref(sigma)) < 0;
+}
+
+int mob_ref_unsteady_par_shear_arb(acb_t v, const arb_t beta,
+				   const arb_t beta_t, const arb_t sigma)
+{
+	struct rparams ps[2] = {
+		{ R_PAR_SHEAR1, beta, sigma, 0, 0 },
+		{ R_PAR_SHEAR2, beta_t, sigma, 0, 0 }
+	};
+
+	if (bad_ball(beta, sigma) || bad_ball(beta_t, sigma))
+		return GSL_EDOM;
+	return ref_parts_ball(ps, 2, v);
+}
+
+int mob_ref_unsteady_par_bending_arb(acb_t v, const arb_t beta_b,
+				     const arb_t sigma)
+{
+	struct rparams ps[1] = { { R_PAR_BEND, beta_b, sigma, 0, 0 } };
+
+	if (bad_ball(beta_b, sigma))
+		return GSL_EDOM;
+	return ref_parts_ball(ps, 1, v);
+}
+
+int mob_ref_unsteady_perp_shear_arb(acb_t v, const arb_t beta,
+				    const arb_t sigma)
+{
+	struct rparams ps[1] = { { R_PERP_SHEAR, beta, sigma, 0, 0 } };
+
+	if (bad_ball(beta, sigma))
+		return GSL_EDOM;
+	return ref_parts_ball(ps, 1, v);
+}
+
+int mob_ref_unsteady_perp_bending_arb(acb_t v, const arb_t beta_b,
+				      const arb_t sigma)
+{
+	struct rparams ps[1] = { { R_PERP_BEND, beta_b, sigma, 0, 0 } };
+
+	if (bad_ball(beta_b, sigma))
+		return GSL_EDOM;
+	return ref_parts_ball(ps, 1, v);
+}
+
+/* The double API through the ball one. */
+static void ball_of(arb_t b, double x)
+{
+	if (isinf(x) && x > 0)
+		arb_pos_inf(b);
+	else
+		arb_set_d(b, x);
+}
+
+static double complex mid_of(const acb_t v)
+{
+	return CMPLX(arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR),
+		     arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR));
 }
 
 static int bad(double g, double sigma, double complex *v)
@@ -478,43 +558,49 @@ static int bad(double g, double sigma, double complex *v)
 	return 0;
 }
 
+/* kind 0: par shear (g2 = beta_t), 1: par bending, 2: perp shear,
+ * 3: perp bending. */
+static int ref_double(int kind, double g, double g2, double sigma,
+		      double complex *v)
+{
+	arb_t bg, bg2, bs;
+	acb_t r;
+	int st;
+
+	if (bad(g, sigma, v) || (kind == 0 && bad(g2, sigma, v)))
+		return GSL_EDOM;
+	arb_init(bg); arb_init(bg2); arb_init(bs); acb_init(r);
+	ball_of(bg, g);
+	ball_of(bg2, g2);
+	ball_of(bs, sigma);
+	st = kind == 0 ? mob_ref_unsteady_par_shear_arb(r, bg, bg2, bs)
+	   : kind == 1 ? mob_ref_unsteady_par_bending_arb(r, bg, bs)
+	   : kind == 2 ? mob_ref_unsteady_perp_shear_arb(r, bg, bs)
+	   : mob_ref_unsteady_perp_bending_arb(r, bg, bs);
+	*v = mid_of(r);
+	arb_clear(bg); arb_clear(bg2); arb_clear(bs); acb_clear(r);
+	return st;
+}
+
 int mob_ref_unsteady_par_shear(double beta, double beta_t, double sigma,
 			       double complex *v)
 {
-	struct rparams ps[2] = {
-		{ R_PAR_SHEAR1, beta, sigma }, { R_PAR_SHEAR2, beta_t, sigma }
-	};
-
-	if (bad(beta, sigma, v) || bad(beta_t, sigma, v))
-		return GSL_EDOM;
-	return ref_parts(ps, 2, v);
+	return ref_double(0, beta, beta_t, sigma, v);
 }
 
 int mob_ref_unsteady_par_bending(double beta_b, double sigma,
 				 double complex *v)
 {
-	struct rparams ps[1] = { { R_PAR_BEND, beta_b, sigma } };
-
-	if (bad(beta_b, sigma, v))
-		return GSL_EDOM;
-	return ref_parts(ps, 1, v);
+	return ref_double(1, beta_b, 0, sigma, v);
 }
 
 int mob_ref_unsteady_perp_shear(double beta, double sigma, double complex *v)
 {
-	struct rparams ps[1] = { { R_PERP_SHEAR, beta, sigma } };
-
-	if (bad(beta, sigma, v))
-		return GSL_EDOM;
-	return ref_parts(ps, 1, v);
+	return ref_double(2, beta, 0, sigma, v);
 }
 
 int mob_ref_unsteady_perp_bending(double beta_b, double sigma,
 				  double complex *v)
 {
-	struct rparams ps[1] = { { R_PERP_BEND, beta_b, sigma } };
-
-	if (bad(beta_b, sigma, v))
-		return GSL_EDOM;
-	return ref_parts(ps, 1, v);
+	return ref_double(3, beta_b, 0, sigma, v);
 }

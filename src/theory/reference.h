@@ -13,6 +13,8 @@
 #define MOB_REFERENCE_H
 
 #include <complex.h>
+#include <arb.h>
+#include <acb.h>
 
 int mob_ref_steady_par_shear(double beta, double beta_t, double complex *v);
 int mob_ref_steady_par_bending(double beta_b, double complex *v);
@@ -37,5 +39,43 @@ int mob_ref_vacf_par_shear(double t, double T_s, double T_l, double *v);
 int mob_ref_vacf_par_bending(double t, double T_b, double *v);
 int mob_ref_vacf_perp_shear(double t, double T_l, double *v);
 int mob_ref_vacf_perp_bending(double t, double T_b, double *v);
+
+/* Ball variants, for references computed from the raw parameters
+ * (src/scene/refrows.c): the groups are high-precision values (their
+ * midpoints are taken as exact, so the caller computes them at a precision,
+ * say 256 bits, whose rounding is far below 1e-20; a radius is ignored), a
+ * group may be +inf (arb_pos_inf: that part is exactly 0) or exactly 0 (the
+ * hard-wall limit), and the result is the ball itself, of relative radius
+ * below 1e-20 on success.  The double functions above are these with exact
+ * balls.  Time domain: a_s = t/T_s, a_l = t/T_l, a_b = t/T_b (+inf where
+ * T = 0); VACF: inv_T_* = 1/T_* (0 or +inf: no contribution for t > 0). */
+int mob_ref_steady_par_shear_arb(acb_t v, const arb_t beta,
+				 const arb_t beta_t);
+int mob_ref_steady_par_bending_arb(acb_t v, const arb_t beta_b);
+int mob_ref_steady_perp_shear_arb(acb_t v, const arb_t beta);
+int mob_ref_steady_perp_bending_arb(acb_t v, const arb_t beta_b);
+
+int mob_ref_unsteady_par_shear_arb(acb_t v, const arb_t beta,
+				   const arb_t beta_t, const arb_t sigma);
+int mob_ref_unsteady_par_bending_arb(acb_t v, const arb_t beta_b,
+				     const arb_t sigma);
+int mob_ref_unsteady_perp_shear_arb(acb_t v, const arb_t beta,
+				    const arb_t sigma);
+int mob_ref_unsteady_perp_bending_arb(acb_t v, const arb_t beta_b,
+				      const arb_t sigma);
+
+int mob_ref_td_par_shear_arb(arb_t delta, arb_t tdp, const arb_t a_s,
+			     const arb_t a_l);
+int mob_ref_td_par_bending_arb(arb_t delta, arb_t tdp, const arb_t a_b);
+int mob_ref_td_perp_shear_arb(arb_t delta, arb_t tdp, const arb_t a_l);
+int mob_ref_td_perp_bending_arb(arb_t delta, arb_t tdp, const arb_t a_b);
+int mob_ref_vacf_par_shear_arb(arb_t v, const arb_t a_s, const arb_t a_l,
+			       const arb_t inv_T_s, const arb_t inv_T_l);
+int mob_ref_vacf_par_bending_arb(arb_t v, const arb_t a_b,
+				 const arb_t inv_T_b);
+int mob_ref_vacf_perp_shear_arb(arb_t v, const arb_t a_l,
+				const arb_t inv_T_l);
+int mob_ref_vacf_perp_bending_arb(arb_t v, const arb_t a_b,
+				  const arb_t inv_T_b);
 
 #endif

@@ -1,0 +1,620 @@
+/* refrows.c - reference rows from the raw parameters (refrows.h). */
+#include <math.h>
+#include <gsl/gsl_errno.h>
+#include <arb.h>
+#include <acb.h>
+#include "model.h"
+#include "reference.h"
+#include "refrows.h"
+#include "timedomain.h"
+
+#define REF_PREC 256
+
+/* Bounds on the rounding of the fast path's columns that carry no err, in
+ * units of MOB_EPS (= 2u): each counts the roundings of its double formula
+ * in params.c and model.c (a result of k roundings is within k u), cbrt and
+ * sqrt taken as one rounding each and M_PI, MOB_KB as half a rounding. */
+#define GROUP_ROUNDINGS 3  /* beta, beta_t: 5 u; beta_b: ~4 u; sigma: 4 u */
+#define TWO_D0T_ROUNDINGS 4 /* 2 D0 t: 7.9 u */
+#define WALL_ROUNDINGS 5   /* 2 D0 t (1 + c R/z0): 9.9 u + c R/z0's 2 u */
+
+/* ---- the raw parameters as balls ------------------------------------------ */
+
+static double mid_d(const arb_t b)
+{
+	return arf_get_d(arb_midref(b), ARF_RND_NEAR);
+}
+
+/* res = num/(k1 + k2) for num >= 0 and moduli k in [0, inf], with the
+ * limits of params.c: num = 0 gives 0, a zero sum inf, an infinite one 0. */
+static void over_moduli(arb_t res, const arb_t num, double k1, double k2)
+{
+	arb_t den;
+
+	if (arb_is_zero(num) || isinf(k1) || isinf(k2)) {
+		arb_zero(res);
+		return;
+	}
+	if (k1 == 0 && k2 == 0) {
+		arb_pos_inf(res);
+		return;
+	}
+	arb_init(den);
+	arb_set_d(den, k1);
+	if (k2 != 0) {
+		arb_t b;
+
+		arb_init(b);
+		arb_set_d(b, k2);
+		arb_add(den, den, b, REF_PREC);
+		arb_clear(b);
+	}
+	arb_div(res, num, den, REF_PREC);
+	arb_clear(den);
+}
+
+/* x *= d for a double d (exact). */
+static void mul_d(arb_t x, double d)
+{
+	arb_t b;
+
+	arb_init(b);
+	arb_set_d(b, d);
+	arb_mul(x, x, b, REF_PREC);
+	arb_clear(b);
+}
+
+/* res = R/z0. */
+static void ratio_of(arb_t res, const mob_params *p)
+{
+	arb_t z0;
+
+	arb_init(z0);
+	arb_set_d(res, p->R);
+	arb_set_d(z0, p->z0);
+	arb_div(res, res, z0, REF_PREC);
+	arb_clear(z0);
+}
+
+/* res = mu0 = 1/(6 pi eta R). */
+static void mu0_of(arb_t res, const mob_params *p)
+{
+	arb_const_pi(res, REF_PREC);
+	arb_mul_ui(res, res, 6, REF_PREC);
+	mul_d(res, p->eta);
+	mul_d(res, p->R);
+	arb_inv(res, res, REF_PREC);
+}
+
+/* res = kB T with kB = 1.380649e-23 J/K exactly (SI 2019), not its
+ * double. */
+static void kT_of(arb_t res, const mob_params *p)
+{
+	arb_t ten;
+
+	arb_init(ten);
+	arb_set_ui(res, 1380649);
+	arb_ui_pow_ui(ten, 10, 29, REF_PREC);
+	arb_div(res, res, ten, REF_PREC);
+	mul_d(res, p->T);
+	arb_clear(ten);
+}
+
+/* ---- mobility -------------------------------------------------------------- */
+
+/* The groups of DESIGN.md §3 at omega. */
+typedef struct ref_groups {
+	arb_t beta, beta_t, beta_b, sigma, R_lambda;
+} ref_groups;
+
+static void groups_init(ref_groups *g, const mob_params *p, double omega,
+			mob_model_kind model)
+{
+	arb_t num, den;
+
+	arb_init(g->beta);
+	arb_init(g->beta_t);
+	arb_init(g->beta_b);
+	arb_init(g->sigma);
+	arb_init(g->R_lambda);
+	arb_init(num);
+	arb_init(den);
+	/* 12 z0 eta omega over ks + ka and over ks */
+	arb_set_d(num, p->z0);
+	arb_mul_ui(num, num, 12, REF_PREC);
+	mul_d(num, p->eta);
+	mul_d(num, omega);
+	over_moduli(g->beta, num, p->ks, p->ka);
+	over_moduli(g->beta_t, num, p->ks, 0);
+	/* 2 z0 (4 eta omega/kb)^(1/3) */
+	arb_set_d(num, p->eta);
+	arb_mul_2exp_si(num, num, 2);
+	mul_d(num, omega);
+	over_moduli(g->beta_b, num, p->kb, 0);
+	if (arb_is_finite(g->beta_b)) {
+		arb_root_ui(g->beta_b, g->beta_b, 3, REF_PREC);
+		mul_d(g->beta_b, p->z0);
+		arb_mul_2exp_si(g->beta_b, g->beta_b, 1);
+	}
+	/* sigma = z0 lambda, R lambda, lambda = (rho omega/eta)^(1/2) */
+	if (model == MOB_UNSTEADY) {
+		arb_set_d(num, p->rho);
+		mul_d(num, omega);
+		arb_set_d(den, p->eta);
+		arb_div(num, num, den, REF_PREC);
+		arb_sqrt(num, num, REF_PREC);
+		arb_set(g->sigma, num);
+		mul_d(g->sigma, p->z0);
+		arb_set(g->R_lambda, num);
+		mul_d(g->R_lambda, p->R);
+	}
+	arb_clear(num);
+	arb_clear(den);
+}
+
+static void groups_clear(ref_groups *g)
+{
+	arb_clear(g->beta);
+	arb_clear(g->beta_t);
+	arb_clear(g->beta_b);
+	arb_clear(g->sigma);
+	arb_clear(g->R_lambda);
+}
+
+/* The membrane's parts, R/z0 included. */
+static int ref_parts(acb_t shear, acb_t bending, const mob_params *p,
+		     mob_dir dir, mob_model_kind model, const ref_groups *g)
+{
+	arb_t ratio;
+	int s1, s2;
+
+	if (model == MOB_UNSTEADY && dir == MOB_PAR) {
+		s1 = mob_ref_unsteady_par_shear_arb(shear, g->beta, g->beta_t,
+						    g->sigma);
+		s2 = mob_ref_unsteady_par_bending_arb(bending, g->beta_b,
+						      g->sigma);
+	} else if (model == MOB_UNSTEADY) {
+		s1 = mob_ref_unsteady_perp_shear_arb(shear, g->beta, g->sigma);
+		s2 = mob_ref_unsteady_perp_bending_arb(bending, g->beta_b,
+						       g->sigma);
+	} else if (dir == MOB_PAR) {
+		s1 = mob_ref_steady_par_shear_arb(shear, g->beta, g->beta_t);
+		s2 = mob_ref_steady_par_bending_arb(bending, g->beta_b);
+	} else {
+		s1 = mob_ref_steady_perp_shear_arb(shear, g->beta);
+		s2 = mob_ref_steady_perp_bending_arb(bending, g->beta_b);
+	}
+	arb_init(ratio);
+	ratio_of(ratio, p);
+	acb_mul_arb(shear, shear, ratio, REF_PREC);
+	acb_mul_arb(bending, bending, ratio, REF_PREC);
+	arb_clear(ratio);
+	return s1 ? s1 : s2;
+}
+
+/* mu0^u/mu0 = e^{-R lambda sqrt(i)} in the e^{+i omega t} convention
+ * (unsteady.h), sqrt(i) = (1 + i)/sqrt 2; 1 for the steady model. */
+static void ref_bulk_ratio(acb_t b, mob_model_kind model, const ref_groups *g)
+{
+	arb_t h;
+
+	if (model != MOB_UNSTEADY) {
+		acb_one(b);
+		return;
+	}
+	arb_init(h);
+	arb_sqrt_ui(h, 2, REF_PREC);
+	arb_div(h, g->R_lambda, h, REF_PREC);
+	arb_neg(h, h);
+	acb_set_arb_arb(b, h, h);
+	acb_exp(b, b, REF_PREC);
+	arb_clear(h);
+}
+
+/* The angular frequency the fast row is evaluated at: the same double
+ * expression as quantity.c's, since omega is the row's input. */
+static double omega_input(const mob_params *p, mob_xaxis axis, double x)
+{
+	switch (axis) {
+	case MOB_AX_OMEGA: return x;
+	case MOB_AX_BETA: return mob_omega_from_beta(p, x);
+	case MOB_AX_BETAB: return mob_omega_from_beta_b(p, x);
+	default: return 2 * M_PI * x;
+	}
+}
+
+static void put_c(double *re, double *im, const acb_t v)
+{
+	*re = mid_d(acb_realref(v));
+	*im = mid_d(acb_imagref(v));
+}
+
+/* The rounding bound of a group's double formula (0 and inf are exact). */
+static double group_est(double v)
+{
+	return isfinite(v) ? GROUP_ROUNDINGS * MOB_EPS * v : MOB_REF_EXACT;
+}
+
+/* est of the mobility row; m: the fast path's own {val, err}. */
+static void mobility_est(const mob_mobility *m, mob_model_kind model,
+			 double *ref, double *est)
+{
+	double bulk_abs = hypot(ref[11], ref[12]);
+
+	est[0] = est[1] = MOB_REF_EXACT;
+	est[2] = group_est(ref[2]);
+	est[3] = group_est(ref[3]);
+	est[4] = model == MOB_UNSTEADY ? group_est(ref[4]) : MOB_REF_EXACT;
+	est[5] = m->shear.err_re, est[6] = m->shear.err_im;
+	est[7] = m->bending.err_re, est[8] = m->bending.err_im;
+	est[9] = est[10] = MOB_REF_ERRCOL;
+	if (model == MOB_UNSTEADY) {
+		est[11] = m->bulk_ratio.err_re + 2 * MOB_EPS * bulk_abs;
+		est[12] = m->bulk_ratio.err_im + 2 * MOB_EPS * bulk_abs;
+	} else {
+		est[11] = est[12] = MOB_REF_EXACT;
+	}
+	est[13] = MOB_REF_SKIP;
+	est[14] = group_est(ref[14]);
+}
+
+int mob_refrow_mobility(const mob_params *p, const mob_request *rq, double x,
+			double *ref, double *est)
+{
+	double omega = omega_input(p, rq->axis, x);
+	ref_groups g;
+	acb_t shear, bending, v;
+	mob_mobility m;
+	int status = mob_model_mobility(p, rq->dir, omega, rq->model, &m);
+
+	if (status)
+		return status;
+	acb_init(shear);
+	acb_init(bending);
+	acb_init(v);
+	groups_init(&g, p, omega, rq->model);
+	status = ref_parts(shear, bending, p, rq->dir, rq->model, &g);
+	ref[0] = omega / (2 * M_PI);
+	ref[1] = omega;
+	ref[2] = mid_d(g.beta);
+	ref[3] = mid_d(g.beta_b);
+	ref[4] = mid_d(g.sigma);
+	put_c(&ref[5], &ref[6], shear);
+	put_c(&ref[7], &ref[8], bending);
+	acb_add(v, shear, bending, REF_PREC);
+	put_c(&ref[9], &ref[10], v);
+	ref_bulk_ratio(v, rq->model, &g);
+	acb_sub_ui(v, v, 1, REF_PREC);
+	put_c(&ref[11], &ref[12], v);
+	ref[13] = 0;
+	ref[14] = mid_d(g.beta_t);
+	mobility_est(&m, rq->model, ref, est);
+	groups_clear(&g);
+	acb_clear(shear);
+	acb_clear(bending);
+	acb_clear(v);
+	return status;
+}
+
+/* ---- PSD --------------------------------------------------------------------- */
+
+/* S = 2 kB T mu0 Re m / |K mu0 m + i omega|^2 for m = mu/mu0: the FDT
+ * S = -(2 kB T/omega) Im chi (e^{+i omega t}) of the response
+ * chi = 1/(K + i omega/mu) = mu/(K mu + i omega), whose imaginary part is
+ * -omega Re mu/|K mu + i omega|^2.  For m = 1 it is the Lorentzian
+ * 2 kB T mu0/((K mu0)^2 + omega^2), whose integral over omega/(2 pi) is
+ * kB T/K (tests/test_verify.c checks it for the membrane's m). */
+static void ref_psd(arb_t S, const mob_params *p, double omega, double K,
+		    const acb_t m)
+{
+	arb_t mu0, k, c;
+	acb_t d;
+
+	arb_init(mu0);
+	arb_init(k);
+	arb_init(c);
+	acb_init(d);
+	mu0_of(mu0, p);
+	arb_set_d(k, K);
+	arb_mul(k, k, mu0, REF_PREC);
+	acb_mul_arb(d, m, k, REF_PREC);
+	arb_set_d(c, omega);
+	arb_add(acb_imagref(d), acb_imagref(d), c, REF_PREC);
+	acb_abs(c, d, REF_PREC);
+	arb_sqr(c, c, REF_PREC);                  /* |K mu0 m + i omega|^2 */
+	kT_of(S, p);
+	arb_mul_2exp_si(S, S, 1);
+	arb_mul(S, S, mu0, REF_PREC);
+	arb_mul(S, S, acb_realref(m), REF_PREC);
+	arb_div(S, S, c, REF_PREC);
+	arb_clear(mu0);
+	arb_clear(k);
+	arb_clear(c);
+	acb_clear(d);
+}
+
+/* The wall's m = 1 + c R/z0 as a ball and as the fast path's double with
+ * a bound on its rounding. */
+static void wall_m(acb_t m, const mob_params *p, mob_dir dir)
+{
+	arb_t r;
+
+	arb_init(r);
+	ratio_of(r, p);
+	mul_d(r, mob_wall_coefficient(dir));
+	arb_add_ui(r, r, 1, REF_PREC);
+	acb_set_arb(m, r);
+	arb_clear(r);
+}
+
+int mob_refrow_psd(const mob_params *p, const mob_request *rq, double x,
+		   double *ref, double *est)
+{
+	double omega = rq->axis == MOB_AX_OMEGA ? x : 2 * M_PI * x;
+	double cr = mob_wall_coefficient(rq->dir) * mob_ratio(p);
+	ref_groups g;
+	acb_t shear, bending, m;
+	arb_t S;
+	mob_mobility fast;
+	mob_cresult wall = { 1 + cr, MOB_EPS * (fabs(cr) + fabs(1 + cr)), 0 };
+	int status = mob_model_mobility(p, rq->dir, omega, rq->model, &fast);
+
+	if (status)
+		return status;
+	acb_init(shear);
+	acb_init(bending);
+	acb_init(m);
+	arb_init(S);
+	groups_init(&g, p, omega, rq->model);
+	status = ref_parts(shear, bending, p, rq->dir, rq->model, &g);
+	ref[0] = omega / (2 * M_PI);
+	ref_bulk_ratio(m, rq->model, &g);
+	ref_psd(S, p, omega, rq->K, m);
+	ref[2] = mid_d(S);
+	acb_add(m, m, shear, REF_PREC);
+	acb_add(m, m, bending, REF_PREC);
+	ref_psd(S, p, omega, rq->K, m);
+	ref[1] = mid_d(S);
+	wall_m(m, p, rq->dir);
+	ref_psd(S, p, omega, rq->K, m);
+	ref[3] = mid_d(S);
+	ref[4] = 0;
+	est[0] = MOB_REF_EXACT;
+	est[1] = MOB_REF_ERRCOL;
+	mob_model_psd_err(p, omega, rq->K, fast.bulk_ratio, &est[2]);
+	mob_model_psd_err(p, omega, rq->K, wall, &est[3]);
+	est[4] = MOB_REF_SKIP;
+	groups_clear(&g);
+	acb_clear(shear);
+	acb_clear(bending);
+	acb_clear(m);
+	arb_clear(S);
+	return status;
+}
+
+/* ---- time domain --------------------------------------------------------- */
+
+/* The time domain's scales at t: a = t/T and 1/T for T_s = 6 z0 eta/ks,
+ * T_l = 12 z0 eta/(ks + ka), T_b = 4 eta z0^3/kb (a = inf where T = 0),
+ * and D0 = kB T mu0. */
+typedef struct ref_times {
+	arb_t a_s, a_l, a_b, inv_s, inv_l, inv_b, D0, ratio;
+} ref_times;
+
+/* inv = k/(c eta z0^n), a = t inv, with params.c's limits. */
+static void time_scale(arb_t a, arb_t inv, const mob_params *p, double t,
+		       int c, int n, double k1, double k2)
+{
+	arb_t num;
+
+	arb_init(num);
+	arb_one(num);	/* 1/(c eta z0^n) times the moduli */
+	for (int i = 0; i < n; i++)
+		mul_d(num, p->z0);
+	mul_d(num, p->eta);
+	arb_mul_ui(num, num, (ulong)c, REF_PREC);
+	arb_inv(num, num, REF_PREC);
+	if (isinf(k1) || isinf(k2)) {
+		arb_pos_inf(inv);
+	} else {
+		arb_set_d(inv, k1);
+		if (k2 != 0) {
+			arb_t b;
+
+			arb_init(b);
+			arb_set_d(b, k2);
+			arb_add(inv, inv, b, REF_PREC);
+			arb_clear(b);
+		}
+		arb_mul(inv, inv, num, REF_PREC);
+	}
+	if (arf_is_pos_inf(arb_midref(inv))) {
+		arb_pos_inf(a);
+	} else {
+		arb_set(a, inv);
+		mul_d(a, t);
+	}
+	arb_clear(num);
+}
+
+static void times_init(ref_times *r, const mob_params *p, double t)
+{
+	arb_init(r->a_s); arb_init(r->a_l); arb_init(r->a_b);
+	arb_init(r->inv_s); arb_init(r->inv_l); arb_init(r->inv_b);
+	arb_init(r->D0); arb_init(r->ratio);
+	time_scale(r->a_s, r->inv_s, p, t, 6, 1, p->ks, 0);
+	time_scale(r->a_l, r->inv_l, p, t, 12, 1, p->ks, p->ka);
+	time_scale(r->a_b, r->inv_b, p, t, 4, 3, p->kb, 0);
+	mu0_of(r->D0, p);
+	{
+		arb_t kT;
+
+		arb_init(kT);
+		kT_of(kT, p);
+		arb_mul(r->D0, r->D0, kT, REF_PREC);
+		arb_clear(kT);
+	}
+	ratio_of(r->ratio, p);
+}
+
+static void times_clear(ref_times *r)
+{
+	arb_clear(r->a_s); arb_clear(r->a_l); arb_clear(r->a_b);
+	arb_clear(r->inv_s); arb_clear(r->inv_l); arb_clear(r->inv_b);
+	arb_clear(r->D0); arb_clear(r->ratio);
+}
+
+/* 2 D0 t */
+static void two_d0t(arb_t res, const ref_times *r, double t)
+{
+	arb_set(res, r->D0);
+	mul_d(res, t);
+	arb_mul_2exp_si(res, res, 1);
+}
+
+int mob_refrow_msd(const mob_params *p, const mob_request *rq, double t,
+		   double *ref, double *est)
+{
+	ref_times r;
+	arb_t d1, d2, q1, q2, one_minus, x;
+	mob_msd m;
+	double cr = mob_wall_coefficient(rq->dir) * mob_ratio(p);
+	int status = mob_model_msd(p, rq->dir, t, MOB_BEND_EXACT, MOB_STEADY,
+				   &m), s2;
+
+	if (status)
+		return status;
+	times_init(&r, p, t);
+	arb_init(d1); arb_init(d2); arb_init(q1); arb_init(q2);
+	arb_init(one_minus); arb_init(x);
+	if (rq->dir == MOB_PAR) {
+		status = mob_ref_td_par_shear_arb(d1, q1, r.a_s, r.a_l);
+		s2 = mob_ref_td_par_bending_arb(d2, q2, r.a_b);
+	} else {
+		status = mob_ref_td_perp_shear_arb(d1, q1, r.a_l);
+		s2 = mob_ref_td_perp_bending_arb(d2, q2, r.a_b);
+	}
+	status = status ? status : s2;
+	arb_add(d1, d1, d2, REF_PREC);
+	arb_mul(d1, d1, r.ratio, REF_PREC);           /* Delta */
+	arb_add(q1, q1, q2, REF_PREC);
+	arb_mul(q1, q1, r.ratio, REF_PREC);           /* t Delta' */
+	arb_sub_ui(one_minus, d1, 1, REF_PREC);
+	arb_neg(one_minus, one_minus);                /* 1 - Delta */
+	ref[0] = t;
+	two_d0t(x, &r, t);
+	ref[4] = mid_d(x);
+	arb_mul(x, x, one_minus, REF_PREC);
+	ref[1] = mid_d(x);
+	ref[2] = mid_d(d1);
+	arb_div(x, q1, one_minus, REF_PREC);
+	arb_sub_ui(x, x, 1, REF_PREC);
+	arb_neg(x, x);                                /* alpha */
+	ref[3] = mid_d(x);
+	ratio_of(d2, p);
+	mul_d(d2, mob_wall_coefficient(rq->dir));
+	arb_add_ui(d2, d2, 1, REF_PREC);
+	two_d0t(x, &r, t);
+	arb_mul(x, x, d2, REF_PREC);
+	ref[5] = mid_d(x);
+	ref[6] = 0;
+	est[0] = MOB_REF_EXACT;
+	est[1] = MOB_REF_ERRCOL;
+	est[2] = m.delta.err;
+	est[3] = m.alpha.err;
+	est[4] = TWO_D0T_ROUNDINGS * MOB_EPS * fabs(ref[4]);
+	est[5] = (WALL_ROUNDINGS + fabs(cr) / fabs(1 + cr)) * MOB_EPS *
+		 fabs(ref[5]);
+	est[6] = MOB_REF_SKIP;
+	arb_clear(d1); arb_clear(d2); arb_clear(q1); arb_clear(q2);
+	arb_clear(one_minus); arb_clear(x);
+	times_clear(&r);
+	return status;
+}
+
+/* The scaled VACF's time scale as the fast path picks it (model.c): T_s,
+ * or T_b without a finite nonzero T_s, or 0; as a ball, 1/inv. */
+static void vacf_scale_ball(arb_t T, const ref_times *r)
+{
+	if (arb_is_finite(r->inv_s) && !arb_is_zero(r->inv_s))
+		arb_inv(T, r->inv_s, REF_PREC);
+	else if (arb_is_finite(r->inv_b) && !arb_is_zero(r->inv_b))
+		arb_inv(T, r->inv_b, REF_PREC);
+	else
+		arb_zero(T);
+}
+
+/* The fast path's per-part bounds (timedomain.h), R/z0 included. */
+static int vacf_part_errs(const mob_params *p, mob_dir dir, double t,
+			  double *shear_err, double *bend_err)
+{
+	mob_result s, b;
+	int s1, s2;
+
+	if (dir == MOB_PAR) {
+		s1 = mob_vacf_par_shear_e(t, mob_T_s(p), mob_T_l(p), &s);
+		s2 = mob_vacf_par_bending_e(t, mob_T_b(p), &b);
+	} else {
+		s1 = mob_vacf_perp_shear_e(t, mob_T_l(p), &s);
+		s2 = mob_vacf_perp_bending_e(t, mob_T_b(p), &b);
+	}
+	*shear_err = mob_ratio(p) * s.err;
+	*bend_err = mob_ratio(p) * b.err;
+	return s1 ? s1 : s2;
+}
+
+int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
+		    double *ref, double *est)
+{
+	ref_times r;
+	arb_t v1, v2, T, x;
+	mob_vacf fast;
+	double se, be, Td;
+	int status = mob_model_vacf(p, rq->dir, t, MOB_BEND_EXACT, &fast), s2;
+
+	if (!status)
+		status = vacf_part_errs(p, rq->dir, t, &se, &be);
+	if (status)
+		return status;
+	times_init(&r, p, t);
+	arb_init(v1); arb_init(v2); arb_init(T); arb_init(x);
+	if (rq->dir == MOB_PAR) {
+		status = mob_ref_vacf_par_shear_arb(v1, r.a_s, r.a_l, r.inv_s,
+						    r.inv_l);
+		s2 = mob_ref_vacf_par_bending_arb(v2, r.a_b, r.inv_b);
+	} else {
+		status = mob_ref_vacf_perp_shear_arb(v1, r.a_l, r.inv_l);
+		s2 = mob_ref_vacf_perp_bending_arb(v2, r.a_b, r.inv_b);
+	}
+	status = status ? status : s2;
+	arb_mul(v1, v1, r.ratio, REF_PREC);
+	arb_mul(v2, v2, r.ratio, REF_PREC);      /* per part, R/z0 in */
+	vacf_scale_ball(T, &r);
+	Td = mid_d(T);
+	ref[0] = t;
+	arb_add(x, v1, v2, REF_PREC);
+	arb_mul(x, x, r.D0, REF_PREC);
+	ref[1] = mid_d(x);                        /* phi */
+	arb_add(x, v1, v2, REF_PREC);
+	arb_mul(x, x, T, REF_PREC);
+	arb_neg(x, x);
+	ref[2] = mid_d(x);                        /* -phi T/D0 */
+	ref[3] = 0;
+	arb_mul(x, v1, T, REF_PREC);
+	arb_neg(x, x);
+	ref[4] = mid_d(x);
+	arb_mul(x, v2, T, REF_PREC);
+	arb_neg(x, x);
+	ref[5] = mid_d(x);
+	est[0] = MOB_REF_EXACT;
+	est[1] = MOB_REF_ERRCOL;
+	/* the scaled columns: phi's err (or a part's) times T/D0, plus the
+	 * roundings of T and D0 (4 eps) */
+	est[2] = fast.phi.err * Td / mob_D0(p) + 4 * MOB_EPS * fabs(ref[2]);
+	est[3] = MOB_REF_SKIP;
+	est[4] = se * Td + 4 * MOB_EPS * fabs(ref[4]);
+	est[5] = be * Td + 4 * MOB_EPS * fabs(ref[5]);
+	arb_clear(v1); arb_clear(v2); arb_clear(T); arb_clear(x);
+	times_clear(&r);
+	return status;
+}
