@@ -97,7 +97,7 @@ EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh .ci man/mobsh.
 if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
-	tests/test_render tests/test_friction tests/test_table
+	tests/test_render tests/test_friction tests/test_table tests/test_verify
 else
 TEST_UNITS =
 endif
@@ -127,6 +127,9 @@ tests_test_fdt_CFLAGS = $(TEST_CFLAGS)
 tests_test_friction_SOURCES = tests/test_friction.c tests/tol.h tests/check_run.h
 tests_test_friction_LDADD = $(TEST_LIBS)
 tests_test_friction_CFLAGS = $(TEST_CFLAGS)
+tests_test_verify_SOURCES = tests/test_verify.c tests/check_run.h
+tests_test_verify_LDADD = $(TEST_LIBS)
+tests_test_verify_CFLAGS = $(TEST_CFLAGS)
 tests_test_model_SOURCES = tests/test_model.c tests/tol.h tests/check_run.h
 tests_test_model_LDADD = $(TEST_LIBS)
 tests_test_model_CFLAGS = $(TEST_CFLAGS)

@@ -77,6 +77,8 @@ int mob_verify_ref_vacf(const mob_params *p, mob_dir dir, double t,
 	return s1 ? s1 : s2;
 }
 
+#define REF_ROUNDING (0.5 * MOB_EPS * (1 + 1e-6))
+
 /* How a request's table is checked: the fast row's columns, their
  * kinds (refrows.h) as the first reference row gives them, and the
  * layout of verify's own table. */
@@ -148,9 +150,10 @@ static void compare(mob_verify_summary *sum, double got, double want,
 	}
 	out[0] = obs;
 	out[1] = est;
-	/* the reference itself is rounded to double: allow one rounding;
-	 * a NaN on either side is above */
-	if (!(obs <= est + 2 * MOB_EPS))
+	/* the reference is the Arb ball's midpoint rounded to double: its
+	 * own error is at most half an ulp (MOB_EPS/2 relative), allowed with
+	 * a margin for the rounding of obs; a NaN on either side is above */
+	if (!(obs <= est + REF_ROUNDING))
 		sum->above++;
 	sum->max_obs = fmax(sum->max_obs, obs);
 	sum->max_est = fmax(sum->max_est, est);

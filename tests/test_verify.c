@@ -1,0 +1,243 @@
+/* test_verify.c - verify (src/scene/verify.c) against deliberately
+ * perturbed fast paths: each perturbation is one of the defects of issue
+ * 14 that the old verify could not see (the fast path's own groups, bulk
+ * and PSD formula fed to the references; msd never compared), and verify
+ * must report values above their estimate for it, while the unperturbed
+ * path passes.  And the reference PSD of refrows.c, derived there from
+ * the FDT, keeps equipartition: 2 int_0^inf S df = kB T/K. */
+#include <check.h>
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include "model.h"
+#include "quantity.h"
+#include "steady.h"
+#include "verify.h"
+#include "check_run.h"
+
+static mob_request request(mob_quantity q, mob_dir dir, mob_model_kind model,
+			   double lo, double hi, long n)
+{
+	mob_request rq = { 0 };
+
+	rq.q = q;
+	rq.dir = dir;
+	rq.model = model;
+	rq.bending = MOB_BEND_EXACT;
+	rq.axis = q == MOB_Q_MSD || q == MOB_Q_VACF ? MOB_AX_T : MOB_AX_F;
+	rq.range = (mob_range){ lo, hi, n, 0 };
+	rq.K = mob_params_default().K;
+	return rq;
+}
+
+/* Runs verify with the given fast row; its table goes to a scratch file.
+ * Returns how many values were above their estimate. */
+static long verify_above(const mob_params *p, const mob_request *rq,
+			 mob_row_fn row)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
+	mob_verify_summary sum;
+	FILE *out = tmpfile();
+	int st;
+
+	ck_assert_ptr_nonnull(out);
+	ck_assert_ptr_nonnull(qd->ref_row);
+	st = mob_verify_run_with(p, rq, row ? row : qd->row, qd->ref_row, out,
+				 MOB_FMT_TSV, 10, 1, NULL, &sum);
+	fclose(out);
+	ck_assert_msg(st == 0, "verify failed: %s", sum.message);
+	ck_assert_int_gt(sum.values, 0);
+	return sum.above;
+}
+
+/* ---- the perturbations ------------------------------------------------- */
+
+/* The steady mobility with beta_b 16 ulp too large (16 eps relative): the
+ * kind of error of a group's rounding, which the references must not
+ * share. */
+static int row_beta_b_rounded(const mob_params *p, const mob_request *rq,
+			      double x, double *row)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(MOB_Q_MOBILITY);
+	double ratio = mob_ratio(p);
+	mob_cresult b;
+	int st = qd->row(p, rq, x, row);
+
+	if (st)
+		return st;
+	st = rq->dir == MOB_PAR
+		? mob_steady_par_bending_e(row[3] * (1 + 16 * MOB_EPS), &b)
+		: mob_steady_perp_bending_e(row[3] * (1 + 16 * MOB_EPS), &b);
+	row[9] += ratio * creal(b.val) - row[7];
+	row[10] += ratio * cimag(b.val) - row[8];
+	row[7] = ratio * creal(b.val);
+	row[8] = ratio * cimag(b.val);
+	return st;
+}
+
+/* The PSD with the bulk formed as 1 + (x - 1), the defect of item 1. */
+static int row_bulk_cancelled(const mob_params *p, const mob_request *rq,
+			      double x, double *row)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(MOB_Q_PSD);
+	double omega = 2 * M_PI * x;
+	mob_mobility m;
+	int st = qd->row(p, rq, x, row);
+
+	if (!st)
+		st = mob_model_mobility(p, rq->dir, omega, rq->model, &m);
+	if (st)
+		return st;
+	row[1] = mob_model_psd_of(p, omega, rq->K, 1 + m.bulk + m.total.val);
+	return GSL_SUCCESS;
+}
+
+/* The MSD 1e-13 too large (relative). */
+static int row_msd_off(const mob_params *p, const mob_request *rq, double t,
+		       double *row)
+{
+	int st = mob_quantity_of(MOB_Q_MSD)->row(p, rq, t, row);
+
+	row[1] *= 1 + 1e-13;
+	return st;
+}
+
+/* ---- tests ------------------------------------------------------------- */
+
+/* (b) of the issue: the row omega = 628318530.7179599 of f=1e-4..1e13
+ * n=35, where the old verify fed the references the fast beta_b. */
+START_TEST(test_catches_beta_b_rounding)
+{
+	mob_params p = mob_params_default();
+	mob_request rq = request(MOB_Q_MOBILITY, MOB_PAR, MOB_STEADY, 1e-4,
+				 1e13, 35);
+
+	ck_assert_int_gt(verify_above(&p, &rq, row_beta_b_rounded), 0);
+	rq.dir = MOB_PERP;
+	ck_assert_int_gt(verify_above(&p, &rq, row_beta_b_rounded), 0);
+}
+END_TEST
+
+START_TEST(test_mobility_unperturbed_passes)
+{
+	mob_params p = mob_params_default();
+	mob_request rq = request(MOB_Q_MOBILITY, MOB_PAR, MOB_STEADY, 1, 1e9,
+				 21);
+
+	ck_assert_int_eq(verify_above(&p, &rq, NULL), 0);
+	rq.dir = MOB_PERP;
+	ck_assert_int_eq(verify_above(&p, &rq, NULL), 0);
+	rq.model = MOB_UNSTEADY;
+	rq.range.n = 4;
+	ck_assert_int_eq(verify_above(&p, &rq, NULL), 0);
+}
+END_TEST
+
+/* (a): the unsteady PSD above ~1 GHz. */
+START_TEST(test_catches_bulk_cancellation)
+{
+	mob_params p = mob_params_default();
+	mob_request rq = request(MOB_Q_PSD, MOB_PAR, MOB_UNSTEADY, 1e7, 1e12,
+				 11);
+
+	ck_assert_int_gt(verify_above(&p, &rq, row_bulk_cancelled), 0);
+	ck_assert_int_eq(verify_above(&p, &rq, NULL), 0);
+}
+END_TEST
+
+/* (c): msd itself is compared, not only delta and alpha. */
+START_TEST(test_catches_msd_offset)
+{
+	mob_params p = mob_params_default();
+	mob_request rq = request(MOB_Q_MSD, MOB_PERP, MOB_STEADY, 1e-7, 1, 4);
+
+	ck_assert_int_gt(verify_above(&p, &rq, row_msd_off), 0);
+	ck_assert_int_eq(verify_above(&p, &rq, NULL), 0);
+}
+END_TEST
+
+START_TEST(test_psd_vacf_unperturbed_pass)
+{
+	mob_params p = mob_params_default();
+	mob_request rq = request(MOB_Q_PSD, MOB_PERP, MOB_STEADY, 1, 1e9, 9);
+
+	ck_assert_int_eq(verify_above(&p, &rq, NULL), 0);
+	rq = request(MOB_Q_VACF, MOB_PAR, MOB_STEADY, 1e-9, 1e2, 6);
+	ck_assert_int_eq(verify_above(&p, &rq, NULL), 0);
+}
+END_TEST
+
+/* A column of the reference row (psd or psd_bulk) as a function of f. */
+typedef struct psd_ctx {
+	mob_params p;
+	mob_request rq;
+	int col;
+	int failed;
+} psd_ctx;
+
+static double ref_psd_at(double f, void *vctx)
+{
+	psd_ctx *c = vctx;
+	double ref[MOB_MAX_COLUMNS], est[MOB_MAX_COLUMNS];
+
+	if (f == 0)
+		f = 1e-300;	/* S is continuous at 0 */
+	if (mob_quantity_of(MOB_Q_PSD)->ref_row(&c->p, &c->rq, f, ref, est))
+		c->failed = 1;
+	return ref[c->col];
+}
+
+/* Equipartition: int S domega/(2 pi) over the whole line = 2 int_0^inf
+ * S df = kB T/K, for the membrane's steady mobility (psd, both
+ * directions) and for fluid inertia's bulk term (the unsteady model with
+ * all moduli 0, whose membrane parts are exactly 0: the sign of its
+ * sqrt(i)); the unsteady membrane's Arb integrals are too slow for a
+ * quadrature over f.  1e-8: the quadrature's
+ * tolerance, the PSD being exact to ~1e-16. */
+START_TEST(test_ref_psd_equipartition)
+{
+	gsl_integration_workspace *w = gsl_integration_workspace_alloc(2000);
+
+	for (int k = 0; k < 3; k++) {
+		psd_ctx c = { mob_params_default(), { 0 }, 1, 0 };
+		gsl_function F = { ref_psd_at, &c };
+		double want, got, abserr;
+
+		c.rq = request(MOB_Q_PSD, (mob_dir)(k % 2),
+			       k < 2 ? MOB_STEADY : MOB_UNSTEADY, 1, 1, 1);
+		if (k == 2)
+			c.p.ks = c.p.ka = c.p.kb = 0;
+		want = MOB_KB * c.p.T / c.p.K;
+		ck_assert_int_eq(gsl_integration_qagiu(&F, 0, 0, 1e-10, 2000, w,
+						       &got, &abserr), 0);
+		ck_assert_int_eq(c.failed, 0);
+		ck_assert_msg(fabs(2 * got - want) <= 1e-8 * want,
+			      "case %d: 2 int S df = %.12g, kB T/K = %.12g", k,
+			      2 * got, want);
+	}
+	gsl_integration_workspace_free(w);
+}
+END_TEST
+
+static Suite *verify_suite(void)
+{
+	Suite *s = suite_create("verify");
+	TCase *tc = tcase_create("perturbed");
+
+	tcase_set_timeout(tc, 120);
+	tcase_add_test(tc, test_catches_beta_b_rounding);
+	tcase_add_test(tc, test_mobility_unperturbed_passes);
+	tcase_add_test(tc, test_catches_bulk_cancellation);
+	tcase_add_test(tc, test_catches_msd_offset);
+	tcase_add_test(tc, test_psd_vacf_unperturbed_pass);
+	tcase_add_test(tc, test_ref_psd_equipartition);
+	suite_add_tcase(s, tc);
+	return s;
+}
+
+int main(void)
+{
+	return mob_check_run(verify_suite());
+}
