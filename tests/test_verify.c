@@ -115,8 +115,11 @@ START_TEST(test_catches_beta_b_rounding)
 				 1e13, 35);
 
 	ck_assert_int_gt(verify_above(&p, &rq, row_beta_b_rounded), 0);
+	/* the fast path's own err covers the rounding of its groups */
+	ck_assert_int_eq(verify_above(&p, &rq, NULL), 0);
 	rq.dir = MOB_PERP;
 	ck_assert_int_gt(verify_above(&p, &rq, row_beta_b_rounded), 0);
+	ck_assert_int_eq(verify_above(&p, &rq, NULL), 0);
 }
 END_TEST
 

@@ -64,6 +64,27 @@ static int unsteady_parts(mob_dir dir, const mob_mobility *m, double tol,
 	return s1 ? s1 : s2;
 }
 
+/* Bound on the relative rounding of a group computed by params.c from
+ * the raw parameters (beta: 5 u, beta_t: 4 u, beta_b: ~4 u with cbrt's
+ * ulp; u = MOB_EPS/2), and of R/z0 with the product by it (2 u). */
+#define GROUP_ROUNDING (3 * MOB_EPS)
+#define RATIO_ROUNDING MOB_EPS
+
+/* Adds to a steady part's err what the rounding of its group g moves it
+ * by.  Every integrand of steady.h is w(x) i/(a - i y) with w >= 0, a = g
+ * (shear) or g^3/8 (bending) and y >= 0, so its real part -w y/(a^2+y^2)
+ * and imaginary part w a/(a^2+y^2) each have one sign, and d/d log a
+ * changes them by at most 2 and 1 times themselves: |d Re/d log g| <=
+ * 2 k |Re|, |d Im/d log g| <= k |Im| with k = d log a/d log g (1 or 3).
+ * Par shear's two terms (beta and beta_t) share those signs. */
+static void add_group_rounding(mob_cresult *r, int k)
+{
+	r->err_re += (2 * k * GROUP_ROUNDING + RATIO_ROUNDING) *
+		     fabs(creal(r->val));
+	r->err_im += (k * GROUP_ROUNDING + RATIO_ROUNDING) *
+		     fabs(cimag(r->val));
+}
+
 /* The mobility with the unsteady parts asked for relative accuracy tol. */
 static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, double tol, mob_mobility *out)
@@ -86,6 +107,8 @@ static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 		out->bulk_ratio = mob_unsteady_bulk_ratio(R_lambda);
 	} else {
 		status = steady_parts(dir, out, &out->shear, &out->bending);
+		add_group_rounding(&out->shear, 1);
+		add_group_rounding(&out->bending, 3);
 		out->bulk = 0;
 		out->bulk_ratio = (mob_cresult){ 1, 0, 0 };
 	}
