@@ -868,7 +868,7 @@ static const mob_command commands[] = {
 	{ "render", mob_figures_render, "render [backend=cairo|gnuplot] to FILE",
 	  "draw the scene", NULL, "render to fig1.png", 0 },
 	{ "verify", cmd_verify, "verify QUANTITY DIR [range and options as the quantity]",
-	  "recompute a table in Arb ball arithmetic and print the observed error next to the estimate",
+	  "recompute every column of a table from the raw parameters in Arb ball arithmetic and print each one's observed error next to its estimate",
 	  NULL, "verify mobility perp f=1..1e9 n=10", 1 },
 	{ "bench", cmd_bench, "bench [scale=S]",
 	  "time each method and measure its error against Arb in the same run",
