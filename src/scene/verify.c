@@ -204,10 +204,11 @@ static int plan_init(verify_plan *v, const mob_request *rq, mob_row_fn row,
 	return v->nq;
 }
 
-static int row_failed(mob_verify_summary *sum, int status, double x)
+static int row_failed(mob_verify_summary *sum, int status, double x,
+		      const char *what)
 {
 	sum->status = status;
-	snprintf(sum->message, sizeof sum->message, "at %g: %s", x,
+	snprintf(sum->message, sizeof sum->message, "%sat %g: %s", what, x,
 		 gsl_strerror(status));
 	return -1;
 }
@@ -233,10 +234,11 @@ int mob_verify_run_with(const mob_params *p, const mob_request *rq,
 			return -1;
 		}
 		status = row(p, rq, x, got);
-		if (!status)
-			status = ref_row(p, rq, x, ref, est);
 		if (status)
-			return row_failed(sum, status, x);
+			return row_failed(sum, status, x, "");
+		status = ref_row(p, rq, x, ref, est);
+		if (status)
+			return row_failed(sum, status, x, "the reference ");
 		if (i == 0) {
 			memcpy(v.kind, est, sizeof est);
 			plan_layout(&v, mob_quantity_of(rq->q));
