@@ -18,7 +18,7 @@
 #define TWO_D0T_ROUNDINGS 4 /* 2 D0 t: 7.9 u */
 #define WALL_ROUNDINGS 5   /* 2 D0 t (1 + c R/z0): 9.9 u + c R/z0's 2 u */
 
-/* ---- the raw parameters as balls ------------------------------------------ */
+/* ---- the raw parameters as balls ----------------------------------------- */
 
 static double mid_d(const arb_t b)
 {
@@ -100,7 +100,7 @@ static void kT_of(arb_t res, const mob_params *p)
 	arb_clear(ten);
 }
 
-/* ---- mobility -------------------------------------------------------------- */
+/* ---- mobility ------------------------------------------------------------ */
 
 /* The groups of DESIGN.md §3 at omega. */
 typedef struct ref_groups {
@@ -296,7 +296,7 @@ int mob_refrow_mobility(const mob_params *p, const mob_request *rq, double x,
 	return status;
 }
 
-/* ---- PSD --------------------------------------------------------------------- */
+/* ---- PSD ----------------------------------------------------------------- */
 
 /* S = 2 kB T mu0 Re m / |K mu0 m + i omega|^2 for m = mu/mu0: the FDT
  * S = -(2 kB T/omega) Im chi (e^{+i omega t}) of the response

@@ -334,7 +334,8 @@ int mob_ref_td_par_shear(double t, double T_s, double T_l, double *delta,
 {
 	term tms[] = {
 		{ PHI_G, W_ONE, 0, 1, scaled(t, T_s, 1), 0.75, 0, NULL, NULL },
-		{ PHI_G, W_1MX2, 0, 1, scaled(t, T_l, 2), 0.375, 0, NULL, NULL },
+		{ PHI_G, W_1MX2, 0, 1, scaled(t, T_l, 2), 0.375, 0,
+		  NULL, NULL },
 	};
 
 	return td_pair(tms, 2, delta, tdp);
@@ -342,21 +343,30 @@ int mob_ref_td_par_shear(double t, double T_s, double T_l, double *delta,
 
 int mob_ref_td_par_bending(double t, double T_b, double *delta, double *tdp)
 {
-	term tms[] = { { PHI_G, W_SQ, 0, 3, scaled(t, T_b, 1), 0.375, 0, NULL, NULL } };
+	term tms[] = {
+		{ PHI_G, W_SQ, 0, 3, scaled(t, T_b, 1), 0.375, 0,
+		  NULL, NULL },
+	};
 
 	return td_pair(tms, 1, delta, tdp);
 }
 
 int mob_ref_td_perp_shear(double t, double T_l, double *delta, double *tdp)
 {
-	term tms[] = { { PHI_G, W_SQ, 0, 1, scaled(t, T_l, 2), 0.75, 0, NULL, NULL } };
+	term tms[] = {
+		{ PHI_G, W_SQ, 0, 1, scaled(t, T_l, 2), 0.75, 0,
+		  NULL, NULL },
+	};
 
 	return td_pair(tms, 1, delta, tdp);
 }
 
 int mob_ref_td_perp_bending(double t, double T_b, double *delta, double *tdp)
 {
-	term tms[] = { { PHI_G, W_1PX2, 0, 3, scaled(t, T_b, 1), 0.75, 0, NULL, NULL } };
+	term tms[] = {
+		{ PHI_G, W_1PX2, 0, 3, scaled(t, T_b, 1), 0.75, 0,
+		  NULL, NULL },
+	};
 
 	return td_pair(tms, 1, delta, tdp);
 }
@@ -370,8 +380,10 @@ static double vcoef(double c, double T)
 int mob_ref_vacf_par_shear(double t, double T_s, double T_l, double *v)
 {
 	term tms[] = {
-		{ PHI_EXP, W_ONE, 1, 1, scaled(t, T_s, 1), vcoef(-0.75, T_s), T_s, NULL, NULL },
-		{ PHI_EXP, W_1MX2, 1, 1, scaled(t, T_l, 2), vcoef(-0.75, T_l), T_l, NULL, NULL },
+		{ PHI_EXP, W_ONE, 1, 1, scaled(t, T_s, 1), vcoef(-0.75, T_s), T_s,
+		  NULL, NULL },
+		{ PHI_EXP, W_1MX2, 1, 1, scaled(t, T_l, 2), vcoef(-0.75, T_l), T_l,
+		  NULL, NULL },
 	};
 
 	return ref_sum(tms, 2, v);
@@ -380,7 +392,8 @@ int mob_ref_vacf_par_shear(double t, double T_s, double T_l, double *v)
 int mob_ref_vacf_par_bending(double t, double T_b, double *v)
 {
 	term tms[] = {
-		{ PHI_EXP, W_SQ, 3, 3, scaled(t, T_b, 1), vcoef(-0.375, T_b), T_b, NULL, NULL },
+		{ PHI_EXP, W_SQ, 3, 3, scaled(t, T_b, 1), vcoef(-0.375, T_b), T_b,
+		  NULL, NULL },
 	};
 
 	return ref_sum(tms, 1, v);
@@ -389,7 +402,8 @@ int mob_ref_vacf_par_bending(double t, double T_b, double *v)
 int mob_ref_vacf_perp_shear(double t, double T_l, double *v)
 {
 	term tms[] = {
-		{ PHI_EXP, W_ONE, 3, 1, scaled(t, T_l, 2), vcoef(-1.5, T_l), T_l, NULL, NULL },
+		{ PHI_EXP, W_ONE, 3, 1, scaled(t, T_l, 2), vcoef(-1.5, T_l), T_l,
+		  NULL, NULL },
 	};
 
 	return ref_sum(tms, 1, v);
@@ -398,7 +412,8 @@ int mob_ref_vacf_perp_shear(double t, double T_l, double *v)
 int mob_ref_vacf_perp_bending(double t, double T_b, double *v)
 {
 	term tms[] = {
-		{ PHI_EXP, W_1PX2, 3, 3, scaled(t, T_b, 1), vcoef(-0.75, T_b), T_b, NULL, NULL },
+		{ PHI_EXP, W_1PX2, 3, 3, scaled(t, T_b, 1), vcoef(-0.75, T_b), T_b,
+		  NULL, NULL },
 	};
 
 	return ref_sum(tms, 1, v);
