@@ -104,8 +104,14 @@ static int is_compared(double kind)
 /* verify's table: the exact columns (inputs) and the reference value of
  * the column a plot draws, then obs.NAME and est.NAME (relative errors)
  * for every other column. */
-static void plan_layout(verify_plan *v, const mob_quantity_desc *qd)
+static int plan_layout(verify_plan *v, const mob_quantity_desc *qd)
 {
+	int pairs = 0;
+
+	for (int c = 0; c < v->nq; c++)
+		pairs += is_compared(v->kind[c]);
+	if (v->nq + pairs > MOB_TABLE_MAX_COLUMNS)
+		return -1;	/* at most every column, one more per pair */
 	v->ncol = 0;
 	v->ycol = -1;
 	for (int c = 0; c < v->nq; c++)
@@ -130,6 +136,7 @@ static void plan_layout(verify_plan *v, const mob_quantity_desc *qd)
 		v->units[v->ncol] = "1";
 		v->names[v->ncol++] = v->est[c];
 	}
+	return 0;
 }
 
 /* Records one comparison in the summary; writes obs and est to out
@@ -218,7 +225,7 @@ int mob_verify_run_with(const mob_params *p, const mob_request *rq,
 			mob_table_fmt fmt, int precision, int first_table,
 			volatile sig_atomic_t *cancel, mob_verify_summary *sum)
 {
-	static verify_plan v;	/* large; verify is not reentrant */
+	verify_plan v;
 	double got[MOB_MAX_COLUMNS], ref[MOB_MAX_COLUMNS];
 	double est[MOB_MAX_COLUMNS], line[MOB_TABLE_MAX_COLUMNS];
 	mob_table t;
@@ -241,7 +248,11 @@ int mob_verify_run_with(const mob_params *p, const mob_request *rq,
 			return row_failed(sum, status, x, "the reference ");
 		if (i == 0) {
 			memcpy(v.kind, est, sizeof est);
-			plan_layout(&v, mob_quantity_of(rq->q));
+			if (plan_layout(&v, mob_quantity_of(rq->q))) {
+				snprintf(sum->message, sizeof sum->message,
+					 "too many columns for one table");
+				return -1;
+			}
 			mob_table_begin(&t, out, fmt, precision, v.names,
 					v.units, v.ncol, first_table);
 		}

@@ -1,6 +1,9 @@
-/* verify.h - recompute a table through the Arb references (reference.h)
- * and print, per value, the observed error of the fast path next to its
- * error estimate: the user's own proof that the digits are right. */
+/* verify.h - recompute a table from the raw parameters in Arb (each
+ * quantity's reference row, refrows.h) and print, per column, the observed
+ * error of the fast path next to its error estimate: the user's own proof
+ * that the digits are right.  The table: the exact inputs (f, omega, t;
+ * compared for equality), the reference value of the column a plot draws,
+ * then obs.NAME and est.NAME (relative) for every other column but err. */
 #ifndef MOB_VERIFY_H
 #define MOB_VERIFY_H
 
