@@ -48,6 +48,7 @@ libmobscene_a_SOURCES = \
 	src/scene/table.c src/scene/table.h \
 	src/scene/bench.c src/scene/bench.h \
 	src/scene/verify.c src/scene/verify.h \
+	src/scene/refrows.c src/scene/refrows.h \
 	src/scene/scene.c src/scene/scene.h
 libmobscene_a_CPPFLAGS = $(SCENE_CPPFLAGS)
 libmobscene_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
@@ -122,7 +123,7 @@ EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_t
 if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
-	tests/test_render tests/test_friction tests/test_table
+	tests/test_render tests/test_friction tests/test_table tests/test_verify
 else
 TEST_UNITS =
 endif
@@ -153,6 +154,9 @@ tests_test_fdt_CFLAGS = $(TEST_CFLAGS)
 tests_test_friction_SOURCES = tests/test_friction.c tests/tol.h tests/check_run.h
 tests_test_friction_LDADD = $(TEST_LIBS)
 tests_test_friction_CFLAGS = $(TEST_CFLAGS)
+tests_test_verify_SOURCES = tests/test_verify.c tests/check_run.h
+tests_test_verify_LDADD = $(TEST_LIBS)
+tests_test_verify_CFLAGS = $(TEST_CFLAGS)
 tests_test_model_SOURCES = tests/test_model.c tests/tol.h tests/check_run.h
 tests_test_model_LDADD = $(TEST_LIBS)
 tests_test_model_CFLAGS = $(TEST_CFLAGS)

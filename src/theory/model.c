@@ -38,6 +38,27 @@ static double *vacf_slot(mob_vacf *v, int i)
 	return i == 0 ? &v->scaled_shear : &v->scaled_bending;
 }
 
+/* Bound on the relative rounding of a group computed by params.c from
+ * the raw parameters (beta: 5 u, beta_t: 4 u, beta_b: ~4 u with cbrt's
+ * ulp; u = MOB_EPS/2), and of R/z0 with the product by it (2 u). */
+#define GROUP_ROUNDING (3 * MOB_EPS)
+#define RATIO_ROUNDING MOB_EPS
+
+/* Adds to a steady part's err what the rounding of its group g moves it
+ * by.  Every integrand of steady.h is w(x) i/(a - i y) with w >= 0, a = g
+ * (shear) or g^3/8 (bending) and y >= 0, so its real part -w y/(a^2+y^2)
+ * and imaginary part w a/(a^2+y^2) each have one sign, and d/d log a
+ * changes them by at most 2 and 1 times themselves: |d Re/d log g| <=
+ * 2 k |Re|, |d Im/d log g| <= k |Im| with k = d log a/d log g (1 or 3).
+ * Par shear's two terms (beta and beta_t) share those signs. */
+static void add_group_rounding(mob_cresult *r, int k)
+{
+	r->err_re += (2 * k * GROUP_ROUNDING + RATIO_ROUNDING) *
+		     fabs(creal(r->val));
+	r->err_im += (k * GROUP_ROUNDING + RATIO_ROUNDING) *
+		     fabs(cimag(r->val));
+}
+
 /* Every part of the direction, steady or with fluid inertia. */
 static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
 			  double tol, mob_mobility *out)
@@ -52,9 +73,12 @@ static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
 
 		if (status)
 			return status;
+		if (!unsteady)
+			add_group_rounding(r, parts[i].group_power);
 	}
 	return GSL_SUCCESS;
 }
+
 
 /* The mobility with the unsteady parts asked for relative accuracy tol. */
 static int mobility_at(const mob_params *p, mob_dir dir, double omega,
@@ -154,6 +178,11 @@ int mob_model_delta(const mob_params *p, mob_dir dir, double t,
 	return GSL_SUCCESS;
 }
 
+/* Relative rounding of 2 D0 t from the raw parameters: D0 = kB T/(6 pi
+ * eta R) and the products by 2, t and a ratio take 7 roundings of half
+ * an ulp each. */
+#define D0T_ROUNDING (4 * MOB_EPS)
+
 /* Context of the FDT callback: one set, one direction. */
 typedef struct fdt_ctx {
 	const mob_params *p;
@@ -236,7 +265,7 @@ static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
 	}
 	out->msd = two_d0t * ratio.val;
 	out->msd_bulk = two_d0t * rb.val;
-	out->err = two_d0t * ratio.err;
+	out->err = two_d0t * ratio.err + D0T_ROUNDING * fabs(out->msd);
 	size = fmax(fabs(ratio.val), fabs(rb.val) + fabs(rm.val));
 	return ratio.err <= MOB_FDT_TOL * size ? GSL_SUCCESS : GSL_ETOL;
 }
@@ -258,7 +287,7 @@ static int msd_steady(const mob_params *p, mob_dir dir, double t,
 			 2 * MOB_EPS;
 	out->msd = two_d0t * one_minus;
 	out->msd_bulk = two_d0t;
-	out->err = two_d0t * (delta.err + MOB_EPS);
+	out->err = two_d0t * (delta.err + MOB_EPS) + D0T_ROUNDING * fabs(out->msd);
 	return GSL_SUCCESS;
 }
 
@@ -309,7 +338,8 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
 		*vacf_slot(out, i) = -g.ratio * part.val * scale;
 	}
 	out->phi.val = D0 * g.ratio * sum;
-	out->phi.err = D0 * g.ratio * err + n * MOB_EPS * fabs(out->phi.val);
+	out->phi.err = D0 * g.ratio * err +
+		       (n * MOB_EPS + D0T_ROUNDING) * fabs(out->phi.val);
 	out->scaled = -out->phi.val * scale / D0;
 	return GSL_SUCCESS;
 }

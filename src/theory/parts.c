@@ -125,15 +125,15 @@ static int perp_bending_vacf(const mob_groups *g, double t,
 /* Hard-wall limits per R/z0 (DESIGN.md §3): par -15/32 shear, -3/32
  * bending; perp -3/16 shear, -15/16 bending. */
 static const mob_part par_parts[] = {
-	{ "shear", MOB_PAR, -15.0 / 32, par_shear_steady, par_shear_unsteady,
+	{ "shear", MOB_PAR, -15.0 / 32, 1, par_shear_steady, par_shear_unsteady,
 	  par_shear_td, par_shear_vacf },
-	{ "bending", MOB_PAR, -3.0 / 32, par_bending_steady,
+	{ "bending", MOB_PAR, -3.0 / 32, 3, par_bending_steady,
 	  par_bending_unsteady, par_bending_td, par_bending_vacf },
 };
 static const mob_part perp_parts[] = {
-	{ "shear", MOB_PERP, -3.0 / 16, perp_shear_steady, perp_shear_unsteady,
+	{ "shear", MOB_PERP, -3.0 / 16, 1, perp_shear_steady, perp_shear_unsteady,
 	  perp_shear_td, perp_shear_vacf },
-	{ "bending", MOB_PERP, -15.0 / 16, perp_bending_steady,
+	{ "bending", MOB_PERP, -15.0 / 16, 3, perp_bending_steady,
 	  perp_bending_unsteady, perp_bending_td, perp_bending_vacf },
 };
 

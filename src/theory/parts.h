@@ -29,6 +29,8 @@ typedef struct mob_part {
 	const char *name;   /* "shear", "bending": the table columns' prefix */
 	mob_dir dir;
 	double wall;        /* Delta mu/mu0 per R/z0 as the part stiffens */
+	int group_power;    /* d log(kernel argument)/d log(group): 1 for
+			       beta (shear), 3 for beta_b^3 (bending) */
 	int (*steady)(const mob_groups *g, mob_cresult *r);
 	int (*unsteady)(const mob_groups *g, double tol, mob_cresult *r);
 	/* Delta and t Delta' (per R/z0) at time t */
