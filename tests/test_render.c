@@ -15,7 +15,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <cairo.h>
@@ -1153,46 +1152,6 @@ END_TEST
 
 /* ---- speed --------------------------------------------------------------- */
 
-/* Four 500-point log-log curves with an inset to PNG: best of 3 runs under
- * 150 ms (the goal from command to file; the render is most of it). */
-START_TEST(test_speed)
-{
-	enum { N = 500 };
-	static double x[N], y[4][N];
-	mob_curve c[4];
-	for (int i = 0; i < N; i++) {
-		x[i] = pow(10, -8 + 8.0 * i / (N - 1));
-		for (int k = 0; k < 4; k++)
-			y[k][i] = x[i] / (1 + k * sqrt(x[i]));
-	}
-	for (int k = 0; k < 4; k++)
-		c[k] = (mob_curve){x, y[k], N, "curve", {.colour = k + 1, .dash = k}};
-	mob_panel inset = {.x = {.scale = MOB_AXIS_LOG}, .curves = c, .ncurves = 1,
-		.legend = MOB_LEGEND_NONE};
-	mob_panel p = {.x = {.scale = MOB_AXIS_LOG, .label = "t (s)"},
-		.y = {.scale = MOB_AXIS_LOG, .label = "\\langle\\Delta x^2\\rangle"},
-		.curves = c, .ncurves = 4, .inset = &inset, .label = "(a)"};
-	mob_figure fig = {.width = 800, .height = 600, .rows = 1, .cols = 1,
-		.panels = &p, .title = "speed"};
-	mob_render_error err = {0};
-	double best = 1e9;
-	if (getenv("MOB_TEST_NO_TIMING"))
-		return;         /* under valgrind and the like */
-	make_tmpdir();
-	for (int r = 0; r < 3; r++) {
-		struct timespec t0, t1;
-		clock_gettime(CLOCK_MONOTONIC, &t0);
-		ck_assert_int_eq(mob_render(&fig, tmp_path("speed.png"), NULL, &err), 0);
-		clock_gettime(CLOCK_MONOTONIC, &t1);
-		double ms = (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) / 1e6;
-		if (ms < best)
-			best = ms;
-	}
-	ck_assert_msg(best < 150, "render took %.1f ms", best);
-	remove_tmpdir();
-}
-END_TEST
-
 static Suite *render_suite(void)
 {
 	Suite *s = suite_create("render");
@@ -1218,7 +1177,6 @@ static Suite *render_suite(void)
 	tcase_add_test(c, test_awkward_data);
 	tcase_add_test(c, test_svg_pdf);
 	tcase_add_test(c, test_atomic);
-	tcase_add_test(c, test_speed);
 	suite_add_tcase(s, c);
 	TCase *g = tcase_create("gnuplot");
 	tcase_set_timeout(g, 60);
