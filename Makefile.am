@@ -38,7 +38,8 @@ libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 libmobref_a_SOURCES = src/theory/reference.h \
 	src/theory/ref_steady.c \
 	src/theory/ref_unsteady.c \
-	src/theory/ref_timedomain.c
+	src/theory/ref_timedomain.c \
+	src/theory/ref_parts.c
 libmobref_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
 # Scene layer: series, tables, bench and verify drivers.

@@ -12,7 +12,9 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include "model.h"
+#include "parts.h"
 #include "quantity.h"
+#include "reference.h"
 #include "steady.h"
 #include "verify.h"
 #include "check_run.h"
@@ -224,6 +226,66 @@ START_TEST(test_ref_psd_equipartition)
 }
 END_TEST
 
+/* Row i of the reference part table is the twin of row i of the fast
+ * one: same name and direction, and at the same groups the same value
+ * within the fast part's err (steady, over 12 decades of beta) and the
+ * same Delta within its err (time domain). */
+START_TEST(test_ref_part_table_mirrors_fast)
+{
+	for (int d = 0; d < 2; d++) {
+		int n, nr;
+		const mob_part *fast = mob_parts((mob_dir)d, &n);
+		const mob_ref_part *ref = mob_ref_parts((mob_dir)d, &nr);
+
+		ck_assert_int_eq(n, nr);
+		for (int i = 0; i < n; i++) {
+			ck_assert_str_eq(fast[i].name, ref[i].name);
+			ck_assert_int_eq(fast[i].dir, ref[i].dir);
+			for (double x = 1e-6; x <= 1e6; x *= 100) {
+				mob_groups g = { 1, 1 / x, 1 / x, 1 / x, x, 2 * x,
+						 x, 0 };
+				arb_t b, bt, bb, sg, as, al, ab, is, il, ib, q;
+				acb_t v;
+				mob_cresult r;
+				mob_td td;
+				mob_ref_args a = { b, bt, bb, sg, as, al, ab,
+						   is, il, ib };
+
+				arb_init(b); arb_init(bt); arb_init(bb);
+				arb_init(sg); arb_init(as); arb_init(al);
+				arb_init(ab); arb_init(is); arb_init(il);
+				arb_init(ib); arb_init(q); acb_init(v);
+				arb_set_d(b, g.beta); arb_set_d(bt, g.beta_t);
+				arb_set_d(bb, g.beta_b); arb_zero(sg);
+				/* time domain at t = 1: a = 1/T, inv = 1/T */
+				arb_set_d(as, x); arb_set_d(al, x); arb_set_d(ab, x);
+				arb_set_d(is, x); arb_set_d(il, x); arb_set_d(ib, x);
+				ck_assert_int_eq(fast[i].steady(&g, &r), 0);
+				ck_assert_int_eq(ref[i].steady(v, &a), 0);
+				ck_assert(fabs(creal(r.val) -
+					       arf_get_d(arb_midref(acb_realref(v)),
+							 ARF_RND_NEAR)) <=
+					  r.err_re + 1e-300);
+				ck_assert(fabs(cimag(r.val) -
+					       arf_get_d(arb_midref(acb_imagref(v)),
+							 ARF_RND_NEAR)) <=
+					  r.err_im + 1e-300);
+				ck_assert_int_eq(fast[i].td(&g, 1, MOB_BEND_EXACT,
+							    &td), 0);
+				ck_assert_int_eq(ref[i].td(b, q, &a), 0);
+				ck_assert(fabs(td.delta.val -
+					       arf_get_d(arb_midref(b), ARF_RND_NEAR)) <=
+					  td.delta.err + 2 * MOB_EPS * fabs(td.delta.val));
+				arb_clear(b); arb_clear(bt); arb_clear(bb);
+				arb_clear(sg); arb_clear(as); arb_clear(al);
+				arb_clear(ab); arb_clear(is); arb_clear(il);
+				arb_clear(ib); arb_clear(q); acb_clear(v);
+			}
+		}
+	}
+}
+END_TEST
+
 static Suite *verify_suite(void)
 {
 	Suite *s = suite_create("verify");
@@ -236,6 +298,7 @@ static Suite *verify_suite(void)
 	tcase_add_test(tc, test_catches_msd_offset);
 	tcase_add_test(tc, test_psd_vacf_unperturbed_pass);
 	tcase_add_test(tc, test_ref_psd_equipartition);
+	tcase_add_test(tc, test_ref_part_table_mirrors_fast);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -161,35 +161,29 @@ static void groups_clear(ref_groups *g)
 	arb_clear(g->R_lambda);
 }
 
-/* The membrane's parts, R/z0 included. */
+/* The membrane's parts (the reference part table, in the order of the
+ * fast one), R/z0 included: shear into shear, bending into bending. */
 static int ref_parts(acb_t shear, acb_t bending, const mob_params *p,
 		     mob_dir dir, mob_model_kind model, const ref_groups *g)
 {
+	mob_ref_args a = { g->beta, g->beta_t, g->beta_b, g->sigma,
+			   NULL, NULL, NULL, NULL, NULL, NULL };
+	acb_ptr out[2] = { shear, bending };
+	int n, status = GSL_SUCCESS;
+	const mob_ref_part *parts = mob_ref_parts(dir, &n);
 	arb_t ratio;
-	int s1, s2;
 
-	if (model == MOB_UNSTEADY && dir == MOB_PAR) {
-		s1 = mob_ref_unsteady_par_shear_arb(shear, g->beta, g->beta_t,
-						    g->sigma);
-		s2 = mob_ref_unsteady_par_bending_arb(bending, g->beta_b,
-						      g->sigma);
-	} else if (model == MOB_UNSTEADY) {
-		s1 = mob_ref_unsteady_perp_shear_arb(shear, g->beta, g->sigma);
-		s2 = mob_ref_unsteady_perp_bending_arb(bending, g->beta_b,
-						       g->sigma);
-	} else if (dir == MOB_PAR) {
-		s1 = mob_ref_steady_par_shear_arb(shear, g->beta, g->beta_t);
-		s2 = mob_ref_steady_par_bending_arb(bending, g->beta_b);
-	} else {
-		s1 = mob_ref_steady_perp_shear_arb(shear, g->beta);
-		s2 = mob_ref_steady_perp_bending_arb(bending, g->beta_b);
-	}
 	arb_init(ratio);
 	ratio_of(ratio, p);
-	acb_mul_arb(shear, shear, ratio, REF_PREC);
-	acb_mul_arb(bending, bending, ratio, REF_PREC);
+	for (int i = 0; i < n && i < 2; i++) {
+		int s = model == MOB_UNSTEADY ? parts[i].unsteady(out[i], &a)
+					      : parts[i].steady(out[i], &a);
+
+		status = status ? status : s;
+		acb_mul_arb(out[i], out[i], ratio, REF_PREC);
+	}
 	arb_clear(ratio);
-	return s1 ? s1 : s2;
+	return status;
 }
 
 /* mu0^u/mu0 = e^{-R lambda sqrt(i)} in the e^{+i omega t} convention
@@ -472,6 +466,52 @@ static void two_d0t(arb_t res, const ref_times *r, double t)
 	arb_mul_2exp_si(res, res, 1);
 }
 
+static mob_ref_args time_args(const ref_times *r)
+{
+	mob_ref_args a = { NULL, NULL, NULL, NULL, r->a_s, r->a_l, r->a_b,
+			   r->inv_s, r->inv_l, r->inv_b };
+
+	return a;
+}
+
+/* Delta and t Delta' summed over the reference parts (per R/z0); d, q
+ * are scratch for one part. */
+static int ref_td_sum(arb_t delta, arb_t tdp, arb_t d, arb_t q, mob_dir dir,
+		      const ref_times *r)
+{
+	mob_ref_args a = time_args(r);
+	int n, status = GSL_SUCCESS;
+	const mob_ref_part *parts = mob_ref_parts(dir, &n);
+
+	arb_zero(delta);
+	arb_zero(tdp);
+	for (int i = 0; i < n; i++) {
+		int s = parts[i].td(d, q, &a);
+
+		status = status ? status : s;
+		arb_add(delta, delta, d, REF_PREC);
+		arb_add(tdp, tdp, q, REF_PREC);
+	}
+	return status;
+}
+
+/* The VACF of the shear and of the bending part (per R/z0). */
+static int ref_vacf_parts(arb_t shear, arb_t bending, mob_dir dir,
+			  const ref_times *r)
+{
+	mob_ref_args a = time_args(r);
+	arb_ptr out[2] = { shear, bending };
+	int n, status = GSL_SUCCESS;
+	const mob_ref_part *parts = mob_ref_parts(dir, &n);
+
+	for (int i = 0; i < n && i < 2; i++) {
+		int s = parts[i].vacf(out[i], &a);
+
+		status = status ? status : s;
+	}
+	return status;
+}
+
 int mob_refrow_msd(const mob_params *p, const mob_request *rq, double t,
 		   double *ref, double *est)
 {
@@ -480,24 +520,15 @@ int mob_refrow_msd(const mob_params *p, const mob_request *rq, double t,
 	mob_msd m;
 	double cr = mob_wall_coefficient(rq->dir) * mob_ratio(p);
 	int status = mob_model_msd(p, rq->dir, t, MOB_BEND_EXACT, MOB_STEADY,
-				   &m), s2;
+				   &m);
 
 	if (status)
 		return status;
 	times_init(&r, p, t);
 	arb_init(d1); arb_init(d2); arb_init(q1); arb_init(q2);
 	arb_init(one_minus); arb_init(x);
-	if (rq->dir == MOB_PAR) {
-		status = mob_ref_td_par_shear_arb(d1, q1, r.a_s, r.a_l);
-		s2 = mob_ref_td_par_bending_arb(d2, q2, r.a_b);
-	} else {
-		status = mob_ref_td_perp_shear_arb(d1, q1, r.a_l);
-		s2 = mob_ref_td_perp_bending_arb(d2, q2, r.a_b);
-	}
-	status = status ? status : s2;
-	arb_add(d1, d1, d2, REF_PREC);
+	status = ref_td_sum(d1, q1, d2, q2, rq->dir, &r);
 	arb_mul(d1, d1, r.ratio, REF_PREC);           /* Delta */
-	arb_add(q1, q1, q2, REF_PREC);
 	arb_mul(q1, q1, r.ratio, REF_PREC);           /* t Delta' */
 	arb_sub_ui(one_minus, d1, 1, REF_PREC);
 	arb_neg(one_minus, one_minus);                /* 1 - Delta */
@@ -544,23 +575,24 @@ static void vacf_scale_ball(arb_t T, const ref_times *r)
 		arb_zero(T);
 }
 
-/* The fast path's per-part bounds (timedomain.h), R/z0 included. */
+/* The fast path's per-part bounds (the part table), R/z0 included. */
 static int vacf_part_errs(const mob_params *p, mob_dir dir, double t,
 			  double *shear_err, double *bend_err)
 {
-	mob_result s, b;
-	int s1, s2;
+	double *err[2] = { shear_err, bend_err };
+	int n, status = GSL_SUCCESS;
+	const mob_part *parts = mob_parts(dir, &n);
+	mob_groups g;
 
-	if (dir == MOB_PAR) {
-		s1 = mob_vacf_par_shear_e(t, mob_T_s(p), mob_T_l(p), &s);
-		s2 = mob_vacf_par_bending_e(t, mob_T_b(p), &b);
-	} else {
-		s1 = mob_vacf_perp_shear_e(t, mob_T_l(p), &s);
-		s2 = mob_vacf_perp_bending_e(t, mob_T_b(p), &b);
+	mob_groups_at(p, 0, 0, &g);
+	for (int i = 0; i < n && i < 2; i++) {
+		mob_result r;
+		int s = parts[i].vacf(&g, t, MOB_BEND_EXACT, &r);
+
+		status = status ? status : s;
+		*err[i] = g.ratio * r.err;
 	}
-	*shear_err = mob_ratio(p) * s.err;
-	*bend_err = mob_ratio(p) * b.err;
-	return s1 ? s1 : s2;
+	return status;
 }
 
 int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
@@ -570,7 +602,7 @@ int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
 	arb_t v1, v2, T, x;
 	mob_vacf fast;
 	double se, be, Td;
-	int status = mob_model_vacf(p, rq->dir, t, MOB_BEND_EXACT, &fast), s2;
+	int status = mob_model_vacf(p, rq->dir, t, MOB_BEND_EXACT, &fast);
 
 	if (!status)
 		status = vacf_part_errs(p, rq->dir, t, &se, &be);
@@ -578,15 +610,7 @@ int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
 		return status;
 	times_init(&r, p, t);
 	arb_init(v1); arb_init(v2); arb_init(T); arb_init(x);
-	if (rq->dir == MOB_PAR) {
-		status = mob_ref_vacf_par_shear_arb(v1, r.a_s, r.a_l, r.inv_s,
-						    r.inv_l);
-		s2 = mob_ref_vacf_par_bending_arb(v2, r.a_b, r.inv_b);
-	} else {
-		status = mob_ref_vacf_perp_shear_arb(v1, r.a_l, r.inv_l);
-		s2 = mob_ref_vacf_perp_bending_arb(v2, r.a_b, r.inv_b);
-	}
-	status = status ? status : s2;
+	status = ref_vacf_parts(v1, v2, rq->dir, &r);
 	arb_mul(v1, v1, r.ratio, REF_PREC);
 	arb_mul(v2, v2, r.ratio, REF_PREC);      /* per part, R/z0 in */
 	vacf_scale_ball(T, &r);

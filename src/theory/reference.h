@@ -15,6 +15,7 @@
 #include <complex.h>
 #include <arb.h>
 #include <acb.h>
+#include "result.h" /* mob_dir */
 
 int mob_ref_steady_par_shear(double beta, double beta_t, double complex *v);
 int mob_ref_steady_par_bending(double beta_b, double complex *v);
@@ -77,5 +78,24 @@ int mob_ref_vacf_perp_shear_arb(arb_t v, const arb_t a_l,
 				const arb_t inv_T_l);
 int mob_ref_vacf_perp_bending_arb(arb_t v, const arb_t a_b,
 				  const arb_t inv_T_b);
+
+/* The part table of the references: row i is the twin of row i of
+ * mob_parts (parts.h), the same part of the same direction.  Its kernels
+ * take what they need of these (the others may be NULL). */
+typedef struct mob_ref_args {
+	arb_srcptr beta, beta_t, beta_b, sigma;       /* frequency domain */
+	arb_srcptr a_s, a_l, a_b, inv_s, inv_l, inv_b; /* time domain */
+} mob_ref_args;
+
+typedef struct mob_ref_part {
+	const char *name;
+	mob_dir dir;
+	int (*steady)(acb_t v, const mob_ref_args *a);
+	int (*unsteady)(acb_t v, const mob_ref_args *a);
+	int (*td)(arb_t delta, arb_t tdp, const mob_ref_args *a);
+	int (*vacf)(arb_t v, const mob_ref_args *a);
+} mob_ref_part;
+
+const mob_ref_part *mob_ref_parts(mob_dir dir, int *n);
 
 #endif

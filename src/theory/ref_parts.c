@@ -1,0 +1,104 @@
+/* ref_parts.c - the part table of the Arb references (reference.h): the
+ * twin of each row of parts.c, in the same order, so that a reference
+ * sums the same parts as the fast path by looping over them. */
+#include "reference.h"
+
+static int par_shear_steady(acb_t v, const mob_ref_args *a)
+{
+	return mob_ref_steady_par_shear_arb(v, a->beta, a->beta_t);
+}
+
+static int par_shear_unsteady(acb_t v, const mob_ref_args *a)
+{
+	return mob_ref_unsteady_par_shear_arb(v, a->beta, a->beta_t, a->sigma);
+}
+
+static int par_shear_td(arb_t d, arb_t q, const mob_ref_args *a)
+{
+	return mob_ref_td_par_shear_arb(d, q, a->a_s, a->a_l);
+}
+
+static int par_shear_vacf(arb_t v, const mob_ref_args *a)
+{
+	return mob_ref_vacf_par_shear_arb(v, a->a_s, a->a_l, a->inv_s,
+					  a->inv_l);
+}
+
+static int par_bending_steady(acb_t v, const mob_ref_args *a)
+{
+	return mob_ref_steady_par_bending_arb(v, a->beta_b);
+}
+
+static int par_bending_unsteady(acb_t v, const mob_ref_args *a)
+{
+	return mob_ref_unsteady_par_bending_arb(v, a->beta_b, a->sigma);
+}
+
+static int par_bending_td(arb_t d, arb_t q, const mob_ref_args *a)
+{
+	return mob_ref_td_par_bending_arb(d, q, a->a_b);
+}
+
+static int par_bending_vacf(arb_t v, const mob_ref_args *a)
+{
+	return mob_ref_vacf_par_bending_arb(v, a->a_b, a->inv_b);
+}
+
+static int perp_shear_steady(acb_t v, const mob_ref_args *a)
+{
+	return mob_ref_steady_perp_shear_arb(v, a->beta);
+}
+
+static int perp_shear_unsteady(acb_t v, const mob_ref_args *a)
+{
+	return mob_ref_unsteady_perp_shear_arb(v, a->beta, a->sigma);
+}
+
+static int perp_shear_td(arb_t d, arb_t q, const mob_ref_args *a)
+{
+	return mob_ref_td_perp_shear_arb(d, q, a->a_l);
+}
+
+static int perp_shear_vacf(arb_t v, const mob_ref_args *a)
+{
+	return mob_ref_vacf_perp_shear_arb(v, a->a_l, a->inv_l);
+}
+
+static int perp_bending_steady(acb_t v, const mob_ref_args *a)
+{
+	return mob_ref_steady_perp_bending_arb(v, a->beta_b);
+}
+
+static int perp_bending_unsteady(acb_t v, const mob_ref_args *a)
+{
+	return mob_ref_unsteady_perp_bending_arb(v, a->beta_b, a->sigma);
+}
+
+static int perp_bending_td(arb_t d, arb_t q, const mob_ref_args *a)
+{
+	return mob_ref_td_perp_bending_arb(d, q, a->a_b);
+}
+
+static int perp_bending_vacf(arb_t v, const mob_ref_args *a)
+{
+	return mob_ref_vacf_perp_bending_arb(v, a->a_b, a->inv_b);
+}
+
+static const mob_ref_part par_parts[] = {
+	{ "shear", MOB_PAR, par_shear_steady, par_shear_unsteady,
+	  par_shear_td, par_shear_vacf },
+	{ "bending", MOB_PAR, par_bending_steady, par_bending_unsteady,
+	  par_bending_td, par_bending_vacf },
+};
+static const mob_ref_part perp_parts[] = {
+	{ "shear", MOB_PERP, perp_shear_steady, perp_shear_unsteady,
+	  perp_shear_td, perp_shear_vacf },
+	{ "bending", MOB_PERP, perp_bending_steady, perp_bending_unsteady,
+	  perp_bending_td, perp_bending_vacf },
+};
+
+const mob_ref_part *mob_ref_parts(mob_dir dir, int *n)
+{
+	*n = 2;
+	return dir == MOB_PAR ? par_parts : perp_parts;
+}
