@@ -13,7 +13,8 @@
 #   #> after CMD        then run the shell command CMD in the same directory
 #                       ($MOBSH is the mobsh under test)
 #   #> same F1 F2       files F1 and F2 are identical
-#   #> heavy            the case reads hundreds of MB: skipped (and not
+#   #> heavy            the case reads hundreds of MB or runs for minutes
+#                       under valgrind: skipped (and not
 #                       counted) when MOBSH_SKIP_HEAVY is set (valgrind)
 # The after-commands also see $MOBSH_FAKES, the absolute path of
 # tests/scripts/fakes (stand-ins for gnuplot that misbehave).
