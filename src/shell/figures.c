@@ -637,8 +637,10 @@ static int render_scene(mob_session *s, const mob_scene *sc,
 	int status = mob_scene_render(sc, pw->to, pw->backend, s->cancel, &st,
 				      msg, sizeof msg);
 
-	if (st.note[0] && !s->render_noted) {
-		s->render_noted = 1;
+	/* each warning once, not once a session: a font substitution noted
+	 * at the first figure must not hide a later inset or points one */
+	if (st.note[0] && strcmp(st.note, s->render_note)) {
+		snprintf(s->render_note, sizeof s->render_note, "%s", st.note);
 		fprintf(s->msg, "warning: %s\n", st.note);
 	}
 	if (status) {

@@ -49,7 +49,7 @@ typedef struct mob_session {
 	FILE *record;         /* `record FILE`: commands that succeeded */
 	int record_depth;     /* the source level `record` was given at */
 	volatile sig_atomic_t *cancel;
-	int render_noted;     /* the renderer's warning was shown */
+	char render_note[256]; /* the renderer's last warning shown */
 	mob_scene scene;      /* the figure `scene`/`panel` build, `render` draws */
 	char *scene_command;  /* the `scene` that started it, or NULL */
 	mob_panel_source panel_source[MOB_SCENE_MAX_PANELS]; /* one a panel */
