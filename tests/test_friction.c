@@ -118,7 +118,7 @@ START_TEST(test_friction_refused_below_first_order)
 	mob_friction fr;
 
 	p.z0 = 1.1 * p.R;
-	ck_assert(mob_friction_static_mobility(&p, MOB_PERP) < 0);
+	ck_assert(mob_wall_mobility(&p, MOB_PERP) < 0);
 	ck_assert_int_eq(mob_friction_at(&p, MOB_PERP, 1, MOB_STEADY, &fr),
 			 GSL_EDOM);
 	ck_assert_int_eq(mob_friction_at(&p, MOB_PAR, 1, MOB_STEADY, &fr), 0);

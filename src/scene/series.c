@@ -3,7 +3,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
-#include "friction.h"
 #include "quantity.h"
 #include "series.h"
 
@@ -58,15 +57,14 @@ int mob_series_column(const mob_request *rq, const char *name)
 static int first_order_holds(const mob_params *p, const mob_request *rq,
 			     const char *where, char *msg, size_t n)
 {
-	double m0 = mob_friction_static_mobility(p, rq->dir);
+	double m0 = mob_wall_mobility(p, rq->dir);
 
 	if (m0 > 0)
 		return GSL_SUCCESS;
 	snprintf(msg, n,
-		 "R/z0 = %.4g%s is too large for the first-order theory: the %s mobility 1 %s %s R/z0 = %.4g is not positive (z0 must exceed %s R)",
+		 "R/z0 = %.4g%s is too large for the first-order theory: the %s mobility 1 - %g R/z0 = %.4g is not positive (z0 must exceed %g R)",
 		 mob_ratio(p), where, rq->dir == MOB_PAR ? "parallel" : "perpendicular",
-		 "-", rq->dir == MOB_PAR ? "9/16" : "9/8", m0,
-		 rq->dir == MOB_PAR ? "9/16" : "9/8");
+		 -mob_wall_coefficient(rq->dir), m0, -mob_wall_coefficient(rq->dir));
 	return GSL_EDOM;
 }
 

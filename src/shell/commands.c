@@ -17,7 +17,6 @@
 #include "bench.h"
 #include "commands.h"
 #include "figures.h"
-#include "friction.h"
 #include "model.h"
 #include "scene.h"
 #include "series.h"

@@ -43,7 +43,7 @@ int mob_derived_td(const mob_params *p, mob_dir dir, mob_bending_kind bending,
 		   mob_model_kind model, mob_td_result *out)
 {
 	double td_bulk = p->R * p->R / (2 * mob_D0(p));
-	double wall = 1 + mob_wall_coefficient(dir) * mob_ratio(p);
+	double wall = mob_wall_mobility(p, dir);
 	msd_ctx c = { p, dir, bending, model, 0, { 0, 0 } };
 	gsl_function f = { td_residual, &c };
 	gsl_root_fsolver *s;

@@ -3,15 +3,10 @@
 #include <gsl/gsl_errno.h>
 #include "friction.h"
 
-double mob_friction_static_mobility(const mob_params *p, mob_dir dir)
-{
-	return 1 + mob_wall_coefficient(dir) * mob_ratio(p);
-}
-
 int mob_friction_at(const mob_params *p, mob_dir dir, double omega,
 		    mob_model_kind model, mob_friction *out)
 {
-	double m0 = mob_friction_static_mobility(p, dir), err, a2;
+	double m0 = mob_wall_mobility(p, dir), err, a2;
 	double complex m, g;
 	mob_mobility mob;
 	int status;

@@ -301,7 +301,7 @@ int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 	status = model == MOB_UNSTEADY ? msd_unsteady(p, dir, t, out)
 				       : msd_steady(p, dir, t, bending, out);
 	out->msd_wall = 2 * mob_D0(p) * t *
-			(1 + mob_wall_coefficient(dir) * mob_ratio(p));
+			mob_wall_mobility(p, dir);
 	return status;
 }
 
@@ -428,6 +428,6 @@ int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 					 &out->psd.err);
 	out->psd_bulk = mob_model_psd_of(p, omega, K, mob.bulk_ratio.val);
 	out->psd_wall = mob_model_psd_of(p, omega, K,
-			       1 + mob_wall_coefficient(dir) * mob_ratio(p));
+			       mob_wall_mobility(p, dir));
 	return GSL_SUCCESS;
 }

@@ -164,7 +164,7 @@ unsigned mob_params_notes(const mob_params *p)
 		notes |= MOB_NOTE_BEYOND_VALIDATED;
 	/* the first-order mobility at zero frequency, 1 + c R/z0 with the
 	 * hard-wall coefficient of the part table */
-	if (1 + mob_wall_coefficient(MOB_PERP) * mob_ratio(p) <= 0)
+	if (mob_wall_mobility(p, MOB_PERP) <= 0)
 		notes |= MOB_NOTE_PERP_NOT_POSITIVE;
 	return notes;
 }

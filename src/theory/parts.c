@@ -143,6 +143,11 @@ const mob_part *mob_parts(mob_dir dir, int *n)
 	return dir == MOB_PAR ? par_parts : perp_parts;
 }
 
+double mob_wall_mobility(const mob_params *p, mob_dir dir)
+{
+	return 1 + mob_wall_coefficient(dir) * mob_ratio(p);
+}
+
 double mob_wall_coefficient(mob_dir dir)
 {
 	int n;

@@ -50,4 +50,10 @@ const mob_part *mob_parts(mob_dir dir, int *n);
  * (-9/16 par, -9/8 perp). */
 double mob_wall_coefficient(mob_dir dir);
 
+/* mu/mu0 of the first-order theory at a hard wall, 1 + c R/z0: also the
+ * smallest real part the first-order mobility takes (an elastic membrane
+ * softens the wall at every omega > 0), not positive below z0 = 9R/8
+ * (perp), where the theory fails. */
+double mob_wall_mobility(const mob_params *p, mob_dir dir);
+
 #endif
