@@ -177,8 +177,19 @@ static const char *default_ylabel(const mob_plot_spec *ps)
 	return ps->rq.dir == MOB_PAR ? qd->ylabel_par : qd->ylabel_perp;
 }
 
+/* The reference curves a panel can draw for each set. */
+enum { REF_BULK, REF_WALL, REF_KINDS };
+
+/* The reference curves of one set (over its first variant's x). */
+typedef struct set_refs {
+	const double *x, *y[REF_KINDS];
+	long n;
+	int owner[REF_KINDS], sharers[REF_KINDS];
+} set_refs;
+
 /* Everything one panel needs while the figure is alive. */
 typedef struct panel_build {
+	set_refs refs[MOB_SCENE_MAX_SETS];
 	mob_curve curves[MAX_CURVES], inset_curves[MOB_SCENE_MAX_SETS];
 	char titles[MAX_CURVES][96];
 	char xlabel[40];
@@ -273,40 +284,116 @@ static int part_curves(const mob_plot_spec *ps, const series_data *s,
 	return 0;
 }
 
-/* A constant curve over the series' x range (the hard-wall mobility). */
-static int constant_curve(mob_panel *pn, panel_build *pb, arrays *a,
-			  const series_data *s, const double *x, double v,
-			  const char *title, mob_style st)
-{
-	double *y = column_copy(a, s, 0, 1);
+/* A reference's legend entry. */
+static const char *const ref_titles[REF_KINDS] = { "bulk", "hard wall" };
 
-	if (!y)
-		return -1;
-	for (long i = 0; i < s->n; i++)
-		y[i] = v;
-	return add_curve(pn, pb->curves, x, y, s->n, title, st);
+static mob_style ref_style(int r)
+{
+	return r == REF_BULK ? mob_figure_style_bulk() : mob_figure_style_wall();
 }
 
-static int references(const mob_plot_spec *ps, const series_data *s,
-		      mob_panel *pn, panel_build *pb, arrays *a,
-		      const double *x)
+/* Set s's curve of reference r over x, or *y = NULL when the panel does
+ * not draw it: the quantity's bulk_col or wall_col, or for the mobility
+ * the hard-wall constant. */
+static int reference_y(const mob_plot_spec *ps, int r, const series_data *s,
+		       arrays *a, const double **y)
 {
 	const mob_quantity_desc *qd = mob_quantity_of(ps->rq.q);
-	const char *bulk = qd->bulk_col, *wall = qd->wall_col;
+	const char *col = r == REF_BULK ? qd->bulk_col : qd->wall_col;
+	double *v;
 
-	if (ps->ref_bulk && bulk &&
-	    add_curve(pn, pb->curves, x, column_copy(a, s, column(s, bulk), 1),
-		      s->n, "bulk", mob_figure_style_bulk()))
+	*y = NULL;
+	if (!(r == REF_BULK ? ps->ref_bulk : ps->ref_wall))
+		return 0;
+	if (col) {
+		*y = column_copy(a, s, column(s, col), 1);
+		return *y ? 0 : -1;
+	}
+	if (r != REF_WALL || ps->rq.q != MOB_Q_MOBILITY)
+		return 0;
+	if (!(v = column_copy(a, s, 0, 1)))
 		return -1;
-	if (ps->ref_wall && wall &&
-	    add_curve(pn, pb->curves, x, column_copy(a, s, column(s, wall), 1),
-		      s->n, "hard wall", mob_figure_style_wall()))
-		return -1;
-	if (ps->ref_wall && ps->rq.q == MOB_Q_MOBILITY &&
-	    constant_curve(pn, pb, a, s, x,
-			   mob_wall_coefficient(ps->rq.dir) * mob_ratio(&s->p),
-			   "hard wall", mob_figure_style_wall()))
-		return -1;
+	for (long i = 0; i < s->n; i++)
+		v[i] = mob_wall_coefficient(ps->rq.dir) * mob_ratio(&s->p);
+	*y = v;
+	return 0;
+}
+
+/* Two values the same line: equal to 1e-12 relative, a millionth of a
+ * pixel on any axis (NaNs, which are not drawn, equal). */
+static int same_value(double a, double b)
+{
+	return a == b || (isnan(a) && isnan(b)) ||
+	       fabs(a - b) <= 1e-12 * fmax(fabs(a), fabs(b));
+}
+
+static int same_line(const double *xa, const double *ya, const double *xb,
+		     const double *yb, long n)
+{
+	for (long i = 0; i < n; i++)
+		if (!same_value(xa[i], xb[i]) || !same_value(ya[i], yb[i]))
+			return 0;
+	return 1;
+}
+
+/* Marks which sets' references are the same line: owner[k][r] is the
+ * first set whose reference r coincides with set k's, and sharers[k][r]
+ * (for an owner) how many sets draw it. */
+static void share_references(const mob_plot_spec *ps, set_refs *sr)
+{
+	for (int k = 0; k < ps->nsets; k++)
+		for (int r = 0; r < REF_KINDS; r++) {
+			sr[k].owner[r] = k;
+			sr[k].sharers[r] = 0;
+			if (!sr[k].y[r])
+				continue;
+			for (int j = 0; j < k; j++)
+				if (sr[j].y[r] && sr[j].n == sr[k].n &&
+				    same_line(sr[j].x, sr[j].y[r], sr[k].x,
+					      sr[k].y[r], sr[k].n)) {
+					sr[k].owner[r] = sr[j].owner[r];
+					break;
+				}
+			sr[sr[k].owner[r]].sharers[r]++;
+		}
+}
+
+/* The references that set k alone draws, right after its curves: in the
+ * set's colour with the reference's dash when the panel has several
+ * sets, titled with the set's label. */
+static int own_references(const mob_plot_spec *ps, int k, const set_refs *sr,
+			  mob_panel *pn, panel_build *pb)
+{
+	for (int r = 0; r < REF_KINDS; r++) {
+		size_t t = pn->ncurves;
+		mob_style st = ref_style(r);
+
+		if (!sr->y[r] || sr->owner[r] != k || sr->sharers[r] != 1)
+			continue;
+		if (ps->nsets > 1)
+			st.colour = k + 1;
+		if (t < MAX_CURVES)
+			curve_title(pb->titles[t], sizeof pb->titles[t], ps, k,
+				    NULL, ref_titles[r]);
+		if (add_curve(pn, pb->curves, sr->x, sr->y[r], sr->n,
+			      t < MAX_CURVES ? pb->titles[t] : NULL, st))
+			return -1;
+	}
+	return 0;
+}
+
+/* The references several sets share, once each after all the sets, in
+ * the reference's own style. */
+static int shared_references(const mob_plot_spec *ps, const set_refs *sr,
+			     mob_panel *pn, panel_build *pb)
+{
+	for (int k = 0; k < ps->nsets; k++)
+		for (int r = 0; r < REF_KINDS; r++)
+			if (sr[k].y[r] && sr[k].owner[r] == k &&
+			    sr[k].sharers[r] > 1 &&
+			    add_curve(pn, pb->curves, sr[k].x, sr[k].y[r],
+				      sr[k].n, ref_titles[r], ref_style(r)))
+				return -1;
 	return 0;
 }
 
@@ -432,6 +519,72 @@ static int guide_curve(const mob_plot_spec *ps, int g, mob_panel *pn,
 			 colour_style(MOB_COLOUR_PURPLE, MOB_DASH_DOTTED));
 }
 
+/* The inset's local exponent of one series, styled as its curve. */
+static int inset_curve(const mob_plot_spec *ps, const series_data *s, int k,
+		       int v, panel_build *pb, arrays *a, const double *x)
+{
+	mob_curve *ic;
+
+	if (pb->inset.ncurves == MOB_SCENE_MAX_SETS)
+		return 0;
+	ic = &pb->inset_curves[pb->inset.ncurves++];
+	ic->x = x;
+	ic->y = column_copy(a, s, column(s, "alpha"), 1);
+	ic->n = (size_t)s->n;
+	ic->style = colour_style(ps->nsets > 1 ? k + 1
+				 : v ? MOB_COLOUR_SKYBLUE : MOB_COLOUR_VERMILION,
+				 v ? MOB_DASH_DASHED : MOB_DASH_SOLID);
+	return ic->y ? 0 : -1;
+}
+
+/* Every set's curves (each variant), each set followed by the
+ * references it alone has, then the references sets share: the series
+ * and references are all evaluated first, since whether a reference is
+ * shared depends on the later sets. */
+static int set_curves(const mob_plot_spec *ps, const mob_request *rq,
+		      const char *const *names, int nv, cache *c,
+		      mob_panel *pn, panel_build *pb, arrays *a, char *msg,
+		      size_t msglen)
+{
+	const series_data *s[MOB_SCENE_MAX_SETS][4];
+	const double *x[MOB_SCENE_MAX_SETS][4];
+
+	for (int k = 0; k < ps->nsets; k++) {
+		for (int v = 0; v < nv; v++) {
+			s[k][v] = series_get(c, &ps->sets[k], &rq[v], msg, msglen);
+			if (!s[k][v])
+				return -1;
+			x[k][v] = column_copy(a, s[k][v], column(s[k][v],
+					      x_column(&ps->rq)),
+					      ps->x_scale > 0 ? ps->x_scale : 1);
+			if (!x[k][v])
+				goto full;
+		}
+		pb->refs[k].x = x[k][0];
+		pb->refs[k].n = s[k][0]->n;
+		for (int r = 0; r < REF_KINDS; r++)
+			if (reference_y(ps, r, s[k][0], a, &pb->refs[k].y[r]))
+				goto full;
+	}
+	share_references(ps, pb->refs);
+	for (int k = 0; k < ps->nsets; k++) {
+		for (int v = 0; v < nv; v++)
+			if (main_curve(ps, s[k][v], k, names[v], v, pn, pb, a,
+				       x[k][v]) ||
+			    (pn->inset && inset_curve(ps, s[k][v], k, v, pb, a,
+						      x[k][v])))
+				goto full;
+		if (own_references(ps, k, &pb->refs[k], pn, pb))
+			goto full;
+	}
+	if (shared_references(ps, pb->refs, pn, pb))
+		goto full;
+	return 0;
+full:
+	snprintf(msg, msglen, "out of memory or too many curves in one panel");
+	return -1;
+}
+
 static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 		       mob_panel *pn, panel_build *pb, arrays *a, char *msg,
 		       size_t msglen)
@@ -446,35 +599,9 @@ static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 	set_axes(ps, pn, pb);
 	if (ps->inset_alpha && ps->rq.q == MOB_Q_MSD)
 		alpha_inset(ps, pn, pb);
-	for (int k = 0; k < ps->nsets && !ps->data_only; k++) {
-		for (int v = 0; v < nv; v++) {
-			const series_data *s = series_get(c, &ps->sets[k], &rq[v],
-							  msg, msglen);
-			double *x;
-
-			if (!s)
-				return -1;
-			x = column_copy(a, s, column(s, x_column(&ps->rq)),
-					ps->x_scale > 0 ? ps->x_scale : 1);
-			if (!x || main_curve(ps, s, k, names[v], v, pn, pb, a, x))
-				goto full;
-			if (k == 0 && v == 0 && references(ps, s, pn, pb, a, x))
-				goto full;
-			if (pn->inset && pb->inset.ncurves < MOB_SCENE_MAX_SETS) {
-				mob_curve *ic = &pb->inset_curves[pb->inset.ncurves++];
-
-				ic->x = x;
-				ic->y = column_copy(a, s, column(s, "alpha"), 1);
-				ic->n = (size_t)s->n;
-				ic->style = colour_style(ps->nsets > 1 ? k + 1
-							 : v ? MOB_COLOUR_SKYBLUE
-							     : MOB_COLOUR_VERMILION,
-							 v ? MOB_DASH_DASHED : MOB_DASH_SOLID);
-				if (!ic->y)
-					goto full;
-			}
-		}
-	}
+	if (!ps->data_only && set_curves(ps, rq, names, nv, c, pn, pb, a, msg,
+					 msglen))
+		return -1;
 	for (int g = 0; g < ps->nguides; g++)
 		if (guide_curve(ps, g, pn, pb, a))
 			goto full;
