@@ -1027,6 +1027,14 @@ static void want_params(words *w)
 		words_add(w, "%s=", mob_param_at(i)->name);
 }
 
+/* A set's keys (set and new): its parameters and its texts (label=). */
+static void want_set_keys(words *w)
+{
+	want_params(w);
+	for (int i = 0; i < MOB_SET_TEXTS; i++)
+		words_add(w, "%s=", mob_set_text_at(i)->name);
+}
+
 /* The quantities with all bits of use. */
 static void want_quantities(words *w, unsigned use)
 {
@@ -1096,7 +1104,7 @@ static void want_alternative(const mob_command *c, const char *a, words *w)
 	} else if (!strcmp(a, "NAME.KEY=VALUE")) {
 		want_sets(w, "", ".");
 	} else if (!strcmp(a, "KEY=VALUE")) {
-		want_params(w);
+		want_set_keys(w);
 	} else if (!strcmp(a, "COMMAND")) {
 		want_commands(w);
 	} else if (!strcmp(a, "FILE")) {

@@ -300,6 +300,25 @@ static void assignment_notes(FILE *msg, const mob_set *set,
 			set->name, set->C);
 }
 
+/* Whether w is KEY= of one of a set's text keys (label=): 1, noting it
+ * in by_text; 0 when it is not one; -1 with e set when it is given twice. */
+static int text_key(const mob_word *w, const mob_word **by_text, mob_error *e)
+{
+	const mob_set_text *t = mob_set_text_find(w->text, mob_args_key_len(w));
+	int i = 0;
+
+	if (!t)
+		return 0;
+	while (mob_set_text_at(i) != t)
+		i++;
+	if (by_text[i])
+		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+				    "%s is given twice (first as %s)", t->name,
+				    by_text[i]->text);
+	by_text[i] = w;
+	return 1;
+}
+
 /* Applies key=value words[first..] to a copy of set; commits only when
  * all are valid, then tells what msg should know of the values (NULL:
  * nothing).  NAME.KEY= addresses another set. */
@@ -308,6 +327,7 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 {
 	mob_set copy = *target;
 	const mob_word *by_param[MOB_SET_PARAMS] = { 0 };
+	const mob_word *by_text[MOB_SET_TEXTS] = { 0 };
 	const char *which;
 
 	for (int i = first; i < cl->n; i++) {
@@ -317,14 +337,18 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 		if (!w->value)
 			return mob_args_bad_word(e, w,
 					"expected KEY=VALUE, got '%s' (keys: %s)",
-					mob_param_names());
+					mob_set_key_names());
+		switch (text_key(w, by_text, e)) {
+		case -1: return -1;
+		case 1: continue;
+		}
 		pi = mob_param_find(w->text, mob_args_key_len(w));
 		if (!pi)
 			return mob_error_at(e, MOB_ERR_COMMAND, w->off,
 					    mob_args_key_len(w),
 					    "unknown parameter '%.*s' (allowed: %s)",
 					    (int)mob_args_key_len(w), w->text,
-					    mob_param_names());
+					    mob_set_key_names());
 		if (by_param[mob_param_index(pi)])
 			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
 					    "%s is given twice (first as %s)",
@@ -340,10 +364,14 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 			const mob_word *w = &cl->w[i];
 			const mob_param_info *pi =
 				mob_param_find(w->text, mob_args_key_len(w));
-			mob_param_id id = mob_param_desc_id(pi);
-			int first_pass = id == MOB_P_T || id == MOB_P_R;
+			mob_param_id id;
+			int first_pass;
 			double v;
 
+			if (!pi)
+				continue; /* a text key, stored below */
+			id = mob_param_desc_id(pi);
+			first_pass = id == MOB_P_T || id == MOB_P_R;
 			if (first_pass != (pass == 0))
 				continue;
 			if (mob_args_parse_number_of(&copy.p, w, w->value,
@@ -352,6 +380,12 @@ static int apply_assignments(mob_command_line *cl, int first, mob_set *target,
 				return -1;
 			mob_set_assign(&copy, pi, v);
 		}
+	for (int i = 0; i < MOB_SET_TEXTS; i++)
+		if (by_text[i] &&
+		    mob_set_text_put(&copy, mob_set_text_at(i), by_text[i]->value,
+				     by_text[i]->value_off, by_text[i]->off +
+				     by_text[i]->len - by_text[i]->value_off, e))
+			return -1;
 	if (mob_set_check(&copy, e, &which)) {
 		const mob_param_info *pi = mob_param_find(which, strlen(which));
 		const mob_word *w = pi ? by_param[mob_param_index(pi)] : NULL;
@@ -439,6 +473,7 @@ static int cmd_new(mob_session *s, mob_command_line *cl, mob_error *e)
 			fresh = *other;
 			snprintf(fresh.name, sizeof fresh.name, "%s",
 				 cl->w[1].text);
+			fresh.label[0] = '\0'; /* a label names one set */
 		} else if (preset) {
 			mob_set_init(&fresh, cl->w[1].text, preset);
 		} else {
@@ -488,7 +523,7 @@ static int cmd_set(mob_session *s, mob_command_line *cl, mob_error *e)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len,
 				    "usage: set KEY=VALUE ... (keys: %s)",
-				    mob_param_names());
+				    mob_set_key_names());
 	for (int i = 1; i < cl->n; i++) {
 		mob_word *w = &cl->w[i];
 		const char *dot = w->value ? memchr(w->text, '.', mob_args_key_len(w))
@@ -553,6 +588,12 @@ static void show_set(mob_session *s, const mob_set *set)
 				 pi->dim == MOB_DIM_ENERGY ? MOB_UNITS_KT : 0,
 				 p->T);
 		show_line(s->out, pi->name, buf, pi->help);
+	}
+	for (int i = 0; i < MOB_SET_TEXTS; i++) {
+		const mob_set_text *t = mob_set_text_at(i);
+		const char *text = mob_set_text_get(set, t);
+
+		show_line(s->out, t->name, text[0] ? text : set->name, t->help);
 	}
 	fprintf(s->out, "derived:\n");
 	snprintf(buf, sizeof buf, "%.4g", mob_ratio(p));
@@ -846,12 +887,12 @@ static const mob_option_spec format_opts[] = {
 };
 
 static const mob_command commands[] = {
-	{ "new", cmd_new, "new NAME [from SET|PRESET] [KEY=VALUE ...]",
-	  "create a parameter set (default: the paper's red-blood-cell set) and make it current; NAME may not be a preset's",
-	  NULL, "new guv1 from guv z0=200nm", 0 },
+	{ "new", cmd_new, "new NAME [from SET|PRESET] [KEY=VALUE ...] [label=TEXT]",
+	  "create a parameter set (default: the paper's red-blood-cell set) and make it current; NAME may not be a preset's; label= is its legend entry (markup, not copied from SET)",
+	  NULL, "new z15 from rbc z0=1.5R label=\"z_0 = 1.5 R\"", 0 },
 	{ "use", cmd_use, "use NAME", "make a set current", NULL, "use rbc", 0 },
 	{ "set", cmd_set, "set KEY=VALUE ... | set NAME.KEY=VALUE ...",
-	  "change parameters of the current (or the named) set; keys R z0 eta rho T ks ka C kb K",
+	  "change parameters of the current (or the named) set; keys R z0 eta rho T ks ka C kb K, and label (the legend entry, markup; \"\" for the set's name)",
 	  NULL, "set z0=2R ks=5uN/m kb=50kT", 0 },
 	{ "show", cmd_show, "show [NAME]",
 	  "print a set with units, derived scales and validity notes", NULL,

@@ -283,6 +283,14 @@ static void add_params(const char *before)
 		cand_add("%s%s=", before, mob_param_at(i)->name);
 }
 
+/* Every key of a set (parameters and texts: label=), for set and new. */
+static void add_set_keys(const char *before)
+{
+	add_params(before);
+	for (int i = 0; i < MOB_SET_TEXTS; i++)
+		cand_add("%s%s=", before, mob_set_text_at(i)->name);
+}
+
 /* ---- completion: units ---------------------------------------------------- */
 
 /* Units worth offering; each is offered only where units.c accepts it for
@@ -872,10 +880,10 @@ static void complete_set(const char *text)
 	if (dot) {
 		snprintf(before, sizeof before, "%.*s", (int)(dot + 1 - text),
 			 text);
-		add_params(before);
+		add_set_keys(before);
 		return;
 	}
-	add_params("");
+	add_set_keys("");
 	add_sets("", ".");
 }
 
@@ -892,7 +900,7 @@ static void complete_new(const context *c)
 	}
 	if (c->n == 2)
 		cand_add("from");
-	add_params("");
+	add_set_keys("");
 }
 
 /* Fills cands for the word text that starts at offset start. */

@@ -2,7 +2,9 @@
 #include <ctype.h>
 #include <math.h>
 #include <stdio.h>
+#include <stddef.h>
 #include <string.h>
+#include "markup.h"
 #include "sets.h"
 
 const mob_param_info *mob_param_at(int i)
@@ -46,6 +48,78 @@ const char *mob_param_names(void)
 						 sizeof names - used, "%s%s",
 						 i ? " " : "",
 						 mob_param_at(i)->name);
+	}
+	return names;
+}
+
+static const mob_set_text texts[MOB_SET_TEXTS] = {
+	{ "label", offsetof(mob_set, label), MOB_SET_LABEL_MAX,
+	  "legend text, markup as in titles (z_0 = 1.5 R); the set's name when not given" },
+};
+
+const mob_set_text *mob_set_text_at(int i)
+{
+	return i >= 0 && i < MOB_SET_TEXTS ? &texts[i] : NULL;
+}
+
+const mob_set_text *mob_set_text_find(const char *name, size_t len)
+{
+	for (int i = 0; i < MOB_SET_TEXTS; i++)
+		if (strlen(texts[i].name) == len && !strncmp(texts[i].name, name, len))
+			return &texts[i];
+	return NULL;
+}
+
+const char *mob_set_text_get(const mob_set *s, const mob_set_text *t)
+{
+	return (const char *)s + t->offset;
+}
+
+int mob_set_text_put(mob_set *s, const mob_set_text *t, const char *text,
+		     size_t off, size_t len, mob_error *e)
+{
+	char plain[4 * MOB_SET_LABEL_MAX];
+	mob_render_error err = { 0 };
+	size_t n = strlen(text);
+
+	if (n >= t->size)
+		return mob_error_at(e, MOB_ERR_COMMAND, off, len,
+				    "%s is %zu bytes long (at most %zu)",
+				    t->name, n, t->size - 1);
+	if (mob_markup_to_plain(text, plain, sizeof plain, &err))
+		return mob_error_at(e, MOB_ERR_COMMAND, off, len,
+				    "%s is not valid markup: %s", t->name, err.msg);
+	memcpy((char *)s + t->offset, text, n + 1);
+	return 0;
+}
+
+void mob_set_legend(const mob_set *s, char *buf, size_t n)
+{
+	size_t k = 0;
+
+	if (s->label[0]) {
+		snprintf(buf, n, "%s", s->label);
+		return;
+	}
+	for (const char *p = s->name; *p && k + 2 < n; p++) {
+		if (strchr("\\_^{}", *p))
+			buf[k++] = '\\';
+		buf[k++] = *p;
+	}
+	buf[k] = '\0';
+}
+
+const char *mob_set_key_names(void)
+{
+	static char names[160]; /* the same text every time: set once */
+
+	if (!names[0]) {
+		size_t used = (size_t)snprintf(names, sizeof names, "%s",
+					       mob_param_names());
+
+		for (int i = 0; i < MOB_SET_TEXTS; i++)
+			used += (size_t)snprintf(names + used, sizeof names - used,
+						 " %s", texts[i].name);
 	}
 	return names;
 }

@@ -9,6 +9,7 @@
 #include "units.h"
 
 #define MOB_SET_NAME_MAX 32
+#define MOB_SET_LABEL_MAX 64
 #define MOB_MAX_SETS 64
 
 typedef struct mob_set {
@@ -17,6 +18,7 @@ typedef struct mob_set {
 	double C;       /* ka/ks as the user gave it; NAN when ka was given */
 	char preset[16];
 	int warned;     /* validity warnings already printed */
+	char label[MOB_SET_LABEL_MAX]; /* legend text (markup); "": the name */
 } mob_set;
 
 /* The parameters a user can set: the rows of the theory's parameter
@@ -34,6 +36,35 @@ int mob_param_is_C(const mob_param_info *pi);
 
 /* Names of every parameter, "R z0 eta ...", for messages. */
 const char *mob_param_names(void);
+
+/* The keys of a set that hold text, not numbers (the theory never sees
+ * them): label= is the set's legend entry.  Row i < MOB_SET_TEXTS; a row
+ * by name (NULL); its text in s ("" when not given). */
+typedef struct mob_set_text {
+	const char *name;
+	size_t offset;      /* of its char[size] field in mob_set */
+	size_t size;
+	const char *help;
+} mob_set_text;
+
+#define MOB_SET_TEXTS 1
+
+const mob_set_text *mob_set_text_at(int i);
+const mob_set_text *mob_set_text_find(const char *name, size_t len);
+const char *mob_set_text_get(const mob_set *s, const mob_set_text *t);
+
+/* Stores text (checked as label markup, see markup.h; "" restores the
+ * default); -1 with e pointing at the value's len bytes at line offset
+ * off when it is too long or not markup. */
+int mob_set_text_put(mob_set *s, const mob_set_text *t, const char *text,
+		     size_t off, size_t len, mob_error *e);
+
+/* The set's legend entry as markup: its label, or its name shown as it
+ * is written (a name's _ is no subscript). */
+void mob_set_legend(const mob_set *s, char *buf, size_t n);
+
+/* Every key a set takes, "R z0 eta ... K label", for messages. */
+const char *mob_set_key_names(void);
 
 /* Presets for `new NAME from PRESET`. */
 typedef struct mob_preset {

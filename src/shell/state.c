@@ -36,8 +36,12 @@ static int param_written(const mob_set *set, const mob_param_info *pi)
 	return 1;
 }
 
-/* [PREFIX.]KEY=VALUE for every parameter of the set (PREFIX names the
- * set in `set NAME.KEY=VALUE`; NULL for none). */
+static void put_text(FILE *out, const char *text);
+
+/* [PREFIX.]KEY=VALUE for every parameter of the set, then its texts
+ * (label="..."; PREFIX names the set in `set NAME.KEY=VALUE`, NULL for
+ * none).  A text not given is left out of a new set's line, and written
+ * as "" where a `set` may have to take it back. */
 static void write_params(FILE *out, const char *prefix, const mob_set *set)
 {
 	char buf[MOB_UNITS_FMT_MAX];
@@ -52,10 +56,20 @@ static void write_params(FILE *out, const char *prefix, const mob_set *set)
 		fprintf(out, " %s%s%s=%s", prefix ? prefix : "",
 			prefix ? "." : "", name, buf);
 	}
+	for (int i = 0; i < MOB_SET_TEXTS; i++) {
+		const mob_set_text *t = mob_set_text_at(i);
+		const char *text = mob_set_text_get(set, t);
+
+		if (!text[0] && !prefix)
+			continue;
+		fprintf(out, " %s%s%s=", prefix ? prefix : "", prefix ? "." : "",
+			t->name);
+		put_text(out, text);
+	}
 	fputc('\n', out);
 }
 
-/* Whether replaying a and b's parameters gives the same set. */
+/* Whether replaying a and b's parameters and texts gives the same set. */
 static int same_params(const mob_set *a, const mob_set *b)
 {
 	if (isnan(a->C) != isnan(b->C) || strcmp(a->preset, b->preset))
@@ -67,6 +81,10 @@ static int same_params(const mob_set *a, const mob_set *b)
 		    mob_set_value(a, pi) != mob_set_value(b, pi))
 			return 0;
 	}
+	for (int i = 0; i < MOB_SET_TEXTS; i++)
+		if (strcmp(mob_set_text_get(a, mob_set_text_at(i)),
+			   mob_set_text_get(b, mob_set_text_at(i))))
+			return 0;
 	return 1;
 }
 
