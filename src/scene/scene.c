@@ -222,13 +222,13 @@ static mob_style colour_style(int colour, mob_dash dash)
 	return st;
 }
 
-/* The name of a curve: set, variant and part, each only when the panel
- * has more than one of them. */
+/* The name of a curve: set (its label), variant and part, each only when
+ * the panel has more than one of them. */
 static void curve_title(char *buf, size_t n, const mob_plot_spec *ps, int set,
 			const char *variant, const char *part)
 {
 	snprintf(buf, n, "%s%s%s%s%s", ps->nsets > 1 || (!variant && !part)
-		 ? ps->set_names[set] : "",
+		 ? ps->set_labels[set] : "",
 		 ps->nsets > 1 && (variant || part) ? " " : "",
 		 variant ? variant : "", variant && part ? " " : "",
 		 part ? part : "");
@@ -585,6 +585,16 @@ full:
 	return -1;
 }
 
+/* Entries a legend of the panel would have (curves with a title). */
+static int legend_entries(const mob_panel *pn)
+{
+	int n = 0;
+
+	for (size_t i = 0; i < pn->ncurves; i++)
+		n += pn->curves[i].title && pn->curves[i].title[0];
+	return n;
+}
+
 static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 		       mob_panel *pn, panel_build *pb, arrays *a, char *msg,
 		       size_t msglen)
@@ -619,6 +629,8 @@ static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 			      (long)ps->data_n[g], ps->data_title[g], st))
 			goto full;
 	}
+	if (!ps->legend_on && legend_entries(pn) < 2)
+		pn->legend = MOB_LEGEND_NONE; /* a lone curve needs no key */
 	return 0;
 full:
 	snprintf(msg, msglen, "out of memory or too many curves in one panel");

@@ -27,6 +27,7 @@ typedef struct mob_plot_spec {
 	int nsets;
 	mob_params sets[MOB_SCENE_MAX_SETS];
 	char set_names[MOB_SCENE_MAX_SETS][32];
+	char set_labels[MOB_SCENE_MAX_SETS][64]; /* legend entries (markup) */
 	int ref_bulk, ref_wall;
 	int inset_alpha;           /* msd: the local exponent in an inset */
 	int inset_corner;          /* a mob_inset_pos: 0 where no curve is */
@@ -35,7 +36,9 @@ typedef struct mob_plot_spec {
 	char x_unit[16];           /* x divided by this scale ("T_s"), or "" */
 	int has_xrange, has_yrange;
 	double xrange[2], yrange[2];
-	int legend;                /* a mob_legend_pos */
+	int legend;                /* a mob_legend_pos; AUTO draws a legend
+	                            * only when it has two entries or more */
+	int legend_on;             /* legend=on or a corner: even for one */
 	double x_scale;            /* divide x by this (z0 in units of R) */
 	int nmodels, nbendings;    /* models=/bendings= lists: one curve each */
 	int models[2], bendings[2];

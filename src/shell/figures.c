@@ -46,8 +46,8 @@ static const char *const model_names[] = { "steady", "unsteady", NULL };
 static const char *const bending_names[] = { "exact", "fit", NULL };
 static const char *const scale_names[] = { "lin", "log", NULL };
 static const char *const xover_names[] = { "T_s", "T_l", "T_b", "R", NULL };
-static const char *const legend_names[] = { "auto", "topright", "topleft",
-	"bottomleft", "bottomright", "none", NULL };
+static const char *const legend_names[] = { "auto", "on", "off",
+	"topright", "topleft", "bottomleft", "bottomright", "none", NULL };
 static const char *const backend_names[] = { "cairo", "gnuplot", NULL };
 
 #define SPEC(key, kind, choices, def, doc) \
@@ -76,7 +76,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("ylabel", MOB_OPT_TEXT, NULL, "by quantity", "y-axis label (markup)"),
 	SPEC("xrange", MOB_OPT_TEXT, NULL, "auto", "A..B in the units of the x axis (1us..1s, 10Hz..1MHz) or SI; in units of the scale with xover="),
 	SPEC("yrange", MOB_OPT_TEXT, NULL, "auto", "A..B"),
-	SPEC("legend", MOB_OPT_CHOICE, legend_names, "auto", "where the legend goes"),
+	SPEC("legend", MOB_OPT_CHOICE, legend_names, "auto", "auto: a legend where it hides least when the panel has two entries or more; on: even for one; a corner: there; none or off: no legend"),
 	SPEC("size", MOB_OPT_TEXT, NULL, "800x600", "WxH pixels or WxHin inches"),
 	SPEC("dpi", MOB_OPT_NUMBER, NULL, "96", "dots per inch for sizes in inches"),
 	SPEC("backend", MOB_OPT_CHOICE, backend_names, "cairo", "cairo | gnuplot (also writes FILE.gp and FILE.dat)"),
@@ -222,6 +222,8 @@ static int plot_sets(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 					    MOB_SCENE_MAX_SETS);
 		mob_session_warn_once(s, set);
 		ps->sets[ps->nsets] = set->p;
+		mob_set_legend(set, ps->set_labels[ps->nsets],
+			       sizeof ps->set_labels[0]);
 		snprintf(ps->set_names[ps->nsets++], 32, "%s", set->name);
 		p += n + (p[n] == ',');
 	}
@@ -230,16 +232,17 @@ static int plot_sets(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 
 static int plot_legend(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 {
-	static const char *const names[] = { "auto", "topright", "topleft",
-		"bottomleft", "bottomright", "none", NULL };
+	/* the mob_legend_pos of each of legend_names */
+	static const mob_legend_pos pos[] = { MOB_LEGEND_AUTO, MOB_LEGEND_AUTO,
+		MOB_LEGEND_NONE, MOB_LEGEND_TOP_RIGHT, MOB_LEGEND_TOP_LEFT,
+		MOB_LEGEND_BOTTOM_LEFT, MOB_LEGEND_BOTTOM_RIGHT, MOB_LEGEND_NONE };
 	int choice;
 
-	if (mob_args_parse_choice(w, names, &choice,
-			 "auto, topright, topleft, bottomleft, bottomright, none", e))
+	if (mob_args_parse_choice(w, legend_names, &choice,
+			 "auto, on, off, topright, topleft, bottomleft, bottomright, none", e))
 		return -1;
-	ps->legend = choice == 0 ? MOB_LEGEND_AUTO : choice == 1 ? MOB_LEGEND_TOP_RIGHT
-		   : choice == 2 ? MOB_LEGEND_TOP_LEFT : choice == 3 ? MOB_LEGEND_BOTTOM_LEFT
-		   : choice == 4 ? MOB_LEGEND_BOTTOM_RIGHT : MOB_LEGEND_NONE;
+	ps->legend = pos[choice];
+	ps->legend_on = choice != 0 && pos[choice] != MOB_LEGEND_NONE;
 	return 0;
 }
 
@@ -502,6 +505,7 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 	ps->nsets = 1;
 	ps->sets[0] = cur->p;
 	snprintf(ps->set_names[0], 32, "%s", cur->name);
+	mob_set_legend(cur, ps->set_labels[0], sizeof ps->set_labels[0]);
 	ps->show = MOB_SHOW_TOTAL | MOB_SHOW_RE | MOB_SHOW_IM;
 	ps->x_scale = 1;
 	mob_quantity_names(MOB_QUSE_PLOT, names, sizeof names);
