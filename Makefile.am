@@ -31,7 +31,8 @@ libmobtheory_a_SOURCES = \
 	src/theory/model.c src/theory/model.h \
 	src/theory/derived.c src/theory/derived.h \
 	src/theory/friction.c src/theory/friction.h \
-	src/theory/parts.c src/theory/parts.h
+	src/theory/parts.c src/theory/parts.h \
+	src/theory/wall_exact.c src/theory/wall_exact.h
 libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
 # Arb references (verify and tests).
@@ -39,7 +40,8 @@ libmobref_a_SOURCES = src/theory/reference.h \
 	src/theory/ref_steady.c \
 	src/theory/ref_unsteady.c \
 	src/theory/ref_timedomain.c \
-	src/theory/ref_parts.c
+	src/theory/ref_parts.c \
+	src/theory/ref_wall_exact.c
 libmobref_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
 # Scene layer: series, tables, bench and verify drivers.
@@ -124,7 +126,8 @@ EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_t
 if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
-	tests/test_render tests/test_friction tests/test_table tests/test_verify
+	tests/test_render tests/test_friction tests/test_table tests/test_verify \
+	tests/test_wall_exact
 else
 TEST_UNITS =
 endif
@@ -155,6 +158,9 @@ tests_test_fdt_CFLAGS = $(TEST_CFLAGS)
 tests_test_friction_SOURCES = tests/test_friction.c tests/tol.h tests/check_run.h
 tests_test_friction_LDADD = $(TEST_LIBS)
 tests_test_friction_CFLAGS = $(TEST_CFLAGS)
+tests_test_wall_exact_SOURCES = tests/test_wall_exact.c tests/tol.h tests/check_run.h
+tests_test_wall_exact_LDADD = $(TEST_LIBS)
+tests_test_wall_exact_CFLAGS = $(TEST_CFLAGS)
 tests_test_verify_SOURCES = tests/test_verify.c tests/check_run.h
 tests_test_verify_LDADD = $(TEST_LIBS)
 tests_test_verify_CFLAGS = $(TEST_CFLAGS)
