@@ -1453,6 +1453,7 @@ static int case_tab_plot(term *t)
 		return -1;
 	want.n = 0;
 	words_add(&want, "ref=bulk,wall");
+	words_add(&want, "ref=bulk,wall:exact");
 	if (offers(t, "plot msd perp ref=bulk,", &want))
 		return -1;
 	want.n = 0;

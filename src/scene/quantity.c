@@ -7,6 +7,7 @@
 #include "friction.h"
 #include "quantity.h"
 #include "refrows.h"
+#include "wall_exact.h"
 
 static double omega_of(const mob_params *p, mob_xaxis axis, double x)
 {
@@ -149,6 +150,47 @@ static int friction_row(const mob_params *p, const mob_request *rq, double x,
 	return GSL_SUCCESS;
 }
 
+/* The exact steady hard wall against first order at z0 = x (m): z0/R,
+ * 1 + c R/z0, the exact mu/mu0 (wall_exact.h) and its err. */
+static int wall_row(const mob_params *p, const mob_request *rq, double x,
+		    double *row)
+{
+	mob_params q = *p;
+	mob_result mu;
+	int status;
+
+	q.z0 = x;
+	status = mob_wall_exact_mobility_e(rq->dir, x / p->R, &mu);
+	if (status)
+		return status;
+	row[0] = x;
+	row[1] = x / p->R;
+	row[2] = mob_wall_mobility(&q, rq->dir);
+	row[3] = mu.val;
+	row[4] = mu.err;
+	return GSL_SUCCESS;
+}
+
+/* ref=wall:exact of mobility (the correction mu/mu0 - 1) and of friction
+ * (gamma/gamma0 = mu0/mu) at the set's z0/R. */
+static int wall_exact_correction(const mob_params *p, mob_dir dir, double *y)
+{
+	mob_result mu;
+	int status = mob_wall_exact_mobility_e(dir, p->z0 / p->R, &mu);
+
+	*y = mu.val - 1;
+	return status;
+}
+
+static int wall_exact_friction(const mob_params *p, mob_dir dir, double *y)
+{
+	mob_result mu;
+	int status = mob_wall_exact_mobility_e(dir, p->z0 / p->R, &mu);
+
+	*y = 1 / mu.val;
+	return status;
+}
+
 /* ---- the table ----------------------------------------------------------- */
 
 static const mob_axis_key freq_axes[] = {
@@ -168,6 +210,11 @@ static const mob_axis_key time_axes[] = {
 	{ NULL, 0, 0, NULL }
 };
 static const mob_axis_key no_axes[] = { { NULL, 0, 0, NULL } };
+/* figures draw z0 in units of R (figures.c sets the x scale) */
+static const mob_axis_key z0_axes[] = {
+	{ "z0", MOB_AX_Z0, MOB_DIM_LENGTH, "z_0/R" },
+	{ NULL, 0, 0, NULL }
+};
 
 static const mob_column mobility_cols[] = {
 	{ "f", "Hz" }, { "omega", "rad/s" }, { "beta", "1" },
@@ -202,6 +249,10 @@ static const mob_column friction_cols[] = {
 	{ "friction.im", "1" }, { "friction_wall", "1" }, { "err", "1" },
 	{ NULL, NULL }
 };
+static const mob_column wall_cols[] = {
+	{ "z0", "m" }, { "z0_over_R", "1" }, { "first", "1" }, { "exact", "1" },
+	{ "err", "1" }, { NULL, NULL }
+};
 
 #define PAR_MU "\\Delta\\mu_\\parallel/\\mu_0"
 #define PERP_MU "\\Delta\\mu_\\perp/\\mu_0"
@@ -214,7 +265,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		freq_axes, { 1, 1e8, 81, 0 }, mobility_cols, mobility_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
-		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility },
+		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility,
+		wall_exact_correction, 0 },
 	[MOB_Q_MSD] = {
 		MOB_Q_MSD, "msd",
 		"mean-square displacement, Delta = 1 - MSD/(2 D0 t) and the local exponent",
@@ -267,7 +319,16 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT, 1,
 		"friction.re", "\\gamma_\\parallel/\\gamma_0",
-		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL },
+		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL,
+		wall_exact_friction, 0 },
+	[MOB_Q_WALL] = {
+		MOB_Q_WALL, "wall",
+		"the exact steady mobility mu/mu0 at a hard wall (Brenner perp, O'Neill par, free sphere) against first order 1 + c R/z0",
+		"wall perp z0=1.0001R..1e3R n=61",
+		z0_axes, { 1.0001, 1e3, 61, 0 }, wall_cols, wall_row,
+		MOB_QOPT_RANGE, MOB_QUSE_TABLE | MOB_QUSE_PLOT, 0,
+		"exact", "\\mu_\\parallel/\\mu_0", "\\mu_\\perp/\\mu_0", 0,
+		NULL, "first", NULL, NULL, 1, MOB_WALL_EXACT_H_MIN },
 };
 
 const mob_quantity_desc *mob_quantity_table(int *n)

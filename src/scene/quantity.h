@@ -48,6 +48,11 @@ typedef int (*mob_row_fn)(const mob_params *p, const mob_request *rq,
 typedef int (*mob_ref_row_fn)(const mob_params *p, const mob_request *rq,
 			      double x, double *ref, double *est);
 
+/* ref=wall:exact: the plotted column's value at the exact hard wall of
+ * the steady theory (Brenner, O'Neill: wall_exact.h) for set p. */
+typedef int (*mob_wall_exact_fn)(const mob_params *p, mob_dir dir,
+				 double *y);
+
 typedef struct mob_quantity_desc {
 	mob_quantity q;
 	const char *name;          /* the command */
@@ -66,6 +71,10 @@ typedef struct mob_quantity_desc {
 	int logy;
 	const char *bulk_col, *wall_col; /* ref=bulk / ref=wall columns */
 	mob_ref_row_fn ref_row;    /* verify's reference (NULL: none) */
+	mob_wall_exact_fn wall_exact; /* ref=wall:exact (NULL: none) */
+	int def_in_R;              /* def's range is in units of the set's R */
+	double min_in_R;           /* the range starts at or above this many
+				      R (0: any) */
 } mob_quantity_desc;
 
 /* The rows (n of them, in the order of mob_quantity). */

@@ -10,6 +10,7 @@
 #include "render.h"
 #include "quantity.h"
 #include "scene.h"
+#include "wall_exact.h"
 
 #define MAX_SERIES (MOB_SCENE_MAX_PANELS * MOB_SCENE_MAX_SETS)
 #define MAX_CURVES 24
@@ -287,6 +288,29 @@ static int constant_curve(mob_panel *pn, panel_build *pb, arrays *a,
 	return add_curve(pn, pb->curves, x, y, s->n, title, st);
 }
 
+/* ref=wall:exact: the quantity's value at the exact hard wall, a
+ * constant over the series' range.  0, -1 when the curve does not fit,
+ * -2 (msg set) when the theory cannot compute it. */
+static int wall_exact_curve(const mob_plot_spec *ps, const series_data *s,
+			    mob_panel *pn, panel_build *pb, arrays *a,
+			    const double *x, char *msg, size_t msglen)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(ps->rq.q);
+	mob_style st = mob_figure_style_wall();
+	double y;
+
+	st.dash = MOB_DASH_DOTTED; /* the first-order wall is dash-dotted */
+	if (!ps->ref_wall_exact || !qd->wall_exact)
+		return 0;
+	if (qd->wall_exact(&s->p, ps->rq.dir, &y)) {
+		snprintf(msg, msglen,
+			 "ref=wall:exact: z0/R = %g is outside the exact hard wall's range (z0/R >= %g)",
+			 s->p.z0 / s->p.R, MOB_WALL_EXACT_H_MIN);
+		return -2;
+	}
+	return constant_curve(pn, pb, a, s, x, y, "hard wall (exact)", st);
+}
+
 static int references(const mob_plot_spec *ps, const series_data *s,
 		      mob_panel *pn, panel_build *pb, arrays *a,
 		      const double *x)
@@ -460,6 +484,17 @@ static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 				goto full;
 			if (k == 0 && v == 0 && references(ps, s, pn, pb, a, x))
 				goto full;
+			if (k == 0 && v == 0) {
+				int st = wall_exact_curve(ps, s, pn, pb, a, x, msg,
+							  msglen);
+
+				if (st == -2) {
+					c->stats->failure = MOB_SCENE_FAIL_COMPUTATION;
+					return -1;
+				}
+				if (st)
+					goto full;
+			}
 			if (pn->inset && pb->inset.ncurves < MOB_SCENE_MAX_SETS) {
 				mob_curve *ic = &pb->inset_curves[pb->inset.ncurves++];
 

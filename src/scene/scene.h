@@ -28,6 +28,7 @@ typedef struct mob_plot_spec {
 	mob_params sets[MOB_SCENE_MAX_SETS];
 	char set_names[MOB_SCENE_MAX_SETS][32];
 	int ref_bulk, ref_wall;
+	int ref_wall_exact;        /* the exact steady hard wall (wall_exact.h) */
 	int inset_alpha;           /* msd: the local exponent in an inset */
 	int inset_corner;          /* a mob_inset_pos: 0 where no curve is */
 	unsigned show;             /* mobility: MOB_SHOW_* bits */

@@ -12,13 +12,14 @@
 /* The quantities; quantity.h has a row for each. */
 typedef enum mob_quantity {
 	MOB_Q_MOBILITY, MOB_Q_MSD, MOB_Q_VACF, MOB_Q_PSD, MOB_Q_TD,
-	MOB_Q_MINALPHA, MOB_Q_FRICTION,
+	MOB_Q_MINALPHA, MOB_Q_FRICTION, MOB_Q_WALL,
 	MOB_Q_COUNT_
 } mob_quantity;
 
 /* What the range variable of a table is. */
 typedef enum mob_xaxis {
 	MOB_AX_F, MOB_AX_OMEGA, MOB_AX_BETA, MOB_AX_BETAB, MOB_AX_T,
+	MOB_AX_Z0,  /* the centre-to-wall distance, m */
 	MOB_AX_NONE
 } mob_xaxis;
 

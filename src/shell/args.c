@@ -159,7 +159,12 @@ void mob_args_quantity_specs(const mob_quantity_desc *qd, int scan,
 			mob_option_spec o = { a->key, MOB_OPT_RANGE, NULL, a->dim,
 					      "", "", Q_RANGE };
 
-			if (a == qd->axes) {
+			if (a == qd->axes && qd->def_in_R) {
+				snprintf(qs->def, sizeof qs->def, "%gR..%gR",
+					 d->lo, d->hi);
+				o.def = qs->def;
+				o.doc = "range A..B (or one value)";
+			} else if (a == qd->axes) {
 				snprintf(qs->def, sizeof qs->def, "%g..%g%s%s",
 					 d->lo, d->hi,
 					 a->dim == MOB_DIM_NONE ? "" : " ",
@@ -200,6 +205,23 @@ static const mob_axis_key *axis_find(const mob_axis_key *axes,
 		if (!strcmp(axes->key, key))
 			return axes;
 	return NULL;
+}
+
+/* A range in units of R that must not start below qd->min_in_R. */
+static int check_range_R(mob_session *s, const mob_qparse *qp, mob_error *e)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(qp->rq.q);
+	const mob_word *w = qp->range_word;
+	double R = mob_session_set(s)->p.R, lo = fmin(qp->rq.range.lo,
+						      qp->rq.range.hi);
+
+	/* a few ulp of slack: 1.0001R arrives as (1.0001 R)/R */
+	if (!w || !(qd->min_in_R > 0) || lo / R >= qd->min_in_R * (1 - 1e-15))
+		return 0;
+	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
+			    "%.*s = %.6gR is below what %s covers: %.*s must be at least %gR (R = %g m)",
+			    (int)mob_args_key_len(w), w->text, lo / R, qd->name,
+			    (int)mob_args_key_len(w), w->text, qd->min_in_R, R);
 }
 
 static int check_range(const mob_qparse *qp, mob_error *e)
@@ -416,6 +438,10 @@ int mob_args_parse_quantity(mob_session *s, mob_command_line *cl, int first,
 	qp->rq.q = qd->q;
 	qp->rq.axis = qd->axes[0].key ? qd->axes[0].axis : MOB_AX_NONE;
 	qp->rq.range = qd->def;
+	if (qd->def_in_R) {
+		qp->rq.range.lo *= mob_session_set(s)->p.R;
+		qp->rq.range.hi *= mob_session_set(s)->p.R;
+	}
 	if (scan)
 		qp->rq.range.n = 81;
 	qp->rq.K = mob_session_set(s)->p.K;
@@ -441,7 +467,7 @@ int mob_args_parse_quantity(mob_session *s, mob_command_line *cl, int first,
 				    "scan needs a parameter range, e.g. z0=1.5R..20R");
 	if (!qp->range_word && qp->lin_given)
 		qp->rq.range.lin = given.lin || qp->rq.range.lin;
-	if (check_range(qp, e))
+	if (check_range(qp, e) || check_range_R(s, qp, e))
 		return -1;
 	return scan ? check_scan_ends(s, qp, e) : 0;
 }

@@ -27,7 +27,8 @@ typedef struct plot_words {
 	const mob_word *size;    /* size=WxH[in] */
 	const mob_word *dpi;
 	const mob_word *xrange;  /* parsed once the x axis is known */
-	mob_word data_w, size_w, dpi_w, xrange_w;
+	const mob_word *ref;     /* checked once the quantity is known */
+	mob_word data_w, size_w, dpi_w, xrange_w, ref_w;
 } plot_words;
 
 /* Keeps a copy of w in *copy and points *slot at it. */
@@ -37,7 +38,7 @@ static void keep_word(const mob_word **slot, mob_word *copy, const mob_word *w)
 	*slot = copy;
 }
 
-static const char *const ref_names[] = { "bulk", "wall", NULL };
+static const char *const ref_names[] = { "bulk", "wall", "wall:exact", NULL };
 static const char *const inset_names[] = { "alpha", "alpha@ul", "alpha@ur",
 	"alpha@ll", "alpha@lr", "none", NULL };
 static const char *const part_names[] = { "shear", "bending", "total", NULL };
@@ -56,7 +57,7 @@ static const char *const backend_names[] = { "cairo", "gnuplot", NULL };
 /* The options of plot and panel besides those of the quantity. */
 static const mob_option_spec plot_specs[] = {
 	SPEC("sets", MOB_OPT_SETS, NULL, "current set", "sets to draw, comma-separated"),
-	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves (msd, psd; wall for mobility)"),
+	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves (msd, psd; wall for mobility; wall:exact, the exact steady hard wall, for mobility and friction)"),
 	SPEC("inset", MOB_OPT_CHOICE, inset_names, "none", "the local exponent in an inset (msd), where it hides no curve, or @ a corner (upper/lower left/right)"),
 	SPEC("part", MOB_OPT_LIST, part_names, "total", "parts drawn (mobility, vacf)"),
 	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)"),
@@ -305,6 +306,28 @@ static int inset_option(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 	return 0;
 }
 
+/* ref=wall:exact on a quantity without an exact hard-wall value; the
+ * caret marks the item, the message names those that have one. */
+static int wall_exact_refused(const mob_word *w, const char *quantity,
+			      mob_error *e)
+{
+	const char *at = strstr(w->value, "wall:exact");
+	char names[160];
+	size_t used = 0;
+	int n;
+	const mob_quantity_desc *q = mob_quantity_table(&n);
+
+	names[0] = '\0';
+	for (int i = 0; i < n && used < sizeof names; i++)
+		if (q[i].wall_exact)
+			used += (size_t)snprintf(names + used, sizeof names - used,
+						 "%s%s", used ? ", " : "", q[i].name);
+	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off + (size_t)(at - w->value),
+			    strlen("wall:exact"),
+			    "ref=wall:exact: %s has no exact hard-wall value (allowed for: %s)",
+			    quantity, names);
+}
+
 /* Applies one plot-only option to the spec. */
 static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		       plot_words *pw, mob_error *e)
@@ -312,10 +335,12 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 	if (mob_args_key_is(w, "sets"))
 		return plot_sets(s, w, ps, e);
 	if (mob_args_key_is(w, "ref")) {
-		if (list_check(w, "bulk,wall,none", e))
+		if (list_check(w, "bulk,wall,wall:exact,none", e))
 			return -1;
 		ps->ref_bulk = list_has(w->value, "bulk");
 		ps->ref_wall = list_has(w->value, "wall");
+		ps->ref_wall_exact = list_has(w->value, "wall:exact");
+		keep_word(&pw->ref, &pw->ref_w, w);
 		return 0;
 	}
 	if (mob_args_key_is(w, "inset"))
@@ -548,7 +573,9 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 	    mob_args_parse_quantity(s, cl, first, qd, scan, &qp, e))
 		return -1;
 	ps->rq = qp.rq;
-	if (scan && !strcmp(qp.rq.scan->name, "z0"))
+	if (ps->ref_wall_exact && !qd->wall_exact)
+		return wall_exact_refused(pw->ref, qd->name, e);
+	if ((scan && !strcmp(qp.rq.scan->name, "z0")) || qp.rq.axis == MOB_AX_Z0)
 		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
 	if (ps->x_unit[0]) {
 		const mob_params *p = &ps->sets[0];

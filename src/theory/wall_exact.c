@@ -6,6 +6,9 @@
 #include "wall_exact.h"
 
 #define FAR_H MOB_WALL_EXACT_FAR_H
+/* z0/R = 1.0001 typed as z0 = 1.0001R arrives as (1.0001 R)/R: a few ulp
+ * below it must pass */
+#define H_MIN (MOB_WALL_EXACT_H_MIN * (1 - 4 * MOB_EPS))
 
 double mob_wall_exact_far_series(mob_dir dir, double e)
 {
@@ -81,7 +84,7 @@ int mob_wall_exact_perp_friction_e(double h, mob_result *lambda)
 {
 	double a, sh, sh2a, pre, sum = 0, comp = 0, err = 0;
 
-	if (!(h >= MOB_WALL_EXACT_H_MIN && h <= MOB_WALL_EXACT_H_MAX))
+	if (!(h >= H_MIN && h <= MOB_WALL_EXACT_H_MAX))
 		return GSL_EDOM;
 	if (h > FAR_H) {
 		mob_result mu;
@@ -311,7 +314,7 @@ int mob_wall_exact_par_resistance_e(double h, mob_wall_resistance *r)
 	mob_result *out[4] = { &r->ft, &r->tt, &r->fr, &r->tr };
 	int N, status;
 
-	if (!(h >= MOB_WALL_EXACT_H_MIN && h <= FAR_H))
+	if (!(h >= H_MIN && h <= FAR_H))
 		return GSL_EDOM;
 	a = acosh(h);
 	N = oneill_truncation(a);
@@ -357,7 +360,7 @@ int mob_wall_exact_mobility_e(mob_dir dir, double h, mob_result *mu)
 	mob_result lam;
 	int status;
 
-	if (!(h >= MOB_WALL_EXACT_H_MIN && h <= MOB_WALL_EXACT_H_MAX))
+	if (!(h >= H_MIN && h <= MOB_WALL_EXACT_H_MAX))
 		return GSL_EDOM;
 	if (h > FAR_H)
 		return far_field(dir, h, mu);
