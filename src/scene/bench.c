@@ -13,6 +13,7 @@
 #include "series.h"
 #include "table.h"
 #include "verify.h"
+#include "wall_exact.h"
 
 typedef struct bench_case {
 	const char *name;
@@ -259,6 +260,57 @@ static int err_psd(const mob_params *p, double f, double *err)
 	return status;
 }
 
+/* The exact hard wall at gap x = z0/R - 1 (the set is not used). */
+static int run_wall(mob_dir dir, double x, double *acc)
+{
+	mob_result mu;
+	int s = mob_wall_exact_mobility_e(dir, 1 + x, &mu);
+
+	*acc += mu.val;
+	return s;
+}
+
+/* Against the Arb twins: Brenner's series; the parallel system at twice
+ * the fast path's finer truncation. */
+static int err_wall(mob_dir dir, double x, double *err)
+{
+	double h = 1 + x, ft, tt, fr, tr, lam;
+	mob_wall_resistance r;
+	mob_result mu;
+	int s = mob_wall_exact_mobility_e(dir, h, &mu);
+
+	if (!s && dir == MOB_PERP) {
+		s = mob_ref_wall_perp_friction(h, &lam);
+		*err = mob_verify_relerr(mu.val, 1 / lam);
+	} else if (!s) {
+		s = mob_wall_exact_par_resistance_e(h, &r);
+		s = s ? s : mob_ref_wall_par_resistance(h, 2 * r.N, &ft, &tt, &fr, &tr);
+		*err = mob_verify_relerr(mu.val, tr / (ft * tr - fr * tt));
+	}
+	return s;
+}
+
+static int run_wall_perp(const mob_params *p, double x, double *acc)
+{
+	(void)p;
+	return run_wall(MOB_PERP, x, acc);
+}
+static int err_wall_perp(const mob_params *p, double x, double *err)
+{
+	(void)p;
+	return err_wall(MOB_PERP, x, err);
+}
+static int run_wall_par(const mob_params *p, double x, double *acc)
+{
+	(void)p;
+	return run_wall(MOB_PAR, x, acc);
+}
+static int err_wall_par(const mob_params *p, double x, double *err)
+{
+	(void)p;
+	return err_wall(MOB_PAR, x, err);
+}
+
 static const bench_case cases[] = {
 	{ "mobility", 200000, 1e-2, 1e10, 60, run_mobility, err_mobility },
 	{ "msd_par", 20000, 1e-9, 1e2, 30, run_msd_par, err_msd_par },
@@ -270,6 +322,8 @@ static const bench_case cases[] = {
 	{ "unsteady_tol1e-6", 400, 1, 1e8, 6, run_unsteady_1e6, err_unsteady_1e6 },
 	{ "unsteady_tol1e-10", 400, 1, 1e8, 6, run_unsteady_1e10, err_unsteady_1e10 },
 	{ "mobility_closed", 20000, 1e-2, 1e10, 60, run_closed, err_closed },
+	{ "wall_exact_perp", 4000, 1e-4, 1e6, 10, run_wall_perp, err_wall_perp },
+	{ "wall_exact_par", 2000, 1e-4, 1e6, 10, run_wall_par, err_wall_par },
 };
 
 static int cancelled(volatile sig_atomic_t *cancel)
