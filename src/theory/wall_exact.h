@@ -60,8 +60,11 @@
  *
  * Accuracy (tests/test_wall_exact.c): perpendicular 1e-12 relative for
  * h from 1.0001 to 1e6 against the Arb twin (observed 2e-15); parallel
- * 1e-10 (observed 5e-15 for ft, tr and mu).  Cost: ~0.1 ms perpendicular
- * and 0.3 ms parallel at h = 1.0001, microseconds from h = 2 on.
+ * 1e-10 (observed 5e-15 for ft, tr and mu).  Cost per value (measured
+ * on a shared machine, load ~7 per core, so an upper bound): perpendicular
+ * 0.7 ms at h = 1.0001, 3 us at 1.53, 0.4 us at 1e3; parallel 6.7 ms at
+ * 1.0001, 0.9 ms at 1.01, 0.15 ms at 1.53, 13 us at 1e3 (the cost grows
+ * like 1/alpha in both; `bench` has a row for each).
  */
 #ifndef MOB_WALL_EXACT_H
 #define MOB_WALL_EXACT_H
