@@ -149,13 +149,16 @@ static double coth(double x)
 	return 1 / tanh(x);
 }
 
-/* Everything the N-term system and its sums need, per n = 0..N+1. */
+/* What the systems of truncation N <= nmax and their sums need, per
+ * n = 0..nmax+1, computed once for both truncations. */
 typedef struct oneill {
 	double a, sh, cth;
-	int N;
-	double *k;    /* k_n = (n+1/2) coth((n+1/2) a) - coth a */
-	double *A;    /* the solution, A_0 = A_{N+1} = 0 */
+	int nmax;
+	double *k;       /* k_n = (n+1/2) coth((n+1/2) a) - coth a */
 	double *rt, *rr; /* right-hand sides (translation, rotation) */
+	double *csk;     /* csch((n+1/2) a) */
+	double *ek;      /* e^{-(n+1/2) a} */
+	double *A, *cp;  /* the solution and the elimination's scratch */
 } oneill;
 
 /* k_n = k g(k a) - g(a), g(x) = coth x - 1/x: the two 1/a cancel. */
@@ -168,30 +171,57 @@ static double oneill_k(int n, double a)
 
 /* Translation: sqrt2 (2 coth(k a) - coth((k-1) a) - coth((k+1) a)),
  * rewritten as -2 sqrt2 sinh^2 a coth(k a)/(sinh((k-1)a) sinh((k+1)a)). */
-static double oneill_rhs_translation(int n, double a, double sh)
+static double oneill_rhs_translation(const oneill *o, int n)
 {
-	double k = n + 0.5;
-
-	return -2 * M_SQRT2 * sh * sh * coth(k * a) * csch((k - 1) * a) *
-	       csch((k + 1) * a);
+	return -2 * M_SQRT2 * o->sh * o->sh * coth((n + 0.5) * o->a) *
+	       o->csk[n - 1] * o->csk[n + 1];
 }
 
-static double oneill_rhs_rotation(int n, double a, double sh)
+static double oneill_rhs_rotation(const oneill *o, int n, double ea)
 {
-	double k = n + 0.5, m = 2 * n + 1;
-	double br = m * m * (exp(a) / (m - 2) + exp(-a) / (m + 2)) * csch(k * a) -
-		    (m - 2) * csch((k - 1) * a) - (m + 2) * csch((k + 1) * a);
+	double m = 2 * n + 1;
+	double br = m * m * (ea / (m - 2) + 1 / (ea * (m + 2))) * o->csk[n] -
+		    (m - 2) * o->csk[n - 1] - (m + 2) * o->csk[n + 1];
 
-	return -M_SQRT2 * exp(-k * a) / (m * sh) * br;
+	return -M_SQRT2 * o->ek[n] / (m * o->sh) * br;
 }
 
-/* Solves the tridiagonal system for the right-hand side rhs (Thomas);
- * A[1..N] receives the solution.  scratch has N+2 entries. */
-static void oneill_solve(const oneill *o, const double *rhs, double *A,
-			 double *scratch)
+static int oneill_init(oneill *o, double a, int nmax)
 {
-	int N = o->N;
-	double *cp = scratch;
+	size_t len = (size_t)nmax + 2;
+	double *mem = malloc(sizeof(double) * 7 * len), ea = exp(a);
+
+	if (!mem)
+		return GSL_ENOMEM;
+	o->a = a;
+	o->sh = sinh(a);
+	o->cth = coth(a);
+	o->nmax = nmax;
+	o->k = mem;
+	o->rt = mem + len;
+	o->rr = mem + 2 * len;
+	o->csk = mem + 3 * len;
+	o->ek = mem + 4 * len;
+	o->A = mem + 5 * len;
+	o->cp = mem + 6 * len;
+	for (int n = 0; n <= nmax + 1; n++) {
+		o->k[n] = oneill_k(n, a);
+		o->csk[n] = csch((n + 0.5) * a);
+		o->ek[n] = exp(-(n + 0.5) * a);
+	}
+	o->rt[0] = o->rr[0] = 0;
+	for (int n = 1; n <= nmax; n++) {
+		o->rt[n] = oneill_rhs_translation(o, n);
+		o->rr[n] = oneill_rhs_rotation(o, n, ea);
+	}
+	return GSL_SUCCESS;
+}
+
+/* Solves the tridiagonal system of truncation N for the right-hand side
+ * rhs (Thomas); o->A[1..N] receives the solution, A_0 = A_{N+1} = 0. */
+static void oneill_solve(oneill *o, int N, const double *rhs)
+{
+	double *A = o->A, *cp = o->cp;
 
 	A[0] = A[N + 1] = 0;
 	for (int i = 1; i <= N; i++) {
@@ -210,86 +240,70 @@ static void oneill_solve(const oneill *o, const double *rhs, double *A,
 }
 
 /* The force and torque sums of O'Neill (translation: rot = 0) or of Dean
- * & O'Neill (rotation: rot = 1) from the solution A. */
-static void oneill_sums(const oneill *o, const double *A, int rot,
-			double *fsum, double *gsum, double *fabs_sum,
-			double *gabs_sum)
+ * & O'Neill (rotation: rot = 1) from the solution of truncation N, with
+ * the sums of the terms' magnitudes. */
+static void oneill_sums(const oneill *o, int N, int rot, double sum[2],
+			double abs_sum[2])
 {
-	double a = o->a, sh = o->sh, cth = o->cth, f = 0, g = 0, fa = 0, ga = 0;
+	const double *A = o->A;
+	double sh = o->sh, cth = o->cth, f = 0, g = 0, fa = 0, ga = 0;
 
-	for (int n = 0; n <= o->N; n++) {
-		double k = n + 0.5, m = 2 * n + 1;
+	for (int n = 0; n <= N; n++) {
+		double m = 2 * n + 1, nn = (double)n * (n + 1);
 		double am = n >= 2 ? A[n - 1] : 0, an = n >= 1 ? A[n] : 0;
-		double ap = A[n + 1], kn = o->k[n], nn = (double)n * (n + 1);
-		double ek = exp(-k * a), e2 = exp(-m * a), csk = csch(k * a);
+		double ap = A[n + 1], kn = o->k[n], ek = o->ek[n];
+		double e2 = ek * ek, csk = o->csk[n];
 		double E = kn * ((n - 1) * n / (m - 2) * am -
 				 (n + 1) * (n + 2) / (m + 2) * ap);
 		double C = n >= 1 ? -2 * kn * ((n - 1) / (m - 2) * am - an +
 					       (n + 2) / (m + 2) * ap) : 0;
 		double B = n >= 1 ? (n - 1) * am - m * an + (n + 2) * ap : 0;
 		double D = 0.5 * ((n + 1) * (n + 2) * ap - (n - 1) * n * am);
+		double gt1, gt2;
 
 		if (!rot) {
 			E += 2 * M_SQRT2 * ek * csk;
 		} else {
-			double L = -(exp(-(k - 1) * a) / (m - 2) -
-				     exp(-(k + 1) * a) / (m + 2)) / M_SQRT2;
+			/* e^{-(k-1) a} is 1/ek[0] for n = 0 */
+			double em = n >= 1 ? o->ek[n - 1] : 1 / o->ek[0];
+			double L = -(em / (m - 2) - o->ek[n + 1] / (m + 2)) / M_SQRT2;
 
 			E += (M_SQRT2 * m * ek - L / sh) * csk;
 			if (n >= 1)
 				C += 4 * L / sh * csk;
 		}
-		double gt1 = (2 + e2) * (nn * (2 * an + C * cth) - (m - cth) * E);
-		double gt2 = (2 - e2) * (nn * B * cth - (m - cth) * D);
-
+		gt1 = (2 + e2) * (nn * (2 * an + C * cth) - (m - cth) * E);
+		gt2 = (2 - e2) * (nn * B * cth - (m - cth) * D);
 		f += E + nn * C;
 		g += gt1 + gt2;
 		fa += fabs(E) + fabs(nn * C);
 		ga += fabs(gt1) + fabs(gt2);
 	}
-	*fsum = f;
-	*gsum = g;
-	*fabs_sum = fa;
-	*gabs_sum = ga;
+	sum[0] = f;
+	sum[1] = g;
+	abs_sum[0] = fa;
+	abs_sum[1] = ga;
 }
 
-/* The four resistance functions of the N-term system, and for each the
- * scale of the terms whose sum it is (its rounding is a few ulp of it). */
-static int oneill_at(double a, int N, double v[4], double scale[4])
+/* The four resistance functions of the system of truncation N, and for
+ * each the scale of the terms whose sum it is (its rounding is a few ulp
+ * of it). */
+static void oneill_at(oneill *o, int N, double v[4], double scale[4])
 {
-	oneill o;
-	double *mem = malloc(sizeof(double) * (size_t)(5 * (N + 2)));
-	double fs, gs, fa, ga, sh;
+	double sh = o->sh, s[2], sa[2];
 
-	if (!mem)
-		return GSL_ENOMEM;
-	o.a = a;
-	o.sh = sh = sinh(a);
-	o.cth = coth(a);
-	o.N = N;
-	o.k = mem;
-	o.A = mem + (N + 2);
-	o.rt = mem + 2 * (N + 2);
-	o.rr = mem + 3 * (N + 2);
-	for (int n = 0; n <= N + 1; n++) {
-		o.k[n] = oneill_k(n, a);
-		o.rt[n] = n >= 1 ? oneill_rhs_translation(n, a, sh) : 0;
-		o.rr[n] = n >= 1 ? oneill_rhs_rotation(n, a, sh) : 0;
-	}
-	oneill_solve(&o, o.rt, o.A, mem + 4 * (N + 2));
-	oneill_sums(&o, o.A, 0, &fs, &gs, &fa, &ga);
-	v[0] = M_SQRT2 / 6 * sh * fs;
-	scale[0] = M_SQRT2 / 6 * sh * fa;
-	v[1] = sh * sh * gs / (12 * M_SQRT2);
-	scale[1] = sh * sh * ga / (12 * M_SQRT2);
-	oneill_solve(&o, o.rr, o.A, mem + 4 * (N + 2));
-	oneill_sums(&o, o.A, 1, &fs, &gs, &fa, &ga);
-	v[2] = -M_SQRT2 / 6 * sh * sh * fs;
-	scale[2] = M_SQRT2 / 6 * sh * sh * fa;
-	v[3] = (1 - gs * sh * sh * sh / (4 * M_SQRT2)) / 3;
-	scale[3] = (1 + ga * sh * sh * sh / (4 * M_SQRT2)) / 3;
-	free(mem);
-	return GSL_SUCCESS;
+	oneill_solve(o, N, o->rt);
+	oneill_sums(o, N, 0, s, sa);
+	v[0] = M_SQRT2 / 6 * sh * s[0];
+	scale[0] = M_SQRT2 / 6 * sh * sa[0];
+	v[1] = sh * sh * s[1] / (12 * M_SQRT2);
+	scale[1] = sh * sh * sa[1] / (12 * M_SQRT2);
+	oneill_solve(o, N, o->rr);
+	oneill_sums(o, N, 1, s, sa);
+	v[2] = -M_SQRT2 / 6 * sh * sh * s[0];
+	scale[2] = M_SQRT2 / 6 * sh * sh * sa[0];
+	v[3] = (1 - s[1] * sh * sh * sh / (4 * M_SQRT2)) / 3;
+	scale[3] = (1 + sa[1] * sh * sh * sh / (4 * M_SQRT2)) / 3;
 }
 
 /* The truncation: A_n falls like e^{-n alpha}; at N alpha = 30 the
@@ -312,17 +326,19 @@ int mob_wall_exact_par_resistance_e(double h, mob_wall_resistance *r)
 {
 	double a, v1[4], v2[4], s1[4], s2[4];
 	mob_result *out[4] = { &r->ft, &r->tt, &r->fr, &r->tr };
+	oneill o;
 	int N, status;
 
 	if (!(h >= H_MIN && h <= FAR_H))
 		return GSL_EDOM;
 	a = acosh(h);
 	N = oneill_truncation(a);
-	status = oneill_at(a, N, v1, s1);
-	if (!status)
-		status = oneill_at(a, 2 * N, v2, s2);
+	status = oneill_init(&o, a, 2 * N);
 	if (status)
 		return status;
+	oneill_at(&o, N, v1, s1);
+	oneill_at(&o, 2 * N, v2, s2);
+	free(o.k);
 	for (int i = 0; i < 4; i++) {
 		out[i]->val = v2[i];
 		out[i]->err = fabs(v2[i] - v1[i]) + oneill_rounding(s2[i], 2 * N);

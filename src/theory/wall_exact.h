@@ -60,11 +60,12 @@
  *
  * Accuracy (tests/test_wall_exact.c): perpendicular 1e-12 relative for
  * h from 1.0001 to 1e6 against the Arb twin (observed 2e-15); parallel
- * 1e-10 (observed 5e-15 for ft, tr and mu).  Cost per value (measured
- * on a shared machine, load ~7 per core, so an upper bound): perpendicular
- * 0.7 ms at h = 1.0001, 3 us at 1.53, 0.4 us at 1e3; parallel 6.7 ms at
- * 1.0001, 0.9 ms at 1.01, 0.15 ms at 1.53, 13 us at 1e3 (the cost grows
- * like 1/alpha in both; `bench` has a row for each).
+ * 1e-10 (observed 5e-15 for ft, tr and mu).  Cost per value (the best
+ * of three runs on a shared machine at load ~6 per core, so an upper
+ * bound): perpendicular 0.25 ms at h = 1.0001, 1.4 us at 1.53, 0.2 us at
+ * 1e3; parallel (both truncations) 1.3 ms at 1.0001, 0.06 ms at 1.01,
+ * 11 us at 1.53, 3 us at 1e3 (the cost grows like 1/alpha in both;
+ * `bench` has a row for each).
  */
 #ifndef MOB_WALL_EXACT_H
 #define MOB_WALL_EXACT_H
