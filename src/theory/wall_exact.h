@@ -56,7 +56,7 @@
  * larger than the non-rotating 1/ft (by ~1e-2 near contact, by (R/z0)^8
  * far away).  The system is solved at N and at 2N; err is their
  * difference plus the rounding, N from the decay e^{-n alpha} of A_n, so
- * near contact N grows like 1/alpha (h = 1.0001: N ~ 3000).
+ * near contact N grows like 1/alpha (h = 1.0001: N = 2138 and 4276).
  *
  * Accuracy (tests/test_wall_exact.c): perpendicular 1e-12 relative for
  * h from 1.0001 to 1e6 against the Arb twin (observed 2e-15); parallel
