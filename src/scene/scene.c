@@ -10,6 +10,7 @@
 #include "render.h"
 #include "quantity.h"
 #include "scene.h"
+#include "wall_exact.h"
 
 #define MAX_SERIES (MOB_SCENE_MAX_PANELS * MOB_SCENE_MAX_SETS)
 #define MAX_CURVES 24
@@ -178,7 +179,7 @@ static const char *default_ylabel(const mob_plot_spec *ps)
 }
 
 /* The reference curves a panel can draw for each set. */
-enum { REF_BULK, REF_WALL, REF_KINDS };
+enum { REF_BULK, REF_WALL, REF_WALL_EXACT, REF_KINDS };
 
 /* The reference curves of one set (over its first variant's x). */
 typedef struct set_refs {
@@ -285,24 +286,66 @@ static int part_curves(const mob_plot_spec *ps, const series_data *s,
 }
 
 /* A reference's legend entry. */
-static const char *const ref_titles[REF_KINDS] = { "bulk", "hard wall" };
+static const char *const ref_titles[REF_KINDS] = {
+	"bulk", "hard wall", "hard wall (exact)"
+};
 
 static mob_style ref_style(int r)
 {
-	return r == REF_BULK ? mob_figure_style_bulk() : mob_figure_style_wall();
+	mob_style st = r == REF_BULK ? mob_figure_style_bulk()
+				     : mob_figure_style_wall();
+
+	if (r == REF_WALL_EXACT)
+		st.dash = MOB_DASH_DOTTED; /* the first-order wall is dash-dotted */
+	return st;
+}
+
+/* A constant reference over the series' range, in *y. */
+static int constant_y(arrays *a, const series_data *s, double v,
+		      const double **y)
+{
+	double *c = column_copy(a, s, 0, 1);
+
+	if (!c)
+		return -1;
+	for (long i = 0; i < s->n; i++)
+		c[i] = v;
+	*y = c;
+	return 0;
+}
+
+/* ref=wall:exact: the quantity's value at the exact hard wall, a
+ * constant.  -2 (msg set) when the theory cannot compute it. */
+static int wall_exact_y(const mob_plot_spec *ps, const series_data *s,
+			arrays *a, const double **y, char *msg, size_t msglen)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(ps->rq.q);
+	double v;
+
+	if (!ps->ref_wall_exact || !qd->wall_exact)
+		return 0;
+	if (qd->wall_exact(&s->p, ps->rq.dir, &v)) {
+		snprintf(msg, msglen,
+			 "ref=wall:exact: z0/R = %g is outside the exact hard wall's range (z0/R >= %g)",
+			 s->p.z0 / s->p.R, MOB_WALL_EXACT_H_MIN);
+		return -2;
+	}
+	return constant_y(a, s, v, y);
 }
 
 /* Set s's curve of reference r over x, or *y = NULL when the panel does
- * not draw it: the quantity's bulk_col or wall_col, or for the mobility
- * the hard-wall constant. */
+ * not draw it: the quantity's bulk_col or wall_col, for the mobility the
+ * first-order hard-wall constant, or the exact hard wall.  -1 out of
+ * memory, -2 (msg set) when the reference cannot be computed. */
 static int reference_y(const mob_plot_spec *ps, int r, const series_data *s,
-		       arrays *a, const double **y)
+		       arrays *a, const double **y, char *msg, size_t msglen)
 {
 	const mob_quantity_desc *qd = mob_quantity_of(ps->rq.q);
 	const char *col = r == REF_BULK ? qd->bulk_col : qd->wall_col;
-	double *v;
 
 	*y = NULL;
+	if (r == REF_WALL_EXACT)
+		return wall_exact_y(ps, s, a, y, msg, msglen);
 	if (!(r == REF_BULK ? ps->ref_bulk : ps->ref_wall))
 		return 0;
 	if (col) {
@@ -311,12 +354,8 @@ static int reference_y(const mob_plot_spec *ps, int r, const series_data *s,
 	}
 	if (r != REF_WALL || ps->rq.q != MOB_Q_MOBILITY)
 		return 0;
-	if (!(v = column_copy(a, s, 0, 1)))
-		return -1;
-	for (long i = 0; i < s->n; i++)
-		v[i] = mob_wall_coefficient(ps->rq.dir) * mob_ratio(&s->p);
-	*y = v;
-	return 0;
+	return constant_y(a, s, mob_wall_coefficient(ps->rq.dir) *
+				mob_ratio(&s->p), y);
 }
 
 /* Two values the same line: equal to 1e-12 relative, a millionth of a
@@ -562,9 +601,17 @@ static int set_curves(const mob_plot_spec *ps, const mob_request *rq,
 		}
 		pb->refs[k].x = x[k][0];
 		pb->refs[k].n = s[k][0]->n;
-		for (int r = 0; r < REF_KINDS; r++)
-			if (reference_y(ps, r, s[k][0], a, &pb->refs[k].y[r]))
+		for (int r = 0; r < REF_KINDS; r++) {
+			int st = reference_y(ps, r, s[k][0], a,
+					     &pb->refs[k].y[r], msg, msglen);
+
+			if (st == -2) {
+				c->stats->failure = MOB_SCENE_FAIL_COMPUTATION;
+				return -1;
+			}
+			if (st)
 				goto full;
+		}
 	}
 	share_references(ps, pb->refs);
 	for (int k = 0; k < ps->nsets; k++) {

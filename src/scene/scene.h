@@ -29,6 +29,7 @@ typedef struct mob_plot_spec {
 	char set_names[MOB_SCENE_MAX_SETS][32];
 	char set_labels[MOB_SCENE_MAX_SETS][64]; /* legend entries (markup) */
 	int ref_bulk, ref_wall;
+	int ref_wall_exact;        /* the exact steady hard wall (wall_exact.h) */
 	int inset_alpha;           /* msd: the local exponent in an inset */
 	int inset_corner;          /* a mob_inset_pos: 0 where no curve is */
 	unsigned show;             /* mobility: MOB_SHOW_* bits */
