@@ -226,6 +226,57 @@ START_TEST(test_ref_psd_equipartition)
 }
 END_TEST
 
+/* Each part's columns of the mobility and vacf tables carry that part:
+ * the column named NAME.re, NAME.im (NAME.scaled) holds part NAME of the
+ * part table, found by name, whatever the order of parts and columns.
+ * The row and the model are the same double computation, so equal. */
+START_TEST(test_part_columns_named_by_parts)
+{
+	mob_params p = mob_params_default();
+
+	for (int d = 0; d < 2; d++) {
+		int n;
+		const mob_part *parts = mob_parts((mob_dir)d, &n);
+		mob_request rm = request(MOB_Q_MOBILITY, (mob_dir)d, MOB_STEADY,
+					 1e3, 1e3, 1);
+		mob_request rv = request(MOB_Q_VACF, (mob_dir)d, MOB_STEADY,
+					 1e-5, 1e-5, 1);
+		double row_m[MOB_MAX_COLUMNS], row_v[MOB_MAX_COLUMNS];
+		mob_mobility m;
+		mob_vacf v;
+
+		ck_assert_int_eq(mob_quantity_of(MOB_Q_MOBILITY)->row(&p, &rm, 1e3,
+								      row_m), 0);
+		ck_assert_int_eq(mob_quantity_of(MOB_Q_VACF)->row(&p, &rv, 1e-5,
+								  row_v), 0);
+		ck_assert_int_eq(mob_model_mobility(&p, (mob_dir)d, 2 * M_PI * 1e3,
+						    MOB_STEADY, &m), 0);
+		ck_assert_int_eq(mob_model_vacf(&p, (mob_dir)d, 1e-5,
+						MOB_BEND_EXACT, &v), 0);
+		ck_assert_int_eq(m.nparts, n);
+		ck_assert_int_eq(v.nparts, n);
+		for (int i = 0; i < n; i++) {
+			char re[40], im[40], sc[40];
+			int cre, cim, csc;
+
+			snprintf(re, sizeof re, "%s.re", parts[i].name);
+			snprintf(im, sizeof im, "%s.im", parts[i].name);
+			snprintf(sc, sizeof sc, "%s.scaled", parts[i].name);
+			cre = mob_series_column(&rm, re);
+			cim = mob_series_column(&rm, im);
+			csc = mob_series_column(&rv, sc);
+			ck_assert_msg(cre >= 0 && cim >= 0 && csc >= 0,
+				      "no columns for part %s", parts[i].name);
+			ck_assert_msg(row_m[cre] == creal(m.part[i].val) &&
+				      row_m[cim] == cimag(m.part[i].val),
+				      "%s: the columns hold another part", re);
+			ck_assert_msg(row_v[csc] == v.scaled_part[i],
+				      "%s: the column holds another part", sc);
+		}
+	}
+}
+END_TEST
+
 /* Row i of the reference part table is the twin of row i of the fast
  * one: same name and direction, and at the same groups the same value
  * within the fast part's err (steady, over 12 decades of beta) and the
@@ -299,6 +350,7 @@ static Suite *verify_suite(void)
 	tcase_add_test(tc, test_psd_vacf_unperturbed_pass);
 	tcase_add_test(tc, test_ref_psd_equipartition);
 	tcase_add_test(tc, test_ref_part_table_mirrors_fast);
+	tcase_add_test(tc, test_part_columns_named_by_parts);
 	suite_add_tcase(s, tc);
 	return s;
 }

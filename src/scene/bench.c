@@ -57,7 +57,7 @@ static int mobility_err_dir(const mob_params *p, mob_dir dir, double omega,
 
 	if (!status)
 		status = mob_verify_ref_mobility(p, dir, omega, model, &rs, &rb);
-	*err = fmax(part_err(m.shear, rs), part_err(m.bending, rb));
+	*err = fmax(part_err(m.part[0], rs), part_err(m.part[1], rb));
 	return status;
 }
 

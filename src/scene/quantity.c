@@ -20,6 +20,11 @@ static double omega_of(const mob_params *p, mob_xaxis axis, double x)
 
 /* ---- rows ---------------------------------------------------------------- */
 
+/* Where the parts' columns begin (mobility_cols, vacf_cols): part i of
+ * the part table (parts.h) in its order, named by the part. */
+#define MOBILITY_PART_COL 5
+#define VACF_PART_COL 4
+
 static int mobility_row(const mob_params *p, const mob_request *rq, double x,
 			double *row)
 {
@@ -34,10 +39,10 @@ static int mobility_row(const mob_params *p, const mob_request *rq, double x,
 	row[2] = m.beta;
 	row[3] = m.beta_b;
 	row[4] = m.sigma;
-	row[5] = creal(m.shear.val);
-	row[6] = cimag(m.shear.val);
-	row[7] = creal(m.bending.val);
-	row[8] = cimag(m.bending.val);
+	for (int i = 0; i < m.nparts; i++) {	/* NAME.re, NAME.im */
+		row[MOBILITY_PART_COL + 2 * i] = creal(m.part[i].val);
+		row[MOBILITY_PART_COL + 2 * i + 1] = cimag(m.part[i].val);
+	}
 	row[9] = creal(m.total.val);
 	row[10] = cimag(m.total.val);
 	row[11] = creal(m.bulk);
@@ -77,8 +82,8 @@ static int vacf_row(const mob_params *p, const mob_request *rq, double t,
 	row[1] = v.phi.val;
 	row[2] = v.scaled;
 	row[3] = v.phi.err;
-	row[4] = v.scaled_shear;
-	row[5] = v.scaled_bending;
+	for (int i = 0; i < v.nparts; i++)	/* NAME.scaled */
+		row[VACF_PART_COL + i] = v.scaled_part[i];
 	return GSL_SUCCESS;
 }
 

@@ -239,8 +239,10 @@ static void mobility_est(const mob_mobility *m, mob_model_kind model,
 	est[2] = group_est(ref[2]);
 	est[3] = group_est(ref[3]);
 	est[4] = model == MOB_UNSTEADY ? group_est(ref[4]) : MOB_REF_EXACT;
-	est[5] = m->shear.err_re, est[6] = m->shear.err_im;
-	est[7] = m->bending.err_re, est[8] = m->bending.err_im;
+	for (int i = 0; i < m->nparts; i++) {	/* the parts' columns */
+		est[5 + 2 * i] = m->part[i].err_re;
+		est[6 + 2 * i] = m->part[i].err_im;
+	}
 	est[9] = est[10] = MOB_REF_ERRCOL;
 	if (model == MOB_UNSTEADY) {
 		est[11] = m->bulk_ratio.err_re + 2 * MOB_EPS * bulk_abs;

@@ -16,7 +16,7 @@ static void scale_cresult(mob_cresult *r, double s)
 	r->err_im *= s;
 }
 
-/* total = shear + bending, with the rounding of the sum added. */
+/* a + b, with the rounding of the sum added. */
 static mob_cresult add_cresult(mob_cresult a, mob_cresult b)
 {
 	mob_cresult s;
@@ -25,17 +25,6 @@ static mob_cresult add_cresult(mob_cresult a, mob_cresult b)
 	s.err_re = a.err_re + b.err_re + MOB_EPS * fabs(creal(s.val));
 	s.err_im = a.err_im + b.err_im + MOB_EPS * fabs(cimag(s.val));
 	return s;
-}
-
-/* Where part i of the part table goes in a result (shear, bending). */
-static mob_cresult *mobility_slot(mob_mobility *m, int i)
-{
-	return i == 0 ? &m->shear : &m->bending;
-}
-
-static double *vacf_slot(mob_vacf *v, int i)
-{
-	return i == 0 ? &v->scaled_shear : &v->scaled_bending;
 }
 
 /* Bound on the relative rounding of a group computed by params.c from
@@ -66,8 +55,9 @@ static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
 	int n;
 	const mob_part *parts = mob_parts(dir, &n);
 
+	out->nparts = n;
 	for (int i = 0; i < n; i++) {
-		mob_cresult *r = mobility_slot(out, i);
+		mob_cresult *r = &out->part[i];
 		int status = unsteady ? parts[i].unsteady(g, tol, r)
 				      : parts[i].steady(g, r);
 
@@ -85,7 +75,7 @@ static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, double tol, mob_mobility *out)
 {
 	mob_groups g;
-	int status, n;
+	int status;
 
 	if (!(omega >= 0) || isinf(omega))
 		return GSL_EDOM;
@@ -106,11 +96,10 @@ static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 	}
 	if (status)
 		return status;
-	mob_parts(dir, &n);
 	out->total = (mob_cresult){ 0, 0, 0 };
-	for (int i = 0; i < n; i++) {
-		scale_cresult(mobility_slot(out, i), g.ratio);
-		out->total = add_cresult(out->total, *mobility_slot(out, i));
+	for (int i = 0; i < out->nparts; i++) {
+		scale_cresult(&out->part[i], g.ratio);
+		out->total = add_cresult(out->total, out->part[i]);
 	}
 	return GSL_SUCCESS;
 }
@@ -327,6 +316,7 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
 	if (!(t > 0) || isinf(t))
 		return GSL_EDOM;
 	mob_groups_at(p, 0, 0, &g);
+	out->nparts = n;
 	for (int i = 0; i < n; i++) {
 		mob_result part;
 		int status = parts[i].vacf(&g, t, bending, &part);
@@ -335,7 +325,7 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
 			return status;
 		sum += part.val;
 		err += part.err;
-		*vacf_slot(out, i) = -g.ratio * part.val * scale;
+		out->scaled_part[i] = -g.ratio * part.val * scale;
 	}
 	out->phi.val = D0 * g.ratio * sum;
 	out->phi.err = D0 * g.ratio * err +

@@ -12,7 +12,7 @@
 
 #include <complex.h>
 #include "params.h"
-#include "parts.h"  /* mob_bending_kind, mob_wall_coefficient */
+#include "parts.h"  /* mob_bending_kind, MOB_MAX_PARTS, mob_wall_coefficient */
 #include "result.h"
 
 typedef enum mob_model_kind { MOB_STEADY = 0, MOB_UNSTEADY = 1 } mob_model_kind;
@@ -23,13 +23,16 @@ typedef enum mob_model_kind { MOB_STEADY = 0, MOB_UNSTEADY = 1 } mob_model_kind;
 
 
 /* The mobility at angular frequency omega: membrane corrections Delta
- * mu/mu0 with R/z0 included, and the bulk inertial term: bulk = mu0^u/mu0
- * - 1 (0 for the steady model, the table's column) and bulk_ratio =
- * mu0^u/mu0 itself (1 for the steady model), computed directly so that it
- * keeps its relative accuracy where it is tiny (unsteady.h). */
+ * mu/mu0 with R/z0 included, part[i] for part i of mob_parts(dir) (nparts
+ * of them) and their sum total, and the bulk inertial term: bulk =
+ * mu0^u/mu0 - 1 (0 for the steady model, the table's column) and
+ * bulk_ratio = mu0^u/mu0 itself (1 for the steady model), computed
+ * directly so that it keeps its relative accuracy where it is tiny
+ * (unsteady.h). */
 typedef struct mob_mobility {
 	double beta, beta_t, beta_b, sigma;
-	mob_cresult shear, bending, total;
+	int nparts;
+	mob_cresult part[MOB_MAX_PARTS], total;
 	double complex bulk;
 	mob_cresult bulk_ratio;
 } mob_mobility;
@@ -62,10 +65,13 @@ int mob_model_delta(const mob_params *p, mob_dir dir, double t,
 		    mob_result *tdp);
 
 /* VACF for t > 0: phi(t) = D0 Delta mu(t)/mu0 (m^2/s^2) and the paper's
- * scaled form -phi T_s/D0, in total and per part. */
+ * scaled form -phi T_s/D0, in total and per part (scaled_part[i] for part
+ * i of mob_parts(dir), nparts of them). */
 typedef struct mob_vacf {
 	mob_result phi;
-	double scaled, scaled_shear, scaled_bending;
+	double scaled;
+	int nparts;
+	double scaled_part[MOB_MAX_PARTS];
 } mob_vacf;
 
 int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
