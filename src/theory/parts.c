@@ -1,6 +1,7 @@
 /* parts.c - the part table (parts.h): each part's kernels called with
  * the groups they need. */
 #include <gsl/gsl_errno.h>
+#include "closed.h"
 #include "parts.h"
 #include "steady.h"
 #include "unsteady.h"
@@ -45,6 +46,11 @@ static int par_shear_vacf(const mob_groups *g, double t, mob_bending_kind b,
 	return mob_vacf_par_shear_e(t, g->T_s, g->T_l, r);
 }
 
+static int par_shear_closed(const mob_groups *g, mob_cresult *r)
+{
+	return mob_closed_par_shear_e(g->beta, g->beta_t, r);
+}
+
 static int par_bending_steady(const mob_groups *g, mob_cresult *r)
 {
 	return mob_steady_par_bending_e(g->beta_b, r);
@@ -68,6 +74,11 @@ static int par_bending_vacf(const mob_groups *g, double t, mob_bending_kind b,
 {
 	return b == MOB_BEND_FIT ? mob_vacf_par_bending_fit_e(t, g->T_b, r)
 				 : mob_vacf_par_bending_e(t, g->T_b, r);
+}
+
+static int par_bending_closed(const mob_groups *g, mob_cresult *r)
+{
+	return mob_closed_par_bending_e(g->beta_b, r);
 }
 
 /* ---- perpendicular ------------------------------------------------------- */
@@ -97,6 +108,11 @@ static int perp_shear_vacf(const mob_groups *g, double t, mob_bending_kind b,
 	return mob_vacf_perp_shear_e(t, g->T_l, r);
 }
 
+static int perp_shear_closed(const mob_groups *g, mob_cresult *r)
+{
+	return mob_closed_perp_shear_e(g->beta, r);
+}
+
 static int perp_bending_steady(const mob_groups *g, mob_cresult *r)
 {
 	return mob_steady_perp_bending_e(g->beta_b, r);
@@ -122,19 +138,26 @@ static int perp_bending_vacf(const mob_groups *g, double t,
 				 : mob_vacf_perp_bending_e(t, g->T_b, r);
 }
 
+static int perp_bending_closed(const mob_groups *g, mob_cresult *r)
+{
+	return mob_closed_perp_bending_e(g->beta_b, r);
+}
+
 /* Hard-wall limits per R/z0 (DESIGN.md §3): par -15/32 shear, -3/32
  * bending; perp -3/16 shear, -15/16 bending. */
 static const mob_part par_parts[] = {
 	{ "shear", MOB_PAR, -15.0 / 32, 1, par_shear_steady, par_shear_unsteady,
-	  par_shear_td, par_shear_vacf },
+	  par_shear_td, par_shear_vacf, par_shear_closed },
 	{ "bending", MOB_PAR, -3.0 / 32, 3, par_bending_steady,
-	  par_bending_unsteady, par_bending_td, par_bending_vacf },
+	  par_bending_unsteady, par_bending_td, par_bending_vacf,
+	  par_bending_closed },
 };
 static const mob_part perp_parts[] = {
 	{ "shear", MOB_PERP, -3.0 / 16, 1, perp_shear_steady, perp_shear_unsteady,
-	  perp_shear_td, perp_shear_vacf },
+	  perp_shear_td, perp_shear_vacf, perp_shear_closed },
 	{ "bending", MOB_PERP, -15.0 / 16, 3, perp_bending_steady,
-	  perp_bending_unsteady, perp_bending_td, perp_bending_vacf },
+	  perp_bending_unsteady, perp_bending_td, perp_bending_vacf,
+	  perp_bending_closed },
 };
 
 const mob_part *mob_parts(mob_dir dir, int *n)

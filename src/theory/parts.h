@@ -1,6 +1,7 @@
 /* parts.h - the part table: each membrane part (shear with area
  * dilatation, bending) of each direction, with its steady and unsteady
- * mobility, its time-domain Delta and VACF, and its hard-wall limit, all
+ * mobility, its time-domain Delta and VACF, its hard-wall limit and the
+ * closed form of its steady mobility (bench's second route), all
  * called through the dimensionless groups of one parameter set computed
  * once.  model.c sums the parts by looping over this table; a new
  * membrane part (tension, surface viscosity) is its kernels and a row. */
@@ -39,6 +40,9 @@ typedef struct mob_part {
 	/* Delta mu(t)/mu0 per R/z0, t > 0 (1/s) */
 	int (*vacf)(const mob_groups *g, double t, mob_bending_kind b,
 		    mob_result *r);
+	/* the steady part through its closed form (closed.h): a second
+	 * route, timed by bench (NULL: none) */
+	int (*closed)(const mob_groups *g, mob_cresult *r);
 } mob_part;
 
 /* The parts of direction dir in table order (shear, then bending), n of
