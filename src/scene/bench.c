@@ -1,27 +1,35 @@
-/* bench.c - each method timed on one core over a log range of its
- * variable, and its error measured against the Arb references on a
- * sample of the same range, in the same run. */
+/* bench.c - speed against error, in one run.  The quantity lines are the
+ * bench entries of the quantity table (quantity.h): the quantity's row
+ * function timed over a log range, and its error measured against the
+ * row's reference row (refrows.h, recomputed from the raw parameters at
+ * 256 bits) on a sample of the same range.  The kernel lines time a
+ * kernel of every part of the part table (parts.h) and measure it against
+ * its twin in the reference part table (reference.h). */
 #include <math.h>
 #include <string.h>
 #include <time.h>
 #include <gsl/gsl_errno.h>
 #include "bench.h"
-#include "closed.h"
+#include "parts.h"
+#include "quantity.h"
 #include "reference.h"
-#include "unsteady.h"
-#include "model.h"
+#include "refrows.h"
 #include "series.h"
 #include "table.h"
 #include "verify.h"
 
-typedef struct bench_case {
+/* One line of the table: what is timed at x and how its error is
+ * measured there, on ctx. */
+typedef struct bench_method {
 	const char *name;
-	long points;     /* timed points at scale 1 */
 	double lo, hi;   /* log range of the variable */
+	long points;     /* timed points at scale 1 */
 	long samples;    /* points compared with the reference */
-	int (*run)(const mob_params *p, double x, double *acc);
-	int (*error)(const mob_params *p, double x, double *relerr);
-} bench_case;
+	int (*run)(const void *ctx, const mob_params *p, double x);
+	int (*error)(const void *ctx, const mob_params *p, double x,
+		     double *err);
+	const void *ctx;
+} bench_method;
 
 static double now(void)
 {
@@ -31,324 +39,417 @@ static double now(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* All four parts, both directions, at frequency x (Hz). */
-static int run_mobility(const mob_params *p, double f, double *acc)
+/* ---- quantity lines ------------------------------------------------------ */
+
+/* A bench entry's requests, one per direction it times. */
+typedef struct quantity_line {
+	const mob_quantity_desc *qd;
+	int n;
+	mob_request rq[2];
+} quantity_line;
+
+static void quantity_line_init(quantity_line *l, const mob_quantity_desc *qd,
+			       const mob_bench_entry *e, const mob_params *p)
 {
-	mob_mobility a, b;
-	int s1 = mob_model_mobility(p, MOB_PAR, 2 * M_PI * f, MOB_STEADY, &a);
-	int s2 = mob_model_mobility(p, MOB_PERP, 2 * M_PI * f, MOB_STEADY, &b);
+	l->qd = qd;
+	l->n = 0;
+	for (int d = MOB_PAR; d <= MOB_PERP; d++) {
+		mob_request *rq = &l->rq[l->n];
 
-	*acc += creal(a.total.val) + cimag(b.total.val);
-	return s1 ? s1 : s2;
-}
-
-static double part_err(mob_cresult got, double complex want)
-{
-	return fmax(mob_verify_relerr(creal(got.val), creal(want)),
-		    mob_verify_relerr(cimag(got.val), cimag(want)));
-}
-
-static int mobility_err_dir(const mob_params *p, mob_dir dir, double omega,
-			    mob_model_kind model, double *err)
-{
-	double complex rs, rb;
-	mob_mobility m;
-	int status = mob_model_mobility(p, dir, omega, model, &m);
-
-	if (!status)
-		status = mob_verify_ref_mobility(p, dir, omega, model, &rs, &rb);
-	*err = fmax(part_err(m.part[0], rs), part_err(m.part[1], rb));
-	return status;
-}
-
-static int err_mobility(const mob_params *p, double f, double *err)
-{
-	double e1, e2;
-	int s1 = mobility_err_dir(p, MOB_PAR, 2 * M_PI * f, MOB_STEADY, &e1);
-	int s2 = mobility_err_dir(p, MOB_PERP, 2 * M_PI * f, MOB_STEADY, &e2);
-
-	*err = fmax(e1, e2);
-	return s1 ? s1 : s2;
-}
-
-/* The same four parts through the closed forms and expint (closed.h). */
-static int closed_parts(const mob_params *p, double f, mob_cresult *r)
-{
-	double w = 2 * M_PI * f, b = mob_beta(p, w), bb = mob_beta_b(p, w);
-	int s[4];
-
-	s[0] = mob_closed_par_shear_e(b, mob_beta_t(p, w), &r[0]);
-	s[1] = mob_closed_par_bending_e(bb, &r[1]);
-	s[2] = mob_closed_perp_shear_e(b, &r[2]);
-	s[3] = mob_closed_perp_bending_e(bb, &r[3]);
-	return s[0] ? s[0] : s[1] ? s[1] : s[2] ? s[2] : s[3];
-}
-
-static int run_closed(const mob_params *p, double f, double *acc)
-{
-	mob_cresult r[4];
-	int s = closed_parts(p, f, r);
-
-	*acc += creal(r[0].val) + cimag(r[3].val);
-	return s;
-}
-
-static int err_closed(const mob_params *p, double f, double *err)
-{
-	double w = 2 * M_PI * f, b = mob_beta(p, w), bb = mob_beta_b(p, w);
-	double complex v[4];
-	mob_cresult r[4];
-	int s = closed_parts(p, f, r);
-
-	s = s ? s : mob_ref_steady_par_shear(b, mob_beta_t(p, w), &v[0]);
-	s = s ? s : mob_ref_steady_par_bending(bb, &v[1]);
-	s = s ? s : mob_ref_steady_perp_shear(b, &v[2]);
-	s = s ? s : mob_ref_steady_perp_bending(bb, &v[3]);
-	*err = 0;
-	for (int k = 0; k < 4; k++)
-		*err = fmax(*err, part_err(r[k], v[k]));
-	return s;
-}
-
-/* The perpendicular unsteady parts at a given quadrature tolerance. */
-static int unsteady_at(const mob_params *p, double f, double tol,
-		       mob_cresult *shear, mob_cresult *bend)
-{
-	double w = 2 * M_PI * f, sigma = mob_sigma(p, w);
-	int s1 = mob_unsteady_perp_shear_e(mob_beta(p, w), sigma, tol, shear);
-	int s2 = mob_unsteady_perp_bending_e(mob_beta_b(p, w), sigma, tol, bend);
-
-	return s1 ? s1 : s2;
-}
-
-static int unsteady_err_at(const mob_params *p, double f, double tol,
-			   double *err)
-{
-	double w = 2 * M_PI * f, sigma = mob_sigma(p, w);
-	double complex vs, vb;
-	mob_cresult s, b;
-	int st = unsteady_at(p, f, tol, &s, &b);
-
-	st = st ? st : mob_ref_unsteady_perp_shear(mob_beta(p, w), sigma, &vs);
-	st = st ? st : mob_ref_unsteady_perp_bending(mob_beta_b(p, w), sigma, &vb);
-	*err = fmax(part_err(s, vs), part_err(b, vb));
-	return st;
-}
-
-#define UNSTEADY_AT(name, tol)                                               \
-	static int run_##name(const mob_params *p, double f, double *acc)     \
-	{                                                                     \
-		mob_cresult s, b;                                             \
-		int st = unsteady_at(p, f, tol, &s, &b);                      \
-		*acc += creal(s.val + b.val);                                 \
-		return st;                                                    \
-	}                                                                     \
-	static int err_##name(const mob_params *p, double f, double *err)     \
-	{                                                                     \
-		return unsteady_err_at(p, f, tol, err);                       \
+		if (!(e->dirs & (1u << d)))
+			continue;
+		memset(rq, 0, sizeof *rq);
+		rq->q = qd->q;
+		rq->dir = (mob_dir)d;
+		rq->model = e->model;
+		rq->bending = e->bending;
+		rq->axis = qd->axes[0].axis;
+		rq->range = (mob_range){ e->lo, e->hi, 1, 0 };
+		rq->K = p->K;
+		l->n++;
 	}
-UNSTEADY_AT(unsteady_1e6, 1e-6)
-UNSTEADY_AT(unsteady_1e10, 1e-10)
-
-static int run_unsteady(const mob_params *p, double f, double *acc)
-{
-	mob_mobility m;
-	int s = mob_model_mobility(p, MOB_PERP, 2 * M_PI * f, MOB_UNSTEADY, &m);
-
-	*acc += creal(m.total.val);
-	return s;
 }
 
-static int err_unsteady(const mob_params *p, double f, double *err)
+static int run_quantity(const void *ctx, const mob_params *p, double x)
 {
-	return mobility_err_dir(p, MOB_PERP, 2 * M_PI * f, MOB_UNSTEADY, err);
+	const quantity_line *l = ctx;
+	double row[MOB_MAX_COLUMNS];
+
+	for (int i = 0; i < l->n; i++) {
+		int status = l->qd->row(p, &l->rq[i], x, row);
+
+		if (status)
+			return status;
+	}
+	return GSL_SUCCESS;
 }
 
-static int run_msd(const mob_params *p, mob_dir dir, mob_bending_kind b,
-		   double t, double *acc)
+/* The largest relative error of the row's compared columns (every one
+ * but the exact inputs and the err column, refrows.h). */
+static double row_error(const double *got, const double *ref,
+			const double *est, int ncol)
 {
-	mob_msd m;
-	int s = mob_model_msd(p, dir, t, b, MOB_STEADY, &m);
+	double err = 0;
 
-	*acc += m.alpha.val;
-	return s;
+	for (int c = 0; c < ncol; c++)
+		if (est[c] != MOB_REF_EXACT && est[c] != MOB_REF_SKIP)
+			err = fmax(err, mob_verify_relerr(got[c], ref[c]));
+	return err;
 }
 
-/* Relative error of Delta and absolute error of alpha, the larger. */
-static int err_msd(const mob_params *p, mob_dir dir, mob_bending_kind b,
-		   double t, double *err)
+static int column_count(const mob_quantity_desc *qd)
 {
-	double delta, tdp;
-	mob_msd m;
-	int status = mob_model_msd(p, dir, t, b, MOB_STEADY, &m);
+	int n = 0;
 
-	if (!status)
-		status = mob_verify_ref_delta(p, dir, t, &delta, &tdp);
-	*err = fmax(mob_verify_relerr(m.delta.val, delta),
-		    fabs(m.alpha.val - (1 - tdp / (1 - delta))));
-	return status;
+	while (qd->cols[n].name)
+		n++;
+	return n;
 }
 
-static int run_msd_par(const mob_params *p, double t, double *acc)
+static int error_quantity(const void *ctx, const mob_params *p, double x,
+			  double *err)
 {
-	return run_msd(p, MOB_PAR, MOB_BEND_EXACT, t, acc);
-}
-static int err_msd_par(const mob_params *p, double t, double *err)
-{
-	return err_msd(p, MOB_PAR, MOB_BEND_EXACT, t, err);
-}
-static int run_msd_perp(const mob_params *p, double t, double *acc)
-{
-	return run_msd(p, MOB_PERP, MOB_BEND_EXACT, t, acc);
-}
-static int err_msd_perp(const mob_params *p, double t, double *err)
-{
-	return err_msd(p, MOB_PERP, MOB_BEND_EXACT, t, err);
-}
-static int run_msd_fit(const mob_params *p, double t, double *acc)
-{
-	return run_msd(p, MOB_PERP, MOB_BEND_FIT, t, acc);
-}
-static int err_msd_fit(const mob_params *p, double t, double *err)
-{
-	return err_msd(p, MOB_PERP, MOB_BEND_FIT, t, err);
+	const quantity_line *l = ctx;
+	double got[MOB_MAX_COLUMNS], ref[MOB_MAX_COLUMNS];
+	double est[MOB_MAX_COLUMNS];
+
+	*err = 0;
+	if (!l->qd->ref_row)
+		return GSL_EUNIMPL;	/* a bench entry needs a reference */
+	for (int i = 0; i < l->n; i++) {
+		int status = l->qd->row(p, &l->rq[i], x, got);
+
+		if (!status)
+			status = l->qd->ref_row(p, &l->rq[i], x, ref, est);
+		if (status)
+			return status;
+		*err = fmax(*err, row_error(got, ref, est,
+					    column_count(l->qd)));
+	}
+	return GSL_SUCCESS;
 }
 
-static int run_vacf(const mob_params *p, double t, double *acc)
-{
-	mob_vacf v;
-	int s = mob_model_vacf(p, MOB_PERP, t, MOB_BEND_EXACT, &v);
+/* ---- kernel lines -------------------------------------------------------- */
 
-	*acc += v.phi.val;
-	return s;
+/* A kernel of every part: the fast one and its reference twin, both fed
+ * the same double groups (a kernel's error is measured from its own
+ * inputs; the groups' rounding is the quantity lines' business). */
+typedef struct kernel_line {
+	const char *name;
+	unsigned dirs;       /* MOB_BENCH_* */
+	int unsteady;        /* the groups with sigma */
+	double tol;          /* the fast kernel's quadrature tolerance */
+	int (*has)(const mob_part *part);   /* the part has this kernel */
+	int (*fast)(const mob_part *part, const mob_groups *g, double tol,
+		    mob_cresult *r);
+	int (*ref)(const mob_ref_part *part, acb_t v, const mob_ref_args *a);
+	double lo, hi;       /* frequency, Hz */
+	long points, samples;
+} kernel_line;
+
+static int has_closed(const mob_part *part)
+{
+	return part->closed != NULL;
 }
 
-static int err_vacf(const mob_params *p, double t, double *err)
+static int has_unsteady(const mob_part *part)
 {
-	double phi;
-	mob_vacf v;
-	int status = mob_model_vacf(p, MOB_PERP, t, MOB_BEND_EXACT, &v);
-
-	if (!status)
-		status = mob_verify_ref_vacf(p, MOB_PERP, t, &phi);
-	*err = mob_verify_relerr(v.phi.val, phi);
-	return status;
+	return part->unsteady != NULL;
 }
 
-static int run_psd(const mob_params *p, double f, double *acc)
+static int fast_closed(const mob_part *part, const mob_groups *g, double tol,
+		       mob_cresult *r)
 {
-	mob_psd s;
-	int st = mob_model_psd(p, MOB_PAR, 2 * M_PI * f, p->K, MOB_STEADY, &s);
-
-	*acc += s.psd.val;
-	return st;
+	(void)tol;
+	return part->closed(g, r);
 }
 
-static int err_psd(const mob_params *p, double f, double *err)
+static int fast_unsteady(const mob_part *part, const mob_groups *g,
+			 double tol, mob_cresult *r)
 {
-	double complex rs, rb;
-	double omega = 2 * M_PI * f;
-	mob_psd s;
-	int status = mob_model_psd(p, MOB_PAR, omega, p->K, MOB_STEADY, &s);
-
-	if (!status)
-		status = mob_verify_ref_mobility(p, MOB_PAR, omega, MOB_STEADY,
-						 &rs, &rb);
-	*err = mob_verify_relerr(s.psd.val,
-				 mob_model_psd_of(p, omega, p->K, 1 + rs + rb));
-	return status;
+	return part->unsteady(g, tol, r);
 }
 
-static const bench_case cases[] = {
-	{ "mobility", 200000, 1e-2, 1e10, 60, run_mobility, err_mobility },
-	{ "msd_par", 20000, 1e-9, 1e2, 30, run_msd_par, err_msd_par },
-	{ "msd_perp", 20000, 1e-9, 1e2, 30, run_msd_perp, err_msd_perp },
-	{ "msd_perp_fit", 200000, 1e-9, 1e2, 30, run_msd_fit, err_msd_fit },
-	{ "vacf_perp", 20000, 1e-9, 1e2, 30, run_vacf, err_vacf },
-	{ "psd", 200000, 1e-1, 1e7, 30, run_psd, err_psd },
-	{ "unsteady", 400, 1, 1e8, 6, run_unsteady, err_unsteady },
-	{ "unsteady_tol1e-6", 400, 1, 1e8, 6, run_unsteady_1e6, err_unsteady_1e6 },
-	{ "unsteady_tol1e-10", 400, 1, 1e8, 6, run_unsteady_1e10, err_unsteady_1e10 },
-	{ "mobility_closed", 20000, 1e-2, 1e10, 60, run_closed, err_closed },
+static int ref_steady(const mob_ref_part *part, acb_t v,
+		      const mob_ref_args *a)
+{
+	return part->steady(v, a);
+}
+
+static int ref_unsteady(const mob_ref_part *part, acb_t v,
+			const mob_ref_args *a)
+{
+	return part->unsteady(v, a);
+}
+
+static const kernel_line kernels[] = {
+	{ "unsteady_tol1e-6", MOB_BENCH_PERP, 1, 1e-6, has_unsteady,
+	  fast_unsteady, ref_unsteady, 1, 1e8, 400, 6 },
+	{ "unsteady_tol1e-10", MOB_BENCH_PERP, 1, 1e-10, has_unsteady,
+	  fast_unsteady, ref_unsteady, 1, 1e8, 400, 6 },
+	{ "mobility_closed", MOB_BENCH_PAR | MOB_BENCH_PERP, 0, 0, has_closed,
+	  fast_closed, ref_steady, 1e-2, 1e10, 20000, 60 },
 };
+
+static int run_kernel(const void *ctx, const mob_params *p, double f)
+{
+	const kernel_line *k = ctx;
+	mob_groups g;
+
+	mob_groups_at(p, 2 * M_PI * f, k->unsteady, &g);
+	for (int d = MOB_PAR; d <= MOB_PERP; d++) {
+		int n;
+		const mob_part *parts = mob_parts((mob_dir)d, &n);
+
+		if (!(k->dirs & (1u << d)))
+			continue;
+		for (int i = 0; i < n; i++) {
+			mob_cresult r;
+			int status = k->has(&parts[i])
+				? k->fast(&parts[i], &g, k->tol, &r) : 0;
+
+			if (status)
+				return status;
+		}
+	}
+	return GSL_SUCCESS;
+}
+
+/* The reference groups: the fast groups as exact balls. */
+typedef struct ref_groups {
+	arb_t beta, beta_t, beta_b, sigma;
+} ref_groups;
+
+static void ref_groups_init(ref_groups *r, const mob_groups *g)
+{
+	arb_init(r->beta);
+	arb_init(r->beta_t);
+	arb_init(r->beta_b);
+	arb_init(r->sigma);
+	arb_set_d(r->beta, g->beta);
+	arb_set_d(r->beta_t, g->beta_t);
+	arb_set_d(r->beta_b, g->beta_b);
+	arb_set_d(r->sigma, g->sigma);
+}
+
+static void ref_groups_clear(ref_groups *r)
+{
+	arb_clear(r->beta);
+	arb_clear(r->beta_t);
+	arb_clear(r->beta_b);
+	arb_clear(r->sigma);
+}
+
+static double arb_mid(const arb_t b)
+{
+	return arf_get_d(arb_midref(b), ARF_RND_NEAR);
+}
+
+/* The larger relative error of the real and the imaginary part. */
+static double part_error(mob_cresult got, const acb_t want)
+{
+	return fmax(mob_verify_relerr(creal(got.val), arb_mid(acb_realref(want))),
+		    mob_verify_relerr(cimag(got.val), arb_mid(acb_imagref(want))));
+}
+
+static int kernel_error_dir(const kernel_line *k, mob_dir dir,
+			    const mob_groups *g, acb_t v, double *err)
+{
+	int n, nr;
+	const mob_part *parts = mob_parts(dir, &n);
+	const mob_ref_part *refs = mob_ref_parts(dir, &nr);
+	ref_groups rg;
+	int status = n == nr ? GSL_SUCCESS : GSL_EUNIMPL;
+
+	ref_groups_init(&rg, g);
+	for (int i = 0; i < n && !status; i++) {
+		mob_ref_args a = { rg.beta, rg.beta_t, rg.beta_b, rg.sigma,
+				   NULL, NULL, NULL, NULL, NULL, NULL };
+		mob_cresult r;
+
+		if (!k->has(&parts[i]))
+			continue;
+		status = k->fast(&parts[i], g, k->tol, &r);
+		if (!status)
+			status = k->ref(&refs[i], v, &a);
+		if (!status)
+			*err = fmax(*err, part_error(r, v));
+	}
+	ref_groups_clear(&rg);
+	return status;
+}
+
+static int error_kernel(const void *ctx, const mob_params *p, double f,
+			double *err)
+{
+	const kernel_line *k = ctx;
+	mob_groups g;
+	acb_t v;
+	int status = GSL_SUCCESS;
+
+	*err = 0;
+	mob_groups_at(p, 2 * M_PI * f, k->unsteady, &g);
+	acb_init(v);
+	for (int d = MOB_PAR; d <= MOB_PERP && !status; d++)
+		if (k->dirs & (1u << d))
+			status = kernel_error_dir(k, (mob_dir)d, &g, v, err);
+	acb_clear(v);
+	return status;
+}
+
+/* ---- the table ----------------------------------------------------------- */
 
 static int cancelled(volatile sig_atomic_t *cancel)
 {
 	return cancel && *cancel;
 }
 
-/* The flag is read every 64 points: a few microseconds to milliseconds
- * (unsteady) apart, and too rare to show in the timing. */
-static int bench_one(const bench_case *c, const mob_params *p, double scale,
+/* Times m over its range and measures its error on samples points of it
+ * (opts->samples if >= 0).  The flag is read every 64 points: a few
+ * microseconds to milliseconds (unsteady) apart, and too rare to show in
+ * the timing. */
+static int bench_one(const bench_method *m, const mob_params *p,
+		     const mob_bench_opts *opts,
 		     volatile sig_atomic_t *cancel, double *row)
 {
-	long n = (long)fmax(1, c->points * scale);
-	mob_range r = { c->lo, c->hi, n, 0 };
-	mob_range rs = { c->lo, c->hi, c->samples, 0 };
-	double acc = 0, t0, t1, maxerr = 0;
+	long n = (long)fmax(1, m->points * opts->scale);
+	long ns = opts->samples >= 0 ? opts->samples : m->samples;
+	mob_range r = { m->lo, m->hi, n, 0 };
+	mob_range rs = { m->lo, m->hi, ns, 0 };
+	double t0, t1, maxerr = 0;
 
 	t0 = now();
 	for (long i = 0; i < n; i++) {
 		if (i % 64 == 0 && cancelled(cancel))
 			return MOB_BENCH_CANCELLED;
-		if (c->run(p, mob_range_at(&r, i), &acc))
+		if (m->run(m->ctx, p, mob_range_at(&r, i)))
 			return MOB_BENCH_FAILED;
 	}
 	t1 = now();
-	for (long i = 0; i < c->samples; i++) {
+	for (long i = 0; i < ns; i++) {
 		double err;
 
 		if (cancelled(cancel))
 			return MOB_BENCH_CANCELLED;
-		if (c->error(p, mob_range_at(&rs, i), &err))
+		if (m->error(m->ctx, p, mob_range_at(&rs, i), &err))
 			return MOB_BENCH_FAILED;
 		maxerr = fmax(maxerr, err);
 	}
 	row[0] = (double)n;
-	row[1] = 1e9 * (t1 - t0) / (double)n + 0 * acc;
+	row[1] = 1e9 * (t1 - t0) / (double)n;
 	row[2] = maxerr;
 	return 0;
 }
 
-/* The longest case name: the width of the text column. */
+/* The table being written, and what every line shares. */
+typedef struct bench_out {
+	mob_table t;
+	FILE *out;
+	int digits;
+	mob_params p;
+	const mob_bench_opts *opts;
+	volatile sig_atomic_t *cancel;
+} bench_out;
+
+static int bench_line(bench_out *b, const bench_method *m)
+{
+	char buf[3][64];
+	const char *cells[4] = { m->name, buf[0], buf[1], buf[2] };
+	double row[3];
+	int status = bench_one(m, &b->p, b->opts, b->cancel, row);
+
+	if (status)
+		return status;
+	for (int k = 0; k < 3; k++)
+		mob_table_format(buf[k], sizeof buf[k], row[k],
+				 k == 2 ? 3 : b->digits);
+	mob_table_row_cells(&b->t, cells, 4);
+	fflush(b->out);
+	return 0;
+}
+
+/* A line per bench entry of the quantity table, in its order. */
+static int bench_quantities(bench_out *b)
+{
+	int nq;
+	const mob_quantity_desc *qt = mob_quantity_table(&nq);
+
+	for (int q = 0; q < nq; q++) {
+		for (const mob_bench_entry *e = qt[q].bench; e && e->name; e++) {
+			quantity_line l;
+			bench_method m = { e->name, e->lo, e->hi, e->points,
+					   e->samples, run_quantity,
+					   error_quantity, &l };
+			int status;
+
+			quantity_line_init(&l, &qt[q], e, &b->p);
+			status = bench_line(b, &m);
+			if (status)
+				return status;
+		}
+	}
+	return 0;
+}
+
+static int bench_kernels(bench_out *b)
+{
+	for (size_t i = 0; i < sizeof kernels / sizeof kernels[0]; i++) {
+		const kernel_line *k = &kernels[i];
+		bench_method m = { k->name, k->lo, k->hi, k->points,
+				   k->samples, run_kernel, error_kernel, k };
+		int status = bench_line(b, &m);
+
+		if (status)
+			return status;
+	}
+	return 0;
+}
+
+/* The longest line name: the width of the text column. */
 static int longest_name(void)
 {
-	int w = 0;
+	int w = 0, nq;
+	const mob_quantity_desc *qt = mob_quantity_table(&nq);
 
-	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
-		if ((int)strlen(cases[i].name) > w)
-			w = (int)strlen(cases[i].name);
+	for (int q = 0; q < nq; q++)
+		for (const mob_bench_entry *e = qt[q].bench; e && e->name; e++)
+			if ((int)strlen(e->name) > w)
+				w = (int)strlen(e->name);
+	for (size_t i = 0; i < sizeof kernels / sizeof kernels[0]; i++)
+		if ((int)strlen(kernels[i].name) > w)
+			w = (int)strlen(kernels[i].name);
 	return w;
+}
+
+int mob_bench_run_opts(FILE *out, mob_table_fmt fmt, int precision,
+		       int first_table, const mob_bench_opts *opts,
+		       volatile sig_atomic_t *cancel)
+{
+	static const char *cols[] = { "name", "points", "ns_per_point",
+				      "maxrelerr" };
+	static const char *units[] = { "-", "1", "ns", "1" };
+	int widths[4] = { longest_name(), 0, 0, mob_table_number_width(3) };
+	bench_out b;
+	int status;
+
+	b.out = out;
+	b.digits = precision < 6 ? precision : 6;
+	b.p = mob_params_default();
+	b.opts = opts;
+	b.cancel = cancel;
+	/* the numbers have at most 6 digits: the columns are as narrow */
+	mob_table_begin_widths(&b.t, out, fmt, b.digits, cols, units, widths,
+			       4, first_table);
+	status = bench_quantities(&b);
+	return status ? status : bench_kernels(&b);
 }
 
 int mob_bench_run(FILE *out, mob_table_fmt fmt, int precision,
 		  int first_table, double scale,
 		  volatile sig_atomic_t *cancel)
 {
-	static const char *cols[] = { "name", "points", "ns_per_point",
-				      "maxrelerr" };
-	static const char *units[] = { "-", "1", "ns", "1" };
-	int digits = precision < 6 ? precision : 6;
-	int widths[4] = { longest_name(), 0, 0, mob_table_number_width(3) };
-	mob_params p = mob_params_default();
-	char buf[3][64];
-	mob_table t;
+	mob_bench_opts opts = { scale, -1 };
 
-	/* the numbers have at most 6 digits: the columns are as narrow */
-	mob_table_begin_widths(&t, out, fmt, digits, cols, units, widths, 4,
-			       first_table);
-	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-		const char *cells[4] = { cases[i].name, buf[0], buf[1], buf[2] };
-		double row[3];
-		int status = bench_one(&cases[i], &p, scale, cancel, row);
-
-		if (status)
-			return status;
-		for (int k = 0; k < 3; k++)
-			mob_table_format(buf[k], sizeof buf[k], row[k],
-					 k == 2 ? 3 : digits);
-		mob_table_row_cells(&t, cells, 4);
-		fflush(out);
-	}
-	return 0;
+	return mob_bench_run_opts(out, fmt, precision, first_table, &opts,
+				  cancel);
 }

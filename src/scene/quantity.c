@@ -208,6 +208,29 @@ static const mob_column friction_cols[] = {
 	{ NULL, NULL }
 };
 
+/* bench's entries: the ranges of the paper's figures and beyond, with
+ * points enough for a stable time (a few tenths of a second each). */
+#define BOTH_DIRS (MOB_BENCH_PAR | MOB_BENCH_PERP)
+static const mob_bench_entry mobility_bench[] = {
+	{ "mobility", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-2, 1e10, 200000, 60 },
+	{ "unsteady", MOB_BENCH_PERP, MOB_UNSTEADY, MOB_BEND_EXACT, 1, 1e8, 400, 6 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+static const mob_bench_entry msd_bench[] = {
+	{ "msd_par", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
+	{ "msd_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
+	{ "msd_perp_fit", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_FIT, 1e-9, 1e2, 200000, 30 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+static const mob_bench_entry vacf_bench[] = {
+	{ "vacf_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+static const mob_bench_entry psd_bench[] = {
+	{ "psd", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-1, 1e7, 200000, 30 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+
 #define PAR_MU "\\Delta\\mu_\\parallel/\\mu_0"
 #define PERP_MU "\\Delta\\mu_\\perp/\\mu_0"
 
@@ -219,7 +242,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		freq_axes, { 1, 1e8, 81, 0 }, mobility_cols, mobility_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
-		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility },
+		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility,
+		mobility_bench },
 	[MOB_Q_MSD] = {
 		MOB_Q_MSD, "msd",
 		"mean-square displacement, Delta = 1 - MSD/(2 D0 t) and the local exponent",
@@ -229,7 +253,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"msd", "\\langle x^2\\rangle{} (m^2)",
 		"\\langle z^2\\rangle{} (m^2)", 1, "msd_bulk", "msd_wall",
-		mob_refrow_msd },
+		mob_refrow_msd, msd_bench },
 	[MOB_Q_VACF] = {
 		MOB_Q_VACF, "vacf",
 		"velocity autocorrelation for t > 0 and the paper's scaled form",
@@ -238,7 +262,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", "-\\phi T_s/D_0", "-\\phi T_s/D_0", 1, NULL, NULL,
-		mob_refrow_vacf },
+		mob_refrow_vacf, vacf_bench },
 	[MOB_Q_PSD] = {
 		MOB_Q_PSD, "psd",
 		"power spectral density of a trapped bead, with bulk and hard-wall references",
@@ -247,7 +271,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"psd", "S(\\omega) (m^2 s)", "S(\\omega) (m^2 s)", 1,
-		"psd_bulk", "psd_wall", mob_refrow_psd },
+		"psd_bulk", "psd_wall", mob_refrow_psd, psd_bench },
 	[MOB_Q_TD] = {
 		MOB_Q_TD, "td",
 		"time T_D to diffuse one radius, MSD(T_D) = R^2, and its bulk value",
@@ -255,7 +279,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		no_axes, { 0, 0, 1, 0 }, td_cols, td_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
-		"td", "T_D (s)", "T_D (s)", 1, NULL, NULL, NULL },
+		"td", "T_D (s)", "T_D (s)", 1, NULL, NULL, NULL, NULL },
 	[MOB_Q_MINALPHA] = {
 		MOB_Q_MINALPHA, "minalpha",
 		"minimum of the local exponent and the time where it occurs",
@@ -263,7 +287,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		no_axes, { 0, 0, 1, 0 }, minalpha_cols, minalpha_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
-		"alpha", "min \\alpha", "min \\alpha", 0, NULL, NULL, NULL },
+		"alpha", "min \\alpha", "min \\alpha", 0, NULL, NULL, NULL, NULL },
 	[MOB_Q_FRICTION] = {
 		MOB_Q_FRICTION, "friction",
 		"friction coefficient gamma/gamma0 = mu0/mu (Re and Im) with its hard-wall value",
@@ -272,7 +296,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT, 1,
 		"friction.re", "\\gamma_\\parallel/\\gamma_0",
-		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL },
+		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL,
+		NULL },
 };
 
 const mob_quantity_desc *mob_quantity_table(int *n)

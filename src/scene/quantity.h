@@ -2,9 +2,10 @@
  * a figure or `verify` can show.  Everything the program knows about a
  * quantity is written here once: its command name, its x axis keys and
  * default range, its columns with units, the function that computes a
- * row, which options it takes, how a figure draws it.  The shell's
- * parsing, help, man page and completion, the evaluator, the scene and
- * verify iterate it; a new quantity is its kernel and one row. */
+ * row, which options it takes, how a figure draws it, how bench times
+ * it.  The shell's parsing, help, man page and completion, the evaluator,
+ * the scene, verify and bench iterate it; a new quantity is its kernel
+ * and one row. */
 #ifndef MOB_QUANTITY_H
 #define MOB_QUANTITY_H
 
@@ -48,6 +49,22 @@ typedef int (*mob_row_fn)(const mob_params *p, const mob_request *rq,
 typedef int (*mob_ref_row_fn)(const mob_params *p, const mob_request *rq,
 			      double x, double *ref, double *est);
 
+/* Directions a bench entry times together, per point (bits). */
+enum { MOB_BENCH_PAR = 1 << MOB_PAR, MOB_BENCH_PERP = 1 << MOB_PERP };
+
+/* One line of `bench` (bench.h): the quantity's row function timed over a
+ * log range of its first axis key, and its error measured against the
+ * row's ref_row on a sample of the same range. */
+typedef struct mob_bench_entry {
+	const char *name;     /* bench's name for it: "msd_perp_fit" */
+	unsigned dirs;        /* MOB_BENCH_* */
+	mob_model_kind model;
+	mob_bending_kind bending;
+	double lo, hi;        /* the range, in the first axis key's unit */
+	long points;          /* timed points at scale 1 */
+	long samples;         /* points compared with ref_row */
+} mob_bench_entry;
+
 typedef struct mob_quantity_desc {
 	mob_quantity q;
 	const char *name;          /* the command */
@@ -66,6 +83,9 @@ typedef struct mob_quantity_desc {
 	int logy;
 	const char *bulk_col, *wall_col; /* ref=bulk / ref=wall columns */
 	mob_ref_row_fn ref_row;    /* verify's reference (NULL: none) */
+	/* bench's entries, NULL-name terminated (NULL: not benched; needs
+	 * ref_row and a range) */
+	const mob_bench_entry *bench;
 } mob_quantity_desc;
 
 /* The rows (n of them, in the order of mob_quantity). */

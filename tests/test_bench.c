@@ -1,0 +1,126 @@
+/* test_bench.c - bench (src/scene/bench.c) times what the quantity table
+ * says: every bench entry of every quantity row is a line of bench's
+ * table, once, with its points, a time and an error measured against the
+ * row's reference; and the error column is the reference's, not the fast
+ * path's own estimate. */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "bench.h"
+#include "quantity.h"
+#include "check_run.h"
+
+#define MAX_LINES 64
+
+typedef struct bench_line {
+	char name[64];
+	double points, ns, err;
+} bench_line;
+
+/* Runs bench with few points and one reference sample per line (the
+ * numbers are not timed here, only listed) and reads its TSV table back. */
+static int bench_lines(bench_line *lines, int max)
+{
+	mob_bench_opts opts = { 1e-4, 1 };
+	FILE *f = tmpfile();
+	char buf[256];
+	int n = 0;
+
+	ck_assert_ptr_nonnull(f);
+	ck_assert_int_eq(mob_bench_run_opts(f, MOB_FMT_TSV, 10, 1, &opts, NULL),
+			 0);
+	rewind(f);
+	while (fgets(buf, sizeof buf, f) && n < max) {
+		if (buf[0] == '#')
+			continue;
+		ck_assert_int_eq(sscanf(buf, "%63s %lf %lf %lf", lines[n].name,
+					&lines[n].points, &lines[n].ns,
+					&lines[n].err), 4);
+		n++;
+	}
+	fclose(f);
+	return n;
+}
+
+static const bench_line *find_line(const bench_line *lines, int n,
+				   const char *name, int *count)
+{
+	const bench_line *found = NULL;
+
+	*count = 0;
+	for (int i = 0; i < n; i++)
+		if (!strcmp(lines[i].name, name)) {
+			found = &lines[i];
+			(*count)++;
+		}
+	return found;
+}
+
+/* Every entry of the quantity table is benched once, with a reference
+ * to measure it against; a row given a bench entry that bench does not
+ * run, or runs twice, fails here. */
+START_TEST(test_bench_lists_every_entry)
+{
+	bench_line lines[MAX_LINES];
+	int n = bench_lines(lines, MAX_LINES), nq, entries = 0;
+	const mob_quantity_desc *qt = mob_quantity_table(&nq);
+
+	for (int q = 0; q < nq; q++) {
+		if (!qt[q].bench)
+			continue;
+		ck_assert_msg(qt[q].ref_row != NULL,
+			      "%s has bench entries but no reference row",
+			      qt[q].name);
+		for (const mob_bench_entry *e = qt[q].bench; e->name; e++) {
+			int count;
+			const bench_line *l = find_line(lines, n, e->name, &count);
+
+			entries++;
+			ck_assert_msg(count == 1, "%s (%s): %d bench lines",
+				      e->name, qt[q].name, count);
+			ck_assert(l->points >= 1);
+			ck_assert_msg(l->ns > 0 && isfinite(l->ns), "%s: %g ns",
+				      e->name, l->ns);
+			ck_assert_msg(l->err >= 0 && isfinite(l->err),
+				      "%s: maxrelerr %g", e->name, l->err);
+		}
+	}
+	ck_assert_int_gt(entries, 0);
+	ck_assert_int_gt(n, entries);	/* and the kernel lines after them */
+}
+END_TEST
+
+/* The error column measures against the exact reference: msd's
+ * bending=fit line compares the paper's Batchelor fit with the exact
+ * bending integrals and must show the fit's error, while the exact line
+ * is at rounding level.  At the one sample, t = 1 ns, the fit's Delta is
+ * 5.27962e-5 and the exact one 5.28130e-5 (`msd perp t=1ns [bending=fit]
+ * precision 17`), 3.2e-4 apart, so > 1e-6 holds with a wide margin;
+ * verify bounds the exact line's columns by 1.8e-15 there (`verify msd
+ * perp t=1ns`), so < 1e-12 leaves a factor 500. */
+START_TEST(test_bench_error_from_reference)
+{
+	bench_line lines[MAX_LINES];
+	int n = bench_lines(lines, MAX_LINES), c1, c2;
+	const bench_line *fit = find_line(lines, n, "msd_perp_fit", &c1);
+	const bench_line *exact = find_line(lines, n, "msd_perp", &c2);
+
+	ck_assert(fit && exact);
+	ck_assert_msg(exact->err < 1e-12, "msd_perp: %g", exact->err);
+	ck_assert_msg(fit->err > 1e-6, "msd_perp_fit: %g", fit->err);
+}
+END_TEST
+
+int main(void)
+{
+	Suite *s = suite_create("bench");
+	TCase *tc = tcase_create("lines");
+
+	tcase_set_timeout(tc, 120);
+	tcase_add_test(tc, test_bench_lists_every_entry);
+	tcase_add_test(tc, test_bench_error_from_reference);
+	suite_add_tcase(s, tc);
+	return mob_check_run(s);
+}
