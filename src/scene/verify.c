@@ -2,10 +2,8 @@
 #include <math.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
-#include "reference.h"
 #include "refrows.h"
 #include "table.h"
-#include "unsteady.h"
 #include "verify.h"
 
 double mob_verify_relerr(double got, double want)
@@ -13,68 +11,6 @@ double mob_verify_relerr(double got, double want)
 	double d = fabs(got - want);
 
 	return want != 0 ? d / fabs(want) : d;
-}
-
-int mob_verify_ref_mobility(const mob_params *p, mob_dir dir, double omega,
-			    mob_model_kind model, double complex *shear,
-			    double complex *bending)
-{
-	double beta = mob_beta(p, omega), beta_t = mob_beta_t(p, omega);
-	double beta_b = mob_beta_b(p, omega), ratio = mob_ratio(p);
-	double sigma = mob_sigma(p, omega);
-	int s1, s2;
-
-	if (model == MOB_UNSTEADY && dir == MOB_PAR) {
-		s1 = mob_ref_unsteady_par_shear(beta, beta_t, sigma, shear);
-		s2 = mob_ref_unsteady_par_bending(beta_b, sigma, bending);
-	} else if (model == MOB_UNSTEADY) {
-		s1 = mob_ref_unsteady_perp_shear(beta, sigma, shear);
-		s2 = mob_ref_unsteady_perp_bending(beta_b, sigma, bending);
-	} else if (dir == MOB_PAR) {
-		s1 = mob_ref_steady_par_shear(beta, beta_t, shear);
-		s2 = mob_ref_steady_par_bending(beta_b, bending);
-	} else {
-		s1 = mob_ref_steady_perp_shear(beta, shear);
-		s2 = mob_ref_steady_perp_bending(beta_b, bending);
-	}
-	*shear *= ratio;
-	*bending *= ratio;
-	return s1 ? s1 : s2;
-}
-
-int mob_verify_ref_delta(const mob_params *p, mob_dir dir, double t,
-			 double *delta, double *tdp)
-{
-	double d1, d2, t1, t2, ratio = mob_ratio(p);
-	int s1, s2;
-
-	if (dir == MOB_PAR) {
-		s1 = mob_ref_td_par_shear(t, mob_T_s(p), mob_T_l(p), &d1, &t1);
-		s2 = mob_ref_td_par_bending(t, mob_T_b(p), &d2, &t2);
-	} else {
-		s1 = mob_ref_td_perp_shear(t, mob_T_l(p), &d1, &t1);
-		s2 = mob_ref_td_perp_bending(t, mob_T_b(p), &d2, &t2);
-	}
-	*delta = ratio * (d1 + d2);
-	*tdp = ratio * (t1 + t2);
-	return s1 ? s1 : s2;
-}
-
-int mob_verify_ref_vacf(const mob_params *p, mob_dir dir, double t,
-			double *phi)
-{
-	double v1, v2;
-	int s1, s2;
-
-	if (dir == MOB_PAR) {
-		s1 = mob_ref_vacf_par_shear(t, mob_T_s(p), mob_T_l(p), &v1);
-		s2 = mob_ref_vacf_par_bending(t, mob_T_b(p), &v2);
-	} else {
-		s1 = mob_ref_vacf_perp_shear(t, mob_T_l(p), &v1);
-		s2 = mob_ref_vacf_perp_bending(t, mob_T_b(p), &v2);
-	}
-	*phi = mob_D0(p) * mob_ratio(p) * (v1 + v2);
-	return s1 ? s1 : s2;
 }
 
 #define REF_ROUNDING (0.5 * MOB_EPS * (1 + 1e-6))

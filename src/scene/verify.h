@@ -7,7 +7,6 @@
 #ifndef MOB_VERIFY_H
 #define MOB_VERIFY_H
 
-#include <complex.h>
 #include <stdio.h>
 #include "quantity.h"
 #include "series.h"
@@ -35,19 +34,6 @@ int mob_verify_run_with(const mob_params *p, const mob_request *rq,
 			mob_row_fn row, mob_ref_row_fn ref_row, FILE *out,
 			mob_table_fmt fmt, int precision, int first_table,
 			volatile sig_atomic_t *cancel, mob_verify_summary *sum);
-
-/* Reference parts with R/z0 included (steady or unsteady). */
-int mob_verify_ref_mobility(const mob_params *p, mob_dir dir, double omega,
-			    mob_model_kind model, double complex *shear,
-			    double complex *bending);
-
-/* Reference Delta and t Delta' (exact bending), R/z0 included. */
-int mob_verify_ref_delta(const mob_params *p, mob_dir dir, double t,
-			 double *delta, double *tdp);
-
-/* Reference VACF phi(t) in m^2/s^2 (exact bending). */
-int mob_verify_ref_vacf(const mob_params *p, mob_dir dir, double t,
-			double *phi);
 
 /* Relative error of got against want (absolute when want is 0). */
 double mob_verify_relerr(double got, double want);
