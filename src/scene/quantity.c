@@ -21,6 +21,11 @@ static double omega_of(const mob_params *p, mob_xaxis axis, double x)
 
 /* ---- rows ---------------------------------------------------------------- */
 
+/* Where the parts' columns begin (mobility_cols, vacf_cols): part i of
+ * the part table (parts.h) in its order, named by the part. */
+#define MOBILITY_PART_COL 5
+#define VACF_PART_COL 4
+
 static int mobility_row(const mob_params *p, const mob_request *rq, double x,
 			double *row)
 {
@@ -35,10 +40,10 @@ static int mobility_row(const mob_params *p, const mob_request *rq, double x,
 	row[2] = m.beta;
 	row[3] = m.beta_b;
 	row[4] = m.sigma;
-	row[5] = creal(m.shear.val);
-	row[6] = cimag(m.shear.val);
-	row[7] = creal(m.bending.val);
-	row[8] = cimag(m.bending.val);
+	for (int i = 0; i < m.nparts; i++) {	/* NAME.re, NAME.im */
+		row[MOBILITY_PART_COL + 2 * i] = creal(m.part[i].val);
+		row[MOBILITY_PART_COL + 2 * i + 1] = cimag(m.part[i].val);
+	}
 	row[9] = creal(m.total.val);
 	row[10] = cimag(m.total.val);
 	row[11] = creal(m.bulk);
@@ -78,8 +83,8 @@ static int vacf_row(const mob_params *p, const mob_request *rq, double t,
 	row[1] = v.phi.val;
 	row[2] = v.scaled;
 	row[3] = v.phi.err;
-	row[4] = v.scaled_shear;
-	row[5] = v.scaled_bending;
+	for (int i = 0; i < v.nparts; i++)	/* NAME.scaled */
+		row[VACF_PART_COL + i] = v.scaled_part[i];
 	return GSL_SUCCESS;
 }
 
@@ -254,6 +259,35 @@ static const mob_column wall_cols[] = {
 	{ "err", "1" }, { NULL, NULL }
 };
 
+/* bench's entries: the ranges of the paper's figures and beyond, with
+ * points enough for a stable time (a few tenths of a second each). */
+#define BOTH_DIRS (MOB_BENCH_PAR | MOB_BENCH_PERP)
+static const mob_bench_entry mobility_bench[] = {
+	{ "mobility", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-2, 1e10, 200000, 60 },
+	{ "unsteady", MOB_BENCH_PERP, MOB_UNSTEADY, MOB_BEND_EXACT, 1, 1e8, 400, 6 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+static const mob_bench_entry msd_bench[] = {
+	{ "msd_par", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
+	{ "msd_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
+	{ "msd_perp_fit", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_FIT, 1e-9, 1e2, 200000, 30 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+static const mob_bench_entry vacf_bench[] = {
+	{ "vacf_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+/* z0 in metres for the default set's R = 100 nm: z0/R from 1.0001 to 1e6 */
+static const mob_bench_entry wall_bench[] = {
+	{ "wall_exact_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1.0001e-7, 1e-1, 4000, 10 },
+	{ "wall_exact_par", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1.0001e-7, 1e-1, 2000, 10 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+static const mob_bench_entry psd_bench[] = {
+	{ "psd", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-1, 1e7, 200000, 30 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+
 #define PAR_MU "\\Delta\\mu_\\parallel/\\mu_0"
 #define PERP_MU "\\Delta\\mu_\\perp/\\mu_0"
 
@@ -266,7 +300,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility,
-		wall_exact_correction, 0 },
+		wall_exact_correction, 0, 0, mobility_bench },
 	[MOB_Q_MSD] = {
 		MOB_Q_MSD, "msd",
 		"mean-square displacement, Delta = 1 - MSD/(2 D0 t) and the local exponent",
@@ -276,7 +310,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"msd", "\\langle x^2\\rangle{} (m^2)",
 		"\\langle z^2\\rangle{} (m^2)", 1, "msd_bulk", "msd_wall",
-		mob_refrow_msd },
+		mob_refrow_msd, NULL, 0, 0, msd_bench },
 	[MOB_Q_VACF] = {
 		MOB_Q_VACF, "vacf",
 		"velocity autocorrelation for t > 0 and the paper's scaled form",
@@ -285,7 +319,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", "-\\phi T_s/D_0", "-\\phi T_s/D_0", 1, NULL, NULL,
-		mob_refrow_vacf },
+		mob_refrow_vacf, NULL, 0, 0, vacf_bench },
 	[MOB_Q_PSD] = {
 		MOB_Q_PSD, "psd",
 		"power spectral density of a trapped bead, with bulk and hard-wall references",
@@ -294,7 +328,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"psd", "S(\\omega) (m^2 s)", "S(\\omega) (m^2 s)", 1,
-		"psd_bulk", "psd_wall", mob_refrow_psd },
+		"psd_bulk", "psd_wall", mob_refrow_psd, NULL, 0, 0, psd_bench },
 	[MOB_Q_TD] = {
 		MOB_Q_TD, "td",
 		"time T_D to diffuse one radius, MSD(T_D) = R^2, and its bulk value",
@@ -302,7 +336,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		no_axes, { 0, 0, 1, 0 }, td_cols, td_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
-		"td", "T_D (s)", "T_D (s)", 1, NULL, NULL, NULL },
+		"td", "T_D (s)", "T_D (s)", 1, NULL, NULL, NULL, NULL },
 	[MOB_Q_MINALPHA] = {
 		MOB_Q_MINALPHA, "minalpha",
 		"minimum of the local exponent and the time where it occurs",
@@ -310,7 +344,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		no_axes, { 0, 0, 1, 0 }, minalpha_cols, minalpha_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
-		"alpha", "min \\alpha", "min \\alpha", 0, NULL, NULL, NULL },
+		"alpha", "min \\alpha", "min \\alpha", 0, NULL, NULL, NULL, NULL },
 	[MOB_Q_FRICTION] = {
 		MOB_Q_FRICTION, "friction",
 		"friction coefficient gamma/gamma0 = mu0/mu (Re and Im) with its hard-wall value",
@@ -320,15 +354,16 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT, 1,
 		"friction.re", "\\gamma_\\parallel/\\gamma_0",
 		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL,
-		wall_exact_friction, 0 },
+		wall_exact_friction, 0, 0, NULL },
 	[MOB_Q_WALL] = {
 		MOB_Q_WALL, "wall",
 		"the exact steady mobility mu/mu0 at a hard wall (Brenner perp, O'Neill par, free sphere) against first order 1 + c R/z0",
 		"wall perp z0=1.0001R..1e3R n=61",
 		z0_axes, { 1.0001, 1e3, 61, 0 }, wall_cols, wall_row,
-		MOB_QOPT_RANGE, MOB_QUSE_TABLE | MOB_QUSE_PLOT, 0,
+		MOB_QOPT_RANGE, MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 0,
 		"exact", "\\mu_\\parallel/\\mu_0", "\\mu_\\perp/\\mu_0", 0,
-		NULL, "first", NULL, NULL, 1, MOB_WALL_EXACT_H_MIN },
+		NULL, "first", mob_refrow_wall, NULL, 1, MOB_WALL_EXACT_H_MIN,
+		wall_bench },
 };
 
 const mob_quantity_desc *mob_quantity_table(int *n)

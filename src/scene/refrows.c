@@ -7,6 +7,7 @@
 #include "reference.h"
 #include "refrows.h"
 #include "timedomain.h"
+#include "wall_exact.h"
 
 #define REF_PREC 256
 
@@ -239,8 +240,10 @@ static void mobility_est(const mob_mobility *m, mob_model_kind model,
 	est[2] = group_est(ref[2]);
 	est[3] = group_est(ref[3]);
 	est[4] = model == MOB_UNSTEADY ? group_est(ref[4]) : MOB_REF_EXACT;
-	est[5] = m->shear.err_re, est[6] = m->shear.err_im;
-	est[7] = m->bending.err_re, est[8] = m->bending.err_im;
+	for (int i = 0; i < m->nparts; i++) {	/* the parts' columns */
+		est[5 + 2 * i] = m->part[i].err_re;
+		est[6 + 2 * i] = m->part[i].err_im;
+	}
 	est[9] = est[10] = MOB_REF_ERRCOL;
 	if (model == MOB_UNSTEADY) {
 		est[11] = m->bulk_ratio.err_re + 2 * MOB_EPS * bulk_abs;
@@ -641,4 +644,52 @@ int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
 	arb_clear(v1); arb_clear(v2); arb_clear(T); arb_clear(x);
 	times_clear(&r);
 	return status;
+}
+
+/* ---- the exact hard wall ------------------------------------------------- */
+
+/* The wall row (wall_exact.h) from the Arb twins at the row's z0/R: the
+ * reference is taken at the printed z0_over_R, the double x/R, as the row
+ * is.  Perpendicular: Brenner's series with a rigorous tail; parallel: the
+ * truncated system solved exactly at twice the fast path's finer
+ * truncation, so that its own truncation error is far below the fast
+ * path's err, which must bound the difference. */
+int mob_refrow_wall(const mob_params *p, const mob_request *rq, double x,
+		    double *ref, double *est)
+{
+	double h = x / p->R, lam, ft, tt, fr, tr;
+	mob_wall_resistance r;
+	arb_t first;
+	int status;
+
+	if (rq->dir == MOB_PERP) {
+		status = mob_ref_wall_perp_friction(h, &lam);
+		ref[3] = 1 / lam;
+	} else {
+		status = mob_wall_exact_par_resistance_e(h, &r);
+		if (!status)
+			status = mob_ref_wall_par_resistance(h, 2 * r.N, &ft,
+							     &tt, &fr, &tr);
+		ref[3] = tr / (ft * tr - fr * tt);
+	}
+	if (status)
+		return status;
+	arb_init(first);
+	arb_set_d(first, x);
+	arb_ui_div(first, 1, first, REF_PREC);
+	mul_d(first, p->R);
+	mul_d(first, mob_wall_coefficient(rq->dir));
+	arb_add_si(first, first, 1, REF_PREC);
+	ref[0] = x;
+	ref[1] = h;
+	ref[2] = mid_d(first);
+	ref[4] = 0;
+	est[0] = est[1] = MOB_REF_EXACT;
+	/* 1 + c R/z0 in double: R/z0 and c times it round by u |c R/z0| each,
+	 * the sum by u |first| (near contact the sum cancels) */
+	est[2] = MOB_EPS * (fabs(ref[2] - 1) + fabs(ref[2]));
+	est[3] = MOB_REF_ERRCOL;
+	est[4] = MOB_REF_SKIP;
+	arb_clear(first);
+	return GSL_SUCCESS;
 }

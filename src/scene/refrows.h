@@ -37,5 +37,7 @@ int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
 		    double *ref, double *est);
 int mob_refrow_psd(const mob_params *p, const mob_request *rq, double x,
 		   double *ref, double *est);
+int mob_refrow_wall(const mob_params *p, const mob_request *rq, double x,
+		    double *ref, double *est);
 
 #endif
