@@ -536,6 +536,27 @@ static void show_scale(FILE *out, const char *name, double v, mob_dim dim,
 	show_line(out, name, buf, help);
 }
 
+/* A parameter's value with its unit; an unset one (rhop) as the value of
+ * the parameter it follows, "1000 kg/m^3 (= rho)". */
+static void show_value(char *buf, size_t n, const mob_set *set,
+		       const mob_param_info *pi)
+{
+	double v = mob_set_value(set, pi);
+	const mob_param_info *follows = NULL;
+	size_t used;
+
+	if (isnan(v) && pi->unset) {
+		follows = mob_param_find(pi->unset, strlen(pi->unset));
+		v = mob_set_value(set, follows);
+	}
+	mob_units_format(buf, n, v, pi->dim, 6,
+			 pi->dim == MOB_DIM_ENERGY ? MOB_UNITS_KT : 0,
+			 set->p.T);
+	used = strlen(buf);
+	if (follows && used < n)
+		snprintf(buf + used, n - used, " (= %s)", follows->name);
+}
+
 static void show_set(mob_session *s, const mob_set *set)
 {
 	const mob_params *p = &set->p;
@@ -548,10 +569,7 @@ static void show_set(mob_session *s, const mob_set *set)
 	for (int i = 0; i < MOB_SET_PARAMS; i++) {
 		const mob_param_info *pi = mob_param_at(i);
 
-		mob_units_format(buf, sizeof buf, mob_set_value(set, pi),
-				 pi->dim, 6,
-				 pi->dim == MOB_DIM_ENERGY ? MOB_UNITS_KT : 0,
-				 p->T);
+		show_value(buf, sizeof buf, set, pi);
 		show_line(s->out, pi->name, buf, pi->help);
 	}
 	fprintf(s->out, "derived:\n");

@@ -33,7 +33,7 @@ static int param_written(const mob_set *set, const mob_param_info *pi)
 		return !isnan(set->C);
 	if (mob_param_desc_id(pi) == MOB_P_KA)
 		return isnan(set->C);
-	return 1;
+	return !(pi->unset && isnan(mob_set_value(set, pi))); /* as new */
 }
 
 /* [PREFIX.]KEY=VALUE for every parameter of the set (PREFIX names the
@@ -63,8 +63,9 @@ static int same_params(const mob_set *a, const mob_set *b)
 	for (int i = 0; i < MOB_SET_PARAMS; i++) {
 		const mob_param_info *pi = mob_param_at(i);
 
-		if (param_written(a, pi) &&
-		    mob_set_value(a, pi) != mob_set_value(b, pi))
+		if (param_written(a, pi) != param_written(b, pi) ||
+		    (param_written(a, pi) &&
+		     mob_set_value(a, pi) != mob_set_value(b, pi)))
 			return 0;
 	}
 	return 1;

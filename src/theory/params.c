@@ -16,32 +16,36 @@
  * number (read as SI) gets a warning that names the unit assumed. */
 static const mob_param_desc descs[MOB_P_COUNT_] = {
 	[MOB_P_R] = { "R", FIELD(R), MOB_DIM_LENGTH, MOB_RULE_POSITIVE,
-		      1e-10, 1e-3, 100e-9, "particle radius" },
+		      1e-10, 1e-3, 100e-9, "particle radius", NULL },
 	[MOB_P_Z0] = { "z0", FIELD(z0), MOB_DIM_LENGTH, MOB_RULE_ABOVE_R,
 		       1e-10, 1e-2, 153e-9,
-		       "distance from the particle centre to the membrane" },
+		       "distance from the particle centre to the membrane", NULL },
 	[MOB_P_ETA] = { "eta", FIELD(eta), MOB_DIM_VISCOSITY, MOB_RULE_POSITIVE,
-			1e-6, 1e3, 1.2e-3, "fluid viscosity" },
+			1e-6, 1e3, 1.2e-3, "fluid viscosity", NULL },
 	[MOB_P_RHO] = { "rho", FIELD(rho), MOB_DIM_DENSITY,
 			MOB_RULE_NONNEGATIVE, 1e-1, 1e5, 1000.0,
-			"fluid density (model=unsteady)" },
+			"fluid density (model=unsteady)", NULL },
+	[MOB_P_RHOP] = { "rhop", FIELD(rhop), MOB_DIM_DENSITY,
+			 MOB_RULE_OR_UNSET, 1e-1, 1e5, NAN,
+			 "particle density (model=unsteady; unset: equal to rho)",
+			 "rho" },
 	[MOB_P_T] = { "T", FIELD(T), MOB_DIM_TEMPERATURE, MOB_RULE_POSITIVE,
-		      1e-3, 1e5, 300.0, "temperature" },
+		      1e-3, 1e5, 300.0, "temperature", NULL },
 	[MOB_P_KS] = { "ks", FIELD(ks), MOB_DIM_TENSION, MOB_RULE_MODULUS,
-		       1e-12, 1e2, 5e-6, "membrane shear modulus (Skalak)" },
+		       1e-12, 1e2, 5e-6, "membrane shear modulus (Skalak)", NULL },
 	[MOB_P_KA] = { "ka", FIELD(ka), MOB_DIM_TENSION, MOB_RULE_MODULUS,
 		       1e-12, 1e2, 100 * 5e-6,
-		       "membrane area-dilatation modulus" },
+		       "membrane area-dilatation modulus", NULL },
 	[MOB_P_KB] = { "kb", FIELD(kb), MOB_DIM_ENERGY, MOB_RULE_MODULUS,
 		       1e-24, 1e-14, 2e-19,
-		       "membrane bending modulus (Helfrich)" },
+		       "membrane bending modulus (Helfrich)", NULL },
 	[MOB_P_K] = { "K", FIELD(K), MOB_DIM_TENSION, MOB_RULE_NONNEGATIVE,
-		      1e-12, 1e2, 1e-5, "optical-trap stiffness (psd)" },
+		      1e-12, 1e2, 1e-5, "optical-trap stiffness (psd)", NULL },
 };
 
 static const mob_param_desc ratio_C = {
 	"C", MOB_PARAM_RATIO_C, MOB_DIM_NONE, MOB_RULE_MODULUS, 1e-3, 1e6, 100,
-	"ka/ks (sets ka = C ks, kept when ks changes)"
+	"ka/ks (sets ka = C ks, kept when ks changes)", NULL
 };
 
 const mob_param_desc *mob_param_C(void)
@@ -104,6 +108,7 @@ int mob_param_allowed(const mob_param_desc *d, double v, double R)
 	case MOB_RULE_NONNEGATIVE: return isfinite(v) && v >= 0;
 	case MOB_RULE_MODULUS: return !isnan(v) && v >= 0;
 	case MOB_RULE_ABOVE_R: return isfinite(v) && v > R;
+	case MOB_RULE_OR_UNSET: return isnan(v) || (isfinite(v) && v >= 0);
 	}
 	return 0;
 }
@@ -115,15 +120,20 @@ const char *mob_param_rule_text(const mob_param_desc *d)
 	case MOB_RULE_NONNEGATIVE: return "must be >= 0 and finite";
 	case MOB_RULE_MODULUS: return "must be >= 0 (0 and inf are allowed)";
 	case MOB_RULE_ABOVE_R: return "must exceed R";
+	case MOB_RULE_OR_UNSET: return "must be >= 0 and finite";
 	}
 	return "";
 }
 
 int mob_params_equal(const mob_params *a, const mob_params *b)
 {
-	for (int i = 0; i < MOB_P_COUNT_; i++)
-		if (mob_param_get(a, &descs[i]) != mob_param_get(b, &descs[i]))
+	for (int i = 0; i < MOB_P_COUNT_; i++) {
+		double va = mob_param_get(a, &descs[i]);
+		double vb = mob_param_get(b, &descs[i]);
+
+		if (va != vb && !(isnan(va) && isnan(vb))) /* both unset */
 			return 0;
+	}
 	return 1;
 }
 
@@ -197,6 +207,11 @@ double mob_beta_b(const mob_params *p, double omega)
 double mob_sigma(const mob_params *p, double omega)
 {
 	return p->z0 * sqrt(p->rho * omega / p->eta);
+}
+
+double mob_rhop(const mob_params *p)
+{
+	return isnan(p->rhop) ? p->rho : p->rhop;
 }
 
 double mob_ratio(const mob_params *p)

@@ -17,6 +17,8 @@ typedef struct mob_params {
 	double z0;   /* centre-to-membrane distance, m */
 	double eta;  /* dynamic viscosity, Pa s */
 	double rho;  /* fluid density, kg/m^3 */
+	double rhop; /* particle density, kg/m^3; NAN: equal to rho, whatever
+		      * rho is (neutrally buoyant, the default) */
 	double T;    /* temperature, K */
 	double ks;   /* shear modulus, N/m */
 	double ka;   /* area-dilatation modulus, N/m (C = ka/ks) */
@@ -29,7 +31,7 @@ typedef struct mob_params {
  * iterates this table (its index is a mob_param_id). */
 typedef enum mob_param_id {
 	MOB_P_NONE = -1,
-	MOB_P_R, MOB_P_Z0, MOB_P_ETA, MOB_P_RHO, MOB_P_T,
+	MOB_P_R, MOB_P_Z0, MOB_P_ETA, MOB_P_RHO, MOB_P_RHOP, MOB_P_T,
 	MOB_P_KS, MOB_P_KA, MOB_P_KB, MOB_P_K,
 	MOB_P_COUNT_
 } mob_param_id;
@@ -39,7 +41,8 @@ typedef enum mob_param_rule {
 	MOB_RULE_POSITIVE,     /* 0 < v < inf */
 	MOB_RULE_NONNEGATIVE,  /* 0 <= v < inf */
 	MOB_RULE_MODULUS,      /* 0 <= v <= inf: 0 and inf are exact limits */
-	MOB_RULE_ABOVE_R       /* R < v < inf (z0) */
+	MOB_RULE_ABOVE_R,      /* R < v < inf (z0) */
+	MOB_RULE_OR_UNSET      /* 0 <= v < inf, or NAN: unset, see unset */
 } mob_param_rule;
 
 typedef struct mob_param_desc {
@@ -51,6 +54,8 @@ typedef struct mob_param_desc {
 					  outside it is probably a unit slip */
 	double def;         /* the paper's red-blood-cell value */
 	const char *help;
+	const char *unset;  /* MOB_RULE_OR_UNSET: what NAN stands for, as
+			       show prints it ("rho") */
 } mob_param_desc;
 
 /* C = ka/ks is no field but a ratio: its row has this offset, and
@@ -101,6 +106,9 @@ double mob_beta(const mob_params *p, double omega);   /* 12 z0 eta w/(ks+ka) */
 double mob_beta_t(const mob_params *p, double omega); /* 12 z0 eta w/ks      */
 double mob_beta_b(const mob_params *p, double omega); /* 2 z0 (4 eta w/kb)^(1/3) */
 double mob_sigma(const mob_params *p, double omega);  /* z0 (rho w/eta)^(1/2) */
+
+/* The particle density: rhop, or rho where rhop is unset. */
+double mob_rhop(const mob_params *p);
 
 /* Scales. */
 double mob_ratio(const mob_params *p);   /* R/z0 */
