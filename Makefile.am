@@ -26,6 +26,8 @@ libmobtheory_a_SOURCES = \
 	src/theory/steady_tables.c src/theory/steady_tables.h \
 	src/theory/closed.c src/theory/closed.h \
 	src/theory/unsteady.c src/theory/unsteady.h \
+	src/theory/faddeeva.c src/theory/faddeeva.h \
+	src/theory/bulk.c src/theory/bulk.h \
 	src/theory/timedomain.c src/theory/timedomain.h \
 	src/theory/fdt.c src/theory/fdt.h \
 	src/theory/model.c src/theory/model.h \
