@@ -68,14 +68,17 @@ double complex mob_bulk_minus_one(double omega, mob_bulk_times bt)
  * series lose one digit); above it erfcx is used with the polynomial
  * part's divided differences taken exactly. */
 #define SERIES_U 1.5
-/* Below this |c^2 - 4| (|x1 - x2| < 3.2e-4) the divided difference is
- * taken as the derivative F'(-c/2), off by F''' (x1 - x2)^2/24 = F'''
- * |c^2 - 4|/24: SPLIT_ERR |c^2 - 4| relative (F''' is of the order of F'
- * for these F, which vary on a scale of 1 in x; 0 at c = 2 exactly).
- * Above it the divided difference of two erfcx values loses at most
- * MOB_ERFCX_REL/3.2e-4 = 3e-9. */
-#define DISC_MIN 1e-7
-#define SPLIT_ERR 0.1
+/* Below this |c^2 - 4| (|x1 - x2| < 1e-3) the divided difference over
+ * the roots m +- d/2 (m = -c/2, d^2 = c^2 - 4) is taken as its Taylor
+ * series F'(m) + F'''(m) d^2/24, whose next term F^(5) d^4/1920 is below
+ * 1e-15 |F^(5)|; above it the divided difference of two erfcx values
+ * loses at most MOB_ERFCX_REL/1e-3 = 1e-9. */
+#define DISC_MIN 1e-6
+/* F''' is the central second difference of F' at this step: within 1 %
+ * (CONFLUENT_REL) of F''' while |F^(5)| < 1200 |F'''|, true of these F,
+ * which vary on a scale of 0.1 or more in x. */
+#define CONFLUENT_H 0.01
+#define CONFLUENT_REL 0.01
 /* The rounding of tau = t/tau_m and of c (from the raw parameters), which
  * the quantities amplify at most by their power of tau (2) and by a
  * factor of order one. */
@@ -88,7 +91,7 @@ typedef struct roots {
 	double complex x1, x2;
 	double split;   /* |x1 - x2| */
 	int complex_pair, confluent;
-	double extra;   /* relative err of the confluent form */
+	double disc;    /* c^2 - 4 */
 } roots;
 
 static roots roots_of(double c)
@@ -96,13 +99,12 @@ static roots roots_of(double c)
 	roots r;
 	double disc = c * c - 4;
 
-	r.extra = 0;
+	r.disc = disc;
 	r.confluent = fabs(disc) < DISC_MIN;
 	r.complex_pair = !r.confluent && disc < 0;
 	if (r.confluent) {
 		r.x1 = r.x2 = -0.5 * c;
 		r.split = 0;
-		r.extra = SPLIT_ERR * fabs(disc);
 	} else if (r.complex_pair) {
 		r.x1 = CMPLX(-0.5 * c, 0.5 * sqrt(-disc));
 		r.x2 = conj(r.x1);
@@ -167,8 +169,9 @@ static mob_result divided(const roots *r, double complex f1, double complex f2,
 	return d;
 }
 
-/* Q_k(tau) near t = 0: tau^{k/2} DD[x S_k(x sqrt tau)] (confluent:
- * tau^{k/2} d/dx (x S_k(x sqrt tau)) = tau^{k/2} d/du (u S_k(u))). */
+static mob_result confluent(int k, int series, const roots *r, double tau);
+
+/* Q_k(tau) near t = 0: tau^{k/2} DD[x S_k(x sqrt tau)]. */
 static mob_result q_series(int k, const roots *r, double tau)
 {
 	double st = sqrt(tau), e1, e2 = 0, scale = pow(tau, 0.5 * k);
@@ -176,9 +179,7 @@ static mob_result q_series(int k, const roots *r, double tau)
 	mob_result q;
 
 	if (r->confluent) {
-		f1 = series_S(k, 1, r->x1 * st, &e1);
-		q.val = creal(f1);
-		q.err = e1;
+		return confluent(k, 1, r, tau);
 	} else {
 		f1 = r->x1 * series_S(k, 0, r->x1 * st, &e1);
 		if (!r->complex_pair)
@@ -205,7 +206,7 @@ static double complex f_erfcx(int k, double complex x, double tau, double *err)
 	return f;
 }
 
-/* d/dx [x^{1-k} erfcx(-x sqrt tau)] at a real x (the confluent roots),
+/* d/dx [x^{1-k} erfcx(-x sqrt tau)] at a real x (near confluent roots),
  * with erfcx'(z) = 2 z erfcx(z) - 2/sqrt(pi), and the bound on it. */
 static double f_erfcx_deriv(int k, double x, double tau, double *err)
 {
@@ -231,7 +232,7 @@ static mob_result q_erfcx(int k, const roots *r, double c, double tau)
 	mob_result q;
 
 	if (r->confluent) {
-		q.val = f_erfcx_deriv(k, creal(r->x1), tau, &q.err);
+		q = confluent(k, 0, r, tau);
 	} else {
 		if (!r->complex_pair)
 			f2 = f_erfcx(k, r->x2, tau, &e2);
@@ -251,13 +252,49 @@ static mob_result q_erfcx(int k, const roots *r, double c, double tau)
 	return q;
 }
 
+/* F'(x) at a real x: by the series, tau^{k/2} d/dx (x S_k(x sqrt tau))
+ * = tau^{k/2} d/du (u S_k(u)); else d/dx (x^{1-k} erfcx(-x sqrt tau)). */
+static double f_prime(int k, int series, double x, double tau, double *err)
+{
+	double complex v;
+	double scale;
+
+	if (!series)
+		return f_erfcx_deriv(k, x, tau, err);
+	scale = pow(tau, 0.5 * k);
+	v = series_S(k, 1, x * sqrt(tau), err);
+	*err *= scale;
+	return creal(v) * scale;
+}
+
+/* The divided difference at nearly confluent roots: F'(m) + F''' d^2/24,
+ * F''' from F' at m and m +- h; err: F'(m)'s, CONFLUENT_REL of the
+ * correction, and the rounding of the F' values taken through the
+ * second difference. */
+static mob_result confluent(int k, int series, const roots *r, double tau)
+{
+	const double h = CONFLUENT_H, m = creal(r->x1);
+	double e0, ep, em, f0, fp, fm, corr;
+	mob_result q;
+
+	f0 = f_prime(k, series, m, tau, &e0);
+	fp = f_prime(k, series, m + h, tau, &ep);
+	fm = f_prime(k, series, m - h, tau, &em);
+	corr = (fp - 2 * f0 + fm) / (h * h) * r->disc / 24;
+	q.val = f0 + corr;
+	q.err = e0 + CONFLUENT_REL * fabs(corr) +
+		(ep + 2 * e0 + em) / (h * h) * fabs(r->disc) / 24 +
+		MOB_EPS * fabs(q.val);
+	return q;
+}
+
 static mob_result q_of(int k, const roots *r, double c, double tau)
 {
 	double umax = fmax(cabs(r->x1), cabs(r->x2)) * sqrt(tau);
 	mob_result q = umax <= SERIES_U ? q_series(k, r, tau)
 					: q_erfcx(k, r, c, tau);
 
-	q.err += (TIME_ROUNDING + r->extra) * fabs(q.val);
+	q.err += TIME_ROUNDING * fabs(q.val);
 	return q;
 }
 
