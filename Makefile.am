@@ -126,7 +126,8 @@ EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_t
 if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
-	tests/test_render tests/test_friction tests/test_table tests/test_verify
+	tests/test_render tests/test_friction tests/test_table tests/test_verify \
+	tests/test_bulk
 else
 TEST_UNITS =
 endif
@@ -163,6 +164,9 @@ tests_test_verify_CFLAGS = $(TEST_CFLAGS)
 tests_test_model_SOURCES = tests/test_model.c tests/tol.h tests/check_run.h
 tests_test_model_LDADD = $(TEST_LIBS)
 tests_test_model_CFLAGS = $(TEST_CFLAGS)
+tests_test_bulk_SOURCES = tests/test_bulk.c tests/tol.h tests/check_run.h
+tests_test_bulk_LDADD = $(TEST_LIBS)
+tests_test_bulk_CFLAGS = $(TEST_CFLAGS)
 tests_test_units_SOURCES = tests/test_units.c tests/tol.h tests/check_run.h
 tests_test_units_LDADD = $(TEST_LIBS)
 tests_test_units_CFLAGS = $(TEST_CFLAGS)

@@ -11,6 +11,7 @@
 #include "model.h"
 #include "params.h"
 #include "parts.h"
+#include "reference.h"
 #include "tol.h"
 #include "check_run.h"
 
@@ -426,10 +427,47 @@ static void arb_op_d(void (*op)(arb_t, const arb_t, const arb_t, slong),
 	arb_clear(t);
 }
 
+/* The bulk m in Arb from the parameters' exact binary values: with
+ * bulk=paper exp(-x sqrt(i)), x = R (rho omega/eta)^(1/2); exact (bulk.h)
+ * 1/(1 + sqrt(i w_f) + i w_m), w_f = omega rho R^2/eta, w_m = omega R^2
+ * (rho + 2 rhop)/(9 eta) (rho + 2 rhop exact in doubles here). */
+static void arb_bulk(acb_t m, const mob_params *p, double omega,
+		     mob_model_kind model, slong prec)
+{
+	arb_t x, h;
+
+	arb_init(x), arb_init(h);
+	if (mob_model_paper_bulk(model)) {
+		arb_set_d(x, p->rho);
+		arb_op_d(arb_mul, x, omega, prec);
+		arb_op_d(arb_div, x, p->eta, prec);
+		arb_sqrt(x, x, prec);
+		arb_op_d(arb_mul, x, p->R, prec);		/* x = R lambda */
+		arb_set_ui(h, 2);
+		arb_rsqrt(h, h, prec);
+		arb_mul(h, h, x, prec);
+		arb_neg(acb_realref(m), h);
+		arb_neg(acb_imagref(m), h);
+		acb_exp(m, m, prec);			/* exp(-x sqrt(i)) */
+	} else {
+		arb_set_d(x, p->R);
+		arb_sqr(x, x, prec);
+		arb_op_d(arb_mul, x, omega, prec);
+		arb_op_d(arb_div, x, p->eta, prec);	/* omega R^2/eta */
+		arb_set(h, x);
+		arb_op_d(arb_mul, h, p->rho + 2 * mob_rhop(p), prec);
+		arb_div_ui(h, h, 9, prec);
+		arb_op_d(arb_mul, x, p->rho, prec);
+		mob_ref_bulk_exact_arb(m, x, h, prec);
+	}
+	arb_clear(x), arb_clear(h);
+}
+
 /* S(omega) = 2 kB T mu0 Re m/|K mu0 m + i omega|^2 in Arb at 256 bits,
- * with m = exp(-x sqrt(i)) + total, x = R (rho omega/eta)^(1/2) and mu0 =
- * 1/(6 pi eta R) from the parameters' exact binary values. */
-static double arb_psd(const mob_params *p, double omega, double complex total)
+ * with m = bulk + total and mu0 = 1/(6 pi eta R) from the parameters'
+ * exact binary values. */
+static double arb_psd(const mob_params *p, double omega, double complex total,
+		      mob_model_kind model)
 {
 	const slong prec = 256;
 	arb_t x, h, mu0, k;
@@ -438,17 +476,7 @@ static double arb_psd(const mob_params *p, double omega, double complex total)
 
 	arb_init(x), arb_init(h), arb_init(mu0), arb_init(k);
 	acb_init(m), acb_init(z), acb_init(tot);
-	arb_set_d(x, p->rho);
-	arb_op_d(arb_mul, x, omega, prec);
-	arb_op_d(arb_div, x, p->eta, prec);
-	arb_sqrt(x, x, prec);
-	arb_op_d(arb_mul, x, p->R, prec);			/* x = R lambda */
-	arb_set_ui(h, 2);
-	arb_rsqrt(h, h, prec);
-	arb_mul(h, h, x, prec);
-	arb_neg(acb_realref(m), h);
-	arb_neg(acb_imagref(m), h);
-	acb_exp(m, m, prec);				/* exp(-x sqrt(i)) */
+	arb_bulk(m, p, omega, model, prec);
 	acb_set_d_d(tot, creal(total), cimag(total));
 	acb_add(m, m, tot, prec);
 	arb_const_pi(mu0, prec);
@@ -472,11 +500,13 @@ static double arb_psd(const mob_params *p, double omega, double complex total)
 	return out;
 }
 
-/* psd and psd_bulk of model=unsteady against Arb from f = 1e3 to 1e15 Hz
- * (R lambda up to 7e3, where exp(-R lambda/sqrt 2) underflows).  psd_bulk
- * (m = exp(-x sqrt(i)), computed directly, not as 1 + (x - 1)) within
- * 1e-12 + 3 x eps relative (the rounding of x, amplified by the
- * exponential and the phase) or below the smallest double; psd within its
+/* psd and psd_bulk of model=unsteady against Arb from f = 1e3 to 1e15 Hz,
+ * both bulks.  bulk=paper: R lambda up to 7e3, where exp(-R lambda/sqrt 2)
+ * underflows; psd_bulk (m = exp(-x sqrt(i)), computed directly, not as
+ * 1 + (x - 1)) within 1e-12 + 3 x eps relative (the rounding of x,
+ * amplified by the exponential and the phase) or below the smallest
+ * double.  The exact bulk has no such amplification (bulk.h: 8 eps), and
+ * 1e-12 holds for it too.  psd within its
  * own err (never negative, never NaN) for m = bulk + the fast membrane
  * total, whose own accuracy test_unsteady.c checks against Arb: this
  * checks the assembly and the error bound.  The old 1 + (x - 1) left
@@ -488,9 +518,12 @@ START_TEST(test_psd_unsteady_vs_arb)
 			       with(INFINITY, INFINITY, INFINITY) };
 	int ok = 1;
 
-	for (int i = 0; i < 2; i++)
+	for (int k = 0; k < 4; k++)
 		for (int d = 0; d < 2; d++)
 			for (double f = 1e3; f <= 1.001e15; f *= sqrt(10)) {
+				int i = k % 2;
+				mob_model_kind model = k < 2 ? MOB_UNSTEADY
+							     : MOB_UNSTEADY_PAPER;
 				const mob_params *p = &sets[i];
 				double omega = 2 * M_PI * f;
 				double x = p->R * sqrt(p->rho * omega / p->eta);
@@ -501,15 +534,15 @@ START_TEST(test_psd_unsteady_vs_arb)
 				double want_bulk, want;
 
 				ck_assert_int_eq(mob_model_psd(p, (mob_dir)d, omega,
-							       p->K, MOB_UNSTEADY,
+							       p->K, model,
 							       &s), 0);
 				ck_assert_int_eq(mob_model_mobility(p, (mob_dir)d,
-								    omega,
-								    MOB_UNSTEADY,
+								    omega, model,
 								    &mob), 0);
-				want_bulk = arb_psd(p, omega, 0);
-				want = arb_psd(p, omega, mob.total.val);
-				snprintf(what, sizeof what, "psd_bulk f=%g", f);
+				want_bulk = arb_psd(p, omega, 0, model);
+				want = arb_psd(p, omega, mob.total.val, model);
+				snprintf(what, sizeof what, "psd_bulk %s f=%g",
+					 k < 2 ? "exact" : "paper", f);
 				ok &= tol_check(what, s.psd_bulk, want_bulk, 0,
 						tol, 1e-300);
 				snprintf(what, sizeof what, "psd %s %s f=%g",
@@ -564,10 +597,12 @@ static double moment(const mob_params *p, mob_dir dir, int n, int absolute)
  * Delta mu domega = 0 (checked here to 1e-7 of int |Re Delta mu|), and
  * with (1 - cos u)/u^2 = 1/2 - u^2/24 + O(u^4) the membrane's MSD ratio
  * is -(t^3/(12 pi)) int omega^2 Re Delta mu domega + O(t^4.5) (Re Delta mu
- * ~ omega^-4.5, whose u^4 moment diverges); at t = 1e-12 s the bulk term
- * is e^{-2083} = 0 and the O(t^1.5) relative correction ~1e-4, so the
- * MSD ratio must match that asymptote within 1e-3.  Before the fix the
- * FDT integral failed its tolerance for t below ~5e-10 s. */
+ * ~ omega^-4.5, whose u^4 moment diverges); at t = 1e-12 s the paper's
+ * bulk term (bulk=paper, which has no mass) is e^{-2083} = 0 and the
+ * O(t^1.5) relative correction ~1e-4, so the MSD ratio must match that
+ * asymptote within 1e-3 (the exact bulk's kB T t^2/m_eff would hide it).
+ * Before the fix the FDT integral failed its tolerance for t below
+ * ~5e-10 s. */
 START_TEST(test_unsteady_msd_short_times)
 {
 	mob_params sets[3] = { mob_params_default(), preset_guv(),
@@ -607,7 +642,7 @@ START_TEST(test_unsteady_msd_short_times)
 					 name[i], d ? "perp" : "par");
 				ok &= tol_check(what, m0, 0, 0, 0, 1e-7 * a0);
 				mob_model_msd(p, (mob_dir)d, t, MOB_BEND_EXACT,
-					      MOB_UNSTEADY, &m);
+					      MOB_UNSTEADY_PAPER, &m);
 				snprintf(what, sizeof what, "%s %s t^3 asymptote",
 					 name[i], d ? "perp" : "par");
 				ok &= tol_check(what, m.msd / two_d0t,
@@ -622,8 +657,13 @@ END_TEST
 /* minalpha DIR model=unsteady for every preset: succeeds, a finite err,
  * and a true minimum: alpha at t/2 and 2t (computed directly) is not
  * below it by more than the errors.  The inertial regime (t < tau_f) is
- * left out of the window: alpha > 1 there.  For the hard wall alpha -> 1
- * from above (the sqrt(omega) terms cancel). */
+ * left out of the window: alpha > 1 there.  For the hard wall with the
+ * paper's bulk alpha -> 1 from above (the sqrt(omega) terms cancel, and
+ * so do its omega terms); the exact bulk's O(omega) term differs (2/3 i
+ * omega tau_f with the added and the particle's mass, not 1/2), which
+ * leaves MSD/(2 D t) -> wall (1 + B/t) with B > 0: alpha dips below 1
+ * (0.9937 perp at ~1e-7 s) and returns to it from below (par stays
+ * within 1e-2 of 1): a minimum within 1e-2 of 1. */
 START_TEST(test_minalpha_unsteady)
 {
 	mob_params sets[3] = { mob_params_default(), preset_guv(),
@@ -650,9 +690,13 @@ START_TEST(test_minalpha_unsteady)
 				continue;
 			}
 			if (i == 2) {
-				ok &= tol_check(what, r.alpha.val, 1, r.alpha.err,
-						1e-6, 0);
-				continue;
+				mob_minalpha rp;
+
+				st = mob_derived_minalpha(&sets[i], (mob_dir)d,
+							  MOB_BEND_EXACT,
+							  MOB_UNSTEADY_PAPER, &rp);
+				ok &= st == 0 && tol_check(what, rp.alpha.val, 1,
+							   rp.alpha.err, 1e-6, 0);
 			}
 			mob_model_msd(&sets[i], (mob_dir)d, r.t / 2,
 				      MOB_BEND_EXACT, MOB_UNSTEADY, &lo);
@@ -662,7 +706,8 @@ START_TEST(test_minalpha_unsteady)
 						      lo.alpha.err &&
 			      hi.alpha.val >= r.alpha.val - r.alpha.err -
 						      hi.alpha.err &&
-			      r.alpha.val < 1)) {
+			      (i == 2 ? fabs(r.alpha.val - 1) < 1e-2
+				      : r.alpha.val < 1))) {
 				fprintf(stderr, "FAIL %s: %g at %g, neighbours %g %g\n",
 					what, r.alpha.val, r.t, lo.alpha.val,
 					hi.alpha.val);

@@ -105,7 +105,34 @@ static void kT_of(arb_t res, const mob_params *p)
 /* The groups of DESIGN.md §3 at omega. */
 typedef struct ref_groups {
 	arb_t beta, beta_t, beta_b, sigma, R_lambda;
+	arb_t w_f, w_m;	/* omega tau_f, omega tau_m of the exact bulk */
 } ref_groups;
+
+/* w_f = omega rho R^2/eta, w_m = omega R^2 (rho + 2 rhop)/(9 eta), rhop
+ * = rho where it is unset (bulk.h). */
+static void bulk_groups(ref_groups *g, const mob_params *p, double omega)
+{
+	arb_t q, r, rho;
+
+	arb_init(q);
+	arb_init(r);
+	arb_init(rho);
+	arb_set_d(q, p->R);
+	arb_sqr(q, q, REF_PREC);
+	mul_d(q, omega);
+	arb_set_d(r, p->eta);
+	arb_div(q, q, r, REF_PREC);		/* omega R^2/eta */
+	arb_set_d(rho, p->rho);
+	arb_mul(g->w_f, rho, q, REF_PREC);
+	arb_set_d(r, isnan(p->rhop) ? p->rho : p->rhop);
+	arb_mul_2exp_si(r, r, 1);
+	arb_add(r, r, rho, REF_PREC);		/* rho + 2 rhop */
+	arb_mul(g->w_m, r, q, REF_PREC);
+	arb_div_ui(g->w_m, g->w_m, 9, REF_PREC);
+	arb_clear(q);
+	arb_clear(r);
+	arb_clear(rho);
+}
 
 static void groups_init(ref_groups *g, const mob_params *p, double omega,
 			mob_model_kind model)
@@ -117,6 +144,8 @@ static void groups_init(ref_groups *g, const mob_params *p, double omega,
 	arb_init(g->beta_b);
 	arb_init(g->sigma);
 	arb_init(g->R_lambda);
+	arb_init(g->w_f);
+	arb_init(g->w_m);
 	arb_init(num);
 	arb_init(den);
 	/* 12 z0 eta omega over ks + ka and over ks */
@@ -137,7 +166,8 @@ static void groups_init(ref_groups *g, const mob_params *p, double omega,
 		arb_mul_2exp_si(g->beta_b, g->beta_b, 1);
 	}
 	/* sigma = z0 lambda, R lambda, lambda = (rho omega/eta)^(1/2) */
-	if (model == MOB_UNSTEADY) {
+	if (mob_model_has_inertia(model)) {
+		bulk_groups(g, p, omega);
 		arb_set_d(num, p->rho);
 		mul_d(num, omega);
 		arb_set_d(den, p->eta);
@@ -159,6 +189,8 @@ static void groups_clear(ref_groups *g)
 	arb_clear(g->beta_b);
 	arb_clear(g->sigma);
 	arb_clear(g->R_lambda);
+	arb_clear(g->w_f);
+	arb_clear(g->w_m);
 }
 
 /* The membrane's parts (the reference part table, in the order of the
@@ -176,7 +208,8 @@ static int ref_parts(acb_t shear, acb_t bending, const mob_params *p,
 	arb_init(ratio);
 	ratio_of(ratio, p);
 	for (int i = 0; i < n && i < 2; i++) {
-		int s = model == MOB_UNSTEADY ? parts[i].unsteady(out[i], &a)
+		int s = mob_model_has_inertia(model)
+				? parts[i].unsteady(out[i], &a)
 					      : parts[i].steady(out[i], &a);
 
 		status = status ? status : s;
@@ -186,23 +219,16 @@ static int ref_parts(acb_t shear, acb_t bending, const mob_params *p,
 	return status;
 }
 
-/* mu0^u/mu0 = e^{-R lambda sqrt(i)} in the e^{+i omega t} convention
- * (unsteady.h), sqrt(i) = (1 + i)/sqrt 2; 1 for the steady model. */
+/* mu_bulk/mu0 in the e^{+i omega t} convention: exact (bulk.h) or, with
+ * bulk=paper, e^{-R lambda sqrt(i)}; 1 for the steady model. */
 static void ref_bulk_ratio(acb_t b, mob_model_kind model, const ref_groups *g)
 {
-	arb_t h;
-
-	if (model != MOB_UNSTEADY) {
+	if (!mob_model_has_inertia(model))
 		acb_one(b);
-		return;
-	}
-	arb_init(h);
-	arb_sqrt_ui(h, 2, REF_PREC);
-	arb_div(h, g->R_lambda, h, REF_PREC);
-	arb_neg(h, h);
-	acb_set_arb_arb(b, h, h);
-	acb_exp(b, b, REF_PREC);
-	arb_clear(h);
+	else if (mob_model_paper_bulk(model))
+		mob_ref_bulk_paper_arb(b, g->R_lambda, REF_PREC);
+	else
+		mob_ref_bulk_exact_arb(b, g->w_f, g->w_m, REF_PREC);
 }
 
 /* The angular frequency the fast row is evaluated at: the same double
@@ -238,13 +264,14 @@ static void mobility_est(const mob_mobility *m, mob_model_kind model,
 	est[0] = est[1] = MOB_REF_EXACT;
 	est[2] = group_est(ref[2]);
 	est[3] = group_est(ref[3]);
-	est[4] = model == MOB_UNSTEADY ? group_est(ref[4]) : MOB_REF_EXACT;
+	est[4] = mob_model_has_inertia(model) ? group_est(ref[4])
+					       : MOB_REF_EXACT;
 	est[5] = m->shear.err_re, est[6] = m->shear.err_im;
 	est[7] = m->bending.err_re, est[8] = m->bending.err_im;
 	est[9] = est[10] = MOB_REF_ERRCOL;
-	if (model == MOB_UNSTEADY) {
-		est[11] = m->bulk_ratio.err_re + 2 * MOB_EPS * bulk_abs;
-		est[12] = m->bulk_ratio.err_im + 2 * MOB_EPS * bulk_abs;
+	if (mob_model_has_inertia(model)) {
+		est[11] = m->bulk_ratio.err_re + 8 * MOB_EPS * bulk_abs;
+		est[12] = m->bulk_ratio.err_im + 8 * MOB_EPS * bulk_abs;
 	} else {
 		est[11] = est[12] = MOB_REF_EXACT;
 	}

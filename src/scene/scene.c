@@ -375,7 +375,8 @@ static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 				rq[n].range.n = cap;
 			names[n] = NULL;
 			if (ps->nmodels) {
-				rq[n].model = (mob_model_kind)ps->models[m];
+				rq[n].model = (mob_model_kind)(ps->models[m] |
+					(ps->rq.model & MOB_MODEL_PAPER_BULK));
 				names[n] = model_names[ps->models[m]];
 			}
 			if (ps->nbendings) {

@@ -24,10 +24,10 @@ int mob_verify_ref_mobility(const mob_params *p, mob_dir dir, double omega,
 	double sigma = mob_sigma(p, omega);
 	int s1, s2;
 
-	if (model == MOB_UNSTEADY && dir == MOB_PAR) {
+	if (mob_model_has_inertia(model) && dir == MOB_PAR) {
 		s1 = mob_ref_unsteady_par_shear(beta, beta_t, sigma, shear);
 		s2 = mob_ref_unsteady_par_bending(beta_b, sigma, bending);
-	} else if (model == MOB_UNSTEADY) {
+	} else if (mob_model_has_inertia(model)) {
 		s1 = mob_ref_unsteady_perp_shear(beta, sigma, shear);
 		s2 = mob_ref_unsteady_perp_bending(beta_b, sigma, bending);
 	} else if (dir == MOB_PAR) {
@@ -280,7 +280,7 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 
 	memset(sum, 0, sizeof *sum);
 	if (rq->bending == MOB_BEND_FIT ||
-	    (rq->model == MOB_UNSTEADY && rq->q != MOB_Q_MOBILITY &&
+	    (mob_model_has_inertia(rq->model) && rq->q != MOB_Q_MOBILITY &&
 	     rq->q != MOB_Q_PSD)) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,

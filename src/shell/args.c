@@ -114,10 +114,11 @@ int mob_args_parse_choice(const mob_word *w, const char *const *choices,
 /* ---- quantity requests -------------------------------------------------- */
 
 /* What an option of a quantity sets (mob_option_spec.id). */
-enum { Q_RANGE, Q_N, Q_LIN, Q_LOG, Q_MODEL, Q_BENDING, Q_K, Q_SCAN };
+enum { Q_RANGE, Q_N, Q_LIN, Q_LOG, Q_MODEL, Q_BENDING, Q_K, Q_SCAN, Q_BULK };
 
 static const char *const model_names[] = { "steady", "unsteady", NULL };
 static const char *const bending_names[] = { "exact", "fit", NULL };
+static const char *const bulk_names[] = { "exact", "paper", NULL };
 
 /* The options every quantity shares, by MOB_QOPT_* bit. */
 static const mob_option_spec lin_spec = {
@@ -129,6 +130,10 @@ static const mob_option_spec log_spec = {
 static const mob_option_spec model_spec = {
 	"model", MOB_OPT_CHOICE, model_names, MOB_DIM_NONE, "steady",
 	"unsteady: with fluid inertia", Q_MODEL };
+static const mob_option_spec bulk_spec = {
+	"bulk", MOB_OPT_CHOICE, bulk_names, MOB_DIM_NONE, "exact",
+	"bulk term of model=unsteady: exact (Stokes' oscillating sphere with the particle's mass, rhop) or paper (its exp(-R lambda sqrt(i)), Fig. 7)",
+	Q_BULK };
 static const mob_option_spec bending_spec = {
 	"bending", MOB_OPT_CHOICE, bending_names, MOB_DIM_NONE, "exact",
 	"fit: the paper's Batchelor fit of the bending part", Q_BENDING };
@@ -187,8 +192,10 @@ void mob_args_quantity_specs(const mob_quantity_desc *qd, int scan,
 	}
 	if (qd->options & MOB_QOPT_BENDING)
 		add_spec(qs, &bending_spec);
-	if (qd->options & MOB_QOPT_MODEL)
+	if (qd->options & MOB_QOPT_MODEL) {
 		add_spec(qs, &model_spec);
+		add_spec(qs, &bulk_spec);
+	}
 	if (qd->options & MOB_QOPT_K)
 		add_spec(qs, &K_spec);
 }
@@ -319,14 +326,20 @@ static int take_option(mob_session *s, const mob_word *w,
 		qp->lin_given = 1;
 		return 0;
 	case Q_MODEL:
+	case Q_BULK:
 	case Q_BENDING: {
 		char allowed[64];
 
 		mob_option_choices_text(o, ", ", allowed, sizeof allowed);
 		if (mob_args_parse_choice(w, o->choices, &choice, allowed, e))
 			return -1;
-		if (o->id == Q_MODEL)
-			qp->rq.model = (mob_model_kind)choice;
+		if (o->id == Q_MODEL) /* keeps a bulk=paper given before */
+			qp->rq.model = (mob_model_kind)(choice |
+				(qp->rq.model & MOB_MODEL_PAPER_BULK));
+		else if (o->id == Q_BULK)
+			qp->rq.model = (mob_model_kind)((qp->rq.model &
+				~MOB_MODEL_PAPER_BULK) |
+				(choice ? MOB_MODEL_PAPER_BULK : 0));
 		else
 			qp->rq.bending = (mob_bending_kind)choice;
 		return 0;

@@ -54,7 +54,7 @@ int mob_derived_td(const mob_params *p, mob_dir dir, mob_bending_kind bending,
 		return GSL_EDOM;
 	lo = log(td_bulk) - 1e-3;
 	hi = log(td_bulk / wall) + 1e-3;
-	if (model == MOB_UNSTEADY) /* inertia can delay the bulk time */
+	if (mob_model_has_inertia(model)) /* inertia can delay the bulk time */
 		lo -= 1, hi += 1;
 	if (td_residual(lo, &c) > 0 || td_residual(hi, &c) < 0)
 		return c.status ? c.status : GSL_EDOM;
@@ -99,9 +99,10 @@ static double alpha_at(double log_t, void *vctx)
 /* The log-time window where the membrane acts: six decades either side of
  * its finite time scales (a default window when it has none).  With fluid
  * inertia it starts no earlier than tau_f = rho R^2/eta: below, the MSD is
- * in its inertial regime (alpha > 1, growing as tau_f/(4 t)), and below
- * ~tau_f/50 this model's MSD is the membrane's negative t^4 term (the bulk
- * term has no added mass), where alpha crosses a pole and means nothing. */
+ * in its inertial regime (alpha > 1, up to 2 for the exact bulk's
+ * ballistic kB T t^2/m; with bulk=paper, which has no mass, growing as
+ * tau_f/(4 t), and below ~tau_f/50 the MSD is the membrane's negative t^4
+ * term, where alpha crosses a pole and means nothing). */
 static void time_window(const mob_params *p, mob_model_kind model,
 			double *lo, double *hi)
 {
@@ -118,7 +119,7 @@ static void time_window(const mob_params *p, mob_model_kind model,
 		tmin = tmax = 1e-4;
 	*lo = log(tmin) - 6 * M_LN10;
 	*hi = log(tmax) + 6 * M_LN10;
-	if (model == MOB_UNSTEADY && p->rho > 0) {
+	if (mob_model_has_inertia(model) && p->rho > 0) {
 		double tau_f = p->rho * p->R * p->R / p->eta;
 
 		*lo = fmax(*lo, log(tau_f));
@@ -143,7 +144,8 @@ int mob_derived_minalpha(const mob_params *p, mob_dir dir,
 	double ea[MINALPHA_GRID];
 	double curv, tol_x;
 	int imin = 0, status, iter = 0;
-	int n = model == MOB_UNSTEADY ? MINALPHA_GRID_UNSTEADY : MINALPHA_GRID;
+	int n = mob_model_has_inertia(model) ? MINALPHA_GRID_UNSTEADY
+					     : MINALPHA_GRID;
 
 	time_window(p, model, &lo, &hi);
 	step = (hi - lo) / (n - 1);

@@ -6,6 +6,7 @@
 #include "parts.h"
 #include "steady.h"
 #include "unsteady.h"
+#include "bulk.h"
 #include "timedomain.h"
 #include "fdt.h"
 
@@ -80,6 +81,27 @@ static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
 }
 
 
+/* The bulk term of the model: none (steady), exact (bulk.h) or the
+ * paper's (unsteady.h). */
+static void bulk_at(const mob_params *p, double omega, mob_model_kind model,
+		    mob_mobility *out)
+{
+	if (!mob_model_has_inertia(model)) {
+		out->bulk = 0;
+		out->bulk_ratio = (mob_cresult){ 1, 0, 0 };
+	} else if (mob_model_paper_bulk(model)) {
+		double R_lambda = p->R * sqrt(p->rho * omega / p->eta);
+
+		out->bulk = mob_unsteady_bulk(R_lambda);
+		out->bulk_ratio = mob_unsteady_bulk_ratio(R_lambda);
+	} else {
+		mob_bulk_times bt = mob_bulk_times_of(p);
+
+		out->bulk = mob_bulk_minus_one(omega, bt);
+		out->bulk_ratio = mob_bulk_ratio(omega, bt);
+	}
+}
+
 /* The mobility with the unsteady parts asked for relative accuracy tol. */
 static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, double tol, mob_mobility *out)
@@ -89,21 +111,14 @@ static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 
 	if (!(omega >= 0) || isinf(omega))
 		return GSL_EDOM;
-	mob_groups_at(p, omega, model == MOB_UNSTEADY, &g);
+	mob_groups_at(p, omega, mob_model_has_inertia(model), &g);
 	out->beta = g.beta;
 	out->beta_t = g.beta_t;
 	out->beta_b = g.beta_b;
 	out->sigma = g.sigma;
-	status = mobility_parts(dir, &g, model == MOB_UNSTEADY, tol, out);
-	if (model == MOB_UNSTEADY) {
-		double R_lambda = p->R * sqrt(p->rho * omega / p->eta);
-
-		out->bulk = mob_unsteady_bulk(R_lambda);
-		out->bulk_ratio = mob_unsteady_bulk_ratio(R_lambda);
-	} else {
-		out->bulk = 0;
-		out->bulk_ratio = (mob_cresult){ 1, 0, 0 };
-	}
+	status = mobility_parts(dir, &g, mob_model_has_inertia(model), tol,
+				out);
+	bulk_at(p, omega, model, out);
 	if (status)
 		return status;
 	mob_parts(dir, &n);
@@ -217,30 +232,53 @@ static int membrane_softens(const mob_params *p)
 	return isfinite(p->ks) && isfinite(p->ka) && isfinite(p->kb);
 }
 
+/* The bulk's MSD/(2 D0 t), (dMSD/dt)/(2 D0) and alpha in closed form:
+ * exact (mob_bulk_time_e) or the paper's (mob_unsteady_bulk_msd_e). */
+static int bulk_msd(const mob_params *p, mob_model_kind model, double t,
+		    mob_result *ratio, mob_result *rate, mob_result *alpha)
+{
+	mob_bulk_td b;
+	int status;
+
+	if (mob_model_paper_bulk(model)) {
+		double tau_f = p->rho * p->R * p->R / p->eta;
+
+		return mob_unsteady_bulk_msd_e(tau_f > 0 ? t / tau_f : INFINITY,
+					       ratio, rate, alpha);
+	}
+	status = mob_bulk_time_e(t, mob_bulk_times_of(p), &b);
+	*ratio = b.ratio;
+	*rate = b.rate;
+	alpha->val = b.rate.val / b.ratio.val;
+	alpha->err = (b.rate.err + fabs(alpha->val) * b.ratio.err) /
+		     b.ratio.val + 2 * MOB_EPS * fabs(alpha->val);
+	return status;
+}
+
 /* MSD = bulk + membrane: the bulk inertial term in closed form
- * (mob_unsteady_bulk_msd_e), the membrane's correction through the FDT.
+ * (bulk_msd), the membrane's correction through the FDT.
  * With finite moduli the membrane softens at high frequency (Delta mu =
  * O(omega^-3), measured), its VACF has no jump at t = 0, and the FDT may
  * use the sum rule that keeps the short-time MSD (~ t^4, under an
  * integrand ~ t^0) free of cancellation; a rigid part (a modulus inf:
  * Delta mu ~ 1/omega, MSD ~ t^2) has a jump and takes the plain route.
- * At t << tau_f the bulk MSD is exponentially small (this bulk term has no
- * added mass) and the membrane's negative t^4 term is all that is left: the
- * model's MSD turns negative there (t below ~0.02 tau_f for the rbc set);
- * it is reported as computed, with its error.  Accuracy: MOB_FDT_TOL
+ * The exact bulk's MSD is kB T t^2/m_eff at t << tau_m, which the membrane's
+ * t^4 term does not reach.  With bulk=paper the bulk MSD is exponentially
+ * small at t << tau_f (that form has no mass) and the membrane's negative
+ * t^4 term is all that is left: the model's MSD turns negative there (t
+ * below ~0.02 tau_f for the rbc set); it is reported as computed, with its
+ * error.  Accuracy: MOB_FDT_TOL
  * relative to the MSD, or to the size of its two parts where they cancel. */
 static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
-			mob_msd *out)
+			mob_model_kind model, mob_msd *out)
 {
 	fdt_ctx ctx = { p, dir };
 	mob_result rb, qb, ab, rm, qm, ratio, rate;
 	double two_d0t = 2 * mob_D0(p) * t;
-	double tau_f = p->rho * p->R * p->R / p->eta;
 	double size;
 	int sb, sm;
 
-	sb = mob_unsteady_bulk_msd_e(tau_f > 0 ? t / tau_f : INFINITY, &rb, &qb,
-				     &ab);
+	sb = bulk_msd(p, model, t, &rb, &qb, &ab);
 	if (sb && sb != GSL_ETOL)
 		return sb;
 	sm = mob_fdt_msd_rate_e(fdt_membrane, &ctx, t, MOB_FDT_TOL,
@@ -298,8 +336,9 @@ int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 
 	if (!(t > 0) || isinf(t))
 		return GSL_EDOM;
-	status = model == MOB_UNSTEADY ? msd_unsteady(p, dir, t, out)
-				       : msd_steady(p, dir, t, bending, out);
+	status = mob_model_has_inertia(model)
+			 ? msd_unsteady(p, dir, t, model, out)
+			 : msd_steady(p, dir, t, bending, out);
 	out->msd_wall = 2 * mob_D0(p) * t *
 			mob_wall_mobility(p, dir);
 	return status;

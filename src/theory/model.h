@@ -3,8 +3,10 @@
  * R/z0 and put into SI units.  Each function computes only what its caller
  * asks for: one direction, one model.
  *
- * Time convention: e^{+i omega t} throughout, the bulk term included
- * (unsteady.h): mu/mu0 = exp(-R lambda sqrt(i)) + Delta mu/mu0, Im Delta
+ * Time convention: e^{+i omega t} throughout, the bulk term included:
+ * mu/mu0 = mu_bulk/mu0 + Delta mu/mu0 with the exact bulk of bulk.h
+ * (1/(1 + R lambda sqrt(i) + i R^2 lambda^2 (1 + 2 rhop/rho)/9); the
+ * paper's exp(-R lambda sqrt(i)) of unsteady.h with bulk=paper), Im Delta
  * mu > 0, and the trapped bead's response x = F/(K + i omega/mu).
  */
 #ifndef MOB_MODEL_H
@@ -15,7 +17,24 @@
 #include "parts.h"  /* mob_bending_kind, mob_wall_coefficient */
 #include "result.h"
 
-typedef enum mob_model_kind { MOB_STEADY = 0, MOB_UNSTEADY = 1 } mob_model_kind;
+/* steady; unsteady (fluid inertia, the exact bulk of bulk.h); unsteady
+ * with the paper's bulk exp(-R lambda sqrt(i)) (unsteady.h, bulk=paper:
+ * its Fig. 7).  MOB_MODEL_PAPER_BULK is the bulk=paper bit; on a steady
+ * model (2) it changes nothing. */
+typedef enum mob_model_kind {
+	MOB_STEADY = 0, MOB_UNSTEADY = 1, MOB_UNSTEADY_PAPER = 3
+} mob_model_kind;
+#define MOB_MODEL_PAPER_BULK 2
+
+static inline int mob_model_has_inertia(mob_model_kind m)
+{
+	return (m & MOB_UNSTEADY) != 0;
+}
+
+static inline int mob_model_paper_bulk(mob_model_kind m)
+{
+	return (m & MOB_MODEL_PAPER_BULK) != 0;
+}
 
 /* Requested relative accuracy of the quadratures of the unsteady model. */
 #define MOB_UNSTEADY_TOL 1e-8

@@ -604,3 +604,33 @@ int mob_ref_unsteady_perp_bending(double beta_b, double sigma,
 {
 	return ref_double(3, beta_b, 0, sigma, v);
 }
+
+/* ---- the bulk ------------------------------------------------------------ */
+
+void mob_ref_bulk_exact_arb(acb_t m, const arb_t w_f, const arb_t w_m,
+			    slong prec)
+{
+	acb_t g;
+
+	acb_init(g);
+	acb_onei(g);
+	acb_mul_arb(g, g, w_f, prec);
+	acb_sqrt(g, g, prec);		/* sqrt(i w_f), principal branch */
+	acb_add_ui(g, g, 1, prec);
+	arb_add(acb_imagref(g), acb_imagref(g), w_m, prec);
+	acb_inv(m, g, prec);
+	acb_clear(g);
+}
+
+void mob_ref_bulk_paper_arb(acb_t m, const arb_t R_lambda, slong prec)
+{
+	arb_t h;
+
+	arb_init(h);
+	arb_sqrt_ui(h, 2, prec);
+	arb_div(h, R_lambda, h, prec);
+	arb_neg(h, h);
+	acb_set_arb_arb(m, h, h);	/* -R lambda sqrt(i) */
+	acb_exp(m, m, prec);
+	arb_clear(h);
+}

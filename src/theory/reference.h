@@ -79,6 +79,15 @@ int mob_ref_vacf_perp_shear_arb(arb_t v, const arb_t a_l,
 int mob_ref_vacf_perp_bending_arb(arb_t v, const arb_t a_b,
 				  const arb_t inv_T_b);
 
+/* The bulk mobility mu/mu0 with fluid and particle inertia, exact
+ * (bulk.h): 1/(1 + sqrt(i w_f) + i w_m) with w_f = omega tau_f and w_m =
+ * omega tau_m; and the paper's exp(-R lambda sqrt(i)) (bulk=paper).  Both
+ * in the e^{+i omega t} convention, at precision prec (the balls are
+ * those of the inputs carried through). */
+void mob_ref_bulk_exact_arb(acb_t m, const arb_t w_f, const arb_t w_m,
+			    slong prec);
+void mob_ref_bulk_paper_arb(acb_t m, const arb_t R_lambda, slong prec);
+
 /* The part table of the references: row i is the twin of row i of
  * mob_parts (parts.h), the same part of the same direction.  Its kernels
  * take what they need of these (the others may be NULL). */

@@ -31,7 +31,13 @@ int mob_unsteady_perp_shear_e(double beta, double sigma, double tol,
 int mob_unsteady_perp_bending_e(double beta_b, double sigma, double tol,
 				mob_cresult *r);
 
-/* Time convention, one for the whole theory: e^{+i omega t} (a velocity
+/* The paper's bulk term, kept for bulk=paper (model.h; its Fig. 7): the
+ * default model=unsteady uses the exact Stokes admittance of bulk.h,
+ * which this exponential approximates to first order in R lambda only
+ * (it has no added or particle mass and is not passive above R lambda =
+ * pi/sqrt 2).
+ *
+ * Time convention, one for the whole theory: e^{+i omega t} (a velocity
  * v e^{i omega t}; Im Delta mu > 0 for the elastic membrane).  The bulk
  * term of the paper, exp(-R lambda sqrt(-i)) - 1, was copied from work in
  * the e^{-i omega t} convention; here it is exp(-R lambda sqrt(+i)) - 1,
