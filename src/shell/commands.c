@@ -13,6 +13,7 @@
 #include <unistd.h>
 #include <gsl/gsl_errno.h>
 #include "args.h"
+#include "bulk.h"
 #include "atomic.h"
 #include "bench.h"
 #include "commands.h"
@@ -584,6 +585,8 @@ static void show_set(mob_session *s, const mob_set *set)
 	show_scale(s->out, "T_b", mob_T_b(p), MOB_DIM_TIME, "bending time 4 eta z0^3/kb");
 	show_scale(s->out, "tau_s", mob_tau_s(p), MOB_DIM_TIME, "eta z0/ks (the paper's ~37 us)");
 	show_scale(s->out, "tau_b", mob_tau_b(p), MOB_DIM_TIME, "eta z0^3/kb (the paper's ~22 us)");
+	show_scale(s->out, "tau_f", mob_bulk_times_of(p).tau_f, MOB_DIM_TIME, "rho R^2/eta, vorticity diffusion over R (model=unsteady)");
+	show_scale(s->out, "tau_m", mob_bulk_times_of(p).tau_m, MOB_DIM_TIME, "R^2 (rho + 2 rhop)/(9 eta), mass with added mass over 6 pi eta R");
 	fprintf(s->out, "notes:\n");
 	if (mob_params_notes(p) & MOB_NOTE_BEYOND_VALIDATED)
 		fprintf(s->out, "  R/z0 > 2/3: beyond the R/z0 = 100/153 the paper validated\n");
