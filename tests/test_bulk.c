@@ -283,8 +283,8 @@ static double msd_tail(double c, double tau)
 
 /* t -> inf: vacf against vacf_tail at tau = 1e4, whose next term (n = 9)
  * is below 1e-11 relative for c <= 3 (|a_9| < 2.7^9): 1e-8, or the vacf's
- * own err where that is larger (~2e-4 at the confluent roots, c = 2, whose
- * derivative form cancels to ~1e-12 sqrt(tau) absolute).  In SI the leading term is phi(t) = kB T/(12 rho
+ * own err where that is larger (the t^{-3/2} tail is what is left of two
+ * O(t^{-1/2}) terms: ~1e-8 at tau = 1e4).  In SI the leading term is phi(t) = kB T/(12 rho
  * (pi nu t)^{3/2}), within (3/2)(c^2 - 2)/tau <= 1.1e-3 (n = 3): 2e-3.
  * MSD/(2 D0 t) = 1 - 2c/sqrt(pi tau) + (c^2 - 1)/tau + ... against
  * msd_tail at tau = 1e4, whose next term is below 1e-14: 1e-12. */

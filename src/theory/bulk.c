@@ -206,18 +206,44 @@ static double complex f_erfcx(int k, double complex x, double tau, double *err)
 	return f;
 }
 
+/* Above this real z, erfcx'(z) = 2 z erfcx(z) - 2/sqrt(pi) ~ 1/(sqrt(pi)
+ * z^2) is summed from the asymptotic series instead of formed as that
+ * difference, which cancels to ~MOB_ERFCX_REL z^2 relative; the series'
+ * smallest term, ~e^{-z^2}, is then below 1e-27. */
+#define ASYMPTOTIC_Z 8
+
+/* erfcx'(z) at a real z > 0 with a bound on its error: (2/sqrt(pi)) (z
+ * sqrt(pi) erfcx(z) - 1), the bracket sum_{n >= 1} (-1)^n (2n - 1)!!/
+ * (2 z^2)^n for z >= ASYMPTOTIC_Z (error below the first term left out). */
+static double erfcx_deriv(double z, double E, double *err)
+{
+	double sum = 0, term = 1, q = 0.5 / (z * z);
+
+	if (z < ASYMPTOTIC_Z) {
+		*err = 2 * fabs(z * E) * (MOB_ERFCX_REL + 2 * MOB_EPS) +
+		       MOB_EPS * M_2_SQRTPI;
+		return 2 * z * E - M_2_SQRTPI;
+	}
+	for (int n = 1; n < 200; n++) {
+		term *= -(2 * n - 1) * q;
+		sum += term;
+		if (fabs(term) < 1e-17 * fabs(sum))
+			break;
+	}
+	*err = M_2_SQRTPI * (fabs(term) + 4 * MOB_EPS * fabs(sum));
+	return M_2_SQRTPI * sum;
+}
+
 /* d/dx [x^{1-k} erfcx(-x sqrt tau)] at a real x (near confluent roots),
- * with erfcx'(z) = 2 z erfcx(z) - 2/sqrt(pi), and the bound on it. */
+ * and the bound on it. */
 static double f_erfcx_deriv(int k, double x, double tau, double *err)
 {
-	double st = sqrt(tau), z = -x * st;
+	double st = sqrt(tau), z = -x * st, ed;
 	double E = creal(mob_faddeeva_erfcx(z)), rel = MOB_ERFCX_REL;
-	double dE = 2 * z * E - M_2_SQRTPI, xk = creal(root_power(k, x));
+	double dE = erfcx_deriv(z, E, &ed), xk = creal(root_power(k, x));
 	double a = (1 - k) * xk / x, b = st * xk;
 
-	*err = fabs(a * E) * (rel + 4 * MOB_EPS) +
-	       fabs(b) * (2 * fabs(z * E) * (rel + 2 * MOB_EPS) +
-			  MOB_EPS * M_2_SQRTPI) +
+	*err = fabs(a * E) * (rel + 4 * MOB_EPS) + fabs(b) * ed +
 	       MOB_EPS * (fabs(a * E) + fabs(b * dE));
 	return a * E - b * dE;
 }

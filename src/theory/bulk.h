@@ -58,8 +58,7 @@ double complex mob_bulk_minus_one(double omega, mob_bulk_times bt);
  * honest errors still filled).  Accuracy (tests/test_bulk.c, against
  * the formula in Arb): ratio and rate within 1e-11, ~1e-14 at short and
  * long times; within 1e-9 near rhop = 5 rho/8, where the two roots meet
- * (c = 2) and the derivative form used there loses ~1e-12 sqrt(t/tau_m)
- * absolute in rate and vacf (GSL_ETOL beyond t ~ 1e8 tau_m).  vacf, whose t^{-3/2} tail is what is left
+ * (c = 2) and divided differences become derivatives.  vacf, whose t^{-3/2} tail is what is left
  * of two O(t^{-1/2}) terms, keeps ~1e-13 t/tau_m relative accuracy at
  * long times (its err says so); ratio and rate lose nothing there. */
 typedef struct mob_bulk_td {
