@@ -26,6 +26,8 @@ libmobtheory_a_SOURCES = \
 	src/theory/steady_tables.c src/theory/steady_tables.h \
 	src/theory/closed.c src/theory/closed.h \
 	src/theory/unsteady.c src/theory/unsteady.h \
+	src/theory/faddeeva.c src/theory/faddeeva.h \
+	src/theory/bulk.c src/theory/bulk.h \
 	src/theory/timedomain.c src/theory/timedomain.h \
 	src/theory/fdt.c src/theory/fdt.h \
 	src/theory/model.c src/theory/model.h \
@@ -127,7 +129,7 @@ if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
 	tests/test_render tests/test_friction tests/test_table tests/test_verify \
-	tests/test_wall_exact tests/test_bench
+	tests/test_wall_exact tests/test_bench tests/test_bulk
 else
 TEST_UNITS =
 endif
@@ -170,6 +172,9 @@ tests_test_bench_CFLAGS = $(TEST_CFLAGS)
 tests_test_model_SOURCES = tests/test_model.c tests/tol.h tests/check_run.h
 tests_test_model_LDADD = $(TEST_LIBS)
 tests_test_model_CFLAGS = $(TEST_CFLAGS)
+tests_test_bulk_SOURCES = tests/test_bulk.c tests/tol.h tests/check_run.h
+tests_test_bulk_LDADD = $(TEST_LIBS)
+tests_test_bulk_CFLAGS = $(TEST_CFLAGS)
 tests_test_units_SOURCES = tests/test_units.c tests/tol.h tests/check_run.h
 tests_test_units_LDADD = $(TEST_LIBS)
 tests_test_units_CFLAGS = $(TEST_CFLAGS)

@@ -216,7 +216,7 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 
 	memset(sum, 0, sizeof *sum);
 	if (rq->bending == MOB_BEND_FIT ||
-	    (rq->model == MOB_UNSTEADY && rq->q != MOB_Q_MOBILITY &&
+	    (mob_model_has_inertia(rq->model) && rq->q != MOB_Q_MOBILITY &&
 	     rq->q != MOB_Q_PSD)) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,

@@ -13,6 +13,7 @@
 #include <unistd.h>
 #include <gsl/gsl_errno.h>
 #include "args.h"
+#include "bulk.h"
 #include "atomic.h"
 #include "bench.h"
 #include "commands.h"
@@ -571,6 +572,27 @@ static void show_scale(FILE *out, const char *name, double v, mob_dim dim,
 	show_line(out, name, buf, help);
 }
 
+/* A parameter's value with its unit; an unset one (rhop) as the value of
+ * the parameter it follows, "1000 kg/m^3 (= rho)". */
+static void show_value(char *buf, size_t n, const mob_set *set,
+		       const mob_param_info *pi)
+{
+	double v = mob_set_value(set, pi);
+	const mob_param_info *follows = NULL;
+	size_t used;
+
+	if (isnan(v) && pi->unset) {
+		follows = mob_param_find(pi->unset, strlen(pi->unset));
+		v = mob_set_value(set, follows);
+	}
+	mob_units_format(buf, n, v, pi->dim, 6,
+			 pi->dim == MOB_DIM_ENERGY ? MOB_UNITS_KT : 0,
+			 set->p.T);
+	used = strlen(buf);
+	if (follows && used < n)
+		snprintf(buf + used, n - used, " (= %s)", follows->name);
+}
+
 static void show_set(mob_session *s, const mob_set *set)
 {
 	const mob_params *p = &set->p;
@@ -583,10 +605,7 @@ static void show_set(mob_session *s, const mob_set *set)
 	for (int i = 0; i < MOB_SET_PARAMS; i++) {
 		const mob_param_info *pi = mob_param_at(i);
 
-		mob_units_format(buf, sizeof buf, mob_set_value(set, pi),
-				 pi->dim, 6,
-				 pi->dim == MOB_DIM_ENERGY ? MOB_UNITS_KT : 0,
-				 p->T);
+		show_value(buf, sizeof buf, set, pi);
 		show_line(s->out, pi->name, buf, pi->help);
 	}
 	for (int i = 0; i < MOB_SET_TEXTS; i++) {
@@ -607,6 +626,8 @@ static void show_set(mob_session *s, const mob_set *set)
 	show_scale(s->out, "T_b", mob_T_b(p), MOB_DIM_TIME, "bending time 4 eta z0^3/kb");
 	show_scale(s->out, "tau_s", mob_tau_s(p), MOB_DIM_TIME, "eta z0/ks (the paper's ~37 us)");
 	show_scale(s->out, "tau_b", mob_tau_b(p), MOB_DIM_TIME, "eta z0^3/kb (the paper's ~22 us)");
+	show_scale(s->out, "tau_f", mob_bulk_times_of(p).tau_f, MOB_DIM_TIME, "rho R^2/eta, vorticity diffusion over R (model=unsteady)");
+	show_scale(s->out, "tau_m", mob_bulk_times_of(p).tau_m, MOB_DIM_TIME, "R^2 (rho + 2 rhop)/(9 eta), mass with added mass over 6 pi eta R");
 	fprintf(s->out, "notes:\n");
 	if (mob_params_notes(p) & MOB_NOTE_BEYOND_VALIDATED)
 		fprintf(s->out, "  R/z0 > 2/3: beyond the R/z0 = 100/153 the paper validated\n");
