@@ -189,9 +189,31 @@ double mob_beta_t(const mob_params *p, double omega)
 	return over_modulus(12 * p->z0 * p->eta * omega, p->ks);
 }
 
+/* cbrt(a b/c) for finite a, b, c > 0 where the quotient a b/c would
+ * overflow or underflow though its cube root does not (f > ~1e290 Hz, or
+ * kb ~ 1e-300 J): the binary exponents come out exactly (frexp), the
+ * mantissas take the same two roundings as the plain expression, and
+ * 2^(3k) leaves the root as 2^k (ldexp), so the rounding bound of beta_b
+ * (model.c) still holds. */
+static double cbrt_of_ratio(double a, double b, double c)
+{
+	int ea, eb, ec, e, k;
+	double m = frexp(a, &ea) * frexp(b, &eb) / frexp(c, &ec);
+
+	e = ea + eb - ec;
+	k = e >= 0 ? e / 3 : -((2 - e) / 3);	/* floor(e/3) */
+	return ldexp(cbrt(ldexp(m, e - 3 * k)), k);
+}
+
+/* The plain expression wherever its quotient is a normal double (the
+ * same bits as always), the scaled one only beyond. */
 double mob_beta_b(const mob_params *p, double omega)
 {
-	return 2 * p->z0 * cbrt(over_modulus(4 * p->eta * omega, p->kb));
+	double q = over_modulus(4 * p->eta * omega, p->kb);
+
+	if ((q == 0 || isnormal(q)) || p->kb == 0 || isinf(p->kb))
+		return 2 * p->z0 * cbrt(q);
+	return 2 * p->z0 * cbrt_of_ratio(4 * p->eta, omega, p->kb);
 }
 
 double mob_sigma(const mob_params *p, double omega)
