@@ -149,6 +149,25 @@ static int friction_row(const mob_params *p, const mob_request *rq, double x,
 	return GSL_SUCCESS;
 }
 
+/* With K = 0 the psd grows as 1/f^2 and overflows a double at the
+ * lowest frequencies: refused there, with the frequency where it stops. */
+static int psd_range_check(const mob_params *p, const mob_request *rq,
+			   char *msg, size_t n)
+{
+	double lowest = mob_model_psd_lowest_omega(p, rq->K);
+	double lo = omega_of(p, rq->axis, rq->range.lo);
+	int f = rq->axis != MOB_AX_OMEGA;
+
+	if (lo >= lowest)
+		return GSL_SUCCESS;
+	lowest *= 1.005;	/* so that its 3 digits round up, never below */
+	snprintf(msg, n,
+		 "with K = 0 the spectrum 2 kB T Re(mu)/omega^2 overflows a double below %s = %.3g %s: the range must start there or above (%s = %g asked), or K > 0",
+		 f ? "f" : "omega", f ? lowest / (2 * M_PI) : lowest,
+		 f ? "Hz" : "rad/s", f ? "f" : "omega", rq->range.lo);
+	return GSL_EOVRFLW;
+}
+
 /* ---- the table ----------------------------------------------------------- */
 
 static const mob_axis_key freq_axes[] = {
@@ -242,7 +261,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"psd", "S(\\omega) (m^2 s)", "S(\\omega) (m^2 s)", 1,
-		"psd_bulk", "psd_wall", mob_refrow_psd },
+		"psd_bulk", "psd_wall", mob_refrow_psd, psd_range_check },
 	[MOB_Q_TD] = {
 		MOB_Q_TD, "td",
 		"time T_D to diffuse one radius, MSD(T_D) = R^2, and its bulk value",

@@ -66,6 +66,10 @@ typedef struct mob_quantity_desc {
 	int logy;
 	const char *bulk_col, *wall_col; /* ref=bulk / ref=wall columns */
 	mob_ref_row_fn ref_row;    /* verify's reference (NULL: none) */
+	/* refuses, before the first row, a range where the quantity
+	 * overflows a double, naming the range that works (NULL: none) */
+	int (*range_check)(const mob_params *p, const mob_request *rq,
+			   char *msg, size_t n);
 } mob_quantity_desc;
 
 /* The rows (n of them, in the order of mob_quantity). */

@@ -74,6 +74,8 @@ int mob_series_check(const mob_params *p, const mob_request *rq, char *msg,
 	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
 	mob_params q = *p;
 
+	if (qd->range_check && qd->range_check(p, rq, msg, n))
+		return GSL_EOVRFLW;
 	if (!qd->needs_positive_mobility)
 		return GSL_SUCCESS;
 	if (!rq->scan)

@@ -52,9 +52,10 @@ int mob_series_columns(const mob_request *rq, const char **names,
 /* Index of the column called name in a request's table, or -1. */
 int mob_series_column(const mob_request *rq, const char *name);
 
-/* Checks what rows cannot: the first-order theory holds for p (and, for
- * a scan, at both ends of the range).  GSL_SUCCESS, or GSL_EDOM with a
- * message naming the cause in msg. */
+/* Checks what rows cannot: the quantity's range check (psd: no overflow
+ * with K = 0; GSL_EOVRFLW), and that the first-order theory holds for p
+ * (and, for a scan, at both ends of the range; GSL_EDOM).  GSL_SUCCESS,
+ * or the status with a message naming the cause in msg. */
 int mob_series_check(const mob_params *p, const mob_request *rq, char *msg,
 		     size_t n);
 

@@ -1,5 +1,6 @@
 /* model.c - sums the parts of the theory for one parameter set and one
  * direction, scaled by R/z0, in SI units. */
+#include <float.h>
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include "model.h"
@@ -374,42 +375,115 @@ static struct psd_terms psd_terms(const mob_params *p, double omega,
 	return t;
 }
 
-static double psd_value(const struct psd_terms *t)
+/* S = c u/D in scaled form: D = s^2 q with s = max(|k u|, |omega + k v|)
+ * and q = (k u/s)^2 + ((omega + k v)/s)^2 in [1, 2], and c/D as a
+ * mantissa times 2^e (frexp), so that no intermediate overflows or
+ * underflows (K = 0 at f ~ 1e-300 Hz: D underflows; f ~ 1e200 Hz: c/D
+ * does) and only the final ldexp can round into the subnormals.
+ * a = k u/s, b = (omega + k v)/s, g = (omega + k |v|)/s for the error. */
+struct psd_scaled {
+	double cd_m;	/* c/D = cd_m 2^cd_e */
+	int cd_e;
+	double a, b, g, q;
+};
+
+static int psd_scale(const struct psd_terms *t, struct psd_scaled *z)
 {
-	return t->D > 0 ? t->c * t->u / t->D : 0;
+	double ku = t->k * t->u, kv = t->w + t->k * t->v;
+	double s = fmax(fabs(ku), fabs(kv)), ms;
+	int ec, es;
+
+	if (!(s > 0))
+		return 0;	/* omega = 0 and K m = 0: no spectrum */
+	z->a = ku / s;
+	z->b = kv / s;
+	z->g = (t->w + t->k * fabs(t->v)) / s;
+	z->q = z->a * z->a + z->b * z->b;
+	ms = frexp(s, &es);
+	z->cd_m = frexp(t->c, &ec) / (ms * ms * z->q);
+	z->cd_e = ec - 2 * es;
+	return 1;
+}
+
+/* x 2^e; a result below DBL_MIN (0 included) has lost its relative
+ * accuracy: *floor is then the subnormal spacing, which bounds the
+ * rounding of the ldexp (half of it) and of a bound that underflowed. */
+static double scaled_value(double m, int e, double *floor)
+{
+	double x = ldexp(m, e);
+
+	*floor = fabs(x) < DBL_MIN ? DBL_TRUE_MIN : 0;
+	return x;
+}
+
+static double psd_value(const struct psd_terms *t, double *floor)
+{
+	struct psd_scaled z;
+	double mu;
+	int eu;
+
+	if (!psd_scale(t, &z)) {
+		*floor = 0;
+		return 0;
+	}
+	mu = frexp(t->u, &eu);	/* c/D times u, u's exponent joined to c/D's */
+	return scaled_value(z.cd_m * mu, z.cd_e + eu, floor);
 }
 
 double mob_model_psd_of(const mob_params *p, double omega, double K,
 			double complex m)
 {
 	struct psd_terms t = psd_terms(p, omega, K, m);
+	double floor;
 
-	return psd_value(&t);
+	return psd_value(&t, &floor);
 }
 
 /* |dS/du| err_u + |dS/dv| err_v, with dS/du = (c/D)(1 - 2 k^2 u^2/D) and
  * dS/dv = -2 c u k (omega + k v)/D^2, plus the rounding: ~8 eps in c u
- * and the divisions, and 6 eps [(k u)^2 + (omega + k |v|)^2] in D. */
+ * and the divisions, and 6 eps [(k u)^2 + (omega + k |v|)^2] in D.  In the
+ * scaled terms of psd_scale every factor but c/D is at most ~1, and
+ * |u| k/s = |a|: err = (c/D) [|1 - 2a^2/q| err_u + 2|a||b|/q err_v +
+ * |u| (8 + 6 (a^2 + g^2)/q) eps], then the subnormal floor. */
 double mob_model_psd_err(const mob_params *p, double omega, double K,
 			 mob_cresult m, double *err)
 {
 	struct psd_terms t = psd_terms(p, omega, K, m.val);
-	double s = psd_value(&t), ku, kv, big, dsdu, dsdv;
+	struct psd_scaled z;
+	double s, floor, x;
 
-	if (!(t.D > 0)) {	/* omega = 0 and K m = 0: no spectrum */
+	s = psd_value(&t, &floor);
+	if (!psd_scale(&t, &z)) {
 		*err = 0;
 		return s;
 	}
-	ku = t.k * t.u;
-	kv = t.w + t.k * t.v;
-	big = ku * ku + (t.w + t.k * fabs(t.v)) * (t.w + t.k * fabs(t.v));
-	dsdu = t.c / t.D * fabs(1 - 2 * ku * ku / t.D);
-	dsdv = 2 * t.c * fabs(t.u) * t.k * fabs(kv) / t.D / t.D;
-	*err = dsdu * m.err_re + dsdv * m.err_im +
-	       fabs(s) * (8 * MOB_EPS + 6 * MOB_EPS * big / t.D);
+	x = fabs(1 - 2 * z.a * z.a / z.q) * m.err_re +
+	    2 * fabs(z.a) * fabs(z.b) / z.q * m.err_im +
+	    fabs(t.u) * (8 * MOB_EPS +
+			 6 * MOB_EPS * (z.a * z.a + z.g * z.g) / z.q);
+	*err = ldexp(z.cd_m * x, z.cd_e) + floor;
 	if (!isfinite(*err))
 		*err = INFINITY;
 	return s;
+}
+
+/* With K = 0, S = c Re m/omega^2, and Re m <= 1 (the bulk term's real
+ * part is at most 1, the membrane's correction is negative): S stays below
+ * DBL_MAX/2 above omega = sqrt(2 c/DBL_MAX).  With K > 0, S <= c/(K^2
+ * mu0^2 Re m) has no such edge in omega. */
+double mob_model_psd_lowest_omega(const mob_params *p, double K)
+{
+	if (K > 0)
+		return 0;
+	return sqrt(2 * MOB_KB * p->T * mob_mu0(p)) * sqrt(2 / DBL_MAX);
+}
+
+/* A column that overflowed (K = 0 below mob_model_psd_lowest_omega, or
+ * parameters at the ends of their working ranges together). */
+static int psd_overflowed(const mob_psd *s)
+{
+	return !isfinite(s->psd.val) || !isfinite(s->psd_bulk) ||
+	       !isfinite(s->psd_wall);
 }
 
 int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
@@ -429,5 +503,5 @@ int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 	out->psd_bulk = mob_model_psd_of(p, omega, K, mob.bulk_ratio.val);
 	out->psd_wall = mob_model_psd_of(p, omega, K,
 			       mob_wall_mobility(p, dir));
-	return GSL_SUCCESS;
+	return psd_overflowed(out) ? GSL_EOVRFLW : GSL_SUCCESS;
 }

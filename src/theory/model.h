@@ -76,7 +76,9 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
  * psd.err bounds the error of psd from the mobility's error and every
  * rounding; it is never negative or NaN.  Where mu/mu0 underflows (the
  * bulk term at R lambda > ~1055, far beyond any membrane feature) a
- * column is 0, its true value below the smallest double. */
+ * column is 0, its true value below the smallest double.  A psd below
+ * DBL_MIN (f > ~1e150 Hz for the rbc set) or underflowed to 0 has an err
+ * of at least the subnormal spacing DBL_TRUE_MIN, never 0. */
 typedef struct mob_psd {
 	mob_result psd;
 	double psd_bulk, psd_wall;
@@ -91,7 +93,12 @@ double mob_model_psd_of(const mob_params *p, double omega, double K,
 double mob_model_psd_err(const mob_params *p, double omega, double K,
 			 mob_cresult m, double *err);
 
+/* GSL_EOVRFLW where a column overflows a double. */
 int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 		  mob_model_kind model, mob_psd *out);
+
+/* The lowest omega at which no column of the psd can overflow: with K = 0
+ * S ~ 2 kB T mu0/omega^2 overflows below ~1e-140 rad/s (0 when K > 0). */
+double mob_model_psd_lowest_omega(const mob_params *p, double K);
 
 #endif
