@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "args.h"
+#include "sets.h"
 
 /* Length of the key of a key=value word. */
 size_t mob_args_key_len(const mob_word *w)
@@ -243,13 +244,15 @@ static int check_scan_ends(mob_session *s, const mob_qparse *qp,
 		mob_param_id bad;
 		const mob_param_desc *d;
 		char v[MOB_UNITS_FMT_MAX], r[MOB_UNITS_FMT_MAX];
-		int n;
+		char rule[MOB_RULE_TEXT_MAX];
+		int n, in_range;
 
 		mob_params_scan_set(&q, qp->rq.scan,
 				    end ? qp->rq.range.hi : qp->rq.range.lo);
 		if (!mob_params_check(&q, &bad))
 			continue;
 		d = mob_param_descs(&n) + bad;
+		in_range = mob_param_in_working_range(d, mob_param_get(&q, d));
 		mob_units_format(v, sizeof v, mob_param_get(&q, d), d->dim, 6,
 				 0, 0);
 		mob_units_format(r, sizeof r, q.R, MOB_DIM_LENGTH, 6, 0, 0);
@@ -257,9 +260,12 @@ static int check_scan_ends(mob_session *s, const mob_qparse *qp,
 				    strlen(w->value),
 				    "%s: at the %s of the scan %s = %s %s%s%s",
 				    w->text, end ? "end" : "start", d->name, v,
-				    mob_param_rule_text(d),
-				    d->rule == MOB_RULE_ABOVE_R ? " = " : "",
-				    d->rule == MOB_RULE_ABOVE_R ? r : "");
+				    mob_set_rule_text(d, mob_param_get(&q, d),
+						      rule, sizeof rule),
+				    in_range && d->rule == MOB_RULE_ABOVE_R
+					    ? " = " : "",
+				    in_range && d->rule == MOB_RULE_ABOVE_R
+					    ? r : "");
 	}
 	return 0;
 }
@@ -298,6 +304,7 @@ static int take_option(mob_session *s, const mob_word *w,
 		       mob_qparse *qp, mob_error *e)
 {
 	const mob_param_desc *K = mob_param_desc_find("K", 1);
+	char rule[MOB_RULE_TEXT_MAX];
 	int choice;
 
 	switch (o->id) {
@@ -339,7 +346,8 @@ static int take_option(mob_session *s, const mob_word *w,
 			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
 					    strlen(w->value),
 					    "K = %s %s", w->value,
-					    mob_param_rule_text(K));
+					    mob_set_rule_text(K, qp->rq.K, rule,
+							      sizeof rule));
 		return 0;
 	}
 	return 0;

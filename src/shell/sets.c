@@ -136,9 +136,26 @@ static void fmt(char *buf, size_t n, double v, mob_dim dim)
 	mob_units_format(buf, n, v, dim, 6, 0, 0);
 }
 
-int mob_set_check(const mob_set *s, mob_error *e, const char **which)
+const char *mob_set_rule_text(const mob_param_desc *d, double v, char *buf,
+			      size_t n)
 {
 	char a[MOB_UNITS_FMT_MAX], b[MOB_UNITS_FMT_MAX];
+	double lo, hi;
+
+	if (isnan(v) || mob_param_in_working_range(d, v))
+		return mob_param_rule_text(d);
+	mob_param_working_range(d, &lo, &hi);
+	fmt(a, sizeof a, lo, d->dim);
+	fmt(b, sizeof b, hi, d->dim);
+	snprintf(buf, n,
+		 "is outside %s..%s, the working range of %s (its typical range widened by %d decades each way), where every quantity is computed without overflow",
+		 a, b, d->name, MOB_WORKING_DECADES);
+	return buf;
+}
+
+int mob_set_check(const mob_set *s, mob_error *e, const char **which)
+{
+	char a[MOB_UNITS_FMT_MAX], b[MOB_UNITS_FMT_MAX], rule[MOB_RULE_TEXT_MAX];
 	mob_param_id bad;
 	const mob_params *p = &s->p;
 	const mob_param_desc *d;
@@ -148,20 +165,23 @@ int mob_set_check(const mob_set *s, mob_error *e, const char **which)
 	if (!isnan(s->C) && !mob_param_allowed(mob_param_C(), s->C, 0))
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "C = %g %s", s->C,
-				     mob_param_rule_text(mob_param_C()));
+				     mob_set_rule_text(mob_param_C(), s->C,
+						       rule, sizeof rule));
 	if (!mob_params_check(p, &bad))
 		return 0;
 	d = mob_param_descs(&n) + bad;
 	*which = d->name;
 	fmt(a, sizeof a, mob_param_get(p, d), d->dim);
-	if (d->rule == MOB_RULE_ABOVE_R) {
+	if (d->rule == MOB_RULE_ABOVE_R &&
+	    mob_param_in_working_range(d, mob_param_get(p, d))) {
 		fmt(b, sizeof b, p->R, MOB_DIM_LENGTH);
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "%s = %s must exceed R = %s (the particle would touch the membrane)",
 				     d->name, a, b);
 	}
 	return mob_error_set(e, MOB_ERR_COMMAND, "%s = %s %s", d->name, a,
-			     mob_param_rule_text(d));
+			     mob_set_rule_text(d, mob_param_get(p, d), rule,
+					       sizeof rule));
 }
 
 int mob_set_name_ok(const char *name)

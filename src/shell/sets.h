@@ -55,6 +55,12 @@ double mob_set_value(const mob_set *s, const mob_param_info *pi);
  * and *which with the parameter at fault. */
 int mob_set_check(const mob_set *s, mob_error *e, const char **which);
 
+/* What d allows, as words for a message about the value v: its rule, or
+ * its working range with units when v lies outside it (written to buf). */
+#define MOB_RULE_TEXT_MAX 320
+const char *mob_set_rule_text(const mob_param_desc *d, double v, char *buf,
+			      size_t n);
+
 /* A set name: letters, digits, _ and -, starting with a letter. */
 int mob_set_name_ok(const char *name);
 

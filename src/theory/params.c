@@ -97,7 +97,7 @@ void mob_params_scan_set(mob_params *p, const mob_param_desc *d, double v)
 		p->ka = C * v;
 }
 
-int mob_param_allowed(const mob_param_desc *d, double v, double R)
+static int rule_holds(const mob_param_desc *d, double v, double R)
 {
 	switch (d->rule) {
 	case MOB_RULE_POSITIVE: return isfinite(v) && v > 0;
@@ -106,6 +106,33 @@ int mob_param_allowed(const mob_param_desc *d, double v, double R)
 	case MOB_RULE_ABOVE_R: return isfinite(v) && v > R;
 	}
 	return 0;
+}
+
+/* MOB_WORKING_DECADES either side of the typical range.  Measured: with
+ * one parameter anywhere in it and the others typical, every quantity
+ * command is finite with an honest err (the extreme_* script cases);
+ * beyond it the derived scales start to overflow (R = 1e-300 m: mu0 ~
+ * 1e301, its square in the psd overflows; T = 1e-300 K: D0 and the psd
+ * subnormal, with no digits left). */
+void mob_param_working_range(const mob_param_desc *d, double *lo, double *hi)
+{
+	*lo = d->typical_lo * MOB_WORKING_SCALE;
+	*hi = d->typical_hi / MOB_WORKING_SCALE;
+}
+
+int mob_param_in_working_range(const mob_param_desc *d, double v)
+{
+	double lo, hi;
+
+	if (v == 0 || isinf(v))	/* exact limits where the rule allows them */
+		return 1;
+	mob_param_working_range(d, &lo, &hi);
+	return fabs(v) >= lo && fabs(v) <= hi;
+}
+
+int mob_param_allowed(const mob_param_desc *d, double v, double R)
+{
+	return rule_holds(d, v, R) && mob_param_in_working_range(d, v);
 }
 
 const char *mob_param_rule_text(const mob_param_desc *d)

@@ -71,10 +71,20 @@ void mob_param_put(mob_params *p, const mob_param_desc *d, double v);
 /* Sets d to v as a scan over d does: ks keeps a finite ratio ka/ks. */
 void mob_params_scan_set(mob_params *p, const mob_param_desc *d, double v);
 
-/* Whether v is allowed by d's rule (R: the radius, for MOB_RULE_ABOVE_R);
- * and the rule as words for messages ("must be > 0 and finite"). */
+/* Whether v is allowed by d's rule (R: the radius, for MOB_RULE_ABOVE_R)
+ * and lies in its working range; and the rule as words for messages
+ * ("must be > 0 and finite"). */
 int mob_param_allowed(const mob_param_desc *d, double v, double R);
 const char *mob_param_rule_text(const mob_param_desc *d);
+
+/* The working range: the values (besides the exact limits 0 and inf that
+ * the rule may allow) at which every quantity is computed without
+ * overflow or lost digits, MOB_WORKING_DECADES decades either side of the
+ * typical range (R: 1e-50..1e37 m, T: 1e-43..1e45 K). */
+#define MOB_WORKING_DECADES 40
+#define MOB_WORKING_SCALE 1e-40	/* 10^-MOB_WORKING_DECADES */
+void mob_param_working_range(const mob_param_desc *d, double *lo, double *hi);
+int mob_param_in_working_range(const mob_param_desc *d, double v);
 
 /* Whether two sets of parameters are the same, field by field. */
 int mob_params_equal(const mob_params *a, const mob_params *b);
