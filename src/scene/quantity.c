@@ -149,22 +149,76 @@ static int friction_row(const mob_params *p, const mob_request *rq, double x,
 	return GSL_SUCCESS;
 }
 
+/* "f = 1.23e+300 Hz", or "omega = ..." when the request's axis is omega.
+ * The callers move an edge 0.5 % into the working side first, so that
+ * its 3 printed digits lie inside. */
+static void freq_text(const mob_request *rq, double omega, char *buf,
+		      size_t n)
+{
+	if (rq->axis == MOB_AX_OMEGA)
+		snprintf(buf, n, "omega = %.3g rad/s", omega);
+	else
+		snprintf(buf, n, "f = %.3g Hz", omega / (2 * M_PI));
+}
+
+/* The smaller and the larger end of the request's range (A..B may run
+ * downwards). */
+static void range_ends(const mob_request *rq, double *lo, double *hi)
+{
+	*lo = fmin(rq->range.lo, rq->range.hi);
+	*hi = fmax(rq->range.lo, rq->range.hi);
+}
+
+/* The dimensionless groups overflow a double at the highest frequencies
+ * (f ~ 1e300 Hz, less with extreme parameters): refused there. */
+static int freq_range_check(const mob_params *p, const mob_request *rq,
+			    char *msg, size_t n)
+{
+	double highest = mob_model_highest_omega(p, rq->model), lo, hi;
+	char edge[64];
+
+	range_ends(rq, &lo, &hi);
+	if (omega_of(p, rq->axis, hi) <= highest)
+		return GSL_SUCCESS;
+	freq_text(rq, highest / 1.005, edge, sizeof edge);
+	snprintf(msg, n,
+		 "omega or the groups beta, beta_t, beta_b (and sigma) overflow a double above %s: the range must end there or below (%g asked)",
+		 edge, hi);
+	return GSL_EOVRFLW;
+}
+
 /* With K = 0 the psd grows as 1/f^2 and overflows a double at the
- * lowest frequencies: refused there, with the frequency where it stops. */
+ * lowest frequencies: refused there, with the frequency where it stops;
+ * and the groups' edge at the highest. */
 static int psd_range_check(const mob_params *p, const mob_request *rq,
 			   char *msg, size_t n)
 {
-	double lowest = mob_model_psd_lowest_omega(p, rq->K);
-	double lo = omega_of(p, rq->axis, rq->range.lo);
-	int f = rq->axis != MOB_AX_OMEGA;
+	double lowest = mob_model_psd_lowest_omega(p, rq->K), lo, hi;
+	char edge[64];
 
-	if (lo >= lowest)
+	range_ends(rq, &lo, &hi);
+	if (omega_of(p, rq->axis, lo) < lowest) {
+		freq_text(rq, lowest * 1.005, edge, sizeof edge);
+		snprintf(msg, n,
+			 "with K = 0 the spectrum 2 kB T Re(mu)/omega^2 overflows a double below %s: the range must start there or above (%g asked), or K > 0",
+			 edge, lo);
+		return GSL_EOVRFLW;
+	}
+	return freq_range_check(p, rq, msg, n);
+}
+
+/* The MSD ~ 2 D0 t overflows a double at the longest times. */
+static int msd_range_check(const mob_params *p, const mob_request *rq,
+			   char *msg, size_t n)
+{
+	double longest = mob_model_longest_t(p), lo, hi;
+
+	range_ends(rq, &lo, &hi);
+	if (hi <= longest)
 		return GSL_SUCCESS;
-	lowest *= 1.005;	/* so that its 3 digits round up, never below */
 	snprintf(msg, n,
-		 "with K = 0 the spectrum 2 kB T Re(mu)/omega^2 overflows a double below %s = %.3g %s: the range must start there or above (%s = %g asked), or K > 0",
-		 f ? "f" : "omega", f ? lowest / (2 * M_PI) : lowest,
-		 f ? "Hz" : "rad/s", f ? "f" : "omega", rq->range.lo);
+		 "the msd 2 D0 t overflows a double above t = %.3g s: the range must end there or below (%g s asked)",
+		 longest / 1.005, hi);
 	return GSL_EOVRFLW;
 }
 
@@ -233,7 +287,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		freq_axes, { 1, 1e8, 81, 0 }, mobility_cols, mobility_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
-		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility },
+		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility,
+		freq_range_check },
 	[MOB_Q_MSD] = {
 		MOB_Q_MSD, "msd",
 		"mean-square displacement, Delta = 1 - MSD/(2 D0 t) and the local exponent",
@@ -243,7 +298,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"msd", "\\langle x^2\\rangle{} (m^2)",
 		"\\langle z^2\\rangle{} (m^2)", 1, "msd_bulk", "msd_wall",
-		mob_refrow_msd },
+		mob_refrow_msd, msd_range_check },
 	[MOB_Q_VACF] = {
 		MOB_Q_VACF, "vacf",
 		"velocity autocorrelation for t > 0 and the paper's scaled form",
@@ -286,7 +341,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT, 1,
 		"friction.re", "\\gamma_\\parallel/\\gamma_0",
-		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL },
+		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL,
+		freq_range_check },
 };
 
 const mob_quantity_desc *mob_quantity_table(int *n)

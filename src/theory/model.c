@@ -17,6 +17,14 @@ static void scale_cresult(mob_cresult *r, double s)
 	r->err_im *= s;
 }
 
+/* A value below DBL_MIN (0 included: underflowed, the true value is not
+ * 0) has lost its relative accuracy: two roundings into the subnormals
+ * (2 D0 t, then the product) cost at most the subnormal spacing. */
+static double subnormal_floor(double val, double err)
+{
+	return fabs(val) < DBL_MIN ? err + DBL_TRUE_MIN : err;
+}
+
 /* total = shear + bending, with the rounding of the sum added. */
 static mob_cresult add_cresult(mob_cresult a, mob_cresult b)
 {
@@ -81,6 +89,26 @@ static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
 }
 
 
+/* DBL_MAX/2/c^k, the argument at which a group c x^(1/k) reaches half of
+ * DBL_MAX; inf when c is 0 or inf (a modulus 0 or inf: an exact limit). */
+static double group_edge(double c, double k)
+{
+	return c > 0 && isfinite(c) ? pow(DBL_MAX / 2 / c, k) : INFINITY;
+}
+
+double mob_model_highest_omega(const mob_params *p, mob_model_kind model)
+{
+	double hi = fmin(group_edge(mob_beta(p, 1), 1),
+			 group_edge(mob_beta_t(p, 1), 1));
+
+	hi = fmin(hi, DBL_MAX / 2);	/* omega itself */
+
+	hi = fmin(hi, group_edge(mob_beta_b(p, 1), 3));
+	if (model == MOB_UNSTEADY)
+		hi = fmin(hi, group_edge(mob_sigma(p, 1), 2));
+	return hi;
+}
+
 /* The mobility with the unsteady parts asked for relative accuracy tol. */
 static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, double tol, mob_mobility *out)
@@ -90,6 +118,8 @@ static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 
 	if (!(omega >= 0) || isinf(omega))
 		return GSL_EDOM;
+	if (omega > mob_model_highest_omega(p, model))
+		return GSL_EOVRFLW;
 	mob_groups_at(p, omega, model == MOB_UNSTEADY, &g);
 	out->beta = g.beta;
 	out->beta_t = g.beta_t;
@@ -292,6 +322,12 @@ static int msd_steady(const mob_params *p, mob_dir dir, double t,
 	return GSL_SUCCESS;
 }
 
+/* The MSD is at most ~2 D0 t (1 - Delta <= 1; inertia only delays it). */
+double mob_model_longest_t(const mob_params *p)
+{
+	return DBL_MAX / (4 * mob_D0(p));
+}
+
 int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 		  mob_bending_kind bending, mob_model_kind model, mob_msd *out)
 {
@@ -299,10 +335,13 @@ int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 
 	if (!(t > 0) || isinf(t))
 		return GSL_EDOM;
+	if (t > mob_model_longest_t(p))
+		return GSL_EOVRFLW;
 	status = model == MOB_UNSTEADY ? msd_unsteady(p, dir, t, out)
 				       : msd_steady(p, dir, t, bending, out);
 	out->msd_wall = 2 * mob_D0(p) * t *
 			mob_wall_mobility(p, dir);
+	out->err = subnormal_floor(out->msd, out->err);
 	return status;
 }
 
@@ -339,8 +378,10 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
 		*vacf_slot(out, i) = -g.ratio * part.val * scale;
 	}
 	out->phi.val = D0 * g.ratio * sum;
-	out->phi.err = D0 * g.ratio * err +
-		       (n * MOB_EPS + D0T_ROUNDING) * fabs(out->phi.val);
+	out->phi.err = subnormal_floor(out->phi.val,
+				       D0 * g.ratio * err +
+				       (n * MOB_EPS + D0T_ROUNDING) *
+				       fabs(out->phi.val));
 	out->scaled = -out->phi.val * scale / D0;
 	return GSL_SUCCESS;
 }

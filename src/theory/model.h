@@ -34,8 +34,15 @@ typedef struct mob_mobility {
 	mob_cresult bulk_ratio;
 } mob_mobility;
 
+/* GSL_EOVRFLW above mob_model_highest_omega. */
 int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, mob_mobility *out);
+
+/* The highest omega at which omega and the groups beta, beta_t (~
+ * omega), beta_b (~ omega^(1/3)) and, unsteady, sigma (~ omega^(1/2))
+ * stay below half of DBL_MAX (omega itself for the rbc set: f ~ 1.4e307
+ * Hz; R = 1e37 m: f ~ 3e266 Hz). */
+double mob_model_highest_omega(const mob_params *p, mob_model_kind model);
 
 /* mu(omega)/mu0 = bulk_ratio + total (that is 1 + bulk + total, without
  * the cancellation of 1 + (x - 1)), with a bound on its error (the larger
@@ -54,6 +61,11 @@ typedef struct mob_msd {
 
 int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 		  mob_bending_kind bending, mob_model_kind model, mob_msd *out);
+
+/* The longest t at which the MSD (<= 2 D0 t) cannot overflow, DBL_MAX/(4
+ * D0); mob_model_msd returns GSL_EOVRFLW beyond.  An msd or vacf below
+ * DBL_MIN (t ~ 1e-300 s) has an err of at least the subnormal spacing. */
+double mob_model_longest_t(const mob_params *p);
 
 /* Delta and t Delta' (R/z0 included) of the steady model, summed over the
  * parts; the building block of msd, td and minalpha. */
