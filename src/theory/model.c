@@ -102,7 +102,6 @@ double mob_model_highest_omega(const mob_params *p, mob_model_kind model)
 			 group_edge(mob_beta_t(p, 1), 1));
 
 	hi = fmin(hi, DBL_MAX / 2);	/* omega itself */
-
 	hi = fmin(hi, group_edge(mob_beta_b(p, 1), 3));
 	if (model == MOB_UNSTEADY)
 		hi = fmin(hi, group_edge(mob_sigma(p, 1), 2));
@@ -397,22 +396,20 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
  * u + i v = m: no reciprocal of m, so a tiny m (fluid inertia at high
  * frequency) keeps its relative accuracy. */
 struct psd_terms {
-	double c, k, u, v, w, D;
+	double c, k, u, v, w;
 };
 
 static struct psd_terms psd_terms(const mob_params *p, double omega,
 				  double K, double complex m)
 {
 	struct psd_terms t;
-	double mu0 = mob_mu0(p), kv;
+	double mu0 = mob_mu0(p);
 
 	t.c = 2 * MOB_KB * p->T * mu0;
 	t.k = K * mu0;
 	t.u = creal(m);
 	t.v = cimag(m);
-	kv = omega + t.k * t.v;
 	t.w = omega;
-	t.D = t.k * t.u * (t.k * t.u) + kv * kv;
 	return t;
 }
 
