@@ -94,6 +94,10 @@ typedef struct mob_quantity_desc {
 	/* bench's entries, NULL-name terminated (NULL: not benched; needs
 	 * ref_row and a range) */
 	const mob_bench_entry *bench;
+	/* refuses, before the first row, a range where the quantity
+	 * overflows a double, naming the range that works (NULL: none) */
+	int (*range_check)(const mob_params *p, const mob_request *rq,
+			   char *msg, size_t n);
 } mob_quantity_desc;
 
 /* The rows (n of them, in the order of mob_quantity). */

@@ -56,8 +56,15 @@ typedef struct mob_mobility {
 	mob_cresult bulk_ratio;
 } mob_mobility;
 
+/* GSL_EOVRFLW above mob_model_highest_omega. */
 int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, mob_mobility *out);
+
+/* The highest omega at which omega and the groups beta, beta_t (~
+ * omega), beta_b (~ omega^(1/3)) and, unsteady, sigma (~ omega^(1/2))
+ * stay below half of DBL_MAX (omega itself for the rbc set: f ~ 1.4e307
+ * Hz; R = 1e37 m: f ~ 3e266 Hz). */
+double mob_model_highest_omega(const mob_params *p, mob_model_kind model);
 
 /* mu(omega)/mu0 = bulk_ratio + total (that is 1 + bulk + total, without
  * the cancellation of 1 + (x - 1)), with a bound on its error (the larger
@@ -76,6 +83,11 @@ typedef struct mob_msd {
 
 int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 		  mob_bending_kind bending, mob_model_kind model, mob_msd *out);
+
+/* The longest t at which the MSD (<= 2 D0 t) cannot overflow, DBL_MAX/(4
+ * D0); mob_model_msd returns GSL_EOVRFLW beyond.  An msd or vacf below
+ * DBL_MIN (t ~ 1e-300 s) has an err of at least the subnormal spacing. */
+double mob_model_longest_t(const mob_params *p);
 
 /* Delta and t Delta' (R/z0 included) of the steady model, summed over the
  * parts; the building block of msd, td and minalpha. */
@@ -101,7 +113,9 @@ int mob_model_vacf(const mob_params *p, mob_dir dir, double t,
  * psd.err bounds the error of psd from the mobility's error and every
  * rounding; it is never negative or NaN.  Where mu/mu0 underflows (the
  * bulk term at R lambda > ~1055, far beyond any membrane feature) a
- * column is 0, its true value below the smallest double. */
+ * column is 0, its true value below the smallest double.  A psd below
+ * DBL_MIN (f > ~1e150 Hz for the rbc set) or underflowed to 0 has an err
+ * of at least the subnormal spacing DBL_TRUE_MIN, never 0. */
 typedef struct mob_psd {
 	mob_result psd;
 	double psd_bulk, psd_wall;
@@ -116,7 +130,12 @@ double mob_model_psd_of(const mob_params *p, double omega, double K,
 double mob_model_psd_err(const mob_params *p, double omega, double K,
 			 mob_cresult m, double *err);
 
+/* GSL_EOVRFLW where a column overflows a double. */
 int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 		  mob_model_kind model, mob_psd *out);
+
+/* The lowest omega at which no column of the psd can overflow: with K = 0
+ * S ~ 2 kB T mu0/omega^2 overflows below ~1e-140 rad/s (0 when K > 0). */
+double mob_model_psd_lowest_omega(const mob_params *p, double K);
 
 #endif

@@ -101,7 +101,7 @@ void mob_params_scan_set(mob_params *p, const mob_param_desc *d, double v)
 		p->ka = C * v;
 }
 
-int mob_param_allowed(const mob_param_desc *d, double v, double R)
+static int rule_holds(const mob_param_desc *d, double v, double R)
 {
 	switch (d->rule) {
 	case MOB_RULE_POSITIVE: return isfinite(v) && v > 0;
@@ -111,6 +111,33 @@ int mob_param_allowed(const mob_param_desc *d, double v, double R)
 	case MOB_RULE_OR_UNSET: return isnan(v) || (isfinite(v) && v >= 0);
 	}
 	return 0;
+}
+
+/* MOB_WORKING_DECADES either side of the typical range.  Measured: with
+ * one parameter anywhere in it and the others typical, every quantity
+ * command is finite with an honest err (the extreme_* script cases);
+ * beyond it the derived scales start to overflow (R = 1e-300 m: mu0 ~
+ * 1e301, its square in the psd overflows; T = 1e-300 K: D0 and the psd
+ * subnormal, with no digits left). */
+void mob_param_working_range(const mob_param_desc *d, double *lo, double *hi)
+{
+	*lo = d->typical_lo * MOB_WORKING_SCALE;
+	*hi = d->typical_hi / MOB_WORKING_SCALE;
+}
+
+int mob_param_in_working_range(const mob_param_desc *d, double v)
+{
+	double lo, hi;
+
+	if (v == 0 || isinf(v))	/* exact limits where the rule allows them */
+		return 1;
+	mob_param_working_range(d, &lo, &hi);
+	return fabs(v) >= lo && fabs(v) <= hi;
+}
+
+int mob_param_allowed(const mob_param_desc *d, double v, double R)
+{
+	return rule_holds(d, v, R) && mob_param_in_working_range(d, v);
 }
 
 const char *mob_param_rule_text(const mob_param_desc *d)
@@ -199,9 +226,31 @@ double mob_beta_t(const mob_params *p, double omega)
 	return over_modulus(12 * p->z0 * p->eta * omega, p->ks);
 }
 
+/* cbrt(a b/c) for finite a, b, c > 0 where the quotient a b/c would
+ * overflow or underflow though its cube root does not (f > ~1e290 Hz, or
+ * kb ~ 1e-300 J): the binary exponents come out exactly (frexp), the
+ * mantissas take the same two roundings as the plain expression, and
+ * 2^(3k) leaves the root as 2^k (ldexp), so the rounding bound of beta_b
+ * (model.c) still holds. */
+static double cbrt_of_ratio(double a, double b, double c)
+{
+	int ea, eb, ec, e, k;
+	double m = frexp(a, &ea) * frexp(b, &eb) / frexp(c, &ec);
+
+	e = ea + eb - ec;
+	k = e >= 0 ? e / 3 : -((2 - e) / 3);	/* floor(e/3) */
+	return ldexp(cbrt(ldexp(m, e - 3 * k)), k);
+}
+
+/* The plain expression wherever its quotient is a normal double (the
+ * same bits as always), the scaled one only beyond. */
 double mob_beta_b(const mob_params *p, double omega)
 {
-	return 2 * p->z0 * cbrt(over_modulus(4 * p->eta * omega, p->kb));
+	double q = over_modulus(4 * p->eta * omega, p->kb);
+
+	if ((q == 0 || isnormal(q)) || p->kb == 0 || isinf(p->kb))
+		return 2 * p->z0 * cbrt(q);
+	return 2 * p->z0 * cbrt_of_ratio(4 * p->eta, omega, p->kb);
 }
 
 double mob_sigma(const mob_params *p, double omega)
