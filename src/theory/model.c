@@ -59,6 +59,13 @@ static void add_group_rounding(mob_cresult *r, int k)
 		     fabs(cimag(r->val));
 }
 
+/* Adds the rounding of R/z0 and of the product by it. */
+static void add_ratio_rounding(mob_cresult *r)
+{
+	r->err_re += RATIO_ROUNDING * fabs(creal(r->val));
+	r->err_im += RATIO_ROUNDING * fabs(cimag(r->val));
+}
+
 /* Every part of the direction, steady or with fluid inertia. */
 static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
 			  double tol, mob_mobility *out)
@@ -75,6 +82,8 @@ static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
 			return status;
 		if (!unsteady)
 			add_group_rounding(r, parts[i].group_power);
+		else	/* unsteady.c's err has the groups' rounding */
+			add_ratio_rounding(r);
 	}
 	return GSL_SUCCESS;
 }

@@ -20,8 +20,14 @@
  * integrand, in u = ln s away from 0 (the integrands vary on the scale of s
  * between their features), with breakpoints at the features: s ~ sigma,
  * beta/2, beta_t/2, beta_b/2, the inertial bending resonance (below), 1.
- * Error per interval: |K21 - G10| per part plus the rounding of the
- * integrand (scaled by the condition of its denominator); the pieces cut
+ * Error per interval: QUADPACK's estimate from |K21 - G10| per part (as
+ * GSL's QAG), and the rounding of the integrand (scaled by the condition
+ * of its denominator).  The partition is refined until the quadrature
+ * error is below the rounding, whatever tol, so that err is within a small
+ * factor of the actual error (issue 14 item 4; it was tol times the value,
+ * 1e6 times too large); err also holds what the rounding of the groups
+ * moves the value by (their derivatives: analytic for the betas, a
+ * difference in sigma^2).  The pieces cut
  * off at s < S_MIN and s > L are bounded from the inequalities
  * |E| <= 1, |e^{-d}| <= 1 (Re d >= 0), |q| >= 2s, |r| >= s and the angle
  * between the two terms of each denominator (<= 3 pi/4, so |A + B| >=
@@ -54,6 +60,13 @@ struct uparams {
 #define NMAX 600        /* intervals */
 #ifndef FILL
 #define FILL 32         /* widest ratio b/a of an initial interval */
+#endif
+/* The rounding of one evaluation and of the rule's sum, in eps times the
+ * integral of the rounding weight (struct uval); calibrated against Arb
+ * (tests/test_property.c, tests/test_unsteady.c): the largest actual
+ * error seen is below a quarter of it. */
+#ifndef RND_EPS
+#define RND_EPS 8.0
 #endif
 #define LOWER_ANGLE 0.541 /* sin(pi/8)*sqrt(2): |A+B| >= this max(|A|,|B|) */
 
@@ -133,74 +146,89 @@ static inline double complex sqrt_q1(double x, double y)
 	return CMPLX(re, 0.5 * y / re);
 }
 
-/* The integrand at s; *fa gets a bound on |f| times the condition number
- * of its denominator A + B, 1.5 (|A| + |B|)/|A + B| in l1 norms (what the
- * rounding error of one evaluation scales with). */
-static double complex integrand(const struct uparams *p, double s,
-				double *fa)
+/* What one evaluation of the integrand gives: f, the weight of its
+ * rounding, and its derivatives with respect to the logarithms of the
+ * groups (for the rounding of the groups themselves). */
+struct uval {
+	double complex f;
+	double fa;              /* |f| (condition of the denominator + |d|) */
+	double complex dg[2];   /* d f/d ln beta (beta_b), d f/d ln beta_t */
+};
+
+/* Adds one term N/(A + B) of the integrand to *u: its rounding weight is
+ * |f| times the condition 1.5 (|A| + |B|)/|A + B| of the denominator (l1
+ * norms) plus |d| (the phase of e^{-d}, and the sensitivity of E and
+ * e^{-d} to sigma^2); its derivative in the group that multiplies X (B
+ * or A) is -k f X/(A + B). */
+static void add_term(struct uval *u, double complex f, double complex A,
+		     double complex B, double complex X, int k, int slot,
+		     double complex d)
+{
+	double complex den = A + B;
+
+	u->f += f;
+	u->fa += l1(f) * 1.5 * (l1(A) + l1(B)) / l1(den);
+	(void)d;
+	u->dg[slot] -= k * f * X * recip(den);
+}
+
+/* The integrand at s (the header comment's forms). */
+static void integrand(const struct uparams *p, double s, struct uval *u)
 {
 	double s2 = s * s, e2s = exp(-2 * s);
 	double complex r = sqrt_q1(s2, p->sig2);
 	double complex q = r + s, iq = recip(q);
 	double complex d = CMPLX(0, p->sig2) * iq;
-	double complex E, emd, f = 0, A, B, den;
+	double complex E, emd, A, B, f;
 
+	u->f = 0;
+	u->fa = 0;
+	u->dg[0] = u->dg[1] = 0;
 	expm1_ratio(d, &E, &emd);
 	switch (p->part) {
 	case U_PAR_SHEAR:
-		*fa = 0;
 		if (p->has_sh) {
 			double complex a = s * E + emd;
 
 			A = p->sh_c4 * s2;
 			B = I * p->sh_cb * q;
-			den = A + B;
 			f = -3 * s * s2 * e2s * p->sh_scale * a * a * iq *
-			    recip(den);
-			*fa = l1(f) * 1.5 * (l1(A) + l1(B)) / l1(den);
+			    recip(A + B);
+			add_term(u, f, A, B, B, 1, 0, d);
 		}
 		if (p->has_t) {
-			double complex g;
-
 			A = p->t_cr * r;
 			B = -I * p->t_cs * s2;
-			den = A + B;
-			g = 0.75 * I * s * s2 * e2s * p->t_scale * emd * emd *
-			    recip(r * den);
-			f += g;
-			*fa += l1(g) * 1.5 * (l1(A) + l1(B)) / l1(den);
+			f = 0.75 * I * s * s2 * e2s * p->t_scale * emd * emd *
+			    recip(r * (A + B));
+			add_term(u, f, A, B, A, 1, 1, d);
 		}
-		return f;
+		return;
 	case U_PERP_SHEAR:
 		A = p->sh_c4 * s2;
 		B = I * p->sh_cb * q;
-		den = A + B;
 		f = -6 * s2 * s2 * s * e2s * p->sh_scale * E * E * iq *
-		    recip(den);
-		break;
+		    recip(A + B);
+		add_term(u, f, A, B, B, 1, 0, d);
+		return;
 	case U_PAR_BEND:
 		A = p->b_c16 * s2 * s2 * s;
 		B = I * p->b_cb * r * q;
-		den = A + B;
 		f = -12 * s2 * s2 * s2 * s * e2s * p->b_scale * r * E * E * iq *
-		    recip(den);
-		break;
+		    recip(A + B);
+		add_term(u, f, A, B, B, 3, 0, d);
+		return;
 	case U_PERP_BEND: {
 		double complex b = s * E - 1.0;
 
 		A = p->b_c16 * s2 * s2 * s;
 		B = I * p->b_cb * r * q;
-		den = A + B;
 		f = -24 * s2 * s2 * s2 * s * e2s * p->b_scale * b * b * iq *
-		    recip(r * den);
-		break;
+		    recip(r * (A + B));
+		add_term(u, f, A, B, B, 3, 0, d);
+		return;
 	}
-	default:
-		*fa = 0;
-		return 0;
 	}
-	*fa = l1(f) * 1.5 * (l1(A) + l1(B)) / l1(den);
-	return f;
 }
 
 /* Upper bound of |f(s)| e^{2s} (for the tail) from the inequalities in the
@@ -294,21 +322,19 @@ static const double wgk[11] = {
 
 struct ival {
 	double a, b;
-	double complex v;
-	double er, ei;
-	double rnd;   /* the rounding part of er and ei */
-	int logmode;  /* integrate in u = ln s */
+	double complex v, g;    /* K21 and G10 */
+	double er, ei;          /* quadrature error of v, |Re|, |Im| */
+	double rnd;             /* bound on the rounding of v */
+	double complex dg[2];   /* K21 of the group derivatives */
+	int logmode;            /* integrate in u = ln s */
 };
 
-/* Gauss-Kronrod 10/21 on one interval (in u = ln s in log mode, where a
- * node pair is s = e^c e^{+-h x}, one exp for both); error |K - G| per
- * part plus 50 eps times the integral of |f| cond (rounding of the
- * evaluations and the sum). */
-static void gk21(const struct uparams *p, struct ival *iv)
+/* The 21 nodes of an interval (in u = ln s in log mode, where a node pair
+ * is s = e^c e^{+-h x}, one exp for both) with their Jacobians: node 2j,
+ * 2j+1 are the pair of xgk[j], node 20 the centre. */
+static void gk_nodes(const struct ival *iv, double *s, double *jac)
 {
-	double complex k, g = 0, f1, f2;
-	double fa1, fa2, ra, rnd, c, h, s1, s2, j1, j2;
-	int j;
+	double c, h;
 
 	if (iv->logmode) {
 		c = exp(0.5 * (log(iv->a) + log(iv->b)));
@@ -317,34 +343,88 @@ static void gk21(const struct uparams *p, struct ival *iv)
 		c = 0.5 * (iv->a + iv->b);
 		h = 0.5 * (iv->b - iv->a);
 	}
-	j1 = iv->logmode ? h * c : h;
-	k = wgk[10] * j1 * integrand(p, c, &fa1);
-	ra = wgk[10] * j1 * fa1;
-	for (j = 0; j < 10; j++) {
+	for (int j = 0; j < 10; j++) {
 		if (iv->logmode) {
 			double e = exp(h * xgk[j]);
 
-			s1 = c / e;
-			s2 = c * e;
-			j1 = h * s1;
-			j2 = h * s2;
+			s[2 * j] = c / e;
+			s[2 * j + 1] = c * e;
+			jac[2 * j] = h * s[2 * j];
+			jac[2 * j + 1] = h * s[2 * j + 1];
 		} else {
-			s1 = c - h * xgk[j];
-			s2 = c + h * xgk[j];
-			j1 = j2 = h;
+			s[2 * j] = c - h * xgk[j];
+			s[2 * j + 1] = c + h * xgk[j];
+			jac[2 * j] = jac[2 * j + 1] = h;
 		}
-		f1 = j1 * integrand(p, s1, &fa1);
-		f2 = j2 * integrand(p, s2, &fa2);
-		k += wgk[j] * (f1 + f2);
-		ra += wgk[j] * (j1 * fa1 + j2 * fa2);
-		if (j % 2 == 1)
-			g += wg[j / 2] * (f1 + f2);
 	}
-	rnd = 50 * DBL_EPSILON * ra;
-	iv->v = k;
-	iv->rnd = rnd;
-	iv->er = fabs(creal(k - g)) + rnd;
-	iv->ei = fabs(cimag(k - g)) + rnd;
+	s[20] = c;
+	jac[20] = iv->logmode ? h * c : h;
+}
+
+static double kronrod_weight(int i)
+{
+	return wgk[i == 20 ? 10 : i / 2];
+}
+
+/* QUADPACK's estimate of the error of K21 from |K21 - G10| = e (what GSL's
+ * QAG reports): resasc min(1, (200 e/resasc)^1.5), resasc = int |F - mean
+ * F| (per part). */
+static double quadpack_error(double e, double resasc)
+{
+	return resasc > 0 && e > 0 ? resasc * fmin(1, pow(200 * e / resasc, 1.5))
+				   : e;
+}
+
+/* Gauss-Kronrod 10/21 on one interval: K21, its quadrature error per part
+ * (quadpack_error) and RND_EPS eps times the integral of the rounding
+ * weight. */
+static void gk21(const struct uparams *p, struct ival *iv)
+{
+	double s[21], jac[21], ra = 0, rr = 0, ri = 0;
+	double complex F[21], mean;
+	struct uval u;
+	int i;
+
+	gk_nodes(iv, s, jac);
+	iv->v = iv->g = iv->dg[0] = iv->dg[1] = 0;
+	for (i = 0; i < 21; i++) {
+		double w = kronrod_weight(i);
+
+		integrand(p, s[i], &u);
+		F[i] = jac[i] * u.f;
+		iv->v += w * F[i];
+		iv->dg[0] += w * jac[i] * u.dg[0];
+		iv->dg[1] += w * jac[i] * u.dg[1];
+		ra += w * jac[i] * u.fa;
+		if (i < 20 && (i / 2) % 2 == 1)
+			iv->g += wg[i / 4] * F[i];
+	}
+	mean = 0.5 * iv->v;	/* the weights sum to 2 */
+	for (i = 0; i < 21; i++) {
+		double complex dv = F[i] - mean;
+
+		rr += kronrod_weight(i) * fabs(creal(dv));
+		ri += kronrod_weight(i) * fabs(cimag(dv));
+	}
+	iv->rnd = RND_EPS * DBL_EPSILON * ra;
+	iv->er = quadpack_error(fabs(creal(iv->v - iv->g)), rr);
+	iv->ei = quadpack_error(fabs(cimag(iv->v - iv->g)), ri);
+}
+
+/* G10 alone on one interval (for the sigma^2 difference). */
+static double complex g10(const struct uparams *p, const struct ival *iv)
+{
+	double s[21], jac[21];
+	double complex g = 0;
+	struct uval u;
+
+	gk_nodes(iv, s, jac);
+	for (int i = 0; i < 20; i++)
+		if ((i / 2) % 2 == 1) {
+			integrand(p, s[i], &u);
+			g += wg[i / 4] * jac[i] * u.f;
+		}
+	return g;
 }
 
 static int cmp_double(const void *x, const void *y)
@@ -448,14 +528,13 @@ static void part_target(double complex v, double tol, double *t_re,
 	*t_im = fmax(tol * fmax(fabs(cimag(v)), 1e-2 * a), DBL_MIN);
 }
 
-static int worst_interval(const struct ival *iv, int n, double t_re,
-			  double t_im)
+static int worst_interval(const struct ival *iv, int n)
 {
 	int i, w = 0;
 	double m = -1;
 
 	for (i = 0; i < n; i++) {
-		double e = iv[i].er / t_re + iv[i].ei / t_im;
+		double e = iv[i].er + iv[i].ei;
 
 		if (e > m) {
 			m = e;
@@ -482,13 +561,96 @@ static int bisect(const struct uparams *p, struct ival *iv, int w, int n)
 	return 1;
 }
 
-/* Global adaptive GK21 over [0, L], L grown until the tail is negligible. */
+/* The intervals summed: the value by Neumaier's compensated sum (its
+ * rounding stays ~eps |v| however many intervals), the quadrature error
+ * per part, the rounding bound, the group derivatives. */
+struct usum {
+	double complex v, dg[2];
+	double qre, qim, rnd, vabs;
+};
+
+static void neumaier(double *sum, double *comp, double x)
+{
+	double t = *sum + x;
+
+	*comp += fabs(*sum) >= fabs(x) ? (*sum - t) + x : (x - t) + *sum;
+	*sum = t;
+}
+
+static void sum_intervals(const struct ival *iv, int n, struct usum *t)
+{
+	double sr = 0, si = 0, cr = 0, ci = 0;
+
+	memset(t, 0, sizeof(*t));
+	for (int i = 0; i < n; i++) {
+		neumaier(&sr, &cr, creal(iv[i].v));
+		neumaier(&si, &ci, cimag(iv[i].v));
+		t->qre += iv[i].er;
+		t->qim += iv[i].ei;
+		t->rnd += iv[i].rnd;
+		t->vabs += l1(iv[i].v);
+		t->dg[0] += iv[i].dg[0];
+		t->dg[1] += iv[i].dg[1];
+	}
+	t->v = CMPLX(sr + cr, si + ci);
+}
+
+/* d v/d ln sigma^2 by a forward difference on the final intervals (the
+ * integrand is smooth in sigma^2): a step of 2^-20 leaves ~1e-6 relative
+ * of truncation and ~rounding/step of noise in it, both negligible once
+ * multiplied by the few eps of sigma^2's rounding. */
+#define SIG2_STEP 0x1p-20
+
+static double complex sigma2_derivative(const struct uparams *p,
+					const struct ival *iv, int n)
+{
+	struct uparams q = *p;
+	double complex dv = 0;
+
+	if (p->sig2 == 0)
+		return 0;
+	q.sig2 = p->sig2 * (1 + SIG2_STEP);
+	for (int i = 0; i < n; i++)
+		dv += g10(&q, &iv[i]) - iv[i].g;
+	return dv / SIG2_STEP;
+}
+
+/* The error of the sum: quadrature (|K21 - G10|, the cut-off head and
+ * tail), the rounding of the evaluations and of the sum, and what the
+ * rounding of the groups moves the value by (GROUP_ROUNDING relative in
+ * beta, beta_t, beta_b, SIG2_ROUNDING in sigma^2: params.c's formulas,
+ * DESIGN.md §3, from the raw parameters). */
+#define GROUP_ROUNDING (3 * DBL_EPSILON)
+#define SIG2_ROUNDING (4 * DBL_EPSILON)
+
+static void final_error(const struct usum *t, double cut, int n,
+			double complex dsig, mob_cresult *res)
+{
+	double sum_rnd = n * n * DBL_EPSILON * DBL_EPSILON * t->vabs;
+	double gr = GROUP_ROUNDING * (fabs(creal(t->dg[0])) +
+				      fabs(creal(t->dg[1])));
+	double gi = GROUP_ROUNDING * (fabs(cimag(t->dg[0])) +
+				      fabs(cimag(t->dg[1])));
+
+	res->val = t->v;
+	res->err_re = t->qre + cut + t->rnd + sum_rnd + gr +
+		      SIG2_ROUNDING * fabs(creal(dsig)) +
+		      DBL_EPSILON * fabs(creal(t->v)) + 1e-300;
+	res->err_im = t->qim + cut + t->rnd + sum_rnd + gi +
+		      SIG2_ROUNDING * fabs(cimag(dsig)) +
+		      DBL_EPSILON * fabs(cimag(t->v)) + 1e-300;
+}
+
+/* Global adaptive GK21 over [0, L], L grown until the tail is negligible,
+ * refined until the quadrature error is below the rounding bound (so err
+ * is within a small factor of the actual error, whatever tol); tol only
+ * decides the status. */
 static int integrate(const struct uparams *p, double tol, mob_cresult *res)
 {
 	struct ival iv[NMAX];
+	struct usum t;
 	double pt[NMAX / 2];
-	double L = 30, lo, head = 0, tail, sre, sim, srnd, t_re, t_im;
-	double complex v;
+	double L = 30, lo, head = 0, tail, t_re, t_im;
 	int n = 0, np, i, status = GSL_SUCCESS;
 
 	if (p->has_b)
@@ -512,32 +674,8 @@ static int integrate(const struct uparams *p, double tol, mob_cresult *res)
 	}
 	tail = tail_bound(p, L);
 	for (;;) {
-		v = 0;
-		sre = head + tail;
-		sim = head + tail;
-		srnd = 0;
-		for (i = 0; i < n; i++) {
-			v += iv[i].v;
-			sre += iv[i].er;
-			sim += iv[i].ei;
-			srnd += iv[i].rnd;
-		}
-		part_target(v, tol, &t_re, &t_im);
-		/* bisection does not reduce rounding: when the integrand's
-		 * conditioning forbids tol, settle for twice the rounding */
-		t_re = fmax(t_re, 2 * srnd);
-		t_im = fmax(t_im, 2 * srnd);
-		if (sre <= t_re && sim <= t_im) {
-			part_target(v, tol, &t_re, &t_im);
-			if (sre > t_re || sim > t_im)
-				status = GSL_EROUND;
-			break;
-		}
-		if (n >= NMAX) {
-			status = GSL_EMAXITER;
-			break;
-		}
-		if (tail > 0.1 * fmin(t_re, t_im) && L < 1e6) {
+		sum_intervals(iv, n, &t);
+		if (tail > 0.1 * t.rnd && L < 1e6 && n < NMAX) {
 			iv[n].a = L;
 			iv[n].b = 2 * L;
 			iv[n].logmode = 1;
@@ -546,18 +684,23 @@ static int integrate(const struct uparams *p, double tol, mob_cresult *res)
 			tail = tail_bound(p, L);
 			continue;
 		}
-		if (!bisect(p, iv, worst_interval(iv, n, t_re, t_im), n)) {
+		if (t.qre <= t.rnd && t.qim <= t.rnd)
+			break;
+		if (n >= NMAX) {
+			status = GSL_EMAXITER;
+			break;
+		}
+		if (!bisect(p, iv, worst_interval(iv, n), n)) {
 			status = GSL_EROUND;
 			break;
 		}
 		n++;
 	}
-	/* summation rounding, and an absolute floor for values that
-	 * underflow (beta_b^-3 below DBL_MIN) */
-	res->val = v;
-	res->err_re = sre + 2 * n * DBL_EPSILON * fabs(creal(v)) + 1e-300;
-	res->err_im = sim + 2 * n * DBL_EPSILON * fabs(cimag(v)) + 1e-300;
-	return status;
+	final_error(&t, head + tail, n, sigma2_derivative(p, iv, n), res);
+	part_target(res->val, tol, &t_re, &t_im);
+	if (res->err_re <= t_re && res->err_im <= t_im)
+		return GSL_SUCCESS;
+	return status ? status : GSL_EROUND;
 }
 
 static int bad_group(double x)

@@ -5,8 +5,12 @@
  * sigma = z0 (rho omega/eta)^(1/2).  r - s is computed as
  * i sigma^2/(r + s) and differences of exponentials with expm1, so the
  * results tend continuously to the steady ones as sigma -> 0 (sigma = 0
- * gives the steady value).  tol is the requested relative accuracy (1e-8
- * is the default used by the shell); err_re/err_im are honest bounds.
+ * gives the steady value).  err_re/err_im bound the error, and are
+ * within a small factor of it (the quadrature is refined to below the
+ * rounding, whatever tol); they include the effect of a relative rounding
+ * of up to 3 eps in beta, beta_t, beta_b and 4 eps in sigma^2 (that of
+ * params.c's formulas from the raw parameters).  tol (1e-8 is the default
+ * used by the shell) only decides the status.
  *
  * A group of INFINITY means no resistance of that kind: that part is
  * exactly 0 (par shear: each of its two terms separately, so ks = 0,
