@@ -3,6 +3,19 @@
 #include <math.h>
 #include "quad.h"
 
+/* The error of T_h from d = |T_h - T_{2h}|: for an integrand analytic in
+ * a strip the rule errs by ~C e^{-2 pi a/h}, so T_{2h} by ~C e^{-pi a/h}
+ * ~ d and T_h by ~d^2/C; with C no smaller than |T_h|/SQ_SAFETY that is
+ * below SQ_SAFETY d^2/|T_h| (never taken above d itself). */
+#define SQ_SAFETY 100.0
+
+static double trap_error(double t1, double t2)
+{
+	double d = fabs(t1 - t2);
+
+	return t1 != 0 ? fmin(d, SQ_SAFETY * d * (d / fabs(t1))) : d;
+}
+
 /* Trapezoid in u = ln x.  Odd and even nodes are summed apart, so that
  * T_{2h} = 2 h (even sum) comes for free as the error check of T_h. */
 int mob_quad_logtrap_e(mob_quad_vfn f, void *ctx, int nf, double x_lo,
@@ -48,7 +61,7 @@ int mob_quad_logtrap_e(mob_quad_vfn f, void *ctx, int nf, double x_lo,
 		/* rounding: the sum, the nodes (a few ulp each) and f itself */
 		/* beyond an end where |f x| falls like e^{-|u|} or faster, the
 		 * cut part is below |f x| at the end node */
-		res[i].err = fabs(t1 - t2) + 16 * MOB_EPS * h * absum[i] +
+		res[i].err = trap_error(t1, t2) + 16 * MOB_EPS * h * absum[i] +
 			     ends[i];
 	}
 	return GSL_SUCCESS;

@@ -7,9 +7,10 @@
  * is ~ e^{-2 pi d/h}, so it resolves features at every scale of x (layers
  * at x ~ 1e-6 and at x ~ 10 cost the same) with one uniform step.  The
  * integrand is vector-valued (nf <= MOB_QUAD_MAXF components share the
- * nodes; res[0..nf-1] receive the integrals).  err = |T_h - T_{2h}| (T_{2h}
- * uses every other node, and errs by about the square root of T_h's error,
- * so this is pessimistic) plus the rounding of the sum plus the end nodes'
+ * nodes; res[0..nf-1] receive the integrals).  err = min(d, 100 d^2/|T_h|)
+ * with d = |T_h - T_{2h}| (T_{2h} uses every other node and errs by about
+ * the square root of T_h's error, so d alone would overstate it by that
+ * root: 1e-9 where T_h is exact) plus the rounding of the sum plus the end nodes'
  * |f x| (what is cut off when |f x| falls like e^{-|u|} or faster beyond).
  * The caller chooses x_lo, x_hi so that the integral outside is
  * negligible, and adds its own bounds for it.
