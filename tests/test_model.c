@@ -714,7 +714,7 @@ static Suite *model_suite(void)
 	Suite *s = suite_create("model");
 	TCase *tc = tcase_create("model");
 
-	tcase_set_timeout(tc, 120);
+	tcase_set_timeout(tc, 600);
 	tcase_add_test(tc, test_params_checks);
 	tcase_add_test(tc, test_part_table_limits);
 	tcase_add_test(tc, test_params_notes);

@@ -344,6 +344,13 @@ static int integ_ok(int status)
 	       status == GSL_EDIVERGE;
 }
 
+/* GSL refuses epsrel below 50 eps when the absolute goal is 0 (a first
+ * panel): the tightest it accepts. */
+static double qag_epsrel(double epsrel)
+{
+	return fmax(epsrel, 64 * DBL_EPSILON);
+}
+
 /* One adaptive Gauss-Kronrod panel; abs_goal keeps panels that are
  * negligible next to the sum from chasing relative accuracy. */
 static int panel_qag(double (*fn)(double, void *), struct fdt_eval *e,
@@ -354,7 +361,8 @@ static int panel_qag(double (*fn)(double, void *), struct fdt_eval *e,
 	double val, err;
 	int status;
 
-	status = gsl_integration_qag(&g, a, b, abs_goal, epsrel, LIMIT,
+	status = gsl_integration_qag(&g, a, b, abs_goal, qag_epsrel(epsrel),
+				     LIMIT,
 				     GSL_INTEG_GAUSS21, wk->w, &val, &err);
 	if (e->status != GSL_SUCCESS)
 		return e->status;
@@ -379,7 +387,8 @@ static int panel_qawo(double (*fn)(double, void *), struct fdt_eval *e,
 	status = gsl_integration_qawo_table_set_length(tab, b - a);
 	if (status != GSL_SUCCESS)
 		return status;
-	status = gsl_integration_qawo(&g, a, abs_goal, epsrel, LIMIT, wk->w,
+	status = gsl_integration_qawo(&g, a, abs_goal, qag_epsrel(epsrel),
+				      LIMIT, wk->w,
 				      tab, &val, &err);
 	if (e->status != GSL_SUCCESS)
 		return e->status;
@@ -665,12 +674,15 @@ static int mean_tail_part(struct fdt_eval *e, struct fdt_work *wk, double tol,
 		last = fabs(m.val - before);
 		q = last / prev;
 		prev = last;
+		/* the rest as estimated after this decade; the last estimate
+		 * stands if the goal is not reached within MEAN_DECADES (a
+		 * tight tol: the sum is then as good as that rest allows) */
+		rest = INFINITY;
 		if (k > 0 && (last == 0 || q <= 0.5)) {
 			rest = last == 0 ? 0 : 2 * last * q / (1 - q);
 			if (rest <= goal_m / 64)
 				break;
 		}
-		rest = INFINITY;
 	}
 	m.err += rest;
 	sum_add(c, -0.5, m.val, 0.5 * m.err);

@@ -226,6 +226,12 @@ static int membrane_softens(const mob_params *p)
 	return isfinite(p->ks) && isfinite(p->ka) && isfinite(p->kb);
 }
 
+/* What the FDT integrals work to: near their rounding, so that err (the
+ * integrators' estimates, the callback's error) is within a small factor
+ * of the actual error (issue 14, item 4); MOB_FDT_TOL is what the status
+ * promises. */
+#define MOB_FDT_WORK_TOL 1e-12
+
 /* MSD = bulk + membrane: the bulk inertial term in closed form
  * (mob_unsteady_bulk_msd_e), the membrane's correction through the FDT.
  * With finite moduli the membrane softens at high frequency (Delta mu =
@@ -252,7 +258,7 @@ static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
 				     &ab);
 	if (sb && sb != GSL_ETOL)
 		return sb;
-	sm = mob_fdt_msd_rate_e(fdt_membrane, &ctx, t, MOB_FDT_TOL,
+	sm = mob_fdt_msd_rate_e(fdt_membrane, &ctx, t, MOB_FDT_WORK_TOL,
 				membrane_softens(p), &rm, &qm);
 	if (sm && sm != GSL_ETOL)
 		return sm;
