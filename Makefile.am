@@ -124,7 +124,8 @@ EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_t
 if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
-	tests/test_render tests/test_friction tests/test_table tests/test_verify
+	tests/test_render tests/test_friction tests/test_table tests/test_verify \
+	tests/test_property
 else
 TEST_UNITS =
 endif
@@ -158,6 +159,9 @@ tests_test_friction_CFLAGS = $(TEST_CFLAGS)
 tests_test_verify_SOURCES = tests/test_verify.c tests/check_run.h
 tests_test_verify_LDADD = $(TEST_LIBS)
 tests_test_verify_CFLAGS = $(TEST_CFLAGS)
+tests_test_property_SOURCES = tests/test_property.c tests/check_run.h
+tests_test_property_LDADD = $(TEST_LIBS)
+tests_test_property_CFLAGS = $(TEST_CFLAGS)
 tests_test_model_SOURCES = tests/test_model.c tests/tol.h tests/check_run.h
 tests_test_model_LDADD = $(TEST_LIBS)
 tests_test_model_CFLAGS = $(TEST_CFLAGS)
