@@ -62,9 +62,11 @@ struct uparams {
 #define FILL 32         /* widest ratio b/a of an initial interval */
 #endif
 /* The rounding of one evaluation and of the rule's sum, in eps times the
- * integral of the rounding weight (struct uval); calibrated against Arb
- * (tests/test_property.c, tests/test_unsteady.c): the largest actual
- * error seen is below a quarter of it. */
+ * integral of the rounding weight (struct uval).  A calibration, not a
+ * proof: against Arb from the raw parameters (tests/test_property.c,
+ * tests/test_unsteady.c's grid) the largest observed error is 0.13 of the
+ * err it ends up in, and err at most 16 times the observed error or 4
+ * ulps. */
 #ifndef RND_EPS
 #define RND_EPS 8.0
 #endif
@@ -151,25 +153,22 @@ static inline double complex sqrt_q1(double x, double y)
  * groups (for the rounding of the groups themselves). */
 struct uval {
 	double complex f;
-	double fa;              /* |f| (condition of the denominator + |d|) */
+	double fa;              /* |f| times the condition of its denominator */
 	double complex dg[2];   /* d f/d ln beta (beta_b), d f/d ln beta_t */
 };
 
-/* Adds one term N/(A + B) of the integrand to *u: its rounding weight is
- * |f| times the condition 1.5 (|A| + |B|)/|A + B| of the denominator (l1
- * norms) plus |d| (the phase of e^{-d}, and the sensitivity of E and
- * e^{-d} to sigma^2); its derivative in the group that multiplies X (B
- * or A) is -k f X/(A + B). */
-static void add_term(struct uval *u, double complex f, double complex A,
-		     double complex B, double complex X, int k, int slot,
-		     double complex d)
+/* Adds one term f = n/(A + B) of the integrand to *u: its rounding weight
+ * is |f| times the condition 1.5 (|A| + |B|)/|A + B| of the denominator
+ * (l1 norms); its derivative in the group that multiplies X (B or A) is
+ * -k f X/(A + B). */
+static void add_term(struct uval *u, double complex n, double complex A,
+		     double complex B, double complex X, int k, int slot)
 {
-	double complex den = A + B;
+	double complex den = A + B, rden = recip(den), f = n * rden;
 
 	u->f += f;
 	u->fa += l1(f) * 1.5 * (l1(A) + l1(B)) / l1(den);
-	(void)d;
-	u->dg[slot] -= k * f * X * recip(den);
+	u->dg[slot] -= k * f * X * rden;
 }
 
 /* The integrand at s (the header comment's forms). */
@@ -179,7 +178,7 @@ static void integrand(const struct uparams *p, double s, struct uval *u)
 	double complex r = sqrt_q1(s2, p->sig2);
 	double complex q = r + s, iq = recip(q);
 	double complex d = CMPLX(0, p->sig2) * iq;
-	double complex E, emd, A, B, f;
+	double complex E, emd, A, B;
 
 	u->f = 0;
 	u->fa = 0;
@@ -192,40 +191,38 @@ static void integrand(const struct uparams *p, double s, struct uval *u)
 
 			A = p->sh_c4 * s2;
 			B = I * p->sh_cb * q;
-			f = -3 * s * s2 * e2s * p->sh_scale * a * a * iq *
-			    recip(A + B);
-			add_term(u, f, A, B, B, 1, 0, d);
+			add_term(u, -3 * s * s2 * e2s * p->sh_scale * a * a * iq,
+				 A, B, B, 1, 0);
 		}
 		if (p->has_t) {
 			A = p->t_cr * r;
 			B = -I * p->t_cs * s2;
-			f = 0.75 * I * s * s2 * e2s * p->t_scale * emd * emd *
-			    recip(r * (A + B));
-			add_term(u, f, A, B, A, 1, 1, d);
+			add_term(u, 0.75 * I * s * s2 * e2s * p->t_scale * emd *
+					    emd * recip(r),
+				 A, B, A, 1, 1);
 		}
 		return;
 	case U_PERP_SHEAR:
 		A = p->sh_c4 * s2;
 		B = I * p->sh_cb * q;
-		f = -6 * s2 * s2 * s * e2s * p->sh_scale * E * E * iq *
-		    recip(A + B);
-		add_term(u, f, A, B, B, 1, 0, d);
+		add_term(u, -6 * s2 * s2 * s * e2s * p->sh_scale * E * E * iq, A,
+			 B, B, 1, 0);
 		return;
 	case U_PAR_BEND:
 		A = p->b_c16 * s2 * s2 * s;
 		B = I * p->b_cb * r * q;
-		f = -12 * s2 * s2 * s2 * s * e2s * p->b_scale * r * E * E * iq *
-		    recip(A + B);
-		add_term(u, f, A, B, B, 3, 0, d);
+		add_term(u, -12 * s2 * s2 * s2 * s * e2s * p->b_scale * r * E *
+				    E * iq,
+			 A, B, B, 3, 0);
 		return;
 	case U_PERP_BEND: {
 		double complex b = s * E - 1.0;
 
 		A = p->b_c16 * s2 * s2 * s;
 		B = I * p->b_cb * r * q;
-		f = -24 * s2 * s2 * s2 * s * e2s * p->b_scale * b * b * iq *
-		    recip(r * (A + B));
-		add_term(u, f, A, B, B, 3, 0, d);
+		add_term(u, -24 * s2 * s2 * s2 * s * e2s * p->b_scale * b * b *
+				    iq * recip(r),
+			 A, B, B, 3, 0);
 		return;
 	}
 	}
