@@ -199,19 +199,15 @@ typedef struct fdt_ctx {
 } fdt_ctx;
 
 /* The membrane's Delta mu/mu0 of the unsteady model (R/z0 included), its
- * parts asked for MOB_FDT_MOBILITY_TOL: where Re Delta mu is far below
- * |Delta mu| (sigma >> 1, which at short times carries the MSD) their
- * error bound is relative to |Delta mu|, and 1e-8 of it would cost the
- * MSD ~1e-6. */
-#define MOB_FDT_MOBILITY_TOL 1e-10
-
+ * parts refined to their rounding (MOB_UNSTEADY_TOL): their err counts in
+ * the MSD's, which is to be within a small factor of the actual error. */
 static int fdt_membrane(double omega, void *vctx, double complex *m,
 			double *err)
 {
 	const fdt_ctx *c = vctx;
 	mob_mobility mob;
 	int status = mobility_at(c->p, c->dir, omega, MOB_UNSTEADY,
-				 MOB_FDT_MOBILITY_TOL, &mob);
+				 MOB_UNSTEADY_TOL, &mob);
 
 	if (status)
 		return status;

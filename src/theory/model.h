@@ -17,8 +17,10 @@
 
 typedef enum mob_model_kind { MOB_STEADY = 0, MOB_UNSTEADY = 1 } mob_model_kind;
 
-/* Requested relative accuracy of the quadratures of the unsteady model. */
-#define MOB_UNSTEADY_TOL 1e-8
+/* Requested relative accuracy of the quadratures of the unsteady model:
+ * below the rounding, so that they are refined to it and err is within a
+ * small factor of the actual error (unsteady.h). */
+#define MOB_UNSTEADY_TOL 1e-16
 #define MOB_FDT_TOL 1e-6
 
 

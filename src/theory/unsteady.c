@@ -23,9 +23,10 @@
  * Error per interval: QUADPACK's estimate from |K21 - G10| per part (as
  * GSL's QAG), and the rounding of the integrand (scaled by the condition
  * of its denominator).  The partition is refined until the quadrature
- * error is below the rounding, whatever tol, so that err is within a small
- * factor of the actual error (issue 14 item 4; it was tol times the value,
- * 1e6 times too large); err also holds what the rounding of the groups
+ * error meets tol or, for a tol below it, the rounding, where err is
+ * within a small factor of the actual error (issue 14 item 4; at the old
+ * tol of the tables, 1e-8, err was 1e6 times too large); err also holds
+ * what the rounding of the groups
  * moves the value by (their derivatives: analytic for the betas, a
  * difference in sigma^2).  The pieces cut
  * off at s < S_MIN and s > L are bounded from the inequalities
@@ -638,16 +639,30 @@ static void final_error(const struct usum *t, double cut, int n,
 		      DBL_EPSILON * fabs(cimag(t->v)) + 1e-300;
 }
 
+/* What the quadrature error of each part must come below: what tol leaves
+ * of its target once the rounding and the cut-off pieces are counted, and
+ * never less than the rounding (no refinement reduces that). */
+static void quad_goal(const struct usum *t, double tol, double cut,
+		      double *g_re, double *g_im)
+{
+	double t_re, t_im;
+
+	part_target(t->v, tol, &t_re, &t_im);
+	*g_re = fmax(t_re - t->rnd - cut, t->rnd);
+	*g_im = fmax(t_im - t->rnd - cut, t->rnd);
+}
+
 /* Global adaptive GK21 over [0, L], L grown until the tail is negligible,
- * refined until the quadrature error is below the rounding bound (so err
- * is within a small factor of the actual error, whatever tol); tol only
- * decides the status. */
+ * refined until the quadrature error meets quad_goal: with a tol below the
+ * rounding (MOB_UNSTEADY_TOL) that is the rounding bound, and err is
+ * within a small factor of the actual error.  GSL_SUCCESS once the goal is
+ * met (the rounding settles a tol below it). */
 static int integrate(const struct uparams *p, double tol, mob_cresult *res)
 {
 	struct ival iv[NMAX];
 	struct usum t;
 	double pt[NMAX / 2];
-	double L = 30, lo, head = 0, tail, t_re, t_im;
+	double L = 30, lo, head = 0, tail, t_re, t_im, g_re, g_im;
 	int n = 0, np, i, status = GSL_SUCCESS;
 
 	if (p->has_b)
@@ -672,7 +687,8 @@ static int integrate(const struct uparams *p, double tol, mob_cresult *res)
 	tail = tail_bound(p, L);
 	for (;;) {
 		sum_intervals(iv, n, &t);
-		if (tail > 0.1 * t.rnd && L < 1e6 && n < NMAX) {
+		quad_goal(&t, tol, head + tail, &g_re, &g_im);
+		if (tail > 0.1 * fmin(g_re, g_im) && L < 1e6 && n < NMAX) {
 			iv[n].a = L;
 			iv[n].b = 2 * L;
 			iv[n].logmode = 1;
@@ -681,7 +697,7 @@ static int integrate(const struct uparams *p, double tol, mob_cresult *res)
 			tail = tail_bound(p, L);
 			continue;
 		}
-		if (t.qre <= t.rnd && t.qim <= t.rnd)
+		if (t.qre <= g_re && t.qim <= g_im)
 			break;
 		if (n >= NMAX) {
 			status = GSL_EMAXITER;
@@ -695,9 +711,9 @@ static int integrate(const struct uparams *p, double tol, mob_cresult *res)
 	}
 	final_error(&t, head + tail, n, sigma2_derivative(p, iv, n), res);
 	part_target(res->val, tol, &t_re, &t_im);
-	if (res->err_re <= t_re && res->err_im <= t_im)
+	if (!status || (res->err_re <= t_re && res->err_im <= t_im))
 		return GSL_SUCCESS;
-	return status ? status : GSL_EROUND;
+	return status;
 }
 
 static int bad_group(double x)
@@ -764,7 +780,7 @@ static void init_params(struct uparams *p, enum upart part, double beta,
 
 static double clamp_tol(double tol)
 {
-	return fmin(fmax(tol, 1e-14), 1e-2);
+	return fmin(fmax(tol, 1e-16), 1e-2);
 }
 
 int mob_unsteady_par_shear_e(double beta, double beta_t, double sigma,

@@ -5,18 +5,20 @@
  * sigma = z0 (rho omega/eta)^(1/2).  r - s is computed as
  * i sigma^2/(r + s) and differences of exponentials with expm1, so the
  * results tend continuously to the steady ones as sigma -> 0 (sigma = 0
- * gives the steady value).  err_re/err_im bound the error, and are
- * within a small factor of it (the quadrature is refined to below the
- * rounding, whatever tol); they include the effect of a relative rounding
- * of up to 3 eps in beta, beta_t, beta_b and 4 eps in sigma^2 (that of
- * params.c's formulas from the raw parameters).  tol (1e-8 is the default
- * used by the shell) only decides the status.
+ * gives the steady value).  tol is the relative accuracy asked of the
+ * quadrature; a tol at or below the rounding (the shell's MOB_UNSTEADY_TOL)
+ * refines it to the rounding, and err_re/err_im are then within a small
+ * factor of the actual error; a larger tol stops earlier, err bounding the
+ * error by about tol (as GSL's QAG).  err includes the effect of a
+ * relative rounding of up to 3 eps in beta, beta_t, beta_b and 4 eps in
+ * sigma^2 (that of params.c's formulas from the raw parameters).
  *
  * A group of INFINITY means no resistance of that kind: that part is
  * exactly 0 (par shear: each of its two terms separately, so ks = 0,
  * beta_t = INFINITY, leaves the beta term); 0 is the hard-wall limit.
- * tol is clamped to [1e-14, 1e-2].  Status: GSL_SUCCESS when err is within
- * tol (per part; relative to |val| for a part below 1e-2 |val|); GSL_EDOM
+ * tol is clamped to [1e-16, 1e-2].  Status: GSL_SUCCESS when the
+ * quadrature met tol (per part; relative to |val| for a part below 1e-2
+ * |val|) or, for a tol below it, the rounding; GSL_EDOM
  * for NaN or negative arguments, sigma > 1e100 or tol <= 0 (val NaN);
  * GSL_EMAXITER or GSL_EROUND when the target was not reached (val and the
  * honest err are still filled in).
