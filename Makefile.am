@@ -129,7 +129,7 @@ if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
 	tests/test_render tests/test_friction tests/test_table tests/test_verify \
-	tests/test_wall_exact tests/test_bench tests/test_bulk
+	tests/test_wall_exact tests/test_bench tests/test_bulk tests/test_property
 else
 TEST_UNITS =
 endif
@@ -169,6 +169,9 @@ tests_test_verify_CFLAGS = $(TEST_CFLAGS)
 tests_test_bench_SOURCES = tests/test_bench.c tests/check_run.h
 tests_test_bench_LDADD = $(TEST_LIBS)
 tests_test_bench_CFLAGS = $(TEST_CFLAGS)
+tests_test_property_SOURCES = tests/test_property.c tests/check_run.h
+tests_test_property_LDADD = $(TEST_LIBS)
+tests_test_property_CFLAGS = $(TEST_CFLAGS)
 tests_test_model_SOURCES = tests/test_model.c tests/tol.h tests/check_run.h
 tests_test_model_LDADD = $(TEST_LIBS)
 tests_test_model_CFLAGS = $(TEST_CFLAGS)

@@ -58,6 +58,13 @@ static void add_group_rounding(mob_cresult *r, int k)
 		     fabs(cimag(r->val));
 }
 
+/* Adds the rounding of R/z0 and of the product by it. */
+static void add_ratio_rounding(mob_cresult *r)
+{
+	r->err_re += RATIO_ROUNDING * fabs(creal(r->val));
+	r->err_im += RATIO_ROUNDING * fabs(cimag(r->val));
+}
+
 /* Every part of the direction, steady or with fluid inertia. */
 static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
 			  double tol, mob_mobility *out)
@@ -75,6 +82,8 @@ static int mobility_parts(mob_dir dir, const mob_groups *g, int unsteady,
 			return status;
 		if (!unsteady)
 			add_group_rounding(r, parts[i].group_power);
+		else	/* unsteady.c's err has the groups' rounding */
+			add_ratio_rounding(r);
 	}
 	return GSL_SUCCESS;
 }
@@ -224,19 +233,15 @@ typedef struct fdt_ctx {
 } fdt_ctx;
 
 /* The membrane's Delta mu/mu0 of the unsteady model (R/z0 included), its
- * parts asked for MOB_FDT_MOBILITY_TOL: where Re Delta mu is far below
- * |Delta mu| (sigma >> 1, which at short times carries the MSD) their
- * error bound is relative to |Delta mu|, and 1e-8 of it would cost the
- * MSD ~1e-6. */
-#define MOB_FDT_MOBILITY_TOL 1e-10
-
+ * parts refined to their rounding (MOB_UNSTEADY_TOL): their err counts in
+ * the MSD's, which is to be within a small factor of the actual error. */
 static int fdt_membrane(double omega, void *vctx, double complex *m,
 			double *err)
 {
 	const fdt_ctx *c = vctx;
 	mob_mobility mob;
 	int status = mobility_at(c->p, c->dir, omega, MOB_UNSTEADY,
-				 MOB_FDT_MOBILITY_TOL, &mob);
+				 MOB_UNSTEADY_TOL, &mob);
 
 	if (status)
 		return status;
@@ -274,6 +279,12 @@ static int bulk_msd(const mob_params *p, mob_model_kind model, double t,
 	return status;
 }
 
+/* What the FDT integrals work to: near their rounding, so that err (the
+ * integrators' estimates, the callback's error) is within a small factor
+ * of the actual error (issue 14, item 4); MOB_FDT_TOL is what the status
+ * promises. */
+#define MOB_FDT_WORK_TOL 1e-12
+
 /* MSD = bulk + membrane: the bulk inertial term in closed form
  * (bulk_msd), the membrane's correction through the FDT.
  * With finite moduli the membrane softens at high frequency (Delta mu =
@@ -300,7 +311,7 @@ static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
 	sb = bulk_msd(p, model, t, &rb, &qb, &ab);
 	if (sb && sb != GSL_ETOL)
 		return sb;
-	sm = mob_fdt_msd_rate_e(fdt_membrane, &ctx, t, MOB_FDT_TOL,
+	sm = mob_fdt_msd_rate_e(fdt_membrane, &ctx, t, MOB_FDT_WORK_TOL,
 				membrane_softens(p), &rm, &qm);
 	if (sm && sm != GSL_ETOL)
 		return sm;

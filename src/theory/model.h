@@ -36,8 +36,10 @@ static inline int mob_model_paper_bulk(mob_model_kind m)
 	return (m & MOB_MODEL_PAPER_BULK) != 0;
 }
 
-/* Requested relative accuracy of the quadratures of the unsteady model. */
-#define MOB_UNSTEADY_TOL 1e-8
+/* Requested relative accuracy of the quadratures of the unsteady model:
+ * below the rounding, so that they are refined to it and err is within a
+ * small factor of the actual error (unsteady.h). */
+#define MOB_UNSTEADY_TOL 1e-16
 #define MOB_FDT_TOL 1e-6
 
 
