@@ -336,6 +336,52 @@ START_TEST(test_ticks_log)
 }
 END_TEST
 
+/* Labels of a tick set, counted; *has is set when one labels the value
+ * want (to 1e-9 relative; want 0 looks for none). */
+static int count_labels(const mob_ticks *t, double want, int *has)
+{
+	int n = 0;
+	for (int i = 0; i < t->n; i++) {
+		n += t->tick[i].label[0] != 0;
+		if (want != 0 && t->tick[i].label[0]
+		    && fabs(t->tick[i].value - want) <= 1e-9 * want)
+			*has = 1;
+	}
+	return n;
+}
+
+/* A log axis of one decade or less still reads: at least three labelled
+ * ticks (1, 2, 5 in a decade; other round values when even those do not
+ * fall in the range), as gnuplot and matplotlib label such an axis. */
+START_TEST(test_ticks_log_short)
+{
+	mob_axes_measure m = {estimate, NULL, 10};
+	mob_ticks t;
+	mob_render_error err;
+	int has2 = 0, has5 = 0, dummy = 0;
+	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LOG, 1e-3, 1e-2, 300, 1, &m, &t,
+		&err), 0);
+	ck_assert_int_ge(count_labels(&t, 0.002, &has2), 3);
+	count_labels(&t, 0.005, &has5);
+	ck_assert_msg(has2 && has5, "no 2 and 5 between the decades");
+	/* Vertical, 150 pt: still three labels. */
+	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LOG, 1e5, 1e6, 150, 0, &m, &t,
+		&err), 0);
+	ck_assert_int_ge(count_labels(&t, 0, &dummy), 3);
+	/* Less than a decade, no decade inside: 3e-7..2e-6. */
+	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LOG, 3e-7, 2e-6, 300, 1, &m, &t,
+		&err), 0);
+	ck_assert_int_ge(count_labels(&t, 0, &dummy), 3);
+	/* A narrow range holding none of 1, 2, 5: 6..9. */
+	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LOG, 6, 9, 300, 1, &m, &t, &err),
+		0);
+	ck_assert_int_ge(count_labels(&t, 0, &dummy), 3);
+	for (int i = 0; i < t.n; i++)
+		ck_assert(t.tick[i].value >= 6 * (1 - 1e-9)
+			&& t.tick[i].value <= 9 * (1 + 1e-9));
+}
+END_TEST
+
 START_TEST(test_ticks_linear)
 {
 	mob_axes_measure m = {estimate, NULL, 10};
@@ -1161,6 +1207,7 @@ static Suite *render_suite(void)
 	tcase_add_test(m, test_markup_errors);
 	tcase_add_test(m, test_ticks_log);
 	tcase_add_test(m, test_ticks_linear);
+	tcase_add_test(m, test_ticks_log_short);
 	suite_add_tcase(s, m);
 	TCase *c = tcase_create("cairo");
 	tcase_set_timeout(c, 30);

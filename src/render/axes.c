@@ -223,12 +223,43 @@ static int log_ticks(double lo, double hi, double length, int stride,
 	return 0;
 }
 
+static int count_labels(const mob_ticks *t)
+{
+	int n = 0;
+	for (int i = 0; i < t->n; i++)
+		n += t->tick[i].label[0] != 0;
+	return n;
+}
+
+/* A log axis of a decade or less: 1..9 or 1, 2, 5 in each decade, the
+ * first that fits and labels three ticks; else the 1-2-5 steps of a
+ * linear axis placed on the log scale (6..9 holds none of 1, 2, 5).
+ * Returns 1 when it found none. */
+static int axis_log_short(double lo, double hi, double length, int horizontal,
+	const mob_axes_measure *m, mob_ticks *out)
+{
+	static const int sets[] = {9, 3};
+	for (int i = 0; i < 2; i++)
+		if (log_ticks(lo, hi, length, 1, sets[i], out) == 0
+		    && count_labels(out) >= 3
+		    && labels_fit(out, MOB_AXIS_LOG, lo, hi, length, horizontal, m))
+			return 0;
+	if (axis_linear(lo, hi, length, horizontal, m, out) == 0
+	    && count_labels(out) >= 3
+	    && labels_fit(out, MOB_AXIS_LOG, lo, hi, length, horizontal, m))
+		return 0;
+	return 1;
+}
+
 static int axis_log(double lo, double hi, double length, int horizontal,
 	const mob_axes_measure *m, mob_ticks *out)
 {
 	double decades = log10(hi) - log10(lo);
 	int inside = (int)(floor(log10(hi) + 1e-9) - ceil(log10(lo) - 1e-9)) + 1;
 	static const int strides[] = {1, 2, 3, 4, 5, 10, 20, 50, 100};
+	if (decades <= 1 + 1e-9
+	    && axis_log_short(lo, hi, length, horizontal, m, out) == 0)
+		return 0;
 	if (inside < 2 && decades < 2) {
 		static const int sets[] = {9, 3};
 		for (int i = 0; i < 2; i++)
