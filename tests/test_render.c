@@ -185,7 +185,7 @@ static mob_figure line_figure(mob_panel *p, mob_curve *c)
 	for (int i = 0; i < NPT; i++)
 		lx[i] = ly[i] = 10.0 * i / (NPT - 1);
 	*c = (mob_curve){lx, ly, NPT, "reference curve",
-		{.colour = MOB_COLOUR_VERMILION, .width = 2}};
+		{.colour = MOB_COLOUR_VERMILION, .width = 2}, NULL, NULL};
 	*p = (mob_panel){.x = {.has_range = 1, .min = 0, .max = 10, .label = "x"},
 		.y = {.has_range = 1, .min = 0, .max = 10, .label = "y"},
 		.curves = c, .ncurves = 1, .legend = MOB_LEGEND_BOTTOM_RIGHT};
@@ -629,7 +629,7 @@ static mob_figure log_figure(mob_panel *p, mob_curve *c, double dpi)
 		logx[i] = pow(10, -7 + 8.0 * i / (NLOG - 1));
 		logy[i] = 1e-12 * logx[i];
 	}
-	*c = (mob_curve){logx, logy, NLOG, "rbc", {.colour = MOB_COLOUR_VERMILION}};
+	*c = (mob_curve){logx, logy, NLOG, "rbc", {.colour = MOB_COLOUR_VERMILION}, NULL, NULL};
 	*p = (mob_panel){.x = {.scale = MOB_AXIS_LOG, .label = "t (s)"},
 		.y = {.scale = MOB_AXIS_LOG, .label = "\\langle z^2\\rangle (m^2)"},
 		.curves = c, .ncurves = 1};
@@ -708,8 +708,9 @@ START_TEST(test_gnuplot_lines_in_points)
 	for (int k = 0; k < 2; k++) {
 		double dpi = k ? 300 : 96;
 		mob_curve c[2] = {{x, y, 2, NULL, {.colour = MOB_COLOUR_BLACK,
-			.width = 3}}, {mx, my, 1, NULL, {.marker = MOB_MARKER_SQUARE,
-			.marker_size = 10, .no_line = 1}}};
+			.width = 3}, NULL, NULL}, {mx, my, 1, NULL,
+			{.marker = MOB_MARKER_SQUARE, .marker_size = 10, .no_line = 1},
+			NULL, NULL}};
 		mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 10},
 			.y = {.has_range = 1, .min = 0, .max = 10}, .curves = c,
 			.ncurves = 2, .legend = MOB_LEGEND_NONE};
@@ -835,9 +836,9 @@ static void msd_like_panel(mob_panel *p, mob_curve c[2], mob_panel *inset,
 		msd_flat[i] = 1e-16;
 		alpha_y[i] = 0.9 + 0.1 * i / (NMSD - 1);
 	}
-	c[0] = (mob_curve){msd_x, msd_y, NMSD, "rbc", {.colour = MOB_COLOUR_VERMILION}};
-	c[1] = (mob_curve){msd_x, msd_flat, NMSD, "flat", {.colour = MOB_COLOUR_BLUE}};
-	*ic = (mob_curve){msd_x, alpha_y, NMSD, NULL, {.colour = MOB_COLOUR_GREEN}};
+	c[0] = (mob_curve){msd_x, msd_y, NMSD, "rbc", {.colour = MOB_COLOUR_VERMILION}, NULL, NULL};
+	c[1] = (mob_curve){msd_x, msd_flat, NMSD, "flat", {.colour = MOB_COLOUR_BLUE}, NULL, NULL};
+	*ic = (mob_curve){msd_x, alpha_y, NMSD, NULL, {.colour = MOB_COLOUR_GREEN}, NULL, NULL};
 	*inset = (mob_panel){.x = {.scale = MOB_AXIS_LOG, .label = "t"},
 		.y = {.label = "\\alpha"}, .curves = ic, .ncurves = 1,
 		.legend = MOB_LEGEND_NONE};
@@ -907,7 +908,7 @@ START_TEST(test_inset_no_room)
 		.y = {.has_range = 1, .min = 0, .max = 1}};
 	for (int k = 0; k < 11; k++) {
 		y[k][0] = y[k][1] = k;
-		c[k] = (mob_curve){x, y[k], 2, NULL, {.colour = MOB_COLOUR_BLACK}};
+		c[k] = (mob_curve){x, y[k], 2, NULL, {.colour = MOB_COLOUR_BLACK}, NULL, NULL};
 	}
 	mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 1},
 		.y = {.has_range = 1, .min = -0.5, .max = 10.5}, .curves = c,
@@ -931,7 +932,7 @@ END_TEST
 START_TEST(test_legend_avoids_segments)
 {
 	static double x[2] = {0, 10}, y[2] = {0, 10};
-	mob_curve c = {x, y, 2, "a long legend entry", {.colour = MOB_COLOUR_BLACK}};
+	mob_curve c = {x, y, 2, "a long legend entry", {.colour = MOB_COLOUR_BLACK}, NULL, NULL};
 	mob_panel p = {.x = {.has_range = 1, .min = 0, .max = 10},
 		.y = {.has_range = 1, .min = 0, .max = 10}, .curves = &c, .ncurves = 1};
 	mob_figure fig = {.width = 640, .height = 480, .rows = 1, .cols = 1,
@@ -947,7 +948,8 @@ START_TEST(test_legend_avoids_segments)
 	/* Lines along the top and the bottom leave no corner free: the
 	 * legend moves in between, and no note is needed. */
 	static double top[2] = {9.6, 9.6}, bottom[2] = {0.4, 0.4};
-	mob_curve two[2] = {{x, top, 2, "top", {0}}, {x, bottom, 2, "bottom", {0}}};
+	mob_curve two[2] = {{x, top, 2, "top", {0}, NULL, NULL},
+		{x, bottom, 2, "bottom", {0}, NULL, NULL}};
 	p.curves = two;
 	p.ncurves = 2;
 	ck_assert_int_eq(mob_render_layout(&fig, NULL, &lay, &err), 0);
@@ -967,8 +969,9 @@ START_TEST(test_awkward_data)
 	static double x[6] = {0, 1, NAN, 3, INFINITY, 5};
 	static double y[6] = {-1, 1e300, 2, -INFINITY, 4, 0};
 	static double k[6] = {2, 2, 2, 2, 2, 2}, nan6[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
-	mob_curve c[3] = {{x, y, 6, "awkward", {.marker = MOB_MARKER_SQUARE}},
-		{k, k, 6, "constant", {.colour = 1}}, {nan6, nan6, 6, "nan", {0}}};
+	mob_curve c[3] = {{x, y, 6, "awkward", {.marker = MOB_MARKER_SQUARE}, NULL, NULL},
+		{k, k, 6, "constant", {.colour = 1}, NULL, NULL},
+		{nan6, nan6, 6, "nan", {0}, NULL, NULL}};
 	mob_panel p[4] = {
 		{.x = {.scale = MOB_AXIS_LOG}, .y = {.scale = MOB_AXIS_LOG}, .curves = c,
 			.ncurves = 3},
@@ -1079,6 +1082,99 @@ START_TEST(test_atomic)
 	cairo_surface_destroy(im.s);
 	ck_assert_int_eq(count_files(), 1);
 	remove_tmpdir();
+}
+END_TEST
+
+/* ---- markers and error bars (both backends) ---------------------------- */
+
+/* Two data points as blue circles of 10 pt on the 0..10 square: one at
+ * the left end of the x axis (x = 0, y = 3.5, between tick labels), one
+ * in the middle with error bars of 2 (y) and 1.5 (x) when errs is set. */
+static double mk_x[2] = {0, 5}, mk_y[2] = {3.5, 5}, mk_ex[2] = {0, 1.5},
+	mk_ey[2] = {0, 2};
+
+static mob_figure marker_figure(mob_panel *p, mob_curve *c, int errs)
+{
+	*c = (mob_curve){mk_x, mk_y, 2, NULL,
+		{.colour = MOB_COLOUR_BLUE, .marker = MOB_MARKER_CIRCLE,
+		 .marker_size = 10, .no_line = 1},
+		errs ? mk_ex : NULL, errs ? mk_ey : NULL};
+	*p = (mob_panel){.x = {.has_range = 1, .min = 0, .max = 10},
+		.y = {.has_range = 1, .min = 0, .max = 10},
+		.curves = c, .ncurves = 1, .legend = MOB_LEGEND_NONE};
+	return (mob_figure){.width = 640, .height = 480, .rows = 1, .cols = 1,
+		.panels = p};
+}
+
+/* Renders the marker figure with a backend and checks: the marker at
+ * the axis end is whole (its left rim, 5 pt left of the frame, has ink:
+ * 2 px of tolerance for antialiasing and gnuplot's rounding), and with
+ * errs the bars reach y +- 2 and x +- 1.5 (the middle of each half bar,
+ * 1.5 px) and end there (no ink half a unit, 20+ px, beyond). */
+static void check_markers(const char *backend, int errs)
+{
+	mob_panel p;
+	mob_curve c;
+	mob_figure fig = marker_figure(&p, &c, errs);
+	mob_render_error err = {0};
+	mob_layout *lay;
+	unsigned blue = mob_figure_palette[MOB_COLOUR_BLUE];
+	make_tmpdir();
+	ck_assert_msg(mob_render(&fig, tmp_path("m.png"), backend, &err) == 0,
+		"%s", err.msg);
+	ck_assert_int_eq(mob_render_layout(&fig, backend, &lay, &err), 0);
+	image im = load_png(tmp_path("m.png"));
+	const mob_panel_layout *pl = &lay->panel[0];
+	double s = lay->px_per_pt, x, y;
+	mob_layout_map(pl, 0, 3.5, &x, &y);
+	ck_assert_msg(found_near(&im, (x - 5) * s, y * s, 2, is_colour, blue),
+		"%s: the marker at the axis end is cut by the plot area", backend);
+	if (errs) {
+		static const double at[4][2] = {{5, 6}, {5, 4}, {5.75, 5}, {4.25, 5}};
+		static const double past[4][2] = {{5, 7.5}, {5, 2.5}, {7, 5}, {3, 5}};
+		for (int k = 0; k < 4; k++) {
+			mob_layout_map(pl, at[k][0], at[k][1], &x, &y);
+			ck_assert_msg(found_near(&im, x * s, y * s, 2, is_colour, blue),
+				"%s: no error bar at (%g, %g)", backend, at[k][0], at[k][1]);
+			mob_layout_map(pl, past[k][0], past[k][1], &x, &y);
+			ck_assert_msg(!found_near(&im, x * s, y * s, 2, is_colour, blue),
+				"%s: the error bar goes past (%g, %g)", backend, past[k][0],
+				past[k][1]);
+		}
+	}
+	cairo_surface_destroy(im.s);
+	mob_layout_free(lay);
+	remove_tmpdir();
+}
+
+START_TEST(test_png_markers_whole)
+{
+	check_markers("cairo", 0);
+}
+END_TEST
+
+START_TEST(test_png_error_bars)
+{
+	mob_panel p;
+	mob_curve c;
+	double lo, hi;
+	check_markers("cairo", 1);
+	/* The bars are in the data range: y 3.5..5 +- 2 is 3..7 (exact in
+	 * binary), x 0..5 + 1.5 is 0..6.5. */
+	marker_figure(&p, &c, 1);
+	ck_assert_int_eq(mob_axes_data_range(&c, 1, 1, MOB_AXIS_LINEAR, &lo, &hi), 0);
+	ck_assert(lo == 3 && hi == 7);
+	ck_assert_int_eq(mob_axes_data_range(&c, 1, 0, MOB_AXIS_LINEAR, &lo, &hi), 0);
+	ck_assert(lo == 0 && hi == 6.5);
+}
+END_TEST
+
+START_TEST(test_gnuplot_markers_error_bars)
+{
+	if (!have_gnuplot())
+		return;
+	check_markers("gnuplot", 0);
+	check_markers("gnuplot", 1);
 }
 END_TEST
 
@@ -1224,6 +1320,8 @@ static Suite *render_suite(void)
 	tcase_add_test(c, test_awkward_data);
 	tcase_add_test(c, test_svg_pdf);
 	tcase_add_test(c, test_atomic);
+	tcase_add_test(c, test_png_markers_whole);
+	tcase_add_test(c, test_png_error_bars);
 	suite_add_tcase(s, c);
 	TCase *g = tcase_create("gnuplot");
 	tcase_set_timeout(g, 60);
@@ -1231,6 +1329,7 @@ static Suite *render_suite(void)
 	tcase_add_test(g, test_gnuplot_inert);
 	tcase_add_test(g, test_gnuplot_lines_in_points);
 	tcase_add_test(g, test_gnuplot_missing);
+	tcase_add_test(g, test_gnuplot_markers_error_bars);
 	suite_add_tcase(s, g);
 	return s;
 }

@@ -12,11 +12,17 @@ int mob_axes_data_range(const mob_curve *c, size_t nc, int which,
 	double a = INFINITY, b = -INFINITY;
 	for (size_t i = 0; i < nc; i++) {
 		const double *v = which ? c[i].y : c[i].x;
+		const double *e = which ? c[i].yerr : c[i].xerr;
 		for (size_t j = 0; v && j < c[i].n; j++) {
 			if (!isfinite(v[j]) || (scale == MOB_AXIS_LOG && v[j] <= 0))
 				continue;
-			if (v[j] < a) a = v[j];
-			if (v[j] > b) b = v[j];
+			/* the error bars are in the range too (the lower end only
+			 * where a log axis can show it) */
+			double d = e && isfinite(e[j]) && e[j] > 0 ? e[j] : 0;
+			double lo = scale == MOB_AXIS_LOG && v[j] - d <= 0 ? v[j]
+				: v[j] - d;
+			if (lo < a) a = lo;
+			if (v[j] + d > b) b = v[j] + d;
 		}
 	}
 	if (!(a <= b))

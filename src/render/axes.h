@@ -36,7 +36,8 @@ typedef struct mob_axes_measure {
 } mob_axes_measure;
 
 /* The data range of the curves' x (which = 0) or y (which = 1) values,
- * finite and, on a log axis, positive.  -1 when there is none. */
+ * finite and, on a log axis, positive, with their error bars.  -1 when
+ * there is none. */
 int mob_axes_data_range(const mob_curve *c, size_t nc, int which,
 	mob_axis_scale scale, double *lo, double *hi);
 

@@ -66,11 +66,15 @@ typedef struct mob_axis {
 	const char *label;      /* label markup (markup.h), NULL for none */
 } mob_axis;
 
+/* A curve; xerr and yerr (NULL for none) are the half-lengths of the
+ * error bars drawn through each marker, in data units (a log axis draws
+ * v - err <= 0 down to its lower end). */
 typedef struct mob_curve {
 	const double *x, *y;
 	size_t n;
 	const char *title;      /* legend entry markup; NULL or "" for none */
 	mob_style style;
+	const double *xerr, *yerr;
 } mob_curve;
 
 /* AUTO picks the corner that hides the fewest data points (and not the

@@ -501,6 +501,24 @@ static void emit_curve_style(gp_ctx *c, const mob_style *st)
 			(st->marker_size > 0 ? st->marker_size : 5) / 5);
 }
 
+/* Error bars of a curve as gnuplot draws them from the data block's
+ * columns (x y [xerr] [yerr], see write_curve_data): the same marker,
+ * bars 1 pt wide in the curve's colour, caps the marker's width. */
+static void emit_error_bars(gp_ctx *c, const mob_curve *cv, int index)
+{
+	const mob_style *st = &cv->style;
+	static const int pt[] = {0, 6, 4, 8, 2};
+	unsigned rgb = mob_figure_palette[st->colour >= 0
+		&& st->colour < MOB_COLOUR_COUNT ? st->colour : 0];
+	const char *with = cv->xerr && cv->yerr ? "xyerrorbars"
+		: cv->xerr ? "xerrorbars" : "yerrorbars";
+	emit(c, ", \\\n     datafile index %d using 1:2:3%s with %s lc rgb "
+		"\"#%06X\" lw 1 dt 1 pt %d ps %.3g notitle", index,
+		cv->xerr && cv->yerr ? ":4" : "", with, rgb,
+		st->marker != MOB_MARKER_NONE ? pt[st->marker <= 4 ? st->marker : 1]
+		: 0, (st->marker_size > 0 ? st->marker_size : 5) / 5);
+}
+
 /* The plot command of a panel; *index counts data blocks. */
 static void emit_plot(gp_ctx *c, const mob_panel *p, int *index)
 {
@@ -511,12 +529,15 @@ static void emit_plot(gp_ctx *c, const mob_panel *p, int *index)
 		if (!curve_drawable(p, cv))
 			continue;
 		emit(c, "%s datafile index %d using 1:2", any ? ", \\\n     "
-			: "plot", (*index)++);
+			: "plot", *index);
 		emit_curve_style(c, &cv->style);
 		if (cv->title && cv->title[0])
 			emit(c, " title %s", qlabel(c, cv->title, q, sizeof q));
 		else
 			emit(c, " notitle");
+		if (cv->xerr || cv->yerr)
+			emit_error_bars(c, cv, *index);
+		(*index)++;
 		any = 1;
 	}
 	emit(c, any ? "\n" : "plot 1/0 notitle\n");
@@ -555,10 +576,12 @@ static int write_script(gp_ctx *c, const mob_figure *fig,
 	emit(c, "# %s: a mobsh figure for gnuplot, written by mobsh's gnuplot "
 		"backend.\n# Edit freely; remake it with `gnuplot %s.gp` in this "
 		"directory.\n# Data: %s.dat, one block per curve (index N), "
-		"columns x y.\n# Plot areas, ranges and ticks are those of the "
-		"Cairo backend.\n\n", c->base, c->stem, c->stem);
+		"columns x y [xerr] [yerr].\n# Plot areas, ranges and ticks are "
+		"those of the Cairo backend.\n\n", c->base, c->stem, c->stem);
 	emit_terminal(c, lay);
-	emit(c, "set border lw 0.8\nset samples 2\n");
+	/* points are drawn whole at the axis ends, as the Cairo backend does */
+	emit(c, "set border lw 0.8\nset samples 2\nunset clip points\n"
+		"set errorbars small\n");
 	if (fig->title && fig->title[0])
 		emit(c, "set multiplot title %s font \",%g\"\n",
 			qlabel(c, fig->title, q, sizeof q), 1.2 * lay->font);
@@ -572,6 +595,14 @@ static int write_script(gp_ctx *c, const mob_figure *fig,
 
 /* ---- the data file ---- */
 
+/* An error bar's half-length as written: 0 (no bar) when not usable. */
+static double error_of(double e)
+{
+	return isfinite(e) && e > 0 ? e : 0;
+}
+
+/* One block per drawable curve: x y, then xerr and yerr when it has
+ * them (the columns emit_error_bars reads). */
 static int write_panel_data(FILE *f, const mob_panel *p, int panel)
 {
 	for (size_t i = 0; i < p->ncurves; i++) {
@@ -583,10 +614,16 @@ static int write_panel_data(FILE *f, const mob_panel *p, int panel)
 			double x = cv->x[j], y = cv->y[j];
 			if (!isfinite(x) || !isfinite(y)
 			    || (p->x.scale == MOB_AXIS_LOG && x <= 0)
-			    || (p->y.scale == MOB_AXIS_LOG && y <= 0))
+			    || (p->y.scale == MOB_AXIS_LOG && y <= 0)) {
 				fputc('\n', f);
-			else
-				fprintf(f, "%.10g %.10g\n", x, y);
+				continue;
+			}
+			fprintf(f, "%.10g %.10g", x, y);
+			if (cv->xerr)
+				fprintf(f, " %.10g", error_of(cv->xerr[j]));
+			if (cv->yerr)
+				fprintf(f, " %.10g", error_of(cv->yerr[j]));
+			fputc('\n', f);
 		}
 		fputs("\n\n", f);
 	}

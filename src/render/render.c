@@ -158,15 +158,26 @@ static int draw_curve_line(mob_device *dev, const mob_panel_layout *pl,
 	return flush_run(dev, &r, &c->style);
 }
 
+/* The centre of point i of c when it lies in the plot area (half a
+ * point of slack for rounding at the ends). */
+static int marker_at(const mob_panel_layout *pl, const mob_curve *c, size_t i,
+	double *x, double *y)
+{
+	return mob_layout_point(pl, c, i, x, y) && *x >= pl->x - 0.5
+		&& *x <= pl->x + pl->w + 0.5 && *y >= pl->y - 0.5
+		&& *y <= pl->y + pl->h + 0.5;
+}
+
+/* Markers are drawn whole (after the plot area's clip is lifted): a
+ * point at an axis end shows as the marker it is, not half of it, as
+ * gnuplot draws points. */
 static int draw_curve_markers(mob_device *dev, const mob_panel_layout *pl,
 	const mob_curve *c, double *bx, double *by)
 {
 	size_t k = 0;
 	for (size_t i = 0; i < c->n; i++) {
 		double x, y;
-		if (mob_layout_point(pl, c, i, &x, &y) && x >= pl->x - 0.5
-		    && x <= pl->x + pl->w + 0.5 && y >= pl->y - 0.5
-		    && y <= pl->y + pl->h + 0.5) {
+		if (marker_at(pl, c, i, &x, &y)) {
 			bx[k] = x;
 			by[k++] = y;
 		}
@@ -174,24 +185,88 @@ static int draw_curve_markers(mob_device *dev, const mob_panel_layout *pl,
 	return k ? dev->be->markers(dev, bx, by, k, &c->style) : 0;
 }
 
+/* The page coordinate of v on one axis; a value a log axis cannot show
+ * (v <= 0) maps to just past the lower end. */
+static double axis_pos(const mob_panel_layout *pl, int yaxis, double v)
+{
+	const mob_axis *ax = yaxis ? &pl->panel->y : &pl->panel->x;
+	double lo = yaxis ? pl->ylo : pl->xlo, hi = yaxis ? pl->yhi : pl->xhi;
+	double f = ax->scale == MOB_AXIS_LOG && !(v > 0) ? -0.01
+		: mob_axes_frac(ax->scale, lo, hi, v);
+	if (!isfinite(f))
+		f = -0.01;
+	return yaxis ? pl->y + pl->h - f * pl->h : pl->x + f * pl->w;
+}
+
+/* A bar from a to b along one axis (y when yaxis) at the other
+ * coordinate c, with caps of half-width cap, clipped to box. */
+static int error_bar(mob_device *dev, const double box[4], int yaxis,
+	double a, double b, double c, double cap, const mob_style *st)
+{
+	double seg[3][4] = {
+		{c, a, c, b}, {c - cap, a, c + cap, a}, {c - cap, b, c + cap, b}};
+	for (int k = 0; k < 3; k++) {
+		double *s = seg[k];
+		double x0 = yaxis ? s[0] : s[1], y0 = yaxis ? s[1] : s[0];
+		double x1 = yaxis ? s[2] : s[3], y1 = yaxis ? s[3] : s[2];
+		if (mob_layout_clip_segment(box, &x0, &y0, &x1, &y1)
+		    && dev->be->line(dev, x0, y0, x1, y1, st))
+			return -1;
+	}
+	return 0;
+}
+
+/* The error bars of a curve (xerr, yerr) in its colour, 1 pt wide,
+ * capped as wide as the marker, clipped to the plot area. */
+static int draw_error_bars(mob_device *dev, const mob_panel_layout *pl,
+	const mob_curve *c)
+{
+	double box[4] = {pl->x, pl->y, pl->w, pl->h};
+	double cap = (c->style.marker_size > 0 ? c->style.marker_size : 5) / 2;
+	mob_style st = c->style;
+	st.dash = MOB_DASH_SOLID;
+	st.width = 1;
+	for (size_t i = 0; i < c->n; i++) {
+		double x, y;
+		if (!marker_at(pl, c, i, &x, &y))
+			continue;
+		if (c->yerr && isfinite(c->yerr[i]) && c->yerr[i] > 0
+		    && error_bar(dev, box, 1, axis_pos(pl, 1, c->y[i] - c->yerr[i]),
+			    axis_pos(pl, 1, c->y[i] + c->yerr[i]), x, cap, &st))
+			return -1;
+		if (c->xerr && isfinite(c->xerr[i]) && c->xerr[i] > 0
+		    && error_bar(dev, box, 0, axis_pos(pl, 0, c->x[i] - c->xerr[i]),
+			    axis_pos(pl, 0, c->x[i] + c->xerr[i]), y, cap, &st))
+			return -1;
+	}
+	return 0;
+}
+
+/* Lines and error bars clipped to the plot area, then the markers. */
 static int draw_curves(mob_device *dev, const mob_panel_layout *pl,
 	mob_render_error *err)
 {
 	const mob_panel *p = pl->panel;
-	int st = dev->be->clip(dev, pl->x, pl->y, pl->w, pl->h);
+	int st = 0;
 	for (size_t i = 0; st == 0 && i < p->ncurves; i++) {
 		const mob_curve *c = &p->curves[i];
 		double *buf = malloc(2 * (c->n + 1) * sizeof *buf);
 		if (!buf)
 			return mob_render_fail(err, "out of memory drawing %zu points",
 				c->n);
-		if (!c->style.no_line || c->style.marker == MOB_MARKER_NONE)
+		st = dev->be->clip(dev, pl->x, pl->y, pl->w, pl->h);
+		if (st == 0 && (!c->style.no_line
+			    || c->style.marker == MOB_MARKER_NONE))
 			st = draw_curve_line(dev, pl, c, buf, buf + c->n + 1);
+		if (st == 0 && (c->xerr || c->yerr))
+			st = draw_error_bars(dev, pl, c);
+		if (dev->be->clip(dev, 0, 0, 0, 0))
+			st = -1;
 		if (st == 0 && c->style.marker != MOB_MARKER_NONE)
 			st = draw_curve_markers(dev, pl, c, buf, buf + c->n + 1);
 		free(buf);
 	}
-	if (dev->be->clip(dev, 0, 0, 0, 0) || st)
+	if (st)
 		return mob_render_fail(err, "backend %s failed drawing the curves",
 			dev->be->name);
 	return 0;
