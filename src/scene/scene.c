@@ -491,6 +491,8 @@ static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 		if (add_curve(pn, pb->curves, ps->data_x[g], ps->data_y[g],
 			      (long)ps->data_n[g], ps->data_title[g], st))
 			goto full;
+		pb->curves[pn->ncurves - 1].xerr = ps->data_xerr[g];
+		pb->curves[pn->ncurves - 1].yerr = ps->data_yerr[g];
 	}
 	return 0;
 full:

@@ -44,6 +44,8 @@ typedef struct mob_plot_spec {
 	 * one curve per group of the data file */
 	int ndata;
 	const double *data_x[MOB_SCENE_MAX_DATA], *data_y[MOB_SCENE_MAX_DATA];
+	/* their error bars' half-lengths, or NULL (using=X:Y:YERR) */
+	const double *data_xerr[MOB_SCENE_MAX_DATA], *data_yerr[MOB_SCENE_MAX_DATA];
 	size_t data_n[MOB_SCENE_MAX_DATA];
 	char data_title[MOB_SCENE_MAX_DATA][48];
 	int data_only;             /* a panel of data alone, no theory */

@@ -1,4 +1,5 @@
-/* datafile.c - two numeric columns of a text table. */
+/* datafile.c - numeric columns of a text table: whitespace or CSV, by
+ * number or by header name (datafile.h). */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -7,51 +8,217 @@
 #include "datafile.h"
 #include "lines.h"
 
-/* Field k (1-based) of a line split on blanks, as a number. */
-static int field(const char *line, int k, double *v)
-{
-	const char *p = line;
-	char *end;
+#define MAX_FIELDS 256
 
-	for (int i = 1;; i++) {
-		p += strspn(p, " \t");
-		if (!*p || *p == '\n')
-			return -1;
-		if (i == k)
-			break;
-		p += strcspn(p, " \t\n");
+/* What is known of a file while it is read. */
+typedef struct reader {
+	const char *path;
+	mob_data_cols *c;
+	int gcol;                   /* group column, 0 for none */
+	int sep;                    /* ',' ';', 0 for blanks, -1 undecided */
+	int started;                /* the first non-comment line was seen */
+	char comment[MOB_MAX_LINE + 1]; /* the last comment before the data */
+	char names[MOB_MAX_LINE + 1];   /* the header line's text */
+	char *name[MAX_FIELDS];
+	int nnames;
+	char cells[MOB_MAX_LINE + 1];   /* the current line, split */
+	char *cell[MAX_FIELDS];
+	int ncells;
+	long line;
+} reader;
+
+/* Splits s in place on sep (0: runs of blanks), trimming each cell and
+ * dropping the double quotes around it; returns the number of cells. */
+static int split(char *s, int sep, char **cell, int max)
+{
+	int n = 0;
+
+	if (!sep) {
+		for (char *p = strtok(s, " \t\r\n"); p && n < max;
+		     p = strtok(NULL, " \t\r\n"))
+			cell[n++] = p;
+		return n;
 	}
-	*v = strtod(p, &end);
-	return end != p && (*end == '\0' || strchr(" \t\n\r", *end)) ? 0 : -1;
+	for (char *p = s; p && n < max;) {
+		char *end = strchr(p, sep), *q;
+
+		if (end)
+			*end = '\0';
+		p += strspn(p, " \t");
+		q = p + strlen(p);
+		while (q > p && strchr(" \t\r\n", q[-1]))
+			*--q = '\0';
+		if (q - p >= 2 && *p == '"' && q[-1] == '"') {
+			q[-1] = '\0';
+			p++;
+		}
+		cell[n++] = p;
+		p = end ? end + 1 : NULL;
+	}
+	return n;
 }
 
-static int grow(double **x, double **y, size_t *cap)
+static int number(const char *s, double *v)
 {
-	size_t c = *cap ? 2 * *cap : 256;
-	double *nx = realloc(*x, c * sizeof **x), *ny;
+	char *end;
 
-	if (!nx)
-		return -1;
-	*x = nx;
-	ny = realloc(*y, c * sizeof **y);
-	if (!ny)
-		return -1;
-	*y = ny;
-	*cap = c;
+	*v = strtod(s, &end);
+	return end != s && *end == '\0' ? 0 : -1;
+}
+
+/* A column's display: "3" or "3 ('S')". */
+static void col_text(const reader *r, int k, int index, char *out, size_t n)
+{
+	if (r->c->name[k][0])
+		snprintf(out, n, "%d ('%s')", index, r->c->name[k]);
+	else
+		snprintf(out, n, "%d", index);
+}
+
+/* The names of the header, comma-separated, for a message. */
+static void name_list(const reader *r, char *out, size_t n)
+{
+	size_t len = 0;
+
+	out[0] = '\0';
+	for (int i = 0; i < r->nnames && len + 1 < n; i++)
+		len += (size_t)snprintf(out + len, n - len, "%s%s", i ? ", " : "",
+					r->name[i]);
+}
+
+/* Names the columns given by name from the header (if any). */
+static int resolve(reader *r, mob_error *e)
+{
+	mob_data_cols *c = r->c;
+
+	for (int k = 0; k < c->n; k++) {
+		char list[400];
+
+		if (c->index[k])
+			continue;
+		for (int i = 0; i < r->nnames && !c->index[k]; i++)
+			if (!strcmp(r->name[i], c->name[k]))
+				c->index[k] = i + 1;
+		if (c->index[k])
+			continue;
+		c->bad = k;
+		if (!r->nnames)
+			return mob_error_set(e, MOB_ERR_COMMAND,
+					     "'%s' has no header line naming its columns, so no column '%s' (number them from 1: using=1:2)",
+					     r->path, c->name[k]);
+		name_list(r, list, sizeof list);
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "'%s' has no column '%s' (its columns: %s)",
+				     r->path, c->name[k], list);
+	}
 	return 0;
 }
 
-/* Calls row(ctx, x, y, line) for every line with numbers in both
- * columns, in bounded memory: a file of more than MOB_DATA_MAX_BYTES, a
- * line longer than MOB_MAX_LINE or one holding a NUL byte (no text
- * table: /dev/zero, a binary file) is an error, as is a directory.  row
- * returns 0 to go on, else it has set *e and reading stops. */
-typedef int (*row_fn)(void *ctx, double x, double y, const char *line,
+static void take_names(reader *r, const char *text)
+{
+	snprintf(r->names, sizeof r->names, "%s", text);
+	r->nnames = split(r->names, r->sep, r->name, MAX_FIELDS);
+}
+
+/* The first line that is not a comment is the header when none of its
+ * cells is a number, or a numbered column asked for holds text. */
+static int is_header(const reader *r)
+{
+	int numbers = 0;
+	double v;
+
+	for (int i = 0; i < r->ncells; i++)
+		numbers += number(r->cell[i], &v) == 0;
+	if (!numbers)
+		return 1;
+	for (int k = 0; k < r->c->n; k++) {
+		int i = r->c->index[k];
+
+		if (i && i <= r->ncells && number(r->cell[i - 1], &v))
+			return 1;
+	}
+	return 0;
+}
+
+/* The first line that is not a comment: the separator, the header. */
+static int start(reader *r, const char *line, int *header, mob_error *e)
+{
+	r->started = 1;
+	r->sep = strchr(line, ';') ? ';' : strchr(line, ',') ? ',' : 0;
+	r->ncells = split(r->cells, r->sep, r->cell, MAX_FIELDS);
+	*header = is_header(r);
+	if (*header)
+		take_names(r, line);
+	else if (r->comment[0])
+		take_names(r, r->comment);
+	return resolve(r, e);
+}
+
+/* The values of the asked columns in the current line (split). */
+static int row_values(reader *r, double v[MOB_DATA_MAX_COLS], mob_error *e)
+{
+	for (int k = 0; k < r->c->n; k++) {
+		int i = r->c->index[k];
+		char col[80];
+
+		col_text(r, k, i, col, sizeof col);
+		if (i > r->ncells)
+			return mob_error_set(e, MOB_ERR_IO,
+					     "'%s' line %ld has %d columns: no column %s",
+					     r->path, r->line, r->ncells, col);
+		if (number(r->cell[i - 1], &v[k]))
+			return mob_error_set(e, MOB_ERR_IO,
+					     "'%s' line %ld: column %s is '%.40s', not a number",
+					     r->path, r->line, col, r->cell[i - 1]);
+	}
+	return 0;
+}
+
+/* Calls row(ctx, v, group text, e) for every data row. */
+typedef int (*row_fn)(void *ctx, const double *v, const char *group,
 		      mob_error *e);
 
-static int each_row(const char *path, int xcol, int ycol, row_fn row,
-		    void *ctx, mob_error *e)
+/* One line of the file: a comment, the header or a data row. */
+static int take_line(reader *r, const char *line, row_fn row, void *ctx,
+		     mob_error *e)
 {
+	double v[MOB_DATA_MAX_COLS];
+	int header = 0;
+
+	if (line[strspn(line, " \t\r")] == '\0')
+		return 0;
+	if (line[0] == '#') {
+		const char *t = line + 1 + strspn(line + 1, " \t");
+
+		if (!r->started && strncmp(t, "units:", 6))
+			snprintf(r->comment, sizeof r->comment, "%s", t);
+		return 0;
+	}
+	snprintf(r->cells, sizeof r->cells, "%s", line);
+	if (!r->started) {
+		if (start(r, line, &header, e))
+			return -1;
+		if (header)
+			return 0;
+	} else {
+		r->ncells = split(r->cells, r->sep, r->cell, MAX_FIELDS);
+	}
+	if (row_values(r, v, e))
+		return -1;
+	if (r->gcol && r->gcol > r->ncells)
+		return mob_error_set(e, MOB_ERR_IO,
+				     "'%s' line %ld has %d columns: no group column %d",
+				     r->path, r->line, r->ncells, r->gcol);
+	return row(ctx, v, r->gcol ? r->cell[r->gcol - 1] : NULL, e);
+}
+
+/* Reads every line in bounded memory: a file of more than
+ * MOB_DATA_MAX_BYTES, a line longer than MOB_MAX_LINE or one holding a
+ * NUL byte (no text table: /dev/zero, a binary file) is an error, as is
+ * a directory.  row returns 0 to go on, else it has set *e. */
+static int each_row(reader *rd, row_fn row, void *ctx, mob_error *e)
+{
+	const char *path = rd->path;
 	FILE *f = fopen(path, "r");
 	mob_lines *r;
 	struct stat st;
@@ -74,7 +241,6 @@ static int each_row(const char *path, int xcol, int ycol, row_fn row,
 	mob_lines_init(r, f);
 	while (!status) {
 		mob_line_status ls = mob_lines_next(r);
-		double a, b;
 
 		if (ls == MOB_LINE_END)
 			break;
@@ -94,20 +260,38 @@ static int each_row(const char *path, int xcol, int ycol, row_fn row,
 			status = mob_error_set(e, MOB_ERR_IO,
 					       "'%s' is longer than %d MiB, the limit of a data file",
 					       path, MOB_DATA_MAX_BYTES >> 20);
-		else if (r->buf[0] != '#' && !field(r->buf, xcol, &a) &&
-			 !field(r->buf, ycol, &b))
-			status = row(ctx, a, b, r->buf, e);
+		else {
+			rd->line = r->number;
+			status = take_line(rd, r->buf, row, ctx, e);
+		}
 	}
 	free(r);
 	fclose(f);
+	/* names asked of a file with no line but comments */
+	if (!status && !rd->started) {
+		if (rd->comment[0])
+			take_names(rd, rd->comment);
+		status = resolve(rd, e);
+	}
 	return status;
 }
 
-typedef struct points {
-	const char *path;
-	double *x, *y;
-	size_t n, cap;
-} points;
+static reader *new_reader(const char *path, mob_data_cols *c, int gcol,
+			  mob_error *e)
+{
+	reader *r = calloc(1, sizeof *r);
+
+	if (!r) {
+		mob_error_set(e, MOB_ERR_IO, "out of memory reading '%s'", path);
+		return NULL;
+	}
+	r->path = path;
+	r->c = c;
+	r->gcol = gcol;
+	r->sep = -1;
+	c->bad = -1;
+	return r;
+}
 
 static int too_many(const char *path, mob_error *e)
 {
@@ -116,67 +300,86 @@ static int too_many(const char *path, mob_error *e)
 			     path, MOB_DATA_MAX_POINTS);
 }
 
-static int add_point(points *p, double a, double b, mob_error *e)
+static int grow(double **v, int nv, size_t *cap)
 {
-	if (p->n == MOB_DATA_MAX_POINTS ||
-	    (p->n == p->cap && grow(&p->x, &p->y, &p->cap)))
-		return too_many(p->path, e);
-	p->x[p->n] = a;
-	p->y[p->n++] = b;
+	size_t c = *cap ? 2 * *cap : 256;
+
+	for (int k = 0; k < nv; k++) {
+		double *nx = realloc(v[k], c * sizeof *nx);
+
+		if (!nx)
+			return -1;
+		v[k] = nx;
+	}
+	*cap = c;
 	return 0;
 }
 
-static int one_row(void *ctx, double a, double b, const char *line,
-		   mob_error *e)
+typedef struct points {
+	const char *path;
+	int nv;
+	double *v[MOB_DATA_MAX_COLS];
+	size_t n, cap;
+} points;
+
+static int add_point(void *ctx, const double *v, const char *group,
+		     mob_error *e)
 {
-	(void)line;
-	return add_point(ctx, a, b, e);
+	points *p = ctx;
+
+	(void)group;
+	if (p->n == MOB_DATA_MAX_POINTS ||
+	    (p->n == p->cap && grow(p->v, p->nv, &p->cap)))
+		return too_many(p->path, e);
+	for (int k = 0; k < p->nv; k++)
+		p->v[k][p->n] = v[k];
+	p->n++;
+	return 0;
 }
 
-static int no_rows(const char *path, int xcol, int ycol, mob_error *e)
+static int no_rows(const char *path, mob_error *e)
 {
-	return mob_error_set(e, MOB_ERR_IO,
-			     "'%s' has no rows with numbers in columns %d and %d",
-			     path, xcol, ycol);
+	return mob_error_set(e, MOB_ERR_IO, "'%s' has no rows of numbers", path);
+}
+
+int mob_datafile_read_cols(const char *path, mob_data_cols *c,
+			   double *v[MOB_DATA_MAX_COLS], size_t *n, mob_error *e)
+{
+	points p = { path, c->n, { NULL }, 0, 0 };
+	reader *r = new_reader(path, c, 0, e);
+	int status = r ? each_row(r, add_point, &p, e) : -1;
+
+	free(r);
+	if (!status && p.n == 0)
+		status = no_rows(path, e);
+	for (int k = 0; k < MOB_DATA_MAX_COLS; k++) {
+		if (status) {
+			free(p.v[k]);
+			p.v[k] = NULL;
+		}
+		v[k] = p.v[k];
+	}
+	*n = status ? 0 : p.n;
+	return status;
+}
+
+static mob_data_cols numbered(int xcol, int ycol)
+{
+	mob_data_cols c = { 2, { xcol, ycol, 0, 0 }, { "" }, -1 };
+
+	return c;
 }
 
 int mob_datafile_read(const char *path, int xcol, int ycol, double **x,
 		      double **y, size_t *n, mob_error *e)
 {
-	points p = { path, NULL, NULL, 0, 0 };
-	int status = each_row(path, xcol, ycol, one_row, &p, e);
+	mob_data_cols c = numbered(xcol, ycol);
+	double *v[MOB_DATA_MAX_COLS];
+	int status = mob_datafile_read_cols(path, &c, v, n, e);
 
-	if (!status && p.n == 0)
-		status = no_rows(path, xcol, ycol, e);
-	if (status) {
-		free(p.x);
-		free(p.y);
-		p.x = p.y = NULL;
-		p.n = 0;
-	}
-	*x = p.x;
-	*y = p.y;
-	*n = p.n;
+	*x = v[0];
+	*y = v[1];
 	return status;
-}
-
-/* Field k of a line as text (up to n - 1 bytes). */
-static int field_text(const char *line, int k, char *out, size_t n)
-{
-	const char *p = line;
-	size_t len;
-
-	for (int i = 1;; i++) {
-		p += strspn(p, " \t");
-		if (!*p || *p == '\n')
-			return -1;
-		if (i == k)
-			break;
-		p += strcspn(p, " \t\n");
-	}
-	len = strcspn(p, " \t\n\r");
-	snprintf(out, n, "%.*s", (int)len, p);
-	return 0;
 }
 
 static mob_data_group *group_of(mob_data_group *g, int max, int *n,
@@ -208,41 +411,57 @@ typedef struct groups {
 	mob_data_group *g;
 } groups;
 
-static int group_row(void *ctx, double a, double b, const char *line,
+static int group_row(void *ctx, const double *v, const char *name,
 		     mob_error *e)
 {
 	groups *gs = ctx;
-	char name[48];
-	mob_data_group *g;
+	mob_data_group *g = group_of(gs->g, gs->max, &gs->n, name);
+	double *xy[2];
 
-	if (field_text(line, gs->gcol, name, sizeof name))
-		return 0; /* no group column: not a data row */
-	g = group_of(gs->g, gs->max, &gs->n, name);
 	if (!g)
 		return mob_error_set(e, MOB_ERR_IO,
 				     "'%s' has more than %d groups in column %d",
 				     gs->path, gs->max, gs->gcol);
+	xy[0] = g->x;
+	xy[1] = g->y;
 	if (++gs->total > MOB_DATA_MAX_POINTS ||
-	    (g->n == g->cap && grow(&g->x, &g->y, &g->cap)))
+	    (g->n == g->cap && grow(xy, 2, &g->cap))) {
+		g->x = xy[0];
+		g->y = xy[1];
 		return too_many(gs->path, e);
-	g->x[g->n] = a;
-	g->y[g->n++] = b;
+	}
+	g->x = xy[0];
+	g->y = xy[1];
+	g->x[g->n] = v[0];
+	g->y[g->n++] = v[1];
 	return 0;
 }
 
-int mob_datafile_read_groups(const char *path, int xcol, int ycol, int gcol,
-			     mob_data_group *groups_out, int max, int *ngroups,
-			     mob_error *e)
+int mob_datafile_read_groups_cols(const char *path, mob_data_cols *c,
+				  int gcol, mob_data_group *groups_out, int max,
+				  int *ngroups, mob_error *e)
 {
 	groups gs = { path, gcol, max, 0, 0, groups_out };
-	int status = each_row(path, xcol, ycol, group_row, &gs, e);
+	reader *r = new_reader(path, c, gcol, e);
+	int status = r ? each_row(r, group_row, &gs, e) : -1;
 
+	free(r);
 	if (!status && gs.n == 0)
-		status = no_rows(path, xcol, ycol, e);
+		status = no_rows(path, e);
 	if (status) {
 		mob_datafile_free_groups(groups_out, gs.n);
 		gs.n = 0;
 	}
 	*ngroups = gs.n;
 	return status;
+}
+
+int mob_datafile_read_groups(const char *path, int xcol, int ycol, int gcol,
+			     mob_data_group *groups_out, int max, int *ngroups,
+			     mob_error *e)
+{
+	mob_data_cols c = numbered(xcol, ycol);
+
+	return mob_datafile_read_groups_cols(path, &c, gcol, groups_out, max,
+					     ngroups, e);
 }

@@ -1,5 +1,19 @@
-/* datafile.h - reading two columns of a whitespace-separated data file
- * (measurements, simulations, bench tables) for a figure overlay. */
+/* datafile.h - reading columns of a data file (measurements, simulations,
+ * bench tables) for a figure overlay.
+ *
+ * A file is a whitespace-separated table (mobsh's own tsv and column
+ * formats) or CSV, comma- or semicolon-separated (the separator is the
+ * first of ';' and ',' that the first data or header line holds; cells
+ * are trimmed, and "double quotes" around a cell are dropped).  Blank
+ * lines and lines starting with '#' are skipped.  Columns are numbered
+ * from 1 or named by the header: the first line that is not a comment
+ * when one of its cells is not a number (a CSV header), else the first
+ * comment line before the data other than "# units: ..." (mobsh's tsv
+ * header "# t<TAB>msd ...").  Every row after the header must hold a
+ * number in each column asked for: a text cell or a short row is an
+ * error naming the line.  A file is read in bounded memory: at most
+ * MOB_DATA_MAX_POINTS points and MOB_DATA_MAX_BYTES bytes, lines of at
+ * most MOB_MAX_LINE bytes and no NUL bytes. */
 #ifndef MOB_DATAFILE_H
 #define MOB_DATAFILE_H
 
@@ -8,25 +22,42 @@
 
 #define MOB_DATA_MAX_POINTS 1000000
 #define MOB_DATA_MAX_BYTES (256 << 20)
+#define MOB_DATA_MAX_COLS 4
+#define MOB_DATA_NAME_MAX 48
 
-/* Columns xcol and ycol (1-based) of every line that is not blank and
- * does not start with '#'; lines where either column is not a number are
- * skipped (a header, a text column).  *x and *y are malloc'd.  A file is
- * read in bounded memory: at most MOB_DATA_MAX_POINTS points and
- * MOB_DATA_MAX_BYTES bytes, lines of at most MOB_MAX_LINE bytes and no
- * NUL bytes (anything else is no text table, and an error). */
+/* The columns asked for: x, y, then the error columns (3: y error;
+ * 4: x error and y error, as gnuplot's xyerrorbars), each a 1-based
+ * number, or 0 and a header name.  On an error about one of them,
+ * mob_datafile_read_cols sets bad to its position (else -1), so that
+ * the caller can point at it. */
+typedef struct mob_data_cols {
+	int n;
+	int index[MOB_DATA_MAX_COLS];
+	char name[MOB_DATA_MAX_COLS][MOB_DATA_NAME_MAX];
+	int bad;
+} mob_data_cols;
+
+/* The columns of c, every row: v[k] (malloc'd, n values) is column k of
+ * c.  On failure nothing is allocated. */
+int mob_datafile_read_cols(const char *path, mob_data_cols *c,
+			   double *v[MOB_DATA_MAX_COLS], size_t *n, mob_error *e);
+
+/* Columns xcol and ycol (1-based), as above. */
 int mob_datafile_read(const char *path, int xcol, int ycol, double **x,
 		      double **y, size_t *n, mob_error *e);
 
-/* The same, split into groups by the text of column gcol (1-based; the
- * bench table's method names, say): one group per distinct value in
- * order of appearance, at most max. */
+/* The x and y columns of c, split into groups by the text of column
+ * gcol (1-based; the bench table's method names, say): one group per
+ * distinct value in order of appearance, at most max. */
 typedef struct mob_data_group {
 	char name[48];
 	double *x, *y;
 	size_t n, cap;
 } mob_data_group;
 
+int mob_datafile_read_groups_cols(const char *path, mob_data_cols *c,
+				  int gcol, mob_data_group *groups, int max,
+				  int *ngroups, mob_error *e);
 int mob_datafile_read_groups(const char *path, int xcol, int ycol, int gcol,
 			     mob_data_group *groups, int max, int *ngroups,
 			     mob_error *e);

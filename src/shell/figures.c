@@ -19,7 +19,8 @@
  * word's text lives in the line's buffer and stays). */
 typedef struct plot_words {
 	const mob_word *data;    /* data=FILE (or plot data FILE) */
-	int using_x, using_y;
+	mob_data_cols cols;      /* using=X:Y[:YERR | :XERR:YERR] */
+	size_t using_off[MOB_DATA_MAX_COLS], using_len[MOB_DATA_MAX_COLS];
 	int by;                  /* by=N: one curve per text of column N */
 	const char *to;          /* `to FILE` */
 	size_t to_off, to_len;
@@ -63,7 +64,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model"),
 	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form"),
 	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers (also: plot data FILE ...); in a script relative to it, as source"),
-	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y: the columns of the data file"),
+	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y, X:Y:YERR or X:Y:XERR:YERR: the data file's columns (error bars), by number or header name"),
 	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data"),
 	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)"),
 	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)"),
@@ -305,6 +306,54 @@ static int inset_option(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 	return 0;
 }
 
+/* One column of using=: a number from 1 to 64, or a header name. */
+static int using_column(const char *p, size_t n, mob_data_cols *c, int k)
+{
+	char *end;
+	long v = strtol(p, &end, 10);
+
+	c->index[k] = 0;
+	c->name[k][0] = '\0';
+	if (n == 0 || n >= sizeof c->name[k])
+		return -1;
+	if (end == p + n)
+		return v >= 1 && v <= 64 ? (c->index[k] = (int)v, 0) : -1;
+	if (*p >= '0' && *p <= '9')
+		return -1;
+	snprintf(c->name[k], sizeof c->name[k], "%.*s", (int)n, p);
+	return 0;
+}
+
+/* using=X:Y[:YERR] or X:Y:XERR:YERR, each a column number or name. */
+static int parse_using(const mob_word *w, plot_words *pw, mob_error *e)
+{
+	const char *p = w->value;
+	mob_data_cols *c = &pw->cols;
+
+	c->n = 0;
+	for (;;) {
+		size_t n = strcspn(p, ":");
+
+		if (c->n == MOB_DATA_MAX_COLS ||
+		    using_column(p, n, c, c->n))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "using = %s must be X:Y, X:Y:YERR or X:Y:XERR:YERR, columns numbered 1 to 64 or named by the header",
+					    w->value);
+		pw->using_off[c->n] = w->value_off + (size_t)(p - w->value);
+		pw->using_len[c->n++] = n;
+		if (!p[n])
+			break;
+		p += n + 1;
+	}
+	if (c->n < 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "using = %s must be X:Y, X:Y:YERR or X:Y:XERR:YERR, columns numbered 1 to 64 or named by the header",
+				    w->value);
+	return 0;
+}
+
 /* Applies one plot-only option to the spec. */
 static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		       plot_words *pw, mob_error *e)
@@ -364,21 +413,8 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		keep_word(&pw->data, &pw->data_w, w);
 		return 0;
 	}
-	if (mob_args_key_is(w, "using")) {
-		char *end;
-		long a = strtol(w->value, &end, 10), b = 0;
-
-		if (*end == ':')
-			b = strtol(end + 1, &end, 10);
-		if (*end || a < 1 || b < 1 || a > 64 || b > 64)
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "using = %s must be X:Y, two column numbers from 1 to 64",
-					    w->value);
-		pw->using_x = (int)a;
-		pw->using_y = (int)b;
-		return 0;
-	}
+	if (mob_args_key_is(w, "using"))
+		return parse_using(w, pw, e);
 	if (mob_args_key_is(w, "guides"))
 		return plot_guides(w, ps, e);
 	if (mob_args_key_is(w, "label"))
@@ -673,9 +709,11 @@ static int load_data(mob_session *s, const plot_words *pw, mob_plot_spec *ps,
 		     char read[PATH_MAX], mob_error *e)
 {
 	mob_data_group g[MOB_SCENE_MAX_DATA];
+	mob_data_cols cols = pw->cols;
+	double *v[MOB_DATA_MAX_COLS] = { NULL };
 	char buf[PATH_MAX];
 	const char *path;
-	int n = 0, xc, yc;
+	int n = 0;
 
 	if (!pw->data)
 		return 0;
@@ -683,20 +721,33 @@ static int load_data(mob_session *s, const plot_words *pw, mob_plot_spec *ps,
 				   : pw->data->text, buf, sizeof buf, e);
 	if (path)
 		snprintf(read, PATH_MAX, "%s", path);
-	xc = pw->using_x ? pw->using_x : 1;
-	yc = pw->using_y ? pw->using_y : 2;
+	if (cols.n == 0)
+		cols = (mob_data_cols){ 2, { 1, 2, 0, 0 }, { "" }, -1 };
+	cols.bad = -1;
+	if (pw->by && cols.n > 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, pw->using_off[2],
+				    pw->using_len[2],
+				    "error columns are not taken with by= (using=X:Y)");
 	if (!path ||
-	    (pw->by ? mob_datafile_read_groups(path, xc, yc, pw->by, g,
-					       MOB_SCENE_MAX_DATA, &n, e)
-		    : mob_datafile_read(path, xc, yc, &g[0].x, &g[0].y,
-					&g[0].n, e))) {
+	    (pw->by ? mob_datafile_read_groups_cols(path, &cols, pw->by, g,
+						    MOB_SCENE_MAX_DATA, &n, e)
+		    : mob_datafile_read_cols(path, &cols, v, &g[0].n, e))) {
+		/* at the column that failed when it is one of using=, else
+		 * at the file */
+		int at = cols.bad >= 0 && pw->cols.n > 0;
+
 		e->has_pos = 1;
-		e->off = pw->data->off;
-		e->len = pw->data->len;
+		e->off = at ? pw->using_off[cols.bad] : pw->data->off;
+		e->len = at ? pw->using_len[cols.bad] : pw->data->len;
 		return -1;
 	}
-	if (!pw->by)
+	if (!pw->by) {
 		n = 1;
+		g[0].x = v[0];
+		g[0].y = v[1];
+		ps->data_xerr[0] = cols.n == 4 ? v[2] : NULL;
+		ps->data_yerr[0] = cols.n == 4 ? v[3] : cols.n == 3 ? v[2] : NULL;
+	}
 	for (int i = 0; i < n; i++) {
 		ps->data_x[i] = g[i].x;
 		ps->data_y[i] = g[i].y;
@@ -714,7 +765,10 @@ static void free_data(mob_plot_spec *ps)
 	for (int i = 0; i < ps->ndata; i++) {
 		free((void *)ps->data_x[i]);
 		free((void *)ps->data_y[i]);
+		free((void *)ps->data_xerr[i]);
+		free((void *)ps->data_yerr[i]);
 		ps->data_x[i] = ps->data_y[i] = NULL;
+		ps->data_xerr[i] = ps->data_yerr[i] = NULL;
 	}
 	ps->ndata = 0;
 }
