@@ -359,8 +359,10 @@ static void alpha_inset(const mob_plot_spec *ps, mob_panel *pn,
  * area); the user's n when that is smaller.  A table keeps its n. */
 #define POINTS_PER_PIXEL 4
 
-/* The model/bending variants of a panel: one request each, with at most
- * cap points. */
+/* The direction/model/bending variants of a panel: one request each
+ * (at most MAX_VARIANTS), with at most cap points. */
+#define MAX_VARIANTS 8
+
 static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 		    const char **names)
 {
@@ -368,9 +370,12 @@ static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 	static const char *bending_names[2] = { "exact", "fit" };
 	int n = 0;
 
+	for (int d = 0; d < (ps->ndirs ? ps->ndirs : 1); d++)
 	for (int m = 0; m < (ps->nmodels ? ps->nmodels : 1); m++) {
 		for (int b = 0; b < (ps->nbendings ? ps->nbendings : 1); b++) {
 			rq[n] = ps->rq;
+			if (ps->ndirs)
+				rq[n].dir = (mob_dir)ps->dirs[d];
 			if (rq[n].range.n > cap)
 				rq[n].range.n = cap;
 			names[n] = NULL;
@@ -382,6 +387,9 @@ static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 				rq[n].bending = (mob_bending_kind)ps->bendings[b];
 				names[n] = bending_names[ps->bendings[b]];
 			}
+			if (ps->ndirs)
+				names[n] = ps->dirs[d] == MOB_PAR ? "parallel"
+								  : "perpendicular";
 			n++;
 		}
 	}
@@ -436,8 +444,8 @@ static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 		       mob_panel *pn, panel_build *pb, arrays *a, char *msg,
 		       size_t msglen)
 {
-	mob_request rq[4];
-	const char *names[4];
+	mob_request rq[MAX_VARIANTS];
+	const char *names[MAX_VARIANTS];
 	int nv = variants(ps, cap, rq, names);
 
 	memset(pn, 0, sizeof *pn);

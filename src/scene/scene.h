@@ -39,6 +39,7 @@ typedef struct mob_plot_spec {
 	double x_scale;            /* divide x by this (z0 in units of R) */
 	int nmodels, nbendings;    /* models=/bendings= lists: one curve each */
 	int models[2], bendings[2];
+	int ndirs, dirs[2];        /* dirs= list (mob_dir): one curve each */
 	int xscale, yscale;        /* 0 by quantity, 1 linear, 2 log */
 	/* measured or simulated points drawn as markers (borrowed arrays),
 	 * one curve per group of the data file */

@@ -45,6 +45,7 @@ static const char *const part_names[] = { "shear", "bending", "total", NULL };
 static const char *const component_names[] = { "re", "im", NULL };
 static const char *const model_names[] = { "steady", "unsteady", NULL };
 static const char *const bending_names[] = { "exact", "fit", NULL };
+static const char *const dir_names[] = { "par", "perp", NULL };
 static const char *const scale_names[] = { "lin", "log", NULL };
 static const char *const xover_names[] = { "T_s", "T_l", "T_b", "R", NULL };
 static const char *const legend_names[] = { "auto", "topright", "topleft",
@@ -63,6 +64,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)"),
 	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model"),
 	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form"),
+	SPEC("dirs", MOB_OPT_LIST, dir_names, "", "one curve per direction (both in one panel: dirs=par,perp)"),
 	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers (also: plot data FILE ...); in a script relative to it, as source"),
 	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y, X:Y:YERR or X:Y:XERR:YERR: the data file's columns (error bars), by number or header name"),
 	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data"),
@@ -381,6 +383,16 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 				    list_has(w->value, "total") * MOB_SHOW_TOTAL)
 				 : (list_has(w->value, "re") * MOB_SHOW_RE |
 				    list_has(w->value, "im") * MOB_SHOW_IM);
+		return 0;
+	}
+	if (mob_args_key_is(w, "dirs")) {
+		if (list_check(w, "par,perp", e))
+			return -1;
+		ps->ndirs = 0;
+		if (list_has(w->value, "par"))
+			ps->dirs[ps->ndirs++] = MOB_PAR;
+		if (list_has(w->value, "perp"))
+			ps->dirs[ps->ndirs++] = MOB_PERP;
 		return 0;
 	}
 	if (mob_args_key_is(w, "models") || mob_args_key_is(w, "bendings")) {
