@@ -416,6 +416,50 @@ static int main_curve(const mob_plot_spec *ps, const series_data *s, int k,
 				      v ? MOB_DASH_DASHED : MOB_DASH_SOLID));
 }
 
+/* The power p as markup: a fraction P/Q when it is one with Q <= 12
+ * (to 1e-9), else %g. */
+static void power_text(double p, char *buf, size_t n)
+{
+	for (int q = 1; q <= 12; q++) {
+		double num = p * q;
+
+		if (fabs(num - round(num)) <= 1e-9 * fmax(1, fabs(num))) {
+			if (q == 1)
+				snprintf(buf, n, "%.0f", round(num));
+			else
+				snprintf(buf, n, "%.0f/%d", round(num), q);
+			return;
+		}
+	}
+	snprintf(buf, n, "%g", p);
+}
+
+/* The x variable's symbol: the default x label up to its unit or its
+ * scale ("t" of "t (s)" and of "t/T_s", "z_0" of "z_0/R"). */
+static void x_symbol(const mob_plot_spec *ps, char *buf, size_t n)
+{
+	char label[64];
+	const char *l = ps->data_only ? "x"
+		      : default_xlabel(ps, label, sizeof label);
+
+	snprintf(buf, n, "%.*s", (int)strcspn(l, " /"), l);
+}
+
+/* A guide's legend entry: its label, else the x symbol to its power
+ * (t^{-4/3}). */
+static void guide_title(const mob_plot_spec *ps, int g, char *buf, size_t n)
+{
+	char sym[32], pw[32];
+
+	if (ps->guide_label[g][0]) {
+		snprintf(buf, n, "%s", ps->guide_label[g]);
+		return;
+	}
+	x_symbol(ps, sym, sizeof sym);
+	power_text(ps->guide[g][0], pw, sizeof pw);
+	snprintf(buf, n, "%s^{%s}", sym[0] ? sym : "x", pw);
+}
+
 /* A slope guide over the panel's range, a decade and a half either side
  * of its anchor, titled by its power. */
 static int guide_curve(const mob_plot_spec *ps, int g, mob_panel *pn,
@@ -434,7 +478,7 @@ static int guide_curve(const mob_plot_spec *ps, int g, mob_panel *pn,
 	xy[2] = gd[2] * pow(xy[0] / gd[1], gd[0]);
 	xy[3] = gd[2] * pow(xy[1] / gd[1], gd[0]);
 	if (t < MAX_CURVES)
-		snprintf(pb->titles[t], sizeof pb->titles[t], "x^{%g}", gd[0]);
+		guide_title(ps, g, pb->titles[t], sizeof pb->titles[t]);
 	return add_curve(pn, pb->curves, xy, xy + 2, 2,
 			 t < MAX_CURVES ? pb->titles[t] : NULL,
 			 colour_style(MOB_COLOUR_PURPLE, MOB_DASH_DOTTED));

@@ -53,6 +53,7 @@ typedef struct mob_plot_spec {
 	/* power-law guides y = y0 (x/x0)^slope, drawn dashed grey-free */
 	int nguides;
 	double guide[4][3];        /* slope, x0, y0 */
+	char guide_label[4][48];   /* legend entry markup, "" for the default */
 } mob_plot_spec;
 
 typedef struct mob_scene {

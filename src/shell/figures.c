@@ -70,7 +70,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data"),
 	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)"),
 	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)"),
-	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y,...: power-law guide lines through (X, Y)"),
+	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y[:LABEL],...: power-law guide lines through (X, Y); SLOPE may be P/Q; LABEL defaults to the x symbol to the power, t^{-4/3}"),
 	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale"),
 	SPEC("xscale", MOB_OPT_CHOICE, scale_names, "by quantity", "x axis scale"),
 	SPEC("yscale", MOB_OPT_CHOICE, scale_names, "by quantity", "y axis scale"),
@@ -246,8 +246,21 @@ static int plot_legend(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 	return 0;
 }
 
-/* guides=SLOPE@X:Y,...: power-law guide lines through (X, Y), in the
- * plotted units. */
+/* A guide's slope: a number, or a fraction P/Q (-4/3). */
+static double guide_slope(const char *p, char **end)
+{
+	double a = strtod(p, end), b;
+
+	if (**end != '/')
+		return a;
+	b = strtod(*end + 1, end);
+	return b != 0 ? a / b : NAN;
+}
+
+/* guides=SLOPE@X:Y[:LABEL],...: power-law guide lines through (X, Y),
+ * in the plotted units; SLOPE may be a fraction (-4/3); LABEL (markup,
+ * up to the next comma) is the legend entry, by default the x symbol
+ * to the power. */
 static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 {
 	const char *p = w->value;
@@ -255,18 +268,29 @@ static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 	ps->nguides = 0;
 	while (*p) {
 		double *g = ps->guide[ps->nguides];
+		char *lab = ps->guide_label[ps->nguides];
 		char *end;
 
 		if (ps->nguides == 4)
 			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
 					    "at most 4 guides");
-		g[0] = strtod(p, &end);
+		g[0] = guide_slope(p, &end);
 		if (*end != '@')
 			goto bad;
 		g[1] = strtod(end + 1, &end);
 		if (*end != ':')
 			goto bad;
 		g[2] = strtod(end + 1, &end);
+		lab[0] = '\0';
+		if (*end == ':') {
+			size_t n = strcspn(end + 1, ",");
+
+			if (n == 0 || n >= sizeof ps->guide_label[0])
+				goto bad;
+			snprintf(lab, sizeof ps->guide_label[0], "%.*s", (int)n,
+				 end + 1);
+			end += 1 + n;
+		}
 		if ((*end && *end != ',') || !isfinite(g[0]) || !(g[1] > 0) ||
 		    !(g[2] > 0) || !isfinite(g[1]) || !isfinite(g[2]))
 			goto bad;
@@ -276,8 +300,8 @@ static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 	return 0;
 bad:
 	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
-			    "guides = %s must be SLOPE@X:Y[,...] with X, Y > 0",
-			    w->value);
+			    "guides = %s must be SLOPE@X:Y[:LABEL][,...] with X, Y > 0 (SLOPE a number or P/Q, LABEL at most %zu bytes)",
+			    w->value, sizeof ps->guide_label[0] - 1);
 }
 
 /* inset=alpha|none, alpha@ul|ur|ll|lr forcing a corner (values of
