@@ -152,6 +152,22 @@ static const char *x_column(const mob_request *rq)
 	return ax ? ax->key : "f";
 }
 
+/* A scanned parameter's symbol on an axis (markup); its name when the
+ * table has none. */
+static const char *param_symbol(const char *name)
+{
+	static const char *const sym[][2] = {
+		{ "R", "R" }, { "z0", "z_0" }, { "eta", "\\eta" },
+		{ "rho", "\\rho" }, { "T", "T" }, { "ks", "k_s" },
+		{ "ka", "k_a" }, { "C", "C" }, { "kb", "k_b" }, { "K", "K" },
+	};
+
+	for (size_t i = 0; i < sizeof sym / sizeof sym[0]; i++)
+		if (!strcmp(sym[i][0], name))
+			return sym[i][1];
+	return name;
+}
+
 /* The x label by quantity; a composed one ("t/T_s") is written to buf. */
 static const char *default_xlabel(const mob_plot_spec *ps, char *buf,
 				  size_t n)
@@ -164,9 +180,14 @@ static const char *default_xlabel(const mob_plot_spec *ps, char *buf,
 			 ? "t" : x_column(&ps->rq), ps->x_unit);
 		return buf;
 	}
-	if (ps->rq.scan)
-		return !strcmp(ps->rq.scan->name, "z0") && ps->x_scale != 1
-			       ? "z_0/R" : ps->rq.scan->name;
+	if (ps->rq.scan && !strcmp(ps->rq.scan->name, "z0") && ps->x_scale != 1)
+		return "z_0/R";
+	if (ps->rq.scan) {
+		snprintf(buf, n, "%s%s%s%s", param_symbol(ps->rq.scan->name),
+			 ps->x_scan_unit[0] ? " (" : "", ps->x_scan_unit,
+			 ps->x_scan_unit[0] ? ")" : "");
+		return buf;
+	}
 	return ax ? ax->label : "f (Hz)";
 }
 

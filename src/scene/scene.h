@@ -33,6 +33,7 @@ typedef struct mob_plot_spec {
 	unsigned show;             /* mobility: MOB_SHOW_* bits */
 	char title[160], xlabel[160], ylabel[160], label[16];
 	char x_unit[16];           /* x divided by this scale ("T_s"), or "" */
+	char x_scan_unit[24];      /* a scan's x unit (markup: "k_BT"), or "" */
 	int has_xrange, has_yrange;
 	double xrange[2], yrange[2];
 	int legend;                /* a mob_legend_pos */

@@ -560,6 +560,41 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 	return 0;
 }
 
+/* A unit as label markup: kT is k_BT, a u prefix is \mu (uN/m). */
+static void unit_markup(const char *unit, char *buf, size_t n)
+{
+	if (!strcmp(unit, "kT"))
+		snprintf(buf, n, "k_BT");
+	else if (unit[0] == 'u' && unit[1])
+		snprintf(buf, n, "\\mu{}%s", unit + 1);
+	else
+		snprintf(buf, n, "%s", unit);
+}
+
+/* A scan's x axis in the unit its range was typed in when that is a
+ * unit (kb=1kT..100kT: in k_BT), else in SI (ps->x_scale, x_scan_unit);
+ * z0 stays in units of R. */
+static void scan_axis_unit(mob_session *s, const mob_qparse *qp,
+			   mob_plot_spec *ps)
+{
+	const mob_word *w = qp->range_word;
+	mob_dim dim = qp->rq.scan->dim;
+	const char *dots = strstr(w->value, "..");
+	char *unit, text[48];
+	mob_error scratch;
+	double f;
+
+	snprintf(ps->x_scan_unit, sizeof ps->x_scan_unit, "%s",
+		 mob_units_unit_text(dim));
+	strtod(dots ? dots + 2 : w->value, &unit);
+	if (!*unit || (size_t)snprintf(text, sizeof text, "1%s", unit) >= sizeof text ||
+	    mob_args_parse_number(s, w, text, strlen(text), w->value_off, dim, 0,
+				  &f, &scratch) || !(f > 0 && isfinite(f)))
+		return;
+	ps->x_scale = f;
+	unit_markup(unit, ps->x_scan_unit, sizeof ps->x_scan_unit);
+}
+
 /* QUANTITY DIR [options] into ps (the words after the command name). */
 static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
@@ -622,6 +657,8 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 	ps->rq = qp.rq;
 	if (scan && !strcmp(qp.rq.scan->name, "z0"))
 		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
+	else if (scan)
+		scan_axis_unit(s, &qp, ps);
 	if (ps->x_unit[0]) {
 		const mob_params *p = &ps->sets[0];
 		double u = !strcmp(ps->x_unit, "T_s") ? mob_T_s(p)
@@ -634,7 +671,14 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 					     ps->x_unit, u, ps->set_names[0]);
 		ps->x_scale = u;
 	}
-	return pw->xrange ? parse_xrange(s, pw->xrange, ps, e) : 0;
+	if (pw->xrange && parse_xrange(s, pw->xrange, ps, e))
+		return -1;
+	if (pw->xrange && scan && x_dim(ps) != MOB_DIM_NONE) {
+		/* typed in SI or units, drawn in the axis's unit */
+		ps->xrange[0] /= ps->x_scale;
+		ps->xrange[1] /= ps->x_scale;
+	}
+	return 0;
 }
 
 /* size=WxH (pixels) or WxHin (inches), dpi=N. */
