@@ -202,9 +202,19 @@ static const char *default_ylabel(const mob_plot_spec *ps)
 typedef struct panel_build {
 	mob_curve curves[MAX_CURVES], inset_curves[MOB_SCENE_MAX_SETS];
 	char titles[MAX_CURVES][96];
-	char xlabel[40];
+	char xlabel[40], ylabel[40];
 	mob_panel inset;
 } panel_build;
+
+/* A VACF against t/T_X (xover=T_s, T_l, T_b) is scaled by the same
+ * time: y = -phi T_X/D0, T_X the axis's (the first set's).  The table's
+ * scaled columns are -phi T_s/D0: their divisor for set k, else 1. */
+static double vacf_y_divisor(const mob_plot_spec *ps, int k)
+{
+	if (ps->rq.q != MOB_Q_VACF || ps->x_unit[0] != 'T' || !(ps->x_scale > 0))
+		return 1;
+	return mob_T_s(&ps->sets[k]) / ps->x_scale;
+}
 
 static int add_curve(mob_panel *pn, mob_curve *curves, const double *x,
 		     const double *y, long n, const char *title,
@@ -285,7 +295,9 @@ static int part_curves(const mob_plot_spec *ps, const series_data *s,
 			if (variant_i > 0)
 				dash = MOB_DASH_DOTTED;
 			if (add_curve(pn, pb->curves, x,
-				      column_copy(a, s, column(s, col), 1), s->n,
+				      column_copy(a, s, column(s, col),
+						  mobility ? 1 : vacf_y_divisor(ps, set)),
+				      s->n,
 				      t < MAX_CURVES ? pb->titles[t] : NULL,
 				      colour_style(colour, dash)))
 				return -1;
@@ -348,6 +360,10 @@ static void set_axes(const mob_plot_spec *ps, mob_panel *pn, panel_build *pb)
 				    : default_xlabel(ps, pb->xlabel, sizeof pb->xlabel);
 	pn->y.label = ps->ylabel[0] ? ps->ylabel
 		    : ps->data_only ? NULL : default_ylabel(ps);
+	if (!ps->ylabel[0] && vacf_y_divisor(ps, 0) != 1) {
+		snprintf(pb->ylabel, sizeof pb->ylabel, "-\\phi %s/D_0", ps->x_unit);
+		pn->y.label = pb->ylabel;
+	}
 	pn->x.has_range = ps->has_xrange;
 	pn->x.min = ps->xrange[0];
 	pn->x.max = ps->xrange[1];
@@ -430,7 +446,8 @@ static int main_curve(const mob_plot_spec *ps, const series_data *s, int k,
 		curve_title(pb->titles[t], sizeof pb->titles[t], ps, k, variant,
 			    NULL);
 	return add_curve(pn, pb->curves, x,
-			 column_copy(a, s, column(s, mob_quantity_of(ps->rq.q)->ycol), 1),
+			 column_copy(a, s, column(s, mob_quantity_of(ps->rq.q)->ycol),
+				     vacf_y_divisor(ps, k)),
 			 s->n, t < MAX_CURVES ? pb->titles[t] : NULL,
 			 colour_style(ps->nsets > 1 ? k + 1 : v ? MOB_COLOUR_SKYBLUE
 							    : MOB_COLOUR_VERMILION,
