@@ -1110,7 +1110,7 @@ static mob_figure marker_figure(mob_panel *p, mob_curve *c, int errs)
  * the axis end is whole (its left rim, 5 pt left of the frame, has ink:
  * 2 px of tolerance for antialiasing and gnuplot's rounding), and with
  * errs the bars reach y +- 2 and x +- 1.5 (the middle of each half bar,
- * 1.5 px) and end there (no ink half a unit, 20+ px, beyond). */
+ * 2 px) and end there (no ink half a unit, 20+ px, beyond), capped. */
 static void check_markers(const char *backend, int errs)
 {
 	mob_panel p;
@@ -1141,6 +1141,12 @@ static void check_markers(const char *backend, int errs)
 				"%s: the error bar goes past (%g, %g)", backend, past[k][0],
 				past[k][1]);
 		}
+		/* The y bar's end at 7 is capped: ink 1.5 pt to its side (the
+		 * caps are 2.5 pt either side in Cairo, a little more in gnuplot;
+		 * 1 px of tolerance). */
+		mob_layout_map(pl, 5, 7, &x, &y);
+		ck_assert_msg(found_near(&im, (x + 1.5) * s, y * s, 1, is_colour, blue),
+			"%s: the error bar has no cap", backend);
 	}
 	cairo_surface_destroy(im.s);
 	mob_layout_free(lay);

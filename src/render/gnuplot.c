@@ -581,7 +581,7 @@ static int write_script(gp_ctx *c, const mob_figure *fig,
 	emit_terminal(c, lay);
 	/* points are drawn whole at the axis ends, as the Cairo backend does */
 	emit(c, "set border lw 0.8\nset samples 2\nunset clip points\n"
-		"set errorbars small\n");
+		"set errorbars 1\n");
 	if (fig->title && fig->title[0])
 		emit(c, "set multiplot title %s font \",%g\"\n",
 			qlabel(c, fig->title, q, sizeof q), 1.2 * lay->font);
