@@ -71,7 +71,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)"),
 	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)"),
 	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y[:LABEL],...: power-law guide lines through (X, Y); SLOPE may be P/Q; LABEL defaults to the x symbol to the power, t^{-4/3}"),
-	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale"),
+	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale (a vacf then as -phi T/D0 with that T)"),
 	SPEC("xscale", MOB_OPT_CHOICE, scale_names, "by quantity", "x axis scale"),
 	SPEC("yscale", MOB_OPT_CHOICE, scale_names, "by quantity", "y axis scale"),
 	SPEC("title", MOB_OPT_TEXT, NULL, "", "panel title (markup: \\alpha, x_0, x^2)"),
