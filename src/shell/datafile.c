@@ -25,6 +25,8 @@ typedef struct reader {
 	char *cell[MAX_FIELDS];
 	int ncells;
 	long line;
+	mob_error bad_row;          /* the first row that is no data, kept */
+	int have_bad_row;           /* while the rest is read (see each_row) */
 } reader;
 
 /* Splits s in place on sep (0: runs of blanks), trimming each cell and
@@ -34,8 +36,10 @@ static int split(char *s, int sep, char **cell, int max)
 	int n = 0;
 
 	if (!sep) {
-		for (char *p = strtok(s, " \t\r\n"); p && n < max;
-		     p = strtok(NULL, " \t\r\n"))
+		char *save = NULL;
+
+		for (char *p = strtok_r(s, " \t\r\n", &save); p && n < max;
+		     p = strtok_r(NULL, " \t\r\n", &save))
 			cell[n++] = p;
 		return n;
 	}
@@ -178,7 +182,8 @@ static int row_values(reader *r, double v[MOB_DATA_MAX_COLS], mob_error *e)
 typedef int (*row_fn)(void *ctx, const double *v, const char *group,
 		      mob_error *e);
 
-/* One line of the file: a comment, the header or a data row. */
+/* One line of the file: a comment, the header or a data row (a row
+ * that is none is kept in r->bad_row, and the rest only checked). */
 static int take_line(reader *r, const char *line, row_fn row, void *ctx,
 		     mob_error *e)
 {
@@ -203,13 +208,18 @@ static int take_line(reader *r, const char *line, row_fn row, void *ctx,
 	} else {
 		r->ncells = split(r->cells, r->sep, r->cell, MAX_FIELDS);
 	}
-	if (row_values(r, v, e))
-		return -1;
-	if (r->gcol && r->gcol > r->ncells)
-		return mob_error_set(e, MOB_ERR_IO,
-				     "'%s' line %ld has %d columns: no group column %d",
-				     r->path, r->line, r->ncells, r->gcol);
-	return row(ctx, v, r->gcol ? r->cell[r->gcol - 1] : NULL, e);
+	if (r->have_bad_row)
+		return 0;
+	if (row_values(r, v, &r->bad_row) == 0) {
+		if (r->gcol <= r->ncells)
+			return row(ctx, v, r->gcol ? r->cell[r->gcol - 1] : NULL,
+				   e);
+		mob_error_set(&r->bad_row, MOB_ERR_IO,
+			      "'%s' line %ld has %d columns: no group column %d",
+			      r->path, r->line, r->ncells, r->gcol);
+	}
+	r->have_bad_row = 1;
+	return 0;
 }
 
 /* Reads every line in bounded memory: a file of more than
@@ -267,6 +277,13 @@ static int each_row(reader *rd, row_fn row, void *ctx, mob_error *e)
 	}
 	free(r);
 	fclose(f);
+	/* a bad row is reported once the whole file was read, so that a file
+	 * that is no text table (/dev/urandom: NUL bytes a few lines on)
+	 * says so rather than naming a cell of junk */
+	if (!status && rd->have_bad_row) {
+		*e = rd->bad_row;
+		status = -1;
+	}
 	/* names asked of a file with no line but comments */
 	if (!status && !rd->started) {
 		if (rd->comment[0])
