@@ -65,7 +65,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model"),
 	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form"),
 	SPEC("dirs", MOB_OPT_LIST, dir_names, "", "one curve per direction (both in one panel: dirs=par,perp)"),
-	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers (also: plot data FILE ...); in a script relative to it, as source"),
+	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers, from a whitespace or CSV (, or ;) table (also: plot data FILE ...); in a script relative to it, as source"),
 	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y, X:Y:YERR or X:Y:XERR:YERR: the data file's columns (error bars), by number or header name"),
 	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data"),
 	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)"),
