@@ -364,6 +364,12 @@ START_TEST(test_ticks_log_short)
 	ck_assert_int_ge(count_labels(&t, 0.002, &has2), 3);
 	count_labels(&t, 0.005, &has5);
 	ck_assert_msg(has2 && has5, "no 2 and 5 between the decades");
+	/* Decades written as the numbers beside them: 100, 200, 500, 1000. */
+	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LOG, 100, 1000, 300, 1, &m, &t,
+		&err), 0);
+	for (int i = 0; i < t.n; i++)
+		ck_assert_msg(!t.tick[i].label[0] || !strchr(t.tick[i].label, '^'),
+			"label %s beside plain numbers", t.tick[i].label);
 	/* Vertical, 150 pt: still three labels. */
 	ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LOG, 1e5, 1e6, 150, 0, &m, &t,
 		&err), 0);

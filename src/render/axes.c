@@ -189,10 +189,11 @@ static int axis_linear(double lo, double hi, double length, int horizontal,
 	return linear_ticks(lo, hi, nice_step(hi - lo), length, out);
 }
 
-/* Label of m x 10^k on a log axis. */
-static void log_label(int mant, int k, char *buf, size_t n)
+/* Label of m x 10^k on a log axis; with plain set, the decades too are
+ * written as numbers where the others are (200 beside 100, not 10^2). */
+static void log_label(int mant, int k, int plain, char *buf, size_t n)
 {
-	if (mant == 1)
+	if (mant == 1 && !(plain && k >= -2 && k <= 3))
 		snprintf(buf, n, "10^{%d}", k);
 	else if (k >= -2 && k <= 3)
 		snprintf(buf, n, "%g", mant * pow(10, k));
@@ -221,7 +222,7 @@ static int log_ticks(double lo, double hi, double length, int stride,
 			if ((mant > 1 && !minors) || (mant == 1 && !on && decade < 3))
 				continue;
 			if (lab)
-				log_label(mant, k, buf, sizeof buf);
+				log_label(mant, k, labelled > 1, buf, sizeof buf);
 			if (add_tick(t, v, lab || (mant == 1 && (on || decade >= 8)), buf))
 				return -1;
 		}
