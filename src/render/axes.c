@@ -12,11 +12,17 @@ int mob_axes_data_range(const mob_curve *c, size_t nc, int which,
 	double a = INFINITY, b = -INFINITY;
 	for (size_t i = 0; i < nc; i++) {
 		const double *v = which ? c[i].y : c[i].x;
+		const double *e = which ? c[i].yerr : c[i].xerr;
 		for (size_t j = 0; v && j < c[i].n; j++) {
 			if (!isfinite(v[j]) || (scale == MOB_AXIS_LOG && v[j] <= 0))
 				continue;
-			if (v[j] < a) a = v[j];
-			if (v[j] > b) b = v[j];
+			/* the error bars are in the range too (the lower end only
+			 * where a log axis can show it) */
+			double d = e && isfinite(e[j]) && e[j] > 0 ? e[j] : 0;
+			double lo = scale == MOB_AXIS_LOG && v[j] - d <= 0 ? v[j]
+				: v[j] - d;
+			if (lo < a) a = lo;
+			if (v[j] + d > b) b = v[j] + d;
 		}
 	}
 	if (!(a <= b))
@@ -183,10 +189,11 @@ static int axis_linear(double lo, double hi, double length, int horizontal,
 	return linear_ticks(lo, hi, nice_step(hi - lo), length, out);
 }
 
-/* Label of m x 10^k on a log axis. */
-static void log_label(int mant, int k, char *buf, size_t n)
+/* Label of m x 10^k on a log axis; with plain set, the decades too are
+ * written as numbers where the others are (200 beside 100, not 10^2). */
+static void log_label(int mant, int k, int plain, char *buf, size_t n)
 {
-	if (mant == 1)
+	if (mant == 1 && !(plain && k >= -2 && k <= 3))
 		snprintf(buf, n, "10^{%d}", k);
 	else if (k >= -2 && k <= 3)
 		snprintf(buf, n, "%g", mant * pow(10, k));
@@ -215,12 +222,40 @@ static int log_ticks(double lo, double hi, double length, int stride,
 			if ((mant > 1 && !minors) || (mant == 1 && !on && decade < 3))
 				continue;
 			if (lab)
-				log_label(mant, k, buf, sizeof buf);
+				log_label(mant, k, labelled > 1, buf, sizeof buf);
 			if (add_tick(t, v, lab || (mant == 1 && (on || decade >= 8)), buf))
 				return -1;
 		}
 	}
 	return 0;
+}
+
+static int count_labels(const mob_ticks *t)
+{
+	int n = 0;
+	for (int i = 0; i < t->n; i++)
+		n += t->tick[i].label[0] != 0;
+	return n;
+}
+
+/* A log axis of a decade or less: 1..9 or 1, 2, 5 in each decade, the
+ * first that fits and labels three ticks; else the 1-2-5 steps of a
+ * linear axis placed on the log scale (6..9 holds none of 1, 2, 5).
+ * Returns 1 when it found none. */
+static int axis_log_short(double lo, double hi, double length, int horizontal,
+	const mob_axes_measure *m, mob_ticks *out)
+{
+	static const int sets[] = {9, 3};
+	for (int i = 0; i < 2; i++)
+		if (log_ticks(lo, hi, length, 1, sets[i], out) == 0
+		    && count_labels(out) >= 3
+		    && labels_fit(out, MOB_AXIS_LOG, lo, hi, length, horizontal, m))
+			return 0;
+	if (axis_linear(lo, hi, length, horizontal, m, out) == 0
+	    && count_labels(out) >= 3
+	    && labels_fit(out, MOB_AXIS_LOG, lo, hi, length, horizontal, m))
+		return 0;
+	return 1;
 }
 
 static int axis_log(double lo, double hi, double length, int horizontal,
@@ -229,6 +264,9 @@ static int axis_log(double lo, double hi, double length, int horizontal,
 	double decades = log10(hi) - log10(lo);
 	int inside = (int)(floor(log10(hi) + 1e-9) - ceil(log10(lo) - 1e-9)) + 1;
 	static const int strides[] = {1, 2, 3, 4, 5, 10, 20, 50, 100};
+	if (decades <= 1 + 1e-9
+	    && axis_log_short(lo, hi, length, horizontal, m, out) == 0)
+		return 0;
 	if (inside < 2 && decades < 2) {
 		static const int sets[] = {9, 3};
 		for (int i = 0; i < 2; i++)

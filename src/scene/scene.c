@@ -153,6 +153,22 @@ static const char *x_column(const mob_request *rq)
 	return ax ? ax->key : "f";
 }
 
+/* A scanned parameter's symbol on an axis (markup); its name when the
+ * table has none. */
+static const char *param_symbol(const char *name)
+{
+	static const char *const sym[][2] = {
+		{ "R", "R" }, { "z0", "z_0" }, { "eta", "\\eta" },
+		{ "rho", "\\rho" }, { "T", "T" }, { "ks", "k_s" },
+		{ "ka", "k_a" }, { "C", "C" }, { "kb", "k_b" }, { "K", "K" },
+	};
+
+	for (size_t i = 0; i < sizeof sym / sizeof sym[0]; i++)
+		if (!strcmp(sym[i][0], name))
+			return sym[i][1];
+	return name;
+}
+
 /* The x label by quantity; a composed one ("t/T_s") is written to buf. */
 static const char *default_xlabel(const mob_plot_spec *ps, char *buf,
 				  size_t n)
@@ -165,9 +181,14 @@ static const char *default_xlabel(const mob_plot_spec *ps, char *buf,
 			 ? "t" : x_column(&ps->rq), ps->x_unit);
 		return buf;
 	}
-	if (ps->rq.scan)
-		return !strcmp(ps->rq.scan->name, "z0") && ps->x_scale != 1
-			       ? "z_0/R" : ps->rq.scan->name;
+	if (ps->rq.scan && !strcmp(ps->rq.scan->name, "z0") && ps->x_scale != 1)
+		return "z_0/R";
+	if (ps->rq.scan) {
+		snprintf(buf, n, "%s%s%s%s", param_symbol(ps->rq.scan->name),
+			 ps->x_scan_unit[0] ? " (" : "", ps->x_scan_unit,
+			 ps->x_scan_unit[0] ? ")" : "");
+		return buf;
+	}
 	return ax ? ax->label : "f (Hz)";
 }
 
@@ -193,9 +214,19 @@ typedef struct panel_build {
 	set_refs refs[MOB_SCENE_MAX_SETS];
 	mob_curve curves[MAX_CURVES], inset_curves[MOB_SCENE_MAX_SETS];
 	char titles[MAX_CURVES][96];
-	char xlabel[40];
+	char xlabel[40], ylabel[40];
 	mob_panel inset;
 } panel_build;
+
+/* A VACF against t/T_X (xover=T_s, T_l, T_b) is scaled by the same
+ * time: y = -phi T_X/D0, T_X the axis's (the first set's).  The table's
+ * scaled columns are -phi T_s/D0: their divisor for set k, else 1. */
+static double vacf_y_divisor(const mob_plot_spec *ps, int k)
+{
+	if (ps->rq.q != MOB_Q_VACF || ps->x_unit[0] != 'T' || !(ps->x_scale > 0))
+		return 1;
+	return mob_T_s(&ps->sets[k]) / ps->x_scale;
+}
 
 static int add_curve(mob_panel *pn, mob_curve *curves, const double *x,
 		     const double *y, long n, const char *title,
@@ -276,7 +307,9 @@ static int part_curves(const mob_plot_spec *ps, const series_data *s,
 			if (variant_i > 0)
 				dash = MOB_DASH_DOTTED;
 			if (add_curve(pn, pb->curves, x,
-				      column_copy(a, s, column(s, col), 1), s->n,
+				      column_copy(a, s, column(s, col),
+						  mobility ? 1 : vacf_y_divisor(ps, set)),
+				      s->n,
 				      t < MAX_CURVES ? pb->titles[t] : NULL,
 				      colour_style(colour, dash)))
 				return -1;
@@ -453,6 +486,10 @@ static void set_axes(const mob_plot_spec *ps, mob_panel *pn, panel_build *pb)
 				    : default_xlabel(ps, pb->xlabel, sizeof pb->xlabel);
 	pn->y.label = ps->ylabel[0] ? ps->ylabel
 		    : ps->data_only ? NULL : default_ylabel(ps);
+	if (!ps->ylabel[0] && vacf_y_divisor(ps, 0) != 1) {
+		snprintf(pb->ylabel, sizeof pb->ylabel, "-\\phi %s/D_0", ps->x_unit);
+		pn->y.label = pb->ylabel;
+	}
 	pn->x.has_range = ps->has_xrange;
 	pn->x.min = ps->xrange[0];
 	pn->x.max = ps->xrange[1];
@@ -485,8 +522,10 @@ static void alpha_inset(const mob_plot_spec *ps, mob_panel *pn,
  * area); the user's n when that is smaller.  A table keeps its n. */
 #define POINTS_PER_PIXEL 4
 
-/* The model/bending variants of a panel: one request each, with at most
- * cap points. */
+/* The direction/model/bending variants of a panel: one request each
+ * (at most MAX_VARIANTS), with at most cap points. */
+#define MAX_VARIANTS 8
+
 static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 		    const char **names)
 {
@@ -494,9 +533,12 @@ static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 	static const char *bending_names[2] = { "exact", "fit" };
 	int n = 0;
 
+	for (int d = 0; d < (ps->ndirs ? ps->ndirs : 1); d++)
 	for (int m = 0; m < (ps->nmodels ? ps->nmodels : 1); m++) {
 		for (int b = 0; b < (ps->nbendings ? ps->nbendings : 1); b++) {
 			rq[n] = ps->rq;
+			if (ps->ndirs)
+				rq[n].dir = (mob_dir)ps->dirs[d];
 			if (rq[n].range.n > cap)
 				rq[n].range.n = cap;
 			names[n] = NULL;
@@ -509,6 +551,9 @@ static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 				rq[n].bending = (mob_bending_kind)ps->bendings[b];
 				names[n] = bending_names[ps->bendings[b]];
 			}
+			if (ps->ndirs)
+				names[n] = ps->dirs[d] == MOB_PAR ? "parallel"
+								  : "perpendicular";
 			n++;
 		}
 	}
@@ -528,11 +573,56 @@ static int main_curve(const mob_plot_spec *ps, const series_data *s, int k,
 		curve_title(pb->titles[t], sizeof pb->titles[t], ps, k, variant,
 			    NULL);
 	return add_curve(pn, pb->curves, x,
-			 column_copy(a, s, column(s, mob_quantity_of(ps->rq.q)->ycol), 1),
+			 column_copy(a, s, column(s, mob_quantity_of(ps->rq.q)->ycol),
+				     vacf_y_divisor(ps, k)),
 			 s->n, t < MAX_CURVES ? pb->titles[t] : NULL,
 			 colour_style(ps->nsets > 1 ? k + 1 : v ? MOB_COLOUR_SKYBLUE
 							    : MOB_COLOUR_VERMILION,
 				      v ? MOB_DASH_DASHED : MOB_DASH_SOLID));
+}
+
+/* The power p as markup: a fraction P/Q when it is one with Q <= 12
+ * (to 1e-9), else %g. */
+static void power_text(double p, char *buf, size_t n)
+{
+	for (int q = 1; q <= 12; q++) {
+		double num = p * q;
+
+		if (fabs(num - round(num)) <= 1e-9 * fmax(1, fabs(num))) {
+			if (q == 1)
+				snprintf(buf, n, "%.0f", round(num));
+			else
+				snprintf(buf, n, "%.0f/%d", round(num), q);
+			return;
+		}
+	}
+	snprintf(buf, n, "%g", p);
+}
+
+/* The x variable's symbol: the default x label up to its unit or its
+ * scale ("t" of "t (s)" and of "t/T_s", "z_0" of "z_0/R"). */
+static void x_symbol(const mob_plot_spec *ps, char *buf, size_t n)
+{
+	char label[64];
+	const char *l = ps->data_only ? "x"
+		      : default_xlabel(ps, label, sizeof label);
+
+	snprintf(buf, n, "%.*s", (int)strcspn(l, " /"), l);
+}
+
+/* A guide's legend entry: its label, else the x symbol to its power
+ * (t^{-4/3}). */
+static void guide_title(const mob_plot_spec *ps, int g, char *buf, size_t n)
+{
+	char sym[32], pw[32];
+
+	if (ps->guide_label[g][0]) {
+		snprintf(buf, n, "%s", ps->guide_label[g]);
+		return;
+	}
+	x_symbol(ps, sym, sizeof sym);
+	power_text(ps->guide[g][0], pw, sizeof pw);
+	snprintf(buf, n, "%s^{%s}", sym[0] ? sym : "x", pw);
 }
 
 /* A slope guide over the panel's range, a decade and a half either side
@@ -553,7 +643,7 @@ static int guide_curve(const mob_plot_spec *ps, int g, mob_panel *pn,
 	xy[2] = gd[2] * pow(xy[0] / gd[1], gd[0]);
 	xy[3] = gd[2] * pow(xy[1] / gd[1], gd[0]);
 	if (t < MAX_CURVES)
-		snprintf(pb->titles[t], sizeof pb->titles[t], "x^{%g}", gd[0]);
+		guide_title(ps, g, pb->titles[t], sizeof pb->titles[t]);
 	return add_curve(pn, pb->curves, xy, xy + 2, 2,
 			 t < MAX_CURVES ? pb->titles[t] : NULL,
 			 colour_style(MOB_COLOUR_PURPLE, MOB_DASH_DOTTED));
@@ -647,8 +737,8 @@ static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 		       mob_panel *pn, panel_build *pb, arrays *a, char *msg,
 		       size_t msglen)
 {
-	mob_request rq[4];
-	const char *names[4];
+	mob_request rq[MAX_VARIANTS];
+	const char *names[MAX_VARIANTS];
 	int nv = variants(ps, cap, rq, names);
 
 	memset(pn, 0, sizeof *pn);
@@ -676,6 +766,8 @@ static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 		if (add_curve(pn, pb->curves, ps->data_x[g], ps->data_y[g],
 			      (long)ps->data_n[g], ps->data_title[g], st))
 			goto full;
+		pb->curves[pn->ncurves - 1].xerr = ps->data_xerr[g];
+		pb->curves[pn->ncurves - 1].yerr = ps->data_yerr[g];
 	}
 	if (!ps->legend_on && legend_entries(pn) < 2)
 		pn->legend = MOB_LEGEND_NONE; /* a lone curve needs no key */

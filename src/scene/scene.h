@@ -35,6 +35,7 @@ typedef struct mob_plot_spec {
 	unsigned show;             /* mobility: MOB_SHOW_* bits */
 	char title[160], xlabel[160], ylabel[160], label[16];
 	char x_unit[16];           /* x divided by this scale ("T_s"), or "" */
+	char x_scan_unit[24];      /* a scan's x unit (markup: "k_BT"), or "" */
 	int has_xrange, has_yrange;
 	double xrange[2], yrange[2];
 	int legend;                /* a mob_legend_pos; AUTO draws a legend
@@ -43,17 +44,21 @@ typedef struct mob_plot_spec {
 	double x_scale;            /* divide x by this (z0 in units of R) */
 	int nmodels, nbendings;    /* models=/bendings= lists: one curve each */
 	int models[2], bendings[2];
+	int ndirs, dirs[2];        /* dirs= list (mob_dir): one curve each */
 	int xscale, yscale;        /* 0 by quantity, 1 linear, 2 log */
 	/* measured or simulated points drawn as markers (borrowed arrays),
 	 * one curve per group of the data file */
 	int ndata;
 	const double *data_x[MOB_SCENE_MAX_DATA], *data_y[MOB_SCENE_MAX_DATA];
+	/* their error bars' half-lengths, or NULL (using=X:Y:YERR) */
+	const double *data_xerr[MOB_SCENE_MAX_DATA], *data_yerr[MOB_SCENE_MAX_DATA];
 	size_t data_n[MOB_SCENE_MAX_DATA];
 	char data_title[MOB_SCENE_MAX_DATA][48];
 	int data_only;             /* a panel of data alone, no theory */
 	/* power-law guides y = y0 (x/x0)^slope, drawn dashed grey-free */
 	int nguides;
 	double guide[4][3];        /* slope, x0, y0 */
+	char guide_label[4][48];   /* legend entry markup, "" for the default */
 } mob_plot_spec;
 
 typedef struct mob_scene {

@@ -19,7 +19,8 @@
  * word's text lives in the line's buffer and stays). */
 typedef struct plot_words {
 	const mob_word *data;    /* data=FILE (or plot data FILE) */
-	int using_x, using_y;
+	mob_data_cols cols;      /* using=X:Y[:YERR | :XERR:YERR] */
+	size_t using_off[MOB_DATA_MAX_COLS], using_len[MOB_DATA_MAX_COLS];
 	int by;                  /* by=N: one curve per text of column N */
 	const char *to;          /* `to FILE` */
 	size_t to_off, to_len;
@@ -45,6 +46,7 @@ static const char *const part_names[] = { "shear", "bending", "total", NULL };
 static const char *const component_names[] = { "re", "im", NULL };
 static const char *const model_names[] = { "steady", "unsteady", NULL };
 static const char *const bending_names[] = { "exact", "fit", NULL };
+static const char *const dir_names[] = { "par", "perp", NULL };
 static const char *const scale_names[] = { "lin", "log", NULL };
 static const char *const xover_names[] = { "T_s", "T_l", "T_b", "R", NULL };
 static const char *const legend_names[] = { "auto", "on", "off",
@@ -63,13 +65,14 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)"),
 	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model"),
 	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form"),
-	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers (also: plot data FILE ...); in a script relative to it, as source"),
-	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y: the columns of the data file"),
+	SPEC("dirs", MOB_OPT_LIST, dir_names, "", "one curve per direction (both in one panel: dirs=par,perp)"),
+	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers, from a whitespace or CSV (, or ;) table (also: plot data FILE ...); in a script relative to it, as source"),
+	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y, X:Y:YERR or X:Y:XERR:YERR: the data file's columns (error bars), by number or header name"),
 	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data"),
 	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)"),
 	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)"),
-	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y,...: power-law guide lines through (X, Y)"),
-	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale"),
+	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y[:LABEL],...: power-law guide lines through (X, Y); SLOPE may be P/Q; LABEL defaults to the x symbol to the power, t^{-4/3}"),
+	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale (a vacf then as -phi T/D0 with that T)"),
 	SPEC("xscale", MOB_OPT_CHOICE, scale_names, "by quantity", "x axis scale"),
 	SPEC("yscale", MOB_OPT_CHOICE, scale_names, "by quantity", "y axis scale"),
 	SPEC("title", MOB_OPT_TEXT, NULL, "", "panel title (markup: \\alpha, x_0, x^2)"),
@@ -247,8 +250,21 @@ static int plot_legend(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 	return 0;
 }
 
-/* guides=SLOPE@X:Y,...: power-law guide lines through (X, Y), in the
- * plotted units. */
+/* A guide's slope: a number, or a fraction P/Q (-4/3). */
+static double guide_slope(const char *p, char **end)
+{
+	double a = strtod(p, end), b;
+
+	if (**end != '/')
+		return a;
+	b = strtod(*end + 1, end);
+	return b != 0 ? a / b : NAN;
+}
+
+/* guides=SLOPE@X:Y[:LABEL],...: power-law guide lines through (X, Y),
+ * in the plotted units; SLOPE may be a fraction (-4/3); LABEL (markup,
+ * up to the next comma) is the legend entry, by default the x symbol
+ * to the power. */
 static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 {
 	const char *p = w->value;
@@ -256,18 +272,29 @@ static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 	ps->nguides = 0;
 	while (*p) {
 		double *g = ps->guide[ps->nguides];
+		char *lab = ps->guide_label[ps->nguides];
 		char *end;
 
 		if (ps->nguides == 4)
 			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
 					    "at most 4 guides");
-		g[0] = strtod(p, &end);
+		g[0] = guide_slope(p, &end);
 		if (*end != '@')
 			goto bad;
 		g[1] = strtod(end + 1, &end);
 		if (*end != ':')
 			goto bad;
 		g[2] = strtod(end + 1, &end);
+		lab[0] = '\0';
+		if (*end == ':') {
+			size_t n = strcspn(end + 1, ",");
+
+			if (n == 0 || n >= sizeof ps->guide_label[0])
+				goto bad;
+			snprintf(lab, sizeof ps->guide_label[0], "%.*s", (int)n,
+				 end + 1);
+			end += 1 + n;
+		}
 		if ((*end && *end != ',') || !isfinite(g[0]) || !(g[1] > 0) ||
 		    !(g[2] > 0) || !isfinite(g[1]) || !isfinite(g[2]))
 			goto bad;
@@ -277,8 +304,8 @@ static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
 	return 0;
 bad:
 	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
-			    "guides = %s must be SLOPE@X:Y[,...] with X, Y > 0",
-			    w->value);
+			    "guides = %s must be SLOPE@X:Y[:LABEL][,...] with X, Y > 0 (SLOPE a number or P/Q, LABEL at most %zu bytes)",
+			    w->value, sizeof ps->guide_label[0] - 1);
 }
 
 /* inset=alpha|none, alpha@ul|ur|ll|lr forcing a corner (values of
@@ -331,6 +358,54 @@ static int wall_exact_refused(const mob_word *w, const char *quantity,
 			    quantity, names);
 }
 
+/* One column of using=: a number from 1 to 64, or a header name. */
+static int using_column(const char *p, size_t n, mob_data_cols *c, int k)
+{
+	char *end;
+	long v = strtol(p, &end, 10);
+
+	c->index[k] = 0;
+	c->name[k][0] = '\0';
+	if (n == 0 || n >= sizeof c->name[k])
+		return -1;
+	if (end == p + n)
+		return v >= 1 && v <= 64 ? (c->index[k] = (int)v, 0) : -1;
+	if (*p >= '0' && *p <= '9')
+		return -1;
+	snprintf(c->name[k], sizeof c->name[k], "%.*s", (int)n, p);
+	return 0;
+}
+
+/* using=X:Y[:YERR] or X:Y:XERR:YERR, each a column number or name. */
+static int parse_using(const mob_word *w, plot_words *pw, mob_error *e)
+{
+	const char *p = w->value;
+	mob_data_cols *c = &pw->cols;
+
+	c->n = 0;
+	for (;;) {
+		size_t n = strcspn(p, ":");
+
+		if (c->n == MOB_DATA_MAX_COLS ||
+		    using_column(p, n, c, c->n))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "using = %s must be X:Y, X:Y:YERR or X:Y:XERR:YERR, columns numbered 1 to 64 or named by the header",
+					    w->value);
+		pw->using_off[c->n] = w->value_off + (size_t)(p - w->value);
+		pw->using_len[c->n++] = n;
+		if (!p[n])
+			break;
+		p += n + 1;
+	}
+	if (c->n < 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "using = %s must be X:Y, X:Y:YERR or X:Y:XERR:YERR, columns numbered 1 to 64 or named by the header",
+				    w->value);
+	return 0;
+}
+
 /* Applies one plot-only option to the spec. */
 static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		       plot_words *pw, mob_error *e)
@@ -360,6 +435,16 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 				    list_has(w->value, "total") * MOB_SHOW_TOTAL)
 				 : (list_has(w->value, "re") * MOB_SHOW_RE |
 				    list_has(w->value, "im") * MOB_SHOW_IM);
+		return 0;
+	}
+	if (mob_args_key_is(w, "dirs")) {
+		if (list_check(w, "par,perp", e))
+			return -1;
+		ps->ndirs = 0;
+		if (list_has(w->value, "par"))
+			ps->dirs[ps->ndirs++] = MOB_PAR;
+		if (list_has(w->value, "perp"))
+			ps->dirs[ps->ndirs++] = MOB_PERP;
 		return 0;
 	}
 	if (mob_args_key_is(w, "models") || mob_args_key_is(w, "bendings")) {
@@ -392,21 +477,8 @@ static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 		keep_word(&pw->data, &pw->data_w, w);
 		return 0;
 	}
-	if (mob_args_key_is(w, "using")) {
-		char *end;
-		long a = strtol(w->value, &end, 10), b = 0;
-
-		if (*end == ':')
-			b = strtol(end + 1, &end, 10);
-		if (*end || a < 1 || b < 1 || a > 64 || b > 64)
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "using = %s must be X:Y, two column numbers from 1 to 64",
-					    w->value);
-		pw->using_x = (int)a;
-		pw->using_y = (int)b;
-		return 0;
-	}
+	if (mob_args_key_is(w, "using"))
+		return parse_using(w, pw, e);
 	if (mob_args_key_is(w, "guides"))
 		return plot_guides(w, ps, e);
 	if (mob_args_key_is(w, "label"))
@@ -516,6 +588,41 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 	return 0;
 }
 
+/* A unit as label markup: kT is k_BT, a u prefix is \mu (uN/m). */
+static void unit_markup(const char *unit, char *buf, size_t n)
+{
+	if (!strcmp(unit, "kT"))
+		snprintf(buf, n, "k_BT");
+	else if (unit[0] == 'u' && unit[1])
+		snprintf(buf, n, "\\mu{}%s", unit + 1);
+	else
+		snprintf(buf, n, "%s", unit);
+}
+
+/* A scan's x axis in the unit its range was typed in when that is a
+ * unit (kb=1kT..100kT: in k_BT), else in SI (ps->x_scale, x_scan_unit);
+ * z0 stays in units of R. */
+static void scan_axis_unit(mob_session *s, const mob_qparse *qp,
+			   mob_plot_spec *ps)
+{
+	const mob_word *w = qp->range_word;
+	mob_dim dim = qp->rq.scan->dim;
+	const char *dots = strstr(w->value, "..");
+	char *unit, text[48];
+	mob_error scratch;
+	double f;
+
+	snprintf(ps->x_scan_unit, sizeof ps->x_scan_unit, "%s",
+		 mob_units_unit_text(dim));
+	strtod(dots ? dots + 2 : w->value, &unit);
+	if (!*unit || (size_t)snprintf(text, sizeof text, "1%s", unit) >= sizeof text ||
+	    mob_args_parse_number(s, w, text, strlen(text), w->value_off, dim, 0,
+				  &f, &scratch) || !(f > 0 && isfinite(f)))
+		return;
+	ps->x_scale = f;
+	unit_markup(unit, ps->x_scan_unit, sizeof ps->x_scan_unit);
+}
+
 /* QUANTITY DIR [options] into ps (the words after the command name). */
 static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
@@ -581,6 +688,8 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 		return wall_exact_refused(pw->ref, qd->name, e);
 	if ((scan && !strcmp(qp.rq.scan->name, "z0")) || qp.rq.axis == MOB_AX_Z0)
 		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
+	else if (scan)
+		scan_axis_unit(s, &qp, ps);
 	if (ps->x_unit[0]) {
 		const mob_params *p = &ps->sets[0];
 		double u = !strcmp(ps->x_unit, "T_s") ? mob_T_s(p)
@@ -593,7 +702,14 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 					     ps->x_unit, u, ps->set_names[0]);
 		ps->x_scale = u;
 	}
-	return pw->xrange ? parse_xrange(s, pw->xrange, ps, e) : 0;
+	if (pw->xrange && parse_xrange(s, pw->xrange, ps, e))
+		return -1;
+	if (pw->xrange && scan && x_dim(ps) != MOB_DIM_NONE) {
+		/* typed in SI or units, drawn in the axis's unit */
+		ps->xrange[0] /= ps->x_scale;
+		ps->xrange[1] /= ps->x_scale;
+	}
+	return 0;
 }
 
 /* size=WxH (pixels) or WxHin (inches), dpi=N. */
@@ -704,9 +820,11 @@ static int load_data(mob_session *s, const plot_words *pw, mob_plot_spec *ps,
 		     char read[PATH_MAX], mob_error *e)
 {
 	mob_data_group g[MOB_SCENE_MAX_DATA];
+	mob_data_cols cols = pw->cols;
+	double *v[MOB_DATA_MAX_COLS] = { NULL };
 	char buf[PATH_MAX];
 	const char *path;
-	int n = 0, xc, yc;
+	int n = 0;
 
 	if (!pw->data)
 		return 0;
@@ -714,20 +832,33 @@ static int load_data(mob_session *s, const plot_words *pw, mob_plot_spec *ps,
 				   : pw->data->text, buf, sizeof buf, e);
 	if (path)
 		snprintf(read, PATH_MAX, "%s", path);
-	xc = pw->using_x ? pw->using_x : 1;
-	yc = pw->using_y ? pw->using_y : 2;
+	if (cols.n == 0)
+		cols = (mob_data_cols){ 2, { 1, 2, 0, 0 }, { "" }, -1 };
+	cols.bad = -1;
+	if (pw->by && cols.n > 2)
+		return mob_error_at(e, MOB_ERR_COMMAND, pw->using_off[2],
+				    pw->using_len[2],
+				    "error columns are not taken with by= (using=X:Y)");
 	if (!path ||
-	    (pw->by ? mob_datafile_read_groups(path, xc, yc, pw->by, g,
-					       MOB_SCENE_MAX_DATA, &n, e)
-		    : mob_datafile_read(path, xc, yc, &g[0].x, &g[0].y,
-					&g[0].n, e))) {
+	    (pw->by ? mob_datafile_read_groups_cols(path, &cols, pw->by, g,
+						    MOB_SCENE_MAX_DATA, &n, e)
+		    : mob_datafile_read_cols(path, &cols, v, &g[0].n, e))) {
+		/* at the column that failed when it is one of using=, else
+		 * at the file */
+		int at = cols.bad >= 0 && pw->cols.n > 0;
+
 		e->has_pos = 1;
-		e->off = pw->data->off;
-		e->len = pw->data->len;
+		e->off = at ? pw->using_off[cols.bad] : pw->data->off;
+		e->len = at ? pw->using_len[cols.bad] : pw->data->len;
 		return -1;
 	}
-	if (!pw->by)
+	if (!pw->by) {
 		n = 1;
+		g[0].x = v[0];
+		g[0].y = v[1];
+		ps->data_xerr[0] = cols.n == 4 ? v[2] : NULL;
+		ps->data_yerr[0] = cols.n == 4 ? v[3] : cols.n == 3 ? v[2] : NULL;
+	}
 	for (int i = 0; i < n; i++) {
 		ps->data_x[i] = g[i].x;
 		ps->data_y[i] = g[i].y;
@@ -745,7 +876,10 @@ static void free_data(mob_plot_spec *ps)
 	for (int i = 0; i < ps->ndata; i++) {
 		free((void *)ps->data_x[i]);
 		free((void *)ps->data_y[i]);
+		free((void *)ps->data_xerr[i]);
+		free((void *)ps->data_yerr[i]);
 		ps->data_x[i] = ps->data_y[i] = NULL;
+		ps->data_xerr[i] = ps->data_yerr[i] = NULL;
 	}
 	ps->ndata = 0;
 }
