@@ -3,6 +3,7 @@
  * overlays, and hand the scene to the scene layer (scene.h). */
 #include <limits.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,29 +14,31 @@
 #include "scene.h"
 #include "state.h"
 
-/* Options of plot/panel that are not the quantity's own. */
-/* The words are kept as copies: take_plot_words compacts the command's
- * word array, so a pointer into it would come to name another word (the
- * word's text lives in the line's buffer and stays). */
+/* What each figure option sets (mob_option_spec.id); `parsers` below
+ * holds, per id, the function that takes its value. */
+enum {
+	P_SETS, P_REF, P_INSET, P_PART, P_COMPONENT, P_MODELS, P_BENDINGS,
+	P_DATA, P_USING, P_DATATITLE, P_BY, P_LABEL, P_GUIDES, P_XOVER,
+	P_XSCALE, P_YSCALE, P_TITLE, P_XLABEL, P_YLABEL, P_XRANGE, P_YRANGE,
+	P_LEGEND, P_SIZE, P_DPI, P_BACKEND, P_COUNT_
+};
+
+/* The figure options of one command as given.  The words are kept as
+ * copies: take_plot_words compacts the command's word array, so a
+ * pointer into it would come to name another word (the word's text
+ * lives in the line's buffer and stays).  given[id] points at word[id]
+ * when the option was given. */
 typedef struct plot_words {
+	mob_word word[P_COUNT_];
+	const mob_word *given[P_COUNT_];
 	const mob_word *data;    /* data=FILE (or plot data FILE) */
+	mob_word data_w;
 	int using_x, using_y;
 	int by;                  /* by=N: one curve per text of column N */
 	const char *to;          /* `to FILE` */
 	size_t to_off, to_len;
 	const char *backend;
-	const mob_word *size;    /* size=WxH[in] */
-	const mob_word *dpi;
-	const mob_word *xrange;  /* parsed once the x axis is known */
-	mob_word data_w, size_w, dpi_w, xrange_w;
 } plot_words;
-
-/* Keeps a copy of w in *copy and points *slot at it. */
-static void keep_word(const mob_word **slot, mob_word *copy, const mob_word *w)
-{
-	*copy = *w;
-	*slot = copy;
-}
 
 static const char *const ref_names[] = { "bulk", "wall", NULL };
 static const char *const inset_names[] = { "alpha", "alpha@ul", "alpha@ur",
@@ -50,38 +53,41 @@ static const char *const legend_names[] = { "auto", "topright", "topleft",
 	"bottomleft", "bottomright", "none", NULL };
 static const char *const backend_names[] = { "cairo", "gnuplot", NULL };
 
-#define SPEC(key, kind, choices, def, doc) \
-	{ key, kind, choices, MOB_DIM_NONE, def, doc, 0 }
+#define SPEC(key, kind, choices, def, doc, id) \
+	{ key, kind, choices, MOB_DIM_NONE, def, doc, id }
 
 /* The options of plot and panel besides those of the quantity. */
 static const mob_option_spec plot_specs[] = {
-	SPEC("sets", MOB_OPT_SETS, NULL, "current set", "sets to draw, comma-separated"),
-	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves (msd, psd; wall for mobility)"),
-	SPEC("inset", MOB_OPT_CHOICE, inset_names, "none", "the local exponent in an inset (msd), where it hides no curve, or @ a corner (upper/lower left/right)"),
-	SPEC("part", MOB_OPT_LIST, part_names, "total", "parts drawn (mobility, vacf)"),
-	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)"),
-	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model"),
-	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form"),
-	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers (also: plot data FILE ...); in a script relative to it, as source"),
-	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y: the columns of the data file"),
-	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data"),
-	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)"),
-	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)"),
-	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y,...: power-law guide lines through (X, Y)"),
-	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale"),
-	SPEC("xscale", MOB_OPT_CHOICE, scale_names, "by quantity", "x axis scale"),
-	SPEC("yscale", MOB_OPT_CHOICE, scale_names, "by quantity", "y axis scale"),
-	SPEC("title", MOB_OPT_TEXT, NULL, "", "panel title (markup: \\alpha, x_0, x^2)"),
-	SPEC("xlabel", MOB_OPT_TEXT, NULL, "by quantity", "x-axis label (markup)"),
-	SPEC("ylabel", MOB_OPT_TEXT, NULL, "by quantity", "y-axis label (markup)"),
-	SPEC("xrange", MOB_OPT_TEXT, NULL, "auto", "A..B in the units of the x axis (1us..1s, 10Hz..1MHz) or SI; in units of the scale with xover="),
-	SPEC("yrange", MOB_OPT_TEXT, NULL, "auto", "A..B"),
-	SPEC("legend", MOB_OPT_CHOICE, legend_names, "auto", "where the legend goes"),
-	SPEC("size", MOB_OPT_TEXT, NULL, "800x600", "WxH pixels or WxHin inches"),
-	SPEC("dpi", MOB_OPT_NUMBER, NULL, "96", "dots per inch for sizes in inches"),
-	SPEC("backend", MOB_OPT_CHOICE, backend_names, "cairo", "cairo | gnuplot (also writes FILE.gp and FILE.dat)"),
+	SPEC("sets", MOB_OPT_SETS, NULL, "current set", "sets to draw, comma-separated", P_SETS),
+	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves (msd, psd; wall for mobility)", P_REF),
+	SPEC("inset", MOB_OPT_CHOICE, inset_names, "none", "the local exponent in an inset (msd), where it hides no curve, or @ a corner (upper/lower left/right)", P_INSET),
+	SPEC("part", MOB_OPT_LIST, part_names, "total", "parts drawn (mobility, vacf)", P_PART),
+	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)", P_COMPONENT),
+	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model", P_MODELS),
+	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form", P_BENDINGS),
+	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers (also: plot data FILE ...); in a script relative to it, as source", P_DATA),
+	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y: the columns of the data file", P_USING),
+	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data", P_DATATITLE),
+	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)", P_BY),
+	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)", P_LABEL),
+	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y,...: power-law guide lines through (X, Y)", P_GUIDES),
+	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale", P_XOVER),
+	SPEC("xscale", MOB_OPT_CHOICE, scale_names, "by quantity", "x axis scale", P_XSCALE),
+	SPEC("yscale", MOB_OPT_CHOICE, scale_names, "by quantity", "y axis scale", P_YSCALE),
+	SPEC("title", MOB_OPT_TEXT, NULL, "", "panel title (markup: \\alpha, x_0, x^2)", P_TITLE),
+	SPEC("xlabel", MOB_OPT_TEXT, NULL, "by quantity", "x-axis label (markup)", P_XLABEL),
+	SPEC("ylabel", MOB_OPT_TEXT, NULL, "by quantity", "y-axis label (markup)", P_YLABEL),
+	SPEC("xrange", MOB_OPT_TEXT, NULL, "auto", "A..B in the units of the x axis (1us..1s, 10Hz..1MHz) or SI; in units of the scale with xover=", P_XRANGE),
+	SPEC("yrange", MOB_OPT_TEXT, NULL, "auto", "A..B", P_YRANGE),
+	SPEC("legend", MOB_OPT_CHOICE, legend_names, "auto", "where the legend goes", P_LEGEND),
+	SPEC("size", MOB_OPT_TEXT, NULL, "800x600", "WxH pixels or WxHin inches", P_SIZE),
+	SPEC("dpi", MOB_OPT_NUMBER, NULL, "96", "dots per inch for sizes in inches", P_DPI),
+	SPEC("backend", MOB_OPT_CHOICE, backend_names, "cairo", "cairo | gnuplot (also writes FILE.gp and FILE.dat)", P_BACKEND),
 	{ NULL, 0, NULL, 0, NULL, NULL, 0 }
 };
+
+_Static_assert(sizeof plot_specs / sizeof plot_specs[0] == P_COUNT_ + 1,
+	       "one figure option spec per P_ id");
 
 const mob_option_spec *mob_figures_plot_specs(void)
 {
@@ -90,45 +96,62 @@ const mob_option_spec *mob_figures_plot_specs(void)
 
 int mob_figures_panel_takes(const mob_option_spec *o)
 {
-	return strcmp(o->key, "size") && strcmp(o->key, "dpi") &&
-	       strcmp(o->key, "backend");
+	return o->id != P_SIZE && o->id != P_DPI && o->id != P_BACKEND;
 }
 
-static int is_plot_key(const mob_word *w)
+/* The word of option id, or NULL when it was not given. */
+static const mob_word *option_word(const plot_words *pw, int id)
 {
-	return w->value &&
-	       mob_option_find(plot_specs, w->text, mob_args_key_len(w));
+	return pw->given[id];
 }
 
-/* A comma-separated list: is item one of its entries? */
-static int list_has(const char *list, const char *item)
-{
-	size_t n = strlen(item);
+/* ---- values by kind ------------------------------------------------------ */
 
-	for (const char *p = list; p && *p; p = strchr(p, ',') ? strchr(p, ',') + 1 : NULL)
-		if (!strncmp(p, item, n) && (p[n] == ',' || p[n] == '\0'))
-			return 1;
-	return 0;
+/* A choice's index in o's choices; an error naming them otherwise. */
+static int choice_value(const mob_word *w, const mob_option_spec *o,
+			int *choice, mob_error *e)
+{
+	char allowed[160];
+
+	mob_option_choices_text(o, ", ", allowed, sizeof allowed);
+	return mob_args_parse_choice(w, o->choices, choice, allowed, e);
 }
 
-/* Every entry of list must be one of allowed (comma-separated too). */
-static int list_check(const mob_word *w, const char *allowed, mob_error *e)
+/* A list's entries as bits, bit i for choice i; every entry must be one
+ * of o's choices. */
+static int list_value(const mob_word *w, const mob_option_spec *o,
+		      unsigned *mask, mob_error *e)
 {
-	char item[64];
 	const char *p = w->value;
+	char allowed[160];
 
+	*mask = 0;
 	while (*p) {
 		size_t n = strcspn(p, ",");
+		int i = mob_option_choice_index(o, p, n);
 
-		snprintf(item, sizeof item, "%.*s", (int)n, p);
-		if (!list_has(allowed, item))
+		if (i < 0) {
+			mob_option_choices_text(o, ",", allowed, sizeof allowed);
 			return mob_error_at(e, MOB_ERR_COMMAND,
 					    w->value_off + (size_t)(p - w->value),
-					    n, "unknown entry '%s' in %s (allowed: %s)",
-					    item, w->text, allowed);
+					    n, "unknown entry '%.*s' in %s (allowed: %s)",
+					    (int)n, p, w->text, allowed);
+		}
+		*mask |= 1u << i;
 		p += n + (p[n] == ',');
 	}
 	return 0;
+}
+
+/* The bits of the choices in mask: bits[i] for choice i. */
+static unsigned bits_of(unsigned mask, const unsigned *bits, int n)
+{
+	unsigned out = 0;
+
+	for (int i = 0; i < n; i++)
+		if (mask & (1u << i))
+			out |= bits[i];
+	return out;
 }
 
 static int parse_pair(const mob_word *w, double *a, double *b, mob_error *e)
@@ -150,23 +173,26 @@ static int parse_pair(const mob_word *w, double *a, double *b, mob_error *e)
 			    "%s needs A..B with A < B (SI numbers)", w->text);
 }
 
-/* The dimension of the plotted x axis: what xrange= is typed in. */
+/* The dimension of the plotted x axis before any xover= (a scan's
+ * parameter, or the quantity's range key). */
+static mob_dim axis_dim(const mob_plot_spec *ps)
+{
+	const mob_axis_key *ax;
+
+	if (ps->rq.scan)
+		return ps->rq.scan->dim;
+	ax = mob_quantity_axis(mob_quantity_of(ps->rq.q), ps->rq.axis);
+	return ax ? ax->dim : MOB_DIM_NONE;
+}
+
+/* The dimension xrange= is typed in: that of the plotted x axis. */
 static mob_dim x_dim(const mob_plot_spec *ps)
 {
 	if (ps->x_unit[0])
 		return MOB_DIM_NONE; /* xover=: in units of a time or of R */
-	if (ps->rq.scan) {
-		const mob_param_info *pi = mob_param_find(ps->rq.scan->name,
-							  strlen(ps->rq.scan->name));
-
-		return !pi || !strcmp(pi->name, "z0") ? MOB_DIM_NONE : pi->dim;
-	}
-	switch (ps->rq.axis) {
-	case MOB_AX_F: return MOB_DIM_FREQUENCY;
-	case MOB_AX_OMEGA: return MOB_DIM_ANGFREQ;
-	case MOB_AX_T: return MOB_DIM_TIME;
-	default: return MOB_DIM_NONE;
-	}
+	if (ps->rq.scan && !strcmp(ps->rq.scan->name, "z0"))
+		return MOB_DIM_NONE; /* z0 is drawn in units of R */
+	return axis_dim(ps);
 }
 
 /* xrange=A..B in the x axis's units (xrange=1us..1s, xrange=10Hz..1MHz),
@@ -188,22 +214,45 @@ static int parse_xrange(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 	return 0;
 }
 
-static int copy_text(char *dst, size_t n, const mob_word *w, mob_error *e)
+/* ---- taking each option ------------------------------------------------- */
+
+/* Where a figure option's value goes: the panel's spec, or the words
+ * kept for later (files, size, the x range). */
+typedef struct plot_target {
+	mob_plot_spec *ps;
+	plot_words *pw;
+} plot_target;
+
+typedef struct plot_parser plot_parser;
+typedef int (*plot_take_fn)(mob_session *s, const mob_word *w,
+			    const mob_option_spec *o, const plot_parser *how,
+			    plot_target *t, mob_error *e);
+
+/* The function that takes an option's value and, for those that store
+ * into a field of the spec, the field and its size. */
+struct plot_parser {
+	plot_take_fn take;
+	size_t field, size;
+};
+
+/* Options read once the whole command is known (the x range needs the
+ * x axis, size= and dpi= the scene): kept as given. */
+static int take_later(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
 {
-	if (strlen(w->value) >= n)
-		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-				    strlen(w->value),
-				    "%.*s is too long (at most %zu bytes)",
-				    (int)mob_args_key_len(w), w->text, n - 1);
-	snprintf(dst, n, "%s", w->value);
+	(void)s, (void)o, (void)how, (void)t, (void)w, (void)e;
 	return 0;
 }
 
-static int plot_sets(mob_session *s, const mob_word *w, mob_plot_spec *ps,
-		     mob_error *e)
+static int take_sets(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
 {
+	mob_plot_spec *ps = t->ps;
 	const char *p = w->value;
 
+	(void)o, (void)how;
 	ps->nsets = 0;
 	while (*p) {
 		size_t n = strcspn(p, ",");
@@ -228,27 +277,172 @@ static int plot_sets(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 	return 0;
 }
 
-static int plot_legend(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+/* ref=bulk,wall, or ref=none for neither. */
+static int take_refs(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
 {
-	static const char *const names[] = { "auto", "topright", "topleft",
-		"bottomleft", "bottomright", "none", NULL };
-	int choice;
+	unsigned mask = 0;
 
-	if (mob_args_parse_choice(w, names, &choice,
-			 "auto, topright, topleft, bottomleft, bottomright, none", e))
+	(void)s, (void)how;
+	if (strcmp(w->value, "none") && list_value(w, o, &mask, e))
 		return -1;
-	ps->legend = choice == 0 ? MOB_LEGEND_AUTO : choice == 1 ? MOB_LEGEND_TOP_RIGHT
-		   : choice == 2 ? MOB_LEGEND_TOP_LEFT : choice == 3 ? MOB_LEGEND_BOTTOM_LEFT
-		   : choice == 4 ? MOB_LEGEND_BOTTOM_RIGHT : MOB_LEGEND_NONE;
+	t->ps->ref_bulk = (mask & 1) != 0;
+	t->ps->ref_wall = (mask & 2) != 0;
+	return 0;
+}
+
+/* inset=alpha|none, alpha@ul|ur|ll|lr forcing a corner (values of
+ * mob_inset_pos; without one the layout finds the emptiest place).  Its
+ * own parse: a bad corner is named apart from a bad quantity. */
+static int take_inset(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
+{
+	static const char *const corners[] = { "ur", "ul", "ll", "lr" };
+	const char *at = strchr(w->value, '@');
+	size_t n = at ? (size_t)(at - w->value) : strlen(w->value);
+	mob_plot_spec *ps = t->ps;
+
+	(void)s, (void)o, (void)how;
+	if (!(n == 5 && !strncmp(w->value, "alpha", 5)) &&
+	    !(!at && !strcmp(w->value, "none")))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, n,
+				    "unknown inset '%.*s' in %s (allowed: alpha, "
+				    "alpha@ul|ur|ll|lr, none)", (int)n, w->value,
+				    w->text);
+	ps->inset_alpha = n == 5;
+	ps->inset_corner = 0;
+	for (int i = 0; at && i < 4; i++)
+		if (!strcmp(at + 1, corners[i]))
+			ps->inset_corner = i + 1;
+	if (at && !ps->inset_corner)
+		return mob_error_at(e, MOB_ERR_COMMAND,
+				    w->value_off + n + 1, strlen(at + 1),
+				    "unknown corner '%s' in %s (allowed: ul, ur, "
+				    "ll, lr: upper or lower, left or right)", at + 1,
+				    w->text);
+	return 0;
+}
+
+/* part=shear,bending,total and component=re,im: bits of ps->show. */
+static int take_show(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
+{
+	static const unsigned part_bits[] = { MOB_SHOW_SHEAR, MOB_SHOW_BENDING,
+					      MOB_SHOW_TOTAL };
+	static const unsigned component_bits[] = { MOB_SHOW_RE, MOB_SHOW_IM };
+	int part = o->id == P_PART;
+	unsigned keep = part ? MOB_SHOW_RE | MOB_SHOW_IM
+			     : MOB_SHOW_SHEAR | MOB_SHOW_BENDING | MOB_SHOW_TOTAL;
+	unsigned mask;
+
+	(void)s, (void)how;
+	if (list_value(w, o, &mask, e))
+		return -1;
+	t->ps->show = (t->ps->show & keep) |
+		      bits_of(mask, part ? part_bits : component_bits,
+			      part ? 3 : 2);
+	return 0;
+}
+
+/* models=steady,unsteady and bendings=exact,fit: one curve per entry, in
+ * the order of the choices (the index is the mob_model_kind or
+ * mob_bending_kind). */
+static int take_variants(mob_session *s, const mob_word *w,
+			 const mob_option_spec *o, const plot_parser *how,
+			 plot_target *t, mob_error *e)
+{
+	int models = o->id == P_MODELS;
+	int *n = models ? &t->ps->nmodels : &t->ps->nbendings;
+	int *list = models ? t->ps->models : t->ps->bendings;
+	unsigned mask;
+
+	(void)s, (void)how;
+	if (list_value(w, o, &mask, e))
+		return -1;
+	*n = 0;
+	for (int i = 0; i < 2; i++)
+		if (mask & (1u << i))
+			list[(*n)++] = i;
+	return 0;
+}
+
+static int take_data(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
+{
+	(void)s, (void)o, (void)how, (void)e;
+	t->pw->data_w = *w;
+	t->pw->data = &t->pw->data_w;
+	return 0;
+}
+
+static int take_using(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
+{
+	char *end;
+	long a = strtol(w->value, &end, 10), b = 0;
+
+	(void)s, (void)o, (void)how;
+	if (*end == ':')
+		b = strtol(end + 1, &end, 10);
+	if (*end || a < 1 || b < 1 || a > 64 || b > 64)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "using = %s must be X:Y, two column numbers from 1 to 64",
+				    w->value);
+	t->pw->using_x = (int)a;
+	t->pw->using_y = (int)b;
+	return 0;
+}
+
+static int take_by(mob_session *s, const mob_word *w,
+		   const mob_option_spec *o, const plot_parser *how,
+		   plot_target *t, mob_error *e)
+{
+	char *end;
+	long k = strtol(w->value, &end, 10);
+
+	(void)s, (void)o, (void)how;
+	if (*end || k < 1 || k > 64)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "by = %s must be a column number from 1 to 64",
+				    w->value);
+	t->pw->by = (int)k;
+	return 0;
+}
+
+static int take_text(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
+{
+	char *dst = (char *)t->ps + how->field;
+	size_t n = how->size;
+
+	(void)s, (void)o;
+	if (strlen(w->value) >= n)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%.*s is too long (at most %zu bytes)",
+				    (int)mob_args_key_len(w), w->text, n - 1);
+	snprintf(dst, n, "%s", w->value);
 	return 0;
 }
 
 /* guides=SLOPE@X:Y,...: power-law guide lines through (X, Y), in the
  * plotted units. */
-static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+static int take_guides(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, const plot_parser *how,
+		       plot_target *t, mob_error *e)
 {
+	mob_plot_spec *ps = t->ps;
 	const char *p = w->value;
 
+	(void)s, (void)o, (void)how;
 	ps->nguides = 0;
 	while (*p) {
 		double *g = ps->guide[ps->nguides];
@@ -277,166 +471,130 @@ bad:
 			    w->value);
 }
 
-/* inset=alpha|none, alpha@ul|ur|ll|lr forcing a corner (values of
- * mob_inset_pos; without one the layout finds the emptiest place). */
-static int inset_option(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+static int take_xover(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
 {
-	static const char *const corners[] = { "ur", "ul", "ll", "lr" };
-	const char *at = strchr(w->value, '@');
-	size_t n = at ? (size_t)(at - w->value) : strlen(w->value);
+	int choice;
 
-	if (!(n == 5 && !strncmp(w->value, "alpha", 5)) &&
-	    !(!at && !strcmp(w->value, "none")))
-		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, n,
-				    "unknown inset '%.*s' in %s (allowed: alpha, "
-				    "alpha@ul|ur|ll|lr, none)", (int)n, w->value,
-				    w->text);
-	ps->inset_alpha = n == 5;
-	ps->inset_corner = 0;
-	for (int i = 0; at && i < 4; i++)
-		if (!strcmp(at + 1, corners[i]))
-			ps->inset_corner = i + 1;
-	if (at && !ps->inset_corner)
-		return mob_error_at(e, MOB_ERR_COMMAND,
-				    w->value_off + n + 1, strlen(at + 1),
-				    "unknown corner '%s' in %s (allowed: ul, ur, "
-				    "ll, lr: upper or lower, left or right)", at + 1,
-				    w->text);
+	(void)s, (void)how;
+	if (choice_value(w, o, &choice, e))
+		return -1;
+	snprintf(t->ps->x_unit, sizeof t->ps->x_unit, "%s", o->choices[choice]);
 	return 0;
 }
 
-/* Applies one plot-only option to the spec. */
-static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
+/* xscale=, yscale=: the int at field, 1 linear, 2 log (0: by quantity). */
+static int take_scale(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
+{
+	int choice;
+
+	(void)s;
+	if (choice_value(w, o, &choice, e))
+		return -1;
+	*(int *)((char *)t->ps + how->field) = choice + 1;
+	return 0;
+}
+
+static int take_yrange(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, const plot_parser *how,
+		       plot_target *t, mob_error *e)
+{
+	(void)s, (void)o, (void)how;
+	t->ps->has_yrange = 1;
+	return parse_pair(w, &t->ps->yrange[0], &t->ps->yrange[1], e);
+}
+
+static int take_xrange(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, const plot_parser *how,
+		       plot_target *t, mob_error *e)
+{
+	(void)s, (void)o, (void)how, (void)w, (void)e;
+	t->ps->has_xrange = 1; /* parsed once the x axis is known */
+	return 0;
+}
+
+static int take_legend(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, const plot_parser *how,
+		       plot_target *t, mob_error *e)
+{
+	/* by choice: auto, topright, topleft, bottomleft, bottomright, none */
+	static const mob_legend_pos pos[] = { MOB_LEGEND_AUTO,
+		MOB_LEGEND_TOP_RIGHT, MOB_LEGEND_TOP_LEFT,
+		MOB_LEGEND_BOTTOM_LEFT, MOB_LEGEND_BOTTOM_RIGHT,
+		MOB_LEGEND_NONE };
+	int choice;
+
+	(void)s, (void)how;
+	if (choice_value(w, o, &choice, e))
+		return -1;
+	t->ps->legend = pos[choice];
+	return 0;
+}
+
+static int take_backend(mob_session *s, const mob_word *w,
+			const mob_option_spec *o, const plot_parser *how,
+			plot_target *t, mob_error *e)
+{
+	char allowed[64];
+
+	(void)s, (void)how;
+	if (mob_option_choice_index(o, w->value, strlen(w->value)) < 0) {
+		mob_option_choices_text(o, ", ", allowed, sizeof allowed);
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "unknown backend '%s' (allowed: %s)",
+				    w->value, allowed);
+	}
+	t->pw->backend = w->value;
+	return 0;
+}
+
+#define FIELD(f) .field = offsetof(mob_plot_spec, f), \
+		 .size = sizeof ((mob_plot_spec *)0)->f
+
+/* Per option id, how its value is taken. */
+static const plot_parser parsers[P_COUNT_] = {
+	[P_SETS] = { take_sets },
+	[P_REF] = { take_refs },
+	[P_INSET] = { take_inset },
+	[P_PART] = { take_show },
+	[P_COMPONENT] = { take_show },
+	[P_MODELS] = { take_variants },
+	[P_BENDINGS] = { take_variants },
+	[P_DATA] = { take_data },
+	[P_USING] = { take_using },
+	[P_DATATITLE] = { take_text, FIELD(data_title[0]) },
+	[P_BY] = { take_by },
+	[P_LABEL] = { take_text, FIELD(label) },
+	[P_GUIDES] = { take_guides },
+	[P_XOVER] = { take_xover },
+	[P_XSCALE] = { take_scale, FIELD(xscale) },
+	[P_YSCALE] = { take_scale, FIELD(yscale) },
+	[P_TITLE] = { take_text, FIELD(title) },
+	[P_XLABEL] = { take_text, FIELD(xlabel) },
+	[P_YLABEL] = { take_text, FIELD(ylabel) },
+	[P_XRANGE] = { take_xrange },
+	[P_YRANGE] = { take_yrange },
+	[P_LEGEND] = { take_legend },
+	[P_SIZE] = { take_later },
+	[P_DPI] = { take_later },
+	[P_BACKEND] = { take_backend },
+};
+
+/* Applies one figure option (spec o) to the spec, keeping its word. */
+static int plot_option(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, mob_plot_spec *ps,
 		       plot_words *pw, mob_error *e)
 {
-	if (mob_args_key_is(w, "sets"))
-		return plot_sets(s, w, ps, e);
-	if (mob_args_key_is(w, "ref")) {
-		if (list_check(w, "bulk,wall,none", e))
-			return -1;
-		ps->ref_bulk = list_has(w->value, "bulk");
-		ps->ref_wall = list_has(w->value, "wall");
-		return 0;
-	}
-	if (mob_args_key_is(w, "inset"))
-		return inset_option(w, ps, e);
-	if (mob_args_key_is(w, "part") || mob_args_key_is(w, "component")) {
-		int part = mob_args_key_is(w, "part");
+	plot_target t = { ps, pw };
+	const plot_parser *p = &parsers[o->id];
 
-		if (list_check(w, part ? "shear,bending,total" : "re,im", e))
-			return -1;
-		ps->show &= part ? (MOB_SHOW_RE | MOB_SHOW_IM)
-				 : (MOB_SHOW_SHEAR | MOB_SHOW_BENDING | MOB_SHOW_TOTAL);
-		ps->show |= part ? (list_has(w->value, "shear") * MOB_SHOW_SHEAR |
-				    list_has(w->value, "bending") * MOB_SHOW_BENDING |
-				    list_has(w->value, "total") * MOB_SHOW_TOTAL)
-				 : (list_has(w->value, "re") * MOB_SHOW_RE |
-				    list_has(w->value, "im") * MOB_SHOW_IM);
-		return 0;
-	}
-	if (mob_args_key_is(w, "models") || mob_args_key_is(w, "bendings")) {
-		int m = mob_args_key_is(w, "models");
-		const char *a = m ? "steady" : "exact", *b = m ? "unsteady" : "fit";
-		int *n = m ? &ps->nmodels : &ps->nbendings;
-		int *list = m ? ps->models : ps->bendings;
-
-		if (list_check(w, m ? "steady,unsteady" : "exact,fit", e))
-			return -1;
-		*n = 0;
-		if (list_has(w->value, a))
-			list[(*n)++] = 0;
-		if (list_has(w->value, b))
-			list[(*n)++] = 1;
-		return 0;
-	}
-	if (mob_args_key_is(w, "xscale") || mob_args_key_is(w, "yscale")) {
-		int *sc = mob_args_key_is(w, "xscale") ? &ps->xscale : &ps->yscale;
-
-		if (strcmp(w->value, "lin") && strcmp(w->value, "log"))
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "unknown value '%s' in %s (allowed: lin, log)",
-					    w->value, w->text);
-		*sc = strcmp(w->value, "lin") ? 2 : 1;
-		return 0;
-	}
-	if (mob_args_key_is(w, "data")) {
-		keep_word(&pw->data, &pw->data_w, w);
-		return 0;
-	}
-	if (mob_args_key_is(w, "using")) {
-		char *end;
-		long a = strtol(w->value, &end, 10), b = 0;
-
-		if (*end == ':')
-			b = strtol(end + 1, &end, 10);
-		if (*end || a < 1 || b < 1 || a > 64 || b > 64)
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "using = %s must be X:Y, two column numbers from 1 to 64",
-					    w->value);
-		pw->using_x = (int)a;
-		pw->using_y = (int)b;
-		return 0;
-	}
-	if (mob_args_key_is(w, "guides"))
-		return plot_guides(w, ps, e);
-	if (mob_args_key_is(w, "label"))
-		return copy_text(ps->label, sizeof ps->label, w, e);
-	if (mob_args_key_is(w, "xover")) {
-		static const char *const names[] = { "T_s", "T_l", "T_b", "R", NULL };
-		int choice;
-
-		if (mob_args_parse_choice(w, names, &choice, "T_s, T_l, T_b, R", e))
-			return -1;
-		snprintf(ps->x_unit, sizeof ps->x_unit, "%s", names[choice]);
-		return 0;
-	}
-	if (mob_args_key_is(w, "datatitle"))
-		return copy_text(ps->data_title[0], sizeof ps->data_title[0], w, e);
-	if (mob_args_key_is(w, "by")) {
-		char *end;
-		long k = strtol(w->value, &end, 10);
-
-		if (*end || k < 1 || k > 64)
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "by = %s must be a column number from 1 to 64",
-					    w->value);
-		pw->by = (int)k;
-		return 0;
-	}
-	if (mob_args_key_is(w, "title"))
-		return copy_text(ps->title, sizeof ps->title, w, e);
-	if (mob_args_key_is(w, "xlabel"))
-		return copy_text(ps->xlabel, sizeof ps->xlabel, w, e);
-	if (mob_args_key_is(w, "ylabel"))
-		return copy_text(ps->ylabel, sizeof ps->ylabel, w, e);
-	if (mob_args_key_is(w, "xrange")) {
-		ps->has_xrange = 1;
-		keep_word(&pw->xrange, &pw->xrange_w, w);
-		return 0;
-	}
-	if (mob_args_key_is(w, "yrange")) {
-		ps->has_yrange = 1;
-		return parse_pair(w, &ps->yrange[0], &ps->yrange[1], e);
-	}
-	if (mob_args_key_is(w, "legend"))
-		return plot_legend(w, ps, e);
-	if (mob_args_key_is(w, "backend")) {
-		if (strcmp(w->value, "cairo") && strcmp(w->value, "gnuplot"))
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "unknown backend '%s' (allowed: cairo, gnuplot)",
-					    w->value);
-		pw->backend = w->value;
-		return 0;
-	}
-	if (mob_args_key_is(w, "size"))
-		keep_word(&pw->size, &pw->size_w, w);
-	else
-		keep_word(&pw->dpi, &pw->dpi_w, w);
-	return 0;
+	pw->word[o->id] = *w;
+	pw->given[o->id] = &pw->word[o->id];
+	return p->take(s, w, o, p, &t, e);
 }
 
 /* Takes the plot-only words (and `to FILE`) out of cl, applying them. */
@@ -444,11 +602,11 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
 {
 	int n = first;
-	const mob_word *given[sizeof plot_specs / sizeof plot_specs[0]] = { 0 };
 	const mob_word *to = NULL;
 
 	for (int i = first; i < cl->n; i++) {
 		mob_word *w = &cl->w[i];
+		const mob_option_spec *o;
 
 		if (!w->value && !strcmp(w->text, "to")) {
 			if (to)
@@ -466,25 +624,64 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 			i++;
 			continue;
 		}
-		if (w->value && is_plot_key(w)) {
-			size_t k = (size_t)(mob_option_find(plot_specs, w->text,
-							    mob_args_key_len(w)) -
-					    plot_specs);
+		o = w->value ? mob_option_find(plot_specs, w->text,
+					       mob_args_key_len(w)) : NULL;
+		if (o) {
+			const mob_word *first_given = option_word(pw, o->id);
 
-			if (given[k])
+			if (first_given)
 				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
 						    w->len,
 						    "%.*s is given twice (first as %s)",
 						    (int)mob_args_key_len(w), w->text,
-						    given[k]->text);
-			given[k] = w;
-			if (plot_option(s, w, ps, pw, e))
+						    first_given->text);
+			if (plot_option(s, w, o, ps, pw, e))
 				return -1;
 			continue;
 		}
 		cl->w[n++] = *w;
 	}
 	cl->n = n;
+	return 0;
+}
+
+/* ---- the x scale -------------------------------------------------------- */
+
+/* The x scales of xover=: the first set's T_s, T_l, T_b or R (found by
+ * the choice's name). */
+static double radius_of(const mob_params *p)
+{
+	return p->R;
+}
+
+static const struct xover_scale {
+	const char *name;
+	mob_dim dim;
+	double (*of)(const mob_params *p);
+} xover_scales[] = {
+	{ "T_s", MOB_DIM_TIME, mob_T_s }, { "T_l", MOB_DIM_TIME, mob_T_l },
+	{ "T_b", MOB_DIM_TIME, mob_T_b }, { "R", MOB_DIM_LENGTH, radius_of },
+};
+
+#define NXOVER (sizeof xover_scales / sizeof xover_scales[0])
+
+/* xover=NAME: x in units of the first set's scale. */
+static int apply_xover(mob_plot_spec *ps, const plot_words *pw, mob_error *e)
+{
+	const struct xover_scale *sc = NULL;
+	double u;
+
+	if (!option_word(pw, P_XOVER))
+		return 0;
+	for (size_t i = 0; i < NXOVER; i++)
+		if (!strcmp(xover_scales[i].name, ps->x_unit))
+			sc = &xover_scales[i];
+	u = sc->of(&ps->sets[0]);
+	if (!(u > 0 && isfinite(u)))
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "xover=%s: the scale is %g in set %s (need 0 < scale < inf)",
+				     ps->x_unit, u, ps->set_names[0]);
+	ps->x_scale = u;
 	return 0;
 }
 
@@ -522,8 +719,10 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 		if (cl->n > 3)
 			return mob_args_bad_word(e, &cl->w[3], "unexpected word '%s' (%s)",
 					"a data panel takes plot options only");
-		return pw->xrange ? parse_pair(pw->xrange, &ps->xrange[0],
-					       &ps->xrange[1], e) : 0;
+		return option_word(pw, P_XRANGE)
+			       ? parse_pair(option_word(pw, P_XRANGE),
+					    &ps->xrange[0], &ps->xrange[1], e)
+			       : 0;
 	}
 	if (!strcmp(cl->w[1].text, "scan") && cl->n > 2) {
 		scan = 1;
@@ -550,26 +749,20 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 	ps->rq = qp.rq;
 	if (scan && !strcmp(qp.rq.scan->name, "z0"))
 		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
-	if (ps->x_unit[0]) {
-		const mob_params *p = &ps->sets[0];
-		double u = !strcmp(ps->x_unit, "T_s") ? mob_T_s(p)
-			 : !strcmp(ps->x_unit, "T_l") ? mob_T_l(p)
-			 : !strcmp(ps->x_unit, "T_b") ? mob_T_b(p) : p->R;
-
-		if (!(u > 0 && isfinite(u)))
-			return mob_error_set(e, MOB_ERR_COMMAND,
-					     "xover=%s: the scale is %g in set %s (need 0 < scale < inf)",
-					     ps->x_unit, u, ps->set_names[0]);
-		ps->x_scale = u;
-	}
-	return pw->xrange ? parse_xrange(s, pw->xrange, ps, e) : 0;
+	if (apply_xover(ps, pw, e))
+		return -1;
+	return option_word(pw, P_XRANGE)
+		       ? parse_xrange(s, option_word(pw, P_XRANGE), ps, e) : 0;
 }
 
 /* size=WxH (pixels) or WxHin (inches), dpi=N. */
 static int apply_size(mob_scene *sc, const plot_words *pw, mob_error *e)
 {
-	if (pw->size) {
-		const mob_word *w = pw->size;
+	const mob_word *size = option_word(pw, P_SIZE);
+	const mob_word *dpi = option_word(pw, P_DPI);
+
+	if (size) {
+		const mob_word *w = size;
 		char *end;
 		double wd = strtod(w->value, &end), ht;
 
@@ -583,22 +776,22 @@ static int apply_size(mob_scene *sc, const plot_words *pw, mob_error *e)
 		sc->width = wd;
 		sc->height = ht;
 	}
-	if (pw->dpi) {
+	if (dpi) {
 		char *end;
 
-		sc->dpi = strtod(pw->dpi->value, &end);
+		sc->dpi = strtod(dpi->value, &end);
 		if (*end || !(sc->dpi >= 10 && sc->dpi <= 2400))
-			return mob_error_at(e, MOB_ERR_COMMAND, pw->dpi->value_off,
-					    strlen(pw->dpi->value),
+			return mob_error_at(e, MOB_ERR_COMMAND, dpi->value_off,
+					    strlen(dpi->value),
 					    "dpi = %s must be a number from 10 to 2400",
-					    pw->dpi->value);
+					    dpi->value);
 	}
 	return 0;
 bad:
-	return mob_error_at(e, MOB_ERR_COMMAND, pw->size->value_off,
-			    strlen(pw->size->value),
+	return mob_error_at(e, MOB_ERR_COMMAND, size->value_off,
+			    strlen(size->value),
 			    "size = %s must be WxH pixels (at most 20000) or WxHin inches (at most 100)",
-			    pw->size->value);
+			    size->value);
 }
 
 static void report_stats(mob_session *s, const mob_scene_stats *st)
@@ -782,9 +975,9 @@ int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e)
 						"at most 159 bytes");
 			snprintf(sc->title, sizeof sc->title, "%s", w->value);
 		} else if (mob_args_key_is(w, "size")) {
-			pw.size = w;
+			pw.given[P_SIZE] = w;
 		} else if (mob_args_key_is(w, "dpi")) {
-			pw.dpi = w;
+			pw.given[P_DPI] = w;
 		} else {
 			return mob_args_bad_word(e, w, "unknown option '%s' (allowed: %s)",
 					"rows=, cols=, size=, dpi=, title=");
@@ -879,7 +1072,8 @@ int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e)
 				    sc->rows, sc->cols);
 	if (parse_plot_spec(s, cl, &spec, &pw, e))
 		return -1;
-	if (pw.to || pw.backend || pw.size || pw.dpi)
+	if (pw.to || pw.backend || option_word(&pw, P_SIZE) ||
+	    option_word(&pw, P_DPI))
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "panel takes no to/backend/size/dpi (give them to scene and render)");
 	if (load_data(s, &pw, &spec, read, e))
@@ -909,7 +1103,8 @@ int mob_figures_render(mob_session *s, mob_command_line *cl, mob_error *e)
 		} else if (mob_args_key_is(w, "backend")) {
 			mob_plot_spec dummy;
 
-			if (plot_option(s, w, &dummy, &pw, e))
+			if (plot_option(s, w, mob_option_find(plot_specs, "backend", 7),
+					&dummy, &pw, e))
 				return -1;
 		} else {
 			return mob_args_bad_word(e, w, "unexpected word '%s' (%s)",
