@@ -212,7 +212,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"membrane corrections to the mobility, shear and bending parts, divided by mu0",
 		"mobility perp f=1..1e9 n=91",
 		freq_axes, { 1, 1e8, 81, 0 }, mobility_cols, mobility_row,
-		MOB_QOPT_RANGE | MOB_QOPT_MODEL,
+		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_PARTS |
+			MOB_QOPT_COMPONENTS,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility },
 	[MOB_Q_MSD] = {
@@ -220,7 +221,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"mean-square displacement, Delta = 1 - MSD/(2 D0 t) and the local exponent",
 		"msd par t=1us..1s n=61",
 		time_axes, { 1e-7, 10, 81, 0 }, msd_cols, msd_row,
-		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING,
+		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING |
+			MOB_QOPT_INSET,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"msd", "\\langle x^2\\rangle{} (m^2)",
 		"\\langle z^2\\rangle{} (m^2)", 1, "msd_bulk", "msd_wall",
@@ -230,7 +232,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"velocity autocorrelation for t > 0 and the paper's scaled form",
 		"vacf perp t=1us..10ms",
 		time_axes, { 1e-7, 0.1, 61, 0 }, vacf_cols, vacf_row,
-		MOB_QOPT_RANGE | MOB_QOPT_BENDING,
+		MOB_QOPT_RANGE | MOB_QOPT_BENDING | MOB_QOPT_PARTS,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", "-\\phi T_s/D_0", "-\\phi T_s/D_0", 1, NULL, NULL,
 		mob_refrow_vacf },

@@ -29,7 +29,10 @@ enum {
 	MOB_QOPT_RANGE = 1,    /* a range key, n=, lin/log */
 	MOB_QOPT_MODEL = 2,    /* model=steady|unsteady */
 	MOB_QOPT_BENDING = 4,  /* bending=exact|fit */
-	MOB_QOPT_K = 8         /* K= trap stiffness */
+	MOB_QOPT_K = 8,        /* K= trap stiffness */
+	MOB_QOPT_PARTS = 16,   /* figures: part=shear,bending,total */
+	MOB_QOPT_COMPONENTS = 32, /* figures: component=re,im */
+	MOB_QOPT_INSET = 64    /* figures: inset=alpha (its alpha column) */
 };
 
 /* Where a quantity may be used (bits). */

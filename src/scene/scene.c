@@ -444,7 +444,8 @@ static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 	memset(pb, 0, sizeof *pb);
 	pn->curves = pb->curves;
 	set_axes(ps, pn, pb);
-	if (ps->inset_alpha && ps->rq.q == MOB_Q_MSD)
+	if (ps->inset_alpha && !ps->data_only &&
+	    (mob_quantity_of(ps->rq.q)->options & MOB_QOPT_INSET))
 		alpha_inset(ps, pn, pb);
 	for (int k = 0; k < ps->nsets && !ps->data_only; k++) {
 		for (int v = 0; v < nv; v++) {

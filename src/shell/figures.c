@@ -71,7 +71,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)", P_BY),
 	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)", P_LABEL),
 	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y,...: power-law guide lines through (X, Y)", P_GUIDES),
-	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale", P_XOVER),
+	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale (T_s, T_l, T_b on a time axis, R on a length axis)", P_XOVER),
 	SPEC("xscale", MOB_OPT_CHOICE, scale_names, "by quantity", "x axis scale", P_XSCALE),
 	SPEC("yscale", MOB_OPT_CHOICE, scale_names, "by quantity", "y axis scale", P_YSCALE),
 	SPEC("title", MOB_OPT_TEXT, NULL, "", "panel title (markup: \\alpha, x_0, x^2)", P_TITLE),
@@ -228,11 +228,19 @@ typedef int (*plot_take_fn)(mob_session *s, const mob_word *w,
 			    const mob_option_spec *o, const plot_parser *how,
 			    plot_target *t, mob_error *e);
 
-/* The function that takes an option's value and, for those that store
- * into a field of the spec, the field and its size. */
+/* What an option needs to apply (plot_parser.needs). */
+enum {
+	NEEDS_THEORY = 1,  /* a quantity's curves, not a data panel alone */
+	NEEDS_DATA = 2     /* a data file (data=FILE or plot data FILE) */
+};
+
+/* The function that takes an option's value; for those that store into
+ * a field of the spec, the field and its size; the MOB_QOPT_* bit a
+ * quantity must have for the option to apply, and its NEEDS_* bits. */
 struct plot_parser {
 	plot_take_fn take;
 	size_t field, size;
+	unsigned qopt, needs;
 };
 
 /* Options read once the whole command is known (the x range needs the
@@ -555,22 +563,25 @@ static int take_backend(mob_session *s, const mob_word *w,
 #define FIELD(f) .field = offsetof(mob_plot_spec, f), \
 		 .size = sizeof ((mob_plot_spec *)0)->f
 
-/* Per option id, how its value is taken. */
+/* Per option id, how its value is taken and where it applies. */
 static const plot_parser parsers[P_COUNT_] = {
-	[P_SETS] = { take_sets },
-	[P_REF] = { take_refs },
-	[P_INSET] = { take_inset },
-	[P_PART] = { take_show },
-	[P_COMPONENT] = { take_show },
-	[P_MODELS] = { take_variants },
-	[P_BENDINGS] = { take_variants },
+	[P_SETS] = { take_sets, .needs = NEEDS_THEORY },
+	[P_REF] = { take_refs, .needs = NEEDS_THEORY },
+	[P_INSET] = { take_inset, .qopt = MOB_QOPT_INSET, .needs = NEEDS_THEORY },
+	[P_PART] = { take_show, .qopt = MOB_QOPT_PARTS, .needs = NEEDS_THEORY },
+	[P_COMPONENT] = { take_show, .qopt = MOB_QOPT_COMPONENTS,
+			  .needs = NEEDS_THEORY },
+	[P_MODELS] = { take_variants, .qopt = MOB_QOPT_MODEL,
+		       .needs = NEEDS_THEORY },
+	[P_BENDINGS] = { take_variants, .qopt = MOB_QOPT_BENDING,
+			 .needs = NEEDS_THEORY },
 	[P_DATA] = { take_data },
-	[P_USING] = { take_using },
-	[P_DATATITLE] = { take_text, FIELD(data_title[0]) },
-	[P_BY] = { take_by },
+	[P_USING] = { take_using, .needs = NEEDS_DATA },
+	[P_DATATITLE] = { take_text, FIELD(data_title[0]), .needs = NEEDS_DATA },
+	[P_BY] = { take_by, .needs = NEEDS_DATA },
 	[P_LABEL] = { take_text, FIELD(label) },
 	[P_GUIDES] = { take_guides },
-	[P_XOVER] = { take_xover },
+	[P_XOVER] = { take_xover, .needs = NEEDS_THEORY },
 	[P_XSCALE] = { take_scale, FIELD(xscale) },
 	[P_YSCALE] = { take_scale, FIELD(yscale) },
 	[P_TITLE] = { take_text, FIELD(title) },
@@ -645,10 +656,10 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 	return 0;
 }
 
-/* ---- the x scale -------------------------------------------------------- */
+/* ---- what applies where ------------------------------------------------ */
 
-/* The x scales of xover=: the first set's T_s, T_l, T_b or R (found by
- * the choice's name). */
+/* The x scales of xover=: the first set's T_s, T_l, T_b for a time axis,
+ * its R for a length axis (found by the choice's name). */
 static double radius_of(const mob_params *p)
 {
 	return p->R;
@@ -665,23 +676,113 @@ static const struct xover_scale {
 
 #define NXOVER (sizeof xover_scales / sizeof xover_scales[0])
 
-/* xover=NAME: x in units of the first set's scale. */
+/* A dimension as the word a message calls an axis by. */
+static const char *axis_word(mob_dim dim)
+{
+	switch (dim) {
+	case MOB_DIM_TIME: return "time";
+	case MOB_DIM_LENGTH: return "length";
+	case MOB_DIM_FREQUENCY: return "frequency";
+	case MOB_DIM_ANGFREQ: return "angular-frequency";
+	case MOB_DIM_NONE: return "dimensionless";
+	default: return "parameter";
+	}
+}
+
+/* xover=NAME: x in units of the first set's scale, which must be of the
+ * x axis's dimension. */
 static int apply_xover(mob_plot_spec *ps, const plot_words *pw, mob_error *e)
 {
+	const mob_word *w = option_word(pw, P_XOVER);
 	const struct xover_scale *sc = NULL;
+	mob_dim dim = axis_dim(ps);
+	char allowed[64] = "";
+	size_t used = 0;
 	double u;
 
-	if (!option_word(pw, P_XOVER))
+	if (!w)
 		return 0;
-	for (size_t i = 0; i < NXOVER; i++)
+	for (size_t i = 0; i < NXOVER; i++) {
 		if (!strcmp(xover_scales[i].name, ps->x_unit))
 			sc = &xover_scales[i];
+		if (xover_scales[i].dim == dim)
+			used += (size_t)snprintf(allowed + used, sizeof allowed - used,
+						 "%s%s", used ? ", " : "",
+						 xover_scales[i].name);
+	}
+	if (!sc || sc->dim != dim)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+				    "%s does not apply to the %s axis %s (%s%s)",
+				    w->text, axis_word(dim),
+				    ps->rq.scan ? ps->rq.scan->name
+				    : mob_quantity_axis(mob_quantity_of(ps->rq.q),
+							ps->rq.axis)->key,
+				    used ? "allowed there: " : "no xover= applies there",
+				    allowed);
 	u = sc->of(&ps->sets[0]);
 	if (!(u > 0 && isfinite(u)))
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "xover=%s: the scale is %g in set %s (need 0 < scale < inf)",
 				     ps->x_unit, u, ps->set_names[0]);
 	ps->x_scale = u;
+	return 0;
+}
+
+/* The plottable quantities with all bits of qopt, ", "-separated. */
+static void quantities_with(unsigned qopt, char *buf, size_t n)
+{
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+	size_t used = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; i < nq && used < n; i++)
+		if ((q[i].uses & MOB_QUSE_PLOT) && (q[i].options & qopt) == qopt)
+			used += (size_t)snprintf(buf + used, n - used, "%s%s",
+						 used ? ", " : "", q[i].name);
+}
+
+/* Why the option given as w (parser how) does not apply to quantity qd
+ * (NULL: a data panel alone), written to why; 0 when it applies. */
+static int not_applying(const plot_parser *how, const mob_quantity_desc *qd,
+			int scan, const plot_words *pw, char *why, size_t n)
+{
+	char names[160];
+
+	if ((how->needs & NEEDS_DATA) && !pw->data) {
+		snprintf(why, n, "needs data=FILE (or plot data FILE)");
+		return 1;
+	}
+	if ((how->needs & NEEDS_THEORY) && !qd) {
+		snprintf(why, n, "does not apply to a data panel (it draws no quantity)");
+		return 1;
+	}
+	if (qd && how->qopt && (qd->options & how->qopt) != how->qopt) {
+		quantities_with(how->qopt, names, sizeof names);
+		snprintf(why, n, "does not apply to %s%s (it applies to %s)",
+			 scan ? "scan " : "", qd->name, names);
+		return 1;
+	}
+	return 0;
+}
+
+/* Options given that do not apply here are errors at their word (an
+ * inset on a PSD, part= on an MSD, using= without data=). */
+static int check_applies(const mob_quantity_desc *qd, int scan,
+			 const mob_plot_spec *ps, const plot_words *pw,
+			 mob_error *e)
+{
+	char why[240];
+
+	for (int id = 0; id < P_COUNT_; id++) {
+		const mob_word *w = option_word(pw, id);
+
+		if (!w || (id == P_INSET && !ps->inset_alpha))
+			continue; /* inset=none asks for nothing */
+		if (not_applying(&parsers[id], qd, scan, pw, why, sizeof why))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+					    "%s %s", w->text, why);
+	}
 	return 0;
 }
 
@@ -714,7 +815,8 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 					    cl->w[1].len, "data needs a file name");
 		ps->data_only = 1;
 		pw->data = &cl->w[2];
-		if (take_plot_words(s, cl, 3, ps, pw, e))
+		if (take_plot_words(s, cl, 3, ps, pw, e) ||
+		    check_applies(NULL, 0, ps, pw, e))
 			return -1;
 		if (cl->n > 3)
 			return mob_args_bad_word(e, &cl->w[3], "unexpected word '%s' (%s)",
@@ -749,7 +851,7 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 	ps->rq = qp.rq;
 	if (scan && !strcmp(qp.rq.scan->name, "z0"))
 		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
-	if (apply_xover(ps, pw, e))
+	if (check_applies(qd, scan, ps, pw, e) || apply_xover(ps, pw, e))
 		return -1;
 	return option_word(pw, P_XRANGE)
 		       ? parse_xrange(s, option_word(pw, P_XRANGE), ps, e) : 0;
