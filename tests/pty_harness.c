@@ -1269,6 +1269,7 @@ typedef struct option_place {
 	const mob_option_spec *specs[2];
 	const char *const *skip; /* keys of specs[1] refused here */
 	int to;                  /* a figure's `to FILE` */
+	const mob_quantity_desc *qd; /* the quantity typed, for y= */
 } option_place;
 
 /* The values of one key=value option: choices, a list's next entry,
@@ -1291,6 +1292,12 @@ static int check_values(term *t, const option_place *pl,
 		break;
 	case MOB_OPT_FILE:
 		want_files(&want, line + strlen(pl->line));
+		break;
+	case MOB_OPT_COLUMN: /* y=: the quantity's columns */
+		if (!pl->qd)
+			return 0;
+		for (const mob_column *col = pl->qd->cols; col->name; col++)
+			words_add(&want, "%s=%s", o->key, col->name);
 		break;
 	default:
 		return 0; /* numbers and text: units are checked elsewhere */
@@ -1346,6 +1353,7 @@ static int check_figure_places(term *t, const mob_command *c)
 				continue;
 			mob_args_quantity_specs(&q[i], scan, &qs);
 			pl.specs[0] = qs.spec;
+			pl.qd = &q[i];
 			snprintf(pl.line, sizeof pl.line, "%s %s%s perp ", c->name,
 				 scan ? "scan " : "", q[i].name);
 			if (check_place(t, &pl))
@@ -1353,6 +1361,7 @@ static int check_figure_places(term *t, const mob_command *c)
 		}
 	}
 	pl.specs[0] = NULL;
+	pl.qd = NULL;
 	pl.skip = data_gives;
 	snprintf(pl.line, sizeof pl.line, "%s data %s ", c->name, work_files[0]);
 	return check_place(t, &pl);
@@ -1482,6 +1491,30 @@ static int case_tab_file_value(term *t)
 	return expect_prompt(t, "rbc");
 }
 
+/* After a y=COLUMN option, help lists the columns of each quantity a
+ * figure draws or scans, "msd: t, msd, delta, ...", from the table. */
+static int expect_columns(term *t)
+{
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+
+	for (int i = 0; i < nq; i++) {
+		char item[300];
+		size_t used;
+
+		if (!(q[i].uses & (MOB_QUSE_PLOT | MOB_QUSE_SCAN)))
+			continue;
+		used = (size_t)snprintf(item, sizeof item, "%s: ", q[i].name);
+		for (const mob_column *col = q[i].cols; col->name; col++)
+			used += (size_t)snprintf(item + used, sizeof item - used,
+						 "%s%s", col == q[i].cols ? "" : ", ",
+						 col->name);
+		if (expect(t, item))
+			return -1;
+	}
+	return 0;
+}
+
 /* `help CMD` lists each option of CMD's specs with its values, in the
  * order of the specs, for every command that has specs. */
 static int case_help_options(term *t)
@@ -1507,6 +1540,9 @@ static int case_help_options(term *t)
 			if (expect(t, item))
 				return fail("help %s lists no '%s'", c[i].name,
 					    item + 3);
+			if (o->kind == MOB_OPT_COLUMN && expect_columns(t))
+				return fail("help %s lists no columns for %s=",
+					    c[i].name, o->key);
 		}
 		if (expect_prompt(t, "rbc"))
 			return -1;

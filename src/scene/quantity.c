@@ -169,42 +169,96 @@ static const mob_axis_key time_axes[] = {
 };
 static const mob_axis_key no_axes[] = { { NULL, 0, 0, NULL } };
 
-static const mob_column mobility_cols[] = {
-	{ "f", "Hz" }, { "omega", "rad/s" }, { "beta", "1" },
-	{ "betab", "1" }, { "sigma", "1" }, { "shear.re", "1" },
-	{ "shear.im", "1" }, { "bending.re", "1" }, { "bending.im", "1" },
-	{ "total.re", "1" }, { "total.im", "1" }, { "bulk.re", "1" },
-	{ "bulk.im", "1" }, { "err", "1" }, { "betat", "1" }, { NULL, NULL }
-};
-static const mob_column msd_cols[] = {
-	{ "t", "s" }, { "msd", "m^2" }, { "delta", "1" }, { "alpha", "1" },
-	{ "msd_bulk", "m^2" }, { "msd_wall", "m^2" }, { "err", "m^2" },
-	{ NULL, NULL }
-};
-static const mob_column vacf_cols[] = {
-	{ "t", "s" }, { "vacf", "m^2/s^2" }, { "scaled", "1" },
-	{ "err", "m^2/s^2" }, { "shear.scaled", "1" },
-	{ "bending.scaled", "1" }, { NULL, NULL }
-};
-static const mob_column psd_cols[] = {
-	{ "f", "Hz" }, { "psd", "m^2.s" }, { "psd_bulk", "m^2.s" },
-	{ "psd_wall", "m^2.s" }, { "err", "m^2.s" }, { NULL, NULL }
-};
-static const mob_column td_cols[] = {
-	{ "td", "s" }, { "td_bulk", "s" }, { "ratio", "1" }, { "err", "s" },
-	{ NULL, NULL }
-};
-static const mob_column minalpha_cols[] = {
-	{ "alpha", "1" }, { "t", "s" }, { "err", "1" }, { NULL, NULL }
-};
-static const mob_column friction_cols[] = {
-	{ "f", "Hz" }, { "omega", "rad/s" }, { "friction.re", "1" },
-	{ "friction.im", "1" }, { "friction_wall", "1" }, { "err", "1" },
-	{ NULL, NULL }
-};
-
 #define PAR_MU "\\Delta\\mu_\\parallel/\\mu_0"
 #define PERP_MU "\\Delta\\mu_\\perp/\\mu_0"
+#define MSD_PAR "\\langle x^2\\rangle{} (m^2)"
+#define MSD_PERP "\\langle z^2\\rangle{} (m^2)"
+#define SCALED_VACF "-\\phi T_s/D_0"
+#define PSD "S(\\omega) (m^2 s)"
+#define TD "T_D (s)"
+#define MIN_ALPHA "min \\alpha"
+
+/* Columns every frequency or time table shares. */
+#define COL_F { "f", "Hz", "f (Hz)", NULL, 1 }
+#define COL_OMEGA { "omega", "rad/s", "\\omega (rad/s)", NULL, 1 }
+#define COL_T { "t", "s", "t (s)", NULL, 1 }
+#define COL_END { NULL, NULL, NULL, NULL, 0 }
+
+static const mob_column mobility_cols[] = {
+	COL_F, COL_OMEGA,
+	{ "beta", "1", "\\beta", NULL, 1 },
+	{ "betab", "1", "\\beta_b", NULL, 1 },
+	{ "sigma", "1", "\\sigma", NULL, 1 },
+	{ "shear.re", "1", "Re \\Delta\\mu_{\\parallel,s}/\\mu_0",
+	  "Re \\Delta\\mu_{\\perp,s}/\\mu_0", 0 },
+	{ "shear.im", "1", "Im \\Delta\\mu_{\\parallel,s}/\\mu_0",
+	  "Im \\Delta\\mu_{\\perp,s}/\\mu_0", 0 },
+	{ "bending.re", "1", "Re \\Delta\\mu_{\\parallel,b}/\\mu_0",
+	  "Re \\Delta\\mu_{\\perp,b}/\\mu_0", 0 },
+	{ "bending.im", "1", "Im \\Delta\\mu_{\\parallel,b}/\\mu_0",
+	  "Im \\Delta\\mu_{\\perp,b}/\\mu_0", 0 },
+	{ "total.re", "1", "Re " PAR_MU, "Re " PERP_MU, 0 },
+	{ "total.im", "1", "Im " PAR_MU, "Im " PERP_MU, 0 },
+	{ "bulk.re", "1", "Re \\mu_0^u/\\mu_0", NULL, 0 },
+	{ "bulk.im", "1", "Im \\mu_0^u/\\mu_0", NULL, 0 },
+	{ "err", "1", "error of \\Delta\\mu/\\mu_0", NULL, 1 },
+	{ "betat", "1", "\\beta_t", NULL, 1 },
+	COL_END
+};
+static const mob_column msd_cols[] = {
+	COL_T,
+	{ "msd", "m^2", MSD_PAR, MSD_PERP, 1 },
+	{ "delta", "1", "\\Delta_\\parallel", "\\Delta_\\perp", 0 },
+	{ "alpha", "1", "\\alpha", NULL, 0 },
+	{ "msd_bulk", "m^2", "\\langle x^2\\rangle{}_{bulk} (m^2)",
+	  "\\langle z^2\\rangle{}_{bulk} (m^2)", 1 },
+	{ "msd_wall", "m^2", "\\langle x^2\\rangle{}_{wall} (m^2)",
+	  "\\langle z^2\\rangle{}_{wall} (m^2)", 1 },
+	{ "err", "m^2", "error of the MSD (m^2)", NULL, 1 },
+	COL_END
+};
+static const mob_column vacf_cols[] = {
+	COL_T,
+	{ "vacf", "m^2/s^2", "\\phi_\\parallel (m^2/s^2)",
+	  "\\phi_\\perp (m^2/s^2)", 0 }, /* negative for t > 0 */
+	{ "scaled", "1", SCALED_VACF, NULL, 1 },
+	{ "err", "m^2/s^2", "error of \\phi (m^2/s^2)", NULL, 1 },
+	{ "shear.scaled", "1", "-\\phi_s T_s/D_0", NULL, 1 },
+	{ "bending.scaled", "1", "-\\phi_b T_s/D_0", NULL, 1 },
+	COL_END
+};
+static const mob_column psd_cols[] = {
+	COL_F,
+	{ "psd", "m^2.s", PSD, NULL, 1 },
+	{ "psd_bulk", "m^2.s", "S_{bulk}(\\omega) (m^2 s)", NULL, 1 },
+	{ "psd_wall", "m^2.s", "S_{wall}(\\omega) (m^2 s)", NULL, 1 },
+	{ "err", "m^2.s", "error of S(\\omega) (m^2 s)", NULL, 1 },
+	COL_END
+};
+static const mob_column td_cols[] = {
+	{ "td", "s", TD, NULL, 1 },
+	{ "td_bulk", "s", "T_D^{bulk} (s)", NULL, 1 },
+	{ "ratio", "1", "T_D/T_D^{bulk}", NULL, 0 },
+	{ "err", "s", "error of T_D (s)", NULL, 1 },
+	COL_END
+};
+static const mob_column minalpha_cols[] = {
+	{ "alpha", "1", MIN_ALPHA, NULL, 0 },
+	{ "t", "s", "t of min \\alpha (s)", NULL, 1 },
+	{ "err", "1", "error of min \\alpha", NULL, 1 },
+	COL_END
+};
+static const mob_column friction_cols[] = {
+	COL_F, COL_OMEGA,
+	{ "friction.re", "1", "Re \\gamma_\\parallel/\\gamma_0",
+	  "Re \\gamma_\\perp/\\gamma_0", 0 },
+	{ "friction.im", "1", "Im \\gamma_\\parallel/\\gamma_0",
+	  "Im \\gamma_\\perp/\\gamma_0", 0 },
+	{ "friction_wall", "1", "\\gamma_\\parallel^{wall}/\\gamma_0",
+	  "\\gamma_\\perp^{wall}/\\gamma_0", 0 },
+	{ "err", "1", "error of \\gamma/\\gamma_0", NULL, 1 },
+	COL_END
+};
 
 static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 	[MOB_Q_MOBILITY] = {
@@ -224,8 +278,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING |
 			MOB_QOPT_INSET,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
-		"msd", "\\langle x^2\\rangle{} (m^2)",
-		"\\langle z^2\\rangle{} (m^2)", 1, "msd_bulk", "msd_wall",
+		"msd", MSD_PAR, MSD_PERP, 1, "msd_bulk", "msd_wall",
 		mob_refrow_msd },
 	[MOB_Q_VACF] = {
 		MOB_Q_VACF, "vacf",
@@ -234,7 +287,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		time_axes, { 1e-7, 0.1, 61, 0 }, vacf_cols, vacf_row,
 		MOB_QOPT_RANGE | MOB_QOPT_BENDING | MOB_QOPT_PARTS,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
-		"scaled", "-\\phi T_s/D_0", "-\\phi T_s/D_0", 1, NULL, NULL,
+		"scaled", SCALED_VACF, SCALED_VACF, 1, NULL, NULL,
 		mob_refrow_vacf },
 	[MOB_Q_PSD] = {
 		MOB_Q_PSD, "psd",
@@ -243,7 +296,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		psd_axes, { 1, 1e6, 61, 0 }, psd_cols, psd_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
-		"psd", "S(\\omega) (m^2 s)", "S(\\omega) (m^2 s)", 1,
+		"psd", PSD, PSD, 1,
 		"psd_bulk", "psd_wall", mob_refrow_psd },
 	[MOB_Q_TD] = {
 		MOB_Q_TD, "td",
@@ -252,7 +305,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		no_axes, { 0, 0, 1, 0 }, td_cols, td_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
-		"td", "T_D (s)", "T_D (s)", 1, NULL, NULL, NULL },
+		"td", TD, TD, 1, NULL, NULL, NULL },
 	[MOB_Q_MINALPHA] = {
 		MOB_Q_MINALPHA, "minalpha",
 		"minimum of the local exponent and the time where it occurs",
@@ -260,7 +313,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		no_axes, { 0, 0, 1, 0 }, minalpha_cols, minalpha_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
-		"alpha", "min \\alpha", "min \\alpha", 0, NULL, NULL, NULL },
+		"alpha", MIN_ALPHA, MIN_ALPHA, 0, NULL, NULL, NULL },
 	[MOB_Q_FRICTION] = {
 		MOB_Q_FRICTION, "friction",
 		"friction coefficient gamma/gamma0 = mu0/mu (Re and Im) with its hard-wall value",
@@ -310,4 +363,29 @@ const mob_axis_key *mob_quantity_axis(const mob_quantity_desc *qd,
 		if (a->axis == axis)
 			return a;
 	return NULL;
+}
+
+const mob_column *mob_quantity_column(const mob_quantity_desc *qd,
+				      const char *name, size_t len)
+{
+	for (const mob_column *c = qd->cols; c->name; c++)
+		if (strlen(c->name) == len && !strncmp(c->name, name, len))
+			return c;
+	return NULL;
+}
+
+void mob_quantity_column_names(const mob_quantity_desc *qd, const char *sep,
+			       char *buf, size_t n)
+{
+	size_t used = 0;
+
+	buf[0] = '\0';
+	for (const mob_column *c = qd->cols; c->name && used < n; c++)
+		used += (size_t)snprintf(buf + used, n - used, "%s%s",
+					 used ? sep : "", c->name);
+}
+
+const char *mob_column_label(const mob_column *c, mob_dir dir)
+{
+	return dir == MOB_PERP && c->label_perp ? c->label_perp : c->label;
 }

@@ -18,10 +18,14 @@ typedef struct mob_axis_key {
 	const char *label;   /* x label of a figure, markup: "f (Hz)" */
 } mob_axis_key;
 
-/* One column of a quantity's table. */
+/* One column of a quantity's table, and how a figure draws it as y
+ * (plot QUANTITY DIR y=COLUMN). */
 typedef struct mob_column {
 	const char *name;    /* "msd" */
 	const char *unit;    /* "m^2"; "1" for a pure number */
+	const char *label;   /* y label, markup: for par (and perp) ... */
+	const char *label_perp; /* ... for perp when it differs, or NULL */
+	int logy;            /* drawn on a log y axis */
 } mob_column;
 
 /* Options a quantity takes besides its range (bits). */
@@ -78,6 +82,14 @@ const mob_quantity_desc *mob_quantity_of(mob_quantity q);
 const mob_quantity_desc *mob_quantity_find(const char *name);
 /* The names of the quantities with all bits of use, ", "-separated. */
 void mob_quantity_names(unsigned use, char *buf, size_t n);
+/* The column of qd named name[0..len), or NULL. */
+const mob_column *mob_quantity_column(const mob_quantity_desc *qd,
+				      const char *name, size_t len);
+/* qd's column names joined by sep into buf. */
+void mob_quantity_column_names(const mob_quantity_desc *qd, const char *sep,
+			       char *buf, size_t n);
+/* The y label of column c for direction dir (markup). */
+const char *mob_column_label(const mob_column *c, mob_dir dir);
 /* The axis key of q for axis (NULL when q has no such axis). */
 const mob_axis_key *mob_quantity_axis(const mob_quantity_desc *qd,
 				      mob_xaxis axis);

@@ -129,7 +129,7 @@ typedef struct arrays {
 static double *column_copy(arrays *a, const series_data *s, int col,
 			   double scale)
 {
-	double *v = malloc(sizeof(double) * (size_t)s->n);
+	double *v = col < 0 ? NULL : malloc(sizeof(double) * (size_t)s->n);
 
 	if (!v || a->n == (int)(sizeof a->mem / sizeof a->mem[0])) {
 		free(v);
@@ -170,11 +170,31 @@ static const char *default_xlabel(const mob_plot_spec *ps, char *buf,
 	return ax ? ax->label : "f (Hz)";
 }
 
+/* The column y= chose (NULL for the quantity's own curves). */
+static const mob_column *y_column(const mob_plot_spec *ps)
+{
+	return ps->ycol[0] ? mob_quantity_column(mob_quantity_of(ps->rq.q),
+						 ps->ycol, strlen(ps->ycol))
+			   : NULL;
+}
+
+/* The y label by quantity, or by the column y= chose. */
 static const char *default_ylabel(const mob_plot_spec *ps)
 {
 	const mob_quantity_desc *qd = mob_quantity_of(ps->rq.q);
+	const mob_column *yc = y_column(ps);
 
+	if (yc)
+		return mob_column_label(yc, ps->rq.dir);
 	return ps->rq.dir == MOB_PAR ? qd->ylabel_par : qd->ylabel_perp;
+}
+
+/* Whether the y axis is logarithmic by quantity, or by y='s column. */
+static int default_logy(const mob_plot_spec *ps)
+{
+	const mob_column *yc = y_column(ps);
+
+	return yc ? yc->logy : mob_quantity_of(ps->rq.q)->logy;
 }
 
 /* Everything one panel needs while the figure is alive. */
@@ -312,7 +332,7 @@ static int references(const mob_plot_spec *ps, const series_data *s,
 
 static void set_axes(const mob_plot_spec *ps, mob_panel *pn, panel_build *pb)
 {
-	int logy = mob_quantity_of(ps->rq.q)->logy;
+	int logy = default_logy(ps);
 
 	pn->x.scale = ps->rq.range.lin ? MOB_AXIS_LINEAR : MOB_AXIS_LOG;
 	pn->y.scale = logy ? MOB_AXIS_LOG : MOB_AXIS_LINEAR;
@@ -393,15 +413,16 @@ static int main_curve(const mob_plot_spec *ps, const series_data *s, int k,
 		      panel_build *pb, arrays *a, const double *x)
 {
 	size_t t = pn->ncurves;
+	const char *ycol = ps->ycol[0] ? ps->ycol : mob_quantity_of(ps->rq.q)->ycol;
 
-	if (ps->rq.q == MOB_Q_MOBILITY ||
-	    (ps->rq.q == MOB_Q_VACF && ps->show != (MOB_SHOW_TOTAL | MOB_SHOW_RE | MOB_SHOW_IM)))
+	if (!ps->ycol[0] && (ps->rq.q == MOB_Q_MOBILITY ||
+	    (ps->rq.q == MOB_Q_VACF && ps->show != (MOB_SHOW_TOTAL | MOB_SHOW_RE | MOB_SHOW_IM))))
 		return part_curves(ps, s, k, variant, v, pn, pb, a, x);
 	if (t < MAX_CURVES)
 		curve_title(pb->titles[t], sizeof pb->titles[t], ps, k, variant,
 			    NULL);
 	return add_curve(pn, pb->curves, x,
-			 column_copy(a, s, column(s, mob_quantity_of(ps->rq.q)->ycol), 1),
+			 column_copy(a, s, column(s, ycol), 1),
 			 s->n, t < MAX_CURVES ? pb->titles[t] : NULL,
 			 colour_style(ps->nsets > 1 ? k + 1 : v ? MOB_COLOUR_SKYBLUE
 							    : MOB_COLOUR_VERMILION,

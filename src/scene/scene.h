@@ -31,6 +31,8 @@ typedef struct mob_plot_spec {
 	int inset_alpha;           /* msd: the local exponent in an inset */
 	int inset_corner;          /* a mob_inset_pos: 0 where no curve is */
 	unsigned show;             /* mobility: MOB_SHOW_* bits */
+	char ycol[24];             /* y=: the one column drawn, or "" for
+	                            * the quantity's own curves */
 	char title[160], xlabel[160], ylabel[160], label[16];
 	char x_unit[16];           /* x divided by this scale ("T_s"), or "" */
 	int has_xrange, has_yrange;

@@ -1046,9 +1046,28 @@ static void option_usage(const mob_option_spec *o, char *buf, size_t n)
 		snprintf(buf, n, "%s=%s", o->key, v);
 }
 
+/* The values of a y=COLUMN option: per quantity a figure draws (or
+ * scans), its columns, "msd: t, msd, delta, ..." into buf. */
+static void column_values(const mob_quantity_desc *qd, char *buf, size_t n)
+{
+	size_t used = (size_t)snprintf(buf, n, "%s%s: ",
+				       qd->uses & MOB_QUSE_PLOT ? "" : "scan ",
+				       qd->name);
+
+	if (used < n)
+		mob_quantity_column_names(qd, ", ", buf + used, n - used);
+}
+
+static int figure_quantity(const mob_quantity_desc *qd)
+{
+	return (qd->uses & (MOB_QUSE_PLOT | MOB_QUSE_SCAN)) != 0;
+}
+
 static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	const mob_command *c;
+	const mob_quantity_desc *q;
+	int nq;
 
 	if (cl->n == 1) {
 		int n;
@@ -1063,6 +1082,7 @@ static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e)
 	if (!c)
 		return mob_args_bad_word(e, &cl->w[1], "no command '%s' (%s)",
 				"see `help`");
+	q = mob_quantity_table(&nq);
 	fprintf(s->out, "usage: %s\n  %s\n", c->usage, c->help);
 	if (c->options) {
 		fprintf(s->out, "options:\n");
@@ -1072,6 +1092,14 @@ static int cmd_help(mob_session *s, mob_command_line *cl, mob_error *e)
 			option_usage(o, u, sizeof u);
 			fprintf(s->out, "  %-22s %-14s %s\n", u,
 				o->def[0] ? o->def : "-", o->doc);
+			for (int i = 0; o->kind == MOB_OPT_COLUMN && i < nq; i++) {
+				char v[240];
+
+				if (!figure_quantity(&q[i]))
+					continue;
+				column_values(&q[i], v, sizeof v);
+				fprintf(s->out, "      %s\n", v);
+			}
 		}
 	}
 	fprintf(s->out, "example:\n  %s\n", c->example);
@@ -1090,6 +1118,24 @@ static void roff_text(FILE *out, const char *s)
 			fputs("\\-", out);
 		else
 			fputc(*s, out);
+	}
+}
+
+/* The columns y=COLUMN takes, one quantity a line. */
+static void man_column_values(FILE *out)
+{
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+
+	for (int i = 0; i < nq; i++) {
+		char v[240];
+
+		if (!figure_quantity(&q[i]))
+			continue;
+		column_values(&q[i], v, sizeof v);
+		fputs(".br\n\\ \\ ", out);
+		roff_text(out, v);
+		fputc('\n', out);
 	}
 }
 
@@ -1121,6 +1167,8 @@ void mob_commands_write_man(FILE *out)
 				}
 				roff_text(out, o->doc);
 				fputc('\n', out);
+				if (o->kind == MOB_OPT_COLUMN)
+					man_column_values(out);
 			}
 		}
 		fputs(".br\nExample: \\fB", out);

@@ -18,7 +18,7 @@
  * holds, per id, the function that takes its value. */
 enum {
 	P_SETS, P_REF, P_INSET, P_PART, P_COMPONENT, P_MODELS, P_BENDINGS,
-	P_DATA, P_USING, P_DATATITLE, P_BY, P_LABEL, P_GUIDES, P_XOVER,
+	P_Y, P_DATA, P_USING, P_DATATITLE, P_BY, P_LABEL, P_GUIDES, P_XOVER,
 	P_XSCALE, P_YSCALE, P_TITLE, P_XLABEL, P_YLABEL, P_XRANGE, P_YRANGE,
 	P_LEGEND, P_SIZE, P_DPI, P_BACKEND, P_COUNT_
 };
@@ -65,6 +65,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)", P_COMPONENT),
 	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model", P_MODELS),
 	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form", P_BENDINGS),
+	SPEC("y", MOB_OPT_COLUMN, NULL, "by quantity", "the column of the quantity's table drawn as the curve, with its own axis label and scale", P_Y),
 	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers (also: plot data FILE ...); in a script relative to it, as source", P_DATA),
 	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y: the columns of the data file", P_USING),
 	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data", P_DATATITLE),
@@ -244,7 +245,7 @@ struct plot_parser {
 };
 
 /* Options read once the whole command is known (the x range needs the
- * x axis, size= and dpi= the scene): kept as given. */
+ * x axis, y= the quantity, size= and dpi= the scene): kept as given. */
 static int take_later(mob_session *s, const mob_word *w,
 		      const mob_option_spec *o, const plot_parser *how,
 		      plot_target *t, mob_error *e)
@@ -575,6 +576,7 @@ static const plot_parser parsers[P_COUNT_] = {
 		       .needs = NEEDS_THEORY },
 	[P_BENDINGS] = { take_variants, .qopt = MOB_QOPT_BENDING,
 			 .needs = NEEDS_THEORY },
+	[P_Y] = { take_later, .needs = NEEDS_THEORY },
 	[P_DATA] = { take_data },
 	[P_USING] = { take_using, .needs = NEEDS_DATA },
 	[P_DATATITLE] = { take_text, FIELD(data_title[0]), .needs = NEEDS_DATA },
@@ -766,6 +768,31 @@ static int not_applying(const plot_parser *how, const mob_quantity_desc *qd,
 	return 0;
 }
 
+/* y=COLUMN draws that column alone: part= and component= choose
+ * among the quantity's own curves, and the references belong to its
+ * own column (ycol), so with another y they do not apply. */
+static int not_with_y(int id, const mob_quantity_desc *qd,
+		      const mob_plot_spec *ps, const plot_words *pw,
+		      char *why, size_t n)
+{
+	const mob_word *y = option_word(pw, P_Y);
+
+	if (!y || !qd)
+		return 0;
+	if (id == P_PART || id == P_COMPONENT) {
+		snprintf(why, n, "does not apply with %s (it draws that column alone)",
+			 y->text);
+		return 1;
+	}
+	if (id == P_REF && (ps->ref_bulk || ps->ref_wall) &&
+	    strcmp(y->value, qd->ycol)) {
+		snprintf(why, n, "does not apply with %s (the references are those of y=%s)",
+			 y->text, qd->ycol);
+		return 1;
+	}
+	return 0;
+}
+
 /* Options given that do not apply here are errors at their word (an
  * inset on a PSD, part= on an MSD, using= without data=). */
 static int check_applies(const mob_quantity_desc *qd, int scan,
@@ -779,10 +806,31 @@ static int check_applies(const mob_quantity_desc *qd, int scan,
 
 		if (!w || (id == P_INSET && !ps->inset_alpha))
 			continue; /* inset=none asks for nothing */
-		if (not_applying(&parsers[id], qd, scan, pw, why, sizeof why))
+		if (not_applying(&parsers[id], qd, scan, pw, why, sizeof why) ||
+		    not_with_y(id, qd, ps, pw, why, sizeof why))
 			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
 					    "%s %s", w->text, why);
 	}
+	return 0;
+}
+
+/* y=COLUMN: one column of the quantity's table drawn alone. */
+static int take_y(const mob_quantity_desc *qd, const plot_words *pw,
+		  mob_plot_spec *ps, mob_error *e)
+{
+	const mob_word *w = option_word(pw, P_Y);
+	char allowed[200];
+
+	if (!w)
+		return 0;
+	if (!mob_quantity_column(qd, w->value, strlen(w->value))) {
+		mob_quantity_column_names(qd, ", ", allowed, sizeof allowed);
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "unknown column '%s' in %s (allowed: %s)",
+				    w->value, w->text, allowed);
+	}
+	snprintf(ps->ycol, sizeof ps->ycol, "%s", w->value);
 	return 0;
 }
 
@@ -851,7 +899,8 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 	ps->rq = qp.rq;
 	if (scan && !strcmp(qp.rq.scan->name, "z0"))
 		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
-	if (check_applies(qd, scan, ps, pw, e) || apply_xover(ps, pw, e))
+	if (check_applies(qd, scan, ps, pw, e) || take_y(qd, pw, ps, e) ||
+	    apply_xover(ps, pw, e))
 		return -1;
 	return option_word(pw, P_XRANGE)
 		       ? parse_xrange(s, option_word(pw, P_XRANGE), ps, e) : 0;

@@ -644,6 +644,19 @@ static void add_set_values(const mob_option_spec *o, const char *text)
 				 s->sets[i].name);
 }
 
+/* The columns of the quantity the words name, for y=COLUMN. */
+static void add_column_values(const mob_command *cmd, const context *c,
+			      const char *text)
+{
+	const char *eq = strchr(text, '=');
+	quantity_at qa;
+
+	quantity_of_words(cmd, c, &qa);
+	for (const mob_column *col = qa.qd ? qa.qd->cols : NULL;
+	     col && col->name; col++)
+		cand_add("%.*s%s", (int)(eq + 1 - text), text, col->name);
+}
+
 /* Completes a key=value word: listed values, set names, files, units. */
 static void complete_value(const mob_command *cmd, const context *c,
 			   const char *text)
@@ -665,6 +678,8 @@ static void complete_value(const mob_command *cmd, const context *c,
 	}
 	if (o && o->kind == MOB_OPT_SETS)
 		add_set_values(o, text);
+	if (o && o->kind == MOB_OPT_COLUMN)
+		add_column_values(cmd, c, text);
 	add_units(text, key, (size_t)(eq - key));
 }
 

@@ -42,6 +42,7 @@ void mob_option_value_text(const mob_option_spec *o, char *buf, size_t n)
 	case MOB_OPT_TEXT: snprintf(buf, n, "%s", "TEXT"); break;
 	case MOB_OPT_FILE: snprintf(buf, n, "%s", "FILE"); break;
 	case MOB_OPT_SETS: snprintf(buf, n, "%s", "SET,..."); break;
+	case MOB_OPT_COLUMN: snprintf(buf, n, "%s", "COLUMN"); break;
 	}
 }
 

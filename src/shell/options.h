@@ -18,7 +18,8 @@ typedef enum mob_opt_kind {
 	MOB_OPT_TEXT,        /* key=any text */
 	MOB_OPT_FILE,        /* key=a file name */
 	MOB_OPT_SETS,        /* key=set names, comma-separated */
-	MOB_OPT_PARAM_RANGE  /* PARAMETER=A..B for any parameter (scan) */
+	MOB_OPT_PARAM_RANGE, /* PARAMETER=A..B for any parameter (scan) */
+	MOB_OPT_COLUMN       /* key=a column of the quantity's table */
 } mob_opt_kind;
 
 typedef struct mob_option_spec {
@@ -44,7 +45,7 @@ void mob_option_choices_text(const mob_option_spec *o, const char *sep,
 			     char *buf, size_t n);
 
 /* What the value is, for help and usage: "steady|unsteady", "A..B",
- * "N", "FILE", "TEXT", "a,b"; "" for a bare word. */
+ * "N", "FILE", "TEXT", "a,b", "COLUMN"; "" for a bare word. */
 void mob_option_value_text(const mob_option_spec *o, char *buf, size_t n);
 
 /* The allowed keys, "f=, n=, lin, model=", for messages. */
