@@ -267,7 +267,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"mobility perp f=1..1e9 n=91",
 		freq_axes, { 1, 1e8, 81, 0 }, mobility_cols, mobility_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_PARTS |
-			MOB_QOPT_COMPONENTS,
+			MOB_QOPT_COMPONENTS | MOB_QOPT_WALL_LIMIT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility },
 	[MOB_Q_MSD] = {

@@ -36,7 +36,9 @@ enum {
 	MOB_QOPT_K = 8,        /* K= trap stiffness */
 	MOB_QOPT_PARTS = 16,   /* figures: part=shear,bending,total */
 	MOB_QOPT_COMPONENTS = 32, /* figures: component=re,im */
-	MOB_QOPT_INSET = 64    /* figures: inset=alpha (its alpha column) */
+	MOB_QOPT_INSET = 64,   /* figures: inset=alpha (its alpha column) */
+	MOB_QOPT_WALL_LIMIT = 128 /* figures: ref=wall is the constant
+	                           * hard-wall value (no wall column) */
 };
 
 /* Where a quantity may be used (bits). */

@@ -59,7 +59,7 @@ static const char *const backend_names[] = { "cairo", "gnuplot", NULL };
 /* The options of plot and panel besides those of the quantity. */
 static const mob_option_spec plot_specs[] = {
 	SPEC("sets", MOB_OPT_SETS, NULL, "current set", "sets to draw, comma-separated", P_SETS),
-	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves (msd, psd; wall for mobility)", P_REF),
+	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves: the bulk and hard-wall limits of the quantity, where it has them", P_REF),
 	SPEC("inset", MOB_OPT_CHOICE, inset_names, "none", "the local exponent in an inset (msd), where it hides no curve, or @ a corner (upper/lower left/right)", P_INSET),
 	SPEC("part", MOB_OPT_LIST, part_names, "total", "parts drawn (mobility, vacf)", P_PART),
 	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)", P_COMPONENT),
@@ -793,6 +793,47 @@ static int not_with_y(int id, const mob_quantity_desc *qd,
 	return 0;
 }
 
+/* Whether quantity q draws reference i of ref_names (bulk, wall): a
+ * column of its table, or the constant hard-wall limit. */
+static int has_ref(const mob_quantity_desc *q, int i)
+{
+	return i == 0 ? q->bulk_col != NULL
+		      : q->wall_col || (q->options & MOB_QOPT_WALL_LIMIT);
+}
+
+/* Each entry of ref=bulk,wall must be a reference qd has: an error at
+ * the first that is not, naming the quantities that have it. */
+static int check_refs(const mob_quantity_desc *qd, int scan,
+		      const mob_word *w, mob_error *e)
+{
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+
+	for (const char *p = w->value; *p; ) {
+		size_t n = strcspn(p, ","), used = 0;
+		int i = 0;
+		char names[160] = "";
+
+		while (ref_names[i] && !(strlen(ref_names[i]) == n &&
+					 !strncmp(ref_names[i], p, n)))
+			i++;
+		if (ref_names[i] && !has_ref(qd, i)) {
+			for (int k = 0; k < nq && used < sizeof names; k++)
+				if ((q[k].uses & MOB_QUSE_PLOT) && has_ref(&q[k], i))
+					used += (size_t)snprintf(names + used,
+								 sizeof names - used, "%s%s",
+								 used ? ", " : "", q[k].name);
+			return mob_error_at(e, MOB_ERR_COMMAND,
+					    w->value_off + (size_t)(p - w->value), n,
+					    "%.*s in %s does not apply to %s%s (%.*s applies to %s)",
+					    (int)n, p, w->text, scan ? "scan " : "",
+					    qd->name, (int)n, p, names);
+		}
+		p += n + (p[n] == ',');
+	}
+	return 0;
+}
+
 /* Options given that do not apply here are errors at their word (an
  * inset on a PSD, part= on an MSD, using= without data=). */
 static int check_applies(const mob_quantity_desc *qd, int scan,
@@ -811,7 +852,8 @@ static int check_applies(const mob_quantity_desc *qd, int scan,
 			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
 					    "%s %s", w->text, why);
 	}
-	return 0;
+	return qd && option_word(pw, P_REF)
+		       ? check_refs(qd, scan, option_word(pw, P_REF), e) : 0;
 }
 
 /* y=COLUMN: one column of the quantity's table drawn alone. */
