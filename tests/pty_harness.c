@@ -1038,8 +1038,19 @@ static void want_quantities(words *w, unsigned use)
 			words_add(w, "%s", q[i].name);
 }
 
-/* After `data FILE`, which gives data=. */
-static const char *const data_gives[] = { "data", NULL };
+/* After `data FILE`: data= (given already) and the options a data
+ * panel refuses (mob_figures_data_takes), into skip (NULL-ended). */
+static void data_refuses(const mob_option_spec *specs, const char **skip,
+			 size_t max)
+{
+	size_t n = 0;
+
+	skip[n++] = "data";
+	for (const mob_option_spec *o = specs; o->key && n + 1 < max; o++)
+		if (!mob_figures_data_takes(o))
+			skip[n++] = o->key;
+	skip[n] = NULL;
+}
 
 static int refused(const char *const *skip, const char *key)
 {
@@ -1346,6 +1357,7 @@ static int check_figure_places(term *t, const mob_command *c)
 	option_place pl = { .specs = { NULL, c->options },
 			    .to = !strcmp(c->name, "plot") };
 	mob_qspecs qs;
+	const char *skip[64];
 
 	for (int i = 0; i < nq; i++) {
 		for (int scan = 0; scan < 2; scan++) {
@@ -1362,7 +1374,8 @@ static int check_figure_places(term *t, const mob_command *c)
 	}
 	pl.specs[0] = NULL;
 	pl.qd = NULL;
-	pl.skip = data_gives;
+	data_refuses(c->options, skip, sizeof skip / sizeof skip[0]);
+	pl.skip = skip;
 	snprintf(pl.line, sizeof pl.line, "%s data %s ", c->name, work_files[0]);
 	return check_place(t, &pl);
 }

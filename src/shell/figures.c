@@ -597,6 +597,11 @@ static const plot_parser parsers[P_COUNT_] = {
 	[P_BACKEND] = { take_backend },
 };
 
+int mob_figures_data_takes(const mob_option_spec *o)
+{
+	return !(parsers[o->id].needs & NEEDS_THEORY);
+}
+
 /* Applies one figure option (spec o) to the spec, keeping its word. */
 static int plot_option(mob_session *s, const mob_word *w,
 		       const mob_option_spec *o, mob_plot_spec *ps,

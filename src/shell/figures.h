@@ -12,6 +12,9 @@ const mob_option_spec *mob_figures_plot_specs(void);
 /* Whether panel takes it too (size, dpi and backend belong to the scene
  * and to render). */
 int mob_figures_panel_takes(const mob_option_spec *o);
+/* Whether a panel of data alone (plot data FILE) takes it: not the
+ * options that choose among a quantity's curves (sets=, ref=, y=...). */
+int mob_figures_data_takes(const mob_option_spec *o);
 
 int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e);
 int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e);

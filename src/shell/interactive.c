@@ -447,6 +447,13 @@ typedef struct spec_list {
 	const char *choice[MAX_USAGE_SPECS][MAX_USAGE_CHOICES + 1];
 } spec_list;
 
+static void specs_append_one(spec_list *l, const mob_option_spec *o)
+{
+	if (l->n < MAX_SPECS - 1)
+		l->spec[l->n++] = *o;
+	l->spec[l->n].key = NULL;
+}
+
 static void specs_append(spec_list *l, const mob_option_spec *o)
 {
 	for (; o && o->key && l->n < MAX_SPECS - 1; o++)
@@ -571,8 +578,12 @@ static void specs_for(const mob_command *cmd, const context *c, spec_list *l)
 		else
 			specs_from_usage(l, cmd->usage);
 	}
-	if (figure) /* plot's figure options, or those panel takes */
+	if (figure && !qa.data) /* plot's figure options, or panel's */
 		specs_append(l, cmd->options);
+	for (const mob_option_spec *o = cmd->options;
+	     figure && qa.data && o && o->key; o++)
+		if (mob_figures_data_takes(o)) /* a data panel's own */
+			specs_append_one(l, o);
 }
 
 /* Has a word before the cursor given this key already? */
