@@ -1046,8 +1046,19 @@ static void want_quantities(words *w, unsigned use)
 			words_add(w, "%s", q[i].name);
 }
 
-/* After `data FILE`, which gives data=. */
-static const char *const data_gives[] = { "data", NULL };
+/* After `data FILE`: data= (given already) and the options a data
+ * panel refuses (mob_figures_data_takes), into skip (NULL-ended). */
+static void data_refuses(const mob_option_spec *specs, const char **skip,
+			 size_t max)
+{
+	size_t n = 0;
+
+	skip[n++] = "data";
+	for (const mob_option_spec *o = specs; o->key && n + 1 < max; o++)
+		if (!mob_figures_data_takes(o))
+			skip[n++] = o->key;
+	skip[n] = NULL;
+}
 
 static int refused(const char *const *skip, const char *key)
 {
@@ -1277,6 +1288,7 @@ typedef struct option_place {
 	const mob_option_spec *specs[2];
 	const char *const *skip; /* keys of specs[1] refused here */
 	int to;                  /* a figure's `to FILE` */
+	const mob_quantity_desc *qd; /* the quantity typed, for y= */
 } option_place;
 
 /* The values of one key=value option: choices, a list's next entry,
@@ -1299,6 +1311,12 @@ static int check_values(term *t, const option_place *pl,
 		break;
 	case MOB_OPT_FILE:
 		want_files(&want, line + strlen(pl->line));
+		break;
+	case MOB_OPT_COLUMN: /* y=: the quantity's columns */
+		if (!pl->qd)
+			return 0;
+		for (const mob_column *col = pl->qd->cols; col->name; col++)
+			words_add(&want, "%s=%s", o->key, col->name);
 		break;
 	default:
 		return 0; /* numbers and text: units are checked elsewhere */
@@ -1347,6 +1365,7 @@ static int check_figure_places(term *t, const mob_command *c)
 	option_place pl = { .specs = { NULL, c->options },
 			    .to = !strcmp(c->name, "plot") };
 	mob_qspecs qs;
+	const char *skip[64];
 
 	for (int i = 0; i < nq; i++) {
 		for (int scan = 0; scan < 2; scan++) {
@@ -1354,6 +1373,7 @@ static int check_figure_places(term *t, const mob_command *c)
 				continue;
 			mob_args_quantity_specs(&q[i], scan, &qs);
 			pl.specs[0] = qs.spec;
+			pl.qd = &q[i];
 			snprintf(pl.line, sizeof pl.line, "%s %s%s perp ", c->name,
 				 scan ? "scan " : "", q[i].name);
 			if (check_place(t, &pl))
@@ -1361,7 +1381,9 @@ static int check_figure_places(term *t, const mob_command *c)
 		}
 	}
 	pl.specs[0] = NULL;
-	pl.skip = data_gives;
+	pl.qd = NULL;
+	data_refuses(c->options, skip, sizeof skip / sizeof skip[0]);
+	pl.skip = skip;
 	snprintf(pl.line, sizeof pl.line, "%s data %s ", c->name, work_files[0]);
 	return check_place(t, &pl);
 }
@@ -1491,6 +1513,30 @@ static int case_tab_file_value(term *t)
 	return expect_prompt(t, "rbc");
 }
 
+/* After a y=COLUMN option, help lists the columns of each quantity a
+ * figure draws or scans, "msd: t, msd, delta, ...", from the table. */
+static int expect_columns(term *t)
+{
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+
+	for (int i = 0; i < nq; i++) {
+		char item[300];
+		size_t used;
+
+		if (!(q[i].uses & (MOB_QUSE_PLOT | MOB_QUSE_SCAN)))
+			continue;
+		used = (size_t)snprintf(item, sizeof item, "%s: ", q[i].name);
+		for (const mob_column *col = q[i].cols; col->name; col++)
+			used += (size_t)snprintf(item + used, sizeof item - used,
+						 "%s%s", col == q[i].cols ? "" : ", ",
+						 col->name);
+		if (expect(t, item))
+			return -1;
+	}
+	return 0;
+}
+
 /* `help CMD` lists each option of CMD's specs with its values, in the
  * order of the specs, for every command that has specs. */
 static int case_help_options(term *t)
@@ -1516,6 +1562,9 @@ static int case_help_options(term *t)
 			if (expect(t, item))
 				return fail("help %s lists no '%s'", c[i].name,
 					    item + 3);
+			if (o->kind == MOB_OPT_COLUMN && expect_columns(t))
+				return fail("help %s lists no columns for %s=",
+					    c[i].name, o->key);
 		}
 		if (expect_prompt(t, "rbc"))
 			return -1;

@@ -3,6 +3,7 @@
  * overlays, and hand the scene to the scene layer (scene.h). */
 #include <limits.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,31 +14,32 @@
 #include "scene.h"
 #include "state.h"
 
-/* Options of plot/panel that are not the quantity's own. */
-/* The words are kept as copies: take_plot_words compacts the command's
- * word array, so a pointer into it would come to name another word (the
- * word's text lives in the line's buffer and stays). */
+/* What each figure option sets (mob_option_spec.id); `parsers` below
+ * holds, per id, the function that takes its value. */
+enum {
+	P_SETS, P_REF, P_INSET, P_PART, P_COMPONENT, P_MODELS, P_BENDINGS,
+	P_DIRS, P_Y, P_DATA, P_USING, P_DATATITLE, P_BY, P_LABEL, P_GUIDES, P_XOVER,
+	P_XSCALE, P_YSCALE, P_TITLE, P_XLABEL, P_YLABEL, P_XRANGE, P_YRANGE,
+	P_LEGEND, P_SIZE, P_DPI, P_BACKEND, P_COUNT_
+};
+
+/* The figure options of one command as given.  The words are kept as
+ * copies: take_plot_words compacts the command's word array, so a
+ * pointer into it would come to name another word (the word's text
+ * lives in the line's buffer and stays).  given[id] points at word[id]
+ * when the option was given. */
 typedef struct plot_words {
+	mob_word word[P_COUNT_];
+	const mob_word *given[P_COUNT_];
 	const mob_word *data;    /* data=FILE (or plot data FILE) */
+	mob_word data_w;
 	mob_data_cols cols;      /* using=X:Y[:YERR | :XERR:YERR] */
 	size_t using_off[MOB_DATA_MAX_COLS], using_len[MOB_DATA_MAX_COLS];
 	int by;                  /* by=N: one curve per text of column N */
 	const char *to;          /* `to FILE` */
 	size_t to_off, to_len;
 	const char *backend;
-	const mob_word *size;    /* size=WxH[in] */
-	const mob_word *dpi;
-	const mob_word *xrange;  /* parsed once the x axis is known */
-	const mob_word *ref;     /* checked once the quantity is known */
-	mob_word data_w, size_w, dpi_w, xrange_w, ref_w;
 } plot_words;
-
-/* Keeps a copy of w in *copy and points *slot at it. */
-static void keep_word(const mob_word **slot, mob_word *copy, const mob_word *w)
-{
-	*copy = *w;
-	*slot = copy;
-}
 
 static const char *const ref_names[] = { "bulk", "wall", "wall:exact", NULL };
 static const char *const inset_names[] = { "alpha", "alpha@ul", "alpha@ur",
@@ -53,39 +55,43 @@ static const char *const legend_names[] = { "auto", "on", "off",
 	"topright", "topleft", "bottomleft", "bottomright", "none", NULL };
 static const char *const backend_names[] = { "cairo", "gnuplot", NULL };
 
-#define SPEC(key, kind, choices, def, doc) \
-	{ key, kind, choices, MOB_DIM_NONE, def, doc, 0 }
+#define SPEC(key, kind, choices, def, doc, id) \
+	{ key, kind, choices, MOB_DIM_NONE, def, doc, id }
 
 /* The options of plot and panel besides those of the quantity. */
 static const mob_option_spec plot_specs[] = {
-	SPEC("sets", MOB_OPT_SETS, NULL, "current set", "sets to draw, comma-separated"),
-	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves (msd, psd; wall for mobility; wall:exact, the exact steady hard wall, for mobility and friction)"),
-	SPEC("inset", MOB_OPT_CHOICE, inset_names, "none", "the local exponent in an inset (msd), where it hides no curve, or @ a corner (upper/lower left/right)"),
-	SPEC("part", MOB_OPT_LIST, part_names, "total", "parts drawn (mobility, vacf)"),
-	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)"),
-	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model"),
-	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form"),
-	SPEC("dirs", MOB_OPT_LIST, dir_names, "", "one curve per direction (both in one panel: dirs=par,perp)"),
-	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers, from a whitespace or CSV (, or ;) table (also: plot data FILE ...); in a script relative to it, as source"),
-	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y, X:Y:YERR or X:Y:XERR:YERR: the data file's columns (error bars), by number or header name"),
-	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data"),
-	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)"),
-	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)"),
-	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y[:LABEL],...: power-law guide lines through (X, Y); SLOPE may be P/Q; LABEL defaults to the x symbol to the power, t^{-4/3}"),
-	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale (a vacf then as -phi T/D0 with that T)"),
-	SPEC("xscale", MOB_OPT_CHOICE, scale_names, "by quantity", "x axis scale"),
-	SPEC("yscale", MOB_OPT_CHOICE, scale_names, "by quantity", "y axis scale"),
-	SPEC("title", MOB_OPT_TEXT, NULL, "", "panel title (markup: \\alpha, x_0, x^2)"),
-	SPEC("xlabel", MOB_OPT_TEXT, NULL, "by quantity", "x-axis label (markup)"),
-	SPEC("ylabel", MOB_OPT_TEXT, NULL, "by quantity", "y-axis label (markup)"),
-	SPEC("xrange", MOB_OPT_TEXT, NULL, "auto", "A..B in the units of the x axis (1us..1s, 10Hz..1MHz) or SI; in units of the scale with xover="),
-	SPEC("yrange", MOB_OPT_TEXT, NULL, "auto", "A..B"),
-	SPEC("legend", MOB_OPT_CHOICE, legend_names, "auto", "auto: a legend where it hides least when the panel has two entries or more; on: even for one; a corner: there; none or off: no legend"),
-	SPEC("size", MOB_OPT_TEXT, NULL, "800x600", "WxH pixels or WxHin inches"),
-	SPEC("dpi", MOB_OPT_NUMBER, NULL, "96", "dots per inch for sizes in inches"),
-	SPEC("backend", MOB_OPT_CHOICE, backend_names, "cairo", "cairo | gnuplot (also writes FILE.gp and FILE.dat)"),
+	SPEC("sets", MOB_OPT_SETS, NULL, "current set", "sets to draw, comma-separated", P_SETS),
+	SPEC("ref", MOB_OPT_LIST, ref_names, "none", "reference curves: the bulk and hard-wall limits of the quantity, where it has them; wall:exact, the exact steady hard wall (mobility, friction)", P_REF),
+	SPEC("inset", MOB_OPT_CHOICE, inset_names, "none", "the local exponent in an inset (msd), where it hides no curve, or @ a corner (upper/lower left/right)", P_INSET),
+	SPEC("part", MOB_OPT_LIST, part_names, "total", "parts drawn (mobility, vacf)", P_PART),
+	SPEC("component", MOB_OPT_LIST, component_names, "re,im", "components drawn (mobility)", P_COMPONENT),
+	SPEC("models", MOB_OPT_LIST, model_names, "", "one curve per model", P_MODELS),
+	SPEC("bendings", MOB_OPT_LIST, bending_names, "", "one curve per bending form", P_BENDINGS),
+	SPEC("dirs", MOB_OPT_LIST, dir_names, "", "one curve per direction (both in one panel: dirs=par,perp)", P_DIRS),
+	SPEC("y", MOB_OPT_COLUMN, NULL, "by quantity", "the column of the quantity's table drawn as the curve, with its own axis label and scale", P_Y),
+	SPEC("data", MOB_OPT_FILE, NULL, "", "points to overlay as markers, from a whitespace or CSV (, or ;) table (also: plot data FILE ...); in a script relative to it, as source", P_DATA),
+	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y, X:Y:YERR or X:Y:XERR:YERR: the data file's columns (error bars), by number or header name", P_USING),
+	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data", P_DATATITLE),
+	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)", P_BY),
+	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)", P_LABEL),
+	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y[:LABEL],...: power-law guide lines through (X, Y); SLOPE may be P/Q; LABEL defaults to the x symbol to the power, t^{-4/3}", P_GUIDES),
+	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale (T_s, T_l, T_b on a time axis, R on a length axis; a vacf then as -phi T/D0 with that T)", P_XOVER),
+	SPEC("xscale", MOB_OPT_CHOICE, scale_names, "by quantity", "x axis scale", P_XSCALE),
+	SPEC("yscale", MOB_OPT_CHOICE, scale_names, "by quantity", "y axis scale", P_YSCALE),
+	SPEC("title", MOB_OPT_TEXT, NULL, "", "panel title (markup: \\alpha, x_0, x^2)", P_TITLE),
+	SPEC("xlabel", MOB_OPT_TEXT, NULL, "by quantity", "x-axis label (markup)", P_XLABEL),
+	SPEC("ylabel", MOB_OPT_TEXT, NULL, "by quantity", "y-axis label (markup)", P_YLABEL),
+	SPEC("xrange", MOB_OPT_TEXT, NULL, "auto", "A..B in the units of the x axis (1us..1s, 10Hz..1MHz) or SI; in units of the scale with xover=", P_XRANGE),
+	SPEC("yrange", MOB_OPT_TEXT, NULL, "auto", "A..B", P_YRANGE),
+	SPEC("legend", MOB_OPT_CHOICE, legend_names, "auto", "auto: a legend where it hides least when the panel has two entries or more; on: even for one; a corner: there; none or off: no legend", P_LEGEND),
+	SPEC("size", MOB_OPT_TEXT, NULL, "800x600", "WxH pixels or WxHin inches", P_SIZE),
+	SPEC("dpi", MOB_OPT_NUMBER, NULL, "96", "dots per inch for sizes in inches", P_DPI),
+	SPEC("backend", MOB_OPT_CHOICE, backend_names, "cairo", "cairo | gnuplot (also writes FILE.gp and FILE.dat)", P_BACKEND),
 	{ NULL, 0, NULL, 0, NULL, NULL, 0 }
 };
+
+_Static_assert(sizeof plot_specs / sizeof plot_specs[0] == P_COUNT_ + 1,
+	       "one figure option spec per P_ id");
 
 const mob_option_spec *mob_figures_plot_specs(void)
 {
@@ -94,45 +100,62 @@ const mob_option_spec *mob_figures_plot_specs(void)
 
 int mob_figures_panel_takes(const mob_option_spec *o)
 {
-	return strcmp(o->key, "size") && strcmp(o->key, "dpi") &&
-	       strcmp(o->key, "backend");
+	return o->id != P_SIZE && o->id != P_DPI && o->id != P_BACKEND;
 }
 
-static int is_plot_key(const mob_word *w)
+/* The word of option id, or NULL when it was not given. */
+static const mob_word *option_word(const plot_words *pw, int id)
 {
-	return w->value &&
-	       mob_option_find(plot_specs, w->text, mob_args_key_len(w));
+	return pw->given[id];
 }
 
-/* A comma-separated list: is item one of its entries? */
-static int list_has(const char *list, const char *item)
-{
-	size_t n = strlen(item);
+/* ---- values by kind ------------------------------------------------------ */
 
-	for (const char *p = list; p && *p; p = strchr(p, ',') ? strchr(p, ',') + 1 : NULL)
-		if (!strncmp(p, item, n) && (p[n] == ',' || p[n] == '\0'))
-			return 1;
-	return 0;
+/* A choice's index in o's choices; an error naming them otherwise. */
+static int choice_value(const mob_word *w, const mob_option_spec *o,
+			int *choice, mob_error *e)
+{
+	char allowed[160];
+
+	mob_option_choices_text(o, ", ", allowed, sizeof allowed);
+	return mob_args_parse_choice(w, o->choices, choice, allowed, e);
 }
 
-/* Every entry of list must be one of allowed (comma-separated too). */
-static int list_check(const mob_word *w, const char *allowed, mob_error *e)
+/* A list's entries as bits, bit i for choice i; every entry must be one
+ * of o's choices. */
+static int list_value(const mob_word *w, const mob_option_spec *o,
+		      unsigned *mask, mob_error *e)
 {
-	char item[64];
 	const char *p = w->value;
+	char allowed[160];
 
+	*mask = 0;
 	while (*p) {
 		size_t n = strcspn(p, ",");
+		int i = mob_option_choice_index(o, p, n);
 
-		snprintf(item, sizeof item, "%.*s", (int)n, p);
-		if (!list_has(allowed, item))
+		if (i < 0) {
+			mob_option_choices_text(o, ",", allowed, sizeof allowed);
 			return mob_error_at(e, MOB_ERR_COMMAND,
 					    w->value_off + (size_t)(p - w->value),
-					    n, "unknown entry '%s' in %s (allowed: %s)",
-					    item, w->text, allowed);
+					    n, "unknown entry '%.*s' in %s (allowed: %s)",
+					    (int)n, p, w->text, allowed);
+		}
+		*mask |= 1u << i;
 		p += n + (p[n] == ',');
 	}
 	return 0;
+}
+
+/* The bits of the choices in mask: bits[i] for choice i. */
+static unsigned bits_of(unsigned mask, const unsigned *bits, int n)
+{
+	unsigned out = 0;
+
+	for (int i = 0; i < n; i++)
+		if (mask & (1u << i))
+			out |= bits[i];
+	return out;
 }
 
 static int parse_pair(const mob_word *w, double *a, double *b, mob_error *e)
@@ -154,23 +177,26 @@ static int parse_pair(const mob_word *w, double *a, double *b, mob_error *e)
 			    "%s needs A..B with A < B (SI numbers)", w->text);
 }
 
-/* The dimension of the plotted x axis: what xrange= is typed in. */
+/* The dimension of the plotted x axis before any xover= (a scan's
+ * parameter, or the quantity's range key). */
+static mob_dim axis_dim(const mob_plot_spec *ps)
+{
+	const mob_axis_key *ax;
+
+	if (ps->rq.scan)
+		return ps->rq.scan->dim;
+	ax = mob_quantity_axis(mob_quantity_of(ps->rq.q), ps->rq.axis);
+	return ax ? ax->dim : MOB_DIM_NONE;
+}
+
+/* The dimension xrange= is typed in: that of the plotted x axis. */
 static mob_dim x_dim(const mob_plot_spec *ps)
 {
 	if (ps->x_unit[0])
 		return MOB_DIM_NONE; /* xover=: in units of a time or of R */
-	if (ps->rq.scan) {
-		const mob_param_info *pi = mob_param_find(ps->rq.scan->name,
-							  strlen(ps->rq.scan->name));
-
-		return !pi || !strcmp(pi->name, "z0") ? MOB_DIM_NONE : pi->dim;
-	}
-	switch (ps->rq.axis) {
-	case MOB_AX_F: return MOB_DIM_FREQUENCY;
-	case MOB_AX_OMEGA: return MOB_DIM_ANGFREQ;
-	case MOB_AX_T: return MOB_DIM_TIME;
-	default: return MOB_DIM_NONE;
-	}
+	if (ps->rq.scan && !strcmp(ps->rq.scan->name, "z0"))
+		return MOB_DIM_NONE; /* z0 is drawn in units of R */
+	return axis_dim(ps);
 }
 
 /* xrange=A..B in the x axis's units (xrange=1us..1s, xrange=10Hz..1MHz),
@@ -192,22 +218,53 @@ static int parse_xrange(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 	return 0;
 }
 
-static int copy_text(char *dst, size_t n, const mob_word *w, mob_error *e)
+/* ---- taking each option ------------------------------------------------- */
+
+/* Where a figure option's value goes: the panel's spec, or the words
+ * kept for later (files, size, the x range). */
+typedef struct plot_target {
+	mob_plot_spec *ps;
+	plot_words *pw;
+} plot_target;
+
+typedef struct plot_parser plot_parser;
+typedef int (*plot_take_fn)(mob_session *s, const mob_word *w,
+			    const mob_option_spec *o, const plot_parser *how,
+			    plot_target *t, mob_error *e);
+
+/* What an option needs to apply (plot_parser.needs). */
+enum {
+	NEEDS_THEORY = 1,  /* a quantity's curves, not a data panel alone */
+	NEEDS_DATA = 2     /* a data file (data=FILE or plot data FILE) */
+};
+
+/* The function that takes an option's value; for those that store into
+ * a field of the spec, the field and its size; the MOB_QOPT_* bit a
+ * quantity must have for the option to apply, and its NEEDS_* bits. */
+struct plot_parser {
+	plot_take_fn take;
+	size_t field, size;
+	unsigned qopt, needs;
+};
+
+/* Options read once the whole command is known (the x range needs the
+ * x axis, y= the quantity, size= and dpi= the scene): kept as given. */
+static int take_later(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
 {
-	if (strlen(w->value) >= n)
-		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-				    strlen(w->value),
-				    "%.*s is too long (at most %zu bytes)",
-				    (int)mob_args_key_len(w), w->text, n - 1);
-	snprintf(dst, n, "%s", w->value);
+	(void)s, (void)o, (void)how, (void)t, (void)w, (void)e;
 	return 0;
 }
 
-static int plot_sets(mob_session *s, const mob_word *w, mob_plot_spec *ps,
-		     mob_error *e)
+static int take_sets(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
 {
+	mob_plot_spec *ps = t->ps;
 	const char *p = w->value;
 
+	(void)o, (void)how;
 	ps->nsets = 0;
 	while (*p) {
 		size_t n = strcspn(p, ",");
@@ -234,19 +291,205 @@ static int plot_sets(mob_session *s, const mob_word *w, mob_plot_spec *ps,
 	return 0;
 }
 
-static int plot_legend(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+/* ref=bulk,wall,wall:exact, or ref=none for none. */
+static int take_refs(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
 {
-	/* the mob_legend_pos of each of legend_names */
-	static const mob_legend_pos pos[] = { MOB_LEGEND_AUTO, MOB_LEGEND_AUTO,
-		MOB_LEGEND_NONE, MOB_LEGEND_TOP_RIGHT, MOB_LEGEND_TOP_LEFT,
-		MOB_LEGEND_BOTTOM_LEFT, MOB_LEGEND_BOTTOM_RIGHT, MOB_LEGEND_NONE };
-	int choice;
+	unsigned mask = 0;
 
-	if (mob_args_parse_choice(w, legend_names, &choice,
-			 "auto, on, off, topright, topleft, bottomleft, bottomright, none", e))
+	(void)s, (void)how;
+	if (strcmp(w->value, "none") && list_value(w, o, &mask, e))
 		return -1;
-	ps->legend = pos[choice];
-	ps->legend_on = choice != 0 && pos[choice] != MOB_LEGEND_NONE;
+	t->ps->ref_bulk = (mask & 1) != 0;
+	t->ps->ref_wall = (mask & 2) != 0;
+	t->ps->ref_wall_exact = (mask & 4) != 0;
+	return 0;
+}
+
+/* inset=alpha|none, alpha@ul|ur|ll|lr forcing a corner (values of
+ * mob_inset_pos; without one the layout finds the emptiest place).  Its
+ * own parse: a bad corner is named apart from a bad quantity. */
+static int take_inset(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
+{
+	static const char *const corners[] = { "ur", "ul", "ll", "lr" };
+	const char *at = strchr(w->value, '@');
+	size_t n = at ? (size_t)(at - w->value) : strlen(w->value);
+	mob_plot_spec *ps = t->ps;
+
+	(void)s, (void)o, (void)how;
+	if (!(n == 5 && !strncmp(w->value, "alpha", 5)) &&
+	    !(!at && !strcmp(w->value, "none")))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, n,
+				    "unknown inset '%.*s' in %s (allowed: alpha, "
+				    "alpha@ul|ur|ll|lr, none)", (int)n, w->value,
+				    w->text);
+	ps->inset_alpha = n == 5;
+	ps->inset_corner = 0;
+	for (int i = 0; at && i < 4; i++)
+		if (!strcmp(at + 1, corners[i]))
+			ps->inset_corner = i + 1;
+	if (at && !ps->inset_corner)
+		return mob_error_at(e, MOB_ERR_COMMAND,
+				    w->value_off + n + 1, strlen(at + 1),
+				    "unknown corner '%s' in %s (allowed: ul, ur, "
+				    "ll, lr: upper or lower, left or right)", at + 1,
+				    w->text);
+	return 0;
+}
+
+/* part=shear,bending,total and component=re,im: bits of ps->show. */
+static int take_show(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
+{
+	static const unsigned part_bits[] = { MOB_SHOW_SHEAR, MOB_SHOW_BENDING,
+					      MOB_SHOW_TOTAL };
+	static const unsigned component_bits[] = { MOB_SHOW_RE, MOB_SHOW_IM };
+	int part = o->id == P_PART;
+	unsigned keep = part ? MOB_SHOW_RE | MOB_SHOW_IM
+			     : MOB_SHOW_SHEAR | MOB_SHOW_BENDING | MOB_SHOW_TOTAL;
+	unsigned mask;
+
+	(void)s, (void)how;
+	if (list_value(w, o, &mask, e))
+		return -1;
+	t->ps->show = (t->ps->show & keep) |
+		      bits_of(mask, part ? part_bits : component_bits,
+			      part ? 3 : 2);
+	return 0;
+}
+
+/* models=steady,unsteady and bendings=exact,fit: one curve per entry, in
+ * the order of the choices (the index is the mob_model_kind or
+ * mob_bending_kind). */
+static int take_variants(mob_session *s, const mob_word *w,
+			 const mob_option_spec *o, const plot_parser *how,
+			 plot_target *t, mob_error *e)
+{
+	int models = o->id == P_MODELS;
+	int *n = models ? &t->ps->nmodels : &t->ps->nbendings;
+	int *list = models ? t->ps->models : t->ps->bendings;
+	unsigned mask;
+
+	(void)s, (void)how;
+	if (list_value(w, o, &mask, e))
+		return -1;
+	*n = 0;
+	for (int i = 0; i < 2; i++)
+		if (mask & (1u << i))
+			list[(*n)++] = i;
+	return 0;
+}
+
+/* dirs=par,perp: one curve per direction, in that order. */
+static int take_dirs(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
+{
+	unsigned mask;
+
+	(void)s, (void)how;
+	if (list_value(w, o, &mask, e))
+		return -1;
+	t->ps->ndirs = 0;
+	for (int d = MOB_PAR; d <= MOB_PERP; d++)
+		if (mask & (1u << d))
+			t->ps->dirs[t->ps->ndirs++] = (mob_dir)d;
+	return 0;
+}
+
+static int take_data(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
+{
+	(void)s, (void)o, (void)how, (void)e;
+	t->pw->data_w = *w;
+	t->pw->data = &t->pw->data_w;
+	return 0;
+}
+
+/* One column of using=: a number from 1 to 64, or a header name. */
+static int using_column(const char *p, size_t n, mob_data_cols *c, int k)
+{
+	char *end;
+	long v = strtol(p, &end, 10);
+
+	c->index[k] = 0;
+	c->name[k][0] = '\0';
+	if (n == 0 || n >= sizeof c->name[k])
+		return -1;
+	if (end == p + n)
+		return v >= 1 && v <= 64 ? (c->index[k] = (int)v, 0) : -1;
+	if (*p >= '0' && *p <= '9')
+		return -1;
+	snprintf(c->name[k], sizeof c->name[k], "%.*s", (int)n, p);
+	return 0;
+}
+
+/* using=X:Y[:YERR] or X:Y:XERR:YERR, each a column number or name. */
+static int take_using(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
+{
+	const char *p = w->value;
+	plot_words *pw = t->pw;
+	mob_data_cols *c = &pw->cols;
+
+	(void)s, (void)o, (void)how;
+	c->n = 0;
+	for (;;) {
+		size_t n = strcspn(p, ":");
+
+		if (c->n == MOB_DATA_MAX_COLS || using_column(p, n, c, c->n))
+			goto bad;
+		pw->using_off[c->n] = w->value_off + (size_t)(p - w->value);
+		pw->using_len[c->n++] = n;
+		if (!p[n])
+			break;
+		p += n + 1;
+	}
+	if (c->n >= 2)
+		return 0;
+bad:
+	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
+			    "using = %s must be X:Y, X:Y:YERR or X:Y:XERR:YERR, columns numbered 1 to 64 or named by the header",
+			    w->value);
+}
+
+static int take_by(mob_session *s, const mob_word *w,
+		   const mob_option_spec *o, const plot_parser *how,
+		   plot_target *t, mob_error *e)
+{
+	char *end;
+	long k = strtol(w->value, &end, 10);
+
+	(void)s, (void)o, (void)how;
+	if (*end || k < 1 || k > 64)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "by = %s must be a column number from 1 to 64",
+				    w->value);
+	t->pw->by = (int)k;
+	return 0;
+}
+
+static int take_text(mob_session *s, const mob_word *w,
+		     const mob_option_spec *o, const plot_parser *how,
+		     plot_target *t, mob_error *e)
+{
+	char *dst = (char *)t->ps + how->field;
+	size_t n = how->size;
+
+	(void)s, (void)o;
+	if (strlen(w->value) >= n)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%.*s is too long (at most %zu bytes)",
+				    (int)mob_args_key_len(w), w->text, n - 1);
+	snprintf(dst, n, "%s", w->value);
 	return 0;
 }
 
@@ -265,10 +508,14 @@ static double guide_slope(const char *p, char **end)
  * in the plotted units; SLOPE may be a fraction (-4/3); LABEL (markup,
  * up to the next comma) is the legend entry, by default the x symbol
  * to the power. */
-static int plot_guides(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+static int take_guides(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, const plot_parser *how,
+		       plot_target *t, mob_error *e)
 {
+	mob_plot_spec *ps = t->ps;
 	const char *p = w->value;
 
+	(void)s, (void)o, (void)how;
 	ps->nguides = 0;
 	while (*p) {
 		double *g = ps->guide[ps->nguides];
@@ -308,235 +555,140 @@ bad:
 			    w->value, sizeof ps->guide_label[0] - 1);
 }
 
-/* inset=alpha|none, alpha@ul|ur|ll|lr forcing a corner (values of
- * mob_inset_pos; without one the layout finds the emptiest place). */
-static int inset_option(const mob_word *w, mob_plot_spec *ps, mob_error *e)
+static int take_xover(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
 {
-	static const char *const corners[] = { "ur", "ul", "ll", "lr" };
-	const char *at = strchr(w->value, '@');
-	size_t n = at ? (size_t)(at - w->value) : strlen(w->value);
+	int choice;
 
-	if (!(n == 5 && !strncmp(w->value, "alpha", 5)) &&
-	    !(!at && !strcmp(w->value, "none")))
-		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, n,
-				    "unknown inset '%.*s' in %s (allowed: alpha, "
-				    "alpha@ul|ur|ll|lr, none)", (int)n, w->value,
-				    w->text);
-	ps->inset_alpha = n == 5;
-	ps->inset_corner = 0;
-	for (int i = 0; at && i < 4; i++)
-		if (!strcmp(at + 1, corners[i]))
-			ps->inset_corner = i + 1;
-	if (at && !ps->inset_corner)
-		return mob_error_at(e, MOB_ERR_COMMAND,
-				    w->value_off + n + 1, strlen(at + 1),
-				    "unknown corner '%s' in %s (allowed: ul, ur, "
-				    "ll, lr: upper or lower, left or right)", at + 1,
-				    w->text);
+	(void)s, (void)how;
+	if (choice_value(w, o, &choice, e))
+		return -1;
+	snprintf(t->ps->x_unit, sizeof t->ps->x_unit, "%s", o->choices[choice]);
 	return 0;
 }
 
-/* ref=wall:exact on a quantity without an exact hard-wall value; the
- * caret marks the item, the message names those that have one. */
-static int wall_exact_refused(const mob_word *w, const char *quantity,
-			      mob_error *e)
+/* xscale=, yscale=: the int at field, 1 linear, 2 log (0: by quantity). */
+static int take_scale(mob_session *s, const mob_word *w,
+		      const mob_option_spec *o, const plot_parser *how,
+		      plot_target *t, mob_error *e)
 {
-	const char *at = strstr(w->value, "wall:exact");
-	char names[160];
-	size_t used = 0;
-	int n;
-	const mob_quantity_desc *q = mob_quantity_table(&n);
+	int choice;
 
-	names[0] = '\0';
-	for (int i = 0; i < n && used < sizeof names; i++)
-		if (q[i].wall_exact)
-			used += (size_t)snprintf(names + used, sizeof names - used,
-						 "%s%s", used ? ", " : "", q[i].name);
-	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off + (size_t)(at - w->value),
-			    strlen("wall:exact"),
-			    "ref=wall:exact: %s has no exact hard-wall value (allowed for: %s)",
-			    quantity, names);
-}
-
-/* One column of using=: a number from 1 to 64, or a header name. */
-static int using_column(const char *p, size_t n, mob_data_cols *c, int k)
-{
-	char *end;
-	long v = strtol(p, &end, 10);
-
-	c->index[k] = 0;
-	c->name[k][0] = '\0';
-	if (n == 0 || n >= sizeof c->name[k])
+	(void)s;
+	if (choice_value(w, o, &choice, e))
 		return -1;
-	if (end == p + n)
-		return v >= 1 && v <= 64 ? (c->index[k] = (int)v, 0) : -1;
-	if (*p >= '0' && *p <= '9')
-		return -1;
-	snprintf(c->name[k], sizeof c->name[k], "%.*s", (int)n, p);
+	*(int *)((char *)t->ps + how->field) = choice + 1;
 	return 0;
 }
 
-/* using=X:Y[:YERR] or X:Y:XERR:YERR, each a column number or name. */
-static int parse_using(const mob_word *w, plot_words *pw, mob_error *e)
+static int take_yrange(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, const plot_parser *how,
+		       plot_target *t, mob_error *e)
 {
-	const char *p = w->value;
-	mob_data_cols *c = &pw->cols;
+	(void)s, (void)o, (void)how;
+	t->ps->has_yrange = 1;
+	return parse_pair(w, &t->ps->yrange[0], &t->ps->yrange[1], e);
+}
 
-	c->n = 0;
-	for (;;) {
-		size_t n = strcspn(p, ":");
+static int take_xrange(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, const plot_parser *how,
+		       plot_target *t, mob_error *e)
+{
+	(void)s, (void)o, (void)how, (void)w, (void)e;
+	t->ps->has_xrange = 1; /* parsed once the x axis is known */
+	return 0;
+}
 
-		if (c->n == MOB_DATA_MAX_COLS ||
-		    using_column(p, n, c, c->n))
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "using = %s must be X:Y, X:Y:YERR or X:Y:XERR:YERR, columns numbered 1 to 64 or named by the header",
-					    w->value);
-		pw->using_off[c->n] = w->value_off + (size_t)(p - w->value);
-		pw->using_len[c->n++] = n;
-		if (!p[n])
-			break;
-		p += n + 1;
-	}
-	if (c->n < 2)
+static int take_legend(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, const plot_parser *how,
+		       plot_target *t, mob_error *e)
+{
+	/* the mob_legend_pos of each of legend_names */
+	static const mob_legend_pos pos[] = { MOB_LEGEND_AUTO, MOB_LEGEND_AUTO,
+		MOB_LEGEND_NONE, MOB_LEGEND_TOP_RIGHT, MOB_LEGEND_TOP_LEFT,
+		MOB_LEGEND_BOTTOM_LEFT, MOB_LEGEND_BOTTOM_RIGHT, MOB_LEGEND_NONE };
+	int choice;
+
+	(void)s, (void)how;
+	if (choice_value(w, o, &choice, e))
+		return -1;
+	t->ps->legend = pos[choice];
+	t->ps->legend_on = choice != 0 && pos[choice] != MOB_LEGEND_NONE;
+	return 0;
+}
+
+static int take_backend(mob_session *s, const mob_word *w,
+			const mob_option_spec *o, const plot_parser *how,
+			plot_target *t, mob_error *e)
+{
+	char allowed[64];
+
+	(void)s, (void)how;
+	if (mob_option_choice_index(o, w->value, strlen(w->value)) < 0) {
+		mob_option_choices_text(o, ", ", allowed, sizeof allowed);
 		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
 				    strlen(w->value),
-				    "using = %s must be X:Y, X:Y:YERR or X:Y:XERR:YERR, columns numbered 1 to 64 or named by the header",
-				    w->value);
+				    "unknown backend '%s' (allowed: %s)",
+				    w->value, allowed);
+	}
+	t->pw->backend = w->value;
 	return 0;
 }
 
-/* Applies one plot-only option to the spec. */
-static int plot_option(mob_session *s, const mob_word *w, mob_plot_spec *ps,
+#define FIELD(f) .field = offsetof(mob_plot_spec, f), \
+		 .size = sizeof ((mob_plot_spec *)0)->f
+
+/* Per option id, how its value is taken and where it applies. */
+static const plot_parser parsers[P_COUNT_] = {
+	[P_SETS] = { take_sets, .needs = NEEDS_THEORY },
+	[P_REF] = { take_refs, .needs = NEEDS_THEORY },
+	[P_INSET] = { take_inset, .qopt = MOB_QOPT_INSET, .needs = NEEDS_THEORY },
+	[P_PART] = { take_show, .qopt = MOB_QOPT_PARTS, .needs = NEEDS_THEORY },
+	[P_COMPONENT] = { take_show, .qopt = MOB_QOPT_COMPONENTS,
+			  .needs = NEEDS_THEORY },
+	[P_MODELS] = { take_variants, .qopt = MOB_QOPT_MODEL,
+		       .needs = NEEDS_THEORY },
+	[P_BENDINGS] = { take_variants, .qopt = MOB_QOPT_BENDING,
+			 .needs = NEEDS_THEORY },
+	[P_DIRS] = { take_dirs, .needs = NEEDS_THEORY },
+	[P_Y] = { take_later, .needs = NEEDS_THEORY },
+	[P_DATA] = { take_data },
+	[P_USING] = { take_using, .needs = NEEDS_DATA },
+	[P_DATATITLE] = { take_text, FIELD(data_title[0]), .needs = NEEDS_DATA },
+	[P_BY] = { take_by, .needs = NEEDS_DATA },
+	[P_LABEL] = { take_text, FIELD(label) },
+	[P_GUIDES] = { take_guides },
+	[P_XOVER] = { take_xover, .needs = NEEDS_THEORY },
+	[P_XSCALE] = { take_scale, FIELD(xscale) },
+	[P_YSCALE] = { take_scale, FIELD(yscale) },
+	[P_TITLE] = { take_text, FIELD(title) },
+	[P_XLABEL] = { take_text, FIELD(xlabel) },
+	[P_YLABEL] = { take_text, FIELD(ylabel) },
+	[P_XRANGE] = { take_xrange },
+	[P_YRANGE] = { take_yrange },
+	[P_LEGEND] = { take_legend },
+	[P_SIZE] = { take_later },
+	[P_DPI] = { take_later },
+	[P_BACKEND] = { take_backend },
+};
+
+int mob_figures_data_takes(const mob_option_spec *o)
+{
+	return !(parsers[o->id].needs & NEEDS_THEORY);
+}
+
+/* Applies one figure option (spec o) to the spec, keeping its word. */
+static int plot_option(mob_session *s, const mob_word *w,
+		       const mob_option_spec *o, mob_plot_spec *ps,
 		       plot_words *pw, mob_error *e)
 {
-	if (mob_args_key_is(w, "sets"))
-		return plot_sets(s, w, ps, e);
-	if (mob_args_key_is(w, "ref")) {
-		if (list_check(w, "bulk,wall,wall:exact,none", e))
-			return -1;
-		ps->ref_bulk = list_has(w->value, "bulk");
-		ps->ref_wall = list_has(w->value, "wall");
-		ps->ref_wall_exact = list_has(w->value, "wall:exact");
-		keep_word(&pw->ref, &pw->ref_w, w);
-		return 0;
-	}
-	if (mob_args_key_is(w, "inset"))
-		return inset_option(w, ps, e);
-	if (mob_args_key_is(w, "part") || mob_args_key_is(w, "component")) {
-		int part = mob_args_key_is(w, "part");
+	plot_target t = { ps, pw };
+	const plot_parser *p = &parsers[o->id];
 
-		if (list_check(w, part ? "shear,bending,total" : "re,im", e))
-			return -1;
-		ps->show &= part ? (MOB_SHOW_RE | MOB_SHOW_IM)
-				 : (MOB_SHOW_SHEAR | MOB_SHOW_BENDING | MOB_SHOW_TOTAL);
-		ps->show |= part ? (list_has(w->value, "shear") * MOB_SHOW_SHEAR |
-				    list_has(w->value, "bending") * MOB_SHOW_BENDING |
-				    list_has(w->value, "total") * MOB_SHOW_TOTAL)
-				 : (list_has(w->value, "re") * MOB_SHOW_RE |
-				    list_has(w->value, "im") * MOB_SHOW_IM);
-		return 0;
-	}
-	if (mob_args_key_is(w, "dirs")) {
-		if (list_check(w, "par,perp", e))
-			return -1;
-		ps->ndirs = 0;
-		if (list_has(w->value, "par"))
-			ps->dirs[ps->ndirs++] = MOB_PAR;
-		if (list_has(w->value, "perp"))
-			ps->dirs[ps->ndirs++] = MOB_PERP;
-		return 0;
-	}
-	if (mob_args_key_is(w, "models") || mob_args_key_is(w, "bendings")) {
-		int m = mob_args_key_is(w, "models");
-		const char *a = m ? "steady" : "exact", *b = m ? "unsteady" : "fit";
-		int *n = m ? &ps->nmodels : &ps->nbendings;
-		int *list = m ? ps->models : ps->bendings;
-
-		if (list_check(w, m ? "steady,unsteady" : "exact,fit", e))
-			return -1;
-		*n = 0;
-		if (list_has(w->value, a))
-			list[(*n)++] = 0;
-		if (list_has(w->value, b))
-			list[(*n)++] = 1;
-		return 0;
-	}
-	if (mob_args_key_is(w, "xscale") || mob_args_key_is(w, "yscale")) {
-		int *sc = mob_args_key_is(w, "xscale") ? &ps->xscale : &ps->yscale;
-
-		if (strcmp(w->value, "lin") && strcmp(w->value, "log"))
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "unknown value '%s' in %s (allowed: lin, log)",
-					    w->value, w->text);
-		*sc = strcmp(w->value, "lin") ? 2 : 1;
-		return 0;
-	}
-	if (mob_args_key_is(w, "data")) {
-		keep_word(&pw->data, &pw->data_w, w);
-		return 0;
-	}
-	if (mob_args_key_is(w, "using"))
-		return parse_using(w, pw, e);
-	if (mob_args_key_is(w, "guides"))
-		return plot_guides(w, ps, e);
-	if (mob_args_key_is(w, "label"))
-		return copy_text(ps->label, sizeof ps->label, w, e);
-	if (mob_args_key_is(w, "xover")) {
-		static const char *const names[] = { "T_s", "T_l", "T_b", "R", NULL };
-		int choice;
-
-		if (mob_args_parse_choice(w, names, &choice, "T_s, T_l, T_b, R", e))
-			return -1;
-		snprintf(ps->x_unit, sizeof ps->x_unit, "%s", names[choice]);
-		return 0;
-	}
-	if (mob_args_key_is(w, "datatitle"))
-		return copy_text(ps->data_title[0], sizeof ps->data_title[0], w, e);
-	if (mob_args_key_is(w, "by")) {
-		char *end;
-		long k = strtol(w->value, &end, 10);
-
-		if (*end || k < 1 || k > 64)
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "by = %s must be a column number from 1 to 64",
-					    w->value);
-		pw->by = (int)k;
-		return 0;
-	}
-	if (mob_args_key_is(w, "title"))
-		return copy_text(ps->title, sizeof ps->title, w, e);
-	if (mob_args_key_is(w, "xlabel"))
-		return copy_text(ps->xlabel, sizeof ps->xlabel, w, e);
-	if (mob_args_key_is(w, "ylabel"))
-		return copy_text(ps->ylabel, sizeof ps->ylabel, w, e);
-	if (mob_args_key_is(w, "xrange")) {
-		ps->has_xrange = 1;
-		keep_word(&pw->xrange, &pw->xrange_w, w);
-		return 0;
-	}
-	if (mob_args_key_is(w, "yrange")) {
-		ps->has_yrange = 1;
-		return parse_pair(w, &ps->yrange[0], &ps->yrange[1], e);
-	}
-	if (mob_args_key_is(w, "legend"))
-		return plot_legend(w, ps, e);
-	if (mob_args_key_is(w, "backend")) {
-		if (strcmp(w->value, "cairo") && strcmp(w->value, "gnuplot"))
-			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-					    strlen(w->value),
-					    "unknown backend '%s' (allowed: cairo, gnuplot)",
-					    w->value);
-		pw->backend = w->value;
-		return 0;
-	}
-	if (mob_args_key_is(w, "size"))
-		keep_word(&pw->size, &pw->size_w, w);
-	else
-		keep_word(&pw->dpi, &pw->dpi_w, w);
-	return 0;
+	pw->word[o->id] = *w;
+	pw->given[o->id] = &pw->word[o->id];
+	return p->take(s, w, o, p, &t, e);
 }
 
 /* Takes the plot-only words (and `to FILE`) out of cl, applying them. */
@@ -544,11 +696,11 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 			   mob_plot_spec *ps, plot_words *pw, mob_error *e)
 {
 	int n = first;
-	const mob_word *given[sizeof plot_specs / sizeof plot_specs[0]] = { 0 };
 	const mob_word *to = NULL;
 
 	for (int i = first; i < cl->n; i++) {
 		mob_word *w = &cl->w[i];
+		const mob_option_spec *o;
 
 		if (!w->value && !strcmp(w->text, "to")) {
 			if (to)
@@ -566,25 +718,244 @@ static int take_plot_words(mob_session *s, mob_command_line *cl, int first,
 			i++;
 			continue;
 		}
-		if (w->value && is_plot_key(w)) {
-			size_t k = (size_t)(mob_option_find(plot_specs, w->text,
-							    mob_args_key_len(w)) -
-					    plot_specs);
+		o = w->value ? mob_option_find(plot_specs, w->text,
+					       mob_args_key_len(w)) : NULL;
+		if (o) {
+			const mob_word *first_given = option_word(pw, o->id);
 
-			if (given[k])
+			if (first_given)
 				return mob_error_at(e, MOB_ERR_COMMAND, w->off,
 						    w->len,
 						    "%.*s is given twice (first as %s)",
 						    (int)mob_args_key_len(w), w->text,
-						    given[k]->text);
-			given[k] = w;
-			if (plot_option(s, w, ps, pw, e))
+						    first_given->text);
+			if (plot_option(s, w, o, ps, pw, e))
 				return -1;
 			continue;
 		}
 		cl->w[n++] = *w;
 	}
 	cl->n = n;
+	return 0;
+}
+
+/* ---- what applies where ------------------------------------------------ */
+
+/* The x scales of xover=: the first set's T_s, T_l, T_b for a time axis,
+ * its R for a length axis (found by the choice's name). */
+static double radius_of(const mob_params *p)
+{
+	return p->R;
+}
+
+static const struct xover_scale {
+	const char *name;
+	mob_dim dim;
+	double (*of)(const mob_params *p);
+} xover_scales[] = {
+	{ "T_s", MOB_DIM_TIME, mob_T_s }, { "T_l", MOB_DIM_TIME, mob_T_l },
+	{ "T_b", MOB_DIM_TIME, mob_T_b }, { "R", MOB_DIM_LENGTH, radius_of },
+};
+
+#define NXOVER (sizeof xover_scales / sizeof xover_scales[0])
+
+/* A dimension as the word a message calls an axis by. */
+static const char *axis_word(mob_dim dim)
+{
+	switch (dim) {
+	case MOB_DIM_TIME: return "time";
+	case MOB_DIM_LENGTH: return "length";
+	case MOB_DIM_FREQUENCY: return "frequency";
+	case MOB_DIM_ANGFREQ: return "angular-frequency";
+	case MOB_DIM_NONE: return "dimensionless";
+	default: return "parameter";
+	}
+}
+
+/* xover=NAME: x in units of the first set's scale, which must be of the
+ * x axis's dimension. */
+static int apply_xover(mob_plot_spec *ps, const plot_words *pw, mob_error *e)
+{
+	const mob_word *w = option_word(pw, P_XOVER);
+	const struct xover_scale *sc = NULL;
+	mob_dim dim = axis_dim(ps);
+	char allowed[64] = "";
+	size_t used = 0;
+	double u;
+
+	if (!w)
+		return 0;
+	for (size_t i = 0; i < NXOVER; i++) {
+		if (!strcmp(xover_scales[i].name, ps->x_unit))
+			sc = &xover_scales[i];
+		if (xover_scales[i].dim == dim)
+			used += (size_t)snprintf(allowed + used, sizeof allowed - used,
+						 "%s%s", used ? ", " : "",
+						 xover_scales[i].name);
+	}
+	if (!sc || sc->dim != dim)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+				    "%s does not apply to the %s axis %s (%s%s)",
+				    w->text, axis_word(dim),
+				    ps->rq.scan ? ps->rq.scan->name
+				    : mob_quantity_axis(mob_quantity_of(ps->rq.q),
+							ps->rq.axis)->key,
+				    used ? "allowed there: " : "no xover= applies there",
+				    allowed);
+	u = sc->of(&ps->sets[0]);
+	if (!(u > 0 && isfinite(u)))
+		return mob_error_set(e, MOB_ERR_COMMAND,
+				     "xover=%s: the scale is %g in set %s (need 0 < scale < inf)",
+				     ps->x_unit, u, ps->set_names[0]);
+	ps->x_scale = u;
+	return 0;
+}
+
+/* The plottable quantities with all bits of qopt, ", "-separated. */
+static void quantities_with(unsigned qopt, char *buf, size_t n)
+{
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+	size_t used = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; i < nq && used < n; i++)
+		if ((q[i].uses & MOB_QUSE_PLOT) && (q[i].options & qopt) == qopt)
+			used += (size_t)snprintf(buf + used, n - used, "%s%s",
+						 used ? ", " : "", q[i].name);
+}
+
+/* Why the option given as w (parser how) does not apply to quantity qd
+ * (NULL: a data panel alone), written to why; 0 when it applies. */
+static int not_applying(const plot_parser *how, const mob_quantity_desc *qd,
+			int scan, const plot_words *pw, char *why, size_t n)
+{
+	char names[160];
+
+	if ((how->needs & NEEDS_DATA) && !pw->data) {
+		snprintf(why, n, "needs data=FILE (or plot data FILE)");
+		return 1;
+	}
+	if ((how->needs & NEEDS_THEORY) && !qd) {
+		snprintf(why, n, "does not apply to a data panel (it draws no quantity)");
+		return 1;
+	}
+	if (qd && how->qopt && (qd->options & how->qopt) != how->qopt) {
+		quantities_with(how->qopt, names, sizeof names);
+		snprintf(why, n, "does not apply to %s%s (it applies to %s)",
+			 scan ? "scan " : "", qd->name, names);
+		return 1;
+	}
+	return 0;
+}
+
+/* y=COLUMN draws that column alone: part= and component= choose
+ * among the quantity's own curves, and the references belong to its
+ * own column (ycol), so with another y they do not apply. */
+static int not_with_y(int id, const mob_quantity_desc *qd,
+		      const mob_plot_spec *ps, const plot_words *pw,
+		      char *why, size_t n)
+{
+	const mob_word *y = option_word(pw, P_Y);
+
+	if (!y || !qd)
+		return 0;
+	if (id == P_PART || id == P_COMPONENT) {
+		snprintf(why, n, "does not apply with %s (it draws that column alone)",
+			 y->text);
+		return 1;
+	}
+	if (id == P_REF && (ps->ref_bulk || ps->ref_wall || ps->ref_wall_exact) &&
+	    strcmp(y->value, qd->ycol)) {
+		snprintf(why, n, "does not apply with %s (the references are those of y=%s)",
+			 y->text, qd->ycol);
+		return 1;
+	}
+	return 0;
+}
+
+/* Whether quantity q draws reference i of ref_names (bulk, wall,
+ * wall:exact): a column of its table, the constant hard-wall limit, or
+ * the exact hard wall. */
+static int has_ref(const mob_quantity_desc *q, int i)
+{
+	return i == 0 ? q->bulk_col != NULL
+	     : i == 1 ? q->wall_col || (q->options & MOB_QOPT_WALL_LIMIT)
+		      : q->wall_exact != NULL;
+}
+
+/* Each entry of ref=bulk,wall must be a reference qd has: an error at
+ * the first that is not, naming the quantities that have it. */
+static int check_refs(const mob_quantity_desc *qd, int scan,
+		      const mob_word *w, mob_error *e)
+{
+	int nq;
+	const mob_quantity_desc *q = mob_quantity_table(&nq);
+
+	for (const char *p = w->value; *p; ) {
+		size_t n = strcspn(p, ","), used = 0;
+		int i = 0;
+		char names[160] = "";
+
+		while (ref_names[i] && !(strlen(ref_names[i]) == n &&
+					 !strncmp(ref_names[i], p, n)))
+			i++;
+		if (ref_names[i] && !has_ref(qd, i)) {
+			for (int k = 0; k < nq && used < sizeof names; k++)
+				if ((q[k].uses & MOB_QUSE_PLOT) && has_ref(&q[k], i))
+					used += (size_t)snprintf(names + used,
+								 sizeof names - used, "%s%s",
+								 used ? ", " : "", q[k].name);
+			return mob_error_at(e, MOB_ERR_COMMAND,
+					    w->value_off + (size_t)(p - w->value), n,
+					    "%.*s in %s does not apply to %s%s (%.*s applies to %s)",
+					    (int)n, p, w->text, scan ? "scan " : "",
+					    qd->name, (int)n, p, names);
+		}
+		p += n + (p[n] == ',');
+	}
+	return 0;
+}
+
+/* Options given that do not apply here are errors at their word (an
+ * inset on a PSD, part= on an MSD, using= without data=). */
+static int check_applies(const mob_quantity_desc *qd, int scan,
+			 const mob_plot_spec *ps, const plot_words *pw,
+			 mob_error *e)
+{
+	char why[240];
+
+	for (int id = 0; id < P_COUNT_; id++) {
+		const mob_word *w = option_word(pw, id);
+
+		if (!w || (id == P_INSET && !ps->inset_alpha))
+			continue; /* inset=none asks for nothing */
+		if (not_applying(&parsers[id], qd, scan, pw, why, sizeof why) ||
+		    not_with_y(id, qd, ps, pw, why, sizeof why))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+					    "%s %s", w->text, why);
+	}
+	return qd && option_word(pw, P_REF)
+		       ? check_refs(qd, scan, option_word(pw, P_REF), e) : 0;
+}
+
+/* y=COLUMN: one column of the quantity's table drawn alone. */
+static int take_y(const mob_quantity_desc *qd, const plot_words *pw,
+		  mob_plot_spec *ps, mob_error *e)
+{
+	const mob_word *w = option_word(pw, P_Y);
+	char allowed[200];
+
+	if (!w)
+		return 0;
+	if (!mob_quantity_column(qd, w->value, strlen(w->value))) {
+		mob_quantity_column_names(qd, ", ", allowed, sizeof allowed);
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "unknown column '%s' in %s (allowed: %s)",
+				    w->value, w->text, allowed);
+	}
+	snprintf(ps->ycol, sizeof ps->ycol, "%s", w->value);
 	return 0;
 }
 
@@ -653,13 +1024,16 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 					    cl->w[1].len, "data needs a file name");
 		ps->data_only = 1;
 		pw->data = &cl->w[2];
-		if (take_plot_words(s, cl, 3, ps, pw, e))
+		if (take_plot_words(s, cl, 3, ps, pw, e) ||
+		    check_applies(NULL, 0, ps, pw, e))
 			return -1;
 		if (cl->n > 3)
 			return mob_args_bad_word(e, &cl->w[3], "unexpected word '%s' (%s)",
 					"a data panel takes plot options only");
-		return pw->xrange ? parse_pair(pw->xrange, &ps->xrange[0],
-					       &ps->xrange[1], e) : 0;
+		return option_word(pw, P_XRANGE)
+			       ? parse_pair(option_word(pw, P_XRANGE),
+					    &ps->xrange[0], &ps->xrange[1], e)
+			       : 0;
 	}
 	if (!strcmp(cl->w[1].text, "scan") && cl->n > 2) {
 		scan = 1;
@@ -684,27 +1058,17 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 	    mob_args_parse_quantity(s, cl, first, qd, scan, &qp, e))
 		return -1;
 	ps->rq = qp.rq;
-	if (ps->ref_wall_exact && !qd->wall_exact)
-		return wall_exact_refused(pw->ref, qd->name, e);
 	if ((scan && !strcmp(qp.rq.scan->name, "z0")) || qp.rq.axis == MOB_AX_Z0)
 		ps->x_scale = ps->sets[0].R; /* z0 in units of R */
 	else if (scan)
 		scan_axis_unit(s, &qp, ps);
-	if (ps->x_unit[0]) {
-		const mob_params *p = &ps->sets[0];
-		double u = !strcmp(ps->x_unit, "T_s") ? mob_T_s(p)
-			 : !strcmp(ps->x_unit, "T_l") ? mob_T_l(p)
-			 : !strcmp(ps->x_unit, "T_b") ? mob_T_b(p) : p->R;
-
-		if (!(u > 0 && isfinite(u)))
-			return mob_error_set(e, MOB_ERR_COMMAND,
-					     "xover=%s: the scale is %g in set %s (need 0 < scale < inf)",
-					     ps->x_unit, u, ps->set_names[0]);
-		ps->x_scale = u;
-	}
-	if (pw->xrange && parse_xrange(s, pw->xrange, ps, e))
+	if (check_applies(qd, scan, ps, pw, e) || take_y(qd, pw, ps, e) ||
+	    apply_xover(ps, pw, e))
 		return -1;
-	if (pw->xrange && scan && x_dim(ps) != MOB_DIM_NONE) {
+	if (option_word(pw, P_XRANGE) &&
+	    parse_xrange(s, option_word(pw, P_XRANGE), ps, e))
+		return -1;
+	if (option_word(pw, P_XRANGE) && scan && x_dim(ps) != MOB_DIM_NONE) {
 		/* typed in SI or units, drawn in the axis's unit */
 		ps->xrange[0] /= ps->x_scale;
 		ps->xrange[1] /= ps->x_scale;
@@ -715,8 +1079,11 @@ static int parse_plot_spec(mob_session *s, mob_command_line *cl,
 /* size=WxH (pixels) or WxHin (inches), dpi=N. */
 static int apply_size(mob_scene *sc, const plot_words *pw, mob_error *e)
 {
-	if (pw->size) {
-		const mob_word *w = pw->size;
+	const mob_word *size = option_word(pw, P_SIZE);
+	const mob_word *dpi = option_word(pw, P_DPI);
+
+	if (size) {
+		const mob_word *w = size;
 		char *end;
 		double wd = strtod(w->value, &end), ht;
 
@@ -730,22 +1097,22 @@ static int apply_size(mob_scene *sc, const plot_words *pw, mob_error *e)
 		sc->width = wd;
 		sc->height = ht;
 	}
-	if (pw->dpi) {
+	if (dpi) {
 		char *end;
 
-		sc->dpi = strtod(pw->dpi->value, &end);
+		sc->dpi = strtod(dpi->value, &end);
 		if (*end || !(sc->dpi >= 10 && sc->dpi <= 2400))
-			return mob_error_at(e, MOB_ERR_COMMAND, pw->dpi->value_off,
-					    strlen(pw->dpi->value),
+			return mob_error_at(e, MOB_ERR_COMMAND, dpi->value_off,
+					    strlen(dpi->value),
 					    "dpi = %s must be a number from 10 to 2400",
-					    pw->dpi->value);
+					    dpi->value);
 	}
 	return 0;
 bad:
-	return mob_error_at(e, MOB_ERR_COMMAND, pw->size->value_off,
-			    strlen(pw->size->value),
+	return mob_error_at(e, MOB_ERR_COMMAND, size->value_off,
+			    strlen(size->value),
 			    "size = %s must be WxH pixels (at most 20000) or WxHin inches (at most 100)",
-			    pw->size->value);
+			    size->value);
 }
 
 static void report_stats(mob_session *s, const mob_scene_stats *st)
@@ -947,9 +1314,9 @@ int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e)
 						"at most 159 bytes");
 			snprintf(sc->title, sizeof sc->title, "%s", w->value);
 		} else if (mob_args_key_is(w, "size")) {
-			pw.size = w;
+			pw.given[P_SIZE] = w;
 		} else if (mob_args_key_is(w, "dpi")) {
-			pw.dpi = w;
+			pw.given[P_DPI] = w;
 		} else {
 			return mob_args_bad_word(e, w, "unknown option '%s' (allowed: %s)",
 					"rows=, cols=, size=, dpi=, title=");
@@ -1044,7 +1411,8 @@ int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e)
 				    sc->rows, sc->cols);
 	if (parse_plot_spec(s, cl, &spec, &pw, e))
 		return -1;
-	if (pw.to || pw.backend || pw.size || pw.dpi)
+	if (pw.to || pw.backend || option_word(&pw, P_SIZE) ||
+	    option_word(&pw, P_DPI))
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "panel takes no to/backend/size/dpi (give them to scene and render)");
 	if (load_data(s, &pw, &spec, read, e))
@@ -1074,7 +1442,8 @@ int mob_figures_render(mob_session *s, mob_command_line *cl, mob_error *e)
 		} else if (mob_args_key_is(w, "backend")) {
 			mob_plot_spec dummy;
 
-			if (plot_option(s, w, &dummy, &pw, e))
+			if (plot_option(s, w, mob_option_find(plot_specs, "backend", 7),
+					&dummy, &pw, e))
 				return -1;
 		} else {
 			return mob_args_bad_word(e, w, "unexpected word '%s' (%s)",

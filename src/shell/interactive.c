@@ -455,6 +455,13 @@ typedef struct spec_list {
 	const char *choice[MAX_USAGE_SPECS][MAX_USAGE_CHOICES + 1];
 } spec_list;
 
+static void specs_append_one(spec_list *l, const mob_option_spec *o)
+{
+	if (l->n < MAX_SPECS - 1)
+		l->spec[l->n++] = *o;
+	l->spec[l->n].key = NULL;
+}
+
 static void specs_append(spec_list *l, const mob_option_spec *o)
 {
 	for (; o && o->key && l->n < MAX_SPECS - 1; o++)
@@ -579,8 +586,12 @@ static void specs_for(const mob_command *cmd, const context *c, spec_list *l)
 		else
 			specs_from_usage(l, cmd->usage);
 	}
-	if (figure) /* plot's figure options, or those panel takes */
+	if (figure && !qa.data) /* plot's figure options, or panel's */
 		specs_append(l, cmd->options);
+	for (const mob_option_spec *o = cmd->options;
+	     figure && qa.data && o && o->key; o++)
+		if (mob_figures_data_takes(o)) /* a data panel's own */
+			specs_append_one(l, o);
 }
 
 /* Has a word before the cursor given this key already? */
@@ -652,6 +663,19 @@ static void add_set_values(const mob_option_spec *o, const char *text)
 				 s->sets[i].name);
 }
 
+/* The columns of the quantity the words name, for y=COLUMN. */
+static void add_column_values(const mob_command *cmd, const context *c,
+			      const char *text)
+{
+	const char *eq = strchr(text, '=');
+	quantity_at qa;
+
+	quantity_of_words(cmd, c, &qa);
+	for (const mob_column *col = qa.qd ? qa.qd->cols : NULL;
+	     col && col->name; col++)
+		cand_add("%.*s%s", (int)(eq + 1 - text), text, col->name);
+}
+
 /* Completes a key=value word: listed values, set names, files, units. */
 static void complete_value(const mob_command *cmd, const context *c,
 			   const char *text)
@@ -673,6 +697,8 @@ static void complete_value(const mob_command *cmd, const context *c,
 	}
 	if (o && o->kind == MOB_OPT_SETS)
 		add_set_values(o, text);
+	if (o && o->kind == MOB_OPT_COLUMN)
+		add_column_values(cmd, c, text);
 	add_units(text, key, (size_t)(eq - key));
 }
 
