@@ -115,7 +115,7 @@ static const double rhops[] = { NAN, 100, 625, 625.001, 625.0001, 8000, 0 };
 #define NRHOP (sizeof rhops / sizeof rhops[0])
 
 /* mu/mu0 against 1/(1 + sqrt(i w_f) + i w_m) in Arb from the raw
- * parameters as balls, within the stated err (8 eps |mu/mu0|) over
+ * parameters as balls, within the stated err (16 eps of each component) over
  * 1e-3..1e18 rad/s. */
 START_TEST(test_ratio_against_arb)
 {

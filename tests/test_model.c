@@ -702,12 +702,15 @@ START_TEST(test_minalpha_unsteady)
 				      MOB_BEND_EXACT, MOB_UNSTEADY, &lo);
 			mob_model_msd(&sets[i], (mob_dir)d, r.t * 2,
 				      MOB_BEND_EXACT, MOB_UNSTEADY, &hi);
-			if (!(lo.alpha.val >= r.alpha.val - r.alpha.err -
-						      lo.alpha.err &&
-			      hi.alpha.val >= r.alpha.val - r.alpha.err -
-						      hi.alpha.err &&
-			      (i == 2 ? fabs(r.alpha.val - 1) < 1e-2
-				      : r.alpha.val < 1))) {
+			/* at the wall alpha tends to 1 from above as t grows
+			 * (par, exact bulk): the minimum may be the search's
+			 * end, not a local minimum, so only its value counts */
+			if (!(i == 2 ? fabs(r.alpha.val - 1) < 1e-2
+				     : lo.alpha.val >= r.alpha.val - r.alpha.err -
+							  lo.alpha.err &&
+				       hi.alpha.val >= r.alpha.val - r.alpha.err -
+							  hi.alpha.err &&
+				       r.alpha.val < 1)) {
 				fprintf(stderr, "FAIL %s: %g at %g, neighbours %g %g\n",
 					what, r.alpha.val, r.t, lo.alpha.val,
 					hi.alpha.val);

@@ -37,10 +37,15 @@ static double complex gamma_minus_one(double omega, mob_bulk_times bt)
 	return CMPLX(a, a + omega * bt.tau_m);
 }
 
-/* Each part of gamma/gamma0 carries ~6 u (the times from the raw
- * parameters, the product by omega, the square root's half), the
- * reciprocal ~4 u more: within 5 eps of |mu/mu0|; 8 eps is stated. */
-#define RATIO_ROUNDING (8 * MOB_EPS)
+/* Each part a, b of gamma/gamma0 = a + i b is a sum of non-negative
+ * terms within 8 u of its value (the times from the raw parameters, the
+ * product by omega, the square root's half, the sums).  Re mu/mu0 =
+ * a/(a^2 + b^2) and Im = -b/(a^2 + b^2) then move by at most 3 times
+ * that relative to themselves (no cancellation), and Smith's reciprocal
+ * adds ~4 u: 28 u = 14 eps of each component; 16 eps is stated.  Per
+ * component, so that Re mu/mu0, far below |mu/mu0| where the particle's
+ * mass dominates (high f), keeps a bound relative to itself. */
+#define RATIO_ROUNDING (16 * MOB_EPS)
 
 mob_cresult mob_bulk_ratio(double omega, mob_bulk_times bt)
 {
@@ -50,7 +55,8 @@ mob_cresult mob_bulk_ratio(double omega, mob_bulk_times bt)
 	if (isnan(creal(g)) || isnan(cimag(g)))
 		return (mob_cresult){ CMPLX(NAN, NAN), NAN, NAN };
 	r.val = reciprocal(1 + creal(g), cimag(g));
-	r.err_re = r.err_im = RATIO_ROUNDING * cabs(r.val);
+	r.err_re = RATIO_ROUNDING * fabs(creal(r.val));
+	r.err_im = RATIO_ROUNDING * fabs(cimag(r.val));
 	return r;
 }
 

@@ -131,6 +131,8 @@ int mob_param_in_working_range(const mob_param_desc *d, double v)
 
 	if (v == 0 || isinf(v))	/* exact limits where the rule allows them */
 		return 1;
+	if (isnan(v))		/* unset: allowed where the rule says so */
+		return d->rule == MOB_RULE_OR_UNSET;
 	mob_param_working_range(d, &lo, &hi);
 	return fabs(v) >= lo && fabs(v) <= hi;
 }
