@@ -50,9 +50,10 @@ libmobscene_a_SOURCES = \
 	src/scene/bench.c src/scene/bench.h \
 	src/scene/verify.c src/scene/verify.h \
 	src/scene/refrows.c src/scene/refrows.h \
-	src/scene/scene.c src/scene/scene.h
+	src/scene/scene.c src/scene/scene.h \
+	src/scene/estimate.c src/scene/estimate.h
 libmobscene_a_CPPFLAGS = $(SCENE_CPPFLAGS)
-libmobscene_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
+libmobscene_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(FFTW3_CFLAGS)
 
 # Render: figure description, backend table, ticks and layout, Cairo and
 # gnuplot backends.  Knows nothing of physics.
@@ -87,7 +88,7 @@ libmobshell_a_SOURCES = \
 libmobshell_a_CPPFLAGS = $(SHELL_CPPFLAGS)
 
 MOB_LIBS = libmobshell.a libmobscene.a libmobrender.a libmobref.a libmobtheory.a \
-	$(CAIRO_LIBS) $(ARB_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm
+	$(CAIRO_LIBS) $(ARB_LIBS) $(FFTW3_LIBS) $(GSL_LIBS) $(READLINE_LIBS) $(OPENMP_CFLAGS) -lm
 
 bin_PROGRAMS = mobsh
 mobsh_SOURCES = src/main.c
@@ -124,7 +125,8 @@ EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_t
 if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
-	tests/test_render tests/test_friction tests/test_table tests/test_verify
+	tests/test_render tests/test_friction tests/test_table tests/test_verify \
+	tests/test_estimate
 else
 TEST_UNITS =
 endif
@@ -168,6 +170,10 @@ tests_test_units_CFLAGS = $(TEST_CFLAGS)
 tests_test_table_SOURCES = tests/test_table.c tests/check_run.h
 tests_test_table_LDADD = $(TEST_LIBS)
 tests_test_table_CFLAGS = $(TEST_CFLAGS)
+
+tests_test_estimate_SOURCES = tests/test_estimate.c tests/check_run.h
+tests_test_estimate_LDADD = $(TEST_LIBS)
+tests_test_estimate_CFLAGS = $(TEST_CFLAGS)
 
 tests_test_render_SOURCES = tests/test_render.c tests/check_run.h
 tests_test_render_LDADD = libmobrender.a $(CAIRO_LIBS) $(CHECK_LIBS) $(GSL_LIBS) -lm
