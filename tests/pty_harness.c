@@ -1431,7 +1431,11 @@ static int case_tab_options(term *t)
 			bad = check_quantity_places(t, &c[i], MOB_QUSE_SCAN);
 		else if (!c[i].options)
 			bad = check_usage_values(t, &c[i]);
-		else {
+		else if (!strcmp(c[i].name, "estimate")) {
+			/* the estimator and its trace come first */
+			snprintf(pl.line, sizeof pl.line, "estimate psd x.dat ");
+			bad = check_place(t, &pl);
+		} else {
 			/* a quantity's options come after its direction */
 			snprintf(pl.line, sizeof pl.line, "%s %s", c[i].name,
 				 mob_quantity_find(c[i].name) ? "perp " : "");

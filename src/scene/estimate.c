@@ -200,6 +200,7 @@ int mob_estimate_grid_dt(const double *t, size_t n, double *dt, size_t *bad)
 		double step = t[i] - t[i - 1];
 
 		if (!(step > 0)) {
+			*dt = 0;
 			*bad = i;
 			return -1;
 		}
@@ -208,6 +209,7 @@ int mob_estimate_grid_dt(const double *t, size_t n, double *dt, size_t *bad)
 	}
 	for (size_t i = 1; i < n; i++) {
 		if (!(t[i] - t[i - 1] <= 1.01 * least)) {
+			*dt = least;
 			*bad = i;
 			return -1;
 		}

@@ -84,7 +84,8 @@ void mob_estimate_msd(const double *x, size_t n, double dt,
  * grid: every step t[i] - t[i-1] positive and within 1 % of the
  * shortest (a table printed with 10 digits rounds t of 1e8 steps by
  * 0.5 % of a step at most; a gap adds a whole step, a repeat has none);
- * then *dt = (t[n-1] - t[0])/(n-1).  0, or -1 with *bad the first row off the grid. */
+ * then *dt = (t[n-1] - t[0])/(n-1).  0, or -1 with *bad the first row
+ * off the grid and *dt the shortest step (0 when a step is not positive). */
 int mob_estimate_grid_dt(const double *t, size_t n, double *dt, size_t *bad);
 
 #endif

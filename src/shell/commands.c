@@ -16,6 +16,7 @@
 #include "atomic.h"
 #include "bench.h"
 #include "commands.h"
+#include "estimate_cmd.h"
 #include "figures.h"
 #include "model.h"
 #include "scene.h"
@@ -915,6 +916,9 @@ static const mob_command commands[] = {
 	  "panel msd par ref=bulk,wall inset=alpha", 0 },
 	{ "render", mob_figures_render, "render [backend=cairo|gnuplot] to FILE",
 	  "draw the scene", NULL, "render to fig1.png", 0 },
+	{ "estimate", mob_estimate_cmd, "estimate psd TRAJ [dt=..|fs=..] [using=COL] [blocks=N] [window=none|hann] [detrend] [sided=one|two] | estimate msd TRAJ [dt=..|fs=..] [using=COL] [lags=A..B] [n=N]",
+	  "the blocked periodogram (columns f psd err n) or the time-averaged MSD (t msd err n) of a position trace TRAJ: columns t x (t evenly spaced), or x alone with dt= or fs=; in a script TRAJ is relative to it, as source",
+	  NULL, "estimate psd trace.dat blocks=50 sided=one", 1 },
 	{ "verify", cmd_verify, "verify QUANTITY DIR [range and options as the quantity]",
 	  "recompute every column of a table from the raw parameters in Arb ball arithmetic and print each one's observed error next to its estimate",
 	  NULL, "verify mobility perp f=1..1e9 n=10", 1 },
@@ -1056,6 +1060,9 @@ const mob_command *mob_command_table(int *n)
 					panel_specs(built.panel,
 						    sizeof built.panel /
 							    sizeof built.panel[0]);
+			if (!strcmp(commands[i].name, "estimate"))
+				built.cmd[built.n - 1].options =
+					mob_estimate_cmd_specs();
 			if (!strcmp(commands[i].name, "rename"))
 				add_quantity_commands(&built);
 		}

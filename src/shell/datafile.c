@@ -1,5 +1,6 @@
 /* datafile.c - two numeric columns of a text table. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -245,4 +246,148 @@ int mob_datafile_read_groups(const char *path, int xcol, int ycol, int gcol,
 	}
 	*ngroups = gs.n;
 	return status;
+}
+
+/* ---- strict traces (mob_datafile_read_trace) ---------------------------- */
+
+typedef struct trace {
+	const char *path;
+	int tcol, xcol;
+	size_t max, n, cap;
+	double *t, *x;
+} trace;
+
+static int is_blank(const char *line)
+{
+	return line[strspn(line, " \t\r\n")] == '\0';
+}
+
+/* What is wrong with the line just read (a read error, too long, NUL,
+ * too many bytes), as mob_datafile_read sees it; 0 when nothing. */
+static int trace_line_problem(const mob_lines *r, mob_line_status ls,
+			      const char *path, mob_error *e)
+{
+	if (ls == MOB_LINE_ERROR)
+		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
+				     strerror(errno));
+	if (ls == MOB_LINE_NO_END || r->total > r->len)
+		return mob_error_set(e, MOB_ERR_IO,
+				     "'%s' line %ld is longer than %d bytes: not a text table",
+				     path, r->number + (ls != MOB_LINE_OK),
+				     MOB_MAX_LINE);
+	if (strlen(r->buf) != r->len)
+		return mob_error_set(e, MOB_ERR_IO,
+				     "'%s' line %ld holds a NUL byte: not a text table",
+				     path, r->number);
+	if (r->bytes > MOB_DATA_MAX_BYTES)
+		return mob_error_set(e, MOB_ERR_IO,
+				     "'%s' is longer than %d MiB, the limit of a data file",
+				     path, MOB_DATA_MAX_BYTES >> 20);
+	return 0;
+}
+
+/* The number in column col of line number, or an error naming both. */
+static int trace_field(const trace *tr, const char *line, long number,
+		       int col, double *v, mob_error *e)
+{
+	if (field(line, col, v))
+		return mob_error_set(e, MOB_ERR_IO,
+				     "'%s' line %ld: column %d is not a number: %.40s",
+				     tr->path, number, col,
+				     line + strspn(line, " \t"));
+	if (!isfinite(*v))
+		return mob_error_set(e, MOB_ERR_IO,
+				     "'%s' line %ld: column %d is %g (a trace needs finite numbers)",
+				     tr->path, number, col, *v);
+	return 0;
+}
+
+static int trace_add(trace *tr, double t, double x, mob_error *e)
+{
+	double *nt = NULL;
+
+	if (tr->n == tr->max)
+		return mob_error_set(e, MOB_ERR_IO, "'%s' has more than %zu points",
+				     tr->path, tr->max);
+	if (tr->n == tr->cap) {
+		size_t c = tr->cap ? 2 * tr->cap : 4096;
+		double *nx = realloc(tr->x, c * sizeof *nx);
+
+		if (nx)
+			tr->x = nx;
+		if (nx && tr->tcol) {
+			nt = realloc(tr->t, c * sizeof *nt);
+			if (nt)
+				tr->t = nt;
+		}
+		if (!nx || (tr->tcol && !nt))
+			return mob_error_set(e, MOB_ERR_IO,
+					     "out of memory reading '%s'", tr->path);
+		tr->cap = c;
+	}
+	if (tr->tcol)
+		tr->t[tr->n] = t;
+	tr->x[tr->n++] = x;
+	return 0;
+}
+
+static int trace_lines(trace *tr, FILE *f, mob_error *e)
+{
+	mob_lines *r = malloc(sizeof *r);
+	int status = 0;
+
+	if (!r)
+		return mob_error_set(e, MOB_ERR_IO, "out of memory reading '%s'",
+				     tr->path);
+	mob_lines_init(r, f);
+	while (!status) {
+		mob_line_status ls = mob_lines_next(r);
+		double t = 0, x;
+
+		if (ls == MOB_LINE_END)
+			break;
+		status = trace_line_problem(r, ls, tr->path, e);
+		if (status || r->buf[0] == '#' || is_blank(r->buf))
+			continue;
+		status = (tr->tcol &&
+			  trace_field(tr, r->buf, r->number, tr->tcol, &t, e)) ||
+			 trace_field(tr, r->buf, r->number, tr->xcol, &x, e) ||
+			 trace_add(tr, t, x, e) ? -1 : 0;
+	}
+	free(r);
+	return status;
+}
+
+int mob_datafile_read_trace(const char *path, int tcol, int xcol, size_t max,
+			    double **t, double **x, size_t *n, mob_error *e)
+{
+	trace tr = { path, tcol, xcol, max, 0, 0, NULL, NULL };
+	FILE *f = fopen(path, "r");
+	struct stat st;
+	int status;
+
+	*t = *x = NULL;
+	*n = 0;
+	if (!f)
+		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
+				     strerror(errno));
+	if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+		fclose(f);
+		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
+				     strerror(EISDIR));
+	}
+	status = trace_lines(&tr, f, e);
+	fclose(f);
+	if (!status && tr.n == 0)
+		status = mob_error_set(e, MOB_ERR_IO, "'%s' has no data rows",
+				       path);
+	if (status) {
+		free(tr.t);
+		free(tr.x);
+		return status;
+	}
+	*t = tr.t;
+	*x = tr.x;
+	*n = tr.n;
+	return 0;
 }

@@ -32,4 +32,13 @@ int mob_datafile_read_groups(const char *path, int xcol, int ycol, int gcol,
 			     mob_error *e);
 void mob_datafile_free_groups(mob_data_group *groups, int n);
 
+/* A position trace for the estimators, read strictly: every line that
+ * is not blank and does not start with '#' must hold a finite number in
+ * column xcol (and in tcol when tcol > 0), else it is an error naming the
+ * line; a trace may not skip rows silently.  At most max points; *t (NULL
+ * when tcol is 0) and *x are malloc'd.  The same bounds on bytes, line
+ * length and NUL bytes as mob_datafile_read. */
+int mob_datafile_read_trace(const char *path, int tcol, int xcol, size_t max,
+			    double **t, double **x, size_t *n, mob_error *e);
+
 #endif
