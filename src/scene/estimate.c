@@ -100,24 +100,23 @@ int mob_estimate_psd(const double *x, size_t n, const mob_psd_opts *o,
 
 	if (n < 2 || o->block == 0)
 		return -1;
-	in = fftw_malloc(n * sizeof *in);
-	X = fftw_malloc(nc * sizeof *X);
-	if (!in || !X) {
-		fftw_free(in);
-		fftw_free(X);
+	/* in place: the trace in the first n of 2 nc doubles, its transform
+	 * over all of them (half the memory of two arrays, fewer faults) */
+	in = fftw_malloc(2 * nc * sizeof *in);
+	if (!in)
 		return -1;
-	}
+	X = (fftw_complex *)in;
 	/* FFTW_ESTIMATE plans without touching in, so it may be filled after */
 	plan = fftw_plan_dft_r2c_1d((int)n, in, X, FFTW_ESTIMATE);
 	if (!plan) {
 		fftw_free(in);
-		fftw_free(X);
 		return -1;
 	}
 	scale = o->dt / ((double)n * prepare(x, n, o, in));
 	fftw_execute(plan);
 	fftw_destroy_plan(plan);
-	/* the raw one-sided periodogram, in place over in[1 .. n/2] */
+	/* the raw one-sided periodogram over in[1 .. n/2]: in[k] is written
+	 * after X[k/2] (doubles 2k, 2k + 1 hold X[k]), never before its read */
 	for (size_t k = 1; k < nc; k++) {
 		double p2 = X[k][0] * X[k][0] + X[k][1] * X[k][1];
 
@@ -125,7 +124,6 @@ int mob_estimate_psd(const double *x, size_t n, const mob_psd_opts *o,
 	}
 	block_points(in, n, o, out);
 	fftw_free(in);
-	fftw_free(X);
 	return 0;
 }
 
