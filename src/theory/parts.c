@@ -147,22 +147,24 @@ static int perp_bending_closed(const mob_groups *g, mob_cresult *r)
  * bending; perp -3/16 shear, -15/16 bending. */
 static const mob_part par_parts[] = {
 	{ "shear", MOB_PAR, -15.0 / 32, 1, par_shear_steady, par_shear_unsteady,
-	  par_shear_td, par_shear_vacf, par_shear_closed },
+	  par_shear_td, par_shear_vacf, par_shear_closed, "s" },
 	{ "bending", MOB_PAR, -3.0 / 32, 3, par_bending_steady,
 	  par_bending_unsteady, par_bending_td, par_bending_vacf,
-	  par_bending_closed },
+	  par_bending_closed, "b" },
 };
 static const mob_part perp_parts[] = {
 	{ "shear", MOB_PERP, -3.0 / 16, 1, perp_shear_steady, perp_shear_unsteady,
-	  perp_shear_td, perp_shear_vacf, perp_shear_closed },
+	  perp_shear_td, perp_shear_vacf, perp_shear_closed, "s" },
 	{ "bending", MOB_PERP, -15.0 / 16, 3, perp_bending_steady,
 	  perp_bending_unsteady, perp_bending_td, perp_bending_vacf,
-	  perp_bending_closed },
+	  perp_bending_closed, "b" },
 };
 
 const mob_part *mob_parts(mob_dir dir, int *n)
 {
-	*n = 2;
+	/* the rows' count, so that a new row is all a new part needs */
+	*n = dir == MOB_PAR ? (int)(sizeof par_parts / sizeof par_parts[0])
+			    : (int)(sizeof perp_parts / sizeof perp_parts[0]);
 	return dir == MOB_PAR ? par_parts : perp_parts;
 }
 

@@ -43,6 +43,7 @@ typedef struct mob_part {
 	/* the steady part through its closed form (closed.h): a second
 	 * route, timed by bench (NULL: none) */
 	int (*closed)(const mob_groups *g, mob_cresult *r);
+	const char *symbol; /* its subscript in figure labels: "s", "b" */
 } mob_part;
 
 /* The parts of direction dir in table order (shear, then bending), n of

@@ -99,6 +99,8 @@ static const mob_ref_part perp_parts[] = {
 
 const mob_ref_part *mob_ref_parts(mob_dir dir, int *n)
 {
-	*n = 2;
+	/* the rows' count, so that a new row is all a new part needs */
+	*n = dir == MOB_PAR ? (int)(sizeof par_parts / sizeof par_parts[0])
+			    : (int)(sizeof perp_parts / sizeof perp_parts[0]);
 	return dir == MOB_PAR ? par_parts : perp_parts;
 }
