@@ -19,6 +19,8 @@ src/shell/interactive.c stopped       signal handler flag
 src/shell/interactive.c wake_pipe     signal handler self-pipe
 src/shell/interactive.c saved         the signal dispositions to restore
 src/shell/interactive.c own_cancel    signal handler flag
+src/scene/quantity.c built     the part columns of mobility and vacf: made once from the part table, the same every time
+src/scene/quantity.c built_once  the call_once flag of built (rows run in OpenMP threads)
 src/main.c interrupted   signal handler flag
 src/main.c ending        signal handler flag
 '

@@ -1,7 +1,10 @@
 /* quantity.c - the quantity table (quantity.h) and the row of each. */
+#include <assert.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <threads.h>
 #include <gsl/gsl_errno.h>
 #include "derived.h"
 #include "friction.h"
@@ -19,17 +22,79 @@ static double omega_of(const mob_params *p, mob_xaxis axis, double x)
 	}
 }
 
-/* ---- rows ---------------------------------------------------------------- */
+/* ---- the parts' columns ------------------------------------------------- */
 
-/* Where the parts' columns begin (mobility_cols, vacf_cols): part i of
- * the part table (parts.h) in its order, named by the part. */
-#define MOBILITY_PART_COL 5
-#define VACF_PART_COL 4
+/* The mobility and vacf tables have columns per membrane part, generated
+ * from the part table (parts.h) at first use, so that a new part is a row
+ * there and nothing here: NAME.re, NAME.im between sigma and total.re of
+ * mobility, NAME.scaled at the end of vacf.  The parts with columns are
+ * the union of both directions' parts by name, in table order (par's,
+ * then perp's own); a part absent from a direction has 0 there.  Built
+ * once (call_once: rows run in OpenMP threads) and constant after. */
+#define MOBILITY_FIXED_COLS 11  /* mobility_head and _tail (checked there) */
+#define VACF_FIXED_COLS 4       /* vacf_head */
+
+typedef struct part_columns {
+	int n;                          /* parts with columns */
+	const mob_part *part[MOB_MAX_PARTS]; /* the first row of each name */
+	int slot[2][MOB_MAX_PARTS];     /* [dir][i]: part i's place among them */
+	int mobility_first, vacf_first; /* the first part column's index */
+	/* the tables, with their end marks */
+	mob_column mobility_cols[MOBILITY_FIXED_COLS + 2 * MOB_MAX_PARTS + 1];
+	mob_column vacf_cols[VACF_FIXED_COLS + MOB_MAX_PARTS + 1];
+	/* the generated names and labels: five columns per part of at most
+	 * ~100 characters each */
+	char text[MOB_MAX_PARTS * 5 * 128];
+	size_t text_used;
+} part_columns;
+
+static part_columns built;
+static once_flag built_once = ONCE_FLAG_INIT;
+
+/* The place of part among built's parts, added there when its name is
+ * new. */
+static int part_slot(const mob_part *part)
+{
+	for (int k = 0; k < built.n; k++)
+		if (!strcmp(built.part[k]->name, part->name))
+			return k;
+	assert(built.n < MOB_MAX_PARTS); /* the tables' room */
+	built.part[built.n] = part;
+	return built.n++;
+}
+
+/* Each direction's parts placed among built's (built.n, built.slot). */
+static void layout_build(void)
+{
+	for (int d = 0; d < 2; d++) {
+		int n;
+		const mob_part *parts = mob_parts((mob_dir)d, &n);
+
+		for (int i = 0; i < n; i++)
+			built.slot[d][i] = part_slot(&parts[i]);
+	}
+}
+
+static void columns_build(void);
+
+static void parts_columns_once(void)
+{
+	layout_build();
+	columns_build();
+}
+
+static void parts_columns_ready(void)
+{
+	call_once(&built_once, parts_columns_once);
+}
+
+/* ---- rows ---------------------------------------------------------------- */
 
 static int mobility_row(const mob_params *p, const mob_request *rq, double x,
 			double *row)
 {
 	double omega = omega_of(p, rq->axis, x);
+	int first = built.mobility_first, tail = first + 2 * built.n;
 	mob_mobility m;
 	int status = mob_model_mobility(p, rq->dir, omega, rq->model, &m);
 
@@ -40,16 +105,20 @@ static int mobility_row(const mob_params *p, const mob_request *rq, double x,
 	row[2] = m.beta;
 	row[3] = m.beta_b;
 	row[4] = m.sigma;
+	for (int c = first; c < tail; c++)
+		row[c] = 0;
 	for (int i = 0; i < m.nparts; i++) {	/* NAME.re, NAME.im */
-		row[MOBILITY_PART_COL + 2 * i] = creal(m.part[i].val);
-		row[MOBILITY_PART_COL + 2 * i + 1] = cimag(m.part[i].val);
+		int c = first + 2 * built.slot[rq->dir][i];
+
+		row[c] = creal(m.part[i].val);
+		row[c + 1] = cimag(m.part[i].val);
 	}
-	row[9] = creal(m.total.val);
-	row[10] = cimag(m.total.val);
-	row[11] = creal(m.bulk);
-	row[12] = cimag(m.bulk);
-	row[13] = fmax(m.total.err_re, m.total.err_im);
-	row[14] = m.beta_t;
+	row[tail] = creal(m.total.val);		/* total.re */
+	row[tail + 1] = cimag(m.total.val);
+	row[tail + 2] = creal(m.bulk);
+	row[tail + 3] = cimag(m.bulk);
+	row[tail + 4] = fmax(m.total.err_re, m.total.err_im);
+	row[tail + 5] = m.beta_t;
 	return GSL_SUCCESS;
 }
 
@@ -83,8 +152,11 @@ static int vacf_row(const mob_params *p, const mob_request *rq, double t,
 	row[1] = v.phi.val;
 	row[2] = v.scaled;
 	row[3] = v.phi.err;
+	for (int k = 0; k < built.n; k++)
+		row[built.vacf_first + k] = 0;
 	for (int i = 0; i < v.nparts; i++)	/* NAME.scaled */
-		row[VACF_PART_COL + i] = v.scaled_part[i];
+		row[built.vacf_first + built.slot[rq->dir][i]] =
+			v.scaled_part[i];
 	return GSL_SUCCESS;
 }
 
@@ -338,19 +410,15 @@ static const mob_bench_entry psd_bench[] = {
 #define COL_T { "t", "s", "t (s)", NULL, 1 }
 #define COL_END { NULL, NULL, NULL, NULL, 0 }
 
-static const mob_column mobility_cols[] = {
+/* mobility's columns before and after its parts' */
+static const mob_column mobility_head[] = {
 	COL_F, COL_OMEGA,
 	{ "beta", "1", "\\beta", NULL, 1 },
 	{ "betab", "1", "\\beta_b", NULL, 1 },
 	{ "sigma", "1", "\\sigma", NULL, 1 },
-	{ "shear.re", "1", "Re \\Delta\\mu_{\\parallel,s}/\\mu_0",
-	  "Re \\Delta\\mu_{\\perp,s}/\\mu_0", 0 },
-	{ "shear.im", "1", "Im \\Delta\\mu_{\\parallel,s}/\\mu_0",
-	  "Im \\Delta\\mu_{\\perp,s}/\\mu_0", 0 },
-	{ "bending.re", "1", "Re \\Delta\\mu_{\\parallel,b}/\\mu_0",
-	  "Re \\Delta\\mu_{\\perp,b}/\\mu_0", 0 },
-	{ "bending.im", "1", "Im \\Delta\\mu_{\\parallel,b}/\\mu_0",
-	  "Im \\Delta\\mu_{\\perp,b}/\\mu_0", 0 },
+	COL_END
+};
+static const mob_column mobility_tail[] = {
 	{ "total.re", "1", "Re " PAR_MU, "Re " PERP_MU, 0 },
 	{ "total.im", "1", "Im " PAR_MU, "Im " PERP_MU, 0 },
 	{ "bulk.re", "1", "Re \\mu_0^u/\\mu_0", NULL, 0 },
@@ -359,6 +427,12 @@ static const mob_column mobility_cols[] = {
 	{ "betat", "1", "\\beta_t", NULL, 1 },
 	COL_END
 };
+#define COUNT(a) (sizeof (a) / sizeof (a)[0])
+_Static_assert(COUNT(mobility_head) - 1 + COUNT(mobility_tail) - 1 ==
+		       MOBILITY_FIXED_COLS, "MOBILITY_FIXED_COLS");
+/* a scan's row is the scanned value and a quantity's row (series.c) */
+_Static_assert(MOBILITY_FIXED_COLS + 2 * MOB_MAX_PARTS + 1 <= MOB_MAX_COLUMNS,
+	       "MOB_MAX_COLUMNS holds a scan of a mobility with MOB_MAX_PARTS parts");
 static const mob_column msd_cols[] = {
 	COL_T,
 	{ "msd", "m^2", MSD_PAR, MSD_PERP, 1 },
@@ -371,16 +445,87 @@ static const mob_column msd_cols[] = {
 	{ "err", "m^2", "error of the MSD (m^2)", NULL, 1 },
 	COL_END
 };
-static const mob_column vacf_cols[] = {
+/* vacf's columns before its parts' */
+static const mob_column vacf_head[] = {
 	COL_T,
 	{ "vacf", "m^2/s^2", "\\phi_\\parallel (m^2/s^2)",
 	  "\\phi_\\perp (m^2/s^2)", 0 }, /* negative for t > 0 */
 	{ "scaled", "1", SCALED_VACF, NULL, 1 },
 	{ "err", "m^2/s^2", "error of \\phi (m^2/s^2)", NULL, 1 },
-	{ "shear.scaled", "1", "-\\phi_s T_s/D_0", NULL, 1 },
-	{ "bending.scaled", "1", "-\\phi_b T_s/D_0", NULL, 1 },
 	COL_END
 };
+_Static_assert(COUNT(vacf_head) - 1 == VACF_FIXED_COLS, "VACF_FIXED_COLS");
+
+/* A copy of the formatted text in built.text. */
+static const char *column_printf(const char *fmt, ...)
+{
+	char *out = built.text + built.text_used;
+	size_t room = sizeof built.text - built.text_used;
+	va_list ap;
+	int len;
+
+	va_start(ap, fmt);
+	len = vsnprintf(out, room, fmt, ap);
+	va_end(ap);
+	assert(len >= 0 && (size_t)len < room);
+	built.text_used += (size_t)len + 1;
+	return out;
+}
+
+/* Appends the columns of src up to its end mark to dst at *k. */
+static void columns_append(mob_column *dst, int *k, const mob_column *src)
+{
+	for (; src->name; src++)
+		dst[(*k)++] = *src;
+}
+
+/* mobility's NAME.re or NAME.im of a part, the part's symbol in the
+ * labels: Re \Delta\mu_{\parallel,s}/\mu_0. */
+static mob_column mobility_part_column(const mob_part *part,
+				       const char *suffix,
+				       const char *component)
+{
+	mob_column col = {
+		column_printf("%s.%s", part->name, suffix), "1",
+		column_printf("%s \\Delta\\mu_{\\parallel,%s}/\\mu_0", component,
+			      part->symbol),
+		column_printf("%s \\Delta\\mu_{\\perp,%s}/\\mu_0", component,
+			      part->symbol), 0 };
+
+	return col;
+}
+
+/* vacf's NAME.scaled of a part: -\phi_s T_s/D_0. */
+static mob_column vacf_part_column(const mob_part *part)
+{
+	mob_column col = { column_printf("%s.scaled", part->name), "1",
+			   column_printf("-\\phi_%s T_s/D_0", part->symbol),
+			   NULL, 1 };
+
+	return col;
+}
+
+static void columns_build(void)
+{
+	int k = 0;
+
+	columns_append(built.mobility_cols, &k, mobility_head);
+	built.mobility_first = k;
+	for (int i = 0; i < built.n; i++) {
+		mob_column *c = &built.mobility_cols[k];
+
+		c[0] = mobility_part_column(built.part[i], "re", "Re");
+		c[1] = mobility_part_column(built.part[i], "im", "Im");
+		k += 2;
+	}
+	columns_append(built.mobility_cols, &k, mobility_tail);
+	k = 0;
+	columns_append(built.vacf_cols, &k, vacf_head);
+	built.vacf_first = k;
+	for (int i = 0; i < built.n; i++)
+		built.vacf_cols[k++] = vacf_part_column(built.part[i]);
+}
+
 static const mob_column psd_cols[] = {
 	COL_F,
 	{ "psd", "m^2.s", PSD, NULL, 1 },
@@ -428,7 +573,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_Q_MOBILITY, "mobility",
 		"membrane corrections to the mobility, shear and bending parts, divided by mu0",
 		"mobility perp f=1..1e9 n=91",
-		freq_axes, { 1, 1e8, 81, 0 }, mobility_cols, mobility_row,
+		freq_axes, { 1, 1e8, 81, 0 }, built.mobility_cols, mobility_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_PARTS |
 			MOB_QOPT_COMPONENTS | MOB_QOPT_WALL_LIMIT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
@@ -450,7 +595,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_Q_VACF, "vacf",
 		"velocity autocorrelation for t > 0 and the paper's scaled form",
 		"vacf perp t=1us..10ms",
-		time_axes, { 1e-7, 0.1, 61, 0 }, vacf_cols, vacf_row,
+		time_axes, { 1e-7, 0.1, 61, 0 }, built.vacf_cols, vacf_row,
 		MOB_QOPT_RANGE | MOB_QOPT_BENDING | MOB_QOPT_PARTS,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", SCALED_VACF, SCALED_VACF, 1, NULL, NULL,
@@ -505,17 +650,20 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 
 const mob_quantity_desc *mob_quantity_table(int *n)
 {
+	parts_columns_ready();
 	*n = MOB_Q_COUNT_;
 	return quantities;
 }
 
 const mob_quantity_desc *mob_quantity_of(mob_quantity q)
 {
+	parts_columns_ready();
 	return q >= 0 && q < MOB_Q_COUNT_ ? &quantities[q] : NULL;
 }
 
 const mob_quantity_desc *mob_quantity_find(const char *name)
 {
+	parts_columns_ready();
 	for (int i = 0; i < MOB_Q_COUNT_; i++)
 		if (!strcmp(quantities[i].name, name))
 			return &quantities[i];
