@@ -337,6 +337,60 @@ START_TEST(test_ref_part_table_mirrors_fast)
 }
 END_TEST
 
+/* The reference rows (refrows.c) cover every part of the part table:
+ * each part's columns of the mobility (steady and unsteady) and vacf
+ * reference rows carry a bound est >= 0, not the exact-0 default of a
+ * column no part filled, and the fast row lies within it.  Tolerance:
+ * est is the fast part's own err (plus the roundings refrows.c counts);
+ * the reference, a 256-bit ball's midpoint rounded to double, adds at
+ * most half an ulp, allowed as MOB_EPS |ref| (verify.c's margin). */
+static void check_part_refs(mob_quantity q, mob_dir dir, mob_model_kind model,
+			    double x, const char *suffix)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(q);
+	mob_params p = mob_params_default();
+	mob_request rq = request(q, dir, model, x, x, 1);
+	double row[MOB_MAX_COLUMNS], ref[MOB_MAX_COLUMNS], est[MOB_MAX_COLUMNS];
+	int n;
+	const mob_part *parts = mob_parts(dir, &n);
+
+	ck_assert_int_eq(qd->row(&p, &rq, x, row), 0);
+	ck_assert_int_eq(qd->ref_row(&p, &rq, x, ref, est), 0);
+	for (int i = 0; i < n; i++) {
+		char name[40];
+		int c;
+
+		snprintf(name, sizeof name, "%s.%s", parts[i].name, suffix);
+		c = mob_series_column(&rq, name);
+		ck_assert_msg(c >= 0, "%s: no column %s", qd->name, name);
+		ck_assert_msg(est[c] >= 0,
+			      "%s %s: the reference has no bound (est %g)",
+			      qd->name, name, est[c]);
+		ck_assert_msg(ref[c] != 0 &&
+				      fabs(row[c] - ref[c]) <=
+					      est[c] + MOB_EPS * fabs(ref[c]),
+			      "%s %s: fast %.17g, reference %.17g, est %g",
+			      qd->name, name, row[c], ref[c], est[c]);
+	}
+}
+
+START_TEST(test_ref_rows_cover_every_part)
+{
+	for (int d = 0; d < 2; d++) {
+		/* f = 1 kHz, t = 10 us: every part of the default set is
+		 * well away from 0 there (beta ~ 4e-3, beta_b ~ 0.3) */
+		check_part_refs(MOB_Q_MOBILITY, (mob_dir)d, MOB_STEADY, 1e3, "re");
+		check_part_refs(MOB_Q_MOBILITY, (mob_dir)d, MOB_STEADY, 1e3, "im");
+		check_part_refs(MOB_Q_MOBILITY, (mob_dir)d, MOB_UNSTEADY, 1e3,
+				"re");
+		check_part_refs(MOB_Q_MOBILITY, (mob_dir)d, MOB_UNSTEADY, 1e3,
+				"im");
+		check_part_refs(MOB_Q_VACF, (mob_dir)d, MOB_STEADY, 1e-5,
+				"scaled");
+	}
+}
+END_TEST
+
 static Suite *verify_suite(void)
 {
 	Suite *s = suite_create("verify");
@@ -351,6 +405,7 @@ static Suite *verify_suite(void)
 	tcase_add_test(tc, test_ref_psd_equipartition);
 	tcase_add_test(tc, test_ref_part_table_mirrors_fast);
 	tcase_add_test(tc, test_part_columns_named_by_parts);
+	tcase_add_test(tc, test_ref_rows_cover_every_part);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -1,9 +1,13 @@
 /* refrows.c - reference rows from the raw parameters (refrows.h). */
+#include <assert.h>
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 #include <gsl/gsl_errno.h>
 #include <arb.h>
 #include <acb.h>
 #include "model.h"
+#include "quantity.h"
 #include "reference.h"
 #include "refrows.h"
 #include "timedomain.h"
@@ -194,30 +198,63 @@ static void groups_clear(ref_groups *g)
 	arb_clear(g->w_m);
 }
 
-/* The membrane's parts (the reference part table, in the order of the
- * fast one), R/z0 included: shear into shear, bending into bending. */
-static int ref_parts(acb_t shear, acb_t bending, const mob_params *p,
-		     mob_dir dir, mob_model_kind model, const ref_groups *g)
+/* The membrane's parts: out[i] = part i of the reference part table
+ * (n rows, in the order of the fast one), R/z0 included. */
+static int ref_parts(acb_ptr out, const mob_ref_part *parts, int n,
+		     const mob_params *p, mob_model_kind model,
+		     const ref_groups *g)
 {
 	mob_ref_args a = { g->beta, g->beta_t, g->beta_b, g->sigma,
 			   NULL, NULL, NULL, NULL, NULL, NULL };
-	acb_ptr out[2] = { shear, bending };
-	int n, status = GSL_SUCCESS;
-	const mob_ref_part *parts = mob_ref_parts(dir, &n);
+	int status = GSL_SUCCESS;
 	arb_t ratio;
 
 	arb_init(ratio);
 	ratio_of(ratio, p);
-	for (int i = 0; i < n && i < 2; i++) {
+	for (int i = 0; i < n; i++) {
 		int s = mob_model_has_inertia(model)
-				? parts[i].unsteady(out[i], &a)
-					      : parts[i].steady(out[i], &a);
+				? parts[i].unsteady(out + i, &a)
+				: parts[i].steady(out + i, &a);
 
 		status = status ? status : s;
-		acb_mul_arb(out[i], out[i], ratio, REF_PREC);
+		acb_mul_arb(out + i, out + i, ratio, REF_PREC);
 	}
 	arb_clear(ratio);
 	return status;
+}
+
+/* ---- the row's columns, by name ------------------------------------------ */
+
+/* The index of column name of quantity q (quantity.c generates the parts'
+ * columns from the part table, so they are found by name). */
+static int col_of(mob_quantity q, const char *name)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(q);
+	const mob_column *c = mob_quantity_column(qd, name, strlen(name));
+
+	assert(c);
+	return (int)(c - qd->cols);
+}
+
+/* The index of column PART.SUFFIX of quantity q. */
+static int part_col(mob_quantity q, const char *part, const char *suffix)
+{
+	char name[64];
+
+	snprintf(name, sizeof name, "%s.%s", part, suffix);
+	return col_of(q, name);
+}
+
+/* Every column of q's row 0 and exact: what the columns of a part that
+ * the request's direction lacks hold (the fast row puts 0 there). */
+static void row_zero(mob_quantity q, double *ref, double *est)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(q);
+
+	for (int c = 0; qd->cols[c].name; c++) {
+		ref[c] = 0;
+		est[c] = MOB_REF_EXACT;
+	}
 }
 
 /* mu_bulk/mu0 in the e^{+i omega t} convention: exact (bulk.h) or, with
@@ -256,66 +293,105 @@ static double group_est(double v)
 	return isfinite(v) ? GROUP_ROUNDINGS * MOB_EPS * v : MOB_REF_EXACT;
 }
 
-/* est of the mobility row; m: the fast path's own {val, err}. */
-static void mobility_est(const mob_mobility *m, mob_model_kind model,
-			 double *ref, double *est)
-{
-	double bulk_abs = hypot(ref[11], ref[12]);
+/* The mobility row's columns that are not the parts'. */
+typedef struct mobility_cols {
+	int f, omega, beta, betab, sigma, total_re, total_im, bulk_re, bulk_im;
+	int err, betat;
+} mobility_cols;
 
-	est[0] = est[1] = MOB_REF_EXACT;
-	est[2] = group_est(ref[2]);
-	est[3] = group_est(ref[3]);
-	est[4] = mob_model_has_inertia(model) ? group_est(ref[4])
-					       : MOB_REF_EXACT;
-	for (int i = 0; i < m->nparts; i++) {	/* the parts' columns */
-		est[5 + 2 * i] = m->part[i].err_re;
-		est[6 + 2 * i] = m->part[i].err_im;
-	}
-	est[9] = est[10] = MOB_REF_ERRCOL;
+static mobility_cols mobility_cols_find(void)
+{
+	mobility_cols c = {
+		col_of(MOB_Q_MOBILITY, "f"), col_of(MOB_Q_MOBILITY, "omega"),
+		col_of(MOB_Q_MOBILITY, "beta"), col_of(MOB_Q_MOBILITY, "betab"),
+		col_of(MOB_Q_MOBILITY, "sigma"),
+		col_of(MOB_Q_MOBILITY, "total.re"),
+		col_of(MOB_Q_MOBILITY, "total.im"),
+		col_of(MOB_Q_MOBILITY, "bulk.re"),
+		col_of(MOB_Q_MOBILITY, "bulk.im"), col_of(MOB_Q_MOBILITY, "err"),
+		col_of(MOB_Q_MOBILITY, "betat") };
+
+	return c;
+}
+
+/* est of the mobility row's columns other than the parts'; m: the fast
+ * path's own {val, err}. */
+static void mobility_est(const mob_mobility *m, mob_model_kind model,
+			 const mobility_cols *c, const double *ref,
+			 double *est)
+{
+	double bulk_abs = hypot(ref[c->bulk_re], ref[c->bulk_im]);
+
+	est[c->f] = est[c->omega] = MOB_REF_EXACT;
+	est[c->beta] = group_est(ref[c->beta]);
+	est[c->betab] = group_est(ref[c->betab]);
+	est[c->sigma] = mob_model_has_inertia(model) ? group_est(ref[c->sigma])
+						      : MOB_REF_EXACT;
+	est[c->total_re] = est[c->total_im] = MOB_REF_ERRCOL;
 	if (mob_model_has_inertia(model)) {
-		est[11] = m->bulk_ratio.err_re + 8 * MOB_EPS * bulk_abs;
-		est[12] = m->bulk_ratio.err_im + 8 * MOB_EPS * bulk_abs;
+		est[c->bulk_re] = m->bulk_ratio.err_re + 8 * MOB_EPS * bulk_abs;
+		est[c->bulk_im] = m->bulk_ratio.err_im + 8 * MOB_EPS * bulk_abs;
 	} else {
-		est[11] = est[12] = MOB_REF_EXACT;
+		est[c->bulk_re] = est[c->bulk_im] = MOB_REF_EXACT;
 	}
-	est[13] = MOB_REF_SKIP;
-	est[14] = group_est(ref[14]);
+	est[c->err] = MOB_REF_SKIP;
+	est[c->betat] = group_est(ref[c->betat]);
+}
+
+/* Each part's NAME.re, NAME.im: the reference's value and the fast
+ * part's err as its bound (part i of both tables is the same part). */
+static void mobility_parts_put(const mob_mobility *m,
+			       const mob_ref_part *parts, int n, acb_srcptr v,
+			       double *ref, double *est)
+{
+	for (int i = 0; i < n; i++) {
+		int re = part_col(MOB_Q_MOBILITY, parts[i].name, "re");
+		int im = part_col(MOB_Q_MOBILITY, parts[i].name, "im");
+
+		put_c(&ref[re], &ref[im], v + i);
+		est[re] = m->part[i].err_re;
+		est[im] = m->part[i].err_im;
+	}
 }
 
 int mob_refrow_mobility(const mob_params *p, const mob_request *rq, double x,
 			double *ref, double *est)
 {
 	double omega = omega_input(p, rq->axis, x);
+	mobility_cols c = mobility_cols_find();
 	ref_groups g;
-	acb_t shear, bending, v;
+	int n;
+	const mob_ref_part *parts = mob_ref_parts(rq->dir, &n);
+	acb_ptr part;
+	acb_t v;
 	mob_mobility m;
 	int status = mob_model_mobility(p, rq->dir, omega, rq->model, &m);
 
 	if (status)
 		return status;
-	acb_init(shear);
-	acb_init(bending);
+	part = _acb_vec_init(n);
 	acb_init(v);
 	groups_init(&g, p, omega, rq->model);
-	status = ref_parts(shear, bending, p, rq->dir, rq->model, &g);
-	ref[0] = omega / (2 * M_PI);
-	ref[1] = omega;
-	ref[2] = mid_d(g.beta);
-	ref[3] = mid_d(g.beta_b);
-	ref[4] = mid_d(g.sigma);
-	put_c(&ref[5], &ref[6], shear);
-	put_c(&ref[7], &ref[8], bending);
-	acb_add(v, shear, bending, REF_PREC);
-	put_c(&ref[9], &ref[10], v);
+	status = ref_parts(part, parts, n, p, rq->model, &g);
+	row_zero(MOB_Q_MOBILITY, ref, est);
+	ref[c.f] = omega / (2 * M_PI);
+	ref[c.omega] = omega;
+	ref[c.beta] = mid_d(g.beta);
+	ref[c.betab] = mid_d(g.beta_b);
+	ref[c.sigma] = mid_d(g.sigma);
+	mobility_parts_put(&m, parts, n, part, ref, est);
+	acb_zero(v);
+	for (int i = 0; i < n; i++)
+		acb_add(v, v, part + i, REF_PREC);
+	put_c(&ref[c.total_re], &ref[c.total_im], v);
 	ref_bulk_ratio(v, rq->model, &g);
 	acb_sub_ui(v, v, 1, REF_PREC);
-	put_c(&ref[11], &ref[12], v);
-	ref[13] = 0;
-	ref[14] = mid_d(g.beta_t);
-	mobility_est(&m, rq->model, ref, est);
+	put_c(&ref[c.bulk_re], &ref[c.bulk_im], v);
+	ref[c.err] = 0;
+	ref[c.betat] = mid_d(g.beta_t);
+	mobility_est(&m, rq->model, &c, ref, est);
 	groups_clear(&g);
-	acb_clear(shear);
-	acb_clear(bending);
+	_acb_vec_clear(part, n);
 	acb_clear(v);
 	return status;
 }
@@ -377,7 +453,10 @@ int mob_refrow_psd(const mob_params *p, const mob_request *rq, double x,
 	double omega = rq->axis == MOB_AX_OMEGA ? x : 2 * M_PI * x;
 	double cr = mob_wall_coefficient(rq->dir) * mob_ratio(p);
 	ref_groups g;
-	acb_t shear, bending, m;
+	int n;
+	const mob_ref_part *parts = mob_ref_parts(rq->dir, &n);
+	acb_ptr part;
+	acb_t m;
 	arb_t S;
 	mob_mobility fast;
 	mob_cresult wall = { 1 + cr, MOB_EPS * (fabs(cr) + fabs(1 + cr)), 0 };
@@ -385,18 +464,17 @@ int mob_refrow_psd(const mob_params *p, const mob_request *rq, double x,
 
 	if (status)
 		return status;
-	acb_init(shear);
-	acb_init(bending);
+	part = _acb_vec_init(n);
 	acb_init(m);
 	arb_init(S);
 	groups_init(&g, p, omega, rq->model);
-	status = ref_parts(shear, bending, p, rq->dir, rq->model, &g);
+	status = ref_parts(part, parts, n, p, rq->model, &g);
 	ref[0] = omega / (2 * M_PI);
 	ref_bulk_ratio(m, rq->model, &g);
 	ref_psd(S, p, omega, rq->K, m);
 	ref[2] = mid_d(S);
-	acb_add(m, m, shear, REF_PREC);
-	acb_add(m, m, bending, REF_PREC);
+	for (int i = 0; i < n; i++)
+		acb_add(m, m, part + i, REF_PREC);
 	ref_psd(S, p, omega, rq->K, m);
 	ref[1] = mid_d(S);
 	wall_m(m, p, rq->dir);
@@ -409,8 +487,7 @@ int mob_refrow_psd(const mob_params *p, const mob_request *rq, double x,
 	mob_model_psd_err(p, omega, rq->K, wall, &est[3]);
 	est[4] = MOB_REF_SKIP;
 	groups_clear(&g);
-	acb_clear(shear);
-	acb_clear(bending);
+	_acb_vec_clear(part, n);
 	acb_clear(m);
 	arb_clear(S);
 	return status;
@@ -525,17 +602,16 @@ static int ref_td_sum(arb_t delta, arb_t tdp, arb_t d, arb_t q, mob_dir dir,
 	return status;
 }
 
-/* The VACF of the shear and of the bending part (per R/z0). */
-static int ref_vacf_parts(arb_t shear, arb_t bending, mob_dir dir,
+/* The VACF of each part, out[i] for part i of the reference part table
+ * (n rows; per R/z0). */
+static int ref_vacf_parts(arb_ptr out, const mob_ref_part *parts, int n,
 			  const ref_times *r)
 {
 	mob_ref_args a = time_args(r);
-	arb_ptr out[2] = { shear, bending };
-	int n, status = GSL_SUCCESS;
-	const mob_ref_part *parts = mob_ref_parts(dir, &n);
+	int status = GSL_SUCCESS;
 
-	for (int i = 0; i < n && i < 2; i++) {
-		int s = parts[i].vacf(out[i], &a);
+	for (int i = 0; i < n; i++) {
+		int s = parts[i].vacf(out + i, &a);
 
 		status = status ? status : s;
 	}
@@ -605,70 +681,87 @@ static void vacf_scale_ball(arb_t T, const ref_times *r)
 		arb_zero(T);
 }
 
-/* The fast path's per-part bounds (the part table), R/z0 included. */
+/* The fast path's bound of each part, err[i] for part i of the part
+ * table (R/z0 included). */
 static int vacf_part_errs(const mob_params *p, mob_dir dir, double t,
-			  double *shear_err, double *bend_err)
+			  double *err)
 {
-	double *err[2] = { shear_err, bend_err };
 	int n, status = GSL_SUCCESS;
 	const mob_part *parts = mob_parts(dir, &n);
 	mob_groups g;
 
 	mob_groups_at(p, 0, 0, &g);
-	for (int i = 0; i < n && i < 2; i++) {
+	for (int i = 0; i < n; i++) {
 		mob_result r;
 		int s = parts[i].vacf(&g, t, MOB_BEND_EXACT, &r);
 
 		status = status ? status : s;
-		*err[i] = g.ratio * r.err;
+		err[i] = g.ratio * r.err;
 	}
 	return status;
+}
+
+/* Each part's NAME.scaled = -phi_part T/D0 (v: per R/z0, R/z0 in r) with
+ * the fast part's err times T plus the roundings of T and D0 (4 eps). */
+static void vacf_parts_put(const mob_ref_part *parts, int n, arb_srcptr v,
+			   const double *err, const arb_t T, double Td,
+			   double *ref, double *est)
+{
+	arb_t x;
+
+	arb_init(x);
+	for (int i = 0; i < n; i++) {
+		int c = part_col(MOB_Q_VACF, parts[i].name, "scaled");
+
+		arb_mul(x, v + i, T, REF_PREC);
+		arb_neg(x, x);
+		ref[c] = mid_d(x);
+		est[c] = err[i] * Td + 4 * MOB_EPS * fabs(ref[c]);
+	}
+	arb_clear(x);
 }
 
 int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
 		    double *ref, double *est)
 {
 	ref_times r;
-	arb_t v1, v2, T, x;
+	int n, cv = col_of(MOB_Q_VACF, "vacf"), cs = col_of(MOB_Q_VACF, "scaled");
+	const mob_ref_part *parts = mob_ref_parts(rq->dir, &n);
+	arb_ptr v;
+	arb_t sum, T, x;
 	mob_vacf fast;
-	double se, be, Td;
+	double err[MOB_MAX_PARTS], Td;
 	int status = mob_model_vacf(p, rq->dir, t, MOB_BEND_EXACT, &fast);
 
 	if (!status)
-		status = vacf_part_errs(p, rq->dir, t, &se, &be);
+		status = vacf_part_errs(p, rq->dir, t, err);
 	if (status)
 		return status;
 	times_init(&r, p, t);
-	arb_init(v1); arb_init(v2); arb_init(T); arb_init(x);
-	status = ref_vacf_parts(v1, v2, rq->dir, &r);
-	arb_mul(v1, v1, r.ratio, REF_PREC);
-	arb_mul(v2, v2, r.ratio, REF_PREC);      /* per part, R/z0 in */
+	v = _arb_vec_init(n);
+	arb_init(sum); arb_init(T); arb_init(x);
+	status = ref_vacf_parts(v, parts, n, &r);
+	arb_zero(sum);
+	for (int i = 0; i < n; i++) {
+		arb_mul(v + i, v + i, r.ratio, REF_PREC); /* R/z0 in */
+		arb_add(sum, sum, v + i, REF_PREC);
+	}
 	vacf_scale_ball(T, &r);
 	Td = mid_d(T);
-	ref[0] = t;
-	arb_add(x, v1, v2, REF_PREC);
-	arb_mul(x, x, r.D0, REF_PREC);
-	ref[1] = mid_d(x);                        /* phi */
-	arb_add(x, v1, v2, REF_PREC);
-	arb_mul(x, x, T, REF_PREC);
+	row_zero(MOB_Q_VACF, ref, est);
+	ref[col_of(MOB_Q_VACF, "t")] = t;
+	arb_mul(x, sum, r.D0, REF_PREC);
+	ref[cv] = mid_d(x);                        /* phi */
+	arb_mul(x, sum, T, REF_PREC);
 	arb_neg(x, x);
-	ref[2] = mid_d(x);                        /* -phi T/D0 */
-	ref[3] = 0;
-	arb_mul(x, v1, T, REF_PREC);
-	arb_neg(x, x);
-	ref[4] = mid_d(x);
-	arb_mul(x, v2, T, REF_PREC);
-	arb_neg(x, x);
-	ref[5] = mid_d(x);
-	est[0] = MOB_REF_EXACT;
-	est[1] = MOB_REF_ERRCOL;
-	/* the scaled columns: phi's err (or a part's) times T/D0, plus the
-	 * roundings of T and D0 (4 eps) */
-	est[2] = fast.phi.err * Td / mob_D0(p) + 4 * MOB_EPS * fabs(ref[2]);
-	est[3] = MOB_REF_SKIP;
-	est[4] = se * Td + 4 * MOB_EPS * fabs(ref[4]);
-	est[5] = be * Td + 4 * MOB_EPS * fabs(ref[5]);
-	arb_clear(v1); arb_clear(v2); arb_clear(T); arb_clear(x);
+	ref[cs] = mid_d(x);                        /* -phi T/D0 */
+	vacf_parts_put(parts, n, v, err, T, Td, ref, est);
+	est[col_of(MOB_Q_VACF, "t")] = MOB_REF_EXACT;
+	est[cv] = MOB_REF_ERRCOL;
+	est[cs] = fast.phi.err * Td / mob_D0(p) + 4 * MOB_EPS * fabs(ref[cs]);
+	est[col_of(MOB_Q_VACF, "err")] = MOB_REF_SKIP;
+	_arb_vec_clear(v, n);
+	arb_clear(sum); arb_clear(T); arb_clear(x);
 	times_clear(&r);
 	return status;
 }
