@@ -3,6 +3,7 @@
  * numbers, and physical identities (equipartition of the PSD, MSD(T_D) =
  * R^2) that check the assembly independently of the parts' own tests. */
 #include <check.h>
+#include <stdlib.h>
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -669,9 +670,13 @@ START_TEST(test_minalpha_unsteady)
 	mob_params sets[3] = { mob_params_default(), preset_guv(),
 			       with(INFINITY, INFINITY, INFINITY) };
 	static const char *name[3] = { "rbc", "guv", "wall" };
+	const char *heavy = getenv("MOBSH_SKIP_HEAVY");
+	/* the sanitizer build (MOBSH_SKIP_HEAVY) looks for memory errors,
+	 * which one set shows as well as three, at a third of the time */
+	int nsets = heavy && *heavy ? 1 : 3;
 	int ok = 1;
 
-	for (int i = 0; i < 3; i++)
+	for (int i = 0; i < nsets; i++)
 		for (int d = 0; d < 2; d++) {
 			mob_minalpha r;
 			mob_msd lo, hi;

@@ -246,8 +246,9 @@ static void report(const kind *k, tally *t)
 		t->worst_re_small);
 }
 
-/* Under valgrind a hundredth of the points (the suite sets
- * MOBSH_SKIP_HEAVY there). */
+/* Under valgrind and the sanitizers a hundredth of the points
+ * (scripts/check sets MOBSH_SKIP_HEAVY there: they look for memory
+ * errors, not for a rare loose bound, which the native run covers). */
 static long scaled_count(long n)
 {
 	const char *heavy = getenv("MOBSH_SKIP_HEAVY");
