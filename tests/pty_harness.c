@@ -1517,6 +1517,22 @@ static int case_tab_file_value(term *t)
 	return expect_prompt(t, "rbc");
 }
 
+/* Tab after a quantity's at= completes a file name as after data=. */
+static int case_tab_at_file(term *t)
+{
+	char line[600];
+
+	if (completion_session(t))
+		return -1;
+	snprintf(line, sizeof line, "psd perp at=%s/wor\t", tmpdir);
+	send(t, line);
+	send(t, "alp\t");
+	if (expect(t, "ha.dat "))
+		return -1;
+	send(t, "\025#done\r");
+	return expect_prompt(t, "rbc");
+}
+
 /* After a y=COLUMN option, help lists the columns of each quantity a
  * figure draws or scans, "msd: t, msd, delta, ...", from the table. */
 static int expect_columns(term *t)
@@ -1617,6 +1633,7 @@ static const test_case cases[] = {
 	{ "Tab after plot: prefixes, lists, keys given", case_tab_plot, 0 },
 	{ "Tab after data= completes a directory, then a file",
 	  case_tab_file_value, 0 },
+	{ "Tab after at= completes a file", case_tab_at_file, 0 },
 	{ "help CMD lists every option with its values", case_help_options, 0 },
 };
 

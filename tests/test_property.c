@@ -109,7 +109,7 @@ static mob_request request_of(const kind *k, mob_dir dir, double K)
 	rq.bending = MOB_BEND_EXACT;
 	rq.axis = k->q == MOB_Q_MSD || k->q == MOB_Q_VACF ? MOB_AX_T
 							   : MOB_AX_F;
-	rq.range = (mob_range){ 1, 1, 1, 0 };
+	rq.range = (mob_range){ 1, 1, 1, 0, NULL };
 	rq.K = K;
 	return rq;
 }

@@ -29,7 +29,7 @@ static mob_request request(mob_quantity q, mob_dir dir, mob_model_kind model,
 	rq.model = model;
 	rq.bending = MOB_BEND_EXACT;
 	rq.axis = q == MOB_Q_MSD || q == MOB_Q_VACF ? MOB_AX_T : MOB_AX_F;
-	rq.range = (mob_range){ lo, hi, n, 0 };
+	rq.range = (mob_range){ lo, hi, n, 0, NULL };
 	rq.K = mob_params_default().K;
 	return rq;
 }

@@ -64,7 +64,7 @@ static void quantity_line_init(quantity_line *l, const mob_quantity_desc *qd,
 		rq->model = e->model;
 		rq->bending = e->bending;
 		rq->axis = qd->axes[0].axis;
-		rq->range = (mob_range){ e->lo, e->hi, 1, 0 };
+		rq->range = (mob_range){ e->lo, e->hi, 1, 0, NULL };
 		rq->K = p->K;
 		l->n++;
 	}
@@ -314,8 +314,8 @@ static int bench_one(const bench_method *m, const mob_params *p,
 {
 	long n = (long)fmax(1, m->points * opts->scale);
 	long ns = opts->samples >= 0 ? opts->samples : m->samples;
-	mob_range r = { m->lo, m->hi, n, 0 };
-	mob_range rs = { m->lo, m->hi, ns, 0 };
+	mob_range r = { m->lo, m->hi, n, 0, NULL };
+	mob_range rs = { m->lo, m->hi, ns, 0, NULL };
 	double t0, t1, maxerr = 0;
 
 	t0 = now();

@@ -44,6 +44,7 @@ static int same_request(const mob_request *a, const mob_request *b)
 	       a->bending == b->bending && a->axis == b->axis &&
 	       a->range.lo == b->range.lo && a->range.hi == b->range.hi &&
 	       a->range.n == b->range.n && a->range.lin == b->range.lin &&
+	       a->range.x == b->range.x &&
 	       a->K == b->K && a->scan == b->scan;
 }
 
@@ -560,8 +561,8 @@ static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 			rq[n] = ps->rq;
 			if (ps->ndirs)
 				rq[n].dir = (mob_dir)ps->dirs[d];
-			if (rq[n].range.n > cap)
-				rq[n].range.n = cap;
+			if (rq[n].range.n > cap && !rq[n].range.x)
+				rq[n].range.n = cap; /* a file's x are all drawn */
 			names[n] = NULL;
 			if (ps->nmodels) {
 				rq[n].model = (mob_model_kind)(ps->models[m] |

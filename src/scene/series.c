@@ -10,6 +10,8 @@ double mob_range_at(const mob_range *r, long i)
 {
 	double u;
 
+	if (r->x)
+		return r->x[i];
 	if (r->n <= 1)
 		return r->lo;
 	if (i == r->n - 1)

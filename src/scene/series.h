@@ -23,11 +23,15 @@ typedef enum mob_xaxis {
 	MOB_AX_NONE
 } mob_xaxis;
 
-/* A range A..B with n points, log-spaced unless lin; n = 1 is one value. */
+/* A range A..B with n points, log-spaced unless lin; n = 1 is one value.
+ * When x is not NULL the points are exactly x[0..n) (at=FILE: a data
+ * file's column, borrowed from whoever read it), and lo, hi are their
+ * least and greatest. */
 typedef struct mob_range {
 	double lo, hi;
 	long n;
 	int lin;
+	const double *x;
 } mob_range;
 
 double mob_range_at(const mob_range *r, long i);

@@ -1,8 +1,11 @@
 /* args.c - the words of a command into values and requests (args.h). */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <stdlib.h>
 #include "args.h"
+#include "datafile.h"
 #include "sets.h"
 
 /* Length of the key of a key=value word. */
@@ -115,7 +118,8 @@ int mob_args_parse_choice(const mob_word *w, const char *const *choices,
 /* ---- quantity requests -------------------------------------------------- */
 
 /* What an option of a quantity sets (mob_option_spec.id). */
-enum { Q_RANGE, Q_N, Q_LIN, Q_LOG, Q_MODEL, Q_BENDING, Q_K, Q_SCAN, Q_BULK };
+enum { Q_RANGE, Q_N, Q_LIN, Q_LOG, Q_MODEL, Q_BENDING, Q_K, Q_SCAN, Q_BULK,
+       Q_AT };
 
 static const char *const model_names[] = { "steady", "unsteady", NULL };
 static const char *const bending_names[] = { "exact", "fit", NULL };
@@ -141,6 +145,10 @@ static const mob_option_spec bending_spec = {
 static const mob_option_spec K_spec = {
 	"K", MOB_OPT_NUMBER, NULL, MOB_DIM_TENSION, "the set's K",
 	"trap stiffness", Q_K };
+static const mob_option_spec at_spec = {
+	"at", MOB_OPT_FILE, NULL, MOB_DIM_NONE, "",
+	"FILE[:COLUMN] instead of a range: at the x values of a data file's column (number or header name, default 1; SI unit of the first axis, or of the axis the column is named after)",
+	Q_AT };
 static const mob_option_spec scan_spec = {
 	"PARAMETER", MOB_OPT_PARAM_RANGE, NULL, MOB_DIM_NONE, "",
 	"the parameter to scan and its range, e.g. z0=1.5R..20R", Q_SCAN };
@@ -196,6 +204,8 @@ void mob_args_quantity_specs(const mob_quantity_desc *qd, int scan,
 		add_spec(qs, &lin_spec);
 		add_spec(qs, &log_spec);
 	}
+	if (!scan && (qd->options & MOB_QOPT_RANGE))
+		add_spec(qs, &at_spec);
 	if (qd->options & MOB_QOPT_BENDING)
 		add_spec(qs, &bending_spec);
 	if (qd->options & MOB_QOPT_MODEL) {
@@ -339,6 +349,9 @@ static int take_option(mob_session *s, const mob_word *w,
 	switch (o->id) {
 	case Q_RANGE:
 		return take_range(s, w, qd, NULL, qp, e);
+	case Q_AT:
+		qp->at_word = w; /* read once the rest is known valid */
+		return 0;
 	case Q_N:
 		if (mob_units_parse_count(w->value, strlen(w->value), "n",
 					  qp->max_rows, &qp->rq.range.n, NULL))
@@ -447,6 +460,157 @@ static int parse_options(mob_session *s, mob_command_line *cl, int first,
 	return 0;
 }
 
+/* ---- at=FILE[:COLUMN]: the x values of a data file ---------------------- */
+
+/* An error at part [off, off + len) of the at= word's value. */
+static int at_error(mob_error *e, const mob_word *w, size_t off, size_t len)
+{
+	e->has_pos = 1;
+	e->off = w->value_off + off;
+	e->len = len ? len : 1;
+	return -1;
+}
+
+/* at= takes the place of a range: none may be given with it. */
+static int at_alone(const mob_qparse *qp, mob_error *e)
+{
+	const mob_word *w = qp->range_word ? qp->range_word : qp->n_word;
+
+	if (!w)
+		return 0;
+	return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+			    "%s: %s already gives the x values (no range or n= with it)",
+			    w->text, qp->at_word->text);
+}
+
+/* Splits FILE[:COLUMN] at its last ':' into c (number or header name,
+ * default column 1); *path_len is the length of FILE. */
+static int at_column(const mob_word *w, mob_data_cols *c, size_t *path_len,
+		     mob_error *e)
+{
+	const char *v = w->value, *colon = strrchr(v, ':');
+	const char *col = colon ? colon + 1 : "";
+	size_t len = strlen(col), off = (size_t)(col - v);
+
+	memset(c, 0, sizeof *c);
+	c->n = 1;
+	c->index[0] = 1;
+	c->bad = -1;
+	*path_len = colon ? (size_t)(colon - v) : strlen(v);
+	if (*path_len == 0)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, 1,
+				    "%s names no file (at=FILE[:COLUMN])", w->text);
+	if (!colon)
+		return 0;
+	if (len == 0 || len >= MOB_DATA_NAME_MAX)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off + off - 1,
+				    len + 1,
+				    "%s: a column is a number from 1 or a header name of at most %d characters",
+				    w->text, MOB_DATA_NAME_MAX - 1);
+	if (strspn(col, "0123456789") < len) {
+		c->index[0] = 0;
+		memcpy(c->name[0], col, len + 1);
+		return 0;
+	}
+	c->index[0] = atoi(col);
+	if (c->index[0] < 1 || len > 6)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off + off, len,
+				    "column %s in %s: columns are numbered from 1",
+				    col, w->text);
+	return 0;
+}
+
+/* Every x must be a finite positive value of the axis (as a log range's
+ * ends must be), and not below the quantity's smallest z0; an error
+ * names the data row (comments and blank lines not counted). */
+static int at_check_points(mob_session *s, const mob_qparse *qp,
+			   const double *x, size_t n, size_t path_len,
+			   mob_error *e)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(qp->rq.q);
+	const mob_axis_key *ax = mob_quantity_axis(qd, qp->rq.axis);
+	const mob_word *w = qp->at_word;
+	double R = mob_session_set(s)->p.R;
+
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(x[i]) && x[i] > 0))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    path_len,
+					    "'%.*s' data row %zu: %s = %g, but at= needs finite %s values > 0",
+					    (int)path_len, w->value, i + 1,
+					    ax->key, x[i], ax->key);
+		if (qd->min_in_R > 0 && x[i] / R < qd->min_in_R * (1 - 1e-15))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    path_len,
+					    "'%.*s' data row %zu: %s = %g m is below what %s covers: at least %gR (R = %g m)",
+					    (int)path_len, w->value, i + 1,
+					    ax->key, x[i], qd->name,
+					    qd->min_in_R, R);
+	}
+	return 0;
+}
+
+/* The x range of the request: exactly the points of x, owned by qp. */
+static void at_take_points(mob_qparse *qp, double *x, size_t n)
+{
+	mob_range *r = &qp->rq.range;
+
+	r->x = qp->at_x = x;
+	r->n = (long)n;
+	r->lo = r->hi = x[0];
+	for (size_t i = 1; i < n; i++) {
+		r->lo = fmin(r->lo, x[i]);
+		r->hi = fmax(r->hi, x[i]);
+	}
+}
+
+/* Reads the at= word's file; a column named after an axis of the
+ * quantity (omega=) puts the x values on that axis. */
+static int take_at(mob_session *s, const mob_quantity_desc *qd,
+		   mob_qparse *qp, mob_error *e)
+{
+	const mob_word *w = qp->at_word;
+	double *v[MOB_DATA_MAX_COLS] = { NULL };
+	char path_text[PATH_MAX], buf[PATH_MAX];
+	mob_data_cols c;
+	const mob_axis_key *ax;
+	const char *path;
+	size_t path_len, n;
+
+	if (at_alone(qp, e) || at_column(w, &c, &path_len, e))
+		return -1;
+	if (path_len >= sizeof path_text)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, path_len,
+				    "%s: the file name is too long", w->text);
+	memcpy(path_text, w->value, path_len);
+	path_text[path_len] = '\0';
+	path = mob_session_path(s, path_text, buf, sizeof buf, e);
+	if (!path)
+		return at_error(e, w, 0, path_len);
+	if (mob_datafile_read_cols(path, &c, v, &n, e))
+		return c.bad >= 0 && w->value[path_len] == ':'
+			       ? at_error(e, w, path_len + 1,
+					  strlen(w->value) - path_len - 1)
+			       : at_error(e, w, 0, path_len);
+	/* (reading numbers a named column: look at the name) */
+	ax = c.name[0][0] ? axis_find(qd->axes, c.name[0]) : NULL;
+	if (ax)
+		qp->rq.axis = ax->axis;
+	if (at_check_points(s, qp, v[0], n, path_len, e)) {
+		free(v[0]);
+		return -1;
+	}
+	at_take_points(qp, v[0], n);
+	return 0;
+}
+
+void mob_args_qparse_free(mob_qparse *qp)
+{
+	free(qp->at_x);
+	qp->at_x = NULL;
+	qp->rq.range.x = NULL;
+}
+
 /* Fills qp from words[first..] with the quantity's defaults. */
 int mob_args_parse_quantity(mob_session *s, mob_command_line *cl, int first,
 			    const mob_quantity_desc *qd, int scan,
@@ -477,7 +641,8 @@ int mob_args_parse_quantity(mob_session *s, mob_command_line *cl, int first,
 		return -1;
 	given = qp->rq.range;
 	mob_args_quantity_specs(qd, scan, &qs);
-	if (parse_options(s, cl, first + 1, qd, &qs, qp, e))
+	if (parse_options(s, cl, first + 1, qd, &qs, qp, e) ||
+	    (qp->at_word && take_at(s, qd, qp, e)))
 		return -1;
 	if (qp->range_word && !qp->is_range && !qp->n_given)
 		qp->rq.range.n = 1;

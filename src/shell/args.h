@@ -33,6 +33,8 @@ void mob_args_quantity_specs(const mob_quantity_desc *qd, int scan,
 typedef struct mob_qparse {
 	mob_request rq;
 	const mob_word *range_word, *n_word;
+	const mob_word *at_word;    /* at=FILE[:COLUMN], or NULL */
+	double *at_x;               /* its x values (rq.range.x), owned */
 	int is_range, n_given, lin_given;
 	long max_rows;
 } mob_qparse;
@@ -70,9 +72,13 @@ const mob_quantity_desc *mob_args_quantity_word(const mob_word *w,
 
 /* The options of quantity qd from words[first] (the direction) on, with
  * its defaults; scan: a parameter range instead of the x range.  Every
- * value is checked here, before the first row is computed. */
+ * value is checked here, before the first row is computed.  With at=
+ * the x values are read from the file into qp->at_x (rq.range.x points
+ * to them): the caller frees them with mob_args_qparse_free, or takes
+ * them over.  On failure nothing is left allocated. */
 int mob_args_parse_quantity(mob_session *s, mob_command_line *cl, int first,
 			    const mob_quantity_desc *qd, int scan,
 			    mob_qparse *qp, mob_error *e);
+void mob_args_qparse_free(mob_qparse *qp);
 
 #endif

@@ -138,11 +138,14 @@ static int run_request(mob_session *s, const mob_request *rq, mob_error *e)
 static int cmd_quantity(mob_session *s, mob_command_line *cl, mob_error *e)
 {
 	mob_qparse qp;
+	int status;
 
 	if (mob_args_parse_quantity(s, cl, 1, mob_quantity_find(cl->w[0].text),
 				    0, &qp, e))
 		return -1;
-	return run_request(s, &qp.rq, e);
+	status = run_request(s, &qp.rq, e);
+	mob_args_qparse_free(&qp);
+	return status;
 }
 
 static int cmd_scan(mob_session *s, mob_command_line *cl, mob_error *e)
@@ -171,6 +174,7 @@ static int cmd_verify(mob_session *s, mob_command_line *cl, mob_error *e)
 	mob_verify_summary sum;
 	mob_qparse qp;
 	char names[160];
+	int status;
 
 	if (cl->n < 2) {
 		mob_quantity_names(MOB_QUSE_VERIFY, names, sizeof names);
@@ -182,12 +186,14 @@ static int cmd_verify(mob_session *s, mob_command_line *cl, mob_error *e)
 				    "verify cannot check '%s' (allowed: %s)", e);
 	if (!qd || mob_args_parse_quantity(s, cl, 2, qd, 0, &qp, e))
 		return -1;
-	if (!qp.n_given && qp.rq.range.n > 21)
+	if (!qp.n_given && !qp.at_word && qp.rq.range.n > 21)
 		qp.rq.range.n = 21; /* Arb is slow: a sample unless asked */
 	mob_session_warn_once(s, mob_session_set(s));
-	if (mob_verify_run(&mob_session_set(s)->p, &qp.rq, s->out,
-			   s->table_format, s->precision, s->tables++ == 0,
-			   s->cancel, &sum))
+	status = mob_verify_run(&mob_session_set(s)->p, &qp.rq, s->out,
+				s->table_format, s->precision, s->tables++ == 0,
+				s->cancel, &sum);
+	mob_args_qparse_free(&qp);
+	if (status)
 		return mob_error_set(e, sum.status == GSL_EINVAL ? MOB_ERR_COMMAND
 				     : sum.status ? MOB_ERR_NUMERIC : MOB_ERR_IO,
 				     "verify failed: %s", sum.message);

@@ -1238,8 +1238,11 @@ static int load_data(mob_session *s, const plot_words *pw, mob_plot_spec *ps,
 	return 0;
 }
 
+/* Frees what a panel owns: its data overlays and at='s x values. */
 static void free_data(mob_plot_spec *ps)
 {
+	free((void *)ps->rq.range.x);
+	ps->rq.range.x = NULL;
 	for (int i = 0; i < ps->ndata; i++) {
 		free((void *)ps->data_x[i]);
 		free((void *)ps->data_y[i]);
@@ -1268,8 +1271,10 @@ int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e)
 
 	mob_scene_init(sc);
 	if (parse_plot_spec(s, cl, &sc->panel[0], &pw, e) ||
-	    apply_size(sc, &pw, e) || load_data(s, &pw, &sc->panel[0], read, e))
+	    apply_size(sc, &pw, e) || load_data(s, &pw, &sc->panel[0], read, e)) {
+		free_data(&sc->panel[0]);
 		return -1;
+	}
 	sc->npanels = 1;
 	status = render_scene(s, sc, &pw, e);
 	free_data(&sc->panel[0]);
@@ -1409,14 +1414,20 @@ int mob_figures_panel(mob_session *s, mob_command_line *cl, mob_error *e)
 				    cl->w[0].len,
 				    "the scene's %dx%d grid is full (start one with `scene rows=R cols=C`)",
 				    sc->rows, sc->cols);
-	if (parse_plot_spec(s, cl, &spec, &pw, e))
+	if (parse_plot_spec(s, cl, &spec, &pw, e)) {
+		free_data(&spec);
 		return -1;
+	}
 	if (pw.to || pw.backend || option_word(&pw, P_SIZE) ||
-	    option_word(&pw, P_DPI))
+	    option_word(&pw, P_DPI)) {
+		free_data(&spec);
 		return mob_error_set(e, MOB_ERR_COMMAND,
 				     "panel takes no to/backend/size/dpi (give them to scene and render)");
-	if (load_data(s, &pw, &spec, read, e))
+	}
+	if (load_data(s, &pw, &spec, read, e)) {
+		free_data(&spec);
 		return -1;
+	}
 	if (remember_panel(s, &s->panel_source[sc->npanels], words, nwords,
 			   &spec, read)) {
 		free_data(&spec);
