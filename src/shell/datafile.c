@@ -227,22 +227,36 @@ static int take_line(reader *r, const char *line, row_fn row, void *ctx,
  * MOB_DATA_MAX_BYTES, a line longer than MOB_MAX_LINE or one holding a
  * NUL byte (no text table: /dev/zero, a binary file) is an error, as is
  * a directory.  row returns 0 to go on, else it has set *e. */
+/* path opened for reading, or NULL with *e set: a file that cannot be
+ * opened, or a directory (which fopen opens). */
+static FILE *open_table(const char *path, mob_error *e)
+{
+	FILE *f = fopen(path, "r");
+	struct stat st;
+
+	if (!f) {
+		mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
+			      strerror(errno));
+		return NULL;
+	}
+	if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+		fclose(f);
+		mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
+			      strerror(EISDIR));
+		return NULL;
+	}
+	return f;
+}
+
 static int each_row(reader *rd, row_fn row, void *ctx, mob_error *e)
 {
 	const char *path = rd->path;
-	FILE *f = fopen(path, "r");
+	FILE *f = open_table(path, e);
 	mob_lines *r;
-	struct stat st;
 	int status = 0;
 
 	if (!f)
-		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
-				     strerror(errno));
-	if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-		fclose(f);
-		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
-				     strerror(EISDIR));
-	}
+		return -1;
 	r = malloc(sizeof *r);
 	if (!r) {
 		fclose(f);
@@ -604,20 +618,14 @@ int mob_datafile_read_trace(const char *path, int tcol, int xcol, size_t max,
 			    double **t, double **x, size_t *n, mob_error *e)
 {
 	trace tr = { path, tcol, xcol, max, 0, 0, NULL, NULL };
-	FILE *f = fopen(path, "r");
-	struct stat st;
+	FILE *f;
 	int status;
 
 	*t = *x = NULL;
 	*n = 0;
+	f = open_table(path, e);
 	if (!f)
-		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
-				     strerror(errno));
-	if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-		fclose(f);
-		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
-				     strerror(EISDIR));
-	}
+		return -1;
 	status = trace_lines(&tr, f, e);
 	fclose(f);
 	if (!status && tr.n == 0)
