@@ -14,6 +14,7 @@
  * against kT/K, their blocked periodogram against the aliased spectrum,
  * for the rbc and wall presets. */
 #include <check.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -439,6 +440,97 @@ START_TEST(test_trap_covariance_is_fourier_integral)
 }
 END_TEST
 
+/* ---- the free increments' covariance -------------------------------------- */
+
+/* c(k) = (MSD((k+1)dt) - 2 MSD(k dt) + MSD((k-1)dt))/2 straight from the
+ * theory's msd, as simulate.h defines it, with a bound on its error: the
+ * msd's own err and the rounding of the difference (4 eps of the terms). */
+static double direct_cov(const mob_params *p, mob_dir dir, double dt,
+			 size_t k, double *err)
+{
+	double v[3], e[3];
+
+	for (int i = 0; i < 3; i++) {
+		mob_msd m = { { 0, 0 }, { 0, 0 }, 0, 0, 0, 0 };
+		double t = ((double)k + i - 1) * dt;
+
+		if (t > 0)
+			ck_assert_int_eq(mob_model_msd(p, dir, t, MOB_BEND_EXACT,
+						       MOB_STEADY, &m), 0);
+		v[i] = m.msd;
+		e[i] = m.err;
+	}
+	if (k == 0) {	/* MSD(-dt) = MSD(dt) */
+		v[0] = v[2];
+		e[0] = e[2];
+	}
+	*err = 0.5 * (e[0] + 2 * e[1] + e[2]) +
+	       2 * DBL_EPSILON * (v[0] + 2 * v[1] + v[2]);
+	return 0.5 * (v[2] - 2 * v[1] + v[0]);
+}
+
+/* The simulator's c(0..m) (exact near 0, interpolated in ln k beyond)
+ * against the direct second differences: at every k up to 300 and at
+ * every 7th beyond, |c - direct| within the simulator's stated cerr plus
+ * the direct one's bound.  And the stated bound is itself small: the
+ * interpolation costs at most 1e-9 of c(0) = MSD(dt) anywhere (the
+ * eigenvalues sum m of these: 2e-5 of c(0) at m = 2e4, far below the
+ * statistical error of any estimate from 2e4 samples, ~1e-2). */
+static void check_free_cov(const char *name, mob_dir dir, size_t m)
+{
+	mob_params p = preset(name);
+	mob_sim_opts o = opts(dir, 0, 1e-5, m + 1, 1);
+	double *c = malloc((m + 1) * sizeof *c), *cerr = malloc((m + 1) * sizeof *cerr);
+	mob_sim_info info = { 0 };
+
+	ck_assert_int_eq(mob_simulate_free_cov(&p, &o, m, c, cerr, &info, NULL), 0);
+	ck_assert_msg(info.interp_err <= 1e-9 * c[0],
+		      "%s: interpolation error bound %g, c(0) = %g", name,
+		      info.interp_err, c[0]);
+	for (size_t k = 0; k <= m; k += k < 300 ? 1 : 7) {
+		double derr, want = direct_cov(&p, dir, o.dt, k, &derr);
+
+		ck_assert_msg(fabs(c[k] - want) <= cerr[k] + derr,
+			      "%s: c(%zu) = %.15g, direct %.15g (|diff| %.3g, cerr %.3g, direct err %.3g)",
+			      name, k, c[k], want, fabs(c[k] - want), cerr[k], derr);
+	}
+	free(c);
+	free(cerr);
+}
+
+START_TEST(test_free_cov_rbc)
+{
+	check_free_cov("rbc", MOB_PERP, 20000);
+	check_free_cov("rbc", MOB_PAR, 20000);
+}
+END_TEST
+
+START_TEST(test_free_cov_guv_wall)
+{
+	check_free_cov("guv", MOB_PERP, 20000);
+	check_free_cov("guv", MOB_PAR, 5000);
+	check_free_cov("wall", MOB_PERP, 5000);
+}
+END_TEST
+
+/* The cost: a path of 1e5 free samples takes a few hundred evaluations
+ * of the msd (64 directly, 3 per Chebyshev node of the ln k panels), not
+ * one per lag; this is what makes 1e6 samples take a second, not ten. */
+START_TEST(test_free_cov_few_msd_calls)
+{
+	mob_params p = preset("rbc");
+	size_t m = 99999;
+	mob_sim_opts o = opts(MOB_PERP, 0, 1e-5, m + 1, 1);
+	double *c = malloc((m + 1) * sizeof *c);
+	mob_sim_info info = { 0 };
+
+	ck_assert_int_eq(mob_simulate_free_cov(&p, &o, m, c, NULL, &info, NULL), 0);
+	ck_assert_msg(info.msd_calls <= 1000, "%zu msd evaluations for m = %zu",
+		      info.msd_calls, m);
+	free(c);
+}
+END_TEST
+
 /* ---- statistics of paths -------------------------------------------------- */
 
 /* The time-averaged MSD of S free paths (seeds 1..S) at log-spaced lags
@@ -493,6 +585,13 @@ END_TEST
 START_TEST(test_free_msd_wall)
 {
 	check_free_msd("wall", MOB_PERP);
+}
+END_TEST
+
+START_TEST(test_free_msd_guv)
+{
+	check_free_msd("guv", MOB_PERP);
+	check_free_msd("guv", MOB_PAR);
 }
 END_TEST
 
@@ -568,6 +667,7 @@ int main(void)
 	Suite *s = suite_create("simulate");
 	TCase *emb = tcase_create("embedding");
 	TCase *trap = tcase_create("trap");
+	TCase *cov = tcase_create("free covariance");
 	TCase *stat = tcase_create("statistics");
 
 	tcase_add_test(emb, test_embed_matches_direct_sum);
@@ -584,13 +684,19 @@ int main(void)
 	tcase_add_test(trap, test_trap_equipartition);
 	tcase_add_test(trap, test_trap_equipartition_unsteady);
 	tcase_add_test(trap, test_trap_covariance_is_fourier_integral);
+	tcase_set_timeout(cov, 300);
+	tcase_add_test(cov, test_free_cov_rbc);
+	tcase_add_test(cov, test_free_cov_guv_wall);
+	tcase_add_test(cov, test_free_cov_few_msd_calls);
 	tcase_set_timeout(stat, 300);
 	tcase_add_test(stat, test_free_msd_rbc);
 	tcase_add_test(stat, test_free_msd_wall);
+	tcase_add_test(stat, test_free_msd_guv);
 	tcase_add_test(stat, test_trap_path_rbc);
 	tcase_add_test(stat, test_trap_path_wall);
 	suite_add_tcase(s, emb);
 	suite_add_tcase(s, trap);
+	suite_add_tcase(s, cov);
 	suite_add_tcase(s, stat);
 	return mob_check_run(s);
 }

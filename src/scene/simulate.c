@@ -203,38 +203,53 @@ static int free_F(const mob_params *p, const mob_sim_opts *o, size_t m,
 	return status;
 }
 
+/* c(k) at the lags lo .. m (lo >= 2) from a few evaluations, with its
+ * error bound in cerr; defined below the Chebyshev panels it uses. */
+static int free_cov_panels(const mob_params *p, const mob_sim_opts *o,
+			   size_t lo, size_t m, double *c, double *cerr,
+			   mob_sim_info *info, volatile sig_atomic_t *cancel);
+
+/* c(k) of F[k-1 .. k+1] (MSD(k dt) = 2 D0 dt (k - F_k): the linear
+ * part's second difference is 2 at k = 0, MSD being even, and 0 beyond,
+ * exactly), and its error from theirs and the rounding of the sum. */
+static double cov_of_F(const double F[3], const double Ferr[3], double d0dt,
+		       int at_zero, double *err)
+{
+	double c = d0dt * ((at_zero ? 2 : 0) - (F[2] - 2 * F[1] + F[0]));
+
+	*err = d0dt * (Ferr[2] + 2 * Ferr[1] + Ferr[0] +
+		       4 * SIM_EPS * (fabs(F[2]) + 2 * fabs(F[1]) + fabs(F[0]))) +
+	       4 * SIM_EPS * fabs(c);
+	return c;
+}
+
+/* The lags below this are computed from the msd at each lag; above, c
+ * is interpolated (free_cov_panels). */
+#define SIM_FREE_DIRECT 64
+
 int mob_simulate_free_cov(const mob_params *p, const mob_sim_opts *o,
 			  size_t m, double *c, double *cerr,
 			  mob_sim_info *info,
 			  volatile sig_atomic_t *cancel)
 {
-	double *F = malloc((m + 2) * sizeof *F);
-	double *Ferr = malloc((m + 2) * sizeof *Ferr);
+	size_t nd = m < SIM_FREE_DIRECT ? m : SIM_FREE_DIRECT - 1;
+	double F[SIM_FREE_DIRECT + 1], Ferr[SIM_FREE_DIRECT + 1];
 	double d0dt = mob_D0(p) * o->dt;
-	int status;
+	int status = free_F(p, o, nd, F, Ferr, info, cancel);
 
-	if (!F || !Ferr) {
-		free(F);
-		free(Ferr);
-		return MOB_SIM_ENOMEM;
-	}
-	status = free_F(p, o, m, F, Ferr, info, cancel);
-	/* MSD(k dt) = 2 D0 dt (k - F_k): the linear part's second
-	 * difference is 2 at k = 0 (MSD even) and 0 beyond, exactly */
-	for (size_t k = 0; !status && k <= m; k++) {
+	info->msd_calls = nd + 1;
+	info->interp_err = 0;
+	for (size_t k = 0; !status && k <= nd; k++) {
 		size_t km = k ? k - 1 : 1;
-		double d2 = F[k + 1] - 2 * F[k] + F[km];
+		double f3[3] = { F[km], F[k], F[k + 1] };
+		double e3[3] = { Ferr[km], Ferr[k], Ferr[k + 1] }, e;
 
-		c[k] = d0dt * ((k == 0 ? 2 : 0) - d2);
+		c[k] = cov_of_F(f3, e3, d0dt, k == 0, &e);
 		if (cerr)
-			cerr[k] = d0dt * (Ferr[k + 1] + 2 * Ferr[k] + Ferr[km] +
-					  4 * SIM_EPS * (fabs(F[k + 1]) +
-							 2 * fabs(F[k]) +
-							 fabs(F[km]))) +
-				  4 * SIM_EPS * fabs(c[k]);
+			cerr[k] = e;
 	}
-	free(F);
-	free(Ferr);
+	if (!status && m > nd)
+		status = free_cov_panels(p, o, nd + 1, m, c, cerr, info, cancel);
 	return status;
 }
 
@@ -596,6 +611,103 @@ int mob_simulate_trap_eigs(const mob_params *p, const mob_sim_opts *o,
 		return MOB_SIM_ETHEORY;
 	}
 	return 0;
+}
+
+/* ---- the free increments at long lags ----------------------------------- */
+
+/* c(kappa) for real kappa >= 2 from the msd at (kappa - 1, kappa, kappa
+ * + 1) dt: the smooth function whose values at whole kappa are c(k). */
+static int cov_node(const mob_params *p, const mob_sim_opts *o, double kappa,
+		    double *c, double *err)
+{
+	double F[3], Ferr[3];
+
+	for (int i = 0; i < 3; i++) {
+		double k = kappa + i - 1;
+		mob_result d = { 0, 0 };
+		int status = delta_at(p, o, k * o->dt, &d);
+
+		if (status)
+			return status;
+		F[i] = k * d.val;
+		Ferr[i] = k * (d.err + SIM_EPS * fabs(d.val));
+	}
+	*c = cov_of_F(F, Ferr, mob_D0(p) * o->dt, 0, err);
+	return GSL_SUCCESS;
+}
+
+/* The panels' nodes, all of them evaluated in one parallel loop; each
+ * panel's error is its nodes' largest plus the measured interpolation
+ * error (cheb_half_error). */
+static int fit_cov_panels(const mob_params *p, const mob_sim_opts *o,
+			  cheb *panel, int np, mob_sim_info *info,
+			  volatile sig_atomic_t *cancel)
+{
+	long nodes = (long)np * (SIM_CHEB + 1);
+	double *nerr = malloc((size_t)nodes * sizeof *nerr);
+	int status = nerr ? 0 : MOB_SIM_ENOMEM;
+
+#pragma omp parallel for schedule(dynamic)
+	for (long q = 0; q < (status ? 0 : nodes); q++) {
+		cheb *c = &panel[q / (SIM_CHEB + 1)];
+		int i = (int)(q % (SIM_CHEB + 1)), why;
+		double kappa = exp(cheb_node(c, i));
+
+		if (status || cancelled(cancel))
+			continue;
+		why = cov_node(p, o, kappa, &c->v[i], &nerr[q]);
+		if (why)
+			fail_once(&status, info, why, kappa * o->dt);
+	}
+	info->msd_calls += 3 * (size_t)nodes;
+	for (int k = 0; !status && k < np; k++) {
+		panel[k].err = cheb_half_error(&panel[k]);
+		for (int i = 0; i <= SIM_CHEB; i++)
+			panel[k].err = fmax(panel[k].err, nerr[k * (SIM_CHEB + 1) + i]);
+		info->interp_err = fmax(info->interp_err, panel[k].err);
+	}
+	free(nerr);
+	if (!status && cancelled(cancel))
+		return MOB_SIM_ECANCEL;
+	return status;
+}
+
+/* c is smooth in u = ln kappa: the msd continues analytically from t > 0
+ * into Re t > 0 (the time-domain integrals of timedomain.h converge
+ * there; the FDT's mobility is analytic off the imaginary frequency
+ * axis), so the singularities of c lie near |Im u| = pi/2, as the trap's
+ * spectrum's do in ln omega, and panels of a factor SIM_PANEL in kappa
+ * are interpolated at rounding by SIM_CHEB + 1 Chebyshev nodes (the
+ * half interpolant it is measured against at ~1e-11).  A path of 1e6
+ * samples costs ~700 evaluations of the msd, not 1e6. */
+static int free_cov_panels(const mob_params *p, const mob_sim_opts *o,
+			   size_t lo, size_t m, double *c, double *cerr,
+			   mob_sim_info *info, volatile sig_atomic_t *cancel)
+{
+	double u0 = log((double)lo), span = log((double)m) - u0;
+	int np = (int)ceil(span / log(SIM_PANEL));
+	cheb *panel;
+	int status;
+
+	np = np < 1 ? 1 : np;
+	panel = malloc((size_t)np * sizeof *panel);
+	if (!panel)
+		return MOB_SIM_ENOMEM;
+	for (int k = 0; k < np; k++)
+		cheb_init(&panel[k], u0 + span * k / np, u0 + span * (k + 1) / np);
+	status = fit_cov_panels(p, o, panel, np, info, cancel);
+#pragma omp parallel for schedule(static)
+	for (size_t k = lo; k <= (status ? 0 : m); k++) {
+		double u = log((double)k);
+		int q = (int)floor((u - u0) / span * np);
+		const cheb *pk = &panel[q < 0 ? 0 : q >= np ? np - 1 : q];
+
+		c[k] = cheb_eval(pk, u, 1);
+		if (cerr)
+			cerr[k] = pk->err;
+	}
+	free(panel);
+	return status;
 }
 
 /* ---- a path -------------------------------------------------------------- */

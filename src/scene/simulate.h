@@ -7,7 +7,15 @@
  * Free particle: the increments dx_k = x_{k+1} - x_k are stationary with
  *     c(k) = (MSD((k+1)dt) - 2 MSD(k dt) + MSD((k-1)dt))/2,
  * MSD(0) = 0, MSD(-t) = MSD(t), from the theory's MSD (model.h; with
- * model=unsteady the FDT integral, fdt.h).  c(0..m), m = n - 1, is
+ * model=unsteady the FDT integral, fdt.h): at each lag k < 64, and
+ * beyond from Chebyshev panels in ln k (a factor 4 each, 33 nodes, c at
+ * a node from the MSD at its three lags), since c is smooth there (its
+ * singularities lie near |Im ln k| = pi/2, the MSD being analytic for
+ * Re t > 0).  Each panel's error is measured against the interpolant on
+ * every other node and goes into cerr, so the covariance stays exact to
+ * its stated bound (mob_sim_info.interp_err: ~1e-9 of c(0) at most; at
+ * rbc, 1e-9 of c(k) itself): 1e6 samples cost ~700 MSD evaluations,
+ * not 1e6.  c(0..m), m = n - 1, is
  * embedded in a circulant of size 2m whose eigenvalues (a DCT-I, FFTW3)
  * must not be negative beyond the rounding and the covariance's own
  * error; then x_0 = 0 and x is the cumulative sum.
@@ -91,6 +99,9 @@ typedef struct mob_sim_info {
 	double wrap_relerr;  /* trap: wrap-around estimate, relative to kT/K */
 	int theory_status;   /* the GSL status when ETHEORY */
 	double fail_x;       /* where */
+	size_t msd_calls;    /* free: evaluations of the theory's msd */
+	double interp_err;   /* free: the largest error bound of an
+			      * interpolated c(k), m^2 (0: none) */
 } mob_sim_info;
 
 /* The eigenvalues lambda[0..m] of the symmetric circulant of size 2m

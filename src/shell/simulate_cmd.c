@@ -32,7 +32,7 @@ static const mob_option_spec specs[] = {
 	{ "seed", MOB_OPT_COUNT, NULL, MOB_DIM_NONE, "1",
 	  "of the generator (1 .. 4294967295): GSL's mt19937 with gsl_ran_gaussian_ziggurat, the same path on every machine", S_SEED },
 	{ "model", MOB_OPT_CHOICE, model_names, MOB_DIM_NONE, "steady",
-	  "unsteady: with fluid inertia (the msd by the FDT integral at each of the n lags: slow, ~0.1 s a lag)", S_MODEL },
+	  "unsteady: with fluid inertia (the msd by the FDT integral, ~0.1 s an evaluation: ~700 of them for a free path of 1e6 samples, fewer for shorter ones)", S_MODEL },
 	{ NULL, 0, NULL, 0, NULL, NULL, 0 }
 };
 
