@@ -8,10 +8,14 @@
  * per point.  Seeds are fixed, so the runs are reproducible. */
 #include <check.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
+#include "datafile.h"
 #include "estimate.h"
 #include "check_run.h"
 
@@ -251,6 +255,100 @@ START_TEST(test_grid_dt)
 }
 END_TEST
 
+/* ---- the trace reader (datafile.h) -------------------------------------- */
+
+/* Cells as tables print them and as people write them: the reader's fast
+ * path (up to 19 digits, |exponent| <= 22) and its strtod fallback must
+ * both give strtod's double, bit for bit. */
+static const char *const fixed_cells[] = {
+	"0", "-0", "+1.5", ".5", "5.", "1e22", "1e23", "1e-22", "1e-23",
+	"0.1", "0.3", "9007199254740992", "9007199254740993",
+	"123456789012345678", "1.7976931348623157e308", "4.9e-324",
+	"2.2250738585072014e-308", "0.000000000000000000001234",
+	"12345678901234567890123", "3.0799061856433424e-17", "1E5", "-7e+03",
+	"0x1p3", "1.0000000000000001e-05", "99.99999", "5.000183693e-08",
+};
+
+/* A file of the fixed cells and of random doubles printed with 6, 10, 15
+ * and 17 digits in %g, %e and %f, two columns a line (CRLF on some), read
+ * as t x, against strtod of the same text. */
+START_TEST(test_trace_reader_is_strtod)
+{
+	enum { RANDOM = 4000 };
+	static const char *const fmts[] = { "%.6g", "%.10g", "%.15g", "%.17g",
+					    "%.9e", "%.8f" };
+	char path[] = "/tmp/test_estimate_trace_XXXXXX";
+	size_t nfix = sizeof fixed_cells / sizeof fixed_cells[0];
+	size_t total = nfix + RANDOM, n;
+	char (*text)[40] = malloc(2 * total * sizeof *text);
+	double *t, *x;
+	int fd = mkstemp(path);
+	FILE *f = fdopen(fd, "w");
+	gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+	mob_error e;
+
+	ck_assert_ptr_nonnull(f);
+	for (size_t i = 0; i < 2 * total; i++) {
+		if (i < nfix) {
+			snprintf(text[i], sizeof text[i], "%s", fixed_cells[i]);
+		} else {
+			double v = (gsl_rng_uniform(r) - 0.5) *
+				   pow(10, gsl_rng_uniform_int(r, 60) - 40.0);
+
+			snprintf(text[i], sizeof text[i],
+				 fmts[i % (sizeof fmts / sizeof fmts[0])], v);
+		}
+	}
+	for (size_t i = 0; i < total; i++)
+		fprintf(f, "%s\t %s%s", text[2 * i], text[2 * i + 1],
+			i % 7 ? "\n" : "\r\n");
+	fclose(f);
+	gsl_rng_free(r);
+	ck_assert_int_eq(mob_datafile_read_trace(path, 1, 2, 2 * total, &t, &x,
+						 &n, &e), 0);
+	unlink(path);
+	ck_assert_uint_eq(n, total);
+	for (size_t i = 0; i < total; i++) {
+		double want_t = strtod(text[2 * i], NULL);
+		double want_x = strtod(text[2 * i + 1], NULL);
+
+		ck_assert_msg(memcmp(&t[i], &want_t, sizeof want_t) == 0,
+			      "'%s' read as %a, strtod %a", text[2 * i], t[i], want_t);
+		ck_assert_msg(memcmp(&x[i], &want_x, sizeof want_x) == 0,
+			      "'%s' read as %a, strtod %a", text[2 * i + 1], x[i],
+			      want_x);
+	}
+	free(t);
+	free(x);
+	free(text);
+}
+END_TEST
+
+/* What strtod does not take all of stays an error naming the line. */
+START_TEST(test_trace_reader_refuses)
+{
+	static const char *const bad[] = { "1e", "1.2.3", "--1", "e5", ".",
+					   "1e5x", "+-1", "abc" };
+
+	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+		char path[] = "/tmp/test_estimate_bad_XXXXXX", want[80];
+		FILE *f = fdopen(mkstemp(path), "w");
+		double *t, *x;
+		size_t n;
+		mob_error e;
+
+		fprintf(f, "0 1\n1 %s\n", bad[i]);
+		fclose(f);
+		ck_assert_int_ne(mob_datafile_read_trace(path, 1, 2, 10, &t, &x,
+							 &n, &e), 0);
+		unlink(path);
+		snprintf(want, sizeof want, "line 2: column 2 is not a number: 1 %s",
+			 bad[i]);
+		ck_assert_msg(strstr(e.msg, want), "'%s': %s", bad[i], e.msg);
+	}
+}
+END_TEST
+
 static Suite *estimate_suite(void)
 {
 	Suite *s = suite_create("estimate");
@@ -265,6 +363,8 @@ static Suite *estimate_suite(void)
 	tcase_add_test(tc, test_brownian_msd_within_errors);
 	tcase_add_test(tc, test_msd_lags_distinct);
 	tcase_add_test(tc, test_grid_dt);
+	tcase_add_test(tc, test_trace_reader_is_strtod);
+	tcase_add_test(tc, test_trace_reader_refuses);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -2,6 +2,7 @@
  * number or by header name (datafile.h). */
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -532,50 +533,224 @@ typedef struct trace {
 	double *t, *x;
 } trace;
 
-static int is_blank(const char *line)
+/* ---- the trace's lines: read in large blocks, cut in place ---------- */
+
+/* The trace reader's hot loop reads 1e7 lines: the file comes in blocks
+ * of TRACE_BLOCK bytes and each line is cut out of the block in place
+ * (no copy, no getc per byte), with the rules of mob_lines and
+ * mob_datafile_read: "\n" or "\r\n" ends a line, at most MOB_MAX_LINE
+ * bytes a line, no NUL byte, at most MOB_DATA_MAX_BYTES a file. */
+#define TRACE_BLOCK (1 << 20)
+
+typedef struct blocks {
+	FILE *in;
+	const char *path;
+	char *buf;           /* TRACE_BLOCK + MOB_MAX_LINE + 2 bytes */
+	size_t start, end;   /* the unread bytes */
+	int eof;
+	long number;         /* of the last line cut */
+	size_t bytes;        /* cut so far, newlines included */
+} blocks;
+
+static int too_long(const blocks *b, long line, mob_error *e)
 {
-	return line[strspn(line, " \t\r\n")] == '\0';
+	return mob_error_set(e, MOB_ERR_IO,
+			     "'%s' line %ld is longer than %d bytes: not a text table",
+			     b->path, line, MOB_MAX_LINE);
 }
 
-/* What is wrong with the line just read (a read error, too long, NUL,
- * too many bytes), as mob_datafile_read sees it; 0 when nothing. */
-static int trace_line_problem(const mob_lines *r, mob_line_status ls,
-			      const char *path, mob_error *e)
+/* Moves what is left of the block to its front and reads more behind. */
+static int refill(blocks *b, mob_error *e)
 {
-	if (ls == MOB_LINE_ERROR)
-		return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s", path,
-				     strerror(errno));
-	if (ls == MOB_LINE_NO_END || r->total > r->len)
-		return mob_error_set(e, MOB_ERR_IO,
-				     "'%s' line %ld is longer than %d bytes: not a text table",
-				     path, r->number + (ls != MOB_LINE_OK),
-				     MOB_MAX_LINE);
-	if (strlen(r->buf) != r->len)
-		return mob_error_set(e, MOB_ERR_IO,
-				     "'%s' line %ld holds a NUL byte: not a text table",
-				     path, r->number);
-	if (r->bytes > MOB_DATA_MAX_BYTES)
-		return mob_error_set(e, MOB_ERR_IO,
-				     "'%s' is longer than %d MiB, the limit of a data file",
-				     path, MOB_DATA_MAX_BYTES >> 20);
+	size_t left = b->end - b->start, got;
+
+	if (left > MOB_MAX_LINE)
+		return too_long(b, b->number + 1, e);
+	memmove(b->buf, b->buf + b->start, left);
+	b->start = 0;
+	got = fread(b->buf + left, 1, TRACE_BLOCK, b->in);
+	b->end = left + got;
+	if (got < TRACE_BLOCK) {
+		if (ferror(b->in))
+			return mob_error_set(e, MOB_ERR_IO, "cannot read '%s': %s",
+					     b->path, strerror(errno));
+		b->eof = 1;
+	}
 	return 0;
 }
 
-/* The number in column col of line number, or an error naming both. */
-static int trace_field(const trace *tr, const char *line, long lineno,
-		       int col, double *v, mob_error *e)
+/* The line of s[0..n) (its newline at s[n] or the end of the file),
+ * checked and ended by a NUL in place of its "\n" or "\r\n". */
+static int cut_line(blocks *b, char *s, size_t n, int newline, char **line,
+		    mob_error *e)
 {
-	char copy[MOB_MAX_LINE + 1];
-	char *cell[MAX_FIELDS];
-	int n;
+	b->number++;
+	b->bytes += n + (size_t)newline;
+	b->start += n + (size_t)newline;
+	if (n > MOB_MAX_LINE)
+		return too_long(b, b->number, e);
+	if (n && s[n - 1] == '\r')
+		n--;
+	s[n] = '\0';
+	if (memchr(s, '\0', n))
+		return mob_error_set(e, MOB_ERR_IO,
+				     "'%s' line %ld holds a NUL byte: not a text table",
+				     b->path, b->number);
+	if (b->bytes > MOB_DATA_MAX_BYTES)
+		return mob_error_set(e, MOB_ERR_IO,
+				     "'%s' is longer than %d MiB, the limit of a data file",
+				     b->path, MOB_DATA_MAX_BYTES >> 20);
+	*line = s;
+	return 0;
+}
 
-	snprintf(copy, sizeof copy, "%s", line);
-	n = split(copy, 0, cell, MAX_FIELDS);
-	if (col > n || number(cell[col - 1], v))
+/* The next line into *line (NUL-terminated, in the block): 1, 0 at the
+ * end of the file, -1 with *e set. */
+static int next_line(blocks *b, char **line, mob_error *e)
+{
+	for (;;) {
+		char *s = b->buf + b->start;
+		size_t avail = b->end - b->start;
+		char *nl = memchr(s, '\n', avail);
+
+		if (nl || (b->eof && avail))
+			return cut_line(b, s, nl ? (size_t)(nl - s) : avail,
+					nl != NULL, line, e) ? -1 : 1;
+		if (b->eof)
+			return 0;
+		if (refill(b, e))
+			return -1;
+	}
+}
+
+/* ---- the trace's numbers ------------------------------------------------ */
+
+static int is_sep(char c)
+{
+	return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+}
+
+static int is_blank(const char *line)
+{
+	while (is_sep(*line))
+		line++;
+	return *line == '\0';
+}
+
+/* The col-th (1-based) cell of line separated by runs of blanks, as
+ * split() cuts it: its start and *end, or NULL when the line has fewer. */
+static char *cell_of(char *line, int col, char **end)
+{
+	char *p = line;
+
+	for (int k = 1;; k++) {
+		char *q;
+
+		while (is_sep(*p))
+			p++;
+		if (!*p)
+			return NULL;
+		for (q = p; *q && !is_sep(*q); q++)
+			;
+		if (k == col) {
+			*end = q;
+			return p;
+		}
+		p = q;
+	}
+}
+
+static const double exact_tens[23] = {
+	1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+	1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
+};
+
+/* The decimal s..end, [+-]digits[.digits][(e|E)[+-]digits], as w 10^exp10
+ * with w < 2^64; -1 when it is not of that form or has more than 19
+ * significant digits (strtod's business). */
+static int decimal_parts(const char *s, const char *end, uint64_t *w,
+			 int *exp10, int *neg)
+{
+	const char *p = s;
+	int digits = 0, any = 0, ex = 0, point = 0;
+
+	*w = 0;
+	*neg = p < end && *p == '-';
+	if (p < end && (*p == '-' || *p == '+'))
+		p++;
+	for (; p < end && ((*p >= '0' && *p <= '9') || (*p == '.' && !point));
+	     p++) {
+		if (*p == '.') {
+			point = 1;
+			continue;
+		}
+		any = 1;
+		if (*w || *p != '0') {
+			if (++digits > 19)
+				return -1;
+			*w = 10 * *w + (uint64_t)(*p - '0');
+		}
+		ex -= point;
+	}
+	if (!any)
+		return -1;
+	if (p < end && (*p == 'e' || *p == 'E')) {
+		int eneg, ev = 0;
+
+		p++;
+		eneg = p < end && *p == '-';
+		if (p < end && (*p == '-' || *p == '+'))
+			p++;
+		if (p == end)
+			return -1;
+		for (; p < end && *p >= '0' && *p <= '9'; p++)
+			if (ev < 100000)
+				ev = 10 * ev + (*p - '0');
+		ex += eneg ? -ev : ev;
+	}
+	*exp10 = ex;
+	return p == end ? 0 : -1;
+}
+
+/* The cell s..end as strtod reads it (all of it, else -1), bit for bit:
+ * a significand w <= 2^53 and |exp10| <= 22 are both exact doubles, so
+ * w * 10^e or w / 10^-e is one correctly rounded operation, the value
+ * strtod rounds to (Clinger, PLDI 1990, the "fast path"); every other
+ * cell (more digits, a far exponent, inf, nan, hex) goes to strtod. */
+static int cell_number(char *s, char *end, double *v)
+{
+	uint64_t w;
+	int exp10, neg, status;
+	char keep;
+
+	if (decimal_parts(s, end, &w, &exp10, &neg) == 0 &&
+	    w <= (UINT64_C(1) << 53) && exp10 >= -22 && exp10 <= 22) {
+		double d = (double)w;
+
+		d = exp10 < 0 ? d / exact_tens[-exp10] : d * exact_tens[exp10];
+		*v = neg ? -d : d;
+		return 0;
+	}
+	keep = *end;
+	*end = '\0';
+	status = number(s, v);
+	*end = keep;
+	return status;
+}
+
+/* The finite number in column col of the line, or an error naming both. */
+static int trace_field(const trace *tr, char *line, long lineno, int col,
+		       double *v, mob_error *e)
+{
+	char *end = NULL, *cell = cell_of(line, col, &end);
+
+	if (!cell || cell_number(cell, end, v)) {
+		const char *text = line + strspn(line, " \t");
+
 		return mob_error_set(e, MOB_ERR_IO,
 				     "'%s' line %ld: column %d is not a number: %.40s",
-				     tr->path, lineno, col,
-				     line + strspn(line, " \t"));
+				     tr->path, lineno, col, text);
+	}
 	if (!isfinite(*v))
 		return mob_error_set(e, MOB_ERR_IO,
 				     "'%s' line %ld: column %d is %g (a trace needs finite numbers)",
@@ -614,28 +789,29 @@ static int trace_add(trace *tr, double t, double x, mob_error *e)
 
 static int trace_lines(trace *tr, FILE *f, mob_error *e)
 {
-	mob_lines *r = malloc(sizeof *r);
-	int status = 0;
+	blocks b = { f, tr->path, malloc(TRACE_BLOCK + MOB_MAX_LINE + 2), 0, 0,
+		     0, 0, 0 };
+	char *line = NULL;
+	int status = 0, got;
 
-	if (!r)
+	if (!b.buf)
 		return mob_error_set(e, MOB_ERR_IO, "out of memory reading '%s'",
 				     tr->path);
-	mob_lines_init(r, f);
-	while (!status) {
-		mob_line_status ls = mob_lines_next(r);
+	while (!status && (got = next_line(&b, &line, e)) != 0) {
 		double t = 0, x;
 
-		if (ls == MOB_LINE_END)
+		if (got < 0) {
+			status = -1;
 			break;
-		status = trace_line_problem(r, ls, tr->path, e);
-		if (status || r->buf[0] == '#' || is_blank(r->buf))
+		}
+		if (line[0] == '#' || is_blank(line))
 			continue;
 		status = (tr->tcol &&
-			  trace_field(tr, r->buf, r->number, tr->tcol, &t, e)) ||
-			 trace_field(tr, r->buf, r->number, tr->xcol, &x, e) ||
+			  trace_field(tr, line, b.number, tr->tcol, &t, e)) ||
+			 trace_field(tr, line, b.number, tr->xcol, &x, e) ||
 			 trace_add(tr, t, x, e) ? -1 : 0;
 	}
-	free(r);
+	free(b.buf);
 	return status;
 }
 
