@@ -2,8 +2,24 @@
  * (estimate.h).  FFTW3 does the one transform of the whole trace. */
 #include <math.h>
 #include <string.h>
+#include <stdint.h>
+#include <sys/mman.h>
 #include <fftw3.h>
 #include "estimate.h"
+
+void mob_estimate_huge_pages(void *p, size_t bytes)
+{
+#ifdef MADV_HUGEPAGE
+	uintptr_t page = 4096, lo = ((uintptr_t)p + page - 1) & ~(page - 1);
+	uintptr_t hi = ((uintptr_t)p + bytes) & ~(page - 1);
+
+	if (hi > lo)
+		(void)madvise((void *)lo, hi - lo, MADV_HUGEPAGE);
+#else
+	(void)p;
+	(void)bytes;
+#endif
+}
 
 /* What a window does to the raw points: the correlation coefficients of
  * |X_k|^2 with |X_{k+1}|^2 and |X_{k+2}|^2 for a smooth spectrum.  For
@@ -105,6 +121,7 @@ int mob_estimate_psd(const double *x, size_t n, const mob_psd_opts *o,
 	in = fftw_malloc(2 * nc * sizeof *in);
 	if (!in)
 		return -1;
+	mob_estimate_huge_pages(in, 2 * nc * sizeof *in);
 	X = (fftw_complex *)in;
 	/* FFTW_ESTIMATE plans without touching in, so it may be filled after */
 	plan = fftw_plan_dft_r2c_1d((int)n, in, X, FFTW_ESTIMATE);

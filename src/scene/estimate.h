@@ -42,6 +42,12 @@ typedef struct mob_est_point {
 	size_t n;
 } mob_est_point;
 
+/* Asks the kernel for transparent huge pages over the whole pages of
+ * p[0..bytes) (a buffer of a long trace): 1e7 samples touch 80 MB, 20000
+ * page faults of 4 KiB, which on a virtual machine cost more than the
+ * trace's transform.  Only advice: where there is none, nothing changes. */
+void mob_estimate_huge_pages(void *p, size_t bytes);
+
 /* The relative standard error of the mean of m adjacent raw points
  * under window w: 1/sqrt(m) for none. */
 double mob_estimate_psd_relerr(mob_window w, size_t m);

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include "datafile.h"
+#include "estimate.h"
 #include "lines.h"
 
 #define MAX_FIELDS 256
@@ -780,11 +781,42 @@ static int trace_add(trace *tr, double t, double x, mob_error *e)
 			return mob_error_set(e, MOB_ERR_IO,
 					     "out of memory reading '%s'", tr->path);
 		tr->cap = c;
+
 	}
 	if (tr->tcol)
 		tr->t[tr->n] = t;
 	tr->x[tr->n++] = x;
 	return 0;
+}
+
+/* Room for the lines the file will hold, guessed from the first block's
+ * (a guess short by a little grows as before): one allocation, asked to
+ * come in huge pages, in place of ~12 doublings and their page faults. */
+static void trace_reserve(trace *tr, const blocks *b)
+{
+	struct stat st;
+	size_t lines = 0, cap;
+
+	if (fstat(fileno(b->in), &st) || !S_ISREG(st.st_mode) || b->end == 0)
+		return;
+	for (const char *p = b->buf; (p = memchr(p, '\n', (size_t)(b->buf + b->end - p)));
+	     p++)
+		lines++;
+	cap = (size_t)((double)st.st_size / (double)b->end * (double)(lines + 1) *
+		       1.02) + 4096;
+	cap = cap < tr->max ? cap : tr->max;
+	tr->x = malloc(cap * sizeof *tr->x);
+	tr->t = tr->tcol ? malloc(cap * sizeof *tr->t) : NULL;
+	if (!tr->x || (tr->tcol && !tr->t)) {
+		free(tr->x);
+		free(tr->t);
+		tr->x = tr->t = NULL;
+		return;
+	}
+	mob_estimate_huge_pages(tr->x, cap * sizeof *tr->x);
+	if (tr->t)
+		mob_estimate_huge_pages(tr->t, cap * sizeof *tr->t);
+	tr->cap = cap;
 }
 
 static int trace_lines(trace *tr, FILE *f, mob_error *e)
@@ -797,6 +829,11 @@ static int trace_lines(trace *tr, FILE *f, mob_error *e)
 	if (!b.buf)
 		return mob_error_set(e, MOB_ERR_IO, "out of memory reading '%s'",
 				     tr->path);
+	if (refill(&b, e)) {
+		free(b.buf);
+		return -1;
+	}
+	trace_reserve(tr, &b);
 	while (!status && (got = next_line(&b, &line, e)) != 0) {
 		double t = 0, x;
 
