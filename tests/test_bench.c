@@ -130,6 +130,41 @@ START_TEST(test_bench_simulate_line)
 }
 END_TEST
 
+/* The free simulate line: one free path, timed whole, its error the
+ * largest distance of the interpolated covariance from the direct second
+ * difference of the msd, relative to c(0).  At the 1000 samples of this
+ * run the direct difference rounds by ~4 eps k c(0) < 1e-12 and the
+ * interpolation is stated exact to ~1e-9 of c(k) <= c(0), so < 1e-8. */
+START_TEST(test_bench_simulate_free_line)
+{
+	bench_line lines[MAX_LINES];
+	int n = bench_lines(lines, MAX_LINES), count;
+	const bench_line *l = find_line(lines, n, "simulate_free", &count);
+
+	ck_assert_int_eq(count, 1);
+	ck_assert_double_eq(l->points, 1000);
+	ck_assert(l->ns > 0 && isfinite(l->ns));
+	ck_assert_msg(l->err >= 0 && l->err < 1e-8, "simulate_free: %g", l->err);
+}
+END_TEST
+
+/* The estimate line: the blocked periodogram of 1e4 samples (the least
+ * it takes) of an AR(1) trace, its error the mean of estimate/exact - 1
+ * over the points, of standard deviation sqrt(2/1e4) = 0.014: < 0.1
+ * leaves seven of them. */
+START_TEST(test_bench_estimate_line)
+{
+	bench_line lines[MAX_LINES];
+	int n = bench_lines(lines, MAX_LINES), count;
+	const bench_line *l = find_line(lines, n, "estimate_psd", &count);
+
+	ck_assert_int_eq(count, 1);
+	ck_assert_double_eq(l->points, 10000);
+	ck_assert(l->ns > 0 && isfinite(l->ns));
+	ck_assert_msg(l->err >= 0 && l->err < 0.1, "estimate_psd: %g", l->err);
+}
+END_TEST
+
 /* The fit line (fit_psd_3free): one line, timed, and its error the
  * distance of the fitted ks, kb, K from the set that made the noise-free
  * spectrum; the solver stops at steps of 1e-10 in log, and the forward-
@@ -155,6 +190,8 @@ int main(void)
 	tcase_add_test(tc, test_bench_lists_every_entry);
 	tcase_add_test(tc, test_bench_error_from_reference);
 	tcase_add_test(tc, test_bench_simulate_line);
+	tcase_add_test(tc, test_bench_simulate_free_line);
+	tcase_add_test(tc, test_bench_estimate_line);
 	tcase_add_test(tc, test_bench_fit_line);
 	suite_add_tcase(s, tc);
 	return mob_check_run(s);

@@ -10,7 +10,10 @@
 #include <string.h>
 #include <time.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
 #include "bench.h"
+#include "estimate.h"
 #include "fit.h"
 #include "parts.h"
 #include "quantity.h"
@@ -39,6 +42,17 @@ static double now(void)
 	struct timespec ts;
 
 	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The process's CPU time (every thread's), s: the simulate, estimate and
+ * fit lines are timed so, since on a loaded machine the wall clock
+ * counts the other processes' work too. */
+static double cpu_now(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -446,9 +460,9 @@ static int bench_simulate(bench_out *b)
 
 	if (!x)
 		return MOB_BENCH_FAILED;
-	t0 = now();
+	t0 = cpu_now();
 	status = mob_simulate(&b->p, &o, x, &info, b->cancel);
-	t1 = now();
+	t1 = cpu_now();
 	for (long k = 0; !status && k < n; k++)
 		v += x[k] * x[k];
 	free(x);
@@ -459,6 +473,140 @@ static int bench_simulate(bench_out *b)
 	row[1] = 1e9 * (t1 - t0) / (double)n;
 	row[2] = fabs(v / (double)n / info.var_theory - 1);
 	return bench_extra_line(b, SIM_BENCH_NAME, row);
+}
+
+/* The free increments' covariance c(k) straight from the msd at lags
+ * k - 1, k, k + 1 (simulate.h's definition), m^2. */
+static int direct_free_cov(const mob_params *p, const mob_sim_opts *o,
+			   size_t k, double *c)
+{
+	double v[3];
+
+	for (int i = 0; i < 3; i++) {
+		mob_msd m;
+		double t = fabs((double)k + i - 1) * o->dt;
+		int status = t > 0 ? mob_model_msd(p, o->dir, t, o->bending,
+						   o->model, &m) : 0;
+
+		if (status)
+			return status;
+		v[i] = t > 0 ? m.msd : 0;
+	}
+	*c = 0.5 * (v[2] - 2 * v[1] + v[0]);
+	return GSL_SUCCESS;
+}
+
+/* The largest |c(k) - direct c(k)| over 24 log-spaced lags of 1 .. m,
+ * relative to c(0) = MSD(dt): how exact the interpolated covariance is.
+ * The direct difference of MSDs ~ k c(0) rounds by ~4 eps k c(0) itself
+ * (4e-10 at k = 1e6), which is what this shows at long paths. */
+static int free_cov_error(const mob_params *p, const mob_sim_opts *o,
+			  double *err)
+{
+	size_t m = o->n - 1;
+	double *c = malloc((m + 1) * sizeof *c);
+	mob_sim_info info;
+	mob_range r = { 1, (double)m, 24, 0, NULL };
+	int status = c ? mob_simulate_free_cov(p, o, m, c, NULL, &info, NULL)
+		       : MOB_BENCH_FAILED;
+
+	*err = 0;
+	for (long i = 0; !status && i < r.n; i++) {
+		size_t k = (size_t)llround(mob_range_at(&r, i));
+		double want = 0;
+
+		status = direct_free_cov(p, o, k, &want);
+		*err = fmax(*err, fabs(c[k] - want) / c[0]);
+	}
+	free(c);
+	return status;
+}
+
+#define SIM_FREE_BENCH_NAME "simulate_free"
+
+/* A free path of the default set (perp, dt = 10 us), 1e6 samples at
+ * scale 1, timed whole in CPU time; its error is the covariance's, the
+ * interpolated c(k) against the direct second difference of the msd
+ * (free_cov_error; the interpolation is stated exact to ~1e-9 of c(k)). */
+static int bench_simulate_free(bench_out *b)
+{
+	long n = (long)fmax(1000, SIM_BENCH_POINTS * b->opts->scale);
+	mob_sim_opts o = { MOB_PERP, 0, 1e-5, (size_t)n, 1, MOB_STEADY,
+			   MOB_BEND_EXACT };
+	double *x = malloc((size_t)n * sizeof *x), t0, t1, row[3];
+	mob_sim_info info;
+	int status;
+
+	if (!x)
+		return MOB_BENCH_FAILED;
+	t0 = cpu_now();
+	status = mob_simulate(&b->p, &o, x, &info, b->cancel);
+	t1 = cpu_now();
+	free(x);
+	if (!status)
+		status = free_cov_error(&b->p, &o, &row[2]);
+	if (status)
+		return cancelled(b->cancel) ? MOB_BENCH_CANCELLED
+					     : MOB_BENCH_FAILED;
+	row[0] = (double)n;
+	row[1] = 1e9 * (t1 - t0) / (double)n;
+	return bench_extra_line(b, SIM_FREE_BENCH_NAME, row);
+}
+
+/* ---- the estimate line --------------------------------------------------- */
+
+#define EST_BENCH_NAME "estimate_psd"
+#define EST_BENCH_POINTS 10000000L
+#define EST_BENCH_BLOCK 1000
+
+/* An exactly sampled OU trace (AR(1), a = e^-0.1: a correlation time of
+ * 10 steps), 1e7 samples at scale 1, its blocked periodogram (blocks of
+ * 1000) timed in CPU time.  Its error is the mean over the points of
+ * estimate/exact - 1, with exact the AR(1)'s aliased spectrum: a
+ * statistical error of expected size sqrt(2/n) (the mean of n/2
+ * independent exponentials), 4.5e-4 at 1e7 samples.  Reading a trace
+ * from a file is the shell's; scripts/bench times the whole command. */
+static double ar1_blocked(size_t k0, size_t m, size_t n, double a)
+{
+	double sum = 0;
+
+	for (size_t k = k0; k < k0 + m; k++)
+		sum += (2 * k == n ? 0.5 : 1) * 2 * (1 - a * a) /
+		       (1 - 2 * a * cos(2 * M_PI * (double)k / (double)n) + a * a);
+	return sum / (double)m;
+}
+
+static int bench_estimate(bench_out *b)
+{
+	size_t n = (size_t)fmax(10000, EST_BENCH_POINTS * b->opts->scale);
+	size_t np = mob_estimate_psd_points(n, EST_BENCH_BLOCK);
+	mob_psd_opts o = { 1, EST_BENCH_BLOCK, MOB_WINDOW_NONE, 0, 0 };
+	double *x = malloc(n * sizeof *x), a = exp(-0.1), kick = sqrt(1 - a * a);
+	mob_est_point *pt = malloc(np * sizeof *pt);
+	gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+	double t0, t1, mean = 0, row[3];
+	int status = x && pt && r ? 0 : MOB_BENCH_FAILED;
+
+	if (!status) {
+		x[0] = gsl_ran_gaussian_ziggurat(r, 1);
+		for (size_t k = 1; k < n; k++)
+			x[k] = a * x[k - 1] + gsl_ran_gaussian_ziggurat(r, kick);
+		t0 = cpu_now();
+		status = mob_estimate_psd(x, n, &o, pt) ? MOB_BENCH_FAILED : 0;
+		t1 = cpu_now();
+		row[1] = 1e9 * (t1 - t0) / (double)n;
+	}
+	for (size_t i = 0; !status && i < np; i++)
+		mean += pt[i].val / ar1_blocked(1 + i * EST_BENCH_BLOCK, pt[i].n,
+						n, a);
+	free(x);
+	free(pt);
+	gsl_rng_free(r);
+	if (status)
+		return status;
+	row[0] = (double)n;
+	row[2] = fabs(mean / (double)np - 1);
+	return bench_extra_line(b, EST_BENCH_NAME, row);
 }
 
 /* ---- the fit line -------------------------------------------------------- */
@@ -491,10 +639,10 @@ static int bench_fit_one(const mob_params *p, size_t n, double *row)
 	pb.start.ka = 100 * pb.start.ks;
 	pb.start.kb *= 0.7;
 	pb.start.K *= 1.3;
-	t0 = now();
+	t0 = cpu_now();
 	if (!status && mob_fit_run(&pb, &r) != MOB_FIT_OK)
 		status = MOB_BENCH_FAILED;
-	t1 = now();
+	t1 = cpu_now();
 	for (int j = 0; j < 3 && !status; j++)
 		err = fmax(err, mob_verify_relerr(r.value[j],
 						  mob_param_get(p, pb.free[j].param)));
@@ -532,6 +680,10 @@ static int longest_name(void)
 			w = (int)strlen(kernels[i].name);
 	if ((int)strlen(SIM_BENCH_NAME) > w)
 		w = (int)strlen(SIM_BENCH_NAME);
+	if ((int)strlen(SIM_FREE_BENCH_NAME) > w)
+		w = (int)strlen(SIM_FREE_BENCH_NAME);
+	if ((int)strlen(EST_BENCH_NAME) > w)
+		w = (int)strlen(EST_BENCH_NAME);
 	return w > (int)strlen(FIT_LINE) ? w : (int)strlen(FIT_LINE);
 }
 
@@ -559,6 +711,10 @@ int mob_bench_run_opts(FILE *out, mob_table_fmt fmt, int precision,
 		status = bench_kernels(&b);
 	if (!status)
 		status = bench_simulate(&b);
+	if (!status)
+		status = bench_simulate_free(&b);
+	if (!status)
+		status = bench_estimate(&b);
 	return status ? status : bench_fit(&b);
 }
 
