@@ -324,6 +324,49 @@ START_TEST(test_trace_reader_is_strtod)
 }
 END_TEST
 
+/* The fast path takes what tables print (10 significant digits of
+ * values 1e-12 .. 1e12: exponents -21 .. 2) and gives strtod's double;
+ * it leaves to strtod what it cannot do exactly. */
+START_TEST(test_fast_number_path)
+{
+	static const char *const fast[] = { "0.1", "5.000183693e-08", "99.99999",
+					    "-7e+03", "1E5", ".5", "5.", "-0",
+					    "1e22", "1e-22", "9007199254740992" };
+	static const char *const slow[] = { "1e23", "1e-23", "9007199254740993",
+					    "0x1p3", "1.0000000000000001e-05",
+					    "inf", "nan", "1e", "." };
+	gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+
+	for (size_t i = 0; i < sizeof fast / sizeof fast[0]; i++) {
+		double v, want = strtod(fast[i], NULL);
+
+		ck_assert_msg(mob_datafile_fast_number(fast[i], fast[i] + strlen(fast[i]),
+						       &v) == 0, "'%s' not fast", fast[i]);
+		ck_assert_msg(memcmp(&v, &want, sizeof v) == 0, "'%s': %a, strtod %a",
+			      fast[i], v, want);
+	}
+	for (size_t i = 0; i < sizeof slow / sizeof slow[0]; i++) {
+		double v;
+
+		ck_assert_msg(mob_datafile_fast_number(slow[i], slow[i] + strlen(slow[i]),
+						       &v) == -1, "'%s' taken", slow[i]);
+	}
+	for (int i = 0; i < 20000; i++) {
+		char cell[40];
+		double v, want, x = (i & 2 ? -1 : 1) * (1 + 9 * gsl_rng_uniform(r)) *
+				    pow(10, gsl_rng_uniform_int(r, 24) - 12.0);
+
+		snprintf(cell, sizeof cell, i & 1 ? "%.10g" : "%.9e", x);
+		want = strtod(cell, NULL);
+		ck_assert_msg(mob_datafile_fast_number(cell, cell + strlen(cell), &v) == 0,
+			      "'%s' not fast", cell);
+		ck_assert_msg(memcmp(&v, &want, sizeof v) == 0, "'%s': %a, strtod %a",
+			      cell, v, want);
+	}
+	gsl_rng_free(r);
+}
+END_TEST
+
 /* What strtod does not take all of stays an error naming the line. */
 START_TEST(test_trace_reader_refuses)
 {
@@ -365,6 +408,7 @@ static Suite *estimate_suite(void)
 	tcase_add_test(tc, test_grid_dt);
 	tcase_add_test(tc, test_trace_reader_is_strtod);
 	tcase_add_test(tc, test_trace_reader_refuses);
+	tcase_add_test(tc, test_fast_number_path);
 	suite_add_tcase(s, tc);
 	return s;
 }

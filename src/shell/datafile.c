@@ -666,72 +666,92 @@ static const double exact_tens[23] = {
 	1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
 };
 
+static int is_digit(char c)
+{
+	return (unsigned)(c - '0') < 10;
+}
+
+/* The digits at *p into *w (10 w + d each; wraps beyond 19 digits, which
+ * the caller refuses), *p moved past them; how many. */
+static long take_digits(const char **p, uint64_t *w)
+{
+	const char *q = *p;
+
+	long n;
+
+	for (; is_digit(*q); q++)
+		*w = 10 * *w + (uint64_t)(*q - '0');
+	n = q - *p;
+	*p = q;
+	return n;
+}
+
 /* The decimal s..end, [+-]digits[.digits][(e|E)[+-]digits], as w 10^exp10
  * with w < 2^64; -1 when it is not of that form or has more than 19
- * significant digits (strtod's business). */
+ * significant digits (strtod's business).  The cell ends at a blank or
+ * the line's NUL, where every loop here stops. */
 static int decimal_parts(const char *s, const char *end, uint64_t *w,
 			 int *exp10, int *neg)
 {
-	const char *p = s;
-	int digits = 0, any = 0, ex = 0, point = 0;
+	const char *p = s + (*s == '-' || *s == '+'), *lead = p;
+	long sig, frac = 0;
 
+	*neg = *s == '-';
 	*w = 0;
-	*neg = p < end && *p == '-';
-	if (p < end && (*p == '-' || *p == '+'))
+	while (*p == '0')
 		p++;
-	for (; p < end && ((*p >= '0' && *p <= '9') || (*p == '.' && !point));
-	     p++) {
-		if (*p == '.') {
-			point = 1;
-			continue;
-		}
-		any = 1;
-		if (*w || *p != '0') {
-			if (++digits > 19)
-				return -1;
-			*w = 10 * *w + (uint64_t)(*p - '0');
-		}
-		ex -= point;
-	}
-	if (!any)
-		return -1;
-	if (p < end && (*p == 'e' || *p == 'E')) {
-		int eneg, ev = 0;
+	sig = take_digits(&p, w);
+	if (*p == '.') {
+		const char *f = ++p;
 
-		p++;
-		eneg = p < end && *p == '-';
-		if (p < end && (*p == '-' || *p == '+'))
-			p++;
-		if (p == end)
+		if (*w == 0)	/* 0.000123: zeros that are no digits of w */
+			while (*p == '0')
+				p++;
+		sig += take_digits(&p, w);
+		frac = p - f;
+	}
+	if (p == lead || (p == lead + 1 && *lead == '.') || sig > 19)
+		return -1;
+	*exp10 = -(int)frac;
+	if (*p == 'e' || *p == 'E') {
+		int eneg = p[1] == '-', ev = 0;
+
+		p += 1 + (p[1] == '-' || p[1] == '+');
+		if (!is_digit(*p))
 			return -1;
-		for (; p < end && *p >= '0' && *p <= '9'; p++)
+		for (; is_digit(*p); p++)
 			if (ev < 100000)
 				ev = 10 * ev + (*p - '0');
-		ex += eneg ? -ev : ev;
+		*exp10 += eneg ? -ev : ev;
 	}
-	*exp10 = ex;
 	return p == end ? 0 : -1;
 }
 
-/* The cell s..end as strtod reads it (all of it, else -1), bit for bit:
- * a significand w <= 2^53 and |exp10| <= 22 are both exact doubles, so
- * w * 10^e or w / 10^-e is one correctly rounded operation, the value
- * strtod rounds to (Clinger, PLDI 1990, the "fast path"); every other
- * cell (more digits, a far exponent, inf, nan, hex) goes to strtod. */
-static int cell_number(char *s, char *end, double *v)
+int mob_datafile_fast_number(const char *s, const char *end, double *v)
 {
 	uint64_t w;
-	int exp10, neg, status;
+	int exp10, neg;
+	double d;
+
+	if (decimal_parts(s, end, &w, &exp10, &neg) ||
+	    w > (UINT64_C(1) << 53) || exp10 < -22 || exp10 > 22)
+		return -1;
+	d = (double)w;
+	d = exp10 < 0 ? d / exact_tens[-exp10] : d * exact_tens[exp10];
+	*v = neg ? -d : d;
+	return 0;
+}
+
+/* The cell s..end as strtod reads it (all of it, else -1), bit for bit:
+ * by the fast path, or strtod for every other cell (more digits, a far
+ * exponent, inf, nan, hex). */
+static int cell_number(char *s, char *end, double *v)
+{
+	int status;
 	char keep;
 
-	if (decimal_parts(s, end, &w, &exp10, &neg) == 0 &&
-	    w <= (UINT64_C(1) << 53) && exp10 >= -22 && exp10 <= 22) {
-		double d = (double)w;
-
-		d = exp10 < 0 ? d / exact_tens[-exp10] : d * exact_tens[exp10];
-		*v = neg ? -d : d;
+	if (mob_datafile_fast_number(s, end, v) == 0)
 		return 0;
-	}
 	keep = *end;
 	*end = '\0';
 	status = number(s, v);

@@ -79,4 +79,13 @@ void mob_datafile_free_groups(mob_data_group *groups, int n);
 int mob_datafile_read_trace(const char *path, int tcol, int xcol, size_t max,
 			    double **t, double **x, size_t *n, mob_error *e);
 
+/* The number s..end (end at a blank or the NUL after it) by the exact
+ * fast path of the trace reader alone: [+-]digits[.digits][e[+-]digits]
+ * with at most 19 significant digits, a significand w <= 2^53 and a
+ * decimal exponent |e| <= 22, so that w and 10^|e| are exact doubles and
+ * w * 10^e (or w / 10^-e) is one correctly rounded operation: strtod's
+ * double, bit for bit (Clinger, PLDI 1990).  0, or -1 when the cell needs
+ * strtod itself. */
+int mob_datafile_fast_number(const char *s, const char *end, double *v);
+
 #endif
