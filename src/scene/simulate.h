@@ -12,10 +12,12 @@
  * a node from the MSD at its three lags), since c is smooth there (its
  * singularities lie near |Im ln k| = pi/2, the MSD being analytic for
  * Re t > 0).  Each panel's error is measured against the interpolant on
- * every other node and goes into cerr, so the covariance stays exact to
- * its stated bound (mob_sim_info.interp_err: ~1e-9 of c(0) at most; at
- * rbc, 1e-9 of c(k) itself): 1e6 samples cost ~700 MSD evaluations,
- * not 1e6.  c(0..m), m = n - 1, is
+ * every other node and goes into cerr (with the nodes' own error, that
+ * of the MSD and the rounding of the difference, ~4 eps k MSD(dt) as
+ * for a direct difference), so the covariance stays exact to its stated
+ * bound (mob_sim_info.interp_err: 8e-9 of c(0) at 1e6 rbc samples, 2e-10
+ * at 2e4; the interpolation alone is below 1e-10 of c(0), bench's
+ * simulate_free line): 1e6 samples cost 757 MSD evaluations, not 1e6.  c(0..m), m = n - 1, is
  * embedded in a circulant of size 2m whose eigenvalues (a DCT-I, FFTW3)
  * must not be negative beyond the rounding and the covariance's own
  * error; then x_0 = 0 and x is the cumulative sum.
