@@ -39,6 +39,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/tension.c src/theory/tension.h \
 	src/theory/order.c src/theory/order.h \
 	src/theory/wall_exact.c src/theory/wall_exact.h \
+	src/theory/exact.c src/theory/exact.h \
 	src/theory/rotation.c src/theory/rotation.h
 libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
@@ -151,7 +152,7 @@ TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_un
 	tests/test_property tests/test_estimate tests/test_tension \
 	tests/test_simulate tests/test_fit tests/test_vacf_unsteady \
 	tests/test_wall_unsteady \
-	tests/test_rotation
+	tests/test_rotation tests/test_exact
 else
 TEST_UNITS =
 endif
@@ -186,6 +187,9 @@ tests_test_order_SOURCES = tests/test_order.c tests/tol.h tests/check_run.h
 tests_test_order_LDADD = $(TEST_LIBS)
 tests_test_order_CFLAGS = $(TEST_CFLAGS)
 
+tests_test_exact_SOURCES = tests/test_exact.c tests/tol.h tests/check_run.h
+tests_test_exact_LDADD = $(TEST_LIBS)
+tests_test_exact_CFLAGS = $(TEST_CFLAGS)
 tests_test_wall_exact_SOURCES = tests/test_wall_exact.c tests/tol.h tests/check_run.h
 tests_test_wall_exact_LDADD = $(TEST_LIBS)
 tests_test_wall_exact_CFLAGS = $(TEST_CFLAGS)

@@ -1,0 +1,486 @@
+/* exact.c - the exact finite-size self-mobility (exact.h): Galerkin on
+ * the sphere with the membrane-reflected Green's function in plane
+ * waves. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_sf_bessel.h>
+#include "exact.h"
+
+#define NKERN 3			/* area, bending, shear (transverse) */
+enum { K_AREA, K_BEND, K_SHEAR };
+#define DL 6			/* the second truncation is L + DL */
+#define GL_STEP 8		/* Gauss-Legendre sizes are multiples of it */
+#define GL_MAX 1024
+/* the lowest q node times (h + 1): below it the geometry is frozen, an
+ * error O(Q0^2) (measured 5e-13 par at h = 5; 1e-5 gave 2e-11) */
+#define Q0 1e-6
+
+struct mob_exact_geom {
+	double h;
+	int m, L, nb;		/* azimuthal order, degree, basis size */
+	int nq;
+	double ht;		/* step in ln q */
+	double *q;		/* nodes */
+	double complex *A[NKERN];	/* A[k][n * nb + j] */
+	double *amax[NKERN];	/* max_j |A_kj|^2 at node n */
+};
+
+/* Basis functions per degree: radial, gradient (and toroidal for m = 1). */
+static int types(int m)
+{
+	return m == 0 ? 2 : 3;
+}
+
+int mob_exact_geom_nodes(const mob_exact_geom *g)
+{
+	return g->nq;
+}
+
+/* The half-width of the strip around the real ln q axis where the
+ * integrand is analytic and bounded: the bending kernel's pole at
+ * arg x = -pi/6, and near contact the growth of e^{-i q x - q z} off the
+ * real q axis (bounded while h cos(arg q) > 1). */
+static double strip_width(double h)
+{
+	return fmin(M_PI / 6, 0.8 * acos(1 / h));
+}
+
+/* The Legendre polynomials P_l(c) and P_l'(c), l = 0..L. */
+static void legendre(int L, double c, double *P, double *dP)
+{
+	P[0] = 1;
+	dP[0] = 0;
+	if (L < 1)
+		return;
+	P[1] = c;
+	dP[1] = 1;
+	for (int l = 1; l < L; l++) {
+		P[l + 1] = ((2 * l + 1) * c * P[l] - l * P[l - 1]) / (l + 1);
+		dP[l + 1] = dP[l - 1] + (2 * l + 1) * P[l];
+	}
+}
+
+/* The r^, theta^, phi^ amplitudes (a, b, f) of basis function (l, type)
+ * at c = cos(theta), s = sin(theta), without the e^{i m phi}. */
+static void basis_amp(int m, int l, int type, double c, double s,
+		      const double *P, const double *dP, double complex *a,
+		      double complex *b, double complex *f)
+{
+	double L1 = l * (l + 1.0), rt = sqrt(L1);
+
+	*a = *b = *f = 0;
+	if (m == 0) {
+		double N = sqrt((2 * l + 1) / (4 * M_PI));
+
+		if (type == 0)
+			*a = N * P[l];
+		else
+			*b = -N * s * dP[l] / rt;
+		return;
+	}
+	/* m = 1: Y = N sin(theta) P_l'(c) e^{i phi}; Y/sin = N P_l',
+	 * dY/dtheta = N (l(l+1) P_l - c P_l') */
+	double N = sqrt((2 * l + 1) / (4 * M_PI * L1));
+	double over_s = N * dP[l], dth = N * (L1 * P[l] - c * dP[l]);
+
+	if (type == 0) {
+		*a = N * s * dP[l];
+	} else if (type == 1) {
+		*b = dth / rt;
+		*f = I * over_s / rt;
+	} else {
+		*b = -I * over_s / rt;
+		*f = dth / rt;
+	}
+}
+
+/* Gauss-Legendre tables, allocated on first use per size. */
+typedef struct gl_cache {
+	gsl_integration_glfixed_table *t[GL_MAX / GL_STEP + 1];
+} gl_cache;
+
+static const gsl_integration_glfixed_table *gl_table(gl_cache *c, int n)
+{
+	int i = (n + GL_STEP - 1) / GL_STEP;
+
+	if (i > GL_MAX / GL_STEP)
+		i = GL_MAX / GL_STEP;
+	if (!c->t[i])
+		c->t[i] = gsl_integration_glfixed_table_alloc(i * GL_STEP);
+	return c->t[i];
+}
+
+static void gl_cache_free(gl_cache *c)
+{
+	for (int i = 0; i <= GL_MAX / GL_STEP; i++)
+		if (c->t[i])
+			gsl_integration_glfixed_table_free(c->t[i]);
+}
+
+/* The projections A_kj(q) of every basis function at one q (exact.h):
+ * the azimuthal integral in Bessel functions, the polar one by
+ * Gauss-Legendre in c = cos(theta). */
+static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
+		   double *dP)
+{
+	double q = g->q[n], h = g->h;
+	int nc = g->L + (int)ceil(1.2 * q) + 24;
+	const gsl_integration_glfixed_table *t = gl_table(gc, nc);
+	double complex *out[NKERN];
+	int T = types(g->m);
+
+	if (!t)
+		return GSL_ENOMEM;
+	for (int k = 0; k < NKERN; k++) {
+		out[k] = g->A[k] + (size_t)n * g->nb;
+		memset(out[k], 0, sizeof(double complex) * g->nb);
+	}
+	for (size_t i = 0; i < t->n; i++) {
+		double c, w, s, z, e, qs, J0, J1, J2;
+		double complex I0, Ic, Is;
+
+		gsl_integration_glfixed_point(-1, 1, i, &c, &w, t);
+		s = sqrt((1 - c) * (1 + c));
+		z = h + c;
+		e = w * exp(-q * z);
+		if (e == 0)
+			continue;
+		qs = q * s;
+		J0 = gsl_sf_bessel_J0(qs);
+		J1 = gsl_sf_bessel_J1(qs);
+		J2 = gsl_sf_bessel_Jn(2, qs);
+		/* int e^{-i qs cos phi} e^{i m phi} {1, cos phi, sin phi} dphi */
+		if (g->m == 0) {
+			I0 = 2 * M_PI * J0;
+			Ic = -2 * M_PI * I * J1;
+			Is = 0;
+		} else {
+			I0 = -2 * M_PI * I * J1;
+			Ic = M_PI * (J0 - J2);
+			Is = I * M_PI * (J0 + J2);
+		}
+		legendre(g->L, c, P, dP);
+		for (int l = 1; l <= g->L; l++)
+			for (int ty = 0; ty < T; ty++) {
+				int j = T * (l - 1) + ty;
+				double complex a, b, f, X, Y, Z, hor;
+
+				basis_amp(g->m, l, ty, c, s, P, dP, &a, &b, &f);
+				hor = a * s + b * c;
+				X = hor * Ic - f * Is;
+				Y = hor * Is + f * Ic;
+				Z = (a * c - b * s) * I0;
+				out[K_AREA][j] += e * ((1 - q * z) * X + I * q * z * Z);
+				out[K_BEND][j] += e * (I * q * z * X + (1 + q * z) * Z);
+				out[K_SHEAR][j] += e * Y;
+			}
+	}
+	for (int k = 0; k < NKERN; k++) {
+		double a = 0;
+
+		for (int j = 0; j < g->nb; j++)
+			a = fmax(a, creal(out[k][j] * conj(out[k][j])));
+		g->amax[k][n] = a;
+	}
+	return GSL_SUCCESS;
+}
+
+int mob_exact_geom_new(double h, mob_dir dir, int L, mob_exact_geom **out)
+{
+	mob_exact_geom *g;
+	gl_cache gc = { { 0 } };
+	double q0, qmax, *P, *dP;
+	int status = GSL_SUCCESS;
+
+	*out = NULL;
+	if (!(h >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS) && h <= MOB_EXACT_H_MAX)
+	    || L < 1 || L > 400)
+		return GSL_EDOM;
+	g = calloc(1, sizeof *g);
+	if (!g)
+		return GSL_ENOMEM;
+	g->h = h;
+	g->m = dir == MOB_PAR ? 1 : 0;
+	g->L = L;
+	g->nb = types(g->m) * L;
+	g->ht = 2 * M_PI * strip_width(h) / 34;
+	q0 = Q0 / (h + 1);
+	qmax = 30 / (h - 1);
+	g->nq = (int)ceil(log(qmax / q0) / g->ht) + 1;
+	g->q = malloc(sizeof(double) * g->nq);
+	P = malloc(sizeof(double) * (L + 1));
+	dP = malloc(sizeof(double) * (L + 1));
+	for (int k = 0; k < NKERN; k++) {
+		g->A[k] = malloc(sizeof(double complex) * g->nq * g->nb);
+		g->amax[k] = malloc(sizeof(double) * g->nq);
+		if (!g->A[k] || !g->amax[k])
+			status = GSL_ENOMEM;
+	}
+	if (!g->q || !P || !dP)
+		status = GSL_ENOMEM;
+	for (int n = 0; n < g->nq && !status; n++) {
+		g->q[n] = q0 * exp(n * g->ht);
+		status = project(g, &gc, n, P, dP);
+	}
+	gl_cache_free(&gc);
+	free(P);
+	free(dP);
+	if (status) {
+		mob_exact_geom_free(g);
+		return status;
+	}
+	*out = g;
+	return GSL_SUCCESS;
+}
+
+void mob_exact_geom_free(mob_exact_geom *g)
+{
+	if (!g)
+		return;
+	free(g->q);
+	for (int k = 0; k < NKERN; k++) {
+		free(g->A[k]);
+		free(g->amax[k]);
+	}
+	free(g);
+}
+
+void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k)
+{
+	k->beta = g->beta;
+	k->beta_t = g->beta_t;
+	k->beta_b = g->beta_b;
+	k->area = k->shear = k->bend = 1;
+}
+
+/* K_A, K_B, K_T at x = q h (exact.h); 0 for a dropped or absent kernel,
+ * 1 for a hard one. */
+static void kernels_at(const mob_exact_kernels *k, double x,
+		       double complex K[NKERN])
+{
+	double B = k->beta_b / 2;
+
+	B = B * B * B;
+	K[K_AREA] = !k->area || !(k->beta < INFINITY) ? 0
+		: 2 * x / (2 * x + I * k->beta);
+	K[K_SHEAR] = !k->shear || !(k->beta_t < INFINITY) ? 0
+		: 2 * x / (2 * x + I * k->beta_t);
+	K[K_BEND] = !k->bend || !(B < INFINITY) ? 0
+		: x * x * x / (x * x * x + I * B);
+}
+
+/* The weights of node n for each kernel, -h_t q K/(8 pi) (area, bending)
+ * and -h_t q K/(4 pi) (shear); node 0 carries the whole trapezoid sum
+ * below it with the geometry frozen there (exact.h). */
+static void node_weights(const mob_exact_geom *g, const mob_exact_kernels *k,
+			 int n, double complex w[NKERN])
+{
+	double complex K[NKERN];
+	static const double c[NKERN] = { -1 / (8 * M_PI), -1 / (8 * M_PI),
+					  -1 / (4 * M_PI) };
+
+	for (int i = 0; i < NKERN; i++)
+		w[i] = 0;
+	if (n > 0) {
+		kernels_at(k, g->q[n] * g->h, K);
+		for (int i = 0; i < NKERN; i++)
+			w[i] = c[i] * g->ht * g->q[n] * K[i];
+		return;
+	}
+	for (int j = 0;; j--) {
+		double q = g->q[0] * exp(j * g->ht);
+
+		kernels_at(k, q * g->h, K);
+		for (int i = 0; i < NKERN; i++)
+			w[i] += c[i] * g->ht * q * K[i];
+		if (q < 1e-18 * g->q[0])
+			break;
+	}
+}
+
+/* The free-space Galerkin blocks (exact.h) into M (nb x nb, row major). */
+static void free_space(const mob_exact_geom *g, double complex *M)
+{
+	int T = types(g->m), nb = g->nb;
+
+	for (int l = 1; l <= g->L; l++) {
+		double L1 = l * (l + 1.0), rt = sqrt(L1);
+		double den = (2 * l - 1.0) * (2 * l + 1) * (2 * l + 3);
+		int j = T * (l - 1);
+
+		M[j * nb + j] = 2 * L1 / den;
+		M[j * nb + j + 1] = M[(j + 1) * nb + j] = 3 * rt / den;
+		M[(j + 1) * nb + j + 1] = (2 * L1 + 3) / den;
+		if (T == 3)
+			M[(j + 2) * nb + j + 2] = 1 / (2 * l + 1.0);
+	}
+}
+
+/* M += sum over nodes and kernels of w conj(A_i) A_j, leaving out the
+ * nodes whose whole contribution is below 1e-18 (the entries of M are of
+ * order 0.1: D's). */
+static void add_reflection(const mob_exact_geom *g, const mob_exact_kernels *k,
+			   double complex *M)
+{
+	int nb = g->nb;
+
+	for (int n = 0; n < g->nq; n++) {
+		double complex w[NKERN];
+
+		node_weights(g, k, n, w);
+		for (int kk = 0; kk < NKERN; kk++) {
+			const double complex *A = g->A[kk] + (size_t)n * nb;
+
+			if (cabs(w[kk]) * g->amax[kk][n] < 1e-18)
+				continue;
+			for (int i = 0; i < nb; i++) {
+				double complex wa = w[kk] * conj(A[i]);
+
+				if (wa == 0)
+					continue;
+				for (int j = 0; j < nb; j++)
+					M[i * nb + j] += wa * A[j];
+			}
+		}
+	}
+}
+
+/* The rigid modes' coefficients: translation U = x^ + i y^ (par) or z^
+ * (perp), Y r^ + r grad Y of Y = P_1^m e^{i m phi}; rotation
+ * Omega = x^ + i y^, -r^ x r grad Y. */
+static void rigid_modes(const mob_exact_geom *g, double complex *uT,
+			double complex *uR)
+{
+	int T = types(g->m);
+	double N = g->m == 0 ? sqrt(3 / (4 * M_PI)) : sqrt(3 / (8 * M_PI));
+
+	memset(uT, 0, sizeof(double complex) * g->nb);
+	memset(uR, 0, sizeof(double complex) * g->nb);
+	uT[0] = 1 / N;
+	uT[1] = sqrt(2.0) / N;
+	if (T == 3)
+		uR[2] = -sqrt(2.0) / N;
+}
+
+int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
+		    double complex *mu)
+{
+	int nb = g->nb, s, status;
+	gsl_matrix_complex *M = gsl_matrix_complex_calloc(nb, nb);
+	gsl_vector_complex *b = gsl_vector_complex_alloc(nb);
+	gsl_vector_complex *x[2] = { gsl_vector_complex_alloc(nb),
+				     gsl_vector_complex_alloc(nb) };
+	gsl_permutation *p = gsl_permutation_alloc(nb);
+	double complex *u[2], Z[2][2];
+	double kappa = g->m == 0 ? 1 : 0.5;	/* F = F_c (x^ + i y^) */
+	int nmodes = g->m == 0 ? 1 : 2;
+
+	u[0] = malloc(sizeof(double complex) * nb);
+	u[1] = malloc(sizeof(double complex) * nb);
+	if (!M || !b || !x[0] || !x[1] || !p || !u[0] || !u[1]) {
+		status = GSL_ENOMEM;
+		goto out;
+	}
+	free_space(g, (double complex *)M->data);
+	add_reflection(g, k, (double complex *)M->data);
+	rigid_modes(g, u[0], u[1]);
+	status = gsl_linalg_complex_LU_decomp(M, p, &s);
+	for (int a = 0; a < nmodes && !status; a++) {
+		memcpy(b->data, u[a], sizeof(double complex) * nb);
+		status = gsl_linalg_complex_LU_solve(M, p, b, x[a]);
+	}
+	for (int a = 0; a < nmodes && !status; a++)
+		for (int c = 0; c < nmodes; c++) {
+			const double complex *f = (const double complex *)x[c]->data;
+			double complex sum = 0;
+
+			for (int i = 0; i < nb; i++)
+				sum += conj(u[a][i]) * f[i];
+			Z[a][c] = kappa * sum;
+		}
+	if (!status) {
+		double complex z = g->m == 0 ? Z[0][0]
+			: Z[0][0] - Z[0][1] * Z[1][0] / Z[1][1];
+
+		*mu = 6 * M_PI / z;
+		if (!isfinite(creal(*mu)) || !isfinite(cimag(*mu)))
+			status = GSL_ESING;
+	}
+out:
+	gsl_matrix_complex_free(M);
+	gsl_vector_complex_free(b);
+	gsl_vector_complex_free(x[0]);
+	gsl_vector_complex_free(x[1]);
+	gsl_permutation_free(p);
+	free(u[0]);
+	free(u[1]);
+	return status;
+}
+
+/* Measured against the exact wall (the slowest case): the error of
+ * degree L falls like e^{-c L sqrt(h - 1)}; this L gives about 1e-9 at L
+ * and 1e-11 at L + 6 from h = 1.05 (L = 44) to 1e3 (L = 4). */
+int mob_exact_degree(double h)
+{
+	return (int)ceil(3 + 9 / sqrt(h - 1));
+}
+
+int mob_exact_ctx_init(mob_exact_ctx *c, mob_dir dir, double h)
+{
+	int L = mob_exact_degree(h), status;
+
+	c->lo = c->hi = NULL;
+	c->h = h;
+	c->dir = dir;
+	status = mob_exact_geom_new(h, dir, L, &c->lo);
+	if (!status)
+		status = mob_exact_geom_new(h, dir, L + DL, &c->hi);
+	if (status)
+		mob_exact_ctx_free(c);
+	return status;
+}
+
+void mob_exact_ctx_free(mob_exact_ctx *c)
+{
+	mob_exact_geom_free(c->lo);
+	mob_exact_geom_free(c->hi);
+	c->lo = c->hi = NULL;
+}
+
+int mob_exact_delta_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
+		      mob_cresult *r)
+{
+	double complex lo, hi;
+	int status = mob_exact_solve(c->lo, k, &lo);
+
+	if (!status)
+		status = mob_exact_solve(c->hi, k, &hi);
+	if (status)
+		return status;
+	/* beyond the truncation, a floor for the quadratures: doubling the
+	 * Gauss-Legendre nodes moves mu by up to 7e-10 relative near
+	 * contact (h = 1.1, L = 50), 3e-11 from h = 1.5 on */
+	double floor = (c->h < 1.5 ? 1e-9 : 1e-10) * cabs(hi);
+
+	r->val = hi - 1;
+	r->err_re = fabs(creal(hi - lo)) + floor;
+	r->err_im = fabs(cimag(hi - lo)) + floor;
+	return GSL_SUCCESS;
+}
+
+int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
+			 mob_cresult *r)
+{
+	mob_exact_ctx c;
+	int status = mob_exact_ctx_init(&c, dir, h);
+
+	if (status)
+		return status;
+	status = mob_exact_delta_e(&c, k, r);
+	mob_exact_ctx_free(&c);
+	return status;
+}

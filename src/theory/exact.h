@@ -1,0 +1,125 @@
+/* exact.h - the exact steady self-mobility of a rigid sphere (radius R,
+ * centre at height z0 = h R) above the planar membrane of the paper
+ * (Skalak shear and area, Helfrich bending, fluid on both sides), driven
+ * at angular frequency omega: order=exact.  The membrane kernels depend on
+ * omega; the fluid is steady (no model=unsteady, no tension).
+ *
+ * Route: a Galerkin boundary-integral method on the sphere alone.
+ * Chosen over Lamb's multipoles with plane-wave transformations because
+ * every ingredient is either a closed form checked in sympy or a plain
+ * quadrature, and the membrane enters only through the three scalar
+ * kernels of first order (tools/exact_derivation.py).  Units R = eta = 1.
+ *
+ * - Unknown: the traction f the sphere exerts on the fluid, expanded in
+ *   orthonormal vector spherical harmonics of one azimuthal order m (m = 0
+ *   perp: radial Y r^ and gradient r grad Y; m = 1 par: also toroidal
+ *   r^ x r grad Y), degrees l = 1..L (l = 0 radial exerts no force and
+ *   drives no flow).  Galerkin with the same functions:
+ *     (D + E) c = <e_i, U + Omega x r>,
+ *   D the free-space single layer, diagonal per l: the toroidal block
+ *   1/(2l+1) and the radial/gradient block
+ *     [2 l(l+1), 3 sqrt(l(l+1)); 3 sqrt(l(l+1)), 2 l(l+1) + 3]
+ *       / ((2l-1)(2l+1)(2l+3))
+ *   (interior and exterior Lamb solutions matched at r = 1, sympy; l = 1
+ *   gives Stokes' law for the uniform traction).
+ * - E: the membrane-reflected Green's function in the plane-wave
+ *   representation, q along x (l), y transverse (t).  It is a sum of
+ *   three rank-one terms, one per kernel (fluid on both sides decouples
+ *   the membrane's tangential and normal responses):
+ *     G_R(q; z, z') = e^{-q(z+z')} sum_k c_k K_k(q h) o_k(z) (x) p_k(z'),
+ *     area    K_A = 2x/(2x + i beta),        c = -1/(4q),
+ *             p = (l: 1 - q z, z: i q z),  o = conj(p)
+ *     bending K_B = x^3/(x^3 + i beta_b^3/8), c = -1/(4q),
+ *             p = (l: i q z, z: 1 + q z),  o = conj(p)
+ *     shear   K_T = 2x/(2x + i beta_t),      c = -1/(2q),  p = o = t,
+ *   x = q h, so that E_ij = (1/2 pi) int q dq sum_k c_k K_k
+ *   conj(A_ki(q)) A_kj(q) with the plane-wave projections
+ *     A_kj(q) = int_S e^{-i q x - q z} p_k(z) . e_j dS
+ *   (azimuthal average exact for one m).  The projections do not depend
+ *   on omega: mob_exact_geom holds them once per (h, m, L), and each
+ *   frequency costs one q-sum with the kernels and one small complex
+ *   solve.  A_kj: the azimuthal integral in Bessel J_{m-1}, J_m, J_{m+1}
+ *   of q sin(theta), the polar one by Gauss-Legendre in cos(theta) with
+ *   L + 1.2 q + 24 nodes (the integrand is entire in cos(theta)).
+ *   At a hard wall (K = 1) c_k p_k sums to Blake's image; first order
+ *   (uniform traction) gives -9/16 and -9/8 per R/z0.
+ * - q-quadrature: the trapezoidal rule in ln q, step 2 pi d/34 with d
+ *   the analytic half-width of the strip (pi/6 for the bending pole,
+ *   less near contact, where the projections grow off the real axis:
+ *   0.8 acos(1/h)), from q_0 = 1e-5/(h + 1) to q_max = 24/(h - 1) + 12
+ *   (the projections decay as e^{-q(h-1)}).  Below q_0 the geometry is
+ *   frozen at its q_0 value and the kernels summed alone (a scalar sum,
+ *   per omega): error O(q_0^2), so a kernel feature at any small x (beta
+ *   down to 0) costs nothing.
+ * - Par: the torque-free sphere.  The m = 1 solves for translation
+ *   (U = x^ + i y^) and rotation (Omega = x^ + i y^) give the complex
+ *   2x2 resistance Z (force and torque per mode, as wall_exact.h does for
+ *   the wall), mu = 1/(Z11 - Z12 Z21/Z22).  Perp: mu = 1/Z11.
+ * - Truncation: err is the difference between L and L + 6 plus the
+ *   rounding; L is chosen from h (mob_exact_degree) so that err is below
+ *   1e-9 for the steady wall (measured, tests/test_exact.c), which is the
+ *   slowest case (an elastic membrane at omega > 0 is softer).
+ *
+ * Accuracy and reach: 1e-8 relative against Brenner and O'Neill for h
+ * from MOB_EXACT_H_MIN (the degree needed grows like 1/sqrt(h - 1));
+ * below it, GSL_EDOM.  Invisible membrane: Delta mu = 0 exactly.
+ */
+#ifndef MOB_EXACT_H
+#define MOB_EXACT_H
+
+#include "parts.h"
+#include "result.h"
+
+/* The smallest h = z0/R the solver reaches at 1e-8, and the largest
+ * (beyond, the far field is first order plus O(eps^3) below rounding). */
+#define MOB_EXACT_H_MIN 1.05
+#define MOB_EXACT_H_MAX 1e6
+
+/* The precomputed geometry of one (h, direction, L). */
+typedef struct mob_exact_geom mob_exact_geom;
+
+/* GSL_EDOM for h outside [MOB_EXACT_H_MIN, MOB_EXACT_H_MAX] or L < 1,
+ * GSL_ENOMEM. */
+int mob_exact_geom_new(double h, mob_dir dir, int L, mob_exact_geom **out);
+void mob_exact_geom_free(mob_exact_geom *g);
+int mob_exact_geom_nodes(const mob_exact_geom *g); /* q nodes */
+
+/* The three kernels' scales: K_A = 2x/(2x + i beta), K_T with beta_t,
+ * K_B = x^3/(x^3 + i beta_b^3/8).  0 is a hard part, inf an absent one. */
+typedef struct mob_exact_kernels {
+	double beta, beta_t, beta_b;
+	/* 1 to keep, 0 to drop each kernel (a part's own exact solution) */
+	int area, shear, bend;
+} mob_exact_kernels;
+
+/* The kernels of a set's groups, all parts kept. */
+void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k);
+
+/* mu/mu0 at truncation L of g (no error estimate: one truncation). */
+int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
+		    double complex *mu);
+
+/* The degree L that mob_exact_mobility_e uses at h. */
+int mob_exact_degree(double h);
+
+/* A pair of truncations (L and L + 6) at one h: the context a frequency
+ * sweep reuses. */
+typedef struct mob_exact_ctx {
+	mob_exact_geom *lo, *hi;
+	double h;
+	mob_dir dir;
+} mob_exact_ctx;
+
+int mob_exact_ctx_init(mob_exact_ctx *c, mob_dir dir, double h);
+void mob_exact_ctx_free(mob_exact_ctx *c);
+
+/* Delta mu/mu0 = mu/mu0 - 1 (the whole correction; R/z0 included), err
+ * the difference between the truncations plus the rounding. */
+int mob_exact_delta_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
+		      mob_cresult *r);
+
+/* The same without a context (builds and frees one). */
+int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
+			 mob_cresult *r);
+
+#endif

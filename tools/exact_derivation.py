@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Derivation of src/theory/exact.h (sympy; a few minutes).
+
+1. The membrane-reflected Green's function for a source at height h and a
+   field point at z (both above the membrane at z = 0), plane wave q along
+   l, from the same equations as tools/rotation_derivation.py, written in
+   the first-order kernels kA = 2x/(2x + i beta), kB = x^3/(x^3 + i B),
+   kT = 2x/(2x + i beta_t): it is linear in them with no remainder, and
+   each kernel's coefficient is rank one, c_k o_k(z) (x) p_k(h)
+   (exact.h).
+2. The free-space single layer on the unit sphere (eta = 1) on the
+   radial/gradient harmonics of degree l: interior and exterior Lamb
+   solutions, velocity continuous, traction jump -f.
+"""
+import sympy as sp
+
+q, h, eta = sp.symbols('q h eta', positive=True)
+z = sp.symbols('z', real=True)
+a, a_s, ab3 = sp.symbols('alpha alpha_s alpha_b3')
+I = sp.I
+
+
+def between(up, mid, lo, jumps_z0, jumps_0, unknowns):
+    eqs = [e.subs(z, h) for e in jumps_z0(up, mid)]
+    eqs += [e.subs(z, 0) for e in jumps_0(mid, lo)]
+    return sp.simplify(mid.subs(sp.solve(eqs, unknowns, dict=True)[0]))
+def v_z(Fz, Fl):
+    A = sp.symbols('A1:9')
+    up = (A[0] + A[1] * z) * sp.exp(-q * z)
+    mid = (A[2] + A[3] * z) * sp.exp(-q * z) + (A[4] + A[5] * z) * sp.exp(q * z)
+    lo = (A[6] + A[7] * z) * sp.exp(q * z)
+    d = lambda f, n: sp.diff(f, z, n)
+    at_z0 = lambda u, m: [u - m, d(u - m, 1), d(u - m, 2) - I * q * Fl / eta,
+                          d(u - m, 3) - q**2 * Fz / eta]
+    at_0 = lambda m, l: [m - l, d(m - l, 1),
+                         d(m - l, 2) + 4 * I * a * q**2 * d(m, 1),
+                         d(m - l, 3) - 4 * I * ab3 * q**6 * m]
+    return between(up, mid, lo, at_z0, at_0, A)
+def v_t():
+    C = sp.symbols('C1:5')
+    up = C[0] * sp.exp(-q * z)
+    mid = C[1] * sp.exp(q * z) + C[2] * sp.exp(-q * z)
+    lo = C[3] * sp.exp(q * z)
+    d = lambda f: sp.diff(f, z)
+    at_z0 = lambda u, m: [u - m, d(u - m) + 1 / eta]
+    at_0 = lambda m, l: [m - l, d(m - l) + I * a_s * q**2 * m]
+    return between(up, mid, lo, at_z0, at_0, C)
+def reflected(G):
+    return sp.simplify(G - G.subs({a: 0, a_s: 0, ab3: 0}))
+Rzz, Rzl, Rtt = reflected(v_z(1, 0)), reflected(v_z(0, 1)), reflected(v_t())
+Rlz = I / q * sp.diff(Rzz, z)
+Rll = I / q * sp.diff(Rzl, z)
+kA, kB, kT = sp.symbols('kA kB kT')
+sub = {a: I * kA / (q * (1 - kA)), ab3: I * kB / (q**3 * (1 - kB)),
+       a_s: 2 * I * kT / (q * (1 - kT))}
+for key, R in {'zz': Rzz, 'zl': Rzl, 'lz': Rlz, 'll': Rll, 'tt': Rtt}.items():
+    e = sp.expand(sp.cancel(sp.together(sp.simplify(
+        (R * sp.exp(q * (z + h)) * eta).subs(sub)))))
+    print('G_%s e^{q(z+h)}:' % key,
+          ' + '.join('%s (%s)' % (k, sp.factor(sp.diff(e, k))) for k in (kA, kB, kT)
+                     if sp.diff(e, k) != 0),
+          '| remainder', sp.simplify(e.subs({kA: 0, kB: 0, kT: 0})))
+
+r, mu = sp.symbols('r mu', positive=True)
+l = sp.symbols('l', positive=True, integer=True)
+
+
+def lamb(n, P, Q):
+    """U_r, U_psi, t_r, t_psi at r = 1 of Lamb's solution with p = P r^n Y,
+    Phi = Q r^n Y (n = l inside, -l-1 outside)."""
+    c1 = (n + 3) / (2 * mu * (n + 1) * (2 * n + 3))
+    c2 = -n / (mu * (n + 1) * (2 * n + 3))
+    Ur = Q * n * r**(n - 1) + P * (c1 * n + c2) * r**(n + 1)
+    Up = Q * r**(n - 1) + P * c1 * r**(n + 1)
+    tr = -P * r**n + 2 * mu * sp.diff(Ur, r)
+    tp = mu * (r * sp.diff(Up / r, r) + Ur / r)
+    return [sp.simplify(e.subs(r, 1)) for e in (Ur, Up, tr, tp)]
+
+
+Pi, Qi, Po, Qo, fr, fp = sp.symbols('Pi Qi Po Qo fr fp')
+i_, o_ = lamb(l, Pi, Qi), lamb(-l - 1, Po, Qo)
+sol = sp.solve([i_[0] - o_[0], i_[1] - o_[1], o_[2] - i_[2] + fr, o_[3] - i_[3] + fp],
+               [Pi, Qi, Po, Qo], dict=True)[0]
+ur, up = sp.simplify(i_[0].subs(sol)), sp.simplify(i_[1].subs(sol))
+M = sp.Matrix([[sp.factor(sp.diff(u, f)) for f in (fr, fp)] for u in (ur, up)])
+print('single layer (u_r, u_psi) per (f_r, f_psi):', M)
+print('l = 1, uniform traction:', sp.simplify(M.subs(l, 1) * sp.Matrix([1, 1])))
