@@ -130,6 +130,137 @@ START_TEST(test_far_field_membrane)
 }
 END_TEST
 
+
+/* The presets at height h and frequency f (Hz). */
+static mob_params preset(int which, double h)
+{
+	mob_params p = mob_params_default();
+
+	if (which == 1) {	/* guv: ks = 0, ka = 0.24 N/m, kb = 20 kT */
+		p.ks = 0;
+		p.ka = 0.24;
+		p.kb = 20 * MOB_KB * p.T;
+	} else if (which == 2) {	/* wall */
+		p.ks = p.ka = p.kb = INFINITY;
+	}
+	p.z0 = h * p.R;
+	return p;
+}
+
+static void kernels_at_f(const mob_params *p, double f, mob_exact_kernels *k)
+{
+	mob_groups g;
+
+	mob_groups_at(p, 2 * M_PI * f, 0, &g);
+	mob_exact_kernels_of(&g, k);
+}
+
+/* Second route for the membrane matrix: the solver's single reflection of
+ * the uniform traction equals order 5 of order.h (Faxen at both ends, one
+ * reflection; first order of parts.h plus the eps^3 and eps^5 terms),
+ * which integrates the same kernels in one dimension by another
+ * quadrature (checked against Arb there).  Both are good to ~1e-13; the
+ * tolerance 1e-11 allows the solver's floor (exact.c). */
+START_TEST(test_first_reflection_is_order5)
+{
+	static const double hs[] = { 1.54, 3, 20 };
+	static const double f[] = { 1e-2, 1e2, 1e4, 1e6, 1e9 };
+
+	for (int dir = 0; dir < 2; dir++)
+		for (int which = 0; which < 3; which++)
+			for (size_t i = 0; i < 3; i++) {
+				mob_exact_geom *g;
+
+				ck_assert_int_eq(mob_exact_geom_new(hs[i], dir, 4, &g), 0);
+				for (size_t j = 0; j < 5; j++) {
+					mob_params p = preset(which, hs[i]);
+					mob_exact_kernels k;
+					mob_mobility m5;
+					double complex d;
+					char what[80];
+
+					kernels_at_f(&p, f[j], &k);
+					ck_assert_int_eq(mob_exact_first_reflection(g, &k, &d), 0);
+					ck_assert_int_eq(mob_model_mobility(&p, dir, 2 * M_PI * f[j],
+						mob_model_with_order(MOB_STEADY, 5), &m5), 0);
+					snprintf(what, sizeof what, "%s preset %d h=%g f=%g",
+						 dir ? "perp" : "par", which, hs[i], f[j]);
+					ck_assert(tol_check(what, creal(d), creal(m5.total.val),
+							    0, 0, 1e-11));
+					ck_assert(tol_check(what, cimag(d), cimag(m5.total.val),
+							    0, 0, 1e-11));
+				}
+				mob_exact_geom_free(g);
+			}
+}
+END_TEST
+
+/* Every preset is passive at every frequency (Re mu > 0; Im Delta mu >=
+ * 0 in the e^{+i omega t} convention), lies between the wall and the free
+ * sphere in its real part, and err stays below 1e-8.  beta and beta_b
+ * from 1e-6 to 1e6: f spans 1e-7..1e9 Hz at rbc's h = 1.53. */
+START_TEST(test_passive_everywhere)
+{
+	static const double hs[] = { 1.1, 1.53, 4 };
+
+	for (int dir = 0; dir < 2; dir++)
+		for (size_t i = 0; i < 3; i++) {
+			mob_exact_ctx c;
+			mob_result w;
+
+			ck_assert_int_eq(mob_exact_ctx_init(&c, dir, hs[i]), 0);
+			ck_assert_int_eq(mob_wall_exact_mobility_e(dir, hs[i], &w), 0);
+			for (int which = 0; which < 2; which++)
+				for (double f = 1e-7; f <= 1.1e9; f *= 10) {
+					mob_params p = preset(which, hs[i]);
+					mob_exact_kernels k;
+					mob_cresult r;
+					double mu;
+
+					kernels_at_f(&p, f, &k);
+					ck_assert_int_eq(mob_exact_delta_e(&c, &k, &r), 0);
+					mu = 1 + creal(r.val);
+					ck_assert(mu > 0);
+					ck_assert(mu >= w.val * (1 - 1e-8) && mu <= 1 + 1e-12);
+					ck_assert(cimag(r.val) >= -1e-12);
+					ck_assert(r.err_re < 1e-8 * mu && r.err_im < 1e-8 * mu);
+				}
+			mob_exact_ctx_free(&c);
+		}
+}
+END_TEST
+
+/* omega -> 0: every membrane is a hard wall (each kernel tends to 1,
+ * parts.h); omega -> inf: it is invisible.  With beta and beta_b at most
+ * 1e-8 the first-order distance to the wall is ~ beta ln beta, with both
+ * at least 1e8 the correction itself ~ 1/beta; 1e-5 bounds both. */
+START_TEST(test_frequency_limits)
+{
+	for (int dir = 0; dir < 2; dir++) {
+		mob_params p = preset(0, 1.53);
+		mob_exact_ctx c;
+		mob_exact_kernels k;
+		mob_cresult lo, hi;
+		mob_result w;
+		mob_groups g;
+
+		ck_assert_int_eq(mob_exact_ctx_init(&c, dir, 1.53), 0);
+		ck_assert_int_eq(mob_wall_exact_mobility_e(dir, 1.53, &w), 0);
+		mob_groups_at(&p, fmin(mob_omega_from_beta(&p, 1e-8),
+				       mob_omega_from_beta_b(&p, 1e-8)), 0, &g);
+		mob_exact_kernels_of(&g, &k);
+		ck_assert_int_eq(mob_exact_delta_e(&c, &k, &lo), 0);
+		ck_assert(fabs(1 + creal(lo.val) - w.val) < 1e-5);
+		mob_groups_at(&p, fmax(mob_omega_from_beta(&p, 1e8),
+				       mob_omega_from_beta_b(&p, 1e8)), 0, &g);
+		mob_exact_kernels_of(&g, &k);
+		ck_assert_int_eq(mob_exact_delta_e(&c, &k, &hi), 0);
+		ck_assert(cabs(hi.val) < 1e-5);
+		mob_exact_ctx_free(&c);
+	}
+}
+END_TEST
+
 static Suite *exact_suite(void)
 {
 	Suite *s = suite_create("exact");
@@ -141,6 +272,9 @@ static Suite *exact_suite(void)
 	tcase_add_test(tc, test_invisible);
 	tcase_add_test(tc, test_far_field_wall);
 	tcase_add_test(tc, test_far_field_membrane);
+	tcase_add_test(tc, test_first_reflection_is_order5);
+	tcase_add_test(tc, test_passive_everywhere);
+	tcase_add_test(tc, test_frequency_limits);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -424,6 +424,35 @@ out:
 /* Measured against the exact wall (the slowest case): the error of
  * degree L falls like e^{-c L sqrt(h - 1)}; this L gives about 1e-9 at L
  * and 1e-11 at L + 6 from h = 1.05 (L = 44) to 1e3 (L = 4). */
+int mob_exact_first_reflection(const mob_exact_geom *g,
+				const mob_exact_kernels *k, double complex *d)
+{
+	int nb = g->nb;
+	double complex *M = calloc((size_t)nb * nb, sizeof *M);
+	double complex *u = malloc(sizeof *u * nb), *v = malloc(sizeof *v * nb);
+	double complex num = 0;
+	double norm = 0;
+
+	if (!M || !u || !v) {
+		free(M);
+		free(u);
+		free(v);
+		return GSL_ENOMEM;
+	}
+	add_reflection(g, k, M);
+	rigid_modes(g, u, v);
+	for (int i = 0; i < nb; i++) {
+		norm += creal(conj(u[i]) * u[i]);
+		for (int j = 0; j < nb; j++)
+			num += conj(u[i]) * M[i * nb + j] * u[j];
+	}
+	*d = 1.5 * num / norm;
+	free(M);
+	free(u);
+	free(v);
+	return GSL_SUCCESS;
+}
+
 int mob_exact_degree(double h)
 {
 	return (int)ceil(3 + 9 / sqrt(h - 1));

@@ -99,6 +99,15 @@ void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k);
 int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
 		    double complex *mu);
 
+/* The single reflection of the uniform traction (Stokes' sphere): Delta
+ * mu/mu0 = (3/2) <u_T, E u_T>/<u_T, u_T>, with the Galerkin's own E.  By
+ * the mean-value theorem for Stokes flows it is Faxen's operator at both
+ * ends of the reflected Green's function exactly, that is order 5 of
+ * order.h (eps, eps^3, eps^5 terms): a second route to the solver's
+ * membrane matrix through one-dimensional integrals. */
+int mob_exact_first_reflection(const mob_exact_geom *g,
+				const mob_exact_kernels *k, double complex *d);
+
 /* The degree L that mob_exact_mobility_e uses at h. */
 int mob_exact_degree(double h);
 
