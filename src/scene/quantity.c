@@ -681,7 +681,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		freq_axes, { 1, 1e8, 81, 0 }, built.mobility_cols, mobility_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_PARTS |
 			MOB_QOPT_COMPONENTS | MOB_QOPT_WALL_LIMIT |
-			MOB_QOPT_ORDER,
+			MOB_QOPT_ORDER | MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility,
 		wall_exact_correction, 0, 0, mobility_bench,
@@ -738,7 +738,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"friction coefficient gamma/gamma0 = mu0/mu (Re and Im) with its hard-wall value",
 		"friction perp f=1..1e8",
 		freq_axes, { 1, 1e8, 81, 0 }, friction_cols, friction_row,
-		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_ORDER,
+		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_ORDER |
+			MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT, 1,
 		"friction.re", "\\gamma_\\parallel/\\gamma_0",
 		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL,

@@ -75,8 +75,8 @@ int mob_series_check_tension(const mob_params *p, const mob_request *rq,
 	}
 	if (mob_model_order(rq->model) > 1) {
 		snprintf(msg, n,
-			 "tension = %g N/m: order=%d has no tension (its eps^3 and eps^5 terms are derived for bending alone); use order=1 or tension=0",
-			 p->tension, mob_model_order(rq->model));
+			 "tension = %g N/m: order=%s has no tension (its eps^3 and eps^5 terms and the exact solver are derived for bending alone); use order=1 or tension=0",
+			 p->tension, mob_model_order_name(rq->model));
 		return GSL_EDOM;
 	}
 	if (rq->bending == MOB_BEND_FIT) {

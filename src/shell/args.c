@@ -7,6 +7,8 @@
 #include "args.h"
 #include "datafile.h"
 #include "sets.h"
+#include "exact.h"
+#include "wall_exact.h"
 
 /* Length of the key of a key=value word. */
 size_t mob_args_key_len(const mob_word *w)
@@ -126,6 +128,7 @@ static const char *const bending_names[] = { "exact", "fit", NULL };
 static const char *const bulk_names[] = { "exact", "paper", NULL };
 /* choice i is order 2i + 1 */
 static const char *const order_names[] = { "1", "3", "5", NULL };
+static const char *const order_exact_names[] = { "1", "3", "5", "exact", NULL };
 
 /* The options every quantity shares, by MOB_QOPT_* bit. */
 static const mob_option_spec lin_spec = {
@@ -144,6 +147,11 @@ static const mob_option_spec bulk_spec = {
 static const mob_option_spec order_spec = {
 	"order", MOB_OPT_CHOICE, order_names, MOB_DIM_NONE, "1",
 	"order in R/z0: 1 (point force, the paper), 3 or 5 (Faxen terms of one reflection; right to (R/z0)^3, steady model only)",
+	Q_ORDER };
+/* the same for a quantity that also computes order=exact (MOB_QOPT_EXACT) */
+static const mob_option_spec order_exact_spec = {
+	"order", MOB_OPT_CHOICE, order_exact_names, MOB_DIM_NONE, "1",
+	"order in R/z0: 1 (point force, the paper), 3 or 5 (Faxen terms of one reflection; right to (R/z0)^3, steady model only), exact (the converged finite-size solver: steady, no tension, z0 >= 1.05R)",
 	Q_ORDER };
 static const mob_option_spec bending_spec = {
 	"bending", MOB_OPT_CHOICE, bending_names, MOB_DIM_NONE, "exact",
@@ -221,7 +229,8 @@ void mob_args_quantity_specs(const mob_quantity_desc *qd, int scan,
 	if (qd->options & MOB_QOPT_K)
 		add_spec(qs, &K_spec);
 	if (qd->options & MOB_QOPT_ORDER)
-		add_spec(qs, &order_spec);
+		add_spec(qs, qd->options & MOB_QOPT_EXACT ? &order_exact_spec
+							  : &order_spec);
 }
 
 static const mob_axis_key *axis_find(const mob_axis_key *axes,
@@ -287,8 +296,37 @@ static int check_order(const mob_qparse *qp, mob_error *e)
 	    !mob_model_has_inertia(qp->rq.model))
 		return 0;
 	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
-			    "%s needs model=steady: the terms beyond first order are derived for steady Stokes flow (allowed with model=unsteady: order=1)",
+			    "%s needs model=steady: the terms beyond first order and the exact solver are derived for steady Stokes flow (allowed with model=unsteady: order=1)",
 			    w->text);
+}
+
+/* order=exact (exact.h; offered only by the quantities that compute it):
+ * the steady model (checked by check_order), no tension, bending=exact,
+ * and z0 within the solver's reach. */
+static int check_exact(mob_session *s, const mob_qparse *qp, mob_error *e)
+{
+	const mob_word *w = qp->order_word;
+	const mob_params *p = &mob_session_set(s)->p;
+
+	if (!w || !mob_model_is_exact(qp->rq.model))
+		return 0;
+	if (qp->rq.bending == MOB_BEND_FIT)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s: bending=fit is the paper's first-order fit; use bending=exact with order=exact",
+				    w->text);
+	if (p->tension > 0)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s: tension = %g N/m, but the exact solver has no tension kernel; use tension=0 or order=1",
+				    w->text, p->tension);
+	if (!(p->z0 / p->R >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS)))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s: z0/R = %.4g is below the exact solver's reach, z0 >= %gR (its degree grows like 1/sqrt(z0/R - 1)); the exact hard wall holds from %gR (wall DIR)",
+				    w->text, p->z0 / p->R, MOB_EXACT_H_MIN,
+				    MOB_WALL_EXACT_H_MIN);
+	return 0;
 }
 
 /* A scan's parameters must be valid at both ends of its range (the
@@ -694,7 +732,7 @@ int mob_args_parse_quantity(mob_session *s, mob_command_line *cl, int first,
 	if (!qp->range_word && qp->lin_given)
 		qp->rq.range.lin = given.lin || qp->rq.range.lin;
 	if (check_range(qp, e) || check_range_R(s, qp, e) ||
-	    check_order(qp, e))
+	    check_order(qp, e) || check_exact(s, qp, e))
 		return -1;
 	return scan ? check_scan_ends(s, qp, e) : 0;
 }

@@ -257,6 +257,30 @@ void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k)
 	k->area = k->shear = k->bend = 1;
 }
 
+/* Which kernels each membrane part of parts.h owns: shear is Skalak
+ * shear with area dilatation (K_A and K_T), bending is K_B. */
+static const struct part_kernels {
+	const char *part;
+	int area, shear, bend;
+} part_kernels[] = {
+	{ "shear", 1, 1, 0 },
+	{ "bending", 0, 0, 1 },
+};
+
+int mob_exact_kernels_of_part(const mob_groups *g, const char *part,
+			      mob_exact_kernels *k)
+{
+	mob_exact_kernels_of(g, k);
+	for (size_t i = 0; i < sizeof part_kernels / sizeof part_kernels[0]; i++)
+		if (!strcmp(part_kernels[i].part, part)) {
+			k->area = part_kernels[i].area;
+			k->shear = part_kernels[i].shear;
+			k->bend = part_kernels[i].bend;
+			return GSL_SUCCESS;
+		}
+	return GSL_EDOM;
+}
+
 /* K_A, K_B, K_T at x = q h (exact.h); 0 for a dropped or absent kernel,
  * 1 for a hard one. */
 static void kernels_at(const mob_exact_kernels *k, double x,

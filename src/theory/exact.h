@@ -95,6 +95,11 @@ typedef struct mob_exact_kernels {
 /* The kernels of a set's groups, all parts kept. */
 void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k);
 
+/* The kernels of one part of parts.h ("shear": area and shear,
+ * "bending"), the others dropped; GSL_EDOM for a part it does not know. */
+int mob_exact_kernels_of_part(const mob_groups *g, const char *part,
+			      mob_exact_kernels *k);
+
 /* mu/mu0 at truncation L of g (no error estimate: one truncation). */
 int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
 		    double complex *mu);

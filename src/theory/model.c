@@ -12,6 +12,8 @@
 #include "timedomain.h"
 #include "fdt.h"
 #include "wall_unsteady.h"
+#include "wall_exact.h"
+#include "exact.h"
 
 static void scale_cresult(mob_cresult *r, double s)
 {
@@ -173,6 +175,38 @@ mob_cresult mob_model_bulk_ratio(const mob_params *p, double omega,
 	return m.bulk_ratio;
 }
 
+/* order=exact (exact.h): total is the solver's whole correction, each
+ * part's columns the exact solution with that part's kernels alone (the
+ * rest of the membrane absent), so total is not the sum of the parts;
+ * their difference is the parts' interaction through the sphere's
+ * finite size.  Steady only. */
+static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
+		       int unsteady, mob_mobility *out)
+{
+	mob_exact_ctx c;
+	mob_exact_kernels k;
+	int n, status;
+	const mob_part *parts = mob_parts(dir, &n);
+
+	if (unsteady || p->tension > 0)
+		return GSL_EDOM;
+	status = mob_exact_ctx_init(&c, dir, p->z0 / p->R);
+	if (status)
+		return status;
+	mob_exact_kernels_of(g, &k);
+	status = mob_exact_delta_e(&c, &k, &out->total);
+	out->nparts = n;
+	for (int i = 0; i < n && !status; i++) {
+		mob_exact_kernels ki;
+
+		status = mob_exact_kernels_of_part(g, parts[i].name, &ki);
+		if (!status)
+			status = mob_exact_delta_e(&c, &ki, &out->part[i]);
+	}
+	mob_exact_ctx_free(&c);
+	return status;
+}
+
 /* The mobility with the unsteady parts asked for relative accuracy tol. */
 static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, double tol, mob_mobility *out)
@@ -189,6 +223,10 @@ static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 	out->beta_t = g.beta_t;
 	out->beta_b = g.beta_b;
 	out->sigma = g.sigma;
+	if (mob_model_is_exact(model)) {
+		bulk_at(p, omega, model, out);
+		return exact_parts(p, dir, &g, mob_model_has_inertia(model), out);
+	}
 	status = mobility_parts(dir, &g, mob_model_has_inertia(model),
 				mob_model_order(model), tol, out);
 	bulk_at(p, omega, model, out);
@@ -783,6 +821,12 @@ int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 double mob_model_wall_mobility(const mob_params *p, mob_dir dir,
 			       mob_model_kind model)
 {
+	if (mob_model_is_exact(model)) {	/* Brenner, O'Neill */
+		mob_result w;
+
+		return mob_wall_exact_mobility_e(dir, p->z0 / p->R, &w) ? NAN
+									: w.val;
+	}
 	return mob_order_wall_mobility(dir, mob_ratio(p),
 				       mob_model_order(model));
 }

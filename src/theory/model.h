@@ -36,6 +36,12 @@ typedef enum mob_model_kind {
 #define MOB_STEADY_ORDER3 ((mob_model_kind)(1 << MOB_MODEL_ORDER_SHIFT))
 #define MOB_STEADY_ORDER5 ((mob_model_kind)(2 << MOB_MODEL_ORDER_SHIFT))
 
+/* order=exact (exact.h) is the fourth value of the two bits: order 7 to
+ * mob_model_order, which only the steady mobility (and what is derived
+ * from it pointwise, friction) computes. */
+#define MOB_ORDER_EXACT 7
+#define MOB_STEADY_EXACT ((mob_model_kind)(3 << MOB_MODEL_ORDER_SHIFT))
+
 static inline int mob_model_order(mob_model_kind m)
 {
 	return 1 + 2 * (((int)m & MOB_MODEL_ORDER_MASK) >> MOB_MODEL_ORDER_SHIFT);
@@ -46,6 +52,19 @@ static inline mob_model_kind mob_model_with_order(mob_model_kind m, int order)
 {
 	return (mob_model_kind)(((int)m & ~MOB_MODEL_ORDER_MASK) |
 				(((order - 1) / 2) << MOB_MODEL_ORDER_SHIFT));
+}
+
+static inline int mob_model_is_exact(mob_model_kind m)
+{
+	return mob_model_order(m) == MOB_ORDER_EXACT;
+}
+
+/* The order as typed: "1", "3", "5" or "exact". */
+static inline const char *mob_model_order_name(mob_model_kind m)
+{
+	static const char *const names[] = { "1", "3", "5", "exact" };
+
+	return names[((int)m & MOB_MODEL_ORDER_MASK) >> MOB_MODEL_ORDER_SHIFT];
 }
 
 static inline int mob_model_has_inertia(mob_model_kind m)
