@@ -12,7 +12,7 @@
 
 #define NKERN 3			/* area, bending, shear (transverse) */
 enum { K_AREA, K_BEND, K_SHEAR };
-#define DL 6			/* the second truncation is L + DL */
+#define DL 4			/* the first truncation is L - DL */
 #define GL_STEP 8		/* Gauss-Legendre sizes are multiples of it */
 #define GL_MAX 1024
 /* the lowest q node times (h + 1): below it the geometry is frozen, an
@@ -121,6 +121,13 @@ static void gl_cache_free(gl_cache *c)
 			gsl_integration_glfixed_table_free(c->t[i]);
 }
 
+/* The products below are of finite numbers: without C's checks for
+ * infinities in complex products (__muldc3), the projections cost half. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC push_options
+#pragma GCC optimize("cx-limited-range")
+#endif
+
 /* The projections A_kj(q) of every basis function at one q (exact.h):
  * the azimuthal integral in Bessel functions, the polar one by
  * Gauss-Legendre in c = cos(theta). */
@@ -188,6 +195,10 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 	}
 	return GSL_SUCCESS;
 }
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC pop_options
+#endif
 
 int mob_exact_geom_new(double h, mob_dir dir, int L, mob_exact_geom **out)
 {
@@ -326,12 +337,13 @@ static void node_weights(const mob_exact_geom *g, const mob_exact_kernels *k,
 	}
 }
 
-/* The free-space Galerkin blocks (exact.h) into M (nb x nb, row major). */
-static void free_space(const mob_exact_geom *g, double complex *M)
+/* The free-space Galerkin blocks (exact.h) of the first nb basis
+ * functions (degrees up to nb/T) into M (nb x nb, row major). */
+static void free_space(const mob_exact_geom *g, int nb, double complex *M)
 {
-	int T = types(g->m), nb = g->nb;
+	int T = types(g->m);
 
-	for (int l = 1; l <= g->L; l++) {
+	for (int l = 1; l <= nb / T; l++) {
 		double L1 = l * (l + 1.0), rt = sqrt(L1);
 		double den = (2 * l - 1.0) * (2 * l + 1) * (2 * l + 3);
 		int j = T * (l - 1);
@@ -344,31 +356,41 @@ static void free_space(const mob_exact_geom *g, double complex *M)
 	}
 }
 
+/* row += a x, in real arithmetic: a complex product in C checks for
+ * infinities (__muldc3) and would cost most of the solve. */
+static void add_scaled_row(double complex *row, double complex a,
+			   const double complex *x, int n)
+{
+	double ar = creal(a), ai = cimag(a);
+	double *r = (double *)row;
+	const double *v = (const double *)x;
+
+	for (int j = 0; j < n; j++) {
+		double xr = v[2 * j], xi = v[2 * j + 1];
+
+		r[2 * j] += ar * xr - ai * xi;
+		r[2 * j + 1] += ar * xi + ai * xr;
+	}
+}
+
 /* M += sum over nodes and kernels of w conj(A_i) A_j, leaving out the
  * nodes whose whole contribution is below 1e-18 (the entries of M are of
  * order 0.1: D's). */
 static void add_reflection(const mob_exact_geom *g, const mob_exact_kernels *k,
-			   double complex *M)
+			   int nb, double complex *M)
 {
-	int nb = g->nb;
-
 	for (int n = 0; n < g->nq; n++) {
 		double complex w[NKERN];
 
 		node_weights(g, k, n, w);
 		for (int kk = 0; kk < NKERN; kk++) {
-			const double complex *A = g->A[kk] + (size_t)n * nb;
+			const double complex *A = g->A[kk] + (size_t)n * g->nb;
 
 			if (cabs(w[kk]) * g->amax[kk][n] < 1e-18)
 				continue;
-			for (int i = 0; i < nb; i++) {
-				double complex wa = w[kk] * conj(A[i]);
-
-				if (wa == 0)
-					continue;
-				for (int j = 0; j < nb; j++)
-					M[i * nb + j] += wa * A[j];
-			}
+			for (int i = 0; i < nb; i++)
+				add_scaled_row(M + (size_t)i * nb, w[kk] * conj(A[i]),
+					       A, nb);
 		}
 	}
 }
@@ -376,24 +398,25 @@ static void add_reflection(const mob_exact_geom *g, const mob_exact_kernels *k,
 /* The rigid modes' coefficients: translation U = x^ + i y^ (par) or z^
  * (perp), Y r^ + r grad Y of Y = P_1^m e^{i m phi}; rotation
  * Omega = x^ + i y^, -r^ x r grad Y. */
-static void rigid_modes(const mob_exact_geom *g, double complex *uT,
+static void rigid_modes(const mob_exact_geom *g, int nb, double complex *uT,
 			double complex *uR)
 {
 	int T = types(g->m);
 	double N = g->m == 0 ? sqrt(3 / (4 * M_PI)) : sqrt(3 / (8 * M_PI));
 
-	memset(uT, 0, sizeof(double complex) * g->nb);
-	memset(uR, 0, sizeof(double complex) * g->nb);
+	memset(uT, 0, sizeof(double complex) * nb);
+	memset(uR, 0, sizeof(double complex) * nb);
 	uT[0] = 1 / N;
 	uT[1] = sqrt(2.0) / N;
 	if (T == 3)
 		uR[2] = -sqrt(2.0) / N;
 }
 
-int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
-		    double complex *mu)
+/* mu/mu0 with the first nb basis functions of g. */
+static int solve_nb(const mob_exact_geom *g, const mob_exact_kernels *k,
+		    int nb, double complex *mu)
 {
-	int nb = g->nb, s, status;
+	int s, status;
 	gsl_matrix_complex *M = gsl_matrix_complex_calloc(nb, nb);
 	gsl_vector_complex *b = gsl_vector_complex_alloc(nb);
 	gsl_vector_complex *x[2] = { gsl_vector_complex_alloc(nb),
@@ -409,9 +432,9 @@ int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
 		status = GSL_ENOMEM;
 		goto out;
 	}
-	free_space(g, (double complex *)M->data);
-	add_reflection(g, k, (double complex *)M->data);
-	rigid_modes(g, u[0], u[1]);
+	free_space(g, nb, (double complex *)M->data);
+	add_reflection(g, k, nb, (double complex *)M->data);
+	rigid_modes(g, nb, u[0], u[1]);
 	status = gsl_linalg_complex_LU_decomp(M, p, &s);
 	for (int a = 0; a < nmodes && !status; a++) {
 		memcpy(b->data, u[a], sizeof(double complex) * nb);
@@ -445,9 +468,12 @@ out:
 	return status;
 }
 
-/* Measured against the exact wall (the slowest case): the error of
- * degree L falls like e^{-c L sqrt(h - 1)}; this L gives about 1e-9 at L
- * and 1e-11 at L + 6 from h = 1.05 (L = 44) to 1e3 (L = 4). */
+int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
+		    double complex *mu)
+{
+	return solve_nb(g, k, g->nb, mu);
+}
+
 int mob_exact_first_reflection(const mob_exact_geom *g,
 				const mob_exact_kernels *k, double complex *d)
 {
@@ -463,8 +489,8 @@ int mob_exact_first_reflection(const mob_exact_geom *g,
 		free(v);
 		return GSL_ENOMEM;
 	}
-	add_reflection(g, k, M);
-	rigid_modes(g, u, v);
+	add_reflection(g, k, nb, M);
+	rigid_modes(g, nb, u, v);
 	for (int i = 0; i < nb; i++) {
 		norm += creal(conj(u[i]) * u[i]);
 		for (int j = 0; j < nb; j++)
@@ -477,41 +503,42 @@ int mob_exact_first_reflection(const mob_exact_geom *g,
 	return GSL_SUCCESS;
 }
 
+/* Measured against the exact wall (the slowest case): the error of
+ * degree L falls like e^{-c L sqrt(h - 1)}; this L gives at most ~3e-9 at
+ * L - DL and ~3e-10 at L from h = 1.05 (L = 49) to 1e3 (L = 8; 18 at
+ * 1.53). */
 int mob_exact_degree(double h)
 {
-	return (int)ceil(3 + 9 / sqrt(h - 1));
+	return (int)fmax(8, ceil(4 + 10 / sqrt(h - 1)));
 }
 
 int mob_exact_ctx_init(mob_exact_ctx *c, mob_dir dir, double h)
 {
 	int L = mob_exact_degree(h), status;
 
-	c->lo = c->hi = NULL;
 	c->h = h;
 	c->dir = dir;
-	status = mob_exact_geom_new(h, dir, L, &c->lo);
-	if (!status)
-		status = mob_exact_geom_new(h, dir, L + DL, &c->hi);
+	c->L_lo = L - DL;
+	status = mob_exact_geom_new(h, dir, L, &c->g);
 	if (status)
-		mob_exact_ctx_free(c);
+		c->g = NULL;
 	return status;
 }
 
 void mob_exact_ctx_free(mob_exact_ctx *c)
 {
-	mob_exact_geom_free(c->lo);
-	mob_exact_geom_free(c->hi);
-	c->lo = c->hi = NULL;
+	mob_exact_geom_free(c->g);
+	c->g = NULL;
 }
 
 int mob_exact_delta_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
 		      mob_cresult *r)
 {
 	double complex lo, hi;
-	int status = mob_exact_solve(c->lo, k, &lo);
+	int status = solve_nb(c->g, k, types(c->g->m) * c->L_lo, &lo);
 
 	if (!status)
-		status = mob_exact_solve(c->hi, k, &hi);
+		status = mob_exact_solve(c->g, k, &hi);
 	if (status)
 		return status;
 	/* beyond the truncation, a floor for the quadratures: doubling the

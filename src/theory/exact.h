@@ -55,10 +55,11 @@
  *   (U = x^ + i y^) and rotation (Omega = x^ + i y^) give the complex
  *   2x2 resistance Z (force and torque per mode, as wall_exact.h does for
  *   the wall), mu = 1/(Z11 - Z12 Z21/Z22).  Perp: mu = 1/Z11.
- * - Truncation: err is the difference between L and L + 6 plus the
- *   rounding; L is chosen from h (mob_exact_degree) so that err is below
- *   1e-9 for the steady wall (measured, tests/test_exact.c), which is the
- *   slowest case (an elastic membrane at omega > 0 is softer).
+ * - Truncation: err is the difference between L - 4 and L plus a floor
+ *   for the quadratures (exact.c); L is chosen from h (mob_exact_degree)
+ *   so that err is below 1e-8 for the steady wall (measured,
+ *   tests/test_exact.c), the slowest case (an elastic membrane at
+ *   omega > 0 is softer); the value returned is that of L.
  *
  * Accuracy and reach: 1e-8 relative against Brenner and O'Neill for h
  * from MOB_EXACT_H_MIN (the degree needed grows like 1/sqrt(h - 1));
@@ -116,10 +117,12 @@ int mob_exact_first_reflection(const mob_exact_geom *g,
 /* The degree L that mob_exact_mobility_e uses at h. */
 int mob_exact_degree(double h);
 
-/* A pair of truncations (L and L + 6) at one h: the context a frequency
+/* The geometry of degree L at one h, solved at L - 4 and L (the first
+ * basis functions of the same projections): the context a frequency
  * sweep reuses. */
 typedef struct mob_exact_ctx {
-	mob_exact_geom *lo, *hi;
+	mob_exact_geom *g;
+	int L_lo;
 	double h;
 	mob_dir dir;
 } mob_exact_ctx;
