@@ -151,6 +151,9 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 		double complex I0, Ic, Is;
 
 		gsl_integration_glfixed_point(-1, 1, i, &c, &w, t);
+		/* e^{-q(1 + c)} below 1e-19 of the sphere's bottom: nothing */
+		if (q * (1 + c) > 44)
+			continue;
 		s = sqrt((1 - c) * (1 + c));
 		z = h + c;
 		e = w * exp(-q * z);
@@ -159,7 +162,9 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 		qs = q * s;
 		J0 = gsl_sf_bessel_J0(qs);
 		J1 = gsl_sf_bessel_J1(qs);
-		J2 = gsl_sf_bessel_Jn(2, qs);
+		/* the recurrence loses ~1/qs^2 ulp of J0 below 1: absolute
+		 * errors there stay at the rounding of J0 */
+		J2 = qs > 1 ? 2 * J1 / qs - J0 : gsl_sf_bessel_Jn(2, qs);
 		/* int e^{-i qs cos phi} e^{i m phi} {1, cos phi, sin phi} dphi */
 		if (g->m == 0) {
 			I0 = 2 * M_PI * J0;
@@ -376,8 +381,9 @@ static void add_scaled_row(double complex *row, double complex a,
 /* M += sum over nodes and kernels of w conj(A_i) A_j, leaving out the
  * nodes whose whole contribution is below 1e-18 (the entries of M are of
  * order 0.1: D's). */
-static void add_reflection(const mob_exact_geom *g, const mob_exact_kernels *k,
-			   int nb, double complex *M)
+static void add_reflection_of(const mob_exact_geom *g,
+			      const mob_exact_kernels *k, int only, int nb,
+			      double complex *M)
 {
 	for (int n = 0; n < g->nq; n++) {
 		double complex w[NKERN];
@@ -386,6 +392,8 @@ static void add_reflection(const mob_exact_geom *g, const mob_exact_kernels *k,
 		for (int kk = 0; kk < NKERN; kk++) {
 			const double complex *A = g->A[kk] + (size_t)n * g->nb;
 
+			if (only >= 0 && kk != only)
+				continue;
 			if (cabs(w[kk]) * g->amax[kk][n] < 1e-18)
 				continue;
 			for (int i = 0; i < nb; i++)
@@ -393,6 +401,13 @@ static void add_reflection(const mob_exact_geom *g, const mob_exact_kernels *k,
 					       A, nb);
 		}
 	}
+}
+
+/* Every kernel of k (only < 0 above). */
+static void add_reflection(const mob_exact_geom *g, const mob_exact_kernels *k,
+			   int nb, double complex *M)
+{
+	add_reflection_of(g, k, -1, nb, M);
 }
 
 /* The rigid modes' coefficients: translation U = x^ + i y^ (par) or z^
@@ -412,9 +427,10 @@ static void rigid_modes(const mob_exact_geom *g, int nb, double complex *uT,
 		uR[2] = -sqrt(2.0) / N;
 }
 
-/* mu/mu0 with the first nb basis functions of g. */
-static int solve_nb(const mob_exact_geom *g, const mob_exact_kernels *k,
-		    int nb, double complex *mu)
+/* mu/mu0 with the first nb basis functions of g and the reflection
+ * matrix E (g->nb x g->nb, row major: its leading block). */
+static int solve_block(const mob_exact_geom *g, const double complex *E,
+		       int nb, double complex *mu)
 {
 	int s, status;
 	gsl_matrix_complex *M = gsl_matrix_complex_calloc(nb, nb);
@@ -433,7 +449,10 @@ static int solve_nb(const mob_exact_geom *g, const mob_exact_kernels *k,
 		goto out;
 	}
 	free_space(g, nb, (double complex *)M->data);
-	add_reflection(g, k, nb, (double complex *)M->data);
+	for (int i = 0; i < nb; i++)
+		for (int j = 0; j < nb; j++)
+			((double complex *)M->data)[i * nb + j] +=
+				E[(size_t)i * g->nb + j];
 	rigid_modes(g, nb, u[0], u[1]);
 	status = gsl_linalg_complex_LU_decomp(M, p, &s);
 	for (int a = 0; a < nmodes && !status; a++) {
@@ -471,7 +490,15 @@ out:
 int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
 		    double complex *mu)
 {
-	return solve_nb(g, k, g->nb, mu);
+	double complex *E = calloc((size_t)g->nb * g->nb, sizeof *E);
+	int status;
+
+	if (!E)
+		return GSL_ENOMEM;
+	add_reflection(g, k, g->nb, E);
+	status = solve_block(g, E, g->nb, mu);
+	free(E);
+	return status;
 }
 
 int mob_exact_first_reflection(const mob_exact_geom *g,
@@ -531,14 +558,15 @@ void mob_exact_ctx_free(mob_exact_ctx *c)
 	c->g = NULL;
 }
 
-int mob_exact_delta_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
-		      mob_cresult *r)
+/* Delta mu/mu0 of the reflection E at both truncations, with err. */
+static int delta_of(const mob_exact_ctx *c, const double complex *E,
+		    mob_cresult *r)
 {
 	double complex lo, hi;
-	int status = solve_nb(c->g, k, types(c->g->m) * c->L_lo, &lo);
+	int status = solve_block(c->g, E, types(c->g->m) * c->L_lo, &lo);
 
 	if (!status)
-		status = mob_exact_solve(c->g, k, &hi);
+		status = solve_block(c->g, E, c->g->nb, &hi);
 	if (status)
 		return status;
 	/* beyond the truncation, a floor for the quadratures: doubling the
@@ -550,6 +578,47 @@ int mob_exact_delta_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
 	r->err_re = fabs(creal(hi - lo)) + floor;
 	r->err_im = fabs(cimag(hi - lo)) + floor;
 	return GSL_SUCCESS;
+}
+
+int mob_exact_delta_sets_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
+			   int n, const mob_exact_kernels *sel, mob_cresult *out)
+{
+	size_t nn = (size_t)c->g->nb * c->g->nb;
+	double complex *E[NKERN + 1];
+	int status = GSL_SUCCESS;
+
+	for (int kk = 0; kk <= NKERN; kk++)
+		E[kk] = calloc(nn, sizeof(double complex));
+	for (int kk = 0; kk <= NKERN; kk++)
+		if (!E[kk])
+			status = GSL_ENOMEM;
+	for (int kk = 0; kk < NKERN && !status; kk++)
+		add_reflection_of(c->g, k, kk, c->g->nb, E[kk]);
+	for (int i = 0; i < n && !status; i++) {
+		int use[NKERN];
+
+		use[K_AREA] = sel[i].area;
+		use[K_BEND] = sel[i].bend;
+		use[K_SHEAR] = sel[i].shear;
+		for (size_t e = 0; e < nn; e++) {
+			double complex sum = 0;
+
+			for (int kk = 0; kk < NKERN; kk++)
+				if (use[kk])
+					sum += E[kk][e];
+			E[NKERN][e] = sum;
+		}
+		status = delta_of(c, E[NKERN], &out[i]);
+	}
+	for (int kk = 0; kk <= NKERN; kk++)
+		free(E[kk]);
+	return status;
+}
+
+int mob_exact_delta_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
+		      mob_cresult *r)
+{
+	return mob_exact_delta_sets_e(c, k, 1, k, r);
 }
 
 int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,

@@ -135,6 +135,14 @@ void mob_exact_ctx_free(mob_exact_ctx *c);
 int mob_exact_delta_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
 		      mob_cresult *r);
 
+/* Several selections of k's kernels at once (the flags of sel[i] pick
+ * them; k's flags are ignored): the reflection of each kernel is summed
+ * over the q nodes once, so the whole correction and each part's own
+ * (mobility's columns) cost one assembly and 2n small solves. */
+int mob_exact_delta_sets_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
+			   int n, const mob_exact_kernels *sel,
+			   mob_cresult *out);
+
 /* The same without a context (builds and frees one). */
 int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
 			 mob_cresult *r);

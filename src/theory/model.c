@@ -184,26 +184,28 @@ static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
 		       int unsteady, mob_mobility *out)
 {
 	mob_exact_ctx c;
-	mob_exact_kernels k;
+	mob_exact_kernels sel[1 + MOB_MAX_PARTS];
+	mob_cresult r[1 + MOB_MAX_PARTS];
 	int n, status;
 	const mob_part *parts = mob_parts(dir, &n);
 
 	if (unsteady || p->tension > 0)
 		return GSL_EDOM;
+	mob_exact_kernels_of(g, &sel[0]);
+	for (int i = 0; i < n; i++) {
+		status = mob_exact_kernels_of_part(g, parts[i].name, &sel[1 + i]);
+		if (status)
+			return status;
+	}
 	status = mob_exact_ctx_init(&c, dir, p->z0 / p->R);
 	if (status)
 		return status;
-	mob_exact_kernels_of(g, &k);
-	status = mob_exact_delta_e(&c, &k, &out->total);
-	out->nparts = n;
-	for (int i = 0; i < n && !status; i++) {
-		mob_exact_kernels ki;
-
-		status = mob_exact_kernels_of_part(g, parts[i].name, &ki);
-		if (!status)
-			status = mob_exact_delta_e(&c, &ki, &out->part[i]);
-	}
+	status = mob_exact_delta_sets_e(&c, &sel[0], 1 + n, sel, r);
 	mob_exact_ctx_free(&c);
+	out->nparts = n;
+	out->total = r[0];
+	for (int i = 0; i < n; i++)
+		out->part[i] = r[1 + i];
 	return status;
 }
 
