@@ -5,6 +5,7 @@
 #include <gsl/gsl_errno.h>
 #include "bulk.h"
 #include "guard.h"
+#include "exact.h"
 #include "order.h"
 #include "quantity.h"
 #include "wall_exact.h"
@@ -179,6 +180,12 @@ int mob_guard_least(const mob_params *p, mob_dir dir, mob_model_kind model,
 	least_seen l = { m0, m0, 0 };
 	double lo, hi;
 	int status = GSL_SUCCESS;
+
+	if (mob_model_is_exact(model)) {	/* steady: the exact wall at 0 */
+		if (!(p->z0 / p->R >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS)))
+			return GSL_EDOM;
+		l.re = l.rel = mob_model_wall_mobility(p, dir, model);
+	}
 
 	if (mob_model_has_inertia(model)) {
 		feature_span(p, model, &lo, &hi);

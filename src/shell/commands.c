@@ -629,6 +629,8 @@ static const show_model show_models[] = {
 	  "~10 us per frequency or time (closed forms, exact time domain)" },
 	{ "model=unsteady", MOB_UNSTEADY,
 	  "~0.2 ms per frequency, ~0.1 s per time (the FDT integral)" },
+	{ "order=exact", MOB_STEADY_EXACT,
+	  "~20 ms per frequency of a table at 1.53R (the sphere's projections; ~1 ms more per frequency once built), from z0 = 1.05R" },
 };
 
 /* One line per model: whether the first-order theory holds for the set
