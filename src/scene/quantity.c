@@ -429,6 +429,9 @@ static const mob_bench_entry mobility_bench[] = {
 	/* order=3, order=5 (order.h): the quadrature of the new terms */
 	{ "mobility_order3", BOTH_DIRS, MOB_STEADY_ORDER3, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20 },
 	{ "mobility_order5", BOTH_DIRS, MOB_STEADY_ORDER5, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20 },
+	/* order=exact (exact.h): per point the sphere's projections and the
+	 * Galerkin solves, against its reference route */
+	{ "mobility_exact", BOTH_DIRS, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 40, 4 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry msd_bench[] = {

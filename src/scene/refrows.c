@@ -11,6 +11,7 @@
 #include "ref_rotation.h"
 #include "reference.h"
 #include "refrows.h"
+#include "exact.h"
 #include "timedomain.h"
 #include "wall_exact.h"
 #include "wall_unsteady.h"
@@ -380,10 +381,61 @@ static void mobility_parts_put(const mob_mobility *m,
 	}
 }
 
+/* order=exact: the reference route of exact.h (degree L + 8, other
+ * quadratures in q and cos theta), each column as the fast path defines
+ * it, bounded by the fast path's err. */
+static int refrow_mobility_exact(const mob_params *p, const mob_request *rq,
+				 double omega, double *ref, double *est)
+{
+	mobility_cols c = mobility_cols_find();
+	mob_exact_kernels sel[1 + MOB_MAX_PARTS];
+	mob_cresult r[1 + MOB_MAX_PARTS];
+	mob_exact_ctx ctx;
+	mob_mobility m;
+	mob_groups g;
+	int n, status = mob_model_mobility(p, rq->dir, omega, rq->model, &m);
+	const mob_part *parts = mob_parts(rq->dir, &n);
+
+	if (status)
+		return status;
+	mob_groups_at(p, omega, 0, &g);
+	mob_exact_kernels_of(&g, &sel[0]);
+	for (int i = 0; i < n && !status; i++)
+		status = mob_exact_kernels_of_part(&g, parts[i].name, &sel[1 + i]);
+	if (!status)
+		status = mob_exact_ctx_init_reference(&ctx, rq->dir, p->z0 / p->R);
+	if (status)
+		return status;
+	status = mob_exact_delta_sets_e(&ctx, &sel[0], 1 + n, sel, r);
+	mob_exact_ctx_free(&ctx);
+	row_zero(MOB_Q_MOBILITY, ref, est);
+	ref[c.f] = omega / (2 * M_PI);
+	ref[c.omega] = omega;
+	ref[c.beta] = g.beta;
+	ref[c.betab] = g.beta_b;
+	ref[c.betat] = g.beta_t;
+	for (int i = 0; i < n; i++) {
+		int re = part_col(MOB_Q_MOBILITY, parts[i].name, "re");
+		int im = part_col(MOB_Q_MOBILITY, parts[i].name, "im");
+
+		ref[re] = creal(r[1 + i].val);
+		ref[im] = cimag(r[1 + i].val);
+		est[re] = m.part[i].err_re;
+		est[im] = m.part[i].err_im;
+	}
+	ref[c.total_re] = creal(r[0].val);
+	ref[c.total_im] = cimag(r[0].val);
+	mobility_est(&m, rq->model, &c, ref, est);
+	return status;
+}
+
 int mob_refrow_mobility(const mob_params *p, const mob_request *rq, double x,
 			double *ref, double *est)
 {
 	double omega = omega_input(p, rq->axis, x);
+
+	if (mob_model_is_exact(rq->model))
+		return refrow_mobility_exact(p, rq, omega, ref, est);
 	mobility_cols c = mobility_cols_find();
 	ref_groups g;
 	int n;

@@ -27,6 +27,7 @@ struct mob_exact_geom {
 	double *q;		/* nodes */
 	double complex *A[NKERN];	/* A[k][n * nb + j] */
 	double *amax[NKERN];	/* max_j |A_kj|^2 at node n */
+	int refined;		/* the reference's quadratures (exact.h) */
 };
 
 /* Basis functions per degree: radial, gradient (and toroidal for m = 1). */
@@ -135,7 +136,8 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 		   double *dP)
 {
 	double q = g->q[n], h = g->h;
-	int nc = g->L + (int)ceil(1.2 * q) + 24;
+	int nc = g->refined ? g->L + (int)ceil(1.8 * q) + 40
+			    : g->L + (int)ceil(1.2 * q) + 24;
 	const gsl_integration_glfixed_table *t = gl_table(gc, nc);
 	double complex *out[NKERN];
 	int T = types(g->m);
@@ -205,7 +207,11 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 #pragma GCC pop_options
 #endif
 
-int mob_exact_geom_new(double h, mob_dir dir, int L, mob_exact_geom **out)
+/* The geometry with the fast quadratures or, refined, with the
+ * reference's: step 2/3 of it in ln q (no node shared but the first),
+ * q from a tenth as low to 1.4 times as high, 1.5 times the Gauss nodes. */
+static int geom_build(double h, mob_dir dir, int L, int refined,
+		      mob_exact_geom **out)
 {
 	mob_exact_geom *g;
 	gl_cache gc = { { 0 } };
@@ -223,9 +229,10 @@ int mob_exact_geom_new(double h, mob_dir dir, int L, mob_exact_geom **out)
 	g->m = dir == MOB_PAR ? 1 : 0;
 	g->L = L;
 	g->nb = types(g->m) * L;
-	g->ht = 2 * M_PI * strip_width(h) / 34;
-	q0 = Q0 / (h + 1);
-	qmax = 30 / (h - 1);
+	g->refined = refined;
+	g->ht = 2 * M_PI * strip_width(h) / (refined ? 51 : 34);
+	q0 = (refined ? Q0 / 10 : Q0) / (h + 1);
+	qmax = (refined ? 42 : 30) / (h - 1);
 	g->nq = (int)ceil(log(qmax / q0) / g->ht) + 1;
 	g->q = malloc(sizeof(double) * g->nq);
 	P = malloc(sizeof(double) * (L + 1));
@@ -251,6 +258,11 @@ int mob_exact_geom_new(double h, mob_dir dir, int L, mob_exact_geom **out)
 	}
 	*out = g;
 	return GSL_SUCCESS;
+}
+
+int mob_exact_geom_new(double h, mob_dir dir, int L, mob_exact_geom **out)
+{
+	return geom_build(h, dir, L, 0, out);
 }
 
 void mob_exact_geom_free(mob_exact_geom *g)
@@ -552,6 +564,19 @@ int mob_exact_ctx_init(mob_exact_ctx *c, mob_dir dir, double h)
 	return status;
 }
 
+int mob_exact_ctx_init_reference(mob_exact_ctx *c, mob_dir dir, double h)
+{
+	int L = mob_exact_degree(h) + 8, status;
+
+	c->h = h;
+	c->dir = dir;
+	c->L_lo = L - DL;
+	status = geom_build(h, dir, L, 1, &c->g);
+	if (status)
+		c->g = NULL;
+	return status;
+}
+
 void mob_exact_ctx_free(mob_exact_ctx *c)
 {
 	mob_exact_geom_free(c->g);
@@ -569,10 +594,12 @@ static int delta_of(const mob_exact_ctx *c, const double complex *E,
 		status = solve_block(c->g, E, c->g->nb, &hi);
 	if (status)
 		return status;
-	/* beyond the truncation, a floor for the quadratures: doubling the
-	 * Gauss-Legendre nodes moves mu by up to 7e-10 relative near
-	 * contact (h = 1.1, L = 50), 3e-11 from h = 1.5 on */
-	double floor = (c->h < 1.5 ? 1e-9 : 1e-10) * cabs(hi);
+	/* beyond the truncation, a floor for the quadratures, which err in
+	 * the reflection and so in proportion to Delta mu: doubling the
+	 * Gauss-Legendre nodes moves the wall's mu by up to 6e-11 near
+	 * contact (h = 1.1, L = 50; Delta mu = -0.91), 2e-11 from h = 1.5 on */
+	double floor = (c->h < 1.5 ? 1.5e-10 : 1e-10) * cabs(hi - 1) +
+		       16 * c->g->nb * MOB_EPS;
 
 	r->val = hi - 1;
 	r->err_re = fabs(creal(hi - lo)) + floor;

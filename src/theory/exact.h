@@ -128,6 +128,11 @@ typedef struct mob_exact_ctx {
 } mob_exact_ctx;
 
 int mob_exact_ctx_init(mob_exact_ctx *c, mob_dir dir, double h);
+/* The reference route of verify and bench: degree L + 8 and other
+ * quadratures (ln q step 2/3 of the fast one, q from 1e-7/(h + 1) to
+ * 42/(h - 1), 1.8 q + L + 40 Gauss nodes): a different basis size and a
+ * different q rule, which the fast path must meet within its err. */
+int mob_exact_ctx_init_reference(mob_exact_ctx *c, mob_dir dir, double h);
 void mob_exact_ctx_free(mob_exact_ctx *c);
 
 /* Delta mu/mu0 = mu/mu0 - 1 (the whole correction; R/z0 included), err
