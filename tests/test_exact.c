@@ -261,6 +261,63 @@ START_TEST(test_frequency_limits)
 }
 END_TEST
 
+/* The tabulation of Re Delta mu(omega) (exact_table.c) against the solver
+ * between its nodes, for the rbc set: within its err (and 1e-9). */
+START_TEST(test_table_interpolates)
+{
+	mob_params p = mob_params_default();
+
+	for (int dir = 0; dir < 2; dir++) {
+		mob_exact_table t;
+		mob_exact_ctx c;
+
+		ck_assert_int_eq(mob_exact_table_build(&p, dir, &t), 0);
+		ck_assert_int_eq(mob_exact_ctx_init(&c, dir, p.z0 / p.R), 0);
+		ck_assert(t.err < 1e-9);
+		for (double f = 0.37; f < 1e10; f *= 13.7) {
+			mob_exact_kernels k;
+			mob_cresult r;
+
+			kernels_at_f(&p, f, &k);
+			ck_assert_int_eq(mob_exact_delta_e(&c, &k, &r), 0);
+			ck_assert(fabs(mob_exact_table_re(&t, 2 * M_PI * f) -
+				       creal(r.val)) <= t.err + r.err_re);
+		}
+		mob_exact_ctx_free(&c);
+		mob_exact_table_free(&t);
+	}
+}
+END_TEST
+
+/* Far away (z0 = 100 R, eps = 0.01) the exact MSD through the FDT of the
+ * table is first order's exact time domain (timedomain.h) to O(eps^3):
+ * Delta and alpha within eps^3 (the eps^3 coefficient is at most 1/2,
+ * the FDT's tolerance 1e-9). */
+START_TEST(test_table_msd_far_field)
+{
+	mob_params p = mob_params_default();
+
+	p.z0 = 100 * p.R;
+	for (int dir = 0; dir < 2; dir++) {
+		mob_exact_table t;
+
+		ck_assert_int_eq(mob_exact_table_build(&p, dir, &t), 0);
+		for (double time = 1e-7; time < 10; time *= 10) {
+			mob_result ratio, alpha;
+			mob_msd m;
+
+			ck_assert_int_eq(mob_exact_table_msd_e(&t, time, 1e-9, &ratio,
+								&alpha), 0);
+			ck_assert_int_eq(mob_model_msd(&p, dir, time, MOB_BEND_EXACT,
+						       MOB_STEADY, &m), 0);
+			ck_assert(fabs((1 - ratio.val) - m.delta.val) <= 1e-6);
+			ck_assert(fabs(alpha.val - m.alpha.val) <= 1e-6);
+		}
+		mob_exact_table_free(&t);
+	}
+}
+END_TEST
+
 static Suite *exact_suite(void)
 {
 	Suite *s = suite_create("exact");
@@ -275,6 +332,8 @@ static Suite *exact_suite(void)
 	tcase_add_test(tc, test_first_reflection_is_order5);
 	tcase_add_test(tc, test_passive_everywhere);
 	tcase_add_test(tc, test_frequency_limits);
+	tcase_add_test(tc, test_table_interpolates);
+	tcase_add_test(tc, test_table_msd_far_field);
 	suite_add_tcase(s, tc);
 	return s;
 }

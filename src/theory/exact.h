@@ -152,4 +152,27 @@ int mob_exact_delta_sets_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
 int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
 			 mob_cresult *r);
 
+/* Re Delta mu/mu0 of one set (steady, no tension) and direction,
+ * tabulated once (exact_table.c): Chebyshev pieces of one decade in
+ * log10 omega, 24 solver values each, from 1e-8 of the slowest kernel
+ * rate (below: that value, the wall's to O(1e-8 ln)) to 1e4 (h/(h-1))^3
+ * times the fastest (above: the omega^-2 tail of every kernel's real
+ * part).  err: the solver's largest err plus each piece's last two
+ * Chebyshev coefficients.  For the FDT (fdt.h): MSD, alpha at order=exact
+ * (step 4 of the issue; not yet plumbed into the commands). */
+typedef struct mob_exact_table {
+	double u_lo, u_hi;	/* log10 omega */
+	int npieces;
+	double *coef;
+	double re_lo, re_hi, err;
+} mob_exact_table;
+
+int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t);
+void mob_exact_table_free(mob_exact_table *t);
+double mob_exact_table_re(const mob_exact_table *t, double omega);
+
+/* MSD/(2 D0 t) and alpha at time t through mob_fdt_msd_e. */
+int mob_exact_table_msd_e(const mob_exact_table *t, double time, double tol,
+			  mob_result *ratio, mob_result *alpha);
+
 #endif
