@@ -46,8 +46,9 @@
  * - q-quadrature: the trapezoidal rule in ln q, step 2 pi d/34 with d
  *   the analytic half-width of the strip (pi/6 for the bending pole,
  *   less near contact, where the projections grow off the real axis:
- *   0.8 acos(1/h)), from q_0 = 1e-5/(h + 1) to q_max = 24/(h - 1) + 12
- *   (the projections decay as e^{-q(h-1)}).  Below q_0 the geometry is
+ *   0.8 acos(1/h)), from q_0 = 1e-6/(h + 1) to q_max = 30/(h - 1)
+ *   (the projections decay as e^{-q(h-1)}); nodes whose whole
+ *   contribution is below 1e-18 are skipped.  Below q_0 the geometry is
  *   frozen at its q_0 value and the kernels summed alone (a scalar sum,
  *   per omega): error O(q_0^2), so a kernel feature at any small x (beta
  *   down to 0) costs nothing.
@@ -61,9 +62,23 @@
  *   tests/test_exact.c), the slowest case (an elastic membrane at
  *   omega > 0 is softer); the value returned is that of L.
  *
- * Accuracy and reach: 1e-8 relative against Brenner and O'Neill for h
- * from MOB_EXACT_H_MIN (the degree needed grows like 1/sqrt(h - 1));
- * below it, GSL_EDOM.  Invisible membrane: Delta mu = 0 exactly.
+ * Accuracy and reach (tests/test_exact.c): Brenner and O'Neill within
+ * 1e-8 relative from h = MOB_EXACT_H_MIN = 1.05 (L = 49) to 20, observed
+ * 1e-11 at 1.54 and 1e-10 near contact; below 1.05, GSL_EDOM (the degree
+ * needed grows like 1/sqrt(h - 1)).  Invisible membrane: Delta mu = 0
+ * exactly.  Far field: the eps^3 and eps^4 coefficients of the wall
+ * (1/8, 1/2; -45/256, -135/256), and first order and order 3 of an
+ * elastic membrane within eps^3 and eps^4.  Membrane matrix: its single
+ * reflection of the uniform traction equals order 5 of order.h to 1e-11.
+ * A reference route (mob_exact_ctx_init_reference) for verify and bench.
+ *
+ * Cost (measured with the machine shared, load ~6 per core): at the rbc
+ * set's h = 1.53 (L = 18) the projections take ~12 ms (perp) and ~18 ms
+ * (par); then each frequency ~0.5 ms (perp) and ~2 ms (par) for the
+ * assembly and both truncations' solves, the shear and bending columns
+ * included (one assembly per kernel, mob_exact_delta_sets_e).  The
+ * commands build the projections for every point (no cache below the
+ * shell), ~20-30 ms per point of a table.
  */
 #ifndef MOB_EXACT_H
 #define MOB_EXACT_H
