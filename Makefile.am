@@ -39,6 +39,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/tension.c src/theory/tension.h \
 	src/theory/order.c src/theory/order.h \
 	src/theory/wall_exact.c src/theory/wall_exact.h \
+	src/theory/exact.c src/theory/exact.h src/theory/exact_table.c \
 	src/theory/rotation.c src/theory/rotation.h
 libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
@@ -129,7 +130,7 @@ dist_examples_DATA = examples/fig1_msd.mob examples/fig2_distance.mob \
 	examples/fig3_psd.mob examples/fig4_artificial.mob examples/fig5_rbc.mob \
 	examples/fig6_unsteady.mob examples/fig7_bulk_inertia.mob \
 	examples/fig8_vacf.mob examples/fig9_fit.mob examples/fig10_work_precision.mob \
-	examples/fig12_tension.mob \
+	examples/fig11_finite_size.mob examples/fig12_tension.mob \
 	examples/fig13_rotation.mob
 
 # The figures of the README, made by the examples from this very build.
@@ -151,7 +152,7 @@ TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_un
 	tests/test_property tests/test_estimate tests/test_tension \
 	tests/test_simulate tests/test_fit tests/test_vacf_unsteady \
 	tests/test_wall_unsteady \
-	tests/test_rotation
+	tests/test_rotation tests/test_exact
 else
 TEST_UNITS =
 endif
@@ -186,6 +187,9 @@ tests_test_order_SOURCES = tests/test_order.c tests/tol.h tests/check_run.h
 tests_test_order_LDADD = $(TEST_LIBS)
 tests_test_order_CFLAGS = $(TEST_CFLAGS)
 
+tests_test_exact_SOURCES = tests/test_exact.c tests/tol.h tests/check_run.h
+tests_test_exact_LDADD = $(TEST_LIBS)
+tests_test_exact_CFLAGS = $(TEST_CFLAGS)
 tests_test_wall_exact_SOURCES = tests/test_wall_exact.c tests/tol.h tests/check_run.h
 tests_test_wall_exact_LDADD = $(TEST_LIBS)
 tests_test_wall_exact_CFLAGS = $(TEST_CFLAGS)

@@ -1,0 +1,193 @@
+/* exact.h - the exact steady self-mobility of a rigid sphere (radius R,
+ * centre at height z0 = h R) above the planar membrane of the paper
+ * (Skalak shear and area, Helfrich bending, fluid on both sides), driven
+ * at angular frequency omega: order=exact.  The membrane kernels depend on
+ * omega; the fluid is steady (no model=unsteady, no tension).
+ *
+ * Route: a Galerkin boundary-integral method on the sphere alone.
+ * Chosen over Lamb's multipoles with plane-wave transformations because
+ * every ingredient is either a closed form checked in sympy or a plain
+ * quadrature, and the membrane enters only through the three scalar
+ * kernels of first order (tools/exact_derivation.py).  Units R = eta = 1.
+ *
+ * - Unknown: the traction f the sphere exerts on the fluid, expanded in
+ *   orthonormal vector spherical harmonics of one azimuthal order m (m = 0
+ *   perp: radial Y r^ and gradient r grad Y; m = 1 par: also toroidal
+ *   r^ x r grad Y), degrees l = 1..L (l = 0 radial exerts no force and
+ *   drives no flow).  Galerkin with the same functions:
+ *     (D + E) c = <e_i, U + Omega x r>,
+ *   D the free-space single layer, diagonal per l: the toroidal block
+ *   1/(2l+1) and the radial/gradient block
+ *     [2 l(l+1), 3 sqrt(l(l+1)); 3 sqrt(l(l+1)), 2 l(l+1) + 3]
+ *       / ((2l-1)(2l+1)(2l+3))
+ *   (interior and exterior Lamb solutions matched at r = 1, sympy; l = 1
+ *   gives Stokes' law for the uniform traction).
+ * - E: the membrane-reflected Green's function in the plane-wave
+ *   representation, q along x (l), y transverse (t).  It is a sum of
+ *   three rank-one terms, one per kernel (fluid on both sides decouples
+ *   the membrane's tangential and normal responses):
+ *     G_R(q; z, z') = e^{-q(z+z')} sum_k c_k K_k(q h) o_k(z) (x) p_k(z'),
+ *     area    K_A = 2x/(2x + i beta),        c = -1/(4q),
+ *             p = (l: 1 - q z, z: i q z),  o = conj(p)
+ *     bending K_B = x^3/(x^3 + i beta_b^3/8), c = -1/(4q),
+ *             p = (l: i q z, z: 1 + q z),  o = conj(p)
+ *     shear   K_T = 2x/(2x + i beta_t),      c = -1/(2q),  p = o = t,
+ *   x = q h, so that E_ij = (1/2 pi) int q dq sum_k c_k K_k
+ *   conj(A_ki(q)) A_kj(q) with the plane-wave projections
+ *     A_kj(q) = int_S e^{-i q x - q z} p_k(z) . e_j dS
+ *   (azimuthal average exact for one m).  The projections do not depend
+ *   on omega: mob_exact_geom holds them once per (h, m, L), and each
+ *   frequency costs one q-sum with the kernels and one small complex
+ *   solve.  A_kj: the azimuthal integral in Bessel J_{m-1}, J_m, J_{m+1}
+ *   of q sin(theta), the polar one by Gauss-Legendre in cos(theta) with
+ *   L + 1.2 q + 24 nodes (the integrand is entire in cos(theta)).
+ *   At a hard wall (K = 1) c_k p_k sums to Blake's image; first order
+ *   (uniform traction) gives -9/16 and -9/8 per R/z0.
+ * - q-quadrature: the trapezoidal rule in ln q, step 2 pi d/34 with d
+ *   the analytic half-width of the strip (pi/6 for the bending pole,
+ *   less near contact, where the projections grow off the real axis:
+ *   0.8 acos(1/h)), from q_0 = 1e-6/(h + 1) to q_max = 30/(h - 1)
+ *   (the projections decay as e^{-q(h-1)}); nodes whose whole
+ *   contribution is below 1e-18 are skipped.  Below q_0 the geometry is
+ *   frozen at its q_0 value and the kernels summed alone (a scalar sum,
+ *   per omega): error O(q_0^2), so a kernel feature at any small x (beta
+ *   down to 0) costs nothing.
+ * - Par: the torque-free sphere.  The m = 1 solves for translation
+ *   (U = x^ + i y^) and rotation (Omega = x^ + i y^) give the complex
+ *   2x2 resistance Z (force and torque per mode, as wall_exact.h does for
+ *   the wall), mu = 1/(Z11 - Z12 Z21/Z22).  Perp: mu = 1/Z11.
+ * - Truncation: err is the difference between L - 4 and L plus a floor
+ *   for the quadratures (exact.c); L is chosen from h (mob_exact_degree)
+ *   so that err is below 1e-8 for the steady wall (measured,
+ *   tests/test_exact.c), the slowest case (an elastic membrane at
+ *   omega > 0 is softer); the value returned is that of L.
+ *
+ * Accuracy and reach (tests/test_exact.c): Brenner and O'Neill within
+ * 1e-8 relative from h = MOB_EXACT_H_MIN = 1.05 (L = 49) to 20, observed
+ * 1e-11 at 1.54 and 1e-10 near contact; below 1.05, GSL_EDOM (the degree
+ * needed grows like 1/sqrt(h - 1)).  Invisible membrane: Delta mu = 0
+ * exactly.  Far field: the eps^3 and eps^4 coefficients of the wall
+ * (1/8, 1/2; -45/256, -135/256), and first order and order 3 of an
+ * elastic membrane within eps^3 and eps^4.  Membrane matrix: its single
+ * reflection of the uniform traction equals order 5 of order.h to 1e-11.
+ * A reference route (mob_exact_ctx_init_reference) for verify and bench.
+ *
+ * Cost (measured with the machine shared, load ~6 per core): at the rbc
+ * set's h = 1.53 (L = 18) the projections take ~12 ms (perp) and ~18 ms
+ * (par); then each frequency ~0.5 ms (perp) and ~2 ms (par) for the
+ * assembly and both truncations' solves, the shear and bending columns
+ * included (one assembly per kernel, mob_exact_delta_sets_e).  The
+ * commands build the projections for every point (no cache below the
+ * shell), ~20-30 ms per point of a table.
+ */
+#ifndef MOB_EXACT_H
+#define MOB_EXACT_H
+
+#include "parts.h"
+#include "result.h"
+
+/* The smallest h = z0/R the solver reaches at 1e-8, and the largest
+ * (beyond, the far field is first order plus O(eps^3) below rounding). */
+#define MOB_EXACT_H_MIN 1.05
+#define MOB_EXACT_H_MAX 1e6
+
+/* The precomputed geometry of one (h, direction, L). */
+typedef struct mob_exact_geom mob_exact_geom;
+
+/* GSL_EDOM for h outside [MOB_EXACT_H_MIN, MOB_EXACT_H_MAX] or L < 1,
+ * GSL_ENOMEM. */
+int mob_exact_geom_new(double h, mob_dir dir, int L, mob_exact_geom **out);
+void mob_exact_geom_free(mob_exact_geom *g);
+int mob_exact_geom_nodes(const mob_exact_geom *g); /* q nodes */
+
+/* The three kernels' scales: K_A = 2x/(2x + i beta), K_T with beta_t,
+ * K_B = x^3/(x^3 + i beta_b^3/8).  0 is a hard part, inf an absent one. */
+typedef struct mob_exact_kernels {
+	double beta, beta_t, beta_b;
+	/* 1 to keep, 0 to drop each kernel (a part's own exact solution) */
+	int area, shear, bend;
+} mob_exact_kernels;
+
+/* The kernels of a set's groups, all parts kept. */
+void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k);
+
+/* The kernels of one part of parts.h ("shear": area and shear,
+ * "bending"), the others dropped; GSL_EDOM for a part it does not know. */
+int mob_exact_kernels_of_part(const mob_groups *g, const char *part,
+			      mob_exact_kernels *k);
+
+/* mu/mu0 at truncation L of g (no error estimate: one truncation). */
+int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
+		    double complex *mu);
+
+/* The single reflection of the uniform traction (Stokes' sphere): Delta
+ * mu/mu0 = (3/2) <u_T, E u_T>/<u_T, u_T>, with the Galerkin's own E.  By
+ * the mean-value theorem for Stokes flows it is Faxen's operator at both
+ * ends of the reflected Green's function exactly, that is order 5 of
+ * order.h (eps, eps^3, eps^5 terms): a second route to the solver's
+ * membrane matrix through one-dimensional integrals. */
+int mob_exact_first_reflection(const mob_exact_geom *g,
+				const mob_exact_kernels *k, double complex *d);
+
+/* The degree L that mob_exact_mobility_e uses at h. */
+int mob_exact_degree(double h);
+
+/* The geometry of degree L at one h, solved at L - 4 and L (the first
+ * basis functions of the same projections): the context a frequency
+ * sweep reuses. */
+typedef struct mob_exact_ctx {
+	mob_exact_geom *g;
+	int L_lo;
+	double h;
+	mob_dir dir;
+} mob_exact_ctx;
+
+int mob_exact_ctx_init(mob_exact_ctx *c, mob_dir dir, double h);
+/* The reference route of verify and bench: degree L + 8 and other
+ * quadratures (ln q step 2/3 of the fast one, q from 1e-7/(h + 1) to
+ * 42/(h - 1), 1.8 q + L + 40 Gauss nodes): a different basis size and a
+ * different q rule, which the fast path must meet within its err. */
+int mob_exact_ctx_init_reference(mob_exact_ctx *c, mob_dir dir, double h);
+void mob_exact_ctx_free(mob_exact_ctx *c);
+
+/* Delta mu/mu0 = mu/mu0 - 1 (the whole correction; R/z0 included), err
+ * the difference between the truncations plus the rounding. */
+int mob_exact_delta_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
+		      mob_cresult *r);
+
+/* Several selections of k's kernels at once (the flags of sel[i] pick
+ * them; k's flags are ignored): the reflection of each kernel is summed
+ * over the q nodes once, so the whole correction and each part's own
+ * (mobility's columns) cost one assembly and 2n small solves. */
+int mob_exact_delta_sets_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
+			   int n, const mob_exact_kernels *sel,
+			   mob_cresult *out);
+
+/* The same without a context (builds and frees one). */
+int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
+			 mob_cresult *r);
+
+/* Re Delta mu/mu0 of one set (steady, no tension) and direction,
+ * tabulated once (exact_table.c): Chebyshev pieces of one decade in
+ * log10 omega, 24 solver values each, from 1e-8 of the slowest kernel
+ * rate (below: that value, the wall's to O(1e-8 ln)) to 1e4 (h/(h-1))^3
+ * times the fastest (above: the omega^-2 tail of every kernel's real
+ * part).  err: the solver's largest err plus each piece's last two
+ * Chebyshev coefficients.  For the FDT (fdt.h): MSD, alpha at order=exact
+ * (step 4 of the issue; not yet plumbed into the commands). */
+typedef struct mob_exact_table {
+	double u_lo, u_hi;	/* log10 omega */
+	int npieces;
+	double *coef;
+	double re_lo, re_hi, err;
+} mob_exact_table;
+
+int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t);
+void mob_exact_table_free(mob_exact_table *t);
+double mob_exact_table_re(const mob_exact_table *t, double omega);
+
+/* MSD/(2 D0 t) and alpha at time t through mob_fdt_msd_e. */
+int mob_exact_table_msd_e(const mob_exact_table *t, double time, double tol,
+			  mob_result *ratio, mob_result *alpha);
+
+#endif
