@@ -39,7 +39,8 @@ libmobtheory_a_SOURCES = \
 	src/theory/tension.c src/theory/tension.h \
 	src/theory/order.c src/theory/order.h \
 	src/theory/wall_exact.c src/theory/wall_exact.h \
-	src/theory/rotation.c src/theory/rotation.h
+	src/theory/rotation.c src/theory/rotation.h \
+	src/theory/rotation_td.c src/theory/rotation_td.h
 libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 
 # Arb references (verify and tests).

@@ -9,8 +9,11 @@
 #include <complex.h>
 #include <math.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include "fdt.h"
 #include "ref_rotation.h"
 #include "rotation.h"
+#include "rotation_td.h"
 #include "tol.h"
 #include "check_run.h"
 
@@ -296,6 +299,258 @@ START_TEST(test_bad_groups)
 }
 END_TEST
 
+
+/* ---- the time domain (rotation_td.h) ----------------------------------- */
+
+/* Time scales T_s, T_l, T_b: the rbc set's, a vesicle (ks = 0), no
+ * bending (kb = 0), an incompressible membrane (T_l = 0), a hard wall. */
+static mob_groups td_case(int c)
+{
+	mob_params p = mob_params_default();
+	mob_groups g;
+
+	if (c == 1)
+		p.ks = 0, p.ka = 0.24;
+	else if (c == 2)
+		p.kb = 0;
+	else if (c == 3)
+		p.ka = INFINITY;
+	else if (c == 4)
+		p.ks = p.ka = p.kb = INFINITY;
+	mob_groups_at(&p, 0, 0, &g);
+	return g;
+}
+#define TD_CASES 5
+
+/* a = t/T and inv = 1/T as balls, with reference.h's limits (T = 0: both
+ * +inf; T = inf: both 0). */
+static void scale_balls(arb_t a, arb_t inv, double t, double T)
+{
+	if (T == 0) {
+		arb_pos_inf(a);
+		arb_pos_inf(inv);
+	} else if (isinf(T)) {
+		arb_zero(a);
+		arb_zero(inv);
+	} else {
+		arb_set_d(inv, T);
+		arb_inv(inv, inv, 256);
+		arb_set_d(a, t);
+		arb_mul(a, a, inv, 256);
+	}
+}
+
+static double ball_mid(const arb_t x)
+{
+	return arf_get_d(arb_midref(x), ARF_RND_NEAR);
+}
+
+/* Every part's Delta, t Delta' and VACF against the twin (Arb integrals
+ * of each term, ref_rotation.c) over t = 1e-12..1e12 of the set's
+ * shortest time: Delta and the VACF within 1e-10 relative, t Delta'
+ * within 1e-12 absolute (timedomain.h's contracts for the integrals
+ * these are 2/3 and 4/3 of; the terms have one sign, so their sums keep
+ * them), with honest err.  Per eps^3. */
+START_TEST(test_td_against_twin)
+{
+	for (int c = 0; c < TD_CASES; c++) {
+		mob_groups g = td_case(c);
+		double T0 = fmin(g.T_l > 0 ? g.T_l : 1e-3, g.T_b > 0 && isfinite(g.T_b) ? g.T_b : 1e-3);
+
+		for (int k = MOB_ROT_PAR; k <= MOB_ROT_PERP; k++)
+			for (double x = 1e-12; x <= 1e12; x *= 10) {
+				double t = x * T0;
+				mob_td fast[2];
+				mob_result fv[2];
+				arb_ptr d = _arb_vec_init(2), q = _arb_vec_init(2),
+					v = _arb_vec_init(2);
+				arb_t as, al, ab, is, il, ib;
+				mob_ref_args a = { 0 };
+				char what[96];
+
+				arb_init(as); arb_init(al); arb_init(ab);
+				arb_init(is); arb_init(il); arb_init(ib);
+				scale_balls(as, is, t, g.T_s);
+				scale_balls(al, il, t, g.T_l);
+				scale_balls(ab, ib, t, g.T_b);
+				a.a_s = as; a.a_l = al; a.a_b = ab;
+				a.inv_s = is; a.inv_l = il; a.inv_b = ib;
+				ck_assert_int_eq(mob_rotation_td_parts_e(k, &g, t, fast), 0);
+				ck_assert_int_eq(mob_rotation_vacf_parts_e(k, &g, t, fv), 0);
+				ck_assert_int_eq(mob_ref_rotation_td_arb(k, &a, d, q, v), 0);
+				for (int b = 0; b < 2; b++) {
+					double wd = ball_mid(d + b), wq = ball_mid(q + b);
+					double wv = ball_mid(v + b);
+
+					snprintf(what, sizeof what, "%s part %d case %d t/T=%g",
+						 kind_names[k], b, c, x);
+					ck_assert(tol_err_honest(what, fast[b].delta.val, wd,
+								 fast[b].delta.err));
+					ck_assert(tol_check(what, fast[b].delta.val, wd,
+							    fast[b].delta.err, 1e-10, 1e-300));
+					ck_assert(tol_err_honest(what, fast[b].tdp.val, wq,
+								 fast[b].tdp.err));
+					ck_assert(tol_check(what, fast[b].tdp.val, wq,
+							    fast[b].tdp.err, 0, 1e-12));
+					ck_assert(tol_err_honest(what, fv[b].val, wv, fv[b].err));
+					ck_assert(tol_check(what, fv[b].val, wv, fv[b].err,
+							    1e-10, 1e-300));
+				}
+				_arb_vec_clear(d, 2); _arb_vec_clear(q, 2);
+				_arb_vec_clear(v, 2);
+				arb_clear(as); arb_clear(al); arb_clear(ab);
+				arb_clear(is); arb_clear(il); arb_clear(ib);
+			}
+	}
+}
+END_TEST
+
+/* Long times: MSAD/(2 D_r t) -> 1 - (5/16) eps^3 (par) and 1 - (1/8)
+ * eps^3 (perp), the hard wall's, for the rbc set: at t = 1e12 T_l the
+ * shear terms are within ~2 T/t of their limits and the bending's within
+ * ~log(t/T_b) T_b/t (rotation_td.h: 1 - g ~ 1/y), so 1e-9 holds; a hard
+ * wall is exact at every t.  alpha -> 1 as the MSAD turns diffusive. */
+START_TEST(test_td_hard_wall_limit)
+{
+	static const double c[2] = { 5.0 / 16, 1.0 / 8 };
+	mob_params rbc = mob_params_default(), wall = mob_params_default();
+	double eps3 = pow(mob_ratio(&rbc), 3);
+
+	wall.ks = wall.ka = wall.kb = INFINITY;
+	for (int k = MOB_ROT_PAR; k <= MOB_ROT_PERP; k++) {
+		mob_rotation_msad m;
+		double t = 1e12 * mob_T_l(&rbc);
+
+		ck_assert_int_eq(mob_rotation_msad_at(&rbc, k, t, &m), 0);
+		ck_assert(tol_check("msad long t", m.msad / m.msad_bulk,
+				    1 - c[k] * eps3, m.err / m.msad_bulk, 1e-9, 0));
+		ck_assert(tol_check("msad wall column", m.msad_wall / m.msad_bulk,
+				    1 - c[k] * eps3, 0, 4e-16, 0));
+		ck_assert(tol_check("alpha long t", m.alpha.val, 1, m.alpha.err,
+				    1e-9, 0));
+		for (double tw = 1e-9; tw <= 1e3; tw *= 100) {
+			ck_assert_int_eq(mob_rotation_msad_at(&wall, k, tw, &m), 0);
+			ck_assert(tol_check("hard wall", m.delta.val, c[k] * eps3,
+					    m.delta.err, 4e-16, 0));
+			ck_assert(m.alpha.val == 1);
+		}
+	}
+}
+END_TEST
+
+/* Short times: the bulk, MSAD -> 2 D_r t with D_r = kB T/(8 pi eta R^3),
+ * Delta = O(t): at t = 1e-9 of the shortest time Delta is below ~1e-9
+ * of its hard-wall value (its slope there, c int P r e^{-2x} dx t/T), and
+ * alpha differs from 1 by ~Delta. */
+START_TEST(test_td_bulk_short_times)
+{
+	mob_params p = mob_params_default();
+	double Dr = MOB_KB * p.T / (8 * M_PI * p.eta * pow(p.R, 3));
+	double t = 1e-9 * fmin(mob_T_l(&p), mob_T_b(&p));
+
+	ck_assert(tol_check("D_r", mob_rotation_D0(&p), Dr, 0, 1e-15, 0));
+	for (int k = MOB_ROT_PAR; k <= MOB_ROT_PERP; k++) {
+		mob_rotation_msad m;
+
+		ck_assert_int_eq(mob_rotation_msad_at(&p, k, t, &m), 0);
+		ck_assert(tol_check("bulk", m.msad_bulk, 2 * Dr * t, 0, 1e-15, 0));
+		ck_assert(m.delta.val > 0 && m.delta.val < 1e-8);
+		ck_assert(fabs(m.alpha.val - 1) < 1e-8);
+	}
+}
+END_TEST
+
+/* m(omega) = mu_r/mu0^r = 1 + the rotation's total (rotation.h). */
+typedef struct fdt_rot {
+	const mob_params *p;
+	mob_rot_kind kind;
+} fdt_rot;
+
+static int fdt_rotation(double omega, void *ctx, double complex *m,
+			double *err)
+{
+	const fdt_rot *f = ctx;
+	mob_rotation r;
+	int status = mob_rotation_at(f->p, f->kind, omega, &r);
+
+	*m = 1 + r.total.val;
+	*err = r.total.err_re;
+	return status;
+}
+
+/* The fluctuation-dissipation theorem: the MSAD from the frequency
+ * domain, (4 kB T/pi) int Re mu_r (1 - cos omega t)/omega^2 domega
+ * (fdt.h, an adaptive quadrature of rotation.c's mobility), equals the
+ * time domain's exact integrals, ratio and alpha, for rbc, a vesicle and
+ * kb = 0 over 1e-8..1e2 s.  Tolerance 1e-8 with the FDT's own err (its
+ * request 1e-10; the time domain is within 1e-10): the two routes share
+ * only the coefficients of rotation.h's terms, so this checks the map of
+ * each kernel to its time domain. */
+START_TEST(test_msad_fdt)
+{
+	mob_params sets[3] = { mob_params_default(), mob_params_default(),
+			       mob_params_default() };
+
+	sets[1].ks = 0;
+	sets[1].ka = 0.24;
+	sets[2].kb = 0;
+	for (int s = 0; s < 3; s++)
+		for (int k = MOB_ROT_PAR; k <= MOB_ROT_PERP; k++)
+			for (double t = 1e-8; t <= 1e2; t *= 10) {
+				fdt_rot f = { &sets[s], k };
+				mob_result ratio, alpha;
+				mob_rotation_msad m;
+				char what[80];
+				int st = mob_fdt_msd_e(fdt_rotation, &f, t, 1e-10,
+						       &ratio, &alpha);
+
+				ck_assert_msg(st == 0 || st == GSL_ETOL, "fdt %d", st);
+				ck_assert_int_eq(mob_rotation_msad_at(&sets[s], k, t, &m), 0);
+				snprintf(what, sizeof what, "fdt %s set %d t=%g",
+					 kind_names[k], s, t);
+				ck_assert(tol_check(what, 1 - m.delta.val, ratio.val,
+						    ratio.err, 1e-8, 0));
+				ck_assert(tol_check(what, m.alpha.val, alpha.val,
+						    alpha.err, 1e-8, 0));
+			}
+}
+END_TEST
+
+static double rvacf_part(double t, void *ctx)
+{
+	const int *kb = ctx;
+	mob_groups g = td_case(0);
+	mob_result v[2];
+
+	if (mob_rotation_vacf_parts_e(kb[0], &g, t, v))
+		return NAN;
+	return v[kb[1]].val;
+}
+
+/* Green-Kubo: the integral of the rotational VACF over t > 0 is the
+ * steady (zero-frequency) correction, each part's hard-wall value per
+ * eps^3 (-3/16, -1/8 par; -1/8, 0 perp), by GSL's QAGIU over rbc's
+ * VACF: within 1e-8 (the VACF decays as t^-2 (shear) and t^-4/3
+ * (bending), which QAGIU's transformation resolves to ~1e-9). */
+START_TEST(test_rvacf_green_kubo)
+{
+	gsl_integration_workspace *w = gsl_integration_workspace_alloc(2000);
+
+	for (int k = MOB_ROT_PAR; k <= MOB_ROT_PERP; k++)
+		for (int b = 0; b < 2; b++) {
+			int kb[2] = { k, b };
+			gsl_function f = { rvacf_part, kb };
+			double val, err;
+
+			gsl_integration_qagiu(&f, 0, 1e-12, 1e-10, 2000, w, &val, &err);
+			ck_assert(tol_check("green-kubo", val,
+					    mob_rotation_wall_part(k, b), err,
+					    1e-8, 1e-15));
+		}
+	gsl_integration_workspace_free(w);
+}
+END_TEST
+
 static Suite *rotation_suite(void)
 {
 	Suite *s = suite_create("rotation");
@@ -312,6 +567,11 @@ static Suite *rotation_suite(void)
 	tcase_add_test(tc, test_coupling_vanishes_at_wall);
 	tcase_add_test(tc, test_coupling_total_cancelling);
 	tcase_add_test(tc, test_bad_groups);
+	tcase_add_test(tc, test_td_against_twin);
+	tcase_add_test(tc, test_td_hard_wall_limit);
+	tcase_add_test(tc, test_td_bulk_short_times);
+	tcase_add_test(tc, test_msad_fdt);
+	tcase_add_test(tc, test_rvacf_green_kubo);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -96,11 +96,23 @@ static int bad_group(const arb_t g)
 
 /* One term c K(g) of a part, and the parts as rotation.h writes them. */
 enum { G_BETA, G_BETA_T, G_BETA_B };
+/* The time-domain twin of a kernel (rotation_td.h): Delta and t Delta'
+ * (vacf NULL) or the VACF (delta NULL) of c K at the scales a = t/T_g,
+ * inv = 1/T_g of the group's time. */
+typedef int (*td_fn)(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
+		     const arb_t inv);
+
+static int k3_td(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
+		 const arb_t inv);
+static int b5_td(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
+		 const arb_t inv);
+
 typedef struct term {
 	double c;
 	kernel_fn f;
 	int group;
 	double at0;   /* K at g = 0 (the hard wall); 0 at g = +inf */
+	td_fn td;     /* its time domain (NULL: none, the coupling's K_2) */
 } term;
 
 #define MAX_TERMS 3
@@ -111,15 +123,17 @@ typedef struct part_terms {
 
 static const part_terms parts[MOB_ROT_KINDS_][2] = {
 	[MOB_ROT_PAR] = {
-		{ 2, { { 1, k3, G_BETA, -1.0 / 8 }, { 0.5, k3, G_BETA_T, -1.0 / 8 } } },
-		{ 1, { { 1, half_b5, G_BETA_B, -1.0 / 8 } } } },
+		{ 2, { { 1, k3, G_BETA, -1.0 / 8, k3_td },
+		       { 0.5, k3, G_BETA_T, -1.0 / 8, k3_td } } },
+		{ 1, { { 1, half_b5, G_BETA_B, -1.0 / 8, b5_td } } } },
 	[MOB_ROT_PERP] = {
-		{ 1, { { 1, k3, G_BETA_T, -1.0 / 8 } } },
-		{ 0, { { 0, NULL, 0, 0 } } } },
+		{ 1, { { 1, k3, G_BETA_T, -1.0 / 8, k3_td } } },
+		{ 0, { { 0, NULL, 0, 0, NULL } } } },
 	[MOB_ROT_COUPLING] = {
-		{ 3, { { 1, k3, G_BETA, -1.0 / 8 }, { -1, k2, G_BETA, -1.0 / 8 },
-		       { -1, k2, G_BETA_T, -1.0 / 8 } } },
-		{ 1, { { 1, half_b5, G_BETA_B, -1.0 / 8 } } } },
+		{ 3, { { 1, k3, G_BETA, -1.0 / 8, k3_td },
+		       { -1, k2, G_BETA, -1.0 / 8, NULL },
+		       { -1, k2, G_BETA_T, -1.0 / 8, NULL } } },
+		{ 1, { { 1, half_b5, G_BETA_B, -1.0 / 8, b5_td } } } },
 };
 
 /* v = c K(g) at precision prec (g's midpoint exact in gm). */
@@ -238,4 +252,126 @@ int mob_ref_rotation(mob_rot_kind kind, double beta, double beta_t,
 	acb_clear(g);
 	acb_clear(t);
 	return st;
+}
+
+/* ---- the time domain (rotation_td.h) -------------------------------------- */
+
+#define TD_PREC 256
+
+/* x *= num/den (small integers: exact as a ball). */
+static void mul_ratio(arb_t x, slong num, ulong den)
+{
+	arb_mul_si(x, x, num, TD_PREC);
+	arb_div_ui(x, x, den, TD_PREC);
+}
+
+/* x *= c for a double c (exact as a ball). */
+static void mul_c(arb_t x, double c)
+{
+	arb_t b;
+
+	arb_init(b);
+	arb_set_d(b, c);
+	arb_mul(x, x, b, TD_PREC);
+	arb_clear(b);
+}
+
+/* K_3(g) is -(1/2) int x^2 e^{-2x} 2x/(2x + i omega T_g): (2/3) of the
+ * translational perp shear (reference.h) at T_l = T_g, which takes a =
+ * t/T_l and doubles it itself. */
+static int k3_td(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
+		 const arb_t inv)
+{
+	int st;
+
+	if (vacf) {
+		st = mob_ref_vacf_perp_shear_arb(vacf, a, inv);
+		mul_ratio(vacf, 2, 3);
+		return st;
+	}
+	st = mob_ref_td_perp_shear_arb(delta, tdp, a);
+	mul_ratio(delta, 2, 3);
+	mul_ratio(tdp, 2, 3);
+	return st;
+}
+
+/* (1/2) int i x^5 e^{-2x}/(bb^3/8 - i x^3) is -(1/2) int x^2 e^{-2x}
+ * x^3/(x^3 + i omega T_b): (4/3) of the translational par bending. */
+static int b5_td(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
+		 const arb_t inv)
+{
+	int st;
+
+	if (vacf) {
+		st = mob_ref_vacf_par_bending_arb(vacf, a, inv);
+		mul_ratio(vacf, 4, 3);
+		return st;
+	}
+	st = mob_ref_td_par_bending_arb(delta, tdp, a);
+	mul_ratio(delta, 4, 3);
+	mul_ratio(tdp, 4, 3);
+	return st;
+}
+
+/* The scales of a term's group time T_g: T_l (beta), 2 T_s (beta_t =
+ * 2 omega T_s) or T_b: a = t/T_g, inv = 1/T_g. */
+static void group_scales(int group, const mob_ref_args *ra, arb_t a,
+			 arb_t inv)
+{
+	switch (group) {
+	case G_BETA:
+		arb_set(a, ra->a_l);
+		arb_set(inv, ra->inv_l);
+		break;
+	case G_BETA_T:
+		arb_mul_2exp_si(a, ra->a_s, -1);
+		arb_mul_2exp_si(inv, ra->inv_s, -1);
+		break;
+	default:
+		arb_set(a, ra->a_b);
+		arb_set(inv, ra->inv_b);
+	}
+}
+
+/* One part's Delta, t Delta' and VACF, the sums of its terms' c times
+ * their twins. */
+static int part_td(const part_terms *pt, const mob_ref_args *ra, arb_t delta,
+		   arb_t tdp, arb_t vacf)
+{
+	arb_t a, inv, d, q, v;
+	int status = GSL_SUCCESS;
+
+	arb_init(a); arb_init(inv); arb_init(d); arb_init(q); arb_init(v);
+	arb_zero(delta);
+	arb_zero(tdp);
+	arb_zero(vacf);
+	for (int i = 0; i < pt->n && !status; i++) {
+		const term *t = &pt->t[i];
+
+		group_scales(t->group, ra, a, inv);
+		status = t->td(d, q, NULL, a, inv);
+		if (!status)
+			status = t->td(NULL, NULL, v, a, inv);
+		mul_c(d, t->c);
+		mul_c(q, t->c);
+		mul_c(v, t->c);
+		arb_add(delta, delta, d, TD_PREC);
+		arb_add(tdp, tdp, q, TD_PREC);
+		arb_add(vacf, vacf, v, TD_PREC);
+	}
+	arb_clear(a); arb_clear(inv); arb_clear(d); arb_clear(q); arb_clear(v);
+	return status;
+}
+
+int mob_ref_rotation_td_arb(mob_rot_kind kind, const mob_ref_args *a,
+			    arb_ptr delta, arb_ptr tdp, arb_ptr vacf)
+{
+	int status = GSL_SUCCESS;
+
+	if (kind != MOB_ROT_PAR && kind != MOB_ROT_PERP)
+		return GSL_EINVAL;
+	for (int b = 0; b < 2 && !status; b++)
+		status = part_td(&parts[kind][b], a, delta + b, tdp + b,
+				 vacf + b);
+	return status;
 }

@@ -20,6 +20,7 @@
 #include <complex.h>
 #include <arb.h>
 #include <acb.h>
+#include "reference.h"
 #include "rotation.h"
 
 int mob_ref_rotation_arb(mob_rot_kind kind, const arb_t beta,
@@ -30,5 +31,15 @@ int mob_ref_rotation_arb(mob_rot_kind kind, const arb_t beta,
 int mob_ref_rotation(mob_rot_kind kind, double beta, double beta_t,
 		     double beta_b, double complex *shear,
 		     double complex *bending, double complex *total);
+
+/* The rotational time domain (rotation_td.h) per eps^3: Delta, t Delta'
+ * and the VACF (1/s) of the shear ([0]) and bending ([1]) parts of kind
+ * par or perp (GSL_EINVAL otherwise), from the time scales a_s, a_l, a_b
+ * and inv_s, inv_l, inv_b of a (reference.h's conventions), each term of
+ * this file's table through the Arb integrals of ref_timedomain.c at its
+ * group's time (T_l, 2 T_s, T_b).  Relative radius below 1e-20, as
+ * reference.h. */
+int mob_ref_rotation_td_arb(mob_rot_kind kind, const mob_ref_args *a,
+			    arb_ptr delta, arb_ptr tdp, arb_ptr vacf);
 
 #endif

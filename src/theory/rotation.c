@@ -82,30 +82,55 @@ static int b5(double bb, double c, mob_cresult *acc)
 	return status;
 }
 
-/* ---- the parts (rotation.h) -------------------------------------------- */
+/* ---- the parts (rotation.h): sums of terms ----------------------------- */
 
-static int par_shear(const mob_groups *g, mob_cresult *r)
+/* Each part of the rotation, written once as its terms c K(group); the
+ * time domain (rotation_td.c) maps the same terms. */
+typedef struct term_list {
+	int n;
+	mob_rot_term t[MOB_ROT_MAX_TERMS];
+} term_list;
+
+static const term_list part_terms[2][2] = {
+	[MOB_ROT_PAR] = {
+		{ 2, { { 1, MOB_ROT_K3, MOB_ROT_BETA },
+		       { 0.5, MOB_ROT_K3, MOB_ROT_BETA_T } } },
+		{ 1, { { 1, MOB_ROT_B5, MOB_ROT_BETA_B } } } },
+	/* a torque about the normal: shear alone (rotation.h) */
+	[MOB_ROT_PERP] = {
+		{ 1, { { 1, MOB_ROT_K3, MOB_ROT_BETA_T } } },
+		{ 0, { { 0, MOB_ROT_K3, MOB_ROT_BETA } } } },
+};
+
+const mob_rot_term *mob_rotation_terms(mob_rot_kind kind, int bend, int *n)
 {
-	int status = k3(g->beta, 1, r);
-
-	return status ? status : k3(g->beta_t, 0.5, r);
+	if (kind != MOB_ROT_PAR && kind != MOB_ROT_PERP) {
+		*n = 0;
+		return NULL;
+	}
+	*n = part_terms[kind][bend != 0].n;
+	return part_terms[kind][bend != 0].t;
 }
 
-static int perp_shear(const mob_groups *g, mob_cresult *r)
+static double group_of(const mob_groups *g, mob_rot_group which)
 {
-	return k3(g->beta_t, 1, r);
+	return which == MOB_ROT_BETA ? g->beta
+	       : which == MOB_ROT_BETA_T ? g->beta_t : g->beta_b;
 }
 
-static int bending(const mob_groups *g, mob_cresult *r)
+/* r = the sum of a part's terms at the groups g. */
+static int part_sum(const term_list *tl, const mob_groups *g, mob_cresult *r)
 {
-	return b5(g->beta_b, 1, r);
-}
+	int status = GSL_SUCCESS;
 
-static int no_bending(const mob_groups *g, mob_cresult *r)
-{
-	(void)g;
-	(void)r;
-	return GSL_SUCCESS;
+	for (int i = 0; i < tl->n && !status; i++) {
+		const mob_rot_term *t = &tl->t[i];
+		double b = group_of(g, t->group);
+
+		status = t->kernel == MOB_ROT_K3 ? k3(b, t->c, r)
+						 : b5(b, t->c, r);
+	}
+	return status;
 }
 
 /* ---- the coupling: hard-wall values and deviations --------------------- */
@@ -255,22 +280,18 @@ static int coupling_all(const mob_groups *g, mob_rotation *r)
 	return status;
 }
 
-/* A kind: its parts, or (all) one function for parts and total where
- * they cancel. */
+/* A kind: its parts' terms, or (all) one function for parts and total
+ * where they cancel. */
 typedef struct rot_row {
 	int power;                    /* of eps */
 	double wall[2];               /* shear, bending at the hard wall */
-	int (*part[2])(const mob_groups *g, mob_cresult *r);
-	int (*all)(const mob_groups *g, mob_rotation *r);
+	int (*all)(const mob_groups *g, mob_rotation *r); /* NULL: terms */
 } rot_row;
 
 static const rot_row rows[MOB_ROT_KINDS_] = {
-	[MOB_ROT_PAR] = { 3, { -3.0 / 16, -1.0 / 8 }, { par_shear, bending },
-			  NULL },
-	[MOB_ROT_PERP] = { 3, { -1.0 / 8, 0 }, { perp_shear, no_bending },
-			   NULL },
-	[MOB_ROT_COUPLING] = { 2, { 1.0 / 8, -1.0 / 8 }, { NULL, NULL },
-			       coupling_all },
+	[MOB_ROT_PAR] = { 3, { -3.0 / 16, -1.0 / 8 }, NULL },
+	[MOB_ROT_PERP] = { 3, { -1.0 / 8, 0 }, NULL },
+	[MOB_ROT_COUPLING] = { 2, { 1.0 / 8, -1.0 / 8 }, coupling_all },
 };
 
 static int valid_kind(mob_rot_kind kind)
@@ -303,7 +324,7 @@ int mob_rotation_groups_e(mob_rot_kind kind, const mob_groups *g,
 	for (int i = 0; i < 2; i++) {
 		zero(part[i]);
 		if (!status)
-			status = rows[kind].part[i](g, part[i]);
+			status = part_sum(&part_terms[kind][i], g, part[i]);
 		add_scaled(&r->total, 1, part[i]);
 	}
 	return status;

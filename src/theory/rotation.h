@@ -83,6 +83,29 @@ typedef struct mob_rotation {
 	double wall;   /* the hard-wall value of total (coupling: eps^4/8) */
 } mob_rotation;
 
+/* The rotation's parts (par, perp) as sums of terms c K(group), written
+ * once here and mapped by the frequency domain (rotation.c) and the time
+ * domain (rotation_td.h):
+ *   K3 (group beta or beta_t): int i x^3 e^{-2x}/(g - 2ix) dx
+ *   B5 (group beta_b):         (1/2) int i x^5 e^{-2x}/(g^3/8 - i x^3) dx
+ * par shear = K3(beta) + (1/2) K3(beta_t), par bending = B5(beta_b),
+ * perp shear = K3(beta_t), perp bending none (the integrals above). */
+typedef enum mob_rot_kernel { MOB_ROT_K3, MOB_ROT_B5 } mob_rot_kernel;
+typedef enum mob_rot_group {
+	MOB_ROT_BETA, MOB_ROT_BETA_T, MOB_ROT_BETA_B
+} mob_rot_group;
+typedef struct mob_rot_term {
+	double c;
+	mob_rot_kernel kernel;
+	mob_rot_group group;
+} mob_rot_term;
+#define MOB_ROT_MAX_TERMS 2
+
+/* The terms of the shear (bend = 0) or bending part of kind (par or
+ * perp), n of them (0: the part is 0); NULL and 0 for the coupling,
+ * whose terms cancel and are computed apart. */
+const mob_rot_term *mob_rotation_terms(mob_rot_kind kind, int bend, int *n);
+
 /* The parts per eps^power (no eps) from the groups beta, beta_t, beta_b
  * of g; wall per eps^power as well (coupling: 0, its first order). */
 int mob_rotation_groups_e(mob_rot_kind kind, const mob_groups *g,
