@@ -125,6 +125,7 @@ START_TEST(test_every_column_has_a_unit)
 		[MOB_Q_TD] = "s", [MOB_Q_MINALPHA] = "1",
 		[MOB_Q_FRICTION] = "1", [MOB_Q_WALL] = "1",
 		[MOB_Q_ROTATION] = "1", [MOB_Q_COUPLING] = "1",
+		[MOB_Q_MSAD] = "rad^2", [MOB_Q_RVACF] = "rad^2/s^2",
 	};
 	int nq, np;
 	const mob_param_desc *params = mob_param_descs(&np);

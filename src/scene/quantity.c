@@ -11,6 +11,7 @@
 #include "quantity.h"
 #include "refrows.h"
 #include "rotation.h"
+#include "rotation_td.h"
 #include "wall_exact.h"
 #include "wall_unsteady.h"
 
@@ -273,6 +274,45 @@ static int coupling_row(const mob_params *p, const mob_request *rq, double x,
 	return rotation_fill(p, rq, MOB_ROT_COUPLING, x, row);
 }
 
+/* The rotational MSAD about the request's axis (rotation_td.h): the
+ * columns of msd. */
+static int msad_row(const mob_params *p, const mob_request *rq, double t,
+		    double *row)
+{
+	mob_rotation_msad m;
+	int status = mob_rotation_msad_at(p, (mob_rot_kind)rq->dir, t, &m);
+
+	if (status)
+		return status;
+	row[0] = t;
+	row[1] = m.msad;
+	row[2] = m.delta.val;
+	row[3] = m.alpha.val;
+	row[4] = m.msad_bulk;
+	row[5] = m.msad_wall;
+	row[6] = m.err;
+	return GSL_SUCCESS;
+}
+
+/* The angular velocity autocorrelation: t rvacf scaled err, then the
+ * parts' scaled. */
+static int rvacf_row(const mob_params *p, const mob_request *rq, double t,
+		     double *row)
+{
+	mob_rotation_vacf v;
+	int status = mob_rotation_vacf_at(p, (mob_rot_kind)rq->dir, t, &v);
+
+	if (status)
+		return status;
+	row[0] = t;
+	row[1] = v.phi.val;
+	row[2] = v.scaled;
+	row[3] = v.phi.err;
+	row[4] = v.scaled_part[0];
+	row[5] = v.scaled_part[1];
+	return GSL_SUCCESS;
+}
+
 /* The exact steady hard wall against first order at z0 = x (m): z0/R,
  * 1 + c R/z0, the exact mu/mu0 (wall_exact.h) and its err. */
 static int wall_row(const mob_params *p, const mob_request *rq, double x,
@@ -395,6 +435,21 @@ static int msd_range_check(const mob_params *p, const mob_request *rq,
 	return GSL_EOVRFLW;
 }
 
+/* The MSAD ~ 2 D_r t overflows a double at the longest times. */
+static int msad_range_check(const mob_params *p, const mob_request *rq,
+			    char *msg, size_t n)
+{
+	double longest = mob_rotation_longest_t(p), lo, hi;
+
+	range_ends(rq, &lo, &hi);
+	if (hi <= longest)
+		return GSL_SUCCESS;
+	snprintf(msg, n,
+		 "the msad 2 D_r t overflows a double above t = %.3g s: the range must end there or below (%g s asked)",
+		 longest / 1.005, hi);
+	return GSL_EOVRFLW;
+}
+
 /* ---- the table ----------------------------------------------------------- */
 
 static const mob_axis_key freq_axes[] = {
@@ -453,6 +508,14 @@ static const mob_bench_entry rotation_bench[] = {
 };
 static const mob_bench_entry coupling_bench[] = {
 	{ "coupling", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-2, 1e10, 100000, 30 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+static const mob_bench_entry msad_bench[] = {
+	{ "msad", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+};
+static const mob_bench_entry rvacf_bench[] = {
+	{ "rvacf", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry psd_bench[] = {
@@ -673,6 +736,34 @@ static const mob_column coupling_cols[] = {
 	COL_END
 };
 
+#define MSAD_PAR "\\langle \\theta_\\parallel^2\\rangle{} (rad^2)"
+#define MSAD_PERP "\\langle \\theta_\\perp^2\\rangle{} (rad^2)"
+#define SCALED_RVACF "-\\phi_r T_s/D_r"
+/* msad's columns: those of msd, in rad^2 (rotation_td.h) */
+static const mob_column msad_cols[] = {
+	COL_T,
+	{ "msad", "rad^2", MSAD_PAR, MSAD_PERP, 1 },
+	{ "delta", "1", "\\Delta^r_\\parallel", "\\Delta^r_\\perp", 0 },
+	{ "alpha", "1", "\\alpha", NULL, 0 },
+	{ "msad_bulk", "rad^2", "\\langle \\theta^2\\rangle{}_{bulk} (rad^2)",
+	  NULL, 1 },
+	{ "msad_wall", "rad^2", "\\langle \\theta^2\\rangle{}_{wall} (rad^2)",
+	  NULL, 1 },
+	{ "err", "rad^2", "error of the MSAD (rad^2)", NULL, 1 },
+	COL_END
+};
+/* rvacf's: those of vacf, per D_r, with the two parts */
+static const mob_column rvacf_cols[] = {
+	COL_T,
+	{ "rvacf", "rad^2/s^2", "\\phi^r_\\parallel (rad^2/s^2)",
+	  "\\phi^r_\\perp (rad^2/s^2)", 0 }, /* negative for t > 0 */
+	{ "scaled", "1", SCALED_RVACF, NULL, 1 },
+	{ "err", "rad^2/s^2", "error of \\phi^r (rad^2/s^2)", NULL, 1 },
+	{ "shear.scaled", "1", "-\\phi^r_s T_s/D_r", NULL, 1 },
+	{ "bending.scaled", "1", "-\\phi^r_b T_s/D_r", NULL, 1 },
+	COL_END
+};
+
 static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 	[MOB_Q_MOBILITY] = {
 		MOB_Q_MOBILITY, "mobility",
@@ -773,6 +864,25 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"total.re", COUPLING, COUPLING, 0, NULL, "wall",
 		mob_refrow_coupling, NULL, 0, 0, coupling_bench,
 		.range_check = freq_range_check, .no_dir = 1 },
+	[MOB_Q_MSAD] = {
+		MOB_Q_MSAD, "msad",
+		"mean-square angular displacement about an axis par(allel) or perp(endicular) to the membrane, Delta = 1 - MSAD/(2 D_r t) (D_r = kB T/(8 pi eta R^3)) and the local exponent, first order",
+		"msad par t=1us..1s n=61",
+		time_axes, { 1e-7, 10, 81, 0 }, msad_cols, msad_row,
+		MOB_QOPT_RANGE | MOB_QOPT_INSET,
+		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 0,
+		"msad", MSAD_PAR, MSAD_PERP, 1, "msad_bulk", "msad_wall",
+		mob_refrow_msad, NULL, 0, 0, msad_bench,
+		.range_check = msad_range_check },
+	[MOB_Q_RVACF] = {
+		MOB_Q_RVACF, "rvacf",
+		"angular velocity autocorrelation for t > 0 about an axis par or perp, and its scaled form -phi_r T_s/D_r, first order",
+		"rvacf par t=1us..10ms",
+		time_axes, { 1e-7, 0.1, 61, 0 }, rvacf_cols, rvacf_row,
+		MOB_QOPT_RANGE,
+		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 0,
+		"scaled", SCALED_RVACF, SCALED_RVACF, 1, NULL, NULL,
+		mob_refrow_rvacf, NULL, 0, 0, rvacf_bench },
 };
 
 const mob_quantity_desc *mob_quantity_table(int *n)

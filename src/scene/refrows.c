@@ -11,6 +11,7 @@
 #include "ref_rotation.h"
 #include "reference.h"
 #include "refrows.h"
+#include "rotation_td.h"
 #include "timedomain.h"
 #include "wall_exact.h"
 #include "wall_unsteady.h"
@@ -987,4 +988,157 @@ int mob_refrow_coupling(const mob_params *p, const mob_request *rq, double x,
 			double *ref, double *est)
 {
 	return refrow_rotation_kind(p, rq, MOB_ROT_COUPLING, x, ref, est);
+}
+
+/* ---- the rotational time domain ------------------------------------------ */
+
+/* 2 D_r t in double (rotation_td.c): D0's roundings, 3/(4 R^2) and 2 t;
+ * its bound of 6 MOB_EPS (12 u), and the wall's 1 + c eps^3 four more. */
+#define TWO_DRT_ROUNDINGS 6
+#define ROT_WALL_ROUNDINGS 10
+
+/* res = D_r = kB T/(8 pi eta R^3). */
+static void rot_D0_of(arb_t res, const mob_params *p)
+{
+	arb_t kT;
+
+	arb_init(kT);
+	arb_const_pi(res, REF_PREC);
+	arb_mul_ui(res, res, 8, REF_PREC);
+	mul_d(res, p->eta);
+	for (int i = 0; i < 3; i++)
+		mul_d(res, p->R);
+	arb_inv(res, res, REF_PREC);
+	kT_of(kT, p);
+	arb_mul(res, res, kT, REF_PREC);
+	arb_clear(kT);
+}
+
+/* Delta and t Delta' summed over the parts and each part's VACF (1/s),
+ * eps^3 included, from the twin (ref_rotation.h). */
+static int ref_rotation_time(mob_rot_kind kind, const ref_times *r,
+			     arb_t delta, arb_t tdp, arb_ptr vacf)
+{
+	mob_ref_args a = time_args(r);
+	arb_ptr d = _arb_vec_init(2), q = _arb_vec_init(2);
+	arb_t eps3;
+	int status = mob_ref_rotation_td_arb(kind, &a, d, q, vacf);
+
+	arb_init(eps3);
+	arb_pow_ui(eps3, r->ratio, 3, REF_PREC);
+	arb_add(delta, d, d + 1, REF_PREC);
+	arb_mul(delta, delta, eps3, REF_PREC);
+	arb_add(tdp, q, q + 1, REF_PREC);
+	arb_mul(tdp, tdp, eps3, REF_PREC);
+	for (int b = 0; b < 2; b++)
+		arb_mul(vacf + b, vacf + b, eps3, REF_PREC);
+	_arb_vec_clear(d, 2);
+	_arb_vec_clear(q, 2);
+	arb_clear(eps3);
+	return status;
+}
+
+int mob_refrow_msad(const mob_params *p, const mob_request *rq, double t,
+		    double *ref, double *est)
+{
+	mob_rot_kind kind = (mob_rot_kind)rq->dir;
+	mob_rotation_msad m;
+	ref_times r;
+	arb_ptr v;
+	arb_t delta, tdp, one_minus, x, drt;
+	double c = mob_rotation_wall_part(kind, 0) +
+		   mob_rotation_wall_part(kind, 1);
+	int status = mob_rotation_msad_at(p, kind, t, &m);
+
+	if (status)
+		return status;
+	times_init(&r, p, t);
+	v = _arb_vec_init(2);
+	arb_init(delta); arb_init(tdp); arb_init(one_minus); arb_init(x);
+	arb_init(drt);
+	status = ref_rotation_time(kind, &r, delta, tdp, v);
+	arb_sub_ui(one_minus, delta, 1, REF_PREC);
+	arb_neg(one_minus, one_minus);                /* 1 - Delta */
+	rot_D0_of(drt, p);
+	mul_d(drt, 2 * t);                            /* 2 D_r t (2t exact) */
+	ref[0] = t;
+	arb_mul(x, drt, one_minus, REF_PREC);
+	ref[1] = mid_d(x);
+	ref[2] = mid_d(delta);
+	arb_div(x, tdp, one_minus, REF_PREC);
+	arb_sub_ui(x, x, 1, REF_PREC);
+	arb_neg(x, x);                                /* alpha */
+	ref[3] = mid_d(x);
+	ref[4] = mid_d(drt);
+	arb_pow_ui(x, r.ratio, 3, REF_PREC);
+	mul_d(x, c);
+	arb_add_ui(x, x, 1, REF_PREC);
+	arb_mul(x, x, drt, REF_PREC);                 /* 2 D_r t (1 + c eps^3) */
+	ref[5] = mid_d(x);
+	ref[6] = 0;
+	est[0] = MOB_REF_EXACT;
+	est[1] = MOB_REF_ERRCOL;
+	est[2] = m.delta.err;
+	est[3] = m.alpha.err;
+	est[4] = TWO_DRT_ROUNDINGS * MOB_EPS * fabs(ref[4]);
+	est[5] = ROT_WALL_ROUNDINGS * MOB_EPS * fabs(ref[5]);
+	est[6] = MOB_REF_SKIP;
+	_arb_vec_clear(v, 2);
+	arb_clear(delta); arb_clear(tdp); arb_clear(one_minus); arb_clear(x);
+	arb_clear(drt);
+	times_clear(&r);
+	return status;
+}
+
+int mob_refrow_rvacf(const mob_params *p, const mob_request *rq, double t,
+		     double *ref, double *est)
+{
+	mob_rot_kind kind = (mob_rot_kind)rq->dir;
+	mob_rotation_vacf fast;
+	mob_result parts[2];
+	mob_groups g;
+	ref_times r;
+	arb_ptr v;
+	arb_t delta, tdp, sum, T, x;
+	double Td, eps3;
+	int status = mob_rotation_vacf_at(p, kind, t, &fast);
+
+	mob_groups_at(p, 0, 0, &g);
+	eps3 = g.ratio * g.ratio * g.ratio;
+	if (!status)	/* the fast parts' bounds */
+		status = mob_rotation_vacf_parts_e(kind, &g, t, parts);
+	if (status)
+		return status;
+	times_init(&r, p, t);
+	v = _arb_vec_init(2);
+	arb_init(delta); arb_init(tdp); arb_init(sum); arb_init(T); arb_init(x);
+	status = ref_rotation_time(kind, &r, delta, tdp, v);
+	arb_add(sum, v, v + 1, REF_PREC);
+	vacf_scale_ball(T, &r);
+	Td = mid_d(T);
+	ref[0] = t;
+	rot_D0_of(x, p);
+	arb_mul(x, x, sum, REF_PREC);
+	ref[1] = mid_d(x);                            /* phi_r */
+	arb_mul(x, sum, T, REF_PREC);
+	arb_neg(x, x);
+	ref[2] = mid_d(x);                            /* -phi_r T/D_r */
+	ref[3] = 0;
+	est[0] = MOB_REF_EXACT;
+	est[1] = MOB_REF_ERRCOL;
+	est[2] = fast.phi.err * Td / mob_rotation_D0(p) +
+		 4 * MOB_EPS * fabs(ref[2]);
+	est[3] = MOB_REF_SKIP;
+	for (int b = 0; b < 2; b++) {	/* shear.scaled, bending.scaled */
+		arb_mul(x, v + b, T, REF_PREC);
+		arb_neg(x, x);
+		ref[4 + b] = mid_d(x);
+		est[4 + b] = parts[b].err * eps3 * Td +
+			     4 * MOB_EPS * fabs(ref[4 + b]);
+	}
+	_arb_vec_clear(v, 2);
+	arb_clear(delta); arb_clear(tdp); arb_clear(sum); arb_clear(T);
+	arb_clear(x);
+	times_clear(&r);
+	return status;
 }

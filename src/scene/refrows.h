@@ -44,5 +44,10 @@ int mob_refrow_rotation(const mob_params *p, const mob_request *rq, double x,
 			double *ref, double *est);
 int mob_refrow_coupling(const mob_params *p, const mob_request *rq, double x,
 			double *ref, double *est);
+/* msad DIR and rvacf DIR (rotation_td.h, ref_rotation.h) */
+int mob_refrow_msad(const mob_params *p, const mob_request *rq, double t,
+		    double *ref, double *est);
+int mob_refrow_rvacf(const mob_params *p, const mob_request *rq, double t,
+		     double *ref, double *est);
 
 #endif
