@@ -98,3 +98,20 @@ for name, (K, power) in kernels.items():
         wall += sp.integrate(sp.cancel(c / den.subs(var, 0)) * sp.exp(-2 * x), (x, 0, sp.oo))
     print('%s: e^{-2x} [%s], remainder %s, hard wall %s'
           % (name, ' + '.join(terms), sp.simplify(rest), sp.nsimplify(wall)))
+
+# Time domain (src/theory/rotation_td.h).  Each term above is
+# -c int P e^{-2x} r/(r + i omega T) dx: its response function (e^{+i omega t})
+# is (r/T) e^{-r t/T} for t > 0, whose MSD correction is t g(r t/T), and the
+# x-integral of the shear terms (P = x^2, r = 2x or x) is J_2 in closed form.
+t, s, w, r, T, A = sp.symbols('t s omega r T a', positive=True)
+resp = r / T * sp.exp(-r * s / T)
+print('transform of the response = r/(r + i omega T):',
+      sp.simplify(sp.integrate(resp * sp.exp(-I * w * s), (s, 0, sp.oo),
+                               conds='none') - r / (r + I * w * T)) == 0)
+gfun = lambda y: 1 - (1 - sp.exp(-y)) / y
+# MSD = 2 int_0^t (t - s) phi(s) ds, phi = D resp: its correction per 2 D
+msd = sp.integrate((t - s) * resp, (s, 0, t))
+print('MSD correction = t g(r t/T):', sp.simplify(msd - t * gfun(r * t / T)) == 0)
+J2 = sp.integrate(x**2 * sp.exp(-2 * x) * gfun(A * x), (x, 0, sp.oo))
+print('J_2(a) = a (a + 3)/(4 (2 + a)^2):',
+      sp.simplify(J2 - A * (A + 3) / (4 * (2 + A)**2)) == 0)
