@@ -1060,6 +1060,19 @@ static void data_refuses(const mob_option_spec *specs, const char **skip,
 	skip[n] = NULL;
 }
 
+/* The figure options a quantity without a direction (coupling) refuses,
+ * into skip (NULL-terminated). */
+static void dirless_refuses(const mob_option_spec *specs, const char **skip,
+			    size_t max)
+{
+	size_t n = 0;
+
+	for (const mob_option_spec *o = specs; o->key && n + 1 < max; o++)
+		if (!mob_figures_dirless_takes(o))
+			skip[n++] = o->key;
+	skip[n] = NULL;
+}
+
 static int refused(const char *const *skip, const char *key)
 {
 	for (; skip && *skip; skip++)
@@ -1369,6 +1382,9 @@ static int check_figure_places(term *t, const mob_command *c)
 	mob_qspecs qs;
 	const char *skip[64];
 
+	const char *dirless[64];
+
+	dirless_refuses(c->options, dirless, sizeof dirless / sizeof dirless[0]);
 	for (int i = 0; i < nq; i++) {
 		for (int scan = 0; scan < 2; scan++) {
 			if (!(q[i].uses & (scan ? MOB_QUSE_SCAN : MOB_QUSE_PLOT)))
@@ -1376,8 +1392,12 @@ static int check_figure_places(term *t, const mob_command *c)
 			mob_args_quantity_specs(&q[i], scan, &qs);
 			pl.specs[0] = qs.spec;
 			pl.qd = &q[i];
-			snprintf(pl.line, sizeof pl.line, "%s %s%s perp ", c->name,
-				 scan ? "scan " : "", q[i].name);
+			/* a quantity of one component takes no DIR, nor the
+			 * options that choose directions (dirs=) */
+			pl.skip = q[i].no_dir ? dirless : NULL;
+			snprintf(pl.line, sizeof pl.line, "%s %s%s %s", c->name,
+				 scan ? "scan " : "", q[i].name,
+				 q[i].no_dir ? "" : "perp ");
 			if (check_place(t, &pl))
 				return -1;
 		}

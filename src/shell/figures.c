@@ -679,6 +679,11 @@ int mob_figures_data_takes(const mob_option_spec *o)
 	return !(parsers[o->id].needs & NEEDS_THEORY);
 }
 
+int mob_figures_dirless_takes(const mob_option_spec *o)
+{
+	return !(parsers[o->id].needs & NEEDS_DIR);
+}
+
 /* Applies one figure option (spec o) to the spec, keeping its word. */
 static int plot_option(mob_session *s, const mob_word *w,
 		       const mob_option_spec *o, mob_plot_spec *ps,

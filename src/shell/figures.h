@@ -15,6 +15,9 @@ int mob_figures_panel_takes(const mob_option_spec *o);
 /* Whether a panel of data alone (plot data FILE) takes it: not the
  * options that choose among a quantity's curves (sets=, ref=, y=...). */
 int mob_figures_data_takes(const mob_option_spec *o);
+/* Whether a quantity without a direction (coupling) takes it: not the
+ * options that choose directions (dirs=). */
+int mob_figures_dirless_takes(const mob_option_spec *o);
 
 int mob_figures_plot(mob_session *s, mob_command_line *cl, mob_error *e);
 int mob_figures_scene(mob_session *s, mob_command_line *cl, mob_error *e);

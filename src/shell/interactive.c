@@ -586,8 +586,12 @@ static void specs_for(const mob_command *cmd, const context *c, spec_list *l)
 		else
 			specs_from_usage(l, cmd->usage);
 	}
-	if (figure && !qa.data) /* plot's figure options, or panel's */
-		specs_append(l, cmd->options);
+	for (const mob_option_spec *o = cmd->options;
+	     figure && !qa.data && o && o->key; o++)
+		/* plot's figure options, or panel's; without a direction
+		 * (coupling) not those that choose one (dirs=) */
+		if (!qa.qd || !qa.qd->no_dir || mob_figures_dirless_takes(o))
+			specs_append_one(l, o);
 	for (const mob_option_spec *o = cmd->options;
 	     figure && qa.data && o && o->key; o++)
 		if (mob_figures_data_takes(o)) /* a data panel's own */
