@@ -15,6 +15,7 @@
 #include "rotation.h"
 #include "rotation_td.h"
 #include "tol.h"
+#include "wall_exact.h"
 #include "check_run.h"
 
 static const char *const kind_names[MOB_ROT_KINDS_] = {
@@ -551,6 +552,49 @@ START_TEST(test_rvacf_green_kubo)
 }
 END_TEST
 
+/* The coupling's sign against Goldman, Cox & Brenner's exact hard wall
+ * (wall_exact.h): the free sphere's Omega per F from the resistance
+ * functions, 8 pi eta R^2 Omega/F = 4 tt/(3 ft tr - 4 tt^2) (the inverse
+ * of [[6 ft, -8 tt], [-8 tt, 8 tr]] in units of pi eta R), with the sign
+ * of the torque on a translating, non-rotating sphere.  Near contact
+ * that torque is in the sense of rolling (the gap's fluid drags the near
+ * side back), and tt keeps its sign from h = 1.0001 out to h = 200 (it
+ * has no zero: the series is checked at each step), so far away the
+ * coupling is in the rolling sense too, the sign of rotation.h's
+ * eps^4/8 (positive = rolling; tools/rotation_derivation.py finds it
+ * also from Blake's image system, both as Omega per F and, by
+ * reciprocity, as U per T).  Its magnitude: GCB's tt = (3/32) h^-4 (1 -
+ * 3/(8h) + ...) and ft = 1 + 9/(16h) + ..., so the exact value is the
+ * leading eps^4/8 times 1 - 15/(16h) + O(h^-2): within 1/h^2 relative
+ * (measured 0.08/h^2 at h = 10, 0.02/h^2 at 40).  Beyond h ~ 50 tt's series
+ * loses digits (its err grows to 3e-3 relative at h = 180), so the
+ * comparison stops at 40. */
+START_TEST(test_coupling_sign_gcb)
+{
+	mob_params p = mob_params_default();
+	mob_wall_resistance r;
+
+	for (double h = 1.0001; h <= 200; h *= 1.5) {
+		ck_assert_int_eq(mob_wall_exact_par_resistance_e(h, &r), 0);
+		ck_assert_msg(r.tt.val > r.tt.err, "tt(%g) = %g +- %g", h,
+			      r.tt.val, r.tt.err);
+	}
+	for (double h = 10; h <= 40; h *= 2) {
+		mob_rotation rot;
+		double gcb;
+
+		ck_assert_int_eq(mob_wall_exact_par_resistance_e(h, &r), 0);
+		gcb = 4 * r.tt.val / (3 * r.ft.val * r.tr.val -
+				      4 * r.tt.val * r.tt.val);
+		p.z0 = h * p.R;
+		ck_assert_int_eq(mob_rotation_at(&p, MOB_ROT_COUPLING, 1, &rot), 0);
+		ck_assert(tol_check("coupling wall vs GCB",
+				    rot.wall * (1 - 15 / (16 * h)), gcb,
+				    r.tt.err, 1 / (h * h), 0));
+	}
+}
+END_TEST
+
 static Suite *rotation_suite(void)
 {
 	Suite *s = suite_create("rotation");
@@ -572,6 +616,7 @@ static Suite *rotation_suite(void)
 	tcase_add_test(tc, test_td_bulk_short_times);
 	tcase_add_test(tc, test_msad_fdt);
 	tcase_add_test(tc, test_rvacf_green_kubo);
+	tcase_add_test(tc, test_coupling_sign_gcb);
 	suite_add_tcase(s, tc);
 	return s;
 }

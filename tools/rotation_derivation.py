@@ -99,6 +99,59 @@ for name, (K, power) in kernels.items():
     print('%s: e^{-2x} [%s], remainder %s, hard wall %s'
           % (name, ' + '.join(terms), sp.simplify(rest), sp.nsimplify(wall)))
 
+# The coupling's sign, by an independent route.  (1) This file's Fourier
+# framework at a hard wall (the moduli to inf): the eps^2 term vanishes
+# and the eps^4 term, Faxen's (R^2/6) lap_0 of the force's own field, is
+# +eps^4/8 per 1/(8 pi eta R^2).  (2) Blake's real-space image system
+# (J. R. Blake, Proc. Camb. Phil. Soc. 70, 303 (1971)), checked for no
+# slip at the wall: Omega_y per F_x = (1/2) curl (1 + a^2/6 lap_0) G^R F
+# at x0, and by reciprocity U_x per T_y = (1 + a^2/6 lap) of the rotlet
+# (1/2) curl_x0 G^R T at x0.  All three give +(a/h)^4/8 with z from the
+# wall to the particle, the sense of rolling on the wall, which is the
+# sense lubrication gives near contact (tests/test_rotation.c ties it to
+# Goldman, Cox & Brenner's exact wall, wall_exact.c).
+Rc = sp.simplify(d(Rtt + Rll, z) - I * q * Rzl)
+hard = Rc
+for s_ in (a, a_s, ab3):
+    hard = sp.limit(hard, s_, sp.oo)
+Rs = sp.symbols('R', positive=True)
+for name, e in (('eps^2', hard),
+                ('eps^4', Rs**2 / 6 * (sp.diff(hard, z0, 2) - q**2 * hard))):
+    v = sp.integrate(sp.simplify(eta * e.subs(z, z0) * q), (q, 0, sp.oo))
+    print('coupling at a hard wall, Fourier, %s term per 1/(8 pi eta R^2):' % name,
+          sp.simplify(v * Rs**2))
+xb, yb, zb, xi, et, hb, ab = sp.symbols('x_b y_b z_b xi eta_b h_b a_b', real=True)
+Xb = sp.Matrix([xb, yb, zb])
+X0b = [xi, et, hb]
+
+
+def stokeslet(r):
+    n = sp.sqrt(r.dot(r))
+    return sp.eye(3) / n + r * r.T / n**3
+
+
+rb = Xb - sp.Matrix(X0b)
+Rb = Xb - sp.Matrix([xi, et, -hb])
+Rbn = sp.sqrt(Rb.dot(Rb))
+Gb = stokeslet(rb) - stokeslet(Rb)
+for i in range(3):
+    phi = hb * Rb[i] / Rbn**3 - ((1 if i == 2 else 0) / Rbn + Rb[i] * Rb[2] / Rbn**3)
+    for j in range(3):
+        Gb[i, j] += 2 * hb * (1 if j < 2 else -1) * sp.diff(phi, Xb[j])
+print('Blake: no slip at the wall:',
+      all(sp.simplify(Gb[i, j].subs(zb, 0)) == 0 for i in range(3) for j in range(3)))
+GRb = Gb - stokeslet(rb)                      # per 1/(8 pi eta)
+lap0 = lambda f: sum(sp.diff(f, v, 2) for v in X0b)
+lapx = lambda f: sum(sp.diff(f, v, 2) for v in (xb, yb, zb))
+atb = {xb: xi, yb: et, zb: hb}
+uF = GRb[:, 0] + ab**2 / 6 * GRb[:, 0].applyfunc(lap0)
+om = sp.simplify((sp.diff(uF[0], zb) - sp.diff(uF[2], xb)).subs(atb) / 2)
+uT = [sum(sp.LeviCivita(1, l, m) * sp.diff(GRb[i, m], X0b[l])
+          for l in range(3) for m in range(3)) / 2 for i in range(3)]
+ux = sp.simplify((uT[0] + ab**2 / 6 * lapx(uT[0])).subs(atb))
+print('Blake: Omega_y per F_x, U_x per T_y, per 1/(8 pi eta a^2):',
+      sp.simplify(om * ab**2), sp.simplify(ux * ab**2))
+
 # Time domain (src/theory/rotation_td.h).  Each term above is
 # -c int P e^{-2x} r/(r + i omega T) dx: its response function (e^{+i omega t})
 # is (r/T) e^{-r t/T} for t > 0, whose MSD correction is t g(r t/T), and the

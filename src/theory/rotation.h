@@ -43,7 +43,15 @@
  * Swan & Brady's (Phys. Fluids 19, 113306 (2007)) 3/32 eps^4 per
  * 1/(6 pi eta R^2); it is given as the hard-wall reference.  The reverse
  * coupling (velocity per torque) is the same integral (reciprocity,
- * checked in the derivation).
+ * checked in the derivation).  The sign (positive = rolling) is settled
+ * by routes independent of this one: Blake's real-space image system
+ * gives +(a/h)^4/8 both as Omega_y per F_x and as U_x per T_y, the
+ * Fourier framework above gives the same at a hard wall
+ * (tools/rotation_derivation.py), and Goldman, Cox & Brenner's exact
+ * torque on a translating sphere keeps the sign it has near contact,
+ * where lubrication makes it the rolling sense (test_coupling_sign_gcb).
+ * RigidMultiblobsWall's Swan & Brady self-mobility (epsilon_{z l m}
+ * (3/32) h^-4) has the opposite sign.
  *
  * Every kernel is one of the translational ones of steady.h:
  *   K_3(b) = int i x^3 e^{-2x}/(b - 2ix) dx = (2/3) perp_shear(b)
