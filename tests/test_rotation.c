@@ -482,20 +482,23 @@ static int fdt_rotation(double omega, void *ctx, double complex *m,
 /* The fluctuation-dissipation theorem: the MSAD from the frequency
  * domain, (4 kB T/pi) int Re mu_r (1 - cos omega t)/omega^2 domega
  * (fdt.h, an adaptive quadrature of rotation.c's mobility), equals the
- * time domain's exact integrals, ratio and alpha, for rbc, a vesicle and
- * kb = 0 over 1e-8..1e2 s.  Tolerance 1e-8 with the FDT's own err (its
+ * time domain's exact integrals, ratio and alpha, for rbc, a vesicle,
+ * kb = 0 and the guv (tension) over 1e-8..1e2 s.  Tolerance 1e-8 with the FDT's own err (its
  * request 1e-10; the time domain is within 1e-10): the two routes share
  * only the coefficients of rotation.h's terms, so this checks the map of
  * each kernel to its time domain. */
 START_TEST(test_msad_fdt)
 {
-	mob_params sets[3] = { mob_params_default(), mob_params_default(),
-			       mob_params_default() };
+	mob_params sets[4] = { mob_params_default(), mob_params_default(),
+			       mob_params_default(), mob_params_default() };
 
 	sets[1].ks = 0;
 	sets[1].ka = 0.24;
 	sets[2].kb = 0;
-	for (int s = 0; s < 3; s++)
+	sets[3] = sets[1];	/* the guv preset: with tension */
+	sets[3].kb = 20 * MOB_KB * 300;
+	sets[3].tension = 1e-6;
+	for (int s = 0; s < 4; s++)
 		for (int k = MOB_ROT_PAR; k <= MOB_ROT_PERP; k++)
 			for (double t = 1e-8; t <= 1e2; t *= 10) {
 				fdt_rot f = { &sets[s], k };
@@ -595,6 +598,49 @@ START_TEST(test_coupling_sign_gcb)
 }
 END_TEST
 
+/* Tension (tension.h) enters the rotation's normal part, B5, as it
+ * enters the translational one: the normal kernel x^3/(x^3 + i omega
+ * T_b) becomes lambda/(lambda + i omega), lambda = x^3/T_b + x/T_t, so
+ * the par bending part is 4/3 of the translational par normal part.  An
+ * infinite tension is the hard wall's -1/8 eps^3 at every frequency;
+ * without bending (kb = 0) the part is K3 at the group beta_n = 2 omega
+ * T_t, whose time domain is (1/2) J_2(t/T_t), J_2(a) = a (a + 3)/(4 (2 +
+ * a)^2) (rotation_td.h), exact in closed form (within 1e-13: J_2 and
+ * timedomain.h's tension forms are a few roundings each). */
+START_TEST(test_tension)
+{
+	mob_params p = mob_params_default();
+	double eps3 = pow(mob_ratio(&p), 3);
+	mob_rotation r;
+	mob_groups g;
+
+	p.tension = INFINITY;
+	for (double f = 1e-3; f <= 1e9; f *= 100) {
+		ck_assert_int_eq(mob_rotation_at(&p, MOB_ROT_PAR, 2 * M_PI * f, &r), 0);
+		ck_assert(tol_check("tension inf", creal(r.bending.val),
+				    -eps3 / 8, 0, 1e-15, 0));
+		ck_assert(cimag(r.bending.val) == 0);
+	}
+	p.tension = 1e-5;
+	p.kb = 0;
+	mob_groups_at(&p, 0, 0, &g);
+	for (double x = 1e-6; x <= 1e6; x *= 10) {
+		double T_t = 4 * p.eta * p.z0 / p.tension, t = x * T_t;
+		double a = t / T_t, want = 0.5 * a * (a + 3) / (4 * (2 + a) * (2 + a));
+		mob_td part[2];
+
+		ck_assert_int_eq(mob_rotation_td_parts_e(MOB_ROT_PAR, &g, t, part), 0);
+		ck_assert(tol_err_honest("tension kb=0 td", part[1].delta.val,
+					 want, part[1].delta.err));
+		ck_assert(tol_check("tension kb=0 td", part[1].delta.val, want,
+				    part[1].delta.err, 1e-13, 0));
+	}
+	/* the coupling's low-frequency cancellation is derived for bending
+	 * alone: refused */
+	ck_assert_int_eq(mob_rotation_at(&p, MOB_ROT_COUPLING, 1, &r), GSL_EUNIMPL);
+}
+END_TEST
+
 static Suite *rotation_suite(void)
 {
 	Suite *s = suite_create("rotation");
@@ -617,6 +663,7 @@ static Suite *rotation_suite(void)
 	tcase_add_test(tc, test_msad_fdt);
 	tcase_add_test(tc, test_rvacf_green_kubo);
 	tcase_add_test(tc, test_coupling_sign_gcb);
+	tcase_add_test(tc, test_tension);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -863,7 +863,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 0,
 		"total.re", COUPLING, COUPLING, 0, NULL, "wall",
 		mob_refrow_coupling, NULL, 0, 0, coupling_bench,
-		.range_check = freq_range_check, .no_dir = 1 },
+		.range_check = freq_range_check, .no_dir = 1,
+		.no_tension = "its low-frequency cancellation of shear and bending is derived for bending alone" },
 	[MOB_Q_MSAD] = {
 		MOB_Q_MSAD, "msad",
 		"mean-square angular displacement about an axis par(allel) or perp(endicular) to the membrane, Delta = 1 - MSAD/(2 D_r t) (D_r = kB T/(8 pi eta R^3)) and the local exponent, first order",

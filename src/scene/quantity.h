@@ -114,6 +114,8 @@ typedef struct mob_quantity_desc {
 	/* takes no DIR word: one component only (coupling; the request's
 	 * dir is MOB_PAR) */
 	int no_dir;
+	/* why the quantity has no tension, for the refusal (NULL: it has) */
+	const char *no_tension;
 } mob_quantity_desc;
 
 /* The rows (n of them, in the order of mob_quantity). */

@@ -934,7 +934,8 @@ static int refrow_rotation_kind(const mob_params *p, const mob_request *rq,
 	arb_init(scale);
 	arb_init(wall);
 	groups_init(&g, p, omega, MOB_STEADY);
-	status = mob_ref_rotation_arb(kind, g.beta, g.beta_t, g.beta_b, shear,
+	status = mob_ref_rotation_arb(kind, g.beta, g.beta_t, g.beta_b,
+				      g.tension ? g.beta_n : NULL, shear,
 				      bending, total);
 	ratio_of(scale, p);
 	/* the coupling's hard wall is its next order, eps^4/8 */

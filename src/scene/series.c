@@ -65,8 +65,15 @@ int mob_series_check_tension(const mob_params *p, const mob_request *rq,
 {
 	int scanned = rq->scan && mob_param_desc_id(rq->scan) == MOB_P_TENSION;
 
+	const char *none = mob_quantity_of(rq->q)->no_tension;
+
 	if (p->tension == 0 && !scanned)
 		return GSL_SUCCESS;
+	if (none) {
+		snprintf(msg, n, "tension = %g N/m: not derived with tension (%s); use tension=0",
+			 p->tension, none);
+		return GSL_EDOM;
+	}
 	if (mob_model_has_inertia(rq->model)) {
 		snprintf(msg, n,
 			 "tension = %g N/m: model=unsteady has no tension (its normal kernel with fluid inertia is not derived); use model=steady or tension=0",

@@ -100,12 +100,12 @@ enum { G_BETA, G_BETA_T, G_BETA_B };
  * (vacf NULL) or the VACF (delta NULL) of c K at the scales a = t/T_g,
  * inv = 1/T_g of the group's time. */
 typedef int (*td_fn)(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
-		     const arb_t inv);
+		     const arb_t inv, const mob_ref_args *ra);
 
 static int k3_td(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
-		 const arb_t inv);
+		 const arb_t inv, const mob_ref_args *ra);
 static int b5_td(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
-		 const arb_t inv);
+		 const arb_t inv, const mob_ref_args *ra);
 
 typedef struct term {
 	double c;
@@ -171,12 +171,26 @@ static void part_at(const part_terms *pt, arb_t gm[3], acb_t v, slong prec)
 /* Both parts and their sum, the precision raised until all three are
  * accurate (the coupling's total is far below its parts at low
  * frequency, where they cancel). */
-static int kind_value(mob_rot_kind kind, arb_srcptr g[3], acb_t shear,
-		      acb_t bending, acb_t total)
+static int kind_value(mob_rot_kind kind, arb_srcptr g[3], arb_srcptr beta_n,
+		      acb_t shear, acb_t bending, acb_t total)
 {
 	arb_t gm[3];
+	acb_t tb;
 	int status = GSL_ETOL;
 
+	if (beta_n && kind == MOB_ROT_COUPLING)
+		return GSL_EUNIMPL; /* as rotation.c: bending alone */
+	acb_init(tb);
+	if (beta_n && kind == MOB_ROT_PAR) { /* 4/3 of the par normal part */
+		int st = mob_ref_tension_steady_arb(tb, MOB_PAR, g[2], beta_n);
+
+		acb_mul_ui(tb, tb, 4, PREC_MAX);
+		acb_div_ui(tb, tb, 3, PREC_MAX);
+		if (st) {
+			acb_clear(tb);
+			return st;
+		}
+	}
 	for (int p = 0; p < 2; p++)
 		for (int i = 0; i < parts[kind][p].n; i++)
 			if (bad_group(g[parts[kind][p].t[i].group]))
@@ -187,25 +201,30 @@ static int kind_value(mob_rot_kind kind, arb_srcptr g[3], acb_t shear,
 	}
 	for (slong prec = PREC_MIN; status && prec <= PREC_MAX; prec *= 2) {
 		part_at(&parts[kind][0], gm, shear, prec);
-		part_at(&parts[kind][1], gm, bending, prec);
+		if (beta_n)
+			acb_set(bending, tb);
+		else
+			part_at(&parts[kind][1], gm, bending, prec);
 		acb_add(total, shear, bending, prec);
 		if (accurate(shear) && accurate(bending) && accurate(total))
 			status = GSL_SUCCESS;
 	}
 	for (int k = 0; k < 3; k++)
 		arb_clear(gm[k]);
+	acb_clear(tb);
 	return status;
 }
 
 int mob_ref_rotation_arb(mob_rot_kind kind, const arb_t beta,
-			 const arb_t beta_t, const arb_t beta_b, acb_t shear,
-			 acb_t bending, acb_t total)
+			 const arb_t beta_t, const arb_t beta_b,
+			 arb_srcptr beta_n, acb_t shear, acb_t bending,
+			 acb_t total)
 {
 	arb_srcptr g[3] = { beta, beta_t, beta_b };
 
 	if (kind < 0 || kind >= MOB_ROT_KINDS_)
 		return GSL_EINVAL;
-	return kind_value(kind, g, shear, bending, total);
+	return kind_value(kind, g, beta_n, shear, bending, total);
 }
 
 static void ball_of(arb_t b, double x)
@@ -241,7 +260,7 @@ int mob_ref_rotation(mob_rot_kind kind, double beta, double beta_t,
 	ball_of(b, beta);
 	ball_of(bt, beta_t);
 	ball_of(bb, beta_b);
-	st = mob_ref_rotation_arb(kind, b, bt, bb, s, g, t);
+	st = mob_ref_rotation_arb(kind, b, bt, bb, NULL, s, g, t);
 	*shear = mid_of(s);
 	*bending = mid_of(g);
 	*total = mid_of(t);
@@ -280,10 +299,11 @@ static void mul_c(arb_t x, double c)
  * translational perp shear (reference.h) at T_l = T_g, which takes a =
  * t/T_l and doubles it itself. */
 static int k3_td(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
-		 const arb_t inv)
+		 const arb_t inv, const mob_ref_args *ra)
 {
 	int st;
 
+	(void)ra;
 	if (vacf) {
 		st = mob_ref_vacf_perp_shear_arb(vacf, a, inv);
 		mul_ratio(vacf, 2, 3);
@@ -298,16 +318,19 @@ static int k3_td(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
 /* (1/2) int i x^5 e^{-2x}/(bb^3/8 - i x^3) is -(1/2) int x^2 e^{-2x}
  * x^3/(x^3 + i omega T_b): (4/3) of the translational par bending. */
 static int b5_td(arb_t delta, arb_t tdp, arb_t vacf, const arb_t a,
-		 const arb_t inv)
+		 const arb_t inv, const mob_ref_args *ra)
 {
 	int st;
 
-	if (vacf) {
-		st = mob_ref_vacf_par_bending_arb(vacf, a, inv);
+	if (vacf) {	/* with tension (ra->a_t given) its normal kernel */
+		st = ra->a_t ? mob_ref_tension_vacf_arb(vacf, MOB_PAR, a, ra->a_t,
+							inv, ra->inv_t)
+			     : mob_ref_vacf_par_bending_arb(vacf, a, inv);
 		mul_ratio(vacf, 4, 3);
 		return st;
 	}
-	st = mob_ref_td_par_bending_arb(delta, tdp, a);
+	st = ra->a_t ? mob_ref_tension_td_arb(delta, tdp, MOB_PAR, a, ra->a_t)
+		     : mob_ref_td_par_bending_arb(delta, tdp, a);
 	mul_ratio(delta, 4, 3);
 	mul_ratio(tdp, 4, 3);
 	return st;
@@ -349,9 +372,9 @@ static int part_td(const part_terms *pt, const mob_ref_args *ra, arb_t delta,
 		const term *t = &pt->t[i];
 
 		group_scales(t->group, ra, a, inv);
-		status = t->td(d, q, NULL, a, inv);
+		status = t->td(d, q, NULL, a, inv, ra);
 		if (!status)
-			status = t->td(NULL, NULL, v, a, inv);
+			status = t->td(NULL, NULL, v, a, inv, ra);
 		mul_c(d, t->c);
 		mul_c(q, t->c);
 		mul_c(v, t->c);

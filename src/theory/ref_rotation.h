@@ -23,11 +23,16 @@
 #include "reference.h"
 #include "rotation.h"
 
+/* beta_n = 8 z0 eta omega/tension, or NULL without tension: then the par
+ * bending part is 4/3 of the par normal part of mob_ref_tension_steady_arb
+ * (reference.h) and the coupling GSL_EUNIMPL, as rotation.c. */
 int mob_ref_rotation_arb(mob_rot_kind kind, const arb_t beta,
-			 const arb_t beta_t, const arb_t beta_b, acb_t shear,
-			 acb_t bending, acb_t total);
+			 const arb_t beta_t, const arb_t beta_b,
+			 arb_srcptr beta_n, acb_t shear, acb_t bending,
+			 acb_t total);
 
-/* The same with double groups (INFINITY allowed), rounded midpoints. */
+/* The same with double groups (INFINITY allowed), rounded midpoints, no
+ * tension. */
 int mob_ref_rotation(mob_rot_kind kind, double beta, double beta_t,
 		     double beta_b, double complex *shear,
 		     double complex *bending, double complex *total);
@@ -37,7 +42,8 @@ int mob_ref_rotation(mob_rot_kind kind, double beta, double beta_t,
  * par or perp (GSL_EINVAL otherwise), from the time scales a_s, a_l, a_b
  * and inv_s, inv_l, inv_b of a (reference.h's conventions), each term of
  * this file's table through the Arb integrals of ref_timedomain.c at its
- * group's time (T_l, 2 T_s, T_b).  Relative radius below 1e-20, as
+ * group's time (T_l, 2 T_s, T_b); with tension (a->a_t given)
+ * the bending's through ref_tension.c's.  Relative radius below 1e-20, as
  * reference.h. */
 int mob_ref_rotation_td_arb(mob_rot_kind kind, const mob_ref_args *a,
 			    arb_ptr delta, arb_ptr tdp, arb_ptr vacf);

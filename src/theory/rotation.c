@@ -6,6 +6,7 @@
 #include "quad.h"
 #include "rotation.h"
 #include "steady.h"
+#include "tension.h"
 
 /* acc += c r, with r's error bounds scaled by |c| and the rounding of the
  * product and the sum (a few ulp of each term). */
@@ -71,11 +72,13 @@ static int k2(double b, double c, mob_cresult *acc)
 	return status;
 }
 
-/* (1/2) int i x^5 e^{-2x}/(beta_b^3/8 - i x^3) dx = (4/3) par_bending. */
-static int b5(double bb, double c, mob_cresult *acc)
+/* (1/2) int i x^5 e^{-2x}/(beta_b^3/8 - i x^3) dx = (4/3) par_bending;
+ * with tension (beta_n finite) the normal kernel of tension.h, 4/3 of
+ * its par part (beta_n = INFINITY: par_bending bit for bit). */
+static int b5(double bb, double beta_n, double c, mob_cresult *acc)
 {
 	mob_cresult r;
-	int status = mob_steady_par_bending_e(bb, &r);
+	int status = mob_tension_steady_e(MOB_PAR, bb, beta_n, &r);
 
 	add_group_rounding(&r, 3);
 	add_scaled(acc, c * 4.0 / 3, &r);
@@ -118,6 +121,12 @@ static double group_of(const mob_groups *g, mob_rot_group which)
 	       : which == MOB_ROT_BETA_T ? g->beta_t : g->beta_b;
 }
 
+/* beta_n from its reciprocal (parts.h), INFINITY without tension. */
+static double beta_n_of(const mob_groups *g)
+{
+	return g->inv_T_t != 0 ? 1 / g->inv_beta_n : INFINITY;
+}
+
 /* r = the sum of a part's terms at the groups g. */
 static int part_sum(const term_list *tl, const mob_groups *g, mob_cresult *r)
 {
@@ -128,7 +137,7 @@ static int part_sum(const term_list *tl, const mob_groups *g, mob_cresult *r)
 		double b = group_of(g, t->group);
 
 		status = t->kernel == MOB_ROT_K3 ? k3(b, t->c, r)
-						 : b5(b, t->c, r);
+						 : b5(b, beta_n_of(g), t->c, r);
 	}
 	return status;
 }
@@ -226,7 +235,7 @@ static int t_kernels(double b, mob_cresult *acc)
 
 static int b_kernels(double bb, mob_cresult *acc)
 {
-	return b5(bb, 1, acc);
+	return b5(bb, INFINITY, 1, acc); /* no tension (coupling_all) */
 }
 
 static const coupling_term coupling_terms[3] = {
@@ -264,6 +273,8 @@ static int coupling_all(const mob_groups *g, mob_rotation *r)
 
 	zero(&dev[0]);
 	zero(&dev[1]);
+	if (g->inv_T_t != 0)	/* the deviations are of bending alone */
+		return GSL_EUNIMPL;
 	for (int i = 0; i < 3 && !status; i++)
 		status = coupling_term_at(&coupling_terms[i], gs[i],
 					  &wall[i == 2], &dev[i == 2]);

@@ -24,6 +24,11 @@
  *   rotation, axis par  (per mu0^r eps^3, mu0^r = 1/(8 pi eta R^3)):
  *     shear   int i x^3 e^{-2x} [1/D_l + (1/2)/D_t] dx     -> -3/16
  *     bending (1/2) int i x^5 e^{-2x}/D_b dx                -> -1/8
+ *   with tension (tension.h) the normal kernel x^3/(x^3 + i omega T_b)
+ *   becomes lambda/(lambda + i omega), lambda = x^3/T_b + x/T_t, so the
+ *   par bending part is 4/3 of the translational par normal part (the
+ *   coupling, whose low-frequency cancellation below is derived for
+ *   bending alone, returns GSL_EUNIMPL with tension)
  *   rotation, axis perp:
  *     shear   int i x^3 e^{-2x}/D_t dx                    -> -1/8
  *     bending 0 (a torque about the normal moves the membrane in its

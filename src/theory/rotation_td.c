@@ -4,6 +4,7 @@
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include "rotation_td.h"
+#include "tension.h"
 
 /* 2 D_r t: kB T, 8 pi, eta, R^3, the quotient and the product with 2 t;
  * a bound of ~10 roundings, as model.c's D0T_ROUNDING. */
@@ -51,8 +52,12 @@ static int term_td(const mob_rot_term *t, const mob_groups *g, double time,
 {
 	double T = term_time(t, g);
 
-	return t->kernel == MOB_ROT_K3 ? mob_td_perp_shear_e(time, T, r)
-				       : mob_td_par_bending_e(time, T, r);
+	if (t->kernel == MOB_ROT_K3)
+		return mob_td_perp_shear_e(time, T, r);
+	/* the normal kernel, with tension where there is one (tension.h;
+	 * without, the bending part of timedomain.h) */
+	return g->inv_T_t != 0 ? mob_tension_td_e(MOB_PAR, time, T, 1 / g->inv_T_t, r)
+			       : mob_td_par_bending_e(time, T, r);
 }
 
 static int term_vacf(const mob_rot_term *t, const mob_groups *g, double time,
@@ -60,8 +65,11 @@ static int term_vacf(const mob_rot_term *t, const mob_groups *g, double time,
 {
 	double T = term_time(t, g);
 
-	return t->kernel == MOB_ROT_K3 ? mob_vacf_perp_shear_e(time, T, r)
-				       : mob_vacf_par_bending_e(time, T, r);
+	if (t->kernel == MOB_ROT_K3)
+		return mob_vacf_perp_shear_e(time, T, r);
+	return g->inv_T_t != 0
+		       ? mob_tension_vacf_e(MOB_PAR, time, T, 1 / g->inv_T_t, r)
+		       : mob_vacf_par_bending_e(time, T, r);
 }
 
 static int valid_axis(mob_rot_kind kind)

@@ -28,7 +28,8 @@
  * D_r = kB T mu0^r = kB T/(8 pi eta R^3) = (3/(4 R^2)) D0.  Accuracy as
  * timedomain.h: Delta within 1e-10 relative (the terms are of one sign,
  * no cancellation), t Delta' within 1e-12 absolute, with honest errors.
- * The scaled VACF is -phi_r T/D_r with the translational vacf's T (T_s,
+ * With tension B5's kernel is tension.h's (r = lambda T_b = x^3 + x
+ * T_b/T_t): 4/3 of its par part.  The scaled VACF is -phi_r T/D_r with the translational vacf's T (T_s,
  * or T_b without a finite nonzero T_s).  The coupling has no time domain
  * here (its cross-correlation is not built).
  */
