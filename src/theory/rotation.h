@@ -24,6 +24,11 @@
  *   rotation, axis par  (per mu0^r eps^3, mu0^r = 1/(8 pi eta R^3)):
  *     shear   int i x^3 e^{-2x} [1/D_l + (1/2)/D_t] dx     -> -3/16
  *     bending (1/2) int i x^5 e^{-2x}/D_b dx                -> -1/8
+ *   with tension (tension.h) the normal kernel x^3/(x^3 + i omega T_b)
+ *   becomes lambda/(lambda + i omega), lambda = x^3/T_b + x/T_t, so the
+ *   par bending part is 4/3 of the translational par normal part (the
+ *   coupling, whose low-frequency cancellation below is derived for
+ *   bending alone, returns GSL_EUNIMPL with tension)
  *   rotation, axis perp:
  *     shear   int i x^3 e^{-2x}/D_t dx                    -> -1/8
  *     bending 0 (a torque about the normal moves the membrane in its
@@ -43,7 +48,15 @@
  * Swan & Brady's (Phys. Fluids 19, 113306 (2007)) 3/32 eps^4 per
  * 1/(6 pi eta R^2); it is given as the hard-wall reference.  The reverse
  * coupling (velocity per torque) is the same integral (reciprocity,
- * checked in the derivation).
+ * checked in the derivation).  The sign (positive = rolling) is settled
+ * by routes independent of this one: Blake's real-space image system
+ * gives +(a/h)^4/8 both as Omega_y per F_x and as U_x per T_y, the
+ * Fourier framework above gives the same at a hard wall
+ * (tools/rotation_derivation.py), and Goldman, Cox & Brenner's exact
+ * torque on a translating sphere keeps the sign it has near contact,
+ * where lubrication makes it the rolling sense (test_coupling_sign_gcb).
+ * RigidMultiblobsWall's Swan & Brady self-mobility (epsilon_{z l m}
+ * (3/32) h^-4) has the opposite sign.
  *
  * Every kernel is one of the translational ones of steady.h:
  *   K_3(b) = int i x^3 e^{-2x}/(b - 2ix) dx = (2/3) perp_shear(b)
@@ -82,6 +95,29 @@ typedef struct mob_rotation {
 	mob_cresult shear, bending, total;
 	double wall;   /* the hard-wall value of total (coupling: eps^4/8) */
 } mob_rotation;
+
+/* The rotation's parts (par, perp) as sums of terms c K(group), written
+ * once here and mapped by the frequency domain (rotation.c) and the time
+ * domain (rotation_td.h):
+ *   K3 (group beta or beta_t): int i x^3 e^{-2x}/(g - 2ix) dx
+ *   B5 (group beta_b):         (1/2) int i x^5 e^{-2x}/(g^3/8 - i x^3) dx
+ * par shear = K3(beta) + (1/2) K3(beta_t), par bending = B5(beta_b),
+ * perp shear = K3(beta_t), perp bending none (the integrals above). */
+typedef enum mob_rot_kernel { MOB_ROT_K3, MOB_ROT_B5 } mob_rot_kernel;
+typedef enum mob_rot_group {
+	MOB_ROT_BETA, MOB_ROT_BETA_T, MOB_ROT_BETA_B
+} mob_rot_group;
+typedef struct mob_rot_term {
+	double c;
+	mob_rot_kernel kernel;
+	mob_rot_group group;
+} mob_rot_term;
+#define MOB_ROT_MAX_TERMS 2
+
+/* The terms of the shear (bend = 0) or bending part of kind (par or
+ * perp), n of them (0: the part is 0); NULL and 0 for the coupling,
+ * whose terms cancel and are computed apart. */
+const mob_rot_term *mob_rotation_terms(mob_rot_kind kind, int bend, int *n);
 
 /* The parts per eps^power (no eps) from the groups beta, beta_t, beta_b
  * of g; wall per eps^power as well (coupling: 0, its first order). */
