@@ -159,6 +159,8 @@ static Suite *table_suite(void)
 	Suite *s = suite_create("table");
 	TCase *tc = tcase_create("table");
 
+	tcase_set_timeout(tc, 60); /* as the other suites: a loaded CI machine */
+
 	tcase_add_test(tc, test_number_width_bound);
 	tcase_add_test(tc, test_csv_quoting);
 	tcase_add_test(tc, test_tsv_lines);

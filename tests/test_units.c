@@ -840,6 +840,10 @@ static Suite *units_suite(void)
 	Suite *s = suite_create("units");
 	TCase *tc = tcase_create("units");
 
+	/* the round trips and the fuzz are ~1 s alone; at load 20 (the
+	 * 2-core CI machine under the parallel check) Check's default 4 s is
+	 * not enough, and a timeout is not what this suite tests */
+	tcase_set_timeout(tc, 120);
 	tcase_add_test(tc, test_every_unit);
 	tcase_add_test(tc, test_every_prefix);
 	tcase_add_test(tc, test_no_prefix);
