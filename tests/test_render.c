@@ -509,6 +509,57 @@ START_TEST(test_ticks_linear)
 }
 END_TEST
 
+/* A linear auto-range ends at its outermost major ticks, each at the
+ * data's extreme when that is on a tick (to half a point: a curve that
+ * ends a hair above 0, fig6's unsteady Re at 1e8 Hz, 1.3e-4 of a 0.37
+ * range, keeps the axis at 0) or else at the next tick out, so that no
+ * tick step is empty (issue 9; fig6 (a) ran to 0.10 with data ending at
+ * 0, on ticks 0.05 apart).  Measured on the layout of a 300 x 300 pt
+ * panel, the y data of fig6's four panels and of other shapes. */
+START_TEST(test_linear_auto_range)
+{
+	static const double data[][2] = {{-0.3665, 1.28e-4}, {-0.6936, 8.65e-4},
+		{0.0039, 0.097}, {0.0249, 0.1219}, {1.5, 20}, {0, 1}, {-3e-7, 2e-7},
+		{97, 103}, {-1, -0.2}};
+	mob_render_error err = {0};
+	for (size_t i = 0; i < sizeof data / sizeof data[0]; i++) {
+		double x[2] = {1, 2};
+		mob_curve c = {x, data[i], 2, NULL, {0}, NULL, NULL};
+		mob_panel p = {.x = {.has_range = 1, .min = 1, .max = 2},
+			.y = {.label = "y"}, .curves = &c, .ncurves = 1};
+		mob_figure fig = {.width = 300, .height = 300, .rows = 1, .cols = 1,
+			.panels = &p};
+		mob_layout *lay;
+		ck_assert_msg(mob_render_layout(&fig, NULL, &lay, &err) == 0, "%s",
+			err.msg);
+		const mob_panel_layout *pl = &lay->panel[0];
+		double lo = pl->ylo, hi = pl->yhi, first = NAN, last = NAN, step = 0;
+		for (int k = 0; k < pl->yt.n; k++) {
+			if (!pl->yt.tick[k].major)
+				continue;
+			if (isnan(first))
+				first = pl->yt.tick[k].value;
+			else if (step == 0)
+				step = pl->yt.tick[k].value - first;
+			last = pl->yt.tick[k].value;
+		}
+		double tol = 1e-9 * step, pt = (hi - lo) / pl->h;
+		ck_assert_msg(fabs(first - lo) <= tol && fabs(last - hi) <= tol,
+			"data %g..%g: axis %g..%g ends off its ticks %g..%g", data[i][0],
+			data[i][1], lo, hi, first, last);
+		ck_assert_msg(lo <= data[i][0] + 0.5 * pt + tol
+			&& hi >= data[i][1] - 0.5 * pt - tol, "data %g..%g cut by the "
+			"axis %g..%g", data[i][0], data[i][1], lo, hi);
+		/* the tick inside each end would cut more than half a point */
+		ck_assert_msg(lo + step > data[i][0] + 0.5 * pt - tol
+			&& hi - step < data[i][1] - 0.5 * pt + tol, "data %g..%g on an "
+			"axis %g..%g with ticks %g apart: a tick step is empty",
+			data[i][0], data[i][1], lo, hi, step);
+		mob_layout_free(lay);
+	}
+}
+END_TEST
+
 /* ---- PNG output ---------------------------------------------------------- */
 
 START_TEST(test_png_size)
@@ -1456,6 +1507,7 @@ static Suite *render_suite(void)
 	tcase_set_timeout(c, 30);
 	tcase_add_test(c, test_png_size);
 	tcase_add_test(c, test_png_frame_ticks);
+	tcase_add_test(c, test_linear_auto_range);
 	tcase_add_test(c, test_png_curve_pixels);
 	tcase_add_test(c, test_png_legend);
 	tcase_add_test(c, test_png_superscript);

@@ -360,6 +360,73 @@ int mob_axes_ticks(mob_axis_scale scale, double lo, double hi, double length,
 	return 0;
 }
 
+/* The step between the first two major ticks of t; 0 with fewer. */
+static double major_step(const mob_ticks *t)
+{
+	int first = -1;
+	for (int i = 0; i < t->n; i++) {
+		if (!t->tick[i].major)
+			continue;
+		if (first >= 0)
+			return t->tick[i].value - t->tick[first].value;
+		first = i;
+	}
+	return 0;
+}
+
+/* [dlo, dhi] out to multiples of step: an end stays at the data's
+ * extreme when that is within slack of a tick (so a curve that ends a
+ * hair above 0 does not open a tick step for itself), else goes on to
+ * the next tick. */
+static void snap_to_step(double dlo, double dhi, double step, double slack,
+	double *lo, double *hi)
+{
+	*lo = step * floor((dlo + slack) / step + 1e-9);
+	*hi = step * ceil((dhi - slack) / step - 1e-9);
+}
+
+/* An auto-ranged linear axis ends at its own outermost major ticks:
+ * the ticks are chosen for the range, the range snapped to their step,
+ * and again while that changes the range (the step only shrinks with
+ * the range, so a few rounds settle it). */
+static int fit_linear(double dlo, double dhi, double length, int horizontal,
+	const mob_axes_measure *m, double *lo, double *hi, mob_ticks *out,
+	mob_render_error *err)
+{
+	for (int round = 0; round < 6; round++) {
+		double step = major_step(out), a, b;
+		/* half a point: less than the half width of a drawn curve */
+		double slack = 0.5 / length * (*hi - *lo);
+		if (!(step > 0))
+			return 0;
+		snap_to_step(dlo, dhi, step, slack, &a, &b);
+		if (!(a < b) || (fabs(a - *lo) <= 1e-9 * step
+			&& fabs(b - *hi) <= 1e-9 * step))
+			return 0;
+		*lo = a;
+		*hi = b;
+		if (mob_axes_ticks(MOB_AXIS_LINEAR, a, b, length, horizontal, m, out,
+			    err))
+			return -1;
+	}
+	return 0;
+}
+
+int mob_axes_fit(const mob_axis *ax, const mob_curve *c, size_t nc,
+	int which, double length, int horizontal, const mob_axes_measure *m,
+	double *lo, double *hi, mob_ticks *out, mob_render_error *err)
+{
+	double dlo, dhi;
+	if (mob_axes_range(ax, c, nc, which, lo, hi, err)
+	    || mob_axes_ticks(ax->scale, *lo, *hi, length, horizontal, m, out, err))
+		return -1;
+	if (ax->has_range || ax->scale != MOB_AXIS_LINEAR
+	    || mob_axes_data_range(c, nc, which, ax->scale, &dlo, &dhi)
+	    || !(dlo < dhi))
+		return 0;
+	return fit_linear(dlo, dhi, length, horizontal, m, lo, hi, out, err);
+}
+
 int mob_axes_label_box(const mob_ticks *t, const mob_axes_measure *m,
 	double *w, double *h)
 {

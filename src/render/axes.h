@@ -52,6 +52,15 @@ int mob_axes_ticks(mob_axis_scale scale, double lo, double hi, double length,
 	int horizontal, const mob_axes_measure *m, mob_ticks *out,
 	mob_render_error *err);
 
+/* The drawn range of an axis length points long and its ticks: the
+ * range of mob_axes_range, except that an auto-ranged linear axis ends
+ * at its outermost major ticks, each at the data's extreme when that is
+ * on a tick (to half a point) or else at the next tick out, so that no
+ * tick step is empty. */
+int mob_axes_fit(const mob_axis *ax, const mob_curve *c, size_t nc,
+	int which, double length, int horizontal, const mob_axes_measure *m,
+	double *lo, double *hi, mob_ticks *out, mob_render_error *err);
+
 /* Position of v in [lo, hi] as a fraction 0..1 (log or linear). */
 double mob_axes_frac(mob_axis_scale scale, double lo, double hi, double v);
 

@@ -345,16 +345,17 @@ static void place_inset(const measurer *m, mob_panel_layout *pl,
 			"clear of the curves");
 }
 
-/* Ticks for the current plot area and the label boxes they need. */
+/* Ranges and ticks for the current plot area (a linear auto-range ends
+ * on the ticks it gets) and the label boxes they need. */
 static int layout_ticks(const measurer *m, mob_panel_layout *pl, double *xw,
 	double *xh, double *yw, double *yh)
 {
 	const mob_panel *p = pl->panel;
 	mob_axes_measure am = {device_extent, m->dev, pl->font};
-	if (mob_axes_ticks(p->x.scale, pl->xlo, pl->xhi, pl->w, 1, &am, &pl->xt,
-		    m->err)
-	    || mob_axes_ticks(p->y.scale, pl->ylo, pl->yhi, pl->h, 0, &am, &pl->yt,
-		    m->err))
+	if (mob_axes_fit(&p->x, p->curves, p->ncurves, 0, pl->w, 1, &am,
+		    &pl->xlo, &pl->xhi, &pl->xt, m->err)
+	    || mob_axes_fit(&p->y, p->curves, p->ncurves, 1, pl->h, 0, &am,
+		    &pl->ylo, &pl->yhi, &pl->yt, m->err))
 		return -1;
 	if (mob_axes_label_box(&pl->xt, &am, xw, xh)
 	    || mob_axes_label_box(&pl->yt, &am, yw, yh))
