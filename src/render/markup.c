@@ -1,5 +1,6 @@
 /* markup.c - one parser of the label markup, several emitters. */
 #include <ctype.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -58,6 +59,9 @@ struct emitter {
 	int depth;              /* script nesting */
 	double width;           /* width estimate in em */
 	double shift[2];        /* SVG: subscript, superscript shift (pt) */
+	double dy;              /* SVG: move owed to the next character (pt) */
+	int tag_open;           /* SVG: a script's <tspan ... awaits its '>' */
+	int undo_open;          /* SVG: a <tspan dy> back from a script is open */
 };
 
 typedef struct parser {
@@ -210,10 +214,13 @@ static const emit_ops latex_ops = {tex_lit, tex_sym, tex_open, gp_close,
 
 /* ---- SVG text ---- */
 
+static void svg_place(emitter *e);
+
 /* XML text: & < > escaped; the control characters XML 1.0 does not
  * allow shown as U+FFFD. */
 static void svg_lit(emitter *e, const char *s, size_t n, int minus)
 {
+	svg_place(e);
 	if (minus) { puts_(e, "\xe2\x88\x92"); return; }
 	switch (*s) {
 	case '&': puts_(e, "&amp;"); break;
@@ -227,27 +234,91 @@ static void svg_lit(emitter *e, const char *s, size_t n, int minus)
 	}
 }
 
-/* A script as a 70 % tspan moved by Pango's shift, itself 70 % smaller
- * at each level of nesting (baseline-shift is in user units, points). */
-static void svg_open(emitter *e, int sup)
+/* Scripts move by dy, which every SVG viewer honours (Firefox ignores
+ * baseline-shift).  A dy moves the current position at the first
+ * character of its element and the move stays, so each script owes the
+ * text after it the opposite move; a move is written on the element of
+ * the next character (the script's own <tspan>, or a <tspan dy> that
+ * returns to the baseline), never on one that holds no character. */
+
+/* The shift of a script at the current nesting, in points, up > 0:
+ * Pango's shift at the label's size, 70 % smaller at each level. */
+static double svg_raise(const emitter *e, int sup)
 {
-	char buf[96];
 	double k = 1;
 	for (int i = 0; i < e->depth; i++)
 		k *= 0.7;
-	snprintf(buf, sizeof buf, "<tspan font-size=\"70%%\" "
-		"baseline-shift=\"%.3f\">", (sup ? 1 : -1) * k * e->shift[sup]);
-	puts_(e, buf);
+	return (sup ? 1 : -1) * k * e->shift[sup];
+}
+
+static void svg_end_undo(emitter *e)
+{
+	if (e->undo_open)
+		puts_(e, "</tspan>");
+	e->undo_open = 0;
+}
+
+/* Before a character: the move it owes, on the open script tag or on a
+ * <tspan dy> of its own. */
+static void svg_place(emitter *e)
+{
+	char buf[48];
+	int owed = fabs(e->dy) >= 5e-4;
+	if (owed)
+		snprintf(buf, sizeof buf, " dy=\"%.3f\"", e->dy);
+	if (e->tag_open) {
+		if (owed)
+			puts_(e, buf);
+		puts_(e, ">");
+		e->tag_open = 0;
+	} else if (owed) {
+		puts_(e, "<tspan");
+		puts_(e, buf);
+		puts_(e, ">");
+		e->undo_open = 1;
+	}
+	e->dy = 0;
+}
+
+/* A script's tag waits for its first character (which carries the
+ * move); one that opens at once (a script in a script) is closed bare. */
+static void svg_end_tag(emitter *e)
+{
+	if (e->tag_open)
+		puts_(e, ">");
+	e->tag_open = 0;
+}
+
+static void svg_open(emitter *e, int sup)
+{
+	svg_end_undo(e);
+	svg_end_tag(e);
+	puts_(e, "<tspan font-size=\"70%\"");
+	e->tag_open = 1;
+	e->dy -= svg_raise(e, sup);
 }
 
 static void svg_close(emitter *e, int sup)
 {
-	(void)sup;
+	svg_end_undo(e);
+	svg_end_tag(e);
 	puts_(e, "</tspan>");
+	e->dy += svg_raise(e, sup);
 }
 
-static const emit_ops svg_ops = {svg_lit, pango_sym, svg_open, svg_close,
-	nothing};
+static void svg_finish(emitter *e)
+{
+	svg_end_undo(e);
+}
+
+static void svg_sym(emitter *e, const markup_sym *sym)
+{
+	svg_place(e);
+	puts_(e, sym->utf8);
+}
+
+static const emit_ops svg_ops = {svg_lit, svg_sym, svg_open, svg_close,
+	svg_finish};
 
 /* ---- plain text and width ---- */
 

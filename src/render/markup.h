@@ -38,8 +38,10 @@ int mob_markup_to_latex(const char *in, char *out, size_t cap,
 	mob_render_error *err);
 
 /* SVG text content: & < > escaped, scripts as <tspan font-size="70%">
- * with a baseline-shift of sup (raised) or sub (lowered) points, as far
- * as Pango moves them at the label's size. */
+ * moved by a dy of sup points up or sub points down (as far as Pango
+ * moves them at the label's size), and the text after a script moved
+ * back to the baseline by a <tspan dy> (dy, not baseline-shift, which
+ * Firefox ignores). */
 int mob_markup_to_svg(const char *in, double sup, double sub, char *out,
 	size_t cap, mob_render_error *err);
 

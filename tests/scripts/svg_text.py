@@ -8,7 +8,10 @@ non-zero, saying why, unless
 - every LABEL is the text of a <text> element (its tspans joined), in
   font-family DejaVu Sans;
 - each label of the form BASE^SCRIPT (given as "10^-6") is a <text> whose
-  SCRIPT is a <tspan> raised by a positive baseline-shift;
+  SCRIPT is a <tspan> raised by a dy (negative: y grows downwards);
+- scripts move by dy alone (no baseline-shift, which Firefox ignores), and
+  every character outside a script sits on the baseline: a dy is undone
+  after its script;
 - the y label (the <text> rotated by -90) exists;
 - the main frame (the first closed 5-point polyline, 0.8 pt wide) sits at
   the same fractions of the picture as the frame found in the PNG's pixels
@@ -40,13 +43,52 @@ def svg_frame(root, w, h):
     raise AssertionError("no frame polyline")
 
 
+def placed_chars(text):
+    """(character, baseline offset, innermost element, in a script) for
+    each character of a <text>: a dy moves the current position at the
+    first character its element holds, and the move stays (SVG 1.1,
+    10.5), so a script's dy must be undone by the text after it."""
+    out, state = [], {"y": 0.0, "dy": None}
+
+    def emit(chars, el, script):
+        for ch in chars or "":
+            if state["dy"] is not None:
+                state["y"] += state["dy"]
+                state["dy"] = None
+            out.append((ch, state["y"], el, script))
+
+    def walk(el, script):
+        if el.get("dy") is not None:
+            state["dy"] = float(el.get("dy"))
+        emit(el.text, el, script)
+        for sub in el:
+            walk(sub, script or sub.get("font-size") is not None)
+            emit(sub.tail, el, script)
+
+    walk(text, False)
+    return out
+
+
+def check_baseline(text, el):
+    """Why the characters of a <text> outside its scripts are not on the
+    baseline (to 0.01 pt, the rounding of three printed dy), or None."""
+    if any(t.get("baseline-shift") is not None for t in el.iter()):
+        return "%r moves a script by baseline-shift" % text
+    off = [(ch, y) for ch, y, _, script in placed_chars(el) if not script]
+    bad = [(ch, y) for ch, y in off if abs(y) > 0.01]
+    return "%r: %r off the baseline" % (text, bad) if bad else None
+
+
 def check_script(found, label):
     base, script = label.split("^", 1)
     for text, el in found:
         if text != base + script:
             continue
+        chars = placed_chars(el)
         for ts in el.iter(NS + "tspan"):
-            if "".join(ts.itertext()) == script and float(ts.get("baseline-shift")) > 0:
+            inside = set(ts.iter())
+            ys = [y for _, y, e, _ in chars if e in inside]
+            if "".join(ts.itertext()) == script and ys and max(ys) < 0:
                 return None
     return "no <text> %s with a raised <tspan> %s" % (base, script)
 
@@ -68,6 +110,9 @@ def main(svg, png, tol, labels):
     for text, el in found:
         if el.get("font-family") != "DejaVu Sans":
             bad.append("text %r in font %r" % (text, el.get("font-family")))
+        why = check_baseline(text, el)
+        if why:
+            bad.append(why)
     have = {t for t, _ in found}
     for label in labels:
         why = check_script(found, label) if "^" in label else (
