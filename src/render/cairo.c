@@ -24,6 +24,14 @@
 
 #define MOB_CAIRO_FONT "DejaVu Sans"
 
+/* A measured label: the layout measures each tick label once per pass
+ * and candidate tick set, the same few labels again and again. */
+#define MOB_CAIRO_EXTENTS 64
+typedef struct extent_memo {
+	char markup[48];
+	double size, w, h;
+} extent_memo;
+
 typedef struct cairo_ctx {
 	cairo_surface_t *surface;
 	cairo_t *cr;
@@ -35,6 +43,8 @@ typedef struct cairo_ctx {
 	char path[PATH_MAX];
 	char tmp[PATH_MAX];
 	char markup[4096];      /* scratch for converted labels */
+	extent_memo extents[MOB_CAIRO_EXTENTS];
+	int nextents;           /* entries filled; then replaced in turn */
 } cairo_ctx;
 
 /* Cairo's PDF surface does not always pass a write error on to its
@@ -249,11 +259,21 @@ static int opaque(const unsigned char *data, int w, int h, int stride)
 	return 1;
 }
 
-/* Row y of Cairo's premultiplied native-endian ARGB32 as RGB or RGBA. */
+/* Row y of Cairo's premultiplied native-endian ARGB32 as RGB or RGBA.
+ * An opaque row (every figure's: the page is white) is a plain copy of
+ * the colour bytes, which is most of the pixels' cost otherwise. */
 static void png_row(const unsigned char *data, int stride, int w, int y,
 	int alpha, unsigned char *out)
 {
 	const uint32_t *p = (const uint32_t *)(data + (size_t)y * stride);
+	if (!alpha) {
+		for (int x = 0; x < w; x++) {
+			*out++ = (unsigned char)(p[x] >> 16);
+			*out++ = (unsigned char)(p[x] >> 8);
+			*out++ = (unsigned char)p[x];
+		}
+		return;
+	}
 	for (int x = 0; x < w; x++) {
 		unsigned a = p[x] >> 24, v[3] = {p[x] >> 16 & 255, p[x] >> 8 & 255,
 			p[x] & 255};
@@ -416,16 +436,46 @@ static int set_text(cairo_ctx *c, const char *markup, double size, int bold)
 	return 0;
 }
 
+/* The memo of markup at size, or NULL. */
+static const extent_memo *extent_recall(const cairo_ctx *c,
+	const char *markup, double size)
+{
+	int n = c->nextents < MOB_CAIRO_EXTENTS ? c->nextents : MOB_CAIRO_EXTENTS;
+	for (int i = 0; i < n; i++)
+		if (c->extents[i].size == size && !strcmp(c->extents[i].markup, markup))
+			return &c->extents[i];
+	return NULL;
+}
+
+static void extent_remember(cairo_ctx *c, const char *markup, double size,
+	double w, double h)
+{
+	if (strlen(markup) >= sizeof c->extents[0].markup)
+		return;
+	extent_memo *e = &c->extents[c->nextents++ % MOB_CAIRO_EXTENTS];
+	snprintf(e->markup, sizeof e->markup, "%s", markup);
+	e->size = size;
+	e->w = w;
+	e->h = h;
+}
+
 static int cr_text_extent(mob_device *dev, const char *markup, double size,
 	double *w, double *h)
 {
 	cairo_ctx *c = dev->ctx;
 	PangoRectangle logical;
+	const extent_memo *e = extent_recall(c, markup ? markup : "", size);
+	if (e) {
+		*w = e->w;
+		*h = e->h;
+		return 0;
+	}
 	if (set_text(c, markup, size, 0))
 		return -1;
 	pango_layout_get_extents(c->layout, NULL, &logical);
 	*w = (double)logical.width / PANGO_SCALE;
 	*h = (double)logical.height / PANGO_SCALE;
+	extent_remember(c, markup ? markup : "", size, *w, *h);
 	return 0;
 }
 
