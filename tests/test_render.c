@@ -388,6 +388,30 @@ START_TEST(test_ticks_log_short)
 }
 END_TEST
 
+/* A log axis with fewer than three decades inside it labels 2 and 5
+ * too, so that it still reads at three or more places: fig2's z0/R axis,
+ * 1..30 (10^0 and 10^1 were its only labels), and 0.3..20 vertically. */
+START_TEST(test_ticks_log_few_decades)
+{
+	static const struct { double lo, hi, length; int horizontal; } axes[] = {
+		{1, 30, 430, 1}, {0.3, 20, 300, 0}, {2e-3, 0.05, 300, 1}};
+	mob_axes_measure m = {estimate, NULL, 10};
+	mob_render_error err;
+	mob_ticks t;
+	for (size_t i = 0; i < sizeof axes / sizeof axes[0]; i++) {
+		int has2 = 0, has5 = 0;
+		ck_assert_int_eq(mob_axes_ticks(MOB_AXIS_LOG, axes[i].lo, axes[i].hi,
+			axes[i].length, axes[i].horizontal, &m, &t, &err), 0);
+		double two = 2 * pow(10, ceil(log10(axes[i].lo / 2) - 1e-9));
+		int n = count_labels(&t, two, &has2);
+		count_labels(&t, 2.5 * two, &has5);
+		ck_assert_msg(n >= 3 && has2 && has5, "%g..%g: %d labels, %s2 and "
+			"%s5 between the decades", axes[i].lo, axes[i].hi, n,
+			has2 ? "" : "no ", has5 ? "" : "no ");
+	}
+}
+END_TEST
+
 /* One format for the labels of an axis: all written as powers of ten
  * (10^{-3}, 2x10^{-3}) or all as plain numbers (0.01, 0.02), never
  * 0.01 beside 5x10^{-3} (issue 9, bug 2d). */
@@ -1499,6 +1523,7 @@ static Suite *render_suite(void)
 	tcase_add_test(m, test_ticks_log);
 	tcase_add_test(m, test_ticks_linear);
 	tcase_add_test(m, test_ticks_log_short);
+	tcase_add_test(m, test_ticks_log_few_decades);
 	tcase_add_test(m, test_ticks_one_format);
 	tcase_add_test(m, test_log_auto_range);
 	tcase_add_test(m, test_markup_minus);

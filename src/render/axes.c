@@ -334,6 +334,11 @@ static int axis_log(double lo, double hi, double length, int horizontal,
 			    && labels_fit(out, MOB_AXIS_LOG, lo, hi, length, horizontal, m))
 				return 0;
 	}
+	/* fewer than three decades to label: 2 and 5 as well, as long as
+	 * they fit, so that the axis reads at three places or more */
+	if (inside < 3 && log_ticks(lo, hi, length, 1, 3, out) == 0
+	    && labels_fit(out, MOB_AXIS_LOG, lo, hi, length, horizontal, m))
+		return 0;
 	for (size_t i = 0; i < sizeof strides / sizeof strides[0]; i++)
 		if (log_ticks(lo, hi, length, strides[i], 1, out) == 0
 		    && labels_fit(out, MOB_AXIS_LOG, lo, hi, length, horizontal, m))
