@@ -210,8 +210,13 @@ static int cr_open(mob_device *dev, const char *path, mob_render_format fmt,
 		destroy(c);
 		return -1;
 	}
-	if (fmt == MOB_FORMAT_PNG && path)
+	if (fmt == MOB_FORMAT_PNG && path) {
+		/* the whole raster white: a page that ends inside a pixel
+		 * would leave that last row or column see-through */
+		cairo_set_source_rgb(c->cr, 1, 1, 1);
+		cairo_paint(c->cr);
 		cairo_scale(c->cr, s, s);
+	}
 	pango_cairo_update_layout(c->cr, c->layout);
 	dev->ctx = c;
 	return 0;
