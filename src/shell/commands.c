@@ -1026,7 +1026,7 @@ static const mob_command commands[] = {
 	  "how tables are laid out (bare: show it); every table has a names line, then '# units: ...' with a token per column (1: dimensionless, -: text; err has the unit of the value it bounds: total, msd, vacf, psd, td or alpha)",
 	  format_opts, "format csv", 0 },
 	{ "time", cmd_time, "time on|off",
-	  "after each command print its wall time and largest error estimate",
+	  "after each command print its wall time, its CPU time (all threads) and largest error estimate",
 	  NULL, "time on", 0 },
 	{ "source", cmd_source, "source FILE",
 	  "run a script (nests up to 16 deep); in a script FILE is relative to that script's directory (then to the current one), typed it is relative to the current directory",

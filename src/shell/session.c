@@ -306,12 +306,24 @@ static void append_abort(FILE *tmp, int fd)
 
 /* ---- running commands --------------------------------------------------- */
 
-static double now(void)
+static double clock_s(clockid_t id)
 {
 	struct timespec ts;
 
-	clock_gettime(CLOCK_MONOTONIC, &ts);
+	clock_gettime(id, &ts);
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double now(void)
+{
+	return clock_s(CLOCK_MONOTONIC);
+}
+
+/* The process's CPU time, all threads: on a loaded machine the wall
+ * time of a command says more about the others than about it. */
+static double cpu_now(void)
+{
+	return clock_s(CLOCK_PROCESS_CPUTIME_ID);
 }
 
 /* Where f stands if it is a regular file (that can be cut back), else -1. */
@@ -540,15 +552,16 @@ int mob_session_run_line(mob_session *s, const char *line)
 	while ((!failed || (s->keep_going && !(s->cancel && *s->cancel))) &&
 	       !s->quit && mob_lex_next_command(line, &pos, &start, &end)) {
 		mob_error e = { 0 };
-		double t0 = now();
+		double t0 = now(), c0 = cpu_now();
 
 		if (mob_lex_words(line, start, end, &cl, &e) == 0 && cl.n == 0)
 			continue;
 		if (e.kind == MOB_ERR_NONE && run_command(s, &cl, &e) == 0) {
 			record_command(s, line, start, end, &cl);
 			if (s->time_on)
-				fprintf(s->msg, "time: %.3f s, largest error estimate %.3g\n",
-					now() - t0, s->last_err);
+				fprintf(s->msg, "time: %.3f s, cpu %.3f s, largest "
+					"error estimate %.3g\n", now() - t0,
+					cpu_now() - c0, s->last_err);
 			continue;
 		}
 		if (e.kind != MOB_ERR_NONE) {
