@@ -7,6 +7,7 @@
 #include <math.h>
 #include <gsl/gsl_errno.h>
 #include "closed.h"
+#include "derived.h"
 #include "expint.h"
 #include "fdt.h"
 #include "model.h"
@@ -298,6 +299,46 @@ START_TEST(test_vacf_and_long_times)
 }
 END_TEST
 
+/* T_D near the wall, where the orders' walls differ: at z0 = 1.1 R the
+ * first-order perpendicular wall is 1 - 9/8 eps < 0 while order 3's is
+ * 0.35 > 0, so a bracket built on first order's wall refuses a T_D that
+ * exists.  The root must satisfy MSD(T_D) = R^2 of its own order: the
+ * solver stops at a log-t interval of 1e-14 and the MSD is accurate to
+ * ~1e-13 (its err), so |ln(MSD/R^2)| < 1e-9 holds with a wide margin. */
+START_TEST(test_td_near_wall)
+{
+	static const struct { mob_dir dir; double z0_over_R; int order; } cases[] = {
+		{ MOB_PERP, 1.1, 3 }, { MOB_PERP, 1.1, 5 }, { MOB_PAR, 1.5, 5 },
+	};
+	int bad = 0;
+
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		mob_params p = mob_params_default();
+		mob_model_kind model = mob_model_with_order(MOB_STEADY, cases[i].order);
+		mob_td_result td;
+		mob_msd m;
+		char what[64];
+		int st;
+
+		p.z0 = cases[i].z0_over_R * p.R;
+		snprintf(what, sizeof what, "td dir %d z0/R %g order %d",
+			 (int)cases[i].dir, cases[i].z0_over_R, cases[i].order);
+		st = mob_derived_td(&p, cases[i].dir, MOB_BEND_EXACT, model, &td);
+		if (st) {
+			fprintf(stderr, "FAIL %s: status %d (%s)\n", what, st,
+				gsl_strerror(st));
+			bad++;
+			continue;
+		}
+		ck_assert_int_eq(mob_model_msd(&p, cases[i].dir, td.td.val,
+					       MOB_BEND_EXACT, model, &m),
+				 GSL_SUCCESS);
+		bad += !tol_check(what, log(m.msd / (p.R * p.R)), 0, 0, 0, 1e-9);
+	}
+	ck_assert_int_eq(bad, 0);
+}
+END_TEST
+
 START_TEST(test_refusals)
 {
 	mob_groups g = groups(0.5, 1, 1);
@@ -345,6 +386,7 @@ static Suite *order_suite(void)
 	tcase_add_test(tc, test_closed_forms);
 	tcase_add_test(tc, test_fdt_consistency);
 	tcase_add_test(tc, test_vacf_and_long_times);
+	tcase_add_test(tc, test_td_near_wall);
 	tcase_add_test(tc, test_refusals);
 	suite_add_tcase(s, tc);
 	return s;

@@ -37,13 +37,27 @@ static double td_residual(double log_t, void *vctx)
 	return log(m.msd / (c->p->R * c->p->R));
 }
 
+/* Moves the upper end of the bracket out until the MSD there reaches
+ * R^2 (at most a factor e^8 in t); 0 when it does. */
+static int widen_upper(msd_ctx *c, double *hi)
+{
+	for (int k = 0; k < 16 && td_residual(*hi, c) < 0 && !c->status; k++)
+		*hi += 0.5;
+	return td_residual(*hi, c) < 0;
+}
+
 /* The root lies between the bulk time and the time at the strongest
- * possible slow-down (hard wall; the membrane never slows more). */
+ * slow-down: at first order the hard wall's (the membrane never slows
+ * more); beyond it the wall of the request's order, from which the
+ * bracket widens where the eps^3 and eps^4 terms, with their own time
+ * scales and signs, let the membrane slow more for a while.  First
+ * order's wall would refuse T_D where it is not positive (z0 <= 9R/8,
+ * perp) but the order's wall is. */
 int mob_derived_td(const mob_params *p, mob_dir dir, mob_bending_kind bending,
 		   mob_model_kind model, mob_td_result *out)
 {
 	double td_bulk = p->R * p->R / (2 * mob_D0(p));
-	double wall = mob_wall_mobility(p, dir);
+	double wall = mob_model_wall_mobility(p, dir, model);
 	msd_ctx c = { p, dir, bending, model, 0, { 0, 0 } };
 	gsl_function f = { td_residual, &c };
 	gsl_root_fsolver *s;
@@ -56,7 +70,7 @@ int mob_derived_td(const mob_params *p, mob_dir dir, mob_bending_kind bending,
 	hi = log(td_bulk / wall) + 1e-3;
 	if (mob_model_has_inertia(model)) /* inertia can delay the bulk time */
 		lo -= 1, hi += 1;
-	if (td_residual(lo, &c) > 0 || td_residual(hi, &c) < 0)
+	if (td_residual(lo, &c) > 0 || widen_upper(&c, &hi))
 		return c.status ? c.status : GSL_EDOM;
 	s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
 	if (!s)
