@@ -30,6 +30,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/bulk.c src/theory/bulk.h \
 	src/theory/timedomain.c src/theory/timedomain.h \
 	src/theory/fdt.c src/theory/fdt.h \
+	src/theory/fdt_panels.c src/theory/fdt_panels.h \
 	src/theory/model.c src/theory/model.h \
 	src/theory/vacf_unsteady.c \
 	src/theory/wall_unsteady.c src/theory/wall_unsteady.h \
@@ -147,7 +148,7 @@ if HAVE_CHECK
 TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_unsteady \
 	tests/test_timedomain tests/test_fdt tests/test_model tests/test_units \
 	tests/test_render tests/test_friction tests/test_table tests/test_verify \
-	tests/test_wall_exact tests/test_order tests/test_bench tests/test_bulk \
+	tests/test_wall_exact tests/test_order tests/test_fdt_panels tests/test_bench tests/test_bulk \
 	tests/test_property tests/test_estimate tests/test_tension \
 	tests/test_simulate tests/test_fit tests/test_vacf_unsteady \
 	tests/test_wall_unsteady \
@@ -182,6 +183,9 @@ tests_test_fdt_CFLAGS = $(TEST_CFLAGS)
 tests_test_friction_SOURCES = tests/test_friction.c tests/tol.h tests/check_run.h
 tests_test_friction_LDADD = $(TEST_LIBS)
 tests_test_friction_CFLAGS = $(TEST_CFLAGS)
+tests_test_fdt_panels_SOURCES = tests/test_fdt_panels.c tests/tol.h tests/check_run.h
+tests_test_fdt_panels_LDADD = $(TEST_LIBS)
+tests_test_fdt_panels_CFLAGS = $(TEST_CFLAGS)
 tests_test_order_SOURCES = tests/test_order.c tests/tol.h tests/check_run.h
 tests_test_order_LDADD = $(TEST_LIBS)
 tests_test_order_CFLAGS = $(TEST_CFLAGS)

@@ -2,6 +2,7 @@
 #include <math.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
+#include "fdt_panels.h"
 #include "refrows.h"
 #include "table.h"
 #include "verify.h"
@@ -208,6 +209,74 @@ int mob_verify_run_with(const mob_params *p, const mob_request *rq,
 	return 0;
 }
 
+/* What the second FDT route integrates: the request's mobility mu/mu0 as
+ * the fast path computes it (verify mobility model=unsteady checks that
+ * against Arb), in total or its bulk alone. */
+typedef struct fdt_ref_ctx {
+	const mob_params *p;
+	mob_dir dir;
+	mob_model_kind model;
+	int bulk;
+} fdt_ref_ctx;
+
+static int ref_mobility(double omega, void *vctx, double complex *m,
+			double *err)
+{
+	const fdt_ref_ctx *c = vctx;
+	mob_mobility mob;
+	int status = mob_model_mobility(c->p, c->dir, omega, c->model, &mob);
+
+	if (status)
+		return status;
+	if (c->bulk) {
+		*m = mob.bulk_ratio.val;
+		*err = mob.bulk_ratio.err_re;
+	} else {
+		*m = mob_model_mobility_ratio(&mob, err);
+	}
+	return GSL_SUCCESS;
+}
+
+/* The reference row of `verify msd model=unsteady` (layout of the msd
+ * row): the FDT integrals by fdt_panels.h's fixed panels and asymptotic
+ * tail instead of fdt.c's adaptive ones, of the total for msd, delta and
+ * alpha, of the bulk for msd_bulk (the fast path's closed form, bulk.h,
+ * good to 1e-11).  Each bound is the fast row's err plus the second
+ * route's own, so that a value within it agrees with both; msd_wall (the
+ * wall's FDT, wall_unsteady.h) and err are not compared. */
+static int ref_row_msd_unsteady(const mob_params *p, const mob_request *rq,
+				double t, double *ref, double *est)
+{
+	fdt_ref_ctx c = { p, rq->dir, rq->model, 0 };
+	double scale = 2 * mob_D0(p) * t;
+	mob_result ratio, alpha, bulk;
+	mob_msd m;
+	int status = mob_model_msd(p, rq->dir, t, rq->bending, rq->model, &m);
+
+	if (!status)
+		status = mob_fdt_panels_e(ref_mobility, &c, t, &ratio, &alpha);
+	c.bulk = 1;
+	if (!status)
+		status = mob_fdt_panels_e(ref_mobility, &c, t, &bulk, NULL);
+	if (status)
+		return status;
+	ref[0] = t;
+	est[0] = MOB_REF_EXACT;
+	ref[1] = scale * ratio.val;
+	est[1] = m.err + scale * ratio.err;
+	ref[2] = 1 - ratio.val;
+	est[2] = m.delta.err + ratio.err;
+	ref[3] = alpha.val;
+	est[3] = m.alpha.err + alpha.err;
+	ref[4] = scale * bulk.val;
+	est[4] = scale * bulk.err + 1e-11 * fabs(ref[4]);
+	ref[5] = m.msd_wall;
+	est[5] = MOB_REF_SKIP;
+	ref[6] = 0;
+	est[6] = MOB_REF_SKIP;
+	return GSL_SUCCESS;
+}
+
 int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 		   mob_table_fmt fmt, int precision, int first_table,
 		   volatile sig_atomic_t *cancel, mob_verify_summary *sum)
@@ -217,12 +286,16 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 	memset(sum, 0, sizeof *sum);
 	if (rq->bending == MOB_BEND_FIT ||
 	    (mob_model_has_inertia(rq->model) && rq->q != MOB_Q_MOBILITY &&
-	     rq->q != MOB_Q_PSD)) {
+	     rq->q != MOB_Q_PSD && rq->q != MOB_Q_MSD)) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,
-			 "only the exact steady time domain has a reference (drop bending=fit / model=unsteady)");
+			 "only the exact steady time domain has a reference, and with model=unsteady the msd (drop bending=fit, or model=unsteady for other quantities)");
 		return -1;
 	}
+	if (mob_model_has_inertia(rq->model) && rq->q == MOB_Q_MSD)
+		return mob_verify_run_with(p, rq, qd->row, ref_row_msd_unsteady,
+					   out, fmt, precision, first_table,
+					   cancel, sum);
 	if (mob_model_order(rq->model) > 1 && rq->q != MOB_Q_MOBILITY &&
 	    rq->q != MOB_Q_PSD) {
 		sum->status = GSL_EINVAL;
