@@ -6,6 +6,7 @@
 #include <check.h>
 #include <math.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
 #include "closed.h"
 #include "derived.h"
 #include "expint.h"
@@ -36,16 +37,26 @@ static double steady_total(const mob_params *p, mob_dir dir, double omega,
 	return creal(m.total.val);
 }
 
+/* The eps^4 coefficient of the hard wall: par -45/256 (Faxen's exact
+ * series), perp -135/256 (the expansion of Brenner's exact series; the
+ * note of issue 11 measured -0.52732 from wall_exact.c). */
+static double wall_c4(mob_dir dir)
+{
+	return dir == MOB_PAR ? -45.0 / 256 : -135.0 / 256;
+}
+
 /* The hard wall to each order: par 1 - 9/16 e + 1/8 e^3 - 1/16 e^5, perp
- * 1 - 9/8 e + 1/2 e^3 - 1/8 e^5 (Rotne-Prager-Blake self-mobility). */
+ * 1 - 9/8 e + 1/2 e^3 - 1/8 e^5 (Rotne-Prager-Blake self-mobility), with
+ * the second reflection's eps^4 at order 5. */
 static double rpb(mob_dir dir, double e, int order)
 {
 	double c1 = dir == MOB_PAR ? -9.0 / 16 : -9.0 / 8;
 	double c3 = dir == MOB_PAR ? 1.0 / 8 : 1.0 / 2;
 	double c5 = dir == MOB_PAR ? -1.0 / 16 : -1.0 / 8;
+	double e4 = e * e * e * e;
 
 	return c1 * e + (order >= 3 ? c3 * e * e * e : 0) +
-	       (order >= 5 ? c5 * e * e * e * e * e : 0);
+	       (order >= 5 ? wall_c4(dir) * e4 + c5 * e4 * e : 0);
 }
 
 START_TEST(test_wall_limits)
@@ -79,29 +90,30 @@ START_TEST(test_wall_limits)
 }
 END_TEST
 
-/* Against the exact hard wall (Brenner perp, O'Neill par) at large z0,
- * eps = R/z0 = 0.01, 0.005:
- * - order 1 errs by the eps^3 term (1/8 par, 1/2 perp);
- * - orders 3 and 5 by the eps^4 term of a second reflection, which they
- *   leave out: -45/256 par (Faxen's series), -135/256 perp (three times
- *   par's; measured here from Brenner's series: -0.52732 at eps = 0.005);
- *   tolerance 3 %: the next term is O(eps) of it (< 1 % here), and
- *   wall_exact's 1e-12 is < 1e-3 of the eps^4 difference (> 6e-10);
- * - with that term taken off, order 5 is right to eps^5 (its eps^5 is
- *   the exact one, Rotne-Prager-Blake's -1/16, -1/8): the rest over eps^5
- *   is O(eps), below 0.01 here, where order 3 leaves -1/16 and -1/8. */
+/* Against the exact hard wall (Brenner perp, O'Neill par, wall_exact.h:
+ * 1e-12) at large z0:
+ * - eps = 0.01, 0.005: order 1 errs by the eps^3 term (1/8 par, 1/2
+ *   perp), order 3 by the eps^4 term (par -45/256, perp -135/256), which
+ *   order 5 has; tolerance 3 %: the next term is O(eps) of it (< 1 %
+ *   here), and wall_exact's 1e-12 is < 1e-3 of the eps^4 difference;
+ * - eps = 1/10, 1/20, 1/40: what order 5 leaves, over eps^5, is O(eps)
+ *   (its eps^5 is the exact one: the second reflection's corrections are
+ *   O(eps^6)): r = (exact - order 5)/eps^5 must halve with eps, within
+ *   25 % (the eps^7 term), and |r| <= 2 eps; without its eps^5 term,
+ *   (exact - order 5 + c5 eps^5)/eps^5 is the true c5, RPB's -1/16 and
+ *   -1/8, to 2 eps (wall_exact's 1e-12 is < 1e-4 of eps^6 here). */
 START_TEST(test_against_exact_wall)
 {
-	static const double h[] = { 100, 200 };
+	static const double h[] = { 100, 200 }, hh[] = { 10, 20, 40 };
 	int bad = 0;
 
-	for (int d = 0; d < 2; d++)
+	for (int d = 0; d < 2; d++) {
+		mob_dir dir = (mob_dir)d;
+		double c5 = d == MOB_PAR ? -1.0 / 16 : -1.0 / 8, r[3];
+
 		for (int i = 0; i < 2; i++) {
-			mob_dir dir = (mob_dir)d;
 			mob_params w = wall_set(h[i]);
-			double e = 1 / h[i], e3 = e * e * e, e4 = e3 * e, e5 = e4 * e;
-			double c4 = d == MOB_PAR ? -45.0 / 256 : -135.0 / 256;
-			double r5;
+			double e = 1 / h[i], e3 = e * e * e, e4 = e3 * e;
 			mob_result ex;
 			char what[64];
 
@@ -111,18 +123,35 @@ START_TEST(test_against_exact_wall)
 			bad += !tol_check(what,
 					  (ex.val - 1 - steady_total(&w, dir, 1, 1)) / e3,
 					  d == MOB_PAR ? 1.0 / 8 : 1.0 / 2, 0, 0.03, 0);
-			for (int o = 3; o <= 5; o += 2) {
-				snprintf(what, sizeof what,
-					 "eps^4 of dir %d order %d at %g", d, o, h[i]);
-				bad += !tol_check(what,
-						  (ex.val - 1 - steady_total(&w, dir, 1, o)) / e4,
-						  c4, 0, 0.03, 0);
-			}
-			r5 = ex.val - 1 - steady_total(&w, dir, 1, 5) - c4 * e4;
-			snprintf(what, sizeof what, "eps^5 of dir %d order 5 at %g",
+			snprintf(what, sizeof what, "eps^4 of dir %d order 3 at %g",
 				 d, h[i]);
-			bad += !tol_check(what, r5 / e5, 0, 0, 0, 0.01);
+			bad += !tol_check(what,
+					  (ex.val - 1 - steady_total(&w, dir, 1, 3)) / e4,
+					  wall_c4(dir), 0, 0.03, 0);
+			snprintf(what, sizeof what, "eps^4 of dir %d order 5 at %g",
+				 d, h[i]);
+			bad += !tol_check(what,
+					  (ex.val - 1 - steady_total(&w, dir, 1, 5)) / e4,
+					  0, 0, 0, 0.03 * fabs(wall_c4(dir)));
 		}
+		for (int i = 0; i < 3; i++) {
+			mob_params w = wall_set(hh[i]);
+			double e = 1 / hh[i], e5 = e * e * e * e * e;
+			mob_result ex;
+			char what[64];
+
+			ck_assert_int_eq(mob_wall_exact_mobility_e(dir, hh[i], &ex),
+					 GSL_SUCCESS);
+			r[i] = (ex.val - 1 - steady_total(&w, dir, 1, 5)) / e5;
+			fprintf(stderr, "dir %d z0/R %g: (exact - order 5)/eps^5 = %.6g\n",
+				d, hh[i], r[i]);
+			snprintf(what, sizeof what, "eps^5 of dir %d at %g", d, hh[i]);
+			bad += !tol_check(what, r[i] + c5, c5, 0, 0, 2 * e);
+			bad += !tol_check(what, r[i], 0, 0, 0, 2 * e);
+		}
+		bad += !tol_check("eps^6 halves", r[1] / r[0], 0.5, 0, 0.25, 0);
+		bad += !tol_check("eps^6 halves", r[2] / r[1], 0.5, 0, 0.25, 0);
+	}
 	ck_assert_int_eq(bad, 0);
 }
 END_TEST
@@ -258,7 +287,9 @@ static double slope_sum(const mob_params *p, mob_dir dir, double t, int o)
 /* The VACF of the new terms is -D0 d^2(t Delta)/dt^2 = -(D0/t) d(Delta + t
  * Delta')/d ln t, by central differences of step 1e-3 in ln t (error
  * ~1e-7 of the value; tolerance 1e-5), and Delta -> the wall's extra
- * terms at t >> T (t = 1e3 s, t/T ~ 1e8: g = 1 - O(T/t)). */
+ * terms at t >> T (t = 1e6 s, t/T_b ~ 1e10: g = 1 - O(T/t); the eps^4
+ * products, whose weights go as x^2 at 0 under the bending kernel of
+ * rate x^3, approach the wall as T_b/t, 2e-6 at 1e3 s). */
 START_TEST(test_vacf_and_long_times)
 {
 	mob_params p = mob_params_default();
@@ -289,8 +320,8 @@ START_TEST(test_vacf_and_long_times)
 				bad += !tol_check(what, v.phi.val - v1.phi.val, fd, 0,
 						  1e-5, 0);
 			}
-			mob_model_delta_order(&p, dir, 1e3, MOB_BEND_EXACT, 1, &d1, &q1);
-			mob_model_delta_order(&p, dir, 1e3, MOB_BEND_EXACT, o, &dd, &q);
+			mob_model_delta_order(&p, dir, 1e6, MOB_BEND_EXACT, 1, &d1, &q1);
+			mob_model_delta_order(&p, dir, 1e6, MOB_BEND_EXACT, o, &dd, &q);
 			snprintf(what, sizeof what, "long time dir %d order %d", d, o);
 			bad += !tol_check(what, dd.val - d1.val,
 					  -mob_order_wall_extra(dir, e, o), 0, 1e-6, 0);
@@ -302,13 +333,16 @@ END_TEST
 /* T_D near the wall, where the orders' walls differ: at z0 = 1.1 R the
  * first-order perpendicular wall is 1 - 9/8 eps < 0 while order 3's is
  * 0.35 > 0, so a bracket built on first order's wall refuses a T_D that
- * exists.  The root must satisfy MSD(T_D) = R^2 of its own order: the
+ * exists; at z0 = 1.5 R order 5's par wall (0.619, with the eps^4 term)
+ * lies below first order's (0.625), so first order's bracket ends short
+ * of T_D.  (At z0 = 1.1 R order 5 itself fails, its wall is -0.085.)
+ * The root must satisfy MSD(T_D) = R^2 of its own order: the
  * solver stops at a log-t interval of 1e-14 and the MSD is accurate to
  * ~1e-13 (its err), so |ln(MSD/R^2)| < 1e-9 holds with a wide margin. */
 START_TEST(test_td_near_wall)
 {
 	static const struct { mob_dir dir; double z0_over_R; int order; } cases[] = {
-		{ MOB_PERP, 1.1, 3 }, { MOB_PERP, 1.1, 5 }, { MOB_PAR, 1.5, 5 },
+		{ MOB_PERP, 1.1, 3 }, { MOB_PAR, 1.5, 5 }, { MOB_PERP, 1.5, 5 },
 	};
 	int bad = 0;
 
@@ -335,6 +369,181 @@ START_TEST(test_td_near_wall)
 				 GSL_SUCCESS);
 		bad += !tol_check(what, log(m.msd / (p.R * p.R)), 0, 0, 0, 1e-9);
 	}
+	ck_assert_int_eq(bad, 0);
+}
+END_TEST
+
+/* The product kernels' time functions G, H, V of order.h against their
+ * definitions by nested adaptive quadrature (no divided difference):
+ * k12(u) = y1 y2 int_0^u e^{-y1 v - y2 (u - v)} dv (per unit t),
+ * G = int_0^1 (1 - u) k12, H = int_0^1 u k12, V = k12(1).  Points span
+ * the three regimes (series below 2, the small-exponential form above,
+ * the mixed one), equal and nearly equal rates and 1e-8..1e3.  Tolerance
+ * 1e-12 relative: QAG is asked for 1e-13 and both sides are sums of a few
+ * positive or mildly cancelling terms (the mixed form loses < 1 digit). */
+typedef struct pair_def {
+	double y1, y2, u;
+	gsl_integration_workspace *w;
+} pair_def;
+
+static double conv_inner(double v, void *vctx)
+{
+	const pair_def *c = vctx;
+
+	return exp(-c->y1 * v - c->y2 * (c->u - v));
+}
+
+static double k12(pair_def *c, double u)
+{
+	gsl_function f = { conv_inner, c };
+	double r, e;
+
+	c->u = u;
+	gsl_integration_qag(&f, 0, u, 0, 1e-13, 1000, 6, c->w, &r, &e);
+	return c->y1 * c->y2 * r;
+}
+
+typedef struct pair_outer {
+	pair_def *d;
+	int kind;		/* 0: (1 - u) k12, 1: u k12 */
+} pair_outer;
+
+static double conv_outer(double u, void *vctx)
+{
+	const pair_outer *o = vctx;
+	double k = k12(o->d, u);
+
+	return o->kind ? u * k : (1 - u) * k;
+}
+
+static double pair_by_quadrature(double y1, double y2, int kind)
+{
+	gsl_integration_workspace *w1 = gsl_integration_workspace_alloc(1000);
+	gsl_integration_workspace *w2 = gsl_integration_workspace_alloc(1000);
+	pair_def d = { y1, y2, 0, w2 };
+	pair_outer o = { &d, kind };
+	gsl_function f = { conv_outer, &o };
+	double r, e, pts[3] = { 0, fmin(1, 10 / fmax(y1, y2)), 1 };
+
+	if (kind == 2)
+		r = k12(&d, 1);
+	else
+		gsl_integration_qagp(&f, pts, pts[1] < 1 ? 3 : 2, 0, 1e-13,
+				     1000, w1, &r, &e);
+	gsl_integration_workspace_free(w1);
+	gsl_integration_workspace_free(w2);
+	return r;
+}
+
+START_TEST(test_pair_functions)
+{
+	static const double y[][2] = {
+		{ 1e-8, 1e-8 }, { 1e-8, 0.3 }, { 0.5, 0.5 }, { 0.5, 1.9 },
+		{ 1.5, 2.5 }, { 1e-6, 3 }, { 1.99, 2.01 }, { 2.5, 2.5 },
+		{ 3, 3 + 1e-9 }, { 5, 40 }, { 0.1, 1e3 }, { 300, 1e3 },
+	};
+	int bad = 0;
+
+	gsl_set_error_handler_off();
+	for (size_t i = 0; i < sizeof y / sizeof y[0]; i++) {
+		double G, H, G2, H2, want[3], got[3];
+		char what[64];
+
+		mob_order_pair_g_and_h(y[i][0], y[i][1], &G, &H);
+		mob_order_pair_g_and_h(y[i][1], y[i][0], &G2, &H2);
+		ck_assert(G == G2 && H == H2);	/* symmetric by construction */
+		got[0] = G;
+		got[1] = H;
+		got[2] = mob_order_pair_v(y[i][0], y[i][1]);
+		for (int k = 0; k < 3; k++) {
+			want[k] = pair_by_quadrature(y[i][0], y[i][1], k);
+			snprintf(what, sizeof what, "pair %c at %g, %g", "GHV"[k],
+				 y[i][0], y[i][1]);
+			bad += !tol_check(what, got[k], want[k], 0, 1e-12, 0);
+		}
+	}
+	ck_assert_int_eq(bad, 0);
+}
+END_TEST
+
+/* The groups at omega of a membrane with times T_s, T_l, T_b (s). */
+static mob_groups groups_at(double ratio, double omega)
+{
+	static const double T_s = 1, T_l = 0.3, T_b = 5;
+	mob_groups g = { ratio, T_s, T_l, T_b, omega * T_l, 2 * omega * T_s,
+			 2 * cbrt(omega * T_b), 0, 0, 0 };
+
+	return g;
+}
+
+typedef struct diff_ctx {
+	mob_dir dir;
+	double ratio;
+} diff_ctx;
+
+/* What order 5 adds to order 3 (the eps^4 products and the eps^5 terms)
+ * in the whole direction, per R/z0 over eps^3, as a mobility. */
+static int order5_minus_3(double omega, void *vctx, double complex *m,
+			  double *err)
+{
+	const diff_ctx *c = vctx;
+	mob_groups g = groups_at(c->ratio, omega);
+	static const char *parts[] = { "shear", "bending" };
+	double e3 = c->ratio * c->ratio * c->ratio;
+
+	*m = 0;
+	*err = 0;
+	for (int k = 0; k < 2; k++) {
+		mob_cresult a, b;
+
+		if (mob_order_steady_e(c->dir, parts[k], &g, 5, &a) ||
+		    mob_order_steady_e(c->dir, parts[k], &g, 3, &b))
+			return GSL_EFAILED;
+		*m += (a.val - b.val) / e3;
+		*err += (a.err_re + b.err_re) / e3;
+	}
+	return GSL_SUCCESS;
+}
+
+/* The time domain of what order 5 adds (the products' double integrals
+ * with G and H of mob_order_pair_g_and_h) against the FDT of its
+ * frequency domain (products of two single integrals): ratio = -Delta,
+ * ratio (alpha - 1) = -t Delta'.  Tolerance 1e-10 relative (the time
+ * domain's contract) plus both sides' err; the FDT is asked for 1e-11. */
+START_TEST(test_products_time_domain)
+{
+	static const char *parts[] = { "shear", "bending" };
+	int bad = 0;
+
+	for (int d = 0; d < 2; d++)
+		for (double t = 1e-3; t < 1e3; t *= 10) {
+			diff_ctx c = { (mob_dir)d, 0.5 };
+			mob_groups g = groups_at(c.ratio, 1);
+			double e3 = c.ratio * c.ratio * c.ratio, dl = 0, tp = 0, er = 0;
+			mob_result ratio, alpha;
+			char what[64];
+			int st = mob_fdt_msd_e(order5_minus_3, &c, t, 1e-11, &ratio,
+					       &alpha);
+
+			ck_assert(st == GSL_SUCCESS || st == GSL_ETOL);
+			for (int k = 0; k < 2; k++) {
+				mob_td a, b;
+
+				ck_assert_int_eq(mob_order_td_e((mob_dir)d, parts[k], &g, t, 5, &a),
+						 GSL_SUCCESS);
+				ck_assert_int_eq(mob_order_td_e((mob_dir)d, parts[k], &g, t, 3, &b),
+						 GSL_SUCCESS);
+				dl += (a.delta.val - b.delta.val) / e3;
+				tp += (a.tdp.val - b.tdp.val) / e3;
+				er += (a.delta.err + b.delta.err + a.tdp.err + b.tdp.err) / e3;
+			}
+			snprintf(what, sizeof what, "order 5 - 3 dir %d t/T %g", d, t);
+			bad += !tol_check(what, -dl, ratio.val, er, 1e-10,
+					  ratio.err + er);
+			bad += !tol_check(what, -tp, ratio.val * (alpha.val - 1), er,
+					  1e-10, er + alpha.err * fabs(ratio.val) +
+						  ratio.err);
+		}
 	ck_assert_int_eq(bad, 0);
 }
 END_TEST
@@ -387,6 +596,8 @@ static Suite *order_suite(void)
 	tcase_add_test(tc, test_fdt_consistency);
 	tcase_add_test(tc, test_vacf_and_long_times);
 	tcase_add_test(tc, test_td_near_wall);
+	tcase_add_test(tc, test_pair_functions);
+	tcase_add_test(tc, test_products_time_domain);
 	tcase_add_test(tc, test_refusals);
 	suite_add_tcase(s, tc);
 	return s;

@@ -46,8 +46,8 @@ static void higher_order_hint(const mob_params *p, const mob_request *rq,
 
 		if (m > 0) {
 			snprintf(msg + used, n - (size_t)used,
-				 "; order=%d gives %.4g at zero frequency (right to (R/z0)^3)",
-				 order, m);
+				 "; order=%d gives %.4g at zero frequency (right to (R/z0)^%d)",
+				 order, m, order);
 			return;
 		}
 	}
@@ -175,7 +175,7 @@ static int look_on_grid(const mob_params *p, mob_dir dir, mob_model_kind model,
 int mob_guard_least(const mob_params *p, mob_dir dir, mob_model_kind model,
 		    double *least, double *omega)
 {
-	double m0 = mob_wall_mobility(p, dir);
+	double m0 = mob_model_wall_mobility(p, dir, model); /* its order */
 	least_seen l = { m0, m0, 0 };
 	double lo, hi;
 	int status = GSL_SUCCESS;

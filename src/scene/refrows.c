@@ -237,7 +237,7 @@ static int ref_parts(acb_ptr out, const mob_ref_part *parts, int n,
 			acb_init(extra);
 			s = mob_ref_order_steady_arb(extra, parts[i].dir,
 						     parts[i].name, g->beta,
-						     g->beta_b, ratio,
+						     g->beta_t, g->beta_b, ratio,
 						     mob_model_order(model));
 			status = status ? status : s;
 			acb_add(out + i, out + i, extra, REF_PREC);
@@ -476,7 +476,7 @@ static void wall_m(acb_t m, const mob_params *p, mob_dir dir,
 	acb_zero(m);
 	for (int i = 0; i < n && mob_model_order(model) > 1; i++) {
 		mob_ref_order_steady_arb(extra, dir, parts[i].name, zero, zero,
-					 r, mob_model_order(model));
+					 zero, r, mob_model_order(model));
 		acb_add(m, m, extra, REF_PREC);
 	}
 	acb_mul_arb(m, m, r, REF_PREC);		/* the extra, R/z0 included */

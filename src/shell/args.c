@@ -143,7 +143,7 @@ static const mob_option_spec bulk_spec = {
 	Q_BULK };
 static const mob_option_spec order_spec = {
 	"order", MOB_OPT_CHOICE, order_names, MOB_DIM_NONE, "1",
-	"order in R/z0: 1 (point force, the paper), 3 or 5 (Faxen terms of one reflection; right to (R/z0)^3, steady model only)",
+	"order in R/z0: 1 (point force, the paper), 3 (Faxen terms of one reflection; right to (R/z0)^3) or 5 (with the second reflection's (R/z0)^4 and the (R/z0)^5 term; right to (R/z0)^5); steady model only",
 	Q_ORDER };
 static const mob_option_spec bending_spec = {
 	"bending", MOB_OPT_CHOICE, bending_names, MOB_DIM_NONE, "exact",

@@ -629,6 +629,10 @@ static const show_model show_models[] = {
 	  "~10 us per frequency or time (closed forms, exact time domain)" },
 	{ "model=unsteady", MOB_UNSTEADY,
 	  "~0.2 ms per frequency, ~0.1 s per time (the FDT integral)" },
+	{ "order=3", MOB_STEADY_ORDER3,
+	  "right to (R/z0)^3; ~60 us per frequency or time" },
+	{ "order=5", MOB_STEADY_ORDER5,
+	  "right to (R/z0)^5 (second reflection); ~0.1 ms per frequency, ~10 to 25 ms per time (its double integrals)" },
 };
 
 /* One line per model: whether the first-order theory holds for the set

@@ -1,5 +1,6 @@
-/* order.h - the (R/z0)^3 and (R/z0)^5 terms of the self-mobility near
- * the membrane (order=3, order=5; first order is parts.h).
+/* order.h - the (R/z0)^3, (R/z0)^4 and (R/z0)^5 terms of the
+ * self-mobility near the membrane (order=3, order=5; first order is
+ * parts.h).
  *
  * Faxén's theorem at both ends applied to the membrane-reflected
  * Green's function G*, eps = R/z0:
@@ -21,18 +22,28 @@
  * At a hard wall (k = 1) these are par 1/8 eps^3 - 1/16 eps^5 and perp
  * 1/2 eps^3 - 1/8 eps^5: the Rotne-Prager-Blake self-mobility.
  *
- * What order=5 leaves out: the eps^4 term of a second reflection (the
- * stresslet the reflected strain induces on the sphere, reflected again:
- * -45/256 eps^4 in Faxén's exact par series at a hard wall, and eps^5
- * terms of it).  So order=3 is right to eps^3 (its error is O(eps^4));
- * order=5 adds the single-reflection eps^5 term but is also only right
- * to eps^3.
+ * The second reflection (order 5, tools/order4_derivation.py): the
+ * reflected flow's strain E at the sphere makes the force- and
+ * torque-free sphere exert the stresslet S = -(20/3) pi eta R^3 E on the
+ * fluid (Faxen's second law); its reflected flow at the sphere is the
+ * eps^4 term.  Each reflection carries its own kernels, so the term is a
+ * sum of products of two integrals over the kernels above and the
+ * transverse one (mob_order_product rows, order.c).  At a hard wall it
+ * is -45/256 eps^4 par (Faxen's exact series) and -135/256 eps^4 perp.
+ * Its own corrections (Faxen's R^2 terms at either end, a third
+ * reflection) are O(eps^6), so order=3 is right to eps^3 (its error is
+ * O(eps^4)) and order=5 right to eps^5 (error O(eps^6); tests/
+ * test_order.c measures both against the exact wall).  There is no
+ * order=4: the eps^4 term alone would claim nothing more than order 5.
  *
  * Time domain (steady model): the kernels are k = r/(r + i omega T), so
  * each term c int P e^{-2x} k dx is, as at first order,
  *   Delta(t) = -c int P e^{-2x} g(r t/T) dx,  t Delta' with h for g,
  *   Delta mu(t)/mu0 = c int P e^{-2x} (r/T) e^{-r t/T} dx  (t > 0),
- * g and h of timedomain.h.
+ * g and h of timedomain.h.  A product k1(x) k2(y) is the transform of
+ * the convolution of the two exponentials (partial fractions in omega:
+ * still exponentials in t), so a product term is a double integral of
+ * a(x) b(y) e^{-2x-2y} times G, H or V/t of mob_order_pair_g_and_h.
  *
  * Method: the trapezoidal rule in ln x (quad.h), x from 1e-6 (times the
  * kernel's layer where it lies lower) to 40, step 0.075 (the nearest
@@ -41,9 +52,12 @@
  * of each part of the term, err honest (against ref_order.c's closed
  * forms in Arb: `verify mobility ... order=3`); a few hundred nodes per
  * term, so order 3 costs about 6 times first order's table lookups
- * (bench rows mobility_order3, mobility_order5).  The extra terms
- * are not defined for the unsteady model (Faxén's operators change with
- * fluid inertia): the callers refuse order > 1 there.
+ * (bench rows mobility_order3, mobility_order5).  A product's double
+ * integral in the time domain nests the same rule (its inner errors
+ * summed with the outer weights): ~5e4 nodes a product, the contract
+ * (1e-10) with room.  The extra terms are not defined for the unsteady
+ * model (Faxén's operators change with fluid inertia): the callers
+ * refuse order > 1 there.
  */
 #ifndef MOB_ORDER_H
 #define MOB_ORDER_H
@@ -52,9 +66,13 @@
 #include "result.h"
 
 /* Which of first order's kernels a term integrates: the longitudinal
- * shear (area) kernel 2x/(2x + i beta), time T_l, rate r = 2x, or the
- * bending kernel x^3/(x^3 + i beta_b^3/8), time T_b, rate r = x^3. */
-typedef enum mob_kernel_kind { MOB_KERNEL_AREA, MOB_KERNEL_BEND } mob_kernel_kind;
+ * shear (area) kernel 2x/(2x + i beta), time T_l, rate r = 2x; the
+ * bending kernel x^3/(x^3 + i beta_b^3/8), time T_b, rate r = x^3; or
+ * the transverse shear kernel x/(x + i beta_t/2), time T_s, rate r = x
+ * (only in the second reflection's strain). */
+typedef enum mob_kernel_kind {
+	MOB_KERNEL_AREA, MOB_KERNEL_BEND, MOB_KERNEL_TRANS
+} mob_kernel_kind;
 
 #define MOB_ORDER_NPOLY 5
 
@@ -71,6 +89,28 @@ typedef struct mob_order_term {
 } mob_order_term;
 
 const mob_order_term *mob_order_terms(int *n);
+
+/* One product term of the second reflection: c eps^3 (int a(x) e^{-2x}
+ * k1(x) dx)(int b(y) e^{-2y} k2(y) dy) per R/z0, a = poly[0], b =
+ * poly[1]; part of order 5 (the eps^4 term).  A product of a shear-type
+ * and the bending kernel is put half in each part (two rows of c/2), so
+ * that neither column depends on which reflection is which. */
+typedef struct mob_order_product {
+	mob_dir dir;
+	const char *part;
+	mob_kernel_kind kernel[2];
+	double c;
+	double poly[2][MOB_ORDER_NPOLY];
+} mob_order_product;
+
+const mob_order_product *mob_order_products(int *n);
+
+/* The time functions of a product of two kernels at y1 = r1 t/T1, y2 =
+ * r2 t/T2 (y >= 0, finite), as g and h (timedomain.h) of one:
+ * G = int_0^t (1 - s/t) K12, H = t G', V = t K12(t), K12 the
+ * convolution of r_i/T_i e^{-r_i s/T_i}; symmetric in y1, y2. */
+void mob_order_pair_g_and_h(double y1, double y2, double *G, double *H);
+double mob_order_pair_v(double y1, double y2);
 
 /* The orders of the expansion in R/z0 that mobsh computes. */
 #define MOB_ORDER_MAX 5
@@ -95,8 +135,8 @@ int mob_order_vacf_e(mob_dir dir, const char *part, const mob_groups *g,
 		     double t, int order, mob_result *r);
 
 /* The hard-wall value of the terms beyond first order of the whole
- * direction, mu/mu0 - (1 + c1 eps): par eps^3/8 (- eps^5/16), perp
- * eps^3/2 (- eps^5/8); exact rationals. */
+ * direction, mu/mu0 - (1 + c1 eps): par eps^3/8 (- 45/256 eps^4 - eps^5/16),
+ * perp eps^3/2 (- 135/256 eps^4 - eps^5/8); exact rationals. */
 double mob_order_wall_extra(mob_dir dir, double ratio, int order);
 
 /* mu/mu0 at a hard wall to the given order: 1 + c1 eps + the extra terms

@@ -7,7 +7,9 @@
  *   S_j = sum_k w_k F_{j+1}(w_k), w_k = bb e^{i theta_k}, theta_k = -pi/2,
  *   pi/6, 5 pi/6 (partial fractions, as closed.h).  The precision is
  * doubled until both parts are accurate to 1e-20 (the bending sums cancel
- * like bb^-(m+1) at small bb). */
+ * like bb^-(m+1) at small bb).  The transverse kernel x/(x + i bt/2) is
+ * the area one with bt; the second reflection's products multiply two
+ * such sums. */
 #include <math.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
@@ -91,7 +93,8 @@ static void term_value(acb_t res, const mob_order_term *t, const arb_t group,
 			arb_fac_ui(f, (ulong)m, prec);
 			arb_mul_2exp_si(f, f, -(m + 1));
 			acb_set_arb(mom, f);
-		} else if (t->kernel == MOB_KERNEL_AREA) {
+		} else if (t->kernel != MOB_KERNEL_BEND) {
+			/* x/(x + i bt/2) = 2x/(2x + i bt): the area form */
 			area_moment(mom, m, group, prec);
 		} else {
 			bend_moment(mom, m, group, prec);
@@ -143,9 +146,66 @@ static int term_ball(acb_t res, const mob_order_term *t, const arb_t group,
 	return status;
 }
 
+/* The group of a kernel. */
+static const arb_struct *kernel_group(mob_kernel_kind k, const arb_t beta,
+				      const arb_t beta_t, const arb_t beta_b)
+{
+	switch (k) {
+	case MOB_KERNEL_AREA:
+		return beta;
+	case MOB_KERNEL_TRANS:
+		return beta_t;
+	default:
+		return beta_b;
+	}
+}
+
+/* The second reflection's products of the part (order.h), per R/z0: each
+ * factor a term of its own (c = 1, power 1), multiplied in Arb. */
+static int add_products(acb_t v, mob_dir dir, const char *part,
+			const arb_t beta, const arb_t beta_t,
+			const arb_t beta_b, const arb_t ratio)
+{
+	int n, status = GSL_SUCCESS;
+	const mob_order_product *pr = mob_order_products(&n);
+	acb_t f[2];
+	arb_t one, c;
+
+	acb_init(f[0]);
+	acb_init(f[1]);
+	arb_init(one);
+	arb_init(c);
+	arb_one(one);
+	for (int i = 0; i < n && !status; i++) {
+		if (pr[i].dir != dir || strcmp(pr[i].part, part))
+			continue;
+		for (int k = 0; k < 2 && !status; k++) {
+			mob_order_term t = { dir, part, 1, pr[i].kernel[k], 1.0,
+					     { 0 } };
+
+			memcpy(t.poly, pr[i].poly[k], sizeof t.poly);
+			status = term_ball(f[k], &t,
+					   kernel_group(t.kernel, beta, beta_t,
+							beta_b),
+					   one);
+		}
+		acb_mul(f[0], f[0], f[1], 2 * PREC_MAX);
+		arb_pow_ui(c, ratio, 3, 2 * PREC_MAX);
+		acb_mul_arb(f[0], f[0], c, 2 * PREC_MAX);
+		arb_set_d(c, pr[i].c);
+		acb_mul_arb(f[0], f[0], c, 2 * PREC_MAX);
+		acb_add(v, v, f[0], 2 * PREC_MAX);
+	}
+	acb_clear(f[0]);
+	acb_clear(f[1]);
+	arb_clear(one);
+	arb_clear(c);
+	return status;
+}
+
 int mob_ref_order_steady_arb(acb_t v, mob_dir dir, const char *part,
-			     const arb_t beta, const arb_t beta_b,
-			     const arb_t ratio, int order)
+			     const arb_t beta, const arb_t beta_t,
+			     const arb_t beta_b, const arb_t ratio, int order)
 {
 	int n, status = GSL_SUCCESS;
 	const mob_order_term *terms = mob_order_terms(&n);
@@ -162,11 +222,13 @@ int mob_ref_order_steady_arb(acb_t v, mob_dir dir, const char *part,
 
 		if (t->dir != dir || strcmp(t->part, part) || t->power > order)
 			continue;
-		status = term_ball(one, t, t->kernel == MOB_KERNEL_AREA ? beta
-								       : beta_b,
+		status = term_ball(one, t, kernel_group(t->kernel, beta, beta_t,
+							 beta_b),
 				   ratio);
 		acb_add(v, v, one, 2 * PREC_MAX);
 	}
 	acb_clear(one);
+	if (!status && order >= 5)
+		status = add_products(v, dir, part, beta, beta_t, beta_b, ratio);
 	return status;
 }

@@ -130,10 +130,11 @@ typedef struct mob_ref_part {
 const mob_ref_part *mob_ref_parts(mob_dir dir, int *n);
 
 /* The steady terms beyond first order of a part (order.h), per R/z0, up
- * to order, by closed forms in F_n (ref_order.c): beta for the shear
- * (area) terms, beta_b for the bending terms, ratio = R/z0. */
+ * to order, by closed forms in F_n (ref_order.c): beta for the area
+ * kernel, beta_t for the transverse shear kernel, beta_b for the bending
+ * kernel, ratio = R/z0. */
 int mob_ref_order_steady_arb(acb_t v, mob_dir dir, const char *part,
-			     const arb_t beta, const arb_t beta_b,
-			     const arb_t ratio, int order);
+			     const arb_t beta, const arb_t beta_t,
+			     const arb_t beta_b, const arb_t ratio, int order);
 
 #endif
