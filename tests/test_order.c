@@ -334,20 +334,22 @@ END_TEST
  * first-order perpendicular wall is 1 - 9/8 eps < 0 while order 3's is
  * 0.35 > 0, so a bracket built on first order's wall refuses a T_D that
  * exists; at z0 = 1.5 R order 5's par wall (0.619, with the eps^4 term)
- * lies below first order's (0.625), so first order's bracket ends short
- * of T_D.  (At z0 = 1.1 R order 5 itself fails, its wall is -0.085.)
+ * lies below first order's (0.625), so for the hard wall itself, whose
+ * MSD is the wall's at every t, first order's bracket ends short of T_D
+ * (the rbc membrane, far from its wall at T_D, never showed it).  At
+ * z0 = 1.1 R order 5 itself fails (its perp wall is -0.085).
  * The root must satisfy MSD(T_D) = R^2 of its own order: the
  * solver stops at a log-t interval of 1e-14 and the MSD is accurate to
  * ~1e-13 (its err), so |ln(MSD/R^2)| < 1e-9 holds with a wide margin. */
 START_TEST(test_td_near_wall)
 {
-	static const struct { mob_dir dir; double z0_over_R; int order; } cases[] = {
-		{ MOB_PERP, 1.1, 3 }, { MOB_PAR, 1.5, 5 }, { MOB_PERP, 1.5, 5 },
+	static const struct { mob_dir dir; double z0_over_R; int order, wall; } cases[] = {
+		{ MOB_PERP, 1.1, 3, 0 }, { MOB_PAR, 1.5, 5, 1 }, { MOB_PERP, 1.5, 5, 0 },
 	};
 	int bad = 0;
 
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-		mob_params p = mob_params_default();
+		mob_params p = cases[i].wall ? wall_set(1) : mob_params_default();
 		mob_model_kind model = mob_model_with_order(MOB_STEADY, cases[i].order);
 		mob_td_result td;
 		mob_msd m;
