@@ -355,10 +355,20 @@ static int product_steady(const mob_order_product *pr, const mob_groups *g,
 	e0 = a.err_re + a.err_im;	/* bounds on |error| of each factor */
 	e1 = b.err_re + b.err_im;
 	r->val = f * a.val * b.val;
-	r->err_re = r->err_im =
-		fabs(f) * (cabs(a.val) * e1 + cabs(b.val) * e0 + e0 * e1);
-	r->err_re += 4 * MOB_EPS * fabs(f) * cabs(a.val * b.val);
-	r->err_im += 4 * MOB_EPS * fabs(f) * cabs(a.val * b.val);
+	/* componentwise: Re(ab) = Re a Re b - Im a Im b, Im(ab) = Re a Im b
+	 * + Im a Re b, so a small Im part is not charged Re's error */
+	r->err_re = fabs(f) * (fabs(creal(b.val)) * a.err_re +
+			       fabs(cimag(b.val)) * a.err_im +
+			       fabs(creal(a.val)) * b.err_re +
+			       fabs(cimag(a.val)) * b.err_im + e0 * e1) +
+		    4 * MOB_EPS * fabs(f) * (fabs(creal(a.val) * creal(b.val)) +
+					     fabs(cimag(a.val) * cimag(b.val)));
+	r->err_im = fabs(f) * (fabs(cimag(b.val)) * a.err_re +
+			       fabs(creal(b.val)) * a.err_im +
+			       fabs(cimag(a.val)) * b.err_re +
+			       fabs(creal(a.val)) * b.err_im + e0 * e1) +
+		    4 * MOB_EPS * fabs(f) * (fabs(creal(a.val) * cimag(b.val)) +
+					     fabs(cimag(a.val) * creal(b.val)));
 	return GSL_SUCCESS;
 }
 
