@@ -155,9 +155,34 @@ static void kernels_at_f(const mob_params *p, double f, mob_exact_kernels *k)
 	mob_exact_kernels_of(&g, k);
 }
 
+/* Order 5 less its second reflection (the eps^4 products): one reflection,
+ * Delta mu/mu0 at f. */
+static double complex order5_one_reflection(const mob_params *p, int dir,
+					    double f)
+{
+	static const char *parts[] = { "shear", "bending" };
+	mob_mobility m5;
+	mob_groups g;
+	double complex d;
+
+	ck_assert_int_eq(mob_model_mobility(p, dir, 2 * M_PI * f,
+		mob_model_with_order(MOB_STEADY, 5), &m5), 0);
+	d = m5.total.val;
+	mob_groups_at(p, 2 * M_PI * f, 0, &g);
+	for (size_t i = 0; i < 2; i++) {
+		mob_cresult two;
+
+		ck_assert_int_eq(mob_order_second_reflection_e((mob_dir)dir,
+			parts[i], &g, &two), 0);
+		d -= g.ratio * two.val;
+	}
+	return d;
+}
+
 /* Second route for the membrane matrix: the solver's single reflection of
- * the uniform traction equals order 5 of order.h (Faxen at both ends, one
- * reflection; first order of parts.h plus the eps^3 and eps^5 terms),
+ * the uniform traction equals order 5 of order.h without its second
+ * reflection (Faxen at both ends, one reflection; first order of parts.h
+ * plus the eps^3 and eps^5 terms),
  * which integrates the same kernels in one dimension by another
  * quadrature (checked against Arb there).  Both are good to ~1e-13; the
  * tolerance 1e-11 allows the solver's floor (exact.c). */
@@ -175,19 +200,17 @@ START_TEST(test_first_reflection_is_order5)
 				for (size_t j = 0; j < 5; j++) {
 					mob_params p = preset(which, hs[i]);
 					mob_exact_kernels k;
-					mob_mobility m5;
-					double complex d;
+					double complex d, one;
 					char what[80];
 
 					kernels_at_f(&p, f[j], &k);
 					ck_assert_int_eq(mob_exact_first_reflection(g, &k, &d), 0);
-					ck_assert_int_eq(mob_model_mobility(&p, dir, 2 * M_PI * f[j],
-						mob_model_with_order(MOB_STEADY, 5), &m5), 0);
+					one = order5_one_reflection(&p, dir, f[j]);
 					snprintf(what, sizeof what, "%s preset %d h=%g f=%g",
 						 dir ? "perp" : "par", which, hs[i], f[j]);
-					ck_assert(tol_check(what, creal(d), creal(m5.total.val),
+					ck_assert(tol_check(what, creal(d), creal(one),
 							    0, 0, 1e-11));
-					ck_assert(tol_check(what, cimag(d), cimag(m5.total.val),
+					ck_assert(tol_check(what, cimag(d), cimag(one),
 							    0, 0, 1e-11));
 				}
 				mob_exact_geom_free(g);

@@ -653,10 +653,25 @@ int mob_order_steady_e(mob_dir dir, const char *part, const mob_groups *g,
 		st = one_steady(&terms[i], g, &one);
 		add_cresult(r, &one);
 	}
+	if (!st && order >= 5) {
+		mob_cresult two;
+
+		st = mob_order_second_reflection_e(dir, part, g, &two);
+		add_cresult(r, &two);
+	}
+	return st;
+}
+
+int mob_order_second_reflection_e(mob_dir dir, const char *part,
+				  const mob_groups *g, mob_cresult *r)
+{
+	int st = check_args(dir, part, g, 5);
+
+	*r = (mob_cresult){ 0, 0, 0 };
 	for (int i = 0; i < NPRODUCTS && !st; i++) {
 		mob_cresult one;
 
-		if (!product_applies(&products[i], dir, part, order))
+		if (!product_applies(&products[i], dir, part, 5))
 			continue;
 		st = product_steady(&products[i], g, &one);
 		add_cresult(r, &one);

@@ -126,6 +126,11 @@ int mob_order_has_terms(mob_dir dir, const char *part);
 int mob_order_steady_e(mob_dir dir, const char *part, const mob_groups *g,
 		       int order, mob_cresult *r);
 
+/* The eps^4 term of the second reflection alone (the product rows, part
+ * of order 5), per R/z0: what order 5 adds beyond one reflection. */
+int mob_order_second_reflection_e(mob_dir dir, const char *part,
+				  const mob_groups *g, mob_cresult *r);
+
 /* The same in the time domain: Delta and t Delta' per R/z0 at t. */
 int mob_order_td_e(mob_dir dir, const char *part, const mob_groups *g,
 		   double t, int order, mob_td *r);
