@@ -194,20 +194,6 @@ int mob_ref_rotation_arb(mob_rot_kind kind, const arb_t beta,
 	return kind_value(kind, g, shear, bending, total);
 }
 
-static void ball_of(arb_t b, double x)
-{
-	if (isinf(x) && x > 0)
-		arb_pos_inf(b);
-	else
-		arb_set_d(b, x);
-}
-
-static double complex mid_of(const acb_t v)
-{
-	return CMPLX(arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR),
-		     arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR));
-}
-
 int mob_ref_rotation(mob_rot_kind kind, double beta, double beta_t,
 		     double beta_b, double complex *shear,
 		     double complex *bending, double complex *total)
@@ -224,13 +210,13 @@ int mob_ref_rotation(mob_rot_kind kind, double beta, double beta_t,
 	acb_init(s);
 	acb_init(g);
 	acb_init(t);
-	ball_of(b, beta);
-	ball_of(bt, beta_t);
-	ball_of(bb, beta_b);
+	mob_ref_ball_of(b, beta);
+	mob_ref_ball_of(bt, beta_t);
+	mob_ref_ball_of(bb, beta_b);
 	st = mob_ref_rotation_arb(kind, b, bt, bb, s, g, t);
-	*shear = mid_of(s);
-	*bending = mid_of(g);
-	*total = mid_of(t);
+	*shear = mob_ref_mid_of(s);
+	*bending = mob_ref_mid_of(g);
+	*total = mob_ref_mid_of(t);
 	arb_clear(b);
 	arb_clear(bt);
 	arb_clear(bb);

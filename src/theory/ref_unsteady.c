@@ -535,7 +535,7 @@ int mob_ref_unsteady_perp_bending_arb(acb_t v, const arb_t beta_b,
 }
 
 /* The double API through the ball one. */
-static void ball_of(arb_t b, double x)
+void mob_ref_ball_of(arb_t b, double x)
 {
 	if (isinf(x) && x > 0)
 		arb_pos_inf(b);
@@ -543,7 +543,7 @@ static void ball_of(arb_t b, double x)
 		arb_set_d(b, x);
 }
 
-static double complex mid_of(const acb_t v)
+double complex mob_ref_mid_of(const acb_t v)
 {
 	return CMPLX(arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR),
 		     arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR));
@@ -570,14 +570,14 @@ static int ref_double(int kind, double g, double g2, double sigma,
 	if (bad(g, sigma, v) || (kind == 0 && bad(g2, sigma, v)))
 		return GSL_EDOM;
 	arb_init(bg); arb_init(bg2); arb_init(bs); acb_init(r);
-	ball_of(bg, g);
-	ball_of(bg2, g2);
-	ball_of(bs, sigma);
+	mob_ref_ball_of(bg, g);
+	mob_ref_ball_of(bg2, g2);
+	mob_ref_ball_of(bs, sigma);
 	st = kind == 0 ? mob_ref_unsteady_par_shear_arb(r, bg, bg2, bs)
 	   : kind == 1 ? mob_ref_unsteady_par_bending_arb(r, bg, bs)
 	   : kind == 2 ? mob_ref_unsteady_perp_shear_arb(r, bg, bs)
 	   : mob_ref_unsteady_perp_bending_arb(r, bg, bs);
-	*v = mid_of(r);
+	*v = mob_ref_mid_of(r);
 	arb_clear(bg); arb_clear(bg2); arb_clear(bs); acb_clear(r);
 	return st;
 }

@@ -21,6 +21,12 @@
  * building block, shared by the reference files. */
 void mob_ref_fn(acb_t res, slong n, const acb_t z, slong prec);
 
+/* The double API through the ball one: b = x as an exact ball (+inf as
+ * arb_pos_inf, "that part is 0"), and the midpoint of v rounded to the
+ * nearest double. */
+void mob_ref_ball_of(arb_t b, double x);
+double complex mob_ref_mid_of(const acb_t v);
+
 int mob_ref_steady_par_shear(double beta, double beta_t, double complex *v);
 int mob_ref_steady_par_bending(double beta_b, double complex *v);
 int mob_ref_steady_perp_shear(double beta, double complex *v);
