@@ -239,18 +239,11 @@ static int check_as(mob_session *s, const mob_word *w, mob_error *e)
 static int parse_option(mob_session *s, const mob_word *w, fit_args *a,
 			mob_error *e)
 {
-	const mob_option_spec *o = w->value
-		? mob_option_find(mob_fit_cmd_specs, w->text, mob_args_key_len(w))
-		: NULL;
-	char allowed[200];
+	const mob_option_spec *o = mob_option_of_word(mob_fit_cmd_specs, w, e);
 	int is_range;
 
-	if (!o) {
-		mob_option_keys_text(mob_fit_cmd_specs, allowed, sizeof allowed);
-		return mob_args_bad_word(e, w, w->value
-				? "unknown option '%s' (allowed: %s)"
-				: "unexpected word '%s' (allowed: %s)", allowed);
-	}
+	if (!o)
+		return -1;
 	switch (o->id) {
 	case F_DATA:
 		a->data_w = w;

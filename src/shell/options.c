@@ -69,3 +69,30 @@ int mob_option_choice_index(const mob_option_spec *o, const char *text,
 			return i;
 	return -1;
 }
+
+static int has_bare_option(const mob_option_spec *specs)
+{
+	for (const mob_option_spec *o = specs; o->key; o++)
+		if (!mob_option_has_value(o))
+			return 1;
+	return 0;
+}
+
+const mob_option_spec *mob_option_of_word(const mob_option_spec *specs,
+					  const mob_word *w, mob_error *e)
+{
+	size_t key_len = w->value ? (size_t)(w->value - 1 - w->text)
+				  : strlen(w->text);
+	const mob_option_spec *o = mob_option_find(specs, w->text, key_len);
+	char allowed[200];
+
+	if (o && mob_option_has_value(o) == !!w->value)
+		return o;
+	mob_option_keys_text(specs, allowed, sizeof allowed);
+	mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+		     w->value || has_bare_option(specs)
+		     ? "unknown option '%s' (allowed: %s)"
+		     : "unexpected word '%s' (allowed: %s)",
+		     w->text, allowed);
+	return NULL;
+}

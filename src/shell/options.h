@@ -6,6 +6,7 @@
 #define MOB_OPTIONS_H
 
 #include <stddef.h>
+#include "lexer.h"
 #include "units.h"
 
 typedef enum mob_opt_kind {
@@ -51,6 +52,13 @@ void mob_option_value_text(const mob_option_spec *o, char *buf, size_t n);
 /* The allowed keys, "f=, n=, lin, model=", for messages. */
 void mob_option_keys_text(const mob_option_spec *specs, char *buf,
 			  size_t n);
+
+/* The spec of option word w, a KEY=VALUE or a bare word in the form of
+ * its row, or NULL with an error on w that names the allowed keys: an
+ * "unknown option", or an "unexpected word" where no option is bare.  The
+ * prologue of a command's own option parser (fit, simulate). */
+const mob_option_spec *mob_option_of_word(const mob_option_spec *specs,
+					  const mob_word *w, mob_error *e);
 
 /* The index of choice text[0..len) in o's choices, or -1. */
 int mob_option_choice_index(const mob_option_spec *o, const char *text,

@@ -78,17 +78,13 @@ static int parse_dt(mob_session *s, const mob_word *w, double *dt,
 static int parse_option(mob_session *s, const mob_word *w, sim_args *a,
 			mob_error *e)
 {
-	const mob_option_spec *o = mob_option_find(specs, w->text,
-		w->value ? mob_args_key_len(w) : strlen(w->text));
+	const mob_option_spec *o = mob_option_of_word(specs, w, e);
 	char allowed[160];
 	long v;
 	int choice;
 
-	if (!o || mob_option_has_value(o) != !!w->value) {
-		mob_option_keys_text(specs, allowed, sizeof allowed);
-		return mob_args_bad_word(e, w, "unknown option '%s' (allowed: %s)",
-					 allowed);
-	}
+	if (!o)
+		return -1;
 	switch (o->id) {
 	case S_TRAP:
 		a->o.trap = 1;
