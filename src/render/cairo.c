@@ -329,22 +329,18 @@ static int cr_close(mob_device *dev, int commit, mob_render_error *err)
 	return status;
 }
 
-static void set_colour(cairo_t *cr, int colour)
+static void set_rgb(cairo_t *cr, unsigned rgb)
 {
-	unsigned rgb = mob_figure_palette[colour >= 0 && colour < MOB_COLOUR_COUNT
-		? colour : 0];
 	cairo_set_source_rgb(cr, (rgb >> 16 & 255) / 255.0,
 		(rgb >> 8 & 255) / 255.0, (rgb & 255) / 255.0);
 }
 
-static void set_line(cairo_t *cr, const mob_style *st)
+static void set_line(cairo_t *cr, const mob_stroke *k)
 {
-	double w, d[4];
-	int n = mob_figure_dash(st, &w, d);
-	set_colour(cr, st->colour);
-	cairo_set_line_width(cr, w);
-	cairo_set_dash(cr, d, n, 0);
-	cairo_set_line_cap(cr, st->dash == MOB_DASH_DOTTED ? CAIRO_LINE_CAP_ROUND
+	set_rgb(cr, k->rgb);
+	cairo_set_line_width(cr, k->width);
+	cairo_set_dash(cr, k->dash, k->ndash, 0);
+	cairo_set_line_cap(cr, k->round_caps ? CAIRO_LINE_CAP_ROUND
 		: CAIRO_LINE_CAP_BUTT);
 	cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
 }
@@ -355,7 +351,8 @@ static int cr_polyline(mob_device *dev, const double *x, const double *y,
 	cairo_t *cr = ((cairo_ctx *)dev->ctx)->cr;
 	if (n < 2)
 		return 0;
-	set_line(cr, st);
+	mob_stroke k = mob_figure_stroke(st);
+	set_line(cr, &k);
 	cairo_move_to(cr, x[0], y[0]);
 	for (size_t i = 1; i < n; i++)
 		cairo_line_to(cr, x[i], y[i]);
@@ -393,10 +390,8 @@ static int cr_markers(mob_device *dev, const double *x, const double *y,
 {
 	cairo_t *cr = ((cairo_ctx *)dev->ctx)->cr;
 	double r = (st->marker_size > 0 ? st->marker_size : 5) / 2;
-	mob_style line = *st;
-	line.dash = MOB_DASH_SOLID;
-	line.width = 1;
-	set_line(cr, &line);
+	mob_stroke k = mob_figure_marker_stroke(st);
+	set_line(cr, &k);
 	for (size_t i = 0; i < n; i++)
 		marker_path(cr, st->marker, x[i], y[i], r);
 	cairo_stroke(cr);
@@ -478,7 +473,7 @@ static int cr_text(mob_device *dev, double x, double y, const char *markup,
 	cairo_rotate(c->cr, -ts->angle * M_PI / 180);
 	cairo_move_to(c->cr, -ts->halign * w - (double)logical.x / PANGO_SCALE,
 		-ts->valign * h - (double)logical.y / PANGO_SCALE);
-	set_colour(c->cr, ts->colour);
+	set_rgb(c->cr, mob_figure_colour(ts->colour));
 	pango_cairo_update_layout(c->cr, c->layout);
 	pango_cairo_show_layout(c->cr, c->layout);
 	cairo_restore(c->cr);

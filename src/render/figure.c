@@ -37,6 +37,29 @@ int mob_figure_dash(const mob_style *st, double *width, double pattern[4])
 	return n;
 }
 
+unsigned mob_figure_colour(int colour)
+{
+	return mob_figure_palette[colour >= 0 && colour < MOB_COLOUR_COUNT
+		? colour : 0];
+}
+
+mob_stroke mob_figure_stroke(const mob_style *st)
+{
+	mob_stroke k;
+	k.rgb = mob_figure_colour(st->colour);
+	k.ndash = mob_figure_dash(st, &k.width, k.dash);
+	k.round_caps = st->dash == MOB_DASH_DOTTED;
+	return k;
+}
+
+mob_stroke mob_figure_marker_stroke(const mob_style *st)
+{
+	mob_style line = *st;
+	line.dash = MOB_DASH_SOLID;
+	line.width = 1;
+	return mob_figure_stroke(&line);
+}
+
 static double figure_dpi(const mob_figure *fig)
 {
 	return fig->dpi > 0 ? fig->dpi : 96;

@@ -152,6 +152,26 @@ mob_style mob_figure_style_wall(void);
  * the line width in *width: what every drawing backend strokes. */
 int mob_figure_dash(const mob_style *st, double *width, double pattern[4]);
 
+/* A palette index as 0xRRGGBB; an index out of range is the first
+ * colour. */
+unsigned mob_figure_colour(int colour);
+
+/* What a drawing backend strokes for a style: colour, width and dashes
+ * (mob_figure_dash), round caps for dotted lines (their dots are the caps
+ * of short dashes), and always round joins. */
+typedef struct mob_stroke {
+	unsigned rgb;
+	double width;
+	double dash[4];
+	int ndash;        /* 0: solid */
+	int round_caps;
+} mob_stroke;
+
+mob_stroke mob_figure_stroke(const mob_style *st);
+
+/* The stroke of markers' outlines: the curve's colour, solid, 1 pt. */
+mob_stroke mob_figure_marker_stroke(const mob_style *st);
+
 /* The figure's size in points (1/72 in) and in pixels for raster output. */
 void mob_figure_size_pt(const mob_figure *fig, double *w, double *h);
 void mob_figure_size_px(const mob_figure *fig, int *w, int *h);

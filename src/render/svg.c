@@ -47,12 +47,6 @@ static void out(svg_ctx *c, const char *fmt, ...)
 	va_end(ap);
 }
 
-static unsigned colour_of(int colour)
-{
-	return mob_figure_palette[colour >= 0 && colour < MOB_COLOUR_COUNT
-		? colour : 0];
-}
-
 static void destroy(svg_ctx *c)
 {
 	if (c->fp)
@@ -123,20 +117,18 @@ static int svg_close(mob_device *dev, int commit, mob_render_error *err)
 	return status;
 }
 
-/* The stroke attributes of a style: colour, width, dashes, caps. */
-static void stroke_attrs(svg_ctx *c, const mob_style *st)
+/* The stroke attributes: colour, width, dashes, caps. */
+static void stroke_attrs(svg_ctx *c, const mob_stroke *k)
 {
-	double w, d[4];
-	int n = mob_figure_dash(st, &w, d);
 	out(c, " fill=\"none\" stroke=\"#%06x\" stroke-width=\"%.3g\" "
-		"stroke-linejoin=\"round\"", colour_of(st->colour), w);
-	if (n) {
+		"stroke-linejoin=\"round\"", k->rgb, k->width);
+	if (k->ndash) {
 		out(c, " stroke-dasharray=\"");
-		for (int i = 0; i < n; i++)
-			out(c, "%s%.3g", i ? " " : "", d[i]);
+		for (int i = 0; i < k->ndash; i++)
+			out(c, "%s%.3g", i ? " " : "", k->dash[i]);
 		out(c, "\"");
 	}
-	if (st->dash == MOB_DASH_DOTTED)
+	if (k->round_caps)
 		out(c, " stroke-linecap=\"round\"");
 }
 
@@ -150,7 +142,8 @@ static int svg_polyline(mob_device *dev, const double *x, const double *y,
 	for (size_t i = 0; i < n; i++)
 		out(c, "%s%.2f,%.2f", i ? " " : "", x[i], y[i]);
 	out(c, "\"");
-	stroke_attrs(c, st);
+	mob_stroke k = mob_figure_stroke(st);
+	stroke_attrs(c, &k);
 	out(c, "/>\n");
 	return 0;
 }
@@ -161,7 +154,8 @@ static int svg_line(mob_device *dev, double x0, double y0, double x1,
 	svg_ctx *c = dev->ctx;
 	out(c, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"", x0, y0,
 		x1, y1);
-	stroke_attrs(c, st);
+	mob_stroke k = mob_figure_stroke(st);
+	stroke_attrs(c, &k);
 	out(c, "/>\n");
 	return 0;
 }
@@ -193,11 +187,9 @@ static int svg_markers(mob_device *dev, const double *x, const double *y,
 {
 	svg_ctx *c = dev->ctx;
 	double r = (st->marker_size > 0 ? st->marker_size : 5) / 2;
-	mob_style line = *st;
-	line.dash = MOB_DASH_SOLID;
-	line.width = 1;
+	mob_stroke k = mob_figure_marker_stroke(st);
 	out(c, "<g");
-	stroke_attrs(c, &line);
+	stroke_attrs(c, &k);
 	out(c, ">");
 	for (size_t i = 0; i < n; i++)
 		marker(c, st->marker, x[i], y[i], r);
@@ -264,7 +256,7 @@ static int svg_text(mob_device *dev, double x, double y, const char *markup,
 	if (ts->bold)
 		out(c, " font-weight=\"bold\"");
 	if (ts->colour != MOB_COLOUR_BLACK)
-		out(c, " fill=\"#%06x\"", colour_of(ts->colour));
+		out(c, " fill=\"#%06x\"", mob_figure_colour(ts->colour));
 	if (ts->angle != 0)
 		out(c, " transform=\"translate(%.2f %.2f) rotate(%.6g)\" x=\"%.2f\" "
 			"y=\"%.2f\">", x, y, -ts->angle, dx, dy);
