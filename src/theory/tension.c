@@ -72,6 +72,31 @@ static int steady_no_bending(mob_dir dir, double bn, mob_cresult *r)
 	return GSL_SUCCESS;
 }
 
+/* ---- the frame of the kb > 0, tension > 0 integrals --------------------- */
+
+/* A layer x_c thinner than TINY_LAYER is not resolved: the hard-wall
+ * value, within this bound (|F - 1|, 1 - g and h are <= min(1, x_c/x)). */
+static double thin_layer_bound(mob_dir dir, double xc)
+{
+	return 4 * xc * (1 - log(xc)) * (dir == MOB_PAR ? 1 : 4);
+}
+
+/* Both outputs of fn integrated (trapezoid in ln x) from x_lo, far below
+ * the layer x_c, to X_HI; the tails outside are the caller's bounds. */
+static int layer_quad(mob_quad_vfn fn, void *ctx, double xc, double *x_lo,
+		      mob_result q[2])
+{
+	*x_lo = LO_FRACTION * xc;
+	return mob_quad_logtrap_e(fn, ctx, 2, *x_lo, X_HI, LOG_STEP, q);
+}
+
+/* The error of a quadrature with the bounds of its two tails and its
+ * own rounding. */
+static double frame_err(mob_result q, double tail_lo, double tail_hi)
+{
+	return q.err + tail_lo + tail_hi + 2 * EPS * q.val;
+}
+
 /* ---- steady, kb > 0 and tension > 0: trapezoid in ln x ----------------- */
 
 /* lambda/omega = (2x/bb)^3 + 2x/bn, as products that do not overflow. */
@@ -123,15 +148,11 @@ static int steady_both(mob_dir dir, double bb, double bn, mob_cresult *r)
 	int st;
 
 	if (xc < TINY_LAYER) {
-		/* |F - 1| <= min(1, omega/lambda) <= min(1, xc/x) */
-		double e = 4 * xc * (1 - log(xc)) * (dir == MOB_PAR ? 1 : 4);
-
 		r->val = wall_value(dir);
-		r->err_re = r->err_im = e;
+		r->err_re = r->err_im = thin_layer_bound(dir, xc);
 		return GSL_SUCCESS;
 	}
-	x_lo = LO_FRACTION * xc;
-	st = mob_quad_logtrap_e(steady_fn, &c, 2, x_lo, X_HI, LOG_STEP, q);
+	st = layer_quad(steady_fn, &c, xc, &x_lo, q);
 	if (st)
 		return st;
 	/* below x_lo, lambda(x) <= lambda(x_lo) x/x_lo (lambda/x increases);
@@ -144,8 +165,8 @@ static int steady_both(mob_dir dir, double bb, double bn, mob_cresult *r)
 	b_im = w_lo * x_lo * fmin(1, l_lo / 2) +
 	       fmin(tail_bound(dir, X_HI, 0), l_hi * tail_bound(dir, X_HI, 3));
 	r->val = -q[0].val + I * q[1].val;
-	r->err_re = q[0].err + b_re + 2 * EPS * q[0].val + ERR_FLOOR;
-	r->err_im = q[1].err + b_im + 2 * EPS * q[1].val + ERR_FLOOR;
+	r->err_re = frame_err(q[0], b_re, 0) + ERR_FLOOR;
+	r->err_im = frame_err(q[1], b_im, 0) + ERR_FLOOR;
 	return GSL_SUCCESS;
 }
 
@@ -243,15 +264,13 @@ static int td_both(mob_dir dir, double a_b, double a_t, mob_td *r)
 	int st;
 
 	if (xc < TINY_LAYER) {
-		/* 1 - g <= min(1, 1/y), h <= min(1, 1/y), y >= x/x_c */
-		double e = 4 * xc * (1 - log(xc)) * (dir == MOB_PAR ? 1 : 4);
+		double e = thin_layer_bound(dir, xc);
 
 		r->delta = (mob_result){ -wall_value(dir), e };
 		r->tdp = (mob_result){ 0, e };
 		return GSL_SUCCESS;
 	}
-	x_lo = LO_FRACTION * xc;
-	st = mob_quad_logtrap_e(td_fn, &c, 2, x_lo, X_HI, LOG_STEP, q);
+	st = layer_quad(td_fn, &c, xc, &x_lo, q);
 	if (st)
 		return st;
 	/* g, h <= y/2 and <= 1; y(x) <= y(x_lo) x/x_lo below x_lo and
@@ -260,8 +279,8 @@ static int td_both(mob_dir dir, double a_b, double a_t, mob_td *r)
 	y_hi = td_y(&c, X_HI);
 	lo = weight(dir, x_lo) * x_lo * fmin(1, y_lo / 4);
 	hi = fmin(tail_bound(dir, X_HI, 0), y_hi / 2 * tail_bound(dir, X_HI, 3));
-	r->delta = (mob_result){ q[0].val, q[0].err + lo + hi + 2 * EPS * q[0].val };
-	r->tdp = (mob_result){ q[1].val, q[1].err + lo + hi + 2 * EPS * q[1].val };
+	r->delta = (mob_result){ q[0].val, frame_err(q[0], lo, hi) };
+	r->tdp = (mob_result){ q[1].val, frame_err(q[1], lo, hi) };
 	return GSL_SUCCESS;
 }
 
