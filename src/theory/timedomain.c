@@ -199,8 +199,15 @@ int mob_td_perp_shear_e(double t, double T_l, mob_td *r)
 /* ---- tension without bending: the J_m, K_m of the shear parts ---------- */
 
 /* (3/8) J_2(t/T_t) (par) and (3/4) [J_0 + 2 J_1 + J_2](t/T_t) (perp):
- * the normal part with tension alone (tension.h). */
-int mob_td_par_tension_e(double t, double T_t, mob_td *r)
+ * the normal part with tension alone (tension.h); m is J (delta) or K
+ * (t delta'). */
+static mob_result tension_part(const mob_result m[3], int perp)
+{
+	return perp ? res_scale(combine3(m, 1, 2, 1), 0.75)
+		    : res_scale(m[2], 0.375);
+}
+
+static int td_tension(double t, double T_t, int perp, mob_td *r)
 {
 	double a;
 	jk l;
@@ -208,22 +215,19 @@ int mob_td_par_tension_e(double t, double T_t, mob_td *r)
 	if (scaled_time(t, T_t, 1, &a))
 		return GSL_EDOM;
 	jk_all(a, &l);
-	r->delta = res_scale(l.j[2], 0.375);
-	r->tdp = res_scale(l.k[2], 0.375);
+	r->delta = tension_part(l.j, perp);
+	r->tdp = tension_part(l.k, perp);
 	return GSL_SUCCESS;
+}
+
+int mob_td_par_tension_e(double t, double T_t, mob_td *r)
+{
+	return td_tension(t, T_t, 0, r);
 }
 
 int mob_td_perp_tension_e(double t, double T_t, mob_td *r)
 {
-	double a;
-	jk l;
-
-	if (scaled_time(t, T_t, 1, &a))
-		return GSL_EDOM;
-	jk_all(a, &l);
-	r->delta = res_scale(combine3(l.j, 1, 2, 1), 0.75);
-	r->tdp = res_scale(combine3(l.k, 1, 2, 1), 0.75);
-	return GSL_SUCCESS;
+	return td_tension(t, T_t, 1, r);
 }
 
 /* ---- bending: moment series and quadrature ----------------------------- */
