@@ -14,9 +14,15 @@
 #                       ($MOBSH is the mobsh under test)
 #   #> same F1 F2       files F1 and F2 are identical
 #   #> heavy            the case reads hundreds of MB or runs for minutes
-#                       under valgrind: skipped (and not
-#                       counted) when MOBSH_SKIP_HEAVY is set (valgrind)
+#                       under valgrind (mostly unsteady numerics) and has
+#                       no memory path of its own: skipped (and not
+#                       counted) when MOBSH_SKIP_HEAVY is set (the sanitizer,
+#                       valgrind and distcheck passes of scripts/check);
+#                       make check runs it
 # MOBSH_AFTER is the mobsh the after-commands run (default: $MOBSH).
+# MOBSH_SHARD=K/N runs the K-th of N interleaved shares of the cases
+# (case i, counted from 0 in name order, when i % N = K - 1), the man
+# page check in the first: N runners at once share the cases on N cores.
 # With MOBSH_CASE_TIMES=FILE, each case appends "SECONDS NAME" to FILE
 # (scripts/check prints the slowest, to keep the suite in its budget).
 # The after-commands also see $MOBSH_FAKES, the absolute path of
@@ -32,68 +38,101 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0
 failed=0
-
-directive() { # directive FILE NAME -> values, one per line
-	sed -n "s/^#> $2 \{0,1\}//p" "$1"
-}
+shard=${MOBSH_SHARD:-1/1}
+shard_k=${shard%/*}
+shard_n=${shard#*/}
+index=-1
 
 fail() {
 	echo "FAIL $name: $*"
 	ok=0
 }
 
+# The case's settings, read by the shell itself from the directives that
+# one sed wrote to $dirs (a case otherwise cost a dozen processes).
+read_settings() {
+	want=0 args= stdin= heavy= rows=
+	while IFS= read -r line; do
+		v=${line#* }
+		[ "$v" = "$line" ] && v=
+		case ${line%% *} in
+		status) want=$v ;;
+		args) args=$v ;;
+		stdin) stdin=1 ;;
+		heavy) heavy=1 ;;
+		rows) rows=$v ;;
+		esac
+	done <"$dirs"
+	want=${want:-0}
+}
+
+# The after-commands, in order.
+run_after() {
+	while IFS= read -r line; do
+		case $line in
+		"after "*) cmd=${line#after };;
+		*) continue ;;
+		esac
+		(cd "$dir" && MOBSH="$MOBSH_AFTER" MOBSH_FAKES="$MOBSH_FAKES" eval "$cmd") </dev/null >/dev/null 2>&1 ||
+			fail "after-command failed: $cmd"
+	done <"$dirs"
+}
+
+# Every check on the outputs and files, in the order of the directives
+# of each kind: same, stdout, stderr, nostdout, golden, exists, absent.
+check_outputs() {
+	while IFS= read -r line; do
+		v=${line#* }
+		[ "$v" = "$line" ] && v=
+		case ${line%% *} in
+		same) f1=${v%% *} f2=${v#* }
+		      cmp -s "$dir/$f1" "$dir/$f2" || fail "$f1 and $f2 differ" ;;
+		stdout) grep -qF -- "$v" "$dir/out" || fail "stdout lacks: $v" ;;
+		stderr) grep -qF -- "$v" "$dir/err" || fail "stderr lacks: $v" ;;
+		nostdout) grep -qF -- "$v" "$dir/out" && fail "stdout has: $v" ;;
+		golden) for g in $v; do
+		        	cmp -s "$cases/$g" "$dir/out" || fail "stdout differs from $g"
+		        done ;;
+		exists) for f in $v; do
+		        	[ -f "$dir/$f" ] || fail "$f was not written"
+		        done ;;
+		absent) for f in $v; do
+		        	[ ! -e "$dir/$f" ] || fail "$f was written"
+		        done ;;
+		esac
+	done <"$dirs"
+}
+
 for mob in "$cases"/*.mob; do
-	name=$(basename "$mob" .mob)
-	if [ -n "${MOBSH_SKIP_HEAVY:-}" ] && grep -q '^#> heavy' "$mob"; then
+	index=$((index + 1))
+	[ $((index % shard_n)) -eq $((shard_k - 1)) ] || continue
+	name=${mob##*/}
+	name=${name%.mob}
+	dir="$work/$name"
+	dirs="$work/$name.directives"
+	sed -n 's/^#> //p' "$mob" >"$dirs"
+	read_settings
+	if [ -n "${MOBSH_SKIP_HEAVY:-}" ] && [ -n "$heavy" ]; then
 		echo "skip $name (heavy)"
 		continue
 	fi
-	dir="$work/$name"
+	[ -n "${MOBSH_CASE_TIMES:-}" ] && case_start=$(date +%s.%N)
 	mkdir -p "$dir"
-	case_start=$(date +%s.%N)
 	cp "$mob" "$dir/"
 	ok=1
-	want=$(directive "$mob" status)
-	want=${want:-0}
-	args=$(directive "$mob" args)
-	if [ -n "$(directive "$mob" stdin)" ] || grep -q '^#> stdin' "$mob"; then
+	if [ -n "$stdin" ]; then
 		(cd "$dir" && eval "\"$MOBSH\" $args" <"$name.mob" >out 2>err)
 	else
 		(cd "$dir" && eval "\"$MOBSH\" $args \"$name.mob\"" </dev/null >out 2>err)
 	fi
 	got=$?
 	[ "$got" = "$want" ] || fail "exit status $got, expected $want"
-	directive "$mob" after | while IFS= read -r cmd; do
-		(cd "$dir" && MOBSH="$MOBSH_AFTER" MOBSH_FAKES="$MOBSH_FAKES" eval "$cmd") >/dev/null 2>&1 ||
-			{ echo "FAIL $name: after-command failed: $cmd"; echo x >"$dir/bad"; }
-	done
-	directive "$mob" same | while read -r f1 f2; do
-		cmp -s "$dir/$f1" "$dir/$f2" || { echo "FAIL $name: $f1 and $f2 differ"; echo x >"$dir/bad"; }
-	done
-	directive "$mob" stdout | while IFS= read -r text; do
-		grep -qF -- "$text" "$dir/out" || { echo "FAIL $name: stdout lacks: $text"; echo x >"$dir/bad"; }
-	done
-	directive "$mob" stderr | while IFS= read -r text; do
-		grep -qF -- "$text" "$dir/err" || { echo "FAIL $name: stderr lacks: $text"; echo x >"$dir/bad"; }
-	done
-	directive "$mob" nostdout | while IFS= read -r text; do
-		grep -qF -- "$text" "$dir/out" && { echo "FAIL $name: stdout has: $text"; echo x >"$dir/bad"; }
-	done
-	[ -f "$dir/bad" ] && ok=0
-	rows=$(directive "$mob" rows)
+	run_after
+	check_outputs
 	if [ -n "$rows" ]; then
 		n=$(grep -cv -e '^#' -e '^$' "$dir/out")
 		[ "$n" = "$rows" ] || fail "$n data rows, expected $rows"
 	fi
-	for g in $(directive "$mob" golden); do
-		cmp -s "$cases/$g" "$dir/out" || fail "stdout differs from $g"
-	done
-	for f in $(directive "$mob" exists); do
-		[ -f "$dir/$f" ] || fail "$f was not written"
-	done
-	for f in $(directive "$mob" absent); do
-		[ ! -e "$dir/$f" ] || fail "$f was written"
-	done
 	if [ -n "${MOBSH_CASE_TIMES:-}" ]; then
 		echo "$(date +%s.%N) $case_start $name" |
 			awk '{ printf "%.1f %s\n", $1 - $2, $3 }' >>"$MOBSH_CASE_TIMES"
@@ -106,12 +145,14 @@ for mob in "$cases"/*.mob; do
 	fi
 done
 # The man page's command list is generated from the command table.
-MOBSH="$MOBSH" sh "$srcdir/scripts/gen-man" "$work/mobsh.1"
-if cmp -s "$work/mobsh.1" "$srcdir/man/mobsh.1"; then
-	passed=$((passed + 1))
-else
-	echo "FAIL man page: man/mobsh.1 is not in step with the command table (run scripts/gen-man)"
-	failed=$((failed + 1))
+if [ "$shard_k" = 1 ]; then
+	MOBSH="$MOBSH" sh "$srcdir/scripts/gen-man" "$work/mobsh.1"
+	if cmp -s "$work/mobsh.1" "$srcdir/man/mobsh.1"; then
+		passed=$((passed + 1))
+	else
+		echo "FAIL man page: man/mobsh.1 is not in step with the command table (run scripts/gen-man)"
+		failed=$((failed + 1))
+	fi
 fi
 echo "scripts: $passed passed, $failed failed"
 [ $failed -eq 0 ]
