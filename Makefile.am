@@ -139,7 +139,8 @@ figures: mobsh$(EXEEXT)
 		$(abs_builddir)/mobsh$(EXEEXT) "$$f" || exit 1; done
 .PHONY: figures
 
-EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh tests/steady_tables.sh \
+EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh \
+	tests/scripts-1of2.sh tests/scripts-2of2.sh tests/steady_tables.sh \
 	tests/layers.sh tests/statics.sh .ci man/mobsh.1.in tools
 
 # Tests: unit tests against Arb (Check) and script tests of the language.
@@ -242,8 +243,15 @@ tests_test_render_SOURCES = tests/test_render.c tests/check_run.h
 tests_test_render_LDADD = libmobrender.a $(CAIRO_LIBS) $(CHECK_LIBS) $(GSL_LIBS) -lm
 tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(CHECK_CFLAGS)
 
-TESTS = $(TEST_UNITS) tests/run-scripts.sh tests/pty_harness tests/steady_tables.sh \
-	tests/layers.sh tests/statics.sh
+# The script cases run in two shares at once (tests/run-scripts.sh,
+# MOBSH_SHARD), listed first: make -j2 starts the longest tests first and
+# the short ones fill the other core.  MOB_STATIC_TESTS run no code of ours
+# (they compile, grep or generate): scripts/check runs MOB_RUNNING_TESTS in
+# its sanitizer build (make check TESTS='$(MOB_RUNNING_TESTS)').
+MOB_SCRIPT_TESTS = tests/scripts-1of2.sh tests/scripts-2of2.sh
+MOB_STATIC_TESTS = tests/steady_tables.sh tests/layers.sh tests/statics.sh
+MOB_RUNNING_TESTS = $(MOB_SCRIPT_TESTS) $(TEST_UNITS) tests/pty_harness
+TESTS = $(MOB_RUNNING_TESTS) $(MOB_STATIC_TESTS)
 TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir; \
 	MOB_CC="$(CC)" MOB_CFLAGS="$(AM_CFLAGS) $(CFLAGS) $(CAIRO_CFLAGS)"; \
 	MOB_THEORY_CPPFLAGS="$(THEORY_CPPFLAGS)" MOB_RENDER_CPPFLAGS="$(RENDER_CPPFLAGS)"; \
