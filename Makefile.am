@@ -65,6 +65,7 @@ libmobscene_a_SOURCES = \
 	src/scene/refrows.c src/scene/refrows.h \
 	src/scene/scene.c src/scene/scene.h \
 	src/scene/estimate.c src/scene/estimate.h \
+	src/scene/alias.c src/scene/alias.h \
 	src/scene/simulate.c src/scene/simulate.h \
 	src/scene/fit.c src/scene/fit.h
 libmobscene_a_CPPFLAGS = $(SCENE_CPPFLAGS)

@@ -8,15 +8,13 @@
 #include <string.h>
 #include <fftw3.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
+#include "alias.h"
 #include "parts.h"
 #include "simulate.h"
 
 #define SIM_EPS DBL_EPSILON
-#define SIM_IMAGES 32     /* aliased images of S - L summed one by one */
-#define SIM_CHEB 32       /* Chebyshev intervals of the image sum */
 #define SIM_CHUNK 1024    /* points between looks at the cancel flag */
 
 static int cancelled(volatile sig_atomic_t *cancel)
@@ -240,287 +238,6 @@ int mob_simulate_free_cov(const mob_params *p, const mob_sim_opts *o,
 
 /* ---- the trapped bead ---------------------------------------------------- */
 
-/* What the aliased spectrum is built from: the Lorentzian L of a bead of
- * constant mobility mu_h in the trap (the OU process) and S - L. */
-typedef struct trap_spec {
-	const mob_params *p;
-	const mob_sim_opts *o;
-	double kT, K, mu_h, gamma, Omega;
-} trap_spec;
-
-/* mu_h: the steady mobility's limit at high frequency (mu0 for finite
- * moduli, the hard-wall value for infinite ones), where S ~ 2 kT mu_h/omega^2;
- * with inertia mu -> 0 and there is no Lorentzian to subtract. */
-static int trap_spec_init(trap_spec *ts, const mob_params *p,
-			  const mob_sim_opts *o)
-{
-	mob_mobility mob;
-	double err;
-	int status;
-
-	ts->p = p;
-	ts->o = o;
-	ts->kT = MOB_KB * p->T;
-	ts->K = p->K;
-	ts->Omega = 2 * M_PI / o->dt;
-	ts->mu_h = 0;
-	if (!mob_model_has_inertia(o->model)) {
-		double wh = 1e-3 * mob_model_highest_omega(p, o->model);
-
-		status = mob_model_mobility(p, o->dir, wh, o->model, &mob);
-		if (status)
-			return status;
-		ts->mu_h = mob_mu0(p) * creal(mob_model_mobility_ratio(&mob, &err));
-	}
-	ts->gamma = ts->K * ts->mu_h;
-	return GSL_SUCCESS;
-}
-
-/* The OU spectrum sampled at dt, sum_m L(omega + m Omega), in closed form:
- * (kT/K) dt (1 - a^2)/|1 - a e^{-i omega dt}|^2, a = e^{-gamma dt}. */
-static double lorentz_aliased(const trap_spec *ts, double omega)
-{
-	double dt = ts->o->dt, gd = ts->gamma * dt, a = exp(-gd);
-	double s = sin(0.5 * omega * dt), em = expm1(-gd);
-
-	if (ts->mu_h == 0)
-		return 0;
-	return ts->kT / ts->K * dt * -expm1(-2 * gd) / (em * em + 4 * a * s * s);
-}
-
-/* D = S - L at omega > 0, with the error of S. */
-static int spec_diff(const trap_spec *ts, double omega, double *d,
-		     double *err)
-{
-	mob_psd q;
-	int status = mob_model_psd(ts->p, ts->o->dir, omega, ts->K,
-				   ts->o->model, &q);
-	double L = ts->mu_h > 0 ? 2 * ts->kT * ts->mu_h /
-				  (omega * omega + ts->gamma * ts->gamma) : 0;
-
-	*d = q.psd.val - L;
-	*err = q.psd.err + SIM_EPS * (fabs(q.psd.val) + L);
-	return status;
-}
-
-/* D(e^u) e^u: the tail integral in u = ln omega, where D's features
- * are a decade or so wide; 0 beyond the theory's range (1e-3 of
- * mob_model_highest_omega, ~1e304 rad/s for rbc). */
-static double diff_integrand(double u, void *v)
-{
-	const trap_spec *ts = v;
-	double omega = exp(u), d, e;
-
-	if (omega > 1e-3 * mob_model_highest_omega(ts->p, ts->o->model))
-		return 0;
-	return spec_diff(ts, omega, &d, &e) ? NAN : d * omega;
-}
-
-/* sum_{m > SIM_IMAGES} D(omega_0 + m Omega) as the midpoint rule's
- * integral (1/Omega) int_{omega_0 + (M + 1/2) Omega}^inf D, with the
- * quadrature's error and the rule's, f'/24 at the edge (Euler-Maclaurin;
- * f' from the last two images).  The integral runs over 16 decades (D
- * falls as omega^-3 or faster: what is beyond is 1e-32 of it), adaptive
- * Gauss-Kronrod in ln omega. */
-static int image_tail(const trap_spec *ts, double omega0, double last,
-		      double before, double *sum, double *err)
-{
-	gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
-	gsl_function F = { diff_integrand, (void *)ts };
-	double a = log(omega0 + (SIM_IMAGES + 0.5) * ts->Omega), v = 0, e = 0;
-	/* absolute: 1e-10 of the tail of the bulk's S, 2 kT mu0/omega */
-	double tol = 1e-10 * 2 * ts->kT * mob_mu0(ts->p) / exp(a);
-	int status;
-
-	if (!w)
-		return GSL_ENOMEM;
-	status = gsl_integration_qag(&F, a, a + 16 * M_LN10, tol, 1e-8, 200,
-				     GSL_INTEG_GAUSS21, w, &v, &e);
-	gsl_integration_workspace_free(w);
-	if (status == GSL_EROUND || status == GSL_EMAXITER)
-		status = GSL_SUCCESS;	/* the estimate e says how good */
-	*sum = v / ts->Omega;
-	*err = e / ts->Omega + fabs(last - before) / 24;
-	return isfinite(v) ? status : GSL_EDOM;
-}
-
-/* The images m = 1 .. SIM_IMAGES of D at the baseband omega on both
- * sides, then the rest by image_tail; the sum and its error. */
-static int image_sum(const trap_spec *ts, double omega, double *sum,
-		     double *err)
-{
-	double s = 0, e = 0, prev[2] = { 0, 0 }, last[2] = { 0, 0 };
-
-	for (int m = 1; m <= SIM_IMAGES; m++) {
-		for (int side = 0; side < 2; side++) {
-			double w = m * ts->Omega + (side ? -omega : omega), d, ed;
-			int status = spec_diff(ts, w, &d, &ed);
-
-			if (status)
-				return status;
-			s += d;
-			e += ed;
-			prev[side] = last[side];
-			last[side] = d;
-		}
-	}
-	for (int side = 0; side < 2; side++) {
-		double t, et;
-		int status = image_tail(ts, side ? -omega : omega, last[side],
-					prev[side], &t, &et);
-
-		if (status)
-			return status;
-		s += t;
-		e += et;
-	}
-	*sum = s;
-	*err = e;
-	return GSL_SUCCESS;
-}
-
-/* A Chebyshev interpolant over [lo, hi]: values at the SIM_CHEB + 1
- * points of the second kind, evaluated by the barycentric formula
- * (stride 2: the interpolant on every other point), and a bound on its
- * error. */
-typedef struct cheb {
-	double lo, hi, v[SIM_CHEB + 1], err;
-	double x[SIM_CHEB + 1];  /* cos(pi i/SIM_CHEB), the nodes on [-1, 1] */
-} cheb;
-
-static void cheb_init(cheb *c, double lo, double hi)
-{
-	c->lo = lo;
-	c->hi = hi;
-	for (int i = 0; i <= SIM_CHEB; i++)
-		c->x[i] = cos(M_PI * i / SIM_CHEB);
-}
-
-static double cheb_node(const cheb *c, int i)
-{
-	return c->lo + 0.5 * (c->hi - c->lo) * (1 + c->x[i]);
-}
-
-static double cheb_eval(const cheb *c, double x, int stride)
-{
-	double u = (2 * x - c->lo - c->hi) / (c->hi - c->lo), num = 0, den = 0;
-	int last = SIM_CHEB / stride;
-
-	for (int k = 0; k <= last; k++) {
-		int i = k * stride;
-		double xi = c->x[i], w = (k & 1) ? -1 : 1;
-
-		if (k == 0 || k == last)
-			w *= 0.5;
-		if (u == xi)
-			return c->v[i];
-		num += w / (u - xi) * c->v[i];
-		den += w / (u - xi);
-	}
-	return num / den;
-}
-
-/* The full interpolant against the half one at the points the half one
- * leaves out: an overestimate of the full one's error (for a function
- * analytic in a Bernstein ellipse of parameter rho the errors go as
- * rho^-32 and rho^-16). */
-static double cheb_half_error(const cheb *c)
-{
-	double e = 0;
-
-	for (int i = 1; i < SIM_CHEB; i += 2)
-		e = fmax(e, fabs(c->v[i] - cheb_eval(c, cheb_node(c, i), 2)));
-	return e;
-}
-
-/* The image sum over the baseband [0, Omega/2]: smooth there (the
- * nearest singularity, the cusp of S at 0 seen from the image m = 1, is
- * at Omega, half the interval away: rho = 3 + sqrt 8). */
-static int cheb_fit_images(const trap_spec *ts, cheb *c)
-{
-	double tail = 0;
-
-	cheb_init(c, 0, 0.5 * ts->Omega);
-	for (int i = 0; i <= SIM_CHEB; i++) {
-		double e;
-		int status = image_sum(ts, cheb_node(c, i), &c->v[i], &e);
-
-		if (status)
-			return status;
-		tail = fmax(tail, e);
-	}
-	c->err = tail + cheb_half_error(c);
-	return GSL_SUCCESS;
-}
-
-/* D itself over the baseband above SIM_DIRECT grid steps, in panels of a
- * factor SIM_PANEL in omega, interpolated in u = ln omega: every
- * singularity of S (the trap's poles, the membrane's and the bulk's
- * branch points) lies on the imaginary omega axis, so at Im u = +-pi/2,
- * which makes rho ~ 4.7 for panels of a factor 4: the 33-point
- * interpolant is at rounding, the 17-point one it is measured against
- * at ~1e-11 of the panel's values.  So the 1e6 grid points of a long
- * path cost ~400 evaluations of the theory, not 1e6. */
-#define SIM_DIRECT 64
-#define SIM_PANEL 4.0
-
-typedef struct baseband {
-	double u0, du;       /* panels start at u0, each du wide */
-	int npanels;
-	cheb *panel;
-	double err;          /* the largest error of a panel, of D */
-} baseband;
-
-static int cheb_fit_panel(const trap_spec *ts, cheb *c)
-{
-	double perr = 0;
-
-	for (int i = 0; i <= SIM_CHEB; i++) {
-		double e;
-		int status = spec_diff(ts, exp(cheb_node(c, i)), &c->v[i], &e);
-
-		if (status)
-			return status;
-		perr = fmax(perr, e);
-	}
-	c->err = perr + cheb_half_error(c);
-	return GSL_SUCCESS;
-}
-
-static int baseband_fit(const trap_spec *ts, double w_lo, double w_hi,
-			baseband *b)
-{
-	b->u0 = log(w_lo);
-	b->du = log(SIM_PANEL);
-	b->npanels = (int)ceil((log(w_hi) - b->u0) / b->du);
-	if (b->npanels < 1)
-		b->npanels = 1;
-	b->panel = malloc((size_t)b->npanels * sizeof *b->panel);
-	b->err = 0;
-	if (!b->panel)
-		return GSL_ENOMEM;
-	for (int k = 0; k < b->npanels; k++) {
-		cheb *c = &b->panel[k];
-		int status;
-
-		cheb_init(c, b->u0 + k * b->du, b->u0 + (k + 1) * b->du);
-		status = cheb_fit_panel(ts, c);
-		if (status)
-			return status;
-		b->err = fmax(b->err, c->err);
-	}
-	return GSL_SUCCESS;
-}
-
-static double baseband_eval(const baseband *b, double omega)
-{
-	double u = log(omega);
-	int k = (int)floor((u - b->u0) / b->du);
-
-	k = k < 0 ? 0 : k >= b->npanels ? b->npanels - 1 : k;
-	return cheb_eval(&b->panel[k], u, 1);
-}
-
 size_t mob_simulate_trap_size(const mob_params *p, const mob_sim_opts *o)
 {
 	double tau = 1 / (p->K * mob_mu0(p) * mob_wall_mobility(p, o->dir));
@@ -534,67 +251,26 @@ size_t mob_simulate_trap_size(const mob_params *p, const mob_sim_opts *o)
 	return N;
 }
 
-/* D at grid point j: one by one below SIM_DIRECT (S is continuous at
- * 0: the point 0 at a frequency far below any of the model's), from the
- * panels above; with its error. */
-static int grid_diff(const trap_spec *ts, const baseband *b, long j,
-		     double dw, double *d, double *err)
-{
-	if (j < SIM_DIRECT)
-		return spec_diff(ts, j ? (double)j * dw : 1e-20 * dw, d, err);
-	*d = baseband_eval(b, (double)j * dw);
-	*err = b->err;
-	return GSL_SUCCESS;
-}
-
-/* lambda_j = S_d(j dw)/dt, and the largest relative error so far. */
-static int grid_point(const trap_spec *ts, const baseband *b,
-		      const cheb *images, long j, double dw, double *lambda,
-		      double *relerr)
-{
-	double d, e, s;
-	int status = grid_diff(ts, b, j, dw, &d, &e);
-
-	s = lorentz_aliased(ts, (double)j * dw) + d +
-	    cheb_eval(images, (double)j * dw, 1);
-	lambda[j] = s / ts->o->dt;
-	*relerr = fmax(*relerr, (e + images->err) / fabs(s));
-	return status;
-}
-
 int mob_simulate_trap_eigs(const mob_params *p, const mob_sim_opts *o,
 			   size_t N, double *lambda, mob_sim_info *info,
 			   volatile sig_atomic_t *cancel)
 {
-	trap_spec ts;
-	cheb images;
-	baseband bb = { 0, 0, 0, NULL, 0 };
-	int status = trap_spec_init(&ts, p, o);
-	double dw = ts.Omega / (double)N, relerr = 0;
-	long h = (long)(N / 2);
+	mob_alias a;
+	int status = mob_alias_init(&a, p, o->dir, o->model, p->K, o->dt);
 
+	info->spec_relerr = 0;
 	if (!status)
-		status = cheb_fit_images(&ts, &images);
-	if (!status && h > SIM_DIRECT)
-		status = baseband_fit(&ts, SIM_DIRECT * dw, (double)h * dw, &bb);
-	if (!status && cancelled(cancel))
-		status = MOB_SIM_ECANCEL;
-	/* the theory is called below SIM_DIRECT only, before the loop
-	 * over the panels, which cannot fail */
-	for (long j = 0; !status && j <= h && j < SIM_DIRECT; j++)
-		status = grid_point(&ts, &bb, &images, j, dw, lambda, &relerr);
-#pragma omp parallel for schedule(static) reduction(max:relerr)
-	for (long j = SIM_DIRECT; j <= (status ? -1 : h); j++)
-		grid_point(&ts, &bb, &images, j, dw, lambda, &relerr);
-	free(bb.panel);
-	info->spec_relerr = relerr;
-	if (status == MOB_SIM_ECANCEL)
-		return status;
+		status = mob_alias_grid(&a, N, lambda, &info->spec_relerr,
+					cancel);
+	if (status == -1)
+		return MOB_SIM_ECANCEL;
 	if (status) {
 		info->theory_status = status;
 		info->fail_x = 0;
 		return MOB_SIM_ETHEORY;
 	}
+	for (size_t j = 0; j <= N / 2; j++)
+		lambda[j] /= o->dt;
 	return 0;
 }
 

@@ -22,19 +22,7 @@
  * (never negative: S > 0) has the covariance C_N(k) = sum_p C((k + pN)dt),
  * C wrapped around its period N dt.  So the generated path has the true
  * covariance up to two errors, both reported (mob_sim_info):
- *   - the image sum: S - L, with L the Lorentzian of a bead of constant
- *     mobility mu_h (the steady model's high-frequency limit; 0 with
- *     inertia) whose aliased sum is closed (the OU process sampled at
- *     dt), decays like omega^-4 (omega^-3.5 unsteady), so its images
- *     m = 1 .. 32 are summed and the rest is the midpoint rule's
- *     integral (Euler-Maclaurin: the rule's error f'/24 is counted); the
- *     image sum is smooth over the baseband and is interpolated from 33
- *     Chebyshev points; S - L itself at the N/2 grid frequencies is
- *     evaluated at the lowest 64 and interpolated above from Chebyshev
- *     panels in ln omega (every singularity of S lies on the imaginary
- *     omega axis, pi/2 away in ln omega); each interpolant's error is
- *     measured against the interpolant on every other point, and all of
- *     it goes into spec_relerr;
+ *   - the fold's (alias.h, shared with `fit psd fs=`), in spec_relerr;
  *   - the wrap-around: N >= 2n, 65536 and N dt >= 64/(K mu(0)) (the slowest
  *     exponential relaxation); the membrane's power-law tails decay
  *     slower, so the size of C_N at lags N/2 - N/16 .. N/2 (where
