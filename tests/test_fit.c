@@ -19,9 +19,12 @@
 #include <string.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
+#include "alias.h"
 #include "check_run.h"
+#include "estimate.h"
 #include "fit.h"
 #include "model.h"
+#include "simulate.h"
 
 #define N_SAMPLES (1L << 20)   /* a 10.5 s trace at 100 kHz */
 #define DT 1e-5
@@ -86,8 +89,14 @@ static mob_fit_key key(const char *name)
 	return k;
 }
 
-static mob_fit_problem problem(const sim *d, mob_dir dir, const char **free,
-			       int nfree)
+/* Points of a blocked spectrum held elsewhere. */
+typedef struct sim_view {
+	double *f, *y, *n;
+	size_t np;
+} sim_view;
+
+static mob_fit_problem problem_of(const sim_view *d, mob_dir dir,
+				  const char **free, int nfree)
 {
 	mob_fit_problem pb;
 
@@ -107,15 +116,67 @@ static mob_fit_problem problem(const sim *d, mob_dir dir, const char **free,
 	return pb;
 }
 
-/* The coverage study over seeds 1..runs; prints its table.  Returns
- * through cover[j] the fraction of intervals holding the truth and
- * through ratio[j] mean stated stderr / scatter of the values. */
+static mob_fit_problem problem(sim *d, mob_dir dir, const char **free,
+			       int nfree)
+{
+	sim_view v = { d->f, d->y, d->n, d->np };
+
+	return problem_of(&v, dir, free, nfree);
+}
+
+/* What a coverage study adds up over its runs, for keys ks, kb, K. */
+typedef struct tally {
+	const char *title;
+	int runs;
+	double sum[3], sum2[3], se[3], hit[3];
+} tally;
+
+static const char *coverage_keys[] = { "ks", "kb", "K" };
+
+static void tally_add(tally *t, const mob_fit_problem *pb,
+		      const mob_fit_result *r, const mob_params *p)
+{
+	for (int j = 0; j < 3; j++) {
+		double v = mob_param_get(p, pb->free[j].param);
+
+		t->sum[j] += r->value[j];
+		t->sum2[j] += r->value[j] * r->value[j];
+		t->se[j] += r->stderr_[j];
+		t->hit[j] += r->lo95[j] <= v && v <= r->hi95[j];
+	}
+	t->runs++;
+}
+
+/* Prints the table; cover[j] the fraction of intervals holding the
+ * truth, ratio[j] mean stated stderr / scatter of the values. */
+static void tally_report(const tally *t, const mob_params *p, double *cover,
+			 double *ratio)
+{
+	int runs = t->runs;
+
+	printf("# %s, %d runs\n", t->title, runs);
+	printf("# param\ttruth\tmean\tscatter\tmean_stderr\tstderr/scatter\tcoverage95\n");
+	for (int j = 0; j < 3; j++) {
+		const char *name = coverage_keys[j];
+		double mean = t->sum[j] / runs;
+		double sd = sqrt((t->sum2[j] - runs * mean * mean) / (runs - 1));
+
+		cover[j] = t->hit[j] / runs;
+		ratio[j] = t->se[j] / runs / sd;
+		printf("%s\t%.4g\t%.4g\t%.3g\t%.3g\t%.3f\t%.3f\n", name,
+		       mob_param_get(p, mob_param_desc_find(name, strlen(name))),
+		       mean, sd, t->se[j] / runs, ratio[j], cover[j]);
+	}
+	fflush(stdout);
+}
+
+/* The coverage study over seeds 1..runs of exact Gamma draws. */
 static void coverage(int runs, double *cover, double *ratio)
 {
-	static const char *names[] = { "ks", "kb", "K" };
 	static sim d;
 	mob_params p = truth();
-	double sum[3] = { 0 }, sum2[3] = { 0 }, se[3] = { 0 }, hit[3] = { 0 };
+	tally t = { "exact Gamma draws of the blocked spectrum", 0, { 0 },
+		    { 0 }, { 0 }, { 0 } };
 
 	sim_init(&d, MOB_PERP, &p);
 	for (int s = 1; s <= runs; s++) {
@@ -123,53 +184,107 @@ static void coverage(int runs, double *cover, double *ratio)
 		mob_fit_result r;
 
 		simulate(&d, (unsigned long)s);
-		pb = problem(&d, MOB_PERP, names, 3);
+		pb = problem(&d, MOB_PERP, coverage_keys, 3);
 		ck_assert_int_eq(mob_fit_run(&pb, &r), MOB_FIT_OK);
-		for (int j = 0; j < 3; j++) {
-			double t = mob_param_get(&p, pb.free[j].param);
-
-			sum[j] += r.value[j];
-			sum2[j] += r.value[j] * r.value[j];
-			se[j] += r.stderr_[j];
-			hit[j] += r.lo95[j] <= t && t <= r.hi95[j];
-		}
+		tally_add(&t, &pb, &r, &p);
 	}
-	printf("# param\ttruth\tmean\tscatter\tmean_stderr\tstderr/scatter\tcoverage95\n");
-	for (int j = 0; j < 3; j++) {
-		double mean = sum[j] / runs;
-		double sd = sqrt((sum2[j] - runs * mean * mean) / (runs - 1));
-
-		cover[j] = hit[j] / runs;
-		ratio[j] = se[j] / runs / sd;
-		printf("%s\t%.4g\t%.4g\t%.3g\t%.3g\t%.3f\t%.3f\n", names[j],
-		       mob_param_get(&p, mob_param_desc_find(names[j],
-							     strlen(names[j]))),
-		       mean, sd, se[j] / runs, ratio[j], cover[j]);
-	}
+	tally_report(&t, &p, cover, ratio);
 }
 
-/* 200 seeds (MOBSH_COVERAGE=1): the bounds of the brief.  20 seeds: a
- * binomial(20, 0.95) count is >= 16 with probability 0.997, and a sample
- * standard deviation of 20 values has a relative scatter of 1/sqrt(38) =
- * 16 %, so the ratio is held to 1 +- 0.4 (2.5 of those). */
-START_TEST(test_coverage)
+/* The closed loop of the issue: a trapped bead simulated exactly
+ * (simulate.h: the circulant's eigenvalues once, then per seed the very
+ * path `simulate perp trap dt=10us n=N seed=s` writes), its blocked
+ * periodogram (estimate.h, blocks=100, two-sided: `estimate psd
+ * blocks=100`) and the fit of ks, kb, K with the theory folded at fs =
+ * 1/dt (`fit psd ... fs=100kHz`), seeds 1..runs. */
+static void closed_loop(int runs, size_t n, double *cover, double *ratio)
 {
-	const char *env = getenv("MOBSH_COVERAGE");
-	int full = env && !strcmp(env, "1");
-	int runs = full ? 200 : 20;
-	double cover[3], ratio[3];
+	mob_params p = truth();
+	mob_sim_opts o = { MOB_PERP, 1, DT, n, 1, MOB_STEADY, MOB_BEND_EXACT };
+	mob_psd_opts po = { DT, 100, MOB_WINDOW_NONE, 0, 1 };
+	size_t N = mob_simulate_trap_size(&p, &o);
+	size_t np = mob_estimate_psd_points(n, po.block);
+	double *lambda = malloc((N / 2 + 1) * sizeof *lambda);
+	double *x = malloc(n * sizeof *x), *f = malloc(3 * np * sizeof *f);
+	mob_est_point *pts = malloc(np * sizeof *pts);
+	mob_sim_info info;
+	tally t = { "closed loop: simulate perp trap -> estimate psd blocks=100 -> fit psd fs=1/dt",
+		    0, { 0 }, { 0 }, { 0 }, { 0 } };
+
+	ck_assert(lambda && x && f && pts);
+	ck_assert_int_eq(mob_simulate_trap_eigs(&p, &o, N, lambda, &info, NULL), 0);
+	for (int s = 1; s <= runs; s++) {
+		gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+		sim_view v = { f, f + np, f + 2 * np, np };
+		mob_fit_problem pb;
+		mob_fit_result res;
+
+		gsl_rng_set(r, (unsigned long)s);
+		ck_assert_int_eq(mob_simulate_from_eigs(lambda, N, r, x, n), 0);
+		gsl_rng_free(r);
+		ck_assert_int_eq(mob_estimate_psd(x, n, &po, pts), 0);
+		for (size_t i = 0; i < np; i++) {
+			v.f[i] = pts[i].x;
+			v.y[i] = pts[i].val;
+			v.n[i] = (double)pts[i].n;
+		}
+		pb = problem_of(&v, MOB_PERP, coverage_keys, 3);
+		pb.fs = 1 / DT;
+		ck_assert_int_eq(mob_fit_run(&pb, &res), MOB_FIT_OK);
+		tally_add(&t, &pb, &res, &p);
+	}
+	tally_report(&t, &p, cover, ratio);
+	free(lambda);
+	free(x);
+	free(f);
+	free(pts);
+}
+
+/* The bounds of a coverage study of `runs` runs: 200 runs, the brief's
+ * (90-99 %, 20 %); 20 runs: a binomial(20, 0.95) count is >= 16 with
+ * probability 0.997, and a sample standard deviation of 20 values has a
+ * relative scatter of 1/sqrt(38) = 16 %, so the ratio is held to 1 +- 0.4
+ * (2.5 of those). */
+static void assert_coverage(int runs, const double *cover,
+			    const double *ratio)
+{
+	int full = runs >= 200;
 	double lo = full ? 0.90 : 0.80, hi = full ? 0.99 : 1.0;
 	double tol = full ? 0.20 : 0.40;
 
-	coverage(runs, cover, ratio);
 	for (int j = 0; j < 3; j++) {
 		ck_assert_msg(cover[j] >= lo && cover[j] <= hi,
-			      "coverage %g of key %d outside %g..%g", cover[j],
-			      j, lo, hi);
+			      "coverage %g of %s outside %g..%g", cover[j],
+			      coverage_keys[j], lo, hi);
 		ck_assert_msg(fabs(ratio[j] - 1) <= tol,
-			      "stderr/scatter %g of key %d beyond 1 +- %g",
-			      ratio[j], j, tol);
+			      "stderr/scatter %g of %s beyond 1 +- %g",
+			      ratio[j], coverage_keys[j], tol);
 	}
+}
+
+/* MOBSH_COVERAGE=closed: the issue's study, 200 trajectories of 1e6
+ * samples (about 1 s each); make check: 20 of 2^18 samples. */
+START_TEST(test_closed_loop)
+{
+	const char *env = getenv("MOBSH_COVERAGE");
+	int full = env && !strcmp(env, "closed");
+	int runs = full ? 200 : 20;
+	double cover[3], ratio[3];
+
+	closed_loop(runs, full ? 1000000 : (size_t)1 << 18, cover, ratio);
+	assert_coverage(runs, cover, ratio);
+}
+END_TEST
+
+/* MOBSH_COVERAGE=1: 200 seeds; make check: 20 (assert_coverage). */
+START_TEST(test_coverage)
+{
+	const char *env = getenv("MOBSH_COVERAGE");
+	int runs = env && !strcmp(env, "1") ? 200 : 20;
+	double cover[3], ratio[3];
+
+	coverage(runs, cover, ratio);
+	assert_coverage(runs, cover, ratio);
 }
 END_TEST
 
@@ -207,6 +322,80 @@ START_TEST(test_exact_recovery)
 	ck_assert_msg(r.chi2 < 1e-6, "chi2 = %g of exact data", r.chi2);
 	/* ka follows ks with the set's C */
 	ck_assert(fabs(r.best.ka / r.best.ks - 100) < 1e-9);
+}
+END_TEST
+
+/* Noise-free data that are the folded spectrum at fs = 1/DT (what a
+ * periodogram of samples estimates): fitted with fs= from a start 30 %
+ * off they give back the truth (tolerance as test_exact_recovery); the
+ * same data fitted without folding do not (the images lift the spectrum
+ * near Nyquist by a factor ~2, which an unfolded theory can only follow
+ * with wrong moduli, or not at all). */
+START_TEST(test_fold_recovery)
+{
+	static sim d;
+	mob_params p = truth();
+	const mob_fit_model *m = mob_fit_model_find("psd");
+	mob_fit_problem pb;
+	mob_fit_result r;
+	size_t bad;
+	int status;
+
+	d.np = blocked_grid(d.f, d.n);
+	ck_assert_int_eq(m->fold(&p, MOB_PERP, 1 / DT, d.f, d.np, d.y, &bad), 0);
+	pb = problem(&d, MOB_PERP, coverage_keys, 3);
+	pb.start.ks *= 1.3;
+	pb.start.kb *= 0.7;
+	pb.start.K *= 1.3;
+	pb.fs = 1 / DT;
+	ck_assert_int_eq(mob_fit_run(&pb, &r), MOB_FIT_OK);
+	for (int j = 0; j < 3; j++) {
+		double t = mob_param_get(&p, pb.free[j].param);
+
+		ck_assert_msg(fabs(r.value[j] / t - 1) < 1e-6,
+			      "%s = %g, truth %g", coverage_keys[j], r.value[j], t);
+	}
+	pb.fs = 0;
+	status = mob_fit_run(&pb, &r);
+	ck_assert_msg(status != MOB_FIT_OK || fabs(r.value[0] / p.ks - 1) > 0.1,
+		      "unfolded: ks = %g, truth %g", r.value[0], p.ks);
+}
+END_TEST
+
+/* The fold at arbitrary points agrees with the fold on simulate's grid
+ * (which test_simulate checks against a brute-force image sum), by both
+ * of its paths: a few points (the theory at each) and many (interpolated
+ * from panels in ln omega).  Tolerance: the stated relative errors of
+ * the two sides added, plus 1e-12 for the rounding of the frequencies. */
+START_TEST(test_fold_paths)
+{
+	enum { NGRID = 1 << 14, STRIDE = 3 };
+	static double grid[NGRID / 2 + 1], omega[NGRID / 2], s[NGRID / 2];
+	static const mob_dir dirs[] = { MOB_PAR, MOB_PERP };
+	mob_params p = truth();
+
+	for (int k = 0; k < 2; k++) {
+		mob_alias a;
+		double gerr, rel;
+		size_t n = 0, bad;
+
+		ck_assert_int_eq(mob_alias_init(&a, &p, dirs[k], MOB_STEADY, p.K, DT), 0);
+		ck_assert_int_eq(mob_alias_grid(&a, NGRID, grid, &gerr, NULL), 0);
+		for (size_t j = 1; j <= NGRID / 2; j += STRIDE)
+			omega[n++] = a.Omega * (double)j / NGRID;
+		for (int pass = 0; pass < 2; pass++) {
+			size_t m = pass ? n : 12;  /* 12: direct; n: panels */
+
+			ck_assert_int_eq(mob_alias_psd_n(&a, omega, m, s, &rel, &bad), 0);
+			for (size_t i = 0; i < m; i++) {
+				double g = grid[1 + i * STRIDE];
+
+				ck_assert_msg(fabs(s[i] / g - 1) <= rel + gerr + 1e-12,
+					      "pass %d, omega = %g: %.15g, grid %.15g (relerr %g + %g)",
+					      pass, omega[i], s[i], g, rel, gerr);
+			}
+		}
+	}
 }
 END_TEST
 
@@ -359,6 +548,8 @@ static Suite *suite(void)
 
 	tcase_set_timeout(t, 3600);
 	tcase_add_test(t, test_exact_recovery);
+	tcase_add_test(t, test_fold_recovery);
+	tcase_add_test(t, test_fold_paths);
 	tcase_add_test(t, test_noise_floor);
 	tcase_add_test(t, test_ratio_C_after_ks);
 	tcase_add_test(t, test_singular_ks_ka);
@@ -366,6 +557,7 @@ static Suite *suite(void)
 	tcase_add_test(t, test_bad_start);
 	tcase_add_test(t, test_given_errors);
 	tcase_add_test(t, test_coverage);
+	tcase_add_test(t, test_closed_loop);
 	suite_add_tcase(s, t);
 	return s;
 }

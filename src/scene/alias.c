@@ -351,3 +351,57 @@ int mob_alias_grid(const mob_alias *a, size_t N, double *s, double *relerr,
 	*relerr = rel;
 	return status;
 }
+
+/* The points' range: the smallest and largest omega. */
+static void span(const double *omega, size_t n, double *lo, double *hi)
+{
+	*lo = INFINITY;
+	*hi = 0;
+	for (size_t i = 0; i < n; i++) {
+		*lo = fmin(*lo, omega[i]);
+		*hi = fmax(*hi, omega[i]);
+	}
+}
+
+/* S_d at each point from D evaluated there. */
+static int psd_direct(const mob_alias *a, const double *omega, size_t n,
+		      double *s, double *relerr, size_t *bad)
+{
+	for (size_t i = 0; i < n; i++) {
+		double e;
+		int status = mob_alias_psd(a, omega[i], &s[i], &e);
+
+		if (status) {
+			*bad = i;
+			return status;
+		}
+		*relerr = fmax(*relerr, e / fabs(s[i]));
+	}
+	return GSL_SUCCESS;
+}
+
+int mob_alias_psd_n(const mob_alias *a, const double *omega, size_t n,
+		    double *s, double *relerr, size_t *bad)
+{
+	baseband bb = { 0, 0, 0, NULL, 0 };
+	double lo, hi;
+	int status;
+
+	*relerr = 0;
+	*bad = 0;
+	span(omega, n, &lo, &hi);
+	if (!(lo > 0) || hi > 0.5 * a->Omega * (1 + 1e-12))
+		return GSL_EDOM;
+	if ((double)n <= MOB_ALIAS_MANY * ceil(log(hi / lo) / log(ALIAS_PANEL) + 1))
+		return psd_direct(a, omega, n, s, relerr, bad);
+	status = baseband_fit(a, lo, hi * (1 + 1e-12), &bb);
+	for (size_t i = 0; !status && i < n; i++) {
+		double w = omega[i];
+
+		s[i] = lorentz_aliased(a, w) + baseband_eval(&bb, w) +
+		       cheb_eval(&a->images, w, 1);
+		*relerr = fmax(*relerr, (bb.err + a->images.err) / fabs(s[i]));
+	}
+	free(bb.panel);
+	return status;
+}

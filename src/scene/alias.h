@@ -64,6 +64,15 @@ int mob_alias_init(mob_alias *a, const mob_params *p, mob_dir dir,
  * error: L folded, D at omega itself, the images interpolated. */
 int mob_alias_psd(const mob_alias *a, double omega, double *s, double *err);
 
+/* S_d at omega[0..n) (each in (0, Omega/2]) into s[0..n), and the
+ * largest relative error of a point (*relerr): D evaluated at each
+ * point, or, when that costs more than the panels of mob_alias_grid over
+ * [min omega, max omega] (n above MOB_ALIAS_MANY per panel), interpolated
+ * from them.  A GSL status; *bad is the point where the theory failed. */
+#define MOB_ALIAS_MANY 100
+int mob_alias_psd_n(const mob_alias *a, const double *omega, size_t n,
+		    double *s, double *relerr, size_t *bad);
+
 /* S_d at the grid omega_j = j Omega/N, j = 0 .. N/2 (N even), into
  * s[0..N/2], and the largest relative error of a point (*relerr); the
  * point j = 0 is taken at 1e-20 of a step (S is continuous at 0).

@@ -475,7 +475,8 @@ static int bench_fit_one(const mob_params *p, size_t n, double *row)
 	static const char *keys[] = { "ks", "kb", "K" };
 	double *f = malloc(3 * n * sizeof *f), *y = f + n, *w = f + 2 * n;
 	mob_fit_problem pb = { mob_fit_model_find("psd"), MOB_PERP, *p, 100,
-			       3, { { 0 } }, f, y, w, MOB_FIT_W_COUNT, n };
+			       3, { { 0 } }, f, y, w, MOB_FIT_W_COUNT, n, 0,
+			       MOB_FIT_LIKE_GAMMA, 0, 0 };
 	mob_fit_result r;
 	double t0, t1, err = 0;
 	int status = f ? 0 : MOB_BENCH_FAILED;

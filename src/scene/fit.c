@@ -11,6 +11,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_multifit_nlinear.h>
+#include "alias.h"
 #include "fit.h"
 #include "model.h"
 
@@ -31,6 +32,27 @@ static int psd_eval(const mob_params *p, mob_dir dir, double f, double *y)
 	return status;
 }
 
+/* The spectrum at f[0..n) as samples at fs see it (alias.h); an f at
+ * the Nyquist frequency as printed (rounded) is taken at fs/2. */
+static int psd_fold(const mob_params *p, mob_dir dir, double fs,
+		    const double *f, size_t n, double *y, size_t *bad)
+{
+	mob_alias a;
+	double *omega = malloc(n * sizeof *omega), relerr;
+	int status;
+
+	*bad = 0;
+	if (!omega)
+		return GSL_ENOMEM;
+	for (size_t i = 0; i < n; i++)
+		omega[i] = 2 * M_PI * fmin(f[i], 0.5 * fs);
+	status = mob_alias_init(&a, p, dir, MOB_STEADY, p->K, 1 / fs);
+	if (!status)
+		status = mob_alias_psd_n(&a, omega, n, y, &relerr, bad);
+	free(omega);
+	return status;
+}
+
 static int msd_eval(const mob_params *p, mob_dir dir, double t, double *y)
 {
 	mob_msd m;
@@ -42,11 +64,11 @@ static int msd_eval(const mob_params *p, mob_dir dir, double t, double *y)
 
 static const mob_fit_model models[] = {
 	{ "psd", "f", MOB_DIM_FREQUENCY, "psd", "m^2.s",
-	  "must be > 0 (a power spectrum is positive)", "n", MOB_FIT_W_COUNT, NULL, psd_eval },
+	  "must be > 0 (a power spectrum is positive)", "n", MOB_FIT_W_COUNT, NULL, psd_eval, psd_fold },
 	{ "msd", "t", MOB_DIM_TIME, "msd", "m^2",
 	  "must be > 0 (a mean-square displacement is positive)", "err", MOB_FIT_W_ERR,
 	  "msd points at different lags are strongly correlated: weighted as independent, stderr understates the uncertainty and chi2 is no test (Grimm, Franosch & Jeney, PRE 86, 021912 (2012))",
-	  msd_eval },
+	  msd_eval, NULL },
 };
 
 #define NMODELS (sizeof models / sizeof models[0])
@@ -193,6 +215,25 @@ static void apply(const fit_ctx *c, const gsl_vector *u, mob_params *p,
 
 /* ---- residuals ----------------------------------------------------------- */
 
+/* Q at every point of pb into y, folded when pb->fs > 0; *bad the
+ * point where it failed. */
+static int eval_points(const mob_fit_problem *pb, const mob_params *p,
+		       const double *x, size_t n, double *y, size_t *bad)
+{
+	int status = GSL_SUCCESS;
+
+	*bad = 0;
+	if (pb->fs > 0)
+		status = pb->model->fold(p, pb->dir, pb->fs, x, n, y, bad);
+	for (size_t i = 0; !status && pb->fs <= 0 && i < n; i++) {
+		status = pb->model->eval(p, pb->dir, x[i], &y[i]);
+		*bad = i;
+	}
+	for (size_t i = 0; !status && pb->one_sided && i < n; i++)
+		y[i] *= 2;
+	return status;
+}
+
 /* scale Q(x_i) + noise at every point into c->q; GSL_EDOM when the
  * parameters are outside what the theory computes or it fails. */
 static int model_values(fit_ctx *c, const gsl_vector *u, size_t *bad)
@@ -206,16 +247,23 @@ static int model_values(fit_ctx *c, const gsl_vector *u, size_t *bad)
 	*bad = 0;
 	if (mob_params_check(&p, &id) || !isfinite(scale))
 		return GSL_EDOM;
+	if (eval_points(pb, &p, pb->x, pb->n, c->q, bad))
+		return GSL_EDOM;
 	for (size_t i = 0; i < pb->n; i++) {
-		double y;
-
-		if (pb->model->eval(&p, pb->dir, pb->x[i], &y) || !isfinite(y)) {
+		if (!isfinite(c->q[i])) {
 			*bad = i;
 			return GSL_EDOM;
 		}
-		c->q[i] = scale * y + noise;
+		c->q[i] = scale * c->q[i] + noise;
 	}
 	return GSL_SUCCESS;
+}
+
+/* Whether the residuals are BSF's least squares, sigma = model/sqrt(n)
+ * with the model varied in the denominator too. */
+static int is_lsq(const mob_fit_problem *pb)
+{
+	return pb->weight == MOB_FIT_W_COUNT && pb->like == MOB_FIT_LIKE_LSQ;
 }
 
 /* (model - y)/sigma at u into f. */
@@ -227,7 +275,8 @@ static void residuals_at(fit_ctx *c, const gsl_vector *u, gsl_vector *f)
 
 	for (size_t i = 0; i < pb->n; i++)
 		gsl_vector_set(f, i, failed ? FAILED_RESIDUAL
-				     : (c->q[i] - pb->y[i]) * c->inv_sigma[i]);
+				     : (c->q[i] - pb->y[i]) * c->inv_sigma[i] /
+					       (is_lsq(pb) ? c->q[i] : 1));
 }
 
 static int residuals(const gsl_vector *u, void *ctx, gsl_vector *f)
@@ -282,9 +331,10 @@ static int set_weights(fit_ctx *c, const gsl_vector *u, size_t *bad)
 	const mob_fit_problem *pb = c->pb;
 	int status;
 
-	if (pb->weight == MOB_FIT_W_ERR) {
+	if (pb->weight == MOB_FIT_W_ERR || is_lsq(pb)) {
 		for (size_t i = 0; i < pb->n; i++)
-			c->inv_sigma[i] = 1 / pb->w[i];
+			c->inv_sigma[i] = is_lsq(pb) ? sqrt(pb->w[i])
+						     : 1 / pb->w[i];
 		return GSL_SUCCESS;
 	}
 	status = model_values(c, u, bad);
@@ -503,7 +553,7 @@ static int iterate(fit_ctx *c, gsl_multifit_nlinear_workspace *w,
 			status = MOB_FIT_NOMEM;
 			break;
 		}
-		settled = c->pb->weight == MOB_FIT_W_ERR ||
+		settled = c->pb->weight == MOB_FIT_W_ERR || is_lsq(c->pb) ||
 			  moved(u, prev, cov) < MOB_FIT_SETTLE;
 		if (settled)
 			break;
@@ -602,11 +652,13 @@ int mob_fit_run(const mob_fit_problem *pb, mob_fit_result *r)
 	return status;
 }
 
-int mob_fit_eval(const mob_fit_problem *pb, const mob_fit_result *r,
-		 double x, double *y)
+int mob_fit_curve(const mob_fit_problem *pb, const mob_fit_result *r,
+		  const double *x, size_t n, double *y)
 {
-	int status = pb->model->eval(&r->best, pb->dir, x, y);
+	size_t bad;
+	int status = eval_points(pb, &r->best, x, n, y, &bad);
 
-	*y = r->scale * *y + r->noise;
+	for (size_t i = 0; i < n; i++)
+		y[i] = r->scale * y[i] + r->noise;
 	return status;
 }

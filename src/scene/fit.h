@@ -6,7 +6,8 @@
  * (the shell's `fit` does).
  *
  * Model: y(x) = scale * Q(x; p) + noise, Q a row of the model table
- * (psd: S(omega = 2 pi f), two-sided, m^2 s, as the psd command; msd:
+ * (psd: S(omega = 2 pi f), two-sided, m^2 s, as the psd command, or with
+ * one_sided P(f) = 2 S in m^2/Hz, as estimate psd sided=one; msd:
  * the steady MSD with exact bending, m^2, as the msd command).
  *
  * Coordinates: a positive parameter is fitted as u = log v (z0 as
@@ -26,10 +27,26 @@
  *    of the Gamma(n_i, y_i/n_i) likelihood (its score is the weighted
  *    normal equations with these sigma), so the estimate has no
  *    first-order bias, unlike weights taken from the data.
+ *  - like=lsq (MOB_FIT_LIKE_LSQ) for a blocked spectrum instead: BSF's
+ *    least squares, chi2 = sum n_i (1 - y_i/y_theory(x_i))^2 minimized
+ *    with the theory in the denominator varied too, in one pass.  Its
+ *    estimate of an amplitude is biased by a factor 1 + 1/n (for
+ *    y = a S g, g ~ Gamma(n, 1/n): a = <g^2>/<g> = 1 + 1/n); the Gamma
+ *    likelihood's is not.
+ * Aliasing: with fs > 0 (psd only) the theory is the spectrum folded by
+ * sampling at dt = 1/fs (alias.h), S_d(omega) = sum_m S(omega + 2 pi m fs),
+ * which is what a periodogram of samples estimates; every x must then be
+ * at most fs/2.
  * The covariance is the inverse of J^T J (J the weighted Jacobian of the
  * residuals in u, forward differences of step sqrt(eps) max(|u|, 1)) at
  * the fixed point: for MOB_FIT_W_COUNT, the inverse Fisher information
- * of that likelihood. */
+ * of that likelihood; with `observed` set, the inverse of the observed
+ * information of the Gamma likelihood, the Hessian of
+ *     -log L = sum_i n_i (log q_i + y_i/q_i),  q_i the model at x_i,
+ * which is sum n_i [(1 - y_i/q_i) g_i'' + (y_i/q_i) g_i' g_i'^T] in
+ * g_i = log q_i, differentiated in u by central differences of step
+ * MOB_FIT_HSTEP (with n_i = 1 this is the Whittle likelihood of a raw
+ * periodogram, fit traj). */
 #ifndef MOB_FIT_H
 #define MOB_FIT_H
 
@@ -43,7 +60,12 @@
 #define MOB_FIT_MAX_ITER 200  /* trust-region iterations per weighting */
 #define MOB_FIT_SINGULAR 1e8  /* condition number of the scaled J^T J */
 
+#define MOB_FIT_HSTEP 1e-3    /* the observed information's step in u */
+
 typedef enum mob_fit_weight { MOB_FIT_W_ERR, MOB_FIT_W_COUNT } mob_fit_weight;
+
+/* The likelihood of a blocked spectrum (MOB_FIT_W_COUNT). */
+typedef enum mob_fit_like { MOB_FIT_LIKE_GAMMA = 0, MOB_FIT_LIKE_LSQ } mob_fit_like;
 
 /* A quantity the fit can compare with data: y = Q(x; p) at one point
  * (GSL status; K is p->K), and how its data are usually weighted. */
@@ -59,6 +81,10 @@ typedef struct mob_fit_model {
 	mob_fit_weight weight;   /* what that column holds */
 	const char *note;        /* a caveat the output states, or NULL */
 	int (*eval)(const mob_params *p, mob_dir dir, double x, double *y);
+	/* y[0..n) at x[0..n) folded by sampling at 1/fs (alias.h), *bad the
+	 * point where it failed; NULL: the quantity does not fold */
+	int (*fold)(const mob_params *p, mob_dir dir, double fs,
+		    const double *x, size_t n, double *y, size_t *bad);
 } mob_fit_model;
 
 const mob_fit_model *mob_fit_model_find(const char *name);
@@ -100,6 +126,10 @@ typedef struct mob_fit_problem {
 	const double *w;         /* err_i (W_ERR) or n_i (W_COUNT) */
 	mob_fit_weight weight;
 	size_t n;
+	double fs;               /* > 0: fold the theory (model->fold) */
+	mob_fit_like like;       /* MOB_FIT_W_COUNT: gamma (default) or lsq */
+	int observed;            /* covariance from the observed information */
+	int one_sided;           /* a spectrum as P(f) = 2 S (m^2/Hz) */
 } mob_fit_problem;
 
 typedef enum mob_fit_status {
@@ -135,8 +165,9 @@ typedef struct mob_fit_result {
  * caller) and fills r.  Returns a mob_fit_status. */
 int mob_fit_run(const mob_fit_problem *pb, mob_fit_result *r);
 
-/* The fitted curve at x: scale * Q(x; best) + noise. */
-int mob_fit_eval(const mob_fit_problem *pb, const mob_fit_result *r,
-		 double x, double *y);
+/* The fitted curve at x[0..n): scale * Q(x; best) + noise, folded when
+ * pb->fs > 0.  A GSL status. */
+int mob_fit_curve(const mob_fit_problem *pb, const mob_fit_result *r,
+		  const double *x, size_t n, double *y);
 
 #endif

@@ -12,7 +12,11 @@
 #include "fit_cmd.h"
 #include "table.h"
 
-enum { F_DATA, F_USING, F_FREE, F_RANGE, F_BLOCKS, F_AS };
+enum { F_DATA, F_USING, F_FREE, F_RANGE, F_BLOCKS, F_FS, F_LIKE, F_SIDED,
+       F_AS };
+
+static const char *const like_names[] = { "gamma", "lsq", NULL };
+static const char *const sided_names[] = { "two", "one", NULL };
 
 const mob_option_spec mob_fit_cmd_specs[] = {
 	{ "data", MOB_OPT_FILE, NULL, MOB_DIM_NONE, "",
@@ -27,6 +31,12 @@ const mob_option_spec mob_fit_cmd_specs[] = {
 	  "msd: fit only the points with t in A..B", F_RANGE },
 	{ "blocks", MOB_OPT_COUNT, NULL, MOB_DIM_NONE, "column n",
 	  "psd without ERR: each point is the mean of N raw periodogram points, sigma = theory/sqrt(N) iterated (Berg-Sorensen & Flyvbjerg 2004); by default N comes from a column named n (estimate psd's)", F_BLOCKS },
+	{ "fs", MOB_OPT_NUMBER, NULL, MOB_DIM_FREQUENCY, "none",
+	  "psd: the sampling frequency of the trace the spectrum came from: the theory is folded by aliasing, S_d(f) = sum over m of S(f + m fs) (Berg-Sorensen & Flyvbjerg 2004), which is what a periodogram of samples estimates; every f must be <= fs/2", F_FS },
+	{ "like", MOB_OPT_CHOICE, like_names, MOB_DIM_NONE, "gamma",
+	  "psd of a blocked spectrum: gamma, the likelihood of means of n exponential points (Gamma of shape n; sigma = theory/sqrt(n) iterated to its maximum, unbiased); lsq, Berg-Sorensen & Flyvbjerg's least squares sum n (1 - psd/theory)^2 in one pass (biases an amplitude by 1/n)", F_LIKE },
+	{ "sided", MOB_OPT_CHOICE, sided_names, MOB_DIM_NONE, "two",
+	  "psd: two: the data are S(omega) in m^2 s, as the psd command and estimate psd by default; one: P(f) = 2 S in m^2/Hz (estimate psd sided=one)", F_SIDED },
 	{ "as", MOB_OPT_TEXT, NULL, MOB_DIM_NONE, "",
 	  "make a set NAME of the current one with the fitted parameters (the current set stays current)", F_AS },
 	{ NULL, 0, NULL, 0, NULL, NULL, 0 }
@@ -37,6 +47,10 @@ typedef struct fit_args {
 	const mob_fit_model *model;
 	mob_dir dir;
 	const mob_word *data_w, *using_w, *free_w, *range_w, *blocks_w, *as_w;
+	const mob_word *fs_w, *like_w;
+	double fs;          /* 0: no folding */
+	mob_fit_like like;
+	int one_sided;
 	mob_range range;
 	long blocks;
 	int nfree;
@@ -236,6 +250,41 @@ static int check_as(mob_session *s, const mob_word *w, mob_error *e)
 	return 0;
 }
 
+/* fs=, like=, sided=: options of a spectrum (a model that folds). */
+static int parse_spectrum_option(mob_session *s, const mob_option_spec *o,
+				 const mob_word *w, fit_args *a, mob_error *e)
+{
+	char v[64];
+	int choice;
+
+	if (!a->model->fold)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+				    "%s: fit %s is not of a spectrum, %s= is for fit psd",
+				    w->text, a->model->name, o->key);
+	if (o->id == F_FS) {
+		a->fs_w = w;
+		if (mob_args_parse_number(s, w, w->value, strlen(w->value), 0,
+					  o->dim, 0, &a->fs, e))
+			return -1;
+		if (!(a->fs > 0) || !isfinite(a->fs))
+			return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+					    strlen(w->value),
+					    "%s must be positive and finite (the sampling frequency)",
+					    w->text);
+		return 0;
+	}
+	mob_option_choices_text(o, ", ", v, sizeof v);
+	if (mob_args_parse_choice(w, o->choices, &choice, v, e))
+		return -1;
+	if (o->id == F_LIKE) {
+		a->like_w = w;
+		a->like = choice ? MOB_FIT_LIKE_LSQ : MOB_FIT_LIKE_GAMMA;
+	} else {
+		a->one_sided = choice == 1;
+	}
+	return 0;
+}
+
 static int parse_option(mob_session *s, const mob_word *w, fit_args *a,
 			mob_error *e)
 {
@@ -285,6 +334,10 @@ static int parse_option(mob_session *s, const mob_word *w, fit_args *a,
 					    a->model->weight_col);
 		a->blocks_w = w;
 		return parse_count(w, &a->blocks, e);
+	case F_FS:
+	case F_LIKE:
+	case F_SIDED:
+		return parse_spectrum_option(s, o, w, a, e);
 	case F_AS:
 		a->as_w = w;
 		return check_as(s, w, e);
@@ -329,6 +382,11 @@ static int parse_words(mob_session *s, mob_command_line *cl, fit_args *a,
 				    a->blocks_w->text, a->using_w->text);
 	a->weight = a->has_err ? MOB_FIT_W_ERR
 		    : a->blocks_w ? MOB_FIT_W_COUNT : a->model->weight;
+	if (a->like_w && a->weight != MOB_FIT_W_COUNT)
+		return mob_error_at(e, MOB_ERR_COMMAND, a->like_w->off,
+				    a->like_w->len,
+				    "%s: the weights come from the ERR column of %s; like= is for a blocked spectrum (a column n or blocks=N)",
+				    a->like_w->text, a->using_w->text);
 	return 0;
 }
 
@@ -407,6 +465,19 @@ static int check_rows(const fit_args *a, const fit_data *d, mob_error *e)
 	return 0;
 }
 
+/* An f as printed at the Nyquist frequency may be above fs/2 by its
+ * rounding to `precision` digits (6 at least). */
+#define NYQUIST_ROUNDING 1e-6
+
+static int above_nyquist(const fit_args *a, double f, double line,
+			 mob_error *e)
+{
+	return mob_error_at(e, MOB_ERR_COMMAND, a->fs_w->off, a->fs_w->len,
+			    "'%s' line %.0f: f = %g Hz is above the Nyquist frequency fs/2 = %g Hz of %s (a spectrum of samples at fs ends there; fit f=A..%gHz, or give the fs of the trace)",
+			    a->data_w->value, line, f, 0.5 * a->fs,
+			    a->fs_w->text, 0.5 * a->fs);
+}
+
 /* The points inside the range into d->x, d->y, d->w. */
 static int keep_points(const fit_args *a, fit_data *d, mob_error *e)
 {
@@ -421,6 +492,8 @@ static int keep_points(const fit_args *a, fit_data *d, mob_error *e)
 
 		if (a->range_w && !(x >= a->range.lo && x <= a->range.hi))
 			continue;
+		if (a->fs_w && x > 0.5 * a->fs * (1 + NYQUIST_ROUNDING))
+			return above_nyquist(a, x, d->v[a->cols.n][i], e);
 		d->x[d->kept] = x;
 		d->y[d->kept] = d->v[1][i];
 		d->w[d->kept++] = a->cols.n > 2 ? d->v[2][i] : (double)a->blocks;
@@ -540,6 +613,10 @@ static void write_weights(mob_session *s, const fit_args *a,
 		fprintf(s->out, "# weights: sigma = column %.*s of the data, absolute (chi2 not rescaled)\n",
 			a->has_err ? a->err_len : (int)strlen(a->model->weight_col),
 			a->has_err ? a->err_col : a->model->weight_col);
+	else if (a->like == MOB_FIT_LIKE_LSQ)
+		fprintf(s->out, "# weights: like=lsq, chi2 = sum n (1 - %s/theory)^2 with the theory varied in the denominator too (Berg-Sorensen & Flyvbjerg 2004), n %s; an amplitude is biased by 1/n (like=gamma is not)\n",
+			a->model->y_name,
+			a->blocks_w ? a->blocks_w->text : "from column n");
 	else
 		fprintf(s->out, "# weights: sigma = %s_theory/sqrt(n) (Berg-Sorensen & Flyvbjerg 2004), n %s, recomputed from the fit %d time%s until no key moved by %g stderr\n",
 			a->model->y_name,
@@ -554,6 +631,9 @@ static void write_comments(mob_session *s, const fit_args *a,
 	int p = r->nfree;
 
 	write_weights(s, a, r);
+	if (a->fs > 0)
+		fprintf(s->out, "# theory: folded by sampling at fs = %g Hz, S_d(f) = sum over m of S(f + m fs) (aliasing)\n",
+			a->fs);
 	if (a->model->note)
 		fprintf(s->out, "# note: %s\n", a->model->note);
 	fprintf(s->out, "# chi2 = %.6g, dof = %zu, chi2/dof = %.4g, support P(chi2 > observed) = %.4g\n",
@@ -619,7 +699,8 @@ static int run_fit(mob_session *s, const fit_args *a, const fit_data *d,
 	mob_fit_problem pb = { a->model, a->dir, cur->p, cur->C, a->nfree,
 			       { { 0 } }, d->x, d->y, d->w,
 			       a->weight,
-			       d->kept };
+			       d->kept, a->fs, a->like, 0,
+			       a->one_sided };
 	mob_fit_result r;
 	int status;
 
