@@ -240,6 +240,49 @@ static void closed_loop(int runs, size_t n, double *cover, double *ratio)
 	free(pts);
 }
 
+/* fit traj's study: the same trajectories as closed_loop, fitted by the
+ * Whittle likelihood of their raw periodogram (mob_fit_traj_points,
+ * n_i = 1, folded at fs = 1/dt, stderr from the observed information). */
+static void traj_loop(int runs, size_t n, double *cover, double *ratio)
+{
+	mob_params p = truth();
+	mob_sim_opts o = { MOB_PERP, 1, DT, n, 1, MOB_STEADY, MOB_BEND_EXACT };
+	size_t N = mob_simulate_trap_size(&p, &o);
+	double *lambda = malloc((N / 2 + 1) * sizeof *lambda);
+	double *x = malloc(n * sizeof *x), *ones = malloc(n * sizeof *ones);
+	mob_sim_info info;
+	tally t = { "fit traj: simulate perp trap -> Whittle likelihood, observed information",
+		    0, { 0 }, { 0 }, { 0 }, { 0 } };
+
+	ck_assert(lambda && x && ones);
+	for (size_t i = 0; i < n; i++)
+		ones[i] = 1;
+	ck_assert_int_eq(mob_simulate_trap_eigs(&p, &o, N, lambda, &info, NULL), 0);
+	for (int s = 1; s <= runs; s++) {
+		gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+		sim_view v = { NULL, NULL, ones, 0 };
+		mob_fit_problem pb;
+		mob_fit_result res;
+
+		gsl_rng_set(r, (unsigned long)s);
+		ck_assert_int_eq(mob_simulate_from_eigs(lambda, N, r, x, n), 0);
+		gsl_rng_free(r);
+		ck_assert_int_eq(mob_fit_traj_points(x, n, DT, 0, &v.f, &v.y, &v.np), 0);
+		pb = problem_of(&v, MOB_PERP, coverage_keys, 3);
+		pb.fs = 1 / DT;
+		pb.observed = 1;
+		ck_assert_int_eq(mob_fit_run(&pb, &res), MOB_FIT_OK);
+		ck_assert(res.observed);
+		tally_add(&t, &pb, &res, &p);
+		free(v.f);
+		free(v.y);
+	}
+	tally_report(&t, &p, cover, ratio);
+	free(lambda);
+	free(x);
+	free(ones);
+}
+
 /* The bounds of a coverage study of `runs` runs: 200 runs, the brief's
  * (90-99 %, 20 %); 20 runs: a binomial(20, 0.95) count is >= 16 with
  * probability 0.997, and a sample standard deviation of 20 values has a
@@ -272,6 +315,20 @@ START_TEST(test_closed_loop)
 	double cover[3], ratio[3];
 
 	closed_loop(runs, full ? 1000000 : (size_t)1 << 18, cover, ratio);
+	assert_coverage(runs, cover, ratio);
+}
+END_TEST
+
+/* MOBSH_COVERAGE=traj: fit traj's study over 200 trajectories of 1e6
+ * samples; make check: 20 of 2^18. */
+START_TEST(test_traj_loop)
+{
+	const char *env = getenv("MOBSH_COVERAGE");
+	int full = env && !strcmp(env, "traj");
+	int runs = full ? 200 : 20;
+	double cover[3], ratio[3];
+
+	traj_loop(runs, full ? 1000000 : (size_t)1 << 18, cover, ratio);
 	assert_coverage(runs, cover, ratio);
 }
 END_TEST
@@ -558,6 +615,7 @@ static Suite *suite(void)
 	tcase_add_test(t, test_given_errors);
 	tcase_add_test(t, test_coverage);
 	tcase_add_test(t, test_closed_loop);
+	tcase_add_test(t, test_traj_loop);
 	suite_add_tcase(s, t);
 	return s;
 }

@@ -34,7 +34,8 @@ static int high_mobility(mob_alias *a)
 }
 
 /* The OU spectrum sampled at dt, sum_m L(omega + m Omega), in closed form:
- * (kT/K) dt (1 - a^2)/|1 - a e^{-i omega dt}|^2, a = e^{-gamma dt}. */
+ * (kT/K) dt (1 - a^2)/|1 - a e^{-i omega dt}|^2, a = e^{-gamma dt}; for
+ * K = 0 (free) 2 kT mu_h (dt/2)^2/sin^2(omega dt/2). */
 static double lorentz_aliased(const mob_alias *al, double omega)
 {
 	double dt = al->dt, gd = al->gamma * dt, a = exp(-gd);
@@ -42,6 +43,8 @@ static double lorentz_aliased(const mob_alias *al, double omega)
 
 	if (al->mu_h == 0)
 		return 0;
+	if (al->K == 0)	/* sum 1/(x + m pi)^2 = 1/sin^2 x */
+		return 2 * al->kT * al->mu_h * 0.25 * dt * dt / (s * s);
 	return al->kT / al->K * dt * -expm1(-2 * gd) / (em * em + 4 * a * s * s);
 }
 
@@ -215,7 +218,7 @@ int mob_alias_init(mob_alias *a, const mob_params *p, mob_dir dir,
 	a->dt = dt;
 	a->Omega = 2 * M_PI / dt;
 	a->kT = MOB_KB * p->T;
-	if (!(K > 0 && isfinite(K) && dt > 0 && isfinite(dt)))
+	if (!(K >= 0 && isfinite(K) && dt > 0 && isfinite(dt)))
 		return GSL_EDOM;
 	status = high_mobility(a);
 	a->gamma = K * a->mu_h;

@@ -48,15 +48,18 @@ typedef struct mob_alias {
 	mob_params p;
 	mob_dir dir;
 	mob_model_kind model;
-	double K;                /* the trap (> 0) */
+	double K;                /* the trap (0: free) */
 	double dt, Omega;        /* Omega = 2 pi/dt */
 	double kT, mu_h, gamma;  /* L: 2 kT mu_h/(omega^2 + gamma^2) */
 	mob_alias_cheb images;   /* sum over m != 0 of D(omega + m Omega) */
 } mob_alias;
 
-/* Prepares the fold of the psd of p (direction dir, model, trap K > 0)
+/* Prepares the fold of the psd of p (direction dir, model, trap K >= 0)
  * sampled at dt > 0: mu_h and the images' interpolant.  A GSL status
- * (the theory's, where it failed). */
+ * (the theory's, where it failed).  K = 0 is the free particle, whose
+ * S = 2 kT Re mu/omega^2 is not integrable at 0: S_d is then finite for
+ * omega > 0 only (times 4 sin^2(omega dt/2) it is the spectrum of the
+ * increments, fit.h). */
 int mob_alias_init(mob_alias *a, const mob_params *p, mob_dir dir,
 		   mob_model_kind model, double K, double dt);
 

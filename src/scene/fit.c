@@ -12,6 +12,7 @@
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_multifit_nlinear.h>
 #include "alias.h"
+#include "estimate.h"
 #include "fit.h"
 #include "model.h"
 
@@ -67,7 +68,7 @@ static const mob_fit_model models[] = {
 	  "must be > 0 (a power spectrum is positive)", "n", MOB_FIT_W_COUNT, NULL, psd_eval, psd_fold },
 	{ "msd", "t", MOB_DIM_TIME, "msd", "m^2",
 	  "must be > 0 (a mean-square displacement is positive)", "err", MOB_FIT_W_ERR,
-	  "msd points at different lags are strongly correlated: weighted as independent, stderr understates the uncertainty and chi2 is no test (Grimm, Franosch & Jeney, PRE 86, 021912 (2012))",
+	  "msd points at different lags are strongly correlated: weighted as independent, stderr understates the uncertainty and chi2 is no test (Grimm, Franosch & Jeney, PRE 86, 021912 (2012)); fit traj on the trajectory itself has honest errors",
 	  msd_eval, NULL },
 };
 
@@ -215,6 +216,23 @@ static void apply(const fit_ctx *c, const gsl_vector *u, mob_params *p,
 
 /* ---- residuals ----------------------------------------------------------- */
 
+/* What the data's convention multiplies S_d by at f (mob_fit_spectrum):
+ * the increments' transfer |1 - e^{-i omega dt}|^2 = 4 sin^2(pi f dt). */
+static double spectrum_factor(const mob_fit_problem *pb, double f)
+{
+	double s;
+
+	switch (pb->spectrum) {
+	case MOB_FIT_ONE_SIDED:
+		return 2;
+	case MOB_FIT_INCREMENTS:
+		s = sin(M_PI * f / pb->fs);
+		return 4 * s * s;
+	default:
+		return 1;
+	}
+}
+
 /* Q at every point of pb into y, folded when pb->fs > 0; *bad the
  * point where it failed. */
 static int eval_points(const mob_fit_problem *pb, const mob_params *p,
@@ -229,8 +247,8 @@ static int eval_points(const mob_fit_problem *pb, const mob_params *p,
 		status = pb->model->eval(p, pb->dir, x[i], &y[i]);
 		*bad = i;
 	}
-	for (size_t i = 0; !status && pb->one_sided && i < n; i++)
-		y[i] *= 2;
+	for (size_t i = 0; !status && i < n; i++)
+		y[i] *= spectrum_factor(pb, x[i]);
 	return status;
 }
 
@@ -429,6 +447,145 @@ static void report(const fit_ctx *c, const gsl_vector *u,
 					sqrt(var * vm);
 		}
 	}
+}
+
+/* The observed information (fit.h) at u: g = log q at u, at u -+ h e_a
+ * and at u -+ h (e_a + e_b), central differences for g' and g''. */
+typedef struct hess_work {
+	double *g0, *gp[MOB_FIT_MAX_FREE], *gm[MOB_FIT_MAX_FREE], *g2[2];
+} hess_work;
+
+/* g = log q at u + h (e_a + e_b) (b < 0: at u + h e_a). */
+static int log_model_at(fit_ctx *c, const gsl_vector *u, int a, int b,
+			double h, double *g)
+{
+	gsl_vector *v = c->u1;
+	size_t bad;
+
+	gsl_vector_memcpy(v, u);
+	if (a >= 0)
+		gsl_vector_set(v, (size_t)a, gsl_vector_get(u, (size_t)a) + h);
+	if (b >= 0)
+		gsl_vector_set(v, (size_t)b, gsl_vector_get(u, (size_t)b) + h);
+	if (model_values(c, v, &bad))
+		return GSL_EDOM;
+	for (size_t i = 0; i < c->pb->n; i++) {
+		if (!(c->q[i] > 0))
+			return GSL_EDOM;
+		g[i] = log(c->q[i]);
+	}
+	return GSL_SUCCESS;
+}
+
+/* H_ab = sum n_i [(1 - y_i/q_i) g''_ab + (y_i/q_i) g'_a g'_b]; g'_a
+ * from gp/gm, g''_ab (a != b) from g2 = g at +-h(e_a + e_b). */
+static double hess_entry(const fit_ctx *c, const hess_work *w, int a, int b,
+			 double h)
+{
+	const mob_fit_problem *pb = c->pb;
+	double sum = 0;
+
+	for (size_t i = 0; i < pb->n; i++) {
+		double r = pb->y[i] * exp(-w->g0[i]);
+		double da = (w->gp[a][i] - w->gm[a][i]) / (2 * h);
+		double db = (w->gp[b][i] - w->gm[b][i]) / (2 * h);
+		double d2 = a == b
+			? (w->gp[a][i] - 2 * w->g0[i] + w->gm[a][i]) / (h * h)
+			: (w->g2[0][i] + w->g2[1][i] - w->gp[a][i] - w->gm[a][i] -
+			   w->gp[b][i] - w->gm[b][i] + 2 * w->g0[i]) / (2 * h * h);
+
+		sum += pb->w[i] * ((1 - r) * d2 + r * da * db);
+	}
+	return sum;
+}
+
+/* The observed information into H (p x p). */
+static int observed_information(fit_ctx *c, const gsl_vector *u,
+				hess_work *w, gsl_matrix *H)
+{
+	int p = c->pb->nfree;
+	double h = MOB_FIT_HSTEP;
+	int status = log_model_at(c, u, -1, -1, 0, w->g0);
+
+	for (int a = 0; !status && a < p; a++) {
+		status = log_model_at(c, u, a, -1, h, w->gp[a]);
+		if (!status)
+			status = log_model_at(c, u, a, -1, -h, w->gm[a]);
+	}
+	for (int a = 0; !status && a < p; a++)
+		for (int b = a; !status && b < p; b++) {
+			if (b != a)
+				status = log_model_at(c, u, a, b, h, w->g2[0]);
+			if (!status && b != a)
+				status = log_model_at(c, u, a, b, -h, w->g2[1]);
+			if (!status) {
+				double v = hess_entry(c, w, a, b, h);
+
+				gsl_matrix_set(H, (size_t)a, (size_t)b, v);
+				gsl_matrix_set(H, (size_t)b, (size_t)a, v);
+			}
+		}
+	return status;
+}
+
+/* cov = H^-1 by Cholesky; GSL_EDOM when H is not positive definite (the
+ * expected information's covariance then stays). */
+static int observed_covariance(fit_ctx *c, const gsl_vector *u,
+			       gsl_matrix *cov)
+{
+	size_t n = c->pb->n, p = (size_t)c->pb->nfree;
+	hess_work w = { malloc(n * sizeof(double)), { NULL }, { NULL },
+			{ malloc(n * sizeof(double)), malloc(n * sizeof(double)) } };
+	gsl_matrix *H = gsl_matrix_alloc(p, p);
+	int status = w.g0 && w.g2[0] && w.g2[1] && H ? GSL_SUCCESS : GSL_ENOMEM;
+
+	for (size_t a = 0; a < p; a++) {
+		w.gp[a] = malloc(n * sizeof(double));
+		w.gm[a] = malloc(n * sizeof(double));
+		if (!w.gp[a] || !w.gm[a])
+			status = GSL_ENOMEM;
+	}
+	if (!status)
+		status = observed_information(c, u, &w, H);
+	if (!status) {
+		gsl_error_handler_t *old = gsl_set_error_handler_off();
+
+		status = gsl_linalg_cholesky_decomp1(H);
+		if (!status)
+			status = gsl_linalg_cholesky_invert(H);
+		gsl_set_error_handler(old);
+	}
+	if (!status)
+		gsl_matrix_memcpy(cov, H);
+	for (size_t a = 0; a < p; a++) {
+		free(w.gp[a]);
+		free(w.gm[a]);
+	}
+	free(w.g0);
+	free(w.g2[0]);
+	free(w.g2[1]);
+	gsl_matrix_free(H);
+	return status;
+}
+
+/* The support P(chi2 > observed).  Given errors: the chi2 law of dof.
+ * A blocked spectrum: chi2 = sum n_i (1 - y_i/q_i)^2 has mean 1 and
+ * variance 2 + 6/n_i per point (Gamma(n_i, 1/n_i) ratios: central fourth
+ * moment 3/n^2 + 6/n^3), so the chi2 law is matched to both moments,
+ * c chi2_nu (Satterthwaite): for n = 1 (a raw periodogram, fit traj) the
+ * plain chi2 law would be four times too narrow. */
+static double support(const mob_fit_problem *pb, double chi2, size_t dof)
+{
+	double var = 0, mean = (double)dof, c, nu;
+
+	if (pb->weight == MOB_FIT_W_ERR || dof == 0)
+		return gsl_cdf_chisq_Q(chi2, mean);
+	for (size_t i = 0; i < pb->n; i++)
+		var += 2 + 6 / pb->w[i];
+	var *= mean / (double)pb->n;
+	c = var / (2 * mean);
+	nu = 2 * mean * mean / var;
+	return gsl_cdf_chisq_Q(chi2 / c, nu);
 }
 
 /* ---- the solver ---------------------------------------------------------- */
@@ -633,7 +790,9 @@ int mob_fit_run(const mob_fit_problem *pb, mob_fit_result *r)
 		gsl_blas_ddot(gsl_multifit_nlinear_residual(w),
 			      gsl_multifit_nlinear_residual(w), &chi2);
 		r->chi2 = chi2;
-		r->support = gsl_cdf_chisq_Q(chi2, (double)r->dof);
+		r->support = support(pb, chi2, r->dof);
+		if (pb->observed)
+			r->observed = observed_covariance(&c, u, cov) == GSL_SUCCESS;
 		report(&c, u, cov, r);
 		j = runaway_key(&c, r);
 		if (j >= 0)
@@ -660,5 +819,52 @@ int mob_fit_curve(const mob_fit_problem *pb, const mob_fit_result *r,
 
 	for (size_t i = 0; i < n; i++)
 		y[i] = r->scale * y[i] + r->noise;
+	return status;
+}
+
+/* The periodogram of v[0..m) into *f, *y without the Nyquist point. */
+static int raw_periodogram(const double *v, size_t m, double dt, double **f,
+			   double **y, size_t *np)
+{
+	mob_psd_opts o = { dt, 1, MOB_WINDOW_NONE, 0, 1 };
+	size_t all = mob_estimate_psd_points(m, 1), k = (m - 1) / 2;
+	mob_est_point *pt = malloc(all * sizeof *pt);
+
+	*f = malloc(k * sizeof **f);
+	*y = malloc(k * sizeof **y);
+	if (!pt || !*f || !*y || mob_estimate_psd(v, m, &o, pt)) {
+		free(pt);
+		free(*f);
+		free(*y);
+		return -1;
+	}
+	for (size_t i = 0; i < k; i++) {
+		(*f)[i] = pt[i].x;
+		(*y)[i] = pt[i].val;
+	}
+	*np = k;
+	free(pt);
+	return 0;
+}
+
+int mob_fit_traj_points(const double *x, size_t n, double dt,
+			int increments, double **f, double **y, size_t *np)
+{
+	size_t m = increments ? n - 1 : n;
+	double *d;
+	int status;
+
+	*f = *y = NULL;
+	if (n < 4)
+		return -1;
+	if (!increments)
+		return raw_periodogram(x, m, dt, f, y, np);
+	d = malloc(m * sizeof *d);
+	if (!d)
+		return -1;
+	for (size_t k = 0; k < m; k++)
+		d[k] = x[k + 1] - x[k];
+	status = raw_periodogram(d, m, dt, f, y, np);
+	free(d);
 	return status;
 }

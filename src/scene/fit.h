@@ -6,8 +6,8 @@
  * (the shell's `fit` does).
  *
  * Model: y(x) = scale * Q(x; p) + noise, Q a row of the model table
- * (psd: S(omega = 2 pi f), two-sided, m^2 s, as the psd command, or with
- * one_sided P(f) = 2 S in m^2/Hz, as estimate psd sided=one; msd:
+ * (psd: S(omega = 2 pi f), two-sided, m^2 s, as the psd command, or
+ * P(f) = 2 S in m^2/Hz, as estimate psd sided=one, see mob_fit_spectrum; msd:
  * the steady MSD with exact bending, m^2, as the msd command).
  *
  * Coordinates: a positive parameter is fitted as u = log v (z0 as
@@ -63,6 +63,15 @@
 #define MOB_FIT_HSTEP 1e-3    /* the observed information's step in u */
 
 typedef enum mob_fit_weight { MOB_FIT_W_ERR, MOB_FIT_W_COUNT } mob_fit_weight;
+
+/* What the data of a spectrum are: S(omega) (two-sided, m^2 s, as the
+ * psd command), P(f) = 2 S (one-sided, m^2/Hz), or the two-sided
+ * spectrum of the increments x_{k+1} - x_k of a free particle sampled at
+ * dt = 1/fs, 4 sin^2(pi f dt) S_d(f) with S_d the fold of the free S (K
+ * = 0; fs required). */
+typedef enum mob_fit_spectrum {
+	MOB_FIT_TWO_SIDED = 0, MOB_FIT_ONE_SIDED, MOB_FIT_INCREMENTS
+} mob_fit_spectrum;
 
 /* The likelihood of a blocked spectrum (MOB_FIT_W_COUNT). */
 typedef enum mob_fit_like { MOB_FIT_LIKE_GAMMA = 0, MOB_FIT_LIKE_LSQ } mob_fit_like;
@@ -129,7 +138,7 @@ typedef struct mob_fit_problem {
 	double fs;               /* > 0: fold the theory (model->fold) */
 	mob_fit_like like;       /* MOB_FIT_W_COUNT: gamma (default) or lsq */
 	int observed;            /* covariance from the observed information */
-	int one_sided;           /* a spectrum as P(f) = 2 S (m^2/Hz) */
+	mob_fit_spectrum spectrum; /* psd: what y is */
 } mob_fit_problem;
 
 typedef enum mob_fit_status {
@@ -152,6 +161,9 @@ typedef struct mob_fit_result {
 	int weak[MOB_FIT_MAX_FREE]; /* near singular: the keys that make up
 				       the least determined direction */
 	int reweights;           /* weightings done (1 for W_ERR) */
+	int observed;            /* cov is the observed information's inverse
+				    (0 with pb->observed: it was not positive
+				    definite, cov is the expected one's) */
 	size_t iterations;       /* trust-region iterations, all weightings */
 	mob_params best;         /* start with the fitted parameters */
 	double scale, noise;
@@ -164,6 +176,18 @@ typedef struct mob_fit_result {
 /* Fits pb (n > nfree points, finite; y > 0 and w > 0 checked by the
  * caller) and fills r.  Returns a mob_fit_status. */
 int mob_fit_run(const mob_fit_problem *pb, mob_fit_result *r);
+
+/* The points of fit traj: the raw two-sided periodogram (estimate.h,
+ * blocks of 1) of the positions x[0..n) of a trapped bead, or of the
+ * increments x_{k+1} - x_k of a free one, at f_k = k/(m dt), k = 1 ..
+ * (m - 1)/2 for the m samples transformed (the Nyquist point of an even
+ * m is left out: its two-sided estimate has mean S_d/2 and one degree of
+ * freedom, not two).  Each is exponential about its mean (Gamma of shape
+ * 1): with n_i = 1, MOB_FIT_W_COUNT is the Whittle likelihood.  *f and
+ * *y malloc'd (n_i = 1 is for the caller); 0, or -1 (too short, out of
+ * memory). */
+int mob_fit_traj_points(const double *x, size_t n, double dt,
+			int increments, double **f, double **y, size_t *np);
 
 /* The fitted curve at x[0..n): scale * Q(x; best) + noise, folded when
  * pb->fs > 0.  A GSL status. */

@@ -8,37 +8,45 @@
 #include <string.h>
 #include "args.h"
 #include "datafile.h"
+#include "estimate.h"
 #include "fit.h"
 #include "fit_cmd.h"
 #include "table.h"
 
 enum { F_DATA, F_USING, F_FREE, F_RANGE, F_BLOCKS, F_FS, F_LIKE, F_SIDED,
-       F_AS };
+       F_AS, F_DT, F_TRAP };
+
+/* Which form takes an option: fit psd|msd (data=) or fit traj. */
+enum { FOR_DATA = 0x100, FOR_TRAJ = 0x200, KEY_MASK = 0xff };
 
 static const char *const like_names[] = { "gamma", "lsq", NULL };
 static const char *const sided_names[] = { "two", "one", NULL };
 
 const mob_option_spec mob_fit_cmd_specs[] = {
 	{ "data", MOB_OPT_FILE, NULL, MOB_DIM_NONE, "",
-	  "the data file (required): a blocked spectrum of estimate psd (columns f psd err n), an MSD of estimate msd (t msd err n), or any table; a spectrum in the psd command's two-sided S (a one-sided P(f) = 2 S fits with scale free); in a script relative to it", F_DATA },
+	  "psd, msd: the data file (required): a blocked spectrum of estimate psd (columns f psd err n), an MSD of estimate msd (t msd err n), or any table; a spectrum in the psd command's two-sided S (sided=one for P(f) = 2 S); in a script relative to it", F_DATA | FOR_DATA },
 	{ "using", MOB_OPT_TEXT, NULL, MOB_DIM_NONE, "1:2",
-	  "X:Y[:ERR] columns (numbers from 1 or header names); with ERR the fit weighs by these absolute errors (chi2 not rescaled); msd without ERR: the column named err (estimate msd's)", F_USING },
+	  "psd, msd: X:Y[:ERR] columns (numbers from 1 or header names); with ERR the fit weighs by these absolute errors (chi2 not rescaled); msd without ERR: the column named err (estimate msd's); traj: the column of x (default 2, 1 with dt= or fs=)", F_USING | FOR_DATA | FOR_TRAJ },
 	{ "free", MOB_OPT_TEXT, NULL, MOB_DIM_NONE, "",
-	  "KEY,KEY,.. fitted (required): any parameter of the set (the keys of set, C included), scale (the theory times scale: detector calibration) and noise (an additive floor); the others stay as the current set has them, ka = C ks when the set keeps C", F_FREE },
+	  "KEY,KEY,.. fitted (required): any parameter of the set (the keys of set, C included), scale (the theory times scale: detector calibration) and noise (an additive floor); the others stay as the current set has them, ka = C ks when the set keeps C", F_FREE | FOR_DATA | FOR_TRAJ },
 	{ "f", MOB_OPT_RANGE, NULL, MOB_DIM_FREQUENCY, "all",
-	  "psd: fit only the points with f in A..B", F_RANGE },
+	  "psd, traj: fit only the points with f in A..B", F_RANGE | FOR_DATA | FOR_TRAJ },
 	{ "t", MOB_OPT_RANGE, NULL, MOB_DIM_TIME, "all",
-	  "msd: fit only the points with t in A..B", F_RANGE },
+	  "msd: fit only the points with t in A..B", F_RANGE | FOR_DATA },
 	{ "blocks", MOB_OPT_COUNT, NULL, MOB_DIM_NONE, "column n",
-	  "psd without ERR: each point is the mean of N raw periodogram points, sigma = theory/sqrt(N) iterated (Berg-Sorensen & Flyvbjerg 2004); by default N comes from a column named n (estimate psd's)", F_BLOCKS },
+	  "psd without ERR: each point is the mean of N raw periodogram points, sigma = theory/sqrt(N) iterated (Berg-Sorensen & Flyvbjerg 2004); by default N comes from a column named n (estimate psd's)", F_BLOCKS | FOR_DATA },
 	{ "fs", MOB_OPT_NUMBER, NULL, MOB_DIM_FREQUENCY, "none",
-	  "psd: the sampling frequency of the trace the spectrum came from: the theory is folded by aliasing, S_d(f) = sum over m of S(f + m fs) (Berg-Sorensen & Flyvbjerg 2004), which is what a periodogram of samples estimates; every f must be <= fs/2", F_FS },
+	  "psd: the sampling frequency of the trace the spectrum came from: the theory is folded by aliasing, S_d(f) = sum over m of S(f + m fs) (Berg-Sorensen & Flyvbjerg 2004), which is what a periodogram of samples estimates; every f must be <= fs/2; traj: the sampling frequency of the trace, instead of dt=", F_FS | FOR_DATA | FOR_TRAJ },
 	{ "like", MOB_OPT_CHOICE, like_names, MOB_DIM_NONE, "gamma",
-	  "psd of a blocked spectrum: gamma, the likelihood of means of n exponential points (Gamma of shape n; sigma = theory/sqrt(n) iterated to its maximum, unbiased); lsq, Berg-Sorensen & Flyvbjerg's least squares sum n (1 - psd/theory)^2 in one pass (biases an amplitude by 1/n)", F_LIKE },
+	  "psd of a blocked spectrum: gamma, the likelihood of means of n exponential points (Gamma of shape n; sigma = theory/sqrt(n) iterated to its maximum, unbiased); lsq, Berg-Sorensen & Flyvbjerg's least squares sum n (1 - psd/theory)^2 in one pass (biases an amplitude by 1/n)", F_LIKE | FOR_DATA },
 	{ "sided", MOB_OPT_CHOICE, sided_names, MOB_DIM_NONE, "two",
-	  "psd: two: the data are S(omega) in m^2 s, as the psd command and estimate psd by default; one: P(f) = 2 S in m^2/Hz (estimate psd sided=one)", F_SIDED },
+	  "psd: two: the data are S(omega) in m^2 s, as the psd command and estimate psd by default; one: P(f) = 2 S in m^2/Hz (estimate psd sided=one)", F_SIDED | FOR_DATA },
 	{ "as", MOB_OPT_TEXT, NULL, MOB_DIM_NONE, "",
-	  "make a set NAME of the current one with the fitted parameters (the current set stays current)", F_AS },
+	  "make a set NAME of the current one with the fitted parameters (the current set stays current)", F_AS | FOR_DATA | FOR_TRAJ },
+	{ "dt", MOB_OPT_NUMBER, NULL, MOB_DIM_TIME, "from t",
+	  "traj: the sampling interval (the file is then x alone); without dt= or fs= column 1 is t, evenly spaced", F_DT | FOR_TRAJ },
+	{ "trap", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "",
+	  "traj: the bead is in the set's trap K (the positions are fitted); without it the particle is free and its increments are fitted (K is not used)", F_TRAP | FOR_TRAJ },
 	{ NULL, 0, NULL, 0, NULL, NULL, 0 }
 };
 
@@ -48,6 +56,10 @@ typedef struct fit_args {
 	mob_dir dir;
 	const mob_word *data_w, *using_w, *free_w, *range_w, *blocks_w, *as_w;
 	const mob_word *fs_w, *like_w;
+	int traj;           /* fit traj: TRAJ is traj_w */
+	const mob_word *traj_w, *step_w; /* the trace; its dt= or fs= */
+	int trap;
+	long x_col;         /* traj: the column of x, 0: the default */
 	double fs;          /* 0: no folding */
 	mob_fit_like like;
 	int one_sided;
@@ -261,7 +273,7 @@ static int parse_spectrum_option(mob_session *s, const mob_option_spec *o,
 		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
 				    "%s: fit %s is not of a spectrum, %s= is for fit psd",
 				    w->text, a->model->name, o->key);
-	if (o->id == F_FS) {
+	if ((o->id & KEY_MASK) == F_FS) {
 		a->fs_w = w;
 		if (mob_args_parse_number(s, w, w->value, strlen(w->value), 0,
 					  o->dim, 0, &a->fs, e))
@@ -276,7 +288,7 @@ static int parse_spectrum_option(mob_session *s, const mob_option_spec *o,
 	mob_option_choices_text(o, ", ", v, sizeof v);
 	if (mob_args_parse_choice(w, o->choices, &choice, v, e))
 		return -1;
-	if (o->id == F_LIKE) {
+	if ((o->id & KEY_MASK) == F_LIKE) {
 		a->like_w = w;
 		a->like = choice ? MOB_FIT_LIKE_LSQ : MOB_FIT_LIKE_GAMMA;
 	} else {
@@ -285,22 +297,71 @@ static int parse_spectrum_option(mob_session *s, const mob_option_spec *o,
 	return 0;
 }
 
+/* The options of this form (fit psd|msd or fit traj), for a message. */
+static void form_keys(const fit_args *a, char *buf, size_t n)
+{
+	mob_option_spec mine[sizeof mob_fit_cmd_specs / sizeof mob_fit_cmd_specs[0]];
+	unsigned form = a->traj ? FOR_TRAJ : FOR_DATA;
+	size_t k = 0;
+
+	for (const mob_option_spec *p = mob_fit_cmd_specs; p->key; p++)
+		if ((unsigned)p->id & form)
+			mine[k++] = *p;
+	mine[k].key = NULL;
+	mob_option_keys_text(mine, buf, n);
+}
+
+/* fit traj's dt= or fs=: one of them, positive. */
+static int parse_step(mob_session *s, const mob_option_spec *o,
+		      const mob_word *w, fit_args *a, mob_error *e)
+{
+	double v;
+
+	if (a->step_w)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+				    "%s: the sampling is already given by %s (one of dt=, fs=)",
+				    w->text, a->step_w->text);
+	if (mob_args_parse_number(s, w, w->value, strlen(w->value), 0, o->dim,
+				  0, &v, e))
+		return -1;
+	if (!(v > 0) || !isfinite(v))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s must be positive and finite", w->text);
+	a->step_w = w;
+	a->fs = (o->id & KEY_MASK) == F_FS ? v : 1 / v;
+	return 0;
+}
+
 static int parse_option(mob_session *s, const mob_word *w, fit_args *a,
 			mob_error *e)
 {
-	const mob_option_spec *o = w->value
-		? mob_option_find(mob_fit_cmd_specs, w->text, mob_args_key_len(w))
-		: NULL;
+	const mob_option_spec *o = mob_option_find(mob_fit_cmd_specs, w->text,
+		w->value ? mob_args_key_len(w) : strlen(w->text));
+	unsigned form = a->traj ? FOR_TRAJ : FOR_DATA;
 	char allowed[200];
 	int is_range;
 
-	if (!o) {
-		mob_option_keys_text(mob_fit_cmd_specs, allowed, sizeof allowed);
+	if (!o || !((unsigned)o->id & form) ||
+	    mob_option_has_value(o) != !!w->value) {
+		form_keys(a, allowed, sizeof allowed);
 		return mob_args_bad_word(e, w, w->value
 				? "unknown option '%s' (allowed: %s)"
 				: "unexpected word '%s' (allowed: %s)", allowed);
 	}
-	switch (o->id) {
+	if (a->traj) {
+		switch (o->id & KEY_MASK) {
+		case F_DT:
+		case F_FS:
+			return parse_step(s, o, w, a, e);
+		case F_TRAP:
+			a->trap = 1;
+			return 0;
+		case F_USING:
+			return parse_count(w, &a->x_col, e);
+		}
+	}
+	switch (o->id & KEY_MASK) {
 	case F_DATA:
 		a->data_w = w;
 		return 0;
@@ -345,6 +406,33 @@ static int parse_option(mob_session *s, const mob_word *w, fit_args *a,
 	return 0;
 }
 
+/* fit traj TRAJ DIR free=.. [trap] [dt=..|fs=..] [using=COL] [f=A..B]
+ * [as=NAME]: the spectrum's row, whose theory is folded. */
+static int parse_traj_words(mob_session *s, mob_command_line *cl,
+			    fit_args *a, mob_error *e)
+{
+	a->traj = 1;
+	a->model = mob_fit_model_find("psd");
+	a->weight = MOB_FIT_W_COUNT;
+	if (cl->n < 4 || cl->w[2].value)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[cl->n - 1].off + cl->w[cl->n - 1].len -
+					    cl->w[0].off,
+				    "fit traj needs a trace and a direction (fit traj TRAJ par|perp free=KEY,.. [trap])");
+	a->traj_w = &cl->w[2];
+	if (mob_args_parse_dir(&cl->w[3], &a->dir, e))
+		return -1;
+	for (int i = 4; i < cl->n; i++)
+		if (parse_option(s, &cl->w[i], a, e))
+			return -1;
+	if (!a->free_w)
+		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
+				    cl->w[3].off + cl->w[3].len - cl->w[0].off,
+				    "fit traj needs free=KEY,.. (fit traj %s %s free=KEY,..)",
+				    cl->w[2].text, cl->w[3].text);
+	return 0;
+}
+
 static int parse_words(mob_session *s, mob_command_line *cl, fit_args *a,
 		       mob_error *e)
 {
@@ -354,11 +442,13 @@ static int parse_words(mob_session *s, mob_command_line *cl, fit_args *a,
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[0].off,
 				    cl->w[0].len,
 				    "fit needs a quantity, a direction, data=FILE and free=KEY,..");
+	if (!strcmp(cl->w[1].text, "traj"))
+		return parse_traj_words(s, cl, a, e);
 	a->model = mob_fit_model_find(cl->w[1].text);
 	mob_fit_model_names(names, sizeof names);
 	if (!a->model)
 		return mob_args_bad_word(e, &cl->w[1],
-					 "cannot fit '%s' (allowed: %s)", names);
+					 "cannot fit '%s' (allowed: %s, traj)", names);
 	if (cl->n < 3)
 		return mob_error_at(e, MOB_ERR_COMMAND, cl->w[1].off,
 				    cl->w[1].len,
@@ -507,6 +597,33 @@ static int keep_points(const fit_args *a, fit_data *d, mob_error *e)
 			    a->range_w ? a->range_w->text : "", a->nfree);
 }
 
+/* The periodogram's points inside f=A..B, each of weight n = 1. */
+static int keep_traj_points(const fit_args *a, fit_data *d, mob_error *e)
+{
+	d->x = malloc(d->n * sizeof *d->x);
+	d->y = malloc(d->n * sizeof *d->y);
+	d->w = malloc(d->n * sizeof *d->w);
+	if (!d->x || !d->y || !d->w)
+		return mob_error_set(e, MOB_ERR_NUMERIC, "out of memory");
+	d->kept = 0;
+	for (size_t i = 0; i < d->n; i++) {
+		double f = d->v[0][i];
+
+		if (a->range_w && !(f >= a->range.lo && f <= a->range.hi))
+			continue;
+		d->x[d->kept] = f;
+		d->y[d->kept] = d->v[1][i];
+		d->w[d->kept++] = 1;
+	}
+	if (d->kept > (size_t)a->nfree)
+		return 0;
+	return mob_error_at(e, MOB_ERR_COMMAND, a->free_w->off, a->free_w->len,
+			    "'%s' gives %zu periodogram point%s%s%s: fewer than the %d free keys plus one",
+			    a->traj_w->text, d->kept, d->kept == 1 ? "" : "s",
+			    a->range_w ? " in " : "",
+			    a->range_w ? a->range_w->text : "", a->nfree);
+}
+
 static int read_data(mob_session *s, fit_args *a, fit_data *d,
 		     mob_error *e)
 {
@@ -526,6 +643,87 @@ static int read_data(mob_session *s, fit_args *a, fit_data *d,
 		return value_at(e, a->data_w, 0, strlen(a->data_w->value));
 	}
 	return check_rows(a, d, e) || keep_points(a, d, e) ? -1 : 0;
+}
+
+/* ---- fit traj's trace ------------------------------------------------------ */
+
+#define TRAJ_MAX_POINTS 100000000L  /* bounded by MOB_DATA_MAX_BYTES anyway */
+
+/* An error on the trace's word. */
+static int on_traj(const fit_args *a, mob_error *e)
+{
+	if (!e->has_pos) {
+		e->has_pos = 1;
+		e->off = a->traj_w->off;
+		e->len = a->traj_w->len;
+	}
+	return -1;
+}
+
+/* The trace's x and its sampling frequency (given, or from an even t
+ * column) into *x, *n and a->fs. */
+static int read_trace_x(mob_session *s, fit_args *a, double **x, size_t *n,
+			mob_error *e)
+{
+	char buf[PATH_MAX];
+	const char *path = mob_session_path(s, a->traj_w->text, buf,
+					    sizeof buf, e);
+	int tcol = a->step_w ? 0 : 1;
+	long xcol = a->x_col ? a->x_col : a->step_w ? 1 : 2;
+	double *t = NULL, dt;
+	size_t bad;
+
+	if (!path || mob_datafile_read_trace(path, tcol, (int)xcol,
+					     (size_t)TRAJ_MAX_POINTS, &t, x,
+					     n, e))
+		return on_traj(a, e);
+	if (*n >= 4 && tcol && mob_estimate_grid_dt(t, *n, &dt, &bad)) {
+		mob_error_at(e, MOB_ERR_IO, a->traj_w->off, a->traj_w->len,
+			     "'%s' is not evenly sampled: t goes from %g to %g at row %zu (the shortest step is %g s; a gap or a repeat in t)",
+			     a->traj_w->text, t[bad - 1], t[bad], bad + 1, dt);
+		free(t);
+		free(*x);
+		return -1;
+	}
+	if (tcol && *n >= 4)
+		a->fs = 1 / dt;
+	free(t);
+	if (*n >= 4)
+		return 0;
+	free(*x);
+	return mob_error_at(e, MOB_ERR_IO, a->traj_w->off, a->traj_w->len,
+			    "'%s' has %zu sample%s: fit traj needs four or more",
+			    a->traj_w->text, *n, *n == 1 ? "" : "s");
+}
+
+/* The periodogram points of the trace inside f=A..B into d (n = 1). */
+static int read_traj(mob_session *s, fit_args *a, fit_data *d, mob_error *e)
+{
+	double *x, *f, *y;
+	size_t n, np;
+	int status;
+
+	if (a->trap && !(mob_session_set(s)->p.K > 0))
+		return mob_error_at(e, MOB_ERR_COMMAND, a->traj_w->off,
+				    a->traj_w->len,
+				    "fit traj ... trap needs the set's trap K > 0 (set K=...)");
+	for (int j = 0; j < a->nfree; j++)
+		if (!a->trap && a->keys[j].param &&
+		    mob_param_desc_id(a->keys[j].param) == MOB_P_K)
+			return mob_error_at(e, MOB_ERR_COMMAND, a->key_off[j],
+					    a->key_len[j],
+					    "free key K is the trap's stiffness: a free particle has none (add trap, or leave K out)");
+	if (read_trace_x(s, a, &x, &n, e))
+		return -1;
+	status = mob_fit_traj_points(x, n, 1 / a->fs, !a->trap, &f, &y, &np);
+	free(x);
+	if (status)
+		return mob_error_set(e, MOB_ERR_NUMERIC,
+				     "out of memory for the periodogram");
+	d->v[0] = f;
+	d->v[1] = y;
+	d->n = np;
+	return keep_traj_points(a, d, e);
 }
 
 /* ---- the fit and its table ----------------------------------------------- */
@@ -609,7 +807,11 @@ static void write_values(mob_session *s, const fit_args *a,
 static void write_weights(mob_session *s, const fit_args *a,
 			  const mob_fit_result *r)
 {
-	if (a->weight == MOB_FIT_W_ERR)
+	if (a->traj)
+		fprintf(s->out, "# likelihood: Whittle, of the raw periodogram of the %s of '%s' (two-sided, Nyquist point left out; each point exponential about the folded theory: the Gamma likelihood of shape 1), maximized by weights sigma = theory recomputed %d time%s\n",
+			a->trap ? "positions" : "increments", a->traj_w->text,
+			r->reweights, r->reweights == 1 ? "" : "s");
+	else if (a->weight == MOB_FIT_W_ERR)
 		fprintf(s->out, "# weights: sigma = column %.*s of the data, absolute (chi2 not rescaled)\n",
 			a->has_err ? a->err_len : (int)strlen(a->model->weight_col),
 			a->has_err ? a->err_col : a->model->weight_col);
@@ -638,7 +840,11 @@ static void write_comments(mob_session *s, const fit_args *a,
 		fprintf(s->out, "# note: %s\n", a->model->note);
 	fprintf(s->out, "# chi2 = %.6g, dof = %zu, chi2/dof = %.4g, support P(chi2 > observed) = %.4g\n",
 		r->chi2, r->dof, r->chi2 / (double)r->dof, r->support);
-	fprintf(s->out, "# stderr from (J^T J)^-1 at the fit, in the fitted coordinates (log v; z0: log(z0 - R); noise: linear); lo95..hi95 = those coordinates -+ 1.96 stderr\n");
+	fprintf(s->out, "# stderr from %s at the fit, in the fitted coordinates (log v; z0: log(z0 - R); noise: linear); lo95..hi95 = those coordinates -+ 1.96 stderr\n",
+		r->observed ? "the inverse observed information (the Hessian of -log L, central differences)"
+			    : "(J^T J)^-1");
+	if (a->traj && !r->observed)
+		fprintf(s->out, "# warning: the observed information is not positive definite at the fit; stderr is from the expected information (J^T J)^-1\n");
 	fprintf(s->out, "# correlation");
 	for (int j = 0; j < p; j++)
 		fprintf(s->out, "\t%s", mob_fit_key_name(&a->keys[j]));
@@ -700,16 +906,25 @@ static int run_fit(mob_session *s, const fit_args *a, const fit_data *d,
 			       { { 0 } }, d->x, d->y, d->w,
 			       a->weight,
 			       d->kept, a->fs, a->like, 0,
-			       a->one_sided };
+			       a->one_sided ? MOB_FIT_ONE_SIDED : MOB_FIT_TWO_SIDED };
 	mob_fit_result r;
 	int status;
 
 	memcpy(pb.free, a->keys, sizeof a->keys);
+	if (a->traj) {
+		pb.observed = 1;
+		pb.spectrum = a->trap ? MOB_FIT_TWO_SIDED : MOB_FIT_INCREMENTS;
+		if (!a->trap)
+			pb.start.K = 0;
+	}
 	status = mob_fit_run(&pb, &r);
 	if (status)
 		return fit_failed(a, d, status, &r, e);
 	write_values(s, a, &r);
 	write_comments(s, a, &r);
+	if (a->model->note && a->weight == MOB_FIT_W_ERR)
+		fprintf(s->msg, "warning: fit %s: %s\n", a->model->name,
+			a->model->note);
 	warn_singular(s, a, &r);
 	if (a->as_w)
 		make_set(s, a, &r);
@@ -728,7 +943,7 @@ int mob_fit_cmd(mob_session *s, mob_command_line *cl, mob_error *e)
 	memset(&d, 0, sizeof d);
 	if (parse_words(s, cl, &a, e))
 		return -1;
-	status = read_data(s, &a, &d, e);
+	status = a.traj ? read_traj(s, &a, &d, e) : read_data(s, &a, &d, e);
 	if (!status)
 		status = run_fit(s, &a, &d, e);
 	fit_data_free(&d);
