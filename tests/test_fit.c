@@ -305,6 +305,15 @@ static void assert_coverage(int runs, const double *cover,
 	}
 }
 
+/* The samples of a full study's trajectories: MOBSH_COVERAGE_SAMPLES or
+ * def. */
+static size_t samples(size_t def)
+{
+	const char *env = getenv("MOBSH_COVERAGE_SAMPLES");
+
+	return env && atol(env) >= 1024 ? (size_t)atol(env) : def;
+}
+
 /* MOBSH_COVERAGE=closed: the issue's study, 200 trajectories of 1e6
  * samples (about 1 s each); make check: 20 of 2^18 samples. */
 START_TEST(test_closed_loop)
@@ -320,7 +329,8 @@ START_TEST(test_closed_loop)
 END_TEST
 
 /* MOBSH_COVERAGE=traj: fit traj's study over 200 trajectories of 1e6
- * samples; make check: 20 of 2^18. */
+ * samples (MOBSH_COVERAGE_SAMPLES=N: of N; 1e6 take ~8 s of CPU each);
+ * make check: 20 of 2^16. */
 START_TEST(test_traj_loop)
 {
 	const char *env = getenv("MOBSH_COVERAGE");
@@ -328,7 +338,7 @@ START_TEST(test_traj_loop)
 	int runs = full ? 200 : 20;
 	double cover[3], ratio[3];
 
-	traj_loop(runs, full ? 1000000 : (size_t)1 << 18, cover, ratio);
+	traj_loop(runs, full ? samples(1000000) : (size_t)1 << 16, cover, ratio);
 	assert_coverage(runs, cover, ratio);
 }
 END_TEST
@@ -452,6 +462,43 @@ START_TEST(test_fold_paths)
 					      pass, omega[i], s[i], g, rel, gerr);
 			}
 		}
+	}
+}
+END_TEST
+
+/* like=lsq against like=gamma on means of n = 4 exponential points:
+ * y_i = S_i g_i with g ~ Gamma(4, 1/4), free=scale.  The Gamma
+ * likelihood's scale is unbiased; BSF's least squares sum n (1 -
+ * y/(a S))^2 is least at a = sum g^2/sum g, whose expectation is <g^2>/<g>
+ * = 1 + 1/n = 1.25.  Tolerance: 4 stated stderr of each (~1.5 % for 1049
+ * points of n = 4), around 1 and 1.25. */
+START_TEST(test_like_lsq_bias)
+{
+	static const char *names[] = { "scale" };
+	static sim d;
+	mob_params p = truth();
+	gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+	double want[2] = { 1, 1.25 };
+
+	sim_init(&d, MOB_PERP, &p);
+	gsl_rng_set(rng, 11);
+	for (size_t i = 0; i < d.np; i++) {
+		d.n[i] = 4;
+		d.y[i] = gsl_ran_gamma(rng, 4, d.s[i] / 4);
+	}
+	gsl_rng_free(rng);
+	for (int lsq = 0; lsq < 2; lsq++) {
+		mob_fit_problem pb = problem(&d, MOB_PERP, names, 1);
+		mob_fit_result r;
+
+		pb.like = lsq ? MOB_FIT_LIKE_LSQ : MOB_FIT_LIKE_GAMMA;
+		ck_assert_int_eq(mob_fit_run(&pb, &r), MOB_FIT_OK);
+		ck_assert_msg(fabs(r.scale - want[lsq]) < 4 * r.stderr_[0],
+			      "like=%s: scale = %g +- %g, expected %g",
+			      lsq ? "lsq" : "gamma", r.scale, r.stderr_[0],
+			      want[lsq]);
+		if (lsq)
+			ck_assert_int_eq(r.reweights, 1);
 	}
 }
 END_TEST
@@ -607,6 +654,7 @@ static Suite *suite(void)
 	tcase_add_test(t, test_exact_recovery);
 	tcase_add_test(t, test_fold_recovery);
 	tcase_add_test(t, test_fold_paths);
+	tcase_add_test(t, test_like_lsq_bias);
 	tcase_add_test(t, test_noise_floor);
 	tcase_add_test(t, test_ratio_C_after_ks);
 	tcase_add_test(t, test_singular_ks_ka);

@@ -38,14 +38,24 @@ static int high_mobility(mob_alias *a)
  * K = 0 (free) 2 kT mu_h (dt/2)^2/sin^2(omega dt/2). */
 static double lorentz_aliased(const mob_alias *al, double omega)
 {
-	double dt = al->dt, gd = al->gamma * dt, a = exp(-gd);
-	double s = sin(0.5 * omega * dt), em = expm1(-gd);
+	double dt = al->dt, s = sin(0.5 * omega * dt);
 
 	if (al->mu_h == 0)
 		return 0;
 	if (al->K == 0)	/* sum 1/(x + m pi)^2 = 1/sin^2 x */
 		return 2 * al->kT * al->mu_h * 0.25 * dt * dt / (s * s);
-	return al->kT / al->K * dt * -expm1(-2 * gd) / (em * em + 4 * a * s * s);
+	return al->lz_num / (al->lz_em * al->lz_em + 4 * al->lz_a * s * s);
+}
+
+/* The constants of lorentz_aliased: a = e^{-gamma dt}, em = a - 1 and
+ * the numerator (kT/K) dt (1 - a^2). */
+static void lorentz_init(mob_alias *al)
+{
+	double gd = al->gamma * al->dt;
+
+	al->lz_a = exp(-gd);
+	al->lz_em = expm1(-gd);
+	al->lz_num = al->K > 0 ? al->kT / al->K * al->dt * -expm1(-2 * gd) : 0;
 }
 
 /* D = S - L at omega > 0, with the error of S. */
@@ -222,6 +232,7 @@ int mob_alias_init(mob_alias *a, const mob_params *p, mob_dir dir,
 		return GSL_EDOM;
 	status = high_mobility(a);
 	a->gamma = K * a->mu_h;
+	lorentz_init(a);
 	return status ? status : cheb_fit_images(a, &a->images);
 }
 
@@ -383,6 +394,72 @@ static int psd_direct(const mob_alias *a, const double *omega, size_t n,
 	return GSL_SUCCESS;
 }
 
+/* The Chebyshev coefficients coef[0..N] of c's interpolant, p(x) =
+ * sum'' coef_k T_k(x) over the Lobatto nodes x_i = cos(pi i/N): coef_k
+ * = (2/N) sum'' v_i cos(pi k i/N), '' halving the first and last terms. */
+static void cheb_coeffs(const mob_alias_cheb *c, double *coef)
+{
+	for (int k = 0; k <= ALIAS_CHEB; k++) {
+		double sum = 0;
+
+		for (int i = 0; i <= ALIAS_CHEB; i++) {
+			double t = c->v[i] * cos(M_PI * (double)((k * i) % (2 * ALIAS_CHEB)) /
+						 ALIAS_CHEB);
+
+			sum += i == 0 || i == ALIAS_CHEB ? 0.5 * t : t;
+		}
+		coef[k] = 2.0 / ALIAS_CHEB * sum;
+	}
+	coef[0] *= 0.5;
+	coef[ALIAS_CHEB] *= 0.5;
+}
+
+/* The same interpolant as cheb_eval(c, x, 1) by Clenshaw's recurrence
+ * over coef (no divisions: several times faster on many points). */
+static double cheb_clenshaw(const mob_alias_cheb *c, const double *coef,
+			    double x)
+{
+	double u = (2 * x - c->lo - c->hi) / (c->hi - c->lo), b1 = 0, b2 = 0;
+
+	for (int k = ALIAS_CHEB; k >= 1; k--) {
+		double b0 = coef[k] + 2 * u * b1 - b2;
+
+		b2 = b1;
+		b1 = b0;
+	}
+	return coef[0] + u * b1 - b2;
+}
+
+/* S_d at every point from the panels of D and the images, interpolated
+ * by Clenshaw. */
+static int psd_panels(const mob_alias *a, const baseband *bb,
+		      const double *omega, size_t n, double *s,
+		      double *relerr)
+{
+	double (*coef)[ALIAS_CHEB + 1] = malloc((size_t)(bb->npanels + 1) *
+						sizeof *coef);
+	double *icoef;
+
+	if (!coef)
+		return GSL_ENOMEM;
+	icoef = coef[bb->npanels];
+	for (int k = 0; k < bb->npanels; k++)
+		cheb_coeffs(&bb->panel[k], coef[k]);
+	cheb_coeffs(&a->images, icoef);
+	for (size_t i = 0; i < n; i++) {
+		double w = omega[i], u = log(w);
+		int k = (int)floor((u - bb->u0) / bb->du);
+
+		k = k < 0 ? 0 : k >= bb->npanels ? bb->npanels - 1 : k;
+		s[i] = lorentz_aliased(a, w) +
+		       cheb_clenshaw(&bb->panel[k], coef[k], u) +
+		       cheb_clenshaw(&a->images, icoef, w);
+		*relerr = fmax(*relerr, (bb->err + a->images.err) / fabs(s[i]));
+	}
+	free(coef);
+	return GSL_SUCCESS;
+}
+
 int mob_alias_psd_n(const mob_alias *a, const double *omega, size_t n,
 		    double *s, double *relerr, size_t *bad)
 {
@@ -398,13 +475,8 @@ int mob_alias_psd_n(const mob_alias *a, const double *omega, size_t n,
 	if ((double)n <= MOB_ALIAS_MANY * ceil(log(hi / lo) / log(ALIAS_PANEL) + 1))
 		return psd_direct(a, omega, n, s, relerr, bad);
 	status = baseband_fit(a, lo, hi * (1 + 1e-12), &bb);
-	for (size_t i = 0; !status && i < n; i++) {
-		double w = omega[i];
-
-		s[i] = lorentz_aliased(a, w) + baseband_eval(&bb, w) +
-		       cheb_eval(&a->images, w, 1);
-		*relerr = fmax(*relerr, (bb.err + a->images.err) / fabs(s[i]));
-	}
+	if (!status)
+		status = psd_panels(a, &bb, omega, n, s, relerr);
 	free(bb.panel);
 	return status;
 }

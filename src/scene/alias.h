@@ -51,6 +51,7 @@ typedef struct mob_alias {
 	double K;                /* the trap (0: free) */
 	double dt, Omega;        /* Omega = 2 pi/dt */
 	double kT, mu_h, gamma;  /* L: 2 kT mu_h/(omega^2 + gamma^2) */
+	double lz_a, lz_em, lz_num; /* L's fold: its constants (alias.c) */
 	mob_alias_cheb images;   /* sum over m != 0 of D(omega + m Omega) */
 } mob_alias;
 
