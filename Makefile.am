@@ -131,7 +131,7 @@ dist_examples_DATA = examples/fig1_msd.mob examples/fig2_distance.mob \
 	examples/fig6_unsteady.mob examples/fig7_bulk_inertia.mob \
 	examples/fig8_vacf.mob examples/fig9_fit.mob examples/fig10_work_precision.mob \
 	examples/fig12_tension.mob \
-	examples/fig13_rotation.mob
+	examples/fig13_rotation.mob examples/fit_rbc.mob
 
 # The figures of the README, made by the examples from this very build.
 figures: mobsh$(EXEEXT)

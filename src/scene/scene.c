@@ -857,8 +857,9 @@ static int build_panel(const mob_plot_spec *ps, long cap, cache *c,
 			MOB_COLOUR_ORANGE, MOB_COLOUR_SKYBLUE, MOB_COLOUR_YELLOW };
 		mob_style st = colour_style(colours[g % 8], MOB_DASH_SOLID);
 
-		st.marker = (mob_marker)(MOB_MARKER_CIRCLE + (g + g / 8) % 4);
-		st.no_line = 1;
+		st.marker = ps->data_line[g] ? MOB_MARKER_NONE
+			: (mob_marker)(MOB_MARKER_CIRCLE + (g + g / 8) % 4);
+		st.no_line = !ps->data_line[g];
 		if (add_curve(pn, pb->curves, ps->data_x[g], ps->data_y[g],
 			      (long)ps->data_n[g], ps->data_title[g], st))
 			goto full;

@@ -57,6 +57,8 @@ typedef struct mob_plot_spec {
 	const double *data_xerr[MOB_SCENE_MAX_DATA], *data_yerr[MOB_SCENE_MAX_DATA];
 	size_t data_n[MOB_SCENE_MAX_DATA];
 	char data_title[MOB_SCENE_MAX_DATA][48];
+	char data_lines[64];       /* lines=: groups drawn as lines */
+	int data_line[MOB_SCENE_MAX_DATA]; /* group drawn as a line */
 	int data_only;             /* a panel of data alone, no theory */
 	/* power-law guides y = y0 (x/x0)^slope, drawn dashed grey-free */
 	int nguides;

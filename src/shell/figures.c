@@ -18,7 +18,7 @@
  * holds, per id, the function that takes its value. */
 enum {
 	P_SETS, P_REF, P_INSET, P_PART, P_COMPONENT, P_MODELS, P_BENDINGS,
-	P_DIRS, P_Y, P_DATA, P_USING, P_DATATITLE, P_BY, P_LABEL, P_GUIDES, P_XOVER,
+	P_DIRS, P_Y, P_DATA, P_USING, P_DATATITLE, P_BY, P_LINES, P_LABEL, P_GUIDES, P_XOVER,
 	P_XSCALE, P_YSCALE, P_TITLE, P_XLABEL, P_YLABEL, P_XRANGE, P_YRANGE,
 	P_LEGEND, P_SIZE, P_DPI, P_BACKEND, P_COUNT_
 };
@@ -73,6 +73,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y, X:Y:YERR or X:Y:XERR:YERR: the data file's columns (error bars), by number or header name", P_USING),
 	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data", P_DATATITLE),
 	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)", P_BY),
+	SPEC("lines", MOB_OPT_TEXT, NULL, "", "NAME,..: the groups of by= with these texts drawn as lines, not markers (fit curve=FILE's fit)", P_LINES),
 	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)", P_LABEL),
 	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y[:LABEL],...: power-law guide lines through (X, Y); SLOPE may be P/Q; LABEL defaults to the x symbol to the power, t^{-4/3}", P_GUIDES),
 	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale (T_s, T_l, T_b on a time axis, R on a length axis; a vacf then as -phi T/D0 with that T)", P_XOVER),
@@ -658,6 +659,7 @@ static const plot_parser parsers[P_COUNT_] = {
 	[P_USING] = { take_using, .needs = NEEDS_DATA },
 	[P_DATATITLE] = { take_text, FIELD(data_title[0]), .needs = NEEDS_DATA },
 	[P_BY] = { take_by, .needs = NEEDS_DATA },
+	[P_LINES] = { take_text, FIELD(data_lines), .needs = NEEDS_DATA },
 	[P_LABEL] = { take_text, FIELD(label) },
 	[P_GUIDES] = { take_guides },
 	[P_XOVER] = { take_xover, .needs = NEEDS_THEORY },
@@ -1187,6 +1189,21 @@ static void markup_literal(char *dst, size_t n, const char *src)
 	dst[k] = '\0';
 }
 
+/* Whether name is one of the comma-separated list. */
+static int in_list(const char *list, const char *name)
+{
+	size_t len = strlen(name);
+
+	for (const char *p = list; *p;) {
+		size_t n = strcspn(p, ",");
+
+		if (n == len && !strncmp(p, name, n))
+			return 1;
+		p += n + (p[n] == ',');
+	}
+	return 0;
+}
+
 /* Reads the data overlay of a panel (data=FILE using=X:Y [by=N]); FILE
  * is relative to the script, as `source` (mob_session_path).  read gets
  * the path that was read. */
@@ -1240,6 +1257,7 @@ static int load_data(mob_session *s, const plot_words *pw, mob_plot_spec *ps,
 		if (pw->by)
 			markup_literal(ps->data_title[i], sizeof ps->data_title[i],
 				       g[i].name);
+		ps->data_line[i] = pw->by && in_list(ps->data_lines, g[i].name);
 	}
 	ps->ndata = n;
 	return 0;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "args.h"
+#include "atomic.h"
 #include "datafile.h"
 #include "estimate.h"
 #include "fit.h"
@@ -14,7 +15,7 @@
 #include "table.h"
 
 enum { F_DATA, F_USING, F_FREE, F_RANGE, F_BLOCKS, F_FS, F_LIKE, F_SIDED,
-       F_AS, F_DT, F_TRAP };
+       F_AS, F_DT, F_TRAP, F_CURVE };
 
 /* Which form takes an option: fit psd|msd (data=) or fit traj. */
 enum { FOR_DATA = 0x100, FOR_TRAJ = 0x200, KEY_MASK = 0xff };
@@ -43,6 +44,8 @@ const mob_option_spec mob_fit_cmd_specs[] = {
 	  "psd: two: the data are S(omega) in m^2 s, as the psd command and estimate psd by default; one: P(f) = 2 S in m^2/Hz (estimate psd sided=one)", F_SIDED | FOR_DATA },
 	{ "as", MOB_OPT_TEXT, NULL, MOB_DIM_NONE, "",
 	  "make a set NAME of the current one with the fitted parameters (the current set stays current)", F_AS | FOR_DATA | FOR_TRAJ },
+	{ "curve", MOB_OPT_FILE, NULL, MOB_DIM_NONE, "",
+	  "write the data and the fit to FILE, a table f y err residual group: a row per point with group data (y the data, err its sigma, residual = (y - fit)/err), then one with group fit (y the fitted theory, folded as fitted, err and residual 0); plot it with panel data FILE using=1:2 by=5 lines=fit, residuals with using=1:4", F_CURVE | FOR_DATA | FOR_TRAJ },
 	{ "dt", MOB_OPT_NUMBER, NULL, MOB_DIM_TIME, "from t",
 	  "traj: the sampling interval (the file is then x alone); without dt= or fs= column 1 is t, evenly spaced", F_DT | FOR_TRAJ },
 	{ "trap", MOB_OPT_BARE, NULL, MOB_DIM_NONE, "",
@@ -55,7 +58,7 @@ typedef struct fit_args {
 	const mob_fit_model *model;
 	mob_dir dir;
 	const mob_word *data_w, *using_w, *free_w, *range_w, *blocks_w, *as_w;
-	const mob_word *fs_w, *like_w;
+	const mob_word *fs_w, *like_w, *curve_w;
 	int traj;           /* fit traj: TRAJ is traj_w */
 	const mob_word *traj_w, *step_w; /* the trace; its dt= or fs= */
 	int trap;
@@ -402,6 +405,9 @@ static int parse_option(mob_session *s, const mob_word *w, fit_args *a,
 	case F_AS:
 		a->as_w = w;
 		return check_as(s, w, e);
+	case F_CURVE:
+		a->curve_w = w;
+		return 0;
 	}
 	return 0;
 }
@@ -880,6 +886,73 @@ static void warn_singular(mob_session *s, const fit_args *a,
 		r->cond, keys);
 }
 
+/* The rows of curve=FILE: the points (group data), then the fit. */
+static int write_curve_rows(mob_session *s, FILE *f, const fit_args *a,
+			    const mob_fit_problem *pb, const double *fit)
+{
+	static const char *names[] = { "f", "y", "err", "residual", "group" };
+	const char *units[] = { "Hz", a->model->y_unit, a->model->y_unit, "1",
+				"-" };
+	int widths[5] = { 0, 0, 0, 0, 5 };
+	mob_table t;
+
+	units[0] = a->model->x_dim == MOB_DIM_TIME ? "s" : "Hz";
+	names[0] = a->model->x_name;
+	mob_table_begin_widths(&t, f, s->table_format, s->precision, names,
+			       units, widths, 5, 1);
+	for (int pass = 0; pass < 2; pass++)
+		for (size_t i = 0; i < pb->n; i++) {
+			double sig = pb->weight == MOB_FIT_W_ERR
+				? pb->w[i] : fit[i] / sqrt(pb->w[i]);
+			double v[4] = { pb->x[i], pass ? fit[i] : pb->y[i],
+					pass ? 0 : sig,
+					pass ? 0 : (pb->y[i] - fit[i]) / sig };
+			char b[4][64];
+			const char *cells[5] = { b[0], b[1], b[2], b[3],
+						 pass ? "fit" : "data" };
+
+			for (int k = 0; k < 4; k++)
+				mob_table_format(b[k], sizeof b[k], v[k],
+						 s->precision);
+			if (mob_table_row_cells(&t, cells, 5))
+				return -1;
+		}
+	return 0;
+}
+
+/* curve=FILE, written atomically. */
+static int write_curve(mob_session *s, const fit_args *a,
+		       const mob_fit_problem *pb, const mob_fit_result *r,
+		       mob_error *e)
+{
+	const char *path = a->curve_w->value;
+	double *fit = malloc(pb->n * sizeof *fit);
+	char *tmp = NULL;
+	FILE *f = NULL;
+	int status = fit ? 0 : -1;
+
+	if (!status && mob_fit_curve(pb, r, pb->x, pb->n, fit))
+		status = mob_error_at(e, MOB_ERR_NUMERIC, a->curve_w->off,
+				      a->curve_w->len,
+				      "%s: the fitted theory cannot be computed at the data",
+				      a->curve_w->text);
+	if (!status && !(f = mob_atomic_open(path, &tmp)))
+		status = -1;
+	if (!status && write_curve_rows(s, f, a, pb, fit)) {
+		mob_atomic_abort(f, tmp);
+		status = -1;
+	} else if (!status && mob_atomic_commit(f, tmp)) {
+		status = -1;
+	}
+	free(tmp);
+	free(fit);
+	if (status && !e->kind)
+		return mob_error_at(e, MOB_ERR_IO, a->curve_w->value_off,
+				    strlen(path) ? strlen(path) : 1,
+				    "cannot write '%s'", path);
+	return status;
+}
+
 /* as=NAME: the current set with the fitted parameters. */
 static void make_set(mob_session *s, const fit_args *a,
 		     const mob_fit_result *r)
@@ -926,6 +999,8 @@ static int run_fit(mob_session *s, const fit_args *a, const fit_data *d,
 		fprintf(s->msg, "warning: fit %s: %s\n", a->model->name,
 			a->model->note);
 	warn_singular(s, a, &r);
+	if (a->curve_w && write_curve(s, a, &pb, &r, e))
+		return -1;
 	if (a->as_w)
 		make_set(s, a, &r);
 	if (ferror(s->out) || fflush(s->out))
