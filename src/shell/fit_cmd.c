@@ -890,14 +890,13 @@ static void warn_singular(mob_session *s, const fit_args *a,
 static int write_curve_rows(mob_session *s, FILE *f, const fit_args *a,
 			    const mob_fit_problem *pb, const double *fit)
 {
-	static const char *names[] = { "f", "y", "err", "residual", "group" };
-	const char *units[] = { "Hz", a->model->y_unit, a->model->y_unit, "1",
-				"-" };
+	const char *names[] = { a->model->x_name, "y", "err", "residual",
+				"group" };
+	const char *units[] = { a->model->x_dim == MOB_DIM_TIME ? "s" : "Hz",
+				a->model->y_unit, a->model->y_unit, "1", "-" };
 	int widths[5] = { 0, 0, 0, 0, 5 };
 	mob_table t;
 
-	units[0] = a->model->x_dim == MOB_DIM_TIME ? "s" : "Hz";
-	names[0] = a->model->x_name;
 	mob_table_begin_widths(&t, f, s->table_format, s->precision, names,
 			       units, widths, 5, 1);
 	for (int pass = 0; pass < 2; pass++)
