@@ -839,8 +839,32 @@ static void form_read(const char *p, const char *end, usage_slots *u,
 	}
 }
 
-/* The positional slots of a usage line (`mobility DIR [f=..]`: DIR). */
-static void usage_read(const char *usage, usage_slots *u)
+/* Whether a form ([p, end) after the command's name) is ruled out by the
+ * line's first argument `first` (NULL: not typed yet): its first slot is
+ * words (`psd|msd`, `traj`), none of them first.  So `fit psd perp`
+ * completes as `fit psd|msd DIR`, not as `fit traj TRAJ DIR`. */
+static int form_excluded(const char *p, const char *end, const char *first)
+{
+	size_t len, flen;
+
+	p += strspn(p, " ");
+	len = strcspn(p, " ");
+	if (!first || p >= end || *p < 'a' || *p > 'z' || memchr(p, '=', len))
+		return 0;
+	flen = strlen(first);
+	for (const char *a = p; a < p + len;) {
+		size_t n = strcspn(a, "| ");
+
+		if (n == flen && !strncmp(a, first, n))
+			return 0;
+		a += n + 1;
+	}
+	return 1;
+}
+
+/* The positional slots of a usage line (`mobility DIR [f=..]`: DIR), of
+ * the forms the first argument (NULL: none yet) allows. */
+static void usage_read(const char *usage, const char *first, usage_slots *u)
 {
 	size_t nlen = strcspn(usage, " ");
 	const char *form = usage;
@@ -849,10 +873,14 @@ static void usage_read(const char *usage, usage_slots *u)
 	u->required = MAX_SLOTS;
 	while (form) {
 		const char *next = next_form(form + nlen, usage, nlen);
+		const char *end = next ? next : form + strlen(form);
 		int required;
 
-		form_read(form + nlen, next ? next : form + strlen(form), u,
-			  &required);
+		if (form_excluded(form + nlen, end, first)) {
+			form = next ? next + 1 + strspn(next + 1, " ") : NULL;
+			continue;
+		}
+		form_read(form + nlen, end, u, &required);
 		if (required < u->required)
 			u->required = required; /* the shortest form */
 		form = next ? next + 1 + strspn(next + 1, " ") : NULL;
@@ -890,7 +918,7 @@ static void complete_generic(const mob_command *cmd, const context *c)
 
 	specs_for(cmd, c, &l);
 	pos = positional_count(c, &l);
-	usage_read(cmd->usage, &u);
+	usage_read(cmd->usage, c->n > 1 ? c->w[1] : NULL, &u);
 	if (pos < u.n)
 		add_slot(u.slot[pos]);
 	if (pos >= u.required || u.options_first)
