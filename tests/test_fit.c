@@ -287,13 +287,14 @@ static void traj_loop(int runs, size_t n, double *cover, double *ratio)
  * (90-99 %, 20 %); 20 runs: a binomial(20, 0.95) count is >= 16 with
  * probability 0.997, and a sample standard deviation of 20 values has a
  * relative scatter of 1/sqrt(38) = 16 %, so the ratio is held to 1 +- 0.4
- * (2.5 of those). */
+ * (2.5 of those); 10 runs: >= 7 of 10 (probability 0.999) and 1 +- 0.6
+ * (2.5 of 1/sqrt(18)). */
 static void assert_coverage(int runs, const double *cover,
 			    const double *ratio)
 {
-	int full = runs >= 200;
-	double lo = full ? 0.90 : 0.80, hi = full ? 0.99 : 1.0;
-	double tol = full ? 0.20 : 0.40;
+	int full = runs >= 200, few = runs < 20;
+	double lo = full ? 0.90 : few ? 0.70 : 0.80, hi = full ? 0.99 : 1.0;
+	double tol = full ? 0.20 : few ? 0.60 : 0.40;
 
 	for (int j = 0; j < 3; j++) {
 		ck_assert_msg(cover[j] >= lo && cover[j] <= hi,
@@ -330,12 +331,12 @@ END_TEST
 
 /* MOBSH_COVERAGE=traj: fit traj's study over 200 trajectories of 1e6
  * samples (MOBSH_COVERAGE_SAMPLES=N: of N; 1e6 take ~8 s of CPU each);
- * make check: 20 of 2^16. */
+ * make check: 10 of 2^16 (about 11 s of CPU; 20 took 22 s). */
 START_TEST(test_traj_loop)
 {
 	const char *env = getenv("MOBSH_COVERAGE");
 	int full = env && !strcmp(env, "traj");
-	int runs = full ? 200 : 20;
+	int runs = full ? 200 : 10;
 	double cover[3], ratio[3];
 
 	traj_loop(runs, full ? samples(1000000) : (size_t)1 << 16, cover, ratio);
