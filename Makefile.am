@@ -68,6 +68,7 @@ libmobscene_a_SOURCES = \
 	src/scene/refrows.c src/scene/refrows.h \
 	src/scene/scene.c src/scene/scene.h \
 	src/scene/estimate.c src/scene/estimate.h \
+	src/scene/alias.c src/scene/alias.h \
 	src/scene/simulate.c src/scene/simulate.h \
 	src/scene/fit.c src/scene/fit.h
 libmobscene_a_CPPFLAGS = $(SCENE_CPPFLAGS)
@@ -133,7 +134,7 @@ dist_examples_DATA = examples/fig1_msd.mob examples/fig2_distance.mob \
 	examples/fig6_unsteady.mob examples/fig7_bulk_inertia.mob \
 	examples/fig8_vacf.mob examples/fig9_fit.mob examples/fig10_work_precision.mob \
 	examples/fig11_finite_size.mob examples/fig12_tension.mob \
-	examples/fig13_rotation.mob
+	examples/fig13_rotation.mob examples/fit_rbc.mob
 
 # The figures of the README, made by the examples from this very build.
 figures: mobsh$(EXEEXT)
