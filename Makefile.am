@@ -40,6 +40,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/order.c src/theory/order.h \
 	src/theory/wall_exact.c src/theory/wall_exact.h \
 	src/theory/exact.c src/theory/exact.h src/theory/exact_table.c \
+	src/theory/exact_cache.c \
 	src/theory/rotation.c src/theory/rotation.h
 libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
 

@@ -318,6 +318,35 @@ START_TEST(test_table_msd_far_field)
 }
 END_TEST
 
+/* One cache serves two sets of different z0/R in turn (a figure with
+ * two curves): every value through it equals the uncached one bit for
+ * bit (the same context, so the same arithmetic), and a set never gets
+ * the other set's projections. */
+START_TEST(test_cache_keys_on_h)
+{
+	mob_params a = mob_params_default(), b = a;
+	mob_exact_cache *cache;
+
+	b.z0 = 3 * b.R;
+	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
+	for (int pass = 0; pass < 2; pass++)
+		for (int dir = 0; dir < 2; dir++)
+			for (int s = 0; s < 2; s++) {
+				const mob_params *p = s ? &b : &a;
+				double omega = 2 * M_PI * 1e3;
+				mob_mobility with, without;
+
+				ck_assert_int_eq(mob_model_mobility_cached(
+					p, dir, omega, MOB_STEADY_EXACT, cache, &with), 0);
+				ck_assert_int_eq(mob_model_mobility(
+					p, dir, omega, MOB_STEADY_EXACT, &without), 0);
+				ck_assert(with.total.val == without.total.val);
+				ck_assert(with.total.err_re == without.total.err_re);
+			}
+	mob_exact_cache_free(cache);
+}
+END_TEST
+
 static Suite *exact_suite(void)
 {
 	Suite *s = suite_create("exact");
@@ -334,6 +363,7 @@ static Suite *exact_suite(void)
 	tcase_add_test(tc, test_frequency_limits);
 	tcase_add_test(tc, test_table_interpolates);
 	tcase_add_test(tc, test_table_msd_far_field);
+	tcase_add_test(tc, test_cache_keys_on_h);
 	suite_add_tcase(s, tc);
 	return s;
 }

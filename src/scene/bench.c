@@ -14,6 +14,7 @@
 #include <gsl/gsl_rng.h>
 #include "bench.h"
 #include "estimate.h"
+#include "exact.h"
 #include "fit.h"
 #include "parts.h"
 #include "quantity.h"
@@ -85,6 +86,26 @@ static void quantity_line_init(quantity_line *l, const mob_quantity_desc *qd,
 		rq->K = p->K;
 		l->n++;
 	}
+}
+
+/* order=exact: the line's rows share one cache of the solver's
+ * projections, as a table's do (series.c), built before the clock starts
+ * (a row at the range's start), so the line times the cost per
+ * frequency; the projections' own cost is the context's (exact.h). */
+static int quantity_line_cache(quantity_line *l, const mob_params *p)
+{
+	mob_exact_cache *c;
+	double row[MOB_MAX_COLUMNS];
+	int status;
+
+	if (!mob_model_is_exact(l->rq[0].model))
+		return GSL_SUCCESS;
+	status = mob_exact_cache_new(&c);
+	for (int i = 0; i < l->n; i++)
+		l->rq[i].exact = c;
+	for (int i = 0; i < l->n && !status; i++)
+		status = l->qd->row(p, &l->rq[i], l->rq[i].range.lo, row);
+	return status;
 }
 
 static int run_quantity(const void *ctx, const mob_params *p, double x)
@@ -401,7 +422,10 @@ static int bench_quantities(bench_out *b)
 			int status;
 
 			quantity_line_init(&l, &qt[q], e, &b->p);
-			status = bench_line(b, &m);
+			status = quantity_line_cache(&l, &b->p);
+			if (!status)
+				status = bench_line(b, &m);
+			mob_exact_cache_free(l.rq[0].exact);
 			if (status)
 				return status;
 		}

@@ -7,6 +7,7 @@
 #include "quantity.h"
 #include "series.h"
 #include "order.h"
+#include "exact.h"
 
 double mob_range_at(const mob_range *r, long i)
 {
@@ -126,11 +127,39 @@ static int err_column(const char **names, int n)
 
 #define CHUNK 1024
 
+static int series_rows(const mob_params *p, const mob_request *rq,
+		       mob_row_sink sink, void *ctx,
+		       volatile sig_atomic_t *cancel,
+		       void (*progress)(long done, long total, void *ctx),
+		       mob_series_failure *fail, double *max_err);
+
+/* order=exact: the rows share one cache of the solver's projections
+ * (exact.h), which lives as long as the run. */
 int mob_series_run(const mob_params *p, const mob_request *rq,
 		   mob_row_sink sink, void *ctx,
 		   volatile sig_atomic_t *cancel,
 		   void (*progress)(long done, long total, void *ctx),
 		   mob_series_failure *fail, double *max_err)
+{
+	mob_request r = *rq;
+	int status;
+
+	if (!mob_model_is_exact(rq->model) || rq->exact)
+		return series_rows(p, rq, sink, ctx, cancel, progress, fail,
+				   max_err);
+	status = mob_exact_cache_new(&r.exact);
+	if (!status)
+		status = series_rows(p, &r, sink, ctx, cancel, progress, fail,
+				     max_err);
+	mob_exact_cache_free(r.exact);
+	return status;
+}
+
+static int series_rows(const mob_params *p, const mob_request *rq,
+		       mob_row_sink sink, void *ctx,
+		       volatile sig_atomic_t *cancel,
+		       void (*progress)(long done, long total, void *ctx),
+		       mob_series_failure *fail, double *max_err)
 {
 	const char *names[MOB_MAX_COLUMNS];
 	int ncol = mob_series_columns(rq, names, NULL);

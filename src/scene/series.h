@@ -46,6 +46,10 @@ typedef struct mob_request {
 	mob_range range;
 	double K;                   /* psd: trap stiffness */
 	const mob_param_desc *scan; /* non-NULL: scan this parameter over range */
+	/* order=exact: the solver's projections kept across the rows, set
+	 * by mob_series_run (or bench) for the run and freed after it; not
+	 * part of what the request asks (NULL elsewhere) */
+	mob_exact_cache *exact;
 } mob_request;
 
 #define MOB_MAX_COLUMNS 20

@@ -76,9 +76,12 @@
  * set's h = 1.53 (L = 18) the projections take ~12 ms (perp) and ~18 ms
  * (par); then each frequency ~0.5 ms (perp) and ~2 ms (par) for the
  * assembly and both truncations' solves, the shear and bending columns
- * included (one assembly per kernel, mob_exact_delta_sets_e).  The
- * commands build the projections for every point (no cache below the
- * shell), ~20-30 ms per point of a table.
+ * included (one assembly per kernel, mob_exact_delta_sets_e).  A table,
+ * a figure's series and bench keep the projections across their points
+ * (mob_exact_cache): `mobility par f=1..1e8 n=200 order=exact` took
+ * 3.7 s CPU (18.5 ms per point) building them per point and takes 0.5 s
+ * (2.5 ms) with the cache, perp 2.0 s -> 0.18 s; bench's mobility_exact
+ * line times a frequency, both directions.
  */
 #ifndef MOB_EXACT_H
 #define MOB_EXACT_H
@@ -149,6 +152,21 @@ int mob_exact_ctx_init(mob_exact_ctx *c, mob_dir dir, double h);
  * different q rule, which the fast path must meet within its err. */
 int mob_exact_ctx_init_reference(mob_exact_ctx *c, mob_dir dir, double h);
 void mob_exact_ctx_free(mob_exact_ctx *c);
+
+/* Contexts kept across the points of a command: the caller (a table,
+ * a figure's series, bench) owns one cache and frees it at the end; the
+ * projections depend on (dir, h, L) only, and L on h, so the cache is
+ * keyed on (dir, h) and serves several sets at once.  Thread-safe (the
+ * rows run in parallel); a context, once built, is only read. */
+typedef struct mob_exact_cache mob_exact_cache;
+
+int mob_exact_cache_new(mob_exact_cache **out);	/* GSL_ENOMEM */
+void mob_exact_cache_free(mob_exact_cache *c);	/* NULL: nothing */
+/* The context of (dir, h): the cache's (c may be NULL), or, when it has
+ * no room, one built into *own; then *ctx == own and the caller frees it
+ * with mob_exact_ctx_free. */
+int mob_exact_cache_get(mob_exact_cache *c, mob_dir dir, double h,
+			mob_exact_ctx *own, const mob_exact_ctx **ctx);
 
 /* Delta mu/mu0 = mu/mu0 - 1 (the whole correction; R/z0 included), err
  * the difference between the truncations plus the rounding. */

@@ -6,6 +6,13 @@
 int mob_friction_at(const mob_params *p, mob_dir dir, double omega,
 		    mob_model_kind model, mob_friction *out)
 {
+	return mob_friction_at_cached(p, dir, omega, model, NULL, out);
+}
+
+int mob_friction_at_cached(const mob_params *p, mob_dir dir, double omega,
+			   mob_model_kind model, mob_exact_cache *cache,
+			   mob_friction *out)
+{
 	double m0 = mob_model_wall_mobility(p, dir, model), err, a2;
 	double complex m, g;
 	mob_mobility mob;
@@ -13,7 +20,7 @@ int mob_friction_at(const mob_params *p, mob_dir dir, double omega,
 
 	if (!(m0 > 0))
 		return GSL_EDOM;
-	status = mob_model_mobility(p, dir, omega, model, &mob);
+	status = mob_model_mobility_cached(p, dir, omega, model, cache, &mob);
 	if (status)
 		return status;
 	m = mob_model_mobility_ratio(&mob, &err);

@@ -17,5 +17,9 @@ typedef struct mob_friction {
  * status. */
 int mob_friction_at(const mob_params *p, mob_dir dir, double omega,
 		    mob_model_kind model, mob_friction *out);
+/* The same with order=exact's projections from cache (model.h). */
+int mob_friction_at_cached(const mob_params *p, mob_dir dir, double omega,
+			   mob_model_kind model, mob_exact_cache *cache,
+			   mob_friction *out);
 
 #endif

@@ -181,9 +181,10 @@ mob_cresult mob_model_bulk_ratio(const mob_params *p, double omega,
  * their difference is the parts' interaction through the sphere's
  * finite size.  Steady only. */
 static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
-		       int unsteady, mob_mobility *out)
+		       int unsteady, mob_exact_cache *cache, mob_mobility *out)
 {
-	mob_exact_ctx c;
+	mob_exact_ctx own;
+	const mob_exact_ctx *c;
 	mob_exact_kernels sel[1 + MOB_MAX_PARTS];
 	mob_cresult r[1 + MOB_MAX_PARTS];
 	int n, status;
@@ -197,11 +198,12 @@ static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
 		if (status)
 			return status;
 	}
-	status = mob_exact_ctx_init(&c, dir, p->z0 / p->R);
+	status = mob_exact_cache_get(cache, dir, p->z0 / p->R, &own, &c);
 	if (status)
 		return status;
-	status = mob_exact_delta_sets_e(&c, &sel[0], 1 + n, sel, r);
-	mob_exact_ctx_free(&c);
+	status = mob_exact_delta_sets_e(c, &sel[0], 1 + n, sel, r);
+	if (c == &own)
+		mob_exact_ctx_free(&own);
 	out->nparts = n;
 	out->total = r[0];
 	for (int i = 0; i < n; i++)
@@ -211,7 +213,8 @@ static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
 
 /* The mobility with the unsteady parts asked for relative accuracy tol. */
 static int mobility_at(const mob_params *p, mob_dir dir, double omega,
-		       mob_model_kind model, double tol, mob_mobility *out)
+		       mob_model_kind model, double tol, mob_exact_cache *cache,
+		       mob_mobility *out)
 {
 	mob_groups g;
 	int status;
@@ -227,7 +230,8 @@ static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 	out->sigma = g.sigma;
 	if (mob_model_is_exact(model)) {
 		bulk_at(p, omega, model, out);
-		return exact_parts(p, dir, &g, mob_model_has_inertia(model), out);
+		return exact_parts(p, dir, &g, mob_model_has_inertia(model),
+				   cache, out);
 	}
 	status = mobility_parts(dir, &g, mob_model_has_inertia(model),
 				mob_model_order(model), tol, out);
@@ -257,7 +261,14 @@ mob_cresult mob_model_mobility_ratio_e(const mob_mobility *m)
 int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, mob_mobility *out)
 {
-	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, out);
+	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, NULL, out);
+}
+
+int mob_model_mobility_cached(const mob_params *p, mob_dir dir, double omega,
+			      mob_model_kind model, mob_exact_cache *cache,
+			      mob_mobility *out)
+{
+	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, cache, out);
 }
 
 double complex mob_model_mobility_ratio(const mob_mobility *m, double *err)
@@ -337,7 +348,7 @@ static int fdt_membrane(double omega, void *vctx, double complex *m,
 	const fdt_ctx *c = vctx;
 	mob_mobility mob;
 	int status = mobility_at(c->p, c->dir, omega, MOB_UNSTEADY,
-				 MOB_UNSTEADY_TOL, &mob);
+				 MOB_UNSTEADY_TOL, NULL, &mob);
 
 	if (status)
 		return status;

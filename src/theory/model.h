@@ -103,6 +103,13 @@ typedef struct mob_mobility {
 int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, mob_mobility *out);
 
+/* The same, order=exact taking the solver's projections from cache
+ * (exact.h; NULL: built for this call alone, 12-21 ms at the rbc set). */
+typedef struct mob_exact_cache mob_exact_cache;
+int mob_model_mobility_cached(const mob_params *p, mob_dir dir, double omega,
+			      mob_model_kind model, mob_exact_cache *cache,
+			      mob_mobility *out);
+
 /* The highest omega at which omega and the groups beta, beta_t, beta_n (~
  * omega), beta_b (~ omega^(1/3)) stay below half of DBL_MAX and,
  * unsteady, sigma (~ omega^(1/2)) below MOB_UNSTEADY_SIGMA_MAX, where
