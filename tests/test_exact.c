@@ -347,6 +347,68 @@ START_TEST(test_cache_keys_on_h)
 }
 END_TEST
 
+/* The commands' route (mob_model_msd_cached at order=exact, the table
+ * kept in a cache) far away: z0 = 100 R (eps = 0.01) gives first order's
+ * time domain within eps^3 (the eps^3 coefficient is at most 1/2, the
+ * FDT's tolerance 1e-8 relative), with an err below 1e-7 (the table's
+ * ~1e-10 plus the FDT's). */
+START_TEST(test_model_msd_far_field)
+{
+	mob_params p = mob_params_default();
+	mob_exact_cache *cache;
+
+	p.z0 = 100 * p.R;
+	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
+	for (int dir = 0; dir < 2; dir++)
+		for (double time = 1e-7; time < 10; time *= 10) {
+			mob_msd e, m;
+
+			ck_assert_int_eq(mob_model_msd_cached(&p, dir, time,
+				MOB_BEND_EXACT, MOB_STEADY_EXACT, cache, &e), 0);
+			ck_assert_int_eq(mob_model_msd(&p, dir, time, MOB_BEND_EXACT,
+						       MOB_STEADY, &m), 0);
+			ck_assert(fabs(e.delta.val - m.delta.val) <= 1e-6);
+			ck_assert(fabs(e.alpha.val - m.alpha.val) <= 1e-6);
+			ck_assert(e.delta.err < 1e-7 && e.alpha.err < 1e-7);
+			ck_assert(fabs(e.msd / e.msd_bulk - (1 - e.delta.val)) <
+				  1e-15);
+		}
+	mob_exact_cache_free(cache);
+}
+END_TEST
+
+/* The wall preset at order=exact: a hard wall's Delta mu does not depend
+ * on omega, so MSD/(2 D0 t) is the constant mu/mu0 of Brenner and
+ * O'Neill (wall_exact.h, good to 1e-12 and 1e-10; the solver to 1e-8, as
+ * test_wall) and alpha is 1, at every t. */
+START_TEST(test_wall_msd)
+{
+	static const double h[] = { 1.2, 1.53, 4 };
+
+	for (int dir = 0; dir < 2; dir++)
+		for (size_t i = 0; i < sizeof h / sizeof h[0]; i++) {
+			mob_params p = preset(2, h[i]);
+			mob_result w;
+
+			ck_assert_int_eq(mob_wall_exact_mobility_e(dir, h[i], &w), 0);
+			for (double time = 1e-6; time < 1e2; time *= 100) {
+				mob_msd e;
+				double ratio;
+
+				ck_assert_int_eq(mob_model_msd(&p, dir, time,
+					MOB_BEND_EXACT, MOB_STEADY_EXACT, &e), 0);
+				ratio = e.msd / e.msd_bulk;
+				ck_assert(fabs(ratio - w.val) <= 1e-8 * w.val);
+				ck_assert(fabs(ratio - w.val) <=
+					  e.delta.err + w.err);
+				ck_assert(e.alpha.val == 1);
+				ck_assert(fabs(e.msd_wall / e.msd_bulk - w.val) <=
+					  1e-14);
+			}
+		}
+}
+END_TEST
+
 static Suite *exact_suite(void)
 {
 	Suite *s = suite_create("exact");
@@ -364,6 +426,8 @@ static Suite *exact_suite(void)
 	tcase_add_test(tc, test_table_interpolates);
 	tcase_add_test(tc, test_table_msd_far_field);
 	tcase_add_test(tc, test_cache_keys_on_h);
+	tcase_add_test(tc, test_model_msd_far_field);
+	tcase_add_test(tc, test_wall_msd);
 	suite_add_tcase(s, tc);
 	return s;
 }

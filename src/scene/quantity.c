@@ -129,7 +129,8 @@ static int msd_row(const mob_params *p, const mob_request *rq, double t,
 		   double *row)
 {
 	mob_msd m;
-	int status = mob_model_msd(p, rq->dir, t, rq->bending, rq->model, &m);
+	int status = mob_model_msd_cached(p, rq->dir, t, rq->bending, rq->model,
+					  rq->exact, &m);
 
 	if (status)
 		return status;
@@ -188,7 +189,9 @@ static int td_row(const mob_params *p, const mob_request *rq, double x,
 		  double *row)
 {
 	mob_td_result r;
-	int status = mob_derived_td(p, rq->dir, rq->bending, rq->model, &r);
+	/* a scan has a new set per row: its table is the row's own */
+	int status = mob_derived_td_cached(p, rq->dir, rq->bending, rq->model,
+					   rq->scan ? NULL : rq->exact, &r);
 
 	(void)x;
 	if (status)
@@ -204,8 +207,9 @@ static int minalpha_row(const mob_params *p, const mob_request *rq, double x,
 			double *row)
 {
 	mob_minalpha r;
-	int status = mob_derived_minalpha(p, rq->dir, rq->bending, rq->model,
-					  &r);
+	int status = mob_derived_minalpha_cached(
+		p, rq->dir, rq->bending, rq->model,
+		rq->scan ? NULL : rq->exact, &r);
 
 	(void)x;
 	if (status)
@@ -698,7 +702,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"msd par t=1us..1s n=61",
 		time_axes, { 1e-7, 10, 81, 0 }, msd_cols, msd_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING |
-			MOB_QOPT_INSET | MOB_QOPT_ORDER,
+			MOB_QOPT_INSET | MOB_QOPT_ORDER | MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"msd", MSD_PAR, MSD_PERP, 1, "msd_bulk", "msd_wall",
 		mob_refrow_msd, NULL, 0, 0, msd_bench,
@@ -728,7 +732,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"time T_D to diffuse one radius, MSD(T_D) = R^2, and its bulk value",
 		"td perp",
 		no_axes, { 0, 0, 1, 0 }, td_cols, td_row,
-		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER,
+		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER |
+			MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
 		"td", TD, TD, 1, NULL, NULL, NULL },
 	[MOB_Q_MINALPHA] = {
@@ -736,7 +741,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"minimum of the local exponent and the time where it occurs",
 		"minalpha par",
 		no_axes, { 0, 0, 1, 0 }, minalpha_cols, minalpha_row,
-		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER,
+		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER |
+			MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
 		"alpha", MIN_ALPHA, MIN_ALPHA, 0, NULL, NULL, NULL },
 	[MOB_Q_FRICTION] = {

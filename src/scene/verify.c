@@ -227,8 +227,8 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 	    rq->q != MOB_Q_PSD) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,
-			 "order=%d has a reference for mobility and psd only (the time domain's terms are checked by tests/test_order.c)",
-			 mob_model_order(rq->model));
+			 "order=%s has a reference for mobility and psd only (the time domain's terms are checked by tests/test_order.c and tests/test_exact.c)",
+			 mob_model_order_name(rq->model));
 		return -1;
 	}
 	if (!qd->ref_row) {

@@ -5,12 +5,14 @@
 #include <gsl/gsl_min.h>
 #include <gsl/gsl_roots.h>
 #include "derived.h"
+#include "exact.h"
 
 typedef struct msd_ctx {
 	const mob_params *p;
 	mob_dir dir;
 	mob_bending_kind bending;
 	mob_model_kind model;
+	mob_exact_cache *cache; /* order=exact: the set's table (exact.h) */
 	int status;      /* first failure seen inside a GSL callback */
 	mob_result last; /* the quantity at the last evaluation */
 } msd_ctx;
@@ -18,8 +20,8 @@ typedef struct msd_ctx {
 static mob_msd eval_msd(msd_ctx *c, double log_t)
 {
 	mob_msd m = { 0 };
-	int status = mob_model_msd(c->p, c->dir, exp(log_t), c->bending,
-				   c->model, &m);
+	int status = mob_model_msd_cached(c->p, c->dir, exp(log_t), c->bending,
+					  c->model, c->cache, &m);
 
 	if (status && !c->status)
 		c->status = status;
@@ -39,12 +41,13 @@ static double td_residual(double log_t, void *vctx)
 
 /* The root lies between the bulk time and the time at the strongest
  * possible slow-down (hard wall; the membrane never slows more). */
-int mob_derived_td(const mob_params *p, mob_dir dir, mob_bending_kind bending,
-		   mob_model_kind model, mob_td_result *out)
+int mob_derived_td_cached(const mob_params *p, mob_dir dir,
+			  mob_bending_kind bending, mob_model_kind model,
+			  mob_exact_cache *cache, mob_td_result *out)
 {
 	double td_bulk = p->R * p->R / (2 * mob_D0(p));
 	double wall = mob_wall_mobility(p, dir);
-	msd_ctx c = { p, dir, bending, model, 0, { 0, 0 } };
+	msd_ctx c = { p, dir, bending, model, cache, 0, { 0, 0 } };
 	gsl_function f = { td_residual, &c };
 	gsl_root_fsolver *s;
 	double lo, hi, root = 0, slope;
@@ -133,11 +136,11 @@ static void time_window(const mob_params *p, mob_model_kind model,
  * more wide), Brent does the rest. */
 #define MINALPHA_GRID_UNSTEADY 33
 
-int mob_derived_minalpha(const mob_params *p, mob_dir dir,
-			 mob_bending_kind bending, mob_model_kind model,
-			 mob_minalpha *out)
+int mob_derived_minalpha_cached(const mob_params *p, mob_dir dir,
+				mob_bending_kind bending, mob_model_kind model,
+				mob_exact_cache *cache, mob_minalpha *out)
 {
-	msd_ctx c = { p, dir, bending, model, 0, { 0, 0 } };
+	msd_ctx c = { p, dir, bending, model, cache, 0, { 0, 0 } };
 	gsl_function f = { alpha_at, &c };
 	gsl_min_fminimizer *s;
 	double lo, hi, step, x[MINALPHA_GRID], a[MINALPHA_GRID];
@@ -203,4 +206,34 @@ int mob_derived_minalpha(const mob_params *p, mob_dir dir,
 	}
 	gsl_min_fminimizer_free(s);
 	return c.status ? c.status : status;
+}
+
+/* Without the caller's cache, order=exact keeps the set's table for the
+ * one search (it evaluates the MSD ~100 times). */
+int mob_derived_td(const mob_params *p, mob_dir dir, mob_bending_kind bending,
+		   mob_model_kind model, mob_td_result *out)
+{
+	mob_exact_cache *cache = NULL;
+	int status;
+
+	if (mob_model_is_exact(model) && mob_exact_cache_new(&cache))
+		return GSL_ENOMEM;
+	status = mob_derived_td_cached(p, dir, bending, model, cache, out);
+	mob_exact_cache_free(cache);
+	return status;
+}
+
+int mob_derived_minalpha(const mob_params *p, mob_dir dir,
+			 mob_bending_kind bending, mob_model_kind model,
+			 mob_minalpha *out)
+{
+	mob_exact_cache *cache = NULL;
+	int status;
+
+	if (mob_model_is_exact(model) && mob_exact_cache_new(&cache))
+		return GSL_ENOMEM;
+	status = mob_derived_minalpha_cached(p, dir, bending, model, cache,
+					     out);
+	mob_exact_cache_free(cache);
+	return status;
 }

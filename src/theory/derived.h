@@ -13,6 +13,10 @@ typedef struct mob_td_result {
 
 int mob_derived_td(const mob_params *p, mob_dir dir, mob_bending_kind bending,
 		   mob_model_kind model, mob_td_result *out);
+/* The same with order=exact's table from cache (model.h). */
+int mob_derived_td_cached(const mob_params *p, mob_dir dir,
+			  mob_bending_kind bending, mob_model_kind model,
+			  mob_exact_cache *cache, mob_td_result *out);
 
 /* Minimum of the local exponent alpha(t) and the time where it occurs,
  * by Brent's method in log t started from a scan of the membrane's time
@@ -25,5 +29,8 @@ typedef struct mob_minalpha {
 int mob_derived_minalpha(const mob_params *p, mob_dir dir,
 			 mob_bending_kind bending, mob_model_kind model,
 			 mob_minalpha *out);
+int mob_derived_minalpha_cached(const mob_params *p, mob_dir dir,
+				mob_bending_kind bending, mob_model_kind model,
+				mob_exact_cache *cache, mob_minalpha *out);
 
 #endif

@@ -208,4 +208,12 @@ double mob_exact_table_re(const mob_exact_table *t, double omega);
 int mob_exact_table_msd_e(const mob_exact_table *t, double time, double tol,
 			  mob_result *ratio, mob_result *alpha);
 
+/* The table of (p, dir) kept in the cache c (keyed on the whole set; c
+ * may be NULL), or, when it has no room, built into *own: then *t == own
+ * and the caller frees it.  mob_exact_table_build's statuses (GSL_EDOM:
+ * no frequency dependence, a hard wall or no membrane). */
+int mob_exact_cache_table(mob_exact_cache *c, const mob_params *p,
+			  mob_dir dir, mob_exact_table *own,
+			  const mob_exact_table **t);
+
 #endif

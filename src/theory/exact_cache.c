@@ -16,6 +16,11 @@ struct mob_exact_cache {
 	int n;
 	mob_exact_ctx ctx[SLOTS];
 	int L[SLOTS];
+	/* the tables of Re Delta mu(omega) (exact_table.c), per set */
+	int nt;
+	mob_exact_table table[SLOTS];
+	mob_params table_p[SLOTS];
+	mob_dir table_dir[SLOTS];
 };
 
 int mob_exact_cache_new(mob_exact_cache **out)
@@ -39,6 +44,8 @@ void mob_exact_cache_free(mob_exact_cache *c)
 		return;
 	for (int i = 0; i < c->n; i++)
 		mob_exact_ctx_free(&c->ctx[i]);
+	for (int i = 0; i < c->nt; i++)
+		mob_exact_table_free(&c->table[i]);
 	mtx_destroy(&c->lock);
 	free(c);
 }
@@ -89,5 +96,48 @@ int mob_exact_cache_get(mob_exact_cache *c, mob_dir dir, double h,
 	}
 	status = mob_exact_ctx_init(own, dir, h);
 	*ctx = status ? NULL : own;
+	return status;
+}
+
+/* The table of (p, dir) in c, built into a new slot when there is none
+ * (NULL, status 0, when the slots are full).  A table depends on every
+ * parameter that enters the kernels, so the key is the whole set. */
+static int cached_table(mob_exact_cache *c, const mob_params *p, mob_dir dir,
+			const mob_exact_table **t)
+{
+	int i = -1, status = GSL_SUCCESS;
+
+	*t = NULL;
+	mtx_lock(&c->lock);
+	for (int k = 0; k < c->nt && i < 0; k++)
+		if (c->table_dir[k] == dir && mob_params_equal(&c->table_p[k], p))
+			i = k;
+	if (i < 0 && c->nt < SLOTS) {
+		status = mob_exact_table_build(p, dir, &c->table[c->nt]);
+		if (!status) {
+			c->table_p[c->nt] = *p;
+			c->table_dir[c->nt] = dir;
+			i = c->nt++;
+		}
+	}
+	if (i >= 0)
+		*t = &c->table[i];
+	mtx_unlock(&c->lock);
+	return status;
+}
+
+int mob_exact_cache_table(mob_exact_cache *c, const mob_params *p,
+			  mob_dir dir, mob_exact_table *own,
+			  const mob_exact_table **t)
+{
+	int status;
+
+	if (c) {
+		status = cached_table(c, p, dir, t);
+		if (status || *t)
+			return status;
+	}
+	status = mob_exact_table_build(p, dir, own);
+	*t = status ? NULL : own;
 	return status;
 }

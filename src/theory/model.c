@@ -574,6 +574,79 @@ static int msd_steady(const mob_params *p, mob_dir dir, double t,
 	return GSL_SUCCESS;
 }
 
+/* The FDT's relative tolerance at order=exact: the table's own error is
+ * ~1e-10 (exact.h), so a tighter one would buy nothing. */
+#define EXACT_FDT_TOL 1e-8
+
+/* A membrane with no time scale (a hard wall, or none): Delta mu is the
+ * same at every frequency, so MSD/(2 D0 t) is the constant Re mu(0)/mu0
+ * and alpha is 1. */
+static int exact_ratio_constant(const mob_params *p, mob_dir dir,
+				mob_exact_cache *cache, mob_result *ratio,
+				mob_result *alpha)
+{
+	mob_groups g;
+	mob_exact_kernels k;
+	mob_exact_ctx own;
+	const mob_exact_ctx *c;
+	mob_cresult d;
+	int status = mob_exact_cache_get(cache, dir, p->z0 / p->R, &own, &c);
+
+	if (status)
+		return status;
+	mob_groups_at(p, 0, 0, &g);
+	mob_exact_kernels_of(&g, &k);
+	status = mob_exact_delta_e(c, &k, &d);
+	if (c == &own)
+		mob_exact_ctx_free(&own);
+	ratio->val = 1 + creal(d.val);
+	ratio->err = d.err_re + MOB_EPS;
+	*alpha = (mob_result){ 1, 0 };
+	return status;
+}
+
+/* order=exact: MSD/(2 D0 t) and alpha through the FDT of the tabulated
+ * exact Re Delta mu(omega) (exact_table.c); err the FDT's, which carries
+ * the table's interpolation and solver error (its callback reports it). */
+static int exact_ratio(const mob_params *p, mob_dir dir, double t,
+		       mob_exact_cache *cache, mob_result *ratio,
+		       mob_result *alpha)
+{
+	mob_exact_table own;
+	const mob_exact_table *table;
+	int status;
+
+	if (p->tension > 0)
+		return GSL_EDOM;
+	status = mob_exact_cache_table(cache, p, dir, &own, &table);
+	if (status == GSL_EDOM && p->z0 / p->R >= MOB_EXACT_H_MIN)
+		return exact_ratio_constant(p, dir, cache, ratio, alpha);
+	if (status)
+		return status;
+	status = mob_exact_table_msd_e(table, t, EXACT_FDT_TOL, ratio, alpha);
+	if (table == &own)
+		mob_exact_table_free(&own);
+	return status;
+}
+
+static int msd_exact(const mob_params *p, mob_dir dir, double t,
+		     mob_exact_cache *cache, mob_msd *out)
+{
+	double two_d0t = 2 * mob_D0(p) * t;
+	mob_result ratio, alpha;
+	int status = exact_ratio(p, dir, t, cache, &ratio, &alpha);
+
+	if (status)
+		return status;
+	out->delta.val = 1 - ratio.val;
+	out->delta.err = ratio.err + MOB_EPS;
+	out->alpha = alpha;
+	out->msd = two_d0t * ratio.val;
+	out->msd_bulk = two_d0t;
+	out->err = two_d0t * ratio.err + D0T_ROUNDING * fabs(out->msd);
+	return GSL_SUCCESS;
+}
+
 /* The MSD is at most ~2 D0 t (1 - Delta <= 1; inertia only delays it). */
 double mob_model_longest_t(const mob_params *p)
 {
@@ -583,6 +656,13 @@ double mob_model_longest_t(const mob_params *p)
 int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 		  mob_bending_kind bending, mob_model_kind model, mob_msd *out)
 {
+	return mob_model_msd_cached(p, dir, t, bending, model, NULL, out);
+}
+
+int mob_model_msd_cached(const mob_params *p, mob_dir dir, double t,
+			 mob_bending_kind bending, mob_model_kind model,
+			 mob_exact_cache *cache, mob_msd *out)
+{
 	int status;
 
 	if (!(t > 0) || isinf(t))
@@ -591,10 +671,15 @@ int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 		return GSL_EOVRFLW;
 	if (mob_model_has_inertia(model) && mob_model_order(model) > 1)
 		return GSL_EDOM;	/* order.h has no unsteady terms */
-	status = mob_model_has_inertia(model)
-			 ? msd_unsteady(p, dir, t, model, out)
-			 : msd_steady(p, dir, t, bending,
-				      mob_model_order(model), out);
+	if (mob_model_is_exact(model))	/* bending=fit has no exact twin */
+		status = bending == MOB_BEND_EXACT
+				 ? msd_exact(p, dir, t, cache, out)
+				 : GSL_EDOM;
+	else
+		status = mob_model_has_inertia(model)
+				 ? msd_unsteady(p, dir, t, model, out)
+				 : msd_steady(p, dir, t, bending,
+					      mob_model_order(model), out);
 	out->msd_wall = 2 * mob_D0(p) * t *
 			mob_model_wall_mobility(p, dir, model);
 	out->err = subnormal_floor(out->msd, out->err);

@@ -138,6 +138,14 @@ typedef struct mob_msd {
 
 int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 		  mob_bending_kind bending, mob_model_kind model, mob_msd *out);
+/* The same, order=exact through the FDT of the exact Re Delta mu(omega)
+ * tabulated once per set in cache (exact.h; NULL: per call, ~1 s):
+ * steady, bending=exact, no tension (else GSL_EDOM); a set without time
+ * scales (the wall preset) has the constant ratio Re mu(0)/mu0 and alpha
+ * 1; err the FDT's (1e-9 relative) plus the table's. */
+int mob_model_msd_cached(const mob_params *p, mob_dir dir, double t,
+			 mob_bending_kind bending, mob_model_kind model,
+			 mob_exact_cache *cache, mob_msd *out);
 
 /* The longest t at which the MSD (<= 2 D0 t) cannot overflow, DBL_MAX/(4
  * D0); mob_model_msd returns GSL_EOVRFLW beyond.  An msd or vacf below
