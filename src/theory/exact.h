@@ -192,7 +192,8 @@ int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
  * times the fastest (above: the omega^-2 tail of every kernel's real
  * part).  err: the solver's largest err plus each piece's last two
  * Chebyshev coefficients.  For the FDT (fdt.h): MSD, alpha at order=exact
- * (step 4 of the issue; not yet plumbed into the commands). */
+ * (mob_model_msd_cached; td and minalpha through it; vacf and psd not
+ * yet). */
 typedef struct mob_exact_table {
 	double u_lo, u_hi;	/* log10 omega */
 	int npieces;
