@@ -99,7 +99,8 @@ static int mobility_row(const mob_params *p, const mob_request *rq, double x,
 	double omega = omega_of(p, rq->axis, x);
 	int first = built.mobility_first, tail = first + 2 * built.n;
 	mob_mobility m;
-	int status = mob_model_mobility(p, rq->dir, omega, rq->model, &m);
+	int status = mob_model_mobility_cached(p, rq->dir, omega, rq->model,
+					       rq->exact, &m);
 
 	if (status)
 		return status;
@@ -129,7 +130,8 @@ static int msd_row(const mob_params *p, const mob_request *rq, double t,
 		   double *row)
 {
 	mob_msd m;
-	int status = mob_model_msd(p, rq->dir, t, rq->bending, rq->model, &m);
+	int status = mob_model_msd_cached(p, rq->dir, t, rq->bending, rq->model,
+					  rq->exact, &m);
 
 	if (status)
 		return status;
@@ -188,7 +190,9 @@ static int td_row(const mob_params *p, const mob_request *rq, double x,
 		  double *row)
 {
 	mob_td_result r;
-	int status = mob_derived_td(p, rq->dir, rq->bending, rq->model, &r);
+	/* a scan has a new set per row: its table is the row's own */
+	int status = mob_derived_td_cached(p, rq->dir, rq->bending, rq->model,
+					   rq->scan ? NULL : rq->exact, &r);
 
 	(void)x;
 	if (status)
@@ -204,8 +208,9 @@ static int minalpha_row(const mob_params *p, const mob_request *rq, double x,
 			double *row)
 {
 	mob_minalpha r;
-	int status = mob_derived_minalpha(p, rq->dir, rq->bending, rq->model,
-					  &r);
+	int status = mob_derived_minalpha_cached(
+		p, rq->dir, rq->bending, rq->model,
+		rq->scan ? NULL : rq->exact, &r);
 
 	(void)x;
 	if (status)
@@ -221,7 +226,8 @@ static int friction_row(const mob_params *p, const mob_request *rq, double x,
 {
 	double omega = omega_of(p, rq->axis, x);
 	mob_friction fr;
-	int status = mob_friction_at(p, rq->dir, omega, rq->model, &fr);
+	int status = mob_friction_at_cached(p, rq->dir, omega, rq->model,
+					    rq->exact, &fr);
 
 	if (status)
 		return status;
@@ -484,9 +490,10 @@ static const mob_bench_entry mobility_bench[] = {
 	/* order=3, order=5 (order.h): the quadrature of the new terms */
 	{ "mobility_order3", BOTH_DIRS, MOB_STEADY_ORDER3, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20 },
 	{ "mobility_order5", BOTH_DIRS, MOB_STEADY_ORDER5, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20 },
-	/* order=exact (exact.h): per point the sphere's projections and the
-	 * Galerkin solves, against its reference route */
-	{ "mobility_exact", BOTH_DIRS, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 40, 4 },
+	/* order=exact (exact.h): per frequency the assembly and the Galerkin
+	 * solves, the projections built once before the clock (bench.c, as a
+	 * table keeps them: series.c), against its reference route */
+	{ "mobility_exact", BOTH_DIRS, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 200, 4 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry msd_bench[] = {
@@ -786,7 +793,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"msd par t=1us..1s n=61",
 		time_axes, { 1e-7, 10, 81, 0 }, msd_cols, msd_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING |
-			MOB_QOPT_INSET | MOB_QOPT_ORDER,
+			MOB_QOPT_INSET | MOB_QOPT_ORDER | MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"msd", MSD_PAR, MSD_PERP, 1, "msd_bulk", "msd_wall",
 		mob_refrow_msd, NULL, 0, 0, msd_bench,
@@ -816,7 +823,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"time T_D to diffuse one radius, MSD(T_D) = R^2, and its bulk value",
 		"td perp",
 		no_axes, { 0, 0, 1, 0 }, td_cols, td_row,
-		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER,
+		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER |
+			MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
 		"td", TD, TD, 1, NULL, NULL, NULL },
 	[MOB_Q_MINALPHA] = {
@@ -824,7 +832,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"minimum of the local exponent and the time where it occurs",
 		"minalpha par",
 		no_axes, { 0, 0, 1, 0 }, minalpha_cols, minalpha_row,
-		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER,
+		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER |
+			MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
 		"alpha", MIN_ALPHA, MIN_ALPHA, 0, NULL, NULL, NULL },
 	[MOB_Q_FRICTION] = {

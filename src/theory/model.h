@@ -103,6 +103,13 @@ typedef struct mob_mobility {
 int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, mob_mobility *out);
 
+/* The same, order=exact taking the solver's projections from cache
+ * (exact.h; NULL: built for this call alone, 12-21 ms at the rbc set). */
+typedef struct mob_exact_cache mob_exact_cache;
+int mob_model_mobility_cached(const mob_params *p, mob_dir dir, double omega,
+			      mob_model_kind model, mob_exact_cache *cache,
+			      mob_mobility *out);
+
 /* The highest omega at which omega and the groups beta, beta_t, beta_n (~
  * omega), beta_b (~ omega^(1/3)) stay below half of DBL_MAX and,
  * unsteady, sigma (~ omega^(1/2)) below MOB_UNSTEADY_SIGMA_MAX, where
@@ -131,6 +138,14 @@ typedef struct mob_msd {
 
 int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 		  mob_bending_kind bending, mob_model_kind model, mob_msd *out);
+/* The same, order=exact through the FDT of the exact Re Delta mu(omega)
+ * tabulated once per set in cache (exact.h; NULL: per call, ~1 s):
+ * steady, bending=exact, no tension (else GSL_EDOM); a set without time
+ * scales (the wall preset) has the constant ratio Re mu(0)/mu0 and alpha
+ * 1; err the FDT's (1e-9 relative) plus the table's. */
+int mob_model_msd_cached(const mob_params *p, mob_dir dir, double t,
+			 mob_bending_kind bending, mob_model_kind model,
+			 mob_exact_cache *cache, mob_msd *out);
 
 /* The longest t at which the MSD (<= 2 D0 t) cannot overflow, DBL_MAX/(4
  * D0); mob_model_msd returns GSL_EOVRFLW beyond.  An msd or vacf below
