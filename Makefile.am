@@ -37,6 +37,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/friction.c src/theory/friction.h \
 	src/theory/parts.c src/theory/parts.h \
 	src/theory/tension.c src/theory/tension.h \
+	src/theory/viscous.c src/theory/viscous.h \
 	src/theory/order.c src/theory/order.h \
 	src/theory/wall_exact.c src/theory/wall_exact.h \
 	src/theory/rotation.c src/theory/rotation.h
@@ -49,6 +50,7 @@ libmobref_a_SOURCES = src/theory/reference.h \
 	src/theory/ref_timedomain.c \
 	src/theory/ref_parts.c \
 	src/theory/ref_tension.c \
+	src/theory/ref_viscous.c \
 	src/theory/ref_order.c \
 	src/theory/ref_wall_exact.c \
 	src/theory/ref_rotation.c src/theory/ref_rotation.h
@@ -149,6 +151,7 @@ TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_un
 	tests/test_render tests/test_friction tests/test_table tests/test_verify \
 	tests/test_wall_exact tests/test_order tests/test_bench tests/test_bulk \
 	tests/test_property tests/test_estimate tests/test_tension \
+	tests/test_viscous \
 	tests/test_simulate tests/test_fit tests/test_vacf_unsteady \
 	tests/test_wall_unsteady \
 	tests/test_rotation
@@ -221,6 +224,9 @@ tests_test_table_CFLAGS = $(TEST_CFLAGS)
 tests_test_tension_SOURCES = tests/test_tension.c tests/tol.h tests/check_run.h
 tests_test_tension_LDADD = $(TEST_LIBS)
 tests_test_tension_CFLAGS = $(TEST_CFLAGS)
+tests_test_viscous_SOURCES = tests/test_viscous.c tests/tol.h tests/check_run.h
+tests_test_viscous_LDADD = $(TEST_LIBS)
+tests_test_viscous_CFLAGS = $(TEST_CFLAGS)
 
 tests_test_rotation_SOURCES = tests/test_rotation.c tests/tol.h tests/check_run.h
 tests_test_rotation_LDADD = $(TEST_LIBS)

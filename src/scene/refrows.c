@@ -115,7 +115,32 @@ typedef struct ref_groups {
 	arb_t w_f, w_m;	/* omega tau_f, omega tau_m of the exact bulk */
 	arb_t beta_n;	/* 8 z0 eta omega/tension (tension > 0 only) */
 	int tension;
+	arb_t inv_vs, inv_va;	/* etas, etas + etaa over 12 z0 eta */
+	int viscous;
 } ref_groups;
+
+/* res = (k1 + k2)/(12 z0 eta), +inf for an infinite viscosity. */
+static void viscous_group(arb_t res, const mob_params *p, double k1,
+			  double k2)
+{
+	arb_t den, k;
+
+	if (isinf(k1) || isinf(k2)) {
+		arb_pos_inf(res);
+		return;
+	}
+	arb_init(den);
+	arb_init(k);
+	arb_set_d(den, p->z0);
+	arb_mul_ui(den, den, 12, REF_PREC);
+	mul_d(den, p->eta);
+	arb_set_d(res, k1);
+	arb_set_d(k, k2);
+	arb_add(res, res, k, REF_PREC);
+	arb_div(res, res, den, REF_PREC);
+	arb_clear(den);
+	arb_clear(k);
+}
 
 /* w_f = omega rho R^2/eta, w_m = omega R^2 (rho + 2 rhop)/(9 eta), rhop
  * = rho where it is unset (bulk.h). */
@@ -156,6 +181,11 @@ static void groups_init(ref_groups *g, const mob_params *p, double omega,
 	arb_init(g->w_f);
 	arb_init(g->w_m);
 	arb_init(g->beta_n);
+	arb_init(g->inv_vs);
+	arb_init(g->inv_va);
+	g->viscous = p->etas > 0 || p->etaa > 0;
+	viscous_group(g->inv_vs, p, p->etas, 0);
+	viscous_group(g->inv_va, p, p->etas, p->etaa);
 	arb_init(num);
 	arb_init(den);
 	/* 8 z0 eta omega over the tension */
@@ -209,6 +239,8 @@ static void groups_clear(ref_groups *g)
 	arb_clear(g->w_f);
 	arb_clear(g->w_m);
 	arb_clear(g->beta_n);
+	arb_clear(g->inv_vs);
+	arb_clear(g->inv_va);
 }
 
 /* The membrane's parts: out[i] = part i of the reference part table
@@ -219,7 +251,9 @@ static int ref_parts(acb_ptr out, const mob_ref_part *parts, int n,
 {
 	mob_ref_args a = { g->beta, g->beta_t, g->beta_b, g->sigma,
 			   NULL, NULL, NULL, NULL, NULL, NULL,
-			   g->tension ? g->beta_n : NULL, NULL, NULL };
+			   g->tension ? g->beta_n : NULL, NULL, NULL,
+			   g->viscous ? g->inv_vs : NULL,
+			   g->viscous ? g->inv_va : NULL };
 	int status = GSL_SUCCESS;
 	arb_t ratio;
 
@@ -511,7 +545,7 @@ static int ref_wall_model(acb_t m, const mob_params *p, mob_dir dir,
 	{
 		mob_ref_args a = { zero, zero, zero, g->sigma,
 				   NULL, NULL, NULL, NULL, NULL, NULL,
-				   NULL, NULL, NULL };
+				   NULL, NULL, NULL, NULL, NULL };
 
 		ref_bulk_ratio(m, model, g);
 		for (int i = 0; i < n; i++) {
@@ -669,7 +703,7 @@ static mob_ref_args time_args(const ref_times *r)
 	mob_ref_args a = { NULL, NULL, NULL, NULL, r->a_s, r->a_l, r->a_b,
 			   r->inv_s, r->inv_l, r->inv_b, NULL,
 			   r->tension ? r->a_t : NULL,
-			   r->tension ? r->inv_t : NULL };
+			   r->tension ? r->inv_t : NULL, NULL, NULL };
 
 	return a;
 }

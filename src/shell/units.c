@@ -41,6 +41,8 @@ static const struct dim_info dims[MOB_DIM_COUNT_] = {
 	[MOB_DIM_FREQUENCY] = { "frequency", "a frequency", -3, 12 },
 	[MOB_DIM_ANGFREQ] = { "angular frequency", "an angular frequency", 1, 0 },
 	[MOB_DIM_TIME] = { "time", "a time", -18, 0 },
+	[MOB_DIM_SURFACE_VISCOSITY] = { "surface viscosity",
+					"a surface viscosity", -12, 0 },
 };
 
 enum unit_flag {
@@ -77,6 +79,8 @@ static const struct unit units[] = {
 	{ "Hz", MOB_DIM_FREQUENCY, 0, U_PREFIX },
 	{ "rad/s", MOB_DIM_ANGFREQ, 0, U_PREFIX },
 	{ "s", MOB_DIM_TIME, 0, U_PREFIX },
+	{ "Pa.s.m", MOB_DIM_SURFACE_VISCOSITY, 0, U_PREFIX },
+	{ "N.s/m", MOB_DIM_SURFACE_VISCOSITY, 0, U_PREFIX },
 };
 
 struct prefix {

@@ -15,6 +15,7 @@ typedef enum mob_dim {
 	MOB_DIM_FREQUENCY,  /* Hz */
 	MOB_DIM_ANGFREQ,    /* rad/s */
 	MOB_DIM_TIME,       /* s */
+	MOB_DIM_SURFACE_VISCOSITY, /* Pa.s.m = N.s/m: etas, etaa */
 	MOB_DIM_COUNT_      /* number of dimensions, not a dimension */
 } mob_dim;
 
@@ -27,6 +28,7 @@ static inline const char *mob_dim_si_unit(mob_dim dim)
 		[MOB_DIM_TEMPERATURE] = "K", [MOB_DIM_TENSION] = "N/m",
 		[MOB_DIM_ENERGY] = "J", [MOB_DIM_FREQUENCY] = "Hz",
 		[MOB_DIM_ANGFREQ] = "rad/s", [MOB_DIM_TIME] = "s",
+		[MOB_DIM_SURFACE_VISCOSITY] = "Pa.s.m",
 	};
 
 	return (int)dim >= 0 && dim < MOB_DIM_COUNT_ ? unit[dim] : "";

@@ -48,6 +48,16 @@ static const mob_param_desc descs[MOB_P_COUNT_] = {
 			    MOB_RULE_MODULUS, 1e-12, 1e-1, 0,
 			    "membrane tension (normal part, in the bending.* columns)",
 			    NULL, "\\Sigma{}" },
+	/* membrane viscosities ~1e-10..1e-6 Pa s m (lipid bilayers to the
+	 * red-cell membrane); the typical range is wider still */
+	[MOB_P_ETAS] = { "etas", FIELD(etas), MOB_DIM_SURFACE_VISCOSITY,
+			 MOB_RULE_MODULUS, 1e-13, 1e-3, 0,
+			 "membrane surface shear viscosity (Kelvin-Voigt: ks + i omega etas)",
+			 NULL, "\\eta_s" },
+	[MOB_P_ETAA] = { "etaa", FIELD(etaa), MOB_DIM_SURFACE_VISCOSITY,
+			 MOB_RULE_MODULUS, 1e-13, 1e-3, 0,
+			 "membrane area-dilatation viscosity (ka + i omega etaa)",
+			 NULL, "\\eta_a" },
 };
 
 static const mob_param_desc ratio_C = {
@@ -320,6 +330,28 @@ double mob_tau_b(const mob_params *p)
 double mob_T_t(const mob_params *p)
 {
 	return over_modulus(4 * p->eta * p->z0, p->tension);
+}
+
+double mob_T_vs(const mob_params *p)
+{
+	return over_modulus(p->etas, p->ks);
+}
+
+double mob_T_va(const mob_params *p)
+{
+	return over_modulus(p->etas + p->etaa, p->ks + p->ka);
+}
+
+/* The viscosities over the fluid's 12 z0 eta (a finite nonzero length
+ * times a viscosity): 0 without them, inf for an infinite one. */
+double mob_inv_beta_vs(const mob_params *p)
+{
+	return p->etas / (12 * p->z0 * p->eta);
+}
+
+double mob_inv_beta_va(const mob_params *p)
+{
+	return (p->etas + p->etaa) / (12 * p->z0 * p->eta);
 }
 
 /* beta is linear in omega: omega = beta / beta(1). */

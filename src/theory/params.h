@@ -26,6 +26,9 @@ typedef struct mob_params {
 	double K;    /* trap stiffness, N/m */
 	double tension; /* membrane tension, N/m: adds tension q^2 to the
 			 * normal traction jump kb q^4 (tension.h) */
+	double etas; /* surface shear viscosity, Pa s m: Kelvin-Voigt, the
+		      * shear modulus becomes ks + i omega etas (viscous.h) */
+	double etaa; /* area-dilatation viscosity, Pa s m: ka + i omega etaa */
 } mob_params;
 
 /* The parameters, one row each, in the order of mob_params; every layer
@@ -34,7 +37,8 @@ typedef struct mob_params {
 typedef enum mob_param_id {
 	MOB_P_NONE = -1,
 	MOB_P_R, MOB_P_Z0, MOB_P_ETA, MOB_P_RHO, MOB_P_RHOP, MOB_P_T,
-	MOB_P_KS, MOB_P_KA, MOB_P_KB, MOB_P_K, MOB_P_TENSION,
+	MOB_P_KS, MOB_P_KA, MOB_P_KB, MOB_P_K, MOB_P_TENSION, MOB_P_ETAS,
+	MOB_P_ETAA,
 	MOB_P_COUNT_
 } mob_param_id;
 
@@ -136,6 +140,15 @@ double mob_T_b(const mob_params *p);     /* 4 eta z0^3/kb */
 double mob_tau_s(const mob_params *p);   /* eta z0/ks (the paper's ~37 us) */
 double mob_tau_b(const mob_params *p);   /* eta z0^3/kb (the paper's ~22 us) */
 double mob_T_t(const mob_params *p);     /* 4 eta z0/tension (tension.h) */
+double mob_T_vs(const mob_params *p);    /* etas/ks (viscous.h) */
+double mob_T_va(const mob_params *p);    /* (etas + etaa)/(ks + ka) */
+
+/* The reciprocals of the frequency-independent viscous groups
+ * beta_vs = 12 z0 eta/etas (transverse shear) and beta_va = 12 z0
+ * eta/(etas + etaa) (longitudinal): 0 without surface viscosity
+ * (viscous.h). */
+double mob_inv_beta_vs(const mob_params *p);
+double mob_inv_beta_va(const mob_params *p);
 
 /* Inverse of the groups: the angular frequency at which beta (or beta_b)
  * takes the given value.  Used by mobility beta=.. ranges. */

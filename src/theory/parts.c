@@ -7,6 +7,7 @@
 #include "steady.h"
 #include "tension.h"
 #include "unsteady.h"
+#include "viscous.h"
 
 void mob_groups_at(const mob_params *p, double omega, int unsteady,
 		   mob_groups *g)
@@ -21,6 +22,30 @@ void mob_groups_at(const mob_params *p, double omega, int unsteady,
 	g->sigma = unsteady ? mob_sigma(p, omega) : 0;
 	g->inv_T_t = 1 / mob_T_t(p);
 	g->inv_beta_n = 1 / mob_beta_n(p, omega);
+	g->inv_beta_vs = mob_inv_beta_vs(p);
+	g->inv_beta_va = mob_inv_beta_va(p);
+}
+
+/* The complex groups of viscous.h: longitudinal and transverse. */
+static double complex viscous_beta(const mob_groups *g)
+{
+	return mob_viscous_group(g->beta, g->inv_beta_va);
+}
+
+static double complex viscous_beta_t(const mob_groups *g)
+{
+	return mob_viscous_group(g->beta_t, g->inv_beta_vs);
+}
+
+/* The unsteady kernels with surface viscosity are not derived: refused
+ * (the shell says so before it gets here). */
+static int no_unsteady_viscosity(const mob_groups *g, mob_cresult *r)
+{
+	if (!mob_groups_viscous(g))
+		return GSL_SUCCESS;
+	r->val = NAN;
+	r->err_re = r->err_im = NAN;
+	return GSL_EUNIMPL;
 }
 
 /* The tension group and time from their reciprocals (INFINITY: none). */
@@ -56,12 +81,16 @@ static int no_unsteady_tension(const mob_groups *g, mob_cresult *r)
 
 static int par_shear_steady(const mob_groups *g, mob_cresult *r)
 {
+	if (mob_groups_viscous(g))
+		return mob_viscous_par_shear_e(viscous_beta(g),
+					       viscous_beta_t(g), r);
 	return mob_steady_par_shear_e(g->beta, g->beta_t, r);
 }
 
 static int par_shear_unsteady(const mob_groups *g, double tol, mob_cresult *r)
 {
-	return mob_unsteady_par_shear_e(g->beta, g->beta_t, g->sigma, tol, r);
+	return no_unsteady_viscosity(g, r) ? GSL_EUNIMPL
+		: mob_unsteady_par_shear_e(g->beta, g->beta_t, g->sigma, tol, r);
 }
 
 /* The shear parts are exact closed forms: bending= does not apply. */
@@ -69,6 +98,10 @@ static int par_shear_td(const mob_groups *g, double t, mob_bending_kind b,
 			mob_td *r)
 {
 	(void)b;
+	if (mob_groups_viscous(g))
+		return mob_viscous_td_par_shear_e(t, g->T_s, g->T_l,
+						  g->inv_beta_vs,
+						  g->inv_beta_va, r);
 	return mob_td_par_shear_e(t, g->T_s, g->T_l, r);
 }
 
@@ -76,11 +109,18 @@ static int par_shear_vacf(const mob_groups *g, double t, mob_bending_kind b,
 			  mob_result *r)
 {
 	(void)b;
+	if (mob_groups_viscous(g))
+		return mob_viscous_vacf_par_shear_e(t, g->T_s, g->T_l,
+						    g->inv_beta_vs,
+						    g->inv_beta_va, r);
 	return mob_vacf_par_shear_e(t, g->T_s, g->T_l, r);
 }
 
 static int par_shear_closed(const mob_groups *g, mob_cresult *r)
 {
+	if (mob_groups_viscous(g))
+		return mob_viscous_closed_par_shear_e(viscous_beta(g),
+						      viscous_beta_t(g), r);
 	return mob_closed_par_shear_e(g->beta, g->beta_t, r);
 }
 
@@ -123,19 +163,25 @@ static int par_bending_closed(const mob_groups *g, mob_cresult *r)
 
 static int perp_shear_steady(const mob_groups *g, mob_cresult *r)
 {
+	if (mob_groups_viscous(g))
+		return mob_viscous_perp_shear_e(viscous_beta(g), r);
 	return mob_steady_perp_shear_e(g->beta, r);
 }
 
 static int perp_shear_unsteady(const mob_groups *g, double tol,
 			       mob_cresult *r)
 {
-	return mob_unsteady_perp_shear_e(g->beta, g->sigma, tol, r);
+	return no_unsteady_viscosity(g, r) ? GSL_EUNIMPL
+		: mob_unsteady_perp_shear_e(g->beta, g->sigma, tol, r);
 }
 
 static int perp_shear_td(const mob_groups *g, double t, mob_bending_kind b,
 			 mob_td *r)
 {
 	(void)b;
+	if (mob_groups_viscous(g))
+		return mob_viscous_td_perp_shear_e(t, g->T_l, g->inv_beta_va,
+						   r);
 	return mob_td_perp_shear_e(t, g->T_l, r);
 }
 
@@ -143,11 +189,16 @@ static int perp_shear_vacf(const mob_groups *g, double t, mob_bending_kind b,
 			   mob_result *r)
 {
 	(void)b;
+	if (mob_groups_viscous(g))
+		return mob_viscous_vacf_perp_shear_e(t, g->T_l,
+						     g->inv_beta_va, r);
 	return mob_vacf_perp_shear_e(t, g->T_l, r);
 }
 
 static int perp_shear_closed(const mob_groups *g, mob_cresult *r)
 {
+	if (mob_groups_viscous(g))
+		return mob_viscous_closed_perp_shear_e(viscous_beta(g), r);
 	return mob_closed_perp_shear_e(g->beta, r);
 }
 

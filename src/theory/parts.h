@@ -23,7 +23,16 @@ typedef struct mob_groups {
 	/* tension (tension.h), last and zero without it, so that a set of
 	 * groups written without them has none: 1/T_t and 1/beta_n */
 	double inv_T_t, inv_beta_n;
+	/* surface viscosity (viscous.h), zero without it: 1/beta_vs =
+	 * etas/(12 z0 eta) and 1/beta_va = (etas + etaa)/(12 z0 eta) */
+	double inv_beta_vs, inv_beta_va;
 } mob_groups;
+
+/* Whether g carries surface viscosity (the shear parts of viscous.h). */
+static inline int mob_groups_viscous(const mob_groups *g)
+{
+	return g->inv_beta_vs != 0 || g->inv_beta_va != 0;
+}
 
 /* The groups of p at omega; sigma only with fluid inertia (else 0). */
 void mob_groups_at(const mob_params *p, double omega, int unsteady,

@@ -10,8 +10,18 @@ static int has_tension(arb_srcptr x)
 	return x != NULL;
 }
 
+/* Viscosity's groups are given only for sets with etas or etaa > 0. */
+static int has_viscosity(const mob_ref_args *a)
+{
+	return a->inv_vs != NULL;
+}
+
 static int par_shear_steady(acb_t v, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_steady_arb(v, MOB_PAR, a->beta,
+						  a->beta_t, a->inv_vs,
+						  a->inv_va);
 	return mob_ref_steady_par_shear_arb(v, a->beta, a->beta_t);
 }
 
@@ -60,6 +70,10 @@ static int par_bending_vacf(arb_t v, const mob_ref_args *a)
 
 static int perp_shear_steady(acb_t v, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_steady_arb(v, MOB_PERP, a->beta,
+						  a->beta_t, a->inv_vs,
+						  a->inv_va);
 	return mob_ref_steady_perp_shear_arb(v, a->beta);
 }
 

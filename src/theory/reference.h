@@ -108,6 +108,14 @@ int mob_ref_tension_vacf_arb(arb_t v, mob_dir dir, const arb_t a_b,
 			     const arb_t a_t, const arb_t inv_b,
 			     const arb_t inv_t);
 
+/* The shear parts with surface viscosity (viscous.h) through the closed
+ * forms of closed.h at the complex groups 1/(1/beta + i inv_v) (ref_viscous.c);
+ * beta, beta_t as for the steady parts, inv_vs and inv_va >= 0 (+inf: the
+ * wall). */
+int mob_ref_viscous_steady_arb(acb_t v, mob_dir dir, const arb_t beta,
+			       const arb_t beta_t, const arb_t inv_vs,
+			       const arb_t inv_va);
+
 /* The part table of the references: row i is the twin of row i of
  * mob_parts (parts.h), the same part of the same direction.  Its kernels
  * take what they need of these (the others may be NULL). */
@@ -116,6 +124,9 @@ typedef struct mob_ref_args {
 	arb_srcptr a_s, a_l, a_b, inv_s, inv_l, inv_b; /* time domain */
 	/* tension (NULL: none): beta_n = 8 z0 eta omega/tension; t/T_t, 1/T_t */
 	arb_srcptr beta_n, a_t, inv_t;
+	/* surface viscosity (NULL: none): etas/(12 z0 eta), (etas +
+	 * etaa)/(12 z0 eta) (viscous.h) */
+	arb_srcptr inv_vs, inv_va;
 } mob_ref_args;
 
 typedef struct mob_ref_part {
