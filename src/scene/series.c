@@ -88,12 +88,47 @@ int mob_series_check_tension(const mob_params *p, const mob_request *rq,
 	return GSL_SUCCESS;
 }
 
+/* Surface viscosity (viscous.h) enters the steady first-order shear
+ * parts of translation only: the unsteady kernels, the terms of
+ * order=3|5, tension's normal part (which shares no kernel, but whose
+ * combination with it is not tested) and the rotational parts are
+ * derived without it. */
+static int viscous_scanned(const mob_request *rq)
+{
+	mob_param_id id = rq->scan ? mob_param_desc_id(rq->scan) : MOB_P_NONE;
+
+	return id == MOB_P_ETAS || id == MOB_P_ETAA;
+}
+
+int mob_series_check_viscous(const mob_params *p, const mob_request *rq,
+			     char *msg, size_t n)
+{
+	const char *what = NULL;
+
+	if (p->etas == 0 && p->etaa == 0 && !viscous_scanned(rq))
+		return GSL_SUCCESS;
+	if (mob_model_has_inertia(rq->model))
+		what = "model=unsteady has no surface viscosity (its kernels with fluid inertia are not derived); use model=steady";
+	else if (mob_model_order(rq->model) > 1)
+		what = "order=3|5 have no surface viscosity (their eps^3 and eps^5 terms are elastic); use order=1";
+	else if (p->tension > 0)
+		what = "tension with surface viscosity is not derived; use tension=0";
+	else if (rq->q == MOB_Q_ROTATION || rq->q == MOB_Q_COUPLING)
+		what = "rotation and coupling have no surface viscosity (their kernels are elastic); use mobility, friction, psd, msd, vacf, td or minalpha";
+	if (!what)
+		return GSL_SUCCESS;
+	snprintf(msg, n, "etas = %g Pa.s.m, etaa = %g Pa.s.m: %s, or etas=0 etaa=0",
+		 p->etas, p->etaa, what);
+	return GSL_EDOM;
+}
+
 int mob_series_check(const mob_params *p, const mob_request *rq, char *msg,
 		     size_t n)
 {
 	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
 
-	if (mob_series_check_tension(p, rq, msg, n))
+	if (mob_series_check_tension(p, rq, msg, n) ||
+	    mob_series_check_viscous(p, rq, msg, n))
 		return GSL_EDOM;
 	if (qd->range_check && qd->range_check(p, rq, msg, n))
 		return GSL_EOVRFLW;

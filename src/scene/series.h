@@ -62,6 +62,10 @@ int mob_series_column(const mob_request *rq, const char *name);
  * asks for what has none: model=unsteady or bending=fit (tension.h). */
 int mob_series_check_tension(const mob_params *p, const mob_request *rq,
 			     char *msg, size_t n);
+/* The same for surface viscosity (etas, etaa; viscous.h): model=unsteady,
+ * order=3|5, tension, rotation and coupling have none. */
+int mob_series_check_viscous(const mob_params *p, const mob_request *rq,
+			     char *msg, size_t n);
 
 /* Checks what rows cannot: the quantity's range check (psd: no overflow
  * with K = 0; GSL_EOVRFLW), and that the mobility the request evaluates

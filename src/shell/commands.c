@@ -658,6 +658,22 @@ static void show_validity(FILE *out, const mob_params *p)
 		p->z0 / p->R, MOB_WALL_EXACT_H_MIN);
 }
 
+/* The surface viscosity's scales (viscous.h), when it has one: the
+ * Kelvin-Voigt times and the frequency-independent groups. */
+static void show_viscous(FILE *out, const mob_params *p)
+{
+	char buf[64];
+
+	if (p->etas == 0 && p->etaa == 0)
+		return;
+	show_scale(out, "T_vs", mob_T_vs(p), MOB_DIM_TIME, "shear Kelvin-Voigt time etas/ks");
+	show_scale(out, "T_va", mob_T_va(p), MOB_DIM_TIME, "area Kelvin-Voigt time (etas + etaa)/(ks + ka)");
+	snprintf(buf, sizeof buf, "%.4g", 1 / mob_inv_beta_vs(p));
+	show_line(out, "beta_vs", buf, "12 z0 eta/etas: beta_t with ks = 0, -i beta_vs at every f");
+	snprintf(buf, sizeof buf, "%.4g", 1 / mob_inv_beta_va(p));
+	show_line(out, "beta_va", buf, "12 z0 eta/(etas + etaa): beta with ks + ka = 0");
+}
+
 static void show_set(mob_session *s, const mob_set *set)
 {
 	const mob_params *p = &set->p;
@@ -691,6 +707,7 @@ static void show_set(mob_session *s, const mob_set *set)
 	show_scale(s->out, "T_b", mob_T_b(p), MOB_DIM_TIME, "bending time 4 eta z0^3/kb");
 	if (p->tension > 0)
 		show_scale(s->out, "T_t", mob_T_t(p), MOB_DIM_TIME, "tension time 4 eta z0/tension");
+	show_viscous(s->out, p);
 	show_scale(s->out, "tau_s", mob_tau_s(p), MOB_DIM_TIME, "eta z0/ks (the paper's ~37 us)");
 	show_scale(s->out, "tau_b", mob_tau_b(p), MOB_DIM_TIME, "eta z0^3/kb (the paper's ~22 us)");
 	show_scale(s->out, "tau_f", mob_bulk_times_of(p).tau_f, MOB_DIM_TIME, "rho R^2/eta, vorticity diffusion over R (model=unsteady)");
@@ -981,7 +998,7 @@ static const mob_command commands[] = {
 	  NULL, "new z15 from rbc z0=1.5R label=\"z_0 = 1.5 R\"", 0 },
 	{ "use", cmd_use, "use NAME", "make a set current", NULL, "use rbc", 0 },
 	{ "set", cmd_set, "set KEY=VALUE ... | set NAME.KEY=VALUE ...",
-	  "change parameters of the current (or the named) set; keys R z0 eta rho rhop T ks ka C kb K tension, and label (the legend entry, markup; \"\" for the set's name)",
+	  "change parameters of the current (or the named) set; keys R z0 eta rho rhop T ks ka C kb K tension etas etaa, and label (the legend entry, markup; \"\" for the set's name)",
 	  NULL, "set z0=2R ks=5uN/m kb=50kT", 0 },
 	{ "show", cmd_show, "show [NAME]",
 	  "print a set with units, derived scales, validity notes, and per model whether the first-order theory holds (the least Re mu/Re mu_bulk over all frequencies, par and perp) and what a point costs", NULL,
