@@ -1,0 +1,430 @@
+/* test_viscous.c - the shear parts with surface viscosity (viscous.h):
+ * passivity (the sign of i omega etas), equipartition of the PSD, the
+ * purely viscous membrane (ks = 0: a real constant), etas -> 0 (the
+ * elastic membrane) and etas -> inf (the wall), the Arb twin
+ * (ref_viscous.c, closed forms at complex arguments) and the exact time
+ * domain against the FDT of the steady mobility (fdt.h). */
+#include <check.h>
+#include <complex.h>
+#include <math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <acb.h>
+#include "fdt.h"
+#include "model.h"
+#include "params.h"
+#include "parts.h"
+#include "reference.h"
+#include "viscous.h"
+#include "tol.h"
+#include "check_run.h"
+
+static const mob_dir dirs[2] = { MOB_PAR, MOB_PERP };
+static const double shear_walls[2] = { -15.0 / 32, -3.0 / 16 };
+
+/* The rbc set with surface viscosities (a red-cell membrane has etas ~
+ * 1e-7 Pa s m; lipid bilayers ~1e-9). */
+static mob_params viscous(double ks, double etas, double etaa)
+{
+	mob_params p = mob_params_default();
+
+	p.ks = ks;
+	p.ka = 100 * ks;
+	p.etas = etas;
+	p.etaa = etaa;
+	return p;
+}
+
+#define NSETS 4
+static mob_params set_at(int k)
+{
+	switch (k) {
+	case 0: return viscous(5e-6, 1e-9, 0);
+	case 1: return viscous(5e-6, 1e-7, 1e-6);
+	case 2: return viscous(0, 1e-8, 0);	/* purely viscous shear */
+	default: return viscous(5e-6, 0, 1e-9);
+	}
+}
+
+/* The shear part (row 0 of the part table) at omega. */
+static int shear_at(const mob_params *p, mob_dir dir, double omega,
+		    mob_cresult *r)
+{
+	mob_groups g;
+	int n;
+	const mob_part *parts = mob_parts(dir, &n);
+
+	mob_groups_at(p, omega, 0, &g);
+	return parts[0].steady(&g, r);
+}
+
+/* Re Delta mu <= 0 and Im Delta mu >= 0 for every part, and Re mu > 0,
+ * at every frequency (1e-6..1e14 Hz): the membrane only dissipates.
+ * With the other sign (ks - i omega etas) the purely viscous set has a
+ * pole on the integration path and the integrand's real part changes
+ * sign: this fails. */
+START_TEST(test_passivity)
+{
+	int ok = 1;
+
+	for (int k = 0; k < NSETS; k++) {
+		mob_params p = set_at(k);
+
+		for (int d = 0; d < 2; d++)
+			for (double f = 1e-6; f < 1e14; f *= 3.7) {
+				mob_mobility m;
+				int st = mob_model_mobility(&p, dirs[d],
+							    2 * M_PI * f,
+							    MOB_STEADY, &m);
+
+				ok &= st == GSL_SUCCESS;
+				for (int i = 0; i < m.nparts; i++) {
+					ok &= creal(m.part[i].val) <= 0;
+					ok &= cimag(m.part[i].val) >= 0;
+				}
+				ok &= 1 + creal(m.total.val) > 0;
+				if (!ok) {
+					fprintf(stderr, "set %d dir %d f %g: %g %g\n",
+						k, d, f, creal(m.part[0].val),
+						cimag(m.part[0].val));
+					ck_abort_msg("passivity");
+				}
+			}
+	}
+}
+END_TEST
+
+/* Equipartition as in test_tension.c: (1/pi) int S domega = kB T/K, QAG
+ * in ln omega over [1e-10, 1e20] rad/s at 1e-12, tails below 1e-13 kT/K;
+ * tolerance 1e-8.  A viscous membrane keeps Delta mu finite at high
+ * frequency, where S ~ 2 kT mu0 Re m/omega^2 still falls fast enough. */
+typedef struct psd_ctx {
+	mob_params p;
+	mob_dir dir;
+} psd_ctx;
+
+static double psd_integrand(double u, void *v)
+{
+	psd_ctx *c = v;
+	double omega = exp(u);
+	mob_psd s;
+
+	mob_model_psd(&c->p, c->dir, omega, c->p.K, MOB_STEADY, &s);
+	return omega * s.psd.val / M_PI;
+}
+
+START_TEST(test_psd_equipartition)
+{
+	gsl_integration_workspace *w = gsl_integration_workspace_alloc(4000);
+	int ok = 1;
+
+	for (int k = 0; k < NSETS; k++)
+		for (int d = 0; d < 2; d++) {
+			psd_ctx c = { set_at(k), dirs[d] };
+			gsl_function f = { psd_integrand, &c };
+			double val, err, want = MOB_KB * c.p.T / c.p.K;
+			char what[64];
+
+			gsl_integration_qag(&f, log(1e-10), log(1e20), 0,
+					    1e-12, 4000, GSL_INTEG_GAUSS41, w,
+					    &val, &err);
+			snprintf(what, sizeof what, "equipartition set %d dir %d",
+				 k, d);
+			ok &= tol_check(what, val, want, err, 1e-8, 0);
+		}
+	gsl_integration_workspace_free(w);
+	ck_assert(ok);
+}
+END_TEST
+
+/* ks = 0: beta_t = -i beta_vs at every omega, so the shear part is one
+ * real number at every frequency (the same group bit for bit: beta_t =
+ * inf, -i/v), between the bulk (0) and the wall; with ka = 0 too the
+ * longitudinal group is -i beta_va, and so are both directions. */
+START_TEST(test_purely_viscous_constant)
+{
+	mob_params p = viscous(0, 1e-8, 1e-9);
+	int ok = 1;
+
+	for (int d = 0; d < 2; d++) {
+		mob_cresult r0;
+
+		ck_assert_int_eq(shear_at(&p, dirs[d], 1e-3, &r0), GSL_SUCCESS);
+		ok &= cimag(r0.val) == 0;
+		ok &= creal(r0.val) < 0 && creal(r0.val) > shear_walls[d];
+		for (double omega = 1e-3; omega < 1e15; omega *= 11) {
+			mob_cresult r;
+
+			shear_at(&p, dirs[d], omega, &r);
+			ok &= r.val == r0.val;
+		}
+	}
+	ck_assert_msg(ok, "a purely viscous membrane's shear part is a real constant");
+}
+END_TEST
+
+/* etas -> 0: the elastic shear of steady.c (tables, ~9e-15 of Arb) and
+ * the quadrature here (~1e-15) agree to 2e-14 of each part; etas = 0 is
+ * the elastic path itself, bit for bit. */
+START_TEST(test_small_viscosity_is_elastic)
+{
+	int ok = 1;
+
+	for (int d = 0; d < 2; d++)
+		for (double f = 1e-6; f < 1e12; f *= 7.3) {
+			mob_params e = viscous(5e-6, 0, 0);
+			mob_params v = viscous(5e-6, 1e-40, 1e-40);
+			mob_cresult a, b;
+			char what[64];
+
+			shear_at(&e, dirs[d], 2 * M_PI * f, &a);
+			shear_at(&v, dirs[d], 2 * M_PI * f, &b);
+			snprintf(what, sizeof what, "etas->0 dir %d f %g", d, f);
+			ok &= tol_check(what, creal(b.val), creal(a.val),
+					b.err_re, 2e-14, 0);
+			ok &= tol_check(what, cimag(b.val), cimag(a.val),
+					b.err_im, 2e-14, 0);
+		}
+	ck_assert(ok);
+}
+END_TEST
+
+/* etas, etaa -> inf: the wall for the shear part at every omega > 0, the
+ * distance to it falling like 1/etas (beta_v -> 0: the integrand's change
+ * is O(beta_v log beta_v)). */
+START_TEST(test_large_viscosity_wall)
+{
+	int ok = 1;
+
+	for (int d = 0; d < 2; d++) {
+		double prev = INFINITY;
+
+		for (double eta_s = 1e-6; eta_s <= 1e2; eta_s *= 100) {
+			mob_params p = viscous(5e-6, eta_s, eta_s);
+			mob_cresult r;
+			double dist;
+
+			shear_at(&p, dirs[d], 2 * M_PI * 1e3, &r);
+			dist = cabs(r.val - shear_walls[d]);
+			ok &= dist < prev / 20;
+			prev = dist;
+		}
+		ok &= prev < 1e-7;
+		{
+			mob_params p = viscous(5e-6, INFINITY, INFINITY);
+			mob_cresult r;
+
+			shear_at(&p, dirs[d], 2 * M_PI * 1e3, &r);
+			ok &= r.val == shear_walls[d];
+		}
+	}
+	ck_assert_msg(ok, "etas -> inf is the wall");
+}
+END_TEST
+
+/* The Arb twin: both parts within 1e-12 (the accuracy contract of the
+ * steady mobility), and within the fast path's own err. */
+START_TEST(test_arb_steady)
+{
+	int ok = 1;
+
+	for (int k = 0; k < NSETS; k++) {
+		mob_params p = set_at(k);
+
+		for (int d = 0; d < 2; d++)
+			for (double f = 1e-5; f < 1e13; f *= 13.1) {
+				double omega = 2 * M_PI * f;
+				mob_groups g;
+				mob_cresult r;
+				arb_t b, bt, vs, va;
+				acb_t v;
+				char what[64];
+
+				mob_groups_at(&p, omega, 0, &g);
+				shear_at(&p, dirs[d], omega, &r);
+				arb_init(b); arb_init(bt); arb_init(vs);
+				arb_init(va); acb_init(v);
+				if (isinf(g.beta)) arb_pos_inf(b);
+				else arb_set_d(b, g.beta);
+				if (isinf(g.beta_t)) arb_pos_inf(bt);
+				else arb_set_d(bt, g.beta_t);
+				arb_set_d(vs, g.inv_beta_vs);
+				arb_set_d(va, g.inv_beta_va);
+				ck_assert_int_eq(mob_ref_viscous_steady_arb(
+					v, dirs[d], b, bt, vs, va), GSL_SUCCESS);
+				snprintf(what, sizeof what, "arb set %d dir %d f %g",
+					 k, d, f);
+				ok &= tol_check(what, creal(r.val),
+						arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR),
+						r.err_re, 1e-12, 1e-300);
+				ok &= tol_check(what, cimag(r.val),
+						arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR),
+						r.err_im, 1e-12, 1e-300);
+				ok &= fabs(creal(r.val) - arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR)) <= r.err_re;
+				ok &= fabs(cimag(r.val) - arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR)) <= r.err_im;
+				arb_clear(b); arb_clear(bt); arb_clear(vs);
+				arb_clear(va); acb_clear(v);
+			}
+	}
+	ck_assert(ok);
+}
+END_TEST
+
+/* The closed forms (bench's second route) against the quadrature:
+ * within the sum of both errs, and 1e-12. */
+START_TEST(test_closed_route)
+{
+	int ok = 1;
+
+	for (int k = 0; k < NSETS; k++) {
+		mob_params p = set_at(k);
+
+		for (double f = 1e-3; f < 1e10; f *= 17) {
+			mob_groups g;
+			mob_cresult q, c;
+			double complex b, bt;
+			char what[64];
+
+			mob_groups_at(&p, 2 * M_PI * f, 0, &g);
+			b = mob_viscous_group(g.beta, g.inv_beta_va);
+			bt = mob_viscous_group(g.beta_t, g.inv_beta_vs);
+			mob_viscous_par_shear_e(b, bt, &q);
+			ck_assert_int_eq(mob_viscous_closed_par_shear_e(b, bt, &c),
+					 GSL_SUCCESS);
+			snprintf(what, sizeof what, "closed par set %d f %g", k, f);
+			ok &= tol_check(what, cabs(c.val - q.val), 0, 0, 0,
+					fmax(1e-12 * cabs(q.val),
+					     c.err_re + q.err_re + c.err_im + q.err_im));
+			mob_viscous_perp_shear_e(b, &q);
+			mob_viscous_closed_perp_shear_e(b, &c);
+			snprintf(what, sizeof what, "closed perp set %d f %g", k, f);
+			ok &= tol_check(what, cabs(c.val - q.val), 0, 0, 0,
+					fmax(1e-12 * cabs(q.val),
+					     c.err_re + q.err_re + c.err_im + q.err_im));
+		}
+	}
+	ck_assert(ok);
+}
+END_TEST
+
+/* The exact Debye time domain against the FDT of the steady shear part
+ * (an independent route through fdt.h): MSD ratio and rate of the shear
+ * part, 1 + (R/z0) ... here per R/z0 without the ratio, at 1e-9 (the
+ * FDT works to 1e-10 here) plus both errs.  The part jumps at t = 0
+ * (Delta mu -> a constant at high frequency): no_jump = 0. */
+typedef struct fdt_part {
+	const mob_params *p;
+	mob_dir dir;
+} fdt_part;
+
+static int fdt_shear(double omega, void *vc, double complex *m, double *err)
+{
+	const fdt_part *c = vc;
+	mob_cresult r;
+	int st = shear_at(c->p, c->dir, omega, &r);
+
+	*m = r.val;
+	*err = r.err_re;
+	return st;
+}
+
+START_TEST(test_time_domain_fdt)
+{
+	int ok = 1;
+
+	for (int k = 0; k < NSETS; k++) {
+		mob_params p = set_at(k);
+
+		for (int d = 0; d < 2; d++)
+			for (double t = 1e-8; t < 10; t *= 31) {
+				fdt_part c = { &p, dirs[d] };
+				mob_result ratio, rate;
+				mob_groups g;
+				mob_td td;
+				int n;
+				const mob_part *parts = mob_parts(dirs[d], &n);
+				char what[64];
+
+				mob_groups_at(&p, 0, 0, &g);
+				ck_assert_int_eq(parts[0].td(&g, t, MOB_BEND_EXACT, &td),
+						 GSL_SUCCESS);
+				mob_fdt_msd_rate_e(fdt_shear, &c, t, 1e-10, 0,
+						   &ratio, &rate);
+				/* ratio = -Delta (per R/z0): MSD/(2 D0 t) of the
+				 * correction alone; rate = -(Delta + t Delta') */
+				snprintf(what, sizeof what, "fdt set %d dir %d t %g",
+					 k, d, t);
+				ok &= tol_check(what, -ratio.val, td.delta.val,
+						ratio.err + td.delta.err, 1e-9,
+						ratio.err + td.delta.err);
+				ok &= tol_check(what, -rate.val,
+						td.delta.val + td.tdp.val,
+						rate.err + td.tdp.err, 1e-9,
+						rate.err + td.delta.err + td.tdp.err);
+			}
+	}
+	ck_assert(ok);
+}
+END_TEST
+
+/* The VACF is d/dt of the rate: Delta mu(t)/mu0 = -d(Delta + t Delta')/dt
+ * (per R/z0), by a central difference in ln t with step 1e-3 (error
+ * ~1e-7 relative: h^2/6 times the third log-derivative, O(1)), checked
+ * at 1e-5. */
+START_TEST(test_vacf_is_rate_derivative)
+{
+	const double h = 1e-3;
+	int ok = 1;
+
+	for (int k = 0; k < NSETS; k++) {
+		mob_params p = set_at(k);
+
+		for (int d = 0; d < 2; d++)
+			for (double t = 1e-7; t < 1; t *= 29) {
+				mob_groups g;
+				mob_td a, b;
+				mob_result v;
+				int n;
+				const mob_part *parts = mob_parts(dirs[d], &n);
+				double diff;
+				char what[64];
+
+				mob_groups_at(&p, 0, 0, &g);
+				parts[0].td(&g, t * exp(h), MOB_BEND_EXACT, &a);
+				parts[0].td(&g, t * exp(-h), MOB_BEND_EXACT, &b);
+				parts[0].vacf(&g, t, MOB_BEND_EXACT, &v);
+				diff = -((a.delta.val + a.tdp.val) -
+					 (b.delta.val + b.tdp.val)) / (2 * h * t);
+				snprintf(what, sizeof what, "vacf set %d dir %d t %g",
+					 k, d, t);
+				ok &= tol_check(what, v.val, diff, v.err, 1e-5,
+						1e-12 / t);
+			}
+	}
+	ck_assert(ok);
+}
+END_TEST
+
+static Suite *viscous_suite(void)
+{
+	Suite *s = suite_create("viscous");
+	TCase *tc = tcase_create("viscous");
+
+	tcase_set_timeout(tc, 600);
+	tcase_add_test(tc, test_passivity);
+	tcase_add_test(tc, test_psd_equipartition);
+	tcase_add_test(tc, test_purely_viscous_constant);
+	tcase_add_test(tc, test_small_viscosity_is_elastic);
+	tcase_add_test(tc, test_large_viscosity_wall);
+	tcase_add_test(tc, test_arb_steady);
+	tcase_add_test(tc, test_closed_route);
+	tcase_add_test(tc, test_time_domain_fdt);
+	tcase_add_test(tc, test_vacf_is_rate_derivative);
+	suite_add_tcase(s, tc);
+	return s;
+}
+
+int main(void)
+{
+	return mob_check_run(viscous_suite());
+}
