@@ -405,6 +405,81 @@ START_TEST(test_vacf_is_rate_derivative)
 }
 END_TEST
 
+/* The Arb twin of the time domain (ref_viscous.c: acb_calc_integrate of
+ * the same Debye integrals): Delta, t Delta' and the VACF within 1e-12 of
+ * each (the quadrature here errs by ~1e-15; the contract of timedomain.h
+ * is 1e-10) or 1e-16 absolute per R/z0 (1e-16/t for the VACF, 1/s), and
+ * within the fast err plus that floor. */
+static void arb_time(arb_t a, double t, double T)
+{
+	if (T == 0)
+		arb_pos_inf(a);
+	else if (isinf(T))
+		arb_zero(a);
+	else
+		arb_set_d(a, t / T);
+}
+
+static int arb_close(const char *what, double got, const arb_t want,
+		     double err, double floor)
+{
+	double w = arf_get_d(arb_midref(want), ARF_RND_NEAR);
+
+	return tol_check(what, got, w, err, 1e-12, floor) &&
+	       fabs(got - w) <= err + floor;
+}
+
+START_TEST(test_arb_time_domain)
+{
+	int ok = 1;
+
+	for (int k = 0; k < NSETS; k++) {
+		mob_params p = set_at(k);
+		mob_groups g;
+
+		mob_groups_at(&p, 0, 0, &g);
+		for (int d = 0; d < 2; d++)
+			for (double t = 1e-9; t < 100; t *= 47) {
+				int n;
+				const mob_part *parts = mob_parts(dirs[d], &n);
+				arb_t as, al, is, il, vs, va, delta, tdp, v;
+				mob_td td;
+				mob_result vacf;
+				char what[64];
+
+				arb_init(as); arb_init(al); arb_init(is);
+				arb_init(il); arb_init(vs); arb_init(va);
+				arb_init(delta); arb_init(tdp); arb_init(v);
+				arb_time(as, t, g.T_s);
+				arb_time(al, t, g.T_l);
+				arb_time(is, 1, g.T_s);
+				arb_time(il, 1, g.T_l);
+				arb_set_d(vs, g.inv_beta_vs);
+				arb_set_d(va, g.inv_beta_va);
+				parts[0].td(&g, t, MOB_BEND_EXACT, &td);
+				parts[0].vacf(&g, t, MOB_BEND_EXACT, &vacf);
+				ck_assert_int_eq(mob_ref_viscous_td_arb(delta, tdp,
+					dirs[d], as, al, vs, va), GSL_SUCCESS);
+				ck_assert_int_eq(mob_ref_viscous_vacf_arb(v,
+					dirs[d], as, al, is, il, vs, va),
+					GSL_SUCCESS);
+				snprintf(what, sizeof what, "arb td set %d dir %d t %g",
+					 k, d, t);
+				ok &= arb_close(what, td.delta.val, delta,
+						td.delta.err, 1e-16);
+				ok &= arb_close(what, td.tdp.val, tdp, td.tdp.err,
+						1e-16);
+				ok &= arb_close(what, vacf.val, v, vacf.err,
+						1e-16 / t);
+				arb_clear(as); arb_clear(al); arb_clear(is);
+				arb_clear(il); arb_clear(vs); arb_clear(va);
+				arb_clear(delta); arb_clear(tdp); arb_clear(v);
+			}
+	}
+	ck_assert(ok);
+}
+END_TEST
+
 static Suite *viscous_suite(void)
 {
 	Suite *s = suite_create("viscous");
@@ -420,6 +495,7 @@ static Suite *viscous_suite(void)
 	tcase_add_test(tc, test_closed_route);
 	tcase_add_test(tc, test_time_domain_fdt);
 	tcase_add_test(tc, test_vacf_is_rate_derivative);
+	tcase_add_test(tc, test_arb_time_domain);
 	suite_add_tcase(s, tc);
 	return s;
 }

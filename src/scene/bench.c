@@ -301,6 +301,99 @@ static int error_kernel(const void *ctx, const mob_params *p, double f,
 	return status;
 }
 
+/* ---- viscous lines -------------------------------------------------------- */
+
+/* The shear parts with surface viscosity (viscous.h) on the default set
+ * with a bilayer-like etas = 1 nPa.s.m and etaa = 10 nPa.s.m: the
+ * quadrature (the parts' steady kernel) and the closed forms (bench's
+ * second route), each against the Arb twin (ref_viscous.c) fed the same
+ * double groups. */
+typedef struct viscous_line {
+	const char *name;
+	int closed;	/* 1: the closed forms, else the quadrature */
+	double lo, hi;	/* frequency, Hz */
+	long points, samples;
+} viscous_line;
+
+static const viscous_line viscous_lines[] = {
+	{ "viscous_quad", 0, 1e-2, 1e10, 4000, 40 },
+	{ "viscous_closed", 1, 1e-2, 1e10, 4000, 40 },
+};
+
+static mob_params viscous_set(const mob_params *p)
+{
+	mob_params q = *p;
+
+	q.etas = 1e-9;
+	q.etaa = 1e-8;
+	return q;
+}
+
+static int viscous_shear(const viscous_line *l, const mob_groups *g,
+			 mob_dir dir, mob_cresult *r)
+{
+	int n;
+	const mob_part *shear = &mob_parts(dir, &n)[0];
+
+	return l->closed ? shear->closed(g, r) : shear->steady(g, r);
+}
+
+static int run_viscous(const void *ctx, const mob_params *p, double f)
+{
+	mob_params q = viscous_set(p);
+	mob_groups g;
+
+	mob_groups_at(&q, 2 * M_PI * f, 0, &g);
+	for (int d = MOB_PAR; d <= MOB_PERP; d++) {
+		mob_cresult r;
+		int status = viscous_shear(ctx, &g, (mob_dir)d, &r);
+
+		if (status)
+			return status;
+	}
+	return GSL_SUCCESS;
+}
+
+static void arb_set_group(arb_t b, double x)
+{
+	if (isinf(x))
+		arb_pos_inf(b);
+	else
+		arb_set_d(b, x);
+}
+
+static int error_viscous(const void *ctx, const mob_params *p, double f,
+			 double *err)
+{
+	mob_params q = viscous_set(p);
+	mob_groups g;
+	arb_t b, bt, vs, va;
+	acb_t v;
+	int status = GSL_SUCCESS;
+
+	*err = 0;
+	mob_groups_at(&q, 2 * M_PI * f, 0, &g);
+	arb_init(b); arb_init(bt); arb_init(vs); arb_init(va);
+	acb_init(v);
+	arb_set_group(b, g.beta);
+	arb_set_group(bt, g.beta_t);
+	arb_set_group(vs, g.inv_beta_vs);
+	arb_set_group(va, g.inv_beta_va);
+	for (int d = MOB_PAR; d <= MOB_PERP && !status; d++) {
+		mob_cresult r;
+
+		status = viscous_shear(ctx, &g, (mob_dir)d, &r);
+		if (!status)
+			status = mob_ref_viscous_steady_arb(v, (mob_dir)d, b,
+							    bt, vs, va);
+		if (!status)
+			*err = fmax(*err, part_error(r, v));
+	}
+	arb_clear(b); arb_clear(bt); arb_clear(vs); arb_clear(va);
+	acb_clear(v);
+	return status;
+}
+
 /* ---- the table ----------------------------------------------------------- */
 
 static int cancelled(volatile sig_atomic_t *cancel)
@@ -391,6 +484,21 @@ static int bench_quantities(bench_out *b)
 			if (status)
 				return status;
 		}
+	}
+	return 0;
+}
+
+static int bench_viscous(bench_out *b)
+{
+	for (size_t i = 0; i < sizeof viscous_lines / sizeof viscous_lines[0];
+	     i++) {
+		const viscous_line *l = &viscous_lines[i];
+		bench_method m = { l->name, l->lo, l->hi, l->points,
+				   l->samples, run_viscous, error_viscous, l };
+		int status = bench_line(b, &m);
+
+		if (status)
+			return status;
 	}
 	return 0;
 }
@@ -530,6 +638,10 @@ static int longest_name(void)
 	for (size_t i = 0; i < sizeof kernels / sizeof kernels[0]; i++)
 		if ((int)strlen(kernels[i].name) > w)
 			w = (int)strlen(kernels[i].name);
+	for (size_t i = 0; i < sizeof viscous_lines / sizeof viscous_lines[0];
+	     i++)
+		if ((int)strlen(viscous_lines[i].name) > w)
+			w = (int)strlen(viscous_lines[i].name);
 	if ((int)strlen(SIM_BENCH_NAME) > w)
 		w = (int)strlen(SIM_BENCH_NAME);
 	return w > (int)strlen(FIT_LINE) ? w : (int)strlen(FIT_LINE);
@@ -557,6 +669,8 @@ int mob_bench_run_opts(FILE *out, mob_table_fmt fmt, int precision,
 	status = bench_quantities(&b);
 	if (!status)
 		status = bench_kernels(&b);
+	if (!status)
+		status = bench_viscous(&b);
 	if (!status)
 		status = bench_simulate(&b);
 	return status ? status : bench_fit(&b);

@@ -621,6 +621,8 @@ typedef struct ref_times {
 	arb_t a_s, a_l, a_b, inv_s, inv_l, inv_b, D0, ratio;
 	arb_t a_t, inv_t;	/* T_t = 4 eta z0/tension (tension > 0 only) */
 	int tension;
+	arb_t inv_vs, inv_va;	/* etas, etas + etaa over 12 z0 eta */
+	int viscous;
 } ref_times;
 
 /* inv = k/(c eta z0^n), a = t inv, with params.c's limits. */
@@ -670,6 +672,10 @@ static void times_init(ref_times *r, const mob_params *p, double t)
 	arb_init(r->a_t); arb_init(r->inv_t);
 	r->tension = p->tension > 0;
 	time_scale(r->a_t, r->inv_t, p, t, 4, 1, p->tension, 0);
+	arb_init(r->inv_vs); arb_init(r->inv_va);
+	r->viscous = p->etas > 0 || p->etaa > 0;
+	viscous_group(r->inv_vs, p, p->etas, 0);
+	viscous_group(r->inv_va, p, p->etas, p->etaa);
 	mu0_of(r->D0, p);
 	{
 		arb_t kT;
@@ -688,6 +694,7 @@ static void times_clear(ref_times *r)
 	arb_clear(r->inv_s); arb_clear(r->inv_l); arb_clear(r->inv_b);
 	arb_clear(r->D0); arb_clear(r->ratio);
 	arb_clear(r->a_t); arb_clear(r->inv_t);
+	arb_clear(r->inv_vs); arb_clear(r->inv_va);
 }
 
 /* 2 D0 t */
@@ -703,7 +710,9 @@ static mob_ref_args time_args(const ref_times *r)
 	mob_ref_args a = { NULL, NULL, NULL, NULL, r->a_s, r->a_l, r->a_b,
 			   r->inv_s, r->inv_l, r->inv_b, NULL,
 			   r->tension ? r->a_t : NULL,
-			   r->tension ? r->inv_t : NULL, NULL, NULL };
+			   r->tension ? r->inv_t : NULL,
+			   r->viscous ? r->inv_vs : NULL,
+			   r->viscous ? r->inv_va : NULL };
 
 	return a;
 }

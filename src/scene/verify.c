@@ -231,11 +231,9 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 			 mob_model_order(rq->model));
 		return -1;
 	}
-	if ((p->etas > 0 || p->etaa > 0) && rq->q != MOB_Q_MOBILITY &&
-	    rq->q != MOB_Q_PSD) {
-		sum->status = GSL_EINVAL;
-		snprintf(sum->message, sizeof sum->message,
-			 "surface viscosity has a reference for mobility and psd only (its time domain is checked against the FDT by tests/test_viscous.c)");
+	if (mob_series_check_viscous(p, rq, sum->message,
+				     sizeof sum->message)) {
+		sum->status = GSL_EINVAL;	/* what has no viscosity */
 		return -1;
 	}
 	if (!qd->ref_row) {

@@ -32,11 +32,18 @@ static int par_shear_unsteady(acb_t v, const mob_ref_args *a)
 
 static int par_shear_td(arb_t d, arb_t q, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_td_arb(d, q, MOB_PAR, a->a_s, a->a_l,
+					      a->inv_vs, a->inv_va);
 	return mob_ref_td_par_shear_arb(d, q, a->a_s, a->a_l);
 }
 
 static int par_shear_vacf(arb_t v, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_vacf_arb(v, MOB_PAR, a->a_s, a->a_l,
+						a->inv_s, a->inv_l, a->inv_vs,
+						a->inv_va);
 	return mob_ref_vacf_par_shear_arb(v, a->a_s, a->a_l, a->inv_s,
 					  a->inv_l);
 }
@@ -84,11 +91,18 @@ static int perp_shear_unsteady(acb_t v, const mob_ref_args *a)
 
 static int perp_shear_td(arb_t d, arb_t q, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_td_arb(d, q, MOB_PERP, a->a_s, a->a_l,
+					      a->inv_vs, a->inv_va);
 	return mob_ref_td_perp_shear_arb(d, q, a->a_l);
 }
 
 static int perp_shear_vacf(arb_t v, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_vacf_arb(v, MOB_PERP, a->a_s, a->a_l,
+						a->inv_s, a->inv_l, a->inv_vs,
+						a->inv_va);
 	return mob_ref_vacf_perp_shear_arb(v, a->a_l, a->inv_l);
 }
 

@@ -115,6 +115,15 @@ int mob_ref_tension_vacf_arb(arb_t v, mob_dir dir, const arb_t a_b,
 int mob_ref_viscous_steady_arb(acb_t v, mob_dir dir, const arb_t beta,
 			       const arb_t beta_t, const arb_t inv_vs,
 			       const arb_t inv_va);
+/* Its time domain, viscous.h's Debye integrals: a_s = t/T_s, a_l = t/T_l
+ * (0: no modulus, +inf: the wall), inv_s = 1/T_s, inv_l = 1/T_l. */
+int mob_ref_viscous_td_arb(arb_t delta, arb_t tdp, mob_dir dir,
+			   const arb_t a_s, const arb_t a_l,
+			   const arb_t inv_vs, const arb_t inv_va);
+int mob_ref_viscous_vacf_arb(arb_t v, mob_dir dir, const arb_t a_s,
+			     const arb_t a_l, const arb_t inv_s,
+			     const arb_t inv_l, const arb_t inv_vs,
+			     const arb_t inv_va);
 
 /* The part table of the references: row i is the twin of row i of
  * mob_parts (parts.h), the same part of the same direction.  Its kernels
