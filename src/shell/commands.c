@@ -631,6 +631,20 @@ static const show_model show_models[] = {
 	  "~0.2 ms per frequency, ~0.1 s per time (the FDT integral)" },
 };
 
+/* Whether the set has what the model is not derived for (tension or
+ * surface viscosity with model=unsteady): the series checks say so. */
+static int model_refused(const mob_params *p, mob_model_kind model)
+{
+	mob_request rq;
+	char msg[300];
+
+	memset(&rq, 0, sizeof rq);
+	rq.q = MOB_Q_MOBILITY;
+	rq.model = model;
+	return mob_series_check_tension(p, &rq, msg, sizeof msg) ||
+	       mob_series_check_viscous(p, &rq, msg, sizeof msg);
+}
+
 /* One line per model: whether the first-order theory holds for the set
  * (the least Re mu/mu0 of each direction over every frequency, guard.h)
  * and what it costs; then the exact hard wall. */
@@ -641,6 +655,12 @@ static void show_validity(FILE *out, const mob_params *p)
 		const show_model *m = &show_models[i];
 		double least[2], omega[2];
 		int ok = 1;
+
+		if (model_refused(p, m->model)) {
+			fprintf(out, "  %-15s not derived for this set's tension or surface viscosity\n",
+				m->name);
+			continue;
+		}
 
 		for (int d = 0; d < 2; d++) {
 			if (mob_guard_least(p, (mob_dir)d, m->model, &least[d],
