@@ -846,7 +846,7 @@ START_TEST(test_part_table_limits)
 
 		ck_assert_int_ge(n, 2);
 		for (int i = 0; i < n; i++) {
-			mob_groups g = { 1, 1, 1, 1, 1e-12, 1e-12, 1e-12, 0, 0, 0, 0, 0 };
+			mob_groups g = { 1, 1, 1, 1, 1e-12, 1e-12, 1e-12, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 };
 			mob_cresult r;
 			mob_td td;
 

@@ -128,7 +128,7 @@ END_TEST
 
 static mob_groups groups(double ratio, double beta, double beta_b)
 {
-	mob_groups g = { ratio, 1, 1, 1, beta, beta, beta_b, 0, 0, 0, 0, 0 };
+	mob_groups g = { ratio, 1, 1, 1, beta, beta, beta_b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 };
 
 	return g;
 }

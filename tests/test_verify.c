@@ -295,14 +295,14 @@ START_TEST(test_ref_part_table_mirrors_fast)
 			ck_assert_int_eq(fast[i].dir, ref[i].dir);
 			for (double x = 1e-6; x <= 1e6; x *= 100) {
 				mob_groups g = { 1, 1 / x, 1 / x, 1 / x, x, 2 * x,
-						 x, 0, 0, 0, 0, 0 };
+						 x, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 };
 				arb_t b, bt, bb, sg, as, al, ab, is, il, ib, q;
 				acb_t v;
 				mob_cresult r;
 				mob_td td;
 				mob_ref_args a = { b, bt, bb, sg, as, al, ab,
 						   is, il, ib, NULL, NULL, NULL,
-						   NULL, NULL };
+						   NULL, NULL, NULL, NULL, 0 };
 
 				arb_init(b); arb_init(bt); arb_init(bb);
 				arb_init(sg); arb_init(as); arb_init(al);

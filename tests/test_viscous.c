@@ -35,14 +35,29 @@ static mob_params viscous(double ks, double etas, double etaa)
 	return p;
 }
 
+/* NSETS Kelvin-Voigt sets, then NPOWER with a power-law shear modulus
+ * ks (i omega/w0)^a (a cortex: a ~ 0.2; with viscosity; a stiffer one). */
 #define NSETS 4
+#define NPOWER 3
+static mob_params power_law(double ks, double a, double w0, double etas)
+{
+	mob_params p = viscous(ks, etas, 0);
+
+	p.ksexp = a;
+	p.ksw0 = w0;
+	return p;
+}
+
 static mob_params set_at(int k)
 {
 	switch (k) {
 	case 0: return viscous(5e-6, 1e-9, 0);
 	case 1: return viscous(5e-6, 1e-7, 1e-6);
 	case 2: return viscous(0, 1e-8, 0);	/* purely viscous shear */
-	default: return viscous(5e-6, 0, 1e-9);
+	case 3: return viscous(5e-6, 0, 1e-9);
+	case 4: return power_law(5e-6, 0.2, 1e3, 0);
+	case 5: return power_law(5e-6, 0.5, 1e2, 1e-9);
+	default: return power_law(1e-4, 0.8, 1e5, 0);
 	}
 }
 
@@ -67,7 +82,7 @@ START_TEST(test_passivity)
 {
 	int ok = 1;
 
-	for (int k = 0; k < NSETS; k++) {
+	for (int k = 0; k < NSETS + NPOWER; k++) {
 		mob_params p = set_at(k);
 
 		for (int d = 0; d < 2; d++)
@@ -118,7 +133,7 @@ START_TEST(test_psd_equipartition)
 	gsl_integration_workspace *w = gsl_integration_workspace_alloc(4000);
 	int ok = 1;
 
-	for (int k = 0; k < NSETS; k++)
+	for (int k = 0; k < NSETS + NPOWER; k++)
 		for (int d = 0; d < 2; d++) {
 			psd_ctx c = { set_at(k), dirs[d] };
 			gsl_function f = { psd_integrand, &c };
@@ -480,6 +495,154 @@ START_TEST(test_arb_time_domain)
 }
 END_TEST
 
+/* The power law's Arb twin: the inverse groups formed here in balls
+ * from the raw parameters, (ks (i omega/w0)^a + k2)/(12 z0 eta omega) +
+ * i v, and the closed forms at them (ref_viscous.c); both parts within
+ * 1e-12 and the fast err. */
+static void inverse_ball(acb_t inv, const mob_params *p, double omega,
+			 double k2, double v)
+{
+	acb_t z;
+	arb_t a;
+
+	acb_init(z);
+	arb_init(a);
+	arb_set_d(acb_imagref(z), omega / p->ksw0);	/* omega/w0 rounded */
+	arb_set_d(a, p->ksexp);
+	acb_pow_arb(z, z, a, 256);
+	arb_set_d(a, p->ks);
+	acb_mul_arb(z, z, a, 256);
+	arb_set_d(a, k2);
+	arb_add(acb_realref(z), acb_realref(z), a, 256);
+	arb_set_d(a, 12 * p->z0 * p->eta * omega);
+	acb_div_arb(inv, z, a, 256);
+	arb_set_d(a, v);
+	arb_add(acb_imagref(inv), acb_imagref(inv), a, 256);
+	acb_clear(z);
+	arb_clear(a);
+}
+
+/* 1e-12, plus the rounding of omega/w0 and 12 z0 eta omega in the
+ * oracle's own inputs (a few eps, amplified by at most 2: the
+ * integrands' log-derivatives, model.c). */
+START_TEST(test_arb_power_law)
+{
+	int ok = 1;
+
+	for (int k = NSETS; k < NSETS + NPOWER; k++) {
+		mob_params p = set_at(k);
+
+		for (int d = 0; d < 2; d++)
+			for (double f = 1e-5; f < 1e13; f *= 13.1) {
+				double omega = 2 * M_PI * f;
+				acb_t ib, ibt, v;
+				mob_cresult r;
+				char what[64];
+
+				acb_init(ib); acb_init(ibt); acb_init(v);
+				inverse_ball(ib, &p, omega, p.ka,
+					     mob_inv_beta_va(&p));
+				inverse_ball(ibt, &p, omega, 0,
+					     mob_inv_beta_vs(&p));
+				shear_at(&p, dirs[d], omega, &r);
+				ck_assert_int_eq(mob_ref_viscoelastic_steady_arb(
+					v, dirs[d], ib, ibt), GSL_SUCCESS);
+				snprintf(what, sizeof what, "arb power set %d dir %d f %g",
+					 k, d, f);
+				ok &= tol_check(what, creal(r.val),
+						arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR),
+						r.err_re, 1e-12, 1e-300);
+				ok &= tol_check(what, cimag(r.val),
+						arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR),
+						r.err_im, 1e-12, 1e-300);
+				acb_clear(ib); acb_clear(ibt); acb_clear(v);
+			}
+	}
+	ck_assert(ok);
+}
+END_TEST
+
+/* a = 1 is a viscosity: ks (i omega/w0) = i omega ks/w0, the set with
+ * ks = 0, etas' = etas + ks/w0 and ka, etaa unchanged.  The steady parts
+ * agree to 1e-14 (two routes to the same complex group: the power law's
+ * inverse and 1/(1/beta + i v), a few eps apart); the time domain, the
+ * FDT of the power law against the exact Debye form, to 1e-8 (the FDT
+ * works to 1e-9) plus both errs. */
+START_TEST(test_power_law_one_is_viscous)
+{
+	mob_params pl = power_law(5e-6, 1, 1e3, 1e-9);
+	mob_params vs = viscous(0, 1e-9 + 5e-6 / 1e3, 0);
+	int ok = 1;
+
+	vs.ka = pl.ka;
+	for (int d = 0; d < 2; d++) {
+		for (double f = 1e-4; f < 1e12; f *= 9.7) {
+			mob_cresult a, b;
+			char what[64];
+
+			shear_at(&pl, dirs[d], 2 * M_PI * f, &a);
+			shear_at(&vs, dirs[d], 2 * M_PI * f, &b);
+			snprintf(what, sizeof what, "a=1 dir %d f %g", d, f);
+			ok &= tol_check(what, creal(a.val), creal(b.val),
+					a.err_re, 1e-14, 0);
+			ok &= tol_check(what, cimag(a.val), cimag(b.val),
+					a.err_im, 1e-14, 1e-300);
+		}
+		for (double t = 1e-8; t < 10; t *= 23) {
+			mob_groups ga, gb;
+			mob_td a, b;
+			int n;
+			const mob_part *parts = mob_parts(dirs[d], &n);
+			char what[64];
+
+			mob_groups_at(&pl, 0, 0, &ga);
+			mob_groups_at(&vs, 0, 0, &gb);
+			ck_assert_int_eq(parts[0].td(&ga, t, MOB_BEND_EXACT, &a),
+					 GSL_SUCCESS);
+			parts[0].td(&gb, t, MOB_BEND_EXACT, &b);
+			snprintf(what, sizeof what, "a=1 td dir %d t %g", d, t);
+			ok &= tol_check(what, a.delta.val, b.delta.val,
+					a.delta.err, 1e-8,
+					a.delta.err + b.delta.err);
+			ok &= tol_check(what, a.tdp.val, b.tdp.val, a.tdp.err,
+					1e-8, a.tdp.err + b.tdp.err + 1e-12);
+		}
+	}
+	ck_assert(ok);
+}
+END_TEST
+
+/* a -> 0+: the elastic membrane.  At a = 1e-9 the modulus differs from
+ * ks by a ln(omega/w0) < 1e-7 over the frequencies that matter, so the
+ * FDT route's Delta is within 1e-7 (plus errs) of the elastic exact
+ * one (timedomain.h). */
+START_TEST(test_power_law_small_exponent)
+{
+	mob_params pl = power_law(5e-6, 1e-9, 1e3, 0);
+	mob_params el = viscous(5e-6, 0, 0);
+	int ok = 1;
+
+	for (int d = 0; d < 2; d++)
+		for (double t = 1e-8; t < 10; t *= 23) {
+			mob_groups ga, gb;
+			mob_td a, b;
+			int n;
+			const mob_part *parts = mob_parts(dirs[d], &n);
+			char what[64];
+
+			mob_groups_at(&pl, 0, 0, &ga);
+			mob_groups_at(&el, 0, 0, &gb);
+			parts[0].td(&ga, t, MOB_BEND_EXACT, &a);
+			parts[0].td(&gb, t, MOB_BEND_EXACT, &b);
+			snprintf(what, sizeof what, "a->0 td dir %d t %g", d, t);
+			ok &= tol_check(what, a.delta.val, b.delta.val,
+					a.delta.err, 1e-7,
+					a.delta.err + b.delta.err);
+		}
+	ck_assert(ok);
+}
+END_TEST
+
 static Suite *viscous_suite(void)
 {
 	Suite *s = suite_create("viscous");
@@ -496,6 +659,9 @@ static Suite *viscous_suite(void)
 	tcase_add_test(tc, test_time_domain_fdt);
 	tcase_add_test(tc, test_vacf_is_rate_derivative);
 	tcase_add_test(tc, test_arb_time_domain);
+	tcase_add_test(tc, test_arb_power_law);
+	tcase_add_test(tc, test_power_law_one_is_viscous);
+	tcase_add_test(tc, test_power_law_small_exponent);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -268,7 +268,8 @@ static int kernel_error_dir(const kernel_line *k, mob_dir dir,
 	for (int i = 0; i < n && !status; i++) {
 		mob_ref_args a = { rg.beta, rg.beta_t, rg.beta_b, rg.sigma,
 				   NULL, NULL, NULL, NULL, NULL, NULL,
-				   NULL, NULL, NULL, NULL, NULL };
+				   NULL, NULL, NULL, NULL, NULL, NULL, NULL,
+				   0 };
 		mob_cresult r;
 
 		if (!k->has(&parts[i]))

@@ -117,6 +117,10 @@ typedef struct ref_groups {
 	int tension;
 	arb_t inv_vs, inv_va;	/* etas, etas + etaa over 12 z0 eta */
 	int viscous;
+	/* a power-law modulus: the complex inverse groups, and whether ks,
+	 * ka are finite (else that group is the wall's, NULL) */
+	acb_t inv_b, inv_bt;
+	int power_law, lon_finite, trans_finite;
 } ref_groups;
 
 /* res = (k1 + k2)/(12 z0 eta), +inf for an infinite viscosity. */
@@ -168,6 +172,37 @@ static void bulk_groups(ref_groups *g, const mob_params *p, double omega)
 	arb_clear(rho);
 }
 
+/* inv = (ks (i omega/w0)^a + k2)/(12 z0 eta omega) + i v (viscous.h). */
+static void power_law_inverse(acb_t inv, const mob_params *p, double omega,
+			      double k2, const arb_t v)
+{
+	acb_t z;
+	arb_t a, den;
+
+	acb_init(z);
+	arb_init(a);
+	arb_init(den);
+	arb_set_d(acb_imagref(z), omega);
+	arb_set_d(den, p->ksw0);
+	arb_div(acb_imagref(z), acb_imagref(z), den, REF_PREC);
+	arb_zero(acb_realref(z));
+	arb_set_d(a, p->ksexp);
+	acb_pow_arb(z, z, a, REF_PREC);		/* (i omega/w0)^a */
+	arb_set_d(a, p->ks);
+	acb_mul_arb(z, z, a, REF_PREC);
+	arb_set_d(a, k2);
+	arb_add(acb_realref(z), acb_realref(z), a, REF_PREC);
+	arb_set_d(den, p->z0);
+	arb_mul_ui(den, den, 12, REF_PREC);
+	mul_d(den, p->eta);
+	mul_d(den, omega);
+	acb_div_arb(inv, z, den, REF_PREC);
+	arb_add(acb_imagref(inv), acb_imagref(inv), v, REF_PREC);
+	acb_clear(z);
+	arb_clear(a);
+	arb_clear(den);
+}
+
 static void groups_init(ref_groups *g, const mob_params *p, double omega,
 			mob_model_kind model)
 {
@@ -186,6 +221,16 @@ static void groups_init(ref_groups *g, const mob_params *p, double omega,
 	g->viscous = p->etas > 0 || p->etaa > 0;
 	viscous_group(g->inv_vs, p, p->etas, 0);
 	viscous_group(g->inv_va, p, p->etas, p->etaa);
+	acb_init(g->inv_b);
+	acb_init(g->inv_bt);
+	g->power_law = p->ksexp > 0 && omega > 0;
+	g->trans_finite = isfinite(p->ks) && isfinite(p->etas);
+	g->lon_finite = g->trans_finite && isfinite(p->ka) &&
+			isfinite(p->etaa);
+	if (g->power_law && g->trans_finite)
+		power_law_inverse(g->inv_bt, p, omega, 0, g->inv_vs);
+	if (g->power_law && g->lon_finite)
+		power_law_inverse(g->inv_b, p, omega, p->ka, g->inv_va);
 	arb_init(num);
 	arb_init(den);
 	/* 8 z0 eta omega over the tension */
@@ -241,6 +286,8 @@ static void groups_clear(ref_groups *g)
 	arb_clear(g->beta_n);
 	arb_clear(g->inv_vs);
 	arb_clear(g->inv_va);
+	acb_clear(g->inv_b);
+	acb_clear(g->inv_bt);
 }
 
 /* The membrane's parts: out[i] = part i of the reference part table
@@ -253,7 +300,10 @@ static int ref_parts(acb_ptr out, const mob_ref_part *parts, int n,
 			   NULL, NULL, NULL, NULL, NULL, NULL,
 			   g->tension ? g->beta_n : NULL, NULL, NULL,
 			   g->viscous ? g->inv_vs : NULL,
-			   g->viscous ? g->inv_va : NULL };
+			   g->viscous ? g->inv_va : NULL,
+			   g->lon_finite ? g->inv_b : NULL,
+			   g->trans_finite ? g->inv_bt : NULL,
+			   g->power_law };
 	int status = GSL_SUCCESS;
 	arb_t ratio;
 
@@ -545,7 +595,8 @@ static int ref_wall_model(acb_t m, const mob_params *p, mob_dir dir,
 	{
 		mob_ref_args a = { zero, zero, zero, g->sigma,
 				   NULL, NULL, NULL, NULL, NULL, NULL,
-				   NULL, NULL, NULL, NULL, NULL };
+				   NULL, NULL, NULL, NULL, NULL, NULL, NULL,
+				   0 };
 
 		ref_bulk_ratio(m, model, g);
 		for (int i = 0; i < n; i++) {
@@ -712,7 +763,7 @@ static mob_ref_args time_args(const ref_times *r)
 			   r->tension ? r->a_t : NULL,
 			   r->tension ? r->inv_t : NULL,
 			   r->viscous ? r->inv_vs : NULL,
-			   r->viscous ? r->inv_va : NULL };
+			   r->viscous ? r->inv_va : NULL, NULL, NULL, 0 };
 
 	return a;
 }

@@ -97,7 +97,7 @@ static int viscous_scanned(const mob_request *rq)
 {
 	mob_param_id id = rq->scan ? mob_param_desc_id(rq->scan) : MOB_P_NONE;
 
-	return id == MOB_P_ETAS || id == MOB_P_ETAA;
+	return id == MOB_P_ETAS || id == MOB_P_ETAA || id == MOB_P_KSEXP;
 }
 
 int mob_series_check_viscous(const mob_params *p, const mob_request *rq,
@@ -105,7 +105,8 @@ int mob_series_check_viscous(const mob_params *p, const mob_request *rq,
 {
 	const char *what = NULL;
 
-	if (p->etas == 0 && p->etaa == 0 && !viscous_scanned(rq))
+	if (p->etas == 0 && p->etaa == 0 && p->ksexp == 0 &&
+	    !viscous_scanned(rq))
 		return GSL_SUCCESS;
 	if (mob_model_has_inertia(rq->model))
 		what = "model=unsteady has no surface viscosity (its kernels with fluid inertia are not derived); use model=steady";
@@ -115,10 +116,16 @@ int mob_series_check_viscous(const mob_params *p, const mob_request *rq,
 		what = "tension with surface viscosity is not derived; use tension=0";
 	else if (rq->q == MOB_Q_ROTATION || rq->q == MOB_Q_COUPLING)
 		what = "rotation and coupling have no surface viscosity (their kernels are elastic); use mobility, friction, psd, msd, vacf, td or minalpha";
+	else if (p->ksexp > 0 && rq->q == MOB_Q_VACF)
+		what = "vacf of a power-law modulus is not derived (its time domain is the FDT of the MSD); use msd, td or minalpha";
 	if (!what)
 		return GSL_SUCCESS;
-	snprintf(msg, n, "etas = %g Pa.s.m, etaa = %g Pa.s.m: %s, or etas=0 etaa=0",
-		 p->etas, p->etaa, what);
+	if (p->ksexp > 0)
+		snprintf(msg, n, "ksexp = %g (a power-law modulus): %s, or ksexp=0",
+			 p->ksexp, what);
+	else
+		snprintf(msg, n, "etas = %g Pa.s.m, etaa = %g Pa.s.m: %s, or etas=0 etaa=0",
+			 p->etas, p->etaa, what);
 	return GSL_EDOM;
 }
 

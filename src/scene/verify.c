@@ -236,6 +236,12 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 		sum->status = GSL_EINVAL;	/* what has no viscosity */
 		return -1;
 	}
+	if (p->ksexp > 0 && rq->q != MOB_Q_MOBILITY && rq->q != MOB_Q_PSD) {
+		sum->status = GSL_EINVAL;
+		snprintf(sum->message, sizeof sum->message,
+			 "a power-law modulus (ksexp > 0) has a reference for mobility and psd only (its FDT time domain is checked by tests/test_viscous.c)");
+		return -1;
+	}
 	if (!qd->ref_row) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,

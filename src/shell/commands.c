@@ -1018,7 +1018,7 @@ static const mob_command commands[] = {
 	  NULL, "new z15 from rbc z0=1.5R label=\"z_0 = 1.5 R\"", 0 },
 	{ "use", cmd_use, "use NAME", "make a set current", NULL, "use rbc", 0 },
 	{ "set", cmd_set, "set KEY=VALUE ... | set NAME.KEY=VALUE ...",
-	  "change parameters of the current (or the named) set; keys R z0 eta rho rhop T ks ka C kb K tension etas etaa, and label (the legend entry, markup; \"\" for the set's name)",
+	  "change parameters of the current (or the named) set; keys R z0 eta rho rhop T ks ka C kb K tension etas etaa ksexp ksw0, and label (the legend entry, markup; \"\" for the set's name)",
 	  NULL, "set z0=2R ks=5uN/m kb=50kT", 0 },
 	{ "show", cmd_show, "show [NAME]",
 	  "print a set with units, derived scales, validity notes, and per model whether the first-order theory holds (the least Re mu/Re mu_bulk over all frequencies, par and perp) and what a point costs", NULL,

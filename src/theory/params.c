@@ -58,6 +58,15 @@ static const mob_param_desc descs[MOB_P_COUNT_] = {
 			 MOB_RULE_MODULUS, 1e-13, 1e-3, 0,
 			 "membrane area-dilatation viscosity (ka + i omega etaa)",
 			 NULL, "\\eta_a" },
+	/* power-law rheology of a cell cortex: exponents ~0.1..0.3 */
+	[MOB_P_KSEXP] = { "ksexp", FIELD(ksexp), MOB_DIM_NONE,
+			  MOB_RULE_FRACTION, 1e-3, 1, 0,
+			  "power-law exponent a of the shear modulus ks (i omega/ksw0)^a (0: elastic)",
+			  NULL, "a" },
+	[MOB_P_KSW0] = { "ksw0", FIELD(ksw0), MOB_DIM_ANGFREQ,
+			 MOB_RULE_POSITIVE, 1e-3, 1e9, 1,
+			 "reference angular frequency of the power-law modulus (|ks(ksw0)| = ks)",
+			 NULL, "\\omega_0" },
 };
 
 static const mob_param_desc ratio_C = {
@@ -126,6 +135,7 @@ static int rule_holds(const mob_param_desc *d, double v, double R)
 	case MOB_RULE_MODULUS: return !isnan(v) && v >= 0;
 	case MOB_RULE_ABOVE_R: return isfinite(v) && v > R;
 	case MOB_RULE_OR_UNSET: return isnan(v) || (isfinite(v) && v >= 0);
+	case MOB_RULE_FRACTION: return v >= 0 && v <= 1;
 	}
 	return 0;
 }
@@ -167,6 +177,7 @@ const char *mob_param_rule_text(const mob_param_desc *d)
 	case MOB_RULE_MODULUS: return "must be >= 0 (0 and inf are allowed)";
 	case MOB_RULE_ABOVE_R: return "must exceed R";
 	case MOB_RULE_OR_UNSET: return "must be >= 0 and finite";
+	case MOB_RULE_FRACTION: return "must be between 0 and 1";
 	}
 	return "";
 }

@@ -29,6 +29,9 @@ typedef struct mob_params {
 	double etas; /* surface shear viscosity, Pa s m: Kelvin-Voigt, the
 		      * shear modulus becomes ks + i omega etas (viscous.h) */
 	double etaa; /* area-dilatation viscosity, Pa s m: ka + i omega etaa */
+	double ksexp; /* power-law shear modulus ks (i omega/ksw0)^ksexp,
+		       * 0 <= ksexp <= 1 (0: elastic; viscous.h) */
+	double ksw0;  /* its reference angular frequency, rad/s */
 } mob_params;
 
 /* The parameters, one row each, in the order of mob_params; every layer
@@ -38,7 +41,7 @@ typedef enum mob_param_id {
 	MOB_P_NONE = -1,
 	MOB_P_R, MOB_P_Z0, MOB_P_ETA, MOB_P_RHO, MOB_P_RHOP, MOB_P_T,
 	MOB_P_KS, MOB_P_KA, MOB_P_KB, MOB_P_K, MOB_P_TENSION, MOB_P_ETAS,
-	MOB_P_ETAA,
+	MOB_P_ETAA, MOB_P_KSEXP, MOB_P_KSW0,
 	MOB_P_COUNT_
 } mob_param_id;
 
@@ -48,7 +51,8 @@ typedef enum mob_param_rule {
 	MOB_RULE_NONNEGATIVE,  /* 0 <= v < inf */
 	MOB_RULE_MODULUS,      /* 0 <= v <= inf: 0 and inf are exact limits */
 	MOB_RULE_ABOVE_R,      /* R < v < inf (z0) */
-	MOB_RULE_OR_UNSET      /* 0 <= v < inf, or NAN: unset, see unset */
+	MOB_RULE_OR_UNSET,     /* 0 <= v < inf, or NAN: unset, see unset */
+	MOB_RULE_FRACTION      /* 0 <= v <= 1 (an exponent) */
 } mob_param_rule;
 
 typedef struct mob_param_desc {

@@ -8,6 +8,7 @@
 #include "tension.h"
 #include "unsteady.h"
 #include "viscous.h"
+#include "fdt.h"
 
 void mob_groups_at(const mob_params *p, double omega, int unsteady,
 		   mob_groups *g)
@@ -24,17 +25,94 @@ void mob_groups_at(const mob_params *p, double omega, int unsteady,
 	g->inv_beta_n = 1 / mob_beta_n(p, omega);
 	g->inv_beta_vs = mob_inv_beta_vs(p);
 	g->inv_beta_va = mob_inv_beta_va(p);
+	g->omega = omega;
+	g->ks_exp = p->ksexp;
+	g->ks_w0 = p->ksw0;
+	g->k_s = p->ks / (12 * p->z0 * p->eta);
+	g->k_a = p->ka / (12 * p->z0 * p->eta);
+}
+
+/* The power law's inverse groups (viscous.h) at g's omega: transverse
+ * k_s (i omega/w0)^a/omega + i v_s; longitudinal adds k_a/omega.  An
+ * infinite modulus (or omega = 0) gives an infinite one: the wall. */
+static double complex power_law_inverse(const mob_groups *g, int lon)
+{
+	double complex ks_w;
+
+	if (g->omega == 0 || isinf(g->k_s) || (lon && isinf(g->k_a)))
+		return INFINITY;
+	ks_w = g->k_s == 0 ? 0
+		: g->k_s * mob_viscous_power_factor(g->omega, g->ks_w0,
+						   g->ks_exp);
+	if (lon)
+		return (ks_w + g->k_a) / g->omega + I * g->inv_beta_va;
+	return ks_w / g->omega + I * g->inv_beta_vs;
 }
 
 /* The complex groups of viscous.h: longitudinal and transverse. */
 static double complex viscous_beta(const mob_groups *g)
 {
+	if (mob_groups_power_law(g))
+		return mob_viscous_group_of_inverse(power_law_inverse(g, 1));
 	return mob_viscous_group(g->beta, g->inv_beta_va);
 }
 
 static double complex viscous_beta_t(const mob_groups *g)
 {
+	if (mob_groups_power_law(g))
+		return mob_viscous_group_of_inverse(power_law_inverse(g, 0));
 	return mob_viscous_group(g->beta_t, g->inv_beta_vs);
+}
+
+/* The power law has no Debye form: Delta and t Delta' of its shear part
+ * through the FDT of the steady part (fdt.h), ratio = -Delta and rate =
+ * -(Delta + t Delta') per R/z0, no_jump off (with viscosity Delta mu
+ * tends to a constant at high frequency; without, like omega^(a-1),
+ * not o(1/omega)).  Where the FDT misses POWER_LAW_FDT_TOL (GSL_ETOL:
+ * short times, where Delta -> 0) its honest err is kept and reported. */
+#define POWER_LAW_FDT_TOL 1e-9
+
+typedef struct power_law_ctx {
+	const mob_groups *g;
+	mob_dir dir;
+} power_law_ctx;
+
+static int power_law_shear_at(double omega, void *vc, double complex *m,
+			      double *err)
+{
+	const power_law_ctx *c = vc;
+	mob_groups g = *c->g;
+	mob_cresult r;
+	int st;
+
+	g.omega = omega;
+	st = c->dir == MOB_PAR
+		? mob_viscous_par_shear_e(viscous_beta(&g), viscous_beta_t(&g), &r)
+		: mob_viscous_perp_shear_e(viscous_beta(&g), &r);
+	*m = r.val;
+	*err = r.err_re;
+	return st;
+}
+
+static int power_law_td(const mob_groups *g, mob_dir dir, double t,
+			mob_td *r)
+{
+	power_law_ctx c = { g, dir };
+	mob_result ratio, rate;
+	int st;
+
+	if (t == 0) {	/* the instantaneous part: the viscosity's alone */
+		*r = (mob_td){ { 0, 0 }, { 0, 0 } };
+		return mob_groups_power_law(g) && g->inv_beta_vs == 0 &&
+		       g->inv_beta_va == 0 ? GSL_SUCCESS : GSL_EUNIMPL;
+	}
+	st = mob_fdt_msd_rate_e(power_law_shear_at, &c, t, POWER_LAW_FDT_TOL,
+				0, &ratio, &rate);
+	if (st && st != GSL_ETOL)
+		return st;
+	r->delta = (mob_result){ -ratio.val, ratio.err };
+	r->tdp = (mob_result){ ratio.val - rate.val, ratio.err + rate.err };
+	return GSL_SUCCESS;
 }
 
 /* The unsteady kernels with surface viscosity are not derived: refused
@@ -98,6 +176,8 @@ static int par_shear_td(const mob_groups *g, double t, mob_bending_kind b,
 			mob_td *r)
 {
 	(void)b;
+	if (mob_groups_power_law(g))
+		return power_law_td(g, MOB_PAR, t, r);
 	if (mob_groups_viscous(g))
 		return mob_viscous_td_par_shear_e(t, g->T_s, g->T_l,
 						  g->inv_beta_vs,
@@ -109,6 +189,8 @@ static int par_shear_vacf(const mob_groups *g, double t, mob_bending_kind b,
 			  mob_result *r)
 {
 	(void)b;
+	if (mob_groups_power_law(g))
+		return GSL_EUNIMPL;	/* refused by the shell before */
 	if (mob_groups_viscous(g))
 		return mob_viscous_vacf_par_shear_e(t, g->T_s, g->T_l,
 						    g->inv_beta_vs,
@@ -179,6 +261,8 @@ static int perp_shear_td(const mob_groups *g, double t, mob_bending_kind b,
 			 mob_td *r)
 {
 	(void)b;
+	if (mob_groups_power_law(g))
+		return power_law_td(g, MOB_PERP, t, r);
 	if (mob_groups_viscous(g))
 		return mob_viscous_td_perp_shear_e(t, g->T_l, g->inv_beta_va,
 						   r);
@@ -189,6 +273,8 @@ static int perp_shear_vacf(const mob_groups *g, double t, mob_bending_kind b,
 			   mob_result *r)
 {
 	(void)b;
+	if (mob_groups_power_law(g))
+		return GSL_EUNIMPL;	/* refused by the shell before */
 	if (mob_groups_viscous(g))
 		return mob_viscous_vacf_perp_shear_e(t, g->T_l,
 						     g->inv_beta_va, r);

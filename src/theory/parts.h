@@ -26,12 +26,24 @@ typedef struct mob_groups {
 	/* surface viscosity (viscous.h), zero without it: 1/beta_vs =
 	 * etas/(12 z0 eta) and 1/beta_va = (etas + etaa)/(12 z0 eta) */
 	double inv_beta_vs, inv_beta_va;
+	/* the power-law shear modulus ks (i omega/ks_w0)^ks_exp (viscous.h),
+	 * ks_exp = 0 without it: omega itself, ks_w0, and the moduli over
+	 * 12 z0 eta, k_s = ks/(12 z0 eta), k_a = ka/(12 z0 eta) (1/s) */
+	double omega, ks_exp, ks_w0, k_s, k_a;
 } mob_groups;
 
-/* Whether g carries surface viscosity (the shear parts of viscous.h). */
+/* Whether g carries a power-law shear modulus. */
+static inline int mob_groups_power_law(const mob_groups *g)
+{
+	return g->ks_exp > 0;
+}
+
+/* Whether g carries surface viscosity or a power-law modulus (the shear
+ * parts of viscous.h). */
 static inline int mob_groups_viscous(const mob_groups *g)
 {
-	return g->inv_beta_vs != 0 || g->inv_beta_va != 0;
+	return g->inv_beta_vs != 0 || g->inv_beta_va != 0 ||
+	       mob_groups_power_law(g);
 }
 
 /* The groups of p at omega; sigma only with fluid inertia (else 0). */

@@ -18,6 +18,9 @@ static int has_viscosity(const mob_ref_args *a)
 
 static int par_shear_steady(acb_t v, const mob_ref_args *a)
 {
+	if (a->power_law)
+		return mob_ref_viscoelastic_steady_arb(v, MOB_PAR, a->cinv_b,
+						       a->cinv_bt);
 	if (has_viscosity(a))
 		return mob_ref_viscous_steady_arb(v, MOB_PAR, a->beta,
 						  a->beta_t, a->inv_vs,
@@ -77,6 +80,9 @@ static int par_bending_vacf(arb_t v, const mob_ref_args *a)
 
 static int perp_shear_steady(acb_t v, const mob_ref_args *a)
 {
+	if (a->power_law)
+		return mob_ref_viscoelastic_steady_arb(v, MOB_PERP, a->cinv_b,
+						       a->cinv_bt);
 	if (has_viscosity(a))
 		return mob_ref_viscous_steady_arb(v, MOB_PERP, a->beta,
 						  a->beta_t, a->inv_vs,

@@ -76,6 +76,18 @@ static void add_forms(acb_t acc, const acb_t b, slong lo, int n,
 	arb_clear(k);
 }
 
+/* b = 1/inv: 0 where inv is NULL (an infinite modulus), inf where inv
+ * is 0 (no resistance). */
+static void group_of_inverse(acb_t b, const acb_t inv, slong prec)
+{
+	if (inv == NULL)
+		acb_zero(b);
+	else if (acb_is_zero(inv))
+		acb_indeterminate(b);	/* not finite: the term is left out */
+	else
+		acb_inv(b, inv, prec);
+}
+
 /* Relative radius below 1e-20 or absolute below 1e-300 in both parts. */
 static int part_accurate(const arb_t x)
 {
@@ -105,6 +117,53 @@ static void viscous_forms(acb_t v, mob_dir dir, const arb_t beta,
 		add_forms(v, b, 2, 1, trans, -3.0 / 8, prec);
 	}
 	acb_clear(b);
+}
+
+/* viscous_forms from the inverse groups. */
+static void viscoelastic_forms(acb_t v, mob_dir dir, const acb_t inv_b,
+			       const acb_t inv_bt, slong prec)
+{
+	static const double perp[1] = { -9.0 / 16 };
+	static const double trans[1] = { -3.0 / 8 };
+	static const double lon[3] = { -3.0 / 16, 3.0 / 8, -9.0 / 32 };
+	acb_t b;
+
+	acb_init(b);
+	acb_zero(v);
+	group_of_inverse(b, inv_b, prec);
+	if (dir == MOB_PERP) {
+		add_forms(v, b, 4, 1, perp, -3.0 / 16, prec);
+	} else {
+		add_forms(v, b, 2, 3, lon, -3.0 / 32, prec);
+		group_of_inverse(b, inv_bt, prec);
+		add_forms(v, b, 2, 1, trans, -3.0 / 8, prec);
+	}
+	acb_clear(b);
+}
+
+/* The inputs' midpoints are taken as exact (reference.h). */
+int mob_ref_viscoelastic_steady_arb(acb_t v, mob_dir dir, const acb_t inv_b,
+				    const acb_t inv_bt)
+{
+	acb_t b, bt;
+	int st = GSL_ETOL;
+
+	acb_init(b);
+	acb_init(bt);
+	if (inv_b)
+		acb_get_mid(b, inv_b);
+	if (inv_bt)
+		acb_get_mid(bt, inv_bt);
+	for (slong prec = PREC_MIN; prec <= PREC_MAX && st; prec *= 2) {
+		viscoelastic_forms(v, dir, inv_b ? b : NULL,
+				   inv_bt ? bt : NULL, prec);
+		if (part_accurate(acb_realref(v)) &&
+		    part_accurate(acb_imagref(v)))
+			st = GSL_SUCCESS;
+	}
+	acb_clear(b);
+	acb_clear(bt);
+	return st;
 }
 
 int mob_ref_viscous_steady_arb(acb_t v, mob_dir dir, const arb_t beta,

@@ -115,6 +115,9 @@ int mob_ref_tension_vacf_arb(arb_t v, mob_dir dir, const arb_t a_b,
 int mob_ref_viscous_steady_arb(acb_t v, mob_dir dir, const arb_t beta,
 			       const arb_t beta_t, const arb_t inv_vs,
 			       const arb_t inv_va);
+/* The same from the complex inverse groups (NULL: infinite, the wall). */
+int mob_ref_viscoelastic_steady_arb(acb_t v, mob_dir dir, const acb_t inv_b,
+				    const acb_t inv_bt);
 /* Its time domain, viscous.h's Debye integrals: a_s = t/T_s, a_l = t/T_l
  * (0: no modulus, +inf: the wall), inv_s = 1/T_s, inv_l = 1/T_l. */
 int mob_ref_viscous_td_arb(arb_t delta, arb_t tdp, mob_dir dir,
@@ -136,6 +139,11 @@ typedef struct mob_ref_args {
 	/* surface viscosity (NULL: none): etas/(12 z0 eta), (etas +
 	 * etaa)/(12 z0 eta) (viscous.h) */
 	arb_srcptr inv_vs, inv_va;
+	/* a power-law modulus (ksexp > 0; else NULL, the groups from beta,
+	 * beta_t and inv_v): the complex inverse groups 1/beta, 1/beta_t of
+	 * viscous.h, NULL where a modulus is infinite (the wall) */
+	acb_srcptr cinv_b, cinv_bt;
+	int power_law;
 } mob_ref_args;
 
 typedef struct mob_ref_part {

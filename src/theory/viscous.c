@@ -73,6 +73,25 @@ double complex mob_viscous_group(double beta, double v)
 	return 1 / (1 / beta + I * v);
 }
 
+/* e^{i pi a/2} through the complement b = 1 - a (exact for a >= 1/2):
+ * cos(pi a/2) = sin(pi b/2) is exactly 0 at a = 1, the viscous limit,
+ * where cos(M_PI_2) would leave 6e-17 of an elastic part. */
+double complex mob_viscous_power_factor(double omega, double w0, double a)
+{
+	double m = pow(omega / w0, a), b = 1 - a;
+
+	return m * (sin(M_PI_2 * b) + I * cos(M_PI_2 * b));
+}
+
+double complex mob_viscous_group_of_inverse(double complex inv)
+{
+	if (!isfinite(creal(inv)) || !isfinite(cimag(inv)))
+		return 0;
+	if (inv == 0)
+		return INFINITY;
+	return 1 / inv;
+}
+
 /* ---- steady ------------------------------------------------------------- */
 
 typedef struct steady_ctx {

@@ -51,6 +51,19 @@
  * v inf; -i/v where beta is inf; beta itself where v = 0. */
 double complex mob_viscous_group(double beta, double v);
 
+/* A power-law shear modulus ks (i omega/w0)^a, 0 < a <= 1 (a cell
+ * cortex's rheology), is the same with 1/beta_t = k_s (i omega/w0)^a/omega
+ * + i/beta_vs and 1/beta = (k_s (i omega/w0)^a + k_a)/omega + i/beta_va,
+ * k_s = ks/(12 z0 eta), k_a = ka/(12 z0 eta): (i)^a = e^{i pi a/2} keeps
+ * 1/b in the first quadrant, so passivity holds as above; a = 1 is a
+ * viscosity ks/w0.  Its time domain has no Debye form: the FDT (fdt.h)
+ * of the steady part (parts.c). */
+double complex mob_viscous_power_factor(double omega, double w0, double a);
+
+/* The group 1/inv of a complex inverse group (0 where inv is infinite,
+ * inf where it is 0: no resistance). */
+double complex mob_viscous_group_of_inverse(double complex inv);
+
 /* Steady corrections with complex groups b (longitudinal) and bt
  * (transverse) from mob_viscous_group. */
 int mob_viscous_par_shear_e(double complex b, double complex bt,
