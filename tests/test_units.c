@@ -840,6 +840,9 @@ static Suite *units_suite(void)
 	Suite *s = suite_create("units");
 	TCase *tc = tcase_create("units");
 
+	/* the round trip grows with the dimension table (11 x 9000 values):
+	 * past Check's 4 s default on a loaded machine */
+	tcase_set_timeout(tc, 120);
 	tcase_add_test(tc, test_every_unit);
 	tcase_add_test(tc, test_every_prefix);
 	tcase_add_test(tc, test_no_prefix);
