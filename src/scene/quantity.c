@@ -866,7 +866,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 0,
 		"total.im", ROT_PAR, ROT_PERP, 0, NULL, "wall",
 		mob_refrow_rotation, NULL, 0, 0, rotation_bench,
-		.range_check = freq_range_check },
+		.range_check = freq_range_check,
+		.no_viscosity = "its rotational kernels are elastic" },
 	[MOB_Q_COUPLING] = {
 		MOB_Q_COUPLING, "coupling",
 		"rotation-translation coupling Omega_y/F_x in units of 1/(8 pi eta R^2), shear and bending parts, (R/z0)^2 included (0 at a hard wall to this order; wall: its (R/z0)^4/8)",
@@ -877,7 +878,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"total.re", COUPLING, COUPLING, 0, NULL, "wall",
 		mob_refrow_coupling, NULL, 0, 0, coupling_bench,
 		.range_check = freq_range_check, .no_dir = 1,
-		.no_tension = "its low-frequency cancellation of shear and bending is derived for bending alone" },
+		.no_tension = "its low-frequency cancellation of shear and bending is derived for bending alone",
+		.no_viscosity = "its rotational kernels are elastic" },
 	[MOB_Q_MSAD] = {
 		MOB_Q_MSAD, "msad",
 		"mean-square angular displacement about an axis par(allel) or perp(endicular) to the membrane, Delta = 1 - MSAD/(2 D_r t) (D_r = kB T/(8 pi eta R^3)) and the local exponent, first order",
@@ -887,7 +889,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 0,
 		"msad", MSAD_PAR, MSAD_PERP, 1, "msad_bulk", "msad_wall",
 		mob_refrow_msad, NULL, 0, 0, msad_bench,
-		.range_check = msad_range_check },
+		.range_check = msad_range_check,
+		.no_viscosity = "its rotational kernels are elastic" },
 	[MOB_Q_RVACF] = {
 		MOB_Q_RVACF, "rvacf",
 		"angular velocity autocorrelation for t > 0 about an axis par or perp, and its scaled form -phi_r T_s/D_r, first order",
@@ -896,7 +899,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QOPT_RANGE,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 0,
 		"scaled", SCALED_RVACF, SCALED_RVACF, 1, NULL, NULL,
-		mob_refrow_rvacf, NULL, 0, 0, rvacf_bench },
+		mob_refrow_rvacf, NULL, 0, 0, rvacf_bench,
+		.no_viscosity = "its rotational kernels are elastic" },
 };
 
 const mob_quantity_desc *mob_quantity_table(int *n)

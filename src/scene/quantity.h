@@ -117,6 +117,9 @@ typedef struct mob_quantity_desc {
 	int no_dir;
 	/* why the quantity has no tension, for the refusal (NULL: it has) */
 	const char *no_tension;
+	/* why it has no surface viscosity (viscous.h), for the refusal
+	 * (NULL: it has) */
+	const char *no_viscosity;
 } mob_quantity_desc;
 
 /* The rows (n of them, in the order of mob_quantity). */

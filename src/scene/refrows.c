@@ -117,7 +117,36 @@ typedef struct ref_groups {
 	arb_t w_f, w_m;	/* omega tau_f, omega tau_m of the exact bulk */
 	arb_t beta_n;	/* 8 z0 eta omega/tension (tension > 0 only) */
 	int tension;
+	arb_t inv_vs, inv_va;	/* etas, etas + etaa over 12 z0 eta */
+	int viscous;
+	/* a power-law modulus: the complex inverse groups, and whether ks,
+	 * ka are finite (else that group is the wall's, NULL) */
+	acb_t inv_b, inv_bt;
+	int power_law, lon_finite, trans_finite;
 } ref_groups;
+
+/* res = (k1 + k2)/(12 z0 eta), +inf for an infinite viscosity. */
+static void viscous_group(arb_t res, const mob_params *p, double k1,
+			  double k2)
+{
+	arb_t den, k;
+
+	if (isinf(k1) || isinf(k2)) {
+		arb_pos_inf(res);
+		return;
+	}
+	arb_init(den);
+	arb_init(k);
+	arb_set_d(den, p->z0);
+	arb_mul_ui(den, den, 12, REF_PREC);
+	mul_d(den, p->eta);
+	arb_set_d(res, k1);
+	arb_set_d(k, k2);
+	arb_add(res, res, k, REF_PREC);
+	arb_div(res, res, den, REF_PREC);
+	arb_clear(den);
+	arb_clear(k);
+}
 
 /* w_f = omega rho R^2/eta, w_m = omega R^2 (rho + 2 rhop)/(9 eta), rhop
  * = rho where it is unset (bulk.h). */
@@ -145,6 +174,37 @@ static void bulk_groups(ref_groups *g, const mob_params *p, double omega)
 	arb_clear(rho);
 }
 
+/* inv = (ks (i omega/w0)^a + k2)/(12 z0 eta omega) + i v (viscous.h). */
+static void power_law_inverse(acb_t inv, const mob_params *p, double omega,
+			      double k2, const arb_t v)
+{
+	acb_t z;
+	arb_t a, den;
+
+	acb_init(z);
+	arb_init(a);
+	arb_init(den);
+	arb_set_d(acb_imagref(z), omega);
+	arb_set_d(den, p->ksw0);
+	arb_div(acb_imagref(z), acb_imagref(z), den, REF_PREC);
+	arb_zero(acb_realref(z));
+	arb_set_d(a, p->ksexp);
+	acb_pow_arb(z, z, a, REF_PREC);		/* (i omega/w0)^a */
+	arb_set_d(a, p->ks);
+	acb_mul_arb(z, z, a, REF_PREC);
+	arb_set_d(a, k2);
+	arb_add(acb_realref(z), acb_realref(z), a, REF_PREC);
+	arb_set_d(den, p->z0);
+	arb_mul_ui(den, den, 12, REF_PREC);
+	mul_d(den, p->eta);
+	mul_d(den, omega);
+	acb_div_arb(inv, z, den, REF_PREC);
+	arb_add(acb_imagref(inv), acb_imagref(inv), v, REF_PREC);
+	acb_clear(z);
+	arb_clear(a);
+	arb_clear(den);
+}
+
 static void groups_init(ref_groups *g, const mob_params *p, double omega,
 			mob_model_kind model)
 {
@@ -158,6 +218,21 @@ static void groups_init(ref_groups *g, const mob_params *p, double omega,
 	arb_init(g->w_f);
 	arb_init(g->w_m);
 	arb_init(g->beta_n);
+	arb_init(g->inv_vs);
+	arb_init(g->inv_va);
+	g->viscous = p->etas > 0 || p->etaa > 0;
+	viscous_group(g->inv_vs, p, p->etas, 0);
+	viscous_group(g->inv_va, p, p->etas, p->etaa);
+	acb_init(g->inv_b);
+	acb_init(g->inv_bt);
+	g->power_law = p->ksexp > 0 && omega > 0;
+	g->trans_finite = isfinite(p->ks) && isfinite(p->etas);
+	g->lon_finite = g->trans_finite && isfinite(p->ka) &&
+			isfinite(p->etaa);
+	if (g->power_law && g->trans_finite)
+		power_law_inverse(g->inv_bt, p, omega, 0, g->inv_vs);
+	if (g->power_law && g->lon_finite)
+		power_law_inverse(g->inv_b, p, omega, p->ka, g->inv_va);
 	arb_init(num);
 	arb_init(den);
 	/* 8 z0 eta omega over the tension */
@@ -211,6 +286,10 @@ static void groups_clear(ref_groups *g)
 	arb_clear(g->w_f);
 	arb_clear(g->w_m);
 	arb_clear(g->beta_n);
+	arb_clear(g->inv_vs);
+	arb_clear(g->inv_va);
+	acb_clear(g->inv_b);
+	acb_clear(g->inv_bt);
 }
 
 /* The membrane's parts: out[i] = part i of the reference part table
@@ -221,7 +300,12 @@ static int ref_parts(acb_ptr out, const mob_ref_part *parts, int n,
 {
 	mob_ref_args a = { g->beta, g->beta_t, g->beta_b, g->sigma,
 			   NULL, NULL, NULL, NULL, NULL, NULL,
-			   g->tension ? g->beta_n : NULL, NULL, NULL };
+			   g->tension ? g->beta_n : NULL, NULL, NULL,
+			   g->viscous ? g->inv_vs : NULL,
+			   g->viscous ? g->inv_va : NULL,
+			   g->lon_finite ? g->inv_b : NULL,
+			   g->trans_finite ? g->inv_bt : NULL,
+			   g->power_law };
 	int status = GSL_SUCCESS;
 	arb_t ratio;
 
@@ -564,7 +648,8 @@ static int ref_wall_model(acb_t m, const mob_params *p, mob_dir dir,
 	{
 		mob_ref_args a = { zero, zero, zero, g->sigma,
 				   NULL, NULL, NULL, NULL, NULL, NULL,
-				   NULL, NULL, NULL };
+				   NULL, NULL, NULL, NULL, NULL, NULL, NULL,
+				   0 };
 
 		ref_bulk_ratio(m, model, g);
 		for (int i = 0; i < n; i++) {
@@ -640,6 +725,8 @@ typedef struct ref_times {
 	arb_t a_s, a_l, a_b, inv_s, inv_l, inv_b, D0, ratio;
 	arb_t a_t, inv_t;	/* T_t = 4 eta z0/tension (tension > 0 only) */
 	int tension;
+	arb_t inv_vs, inv_va;	/* etas, etas + etaa over 12 z0 eta */
+	int viscous;
 } ref_times;
 
 /* inv = k/(c eta z0^n), a = t inv, with params.c's limits. */
@@ -689,6 +776,10 @@ static void times_init(ref_times *r, const mob_params *p, double t)
 	arb_init(r->a_t); arb_init(r->inv_t);
 	r->tension = p->tension > 0;
 	time_scale(r->a_t, r->inv_t, p, t, 4, 1, p->tension, 0);
+	arb_init(r->inv_vs); arb_init(r->inv_va);
+	r->viscous = p->etas > 0 || p->etaa > 0;
+	viscous_group(r->inv_vs, p, p->etas, 0);
+	viscous_group(r->inv_va, p, p->etas, p->etaa);
 	mu0_of(r->D0, p);
 	{
 		arb_t kT;
@@ -707,6 +798,7 @@ static void times_clear(ref_times *r)
 	arb_clear(r->inv_s); arb_clear(r->inv_l); arb_clear(r->inv_b);
 	arb_clear(r->D0); arb_clear(r->ratio);
 	arb_clear(r->a_t); arb_clear(r->inv_t);
+	arb_clear(r->inv_vs); arb_clear(r->inv_va);
 }
 
 /* 2 D0 t */
@@ -722,7 +814,9 @@ static mob_ref_args time_args(const ref_times *r)
 	mob_ref_args a = { NULL, NULL, NULL, NULL, r->a_s, r->a_l, r->a_b,
 			   r->inv_s, r->inv_l, r->inv_b, NULL,
 			   r->tension ? r->a_t : NULL,
-			   r->tension ? r->inv_t : NULL };
+			   r->tension ? r->inv_t : NULL,
+			   r->viscous ? r->inv_vs : NULL,
+			   r->viscous ? r->inv_va : NULL, NULL, NULL, 0 };
 
 	return a;
 }

@@ -96,12 +96,61 @@ int mob_series_check_tension(const mob_params *p, const mob_request *rq,
 	return GSL_SUCCESS;
 }
 
+/* Surface viscosity (viscous.h) enters the steady first-order shear
+ * parts of translation only: the unsteady kernels, the terms of
+ * order=3|5, tension's normal part (which shares no kernel, but whose
+ * combination with it is not tested) and the rotational parts are
+ * derived without it. */
+static int viscous_scanned(const mob_request *rq)
+{
+	mob_param_id id = rq->scan ? mob_param_desc_id(rq->scan) : MOB_P_NONE;
+
+	return id == MOB_P_ETAS || id == MOB_P_ETAA || id == MOB_P_KSEXP;
+}
+
+int mob_series_check_viscous(const mob_params *p, const mob_request *rq,
+			     char *msg, size_t n)
+{
+	const char *what = NULL;
+	char why[200];
+
+	if (p->etas == 0 && p->etaa == 0 && p->ksexp == 0 &&
+	    !viscous_scanned(rq))
+		return GSL_SUCCESS;
+	if (mob_model_has_inertia(rq->model))
+		what = "model=unsteady has no surface viscosity (its kernels with fluid inertia are not derived); use model=steady";
+	else if (mob_model_is_exact(rq->model))
+		what = "order=exact has no surface viscosity (its solver takes the elastic kernels); use order=1";
+	else if (mob_model_order(rq->model) > 1)
+		what = "order=3|5 have no surface viscosity (their eps^3 and eps^5 terms are elastic); use order=1";
+	else if (p->tension > 0)
+		what = "tension with surface viscosity is not derived; use tension=0";
+	else if (mob_quantity_of(rq->q)->no_viscosity) {
+		snprintf(why, sizeof why, "%s has no surface viscosity (%s); use mobility, friction, psd, msd, vacf, td or minalpha",
+			 mob_quantity_of(rq->q)->name,
+			 mob_quantity_of(rq->q)->no_viscosity);
+		what = why;
+	}
+	else if (p->ksexp > 0 && rq->q == MOB_Q_VACF)
+		what = "vacf of a power-law modulus is not derived (its time domain is the FDT of the MSD); use msd, td or minalpha";
+	if (!what)
+		return GSL_SUCCESS;
+	if (p->ksexp > 0)
+		snprintf(msg, n, "ksexp = %g (a power-law modulus): %s, or ksexp=0",
+			 p->ksexp, what);
+	else
+		snprintf(msg, n, "etas = %g Pa.s.m, etaa = %g Pa.s.m: %s, or etas=0 etaa=0",
+			 p->etas, p->etaa, what);
+	return GSL_EDOM;
+}
+
 int mob_series_check(const mob_params *p, const mob_request *rq, char *msg,
 		     size_t n)
 {
 	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
 
-	if (mob_series_check_tension(p, rq, msg, n))
+	if (mob_series_check_tension(p, rq, msg, n) ||
+	    mob_series_check_viscous(p, rq, msg, n))
 		return GSL_EDOM;
 	if (qd->range_check && qd->range_check(p, rq, msg, n))
 		return GSL_EOVRFLW;

@@ -304,6 +304,17 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 			 mob_model_order_name(rq->model));
 		return -1;
 	}
+	if (mob_series_check_viscous(p, rq, sum->message,
+				     sizeof sum->message)) {
+		sum->status = GSL_EINVAL;	/* what has no viscosity */
+		return -1;
+	}
+	if (p->ksexp > 0 && rq->q != MOB_Q_MOBILITY && rq->q != MOB_Q_PSD) {
+		sum->status = GSL_EINVAL;
+		snprintf(sum->message, sizeof sum->message,
+			 "a power-law modulus (ksexp > 0) has a reference for mobility and psd only (its FDT time domain is checked by tests/test_viscous.c)");
+		return -1;
+	}
 	if (!qd->ref_row) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,

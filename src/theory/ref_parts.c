@@ -10,8 +10,21 @@ static int has_tension(arb_srcptr x)
 	return x != NULL;
 }
 
+/* Viscosity's groups are given only for sets with etas or etaa > 0. */
+static int has_viscosity(const mob_ref_args *a)
+{
+	return a->inv_vs != NULL;
+}
+
 static int par_shear_steady(acb_t v, const mob_ref_args *a)
 {
+	if (a->power_law)
+		return mob_ref_viscoelastic_steady_arb(v, MOB_PAR, a->cinv_b,
+						       a->cinv_bt);
+	if (has_viscosity(a))
+		return mob_ref_viscous_steady_arb(v, MOB_PAR, a->beta,
+						  a->beta_t, a->inv_vs,
+						  a->inv_va);
 	return mob_ref_steady_par_shear_arb(v, a->beta, a->beta_t);
 }
 
@@ -22,11 +35,18 @@ static int par_shear_unsteady(acb_t v, const mob_ref_args *a)
 
 static int par_shear_td(arb_t d, arb_t q, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_td_arb(d, q, MOB_PAR, a->a_s, a->a_l,
+					      a->inv_vs, a->inv_va);
 	return mob_ref_td_par_shear_arb(d, q, a->a_s, a->a_l);
 }
 
 static int par_shear_vacf(arb_t v, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_vacf_arb(v, MOB_PAR, a->a_s, a->a_l,
+						a->inv_s, a->inv_l, a->inv_vs,
+						a->inv_va);
 	return mob_ref_vacf_par_shear_arb(v, a->a_s, a->a_l, a->inv_s,
 					  a->inv_l);
 }
@@ -60,6 +80,13 @@ static int par_bending_vacf(arb_t v, const mob_ref_args *a)
 
 static int perp_shear_steady(acb_t v, const mob_ref_args *a)
 {
+	if (a->power_law)
+		return mob_ref_viscoelastic_steady_arb(v, MOB_PERP, a->cinv_b,
+						       a->cinv_bt);
+	if (has_viscosity(a))
+		return mob_ref_viscous_steady_arb(v, MOB_PERP, a->beta,
+						  a->beta_t, a->inv_vs,
+						  a->inv_va);
 	return mob_ref_steady_perp_shear_arb(v, a->beta);
 }
 
@@ -70,11 +97,18 @@ static int perp_shear_unsteady(acb_t v, const mob_ref_args *a)
 
 static int perp_shear_td(arb_t d, arb_t q, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_td_arb(d, q, MOB_PERP, a->a_s, a->a_l,
+					      a->inv_vs, a->inv_va);
 	return mob_ref_td_perp_shear_arb(d, q, a->a_l);
 }
 
 static int perp_shear_vacf(arb_t v, const mob_ref_args *a)
 {
+	if (has_viscosity(a))
+		return mob_ref_viscous_vacf_arb(v, MOB_PERP, a->a_s, a->a_l,
+						a->inv_s, a->inv_l, a->inv_vs,
+						a->inv_va);
 	return mob_ref_vacf_perp_shear_arb(v, a->a_l, a->inv_l);
 }
 
