@@ -158,7 +158,8 @@ END_TEST
 
 static mob_groups groups(double ratio, double beta, double beta_b)
 {
-	mob_groups g = { ratio, 1, 1, 1, beta, beta, beta_b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+	mob_groups g = { .ratio = ratio, .T_s = 1, .T_l = 1, .T_b = 1,
+			 .beta = beta, .beta_t = beta, .beta_b = beta_b };
 
 	return g;
 }
@@ -472,8 +473,9 @@ END_TEST
 static mob_groups groups_at(double ratio, double omega)
 {
 	static const double T_s = 1, T_l = 0.3, T_b = 5;
-	mob_groups g = { ratio, T_s, T_l, T_b, omega * T_l, 2 * omega * T_s,
-			 2 * cbrt(omega * T_b), 0, 0, 0 };
+	mob_groups g = { .ratio = ratio, .T_s = T_s, .T_l = T_l, .T_b = T_b,
+			 .beta = omega * T_l, .beta_t = 2 * omega * T_s,
+			 .beta_b = 2 * cbrt(omega * T_b) };
 
 	return g;
 }
