@@ -14,7 +14,7 @@
 #include "wall_unsteady.h"
 
 #define MAX_SERIES (MOB_SCENE_MAX_PANELS * MOB_SCENE_MAX_SETS)
-#define MAX_CURVES 24
+#define MAX_CURVES MOB_SCENE_MAX_DATA /* a panel: its data groups or curves */
 
 /* The rows of one request for one set. */
 typedef struct series_data {

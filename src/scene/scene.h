@@ -14,8 +14,8 @@
 
 #define MOB_SCENE_MAX_SETS 8
 #define MOB_SCENE_MAX_PANELS 9
-#define MOB_SCENE_MAX_DATA 24 /* data curves of a panel (groups of by=):
-				 bench's table has a group per line, 16 */
+#define MOB_SCENE_MAX_DATA 48 /* data curves of a panel (groups of by=):
+				 bench's table has a group per line, 26 */
 
 /* Mobility parts and components a panel shows (bits). */
 enum {

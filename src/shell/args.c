@@ -48,6 +48,24 @@ int mob_args_parse_number(mob_session *s, const mob_word *w, const char *text,
 					e);
 }
 
+int mob_args_parse_step(mob_session *s, const mob_word *w, mob_dim dim,
+			const mob_word **step_w, double *v, mob_error *e)
+{
+	if (*step_w)
+		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
+				    "%s: the sampling is already given by %s (one of dt=, fs=)",
+				    w->text, (*step_w)->text);
+	if (mob_args_parse_number(s, w, w->value, strlen(w->value), 0, dim, 0,
+				  v, e))
+		return -1;
+	if (!(*v > 0) || !isfinite(*v))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s must be positive and finite", w->text);
+	*step_w = w;
+	return 0;
+}
+
 int mob_args_parse_number_of(const mob_params *p, const mob_word *w,
 			     const char *text, size_t len, size_t off,
 			     mob_dim dim, int allow_inf, double *v, mob_error *e)

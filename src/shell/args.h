@@ -53,6 +53,11 @@ int mob_args_bad_word(mob_error *e, const mob_word *w, const char *fmt,
 int mob_args_parse_number(mob_session *s, const mob_word *w, const char *text,
 			  size_t len, size_t off, mob_dim dim, int allow_inf,
 			  double *v, mob_error *e);
+/* The sampling of a trace, dt= or fs= in w, as typed (*v, in dim):
+ * positive and finite, and only one of the two (*step_w, the word that
+ * gave it, or NULL); *step_w becomes w.  -1 with e. */
+int mob_args_parse_step(mob_session *s, const mob_word *w, mob_dim dim,
+			const mob_word **step_w, double *v, mob_error *e);
 /* ... or of the parameters p (a set being changed). */
 int mob_args_parse_number_of(const mob_params *p, const mob_word *w,
 			     const char *text, size_t len, size_t off,

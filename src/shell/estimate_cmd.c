@@ -98,32 +98,14 @@ static int parse_count(const mob_word *w, long max, long *v, mob_error *e)
 	return 0;
 }
 
-static int parse_positive(mob_session *s, const mob_word *w, mob_dim dim,
-			  double *v, mob_error *e)
-{
-	if (mob_args_parse_number(s, w, w->value, strlen(w->value), 0, dim, 0,
-				  v, e))
-		return -1;
-	if (!(*v > 0) || !isfinite(*v))
-		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-				    strlen(w->value),
-				    "%s must be positive and finite", w->text);
-	return 0;
-}
-
 static int parse_step(mob_session *s, const mob_option_spec *o,
 		      const mob_word *w, est_args *a, mob_error *e)
 {
 	double v;
 
-	if (a->step_w)
-		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
-				    "%s: the sampling is already given by %s (one of dt=, fs=)",
-				    w->text, a->step_w->text);
-	if (parse_positive(s, w, o->dim, &v, e))
+	if (mob_args_parse_step(s, w, o->dim, &a->step_w, &v, e))
 		return -1;
 	a->dt = (o->id & KEY_MASK) == E_FS ? 1 / v : v;
-	a->step_w = w;
 	return 0;
 }
 

@@ -320,18 +320,8 @@ static int parse_step(mob_session *s, const mob_option_spec *o,
 {
 	double v;
 
-	if (a->step_w)
-		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
-				    "%s: the sampling is already given by %s (one of dt=, fs=)",
-				    w->text, a->step_w->text);
-	if (mob_args_parse_number(s, w, w->value, strlen(w->value), 0, o->dim,
-				  0, &v, e))
+	if (mob_args_parse_step(s, w, o->dim, &a->step_w, &v, e))
 		return -1;
-	if (!(v > 0) || !isfinite(v))
-		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-				    strlen(w->value),
-				    "%s must be positive and finite", w->text);
-	a->step_w = w;
 	a->fs = (o->id & KEY_MASK) == F_FS ? v : 1 / v;
 	return 0;
 }
