@@ -14,6 +14,7 @@
 #include "alias.h"
 #include "estimate.h"
 #include "fit.h"
+#include "friction.h"
 #include "model.h"
 
 /* A residual where the theory fails (a trial step outside what it
@@ -63,6 +64,17 @@ static int msd_eval(const mob_params *p, mob_dir dir, double t, double *y)
 	return status;
 }
 
+/* Re gamma/gamma0 = Re mu0/mu: the in-phase drag of a bead driven at f
+ * (active microrheology), positive by passivity. */
+static int friction_eval(const mob_params *p, mob_dir dir, double f, double *y)
+{
+	mob_friction fr;
+	int status = mob_friction_at(p, dir, 2 * M_PI * f, MOB_STEADY, &fr);
+
+	*y = creal(fr.gamma.val);
+	return status;
+}
+
 static const mob_fit_model models[] = {
 	{ "psd", "f", MOB_DIM_FREQUENCY, "psd", "m^2.s",
 	  "must be > 0 (a power spectrum is positive)", "n", MOB_FIT_W_COUNT, NULL, psd_eval, psd_fold },
@@ -70,6 +82,9 @@ static const mob_fit_model models[] = {
 	  "must be > 0 (a mean-square displacement is positive)", "err", MOB_FIT_W_ERR,
 	  "msd points at different lags are strongly correlated: weighted as independent, stderr understates the uncertainty and chi2 is no test (Grimm, Franosch & Jeney, PRE 86, 021912 (2012)); fit traj on the trajectory itself has honest errors",
 	  msd_eval, NULL },
+	{ "friction", "f", MOB_DIM_FREQUENCY, "friction.re", "1",
+	  "must be > 0 (the in-phase drag of a passive medium is positive)", "err", MOB_FIT_W_ERR, NULL,
+	  friction_eval, NULL },
 };
 
 #define NMODELS (sizeof models / sizeof models[0])

@@ -1053,7 +1053,7 @@ static const mob_command commands[] = {
 	{ "simulate", mob_simulate_cmd, "simulate DIR [trap] [dt=..] [n=..] [seed=..] [model=steady|unsteady]",
 	  "an exact Gaussian sample path of the current set's theory, columns t x: the free particle (increments with the msd's covariance) or with trap the bead in the trap K (positions with the psd's covariance); circulant embedding (Davies-Harte), not an Euler scheme",
 	  NULL, "simulate perp trap dt=10us n=100000 seed=7 > trace.dat", 1 },
-	{ "fit", mob_fit_cmd, "fit psd|msd DIR data=FILE free=KEY,.. [using=X:Y[:ERR]] [f=A..B|t=A..B] [blocks=N] [fs=F] [like=gamma|lsq] [sided=one|two] [as=NAME] | fit traj TRAJ DIR free=KEY,.. [trap] [dt=..|fs=..] [using=COL] [f=A..B] [as=NAME]",
+	{ "fit", mob_fit_cmd, "fit psd|msd|friction DIR data=FILE free=KEY,.. [using=X:Y[:ERR]] [f=A..B|t=A..B] [blocks=N] [fs=F] [like=gamma|lsq] [sided=one|two] [as=NAME] | fit traj TRAJ DIR free=KEY,.. [trap] [dt=..|fs=..] [using=COL] [f=A..B] [as=NAME]",
 	  "weighted nonlinear least squares of the theory to data from the current set (GSL trust region, positive keys in log), or with traj the Whittle likelihood of a trajectory's periodogram: a table param value stderr lo95 hi95 unit, then chi2, dof, support, correlations and warnings as # lines",
 	  mob_fit_cmd_specs, "fit psd perp data=spec.dat free=ks,kb,K as=fitted", 1 },
 	{ "verify", cmd_verify, "verify QUANTITY DIR [range and options as the quantity]",
