@@ -564,38 +564,60 @@ static int above_nyquist(const fit_args *a, double f, double line,
 			    a->fs_w->text, 0.5 * a->fs);
 }
 
-/* The points inside the range into d->x, d->y, d->w. */
-static int keep_points(const fit_args *a, fit_data *d, mob_error *e)
+/* x inside the range given (every x when none is). */
+static int in_range(const fit_args *a, double x)
 {
-	d->x = malloc(d->n * sizeof *d->x);
-	d->y = malloc(d->n * sizeof *d->y);
-	d->w = malloc(d->n * sizeof *d->w);
-	if (!d->x || !d->y || !d->w)
-		return mob_error_set(e, MOB_ERR_NUMERIC, "out of memory");
-	d->kept = 0;
-	for (size_t i = 0; i < d->n; i++) {
-		double x = d->v[0][i];
-
-		if (a->range_w && !(x >= a->range.lo && x <= a->range.hi))
-			continue;
-		if (a->fs_w && x > 0.5 * a->fs * (1 + NYQUIST_ROUNDING))
-			return above_nyquist(a, x, d->v[a->cols.n][i], e);
-		d->x[d->kept] = x;
-		d->y[d->kept] = d->v[1][i];
-		d->w[d->kept++] = a->cols.n > 2 ? d->v[2][i] : (double)a->blocks;
-	}
-	if (d->kept > (size_t)a->nfree)
-		return 0;
-	return mob_error_at(e, MOB_ERR_COMMAND, a->free_w->off, a->free_w->len,
-			    "'%s' has %zu point%s%s%s: fewer than the %d free keys plus one (chi2 needs a degree of freedom)",
-			    a->data_w->value, d->kept, d->kept == 1 ? "" : "s",
-			    a->range_w ? " in " : "",
-			    a->range_w ? a->range_w->text : "", a->nfree);
+	return !a->range_w || (x >= a->range.lo && x <= a->range.hi);
 }
 
-/* The periodogram's points inside f=A..B, each of weight n = 1. */
-static int keep_traj_points(const fit_args *a, fit_data *d, mob_error *e)
+/* A spectrum of samples at fs= ends at fs/2: the first point of the
+ * range above it is refused by line. */
+static int check_nyquist(const fit_args *a, const fit_data *d, mob_error *e)
 {
+	for (size_t i = 0; a->fs_w && i < d->n; i++) {
+		double x = d->v[0][i];
+
+		if (in_range(a, x) && x > 0.5 * a->fs * (1 + NYQUIST_ROUNDING))
+			return above_nyquist(a, x, d->v[a->cols.n][i], e);
+	}
+	return 0;
+}
+
+/* How one source of points weighs row i, and how its message names the
+ * points when too few are kept. */
+typedef struct keep_rule {
+	double (*weight)(const fit_args *a, const fit_data *d, size_t i);
+	const char *verb, *noun, *why;
+} keep_rule;
+
+/* A data file's row: its ERR or n column, or blocks= for all. */
+static double file_weight(const fit_args *a, const fit_data *d, size_t i)
+{
+	return a->cols.n > 2 ? d->v[2][i] : (double)a->blocks;
+}
+
+/* A raw periodogram point is one exponential point: n = 1. */
+static double periodogram_weight(const fit_args *a, const fit_data *d,
+				 size_t i)
+{
+	(void)a, (void)d, (void)i;
+	return 1;
+}
+
+static const keep_rule file_points = {
+	file_weight, "has", "point", " (chi2 needs a degree of freedom)"
+};
+static const keep_rule periodogram_points = {
+	periodogram_weight, "gives", "periodogram point", ""
+};
+
+/* The points of d->v inside the range into d->x, d->y and d->w (weights
+ * by the rule); more than the free keys must be kept. */
+static int keep_points(const fit_args *a, const keep_rule *rule,
+		       fit_data *d, mob_error *e)
+{
+	const char *source = a->traj ? a->traj_w->text : a->data_w->value;
+
 	d->x = malloc(d->n * sizeof *d->x);
 	d->y = malloc(d->n * sizeof *d->y);
 	d->w = malloc(d->n * sizeof *d->w);
@@ -603,21 +625,20 @@ static int keep_traj_points(const fit_args *a, fit_data *d, mob_error *e)
 		return mob_error_set(e, MOB_ERR_NUMERIC, "out of memory");
 	d->kept = 0;
 	for (size_t i = 0; i < d->n; i++) {
-		double f = d->v[0][i];
-
-		if (a->range_w && !(f >= a->range.lo && f <= a->range.hi))
+		if (!in_range(a, d->v[0][i]))
 			continue;
-		d->x[d->kept] = f;
+		d->x[d->kept] = d->v[0][i];
 		d->y[d->kept] = d->v[1][i];
-		d->w[d->kept++] = 1;
+		d->w[d->kept++] = rule->weight(a, d, i);
 	}
 	if (d->kept > (size_t)a->nfree)
 		return 0;
 	return mob_error_at(e, MOB_ERR_COMMAND, a->free_w->off, a->free_w->len,
-			    "'%s' gives %zu periodogram point%s%s%s: fewer than the %d free keys plus one",
-			    a->traj_w->text, d->kept, d->kept == 1 ? "" : "s",
-			    a->range_w ? " in " : "",
-			    a->range_w ? a->range_w->text : "", a->nfree);
+			    "'%s' %s %zu %s%s%s%s: fewer than the %d free keys plus one%s",
+			    source, rule->verb, d->kept, rule->noun,
+			    d->kept == 1 ? "" : "s", a->range_w ? " in " : "",
+			    a->range_w ? a->range_w->text : "", a->nfree,
+			    rule->why);
 }
 
 static int read_data(mob_session *s, fit_args *a, fit_data *d,
@@ -638,7 +659,8 @@ static int read_data(mob_session *s, fit_args *a, fit_data *d,
 					strlen(a->using_w->value));
 		return value_at(e, a->data_w, 0, strlen(a->data_w->value));
 	}
-	return check_rows(a, d, e) || keep_points(a, d, e) ? -1 : 0;
+	return check_rows(a, d, e) || check_nyquist(a, d, e) ||
+	       keep_points(a, &file_points, d, e) ? -1 : 0;
 }
 
 /* ---- fit traj's trace ------------------------------------------------------ */
@@ -719,7 +741,7 @@ static int read_traj(mob_session *s, fit_args *a, fit_data *d, mob_error *e)
 	d->v[0] = f;
 	d->v[1] = y;
 	d->n = np;
-	return keep_traj_points(a, d, e);
+	return keep_points(a, &periodogram_points, d, e);
 }
 
 /* ---- the fit and its table ----------------------------------------------- */
