@@ -233,10 +233,12 @@ tests_test_table_SOURCES = tests/test_table.c tests/check_run.h
 tests_test_table_LDADD = $(TEST_LIBS)
 tests_test_table_CFLAGS = $(TEST_CFLAGS)
 
-tests_test_tension_SOURCES = tests/test_tension.c tests/tol.h tests/check_run.h
+tests_test_tension_SOURCES = tests/test_tension.c tests/tol.h tests/check_run.h \
+	tests/physics_checks.c tests/physics_checks.h
 tests_test_tension_LDADD = $(TEST_LIBS)
 tests_test_tension_CFLAGS = $(TEST_CFLAGS)
-tests_test_viscous_SOURCES = tests/test_viscous.c tests/tol.h tests/check_run.h
+tests_test_viscous_SOURCES = tests/test_viscous.c tests/tol.h tests/check_run.h \
+	tests/physics_checks.c tests/physics_checks.h
 tests_test_viscous_LDADD = $(TEST_LIBS)
 tests_test_viscous_CFLAGS = $(TEST_CFLAGS)
 

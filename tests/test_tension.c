@@ -6,7 +6,6 @@
 #include <complex.h>
 #include <math.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <acb.h>
 #include "model.h"
 #include "params.h"
@@ -16,6 +15,7 @@
 #include "tension.h"
 #include "timedomain.h"
 #include "tol.h"
+#include "physics_checks.h"
 #include "check_run.h"
 #include "closed.h"
 
@@ -169,73 +169,46 @@ START_TEST(test_large_tension_wall)
 }
 END_TEST
 
-/* Passivity: the membrane dissipates, so Re F in [0, 1] gives Re of the
- * normal part between the hard wall and 0, Im >= 0 (e^{+i omega t}), and
- * Re mu/mu0 > 0 for the GUV with tension at every frequency. */
+/* Passivity: the membrane dissipates, so every part has Re <= 0 and
+ * Im >= 0 (e^{+i omega t}), the normal part's Re stays above its hard
+ * wall (Re F in [0, 1]), and Re mu/mu0 > 0, for the GUV with tension at
+ * every frequency. */
 START_TEST(test_passivity)
 {
 	const double tensions[3] = { 1e-8, 1e-6, 1e-3 };
+	const physics_sweep sweep = { 1e-4, 1e12, 7 };
 	int ok = 1;
 
 	for (int k = 0; k < 6; k++) {
 		mob_params p = guv(tensions[k % 3], k < 3 ? kT20() : 0);
 
-		for (int d = 0; d < 2; d++)
-			for (double f = 1e-4; f < 1e12; f *= 7) {
-				mob_mobility m;
-				double complex part, mu;
+		for (int d = 0; d < 2; d++) {
+			const double wall[2] = { -INFINITY, walls[d] };
+			char what[64];
 
-				ck_assert_int_eq(mob_model_mobility(&p, dirs[d],
-						 2 * M_PI * f, MOB_STEADY, &m), 0);
-				part = m.part[1].val / mob_ratio(&p);
-				mu = mob_model_mobility_ratio(&m, NULL);
-				ok &= creal(part) >= walls[d] - 1e-15 &&
-				      creal(part) <= 0 && cimag(part) >= 0 &&
-				      creal(mu) > 0;
-			}
+			snprintf(what, sizeof what, "tension k=%d", k);
+			ok &= physics_passive(what, &p, dirs[d], sweep, wall);
+		}
 	}
 	ck_assert_msg(ok, "passivity");
 }
 END_TEST
 
 /* Equipartition (test_model.c): (1/pi) int S domega = kB T/K for any
- * causal passive mobility; the tension mobility must keep it.  QAG in ln
- * omega over [1e-10, 1e20] rad/s at 1e-12, tails below 1e-13 kT/K
- * (test_model.c's argument: S(0) 1e-10/pi and 2 mu0 K/(pi 1e20));
- * tolerance 1e-8 as there. */
-typedef struct psd_ctx {
-	mob_params p;
-	mob_dir dir;
-} psd_ctx;
-
-static double psd_integrand(double u, void *v)
-{
-	psd_ctx *c = v;
-	double omega = exp(u);
-	mob_psd s;
-
-	mob_model_psd(&c->p, c->dir, omega, c->p.K, MOB_STEADY, &s);
-	return omega * s.psd.val / M_PI;
-}
-
+ * causal passive mobility; the tension mobility must keep it.  The
+ * quadrature of physics_checks.h leaves out below 1e-13 kT/K; tolerance
+ * 1e-8 as in test_model.c. */
 START_TEST(test_psd_equipartition)
 {
-	gsl_integration_workspace *w = gsl_integration_workspace_alloc(4000);
 	int ok = 1;
 
 	for (int k = 0; k < 4; k++) {
-		psd_ctx c = { guv(k < 2 ? 1e-6 : 1e-4, k % 2 ? 0 : kT20()),
-			      dirs[k % 2] };
-		gsl_function f = { psd_integrand, &c };
-		double val, err, want = MOB_KB * c.p.T / c.p.K;
+		mob_params p = guv(k < 2 ? 1e-6 : 1e-4, k % 2 ? 0 : kT20());
 		char what[64];
 
-		gsl_integration_qag(&f, log(1e-10), log(1e20), 0, 1e-12, 4000,
-				    GSL_INTEG_GAUSS41, w, &val, &err);
 		snprintf(what, sizeof what, "equipartition tension k=%d", k);
-		ok &= tol_check(what, val, want, err, 1e-8, 0);
+		ok &= physics_equipartition(what, &p, dirs[k % 2], 1e-8);
 	}
-	gsl_integration_workspace_free(w);
 	ck_assert(ok);
 }
 END_TEST

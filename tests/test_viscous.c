@@ -8,7 +8,6 @@
 #include <complex.h>
 #include <math.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <acb.h>
 #include "fdt.h"
 #include "model.h"
@@ -17,6 +16,7 @@
 #include "reference.h"
 #include "viscous.h"
 #include "tol.h"
+#include "physics_checks.h"
 #include "check_run.h"
 
 static const mob_dir dirs[2] = { MOB_PAR, MOB_PERP };
@@ -73,6 +73,33 @@ static int shear_at(const mob_params *p, mob_dir dir, double omega,
 	return parts[0].steady(&g, r);
 }
 
+/* The shear part's time domain at t. */
+static int shear_td_at(const mob_params *p, mob_dir dir, double t,
+		       mob_td *td)
+{
+	mob_groups g;
+	int n;
+	const mob_part *parts = mob_parts(dir, &n);
+
+	mob_groups_at(p, 0, 0, &g);
+	return parts[0].td(&g, t, MOB_BEND_EXACT, td);
+}
+
+/* got's shear part at f (Hz) within tol of want's, Re and Im. */
+static int shears_agree(const char *what, const mob_params *got,
+			const mob_params *want, mob_dir dir, double f,
+			double tol)
+{
+	mob_cresult a, b;
+	int ok;
+
+	shear_at(got, dir, 2 * M_PI * f, &a);
+	shear_at(want, dir, 2 * M_PI * f, &b);
+	ok = tol_check(what, creal(a.val), creal(b.val), a.err_re, tol, 0);
+	return ok & tol_check(what, cimag(a.val), cimag(b.val), a.err_im, tol,
+			      1e-300);
+}
+
 /* Re Delta mu <= 0 and Im Delta mu >= 0 for every part, and Re mu > 0,
  * at every frequency (1e-6..1e14 Hz): the membrane only dissipates.
  * With the other sign (ks - i omega etas) the purely viscous set has a
@@ -80,74 +107,38 @@ static int shear_at(const mob_params *p, mob_dir dir, double omega,
  * sign: this fails. */
 START_TEST(test_passivity)
 {
+	const physics_sweep sweep = { 1e-6, 1e14, 3.7 };
 	int ok = 1;
 
 	for (int k = 0; k < NSETS + NPOWER; k++) {
 		mob_params p = set_at(k);
+		char what[32];
 
+		snprintf(what, sizeof what, "set %d", k);
 		for (int d = 0; d < 2; d++)
-			for (double f = 1e-6; f < 1e14; f *= 3.7) {
-				mob_mobility m;
-				int st = mob_model_mobility(&p, dirs[d],
-							    2 * M_PI * f,
-							    MOB_STEADY, &m);
-
-				ok &= st == GSL_SUCCESS;
-				for (int i = 0; i < m.nparts; i++) {
-					ok &= creal(m.part[i].val) <= 0;
-					ok &= cimag(m.part[i].val) >= 0;
-				}
-				ok &= 1 + creal(m.total.val) > 0;
-				if (!ok) {
-					fprintf(stderr, "set %d dir %d f %g: %g %g\n",
-						k, d, f, creal(m.part[0].val),
-						cimag(m.part[0].val));
-					ck_abort_msg("passivity");
-				}
-			}
+			ok &= physics_passive(what, &p, dirs[d], sweep, NULL);
 	}
+	ck_assert_msg(ok, "passivity");
 }
 END_TEST
 
-/* Equipartition as in test_tension.c: (1/pi) int S domega = kB T/K, QAG
- * in ln omega over [1e-10, 1e20] rad/s at 1e-12, tails below 1e-13 kT/K;
- * tolerance 1e-8.  A viscous membrane keeps Delta mu finite at high
- * frequency, where S ~ 2 kT mu0 Re m/omega^2 still falls fast enough. */
-typedef struct psd_ctx {
-	mob_params p;
-	mob_dir dir;
-} psd_ctx;
-
-static double psd_integrand(double u, void *v)
-{
-	psd_ctx *c = v;
-	double omega = exp(u);
-	mob_psd s;
-
-	mob_model_psd(&c->p, c->dir, omega, c->p.K, MOB_STEADY, &s);
-	return omega * s.psd.val / M_PI;
-}
-
+/* Equipartition as in test_tension.c (the quadrature of
+ * physics_checks.h, tails below 1e-13 kT/K; tolerance 1e-8).  A viscous
+ * membrane keeps Delta mu finite at high frequency, where
+ * S ~ 2 kT mu0 Re m/omega^2 still falls fast enough. */
 START_TEST(test_psd_equipartition)
 {
-	gsl_integration_workspace *w = gsl_integration_workspace_alloc(4000);
 	int ok = 1;
 
 	for (int k = 0; k < NSETS + NPOWER; k++)
 		for (int d = 0; d < 2; d++) {
-			psd_ctx c = { set_at(k), dirs[d] };
-			gsl_function f = { psd_integrand, &c };
-			double val, err, want = MOB_KB * c.p.T / c.p.K;
+			mob_params p = set_at(k);
 			char what[64];
 
-			gsl_integration_qag(&f, log(1e-10), log(1e20), 0,
-					    1e-12, 4000, GSL_INTEG_GAUSS41, w,
-					    &val, &err);
 			snprintf(what, sizeof what, "equipartition set %d dir %d",
 				 k, d);
-			ok &= tol_check(what, val, want, err, 1e-8, 0);
+			ok &= physics_equipartition(what, &p, dirs[d], 1e-8);
 		}
-	gsl_integration_workspace_free(w);
 	ck_assert(ok);
 }
 END_TEST
@@ -189,16 +180,10 @@ START_TEST(test_small_viscosity_is_elastic)
 		for (double f = 1e-6; f < 1e12; f *= 7.3) {
 			mob_params e = viscous(5e-6, 0, 0);
 			mob_params v = viscous(5e-6, 1e-40, 1e-40);
-			mob_cresult a, b;
 			char what[64];
 
-			shear_at(&e, dirs[d], 2 * M_PI * f, &a);
-			shear_at(&v, dirs[d], 2 * M_PI * f, &b);
 			snprintf(what, sizeof what, "etas->0 dir %d f %g", d, f);
-			ok &= tol_check(what, creal(b.val), creal(a.val),
-					b.err_re, 2e-14, 0);
-			ok &= tol_check(what, cimag(b.val), cimag(a.val),
-					b.err_im, 2e-14, 0);
+			ok &= shears_agree(what, &v, &e, dirs[d], f, 2e-14);
 		}
 	ck_assert(ok);
 }
@@ -237,6 +222,20 @@ START_TEST(test_large_viscosity_wall)
 }
 END_TEST
 
+/* A fast part r against its Arb value v: Re and Im within 1e-12 of it
+ * (the accuracy contract of the steady mobility; tol.h reports), and
+ * within r's own err. */
+static int matches_arb(const char *what, mob_cresult r, const acb_t v)
+{
+	double re = arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR);
+	double im = arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR);
+	int ok = tol_check(what, creal(r.val), re, r.err_re, 1e-12, 1e-300);
+
+	ok &= tol_check(what, cimag(r.val), im, r.err_im, 1e-12, 1e-300);
+	ok &= tol_err_honest(what, creal(r.val), re, r.err_re);
+	return ok & tol_err_honest(what, cimag(r.val), im, r.err_im);
+}
+
 /* The Arb twin: both parts within 1e-12 (the accuracy contract of the
  * steady mobility), and within the fast path's own err. */
 START_TEST(test_arb_steady)
@@ -269,14 +268,7 @@ START_TEST(test_arb_steady)
 					v, dirs[d], b, bt, vs, va), GSL_SUCCESS);
 				snprintf(what, sizeof what, "arb set %d dir %d f %g",
 					 k, d, f);
-				ok &= tol_check(what, creal(r.val),
-						arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR),
-						r.err_re, 1e-12, 1e-300);
-				ok &= tol_check(what, cimag(r.val),
-						arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR),
-						r.err_im, 1e-12, 1e-300);
-				ok &= fabs(creal(r.val) - arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR)) <= r.err_re;
-				ok &= fabs(cimag(r.val) - arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR)) <= r.err_im;
+				ok &= matches_arb(what, r, v);
 				arb_clear(b); arb_clear(bt); arb_clear(vs);
 				arb_clear(va); acb_clear(v);
 			}
@@ -549,12 +541,7 @@ START_TEST(test_arb_power_law)
 					v, dirs[d], ib, ibt), GSL_SUCCESS);
 				snprintf(what, sizeof what, "arb power set %d dir %d f %g",
 					 k, d, f);
-				ok &= tol_check(what, creal(r.val),
-						arf_get_d(arb_midref(acb_realref(v)), ARF_RND_NEAR),
-						r.err_re, 1e-12, 1e-300);
-				ok &= tol_check(what, cimag(r.val),
-						arf_get_d(arb_midref(acb_imagref(v)), ARF_RND_NEAR),
-						r.err_im, 1e-12, 1e-300);
+				ok &= matches_arb(what, r, v);
 				acb_clear(ib); acb_clear(ibt); acb_clear(v);
 			}
 	}
@@ -577,29 +564,18 @@ START_TEST(test_power_law_one_is_viscous)
 	vs.ka = pl.ka;
 	for (int d = 0; d < 2; d++) {
 		for (double f = 1e-4; f < 1e12; f *= 9.7) {
-			mob_cresult a, b;
 			char what[64];
 
-			shear_at(&pl, dirs[d], 2 * M_PI * f, &a);
-			shear_at(&vs, dirs[d], 2 * M_PI * f, &b);
 			snprintf(what, sizeof what, "a=1 dir %d f %g", d, f);
-			ok &= tol_check(what, creal(a.val), creal(b.val),
-					a.err_re, 1e-14, 0);
-			ok &= tol_check(what, cimag(a.val), cimag(b.val),
-					a.err_im, 1e-14, 1e-300);
+			ok &= shears_agree(what, &pl, &vs, dirs[d], f, 1e-14);
 		}
 		for (double t = 1e-8; t < 10; t *= 23) {
-			mob_groups ga, gb;
 			mob_td a, b;
-			int n;
-			const mob_part *parts = mob_parts(dirs[d], &n);
 			char what[64];
 
-			mob_groups_at(&pl, 0, 0, &ga);
-			mob_groups_at(&vs, 0, 0, &gb);
-			ck_assert_int_eq(parts[0].td(&ga, t, MOB_BEND_EXACT, &a),
+			ck_assert_int_eq(shear_td_at(&pl, dirs[d], t, &a),
 					 GSL_SUCCESS);
-			parts[0].td(&gb, t, MOB_BEND_EXACT, &b);
+			shear_td_at(&vs, dirs[d], t, &b);
 			snprintf(what, sizeof what, "a=1 td dir %d t %g", d, t);
 			ok &= tol_check(what, a.delta.val, b.delta.val,
 					a.delta.err, 1e-8,
@@ -624,16 +600,11 @@ START_TEST(test_power_law_small_exponent)
 
 	for (int d = 0; d < 2; d++)
 		for (double t = 1e-8; t < 10; t *= 23) {
-			mob_groups ga, gb;
 			mob_td a, b;
-			int n;
-			const mob_part *parts = mob_parts(dirs[d], &n);
 			char what[64];
 
-			mob_groups_at(&pl, 0, 0, &ga);
-			mob_groups_at(&el, 0, 0, &gb);
-			parts[0].td(&ga, t, MOB_BEND_EXACT, &a);
-			parts[0].td(&gb, t, MOB_BEND_EXACT, &b);
+			shear_td_at(&pl, dirs[d], t, &a);
+			shear_td_at(&el, dirs[d], t, &b);
 			snprintf(what, sizeof what, "a->0 td dir %d t %g", d, t);
 			ok &= tol_check(what, a.delta.val, b.delta.val,
 					a.delta.err, 1e-7,

@@ -1,0 +1,96 @@
+/* physics_checks.c - see physics_checks.h. */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include "physics_checks.h"
+#include "tol.h"
+
+#define PSD_INTERVALS 4000
+
+/* Part k of m against passivity (and its wall); prints when it fails. */
+static int part_passive(const char *what, const mob_params *p, mob_dir dir,
+			double f, const mob_mobility *m, int k,
+			const double *wall)
+{
+	double complex v = m->part[k].val;
+	double floor = wall ? wall[k] : -INFINITY;
+
+	if (creal(v) <= 0 && cimag(v) >= 0 &&
+	    creal(v) / mob_ratio(p) >= floor - 1e-15)
+		return 1;
+	fprintf(stderr, "FAIL passivity %s dir %s f %g Hz: part %d = %g%+gi (Re per R/z0 >= %g, <= 0; Im >= 0)\n",
+		what, dir == MOB_PAR ? "par" : "perp", f, k, creal(v),
+		cimag(v), floor);
+	return 0;
+}
+
+int physics_passive(const char *what, const mob_params *p, mob_dir dir,
+		    physics_sweep sweep, const double *wall)
+{
+	for (double f = sweep.lo; f < sweep.hi; f *= sweep.step) {
+		mob_mobility m;
+		double complex mu;
+
+		if (mob_model_mobility(p, dir, 2 * M_PI * f, MOB_STEADY, &m) !=
+		    GSL_SUCCESS) {
+			fprintf(stderr, "FAIL passivity %s: no mobility at f %g Hz\n",
+				what, f);
+			return 0;
+		}
+		for (int k = 0; k < m.nparts; k++)
+			if (!part_passive(what, p, dir, f, &m, k, wall))
+				return 0;
+		mu = mob_model_mobility_ratio(&m, NULL);
+		if (!(creal(mu) > 0)) {
+			fprintf(stderr, "FAIL passivity %s f %g Hz: Re mu/mu0 = %g\n",
+				what, f, creal(mu));
+			return 0;
+		}
+	}
+	return 1;
+}
+
+typedef struct psd_ctx {
+	const mob_params *p;
+	mob_dir dir;
+} psd_ctx;
+
+/* S(omega) omega/pi: the integrand in u = ln omega. */
+static double psd_integrand(double u, void *v)
+{
+	const psd_ctx *c = v;
+	double omega = exp(u);
+	mob_psd s;
+
+	mob_model_psd(c->p, c->dir, omega, c->p->K, MOB_STEADY, &s);
+	return omega * s.psd.val / M_PI;
+}
+
+int physics_psd_integral(const mob_params *p, mob_dir dir, double *val,
+			 double *err)
+{
+	gsl_integration_workspace *w =
+		gsl_integration_workspace_alloc(PSD_INTERVALS);
+	psd_ctx c = { p, dir };
+	gsl_function f = { psd_integrand, &c };
+	int status;
+
+	if (!w)
+		return GSL_ENOMEM;
+	status = gsl_integration_qag(&f, log(1e-10), log(1e20), 0, 1e-12,
+				     PSD_INTERVALS, GSL_INTEG_GAUSS41, w, val,
+				     err);
+	gsl_integration_workspace_free(w);
+	return status;
+}
+
+int physics_equipartition(const char *what, const mob_params *p,
+			  mob_dir dir, double tol)
+{
+	double val, err;
+
+	physics_psd_integral(p, dir, &val, &err);
+	return tol_check(what, val, MOB_KB * p->T / p->K, err, tol, 0);
+}
