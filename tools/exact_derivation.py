@@ -3,7 +3,7 @@
 
 1. The membrane-reflected Green's function for a source at height h and a
    field point at z (both above the membrane at z = 0), plane wave q along
-   l, from the same equations as tools/rotation_derivation.py, written in
+   l, from the seed's equations (tools/reflected_green.py), written in
    the first-order kernels kA = 2x/(2x + i beta), kB = x^3/(x^3 + i B),
    kT = 2x/(2x + i beta_t): it is linear in them with no remainder, and
    each kernel's coefficient is rank one, c_k o_k(z) (x) p_k(h)
@@ -12,44 +12,19 @@
    radial/gradient harmonics of degree l: interior and exterior Lamb
    solutions, velocity continuous, traction jump -f.
 """
+import functools
+
 import sympy as sp
 
-q, h, eta = sp.symbols('q h eta', positive=True)
-z = sp.symbols('z', real=True)
-a, a_s, ab3 = sp.symbols('alpha alpha_s alpha_b3')
-I = sp.I
+import reflected_green as green
+# The Green's function's names, importable from here as before
+from reflected_green import q, eta, z, a, a_s, ab3, I, reflected
 
-
-def between(up, mid, lo, jumps_z0, jumps_0, unknowns):
-    eqs = [e.subs(z, h) for e in jumps_z0(up, mid)]
-    eqs += [e.subs(z, 0) for e in jumps_0(mid, lo)]
-    return sp.simplify(mid.subs(sp.solve(eqs, unknowns, dict=True)[0]))
-def v_z(Fz, Fl):
-    A = sp.symbols('A1:9')
-    up = (A[0] + A[1] * z) * sp.exp(-q * z)
-    mid = (A[2] + A[3] * z) * sp.exp(-q * z) + (A[4] + A[5] * z) * sp.exp(q * z)
-    lo = (A[6] + A[7] * z) * sp.exp(q * z)
-    d = lambda f, n: sp.diff(f, z, n)
-    at_z0 = lambda u, m: [u - m, d(u - m, 1), d(u - m, 2) - I * q * Fl / eta,
-                          d(u - m, 3) - q**2 * Fz / eta]
-    at_0 = lambda m, l: [m - l, d(m - l, 1),
-                         d(m - l, 2) + 4 * I * a * q**2 * d(m, 1),
-                         d(m - l, 3) - 4 * I * ab3 * q**6 * m]
-    return between(up, mid, lo, at_z0, at_0, A)
-def v_t():
-    C = sp.symbols('C1:5')
-    up = C[0] * sp.exp(-q * z)
-    mid = C[1] * sp.exp(q * z) + C[2] * sp.exp(-q * z)
-    lo = C[3] * sp.exp(q * z)
-    d = lambda f: sp.diff(f, z)
-    at_z0 = lambda u, m: [u - m, d(u - m) + 1 / eta]
-    at_0 = lambda m, l: [m - l, d(m - l) + I * a_s * q**2 * m]
-    return between(up, mid, lo, at_z0, at_0, C)
-def reflected(G):
-    return sp.simplify(G - G.subs({a: 0, a_s: 0, ab3: 0}))
-Rzz, Rzl, Rtt = reflected(v_z(1, 0)), reflected(v_z(0, 1)), reflected(v_t())
-Rlz = I / q * sp.diff(Rzz, z)
-Rll = I / q * sp.diff(Rzl, z)
+h = sp.symbols('h', positive=True)
+between = functools.partial(green.between, h=h)
+v_z = functools.partial(green.v_z, h=h)
+v_t = functools.partial(green.v_t, h=h)
+Rzz, Rzl, Rtt, Rlz, Rll = green.reflected_green(h)
 kA, kB, kT = sp.symbols('kA kB kT')
 sub = {a: I * kA / (q * (1 - kA)), ab3: I * kB / (q**3 * (1 - kB)),
        a_s: 2 * I * kT / (q * (1 - kT))}

@@ -4,8 +4,8 @@ ORDER4_CACHE=FILE keeps the solved kernels between runs).
 
 The second reflection: the point force F at x0 = (0, 0, z0) above the
 membrane (z = 0) has the reflected flow u*(x) = R(x, x0) F (R: the
-membrane-reflected Green's function, built as in
-tools/rotation_derivation.py from the seed's equations).  A rigid,
+membrane-reflected Green's function of
+tools/reflected_green.py, from the seed's equations).  A rigid,
 force- and torque-free sphere of radius R in the strain E = sym grad u*
 (x0) exerts on the fluid the force dipole (Faxen's second law, leading
 order)
@@ -25,60 +25,15 @@ with the kernels
 and the hard-wall values (all kernels 1).
 """
 import itertools
+import os
+
 import sympy as sp
 
-q, z0, eta, Rs = sp.symbols('q z0 eta R', positive=True)
-z = sp.symbols('z', real=True)
-a, a_s, ab3 = sp.symbols('alpha alpha_s alpha_b3')
-x, b, bt, B = sp.symbols('x beta beta_t B', positive=True)
-I = sp.I
+from reflected_green import q, eta, z, a, a_s, ab3, x, b, bt, B, I, \
+    moduli_in_groups, reflected_green
 
-
-def between(up, mid, lo, jumps_z0, jumps_0, unknowns):
-    eqs = [e.subs(z, z0) for e in jumps_z0(up, mid)]
-    eqs += [e.subs(z, 0) for e in jumps_0(mid, lo)]
-    return sp.simplify(mid.subs(sp.solve(eqs, unknowns, dict=True)[0]))
-
-
-def v_z(Fz, Fl):
-    A = sp.symbols('A1:9')
-    up = (A[0] + A[1] * z) * sp.exp(-q * z)
-    mid = (A[2] + A[3] * z) * sp.exp(-q * z) + (A[4] + A[5] * z) * sp.exp(q * z)
-    lo = (A[6] + A[7] * z) * sp.exp(q * z)
-    d = lambda f, n: sp.diff(f, z, n)
-    at_z0 = lambda u, m: [u - m, d(u - m, 1), d(u - m, 2) - I * q * Fl / eta,
-                          d(u - m, 3) - q**2 * Fz / eta]
-    at_0 = lambda m, l: [m - l, d(m - l, 1),
-                         d(m - l, 2) + 4 * I * a * q**2 * d(m, 1),
-                         d(m - l, 3) - 4 * I * ab3 * q**6 * m]
-    return between(up, mid, lo, at_z0, at_0, A)
-
-
-def v_t():
-    C = sp.symbols('C1:5')
-    up = C[0] * sp.exp(-q * z)
-    mid = C[1] * sp.exp(q * z) + C[2] * sp.exp(-q * z)
-    lo = C[3] * sp.exp(q * z)
-    d = lambda f: sp.diff(f, z)
-    at_z0 = lambda u, m: [u - m, d(u - m) + 1 / eta]
-    at_0 = lambda m, l: [m - l, d(m - l) + I * a_s * q**2 * m]
-    return between(up, mid, lo, at_z0, at_0, C)
-
-
-def reflected(G):
-    return sp.simplify(G - G.subs({a: 0, a_s: 0, ab3: 0}))
-
-
-import os, pickle
-CACHE = os.environ.get('ORDER4_CACHE')   # reuse the solved kernels
-if CACHE and os.path.exists(CACHE):
-    Rzz, Rzl, Rtt = pickle.load(open(CACHE, 'rb'))
-else:
-    Rzz, Rzl, Rtt = reflected(v_z(1, 0)), reflected(v_z(0, 1)), reflected(v_t())
-    if CACHE:
-        pickle.dump((Rzz, Rzl, Rtt), open(CACHE, 'wb'))
-Rlz = I / q * sp.diff(Rzz, z)
-Rll = I / q * sp.diff(Rzl, z)
+z0, Rs = sp.symbols('z0 R', positive=True)
+Rzz, Rzl, Rtt, Rlz, Rll = reflected_green(z0, os.environ.get('ORDER4_CACHE'))
 
 # The kernels at z = z0 and their field (d/dz) and source (d/dz0)
 # derivatives, each simplified once; the tensor algebra runs on symbols.
@@ -119,7 +74,7 @@ def angle_average(e):
     return out
 
 
-groups = {a: 2 * z0 / b, a_s: 4 * z0 / bt, ab3: z0**3 / B}
+groups = moduli_in_groups(z0)
 dens = (('area', b, b - 2 * I * x, 2 * I * x, 2 * x / (2 * x + I * b)),
         ('trans', bt, bt / 2 - I * x, 2 * I * x, x / (x + I * bt / 2)),
         ('bend', B, B - I * x**3, I * x**3, x**3 / (x**3 + I * B)))

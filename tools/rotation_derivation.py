@@ -3,13 +3,8 @@
 
 The steady Stokes Green's function above a membrane at z = 0 in 2D
 Fourier space (q along the longitudinal direction l, t transverse), from
-the seed paper's equations: the fourth-order equation for v_z with the
-sources F_z delta(z - z0) and F_l delta'(z - z0), v_l = (i/q) v_z', the
-transverse equation for v_t, and the membrane's jumps
-  [v_t'] = -i alpha_s q^2 v_t,  [v_z''] = -4 i alpha q^2 v_z',
-  [v_z'''] = 4 i alpha_b^3 q^6 v_z   (v, v_z' continuous),
-with alpha = 2 z0/beta, alpha_s = 4 z0/beta_t, alpha_b = 2 z0/beta_b.
-The reflected part (minus the same with no membrane) gives
+the seed paper's equations (tools/reflected_green.py, with the force at
+h = z0).  Its reflected part (minus the same with no membrane) gives
 
   translation (check: DESIGN.md section 3)
     par  (1/(4 pi)) int q (G_tt + G_ll) dq,  perp (1/(2 pi)) int q G_zz dq
@@ -24,52 +19,11 @@ per mu0 eps (translation), mu0^r eps^3, eps^2/(8 pi eta R^2).
 """
 import sympy as sp
 
-q, z0, eta = sp.symbols('q z0 eta', positive=True)
-z = sp.symbols('z', real=True)
-a, a_s, ab3 = sp.symbols('alpha alpha_s alpha_b3')
-x, b, bt, B = sp.symbols('x beta beta_t B', positive=True)
-I = sp.I
+from reflected_green import q, eta, z, a, a_s, ab3, x, b, bt, B, I, \
+    moduli_in_groups, reflected_green
 
-
-def between(up, mid, lo, jumps_z0, jumps_0, unknowns):
-    """mid (0 < z < z0) with the conditions at z0 and at 0 imposed."""
-    eqs = [e.subs(z, z0) for e in jumps_z0(up, mid)]
-    eqs += [e.subs(z, 0) for e in jumps_0(mid, lo)]
-    return sp.simplify(mid.subs(sp.solve(eqs, unknowns, dict=True)[0]))
-
-
-def v_z(Fz, Fl):
-    A = sp.symbols('A1:9')
-    up = (A[0] + A[1] * z) * sp.exp(-q * z)
-    mid = (A[2] + A[3] * z) * sp.exp(-q * z) + (A[4] + A[5] * z) * sp.exp(q * z)
-    lo = (A[6] + A[7] * z) * sp.exp(q * z)
-    d = lambda f, n: sp.diff(f, z, n)
-    at_z0 = lambda u, m: [u - m, d(u - m, 1), d(u - m, 2) - I * q * Fl / eta,
-                          d(u - m, 3) - q**2 * Fz / eta]
-    at_0 = lambda m, l: [m - l, d(m - l, 1),
-                         d(m - l, 2) + 4 * I * a * q**2 * d(m, 1),
-                         d(m - l, 3) - 4 * I * ab3 * q**6 * m]
-    return between(up, mid, lo, at_z0, at_0, A)
-
-
-def v_t():
-    C = sp.symbols('C1:5')
-    up = C[0] * sp.exp(-q * z)
-    mid = C[1] * sp.exp(q * z) + C[2] * sp.exp(-q * z)
-    lo = C[3] * sp.exp(q * z)
-    d = lambda f: sp.diff(f, z)
-    at_z0 = lambda u, m: [u - m, d(u - m) + 1 / eta]
-    at_0 = lambda m, l: [m - l, d(m - l) + I * a_s * q**2 * m]
-    return between(up, mid, lo, at_z0, at_0, C)
-
-
-def reflected(G):
-    return sp.simplify(G - G.subs({a: 0, a_s: 0, ab3: 0}))
-
-
-Rzz, Rzl, Rtt = reflected(v_z(1, 0)), reflected(v_z(0, 1)), reflected(v_t())
-Rlz = I / q * sp.diff(Rzz, z)
-Rll = I / q * sp.diff(Rzl, z)
+z0 = sp.symbols('z0', positive=True)
+Rzz, Rzl, Rtt, Rlz, Rll = reflected_green(z0)
 d = sp.diff
 at = lambda e: sp.simplify(e.subs(z, z0))
 kernels = {
@@ -82,7 +36,7 @@ kernels = {
 }
 print('reciprocity (velocity per torque = coupling):',
       sp.simplify(at(d(Rtt + Rll, z) - I * q * Rzl) - at(d(Rtt + Rll, z0) + I * q * Rlz)))
-groups = {a: 2 * z0 / b, a_s: 4 * z0 / bt, ab3: z0**3 / B}
+groups = moduli_in_groups(z0)
 dens = (('D_l', b, b - 2 * I * x, 2 * I * x), ('D_t', bt, bt / 2 - I * x, 2 * I * x),
         ('D_b', B, B - I * x**3, I * x**3))
 for name, (K, power) in kernels.items():
