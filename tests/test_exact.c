@@ -12,9 +12,9 @@
 #include "tol.h"
 #include "check_run.h"
 
-static const mob_exact_kernels WALL = { 0, 0, 0, 1, 1, 1 };
+static const mob_exact_kernels WALL = { 0, 0, 0, 1, 1, 1, 0 };
 static const mob_exact_kernels INVISIBLE = { INFINITY, INFINITY, INFINITY,
-					     1, 1, 1 };
+					     1, 1, 1, 0 };
 
 /* The hard wall at z0/R from 1.05 to 20: the solver equals Brenner and
  * O'Neill to 1e-8 relative (wall_exact.c is good to 1e-12 and 1e-10),

@@ -279,10 +279,35 @@ void mob_exact_geom_free(mob_exact_geom *g)
 
 void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k)
 {
-	k->beta = g->beta;
-	k->beta_t = g->beta_t;
+	k->beta = mob_groups_beta(g);
+	k->beta_t = mob_groups_beta_t(g);
 	k->beta_b = g->beta_b;
+	/* inv_beta_n is 1/inf = 0 without tension; at omega = 0 with it, inf */
+	k->inv_beta_n = g->inv_T_t != 0 ? g->inv_beta_n : 0;
 	k->area = k->shear = k->bend = 1;
+}
+
+/* A tangential group at omega -> inf (as mob_viscous_group of viscous.h
+ * with beta = inf): hard stays hard (beta = 0 or v = inf), the viscous
+ * plateau -i/v (v = 1/beta_v), absent without viscosity. */
+static double complex high_frequency_group(double beta, double v)
+{
+	if (beta == 0 || isinf(v))
+		return 0;
+	return v == 0 ? INFINITY : -I / v;
+}
+
+int mob_exact_kernels_high_frequency(const mob_groups *g,
+				     mob_exact_kernels *k)
+{
+	if (mob_groups_power_law(g))
+		return GSL_EUNIMPL;
+	k->beta = high_frequency_group(g->beta, g->inv_beta_va);
+	k->beta_t = high_frequency_group(g->beta_t, g->inv_beta_vs);
+	k->beta_b = g->beta_b == 0 || isinf(g->inv_T_t) ? 0 : INFINITY;
+	k->inv_beta_n = 0;
+	k->area = k->shear = k->bend = 1;
+	return GSL_SUCCESS;
 }
 
 /* Which kernels each membrane part of parts.h owns: shear is Skalak
@@ -309,20 +334,36 @@ int mob_exact_kernels_of_part(const mob_groups *g, const char *part,
 	return GSL_EDOM;
 }
 
+/* A tangential kernel 2x/(2x + i beta) (K_A, K_T); 0 for an absent one
+ * (beta infinite). */
+static double complex tangential_kernel(double x, double complex beta)
+{
+	return !(cabs(beta) < INFINITY) ? 0 : 2 * x / (2 * x + I * beta);
+}
+
+/* The normal kernel K_B (exact.h): without tension x^3/(x^3 + i B),
+ * B = beta_b^3/8; with it X/(X + i), X = x^3/B + 2x/beta_n, 1 where X is
+ * infinite (kb or tension infinite, or omega = 0). */
+static double complex normal_kernel(double x, double beta_b,
+				    double inv_beta_n)
+{
+	double B = beta_b / 2, X;
+
+	B = B * B * B;
+	if (inv_beta_n == 0)
+		return !(B < INFINITY) ? 0 : x * x * x / (x * x * x + I * B);
+	X = x * x * x / B + 2 * x * inv_beta_n;
+	return isinf(X) ? 1 : X / (X + I);
+}
+
 /* K_A, K_B, K_T at x = q h (exact.h); 0 for a dropped or absent kernel,
  * 1 for a hard one. */
 static void kernels_at(const mob_exact_kernels *k, double x,
 		       double complex K[NKERN])
 {
-	double B = k->beta_b / 2;
-
-	B = B * B * B;
-	K[K_AREA] = !k->area || !(k->beta < INFINITY) ? 0
-		: 2 * x / (2 * x + I * k->beta);
-	K[K_SHEAR] = !k->shear || !(k->beta_t < INFINITY) ? 0
-		: 2 * x / (2 * x + I * k->beta_t);
-	K[K_BEND] = !k->bend || !(B < INFINITY) ? 0
-		: x * x * x / (x * x * x + I * B);
+	K[K_AREA] = k->area ? tangential_kernel(x, k->beta) : 0;
+	K[K_SHEAR] = k->shear ? tangential_kernel(x, k->beta_t) : 0;
+	K[K_BEND] = k->bend ? normal_kernel(x, k->beta_b, k->inv_beta_n) : 0;
 }
 
 /* The weights of node n for each kernel, -h_t q K/(8 pi) (area, bending)

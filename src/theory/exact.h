@@ -2,7 +2,10 @@
  * centre at height z0 = h R) above the planar membrane of the paper
  * (Skalak shear and area, Helfrich bending, fluid on both sides), driven
  * at angular frequency omega: order=exact.  The membrane kernels depend on
- * omega; the fluid is steady (no model=unsteady, no tension).
+ * omega, and carry what first order's membrane does: tension (tension.h)
+ * in K_B, surface viscosity and a power-law shear modulus (viscous.h) as
+ * complex beta, beta_t in K_A, K_T (mob_exact_kernels); the fluid is
+ * steady (no model=unsteady).
  *
  * Route: a Galerkin boundary-integral method on the sphere alone.
  * Chosen over Lamb's multipoles with plane-wave transformations because
@@ -70,6 +73,11 @@
  * (1/8, 1/2; -45/256, -135/256), and first order and order 3 of an
  * elastic membrane within eps^3 and eps^4.  Membrane matrix: its single
  * reflection of the uniform traction equals order 5 of order.h to 1e-11.
+ * Tension, surface viscosity, the power law (tests/test_exact_membrane.c):
+ * at h = 100 within eps^3 of first order, and passive (0 < Re mu <= 1,
+ * Re mu above the wall's, Im Delta mu >= 0) from 1e-6 to 1e9 Hz; without
+ * them the elastic values bit for bit; infinite tension or viscosity the
+ * hard parts bit for bit.
  * A reference route (mob_exact_ctx_init_reference) for verify and bench.
  *
  * Cost (measured with the machine shared, load ~6 per core): at the rbc
@@ -104,15 +112,34 @@ void mob_exact_geom_free(mob_exact_geom *g);
 int mob_exact_geom_nodes(const mob_exact_geom *g); /* q nodes */
 
 /* The three kernels' scales: K_A = 2x/(2x + i beta), K_T with beta_t,
- * K_B = x^3/(x^3 + i beta_b^3/8).  0 is a hard part, inf an absent one. */
+ * K_B = x^3/(x^3 + i beta_b^3/8).  0 is a hard part, inf an absent one.
+ * beta and beta_t are complex with surface viscosity or a power-law
+ * modulus (viscous.h: lower half plane, so each kernel dissipates,
+ * Re(1/K - 1) >= 0, and its pole x = -i beta/2 lies at arg x in
+ * [-pi, -pi/2], off the ln q rule's strip).  Tension (tension.h) enters
+ * K_B alone: with X = 8 x^3/beta_b^3 + 2 x/beta_n (the normal stiffness
+ * kb q^4 + tension q^2 over the drag 4 eta omega q), K_B = X/(X + i);
+ * inv_beta_n = 1/beta_n = tension/(8 z0 eta omega), 0 without tension
+ * (then K_B is the formula above, bit for bit), inf a hard one. */
 typedef struct mob_exact_kernels {
-	double beta, beta_t, beta_b;
+	double complex beta, beta_t;
+	double beta_b;
 	/* 1 to keep, 0 to drop each kernel (a part's own exact solution) */
 	int area, shear, bend;
+	double inv_beta_n;
 } mob_exact_kernels;
 
-/* The kernels of a set's groups, all parts kept. */
+/* The kernels of a set's groups, all parts kept: the complex groups of
+ * parts.h (mob_groups_beta, mob_groups_beta_t) and the tension group. */
 void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k);
+
+/* Their limit omega -> inf for g's set (g at any omega > 0): an infinite
+ * modulus (beta = 0, beta_b = 0, an infinite tension) stays hard, surface
+ * viscosity leaves its plateau beta = -i beta_v (viscous.h), the rest is
+ * absent.  GSL_EUNIMPL for a power-law modulus (no plateau: its kernels
+ * move like omega^(a-1)). */
+int mob_exact_kernels_high_frequency(const mob_groups *g,
+				     mob_exact_kernels *k);
 
 /* The kernels of one part of parts.h ("shear": area and shear,
  * "bending"), the others dropped; GSL_EDOM for a part it does not know. */
@@ -185,12 +212,16 @@ int mob_exact_delta_sets_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
 int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
 			 mob_cresult *r);
 
-/* Re Delta mu/mu0 of one set (steady, no tension) and direction,
- * tabulated once (exact_table.c): Chebyshev pieces of one decade in
- * log10 omega, 24 solver values each, from 1e-8 of the slowest kernel
- * rate (below: that value, the wall's to O(1e-8 ln)) to 1e4 (h/(h-1))^3
- * times the fastest (above: the omega^-2 tail of every kernel's real
- * part).  err: the solver's largest err plus each piece's last two
+/* Re Delta mu/mu0 of one set (steady) and direction, tabulated once
+ * (exact_table.c): Chebyshev pieces of one decade in log10 omega, 24
+ * solver values each, from 1e-8 of the slowest kernel rate (1/T_s, 1/T_l,
+ * 1/T_b, tension's 1/T_t and surface viscosity's 1/T_vs, 1/T_va; below:
+ * that value, the wall's to O(1e-8 ln)) to 1e4 (h/(h-1))^3 times the
+ * fastest elastic or tension rate (above: re_inf, the limit omega -> inf
+ * of mob_exact_kernels_high_frequency, approached like omega^-2, as each
+ * kernel's real part is; re_inf is 0 for an elastic membrane, the hard
+ * parts' and viscous plateaus' value otherwise).  GSL_EUNIMPL for a
+ * power-law modulus (its tails go like omega^(a-1)).  err: the solver's largest err plus each piece's last two
  * Chebyshev coefficients.  For the FDT (fdt.h): MSD, alpha at order=exact
  * (mob_model_msd_cached; td and minalpha through it; vacf and psd not
  * yet). */
@@ -199,6 +230,7 @@ typedef struct mob_exact_table {
 	int npieces;
 	double *coef;
 	double re_lo, re_hi, err;
+	double re_inf;		/* the limit omega -> inf (exact.c) */
 } mob_exact_table;
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t);

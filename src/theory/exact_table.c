@@ -18,6 +18,16 @@ static void add_rate(double T, double *lo, double *hi)
 	}
 }
 
+/* Widens the lower end by the rate 1/T: a slow feature that does not
+ * reach the top (surface viscosity's Kelvin-Voigt times, exact.h: the
+ * viscous kernels' rates 2x/(T (1 + 2x v)) lie below the elastic 2x/T
+ * and saturate at 1/T_v for x > 1/v). */
+static void add_slow_rate(double T, double *lo)
+{
+	if (T > 0 && isfinite(T))
+		*lo = fmin(*lo, 1 / T);
+}
+
 /* Re Delta mu/mu0 of the solver at omega. */
 static int re_delta(const mob_params *p, const mob_exact_ctx *c, double omega,
 		    double *re, double *err)
@@ -32,6 +42,28 @@ static int re_delta(const mob_params *p, const mob_exact_ctx *c, double omega,
 	status = mob_exact_delta_e(c, &k, &r);
 	*re = creal(r.val);
 	*err = r.err_re;
+	return status;
+}
+
+/* Re Delta mu/mu0 as omega -> inf (mob_exact_kernels_high_frequency):
+ * 0 when every kernel vanishes there (an elastic membrane), else the
+ * solver's value with the hard parts and viscous plateaus left. */
+static int re_high_frequency(const mob_params *p, const mob_exact_ctx *c,
+			     double *re)
+{
+	mob_groups g;
+	mob_exact_kernels k;
+	mob_cresult r;
+	int status;
+
+	mob_groups_at(p, 1, 0, &g);
+	status = mob_exact_kernels_high_frequency(&g, &k);
+	*re = 0;
+	if (status || (isinf(creal(k.beta)) && isinf(creal(k.beta_t)) &&
+		       isinf(k.beta_b)))
+		return status;
+	status = mob_exact_delta_e(c, &k, &r);
+	*re = creal(r.val);
 	return status;
 }
 
@@ -67,8 +99,10 @@ double mob_exact_table_re(const mob_exact_table *t, double omega)
 
 	if (u <= t->u_lo)
 		return t->re_lo;
-	if (u >= t->u_hi)	/* Re Delta mu ~ omega^-2 beyond every kernel */
-		return t->re_hi * pow(10, 2 * (t->u_hi - u));
+	if (u >= t->u_hi)	/* Re Delta mu - its limit ~ omega^-2 beyond
+				   every kernel */
+		return t->re_inf + (t->re_hi - t->re_inf) *
+		       pow(10, 2 * (t->u_hi - u));
 	i = (int)floor(u - t->u_lo);
 	if (i >= t->npieces)
 		i = t->npieces - 1;
@@ -82,9 +116,14 @@ int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
 	int status;
 
 	t->coef = NULL;
+	if (p->ksexp > 0)
+		return GSL_EUNIMPL;	/* tails like omega^(a-1), not rational */
 	add_rate(mob_T_s(p), &lo, &hi);
 	add_rate(mob_T_l(p), &lo, &hi);
 	add_rate(mob_T_b(p), &lo, &hi);
+	add_rate(mob_T_t(p), &lo, &hi);
+	add_slow_rate(mob_T_vs(p), &lo);
+	add_slow_rate(mob_T_va(p), &lo);
 	if (!(hi > 0))
 		return GSL_EDOM;	/* a wall or nothing: no frequency dependence */
 	t->u_lo = floor(log10(lo) - 8);
@@ -109,6 +148,8 @@ int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
 		status = re_delta(p, &c, pow(10, t->u_lo), &t->re_lo, &e);
 	if (!status)
 		status = re_delta(p, &c, pow(10, t->u_hi), &t->re_hi, &e);
+	if (!status)
+		status = re_high_frequency(p, &c, &t->re_inf);
 	/* the interpolation error: the last coefficients of each piece (the
 	 * series converges geometrically, strip 0.68 decades wide) */
 	for (int i = 0; i < t->npieces && !status; i++) {

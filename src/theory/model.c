@@ -190,7 +190,7 @@ static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
 	int n, status;
 	const mob_part *parts = mob_parts(dir, &n);
 
-	if (unsteady || p->tension > 0)
+	if (unsteady)
 		return GSL_EDOM;
 	mob_exact_kernels_of(g, &sel[0]);
 	for (int i = 0; i < n; i++) {
@@ -579,7 +579,7 @@ static int msd_steady(const mob_params *p, mob_dir dir, double t,
 #define EXACT_FDT_TOL 1e-8
 
 /* A membrane with no time scale (a hard wall, or none): Delta mu is the
- * same at every frequency, so MSD/(2 D0 t) is the constant Re mu(0)/mu0
+ * same at every frequency, so MSD/(2 D0 t) is the constant Re mu/mu0
  * and alpha is 1. */
 static int exact_ratio_constant(const mob_params *p, mob_dir dir,
 				mob_exact_cache *cache, mob_result *ratio,
@@ -594,7 +594,9 @@ static int exact_ratio_constant(const mob_params *p, mob_dir dir,
 
 	if (status)
 		return status;
-	mob_groups_at(p, 0, 0, &g);
+	/* at any omega > 0: at 0 a purely viscous membrane's groups would
+	 * read as hard (its Delta mu is a constant, viscous.h) */
+	mob_groups_at(p, 1, 0, &g);
 	mob_exact_kernels_of(&g, &k);
 	status = mob_exact_delta_e(c, &k, &d);
 	if (c == &own)
@@ -616,8 +618,6 @@ static int exact_ratio(const mob_params *p, mob_dir dir, double t,
 	const mob_exact_table *table;
 	int status;
 
-	if (p->tension > 0)
-		return GSL_EDOM;
 	status = mob_exact_cache_table(cache, p, dir, &own, &table);
 	if (status == GSL_EDOM && p->z0 / p->R >= MOB_EXACT_H_MIN)
 		return exact_ratio_constant(p, dir, cache, ratio, alpha);

@@ -64,6 +64,16 @@ static double complex viscous_beta_t(const mob_groups *g)
 	return mob_viscous_group(g->beta_t, g->inv_beta_vs);
 }
 
+double complex mob_groups_beta(const mob_groups *g)
+{
+	return mob_groups_viscous(g) ? viscous_beta(g) : g->beta;
+}
+
+double complex mob_groups_beta_t(const mob_groups *g)
+{
+	return mob_groups_viscous(g) ? viscous_beta_t(g) : g->beta_t;
+}
+
 /* The power law has no Debye form: Delta and t Delta' of its shear part
  * through the FDT of the steady part (fdt.h), ratio = -Delta and rate =
  * -(Delta + t Delta') per R/z0, no_jump off (with viscosity Delta mu

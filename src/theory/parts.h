@@ -46,6 +46,12 @@ static inline int mob_groups_viscous(const mob_groups *g)
 	       mob_groups_power_law(g);
 }
 
+/* The longitudinal and transverse groups beta, beta_t of g, complex with
+ * surface viscosity or a power-law modulus (viscous.h), g's own real
+ * ones without. */
+double complex mob_groups_beta(const mob_groups *g);
+double complex mob_groups_beta_t(const mob_groups *g);
+
 /* The groups of p at omega; sigma only with fluid inertia (else 0). */
 void mob_groups_at(const mob_params *p, double omega, int unsteady,
 		   mob_groups *g);
