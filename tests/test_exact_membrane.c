@@ -7,6 +7,7 @@
  * well under 0.3 s natively. */
 #include <check.h>
 #include <math.h>
+#include <stdlib.h>
 #include <gsl/gsl_errno.h>
 #include "exact.h"
 #include "model.h"
@@ -253,16 +254,19 @@ END_TEST
  * eps^3 = 1e-6, as test_exact's elastic test_model_msd_far_field, from
  * 1 ns (where surface viscosity's high-frequency plateau, or a hard
  * normal part, kb = inf, is all that is left of the membrane) to 10 s.
- * One direction per membrane: each table costs ~0.1 s. */
+ * One direction per membrane: each table costs ~0.1 s natively, so the
+ * sanitizer and valgrind passes (MOBSH_SKIP_HEAVY) check the first only. */
 START_TEST(test_msd_far_field)
 {
 	static const struct { int set; mob_dir dir; } cases[] = {
 		{ S_VISCOUS, MOB_PAR }, { S_TENSION, MOB_PERP }, { -2, MOB_PERP },
 	};
+	const char *heavy = getenv("MOBSH_SKIP_HEAVY");
+	size_t n = heavy && *heavy ? 1 : sizeof cases / sizeof cases[0];
 	mob_exact_cache *cache;
 
 	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
-	for (size_t s = 0; s < sizeof cases / sizeof cases[0]; s++) {
+	for (size_t s = 0; s < n; s++) {
 		mob_params p = membrane(cases[s].set, 100);
 		mob_dir dir = cases[s].dir;
 
