@@ -81,9 +81,9 @@ int mob_series_check_tension(const mob_params *p, const mob_request *rq,
 			 p->tension);
 		return GSL_EDOM;
 	}
-	if (mob_model_order(rq->model) > 1) {
+	if (mob_model_order(rq->model) > 1 && !mob_model_is_exact(rq->model)) {
 		snprintf(msg, n,
-			 "tension = %g N/m: order=%s has no tension (its eps^3 and eps^5 terms and the exact solver are derived for bending alone); use order=1 or tension=0",
+			 "tension = %g N/m: order=%s has no tension (its eps^3 and eps^5 terms are derived for bending alone); use order=1, order=exact or tension=0",
 			 p->tension, mob_model_order_name(rq->model));
 		return GSL_EDOM;
 	}
@@ -119,8 +119,12 @@ int mob_series_check_viscous(const mob_params *p, const mob_request *rq,
 		return GSL_SUCCESS;
 	if (mob_model_has_inertia(rq->model))
 		what = "model=unsteady has no surface viscosity (its kernels with fluid inertia are not derived); use model=steady";
-	else if (mob_model_is_exact(rq->model))
-		what = "order=exact has no surface viscosity (its solver takes the elastic kernels); use order=1";
+	else if (mob_model_is_exact(rq->model)) {
+		/* its kernels take viscosity, tension and the power law
+		 * (exact.h); the time domain's table has rational tails */
+		if (p->ksexp > 0 && mob_quantity_of(rq->q)->options & MOB_QOPT_BENDING)
+			what = "order=exact takes a power-law modulus in mobility and friction only (the msd table's tails are rational, the power law's go like omega^(ksexp-1)); use order=1";
+	}
 	else if (mob_model_order(rq->model) > 1)
 		what = "order=3|5 have no surface viscosity (their eps^3 and eps^5 terms are elastic); use order=1";
 	else if (p->tension > 0)

@@ -169,7 +169,7 @@ static const mob_option_spec order_spec = {
 /* the same for a quantity that also computes order=exact (MOB_QOPT_EXACT) */
 static const mob_option_spec order_exact_spec = {
 	"order", MOB_OPT_CHOICE, order_exact_names, MOB_DIM_NONE, "1",
-	"order in R/z0: 1 (point force, the paper), 3 or 5 (Faxen terms of one reflection; right to (R/z0)^3, steady model only), exact (the converged finite-size solver: steady, no tension, z0 >= 1.05R)",
+	"order in R/z0: 1 (point force, the paper), 3 or 5 (Faxen terms of one reflection; right to (R/z0)^3, steady model only), exact (the converged finite-size solver: steady, with tension and surface viscosity, z0 >= 1.05R)",
 	Q_ORDER };
 static const mob_option_spec bending_spec = {
 	"bending", MOB_OPT_CHOICE, bending_names, MOB_DIM_NONE, "exact",
@@ -319,8 +319,9 @@ static int check_order(const mob_qparse *qp, mob_error *e)
 }
 
 /* order=exact (exact.h; offered only by the quantities that compute it):
- * the steady model (checked by check_order), no tension, bending=exact,
- * and z0 within the solver's reach. */
+ * the steady model (checked by check_order), bending=exact, and z0
+ * within the solver's reach (tension and surface viscosity are its
+ * kernels'; series.c refuses what they cannot do). */
 static int check_exact(mob_session *s, const mob_qparse *qp, mob_error *e)
 {
 	const mob_word *w = qp->order_word;
@@ -333,11 +334,6 @@ static int check_exact(mob_session *s, const mob_qparse *qp, mob_error *e)
 				    strlen(w->value),
 				    "%s: bending=fit is the paper's first-order fit; use bending=exact with order=exact",
 				    w->text);
-	if (p->tension > 0)
-		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
-				    strlen(w->value),
-				    "%s: tension = %g N/m, but the exact solver has no tension kernel; use tension=0 or order=1",
-				    w->text, p->tension);
 	if (!(p->z0 / p->R >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS)))
 		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
 				    strlen(w->value),
