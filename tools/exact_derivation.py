@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Derivation of src/theory/exact.h (sympy; a few minutes).
+"""Derivation of src/theory/exact.h (sympy; ~7 minutes of CPU).
 
 1. The membrane-reflected Green's function for a source at height h and a
    field point at z (both above the membrane at z = 0), plane wave q along
@@ -7,7 +7,12 @@
    the first-order kernels kA = 2x/(2x + i beta), kB = x^3/(x^3 + i B),
    kT = 2x/(2x + i beta_t): it is linear in them with no remainder, and
    each kernel's coefficient is rank one, c_k o_k(z) (x) p_k(h)
-   (exact.h).
+   (exact.h).  A tension adds alpha_t q^4 to the normal jump's
+   alpha_b3 q^6 (tension.h: kb q^4 -> kb q^4 + tension q^2): the result
+   is the same in kB = X/(X + i), X = alpha_b3 q^3 + alpha_t q, with no
+   alpha_t left, so tension changes K_B alone.  alpha and alpha_s are
+   unrestricted complex symbols, so surface viscosity (complex moduli)
+   changes K_A and K_T alone (the last lines check the kernels' forms).
 2. The free-space single layer on the unit sphere (eta = 1) on the
    radial/gradient harmonics of degree l: interior and exterior Lamb
    solutions, velocity continuous, traction jump -f.
@@ -16,7 +21,7 @@ import sympy as sp
 
 q, h, eta = sp.symbols('q h eta', positive=True)
 z = sp.symbols('z', real=True)
-a, a_s, ab3 = sp.symbols('alpha alpha_s alpha_b3')
+a, a_s, ab3, at = sp.symbols('alpha alpha_s alpha_b3 alpha_t')
 I = sp.I
 
 
@@ -34,7 +39,7 @@ def v_z(Fz, Fl):
                           d(u - m, 3) - q**2 * Fz / eta]
     at_0 = lambda m, l: [m - l, d(m - l, 1),
                          d(m - l, 2) + 4 * I * a * q**2 * d(m, 1),
-                         d(m - l, 3) - 4 * I * ab3 * q**6 * m]
+                         d(m - l, 3) - 4 * I * (ab3 * q**6 + at * q**4) * m]
     return between(up, mid, lo, at_z0, at_0, A)
 def v_t():
     C = sp.symbols('C1:5')
@@ -46,12 +51,12 @@ def v_t():
     at_0 = lambda m, l: [m - l, d(m - l) + I * a_s * q**2 * m]
     return between(up, mid, lo, at_z0, at_0, C)
 def reflected(G):
-    return sp.simplify(G - G.subs({a: 0, a_s: 0, ab3: 0}))
+    return sp.simplify(G - G.subs({a: 0, a_s: 0, ab3: 0, at: 0}))
 Rzz, Rzl, Rtt = reflected(v_z(1, 0)), reflected(v_z(0, 1)), reflected(v_t())
 Rlz = I / q * sp.diff(Rzz, z)
 Rll = I / q * sp.diff(Rzl, z)
 kA, kB, kT = sp.symbols('kA kB kT')
-sub = {a: I * kA / (q * (1 - kA)), ab3: I * kB / (q**3 * (1 - kB)),
+sub = {a: I * kA / (q * (1 - kA)), ab3: I * kB / (q**3 * (1 - kB)) - at / q**2,
        a_s: 2 * I * kT / (q * (1 - kT))}
 for key, R in {'zz': Rzz, 'zl': Rzl, 'lz': Rlz, 'll': Rll, 'tt': Rtt}.items():
     e = sp.expand(sp.cancel(sp.together(sp.simplify(
@@ -59,7 +64,8 @@ for key, R in {'zz': Rzz, 'zl': Rzl, 'lz': Rlz, 'll': Rll, 'tt': Rtt}.items():
     print('G_%s e^{q(z+h)}:' % key,
           ' + '.join('%s (%s)' % (k, sp.factor(sp.diff(e, k))) for k in (kA, kB, kT)
                      if sp.diff(e, k) != 0),
-          '| remainder', sp.simplify(e.subs({kA: 0, kB: 0, kT: 0})))
+          '| remainder', sp.simplify(e.subs({kA: 0, kB: 0, kT: 0})),
+          '| tension left:', e.has(at))
 
 r, mu = sp.symbols('r mu', positive=True)
 l = sp.symbols('l', positive=True, integer=True)
@@ -85,3 +91,23 @@ ur, up = sp.simplify(i_[0].subs(sol)), sp.simplify(i_[1].subs(sol))
 M = sp.Matrix([[sp.factor(sp.diff(u, f)) for f in (fr, fp)] for u in (ur, up)])
 print('single layer (u_r, u_psi) per (f_r, f_psi):', M)
 print('l = 1, uniform traction:', sp.simplify(M.subs(l, 1) * sp.Matrix([1, 1])))
+
+# The kernels in the groups of exact.h (x = q h, R = eta = 1): alpha =
+# (ks + ka)/(6 omega), alpha_s = ks/(3 omega), alpha_b3 = kb/(4 omega),
+# alpha_t = tension/(4 omega); Kelvin-Voigt moduli k + i omega eta_s make
+# 1/beta = 1/beta_el + i/beta_va (viscous.h).  Passivity per kernel: the
+# membrane's dissipation is Re(1/K - 1) >= 0 (0: elastic, lossless); for
+# K_A it is Re(i beta)/(2x) = -Im(beta)/(2x), >= 0 exactly when beta lies
+# in the lower half plane (viscous.h's fourth quadrant), and the pole
+# x = -i beta/2 then has arg in [-pi, -pi/2]: off the strip |arg x| < pi/6
+# of the ln q rule.  K_B's X is real and > 0 (lossless), its poles
+# X(x) = -i at arg in [-pi/2, -pi/6] (tension.h).
+x, bre, bim, kb_, ten, w = sp.symbols('x b_re b_im k_b sigma omega', positive=True)
+beta = bre - I * bim
+KA = 2 * x / (2 * x + I * beta)
+print('K_A: Re(1/K - 1) =', sp.simplify(sp.re(sp.expand(1 / KA - 1))))
+X = (kb_ * (x / h)**3 + ten * x / h) / (4 * w)
+print('K_B = X/(X + i): X =', sp.expand(X), '= 8x^3/beta_b^3 + 2x/beta_n:',
+      sp.simplify(X - (8 * x**3 / (2 * h * (4 * w / kb_)**sp.Rational(1, 3))**3
+                      + 2 * x * ten / (8 * h * w))) == 0)
+print('alpha of K_A (2h/beta):', sp.simplify((I * KA / (q * (1 - KA))).subs(x, q * h)))
