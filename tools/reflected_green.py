@@ -20,7 +20,7 @@ import sympy as sp
 
 q, eta = sp.symbols('q eta', positive=True)
 z = sp.symbols('z', real=True)
-a, a_s, ab3 = sp.symbols('alpha alpha_s alpha_b3')
+a, a_s, ab3, at = sp.symbols('alpha alpha_s alpha_b3 alpha_t')
 x, b, bt, B = sp.symbols('x beta beta_t B', positive=True)
 I = sp.I
 
@@ -32,8 +32,9 @@ def between(up, mid, lo, jumps_h, jumps_0, unknowns, h):
     return sp.simplify(mid.subs(sp.solve(eqs, unknowns, dict=True)[0]))
 
 
-def v_z(Fz, Fl, h):
-    """v_z of the force (F_l, F_z) at height h, per 1 (eta: the viscosity)."""
+def v_z(Fz, Fl, h, tension=False):
+    """v_z of the force (F_l, F_z) at height h, per 1 (eta: the viscosity);
+    tension adds alpha_t q^4 to the normal jump's alpha_b3 q^6."""
     A = sp.symbols('A1:9')
     up = (A[0] + A[1] * z) * sp.exp(-q * z)
     mid = (A[2] + A[3] * z) * sp.exp(-q * z) + (A[4] + A[5] * z) * sp.exp(q * z)
@@ -43,7 +44,7 @@ def v_z(Fz, Fl, h):
                          d(u - m, 3) - q**2 * Fz / eta]
     at_0 = lambda m, l: [m - l, d(m - l, 1),
                          d(m - l, 2) + 4 * I * a * q**2 * d(m, 1),
-                         d(m - l, 3) - 4 * I * ab3 * q**6 * m]
+                         d(m - l, 3) - 4 * I * (ab3 * q**6 + (at * q**4 if tension else 0)) * m]
     return between(up, mid, lo, at_h, at_0, A, h)
 
 
@@ -61,18 +62,20 @@ def v_t(h):
 
 def reflected(G):
     """G less the same with no membrane (every modulus 0)."""
-    return sp.simplify(G - G.subs({a: 0, a_s: 0, ab3: 0}))
+    return sp.simplify(G - G.subs({a: 0, a_s: 0, ab3: 0, at: 0}))
 
 
-def reflected_green(h, cache=None):
+def reflected_green(h, cache=None, tension=False):
     """The reflected components Rzz, Rzl, Rtt, Rlz, Rll (field index
     first) of a force at height h; cache names a file that keeps the
-    three solved ones between runs (the solving takes the time)."""
+    three solved ones between runs (the solving takes the time);
+    tension: with the tension term alpha_t (v_z)."""
     if cache and os.path.exists(cache):
         with open(cache, 'rb') as f:
             Rzz, Rzl, Rtt = pickle.load(f)
     else:
-        Rzz, Rzl, Rtt = (reflected(v_z(1, 0, h)), reflected(v_z(0, 1, h)),
+        Rzz, Rzl, Rtt = (reflected(v_z(1, 0, h, tension)),
+                         reflected(v_z(0, 1, h, tension)),
                          reflected(v_t(h)))
         if cache:
             with open(cache, 'wb') as f:
