@@ -73,7 +73,7 @@ static const mob_option_spec plot_specs[] = {
 	SPEC("using", MOB_OPT_TEXT, NULL, "1:2", "X:Y, X:Y:YERR or X:Y:XERR:YERR: the data file's columns (error bars), by number or header name", P_USING),
 	SPEC("datatitle", MOB_OPT_TEXT, NULL, "", "legend entry of the data", P_DATATITLE),
 	SPEC("by", MOB_OPT_COUNT, NULL, "", "one marker series per text of column N (e.g. bench's names)", P_BY),
-	SPEC("lines", MOB_OPT_TEXT, NULL, "", "NAME,..: the groups of by= with these texts drawn as lines, not markers (fit curve=FILE's fit)", P_LINES),
+	SPEC("lines", MOB_OPT_TEXT, NULL, "", "NAME,..: the groups of by= (which it needs) with these texts drawn as lines, not markers (fit curve=FILE's fit)", P_LINES),
 	SPEC("label", MOB_OPT_TEXT, NULL, "", "panel label, e.g. (a)", P_LABEL),
 	SPEC("guides", MOB_OPT_TEXT, NULL, "", "SLOPE@X:Y[:LABEL],...: power-law guide lines through (X, Y); SLOPE may be P/Q; LABEL defaults to the x symbol to the power, t^{-4/3}", P_GUIDES),
 	SPEC("xover", MOB_OPT_CHOICE, xover_names, "", "plot x in units of the first set's scale (T_s, T_l, T_b on a time axis, R on a length axis; a vacf then as -phi T/D0 with that T)", P_XOVER),
@@ -237,7 +237,8 @@ typedef int (*plot_take_fn)(mob_session *s, const mob_word *w,
 enum {
 	NEEDS_THEORY = 1,  /* a quantity's curves, not a data panel alone */
 	NEEDS_DATA = 2,    /* a data file (data=FILE or plot data FILE) */
-	NEEDS_DIR = 4      /* a quantity with directions (not coupling) */
+	NEEDS_DIR = 4,     /* a quantity with directions (not coupling) */
+	NEEDS_BY = 8       /* the groups of by= */
 };
 
 /* The function that takes an option's value; for those that store into
@@ -659,7 +660,8 @@ static const plot_parser parsers[P_COUNT_] = {
 	[P_USING] = { take_using, .needs = NEEDS_DATA },
 	[P_DATATITLE] = { take_text, FIELD(data_title[0]), .needs = NEEDS_DATA },
 	[P_BY] = { take_by, .needs = NEEDS_DATA },
-	[P_LINES] = { take_text, FIELD(data_lines), .needs = NEEDS_DATA },
+	[P_LINES] = { take_text, FIELD(data_lines),
+		      .needs = NEEDS_DATA | NEEDS_BY },
 	[P_LABEL] = { take_text, FIELD(label) },
 	[P_GUIDES] = { take_guides },
 	[P_XOVER] = { take_xover, .needs = NEEDS_THEORY },
@@ -842,6 +844,10 @@ static int not_applying(const plot_parser *how, const mob_quantity_desc *qd,
 
 	if ((how->needs & NEEDS_DATA) && !pw->data) {
 		snprintf(why, n, "needs data=FILE (or plot data FILE)");
+		return 1;
+	}
+	if ((how->needs & NEEDS_BY) && !pw->by) {
+		snprintf(why, n, "needs by=N (the column whose texts make the groups it names)");
 		return 1;
 	}
 	if ((how->needs & NEEDS_THEORY) && !qd) {
