@@ -300,10 +300,13 @@ static int parse_spectrum_option(mob_session *s, const mob_option_spec *o,
 	return 0;
 }
 
-/* The options of this form (fit psd|msd or fit traj), for a message. */
-static void form_keys(const fit_args *a, char *buf, size_t n)
+#define FIT_NSPECS (sizeof mob_fit_cmd_specs / sizeof mob_fit_cmd_specs[0])
+
+/* The rows of this form (fit psd|msd or fit traj) copied to mine (of
+ * FIT_NSPECS), NULL-key-terminated. */
+static const mob_option_spec *form_specs(const fit_args *a,
+					 mob_option_spec *mine)
 {
-	mob_option_spec mine[sizeof mob_fit_cmd_specs / sizeof mob_fit_cmd_specs[0]];
 	unsigned form = a->traj ? FOR_TRAJ : FOR_DATA;
 	size_t k = 0;
 
@@ -311,7 +314,7 @@ static void form_keys(const fit_args *a, char *buf, size_t n)
 		if ((unsigned)p->id & form)
 			mine[k++] = *p;
 	mine[k].key = NULL;
-	mob_option_keys_text(mine, buf, n);
+	return mine;
 }
 
 /* fit traj's dt= or fs=: one of them, positive. */
@@ -329,19 +332,12 @@ static int parse_step(mob_session *s, const mob_option_spec *o,
 static int parse_option(mob_session *s, const mob_word *w, fit_args *a,
 			mob_error *e)
 {
-	const mob_option_spec *o = mob_option_find(mob_fit_cmd_specs, w->text,
-		w->value ? mob_args_key_len(w) : strlen(w->text));
-	unsigned form = a->traj ? FOR_TRAJ : FOR_DATA;
-	char allowed[200];
+	mob_option_spec mine[FIT_NSPECS];
+	const mob_option_spec *o = mob_option_of_word(form_specs(a, mine), w, e);
 	int is_range;
 
-	if (!o || !((unsigned)o->id & form) ||
-	    mob_option_has_value(o) != !!w->value) {
-		form_keys(a, allowed, sizeof allowed);
-		return mob_args_bad_word(e, w, w->value
-				? "unknown option '%s' (allowed: %s)"
-				: "unexpected word '%s' (allowed: %s)", allowed);
-	}
+	if (!o)
+		return -1;
 	if (a->traj) {
 		switch (o->id & KEY_MASK) {
 		case F_DT:
