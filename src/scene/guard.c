@@ -30,28 +30,46 @@ static void what_holds(char *buf, size_t n, mob_dir dir)
 		 dir == MOB_PAR ? "par" : "perp", MOB_WALL_EXACT_H_MIN);
 }
 
-/* Appends to msg (used characters of n) the first order of the
- * expansion whose zero-frequency mobility is positive, if any, for a
- * command that takes order= (steady). */
-static void higher_order_hint(const mob_params *p, const mob_request *rq,
-			      char *msg, size_t n, int used)
+/* Appends to msg (used characters of n) one "order=K V" item, the
+ * first (named 0) saying what V is. */
+static int add_order_item(char *msg, size_t n, int used, int named,
+			  const char *order, double m)
+{
+	if (used < 0 || (size_t)used >= n)
+		return used;
+	return used + snprintf(msg + used, n - (size_t)used,
+			       named ? ", order=%s %.4g"
+				     : "; order=%s gives %.4g at zero frequency",
+			       order, m);
+}
+
+/* Appends the orders other than the request's whose mobility at zero
+ * frequency is positive (for them the least over every frequency,
+ * guard.h), with that value, for a steady command that takes order=:
+ * the expansions, then order=exact where the quantity takes it and the
+ * solver reaches z0/R. */
+static void orders_that_hold(const mob_params *p, const mob_request *rq,
+			     char *msg, size_t n, int used)
 {
 	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
+	int asked = mob_model_order(rq->model), named = 0;
+	char name[4];
 
-	if (!(qd->options & MOB_QOPT_ORDER) || mob_model_has_inertia(rq->model) ||
-	    used < 0 || (size_t)used >= n)
+	if (!(qd->options & MOB_QOPT_ORDER) || mob_model_has_inertia(rq->model))
 		return;
-	for (int order = 3; order <= MOB_ORDER_MAX; order += 2) {
+	for (int order = 1; order <= MOB_ORDER_MAX; order += 2) {
 		double m = mob_model_wall_mobility(p, rq->dir,
 				mob_model_with_order(rq->model, order));
 
-		if (m > 0) {
-			snprintf(msg + used, n - (size_t)used,
-				 "; order=%d gives %.4g at zero frequency (right to (R/z0)^%d)",
-				 order, m, order);
-			return;
-		}
+		snprintf(name, sizeof name, "%d", order);
+		if (order != asked && m > 0)
+			used = add_order_item(msg, n, used, named++, name, m);
 	}
+	if ((qd->options & MOB_QOPT_EXACT) && !mob_model_is_exact(rq->model) &&
+	    p->z0 / p->R >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS))
+		add_order_item(msg, n, used, named, "exact",
+			       mob_model_wall_mobility(p, rq->dir,
+						       MOB_STEADY_EXACT));
 }
 
 /* The mobility of the request's order at zero frequency must be
@@ -66,18 +84,17 @@ static int zero_frequency_holds(const mob_params *p, const mob_request *rq,
 
 	if (m0 > 0)
 		return GSL_SUCCESS;
-	if (order > 1) {
-		snprintf(msg, n,
+	if (order > 1)
+		used = snprintf(msg, n,
 			 "R/z0 = %.4g%s is too large for order=%d: the %s mobility at zero frequency is %.4g, not positive; the exact hard wall holds there (wall %s z0=..., from z0 = %gR)",
 			 mob_ratio(p), where, order, dir_word(dir), m0,
 			 dir == MOB_PAR ? "par" : "perp", MOB_WALL_EXACT_H_MIN);
-		return GSL_EDOM;
-	}
-	used = snprintf(msg, n,
+	else
+		used = snprintf(msg, n,
 		 "R/z0 = %.4g%s is too large for the first-order theory: the %s mobility 1 - %g R/z0 = %.4g is not positive (z0 must exceed %g R); the exact hard wall holds there (wall %s z0=..., from z0 = %gR)",
 		 mob_ratio(p), where, dir_word(dir), c, m0, c,
 		 dir == MOB_PAR ? "par" : "perp", MOB_WALL_EXACT_H_MIN);
-	higher_order_hint(p, rq, msg, n, used);
+	orders_that_hold(p, rq, msg, n, used);
 	return GSL_EDOM;
 }
 

@@ -100,7 +100,7 @@ static int run_request(mob_session *s, const mob_request *rq,
 		  (rq->scan || rq->range.n > 100000);
 	table_sink sink;
 	mob_series_failure fail = { 0, 0, 0 };
-	char why[300];
+	char why[512];
 
 	if (rq->axis == MOB_AX_BETA && !(mob_beta(&set->p, 1) > 0 &&
 					 isfinite(mob_beta(&set->p, 1))))
