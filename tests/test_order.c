@@ -588,6 +588,105 @@ START_TEST(test_refusals)
 }
 END_TEST
 
+/* A membrane for the least-Re-mu scan: ka = C ks (C < 0: ks = 0, ka
+ * kept; C = inf: ka = inf) and T_b = tb T_l (tb = 0: kb = inf, rigid;
+ * tb = inf: kb = 0). */
+static mob_params scan_membrane(double eps, double C, double tb)
+{
+	mob_params p = mob_params_default();
+
+	p.z0 = p.R / eps;
+	if (C < 0)
+		p.ks = 0;
+	else
+		p.ka = C * p.ks;
+	p.kb = tb == 0 ? INFINITY
+	       : isinf(tb) ? 0 : 4 * p.eta * pow(p.z0, 3) / (tb * mob_T_l(&p));
+	return p;
+}
+
+/* min over omega of Re mu(omega)/mu0 - Re mu(0)/mu0, six points a decade
+ * from 1e-4 below the slowest of T_s, T_l, T_b to 1e4 above the fastest
+ * (beyond, every kernel is within 1e-8 of its limit). */
+static double least_above_zero_frequency(const mob_params *p, mob_dir dir,
+					 int order, double *at)
+{
+	double T[3] = { mob_T_s(p), mob_T_l(p), mob_T_b(p) }, lo = INFINITY,
+	       hi = 0, m0 = 1 + steady_total(p, dir, 0, order), least = INFINITY;
+
+	for (int i = 0; i < 3; i++)
+		if (T[i] > 0 && isfinite(T[i])) {
+			lo = fmin(lo, 1e-4 / T[i]);
+			hi = fmax(hi, 1e4 / T[i]);
+		}
+	for (double w = lo; w <= hi; w *= pow(10, 1.0 / 6)) {
+		double d = 1 + steady_total(p, dir, w, order) - m0;
+
+		if (d < least) {
+			least = d;
+			*at = w;
+		}
+	}
+	return least;
+}
+
+/* Why the guard judges order=3 and order=5 by their zero-frequency value
+ * (guard.h): within its domain (that value positive) it is the least Re
+ * mu over every frequency.  Each term is an integral of W(x) e^{-2x} Re
+ * k, Re k = r^2/(r^2 + (omega T)^2) falling from 1 at omega = 0; first
+ * order has W <= 0 (so Re mu >= its wall value), the eps^3 terms W >= 0
+ * and the eps^5 terms and products of two kernels both signs, so it is
+ * not a theorem beyond first order; it is measured here.  A search
+ * (/tmp drivers of mob_model_mobility; the session note) over R/z0 =
+ * 0.1..0.999, C = 0..inf and ks = 0, T_b/T_l = 1e-8..1e8 a third of a
+ * decade apart and kb = 0, inf, 40 frequencies a decade, found no
+ * frequency where Re mu is below its zero-frequency value by more than
+ * 2.2e-16 (rounding) except perp order 5 from R/z0 between 0.92 and
+ * 0.94 on, with a stiff bending kernel (the slope at omega = 0 of its
+ * shear terms per beta^2, 3/32 e - e^3/32 - 45/512 e^4 + e^5/192 with
+ * the rigid bending's 5/8 in the product, turns negative at e =
+ * 0.9297), where the zero-frequency value is already negative (below z0
+ * = 1.1602R, e = 0.8619): refused there.  This test is that search's
+ * corners, cheap: each (dir, order) at R/z0 = 0.5 and at its domain's
+ * end, over seven membranes; and, to show the scan sees a dip where
+ * there is one, perp order 5 at R/z0 = 0.97 with rigid bending (-3.5e-5
+ * at omega T_l ~ 0.1).  Tolerance 1e-12: the terms are accurate to
+ * ~1e-14 of each O(1) part (order.h). */
+START_TEST(test_zero_frequency_is_least)
+{
+	static const struct { mob_dir dir; int order; double eps_end; } c[] = {
+		{ MOB_PAR, 3, 0.999 }, { MOB_PERP, 3, 0.999 },
+		{ MOB_PAR, 5, 0.999 }, { MOB_PERP, 5, 0.8619 },
+	};
+	static const double membrane[][2] = {	/* C, T_b/T_l */
+		{ 1, 0 }, { 1, 1 }, { 0, 1e-3 }, { 100, 1e3 },
+		{ INFINITY, 1 }, { -1, 1 }, { 1, INFINITY },
+	};
+	double at = 0, d;
+	mob_params p;
+
+	for (size_t i = 0; i < sizeof c / sizeof c[0]; i++)
+		for (int k = 0; k < 2; k++)
+			for (size_t j = 0; j < sizeof membrane / sizeof membrane[0]; j++) {
+				double eps = k ? c[i].eps_end : 0.5;
+
+				p = scan_membrane(eps, membrane[j][0], membrane[j][1]);
+				ck_assert(1 + steady_total(&p, c[i].dir, 0, c[i].order) > 0);
+				d = least_above_zero_frequency(&p, c[i].dir, c[i].order, &at);
+				ck_assert_msg(d > -1e-12,
+					      "%s order %d R/z0 %g C %g T_b/T_l %g: Re mu %g below its zero-frequency value at omega T_l = %g",
+					      c[i].dir == MOB_PAR ? "par" : "perp", c[i].order,
+					      eps, membrane[j][0], membrane[j][1], d,
+					      at * mob_T_l(&p));
+			}
+	p = scan_membrane(0.97, 1, 0);
+	d = least_above_zero_frequency(&p, MOB_PERP, 5, &at);
+	ck_assert_msg(d < -1e-5 && 1 + steady_total(&p, MOB_PERP, 0, 5) < 0,
+		      "the dip beyond the domain: %g at omega T_l = %g", d,
+		      at * mob_T_l(&p));
+}
+END_TEST
+
 static Suite *order_suite(void)
 {
 	Suite *s = suite_create("order");
@@ -603,6 +702,7 @@ static Suite *order_suite(void)
 	tcase_add_test(tc, test_pair_functions);
 	tcase_add_test(tc, test_products_time_domain);
 	tcase_add_test(tc, test_refusals);
+	tcase_add_test(tc, test_zero_frequency_is_least);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -6,10 +6,20 @@
  * names R/z0, where it failed, and what holds there instead.
  *
  * What is checked, per request:
- *  - the zero-frequency (hard-wall) value 1 + c R/z0: for the steady
- *    model it is also the least Re mu over all frequencies (every steady
- *    kernel's real part is largest in size at omega = 0, parts.h), so it
- *    alone decides a steady request;
+ *  - the zero-frequency (hard-wall) value 1 + c R/z0 of the request's
+ *    order: for the steady model it is also the least Re mu over all
+ *    frequencies, so it alone decides a steady request.  At first order
+ *    a theorem: every kernel's real part is largest in size at omega =
+ *    0 and every weight has the wall's sign (parts.h).  At order=3|5 the
+ *    eps^3, eps^5 terms and the products of two kernels have weights of
+ *    both signs, so it is measured instead (test_order's
+ *    test_zero_frequency_is_least, and a wider search: R/z0 up to 0.999,
+ *    C and T_b/T_l over 16 decades): wherever the zero-frequency value
+ *    is positive no frequency has less.  The one dip below it, perp
+ *    order 5 from R/z0 ~ 0.93, lies where that value is already
+ *    negative (below z0 = 1.1602R).  order=exact: its wall (Brenner,
+ *    O'Neill) is the least, Re mu lying between wall and free sphere
+ *    (test_exact's physics checks);
  *  - with fluid inertia, Re mu/mu0 at the frequencies the request
  *    evaluates: a frequency table's own points (up to MOB_GUARD_MAX_POINTS
  *    of them; a longer range is sampled GUARD_PER_DECADE times a decade),
@@ -22,8 +32,10 @@
  *    (Re < 0 for R lambda from 2.2 to 6.7), its MSD is the closed form of
  *    that form, and it is kept only to redraw the paper's Fig. 7;
  *  - a scan, at each of its points (the steady model: at its ends, since
- *    the zero-frequency value is monotonic in R and z0 and independent
- *    of the rest). */
+ *    the zero-frequency value is independent of all but R/z0, falls
+ *    with R/z0 at orders 1 and 5 and the exact wall, and at order 3,
+ *    where it does not (perp: least 0.3505 at R/z0 = 0.866), is
+ *    positive for every R/z0 < 1). */
 #ifndef MOB_GUARD_H
 #define MOB_GUARD_H
 

@@ -146,8 +146,9 @@ double mob_order_wall_extra(mob_dir dir, double ratio, int order);
 
 /* mu/mu0 at a hard wall to the given order: 1 + c1 eps + the extra terms
  * (the zero-frequency mobility of every membrane; unlike first order, not
- * a bound on Re mu at other frequencies, as the eps^3 terms have the
- * other sign). */
+ * a bound on Re mu at other frequencies by construction, as the eps^3
+ * terms have the other sign, but measured to be the least wherever it is
+ * positive: guard.h). */
 double mob_order_wall_mobility(mob_dir dir, double ratio, int order);
 
 #endif
