@@ -637,9 +637,9 @@ static double least_above_zero_frequency(const mob_params *p, mob_dir dir,
  * order has W <= 0 (so Re mu >= its wall value), the eps^3 terms W >= 0
  * and the eps^5 terms and products of two kernels both signs, so it is
  * not a theorem beyond first order; it is measured here.  A search
- * (/tmp drivers of mob_model_mobility; the session note) over R/z0 =
- * 0.1..0.999, C = 0..inf and ks = 0, T_b/T_l = 1e-8..1e8 a third of a
- * decade apart and kb = 0, inf, 40 frequencies a decade, found no
+ * (tools/guard_least_search.c) over R/z0 = 0.1..0.999, C = 0..inf and
+ * ks = 0, T_b/T_l = 1e-8..1e8 a third of a decade apart and kb = 0,
+ * inf, 40 frequencies a decade, found no
  * frequency where Re mu is below its zero-frequency value by more than
  * 2.2e-16 (rounding) except perp order 5 from R/z0 between 0.92 and
  * 0.94 on, with a stiff bending kernel (the slope at omega = 0 of its

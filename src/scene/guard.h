@@ -12,14 +12,14 @@
  *    a theorem: every kernel's real part is largest in size at omega =
  *    0 and every weight has the wall's sign (parts.h).  At order=3|5 the
  *    eps^3, eps^5 terms and the products of two kernels have weights of
- *    both signs, so it is measured instead (test_order's
- *    test_zero_frequency_is_least, and a wider search: R/z0 up to 0.999,
- *    C and T_b/T_l over 16 decades): wherever the zero-frequency value
- *    is positive no frequency has less.  The one dip below it, perp
- *    order 5 from R/z0 ~ 0.93, lies where that value is already
- *    negative (below z0 = 1.1602R).  order=exact: its wall (Brenner,
- *    O'Neill) is the least, Re mu lying between wall and free sphere
- *    (test_exact's physics checks);
+ *    the other or of both signs, so it is measured instead (test_order's
+ *    test_zero_frequency_is_least; tools/guard_least_search.c, R/z0 up
+ *    to 0.999, C and T_b/T_l over 16 decades): wherever the
+ *    zero-frequency value is positive no frequency has less.  The one
+ *    dip below it, perp order 5 from R/z0 ~ 0.93, lies where that value
+ *    is already negative (below z0 = 1.1602R).  order=exact: its wall
+ *    (Brenner, O'Neill) is the least, Re mu lying between wall and free
+ *    sphere (test_exact's test_passive_everywhere, for its presets);
  *  - with fluid inertia, Re mu/mu0 at the frequencies the request
  *    evaluates: a frequency table's own points (up to MOB_GUARD_MAX_POINTS
  *    of them; a longer range is sampled GUARD_PER_DECADE times a decade),
