@@ -6,7 +6,6 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
-#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_sf_bessel.h>
 #include "exact.h"
 
@@ -25,7 +24,7 @@ struct mob_exact_geom {
 	int nq;
 	double ht;		/* step in ln q */
 	double *q;		/* nodes */
-	double complex *A[NKERN];	/* A[k][n * nb + j] */
+	double *a[NKERN];	/* A_kj = a_kj or i a_kj (imag_part): a[k][n * nb + j] */
 	double *amax[NKERN];	/* max_j |A_kj|^2 at node n */
 	int refined;		/* the reference's quadratures (exact.h) */
 };
@@ -34,6 +33,25 @@ struct mob_exact_geom {
 static int types(int m)
 {
 	return m == 0 ? 2 : 3;
+}
+
+/* Which projections are imaginary: A_kj(q) is real or i times real, by
+ * kernel and basis type.  m = 0: a, b real, the azimuthal integrals I0
+ * real and Ic imaginary, so the horizontal part X is imaginary and Z
+ * real; m = 1: I0 and Is imaginary, Ic real, and the toroidal function
+ * (b imaginary, f real) turns X, Y, Z by i against the radial and
+ * gradient ones (f imaginary).  The kernels' combinations of project()
+ * then keep one phase each; the products conj(A_i) A_j are real up to
+ * i^(pj - pi), so the q-sum is one of real symmetric matrices. */
+static const unsigned char imag_part[2][NKERN][3] = {
+	{ [K_AREA] = { 1, 1 }, [K_BEND] = { 0, 0 }, [K_SHEAR] = { 0, 0 } },
+	{ [K_AREA] = { 0, 0, 1 }, [K_BEND] = { 1, 1, 0 },
+	  [K_SHEAR] = { 1, 1, 0 } },
+};
+
+static int is_imag(const mob_exact_geom *g, int k, int j)
+{
+	return imag_part[g->m][k][j % types(g->m)];
 }
 
 int mob_exact_geom_nodes(const mob_exact_geom *g)
@@ -133,7 +151,7 @@ static void gl_cache_free(gl_cache *c)
  * the azimuthal integral in Bessel functions, the polar one by
  * Gauss-Legendre in c = cos(theta). */
 static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
-		   double *dP)
+		   double *dP, double complex *buf)
 {
 	double q = g->q[n], h = g->h;
 	int nc = g->refined ? g->L + (int)ceil(1.8 * q) + 40
@@ -145,7 +163,7 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 	if (!t)
 		return GSL_ENOMEM;
 	for (int k = 0; k < NKERN; k++) {
-		out[k] = g->A[k] + (size_t)n * g->nb;
+		out[k] = buf + (size_t)k * g->nb;
 		memset(out[k], 0, sizeof(double complex) * g->nb);
 	}
 	for (size_t i = 0; i < t->n; i++) {
@@ -194,11 +212,14 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 			}
 	}
 	for (int k = 0; k < NKERN; k++) {
-		double a = 0;
+		double *a = g->a[k] + (size_t)n * g->nb, amax = 0;
 
-		for (int j = 0; j < g->nb; j++)
-			a = fmax(a, creal(out[k][j] * conj(out[k][j])));
-		g->amax[k][n] = a;
+		/* the other part is zero by imag_part's phases */
+		for (int j = 0; j < g->nb; j++) {
+			a[j] = is_imag(g, k, j) ? cimag(out[k][j]) : creal(out[k][j]);
+			amax = fmax(amax, a[j] * a[j]);
+		}
+		g->amax[k][n] = amax;
 	}
 	return GSL_SUCCESS;
 }
@@ -216,6 +237,7 @@ static int geom_build(double h, mob_dir dir, int L, int refined,
 	mob_exact_geom *g;
 	gl_cache gc = { { 0 } };
 	double q0, qmax, *P, *dP;
+	double complex *buf;
 	int status = GSL_SUCCESS;
 
 	*out = NULL;
@@ -237,21 +259,23 @@ static int geom_build(double h, mob_dir dir, int L, int refined,
 	g->q = malloc(sizeof(double) * g->nq);
 	P = malloc(sizeof(double) * (L + 1));
 	dP = malloc(sizeof(double) * (L + 1));
+	buf = malloc(sizeof(double complex) * NKERN * g->nb);
 	for (int k = 0; k < NKERN; k++) {
-		g->A[k] = malloc(sizeof(double complex) * g->nq * g->nb);
+		g->a[k] = malloc(sizeof(double) * g->nq * g->nb);
 		g->amax[k] = malloc(sizeof(double) * g->nq);
-		if (!g->A[k] || !g->amax[k])
+		if (!g->a[k] || !g->amax[k])
 			status = GSL_ENOMEM;
 	}
-	if (!g->q || !P || !dP)
+	if (!g->q || !P || !dP || !buf)
 		status = GSL_ENOMEM;
 	for (int n = 0; n < g->nq && !status; n++) {
 		g->q[n] = q0 * exp(n * g->ht);
-		status = project(g, &gc, n, P, dP);
+		status = project(g, &gc, n, P, dP, buf);
 	}
 	gl_cache_free(&gc);
 	free(P);
 	free(dP);
+	free(buf);
 	if (status) {
 		mob_exact_geom_free(g);
 		return status;
@@ -271,7 +295,7 @@ void mob_exact_geom_free(mob_exact_geom *g)
 		return;
 	free(g->q);
 	for (int k = 0; k < NKERN; k++) {
-		free(g->A[k]);
+		free(g->a[k]);
 		free(g->amax[k]);
 	}
 	free(g);
@@ -354,9 +378,9 @@ static void node_weights(const mob_exact_geom *g, const mob_exact_kernels *k,
 	}
 }
 
-/* The free-space Galerkin blocks (exact.h) of the first nb basis
- * functions (degrees up to nb/T) into M (nb x nb, row major). */
-static void free_space(const mob_exact_geom *g, int nb, double complex *M)
+/* M += the free-space Galerkin blocks (exact.h) of the first nb basis
+ * functions (degrees up to nb/T; M nb x nb, row major). */
+static void add_free_space(const mob_exact_geom *g, int nb, double complex *M)
 {
 	int T = types(g->m);
 
@@ -365,12 +389,157 @@ static void free_space(const mob_exact_geom *g, int nb, double complex *M)
 		double den = (2 * l - 1.0) * (2 * l + 1) * (2 * l + 3);
 		int j = T * (l - 1);
 
-		M[j * nb + j] = 2 * L1 / den;
-		M[j * nb + j + 1] = M[(j + 1) * nb + j] = 3 * rt / den;
-		M[(j + 1) * nb + j + 1] = (2 * L1 + 3) / den;
+		M[j * nb + j] += 2 * L1 / den;
+		M[j * nb + j + 1] += 3 * rt / den;
+		M[(j + 1) * nb + j] += 3 * rt / den;
+		M[(j + 1) * nb + j + 1] += (2 * L1 + 3) / den;
 		if (T == 3)
-			M[(j + 2) * nb + j + 2] = 1 / (2 * l + 1.0);
+			M[(j + 2) * nb + j + 2] += 1 / (2 * l + 1.0);
 	}
+}
+
+/* The q-sums of each kernel at one frequency, S_k = sum_n w_kn a_n a_n^T
+ * over the real amplitudes (imag_part): its real and imaginary parts are
+ * real symmetric, so only their upper triangles are summed (packed by
+ * rows, tri_row), a quarter of the work of the complex products.  One
+ * block holds them all. */
+typedef struct kernel_sums {
+	double *mem;
+	double *re[NKERN], *im[NKERN];	/* NULL: a kernel no set needs */
+} kernel_sums;
+
+/* The offset of row i of a packed upper triangle of order nb. */
+static size_t tri_row(int nb, int i)
+{
+	return (size_t)i * (2 * nb - i + 1) / 2;
+}
+
+/* GCC vectorizes these loops at -O3 only; they are three quarters of
+ * the time of a frequency. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC push_options
+#pragma GCC optimize("O3")
+#endif
+
+/* re, im += w a a^T (upper triangles), for two nodes at once (the
+ * triangle is read and written once per pair: half the memory traffic). */
+static void add_outer2(int nb, double complex w1, const double *restrict a1,
+		       double complex w2, const double *restrict a2,
+		       double *restrict re, double *restrict im)
+{
+	double w1r = creal(w1), w1i = cimag(w1), w2r = creal(w2), w2i = cimag(w2);
+
+	for (int i = 0; i < nb; i++) {
+		double r1 = w1r * a1[i], i1 = w1i * a1[i];
+		double r2 = w2r * a2[i], i2 = w2i * a2[i];
+		double *restrict r = re + tri_row(nb, i) - i;
+		double *restrict m = im + tri_row(nb, i) - i;
+
+		for (int j = i; j < nb; j++) {
+			r[j] += r1 * a1[j] + r2 * a2[j];
+			m[j] += i1 * a1[j] + i2 * a2[j];
+		}
+	}
+}
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC pop_options
+#endif
+
+/* S_k of one kernel, leaving out the nodes whose whole contribution is
+ * below 1e-18 (the entries of M are of order 0.1: D's). */
+static void sum_kernel(const mob_exact_geom *g, const double complex *w,
+		       int k, double *re, double *im)
+{
+	int nb = g->nb, pend = -1;
+
+	for (int n = 0; n < g->nq; n++) {
+		double complex wn = w[n * NKERN + k];
+
+		if (cabs(wn) * g->amax[k][n] < 1e-18)
+			continue;
+		if (pend < 0) {
+			pend = n;
+			continue;
+		}
+		add_outer2(nb, w[pend * NKERN + k], g->a[k] + (size_t)pend * nb,
+			   wn, g->a[k] + (size_t)n * nb, re, im);
+		pend = -1;
+	}
+	if (pend >= 0)	/* the odd one, paired with a zero weight */
+		add_outer2(nb, w[pend * NKERN + k], g->a[k] + (size_t)pend * nb,
+			   0, g->a[k] + (size_t)pend * nb, re, im);
+}
+
+/* The sums of the kernels flagged in need[] (the node weights computed
+ * once for all of them). */
+static int kernel_sums_build(const mob_exact_geom *g, const mob_exact_kernels *k,
+			     const int need[NKERN], kernel_sums *s)
+{
+	size_t nt = tri_row(g->nb, g->nb);
+	double complex *w = malloc(sizeof *w * NKERN * g->nq);
+
+	s->mem = calloc(2 * NKERN * nt, sizeof(double));
+	if (!w || !s->mem) {
+		free(w);
+		free(s->mem);
+		return GSL_ENOMEM;
+	}
+	for (int kk = 0; kk < NKERN; kk++) {
+		s->re[kk] = need[kk] ? s->mem + 2 * kk * nt : NULL;
+		s->im[kk] = need[kk] ? s->mem + (2 * kk + 1) * nt : NULL;
+	}
+	for (int n = 0; n < g->nq; n++)
+		node_weights(g, k, n, w + n * NKERN);
+	for (int kk = 0; kk < NKERN; kk++)
+		if (need[kk])
+			sum_kernel(g, w, kk, s->re[kk], s->im[kk]);
+	free(w);
+	return GSL_SUCCESS;
+}
+
+static void kernel_sums_free(kernel_sums *s)
+{
+	free(s->mem);
+}
+
+/* M += the reflection of the kernels flagged in use[] over the first nb
+ * basis functions: E_ij = i^(p_j - p_i) S_ij, p the phases of imag_part
+ * (conj(A_i) A_j = i^(p_j - p_i) a_i a_j). */
+static void add_reflection(const mob_exact_geom *g, const kernel_sums *s,
+			   const int use[NKERN], int nb, double complex *M)
+{
+	for (int k = 0; k < NKERN; k++) {
+		if (!use[k])
+			continue;
+		for (int i = 0; i < nb; i++)
+			for (int j = 0; j < nb; j++) {
+				size_t e = i <= j ? tri_row(g->nb, i) + j - i
+						  : tri_row(g->nb, j) + i - j;
+				double re = s->re[k][e], im = s->im[k][e];
+				double *out = (double *)&M[(size_t)i * nb + j];
+				int d = is_imag(g, k, j) - is_imag(g, k, i);
+
+				if (d == 0) {
+					out[0] += re;
+					out[1] += im;
+				} else if (d > 0) {	/* times i */
+					out[0] -= im;
+					out[1] += re;
+				} else {		/* times -i */
+					out[0] += im;
+					out[1] -= re;
+				}
+			}
+	}
+}
+
+/* The kernels a selection uses, by index. */
+static void kernels_used(const mob_exact_kernels *sel, int use[NKERN])
+{
+	use[K_AREA] = sel->area;
+	use[K_BEND] = sel->bend;
+	use[K_SHEAR] = sel->shear;
 }
 
 /* row += a x, in real arithmetic: a complex product in C checks for
@@ -390,36 +559,77 @@ static void add_scaled_row(double complex *row, double complex a,
 	}
 }
 
-/* M += sum over nodes and kernels of w conj(A_i) A_j, leaving out the
- * nodes whose whole contribution is below 1e-18 (the entries of M are of
- * order 0.1: D's). */
-static void add_reflection_of(const mob_exact_geom *g,
-			      const mob_exact_kernels *k, int only, int nb,
-			      double complex *M)
+static double abs1(double complex z)
 {
-	for (int n = 0; n < g->nq; n++) {
-		double complex w[NKERN];
-
-		node_weights(g, k, n, w);
-		for (int kk = 0; kk < NKERN; kk++) {
-			const double complex *A = g->A[kk] + (size_t)n * g->nb;
-
-			if (only >= 0 && kk != only)
-				continue;
-			if (cabs(w[kk]) * g->amax[kk][n] < 1e-18)
-				continue;
-			for (int i = 0; i < nb; i++)
-				add_scaled_row(M + (size_t)i * nb, w[kk] * conj(A[i]),
-					       A, nb);
-		}
-	}
+	return fabs(creal(z)) + fabs(cimag(z));
 }
 
-/* Every kernel of k (only < 0 above). */
-static void add_reflection(const mob_exact_geom *g, const mob_exact_kernels *k,
-			   int nb, double complex *M)
+/* LU of M (n x n, row major, in place) with partial pivoting in two
+ * blocks: columns j < nlo take their pivot among rows < nlo only.  The
+ * leading nlo x nlo factors are then those of the leading block (the
+ * truncation L - DL, solved by lu_solve_leading without a second
+ * factorisation), and the rest is the LU of its Schur complement.  The
+ * leading block is the Galerkin matrix of a smaller basis, regular like
+ * the whole. */
+static int lu_two_blocks(double complex *M, int n, int nlo, int *piv)
 {
-	add_reflection_of(g, k, -1, nb, M);
+	for (int j = 0; j < n; j++) {
+		int end = j < nlo ? nlo : n, p = j;
+		double complex *rj = M + (size_t)j * n, inv;
+
+		for (int i = j + 1; i < end; i++)
+			if (abs1(M[(size_t)i * n + j]) > abs1(M[(size_t)p * n + j]))
+				p = i;
+		if (M[(size_t)p * n + j] == 0)
+			return GSL_ESING;
+		piv[j] = p;
+		if (p != j)
+			for (int c = 0; c < n; c++) {
+				double complex t = rj[c];
+
+				rj[c] = M[(size_t)p * n + c];
+				M[(size_t)p * n + c] = t;
+			}
+		inv = 1 / rj[j];
+		for (int i = j + 1; i < n; i++) {
+			double complex *ri = M + (size_t)i * n;
+			double complex l = ri[j] * inv;
+
+			ri[j] = l;
+			add_scaled_row(ri + j + 1, -l, rj + j + 1, n - j - 1);
+		}
+	}
+	return GSL_SUCCESS;
+}
+
+/* b = M^-1 b for the leading nsub x nsub block (nsub = nlo or n of
+ * lu_two_blocks; b of length nsub). */
+static void lu_solve_leading(const double complex *M, int n, const int *piv,
+			     int nsub, double complex *b)
+{
+	for (int j = 0; j < nsub; j++)
+		if (piv[j] != j) {
+			double complex t = b[j];
+
+			b[j] = b[piv[j]];
+			b[piv[j]] = t;
+		}
+	for (int i = 1; i < nsub; i++) {
+		const double complex *ri = M + (size_t)i * n;
+		double complex sum = b[i];
+
+		for (int j = 0; j < i; j++)
+			sum -= ri[j] * b[j];
+		b[i] = sum;
+	}
+	for (int i = nsub - 1; i >= 0; i--) {
+		const double complex *ri = M + (size_t)i * n;
+		double complex sum = b[i];
+
+		for (int j = i + 1; j < nsub; j++)
+			sum -= ri[j] * b[j];
+		b[i] = sum / ri[i];
+	}
 }
 
 /* The rigid modes' coefficients: translation U = x^ + i y^ (par) or z^
@@ -439,76 +649,93 @@ static void rigid_modes(const mob_exact_geom *g, int nb, double complex *uT,
 		uR[2] = -sqrt(2.0) / N;
 }
 
-/* mu/mu0 with the first nb basis functions of g and the reflection
- * matrix E (g->nb x g->nb, row major: its leading block). */
-static int solve_block(const mob_exact_geom *g, const double complex *E,
-		       int nb, double complex *mu)
+/* mu/mu0 from the tractions x[a] of the rigid modes u[a] (first nsub
+ * coefficients): the resistance Z, torque-free for par. */
+static int mobility_of(const mob_exact_geom *g, double complex *const u[2],
+		       double complex *const x[2], int nsub, double complex *mu)
 {
-	int s, status;
-	gsl_matrix_complex *M = gsl_matrix_complex_calloc(nb, nb);
-	gsl_vector_complex *b = gsl_vector_complex_alloc(nb);
-	gsl_vector_complex *x[2] = { gsl_vector_complex_alloc(nb),
-				     gsl_vector_complex_alloc(nb) };
-	gsl_permutation *p = gsl_permutation_alloc(nb);
-	double complex *u[2], Z[2][2];
+	double complex Z[2][2];
 	double kappa = g->m == 0 ? 1 : 0.5;	/* F = F_c (x^ + i y^) */
 	int nmodes = g->m == 0 ? 1 : 2;
 
-	u[0] = malloc(sizeof(double complex) * nb);
-	u[1] = malloc(sizeof(double complex) * nb);
-	if (!M || !b || !x[0] || !x[1] || !p || !u[0] || !u[1]) {
-		status = GSL_ENOMEM;
-		goto out;
-	}
-	free_space(g, nb, (double complex *)M->data);
-	for (int i = 0; i < nb; i++)
-		for (int j = 0; j < nb; j++)
-			((double complex *)M->data)[i * nb + j] +=
-				E[(size_t)i * g->nb + j];
-	rigid_modes(g, nb, u[0], u[1]);
-	status = gsl_linalg_complex_LU_decomp(M, p, &s);
-	for (int a = 0; a < nmodes && !status; a++) {
-		memcpy(b->data, u[a], sizeof(double complex) * nb);
-		status = gsl_linalg_complex_LU_solve(M, p, b, x[a]);
-	}
-	for (int a = 0; a < nmodes && !status; a++)
+	for (int a = 0; a < nmodes; a++)
 		for (int c = 0; c < nmodes; c++) {
-			const double complex *f = (const double complex *)x[c]->data;
 			double complex sum = 0;
 
-			for (int i = 0; i < nb; i++)
-				sum += conj(u[a][i]) * f[i];
+			for (int i = 0; i < nsub; i++)
+				sum += conj(u[a][i]) * x[c][i];
 			Z[a][c] = kappa * sum;
 		}
-	if (!status) {
-		double complex z = g->m == 0 ? Z[0][0]
-			: Z[0][0] - Z[0][1] * Z[1][0] / Z[1][1];
+	double complex z = g->m == 0 ? Z[0][0]
+		: Z[0][0] - Z[0][1] * Z[1][0] / Z[1][1];
 
-		*mu = 6 * M_PI / z;
-		if (!isfinite(creal(*mu)) || !isfinite(cimag(*mu)))
-			status = GSL_ESING;
+	*mu = 6 * M_PI / z;
+	return isfinite(creal(*mu)) && isfinite(cimag(*mu)) ? GSL_SUCCESS
+							     : GSL_ESING;
+}
+
+/* mu/mu0 at the truncations nlo (mu[0]) and g->nb (mu[1]) from one
+ * factorisation of D + E; M holds E (g->nb square) on entry and is
+ * overwritten. */
+static int solve_truncations(const mob_exact_geom *g, double complex *M,
+			     int nlo, double complex mu[2])
+{
+	int nb = g->nb, sizes[2] = { nlo, nb }, status;
+	int *piv = malloc(sizeof(int) * nb);
+	double complex *u[2], *x[2];
+
+	u[0] = malloc(sizeof(double complex) * nb);
+	u[1] = malloc(sizeof(double complex) * nb);
+	x[0] = malloc(sizeof(double complex) * nb);
+	x[1] = malloc(sizeof(double complex) * nb);
+	status = piv && u[0] && u[1] && x[0] && x[1] ? GSL_SUCCESS : GSL_ENOMEM;
+	if (!status) {
+		add_free_space(g, nb, M);
+		rigid_modes(g, nb, u[0], u[1]);
+		status = lu_two_blocks(M, nb, nlo, piv);
 	}
-out:
-	gsl_matrix_complex_free(M);
-	gsl_vector_complex_free(b);
-	gsl_vector_complex_free(x[0]);
-	gsl_vector_complex_free(x[1]);
-	gsl_permutation_free(p);
-	free(u[0]);
-	free(u[1]);
+	for (int t = 0; t < 2 && !status; t++) {
+		for (int a = 0; a < (g->m == 0 ? 1 : 2); a++) {
+			memcpy(x[a], u[a], sizeof(double complex) * sizes[t]);
+			lu_solve_leading(M, nb, piv, sizes[t], x[a]);
+		}
+		status = mobility_of(g, u, x, sizes[t], &mu[t]);
+	}
+	free(piv);
+	for (int a = 0; a < 2; a++) {
+		free(u[a]);
+		free(x[a]);
+	}
 	return status;
+}
+
+/* The reflection matrix E (g->nb square, zeroed on entry) of the
+ * kernels of k. */
+static int reflection_matrix(const mob_exact_geom *g,
+			     const mob_exact_kernels *k, double complex *E)
+{
+	int use[NKERN], status;
+	kernel_sums s;
+
+	kernels_used(k, use);
+	status = kernel_sums_build(g, k, use, &s);
+	if (status)
+		return status;
+	add_reflection(g, &s, use, g->nb, E);
+	kernel_sums_free(&s);
+	return GSL_SUCCESS;
 }
 
 int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
 		    double complex *mu)
 {
-	double complex *E = calloc((size_t)g->nb * g->nb, sizeof *E);
-	int status;
+	double complex *E = calloc((size_t)g->nb * g->nb, sizeof *E), m[2];
+	int status = E ? reflection_matrix(g, k, E) : GSL_ENOMEM;
 
-	if (!E)
-		return GSL_ENOMEM;
-	add_reflection(g, k, g->nb, E);
-	status = solve_block(g, E, g->nb, mu);
+	if (!status)
+		status = solve_truncations(g, E, g->nb, m);
+	if (!status)
+		*mu = m[1];
 	free(E);
 	return status;
 }
@@ -521,25 +748,21 @@ int mob_exact_first_reflection(const mob_exact_geom *g,
 	double complex *u = malloc(sizeof *u * nb), *v = malloc(sizeof *v * nb);
 	double complex num = 0;
 	double norm = 0;
+	int status = M && u && v ? reflection_matrix(g, k, M) : GSL_ENOMEM;
 
-	if (!M || !u || !v) {
-		free(M);
-		free(u);
-		free(v);
-		return GSL_ENOMEM;
+	if (!status) {
+		rigid_modes(g, nb, u, v);
+		for (int i = 0; i < nb; i++) {
+			norm += creal(conj(u[i]) * u[i]);
+			for (int j = 0; j < nb; j++)
+				num += conj(u[i]) * M[i * nb + j] * u[j];
+		}
+		*d = 1.5 * num / norm;
 	}
-	add_reflection(g, k, nb, M);
-	rigid_modes(g, nb, u, v);
-	for (int i = 0; i < nb; i++) {
-		norm += creal(conj(u[i]) * u[i]);
-		for (int j = 0; j < nb; j++)
-			num += conj(u[i]) * M[i * nb + j] * u[j];
-	}
-	*d = 1.5 * num / norm;
 	free(M);
 	free(u);
 	free(v);
-	return GSL_SUCCESS;
+	return status;
 }
 
 /* Measured against the exact wall (the slowest case): the error of
@@ -583,17 +806,17 @@ void mob_exact_ctx_free(mob_exact_ctx *c)
 	c->g = NULL;
 }
 
-/* Delta mu/mu0 of the reflection E at both truncations, with err. */
-static int delta_of(const mob_exact_ctx *c, const double complex *E,
-		    mob_cresult *r)
+/* Delta mu/mu0 of the reflection E at both truncations, with err (E is
+ * overwritten). */
+static int delta_of(const mob_exact_ctx *c, double complex *E, mob_cresult *r)
 {
-	double complex lo, hi;
-	int status = solve_block(c->g, E, types(c->g->m) * c->L_lo, &lo);
+	double complex mu[2], lo, hi;
+	int status = solve_truncations(c->g, E, types(c->g->m) * c->L_lo, mu);
 
-	if (!status)
-		status = solve_block(c->g, E, c->g->nb, &hi);
 	if (status)
 		return status;
+	lo = mu[0];
+	hi = mu[1];
 	/* beyond the truncation, a floor for the quadratures, which err in
 	 * the reflection and so in proportion to Delta mu: doubling the
 	 * Gauss-Legendre nodes moves the wall's mu by up to 6e-11 near
@@ -611,34 +834,34 @@ int mob_exact_delta_sets_e(const mob_exact_ctx *c, const mob_exact_kernels *k,
 			   int n, const mob_exact_kernels *sel, mob_cresult *out)
 {
 	size_t nn = (size_t)c->g->nb * c->g->nb;
-	double complex *E[NKERN + 1];
-	int status = GSL_SUCCESS;
+	double complex *E = malloc(sizeof *E * nn);
+	int need[NKERN] = { 0 }, status;
+	kernel_sums s;
 
-	for (int kk = 0; kk <= NKERN; kk++)
-		E[kk] = calloc(nn, sizeof(double complex));
-	for (int kk = 0; kk <= NKERN; kk++)
-		if (!E[kk])
-			status = GSL_ENOMEM;
-	for (int kk = 0; kk < NKERN && !status; kk++)
-		add_reflection_of(c->g, k, kk, c->g->nb, E[kk]);
+	for (int i = 0; i < n; i++) {
+		int use[NKERN];
+
+		kernels_used(&sel[i], use);
+		for (int kk = 0; kk < NKERN; kk++)
+			need[kk] |= use[kk];
+	}
+	if (!E)
+		return GSL_ENOMEM;
+	status = kernel_sums_build(c->g, k, need, &s);
+	if (status) {
+		free(E);
+		return status;
+	}
 	for (int i = 0; i < n && !status; i++) {
 		int use[NKERN];
 
-		use[K_AREA] = sel[i].area;
-		use[K_BEND] = sel[i].bend;
-		use[K_SHEAR] = sel[i].shear;
-		for (size_t e = 0; e < nn; e++) {
-			double complex sum = 0;
-
-			for (int kk = 0; kk < NKERN; kk++)
-				if (use[kk])
-					sum += E[kk][e];
-			E[NKERN][e] = sum;
-		}
-		status = delta_of(c, E[NKERN], &out[i]);
+		kernels_used(&sel[i], use);
+		memset(E, 0, sizeof *E * nn);
+		add_reflection(c->g, &s, use, c->g->nb, E);
+		status = delta_of(c, E, &out[i]);
 	}
-	for (int kk = 0; kk <= NKERN; kk++)
-		free(E[kk]);
+	kernel_sums_free(&s);
+	free(E);
 	return status;
 }
 
