@@ -190,9 +190,12 @@ static int td_row(const mob_params *p, const mob_request *rq, double x,
 		  double *row)
 {
 	mob_td_result r;
-	/* a scan has a new set per row: its table is the row's own */
-	int status = mob_derived_td_cached(p, rq->dir, rq->bending, rq->model,
-					   rq->scan ? NULL : rq->exact, &r);
+	/* a scan has a new set per row: its table is the row's own, kept
+	 * for the row's search (mob_derived_td), not rebuilt per MSD */
+	int status = rq->scan
+		? mob_derived_td(p, rq->dir, rq->bending, rq->model, &r)
+		: mob_derived_td_cached(p, rq->dir, rq->bending, rq->model,
+					rq->exact, &r);
 
 	(void)x;
 	if (status)
@@ -208,9 +211,11 @@ static int minalpha_row(const mob_params *p, const mob_request *rq, double x,
 			double *row)
 {
 	mob_minalpha r;
-	int status = mob_derived_minalpha_cached(
-		p, rq->dir, rq->bending, rq->model,
-		rq->scan ? NULL : rq->exact, &r);
+	/* a scan's row: as td_row */
+	int status = rq->scan
+		? mob_derived_minalpha(p, rq->dir, rq->bending, rq->model, &r)
+		: mob_derived_minalpha_cached(p, rq->dir, rq->bending,
+					      rq->model, rq->exact, &r);
 
 	(void)x;
 	if (status)
