@@ -497,8 +497,10 @@ static const mob_bench_entry mobility_bench[] = {
 	{ "mobility_order5", BOTH_DIRS, MOB_STEADY_ORDER5, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20 },
 	/* order=exact (exact.h): per frequency the assembly and the Galerkin
 	 * solves, the projections built once before the clock (bench.c, as a
-	 * table keeps them: series.c), against its reference route */
-	{ "mobility_exact", BOTH_DIRS, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 200, 4 },
+	 * table keeps them: series.c), against its reference route; one line
+	 * per direction, each against the target of 1 ms per frequency */
+	{ "mobility_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 1000, 4 },
+	{ "mobility_exact_par", MOB_BENCH_PAR, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 400, 4 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry msd_bench[] = {

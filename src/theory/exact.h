@@ -38,7 +38,8 @@
  *   (azimuthal average exact for one m).  The projections do not depend
  *   on omega: mob_exact_geom holds them once per (h, m, L), and each
  *   frequency costs one q-sum with the kernels and one small complex
- *   solve.  A_kj: the azimuthal integral in Bessel J_{m-1}, J_m, J_{m+1}
+ *   solve.  Each A_kj is real or i times real (exact.c, imag_part), so
+ *   the q-sum is one of real symmetric matrices.  A_kj: the azimuthal integral in Bessel J_{m-1}, J_m, J_{m+1}
  *   of q sin(theta), the polar one by Gauss-Legendre in cos(theta) with
  *   L + 1.2 q + 24 nodes (the integrand is entire in cos(theta)).
  *   At a hard wall (K = 1) c_k p_k sums to Blake's image; first order
@@ -72,16 +73,28 @@
  * reflection of the uniform traction equals order 5 of order.h to 1e-11.
  * A reference route (mob_exact_ctx_init_reference) for verify and bench.
  *
- * Cost (measured with the machine shared, load ~6 per core): at the rbc
- * set's h = 1.53 (L = 18) the projections take ~12 ms (perp) and ~18 ms
- * (par); then each frequency ~0.5 ms (perp) and ~2 ms (par) for the
- * assembly and both truncations' solves, the shear and bending columns
- * included (one assembly per kernel, mob_exact_delta_sets_e).  A table,
- * a figure's series and bench keep the projections across their points
- * (mob_exact_cache): `mobility par f=1..1e8 n=200 order=exact` took
- * 3.7 s CPU (18.5 ms per point) building them per point and takes 0.5 s
- * (2.5 ms) with the cache, perp 2.0 s -> 0.18 s; bench's mobility_exact
- * line times a frequency, both directions.
+ * Cost (CPU time with the machine shared, load ~9 on 2 cores; a /tmp
+ * driver timing mob_exact_delta_sets_e with the total, shear and bending
+ * selections, as mobility's columns need them).  At the rbc set's
+ * h = 1.53 (L = 18, 196 q nodes) the projections take ~10 ms (perp) and
+ * ~15 ms (par), once per (h, dir); then each frequency 0.14 ms (perp)
+ * and 0.44 ms (par), both truncations and all three columns included
+ * (before the real-symmetric q-sum: 0.50 and 2.1 ms in the same driver).
+ * Per frequency, the q-sums of the three kernels (add_outer2) are ~60 %
+ * and one LU per column, which serves both truncations (lu_two_blocks),
+ * ~20 %.  At h = 5 (L = 9): 0.04 and 0.11 ms; near contact, h = 1.05
+ * (L = 49, 458 nodes): 3.4 and 7.9 ms, projections 0.12 and 0.17 s.
+ * bench's lines mobility_exact_perp and mobility_exact_par time it
+ * through mobility's row on the wall clock (`bench scale=0.3` at that
+ * load: 0.48 and 1.28 ms, the load's threefold; error 1.7e-11 and
+ * 9.7e-10 against the reference route).  A table, a figure's series
+ * and bench keep the projections across their points (mob_exact_cache):
+ * `time mobsh -q -c 'mobility par f=1..1e8 n=200 order=exact'` takes
+ * 0.13 s of user time (perp 0.09 s).  A table of Re Delta mu
+ * (exact_table.c, ~390 solver values) costs 50 ms (perp) and 135 ms
+ * (par) at h = 1.53, 16 and 39 ms at h = 5, 1.1 and 2.4 s at 1.05; a
+ * scan's row builds its own once (`scan minalpha perp z0=1.5R..20R n=8
+ * order=exact`: 0.28 s).
  */
 #ifndef MOB_EXACT_H
 #define MOB_EXACT_H
