@@ -190,9 +190,12 @@ static int td_row(const mob_params *p, const mob_request *rq, double x,
 		  double *row)
 {
 	mob_td_result r;
-	/* a scan has a new set per row: its table is the row's own */
-	int status = mob_derived_td_cached(p, rq->dir, rq->bending, rq->model,
-					   rq->scan ? NULL : rq->exact, &r);
+	/* a scan has a new set per row: its table is the row's own, kept
+	 * for the row's search (mob_derived_td), not rebuilt per MSD */
+	int status = rq->scan
+		? mob_derived_td(p, rq->dir, rq->bending, rq->model, &r)
+		: mob_derived_td_cached(p, rq->dir, rq->bending, rq->model,
+					rq->exact, &r);
 
 	(void)x;
 	if (status)
@@ -208,9 +211,11 @@ static int minalpha_row(const mob_params *p, const mob_request *rq, double x,
 			double *row)
 {
 	mob_minalpha r;
-	int status = mob_derived_minalpha_cached(
-		p, rq->dir, rq->bending, rq->model,
-		rq->scan ? NULL : rq->exact, &r);
+	/* a scan's row: as td_row */
+	int status = rq->scan
+		? mob_derived_minalpha(p, rq->dir, rq->bending, rq->model, &r)
+		: mob_derived_minalpha_cached(p, rq->dir, rq->bending,
+					      rq->model, rq->exact, &r);
 
 	(void)x;
 	if (status)
@@ -492,8 +497,10 @@ static const mob_bench_entry mobility_bench[] = {
 	{ "mobility_order5", BOTH_DIRS, MOB_STEADY_ORDER5, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20 },
 	/* order=exact (exact.h): per frequency the assembly and the Galerkin
 	 * solves, the projections built once before the clock (bench.c, as a
-	 * table keeps them: series.c), against its reference route */
-	{ "mobility_exact", BOTH_DIRS, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 200, 4 },
+	 * table keeps them: series.c), against its reference route; one line
+	 * per direction, each against the target of 1 ms per frequency */
+	{ "mobility_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 1000, 4 },
+	{ "mobility_exact_par", MOB_BENCH_PAR, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 400, 4 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry msd_bench[] = {
