@@ -160,7 +160,7 @@ TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_un
 	tests/test_viscous \
 	tests/test_simulate tests/test_fit tests/test_vacf_unsteady \
 	tests/test_wall_unsteady \
-	tests/test_rotation tests/test_exact
+	tests/test_rotation tests/test_exact tests/test_exact_quantities
 else
 TEST_UNITS =
 endif
@@ -201,6 +201,9 @@ tests_test_order_CFLAGS = $(TEST_CFLAGS)
 tests_test_exact_SOURCES = tests/test_exact.c tests/tol.h tests/check_run.h
 tests_test_exact_LDADD = $(TEST_LIBS)
 tests_test_exact_CFLAGS = $(TEST_CFLAGS)
+tests_test_exact_quantities_SOURCES = tests/test_exact_quantities.c tests/tol.h tests/check_run.h
+tests_test_exact_quantities_LDADD = $(TEST_LIBS)
+tests_test_exact_quantities_CFLAGS = $(TEST_CFLAGS)
 tests_test_wall_exact_SOURCES = tests/test_wall_exact.c tests/tol.h tests/check_run.h
 tests_test_wall_exact_LDADD = $(TEST_LIBS)
 tests_test_wall_exact_CFLAGS = $(TEST_CFLAGS)

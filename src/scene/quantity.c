@@ -174,7 +174,8 @@ static int psd_row(const mob_params *p, const mob_request *rq, double x,
 {
 	double omega = omega_of(p, rq->axis, x);
 	mob_psd s;
-	int status = mob_model_psd(p, rq->dir, omega, rq->K, rq->model, &s);
+	int status = mob_model_psd_cached(p, rq->dir, omega, rq->K, rq->model,
+					  rq->exact, &s);
 
 	if (status)
 		return status;
@@ -813,7 +814,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"power spectral density of a trapped bead, with bulk and hard-wall references",
 		"psd par f=1..1e5 K=1e-5N/m",
 		psd_axes, { 1, 1e6, 61, 0 }, psd_cols, psd_row,
-		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K | MOB_QOPT_ORDER,
+		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K | MOB_QOPT_ORDER |
+			MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"psd", PSD, PSD, 1,
 		"psd_bulk", "psd_wall", mob_refrow_psd, NULL, 0, 0, psd_bench,

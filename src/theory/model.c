@@ -896,13 +896,20 @@ static int psd_overflowed(const mob_psd *s)
 int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 		  mob_model_kind model, mob_psd *out)
 {
+	return mob_model_psd_cached(p, dir, omega, K, model, NULL, out);
+}
+
+int mob_model_psd_cached(const mob_params *p, mob_dir dir, double omega,
+			 double K, mob_model_kind model,
+			 mob_exact_cache *cache, mob_psd *out)
+{
 	mob_mobility mob;
 	mob_cresult wall;
 	int status;
 
 	if (!(omega > 0) || isinf(omega) || !(K >= 0) || isinf(K))
 		return GSL_EDOM;
-	status = mob_model_mobility(p, dir, omega, model, &mob);
+	status = mob_model_mobility_cached(p, dir, omega, model, cache, &mob);
 	if (status)
 		return status;
 	out->psd.val = mob_model_psd_err(p, omega, K,

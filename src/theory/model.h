@@ -242,6 +242,14 @@ double mob_model_psd_err(const mob_params *p, double omega, double K,
 /* GSL_EOVRFLW where a column overflows a double. */
 int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 		  mob_model_kind model, mob_psd *out);
+/* The same, order=exact (steady) solving each frequency with the
+ * projections kept in cache (exact.h; NULL: built for this call alone):
+ * psd.err carries the solver's err on Re and Im mu through the formula;
+ * psd_wall is then the Lorentzian of the exact hard wall (Brenner perp,
+ * O'Neill par). */
+int mob_model_psd_cached(const mob_params *p, mob_dir dir, double omega,
+			 double K, mob_model_kind model,
+			 mob_exact_cache *cache, mob_psd *out);
 
 /* The lowest omega at which no column of the psd can overflow: with K = 0
  * S ~ 2 kB T mu0/omega^2 overflows below ~1e-140 rad/s (0 when K > 0). */
