@@ -128,10 +128,11 @@ START_TEST(test_psd_equipartition_wall)
 	mob_exact_cache *cache;
 	int ok;
 
+	if (skip_heavy())	/* 0.4 s natively; no memory path of its own */
+		return;
 	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
-	ok = psd_equipartition("wall", &p, MOB_PERP, 1e-3, 1e12, cache);
-	if (!skip_heavy())	/* 0.4 s natively */
-		ok &= psd_equipartition("wall", &p, MOB_PAR, 1e-3, 1e12, cache);
+	ok = psd_equipartition("wall", &p, MOB_PERP, 1e-3, 1e12, cache) &
+	     psd_equipartition("wall", &p, MOB_PAR, 1e-3, 1e12, cache);
 	mob_exact_cache_free(cache);
 	ck_assert_msg(ok, "equipartition wall");
 }
@@ -182,6 +183,130 @@ START_TEST(test_psd_wall_lorentzian)
 }
 END_TEST
 
+/* ---- vacf --------------------------------------------------------------- */
+
+/* rate = (dMSD/dt)/(2 D0) = alpha MSD/(2 D0 t) at order=exact, the MSD's
+ * own FDT route (the table's values under (1 - cos)/omega^2), with its
+ * error bound. */
+static double msd_rate(const mob_params *p, mob_dir dir, double t,
+		       mob_exact_cache *cache, double *err)
+{
+	mob_msd m;
+	double ratio;
+
+	ck_assert_int_eq(mob_model_msd_cached(p, dir, t, MOB_BEND_EXACT,
+					      MOB_STEADY_EXACT, cache, &m), 0);
+	ratio = 1 - m.delta.val;
+	*err = m.alpha.err * ratio + fabs(m.alpha.val) * m.delta.err;
+	return m.alpha.val * ratio;
+}
+
+/* [rate(t e^h) - rate(t e^-h)]/(2h) and the larger err of the two. */
+static double rate_central(const mob_params *p, mob_dir dir, double t,
+			   double h, mob_exact_cache *cache, double *err)
+{
+	double ea, eb, a = msd_rate(p, dir, t * exp(h), cache, &ea);
+	double b = msd_rate(p, dir, t * exp(-h), cache, &eb);
+
+	*err = fmax(ea, eb);
+	return (a - b) / (2 * h);
+}
+
+/* The VACF is half the MSD's second derivative: t phi(t)/D0 = d rate/d
+ * ln t.  The VACF comes from the slope of the table's pieces through the
+ * FDT's rate integral, the derivative here from the MSD's FDT by central
+ * differences in ln t with steps 0.1 and 0.05 and one Richardson step:
+ * its bound is |D(h/2) - D(h)| h^2 (the next term; the MSD's features are
+ * a decade, 2.3 in ln t, wide) plus 3 err_rate/h, ~2e-7 relative (the
+ * MSD's FDT works to 1e-8).  Within that bound and 1e-6 relative
+ * (observed 1e-8 to 1.9e-7; a slope 1 % off fails by 1e-2), for the rbc
+ * set at 10 us, 0.1 ms and 1 ms, where phi changes by 30 times. */
+START_TEST(test_vacf_is_half_msd_second_derivative)
+{
+	static const double t[] = { 1e-5, 1e-4, 1e-3 };
+	mob_params p = mob_params_default();
+	mob_exact_cache *cache;
+	int ok = 1, ndirs = skip_heavy() ? 1 : 2;
+
+	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
+	for (int d = 0; d < ndirs; d++)
+		for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+			mob_dir dir = d ? MOB_PAR : MOB_PERP;
+			double e1, e2, d1 = rate_central(&p, dir, t[i], 0.1, cache, &e1);
+			double d2 = rate_central(&p, dir, t[i], 0.05, cache, &e2);
+			double want = (4 * d2 - d1) / 3;
+			double bound = fabs(d2 - d1) * 0.01 + 3 * fmax(e1, e2) / 0.05;
+			mob_vacf v;
+			double got;
+			char what[64];
+
+			ck_assert_int_eq(mob_model_vacf_cached(&p, dir, t[i], MOB_BEND_EXACT,
+							       MOB_STEADY_EXACT, cache, &v), 0);
+			got = t[i] * v.phi.val / mob_D0(&p);
+			snprintf(what, sizeof what, "vacf = msd''/2 %s t=%g",
+				 d ? "par" : "perp", t[i]);
+			ok &= tol_check(what, got, want, v.phi.err, 1e-6, 0);
+			ok &= tol_err_honest(what, got, want,
+					     bound + t[i] * v.phi.err / mob_D0(&p));
+		}
+	mob_exact_cache_free(cache);
+	ck_assert_msg(ok, "vacf against the msd");
+}
+END_TEST
+
+/* Far field: at z0 = 100 R (eps = 0.01) the exact VACF equals first
+ * order (parts.h's closed forms) up to the eps^3 terms, that is within
+ * 3 eps^2 of first order's eps-sized value (measured: 0.006 to 1.9
+ * eps^2), from 1 us to 1 s, both directions. */
+START_TEST(test_vacf_far_field)
+{
+	mob_params p = mob_params_default();
+	mob_exact_cache *cache;
+	double eps = 0.01;
+	int ok = 1;
+
+	p.z0 = p.R / eps;
+	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
+	for (int d = skip_heavy() ? 1 : 0; d < 2; d++)
+		for (double t = 1e-6; t < 2; t *= 10) {
+			mob_vacf e, f;
+			char what[64];
+
+			ck_assert_int_eq(mob_model_vacf_cached(&p, (mob_dir)d, t, MOB_BEND_EXACT,
+							       MOB_STEADY_EXACT, cache, &e), 0);
+			ck_assert_int_eq(mob_model_vacf(&p, (mob_dir)d, t, MOB_BEND_EXACT, &f), 0);
+			snprintf(what, sizeof what, "far field vacf %s t=%g",
+				 d ? "perp" : "par", t);
+			ok &= tol_check(what, e.phi.val, f.phi.val, e.phi.err,
+					3 * eps * eps, 0);
+			/* err: the table's slope err (an absolute ~1e-10
+			 * per ln omega) over phi, which falls 1e5 times */
+			ok &= e.phi.err < 1e-4 * fabs(e.phi.val);
+		}
+	mob_exact_cache_free(cache);
+	ck_assert_msg(ok, "far field");
+}
+END_TEST
+
+/* The wall preset: mu is the same at every frequency (Brenner, O'Neill),
+ * so the VACF is all in the delta at t = 0 and phi(t > 0) = 0; its MSD
+ * ratio is the wall's (tests/test_exact.c). */
+START_TEST(test_vacf_wall)
+{
+	mob_params p = wall_set(1.54);
+
+	for (int d = 0; d < 2; d++)
+		for (double t = 1e-7; t < 10; t *= 100) {
+			mob_vacf v;
+
+			ck_assert_int_eq(mob_model_vacf_cached(&p, (mob_dir)d, t, MOB_BEND_EXACT,
+							       MOB_STEADY_EXACT, NULL, &v), 0);
+			ck_assert(v.phi.val == 0 && v.scaled == 0);
+			ck_assert(v.phi.err < 1e-300);
+		}
+}
+END_TEST
+
 static Suite *exact_quantities_suite(void)
 {
 	Suite *s = suite_create("exact_quantities");
@@ -191,6 +316,9 @@ static Suite *exact_quantities_suite(void)
 	tcase_add_test(tc, test_psd_equipartition_rbc);
 	tcase_add_test(tc, test_psd_equipartition_wall);
 	tcase_add_test(tc, test_psd_wall_lorentzian);
+	tcase_add_test(tc, test_vacf_is_half_msd_second_derivative);
+	tcase_add_test(tc, test_vacf_far_field);
+	tcase_add_test(tc, test_vacf_wall);
 	suite_add_tcase(s, tc);
 	return s;
 }

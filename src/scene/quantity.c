@@ -152,8 +152,8 @@ static int vacf_row(const mob_params *p, const mob_request *rq, double t,
 		    double *row)
 {
 	mob_vacf v;
-	int status = mob_model_vacf_of(p, rq->dir, t, rq->bending, rq->model,
-				       &v);
+	int status = mob_model_vacf_cached(p, rq->dir, t, rq->bending,
+					   rq->model, rq->exact, &v);
 
 	if (status)
 		return status;
@@ -805,7 +805,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"vacf perp t=1us..10ms",
 		time_axes, { 1e-7, 0.1, 61, 0 }, built.vacf_cols, vacf_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING |
-			MOB_QOPT_PARTS | MOB_QOPT_ORDER,
+			MOB_QOPT_PARTS | MOB_QOPT_ORDER | MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", SCALED_VACF, SCALED_VACF, 1, NULL, NULL,
 		mob_refrow_vacf, NULL, 0, 0, vacf_bench },

@@ -192,13 +192,16 @@ int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
  * times the fastest (above: the omega^-2 tail of every kernel's real
  * part).  err: the solver's largest err plus each piece's last two
  * Chebyshev coefficients.  For the FDT (fdt.h): MSD, alpha at order=exact
- * (mob_model_msd_cached; td and minalpha through it; vacf and psd not
- * yet). */
+ * (mob_model_msd_cached; td and minalpha through it) and, through the
+ * pieces' exact derivative, the VACF (mob_model_vacf_cached).  psd at
+ * order=exact needs Im mu too: it calls the solver per frequency
+ * (mob_model_psd_cached). */
 typedef struct mob_exact_table {
 	double u_lo, u_hi;	/* log10 omega */
 	int npieces;
 	double *coef;
 	double re_lo, re_hi, err;
+	double slope_err;	/* of d Re Delta mu/d ln omega */
 } mob_exact_table;
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t);
@@ -208,6 +211,17 @@ double mob_exact_table_re(const mob_exact_table *t, double omega);
 /* MSD/(2 D0 t) and alpha at time t through mob_fdt_msd_e. */
 int mob_exact_table_msd_e(const mob_exact_table *t, double time, double tol,
 			  mob_result *ratio, mob_result *alpha);
+
+/* d Re Delta mu/mu0/d ln omega of the table (its pieces differentiated;
+ * err slope_err: the solver's err and each piece's tail). */
+double mob_exact_table_slope(const mob_exact_table *t, double omega);
+
+/* The VACF per D0, phi(t)/D0 (1/s, t > 0), at relative accuracy tol
+ * through the FDT of the slope (vacf_unsteady.c's route: no finite
+ * differences); mob_fdt_msd_rate_e's statuses (GSL_ETOL with the value
+ * and an honest err filled). */
+int mob_exact_table_vacf_e(const mob_exact_table *t, double time, double tol,
+			   mob_result *phi);
 
 /* The table of (p, dir) kept in the cache c (keyed on the whole set; c
  * may be NULL), or, when it has no room, built into *own: then *t == own

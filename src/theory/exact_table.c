@@ -60,19 +60,67 @@ static double cheb_eval(const double *a, double x)
 	return x * b1 - b2 + a[0];
 }
 
+/* d/dx of the series a at x: sum_j a_j j U_{j-1}(x), by Clenshaw's
+ * recurrence for the U series with coefficients (k + 1) a_{k+1}. */
+static double cheb_slope(const double *a, double x)
+{
+	double b1 = 0, b2 = 0;
+
+	for (int k = NC - 2; k >= 0; k--) {
+		double b = (k + 1) * a[k + 1] + 2 * x * b1 - b2;
+
+		b2 = b1;
+		b1 = b;
+	}
+	return b1;
+}
+
+/* An error bound on d/dx of piece a: the last two coefficients times
+ * |T_j'| <= j^2 (the series converges geometrically, so the terms left
+ * out are smaller than these). */
+static double cheb_slope_tail(const double *a)
+{
+	return (NC - 2) * (NC - 2) * fabs(a[NC - 2]) +
+	       (NC - 1) * (NC - 1) * fabs(a[NC - 1]);
+}
+
+/* The piece of u (log10 omega) and its variable x in [-1, 1]. */
+static const double *piece_of(const mob_exact_table *t, double u, double *x)
+{
+	int i = (int)floor(u - t->u_lo);
+
+	if (i >= t->npieces)
+		i = t->npieces - 1;
+	*x = 2 * (u - t->u_lo - i) - 1;
+	return t->coef + (size_t)i * NC;
+}
+
 double mob_exact_table_re(const mob_exact_table *t, double omega)
 {
-	double u = log10(omega);
-	int i;
+	double u = log10(omega), x;
+	const double *a;
 
 	if (u <= t->u_lo)
 		return t->re_lo;
 	if (u >= t->u_hi)	/* Re Delta mu ~ omega^-2 beyond every kernel */
 		return t->re_hi * pow(10, 2 * (t->u_hi - u));
-	i = (int)floor(u - t->u_lo);
-	if (i >= t->npieces)
-		i = t->npieces - 1;
-	return cheb_eval(t->coef + (size_t)i * NC, 2 * (u - t->u_lo - i) - 1);
+	a = piece_of(t, u, &x);
+	return cheb_eval(a, x);
+}
+
+/* d/d ln omega = (2/ln 10) d/dx on a piece; 0 below the table (flat),
+ * -2 Re Delta mu on the omega^-2 tail above. */
+double mob_exact_table_slope(const mob_exact_table *t, double omega)
+{
+	double u = log10(omega), x;
+	const double *a;
+
+	if (u <= t->u_lo)
+		return 0;
+	if (u >= t->u_hi)
+		return -2 * mob_exact_table_re(t, omega);
+	a = piece_of(t, u, &x);
+	return 2 / M_LN10 * cheb_slope(a, x);
 }
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
@@ -110,11 +158,17 @@ int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
 	if (!status)
 		status = re_delta(p, &c, pow(10, t->u_hi), &t->re_hi, &e);
 	/* the interpolation error: the last coefficients of each piece (the
-	 * series converges geometrically, strip 0.68 decades wide) */
+	 * series converges geometrically, strip 0.68 decades wide); the
+	 * slope's: the solver's err (a smooth function of omega, analytic
+	 * in the strip |Im ln omega| < pi/2 like the kernels: by Cauchy's
+	 * estimate on a disc of radius pi/2 its slope in ln omega is at most
+	 * 2/pi of its size) plus the derivative of each piece's tail */
+	t->slope_err = t->err;
 	for (int i = 0; i < t->npieces && !status; i++) {
 		const double *a = t->coef + (size_t)i * NC;
 
 		t->err += fabs(a[NC - 1]) + fabs(a[NC - 2]);
+		t->slope_err += 2 / M_LN10 * cheb_slope_tail(a);
 	}
 	mob_exact_ctx_free(&c);
 	if (status)
@@ -142,4 +196,33 @@ int mob_exact_table_msd_e(const mob_exact_table *t, double time, double tol,
 			  mob_result *ratio, mob_result *alpha)
 {
 	return mob_fdt_msd_e(table_mobility, (void *)t, time, tol, ratio, alpha);
+}
+
+/* The FDT callback of the VACF: G = d Re m/d ln omega, with its err. */
+static int table_slope(double omega, void *ctx, double complex *m,
+		       double *err)
+{
+	const mob_exact_table *t = ctx;
+
+	*m = mob_exact_table_slope(t, omega);
+	*err = t->slope_err;
+	return GSL_SUCCESS;
+}
+
+/* phi(t)/D0 = -(1/t) (2/pi) int_0^inf G sin(omega t)/omega domega, the
+ * rate integral of fdt.h with G in place of Re m (vacf_unsteady.c derives
+ * it); plain route (no_jump 0): the steady membrane's Re Delta mu ~
+ * omega^-2, its VACF jumps at 0. */
+int mob_exact_table_vacf_e(const mob_exact_table *t, double time, double tol,
+			   mob_result *phi)
+{
+	mob_result ratio, rate;
+	int status = mob_fdt_msd_rate_e(table_slope, (void *)t, time, tol, 0,
+					&ratio, &rate);
+
+	if (status && status != GSL_ETOL)
+		return status;
+	phi->val = -rate.val / time;
+	phi->err = rate.err / time + MOB_EPS * fabs(phi->val);
+	return status;
 }

@@ -742,10 +742,65 @@ int mob_model_vacf_order(const mob_params *p, mob_dir dir, double t,
 	return GSL_SUCCESS;
 }
 
+/* order=exact: phi = D0 times the FDT of the tabulated exact Re Delta
+ * mu's slope (exact_table.c), err the FDT's with the table's; a set
+ * without time scales (the wall preset) has a constant mu, whose VACF at
+ * t > 0 is 0 (all of it in the delta at 0).  The parts' columns are NaN:
+ * each part's own exact solution would cost a table of its own. */
+static int vacf_exact(const mob_params *p, mob_dir dir, double t,
+		      mob_exact_cache *cache, mob_vacf *out)
+{
+	double D0 = mob_D0(p), scale = vacf_scale(p);
+	mob_exact_table own;
+	const mob_exact_table *table;
+	mob_result phi = { 0, 0 };
+	int n, status;
+
+	mob_parts(dir, &n);
+	if (p->tension > 0)
+		return GSL_EDOM;
+	status = mob_exact_cache_table(cache, p, dir, &own, &table);
+	if (status == GSL_EDOM && p->z0 / p->R >= MOB_EXACT_H_MIN)
+		status = GSL_SUCCESS;	/* phi = 0 */
+	else if (!status) {
+		status = mob_exact_table_vacf_e(table, t, EXACT_FDT_TOL, &phi);
+		if (table == &own)
+			mob_exact_table_free(&own);
+		if (status == GSL_ETOL)	/* the value and its honest err */
+			status = GSL_SUCCESS;
+	}
+	if (status)
+		return status;
+	out->nparts = n;
+	for (int i = 0; i < n; i++)
+		out->scaled_part[i] = NAN;
+	out->phi.val = D0 * phi.val;
+	out->phi.err = subnormal_floor(out->phi.val,
+				       D0 * phi.err + D0T_ROUNDING *
+						      fabs(out->phi.val));
+	out->scaled = -phi.val * scale;
+	return GSL_SUCCESS;
+}
+
+int mob_model_vacf_cached(const mob_params *p, mob_dir dir, double t,
+			  mob_bending_kind bending, mob_model_kind model,
+			  mob_exact_cache *cache, mob_vacf *out)
+{
+	if (!mob_model_is_exact(model))
+		return mob_model_vacf_of(p, dir, t, bending, model, out);
+	if (!(t > 0) || isinf(t) || mob_model_has_inertia(model) ||
+	    bending != MOB_BEND_EXACT)
+		return GSL_EDOM;
+	return vacf_exact(p, dir, t, cache, out);
+}
+
 int mob_model_vacf_of(const mob_params *p, mob_dir dir, double t,
 		      mob_bending_kind bending, mob_model_kind model,
 		      mob_vacf *out)
 {
+	if (mob_model_is_exact(model))
+		return mob_model_vacf_cached(p, dir, t, bending, model, NULL,
+					     out);
 	if (!mob_model_has_inertia(model))
 		return mob_model_vacf_order(p, dir, t, bending,
 					    mob_model_order(model), out);

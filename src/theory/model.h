@@ -211,6 +211,14 @@ double mob_model_wall_mobility(const mob_params *p, mob_dir dir,
 int mob_model_vacf_of(const mob_params *p, mob_dir dir, double t,
 		      mob_bending_kind bending, mob_model_kind model,
 		      mob_vacf *out);
+/* The same, order=exact (steady, bending=exact, no tension; else
+ * GSL_EDOM) through the FDT of the slope of the exact Re Delta mu(omega)
+ * tabulated once per set in cache (exact.h; NULL: per call): err the
+ * FDT's (1e-8 relative) with the table's; scaled_part NaN (no part's own
+ * exact VACF); the wall preset's phi is 0 at t > 0. */
+int mob_model_vacf_cached(const mob_params *p, mob_dir dir, double t,
+			  mob_bending_kind bending, mob_model_kind model,
+			  mob_exact_cache *cache, mob_vacf *out);
 /* The unsteady one, with the time scale of scaled given. */
 int mob_model_vacf_unsteady(const mob_params *p, mob_dir dir, double t,
 			    mob_model_kind model, double scale,
