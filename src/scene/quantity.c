@@ -531,6 +531,8 @@ static const mob_bench_entry rvacf_bench[] = {
 };
 static const mob_bench_entry psd_bench[] = {
 	{ "psd", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-1, 1e7, 200000, 30 },
+	/* order=exact: the solver per frequency, as mobility_exact */
+	{ "psd_exact", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-1, 1e7, 400, 3 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 

@@ -666,10 +666,76 @@ static int ref_wall_model(acb_t m, const mob_params *p, mob_dir dir,
 	return status;
 }
 
+static int ref_wall_exact_mu(mob_dir dir, double h, double *mu);
+
+/* S of a double mobility ratio m (exact in Arb) at 256 bits. */
+static double ref_psd_of(const mob_params *p, double omega, double K,
+			 double complex m)
+{
+	acb_t a;
+	arb_t S;
+	double v;
+
+	acb_init(a);
+	arb_init(S);
+	acb_set_d_d(a, creal(m), cimag(m));
+	ref_psd(S, p, omega, K, a);
+	v = mid_d(S);
+	arb_clear(S);
+	acb_clear(a);
+	return v;
+}
+
+/* order=exact: psd from the reference route of exact.h (degree L + 8,
+ * other quadratures) and psd_wall from the Arb twins of the exact wall
+ * (mob_refrow_wall's), each S in Arb; held by the fast row's err column,
+ * and the wall column by the fast wall's err through the formula. */
+static int refrow_psd_exact(const mob_params *p, const mob_request *rq,
+			    double omega, double *ref, double *est)
+{
+	double h = p->z0 / p->R, mu_wall;
+	mob_exact_kernels k;
+	mob_exact_ctx ctx;
+	mob_cresult d;
+	mob_result w;
+	mob_groups g;
+	int status = mob_wall_exact_mobility_e(rq->dir, h, &w);
+
+	if (!status)
+		status = ref_wall_exact_mu(rq->dir, h, &mu_wall);
+	if (status)
+		return status;
+	mob_groups_at(p, omega, 0, &g);
+	mob_exact_kernels_of(&g, &k);
+	status = mob_exact_ctx_init_reference(&ctx, rq->dir, h);
+	if (status)
+		return status;
+	status = mob_exact_delta_e(&ctx, &k, &d);
+	mob_exact_ctx_free(&ctx);
+	if (status)
+		return status;
+	ref[0] = omega / (2 * M_PI);
+	ref[1] = ref_psd_of(p, omega, rq->K, 1 + d.val);
+	ref[2] = ref_psd_of(p, omega, rq->K, 1);
+	ref[3] = ref_psd_of(p, omega, rq->K, mu_wall);
+	ref[4] = 0;
+	est[0] = MOB_REF_EXACT;
+	est[1] = MOB_REF_ERRCOL;
+	mob_model_psd_err(p, omega, rq->K, (mob_cresult){ 1, MOB_EPS, 0 },
+			  &est[2]);
+	mob_model_psd_err(p, omega, rq->K, (mob_cresult){ w.val, w.err, 0 },
+			  &est[3]);
+	est[4] = MOB_REF_SKIP;
+	return GSL_SUCCESS;
+}
+
 int mob_refrow_psd(const mob_params *p, const mob_request *rq, double x,
 		   double *ref, double *est)
 {
 	double omega = rq->axis == MOB_AX_OMEGA ? x : 2 * M_PI * x;
+
+	if (mob_model_is_exact(rq->model))
+		return refrow_psd_exact(p, rq, omega, ref, est);
 	double cr = mob_wall_coefficient(rq->dir) * mob_ratio(p);
 	ref_groups g;
 	int n;
@@ -1014,24 +1080,32 @@ int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
  * truncated system solved exactly at twice the fast path's finer
  * truncation, so that its own truncation error is far below the fast
  * path's err, which must bound the difference. */
+static int ref_wall_exact_mu(mob_dir dir, double h, double *mu)
+{
+	double lam, ft, tt, fr, tr;
+	mob_wall_resistance r;
+	int status;
+
+	if (dir == MOB_PERP) {
+		status = mob_ref_wall_perp_friction(h, &lam);
+		*mu = 1 / lam;
+		return status;
+	}
+	status = mob_wall_exact_par_resistance_e(h, &r);
+	if (!status)
+		status = mob_ref_wall_par_resistance(h, 2 * r.N, &ft, &tt, &fr,
+						     &tr);
+	*mu = tr / (ft * tr - fr * tt);
+	return status;
+}
+
 int mob_refrow_wall(const mob_params *p, const mob_request *rq, double x,
 		    double *ref, double *est)
 {
-	double h = x / p->R, lam, ft, tt, fr, tr;
-	mob_wall_resistance r;
+	double h = x / p->R;
 	arb_t first;
-	int status;
+	int status = ref_wall_exact_mu(rq->dir, h, &ref[3]);
 
-	if (rq->dir == MOB_PERP) {
-		status = mob_ref_wall_perp_friction(h, &lam);
-		ref[3] = 1 / lam;
-	} else {
-		status = mob_wall_exact_par_resistance_e(h, &r);
-		if (!status)
-			status = mob_ref_wall_par_resistance(h, 2 * r.N, &ft,
-							     &tt, &fr, &tr);
-		ref[3] = tr / (ft * tr - fr * tt);
-	}
 	if (status)
 		return status;
 	arb_init(first);

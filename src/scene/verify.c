@@ -300,7 +300,7 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 	    rq->q != MOB_Q_PSD) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,
-			 "order=%s has a reference for mobility and psd only (the time domain's terms are checked by tests/test_order.c and tests/test_exact.c)",
+			 "order=%s has a reference for mobility and psd only (the time domain's are checked by tests/test_order.c, test_exact.c and test_exact_quantities.c)",
 			 mob_model_order_name(rq->model));
 		return -1;
 	}
