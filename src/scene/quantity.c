@@ -810,7 +810,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 			MOB_QOPT_PARTS | MOB_QOPT_ORDER | MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", SCALED_VACF, SCALED_VACF, 1, NULL, NULL,
-		mob_refrow_vacf, NULL, 0, 0, vacf_bench },
+		mob_refrow_vacf, NULL, 0, 0, vacf_bench,
+		.no_exact_parts = "each part's own exact VACF would cost a table of its own" },
 	[MOB_Q_PSD] = {
 		MOB_Q_PSD, "psd",
 		"power spectral density of a trapped bead, with bulk and hard-wall references",
