@@ -307,6 +307,41 @@ START_TEST(test_vacf_wall)
 }
 END_TEST
 
+/* ---- the table's low-frequency end -------------------------------------- */
+
+/* At long times the exact MSD ratio tends to the exact wall's Re mu(0):
+ * perp's bending correction approaches its wall value as omega^(1/3)
+ * (Re(1 - K_B) = B^2/(x^6 + B^2), B ~ omega, over a weight finite at
+ * x = 0), so 8 decades below the slowest rate it is still 7e-4 away, and
+ * a table flat below that end left the MSD 1.5e-3 off the wall at 1e7 s
+ * with an err of 1e-14.  The omega^(1/3) law leaves 4.9e-4 (t omega_lo)^(-1/3)
+ * of Delta mu at time t (4e-5 relative at 1e10 s, as computed): at
+ * 1e20 s ~2e-8, so within 1e-6 of Brenner and O'Neill. */
+START_TEST(test_msd_long_time_is_wall)
+{
+	mob_params p = mob_params_default();
+	mob_exact_cache *cache;
+	int ok = 1;
+
+	if (skip_heavy())	/* 0.2 s natively; the paths of the others */
+		return;
+	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
+	for (int d = 0; d < 2; d++) {
+		mob_result w;
+		mob_msd m;
+		char what[64];
+
+		ck_assert_int_eq(mob_wall_exact_mobility_e((mob_dir)d, p.z0 / p.R, &w), 0);
+		ck_assert_int_eq(mob_model_msd_cached(&p, (mob_dir)d, 1e20, MOB_BEND_EXACT,
+						      MOB_STEADY_EXACT, cache, &m), 0);
+		snprintf(what, sizeof what, "long-time msd %s", d ? "perp" : "par");
+		ok &= tol_check(what, m.msd / m.msd_bulk, w.val, m.delta.err, 1e-6, 0);
+	}
+	mob_exact_cache_free(cache);
+	ck_assert_msg(ok, "long-time msd");
+}
+END_TEST
+
 static Suite *exact_quantities_suite(void)
 {
 	Suite *s = suite_create("exact_quantities");
@@ -319,6 +354,7 @@ static Suite *exact_quantities_suite(void)
 	tcase_add_test(tc, test_vacf_is_half_msd_second_derivative);
 	tcase_add_test(tc, test_vacf_far_field);
 	tcase_add_test(tc, test_vacf_wall);
+	tcase_add_test(tc, test_msd_long_time_is_wall);
 	suite_add_tcase(s, tc);
 	return s;
 }

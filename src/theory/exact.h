@@ -188,7 +188,8 @@ int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
 /* Re Delta mu/mu0 of one set (steady, no tension) and direction,
  * tabulated once (exact_table.c): Chebyshev pieces of one decade in
  * log10 omega, 24 solver values each, from 1e-8 of the slowest kernel
- * rate (below: that value, the wall's to O(1e-8 ln)) to 1e4 (h/(h-1))^3
+ * rate (below: a power law to the solver's zero-frequency value, perp's
+ * bending approaching it as omega^(1/3)) to 1e4 (h/(h-1))^3
  * times the fastest (above: the omega^-2 tail of every kernel's real
  * part).  err: the solver's largest err plus each piece's last two
  * Chebyshev coefficients.  For the FDT (fdt.h): MSD, alpha at order=exact
@@ -202,6 +203,8 @@ typedef struct mob_exact_table {
 	double *coef;
 	double re_lo, re_hi, err;
 	double slope_err;	/* of d Re Delta mu/d ln omega */
+	double re_zero, p_lo;	/* below u_lo: re_zero + (re_lo - re_zero)
+				 * (omega/omega_lo)^p_lo */
 } mob_exact_table;
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t);

@@ -100,27 +100,45 @@ double mob_exact_table_re(const mob_exact_table *t, double omega)
 	double u = log10(omega), x;
 	const double *a;
 
-	if (u <= t->u_lo)
-		return t->re_lo;
+	if (u <= t->u_lo)	/* the power law to the wall's value */
+		return t->re_zero + (t->re_lo - t->re_zero) *
+				    pow(10, t->p_lo * (u - t->u_lo));
 	if (u >= t->u_hi)	/* Re Delta mu ~ omega^-2 beyond every kernel */
 		return t->re_hi * pow(10, 2 * (t->u_hi - u));
 	a = piece_of(t, u, &x);
 	return cheb_eval(a, x);
 }
 
-/* d/d ln omega = (2/ln 10) d/dx on a piece; 0 below the table (flat),
- * -2 Re Delta mu on the omega^-2 tail above. */
+/* d/d ln omega = (2/ln 10) d/dx on a piece; the power law's below the
+ * table, -2 Re Delta mu on the omega^-2 tail above. */
 double mob_exact_table_slope(const mob_exact_table *t, double omega)
 {
 	double u = log10(omega), x;
 	const double *a;
 
 	if (u <= t->u_lo)
-		return 0;
+		return t->p_lo * (mob_exact_table_re(t, omega) - t->re_zero);
 	if (u >= t->u_hi)
 		return -2 * mob_exact_table_re(t, omega);
 	a = piece_of(t, u, &x);
 	return 2 / M_LN10 * cheb_slope(a, x);
+}
+
+/* Below u_lo Re Delta mu approaches its zero-frequency (wall) value as a
+ * power of omega, omega^(1/3) for perp's bending (Re(1 - K_B) = B^2/(x^6
+ * + B^2) over a weight finite at x = 0), omega^1 or faster otherwise,
+ * still ~1e-3 of it away at 1e-8 of the slowest rate: the tail is the
+ * power law F0 + (F(lo) - F0) (omega/lo)^p, F0 the solver's value at 0,
+ * p the log slope of the first piece at lo over F(lo) - F0 (0 when it
+ * does not fall: the value at lo). */
+static void low_end(mob_exact_table *t)
+{
+	double d, slope;
+
+	t->re_lo = cheb_eval(t->coef, -1);	/* continuous at u_lo */
+	d = t->re_lo - t->re_zero;
+	slope = 2 / M_LN10 * cheb_slope(t->coef, -1);
+	t->p_lo = d != 0 && slope / d > 0 ? slope / d : 0;
 }
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
@@ -154,7 +172,9 @@ int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
 		cheb_coefs(v, t->coef + (size_t)i * NC);
 	}
 	if (!status)
-		status = re_delta(p, &c, pow(10, t->u_lo), &t->re_lo, &e);
+		status = re_delta(p, &c, 0, &t->re_zero, &e);
+	if (!status)
+		low_end(t);
 	if (!status)
 		status = re_delta(p, &c, pow(10, t->u_hi), &t->re_hi, &e);
 	/* the interpolation error: the last coefficients of each piece (the
