@@ -152,8 +152,8 @@ static int vacf_row(const mob_params *p, const mob_request *rq, double t,
 		    double *row)
 {
 	mob_vacf v;
-	int status = mob_model_vacf_of(p, rq->dir, t, rq->bending, rq->model,
-				       &v);
+	int status = mob_model_vacf_cached(p, rq->dir, t, rq->bending,
+					   rq->model, rq->exact, &v);
 
 	if (status)
 		return status;
@@ -174,7 +174,8 @@ static int psd_row(const mob_params *p, const mob_request *rq, double x,
 {
 	double omega = omega_of(p, rq->axis, x);
 	mob_psd s;
-	int status = mob_model_psd(p, rq->dir, omega, rq->K, rq->model, &s);
+	int status = mob_model_psd_cached(p, rq->dir, omega, rq->K, rq->model,
+					  rq->exact, &s);
 
 	if (status)
 		return status;
@@ -537,6 +538,8 @@ static const mob_bench_entry rvacf_bench[] = {
 };
 static const mob_bench_entry psd_bench[] = {
 	{ "psd", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-1, 1e7, 200000, 30 },
+	/* order=exact: the solver per frequency, as mobility_exact */
+	{ "psd_exact", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-1, 1e7, 400, 3 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 
@@ -811,16 +814,18 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"vacf perp t=1us..10ms",
 		time_axes, { 1e-7, 0.1, 61, 0 }, built.vacf_cols, vacf_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING |
-			MOB_QOPT_PARTS | MOB_QOPT_ORDER,
+			MOB_QOPT_PARTS | MOB_QOPT_ORDER | MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", SCALED_VACF, SCALED_VACF, 1, NULL, NULL,
-		mob_refrow_vacf, NULL, 0, 0, vacf_bench },
+		mob_refrow_vacf, NULL, 0, 0, vacf_bench,
+		.no_exact_parts = "each part's own exact VACF would cost a table of its own" },
 	[MOB_Q_PSD] = {
 		MOB_Q_PSD, "psd",
 		"power spectral density of a trapped bead, with bulk and hard-wall references",
 		"psd par f=1..1e5 K=1e-5N/m",
 		psd_axes, { 1, 1e6, 61, 0 }, psd_cols, psd_row,
-		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K | MOB_QOPT_ORDER,
+		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K | MOB_QOPT_ORDER |
+			MOB_QOPT_EXACT,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"psd", PSD, PSD, 1,
 		"psd_bulk", "psd_wall", mob_refrow_psd, NULL, 0, 0, psd_bench,
