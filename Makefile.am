@@ -148,7 +148,7 @@ figures: mobsh$(EXEEXT)
 
 EXTRA_DIST = README.md scripts tests/scripts tests/run-scripts.sh \
 	tests/scripts-1of2.sh tests/scripts-2of2.sh tests/steady_tables.sh \
-	tests/layers.sh tests/statics.sh .ci man/mobsh.1.in tools
+	tests/layers.sh tests/statics.sh tests/runner.sh .ci man/mobsh.1.in tools
 
 # Tests: unit tests against Arb (Check) and script tests of the language.
 if HAVE_CHECK
@@ -263,10 +263,12 @@ tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(CHECK_CFLAGS)
 # The script cases run in two shares at once (tests/run-scripts.sh,
 # MOBSH_SHARD), listed first: make -j2 starts the longest tests first and
 # the short ones fill the other core.  MOB_STATIC_TESTS run no code of ours
-# (they compile, grep or generate): scripts/check runs MOB_RUNNING_TESTS in
-# its sanitizer build (make check TESTS='$(MOB_RUNNING_TESTS)').
+# (they compile, grep or generate; tests/runner.sh runs the script runner
+# on stand-in cases): scripts/check runs MOB_RUNNING_TESTS in its
+# sanitizer build (make check TESTS='$(MOB_RUNNING_TESTS)').
 MOB_SCRIPT_TESTS = tests/scripts-1of2.sh tests/scripts-2of2.sh
-MOB_STATIC_TESTS = tests/steady_tables.sh tests/layers.sh tests/statics.sh
+MOB_STATIC_TESTS = tests/steady_tables.sh tests/layers.sh tests/statics.sh \
+	tests/runner.sh
 MOB_RUNNING_TESTS = $(MOB_SCRIPT_TESTS) $(TEST_UNITS) tests/pty_harness
 TESTS = $(MOB_RUNNING_TESTS) $(MOB_STATIC_TESTS)
 TESTS_ENVIRONMENT = MOBSH=$(abs_builddir)/mobsh srcdir=$(abs_srcdir); export MOBSH srcdir; \

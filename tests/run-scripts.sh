@@ -23,6 +23,12 @@
 # MOBSH_SHARD=K/N runs the K-th of N interleaved shares of the cases
 # (case i, counted from 0 in name order, when i % N = K - 1), the man
 # page check in the first: N runners at once share the cases on N cores.
+# With MOBSH_QUEUE=DIR as well, the N runners instead take the cases in
+# turn, each the next one no runner has claimed (mkdir DIR/NAME), so no
+# runner idles while another still has a queue of slow cases.
+# MOBSH_SKIP_CASES=FILE skips (and does not count) the cases FILE names,
+# one a line, '#' comments (scripts/check's valgrind pass: the cases
+# whose lines other cases already run under memcheck).
 # With MOBSH_CASE_TIMES=FILE, each case appends "SECONDS NAME" to FILE
 # (scripts/check prints the slowest, to keep the suite in its budget).
 # The after-commands also see $MOBSH_FAKES, the absolute path of
@@ -42,6 +48,8 @@ shard=${MOBSH_SHARD:-1/1}
 shard_k=${shard%/*}
 shard_n=${shard#*/}
 index=-1
+# the names of MOBSH_SKIP_CASES on one line, each between spaces
+skip_cases=" $(sed 's/#.*//' "${MOBSH_SKIP_CASES:-/dev/null}" | tr -s ' \t\n' '   ') "
 
 fail() {
 	echo "FAIL $name: $*"
@@ -78,6 +86,16 @@ run_after() {
 	done <"$dirs"
 }
 
+# Whether this runner takes case $name: the index's share, or with
+# MOBSH_QUEUE the first runner to claim it.
+takes_case() {
+	if [ -n "${MOBSH_QUEUE:-}" ]; then
+		mkdir "$MOBSH_QUEUE/$name" 2>/dev/null
+	else
+		[ $((index % shard_n)) -eq $((shard_k - 1)) ]
+	fi
+}
+
 # Every check on the outputs and files, in the order of the directives
 # of each kind: same, stdout, stderr, nostdout, golden, exists, absent.
 check_outputs() {
@@ -105,9 +123,12 @@ check_outputs() {
 
 for mob in "$cases"/*.mob; do
 	index=$((index + 1))
-	[ $((index % shard_n)) -eq $((shard_k - 1)) ] || continue
 	name=${mob##*/}
 	name=${name%.mob}
+	takes_case || continue
+	case $skip_cases in
+	*" $name "*) echo "skip $name (${MOBSH_SKIP_CASES##*/})"; continue ;;
+	esac
 	dir="$work/$name"
 	dirs="$work/$name.directives"
 	sed -n 's/^#> //p' "$mob" >"$dirs"
