@@ -43,6 +43,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/wall_exact.c src/theory/wall_exact.h \
 	src/theory/exact.c src/theory/exact.h src/theory/exact_table.c \
 	src/theory/exact_cache.c \
+	src/theory/exact_unsteady.c src/theory/exact_unsteady.h \
 	src/theory/rotation.c src/theory/rotation.h \
 	src/theory/rotation_td.c src/theory/rotation_td.h
 libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
@@ -160,7 +161,7 @@ TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_un
 	tests/test_viscous \
 	tests/test_simulate tests/test_fit tests/test_vacf_unsteady \
 	tests/test_wall_unsteady \
-	tests/test_rotation tests/test_exact
+	tests/test_rotation tests/test_exact tests/test_exact_unsteady
 else
 TEST_UNITS =
 endif
@@ -201,6 +202,9 @@ tests_test_order_CFLAGS = $(TEST_CFLAGS)
 tests_test_exact_SOURCES = tests/test_exact.c tests/tol.h tests/check_run.h
 tests_test_exact_LDADD = $(TEST_LIBS)
 tests_test_exact_CFLAGS = $(TEST_CFLAGS)
+tests_test_exact_unsteady_SOURCES = tests/test_exact_unsteady.c tests/tol.h tests/check_run.h
+tests_test_exact_unsteady_LDADD = $(TEST_LIBS)
+tests_test_exact_unsteady_CFLAGS = $(TEST_CFLAGS)
 tests_test_wall_exact_SOURCES = tests/test_wall_exact.c tests/tol.h tests/check_run.h
 tests_test_wall_exact_LDADD = $(TEST_LIBS)
 tests_test_wall_exact_CFLAGS = $(TEST_CFLAGS)
