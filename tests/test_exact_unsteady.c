@@ -1,13 +1,17 @@
 /* test_exact_unsteady.c - the exact solver with fluid inertia
  * (exact_unsteady.h): the free sphere against Stokes' admittance
  * (bulk.h), the single layer's Bessel ratios against GSL's, and the
- * steady limit against exact.h's blocks. */
+ * steady limit against exact.h's blocks; the membrane's plane-wave
+ * reflection against exact.h's steady kernels and, at the source point,
+ * against the first-order unsteady parts of unsteady.h. */
 #include <check.h>
 #include <math.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_bessel.h>
 #include "bulk.h"
 #include "exact_unsteady.h"
+#include "unsteady.h"
 #include "tol.h"
 #include "check_run.h"
 
@@ -118,6 +122,132 @@ START_TEST(test_ratios_against_gsl)
 }
 END_TEST
 
+/* exact.h's steady reflection G_ll, G_tt, G_zz at (z, zp). */
+static void steady_green(double q, double h, const mob_exact_kernels *k,
+			 double z, double zp, double complex G[3])
+{
+	double x = q * h, B = k->beta_b * k->beta_b * k->beta_b / 8;
+	double complex KA = 2 * x / (2 * x + I * k->beta);
+	double complex KT = 2 * x / (2 * x + I * k->beta_t);
+	double complex KB = x * x * x / (x * x * x + I * B);
+	double e = exp(-q * (z + zp)) / (4 * q);
+
+	G[0] = -e * (KA * (1 - q * z) * (1 - q * zp) + KB * q * z * q * zp);
+	G[1] = -2 * e * KT;
+	G[2] = -e * (KA * q * z * q * zp + KB * (1 + q * z) * (1 + q * zp));
+}
+
+/* At alpha = 0 the reflection is exact.h's three kernels with their
+ * o_k, p_k vectors (a 4 x 4 solve against closed forms: 1e-12 of the
+ * largest entry), and at alpha = 1e-6 sqrt(i) it differs by O(alpha) at
+ * most (no 0/0 where the two kinds of waves merge). */
+START_TEST(test_reflection_steady_limit)
+{
+	static const mob_exact_kernels k = { 0.7, 3.1, 1.9, 1, 1, 1 };
+	static const double qs[] = { 1e-3, 0.2, 1, 7, 60 };
+	static const double zs[][2] = { { 1.5, 1.5 }, { 0.6, 2.4 }, { 3, 1 } };
+	double h = 1.5;
+
+	for (size_t i = 0; i < sizeof qs / sizeof qs[0]; i++)
+		for (size_t j = 0; j < sizeof zs / sizeof zs[0]; j++)
+			for (int small = 0; small < 2; small++) {
+				mob_exact_unsteady_wave w;
+				double complex G[3], S[3];
+				double complex al = small ? mob_exact_unsteady_alpha(1e-6) : 0;
+				char what[64];
+
+				ck_assert_int_eq(mob_exact_unsteady_reflect(qs[i], al, h,
+									&k, &w), 0);
+				mob_exact_unsteady_green(&w, zs[j][0], zs[j][1], G);
+				steady_green(qs[i], h, &k, zs[j][0], zs[j][1], S);
+				for (int c = 0; c < 3; c++) {
+					double big = fmax(fmax(cabs(S[0]), cabs(S[1])), cabs(S[2]));
+
+					snprintf(what, sizeof what, "q=%g z=%g,%g c=%d a=%d",
+						 qs[i], zs[j][0], zs[j][1], c, small);
+					ck_assert(tol_check(what, creal(G[c]), creal(S[c]), 0, 0,
+							    (small ? 1e-5 : 1e-12) * big));
+					ck_assert(tol_check(what, cimag(G[c]), cimag(S[c]), 0, 0,
+							    (small ? 1e-5 : 1e-12) * big));
+				}
+			}
+}
+END_TEST
+
+/* The point force's own reflection, Delta mu/mu0 = (3/2) int q (G_ll +
+ * G_tt) dq (par) or 3 int q G_zz dq (perp) at z = zp = h. */
+typedef struct point_ctx {
+	double h;
+	double complex alpha;
+	const mob_exact_kernels *k;
+	int dir, im;
+} point_ctx;
+
+static double point_integrand(double q, void *p)
+{
+	const point_ctx *c = p;
+	mob_exact_unsteady_wave w;
+	double complex G[3], v;
+
+	if (mob_exact_unsteady_reflect(q, c->alpha, c->h, c->k, &w))
+		return NAN;
+	mob_exact_unsteady_green(&w, c->h, c->h, G);
+	v = c->dir == MOB_PAR ? 1.5 * q * (G[0] + G[1]) : 3 * q * G[2];
+	return c->im ? cimag(v) : creal(v);
+}
+
+static double complex point_reflection(int dir, double h, double sigma,
+				       const mob_exact_kernels *k)
+{
+	gsl_integration_workspace *ws = gsl_integration_workspace_alloc(500);
+	point_ctx c = { h, mob_exact_unsteady_alpha(sigma / h), k, dir, 0 };
+	gsl_function f = { point_integrand, &c };
+	double re, im, err;
+
+	gsl_integration_qagiu(&f, 0, 1e-14, 1e-12, 500, ws, &re, &err);
+	c.im = 1;
+	gsl_integration_qagiu(&f, 0, 1e-14, 1e-12, 500, ws, &im, &err);
+	gsl_integration_workspace_free(ws);
+	return re + I * im;
+}
+
+/* At the source point the reflection's q-integral is the first-order
+ * unsteady correction (unsteady.h, per R/z0, so divided by h here): a
+ * different route (the paper's s-integrals in closed form per part)
+ * through the same physics.  QAGIU to 1e-12 and unsteady.c's rounding
+ * tolerance, so 1e-10 of the correction holds (observed ~1e-14); sigma from 0.3 to 8 and
+ * the hard wall (moduli 0). */
+START_TEST(test_reflection_is_first_order)
+{
+	static const mob_exact_kernels ks[] = { { 0.7, 3.1, 1.9, 1, 1, 1 },
+						{ 0, 0, 0, 1, 1, 1 } };
+	static const double sig[] = { 0.3, 2, 8 };
+	double h = 2;
+
+	for (size_t n = 0; n < sizeof ks / sizeof ks[0]; n++)
+		for (size_t i = 0; i < sizeof sig / sizeof sig[0]; i++)
+			for (int dir = 0; dir < 2; dir++) {
+				const mob_exact_kernels *k = &ks[n];
+				mob_cresult s, b;
+				double complex want, got;
+				char what[64];
+
+				if (dir == MOB_PAR) {
+					mob_unsteady_par_shear_e(k->beta, k->beta_t, sig[i], 1e-16, &s);
+					mob_unsteady_par_bending_e(k->beta_b, sig[i], 1e-16, &b);
+				} else {
+					mob_unsteady_perp_shear_e(k->beta, sig[i], 1e-16, &s);
+					mob_unsteady_perp_bending_e(k->beta_b, sig[i], 1e-16, &b);
+				}
+				want = (s.val + b.val) / h;
+				got = point_reflection(dir, h, sig[i], k);
+				snprintf(what, sizeof what, "%s first order sigma=%g set %zu",
+					 dir ? "perp" : "par", sig[i], n);
+				ck_assert(ctol(what, got, want, 1e-10));
+			}
+}
+END_TEST
+
 /* Outside the domain: a clear refusal. */
 START_TEST(test_refuses)
 {
@@ -138,6 +268,8 @@ static Suite *suite(void)
 	tcase_add_test(tc, test_free_sphere_is_stokes);
 	tcase_add_test(tc, test_steady_limit);
 	tcase_add_test(tc, test_ratios_against_gsl);
+	tcase_add_test(tc, test_reflection_steady_limit);
+	tcase_add_test(tc, test_reflection_is_first_order);
 	tcase_add_test(tc, test_refuses);
 	suite_add_tcase(s, tc);
 	return s;

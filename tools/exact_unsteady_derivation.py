@@ -19,6 +19,15 @@ alpha = 0.
    less the displaced fluid's traction alpha^2 on the radial coefficient,
    is Stokes' 1 + alpha + alpha^2/9 (checked at three alphas to 30
    digits; with i_1, k_1 in closed form).
+4. The free Stokeslet per plane wave in the regular basis E = e^{-qz},
+   W = (e^{-rz} - e^{-qz})/(r - q) (W(0) = 0, W' = -1, W^(2) = r + q,
+   W^(3) = -(r^2 + rq + q^2)): the jumps of u_z^(2) and u_z^(3) at the source
+   are i q F_l and q^2 F_z as in tools/exact_derivation.py (they are the
+   tangential traction's and the pressure's, and hold with inertia).
+   The membrane's 4 x 4 system (exact_unsteady.h) is solved per q in C:
+   sympy's symbolic solve of it with q, r and the three moduli free did
+   not finish in 5 minutes; its alpha = 0 limit and its first-order
+   integral are the checks (tests/test_exact_unsteady.c).
 """
 import sympy as sp
 
@@ -76,3 +85,15 @@ for v in (sp.Rational(1, 3), 2, 7):
     Z = (u.T * Dv.inv() * u)[0] - v**2
     print('3. l = 1, alpha = %s: 2/9 Z - (1 + alpha + alpha^2/9) = %s' % (
         sp.N(v, 6), sp.N(2 * Z / 9 - (1 + v + v**2 / 9), 5)))
+
+q = sp.symbols('q', positive=True)
+rr = sp.symbols('r')
+Wd = [0, -1, rr + q, -(rr**2 + rr * q + q**2)]
+Wm = [0, 1, rr + q, rr**2 + rr * q + q**2]           # W(-z)
+Em, Ep = [1, -q, q**2, -q**3], [1, q, q**2, q**3]
+c1, c2, d1, d2, Fz, Fl = sp.symbols('c1 c2 d1 d2 Fz Fl')
+jump = [0, 0, sp.I * q * Fl, q**2 * Fz]
+s1 = sp.solve([d1 * Em[n] + d2 * Wd[n] - c1 * Ep[n] - c2 * Wm[n] - jump[n]
+               for n in range(4)], [c1, c2, d1, d2], dict=True)[0]
+print('4. free Stokeslet below the source: c1 =', sp.factor(s1[c1]),
+      ' c2 =', sp.factor(s1[c2]))

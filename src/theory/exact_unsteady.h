@@ -38,6 +38,7 @@
 #define MOB_EXACT_UNSTEADY_H
 
 #include <complex.h>
+#include "exact.h"
 #include "result.h"
 
 /* The largest |alpha| the Bessel ratios take (the continued fraction's
@@ -67,5 +68,56 @@ double complex mob_exact_unsteady_alpha(double lambda);
  * stage 1's check against bulk.h. */
 int mob_exact_unsteady_free_mobility(double complex alpha, double rhop_over_rho,
 				     double complex *mu);
+
+
+/* Stage 2, the membrane's reflection per plane wave (q along l, t
+ * transverse, z up; membrane at z = 0, fluid on both sides).  In each
+ * wave the longitudinal/normal field has two kinds of upward waves, the
+ * potential e^{-qz} and the vortical e^{-rz}, r = sqrt(q^2 + alpha^2)
+ * (Re r > 0); to keep alpha -> 0 regular (where the two merge into
+ * steady's z e^{-qz}) the basis is
+ *   E(z) = e^{-qz},  W(z) = (e^{-rz} - e^{-qz})/(r - q)  (-> -z e^{-qz}),
+ * and below the source the same with z -> -z.  The reflected normal
+ * velocity of a unit force at height h' is
+ *   u_z^R(z) = sum_{f,g in E,W} c[f][g] f(z) g(h')    (c = zz for F_z,
+ *                                                        zl for F_l),
+ * u_l^R = (i/q) d/dz u_z^R (incompressibility) and the transverse one
+ * u_t^R = tt e^{-r(z + h')}.  The free Stokeslet's downward waves in this
+ * basis are c1 e^{q zeta} + c2 W(-zeta), zeta = z - h', with c1 = q F_z/
+ * (2 r (q + r)), c2 = -q (i r F_l + q F_z)/(2 r (q + r)); at the
+ * membrane velocity is continuous and the traction jumps by the
+ * membrane's force, the conditions of tools/exact_derivation.py (which
+ * hold unchanged with inertia: they are jumps of u_z'' and u_z''', that
+ * is of the tangential traction and the pressure):
+ *   [u_z''] = -4 i a q^2 u_z'(0),  [u_z'''] = 4 i b q^6 u_z(0),
+ *   [u_t'] = -i s q^2 u_t(0),
+ * a = 2h/beta, b = 8h^3/beta_b^3, s = 4h/beta_t (h = z0/R: the first-order
+ * kernels are K_A = i a q/(1 + i a q) and so on).  Per q a 4 x 4 complex
+ * solve (the 2 x 2 reflection of the two kinds and the transmitted
+ * waves), transverse in closed form: tt = w/(2r (2r - w)), w = i s q^2.
+ * At alpha = 0 these are exact.h's kernels; at the source point their
+ * q-integral is unsteady.h's first order (tests). */
+typedef struct mob_exact_unsteady_wave {
+	double q;
+	double complex r;
+	double complex zz[2][2], zl[2][2], tt;
+} mob_exact_unsteady_wave;
+
+/* The reflection of the membrane of k (its three moduli; a dropped
+ * kernel's modulus is 0, a hard one infinite) at height h at q > 0.
+ * GSL_EDOM for q <= 0 or NaN, GSL_ESING if the 4 x 4 system is. */
+int mob_exact_unsteady_reflect(double q, double complex alpha, double h,
+			       const mob_exact_kernels *k,
+			       mob_exact_unsteady_wave *w);
+
+/* The basis functions E(z) and W(z) and their z-derivatives. */
+void mob_exact_unsteady_basis(const mob_exact_unsteady_wave *w, double z,
+			      double complex f[2], double complex df[2]);
+
+/* The reflected Green's function's ll, tt, zz entries for field height z
+ * and source height zp (the point force's own reflection at z = zp = h
+ * is first order). */
+void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
+			      double zp, double complex G[3]);
 
 #endif
