@@ -6,12 +6,14 @@
  * against the first-order unsteady parts of unsteady.h. */
 #include <check.h>
 #include <math.h>
+#include <stdlib.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_bessel.h>
 #include "bulk.h"
 #include "exact_unsteady.h"
 #include "unsteady.h"
+#include "wall_unsteady.h"
 #include "tol.h"
 #include "check_run.h"
 
@@ -259,19 +261,216 @@ START_TEST(test_refuses)
 }
 END_TEST
 
+/* Stage 3, the solver. */
+static const mob_exact_kernels MEMBRANE = { 0.7, 3.1, 1.9, 1, 1, 1 };
+static const mob_exact_kernels HARD = { 0, 0, 0, 1, 1, 1 };
+
+/* sigma = 0 and sigma = 1e-12 are steady order=exact (exact.h) to 1e-10:
+ * the same Galerkin with the inertial blocks at alpha = 0 and the
+ * reflection's 4 x 4 solve in place of the closed-form kernels (observed
+ * ~1e-13); the departure at sigma = 1e-12 is O(sigma). */
+START_TEST(test_solver_steady_limit)
+{
+	static const double sig[] = { 0, 1e-12 };
+	const mob_exact_kernels *ks[] = { &MEMBRANE, &HARD };
+	double h = 1.54;
+
+	for (int n = 0; n < 2; n++)
+		for (int dir = 0; dir < 2; dir++)
+			for (int i = 0; i < 2; i++) {
+				mob_cresult u, s;
+				char what[64];
+
+				ck_assert_int_eq(mob_exact_unsteady_delta_e(dir, h, sig[i] / h,
+									0, ks[n], &u), 0);
+				ck_assert_int_eq(mob_exact_mobility_e(dir, h, ks[n], &s), 0);
+				snprintf(what, sizeof what, "%s steady limit set %d sigma=%g",
+					 dir ? "perp" : "par", n, sig[i]);
+				ck_assert(ctol(what, u.val, s.val, 1e-10));
+			}
+}
+END_TEST
+
+/* A hard wall far away (h = 100, L = 8) is the first-order unsteady wall
+ * (wall_unsteady.h) up to the next order: |Delta mu - first order| <=
+ * eps^3 (the steady wall's eps^3 coefficients are 1/8 and 1/2; observed
+ * 0.09..0.6 eps^3 for sigma up to 10, while the correction itself is
+ * ~eps = 1e-2 and its sigma dependence ~1e-3). */
+START_TEST(test_wall_far_field)
+{
+	static const double sig[] = { 0.5, 3, 10 };
+	double h = 100, e3 = 1 / (h * h * h);
+
+	for (int dir = 0; dir < 2; dir++)
+		for (size_t i = 0; i < sizeof sig / sizeof sig[0]; i++) {
+			mob_cresult u, w;
+			char what[64];
+
+			ck_assert_int_eq(mob_exact_unsteady_delta_e(dir, h, sig[i] / h, 0,
+								    &HARD, &u), 0);
+			ck_assert_int_eq(mob_wall_unsteady_e(dir, sig[i], &w), 0);
+			snprintf(what, sizeof what, "%s wall far sigma=%g",
+				 dir ? "perp" : "par", sig[i]);
+			ck_assert(tol_check(what, creal(u.val), creal(w.val) / h, 0, 0, e3));
+			ck_assert(tol_check(what, cimag(u.val), cimag(w.val) / h, 0, 0, e3));
+		}
+}
+END_TEST
+
+/* The membrane far away (h = 100) is unsteady.h's first order within
+ * eps^2 of the correction, that is eps^3 (the correction is O(eps); the
+ * next order's coefficient is at most the wall's 1/2). */
+START_TEST(test_membrane_far_field)
+{
+	static const double sig[] = { 0.5, 3 };
+	const mob_exact_kernels *k = &MEMBRANE;
+	double h = 100, e3 = 1 / (h * h * h);
+
+	for (int dir = 0; dir < 2; dir++)
+		for (size_t i = 0; i < sizeof sig / sizeof sig[0]; i++) {
+			mob_cresult u, s, b;
+			double complex fo;
+			char what[64];
+
+			ck_assert_int_eq(mob_exact_unsteady_delta_e(dir, h, sig[i] / h, 0,
+								    k, &u), 0);
+			if (dir == MOB_PAR) {
+				mob_unsteady_par_shear_e(k->beta, k->beta_t, sig[i], 1e-16, &s);
+				mob_unsteady_par_bending_e(k->beta_b, sig[i], 1e-16, &b);
+			} else {
+				mob_unsteady_perp_shear_e(k->beta, sig[i], 1e-16, &s);
+				mob_unsteady_perp_bending_e(k->beta_b, sig[i], 1e-16, &b);
+			}
+			fo = (s.val + b.val) / h;
+			snprintf(what, sizeof what, "%s membrane far sigma=%g",
+				 dir ? "perp" : "par", sig[i]);
+			ck_assert(tol_check(what, creal(u.val), creal(fo), 0, 0, e3));
+			ck_assert(tol_check(what, cimag(u.val), cimag(fo), 0, 0, e3));
+		}
+}
+END_TEST
+
+/* Passivity: Re mu > 0 for sigma up to 10 near contact, membrane and
+ * wall, with and without the particle's mass; and err below 1e-8. */
+START_TEST(test_passive)
+{
+	static const double sig[] = { 0.1, 1, 10 };
+	const mob_exact_kernels *ks[] = { &MEMBRANE, &HARD };
+	double h = 1.2;
+
+	for (int n = 0; n < 2; n++)
+		for (int dir = 0; dir < 2; dir++)
+			for (size_t i = 0; i < sizeof sig / sizeof sig[0]; i++) {
+				double lam = sig[i] / h, l2 = lam * lam;
+				mob_bulk_times bt = { l2, l2 * (1 + 2 * n) / 9 };
+				mob_cresult u, b = mob_bulk_ratio(1, bt);
+
+				ck_assert_int_eq(mob_exact_unsteady_delta_e(dir, h, lam, n,
+									ks[n], &u), 0);
+				ck_assert(creal(b.val + u.val) > 0);
+				ck_assert(u.err_re < 1e-8 && u.err_im < 1e-8);
+			}
+}
+END_TEST
+
+/* At a hard wall the sqrt(omega) term of the bulk, -R lambda sqrt(i),
+ * cancels (Felderhof 2005): Im mu/mu0 = O(omega) = O(sigma^2), while the
+ * bulk's alone is -sigma/(h sqrt 2).  Exactly, not only at first order:
+ * at sigma = 1e-3 and 1e-4, h = 1.54, |Im mu| <= sigma^2 (observed
+ * 0.78 sigma^2), 1e-3 of the bulk's. */
+START_TEST(test_wall_sqrt_omega_cancels)
+{
+	static const double sig[] = { 1e-3, 1e-4 };
+	double h = 1.54;
+
+	for (int dir = 0; dir < 2; dir++)
+		for (size_t i = 0; i < sizeof sig / sizeof sig[0]; i++) {
+			double lam = sig[i] / h, l2 = lam * lam;
+			mob_bulk_times bt = { l2, l2 / 9 };
+			mob_cresult u, b = mob_bulk_ratio(1, bt);
+			double im = cimag(b.val + u.val);
+
+			ck_assert_int_eq(mob_exact_unsteady_delta_e(dir, h, lam, 0,
+								    &HARD, &u), 0);
+			im = cimag(b.val + u.val);
+			if (!(fabs(im) <= sig[i] * sig[i]))
+				fprintf(stderr, "FAIL %s Im mu = %g at sigma = %g (bulk %g)\n",
+					dir ? "perp" : "par", im, sig[i], cimag(b.val));
+			ck_assert(fabs(im) <= sig[i] * sig[i]);
+		}
+}
+END_TEST
+
+/* The fast path's err is honest against the reference of degree L + 8
+ * (exact.c's truncation pair moved): a membrane near contact at sigma =
+ * 3, both directions. */
+START_TEST(test_err_honest)
+{
+	double h = 1.2, lam = 3 / h;
+
+	for (int dir = 0; dir < 2; dir++) {
+		mob_cresult u, v;
+		char what[48];
+
+		ck_assert_int_eq(mob_exact_unsteady_delta_e(dir, h, lam, 0, &MEMBRANE,
+							    &u), 0);
+		ck_assert_int_eq(mob_exact_unsteady_delta_reference_e(dir, h, lam, 0,
+								      &MEMBRANE, &v), 0);
+		snprintf(what, sizeof what, "%s honest err", dir ? "perp" : "par");
+		ck_assert(tol_err_honest(what, creal(u.val), creal(v.val),
+					 u.err_re + v.err_re));
+		ck_assert(tol_err_honest(what, cimag(u.val), cimag(v.val),
+					 u.err_im + v.err_im));
+		ck_assert(u.err_re < 1e-8 && u.err_im < 1e-8);
+	}
+}
+END_TEST
+
+/* Outside the reach: a clear refusal. */
+START_TEST(test_solver_refuses)
+{
+	mob_cresult u;
+
+	ck_assert_int_eq(mob_exact_unsteady_delta_e(MOB_PERP, 1.04, 0.1, 0, &HARD, &u),
+			 GSL_EDOM);
+	ck_assert_int_eq(mob_exact_unsteady_delta_e(MOB_PERP, 2, 5.1, 0, &HARD, &u),
+			 GSL_EDOM);
+	ck_assert_int_eq(mob_exact_unsteady_delta_e(MOB_PAR, 2, -1, 0, &HARD, &u),
+			 GSL_EDOM);
+}
+END_TEST
+
+/* The solver's cases beyond the cheap far field (0.2-1.5 s each
+ * natively: h <= 1.54 and the membrane at sigma >= 3, where the q rule is
+ * halved up to four times) run only in the native make check: MOBSH_SKIP_HEAVY (the
+ * sanitizer and valgrind passes) leaves them out. */
 static Suite *suite(void)
 {
 	Suite *s = suite_create("exact_unsteady");
 	TCase *tc = tcase_create("exact_unsteady");
+	const char *skip = getenv("MOBSH_SKIP_HEAVY");
 
-	tcase_set_timeout(tc, 120);
+	tcase_set_timeout(tc, 600);
 	tcase_add_test(tc, test_free_sphere_is_stokes);
 	tcase_add_test(tc, test_steady_limit);
 	tcase_add_test(tc, test_ratios_against_gsl);
 	tcase_add_test(tc, test_reflection_steady_limit);
 	tcase_add_test(tc, test_reflection_is_first_order);
 	tcase_add_test(tc, test_refuses);
+	tcase_add_test(tc, test_wall_far_field);
+	tcase_add_test(tc, test_solver_refuses);
 	suite_add_tcase(s, tc);
+	if (!(skip && *skip)) {
+		TCase *hv = tcase_create("heavy");
+
+		tcase_set_timeout(hv, 600);
+		tcase_add_test(hv, test_solver_steady_limit);
+		tcase_add_test(hv, test_wall_sqrt_omega_cancels);
+		tcase_add_test(hv, test_membrane_far_field);
+		tcase_add_test(hv, test_passive);
+		tcase_add_test(hv, test_err_honest);
+		suite_add_tcase(s, hv);
+	}
 	return s;
 }
 

@@ -660,3 +660,17 @@ int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
 	mob_exact_ctx_free(&c);
 	return status;
 }
+
+/* For exact_unsteady.c, which projects other plane waves on the same
+ * basis. */
+void mob_exact_basis_at(int m, int l, int type, double c, double s,
+			const double *P, const double *dP, double complex *a,
+			double complex *b, double complex *f)
+{
+	basis_amp(m, l, type, c, s, P, dP, a, b, f);
+}
+
+void mob_exact_legendre(int L, double c, double *P, double *dP)
+{
+	legendre(L, c, P, dP);
+}

@@ -132,6 +132,15 @@ int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
 int mob_exact_first_reflection(const mob_exact_geom *g,
 				const mob_exact_kernels *k, double complex *d);
 
+/* The basis of exact.c, for exact_unsteady.c: the Legendre P_l, P_l' at
+ * c (l = 0..L), and the r^, theta^, phi^ amplitudes (a, b, f) of basis
+ * function (l, type) of order m at c = cos(theta), s = sin(theta),
+ * without e^{i m phi} (type 0 radial, 1 gradient, 2 toroidal). */
+void mob_exact_legendre(int L, double c, double *P, double *dP);
+void mob_exact_basis_at(int m, int l, int type, double c, double s,
+			const double *P, const double *dP, double complex *a,
+			double complex *b, double complex *f);
+
 /* The degree L that mob_exact_mobility_e uses at h. */
 int mob_exact_degree(double h);
 

@@ -2,7 +2,11 @@
  * (exact_unsteady.h). */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_sf_bessel.h>
 #include "exact_unsteady.h"
 
 double complex mob_exact_unsteady_alpha(double lambda)
@@ -333,4 +337,427 @@ void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
 	G[0] = I / w->q * ll;
 	G[1] = w->tt * cexp(-w->r * (z + zp));
 	G[2] = zz;
+}
+
+/* Stage 3: the Galerkin system with the reflection (exact_unsteady.h). */
+
+#define DL 4			/* the first truncation is L - DL, as exact.c */
+#define Q0 1e-6			/* exact.c's lowest node times (h + 1) */
+enum { FAM_E, FAM_W, FAM_WC, NFAM };	/* E, W and conj(W) at the sphere */
+enum { C_Z, C_X, C_Y };			/* normal, along q, transverse */
+
+/* One frequency's geometry: h, m, L and the q rule of exact.c. */
+typedef struct unsteady_sys {
+	double h;
+	int m, T, L, nb;
+	double complex alpha;
+	double complex *E;	/* the reflection, nb x nb */
+	double complex *P;	/* projections at one node, NFAM * 3 * nb */
+	double *Pl, *dPl;
+} unsteady_sys;
+
+/* The azimuthal integrals of e^{-i qs cos phi} e^{i m phi} {1, cos, sin}
+ * (exact.c's project). */
+static void azimuthal(int m, double qs, double complex *I0, double complex *Ic,
+		      double complex *Is)
+{
+	double J0 = gsl_sf_bessel_J0(qs), J1 = gsl_sf_bessel_J1(qs);
+	double J2 = qs > 1 ? 2 * J1 / qs - J0 : gsl_sf_bessel_Jn(2, qs);
+
+	if (m == 0) {
+		*I0 = 2 * M_PI * J0;
+		*Ic = -2 * M_PI * I * J1;
+		*Is = 0;
+	} else {
+		*I0 = -2 * M_PI * I * J1;
+		*Ic = M_PI * (J0 - J2);
+		*Is = I * M_PI * (J0 + J2);
+	}
+}
+
+/* P[f][c][j] = int_S e^{-i q x} f(z) e_c . e_j dS for f = E, W, conj W:
+ * Gauss-Legendre in cos(theta) with exact.c's node count. */
+static int project_unsteady(unsteady_sys *s, const mob_exact_unsteady_wave *w,
+			    gsl_integration_glfixed_table *t)
+{
+	double q = w->q;
+	size_t n3 = (size_t)3 * s->nb;
+
+	memset(s->P, 0, sizeof(double complex) * NFAM * n3);
+	for (size_t i = 0; i < t->n; i++) {
+		double c, wt, sn, z;
+		double complex I0, Ic, Is, f[2], df[2], fam[NFAM];
+
+		gsl_integration_glfixed_point(-1, 1, i, &c, &wt, t);
+		if (q * (1 + c) > 44)
+			continue;
+		sn = sqrt((1 - c) * (1 + c));
+		z = s->h + c;
+		mob_exact_unsteady_basis(w, z, f, df);
+		fam[FAM_E] = wt * f[0];
+		fam[FAM_W] = wt * f[1];
+		fam[FAM_WC] = wt * conj(f[1]);
+		azimuthal(s->m, q * sn, &I0, &Ic, &Is);
+		mob_exact_legendre(s->L, c, s->Pl, s->dPl);
+		for (int l = 1; l <= s->L; l++)
+			for (int ty = 0; ty < s->T; ty++) {
+				int j = s->T * (l - 1) + ty;
+				double complex a, b, ff, hor, X, Y, Z;
+
+				mob_exact_basis_at(s->m, l, ty, c, sn, s->Pl, s->dPl,
+						   &a, &b, &ff);
+				hor = a * sn + b * c;
+				X = hor * Ic - ff * Is;
+				Y = hor * Is + ff * Ic;
+				Z = (a * c - b * sn) * I0;
+				for (int F = 0; F < NFAM; F++) {
+					double complex *p = s->P + F * n3;
+
+					p[C_Z * s->nb + j] += fam[F] * Z;
+					p[C_X * s->nb + j] += fam[F] * X;
+					p[C_Y * s->nb + j] += fam[F] * Y;
+				}
+			}
+	}
+	return GSL_SUCCESS;
+}
+
+/* The wave's reflection as a 6 x 6 matrix K[a][b], a = (field family E
+ * or W, component), b = (source family, component), so that the
+ * reflected field's (f, c) amplitude is sum_b K[a][b] (source projection
+ * b); u_l = (i/q) d/dz u_z with E' = -qE, W' = -rW - E, and u_t carries
+ * e^{-rz} = E + (r - q) W on both sides. */
+static void wave_matrix(const mob_exact_unsteady_wave *w, double complex K[6][6])
+{
+	double q = w->q;
+	double complex d = w->r - q, C[2][6];
+
+	memset(K, 0, sizeof(double complex) * 36);
+	for (int f = 0; f < 2; f++) {
+		for (int b = 0; b < 6; b++)
+			C[f][b] = 0;
+		for (int g = 0; g < 2; g++) {
+			C[f][3 * g + C_Z] = w->zz[f][g];
+			C[f][3 * g + C_X] = w->zl[f][g];
+		}
+	}
+	for (int b = 0; b < 6; b++) {
+		K[3 * FAM_E + C_Z][b] = C[0][b];
+		K[3 * FAM_W + C_Z][b] = C[1][b];
+		K[3 * FAM_E + C_X][b] = -I * C[0][b] - I / q * C[1][b];
+		K[3 * FAM_W + C_X][b] = -I * w->r / q * C[1][b];
+	}
+	K[3 * FAM_E + C_Y][3 * FAM_E + C_Y] = w->tt;
+	K[3 * FAM_E + C_Y][3 * FAM_W + C_Y] = w->tt * d;
+	K[3 * FAM_W + C_Y][3 * FAM_E + C_Y] = w->tt * d;
+	K[3 * FAM_W + C_Y][3 * FAM_W + C_Y] = w->tt * d * d;
+}
+
+/* E += sum_ab K[a][b] T_a,i P_b,j with the field side T_(E,c),i =
+ * conj P[E][c][i], T_(W,c),i = conj P[conj W][c][i]. */
+static void add_node(unsteady_sys *s, double complex K[6][6])
+{
+	int nb = s->nb;
+	size_t n3 = (size_t)3 * nb;
+	double complex *v = malloc(sizeof *v * 6 * nb);
+
+	if (!v)
+		return;
+	for (int a = 0; a < 6; a++)
+		for (int j = 0; j < nb; j++) {
+			double complex sum = 0;
+
+			for (int b = 0; b < 6; b++)
+				if (K[a][b] != 0)
+					sum += K[a][b] * s->P[(b / 3) * n3 + (b % 3) * nb + j];
+			v[a * nb + j] = sum;
+		}
+	for (int a = 0; a < 6; a++) {
+		int F = a / 3 == 0 ? FAM_E : FAM_WC;
+		const double complex *T = s->P + F * n3 + (a % 3) * nb;
+
+		for (int i = 0; i < nb; i++) {
+			double complex ti = conj(T[i]);
+
+			if (ti == 0)
+				continue;
+			for (int j = 0; j < nb; j++)
+				s->E[(size_t)i * nb + j] += ti * v[a * nb + j];
+		}
+	}
+	free(v);
+}
+
+/* The weighted wave matrix at q: ht q^2/(2 pi) K (ln q trapezoid). */
+static int weighted_wave(const unsteady_sys *s, const mob_exact_kernels *k,
+			 double q, double ht, mob_exact_unsteady_wave *w,
+			 double complex K[6][6])
+{
+	int status = mob_exact_unsteady_reflect(q, s->alpha, s->h, k, w);
+
+	if (status)
+		return status;
+	wave_matrix(w, K);
+	for (int a = 0; a < 6; a++)
+		for (int b = 0; b < 6; b++)
+			K[a][b] *= ht * q * q / (2 * M_PI);
+	return GSL_SUCCESS;
+}
+
+/* exact.c's step in ln q: the strip of analyticity of the steady
+ * kernels (the bending pole at arg x = -pi/6, the projections' growth
+ * near contact). */
+static double base_step(double h)
+{
+	return 2 * M_PI * fmin(M_PI / 6, 0.8 * acos(1 / h)) / 34;
+}
+
+/* The reflection over the nodes q0 e^{(n + offset) ht} of exact.c's q
+ * range, each weighted with the whole step ht, added into s->E; node 0
+ * carries the sum of the waves below it with the projections frozen
+ * there. */
+static int assemble(unsteady_sys *s, const mob_exact_kernels *k, double ht,
+		    double offset)
+{
+	double q0 = Q0 / (s->h + 1) * exp(offset * ht), qmax = 30 / (s->h - 1);
+	int nq = (int)ceil(log(qmax / q0) / ht) + 1, status = GSL_SUCCESS;
+
+	for (int n = 0; n < nq && !status; n++) {
+		double q = q0 * exp(n * ht);
+		int nc = s->L + (int)ceil(1.2 * q) + 24;
+		gsl_integration_glfixed_table *t =
+			gsl_integration_glfixed_table_alloc(((nc + 7) / 8) * 8);
+		mob_exact_unsteady_wave w;
+		double complex K[6][6];
+
+		if (!t)
+			return GSL_ENOMEM;
+		status = weighted_wave(s, k, q, ht, &w, K);
+		for (int j = -1; n == 0 && !status; j--) {
+			double qj = q0 * exp(j * ht);
+			mob_exact_unsteady_wave wj;
+			double complex Kj[6][6];
+
+			status = weighted_wave(s, k, qj, ht, &wj, Kj);
+			for (int a = 0; a < 6 && !status; a++)
+				for (int b = 0; b < 6; b++)
+					K[a][b] += Kj[a][b];
+			if (qj < 1e-18 * q0)
+				break;
+		}
+		if (!status)
+			status = project_unsteady(s, &w, t);
+		if (!status)
+			add_node(s, K);
+		gsl_integration_glfixed_table_free(t);
+	}
+	return status;
+}
+
+/* The rigid modes of exact.c (translation Y r^ + r grad Y of Y = P_1^m
+ * e^{i m phi}, rotation -r^ x r grad Y). */
+static void rigid_modes(int m, int nb, double complex *uT, double complex *uR)
+{
+	double N = m == 0 ? sqrt(3 / (4 * M_PI)) : sqrt(3 / (8 * M_PI));
+
+	memset(uT, 0, sizeof(double complex) * nb);
+	memset(uR, 0, sizeof(double complex) * nb);
+	uT[0] = 1 / N;
+	uT[1] = M_SQRT2 / N;
+	if (m == 1)
+		uR[2] = -M_SQRT2 / N;
+}
+
+/* mu/mu0 with the first nb basis functions: (D + E) c = u per rigid
+ * mode, Z = kappa (<u_a, c_b> - the interior fluid's traction) plus the
+ * particle's own inertia, perp 6 pi/Z11, par torque-free. */
+static int solve_unsteady(const unsteady_sys *s, const mob_exact_unsteady_block *D,
+			  double complex rot_in, double rp, int nb,
+			  double complex *mu)
+{
+	gsl_matrix_complex *M = gsl_matrix_complex_calloc(nb, nb);
+	gsl_vector_complex *b = gsl_vector_complex_alloc(nb);
+	gsl_vector_complex *x = gsl_vector_complex_alloc(nb);
+	gsl_permutation *p = gsl_permutation_alloc(nb);
+	double complex *u[2], Z[2][2], a2 = s->alpha * s->alpha;
+	double kappa = s->m == 0 ? 1 : 0.5;
+	int nmodes = s->m == 0 ? 1 : 2, sg, status = GSL_SUCCESS, T = s->T;
+
+	u[0] = malloc(sizeof(double complex) * nb);
+	u[1] = malloc(sizeof(double complex) * nb);
+	if (!M || !b || !x || !p || !u[0] || !u[1]) {
+		status = GSL_ENOMEM;
+		goto out;
+	}
+	double complex *m = (double complex *)M->data;
+
+	for (int i = 0; i < nb; i++)
+		for (int j = 0; j < nb; j++)
+			m[i * nb + j] = s->E[(size_t)i * s->nb + j];
+	for (int l = 1; l <= nb / T; l++) {
+		int j = T * (l - 1);
+
+		m[j * nb + j] += D[l - 1].rr;
+		m[j * nb + j + 1] += D[l - 1].rg;
+		m[(j + 1) * nb + j] += D[l - 1].rg;
+		m[(j + 1) * nb + j + 1] += D[l - 1].gg;
+		if (T == 3)
+			m[(j + 2) * nb + j + 2] += D[l - 1].tt;
+	}
+	rigid_modes(s->m, nb, u[0], u[1]);
+	status = gsl_linalg_complex_LU_decomp(M, p, &sg);
+	for (int c = 0; c < nmodes && !status; c++) {
+		memcpy(b->data, u[c], sizeof(double complex) * nb);
+		status = gsl_linalg_complex_LU_solve(M, p, b, x);
+		for (int a = 0; a < nmodes && !status; a++) {
+			const double complex *f = (const double complex *)x->data;
+			double complex sum = 0;
+
+			for (int i = 0; i < nb; i++)
+				sum += conj(u[a][i]) * f[i];
+			Z[a][c] = kappa * sum;
+		}
+	}
+	if (!status) {
+		/* the interior fluid's traction (exact_unsteady.h) and the
+		 * particle's mass and moment of inertia */
+		Z[0][0] -= kappa * a2 * u[0][0] * conj(u[0][0]);
+		Z[0][0] += 6 * M_PI * (2.0 / 9) * rp * a2;
+		if (nmodes == 2) {
+			Z[1][1] -= kappa * rot_in * u[1][2] * conj(u[1][2]);
+			Z[1][1] += (8 * M_PI / 15) * rp * a2;
+		}
+		double complex z = nmodes == 1 ? Z[0][0]
+			: Z[0][0] - Z[0][1] * Z[1][0] / Z[1][1];
+
+		*mu = 6 * M_PI / z;
+		if (!isfinite(creal(*mu)) || !isfinite(cimag(*mu)))
+			status = GSL_ESING;
+	}
+out:
+	gsl_matrix_complex_free(M);
+	gsl_vector_complex_free(b);
+	gsl_vector_complex_free(x);
+	gsl_permutation_free(p);
+	free(u[0]);
+	free(u[1]);
+	return status;
+}
+
+/* The levels of step halving: with inertia the membrane's reflection
+ * has poles near the real q axis that the steady kernels do not have
+ * (flexural waves, weakly damped as sigma grows), so the trapezoid's
+ * step is halved until two levels agree (its error falls like
+ * e^{-2 pi d/ht}: the last difference bounds the finer rule's error). */
+#define MAX_LEVEL 4
+#define LEVEL_TOL 1e-11
+
+/* mu/mu0 at L with the trapezoid halved until converged; *qerr the last
+ * two levels' difference. */
+static int solve_converged(unsteady_sys *s, const mob_exact_kernels *k,
+			   const mob_exact_unsteady_block *D,
+			   double complex rot_in, double rp, double complex *acc,
+			   double complex *mu, double *qerr)
+{
+	size_t nn = (size_t)s->nb * s->nb;
+	double ht = base_step(s->h);
+	double complex prev = 0;
+	int status = GSL_SUCCESS;
+
+	*qerr = INFINITY;
+	for (int lev = 0; lev <= MAX_LEVEL && !status; lev++) {
+		int n = lev == 0 ? 1 : 1 << (lev - 1), parts = 1 << lev;
+
+		memcpy(s->E, acc, sizeof(double complex) * nn);
+		for (int i = 0; i < n && !status; i++)
+			status = assemble(s, k, ht, lev == 0 ? 0
+					  : (2 * i + 1.0) / parts);
+		if (status)
+			break;
+		memcpy(acc, s->E, sizeof(double complex) * nn);
+		for (size_t e = 0; e < nn; e++)
+			s->E[e] = acc[e] / parts;
+		status = solve_unsteady(s, D, rot_in, rp, s->nb, mu);
+		if (lev > 0 && !status) {
+			*qerr = cabs(*mu - prev);
+			if (*qerr <= LEVEL_TOL * cabs(*mu))
+				break;
+		}
+		prev = *mu;
+	}
+	return status;
+}
+
+/* Delta mu/mu0 at degree L (and L - DL). */
+static int delta_at(mob_dir dir, double h, double lambda, double rhop_over_rho,
+		    const mob_exact_kernels *k, int L, mob_cresult *r)
+{
+	unsteady_sys s = { 0 };
+	mob_exact_unsteady_block *D = NULL;
+	double complex rot_in, lo, hi, bulk, *acc = NULL;
+	double qerr = 0;
+	int status;
+
+	if (!(h >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS) && h <= MOB_EXACT_H_MAX) ||
+	    !(lambda >= 0) || !(lambda * h <= MOB_EXACT_UNSTEADY_SIGMA_MAX) ||
+	    !(rhop_over_rho >= 0))
+		return GSL_EDOM;
+	s.h = h;
+	s.m = dir == MOB_PAR ? 1 : 0;
+	s.T = s.m == 0 ? 2 : 3;
+	s.L = L;
+	s.nb = s.T * s.L;
+	s.alpha = mob_exact_unsteady_alpha(lambda);
+	s.E = calloc((size_t)s.nb * s.nb, sizeof *s.E);
+	acc = calloc((size_t)s.nb * s.nb, sizeof *acc);
+	s.P = malloc(sizeof *s.P * NFAM * 3 * s.nb);
+	s.Pl = malloc(sizeof(double) * (s.L + 1));
+	s.dPl = malloc(sizeof(double) * (s.L + 1));
+	D = malloc(sizeof *D * s.L);
+	status = !s.E || !acc || !s.P || !s.Pl || !s.dPl || !D ? GSL_ENOMEM
+							      : GSL_SUCCESS;
+	if (!status)
+		status = mob_exact_unsteady_blocks(s.alpha, s.L, D, &rot_in);
+	if (!status)
+		status = solve_converged(&s, k, D, rot_in, rhop_over_rho, acc,
+					 &hi, &qerr);
+	if (!status)
+		status = solve_unsteady(&s, D, rot_in, rhop_over_rho,
+					s.T * (s.L - DL), &lo);
+	if (!status)
+		/* the free sphere of the same Galerkin (Stokes exactly) */
+		status = mob_exact_unsteady_free_mobility(s.alpha, rhop_over_rho,
+							  &bulk);
+	if (!status) {
+		/* exact.c's quadrature floor, relative to the correction */
+		double floor = 1.5e-10 * cabs(hi - bulk) + 16 * s.nb * MOB_EPS +
+			       qerr;
+
+		r->val = hi - bulk;
+		r->err_re = fabs(creal(hi - lo)) + floor;
+		r->err_im = fabs(cimag(hi - lo)) + floor;
+	}
+	free(s.E);
+	free(acc);
+	free(s.P);
+	free(s.Pl);
+	free(s.dPl);
+	free(D);
+	return status;
+}
+
+int mob_exact_unsteady_delta_e(mob_dir dir, double h, double lambda,
+			       double rhop_over_rho, const mob_exact_kernels *k,
+			       mob_cresult *r)
+{
+	return delta_at(dir, h, lambda, rhop_over_rho, k, mob_exact_degree(h), r);
+}
+
+int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
+					 double rhop_over_rho,
+					 const mob_exact_kernels *k,
+					 mob_cresult *r)
+{
+	return delta_at(dir, h, lambda, rhop_over_rho, k,
+			mob_exact_degree(h) + 8, r);
 }

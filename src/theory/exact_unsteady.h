@@ -5,6 +5,9 @@
  * omega/eta)^(1/2), Re alpha >= 0.  tools/exact_unsteady_derivation.py
  * is the sympy derivation of every formula below.
  *
+ * Stages 1-3 are built and tested; the shell does not reach them yet
+ * (mobility model=unsteady order=exact is still refused by args.c).
+ *
  * Stage 1, the free sphere: the single layer on the unit sphere per
  * degree l, in exact.h's orthonormal vector spherical harmonics (radial
  * Y r^, gradient r grad Y/sqrt(l(l+1)), toroidal r^ x r grad
@@ -119,5 +122,56 @@ void mob_exact_unsteady_basis(const mob_exact_unsteady_wave *w, double z,
  * is first order). */
 void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
 			      double zp, double complex G[3]);
+
+/* Stage 3, the solver: the Galerkin system of exact.h with the blocks of
+ * stage 1 and the reflection of stage 2 summed over exact.c's q rule
+ * (trapezoid in ln q; node 0 carries the waves below it), the
+ * projections of E, W and conj W computed per frequency (r depends on
+ * omega); perp mu = 1/Z11, par the torque-free 2 x 2.  Delta mu/mu0 =
+ * mu/mu0 - mu_bulk/mu0 (the whole correction; mu_bulk of bulk.h, here
+ * the same Galerkin's free sphere, which is Stokes' exactly), lambda =
+ * R (rho omega/eta)^(1/2) (sigma = h lambda), the particle's density
+ * relative to the fluid's; err the difference between the truncations
+ * L - 4 and L (L = mob_exact_degree(h)) plus exact.c's quadrature floor.
+ * GSL_EDOM outside h in [MOB_EXACT_H_MIN, MOB_EXACT_H_MAX], for sigma >
+ * MOB_EXACT_UNSTEADY_SIGMA_MAX or negative arguments.
+ *
+ * q rule: exact.c's, but with inertia the reflection has poles near the
+ * real q axis that the steady kernels lack (the membrane's flexural and
+ * shear waves, weakly damped as sigma grows), so the trapezoid's step is
+ * halved (nested nodes) until two levels agree to 1e-11, at most four
+ * times; their last difference enters err.  exact.c's step alone was
+ * 1e-4 off for a membrane at sigma = 3 (test_membrane_far_field caught it).
+ *
+ * Reach and accuracy (tests/test_exact_unsteady.c, /tmp drivers): sigma
+ * = 0 is steady order=exact to 1e-13; the hard wall at h = 100 is
+ * wall_unsteady.h's first order within 0.1-0.6 eps^3 for sigma <= 10,
+ * the membrane unsteady.h's within 0.2 eps^3; Re mu > 0; at the wall the
+ * bulk's sqrt(omega) term cancels (Im mu = 0.8 sigma^2 at h = 1.54).
+ * err < 1e-8 (observed 1e-12..1e-10, honest against degree L + 8) for
+ * sigma <= 10 at h = 1.1..100 for the wall and for groups beta, beta_t,
+ * beta_b ~ 1; where the groups are small (0.05, 0.3, 0.4: a stiff
+ * membrane at high frequency) the halving stops before converging at
+ * sigma >= 3: err 2e-9 at sigma = 3, 1e-6..6e-6 at sigma = 10, reported
+ * as such.  For physical sets sigma = 10 comes with large groups (rbc:
+ * beta ~ 2e4), where the membrane is nearly invisible.
+ *
+ * Cost per frequency (CPU, the projections of E, W, conj W rebuilt per
+ * frequency): wall at h = 1.54 ~70 ms (par), ~45 ms (perp); membrane
+ * 0.05-0.1 s at sigma <= 1, 0.3-0.6 s at sigma 3-10 (the halvings),
+ * up to 2.5 s at h = 1.1; h = 100: 10-200 ms.  Steady order=exact is
+ * 0.5-2 ms (its projections are kept across frequencies). */
+#define MOB_EXACT_UNSTEADY_SIGMA_MAX 10
+
+int mob_exact_unsteady_delta_e(mob_dir dir, double h, double lambda,
+			       double rhop_over_rho, const mob_exact_kernels *k,
+			       mob_cresult *r);
+
+/* The same at degree L + 8 (a different basis size and so a different
+ * truncation pair): the fast path must meet it within its err. */
+int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
+					 double rhop_over_rho,
+					 const mob_exact_kernels *k,
+					 mob_cresult *r);
 
 #endif
