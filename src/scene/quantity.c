@@ -6,6 +6,7 @@
 #include <string.h>
 #include <threads.h>
 #include <gsl/gsl_errno.h>
+#include "exact_unsteady.h"
 #include "derived.h"
 #include "friction.h"
 #include "quantity.h"
@@ -380,6 +381,25 @@ static void range_ends(const mob_request *rq, double *lo, double *hi)
 	*hi = fmax(rq->range.lo, rq->range.hi);
 }
 
+/* order=exact with model=unsteady reaches sigma <= 10
+ * (exact_unsteady.h): 1 with the message when the range's top hi goes
+ * beyond. */
+static int exact_unsteady_reach(const mob_params *p, const mob_request *rq,
+				double hi, char *msg, size_t n)
+{
+	double c = mob_sigma(p, 1), r = MOB_EXACT_UNSTEADY_SIGMA_MAX / c;
+	char edge[64];
+
+	if (!mob_model_is_exact(rq->model) || !mob_model_has_inertia(rq->model) ||
+	    !(c > 0 && isfinite(c)) || omega_of(p, rq->axis, hi) <= r * r)
+		return 0;
+	freq_text(rq, r * r / 1.005, edge, sizeof edge);
+	snprintf(msg, n,
+		 "order=exact with model=unsteady reaches sigma = z0 (rho omega/eta)^(1/2) <= %g, %s for this set: the range must end there or below (%g asked), or use order=1",
+		 (double)MOB_EXACT_UNSTEADY_SIGMA_MAX, edge, hi);
+	return 1;
+}
+
 /* The dimensionless groups overflow a double at the highest frequencies
  * (f ~ 1e300 Hz, less with extreme parameters): refused there. */
 static int freq_range_check(const mob_params *p, const mob_request *rq,
@@ -389,6 +409,8 @@ static int freq_range_check(const mob_params *p, const mob_request *rq,
 	char edge[64];
 
 	range_ends(rq, &lo, &hi);
+	if (exact_unsteady_reach(p, rq, hi, msg, n))
+		return GSL_EOVRFLW;
 	if (omega_of(p, rq->axis, hi) <= highest)
 		return GSL_SUCCESS;
 	freq_text(rq, highest / 1.005, edge, sizeof edge);
@@ -782,7 +804,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		freq_axes, { 1, 1e8, 81, 0 }, built.mobility_cols, mobility_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_PARTS |
 			MOB_QOPT_COMPONENTS | MOB_QOPT_WALL_LIMIT |
-			MOB_QOPT_ORDER | MOB_QOPT_EXACT,
+			MOB_QOPT_ORDER | MOB_QOPT_EXACT | MOB_QOPT_EXACT_UNSTEADY,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"total.im", PAR_MU, PERP_MU, 0, NULL, NULL, mob_refrow_mobility,
 		wall_exact_correction, 0, 0, mobility_bench,
@@ -842,7 +864,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"friction perp f=1..1e8",
 		freq_axes, { 1, 1e8, 81, 0 }, friction_cols, friction_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_ORDER |
-			MOB_QOPT_EXACT,
+			MOB_QOPT_EXACT | MOB_QOPT_EXACT_UNSTEADY,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT, 1,
 		"friction.re", "\\gamma_\\parallel/\\gamma_0",
 		"\\gamma_\\perp/\\gamma_0", 0, NULL, "friction_wall", NULL,

@@ -41,7 +41,9 @@ enum {
 	MOB_QOPT_WALL_LIMIT = 128, /* figures: ref=wall is the constant
 	                           * hard-wall value (no wall column) */
 	MOB_QOPT_ORDER = 256,     /* order=1|3|5 in R/z0 (order.h) */
-	MOB_QOPT_EXACT = 512      /* and order=exact (exact.h) */
+	MOB_QOPT_EXACT = 512,     /* and order=exact (exact.h) */
+	MOB_QOPT_EXACT_UNSTEADY = 1024 /* order=exact also with model=unsteady
+	                                  * (exact_unsteady.h) */
 };
 
 /* Where a quantity may be used (bits). */

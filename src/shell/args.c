@@ -169,7 +169,7 @@ static const mob_option_spec order_spec = {
 /* the same for a quantity that also computes order=exact (MOB_QOPT_EXACT) */
 static const mob_option_spec order_exact_spec = {
 	"order", MOB_OPT_CHOICE, order_exact_names, MOB_DIM_NONE, "1",
-	"order in R/z0: 1 (point force, the paper), 3 or 5 (Faxen terms of one reflection; right to (R/z0)^3, steady model only), exact (the converged finite-size solver: steady, no tension, z0 >= 1.05R)",
+	"order in R/z0: 1 (point force, the paper), 3 or 5 (Faxen terms of one reflection; right to (R/z0)^3, steady model only), exact (the converged finite-size solver: no tension, z0 >= 1.05R; steady, or unsteady for mobility and friction up to sigma = 10)",
 	Q_ORDER };
 static const mob_option_spec bending_spec = {
 	"bending", MOB_OPT_CHOICE, bending_names, MOB_DIM_NONE, "exact",
@@ -305,21 +305,38 @@ static int check_range(const mob_qparse *qp, mob_error *e)
 	return 0;
 }
 
-/* Terms beyond first order exist for the steady model only (order.h). */
+/* Terms beyond first order exist for the steady model only (order.h);
+ * order=exact also with fluid inertia for the quantities whose row says
+ * so (exact_unsteady.h), with the exact bulk it is built on. */
 static int check_order(const mob_qparse *qp, mob_error *e)
 {
 	const mob_word *w = qp->order_word;
+	const mob_quantity_desc *qd = mob_quantity_of(qp->rq.q);
 
 	if (!w || mob_model_order(qp->rq.model) == 1 ||
 	    !mob_model_has_inertia(qp->rq.model))
 		return 0;
+	if (mob_model_is_exact(qp->rq.model) &&
+	    !(qd->options & MOB_QOPT_EXACT_UNSTEADY))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s with model=unsteady: %s has no exact unsteady solution yet (its exact table is steady); use model=steady, or order=1",
+				    w->text, qd->name);
+	if (mob_model_is_exact(qp->rq.model) && mob_model_paper_bulk(qp->rq.model))
+		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
+				    strlen(w->value),
+				    "%s: bulk=paper is the paper's first-order bulk term; the exact solver's bulk is Stokes' sphere (bulk=exact)",
+				    w->text);
+	if (mob_model_is_exact(qp->rq.model))
+		return 0;
 	return mob_error_at(e, MOB_ERR_COMMAND, w->value_off, strlen(w->value),
-			    "%s needs model=steady: the terms beyond first order and the exact solver are derived for steady Stokes flow (allowed with model=unsteady: order=1)",
+			    "%s needs model=steady: the terms beyond first order are derived for steady Stokes flow (allowed with model=unsteady: order=1, and order=exact where the quantity has it)",
 			    w->text);
 }
 
 /* order=exact (exact.h; offered only by the quantities that compute it):
- * the steady model (checked by check_order), no tension, bending=exact,
+ * the steady model or, where the quantity has it, the unsteady (checked
+ * by check_order), no tension, bending=exact,
  * and z0 within the solver's reach. */
 static int check_exact(mob_session *s, const mob_qparse *qp, mob_error *e)
 {

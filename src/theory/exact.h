@@ -2,7 +2,8 @@
  * centre at height z0 = h R) above the planar membrane of the paper
  * (Skalak shear and area, Helfrich bending, fluid on both sides), driven
  * at angular frequency omega: order=exact.  The membrane kernels depend on
- * omega; the fluid is steady (no model=unsteady, no tension).
+ * omega; the fluid is steady (no tension; with fluid inertia,
+ * model=unsteady, see exact_unsteady.h).
  *
  * Route: a Galerkin boundary-integral method on the sphere alone.
  * Chosen over Lamb's multipoles with plane-wave transformations because

@@ -5,8 +5,10 @@
  * omega/eta)^(1/2), Re alpha >= 0.  tools/exact_unsteady_derivation.py
  * is the sympy derivation of every formula below.
  *
- * Stages 1-3 are built and tested; the shell does not reach them yet
- * (mobility model=unsteady order=exact is still refused by args.c).
+ * The shell reaches it as `mobility|friction DIR model=unsteady
+ * order=exact` (model.c's exact_parts; the quantity rows' flag
+ * MOB_QOPT_EXACT_UNSTEADY); msd, vacf, psd, td and minalpha refuse it
+ * (their exact table, exact_table.c, is steady).
  *
  * Stage 1, the free sphere: the single layer on the unit sphere per
  * degree l, in exact.h's orthonormal vector spherical harmonics (radial

@@ -14,6 +14,7 @@
 #include "wall_unsteady.h"
 #include "wall_exact.h"
 #include "exact.h"
+#include "exact_unsteady.h"
 
 static void scale_cresult(mob_cresult *r, double s)
 {
@@ -175,22 +176,53 @@ mob_cresult mob_model_bulk_ratio(const mob_params *p, double omega,
 	return m.bulk_ratio;
 }
 
+/* The steady solver's selections sel through the cache's projections. */
+static int exact_steady_sets(const mob_params *p, mob_dir dir,
+			     mob_exact_cache *cache, int n,
+			     const mob_exact_kernels *sel, mob_cresult *r)
+{
+	mob_exact_ctx own;
+	const mob_exact_ctx *c;
+	int status = mob_exact_cache_get(cache, dir, p->z0 / p->R, &own, &c);
+	if (status)
+		return status;
+	status = mob_exact_delta_sets_e(c, &sel[0], n, sel, r);
+	if (c == &own)
+		mob_exact_ctx_free(&own);
+	return status;
+}
+
+/* With fluid inertia (exact_unsteady.h): one solve per selection, the
+ * correction relative to the exact bulk (bulk.h, the particle's mass
+ * included), lambda = sigma/h in units of R. */
+static int exact_unsteady_sets(const mob_params *p, mob_dir dir,
+			       const mob_groups *g, int n,
+			       const mob_exact_kernels *sel, mob_cresult *r)
+{
+	double h = p->z0 / p->R, rp = p->rho > 0 ? mob_rhop(p) / p->rho : 0;
+	int status = GSL_SUCCESS;
+
+	for (int i = 0; i < n && !status; i++)
+		status = mob_exact_unsteady_delta_e(dir, h, g->sigma / h, rp,
+						    &sel[i], &r[i]);
+	return status;
+}
+
 /* order=exact (exact.h): total is the solver's whole correction, each
  * part's columns the exact solution with that part's kernels alone (the
  * rest of the membrane absent), so total is not the sum of the parts;
  * their difference is the parts' interaction through the sphere's
- * finite size.  Steady only. */
+ * finite size.  Steady or, with fluid inertia, exact_unsteady.h (no
+ * tension in either). */
 static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
 		       int unsteady, mob_exact_cache *cache, mob_mobility *out)
 {
-	mob_exact_ctx own;
-	const mob_exact_ctx *c;
 	mob_exact_kernels sel[1 + MOB_MAX_PARTS];
 	mob_cresult r[1 + MOB_MAX_PARTS];
 	int n, status;
 	const mob_part *parts = mob_parts(dir, &n);
 
-	if (unsteady || p->tension > 0)
+	if (p->tension > 0)
 		return GSL_EDOM;
 	mob_exact_kernels_of(g, &sel[0]);
 	for (int i = 0; i < n; i++) {
@@ -198,12 +230,10 @@ static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
 		if (status)
 			return status;
 	}
-	status = mob_exact_cache_get(cache, dir, p->z0 / p->R, &own, &c);
-	if (status)
-		return status;
-	status = mob_exact_delta_sets_e(c, &sel[0], 1 + n, sel, r);
-	if (c == &own)
-		mob_exact_ctx_free(&own);
+	if (unsteady)
+		status = exact_unsteady_sets(p, dir, g, 1 + n, sel, r);
+	else
+		status = exact_steady_sets(p, dir, cache, 1 + n, sel, r);
 	out->nparts = n;
 	out->total = r[0];
 	for (int i = 0; i < n; i++)
