@@ -43,6 +43,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/wall_exact.c src/theory/wall_exact.h \
 	src/theory/exact.c src/theory/exact.h src/theory/exact_table.c \
 	src/theory/exact_cache.c \
+	src/theory/exact_unsteady.c src/theory/exact_unsteady.h \
 	src/theory/rotation.c src/theory/rotation.h \
 	src/theory/rotation_td.c src/theory/rotation_td.h
 libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
@@ -162,7 +163,8 @@ TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_un
 	tests/test_wall_unsteady \
 	tests/test_rotation tests/test_exact \
 	tests/test_exact_membrane \
-	tests/test_exact_quantities
+	tests/test_exact_quantities \
+	tests/test_exact_unsteady
 else
 TEST_UNITS =
 endif
@@ -209,6 +211,9 @@ tests_test_exact_membrane_CFLAGS = $(TEST_CFLAGS)
 tests_test_exact_quantities_SOURCES = tests/test_exact_quantities.c tests/tol.h tests/check_run.h
 tests_test_exact_quantities_LDADD = $(TEST_LIBS)
 tests_test_exact_quantities_CFLAGS = $(TEST_CFLAGS)
+tests_test_exact_unsteady_SOURCES = tests/test_exact_unsteady.c tests/tol.h tests/check_run.h
+tests_test_exact_unsteady_LDADD = $(TEST_LIBS)
+tests_test_exact_unsteady_CFLAGS = $(TEST_CFLAGS)
 tests_test_wall_exact_SOURCES = tests/test_wall_exact.c tests/tol.h tests/check_run.h
 tests_test_wall_exact_LDADD = $(TEST_LIBS)
 tests_test_wall_exact_CFLAGS = $(TEST_CFLAGS)
