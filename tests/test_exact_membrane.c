@@ -61,10 +61,7 @@ static mob_params membrane(int which, double h)
 
 static void kernels_at_f(const mob_params *p, double f, mob_exact_kernels *k)
 {
-	mob_groups g;
-
-	mob_groups_at(p, 2 * M_PI * f, 0, &g);
-	mob_exact_kernels_of(&g, k);
+	mob_exact_kernels_at(p, 2 * M_PI * f, k);
 }
 
 /* Without tension and viscosity the kernels are today's, the real

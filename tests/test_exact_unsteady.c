@@ -213,6 +213,24 @@ static double complex point_reflection(int dir, double h, double sigma,
 	return re + I * im;
 }
 
+/* First order's unsteady membrane correction Delta mu/mu0 (unsteady.h,
+ * per R/z0 there) at h for the elastic kernels k. */
+static double complex first_order(int dir, const mob_exact_kernels *k,
+				  double sigma, double h)
+{
+	mob_cresult s, b;
+
+	if (dir == MOB_PAR) {
+		mob_unsteady_par_shear_e(creal(k->beta), creal(k->beta_t), sigma,
+					 1e-16, &s);
+		mob_unsteady_par_bending_e(k->beta_b, sigma, 1e-16, &b);
+	} else {
+		mob_unsteady_perp_shear_e(creal(k->beta), sigma, 1e-16, &s);
+		mob_unsteady_perp_bending_e(k->beta_b, sigma, 1e-16, &b);
+	}
+	return (s.val + b.val) / h;
+}
+
 /* At the source point the reflection's q-integral is the first-order
  * unsteady correction (unsteady.h, per R/z0, so divided by h here): a
  * different route (the paper's s-integrals in closed form per part)
@@ -230,18 +248,10 @@ START_TEST(test_reflection_is_first_order)
 		for (size_t i = 0; i < sizeof sig / sizeof sig[0]; i++)
 			for (int dir = 0; dir < 2; dir++) {
 				const mob_exact_kernels *k = &ks[n];
-				mob_cresult s, b;
 				double complex want, got;
 				char what[64];
 
-				if (dir == MOB_PAR) {
-					mob_unsteady_par_shear_e(k->beta, k->beta_t, sig[i], 1e-16, &s);
-					mob_unsteady_par_bending_e(k->beta_b, sig[i], 1e-16, &b);
-				} else {
-					mob_unsteady_perp_shear_e(k->beta, sig[i], 1e-16, &s);
-					mob_unsteady_perp_bending_e(k->beta_b, sig[i], 1e-16, &b);
-				}
-				want = (s.val + b.val) / h;
+				want = first_order(dir, k, sig[i], h);
 				got = point_reflection(dir, h, sig[i], k);
 				snprintf(what, sizeof what, "%s first order sigma=%g set %zu",
 					 dir ? "perp" : "par", sig[i], n);
@@ -350,20 +360,13 @@ START_TEST(test_membrane_far_field)
 
 	for (int dir = 0; dir < 2; dir++)
 		for (size_t i = 0; i < sizeof sig / sizeof sig[0]; i++) {
-			mob_cresult u, s, b;
+			mob_cresult u;
 			double complex fo;
 			char what[64];
 
 			ck_assert_int_eq(mob_exact_unsteady_delta_e(dir, h, sig[i] / h, 0,
 								    k, &u), 0);
-			if (dir == MOB_PAR) {
-				mob_unsteady_par_shear_e(k->beta, k->beta_t, sig[i], 1e-16, &s);
-				mob_unsteady_par_bending_e(k->beta_b, sig[i], 1e-16, &b);
-			} else {
-				mob_unsteady_perp_shear_e(k->beta, sig[i], 1e-16, &s);
-				mob_unsteady_perp_bending_e(k->beta_b, sig[i], 1e-16, &b);
-			}
-			fo = (s.val + b.val) / h;
+			fo = first_order(dir, k, sig[i], h);
 			snprintf(what, sizeof what, "%s membrane far sigma=%g",
 				 dir ? "perp" : "par", sig[i]);
 			ck_assert(tol_check(what, creal(u.val), creal(fo), 0, 0, e3));

@@ -698,15 +698,13 @@ static int refrow_psd_exact(const mob_params *p, const mob_request *rq,
 	mob_exact_ctx ctx;
 	mob_cresult d;
 	mob_result w;
-	mob_groups g;
 	int status = mob_wall_exact_mobility_e(rq->dir, h, &w);
 
 	if (!status)
 		status = ref_wall_exact_mu(rq->dir, h, &mu_wall);
 	if (status)
 		return status;
-	mob_groups_at(p, omega, 0, &g);
-	mob_exact_kernels_of(&g, &k);
+	mob_exact_kernels_at(p, omega, &k);
 	status = mob_exact_ctx_init_reference(&ctx, rq->dir, h);
 	if (status)
 		return status;

@@ -301,6 +301,15 @@ void mob_exact_geom_free(mob_exact_geom *g)
 	free(g);
 }
 
+void mob_exact_kernels_at(const mob_params *p, double omega,
+			  mob_exact_kernels *k)
+{
+	mob_groups g;
+
+	mob_groups_at(p, omega, 0, &g);
+	mob_exact_kernels_of(&g, k);
+}
+
 void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k)
 {
 	k->beta = mob_groups_beta(g);

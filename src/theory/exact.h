@@ -147,6 +147,10 @@ typedef struct mob_exact_kernels {
  * parts.h (mob_groups_beta, mob_groups_beta_t) and the tension group. */
 void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k);
 
+/* The same for set p at omega, steady groups (mob_groups_at). */
+void mob_exact_kernels_at(const mob_params *p, double omega,
+			  mob_exact_kernels *k);
+
 /* Their limit omega -> inf for g's set (g at any omega > 0): an infinite
  * modulus (beta = 0, beta_b = 0, an infinite tension) stays hard, surface
  * viscosity leaves its plateau beta = -i beta_v (viscous.h), the rest is

@@ -32,13 +32,11 @@ static void add_slow_rate(double T, double *lo)
 static int re_delta(const mob_params *p, const mob_exact_ctx *c, double omega,
 		    double *re, double *err)
 {
-	mob_groups g;
 	mob_exact_kernels k;
 	mob_cresult r;
 	int status;
 
-	mob_groups_at(p, omega, 0, &g);
-	mob_exact_kernels_of(&g, &k);
+	mob_exact_kernels_at(p, omega, &k);
 	status = mob_exact_delta_e(c, &k, &r);
 	*re = creal(r.val);
 	*err = r.err_re;

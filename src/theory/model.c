@@ -613,7 +613,6 @@ static int exact_ratio_constant(const mob_params *p, mob_dir dir,
 				mob_exact_cache *cache, mob_result *ratio,
 				mob_result *alpha)
 {
-	mob_groups g;
 	mob_exact_kernels k;
 	mob_exact_ctx own;
 	const mob_exact_ctx *c;
@@ -624,8 +623,7 @@ static int exact_ratio_constant(const mob_params *p, mob_dir dir,
 		return status;
 	/* at any omega > 0: at 0 a purely viscous membrane's groups would
 	 * read as hard (its Delta mu is a constant, viscous.h) */
-	mob_groups_at(p, 1, 0, &g);
-	mob_exact_kernels_of(&g, &k);
+	mob_exact_kernels_at(p, 1, &k);
 	status = mob_exact_delta_e(c, &k, &d);
 	if (c == &own)
 		mob_exact_ctx_free(&own);
