@@ -12,6 +12,7 @@
 #include "reference.h"
 #include "refrows.h"
 #include "exact.h"
+#include "exact_unsteady.h"
 #include "rotation_td.h"
 #include "timedomain.h"
 #include "wall_exact.h"
@@ -466,16 +467,43 @@ static void mobility_parts_put(const mob_mobility *m,
 	}
 }
 
-/* order=exact: the reference route of exact.h (degree L + 8, other
- * quadratures in q and cos theta), each column as the fast path defines
- * it, bounded by the fast path's err. */
+/* The reference route's selections sel: steady, exact.h's (degree
+ * L + 8, other quadratures in q and cos theta); with fluid inertia,
+ * exact_unsteady.h's at degree L + 8. */
+static int exact_reference_sets(const mob_params *p, const mob_request *rq,
+				const mob_groups *g, int n,
+				const mob_exact_kernels *sel, mob_cresult *r)
+{
+	double h = p->z0 / p->R;
+	mob_exact_ctx ctx;
+	int status;
+
+	if (mob_model_has_inertia(rq->model)) {
+		double rp = p->rho > 0 ? mob_rhop(p) / p->rho : 0;
+
+		status = GSL_SUCCESS;
+		for (int i = 0; i < n && !status; i++)
+			status = mob_exact_unsteady_delta_reference_e(
+				rq->dir, h, g->sigma / h, rp, &sel[i], &r[i]);
+		return status;
+	}
+	status = mob_exact_ctx_init_reference(&ctx, rq->dir, h);
+	if (status)
+		return status;
+	status = mob_exact_delta_sets_e(&ctx, &sel[0], n, sel, r);
+	mob_exact_ctx_free(&ctx);
+	return status;
+}
+
+/* order=exact: the reference route, each column as the fast path defines
+ * it, bounded by the fast path's err; with fluid inertia the bulk columns
+ * are the Arb Stokes admittance of the first-order row. */
 static int refrow_mobility_exact(const mob_params *p, const mob_request *rq,
 				 double omega, double *ref, double *est)
 {
 	mobility_cols c = mobility_cols_find();
 	mob_exact_kernels sel[1 + MOB_MAX_PARTS];
 	mob_cresult r[1 + MOB_MAX_PARTS];
-	mob_exact_ctx ctx;
 	mob_mobility m;
 	mob_groups g;
 	int n, status = mob_model_mobility(p, rq->dir, omega, rq->model, &m);
@@ -483,22 +511,33 @@ static int refrow_mobility_exact(const mob_params *p, const mob_request *rq,
 
 	if (status)
 		return status;
-	mob_groups_at(p, omega, 0, &g);
+	mob_groups_at(p, omega, mob_model_has_inertia(rq->model), &g);
 	mob_exact_kernels_of(&g, &sel[0]);
 	for (int i = 0; i < n && !status; i++)
 		status = mob_exact_kernels_of_part(&g, parts[i].name, &sel[1 + i]);
 	if (!status)
-		status = mob_exact_ctx_init_reference(&ctx, rq->dir, p->z0 / p->R);
+		status = exact_reference_sets(p, rq, &g, 1 + n, sel, r);
 	if (status)
 		return status;
-	status = mob_exact_delta_sets_e(&ctx, &sel[0], 1 + n, sel, r);
-	mob_exact_ctx_free(&ctx);
 	row_zero(MOB_Q_MOBILITY, ref, est);
 	ref[c.f] = omega / (2 * M_PI);
 	ref[c.omega] = omega;
 	ref[c.beta] = g.beta;
 	ref[c.betab] = g.beta_b;
 	ref[c.betat] = g.beta_t;
+	if (mob_model_has_inertia(rq->model)) {
+		ref_groups rg;
+		acb_t v;
+
+		acb_init(v);
+		groups_init(&rg, p, omega, rq->model);
+		ref[c.sigma] = mid_d(rg.sigma);
+		ref_bulk_ratio(v, rq->model, &rg);
+		acb_sub_ui(v, v, 1, REF_PREC);
+		put_c(&ref[c.bulk_re], &ref[c.bulk_im], v);
+		groups_clear(&rg);
+		acb_clear(v);
+	}
 	for (int i = 0; i < n; i++) {
 		int re = part_col(MOB_Q_MOBILITY, parts[i].name, "re");
 		int im = part_col(MOB_Q_MOBILITY, parts[i].name, "im");
