@@ -95,50 +95,55 @@ static int part_accurate(const arb_t x)
 	       mag_cmp_2exp_si(arb_radref(x), -997) < 0;
 }
 
-/* One evaluation at prec: perp -(9/16) F_4(i b); par -(3/8) F_2(i bt)
- * - (3/8) [F_2/2 - F_3 + (3/4) F_4](i b). */
+/* One evaluation at prec from the groups b (area) and bt (shear): perp
+ * -(9/16) F_4(i b); par -(3/8) F_2(i bt) - (3/8) [F_2/2 - F_3 +
+ * (3/4) F_4](i b). */
+static void forms_of_groups(acb_t v, mob_dir dir, const acb_t b,
+			    const acb_t bt, slong prec)
+{
+	static const double perp[1] = { -9.0 / 16 };
+	static const double trans[1] = { -3.0 / 8 };
+	static const double lon[3] = { -3.0 / 16, 3.0 / 8, -9.0 / 32 };
+
+	acb_zero(v);
+	if (dir == MOB_PERP) {
+		add_forms(v, b, 4, 1, perp, -3.0 / 16, prec);
+	} else {
+		add_forms(v, b, 2, 3, lon, -3.0 / 32, prec);
+		add_forms(v, bt, 2, 1, trans, -3.0 / 8, prec);
+	}
+}
+
+/* forms_of_groups of the Kelvin-Voigt groups (beta, 1/beta_va) and
+ * (beta_t, 1/beta_vs). */
 static void viscous_forms(acb_t v, mob_dir dir, const arb_t beta,
 			  const arb_t beta_t, const arb_t inv_vs,
 			  const arb_t inv_va, slong prec)
 {
-	static const double perp[1] = { -9.0 / 16 };
-	static const double trans[1] = { -3.0 / 8 };
-	static const double lon[3] = { -3.0 / 16, 3.0 / 8, -9.0 / 32 };
-	acb_t b;
+	acb_t b, bt;
 
 	acb_init(b);
-	acb_zero(v);
+	acb_init(bt);
 	complex_group(b, beta, inv_va, prec);
-	if (dir == MOB_PERP) {
-		add_forms(v, b, 4, 1, perp, -3.0 / 16, prec);
-	} else {
-		add_forms(v, b, 2, 3, lon, -3.0 / 32, prec);
-		complex_group(b, beta_t, inv_vs, prec);
-		add_forms(v, b, 2, 1, trans, -3.0 / 8, prec);
-	}
+	complex_group(bt, beta_t, inv_vs, prec);
+	forms_of_groups(v, dir, b, bt, prec);
 	acb_clear(b);
+	acb_clear(bt);
 }
 
-/* viscous_forms from the inverse groups. */
+/* forms_of_groups from the inverse groups. */
 static void viscoelastic_forms(acb_t v, mob_dir dir, const acb_t inv_b,
 			       const acb_t inv_bt, slong prec)
 {
-	static const double perp[1] = { -9.0 / 16 };
-	static const double trans[1] = { -3.0 / 8 };
-	static const double lon[3] = { -3.0 / 16, 3.0 / 8, -9.0 / 32 };
-	acb_t b;
+	acb_t b, bt;
 
 	acb_init(b);
-	acb_zero(v);
+	acb_init(bt);
 	group_of_inverse(b, inv_b, prec);
-	if (dir == MOB_PERP) {
-		add_forms(v, b, 4, 1, perp, -3.0 / 16, prec);
-	} else {
-		add_forms(v, b, 2, 3, lon, -3.0 / 32, prec);
-		group_of_inverse(b, inv_bt, prec);
-		add_forms(v, b, 2, 1, trans, -3.0 / 8, prec);
-	}
+	group_of_inverse(bt, inv_bt, prec);
+	forms_of_groups(v, dir, b, bt, prec);
 	acb_clear(b);
+	acb_clear(bt);
 }
 
 /* The inputs' midpoints are taken as exact (reference.h). */
