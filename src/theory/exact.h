@@ -258,16 +258,41 @@ int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
  * (mob_model_psd_cached). */
 typedef struct mob_exact_table {
 	double u_lo, u_hi;	/* log10 omega */
-	int npieces;
+	int npieces, nc;	/* pieces of one decade, nc nodes each */
 	double *coef;
 	double re_lo, re_hi, err;
 	double re_inf;		/* the limit omega -> inf (exact.c) */
 	double slope_err;	/* of d Re Delta mu/d ln omega */
 	double re_zero, p_lo;	/* below u_lo: re_zero + (re_lo - re_zero)
 				 * (omega/omega_lo)^p_lo */
+	double *piece_err;	/* per piece: err, slope_err (2 npieces) */
 } mob_exact_table;
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t);
+
+/* The slowest and fastest kernel rates of the set that the table spans
+ * (1/T_s, 1/T_l, 1/T_b, 1/T_t; the viscous 1/T_vs, 1/T_va widen lo
+ * only); lo = inf, hi = 0 without any. */
+void mob_exact_rates(const mob_params *p, double *lo, double *hi);
+
+/* err and slope_err of the piece that holds omega (the first or last
+ * piece beyond the table): what the FDT weighs at omega, where the
+ * global err would count the worst piece everywhere. */
+void mob_exact_table_local_err(const mob_exact_table *t, double omega,
+			       double *err, double *slope_err);
+
+/* A tabulated function: *re and a bound *err on its error at omega;
+ * nonzero on failure.  ctx is shared by threads (read-only). */
+typedef int (*mob_exact_table_value)(double omega, const void *ctx,
+				     double *re, double *err);
+
+/* Fills a table whose u_lo, npieces, nc (<= 24) and re_zero are set with
+ * f's values at the pieces' Chebyshev nodes (in parallel, OpenMP),
+ * its err and slope_err, and the power law below u_lo (re_lo, p_lo);
+ * u_hi, re_hi and re_inf are the caller's.  GSL_ENOMEM, GSL_EFAILED when
+ * f fails. */
+int mob_exact_table_fill(mob_exact_table *t, mob_exact_table_value f,
+			 const void *ctx);
 void mob_exact_table_free(mob_exact_table *t);
 double mob_exact_table_re(const mob_exact_table *t, double omega);
 

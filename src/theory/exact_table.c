@@ -7,7 +7,7 @@
 #include "exact.h"
 #include "fdt.h"
 
-#define NC 24			/* Chebyshev nodes per decade */
+#define NC 24			/* Chebyshev nodes per decade (steady) */
 
 /* Widens [*lo, *hi] by the rate 1/T when it is finite and > 0. */
 static void add_rate(double T, double *lo, double *hi)
@@ -26,6 +26,18 @@ static void add_slow_rate(double T, double *lo)
 {
 	if (T > 0 && isfinite(T))
 		*lo = fmin(*lo, 1 / T);
+}
+
+void mob_exact_rates(const mob_params *p, double *lo, double *hi)
+{
+	*lo = INFINITY;
+	*hi = 0;
+	add_rate(mob_T_s(p), lo, hi);
+	add_rate(mob_T_l(p), lo, hi);
+	add_rate(mob_T_b(p), lo, hi);
+	add_rate(mob_T_t(p), lo, hi);
+	add_slow_rate(mob_T_vs(p), lo);
+	add_slow_rate(mob_T_va(p), lo);
 }
 
 /* Re Delta mu/mu0 of the solver at omega. */
@@ -65,23 +77,23 @@ static int re_high_frequency(const mob_params *p, const mob_exact_ctx *c,
 	return status;
 }
 
-/* The Chebyshev interpolant of piece i on its NC nodes (values v). */
-static void cheb_coefs(const double *v, double *a)
+/* The Chebyshev interpolant of a piece on its n nodes (values v). */
+static void cheb_coefs(int n, const double *v, double *a)
 {
-	for (int j = 0; j < NC; j++) {
+	for (int j = 0; j < n; j++) {
 		double s = 0;
 
-		for (int k = 0; k < NC; k++)
-			s += v[k] * cos(M_PI * j * (k + 0.5) / NC);
-		a[j] = (j ? 2.0 : 1.0) * s / NC;
+		for (int k = 0; k < n; k++)
+			s += v[k] * cos(M_PI * j * (k + 0.5) / n);
+		a[j] = (j ? 2.0 : 1.0) * s / n;
 	}
 }
 
-static double cheb_eval(const double *a, double x)
+static double cheb_eval(int n, const double *a, double x)
 {
 	double b1 = 0, b2 = 0;
 
-	for (int j = NC - 1; j >= 1; j--) {
+	for (int j = n - 1; j >= 1; j--) {
 		double b = 2 * x * b1 - b2 + a[j];
 
 		b2 = b1;
@@ -92,11 +104,11 @@ static double cheb_eval(const double *a, double x)
 
 /* d/dx of the series a at x: sum_j a_j j U_{j-1}(x), by Clenshaw's
  * recurrence for the U series with coefficients (k + 1) a_{k+1}. */
-static double cheb_slope(const double *a, double x)
+static double cheb_slope(int n, const double *a, double x)
 {
 	double b1 = 0, b2 = 0;
 
-	for (int k = NC - 2; k >= 0; k--) {
+	for (int k = n - 2; k >= 0; k--) {
 		double b = (k + 1) * a[k + 1] + 2 * x * b1 - b2;
 
 		b2 = b1;
@@ -108,10 +120,10 @@ static double cheb_slope(const double *a, double x)
 /* An error bound on d/dx of piece a: the last two coefficients times
  * |T_j'| <= j^2 (the series converges geometrically, so the terms left
  * out are smaller than these). */
-static double cheb_slope_tail(const double *a)
+static double cheb_slope_tail(int n, const double *a)
 {
-	return (NC - 2) * (NC - 2) * fabs(a[NC - 2]) +
-	       (NC - 1) * (NC - 1) * fabs(a[NC - 1]);
+	return (n - 2) * (n - 2) * fabs(a[n - 2]) +
+	       (n - 1) * (n - 1) * fabs(a[n - 1]);
 }
 
 /* The piece of u (log10 omega) and its variable x in [-1, 1]. */
@@ -122,7 +134,7 @@ static const double *piece_of(const mob_exact_table *t, double u, double *x)
 	if (i >= t->npieces)
 		i = t->npieces - 1;
 	*x = 2 * (u - t->u_lo - i) - 1;
-	return t->coef + (size_t)i * NC;
+	return t->coef + (size_t)i * t->nc;
 }
 
 double mob_exact_table_re(const mob_exact_table *t, double omega)
@@ -133,12 +145,26 @@ double mob_exact_table_re(const mob_exact_table *t, double omega)
 	if (u <= t->u_lo)	/* the power law to the wall's value */
 		return t->re_zero + (t->re_lo - t->re_zero) *
 				    pow(10, t->p_lo * (u - t->u_lo));
-	if (u >= t->u_hi)	/* Re Delta mu - its limit ~ omega^-2 beyond
+	if (u > t->u_hi)	/* Re Delta mu - its limit ~ omega^-2 beyond
 				   every kernel */
 		return t->re_inf + (t->re_hi - t->re_inf) *
 		       pow(10, 2 * (t->u_hi - u));
 	a = piece_of(t, u, &x);
-	return cheb_eval(a, x);
+	return cheb_eval(t->nc, a, x);
+}
+
+void mob_exact_table_local_err(const mob_exact_table *t, double omega,
+			       double *err, double *slope_err)
+{
+	double u = log10(omega);
+	int i = (int)floor(u - t->u_lo);
+
+	if (i < 0)
+		i = 0;
+	if (i >= t->npieces)
+		i = t->npieces - 1;
+	*err = t->piece_err[2 * i];
+	*slope_err = t->piece_err[2 * i + 1];
 }
 
 /* d/d ln omega = (2/ln 10) d/dx on a piece; the power law's below the
@@ -150,10 +176,10 @@ double mob_exact_table_slope(const mob_exact_table *t, double omega)
 
 	if (u <= t->u_lo)
 		return t->p_lo * (mob_exact_table_re(t, omega) - t->re_zero);
-	if (u >= t->u_hi)
+	if (u > t->u_hi)
 		return -2 * (mob_exact_table_re(t, omega) - t->re_inf);
 	a = piece_of(t, u, &x);
-	return 2 / M_LN10 * cheb_slope(a, x);
+	return 2 / M_LN10 * cheb_slope(t->nc, a, x);
 }
 
 /* Below u_lo Re Delta mu approaches its zero-frequency (wall) value as a
@@ -167,69 +193,113 @@ static void low_end(mob_exact_table *t)
 {
 	double d, slope;
 
-	t->re_lo = cheb_eval(t->coef, -1);	/* continuous at u_lo */
+	t->re_lo = cheb_eval(t->nc, t->coef, -1);	/* continuous at u_lo */
 	d = t->re_lo - t->re_zero;
-	slope = 2 / M_LN10 * cheb_slope(t->coef, -1);
+	slope = 2 / M_LN10 * cheb_slope(t->nc, t->coef, -1);
 	t->p_lo = d != 0 && slope / d > 0 ? slope / d : 0;
+}
+
+/* Fills the pieces of t (u_lo, npieces and nc set) with the values of f
+ * at each piece's nc Chebyshev nodes, in parallel over the nodes (the
+ * solver's calls are independent and f's context is read-only); err the
+ * largest value err f reports plus each piece's last two coefficients
+ * (the series converges geometrically, strip one decade wide); slope_err
+ * the value err (a smooth function of omega, analytic in the strip |Im
+ * ln omega| < pi/2 like the kernels: by Cauchy's estimate on a disc of
+ * radius pi/2 its slope in ln omega is at most 2/pi of its size) plus
+ * the derivative of each piece's tail; piece_err the same per piece
+ * (mob_exact_table_local_err); then the power law below u_lo (low_end,
+ * to re_zero). */
+int mob_exact_table_fill(mob_exact_table *t, mob_exact_table_value f,
+			 const void *ctx)
+{
+	int n = t->npieces * t->nc, status = GSL_SUCCESS;
+	double *v = malloc(sizeof(double) * n), *e = malloc(sizeof(double) * n);
+	double verr = 0;
+
+	t->coef = malloc(sizeof(double) * n);
+	t->piece_err = malloc(sizeof(double) * 2 * t->npieces);
+	if (!v || !e || !t->coef || !t->piece_err) {
+		free(v);
+		free(e);
+		mob_exact_table_free(t);
+		return GSL_ENOMEM;
+	}
+#pragma omp parallel for schedule(dynamic, 1) reduction(| : status)
+	for (int j = 0; j < n; j++) {
+		double x = cos(M_PI * (j % t->nc + 0.5) / t->nc);
+
+		e[j] = 0;
+		status |= f(pow(10, t->u_lo + j / t->nc + (x + 1) / 2), ctx,
+			    &v[j], &e[j]);
+	}
+	for (int j = 0; j < n; j++)
+		verr = fmax(verr, e[j]);
+	t->err = t->slope_err = verr;
+	for (int i = 0; i < t->npieces && !status; i++) {
+		double *a = t->coef + (size_t)i * t->nc, ve = 0, tail, stail;
+
+		for (int k = 0; k < t->nc; k++)
+			ve = fmax(ve, e[i * t->nc + k]);
+		cheb_coefs(t->nc, v + (size_t)i * t->nc, a);
+		tail = fabs(a[t->nc - 1]) + fabs(a[t->nc - 2]);
+		stail = 2 / M_LN10 * cheb_slope_tail(t->nc, a);
+		t->err += tail;
+		t->slope_err += stail;
+		t->piece_err[2 * i] = ve + tail;
+		t->piece_err[2 * i + 1] = ve + stail;
+	}
+	free(v);
+	free(e);
+	if (status)
+		return GSL_EFAILED;
+	low_end(t);
+	return GSL_SUCCESS;
+}
+
+/* The set and the solver's projections: what steady_value reads. */
+struct steady_ctx {
+	const mob_params *p;
+	mob_exact_ctx c;
+};
+
+/* The steady solver's Re Delta mu at omega (mob_exact_table_fill's f). */
+static int steady_value(double omega, const void *ctx, double *re,
+			double *err)
+{
+	const struct steady_ctx *s = ctx;
+
+	return re_delta(s->p, &s->c, omega, re, err);
 }
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
 {
-	mob_exact_ctx c;
-	double lo = INFINITY, hi = 0, h = p->z0 / p->R, v[NC], e;
+	struct steady_ctx s;
+	double lo, hi, h = p->z0 / p->R, e;
 	int status;
 
-	t->coef = NULL;
+	t->coef = t->piece_err = NULL;
 	if (p->ksexp > 0)
 		return GSL_EUNIMPL;	/* tails like omega^(a-1), not rational */
-	add_rate(mob_T_s(p), &lo, &hi);
-	add_rate(mob_T_l(p), &lo, &hi);
-	add_rate(mob_T_b(p), &lo, &hi);
-	add_rate(mob_T_t(p), &lo, &hi);
-	add_slow_rate(mob_T_vs(p), &lo);
-	add_slow_rate(mob_T_va(p), &lo);
+	mob_exact_rates(p, &lo, &hi);
 	if (!(hi > 0))
 		return GSL_EDOM;	/* a wall or nothing: no frequency dependence */
 	t->u_lo = floor(log10(lo) - 8);
 	t->u_hi = ceil(log10(hi * pow(h / (h - 1), 3)) + 4);
 	t->npieces = (int)(t->u_hi - t->u_lo);
-	t->coef = malloc(sizeof(double) * NC * t->npieces);
-	if (!t->coef)
-		return GSL_ENOMEM;
-	status = mob_exact_ctx_init(&c, dir, h);
-	t->err = 0;
-	for (int i = 0; i < t->npieces && !status; i++) {
-		for (int k = 0; k < NC && !status; k++) {
-			double x = cos(M_PI * (k + 0.5) / NC);
-
-			status = re_delta(p, &c, pow(10, t->u_lo + i + (x + 1) / 2),
-					  &v[k], &e);
-			t->err = fmax(t->err, e);
-		}
-		cheb_coefs(v, t->coef + (size_t)i * NC);
-	}
+	t->nc = NC;
+	s.p = p;
+	status = mob_exact_ctx_init(&s.c, dir, h);
+	if (status)
+		return status;
+	status = re_delta(p, &s.c, 0, &t->re_zero, &e);
 	if (!status)
-		status = re_delta(p, &c, 0, &t->re_zero, &e);
+		status = mob_exact_table_fill(t, steady_value, &s);
 	if (!status)
-		low_end(t);
+		status = re_delta(p, &s.c, pow(10, t->u_hi), &t->re_hi, &e);
 	if (!status)
-		status = re_delta(p, &c, pow(10, t->u_hi), &t->re_hi, &e);
-	if (!status)
-		status = re_high_frequency(p, &c, &t->re_inf);
-	/* the interpolation error: the last coefficients of each piece (the
-	 * series converges geometrically, strip 0.68 decades wide); the
-	 * slope's: the solver's err (a smooth function of omega, analytic
-	 * in the strip |Im ln omega| < pi/2 like the kernels: by Cauchy's
-	 * estimate on a disc of radius pi/2 its slope in ln omega is at most
-	 * 2/pi of its size) plus the derivative of each piece's tail */
-	t->slope_err = t->err;
-	for (int i = 0; i < t->npieces && !status; i++) {
-		const double *a = t->coef + (size_t)i * NC;
-
-		t->err += fabs(a[NC - 1]) + fabs(a[NC - 2]);
-		t->slope_err += 2 / M_LN10 * cheb_slope_tail(a);
-	}
-	mob_exact_ctx_free(&c);
+		status = re_high_frequency(p, &s.c, &t->re_inf);
+	mob_exact_ctx_free(&s.c);
 	if (status)
 		mob_exact_table_free(t);
 	return status;
@@ -238,7 +308,9 @@ int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
 void mob_exact_table_free(mob_exact_table *t)
 {
 	free(t->coef);
+	free(t->piece_err);
 	t->coef = NULL;
+	t->piece_err = NULL;
 }
 
 static int table_mobility(double omega, void *ctx, double complex *m,
