@@ -44,6 +44,7 @@ libmobtheory_a_SOURCES = \
 	src/theory/exact.c src/theory/exact.h src/theory/exact_table.c \
 	src/theory/exact_cache.c \
 	src/theory/exact_unsteady.c src/theory/exact_unsteady.h \
+	src/theory/exact_inertia.c \
 	src/theory/rotation.c src/theory/rotation.h \
 	src/theory/rotation_td.c src/theory/rotation_td.h
 libmobtheory_a_CPPFLAGS = $(THEORY_CPPFLAGS)
@@ -164,7 +165,8 @@ TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_un
 	tests/test_rotation tests/test_exact \
 	tests/test_exact_membrane \
 	tests/test_exact_quantities \
-	tests/test_exact_unsteady
+	tests/test_exact_unsteady \
+	tests/test_exact_inertia
 else
 TEST_UNITS =
 endif
@@ -214,6 +216,9 @@ tests_test_exact_quantities_CFLAGS = $(TEST_CFLAGS)
 tests_test_exact_unsteady_SOURCES = tests/test_exact_unsteady.c tests/tol.h tests/check_run.h
 tests_test_exact_unsteady_LDADD = $(TEST_LIBS)
 tests_test_exact_unsteady_CFLAGS = $(TEST_CFLAGS)
+tests_test_exact_inertia_SOURCES = tests/test_exact_inertia.c tests/check_run.h
+tests_test_exact_inertia_LDADD = $(TEST_LIBS)
+tests_test_exact_inertia_CFLAGS = $(TEST_CFLAGS)
 tests_test_wall_exact_SOURCES = tests/test_wall_exact.c tests/tol.h tests/check_run.h
 tests_test_wall_exact_LDADD = $(TEST_LIBS)
 tests_test_wall_exact_CFLAGS = $(TEST_CFLAGS)

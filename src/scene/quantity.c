@@ -524,6 +524,10 @@ static const mob_bench_entry mobility_bench[] = {
 	 * per direction, each against the target of 1 ms per frequency */
 	{ "mobility_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 1000, 4 },
 	{ "mobility_exact_par", MOB_BENCH_PAR, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 400, 4 },
+	/* with fluid inertia (exact_unsteady.h): the projections depend on
+	 * omega, rebuilt per frequency, up to sigma ~ 8 at the default set;
+	 * perp only: par costs 2-3 times more and would double test_bench */
+	{ "mobility_exact_unsteady_perp", MOB_BENCH_PERP, MOB_UNSTEADY_EXACT, MOB_BEND_EXACT, 1e2, 5e8, 12, 2 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry msd_bench[] = {
@@ -825,7 +829,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"msd par t=1us..1s n=61",
 		time_axes, { 1e-7, 10, 81, 0 }, msd_cols, msd_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING |
-			MOB_QOPT_INSET | MOB_QOPT_ORDER | MOB_QOPT_EXACT,
+			MOB_QOPT_INSET | MOB_QOPT_ORDER | MOB_QOPT_EXACT |
+			MOB_QOPT_EXACT_UNSTEADY,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"msd", MSD_PAR, MSD_PERP, 1, "msd_bulk", "msd_wall",
 		mob_refrow_msd, NULL, 0, 0, msd_bench,
@@ -836,7 +841,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"vacf perp t=1us..10ms",
 		time_axes, { 1e-7, 0.1, 61, 0 }, built.vacf_cols, vacf_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_BENDING |
-			MOB_QOPT_PARTS | MOB_QOPT_ORDER | MOB_QOPT_EXACT,
+			MOB_QOPT_PARTS | MOB_QOPT_ORDER | MOB_QOPT_EXACT |
+			MOB_QOPT_EXACT_UNSTEADY,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", SCALED_VACF, SCALED_VACF, 1, NULL, NULL,
 		mob_refrow_vacf, NULL, 0, 0, vacf_bench,
@@ -858,7 +864,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"td perp",
 		no_axes, { 0, 0, 1, 0 }, td_cols, td_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER |
-			MOB_QOPT_EXACT,
+			MOB_QOPT_EXACT |
+			MOB_QOPT_EXACT_UNSTEADY,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
 		"td", TD, TD, 1, NULL, NULL, NULL },
 	[MOB_Q_MINALPHA] = {
@@ -867,7 +874,8 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"minalpha par",
 		no_axes, { 0, 0, 1, 0 }, minalpha_cols, minalpha_row,
 		MOB_QOPT_MODEL | MOB_QOPT_BENDING | MOB_QOPT_ORDER |
-			MOB_QOPT_EXACT,
+			MOB_QOPT_EXACT |
+			MOB_QOPT_EXACT_UNSTEADY,
 		MOB_QUSE_TABLE | MOB_QUSE_SCAN, 1,
 		"alpha", MIN_ALPHA, MIN_ALPHA, 0, NULL, NULL, NULL },
 	[MOB_Q_FRICTION] = {

@@ -194,7 +194,7 @@ static int series_rows(const mob_params *p, const mob_request *rq,
 		       mob_series_failure *fail, double *max_err);
 
 /* order=exact: the rows share one cache of the solver's projections
- * (exact.h), which lives as long as the run. */
+ * and tables (exact.h), which lives as long as the run. */
 int mob_series_run(const mob_params *p, const mob_request *rq,
 		   mob_row_sink sink, void *ctx,
 		   volatile sig_atomic_t *cancel,
@@ -208,6 +208,11 @@ int mob_series_run(const mob_params *p, const mob_request *rq,
 		return series_rows(p, rq, sink, ctx, cancel, progress, fail,
 				   max_err);
 	status = mob_exact_cache_new(&r.exact);
+	/* a time axis reads a table of the set: built here, outside the
+	 * rows' parallel loop, so that it is built in parallel itself (a
+	 * failure is left to the rows, which report it) */
+	if (!status && rq->axis == MOB_AX_T && !rq->scan)
+		mob_model_exact_prepare(p, rq->dir, rq->model, r.exact);
 	if (!status)
 		status = series_rows(p, &r, sink, ctx, cancel, progress, fail,
 				     max_err);

@@ -5,6 +5,7 @@
 #include <threads.h>
 #include <gsl/gsl_errno.h>
 #include "exact.h"
+#include "exact_unsteady.h"
 
 /* A command evaluates one set (or one per figure curve); a scan over z0
  * has a new h at every point, which is not worth keeping: beyond the
@@ -16,11 +17,16 @@ struct mob_exact_cache {
 	int n;
 	mob_exact_ctx ctx[SLOTS];
 	int L[SLOTS];
-	/* the tables of Re Delta mu(omega) (exact_table.c), per set */
+	/* the tables of Re Delta mu(omega) per set and direction: steady
+	 * (exact_table.c) and with fluid inertia (exact_inertia.c) */
 	int nt;
-	mob_exact_table table[SLOTS];
-	mob_params table_p[SLOTS];
-	mob_dir table_dir[SLOTS];
+	struct table_slot {
+		int inertia;
+		mob_params p;
+		mob_dir dir;
+		mob_exact_table steady;
+		mob_exact_inertia_table with_inertia;
+	} table[SLOTS];
 };
 
 int mob_exact_cache_new(mob_exact_cache **out)
@@ -45,7 +51,10 @@ void mob_exact_cache_free(mob_exact_cache *c)
 	for (int i = 0; i < c->n; i++)
 		mob_exact_ctx_free(&c->ctx[i]);
 	for (int i = 0; i < c->nt; i++)
-		mob_exact_table_free(&c->table[i]);
+		if (c->table[i].inertia)
+			mob_exact_inertia_table_free(&c->table[i].with_inertia);
+		else
+			mob_exact_table_free(&c->table[i].steady);
 	mtx_destroy(&c->lock);
 	free(c);
 }
@@ -99,26 +108,37 @@ int mob_exact_cache_get(mob_exact_cache *c, mob_dir dir, double h,
 	return status;
 }
 
-/* The table of (p, dir) in c, built into a new slot when there is none
- * (NULL, status 0, when the slots are full).  A table depends on every
+/* Builds the table of slot s (its kind, set and direction filled). */
+static int slot_build(struct table_slot *s)
+{
+	return s->inertia
+		? mob_exact_inertia_table_build(&s->p, s->dir, &s->with_inertia)
+		: mob_exact_table_build(&s->p, s->dir, &s->steady);
+}
+
+/* The slot of (inertia, p, dir) in c, built when there is none (NULL,
+ * status 0, when the slots are full).  A table depends on every
  * parameter that enters the kernels, so the key is the whole set. */
-static int cached_table(mob_exact_cache *c, const mob_params *p, mob_dir dir,
-			const mob_exact_table **t)
+static int cached_table(mob_exact_cache *c, int inertia, const mob_params *p,
+			mob_dir dir, const struct table_slot **t)
 {
 	int i = -1, status = GSL_SUCCESS;
 
 	*t = NULL;
 	mtx_lock(&c->lock);
 	for (int k = 0; k < c->nt && i < 0; k++)
-		if (c->table_dir[k] == dir && mob_params_equal(&c->table_p[k], p))
+		if (c->table[k].inertia == inertia && c->table[k].dir == dir &&
+		    mob_params_equal(&c->table[k].p, p))
 			i = k;
 	if (i < 0 && c->nt < SLOTS) {
-		status = mob_exact_table_build(p, dir, &c->table[c->nt]);
-		if (!status) {
-			c->table_p[c->nt] = *p;
-			c->table_dir[c->nt] = dir;
+		struct table_slot *s = &c->table[c->nt];
+
+		s->inertia = inertia;
+		s->p = *p;
+		s->dir = dir;
+		status = slot_build(s);
+		if (!status)
 			i = c->nt++;
-		}
 	}
 	if (i >= 0)
 		*t = &c->table[i];
@@ -130,14 +150,34 @@ int mob_exact_cache_table(mob_exact_cache *c, const mob_params *p,
 			  mob_dir dir, mob_exact_table *own,
 			  const mob_exact_table **t)
 {
+	const struct table_slot *s;
 	int status;
 
 	if (c) {
-		status = cached_table(c, p, dir, t);
+		status = cached_table(c, 0, p, dir, &s);
+		*t = s ? &s->steady : NULL;
 		if (status || *t)
 			return status;
 	}
 	status = mob_exact_table_build(p, dir, own);
+	*t = status ? NULL : own;
+	return status;
+}
+
+int mob_exact_cache_inertia_table(mob_exact_cache *c, const mob_params *p,
+				  mob_dir dir, mob_exact_inertia_table *own,
+				  const mob_exact_inertia_table **t)
+{
+	const struct table_slot *s;
+	int status;
+
+	if (c) {
+		status = cached_table(c, 1, p, dir, &s);
+		*t = s ? &s->with_inertia : NULL;
+		if (status || *t)
+			return status;
+	}
+	status = mob_exact_inertia_table_build(p, dir, own);
 	*t = status ? NULL : own;
 	return status;
 }

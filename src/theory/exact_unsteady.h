@@ -7,8 +7,8 @@
  *
  * The shell reaches it as `mobility|friction DIR model=unsteady
  * order=exact` (model.c's exact_parts; the quantity rows' flag
- * MOB_QOPT_EXACT_UNSTEADY); msd, vacf, psd, td and minalpha refuse it
- * (their exact table, exact_table.c, is steady).
+ * MOB_QOPT_EXACT_UNSTEADY) and, through stage 4's table, as msd, vacf,
+ * td and minalpha (model.c's exact_membrane_msd, exact_inertia_vacf).
  *
  * Stage 1, the free sphere: the single layer on the unit sphere per
  * degree l, in exact.h's orthonormal vector spherical harmonics (radial
@@ -177,5 +177,61 @@ int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
 					 double rhop_over_rho,
 					 const mob_exact_kernels *k,
 					 mob_cresult *r);
+
+/* Stage 4, the time domain (msd, alpha, vacf, td, minalpha with
+ * model=unsteady order=exact): the FDT (fdt.h) of Re Delta mu_u(omega)/mu0
+ * over all omega, written as the steady solver's Re Delta mu_s (its table,
+ * exact.h) plus the inertial difference d = Re (Delta mu_u - Delta mu_s),
+ * tabulated like it (Chebyshev pieces of one decade, 12 nodes each, in
+ * parallel) from sigma = 10 down to 5 decades below the slowest membrane
+ * rate and at least 10 decades (d -> 0 there as a power of omega, 2/3
+ * perp, ~1/2 par; below, that power law, its err from the drift of the
+ * power seen at the end, at most its whole size).  The bulk (Stokes' sphere with mass) is
+ * not in it: its time domain is in closed form (bulk.h).  Above sigma =
+ * 10 the solver stops: there the value falls like omega^-2 and err is
+ * tail omega_hi/omega, tail the largest |Re Delta mu_u| over the last
+ * quarter decade (sigma 7.5 to 10), which is the whole of what is
+ * assumed (rbc perp: tail 7e-8, Re Delta mu_u 8e-10 at sigma = 10: the
+ * vortical waves' e^{-2 sigma}; the membrane fades as 1/beta).  Cost: the table's ~140 solves,
+ * ~3 s (perp) to ~6 s (par) on two cores at the rbc set. */
+typedef struct mob_exact_inertia_table {
+	mob_exact_table steady;	/* coef NULL for a set without time scales: */
+	double steady_re, steady_err;	/* then its constant Delta mu_s */
+	mob_exact_table d;	/* the inertial difference, to u_hi = omega_hi */
+	double omega_hi;	/* sigma = MOB_EXACT_UNSTEADY_SIGMA_MAX */
+	double re_hi;		/* Re Delta mu_u at omega_hi */
+	double tail;		/* max |Re Delta mu_u|, last quarter decade */
+	double dp_lo;		/* the drift of d's power law at u_lo */
+} mob_exact_inertia_table;
+
+/* GSL_EDOM without fluid density or for what the unsteady reflection
+ * refuses (tension, complex moduli), GSL_EUNIMPL for a power-law
+ * modulus; the solvers' statuses. */
+int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
+				  mob_exact_inertia_table *t);
+void mob_exact_inertia_table_free(mob_exact_inertia_table *t);
+
+/* Re Delta mu_u/mu0 at omega and its slope d/d ln omega, each with a
+ * bound *err on its error. */
+double mob_exact_inertia_re(const mob_exact_inertia_table *t, double omega,
+			    double *err);
+double mob_exact_inertia_slope(const mob_exact_inertia_table *t,
+			       double omega, double *err);
+
+/* The membrane's MSD/(2 D0 t) and (dMSD/dt)/(2 D0) at time t (fdt.h's
+ * mob_fdt_msd_rate_e, plain route), and phi(t)/D0 through the rate
+ * integral of the slope (exact.h's mob_exact_table_vacf_e). */
+int mob_exact_inertia_msd_rate_e(const mob_exact_inertia_table *t,
+				 double time, double tol, mob_result *ratio,
+				 mob_result *rate);
+int mob_exact_inertia_vacf_e(const mob_exact_inertia_table *t, double time,
+			     double tol, mob_result *phi);
+
+/* The table of (p, dir) kept in the cache c (keyed on the whole set; c
+ * may be NULL), or, when it has no room, built into *own: then *t == own
+ * and the caller frees it (exact.h's mob_exact_cache_table). */
+int mob_exact_cache_inertia_table(mob_exact_cache *c, const mob_params *p,
+				  mob_dir dir, mob_exact_inertia_table *own,
+				  const mob_exact_inertia_table **t);
 
 #endif

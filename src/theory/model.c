@@ -473,7 +473,8 @@ double mob_model_shortest_t(const mob_params *p, mob_model_kind model)
 {
 	double reach = FDT_REACH / mob_model_highest_omega(p, model);
 
-	if (!mob_model_has_inertia(model) || ballistic_applies(p, model))
+	if (!mob_model_has_inertia(model) || ballistic_applies(p, model) ||
+	    mob_model_is_exact(model))	/* its tables' FDT: any t, honest err */
 		return 0;
 	if (!(p->rho > 0))
 		return reach;
@@ -514,13 +515,41 @@ static int ballistic_membrane(fdt_ctx *ctx, double t, double t_a,
 	return GSL_SUCCESS;
 }
 
+/* The FDT's relative tolerance at order=exact: the table's own error is
+ * ~1e-10 (exact.h), so a tighter one would buy nothing. */
+#define EXACT_FDT_TOL 1e-8
+
+/* order=exact with fluid inertia: the membrane's ratio and rate through
+ * the FDT of the exact Re Delta mu_u (exact_unsteady.h's table, kept in
+ * cache). */
+static int exact_membrane_msd(const mob_params *p, mob_dir dir, double t,
+			      mob_exact_cache *cache, mob_result *rm,
+			      mob_result *qm)
+{
+	mob_exact_inertia_table own;
+	const mob_exact_inertia_table *table;
+	int status = mob_exact_cache_inertia_table(cache, p, dir, &own, &table);
+
+	if (status)
+		return status;
+	status = mob_exact_inertia_msd_rate_e(table, t, EXACT_FDT_TOL, rm, qm);
+	if (table == &own)
+		mob_exact_inertia_table_free(&own);
+	return status;
+}
+
 /* The membrane's ratio and rate: the ballistic branch below the anchor,
- * else (or where that branch cannot vouch for itself) the FDT at t. */
+ * else (or where that branch cannot vouch for itself) the FDT at t; at
+ * order=exact the exact solver's. */
 static int membrane_msd(const mob_params *p, mob_dir dir, double t,
-			mob_model_kind model, mob_result *rm, mob_result *qm)
+			mob_model_kind model, mob_exact_cache *cache,
+			mob_result *rm, mob_result *qm)
 {
 	fdt_ctx ctx = { p, dir };
 	double t_a = short_time_anchor(p);
+
+	if (mob_model_is_exact(model))
+		return exact_membrane_msd(p, dir, t, cache, rm, qm);
 
 	if (ballistic_applies(p, model) && t < t_a &&
 	    ballistic_membrane(&ctx, t, t_a, rm, qm) == GSL_SUCCESS)
@@ -544,7 +573,8 @@ static int membrane_msd(const mob_params *p, mob_dir dir, double t,
  * error.  Accuracy: MOB_FDT_TOL
  * relative to the MSD, or to the size of its two parts where they cancel. */
 static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
-			mob_model_kind model, mob_msd *out)
+			mob_model_kind model, mob_exact_cache *cache,
+			mob_msd *out)
 {
 	mob_result rb, qb, ab, rm, qm, ratio, rate;
 	double two_d0t = 2 * mob_D0(p) * t;
@@ -554,7 +584,7 @@ static int msd_unsteady(const mob_params *p, mob_dir dir, double t,
 	sb = bulk_msd(p, model, t, &rb, &qb, &ab);
 	if (sb && sb != GSL_ETOL)
 		return sb;
-	sm = membrane_msd(p, dir, t, model, &rm, &qm);
+	sm = membrane_msd(p, dir, t, model, cache, &rm, &qm);
 	if (sm && sm != GSL_ETOL)
 		return sm;
 	ratio.val = rb.val + rm.val;
@@ -601,10 +631,6 @@ static int msd_steady(const mob_params *p, mob_dir dir, double t,
 	out->err = two_d0t * (delta.err + MOB_EPS) + D0T_ROUNDING * fabs(out->msd);
 	return GSL_SUCCESS;
 }
-
-/* The FDT's relative tolerance at order=exact: the table's own error is
- * ~1e-10 (exact.h), so a tighter one would buy nothing. */
-#define EXACT_FDT_TOL 1e-8
 
 /* A membrane with no time scale (a hard wall, or none): Delta mu is the
  * same at every frequency, so MSD/(2 D0 t) is the constant Re mu/mu0
@@ -673,6 +699,30 @@ static int msd_exact(const mob_params *p, mob_dir dir, double t,
 	return GSL_SUCCESS;
 }
 
+int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
+			    mob_model_kind model, mob_exact_cache *cache)
+{
+	const mob_exact_inertia_table *ti;
+	const mob_exact_table *ts;
+	mob_exact_inertia_table own_i;
+	mob_exact_table own_s;
+
+	int status;
+
+	if (!cache || !mob_model_is_exact(model))
+		return GSL_EINVAL;
+	if (!mob_model_has_inertia(model)) {
+		status = mob_exact_cache_table(cache, p, dir, &own_s, &ts);
+		if (!status && ts == &own_s)	/* the cache was full */
+			mob_exact_table_free(&own_s);
+		return status;
+	}
+	status = mob_exact_cache_inertia_table(cache, p, dir, &own_i, &ti);
+	if (!status && ti == &own_i)
+		mob_exact_inertia_table_free(&own_i);
+	return status;
+}
+
 /* The MSD is at most ~2 D0 t (1 - Delta <= 1; inertia only delays it). */
 double mob_model_longest_t(const mob_params *p)
 {
@@ -695,15 +745,16 @@ int mob_model_msd_cached(const mob_params *p, mob_dir dir, double t,
 		return GSL_EDOM;
 	if (t > mob_model_longest_t(p))
 		return GSL_EOVRFLW;
-	if (mob_model_has_inertia(model) && mob_model_order(model) > 1)
+	if (mob_model_has_inertia(model) && mob_model_order(model) > 1 &&
+	    (!mob_model_is_exact(model) || mob_model_paper_bulk(model)))
 		return GSL_EDOM;	/* order.h has no unsteady terms */
-	if (mob_model_is_exact(model))	/* bending=fit has no exact twin */
-		status = bending == MOB_BEND_EXACT
-				 ? msd_exact(p, dir, t, cache, out)
-				 : GSL_EDOM;
+	if (mob_model_is_exact(model) && bending != MOB_BEND_EXACT)
+		status = GSL_EDOM;	/* bending=fit has no exact twin */
+	else if (mob_model_is_exact(model) && !mob_model_has_inertia(model))
+		status = msd_exact(p, dir, t, cache, out);
 	else
 		status = mob_model_has_inertia(model)
-				 ? msd_unsteady(p, dir, t, model, out)
+				 ? msd_unsteady(p, dir, t, model, cache, out)
 				 : msd_steady(p, dir, t, bending,
 					      mob_model_order(model), out);
 	out->msd_wall = 2 * mob_D0(p) * t *
@@ -768,32 +819,68 @@ int mob_model_vacf_order(const mob_params *p, mob_dir dir, double t,
 	return GSL_SUCCESS;
 }
 
-/* order=exact: phi = D0 times the FDT of the tabulated exact Re Delta
- * mu's slope (exact_table.c), err the FDT's with the table's; a set
- * without time scales (the wall preset) has a constant mu, whose VACF at
- * t > 0 is 0 (all of it in the delta at 0).  The parts' columns are NaN:
- * each part's own exact solution would cost a table of its own. */
-static int vacf_exact(const mob_params *p, mob_dir dir, double t,
-		      mob_exact_cache *cache, mob_vacf *out)
+/* order=exact, steady: phi/D0 through the FDT of the tabulated exact Re
+ * Delta mu's slope (exact_table.c); a set without time scales (the wall
+ * preset) has a constant mu, whose VACF at t > 0 is 0 (all of it in the
+ * delta at 0). */
+static int exact_steady_vacf(const mob_params *p, mob_dir dir, double t,
+			     mob_exact_cache *cache, mob_result *phi)
 {
-	double D0 = mob_D0(p), scale = vacf_scale(p);
 	mob_exact_table own;
 	const mob_exact_table *table;
-	mob_result phi = { 0, 0 };
+	int status = mob_exact_cache_table(cache, p, dir, &own, &table);
+
+	*phi = (mob_result){ 0, 0 };
+	if (status == GSL_EDOM && p->z0 / p->R >= MOB_EXACT_H_MIN)
+		return GSL_SUCCESS;
+	if (status)
+		return status;
+	status = mob_exact_table_vacf_e(table, t, EXACT_FDT_TOL, phi);
+	if (table == &own)
+		mob_exact_table_free(&own);
+	return status;
+}
+
+/* With fluid inertia: the bulk's phi/D0 in closed form plus the FDT of
+ * the slope of the exact Re Delta mu_u (exact_unsteady.h's table). */
+static int exact_inertia_vacf(const mob_params *p, mob_dir dir, double t,
+			      mob_exact_cache *cache, mob_result *phi)
+{
+	mob_exact_inertia_table own;
+	const mob_exact_inertia_table *table;
+	mob_result b, m;
+	int status = mob_model_bulk_vacf(p, MOB_UNSTEADY, t, &b);
+
+	if (!status)
+		status = mob_exact_cache_inertia_table(cache, p, dir, &own,
+						       &table);
+	if (status)
+		return status;
+	status = mob_exact_inertia_vacf_e(table, t, EXACT_FDT_TOL, &m);
+	if (table == &own)
+		mob_exact_inertia_table_free(&own);
+	phi->val = b.val + m.val;
+	phi->err = b.err + m.err + MOB_EPS * fabs(phi->val);
+	return status;
+}
+
+/* order=exact: phi = D0 times the exact VACF per D0, err the FDT's with
+ * the table's (GSL_ETOL leaves the value and its honest err).  The parts'
+ * columns are NaN: each part's own exact solution would cost a table of
+ * its own. */
+static int vacf_exact(const mob_params *p, mob_dir dir, double t,
+		      mob_model_kind model, mob_exact_cache *cache,
+		      mob_vacf *out)
+{
+	double D0 = mob_D0(p), scale = vacf_scale(p);
+	mob_result phi;
 	int n, status;
 
 	mob_parts(dir, &n);
-	status = mob_exact_cache_table(cache, p, dir, &own, &table);
-	if (status == GSL_EDOM && p->z0 / p->R >= MOB_EXACT_H_MIN)
-		status = GSL_SUCCESS;	/* phi = 0 */
-	else if (!status) {
-		status = mob_exact_table_vacf_e(table, t, EXACT_FDT_TOL, &phi);
-		if (table == &own)
-			mob_exact_table_free(&own);
-		if (status == GSL_ETOL)	/* the value and its honest err */
-			status = GSL_SUCCESS;
-	}
-	if (status)
+	status = mob_model_has_inertia(model)
+			 ? exact_inertia_vacf(p, dir, t, cache, &phi)
+			 : exact_steady_vacf(p, dir, t, cache, &phi);
+	if (status && status != GSL_ETOL)
 		return status;
 	out->nparts = n;
 	for (int i = 0; i < n; i++)
@@ -812,10 +899,10 @@ int mob_model_vacf_cached(const mob_params *p, mob_dir dir, double t,
 {
 	if (!mob_model_is_exact(model))
 		return mob_model_vacf_of(p, dir, t, bending, model, out);
-	if (!(t > 0) || isinf(t) || mob_model_has_inertia(model) ||
+	if (!(t > 0) || isinf(t) || mob_model_paper_bulk(model) ||
 	    bending != MOB_BEND_EXACT)
 		return GSL_EDOM;
-	return vacf_exact(p, dir, t, cache, out);
+	return vacf_exact(p, dir, t, model, cache, out);
 }
 
 int mob_model_vacf_of(const mob_params *p, mob_dir dir, double t,

@@ -41,6 +41,8 @@ typedef enum mob_model_kind {
  * from it pointwise, friction) computes. */
 #define MOB_ORDER_EXACT 7
 #define MOB_STEADY_EXACT ((mob_model_kind)(3 << MOB_MODEL_ORDER_SHIFT))
+/* order=exact with fluid inertia (exact_unsteady.h) */
+#define MOB_UNSTEADY_EXACT ((mob_model_kind)(MOB_UNSTEADY | MOB_STEADY_EXACT))
 
 static inline int mob_model_order(mob_model_kind m)
 {
@@ -143,6 +145,14 @@ int mob_model_msd(const mob_params *p, mob_dir dir, double t,
  * steady, bending=exact, no tension (else GSL_EDOM); a set without time
  * scales (the wall preset) has the constant ratio Re mu(0)/mu0 and alpha
  * 1; err the FDT's (1e-9 relative) plus the table's. */
+/* order=exact: builds into cache (not NULL, with room) the table of Re
+ * Delta mu(omega) that the time domain of (p, dir, model) reads, in
+ * parallel (OpenMP; call it outside a parallel region: inside one the
+ * first row builds it on its own thread).  GSL_EINVAL for a model that is
+ * not exact; the table's build statuses. */
+int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
+			    mob_model_kind model, mob_exact_cache *cache);
+
 int mob_model_msd_cached(const mob_params *p, mob_dir dir, double t,
 			 mob_bending_kind bending, mob_model_kind model,
 			 mob_exact_cache *cache, mob_msd *out);
@@ -211,14 +221,19 @@ double mob_model_wall_mobility(const mob_params *p, mob_dir dir,
 int mob_model_vacf_of(const mob_params *p, mob_dir dir, double t,
 		      mob_bending_kind bending, mob_model_kind model,
 		      mob_vacf *out);
-/* The same, order=exact (steady, bending=exact, no tension; else
- * GSL_EDOM) through the FDT of the slope of the exact Re Delta mu(omega)
- * tabulated once per set in cache (exact.h; NULL: per call): err the
- * FDT's (1e-8 relative) with the table's; scaled_part NaN (no part's own
- * exact VACF); the wall preset's phi is 0 at t > 0. */
+/* The same, order=exact (bending=exact; else GSL_EDOM) through the FDT
+ * of the slope of the exact Re Delta mu(omega) tabulated once per set in
+ * cache (exact.h; NULL: per call), steady or with fluid inertia
+ * (exact_unsteady.h's table, the bulk's VACF in closed form added): err
+ * the FDT's (1e-8 relative) with the table's; scaled_part NaN (no part's
+ * own exact VACF); the steady wall preset's phi is 0 at t > 0. */
 int mob_model_vacf_cached(const mob_params *p, mob_dir dir, double t,
 			  mob_bending_kind bending, mob_model_kind model,
 			  mob_exact_cache *cache, mob_vacf *out);
+/* The bulk's phi(t)/D0 with fluid inertia: exact (bulk.h, Stokes' sphere
+ * with the particle's mass) or bulk=paper's (vacf_unsteady.c). */
+int mob_model_bulk_vacf(const mob_params *p, mob_model_kind model, double t,
+			mob_result *v);
 /* The unsteady one, with the time scale of scaled given. */
 int mob_model_vacf_unsteady(const mob_params *p, mob_dir dir, double t,
 			    mob_model_kind model, double scale,

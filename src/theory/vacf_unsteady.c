@@ -164,8 +164,8 @@ static void bulk_vacf_long(double tau, double c, double tau_m, mob_result *v)
 /* The bulk's phi(t)/D0: exact (bulk.h: phi(0+) = kB T/m_eff = D0/tau_m;
  * the series above at long times) or the paper's, D0 sqrt(tau_f/(4 pi
  * t^3)) e^{-tau_f/(4 t)} (unsteady.h). */
-static int bulk_vacf(const mob_params *p, mob_model_kind model, double t,
-		     mob_result *v)
+int mob_model_bulk_vacf(const mob_params *p, mob_model_kind model, double t,
+			mob_result *v)
 {
 	mob_bulk_times bt = mob_bulk_times_of(p);
 	mob_bulk_td b;
@@ -208,7 +208,7 @@ int mob_model_vacf_unsteady(const mob_params *p, mob_dir dir, double t,
 
 	if (!(t > 0) || isinf(t))
 		return GSL_EDOM;
-	status = bulk_vacf(p, model, t, &b);
+	status = mob_model_bulk_vacf(p, model, t, &b);
 	if (status)
 		return status;
 	sum = b;

@@ -1,0 +1,281 @@
+/* exact_inertia.c - the time domain of the exact solver with fluid
+ * inertia (exact_unsteady.h, stage 4: mob_exact_inertia_table). */
+#include <math.h>
+#include <gsl/gsl_errno.h>
+#include "exact_unsteady.h"
+#include "fdt.h"
+
+/* Chebyshev nodes per decade of the inertial difference: d is smooth on
+ * the scale of a decade (its features are the membrane's rates and the
+ * viscous rate sigma ~ 1) and each node costs a solve of 40-70 ms; 12
+ * leave tail coefficients of ~1e-11 (the table's err). */
+#define NC_INERTIA 12
+/* Below the slowest membrane rate d approaches 0 as a power of omega;
+ * the table reaches this many decades below it, and at least
+ * SIGMA_DECADES decades of omega below sigma = 10. */
+#define DECADES_BELOW_RATES 5
+#define SIGMA_DECADES 10
+/* Where |Re Delta mu_u| is sampled for the tail's bound: the last
+ * TAIL_DECADES of the table, at TAIL_SAMPLES + 1 points. */
+#define TAIL_DECADES 0.25
+#define TAIL_SAMPLES 16
+
+/* What inertia_value reads: the set, its direction and the steady
+ * solver's projections. */
+typedef struct inertia_ctx {
+	const mob_params *p;
+	mob_dir dir;
+	double h, rp;
+	mob_exact_ctx c;
+} inertia_ctx;
+
+/* Re d = Re (Delta mu_u - Delta mu_s)/mu0 at omega, err the two solvers'
+ * (mob_exact_table_fill's f). */
+static int inertia_value(double omega, const void *vctx, double *re,
+			 double *err)
+{
+	const inertia_ctx *c = vctx;
+	mob_exact_kernels k;
+	mob_cresult u, s;
+	double lambda = mob_sigma(c->p, omega) / c->h;
+	int status;
+
+	mob_exact_kernels_at(c->p, omega, &k);
+	status = mob_exact_unsteady_delta_e(c->dir, c->h, lambda, c->rp, &k,
+					    &u);
+	if (!status)
+		status = mob_exact_delta_e(&c->c, &k, &s);
+	if (status)
+		return status;
+	*re = creal(u.val) - creal(s.val);
+	*err = u.err_re + s.err_re;
+	return GSL_SUCCESS;
+}
+
+/* The steady part: the table's value and err, or the constant of a set
+ * without time scales. */
+static double steady_re(const mob_exact_inertia_table *t, double omega,
+			double *err)
+{
+	if (!t->steady.coef) {
+		*err = t->steady_err;
+		return t->steady_re;
+	}
+	*err = t->steady.err;
+	return mob_exact_table_re(&t->steady, omega);
+}
+
+static double steady_slope(const mob_exact_inertia_table *t, double omega,
+			   double *err)
+{
+	if (!t->steady.coef) {
+		*err = 0;
+		return 0;
+	}
+	*err = t->steady.slope_err;
+	return mob_exact_table_slope(&t->steady, omega);
+}
+
+/* The steady table, or for a set without time scales (a wall: GSL_EDOM
+ * from the table) its constant Delta mu. */
+static int build_steady(const mob_params *p, const inertia_ctx *c,
+			mob_exact_inertia_table *t)
+{
+	mob_exact_kernels k;
+	mob_cresult s;
+	int status = mob_exact_table_build(p, c->dir, &t->steady);
+
+	if (status != GSL_EDOM)
+		return status;
+	t->steady.coef = t->steady.piece_err = NULL;
+	mob_exact_kernels_at(p, 1, &k);
+	status = mob_exact_delta_e(&c->c, &k, &s);
+	t->steady_re = creal(s.val);
+	t->steady_err = s.err_re;
+	return status;
+}
+
+/* The tail's scale: the largest |Re Delta mu_u| over the last quarter
+ * decade (sigma from 7.5 to 10). */
+static double tail_bound(const mob_exact_inertia_table *t)
+{
+	double m = 0, e;
+
+	for (int i = 0; i <= TAIL_SAMPLES; i++) {
+		double w = pow(10, t->d.u_hi - TAIL_DECADES * i / TAIL_SAMPLES);
+
+		m = fmax(m, fabs(steady_re(t, w, &e) +
+				 mob_exact_table_re(&t->d, w)));
+	}
+	return m;
+}
+
+/* The drift dp/d ln omega of the local power p = d ln d/d ln omega at
+ * the table's low end, from p there and half a decade up. */
+static double low_end_drift(const mob_exact_table *d)
+{
+	double w0 = pow(10, d->u_lo), w1 = pow(10, d->u_lo + 0.5);
+	double p0 = mob_exact_table_slope(d, w0) / mob_exact_table_re(d, w0);
+	double p1 = mob_exact_table_slope(d, w1) / mob_exact_table_re(d, w1);
+
+	return isfinite(p1 - p0) ? (p1 - p0) / (0.5 * M_LN10) : INFINITY;
+}
+
+/* Below the table d is the power law d_lo (omega/omega_lo)^p_lo; if p
+ * drifts at the rate dp_lo seen at the end, the law is off by ~dp_lo
+ * L^2/2 relative at L = ln(omega_lo/omega) (its slope by dp_lo L more):
+ * that, at most the whole value, is its err. */
+static double below_rel(const mob_exact_inertia_table *t, double omega,
+			double *slope_rel)
+{
+	double L = log(pow(10, t->d.u_lo) / omega), a = fabs(t->dp_lo);
+
+	*slope_rel = fmin(1, a * L + 0.5 * a * L * L);
+	return fmin(1, 0.5 * a * L * L);
+}
+
+int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
+				  mob_exact_inertia_table *t)
+{
+	inertia_ctx c = { .p = p, .dir = dir, .h = p->z0 / p->R };
+	mob_exact_kernels k;
+	double lo, hi, u_want, e;
+	int status;
+
+	t->steady.coef = t->d.coef = NULL;
+	t->steady.piece_err = t->d.piece_err = NULL;
+	if (p->ksexp > 0)
+		return GSL_EUNIMPL;
+	mob_exact_kernels_at(p, 1, &k);
+	if (!(p->rho > 0) || k.inv_beta_n != 0 || cimag(k.beta) != 0 ||
+	    cimag(k.beta_t) != 0)
+		return GSL_EDOM;	/* what the unsteady reflection refuses */
+	c.rp = mob_rhop(p) / p->rho;
+	status = mob_exact_ctx_init(&c.c, dir, c.h);
+	if (status)
+		return status;
+	status = build_steady(p, &c, t);
+	if (status) {
+		mob_exact_ctx_free(&c.c);
+		return status;
+	}
+	/* sigma = MOB_EXACT_UNSTEADY_SIGMA_MAX, a hair inside */
+	t->omega_hi = (1 - 1e-12) * p->eta / p->rho *
+		      pow(MOB_EXACT_UNSTEADY_SIGMA_MAX / p->z0, 2);
+	t->d.u_hi = log10(t->omega_hi);
+	u_want = t->d.u_hi - SIGMA_DECADES;
+	mob_exact_rates(p, &lo, &hi);
+	if (isfinite(lo))
+		u_want = fmin(u_want, log10(lo) - DECADES_BELOW_RATES);
+	t->d.npieces = (int)ceil(t->d.u_hi - u_want);
+	t->d.u_lo = t->d.u_hi - t->d.npieces;
+	t->d.nc = NC_INERTIA;
+	t->d.re_zero = 0;
+	t->d.re_inf = 0;
+	status = mob_exact_table_fill(&t->d, inertia_value, &c);
+	if (!status) {
+		t->dp_lo = low_end_drift(&t->d);
+		t->d.re_hi = mob_exact_table_re(&t->d, t->omega_hi);
+		t->re_hi = steady_re(t, t->omega_hi, &e) + t->d.re_hi;
+		t->tail = tail_bound(t);
+	}
+	mob_exact_ctx_free(&c.c);
+	if (status)
+		mob_exact_inertia_table_free(t);
+	return status;
+}
+
+void mob_exact_inertia_table_free(mob_exact_inertia_table *t)
+{
+	mob_exact_table_free(&t->steady);
+	mob_exact_table_free(&t->d);
+}
+
+/* Above omega_hi the value falls like omega^-2 (the membrane fades as
+ * 1/beta under an inertial image; the vortical waves as e^{-2 sigma})
+ * and err is tail omega_hi/omega (the slope's twice that): what is
+ * assumed is only that |Re Delta mu_u| beyond sigma = 10 stays below its
+ * largest value over the last quarter decade and falls at least like
+ * 1/omega (rbc perp: it falls 100-fold from sigma = 7.5 to 10). */
+static double tail_ratio(const mob_exact_inertia_table *t, double omega)
+{
+	return t->omega_hi / omega;
+}
+
+double mob_exact_inertia_re(const mob_exact_inertia_table *t, double omega,
+			    double *err)
+{
+	double es, s, d, x;
+
+	if (omega > t->omega_hi) {
+		x = tail_ratio(t, omega);
+		*err = t->tail * x;
+		return t->re_hi * x * x;
+	}
+	d = mob_exact_table_re(&t->d, omega);
+	mob_exact_table_local_err(&t->d, omega, err, &x);
+	if (omega < pow(10, t->d.u_lo))
+		*err += fabs(d) * below_rel(t, omega, &x);
+	s = steady_re(t, omega, &es);
+	*err += es;
+	return s + d;
+}
+
+double mob_exact_inertia_slope(const mob_exact_inertia_table *t,
+			       double omega, double *err)
+{
+	double es, g, x;
+
+	if (omega > t->omega_hi) {
+		x = tail_ratio(t, omega);
+		*err = 2 * t->tail * x;
+		return -2 * t->re_hi * x * x;
+	}
+	g = mob_exact_table_slope(&t->d, omega);
+	mob_exact_table_local_err(&t->d, omega, &x, err);
+	if (omega < pow(10, t->d.u_lo)) {
+		below_rel(t, omega, &x);
+		*err += fabs(g) * x;
+	}
+	g += steady_slope(t, omega, &es);
+	*err += es;
+	return g;
+}
+
+static int inertia_mobility(double omega, void *ctx, double complex *m,
+			    double *err)
+{
+	*m = mob_exact_inertia_re(ctx, omega, err);
+	return GSL_SUCCESS;
+}
+
+int mob_exact_inertia_msd_rate_e(const mob_exact_inertia_table *t,
+				 double time, double tol, mob_result *ratio,
+				 mob_result *rate)
+{
+	return mob_fdt_msd_rate_e(inertia_mobility, (void *)t, time, tol, 0,
+				  ratio, rate);
+}
+
+static int inertia_slope(double omega, void *ctx, double complex *m,
+			 double *err)
+{
+	*m = mob_exact_inertia_slope(ctx, omega, err);
+	return GSL_SUCCESS;
+}
+
+/* phi/D0 = -(1/t) times the rate integral of the slope (exact_table.c's
+ * mob_exact_table_vacf_e, vacf_unsteady.c's derivation). */
+int mob_exact_inertia_vacf_e(const mob_exact_inertia_table *t, double time,
+			     double tol, mob_result *phi)
+{
+	mob_result ratio, rate;
+	int status = mob_fdt_msd_rate_e(inertia_slope, (void *)t, time, tol, 0,
+					&ratio, &rate);
+
+	if (status && status != GSL_ETOL)
+		return status;
+	phi->val = -rate.val / time;
+	phi->err = rate.err / time + MOB_EPS * fabs(phi->val);
+	return status;
+}
