@@ -10,7 +10,9 @@
 #include <gsl/gsl_integration.h>
 #include "exact.h"
 #include "model.h"
+#include "exact_unsteady.h"
 #include "wall_exact.h"
+#include "wall_unsteady.h"
 #include "tol.h"
 #include "check_run.h"
 
@@ -44,6 +46,20 @@ static void psd_add(const mob_params *p, mob_dir dir, double omega, double w,
 
 	ck_assert_int_eq(mob_model_psd_cached(p, dir, omega, p->K,
 					      MOB_STEADY_EXACT, cache, &s), 0);
+	sum[0] += w * omega * s.psd.val / M_PI;
+	sum[1] += w * omega * s.psd_bulk / M_PI;
+	sum[2] += w * omega * s.psd_wall / M_PI;
+}
+
+/* The same at any model. */
+static void psd_add_model(const mob_params *p, mob_dir dir, double omega,
+			  double w, mob_model_kind model,
+			  mob_exact_cache *cache, double sum[3])
+{
+	mob_psd s;
+
+	ck_assert_int_eq(mob_model_psd_cached(p, dir, omega, p->K, model, cache,
+					      &s), 0);
 	sum[0] += w * omega * s.psd.val / M_PI;
 	sum[1] += w * omega * s.psd_bulk / M_PI;
 	sum[2] += w * omega * s.psd_wall / M_PI;
@@ -180,6 +196,283 @@ START_TEST(test_psd_wall_lorentzian)
 		}
 	mob_exact_cache_free(cache);
 	ck_assert_msg(ok, "wall lorentzian");
+}
+END_TEST
+
+/* ---- psd with fluid inertia (exact_unsteady.h) ------------------------- */
+
+#define UNSTEADY_EXACT ((mob_model_kind)(MOB_UNSTEADY | MOB_STEADY_EXACT))
+
+/* A bound on the relative change of S = c Re m/|k m + i omega|^2 when m
+ * moves by at most dm (to first order in dm): dS/S = d Re m/Re m -
+ * 2 Re[k dm conj(k m + i omega)]/|k m + i omega|^2, and |k m + i omega|
+ * >= k Re m bounds the second term by 2 |dm|/Re m, so |dS/S| <=
+ * 3 |dm|/Re m (re_m: a value of Re m no larger than the true one's). */
+static double psd_rel_bound(double dm, double re_m)
+{
+	return 3 * dm / re_m;
+}
+
+/* got against want within the bound of a mobility within dm of want's
+ * (Re m = re_m), and the solver's err. */
+static int psd_within(const char *what, double got, double got_err,
+		      double want, double dm, double re_m)
+{
+	return tol_check(what, got, want, got_err,
+			 psd_rel_bound(dm, re_m) + 2 * got_err / want, 0);
+}
+
+/* Far field: at z0 = 30 R (eps = 1/30) the exact unsteady psd is first
+ * order's (unsteady.h, with the same exact bulk) up to the next order:
+ * the exact Delta mu is first order's within eps^3 in Re and Im (the
+ * wall's eps^3 coefficients are 1/8 and 1/2, and test_exact_unsteady's
+ * far-field cases assert eps^3 at 100 R), so |dm| <= sqrt(2) eps^3 and S
+ * within 3 sqrt(2) eps^3/Re m, ~1.6e-4: a few eps^2 of the membrane's
+ * part S - S_bulk, which is ~eps of S (asserted below to exceed the
+ * tolerance ten times, so that the test can fail).  psd_wall, the exact
+ * wall with inertia (its own solve), against wall_unsteady.h's first
+ * order likewise.  sigma = 0.04..1.2 over f = 30 Hz..30 kHz, across the
+ * membrane's rates (37 Hz shear, 0.2 Hz bending) and the trap's corner
+ * (700 Hz). */
+START_TEST(test_unsteady_psd_far_field)
+{
+	static const double f[] = { 30, 1e3, 3e4 };
+	mob_params p = mob_params_default();
+	double eps = 1.0 / 30, dm = sqrt(2) * eps * eps * eps, largest = 0;
+	int ok = 1;
+
+	p.z0 = p.R / eps;
+	for (int d = skip_heavy() ? 1 : 0; d < 2; d++)
+		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+			double omega = 2 * M_PI * f[i];
+			mob_psd e, o;
+			mob_mobility m;
+			mob_cresult w;
+			double re_m, re_w, tol;
+			char what[64];
+
+			ck_assert_int_eq(mob_model_psd_cached(&p, (mob_dir)d, omega, p.K,
+							      UNSTEADY_EXACT, NULL, &e), 0);
+			ck_assert_int_eq(mob_model_psd(&p, (mob_dir)d, omega, p.K,
+						       MOB_UNSTEADY, &o), 0);
+			ck_assert_int_eq(mob_model_mobility(&p, (mob_dir)d, omega,
+							    MOB_UNSTEADY, &m), 0);
+			ck_assert_int_eq(mob_wall_unsteady_mobility(&p, (mob_dir)d, omega,
+								    MOB_UNSTEADY, &w), 0);
+			re_m = creal(mob_model_mobility_ratio_e(&m).val) - dm;
+			re_w = creal(w.val) - dm;
+			tol = psd_rel_bound(dm, re_m);
+			largest = fmax(largest, fabs(o.psd.val / o.psd_bulk - 1) / tol);
+			snprintf(what, sizeof what, "far field psd %s f=%g",
+				 d ? "perp" : "par", f[i]);
+			ok &= psd_within(what, e.psd.val, e.psd.err, o.psd.val, dm, re_m);
+			snprintf(what, sizeof what, "far field psd_wall %s f=%g",
+				 d ? "perp" : "par", f[i]);
+			ok &= psd_within(what, e.psd_wall, 0, o.psd_wall, dm, re_w);
+			ok &= tol_check("far field psd_bulk", e.psd_bulk, o.psd_bulk,
+					0, 1e-14, 0);
+		}
+	ck_assert_msg(ok, "far field unsteady psd");
+	ck_assert_msg(largest > 10, "membrane part %g tolerances", largest);
+}
+END_TEST
+
+/* sigma -> 0: the unsteady exact psd tends to the steady exact one.  The
+ * mobilities differ by the bulk's inertial term b - 1 (b = bulk.h's
+ * mu_bulk/mu0, ~ -R lambda sqrt(i), R lambda = sigma R/z0) and the
+ * membrane's inertial term, which at low frequency cancels the bulk's
+ * sqrt(omega) term near a wall (Felderhof 2005; test_exact_unsteady),
+ * so is at most |b - 1| again; with a factor 1.5 of margin |dm| <=
+ * 3 |b - 1|, and S within 9 |b - 1|/Re m (psd_rel_bound).  At f = 10 mHz,
+ * 1 Hz and 100 Hz for the rbc set (sigma = 3.5e-5, 3.5e-4, 3.5e-3; b - 1
+ * from 2e-5 to 2e-3), both columns that depend on the wall; psd_bulk
+ * against the Lorentzian of b. */
+START_TEST(test_unsteady_psd_steady_limit)
+{
+	static const double f[] = { 1e-2, 1, 100 };
+	mob_params p = mob_params_default();
+	mob_exact_cache *cache;
+	int ok = 1;
+
+	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
+	for (int d = skip_heavy() ? 1 : 0; d < 2; d++)
+		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+			double omega = 2 * M_PI * f[i];
+			mob_cresult b = mob_model_bulk_ratio(&p, omega, MOB_UNSTEADY);
+			double dm = 3 * cabs(b.val - 1), re_m, re_w;
+			mob_psd u, s;
+			mob_mobility m;
+			mob_result w;
+			char what[64];
+
+			ck_assert_int_eq(mob_model_psd_cached(&p, (mob_dir)d, omega, p.K,
+							      UNSTEADY_EXACT, NULL, &u), 0);
+			ck_assert_int_eq(mob_model_psd_cached(&p, (mob_dir)d, omega, p.K,
+							      MOB_STEADY_EXACT, cache, &s), 0);
+			ck_assert_int_eq(mob_model_mobility_cached(&p, (mob_dir)d, omega,
+								   MOB_STEADY_EXACT, cache, &m), 0);
+			ck_assert_int_eq(mob_wall_exact_mobility_e((mob_dir)d, p.z0 / p.R, &w), 0);
+			re_m = 1 + creal(m.total.val) - dm;
+			re_w = w.val - dm;
+			snprintf(what, sizeof what, "steady limit psd %s f=%g",
+				 d ? "perp" : "par", f[i]);
+			ok &= psd_within(what, u.psd.val, u.psd.err, s.psd.val, dm, re_m);
+			snprintf(what, sizeof what, "steady limit psd_wall %s f=%g",
+				 d ? "perp" : "par", f[i]);
+			ok &= psd_within(what, u.psd_wall, 0, s.psd_wall, dm, re_w);
+			ok &= tol_check("steady limit psd_bulk", u.psd_bulk,
+					mob_model_psd_of(&p, omega, p.K, b.val), 0,
+					1e-14, 0);
+		}
+	mob_exact_cache_free(cache);
+	ck_assert_msg(ok, "steady limit of the unsteady psd");
+}
+END_TEST
+
+/* Passivity: with S = c Re m/|k m + i omega|^2 every column is positive
+ * exactly where its Re mu is, so S > 0 is Re mu > 0 of the membrane's
+ * mobility (psd), the exact wall's (psd_wall) and the bulk's (psd_bulk);
+ * and err is small (below 1e-6 of S: the solver's err is below 1e-8 of
+ * mu at sigma <= 10, exact_unsteady.h).  The rbc set, up to sigma = 10
+ * (f = 8.1e8 Hz), where the bulk's Re m has fallen to ~0.015. */
+START_TEST(test_unsteady_psd_positive)
+{
+	static const double f[] = { 8.1e8, 1e3, 1e6 };
+	mob_params p = mob_params_default();
+	size_t nf = skip_heavy() ? 1 : sizeof f / sizeof f[0];
+	int ok = 1;
+
+	for (int d = skip_heavy() ? 1 : 0; d < 2; d++)
+		for (size_t i = 0; i < nf; i++) {
+			mob_psd s;
+
+			ck_assert_int_eq(mob_model_psd_cached(&p, (mob_dir)d, 2 * M_PI * f[i],
+							      p.K, UNSTEADY_EXACT, NULL, &s), 0);
+			if (!(s.psd.val > 0 && s.psd_wall > 0 && s.psd_bulk > 0 &&
+			      s.psd.err < 1e-6 * s.psd.val)) {
+				fprintf(stderr, "FAIL passive %s f=%g: %g %g %g err %g\n",
+					d ? "perp" : "par", f[i], s.psd.val,
+					s.psd_wall, s.psd_bulk, s.psd.err);
+				ok = 0;
+			}
+		}
+	ck_assert_msg(ok, "unsteady psd positive");
+}
+END_TEST
+
+/* The wall preset at z0 = 100 R: the exact unsteady psd is the
+ * Lorentzian of the first-order wall with inertia (wall_unsteady.h,
+ * Felderhof) and the same bulk, up to the next order: the exact wall is
+ * first order's within eps^3 per component (test_exact_unsteady's
+ * test_wall_far_field, observed 0.1-0.6 eps^3), so S within 3 sqrt(2)
+ * eps^3/Re m (psd_rel_bound), 4e-6; sigma = 0.23, 2.3, 8.9. */
+START_TEST(test_unsteady_psd_wall_far)
+{
+	static const double f[] = { 1e2, 1e4, 1.5e5 };
+	mob_params p = wall_set(100);
+	double eps = 0.01, dm = sqrt(2) * eps * eps * eps;
+	int ok = 1;
+
+	if (skip_heavy())	/* 0.45 s natively; far_field has the paths */
+		return;
+	for (int d = 0; d < 2; d++)
+		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+			double omega = 2 * M_PI * f[i];
+			mob_cresult w;
+			mob_psd e, o;
+			char what[64];
+
+			ck_assert_int_eq(mob_model_psd_cached(&p, (mob_dir)d, omega, p.K,
+							      UNSTEADY_EXACT, NULL, &e), 0);
+			ck_assert_int_eq(mob_model_psd(&p, (mob_dir)d, omega, p.K,
+						       MOB_UNSTEADY, &o), 0);
+			ck_assert_int_eq(mob_wall_unsteady_mobility(&p, (mob_dir)d, omega,
+								    MOB_UNSTEADY, &w), 0);
+			snprintf(what, sizeof what, "wall far psd %s f=%g",
+				 d ? "perp" : "par", f[i]);
+			ok &= psd_within(what, e.psd.val, e.psd.err, o.psd.val, dm,
+					 creal(w.val) - dm);
+			ok &= e.psd_wall == e.psd.val;	/* the same solve */
+		}
+	ck_assert_msg(ok, "wall far field unsteady psd");
+}
+END_TEST
+
+/* (1/pi) int S domega over [a, b] of each column at the model, by
+ * 6-point Gauss-Legendre on each decade of ln omega (psd_integrals'
+ * strip: 3^-12 ~ 2e-6 per decade), added to sum[]. */
+static void psd_panels(const mob_params *p, mob_dir dir, double a, double b,
+		       mob_model_kind model, mob_exact_cache *cache,
+		       double sum[3])
+{
+	gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(6);
+
+	for (double u = log(a); u < log(b); u += M_LN10) {
+		double v = fmin(u + M_LN10, log(b));
+
+		for (size_t i = 0; i < 6; i++) {
+			double x, w;
+
+			gsl_integration_glfixed_point(u, v, i, &x, &w, gl);
+			psd_add_model(p, dir, exp(x), w, model, cache, sum);
+		}
+	}
+	gsl_integration_glfixed_table_free(gl);
+}
+
+/* Equipartition, (1/pi) int_0^inf S domega = kB T/K, can only be checked
+ * in part: the solver stops at sigma = 10 (omega_max).  Above it, with
+ * 0 < Re m <= 1 and |m| <= 1 (passive, and the membrane only lowers
+ * the mobility), S = c Re m/((k Re m)^2 + (omega + k Im m)^2) <=
+ * c/(omega - k)^2, so the rest is between 0 and c/(pi (omega_max - k)),
+ * that is 2k/(pi (omega_max - k)) kB T/K (5.8e-5 here).  Below omega_lo
+ * = k/1000 (sigma = 3e-3) the steady exact psd stands for the unsteady
+ * one (cheap: its projections are kept), within 9 |b - 1|/Re m of it
+ * (test_unsteady_psd_steady_limit's bound, at omega_lo where it is
+ * largest), down to 1e-10 omega_lo and S flat below.  Panels: 3^-12 per
+ * decade; 1e-5 for them.  The rbc set at z0 = 5 R (membrane rates
+ * 3e2..7e4 s^-1, perp bending's approach to the wall ~omega^(1/3)) in
+ * a trap K = 1e-4 N/m (k = K mu0 = 4.4e4 s^-1), perp, every column; a
+ * conjugated mu misses by far more.  Heavy: ~4 s natively (43 unsteady
+ * frequencies, two solves each). */
+START_TEST(test_unsteady_psd_equipartition_below_reach)
+{
+	static const char *const col[3] = { "psd", "psd_bulk", "psd_wall" };
+	mob_params p = mob_params_default();
+	mob_exact_cache *cache;
+	mob_result wall;
+	double k, lo, hi, tail, low[3] = { 0, 0, 0 }, sum[3] = { 0, 0, 0 };
+	double c, dm, sub;
+	int ok = 1;
+
+	if (skip_heavy())
+		return;
+	p.z0 = 5 * p.R;
+	p.K = 1e-4;
+	k = p.K * mob_mu0(&p);
+	c = MOB_EXACT_UNSTEADY_SIGMA_MAX / p.z0;
+	hi = c * c * p.eta / p.rho * (1 - 1e-9);	/* sigma = 10 */
+	lo = k / 1000;
+	tail = 2 * k / (M_PI * (hi - k));
+	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
+	psd_panels(&p, MOB_PERP, 1e-10 * lo, lo, MOB_STEADY_EXACT, cache, low);
+	psd_add_model(&p, MOB_PERP, 1e-10 * lo, 1, MOB_STEADY_EXACT, cache, low);
+	mob_exact_cache_free(cache);
+	psd_panels(&p, MOB_PERP, lo, hi, UNSTEADY_EXACT, NULL, sum);
+	ck_assert_int_eq(mob_wall_exact_mobility_e(MOB_PERP, 5, &wall), 0);
+	dm = 3 * cabs(mob_model_bulk_ratio(&p, lo, MOB_UNSTEADY).val - 1);
+	for (int i = 0; i < 3; i++) {
+		double r = (sum[i] + low[i]) * p.K / (MOB_KB * p.T);
+
+		sub = psd_rel_bound(dm, wall.val - dm) * low[i] * p.K /
+		      (MOB_KB * p.T);
+		if (!(r >= 1 - tail - sub - 1e-5 && r <= 1 + sub + 1e-5)) {
+			fprintf(stderr, "FAIL equipartition below sigma = 10, %s: %.10g kT/K, allowed [%.10g, %.10g]\n",
+				col[i], r, 1 - tail - sub - 1e-5, 1 + sub + 1e-5);
+			ok = 0;
+		}
+	}
+	ck_assert_msg(ok, "equipartition below the solver's reach");
 }
 END_TEST
 
@@ -351,6 +644,11 @@ static Suite *exact_quantities_suite(void)
 	tcase_add_test(tc, test_psd_equipartition_rbc);
 	tcase_add_test(tc, test_psd_equipartition_wall);
 	tcase_add_test(tc, test_psd_wall_lorentzian);
+	tcase_add_test(tc, test_unsteady_psd_far_field);
+	tcase_add_test(tc, test_unsteady_psd_steady_limit);
+	tcase_add_test(tc, test_unsteady_psd_positive);
+	tcase_add_test(tc, test_unsteady_psd_wall_far);
+	tcase_add_test(tc, test_unsteady_psd_equipartition_below_reach);
 	tcase_add_test(tc, test_vacf_is_half_msd_second_derivative);
 	tcase_add_test(tc, test_vacf_far_field);
 	tcase_add_test(tc, test_vacf_wall);

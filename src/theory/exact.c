@@ -320,6 +320,12 @@ void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k)
 	k->area = k->shear = k->bend = 1;
 }
 
+void mob_exact_kernels_hard_wall(mob_exact_kernels *k)
+{
+	*k = (mob_exact_kernels){ .beta = 0, .beta_t = 0, .beta_b = 0,
+				  .area = 1, .shear = 1, .bend = 1 };
+}
+
 /* A tangential group at omega -> inf (as mob_viscous_group of viscous.h
  * with beta = inf): hard stays hard (beta = 0 or v = inf), the viscous
  * plateau -i/v (v = 1/beta_v), absent without viscosity. */

@@ -147,6 +147,9 @@ typedef struct mob_exact_kernels {
  * parts.h (mob_groups_beta, mob_groups_beta_t) and the tension group. */
 void mob_exact_kernels_of(const mob_groups *g, mob_exact_kernels *k);
 
+/* Every kernel hard: the no-slip wall. */
+void mob_exact_kernels_hard_wall(mob_exact_kernels *k);
+
 /* The same for set p at omega, steady groups (mob_groups_at). */
 void mob_exact_kernels_at(const mob_params *p, double omega,
 			  mob_exact_kernels *k);

@@ -208,30 +208,43 @@ static int exact_unsteady_sets(const mob_params *p, mob_dir dir,
 	return status;
 }
 
+/* The one place where order=exact's Delta mu comes from: the steady
+ * solver or, with fluid inertia, exact_unsteady.h (an elastic membrane:
+ * it refuses tension and complex moduli); every quantity at order=exact
+ * (mobility's columns, the psd and its wall) goes through it. */
+static int exact_sets(const mob_params *p, mob_dir dir, const mob_groups *g,
+		      int unsteady, mob_exact_cache *cache, int n,
+		      const mob_exact_kernels *sel, mob_cresult *r)
+{
+	if (unsteady)
+		return exact_unsteady_sets(p, dir, g, n, sel, r);
+	return exact_steady_sets(p, dir, cache, n, sel, r);
+}
+
 /* order=exact (exact.h): total is the solver's whole correction, each
  * part's columns the exact solution with that part's kernels alone (the
  * rest of the membrane absent), so total is not the sum of the parts;
  * their difference is the parts' interaction through the sphere's
- * finite size.  Steady or, with fluid inertia, exact_unsteady.h (an
- * elastic membrane: it refuses tension and complex moduli). */
+ * finite size.  Without with_parts only total is solved (nparts = 0):
+ * each part is a solve of its own, which the psd does not show. */
 static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
-		       int unsteady, mob_exact_cache *cache, mob_mobility *out)
+		       int unsteady, int with_parts, mob_exact_cache *cache,
+		       mob_mobility *out)
 {
 	mob_exact_kernels sel[1 + MOB_MAX_PARTS];
 	mob_cresult r[1 + MOB_MAX_PARTS];
 	int n, status;
 	const mob_part *parts = mob_parts(dir, &n);
 
+	if (!with_parts)
+		n = 0;
 	mob_exact_kernels_of(g, &sel[0]);
 	for (int i = 0; i < n; i++) {
 		status = mob_exact_kernels_of_part(g, parts[i].name, &sel[1 + i]);
 		if (status)
 			return status;
 	}
-	if (unsteady)
-		status = exact_unsteady_sets(p, dir, g, 1 + n, sel, r);
-	else
-		status = exact_steady_sets(p, dir, cache, 1 + n, sel, r);
+	status = exact_sets(p, dir, g, unsteady, cache, 1 + n, sel, r);
 	out->nparts = n;
 	out->total = r[0];
 	for (int i = 0; i < n; i++)
@@ -239,10 +252,11 @@ static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
 	return status;
 }
 
-/* The mobility with the unsteady parts asked for relative accuracy tol. */
+/* The mobility with the unsteady parts asked for relative accuracy tol;
+ * at order=exact the parts' own solutions only with with_parts. */
 static int mobility_at(const mob_params *p, mob_dir dir, double omega,
-		       mob_model_kind model, double tol, mob_exact_cache *cache,
-		       mob_mobility *out)
+		       mob_model_kind model, double tol, int with_parts,
+		       mob_exact_cache *cache, mob_mobility *out)
 {
 	mob_groups g;
 	int status;
@@ -259,7 +273,7 @@ static int mobility_at(const mob_params *p, mob_dir dir, double omega,
 	if (mob_model_is_exact(model)) {
 		bulk_at(p, omega, model, out);
 		return exact_parts(p, dir, &g, mob_model_has_inertia(model),
-				   cache, out);
+				   with_parts, cache, out);
 	}
 	status = mobility_parts(dir, &g, mob_model_has_inertia(model),
 				mob_model_order(model), tol, out);
@@ -289,14 +303,16 @@ mob_cresult mob_model_mobility_ratio_e(const mob_mobility *m)
 int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, mob_mobility *out)
 {
-	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, NULL, out);
+	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, 1, NULL,
+			   out);
 }
 
 int mob_model_mobility_cached(const mob_params *p, mob_dir dir, double omega,
 			      mob_model_kind model, mob_exact_cache *cache,
 			      mob_mobility *out)
 {
-	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, cache, out);
+	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, 1, cache,
+			   out);
 }
 
 double complex mob_model_mobility_ratio(const mob_mobility *m, double *err)
@@ -376,7 +392,7 @@ static int fdt_membrane(double omega, void *vctx, double complex *m,
 	const fdt_ctx *c = vctx;
 	mob_mobility mob;
 	int status = mobility_at(c->p, c->dir, omega, MOB_UNSTEADY,
-				 MOB_UNSTEADY_TOL, NULL, &mob);
+				 MOB_UNSTEADY_TOL, 1, NULL, &mob);
 
 	if (status)
 		return status;
@@ -978,6 +994,41 @@ int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 	return mob_model_psd_cached(p, dir, omega, K, model, NULL, out);
 }
 
+static int kernels_equal(const mob_exact_kernels *a,
+			 const mob_exact_kernels *b)
+{
+	return a->beta == b->beta && a->beta_t == b->beta_t &&
+	       a->beta_b == b->beta_b && a->inv_beta_n == b->inv_beta_n &&
+	       a->area == b->area && a->shear == b->shear && a->bend == b->bend;
+}
+
+/* The hard wall's mu/mu0 for psd_wall, of the model's order: at
+ * order=exact with fluid inertia the unsteady solver's (wall_unsteady.h
+ * is first order), the bulk added; a set that is a hard wall (the wall
+ * preset) reuses its own solve, mob. */
+static int psd_wall_mobility(const mob_params *p, mob_dir dir, double omega,
+			     mob_model_kind model, const mob_mobility *mob,
+			     mob_cresult *wall)
+{
+	mob_exact_kernels k, hard;
+	mob_groups g;
+	mob_cresult d;
+	int status;
+
+	if (!mob_model_is_exact(model) || !mob_model_has_inertia(model))
+		return mob_wall_unsteady_mobility(p, dir, omega, model, wall);
+	mob_groups_at(p, omega, 1, &g);
+	mob_exact_kernels_of(&g, &k);
+	mob_exact_kernels_hard_wall(&hard);
+	if (kernels_equal(&k, &hard)) {
+		*wall = mob_model_mobility_ratio_e(mob);
+		return GSL_SUCCESS;
+	}
+	status = exact_sets(p, dir, &g, 1, NULL, 1, &hard, &d);
+	*wall = add_cresult(mob->bulk_ratio, d);
+	return status;
+}
+
 int mob_model_psd_cached(const mob_params *p, mob_dir dir, double omega,
 			 double K, mob_model_kind model,
 			 mob_exact_cache *cache, mob_psd *out)
@@ -988,14 +1039,16 @@ int mob_model_psd_cached(const mob_params *p, mob_dir dir, double omega,
 
 	if (!(omega > 0) || isinf(omega) || !(K >= 0) || isinf(K))
 		return GSL_EDOM;
-	status = mob_model_mobility_cached(p, dir, omega, model, cache, &mob);
+	/* order=exact: the whole correction alone (psd has no part columns) */
+	status = mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, 0, cache,
+			     &mob);
 	if (status)
 		return status;
 	out->psd.val = mob_model_psd_err(p, omega, K,
 					 mob_model_mobility_ratio_e(&mob),
 					 &out->psd.err);
 	out->psd_bulk = mob_model_psd_of(p, omega, K, mob.bulk_ratio.val);
-	status = mob_wall_unsteady_mobility(p, dir, omega, model, &wall);
+	status = psd_wall_mobility(p, dir, omega, model, &mob, &wall);
 	if (status)
 		return status;
 	out->psd_wall = mob_model_psd_of(p, omega, K, wall.val);
