@@ -847,7 +847,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		"psd par f=1..1e5 K=1e-5N/m",
 		psd_axes, { 1, 1e6, 61, 0 }, psd_cols, psd_row,
 		MOB_QOPT_RANGE | MOB_QOPT_MODEL | MOB_QOPT_K | MOB_QOPT_ORDER |
-			MOB_QOPT_EXACT,
+			MOB_QOPT_EXACT | MOB_QOPT_EXACT_UNSTEADY,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"psd", PSD, PSD, 1,
 		"psd_bulk", "psd_wall", mob_refrow_psd, NULL, 0, 0, psd_bench,

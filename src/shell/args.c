@@ -305,6 +305,21 @@ static int check_range(const mob_qparse *qp, mob_error *e)
 	return 0;
 }
 
+/* The quantities whose row takes order=exact with model=unsteady, as
+ * "a, b, c", for the refusal of the others. */
+static void exact_unsteady_names(char *buf, size_t n)
+{
+	int nq;
+	const mob_quantity_desc *qs = mob_quantity_table(&nq);
+	size_t used = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; i < nq && used < n; i++)
+		if (qs[i].options & MOB_QOPT_EXACT_UNSTEADY)
+			used += (size_t)snprintf(buf + used, n - used, "%s%s",
+						 used ? ", " : "", qs[i].name);
+}
+
 /* Terms beyond first order exist for the steady model only (order.h);
  * order=exact also with fluid inertia for the quantities whose row says
  * so (exact_unsteady.h), with the exact bulk it is built on. */
@@ -312,16 +327,19 @@ static int check_order(const mob_qparse *qp, mob_error *e)
 {
 	const mob_word *w = qp->order_word;
 	const mob_quantity_desc *qd = mob_quantity_of(qp->rq.q);
+	char names[256];
 
 	if (!w || mob_model_order(qp->rq.model) == 1 ||
 	    !mob_model_has_inertia(qp->rq.model))
 		return 0;
 	if (mob_model_is_exact(qp->rq.model) &&
-	    !(qd->options & MOB_QOPT_EXACT_UNSTEADY))
+	    !(qd->options & MOB_QOPT_EXACT_UNSTEADY)) {
+		exact_unsteady_names(names, sizeof names);
 		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
 				    strlen(w->value),
-				    "%s with model=unsteady: %s has no exact unsteady solution yet (the unsteady solver serves mobility and friction only); use model=steady, or order=1",
-				    w->text, qd->name);
+				    "%s with model=unsteady: %s has no exact unsteady solution yet (the unsteady solver serves %s only); use model=steady, or order=1",
+				    w->text, qd->name, names);
+	}
 	if (mob_model_is_exact(qp->rq.model) && mob_model_paper_bulk(qp->rq.model))
 		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
 				    strlen(w->value),
