@@ -766,11 +766,84 @@ static int refrow_psd_exact(const mob_params *p, const mob_request *rq,
 	return GSL_SUCCESS;
 }
 
+/* S in Arb of the Arb bulk b plus a double Delta mu d. */
+static double ref_psd_bulk_plus(const mob_params *p, double omega, double K,
+				const acb_t b, double complex d)
+{
+	acb_t m;
+	arb_t S;
+	double v;
+
+	acb_init(m);
+	arb_init(S);
+	acb_set_d_d(m, creal(d), cimag(d));
+	acb_add(m, m, b, REF_PREC);
+	ref_psd(S, p, omega, K, m);
+	v = mid_d(S);
+	arb_clear(S);
+	acb_clear(m);
+	return v;
+}
+
+/* order=exact with fluid inertia: psd and psd_wall (every kernel hard)
+ * from exact_unsteady.h's reference route (degree L + 8) over the Arb
+ * Stokes admittance, psd_bulk from that admittance alone; psd_wall held
+ * by the fast wall solve's err through the formula (a solve of its own:
+ * the fast row does not report it). */
+static int refrow_psd_exact_unsteady(const mob_params *p,
+				     const mob_request *rq, double omega,
+				     double *ref, double *est)
+{
+	double h = p->z0 / p->R, rp = p->rho > 0 ? mob_rhop(p) / p->rho : 0;
+	mob_cresult bulk = mob_model_bulk_ratio(p, omega, rq->model);
+	mob_exact_kernels k, hard;
+	mob_cresult d, dw, fw;
+	mob_groups g;
+	ref_groups rg;
+	acb_t b;
+	int status;
+
+	mob_groups_at(p, omega, 1, &g);
+	mob_exact_kernels_of(&g, &k);
+	mob_exact_kernels_hard_wall(&hard);
+	status = mob_exact_unsteady_delta_reference_e(rq->dir, h, g.sigma / h,
+						      rp, &k, &d);
+	if (!status)
+		status = mob_exact_unsteady_delta_reference_e(
+			rq->dir, h, g.sigma / h, rp, &hard, &dw);
+	if (!status)
+		status = mob_exact_unsteady_delta_e(rq->dir, h, g.sigma / h, rp,
+						    &hard, &fw);
+	if (status)
+		return status;
+	acb_init(b);
+	groups_init(&rg, p, omega, rq->model);
+	ref_bulk_ratio(b, rq->model, &rg);
+	ref[0] = omega / (2 * M_PI);
+	ref[1] = ref_psd_bulk_plus(p, omega, rq->K, b, d.val);
+	ref[2] = ref_psd_bulk_plus(p, omega, rq->K, b, 0);
+	ref[3] = ref_psd_bulk_plus(p, omega, rq->K, b, dw.val);
+	ref[4] = 0;
+	est[0] = MOB_REF_EXACT;
+	est[1] = MOB_REF_ERRCOL;
+	mob_model_psd_err(p, omega, rq->K, bulk, &est[2]);
+	fw.val += bulk.val;
+	fw.err_re += bulk.err_re + MOB_EPS * fabs(creal(fw.val));
+	fw.err_im += bulk.err_im + MOB_EPS * fabs(cimag(fw.val));
+	mob_model_psd_err(p, omega, rq->K, fw, &est[3]);
+	est[4] = MOB_REF_SKIP;
+	groups_clear(&rg);
+	acb_clear(b);
+	return GSL_SUCCESS;
+}
+
 int mob_refrow_psd(const mob_params *p, const mob_request *rq, double x,
 		   double *ref, double *est)
 {
 	double omega = rq->axis == MOB_AX_OMEGA ? x : 2 * M_PI * x;
 
+	if (mob_model_is_exact(rq->model) && mob_model_has_inertia(rq->model))
+		return refrow_psd_exact_unsteady(p, rq, omega, ref, est);
 	if (mob_model_is_exact(rq->model))
 		return refrow_psd_exact(p, rq, omega, ref, est);
 	double cr = mob_wall_coefficient(rq->dir) * mob_ratio(p);
