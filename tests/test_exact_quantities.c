@@ -292,11 +292,13 @@ START_TEST(test_unsteady_psd_steady_limit)
 	static const double f[] = { 1e-2, 1, 100 };
 	mob_params p = mob_params_default();
 	mob_exact_cache *cache;
+	/* 0.65 s natively, 0.1 s with one frequency and direction */
+	size_t nf = skip_heavy() ? 1 : sizeof f / sizeof f[0];
 	int ok = 1;
 
 	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
 	for (int d = skip_heavy() ? 1 : 0; d < 2; d++)
-		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+		for (size_t i = 0; i < nf; i++) {
 			double omega = 2 * M_PI * f[i];
 			mob_cresult b = mob_model_bulk_ratio(&p, omega, MOB_UNSTEADY);
 			double dm = 3 * cabs(b.val - 1), re_m, re_w;
@@ -339,6 +341,7 @@ START_TEST(test_unsteady_psd_positive)
 {
 	static const double f[] = { 8.1e8, 1e3, 1e6 };
 	mob_params p = mob_params_default();
+	/* 0.7 s natively, 0.13 s with sigma = 10 perp alone */
 	size_t nf = skip_heavy() ? 1 : sizeof f / sizeof f[0];
 	int ok = 1;
 
@@ -373,7 +376,7 @@ START_TEST(test_unsteady_psd_wall_far)
 	double eps = 0.01, dm = sqrt(2) * eps * eps * eps;
 	int ok = 1;
 
-	if (skip_heavy())	/* 0.45 s natively; far_field has the paths */
+	if (skip_heavy())	/* 0.17 s natively; far_field has the paths */
 		return;
 	for (int d = 0; d < 2; d++)
 		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
@@ -433,8 +436,8 @@ static void psd_panels(const mob_params *p, mob_dir dir, double a, double b,
  * decade; 1e-5 for them.  The rbc set at z0 = 5 R (membrane rates
  * 3e2..7e4 s^-1, perp bending's approach to the wall ~omega^(1/3)) in
  * a trap K = 1e-4 N/m (k = K mu0 = 4.4e4 s^-1), perp, every column; a
- * conjugated mu misses by far more.  Heavy: ~4 s natively (43 unsteady
- * frequencies, two solves each). */
+ * conjugated mu misses by 1.9 % (seen).  Heavy: 3 s natively (43
+ * unsteady frequencies, two solves each). */
 START_TEST(test_unsteady_psd_equipartition_below_reach)
 {
 	static const char *const col[3] = { "psd", "psd_bulk", "psd_wall" };
