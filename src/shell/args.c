@@ -169,7 +169,7 @@ static const mob_option_spec order_spec = {
 /* the same for a quantity that also computes order=exact (MOB_QOPT_EXACT) */
 static const mob_option_spec order_exact_spec = {
 	"order", MOB_OPT_CHOICE, order_exact_names, MOB_DIM_NONE, "1",
-	"order in R/z0: 1 (point force, the paper), 3 (Faxen terms of one reflection; right to (R/z0)^3) or 5 (with the second reflection's (R/z0)^4 and the (R/z0)^5 term; right to (R/z0)^5), steady model only; exact (the converged finite-size solver, z0 >= 1.05R: steady, with tension and surface viscosity; or unsteady, elastic membrane, for mobility and friction up to sigma = 10)",
+	"order in R/z0: 1 (point force, the paper), 3 (Faxen terms of one reflection; right to (R/z0)^3) or 5 (with the second reflection's (R/z0)^4 and the (R/z0)^5 term; right to (R/z0)^5), steady model only; exact (the converged finite-size solver, z0 >= 1.05R: steady, with tension and surface viscosity; or unsteady, elastic membrane, for mobility, friction and psd up to sigma = 10)",
 	Q_ORDER };
 static const mob_option_spec bending_spec = {
 	"bending", MOB_OPT_CHOICE, bending_names, MOB_DIM_NONE, "exact",

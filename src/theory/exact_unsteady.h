@@ -5,10 +5,11 @@
  * omega/eta)^(1/2), Re alpha >= 0.  tools/exact_unsteady_derivation.py
  * is the sympy derivation of every formula below.
  *
- * The shell reaches it as `mobility|friction DIR model=unsteady
- * order=exact` (model.c's exact_parts; the quantity rows' flag
- * MOB_QOPT_EXACT_UNSTEADY); msd, vacf, psd, td and minalpha refuse it
- * (their exact table, exact_table.c, is steady).
+ * The shell reaches it as `mobility|friction|psd DIR model=unsteady
+ * order=exact` (model.c's exact_sets; the quantity rows' flag
+ * MOB_QOPT_EXACT_UNSTEADY: psd takes the total alone at each frequency,
+ * and a second solve with every kernel hard for psd_wall); msd, vacf, td
+ * and minalpha refuse it (their exact table, exact_table.c, is steady).
  *
  * Stage 1, the free sphere: the single layer on the unit sphere per
  * degree l, in exact.h's orthonormal vector spherical harmonics (radial

@@ -226,7 +226,8 @@ int mob_model_vacf_unsteady(const mob_params *p, mob_dir dir, double t,
 
 /* Power spectral density of a bead in a trap of stiffness K (the paper's
  * S(omega), two-sided, m^2 s), with the bulk and hard-wall references (the
- * hard wall of the model: with fluid inertia wall_unsteady.h).
+ * hard wall of the model: with fluid inertia wall_unsteady.h, first
+ * order; at order=exact see mob_model_psd_cached).
  * psd.err bounds the error of psd from the mobility's error and every
  * rounding; it is never negative or NaN.  Where mu/mu0 underflows (the
  * bulk term at R lambda > ~1055, far beyond any membrane feature) a
@@ -250,11 +251,14 @@ double mob_model_psd_err(const mob_params *p, double omega, double K,
 /* GSL_EOVRFLW where a column overflows a double. */
 int mob_model_psd(const mob_params *p, mob_dir dir, double omega, double K,
 		  mob_model_kind model, mob_psd *out);
-/* The same, order=exact (steady) solving each frequency with the
- * projections kept in cache (exact.h; NULL: built for this call alone):
- * psd.err carries the solver's err on Re and Im mu through the formula;
- * psd_wall is then the Lorentzian of the exact hard wall (Brenner perp,
- * O'Neill par). */
+/* The same, order=exact solving each frequency for the whole correction
+ * alone (no part solves), steady with the projections kept in cache
+ * (exact.h; NULL: built for this call alone) or, with fluid inertia,
+ * exact_unsteady.h's over bulk.h's Stokes sphere: psd.err carries the
+ * solver's err on Re and Im mu through the formula; psd_wall is then the
+ * Lorentzian of the exact hard wall (Brenner perp, O'Neill par; with
+ * fluid inertia the unsteady solver's with every kernel hard, the set's
+ * own solve when it is a hard wall). */
 int mob_model_psd_cached(const mob_params *p, mob_dir dir, double omega,
 			 double K, mob_model_kind model,
 			 mob_exact_cache *cache, mob_psd *out);
