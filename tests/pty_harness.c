@@ -798,6 +798,26 @@ static int case_sighup_running(term *t)
 	return 0;
 }
 
+/* A table whose rows each take a solve of their own (order=exact with
+ * fluid inertia, ~0.05 s a row at 100R) counts its rows on the terminal
+ * while it runs, not only at its end: the first count comes before the
+ * last row (the wall preset far away, 16 rows, a count every 8). */
+static int case_progress_slow_rows(term *t)
+{
+	if (term_start(t, NULL) || expect_prompt(t, "rbc"))
+		return -1;
+	send(t, "new w from wall z0=100R\r");
+	if (expect_prompt(t, "w"))
+		return -1;
+	send(t, "psd perp f=1e2..1e4 n=16 order=exact model=unsteady > /dev/null\r");
+	if (expect(t, "/16"))
+		return fail("no row count on the terminal");
+	if (!memmem(t->buf, t->len, "8/16", 4))
+		return fail("the first count is not before the end: '%s'",
+			    tail(t));
+	return expect_prompt(t, "w");
+}
+
 /* -i after a failing -c or script: the error is shown, the commands
  * before it took effect, and the prompt comes; the exit status at the
  * end still reports the failure. */
@@ -1653,6 +1673,8 @@ static const test_case cases[] = {
 	{ "SIGTERM writes the history, exit 143", case_sigterm, 0 },
 	{ "SIGKILL loses no history line", case_sigkill, 0 },
 	{ "SIGHUP during a computation, exit 129", case_sighup_running, 0 },
+	{ "a table of slow rows counts them while it runs",
+	  case_progress_slow_rows, 0 },
 	{ "-i: the prompt after a failing -c", case_stay_after_c, 0 },
 	{ "-i: the prompt after a failing script", case_stay_after_script, 0 },
 	{ "Tab on an empty line offers every command", case_tab_first_word, 0 },

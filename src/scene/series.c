@@ -187,6 +187,12 @@ static int err_column(const char **names, int n)
 
 #define CHUNK 1024
 
+int mob_series_slow_rows(const mob_request *rq)
+{
+	return rq->scan || (mob_model_is_exact(rq->model) &&
+			    mob_model_has_inertia(rq->model));
+}
+
 static int series_rows(const mob_params *p, const mob_request *rq,
 		       mob_row_sink sink, void *ctx,
 		       volatile sig_atomic_t *cancel,
@@ -224,7 +230,9 @@ static int series_rows(const mob_params *p, const mob_request *rq,
 	const char *names[MOB_MAX_COLUMNS];
 	int ncol = mob_series_columns(rq, names, NULL);
 	int ecol = err_column(names, ncol);
-	long total = rq->range.n, chunk = total < CHUNK ? total : CHUNK;
+	long total = rq->range.n;
+	long most = mob_series_slow_rows(rq) ? MOB_SERIES_SLOW_CHUNK : CHUNK;
+	long chunk = total < most ? total : most;
 	double *rows = malloc(sizeof(double) * (size_t)(chunk * ncol));
 	int *status = malloc(sizeof(int) * (size_t)chunk);
 	int result = GSL_SUCCESS;

@@ -101,6 +101,14 @@ int mob_series_run(const mob_params *p, const mob_request *rq,
 		   void (*progress)(long done, long total, void *ctx),
 		   mob_series_failure *fail, double *max_err);
 
+/* Whether each row of rq is slow (~0.05 s or more: order=exact with
+ * fluid inertia solves with projections of its own per frequency, a
+ * scan searches per row): run then reports progress every
+ * MOB_SERIES_SLOW_CHUNK rows rather than every 1024, and the shell shows
+ * it for a table of any length. */
+#define MOB_SERIES_SLOW_CHUNK 8
+int mob_series_slow_rows(const mob_request *rq);
+
 /* One row (used by run, verify and bench). */
 int mob_series_row(const mob_params *p, const mob_request *rq, double x,
 		   double *row);

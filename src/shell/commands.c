@@ -97,7 +97,7 @@ static int run_request(mob_session *s, const mob_request *rq,
 	mob_set *set = mob_session_set(s);
 	int ncol = mob_series_columns(rq, names, units), status;
 	int tty = isatty(STDERR_FILENO) && rq->range.n > 1 &&
-		  (rq->scan || rq->range.n > 100000);
+		  (mob_series_slow_rows(rq) || rq->range.n > 100000);
 	table_sink sink;
 	mob_series_failure fail = { 0, 0, 0 };
 	char why[512];
