@@ -801,7 +801,8 @@ static int case_sighup_running(term *t)
 /* A table whose rows each take a solve of their own (order=exact with
  * fluid inertia, ~0.05 s a row at 100R) counts its rows on the terminal
  * while it runs, not only at its end: the first count comes before the
- * last row (the wall preset far away, 16 rows, a count every 8). */
+ * last row (the wall preset far away, 9 rows, a count every 8: ~0.5 s
+ * of CPU natively). */
 static int case_progress_slow_rows(term *t)
 {
 	if (term_start(t, NULL) || expect_prompt(t, "rbc"))
@@ -809,10 +810,10 @@ static int case_progress_slow_rows(term *t)
 	send(t, "new w from wall z0=100R\r");
 	if (expect_prompt(t, "w"))
 		return -1;
-	send(t, "psd perp f=1e2..1e4 n=16 order=exact model=unsteady > /dev/null\r");
-	if (expect(t, "/16"))
+	send(t, "psd perp f=1e2..1e4 n=9 order=exact model=unsteady > /dev/null\r");
+	if (expect(t, "/9"))
 		return fail("no row count on the terminal");
-	if (!memmem(t->buf, t->len, "8/16", 4))
+	if (!memmem(t->buf, t->len, "8/9", 3))
 		return fail("the first count is not before the end: '%s'",
 			    tail(t));
 	return expect_prompt(t, "w");
