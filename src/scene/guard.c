@@ -294,13 +294,13 @@ static int inertia_holds(const mob_params *p, const mob_request *rq,
 }
 
 /* One set: the zero-frequency value, then with inertia the frequencies
- * the request evaluates. */
+ * the request evaluates (not at order=exact: guard.h). */
 static int set_holds(const mob_params *p, const mob_request *rq,
 		     const char *where, char *msg, size_t n)
 {
 	if (zero_frequency_holds(p, rq, where, msg, n))
 		return GSL_EDOM;
-	if (!mob_model_has_inertia(rq->model))
+	if (!mob_model_has_inertia(rq->model) || mob_model_is_exact(rq->model))
 		return GSL_SUCCESS;
 	return inertia_holds(p, rq, where, msg, n);
 }

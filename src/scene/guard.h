@@ -30,7 +30,12 @@
  *    resolves.  The time domain of bulk=paper is checked with the exact
  *    bulk: the paper's form exp(-R lambda sqrt(i)) is not passive itself
  *    (Re < 0 for R lambda from 2.2 to 6.7), its MSD is the closed form of
- *    that form, and it is kept only to redraw the paper's Fig. 7;
+ *    that form, and it is kept only to redraw the paper's Fig. 7.  Not
+ *    at order=exact: its rows are the converged solution of a passive
+ *    problem (Re mu > 0 near contact up to sigma = 10: test_exact_unsteady's
+ *    test_passive, test_exact_quantities' test_unsteady_psd_positive),
+ *    and the look solved every point again with its part columns, three
+ *    solves of 0.05-0.6 s each (psd: 15 solves for 3 points, 6 without);
  *  - a scan, at each of its points (the steady model: at its ends, since
  *    the zero-frequency value is independent of all but R/z0, falls
  *    with R/z0 at orders 1 and 5 and the exact wall, and at order 3,
