@@ -766,28 +766,10 @@ static int refrow_psd_exact(const mob_params *p, const mob_request *rq,
 	return GSL_SUCCESS;
 }
 
-/* S in Arb of the Arb bulk b plus a double Delta mu d. */
-static double ref_psd_bulk_plus(const mob_params *p, double omega, double K,
-				const acb_t b, double complex d)
-{
-	acb_t m;
-	arb_t S;
-	double v;
-
-	acb_init(m);
-	arb_init(S);
-	acb_set_d_d(m, creal(d), cimag(d));
-	acb_add(m, m, b, REF_PREC);
-	ref_psd(S, p, omega, K, m);
-	v = mid_d(S);
-	arb_clear(S);
-	acb_clear(m);
-	return v;
-}
-
 /* order=exact with fluid inertia: psd and psd_wall (every kernel hard)
  * from exact_unsteady.h's reference route (degree L + 8) over the Arb
- * Stokes admittance, psd_bulk from that admittance alone; psd_wall held
+ * Stokes admittance (rounded to a double, 1e-16 of it), psd_bulk from
+ * that admittance alone, each S in Arb; psd_wall held
  * by the fast wall solve's err through the formula (a solve of its own:
  * the fast row does not report it). */
 static int refrow_psd_exact_unsteady(const mob_params *p,
@@ -801,6 +783,7 @@ static int refrow_psd_exact_unsteady(const mob_params *p,
 	mob_groups g;
 	ref_groups rg;
 	acb_t b;
+	double complex bd;
 	int status;
 
 	mob_groups_at(p, omega, 1, &g);
@@ -819,10 +802,11 @@ static int refrow_psd_exact_unsteady(const mob_params *p,
 	acb_init(b);
 	groups_init(&rg, p, omega, rq->model);
 	ref_bulk_ratio(b, rq->model, &rg);
+	bd = mid_d(acb_realref(b)) + I * mid_d(acb_imagref(b));
 	ref[0] = omega / (2 * M_PI);
-	ref[1] = ref_psd_bulk_plus(p, omega, rq->K, b, d.val);
-	ref[2] = ref_psd_bulk_plus(p, omega, rq->K, b, 0);
-	ref[3] = ref_psd_bulk_plus(p, omega, rq->K, b, dw.val);
+	ref[1] = ref_psd_of(p, omega, rq->K, bd + d.val);
+	ref[2] = ref_psd_of(p, omega, rq->K, bd);
+	ref[3] = ref_psd_of(p, omega, rq->K, bd + dw.val);
 	ref[4] = 0;
 	est[0] = MOB_REF_EXACT;
 	est[1] = MOB_REF_ERRCOL;
