@@ -222,6 +222,44 @@ static int psd_within(const char *what, double got, double got_err,
 			 psd_rel_bound(dm, re_m) + 2 * got_err / want, 0);
 }
 
+/* got's psd and psd_wall against want_psd and want_wall, each within the
+ * bound of a mobility within dm (psd_within), named by test, dir and f. */
+static int psd_and_wall_within(const char *test, int dir, double f,
+			       const mob_psd *got, double want_psd,
+			       double want_wall, double dm, double re_m,
+			       double re_w)
+{
+	char what[80];
+	int ok;
+
+	snprintf(what, sizeof what, "%s psd %s f=%g", test,
+		 dir ? "perp" : "par", f);
+	ok = psd_within(what, got->psd.val, got->psd.err, want_psd, dm, re_m);
+	snprintf(what, sizeof what, "%s psd_wall %s f=%g", test,
+		 dir ? "perp" : "par", f);
+	return ok & psd_within(what, got->psd_wall, 0, want_wall, dm, re_w);
+}
+
+/* The unsteady exact psd e and first order's o at omega (unsteady.h and
+ * wall_unsteady.h over the same bulk), with first order's Re mu/mu0 of
+ * the set (*re_m) and of its hard wall (*re_w). */
+static void psd_exact_and_first(const mob_params *p, mob_dir dir,
+				double omega, mob_psd *e, mob_psd *o,
+				double *re_m, double *re_w)
+{
+	mob_mobility m;
+	mob_cresult w;
+
+	ck_assert_int_eq(mob_model_psd_cached(p, dir, omega, p->K,
+					      UNSTEADY_EXACT, NULL, e), 0);
+	ck_assert_int_eq(mob_model_psd(p, dir, omega, p->K, MOB_UNSTEADY, o), 0);
+	ck_assert_int_eq(mob_model_mobility(p, dir, omega, MOB_UNSTEADY, &m), 0);
+	ck_assert_int_eq(mob_wall_unsteady_mobility(p, dir, omega, MOB_UNSTEADY,
+						    &w), 0);
+	*re_m = creal(mob_model_mobility_ratio_e(&m).val);
+	*re_w = creal(w.val);
+}
+
 /* Far field: at z0 = 30 R (eps = 1/30) the exact unsteady psd is first
  * order's (unsteady.h, with the same exact bulk) up to the next order:
  * the exact Delta mu is first order's within eps^3 in Re and Im (the
@@ -244,31 +282,17 @@ START_TEST(test_unsteady_psd_far_field)
 	p.z0 = p.R / eps;
 	for (int d = skip_heavy() ? 1 : 0; d < 2; d++)
 		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
-			double omega = 2 * M_PI * f[i];
 			mob_psd e, o;
-			mob_mobility m;
-			mob_cresult w;
 			double re_m, re_w, tol;
-			char what[64];
 
-			ck_assert_int_eq(mob_model_psd_cached(&p, (mob_dir)d, omega, p.K,
-							      UNSTEADY_EXACT, NULL, &e), 0);
-			ck_assert_int_eq(mob_model_psd(&p, (mob_dir)d, omega, p.K,
-						       MOB_UNSTEADY, &o), 0);
-			ck_assert_int_eq(mob_model_mobility(&p, (mob_dir)d, omega,
-							    MOB_UNSTEADY, &m), 0);
-			ck_assert_int_eq(mob_wall_unsteady_mobility(&p, (mob_dir)d, omega,
-								    MOB_UNSTEADY, &w), 0);
-			re_m = creal(mob_model_mobility_ratio_e(&m).val) - dm;
-			re_w = creal(w.val) - dm;
+			psd_exact_and_first(&p, (mob_dir)d, 2 * M_PI * f[i], &e, &o,
+					    &re_m, &re_w);
+			re_m -= dm;	/* bounds below the exact Re mu */
+			re_w -= dm;
 			tol = psd_rel_bound(dm, re_m);
 			largest = fmax(largest, fabs(o.psd.val / o.psd_bulk - 1) / tol);
-			snprintf(what, sizeof what, "far field psd %s f=%g",
-				 d ? "perp" : "par", f[i]);
-			ok &= psd_within(what, e.psd.val, e.psd.err, o.psd.val, dm, re_m);
-			snprintf(what, sizeof what, "far field psd_wall %s f=%g",
-				 d ? "perp" : "par", f[i]);
-			ok &= psd_within(what, e.psd_wall, 0, o.psd_wall, dm, re_w);
+			ok &= psd_and_wall_within("far field", d, f[i], &e, o.psd.val,
+						  o.psd_wall, dm, re_m, re_w);
 			ok &= tol_check("far field psd_bulk", e.psd_bulk, o.psd_bulk,
 					0, 1e-14, 0);
 		}
@@ -305,7 +329,6 @@ START_TEST(test_unsteady_psd_steady_limit)
 			mob_psd u, s;
 			mob_mobility m;
 			mob_result w;
-			char what[64];
 
 			ck_assert_int_eq(mob_model_psd_cached(&p, (mob_dir)d, omega, p.K,
 							      UNSTEADY_EXACT, NULL, &u), 0);
@@ -316,12 +339,9 @@ START_TEST(test_unsteady_psd_steady_limit)
 			ck_assert_int_eq(mob_wall_exact_mobility_e((mob_dir)d, p.z0 / p.R, &w), 0);
 			re_m = 1 + creal(m.total.val) - dm;
 			re_w = w.val - dm;
-			snprintf(what, sizeof what, "steady limit psd %s f=%g",
-				 d ? "perp" : "par", f[i]);
-			ok &= psd_within(what, u.psd.val, u.psd.err, s.psd.val, dm, re_m);
-			snprintf(what, sizeof what, "steady limit psd_wall %s f=%g",
-				 d ? "perp" : "par", f[i]);
-			ok &= psd_within(what, u.psd_wall, 0, s.psd_wall, dm, re_w);
+			ok &= psd_and_wall_within("steady limit", d, f[i], &u,
+						  s.psd.val, s.psd_wall, dm, re_m,
+						  re_w);
 			ok &= tol_check("steady limit psd_bulk", u.psd_bulk,
 					mob_model_psd_of(&p, omega, p.K, b.val), 0,
 					1e-14, 0);
@@ -380,21 +400,16 @@ START_TEST(test_unsteady_psd_wall_far)
 		return;
 	for (int d = 0; d < 2; d++)
 		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
-			double omega = 2 * M_PI * f[i];
-			mob_cresult w;
 			mob_psd e, o;
+			double re_m, re_w;
 			char what[64];
 
-			ck_assert_int_eq(mob_model_psd_cached(&p, (mob_dir)d, omega, p.K,
-							      UNSTEADY_EXACT, NULL, &e), 0);
-			ck_assert_int_eq(mob_model_psd(&p, (mob_dir)d, omega, p.K,
-						       MOB_UNSTEADY, &o), 0);
-			ck_assert_int_eq(mob_wall_unsteady_mobility(&p, (mob_dir)d, omega,
-								    MOB_UNSTEADY, &w), 0);
+			psd_exact_and_first(&p, (mob_dir)d, 2 * M_PI * f[i], &e, &o,
+					    &re_m, &re_w);
 			snprintf(what, sizeof what, "wall far psd %s f=%g",
 				 d ? "perp" : "par", f[i]);
 			ok &= psd_within(what, e.psd.val, e.psd.err, o.psd.val, dm,
-					 creal(w.val) - dm);
+					 re_w - dm);
 			ok &= e.psd_wall == e.psd.val;	/* the same solve */
 		}
 	ck_assert_msg(ok, "wall far field unsteady psd");
