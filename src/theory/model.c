@@ -254,9 +254,9 @@ static int exact_parts(const mob_params *p, mob_dir dir, const mob_groups *g,
 
 /* The mobility with the unsteady parts asked for relative accuracy tol;
  * at order=exact the parts' own solutions only with with_parts. */
-static int mobility_at(const mob_params *p, mob_dir dir, double omega,
-		       mob_model_kind model, double tol, int with_parts,
-		       mob_exact_cache *cache, mob_mobility *out)
+static int mobility_with(const mob_params *p, mob_dir dir, double omega,
+			 mob_model_kind model, double tol, int with_parts,
+			 mob_exact_cache *cache, mob_mobility *out)
 {
 	mob_groups g;
 	int status;
@@ -300,19 +300,25 @@ mob_cresult mob_model_mobility_ratio_e(const mob_mobility *m)
 	return r;
 }
 
+/* The same with every column. */
+static int mobility_at(const mob_params *p, mob_dir dir, double omega,
+		       mob_model_kind model, double tol, mob_exact_cache *cache,
+		       mob_mobility *out)
+{
+	return mobility_with(p, dir, omega, model, tol, 1, cache, out);
+}
+
 int mob_model_mobility(const mob_params *p, mob_dir dir, double omega,
 		       mob_model_kind model, mob_mobility *out)
 {
-	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, 1, NULL,
-			   out);
+	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, NULL, out);
 }
 
 int mob_model_mobility_cached(const mob_params *p, mob_dir dir, double omega,
 			      mob_model_kind model, mob_exact_cache *cache,
 			      mob_mobility *out)
 {
-	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, 1, cache,
-			   out);
+	return mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, cache, out);
 }
 
 double complex mob_model_mobility_ratio(const mob_mobility *m, double *err)
@@ -392,7 +398,7 @@ static int fdt_membrane(double omega, void *vctx, double complex *m,
 	const fdt_ctx *c = vctx;
 	mob_mobility mob;
 	int status = mobility_at(c->p, c->dir, omega, MOB_UNSTEADY,
-				 MOB_UNSTEADY_TOL, 1, NULL, &mob);
+				 MOB_UNSTEADY_TOL, NULL, &mob);
 
 	if (status)
 		return status;
@@ -1040,8 +1046,8 @@ int mob_model_psd_cached(const mob_params *p, mob_dir dir, double omega,
 	if (!(omega > 0) || isinf(omega) || !(K >= 0) || isinf(K))
 		return GSL_EDOM;
 	/* order=exact: the whole correction alone (psd has no part columns) */
-	status = mobility_at(p, dir, omega, model, MOB_UNSTEADY_TOL, 0, cache,
-			     &mob);
+	status = mobility_with(p, dir, omega, model, MOB_UNSTEADY_TOL, 0, cache,
+			       &mob);
 	if (status)
 		return status;
 	out->psd.val = mob_model_psd_err(p, omega, K,
