@@ -294,10 +294,7 @@ static int inertia_holds(const mob_params *p, const mob_request *rq,
 }
 
 /* One set: the zero-frequency value, then with inertia the frequencies
- * the request evaluates.  Not those of order=exact: the exact solution
- * of a passive system is passive (tests/test_exact_unsteady.c checks Re
- * mu > 0 over the solver's reach), and its frequencies cost a solve each
- * (40-70 ms), which the guard would spend again beside the rows. */
+ * the request evaluates (not at order=exact: guard.h). */
 static int set_holds(const mob_params *p, const mob_request *rq,
 		     const char *where, char *msg, size_t n)
 {

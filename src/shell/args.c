@@ -169,7 +169,7 @@ static const mob_option_spec order_spec = {
 /* the same for a quantity that also computes order=exact (MOB_QOPT_EXACT) */
 static const mob_option_spec order_exact_spec = {
 	"order", MOB_OPT_CHOICE, order_exact_names, MOB_DIM_NONE, "1",
-	"order in R/z0: 1 (point force, the paper), 3 (Faxen terms of one reflection; right to (R/z0)^3) or 5 (with the second reflection's (R/z0)^4 and the (R/z0)^5 term; right to (R/z0)^5), steady model only; exact (the converged finite-size solver, z0 >= 1.05R: steady, with tension and surface viscosity; or unsteady, elastic membrane: mobility and friction up to sigma = 10, msd, vacf, td and minalpha through a table to sigma = 10 with a bounded tail beyond)",
+	"order in R/z0: 1 (point force, the paper), 3 (Faxen terms of one reflection; right to (R/z0)^3) or 5 (with the second reflection's (R/z0)^4 and the (R/z0)^5 term; right to (R/z0)^5), steady model only; exact (the converged finite-size solver, z0 >= 1.05R: steady, with tension and surface viscosity; or unsteady, elastic membrane: mobility, friction and psd up to sigma = 10, msd, vacf, td and minalpha through a table to sigma = 10 with a bounded tail beyond)",
 	Q_ORDER };
 static const mob_option_spec bending_spec = {
 	"bending", MOB_OPT_CHOICE, bending_names, MOB_DIM_NONE, "exact",
@@ -305,6 +305,21 @@ static int check_range(const mob_qparse *qp, mob_error *e)
 	return 0;
 }
 
+/* The quantities whose row takes order=exact with model=unsteady, as
+ * "a, b, c", for the refusal of the others. */
+static void exact_unsteady_names(char *buf, size_t n)
+{
+	int nq;
+	const mob_quantity_desc *qs = mob_quantity_table(&nq);
+	size_t used = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; i < nq && used < n; i++)
+		if (qs[i].options & MOB_QOPT_EXACT_UNSTEADY)
+			used += (size_t)snprintf(buf + used, n - used, "%s%s",
+						 used ? ", " : "", qs[i].name);
+}
+
 /* Terms beyond first order exist for the steady model only (order.h);
  * order=exact also with fluid inertia for the quantities whose row says
  * so (exact_unsteady.h), with the exact bulk it is built on. */
@@ -312,16 +327,19 @@ static int check_order(const mob_qparse *qp, mob_error *e)
 {
 	const mob_word *w = qp->order_word;
 	const mob_quantity_desc *qd = mob_quantity_of(qp->rq.q);
+	char names[256];
 
 	if (!w || mob_model_order(qp->rq.model) == 1 ||
 	    !mob_model_has_inertia(qp->rq.model))
 		return 0;
 	if (mob_model_is_exact(qp->rq.model) &&
-	    !(qd->options & MOB_QOPT_EXACT_UNSTEADY))
+	    !(qd->options & MOB_QOPT_EXACT_UNSTEADY)) {
+		exact_unsteady_names(names, sizeof names);
 		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
 				    strlen(w->value),
-				    "%s with model=unsteady: %s has no exact unsteady solution yet (the unsteady solver serves mobility and friction only); use model=steady, or order=1",
-				    w->text, qd->name);
+				    "%s with model=unsteady: %s has no exact unsteady solution yet (the unsteady solver serves %s only); use model=steady, or order=1",
+				    w->text, qd->name, names);
+	}
 	if (mob_model_is_exact(qp->rq.model) && mob_model_paper_bulk(qp->rq.model))
 		return mob_error_at(e, MOB_ERR_COMMAND, w->value_off,
 				    strlen(w->value),
