@@ -568,7 +568,8 @@ END_TEST
 /* Far field: at z0 = 100 R (eps = 0.01) the exact VACF equals first
  * order (parts.h's closed forms) up to the eps^3 terms, that is within
  * 3 eps^2 of first order's eps-sized value (measured: 0.006 to 1.9
- * eps^2), from 1 us to 1 s, both directions. */
+ * eps^2), from 1 us to 1 s, both directions; so does each part's
+ * column (that part's own exact VACF). */
 START_TEST(test_vacf_far_field)
 {
 	mob_params p = mob_params_default();
@@ -593,6 +594,22 @@ START_TEST(test_vacf_far_field)
 			/* err: the table's slope err (an absolute ~1e-10
 			 * per ln omega) over phi, which falls 1e5 times */
 			ok &= e.phi.err < 1e-4 * fabs(e.phi.val);
+			/* each part's own exact VACF is first order's part
+			 * within the same 3 eps^2 (measured 1.2 eps^2 at 30R),
+			 * plus the total's absolute err in scaled units (a
+			 * part table has the same slope err) */
+			for (int i = 0; i < e.nparts; i++) {
+				double to_scaled = fabs(e.scaled / e.phi.val);
+
+				snprintf(what, sizeof what,
+					 "far field vacf %s part %d t=%g",
+					 d ? "perp" : "par", i, t);
+				ok &= tol_check(what, e.scaled_part[i],
+						f.scaled_part[i],
+						e.phi.err * to_scaled,
+						3 * eps * eps,
+						e.phi.err * to_scaled);
+			}
 		}
 	mob_exact_cache_free(cache);
 	ck_assert_msg(ok, "far field");

@@ -846,7 +846,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", SCALED_VACF, SCALED_VACF, 1, NULL, NULL,
 		mob_refrow_vacf, NULL, 0, 0, vacf_bench,
-		.no_exact_parts = "each part's own exact VACF would cost a table of its own" },
+		.no_exact_parts = "with fluid inertia each part's own exact VACF would cost a table of its own, ~3-5 s of solves" },
 	[MOB_Q_PSD] = {
 		MOB_Q_PSD, "psd",
 		"power spectral density of a trapped bead, with bulk and hard-wall references",

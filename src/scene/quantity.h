@@ -122,8 +122,8 @@ typedef struct mob_quantity_desc {
 	/* why it has no surface viscosity (viscous.h), for the refusal
 	 * (NULL: it has) */
 	const char *no_viscosity;
-	/* why its part columns are nan at order=exact, for the refusal of
-	 * part= there (NULL: it has them) */
+	/* why its part columns are nan at order=exact with model=unsteady,
+	 * for the refusal of part= there (NULL: it has them) */
 	const char *no_exact_parts;
 } mob_quantity_desc;
 

@@ -956,12 +956,12 @@ static int check_applies(const mob_quantity_desc *qd, int scan,
 					    "%s %s", w->text, why);
 	}
 	if (qd && qd->no_exact_parts && mob_model_is_exact(ps->rq.model) &&
-	    option_word(pw, P_PART) &&
+	    mob_model_has_inertia(ps->rq.model) && option_word(pw, P_PART) &&
 	    (ps->show & (MOB_SHOW_SHEAR | MOB_SHOW_BENDING))) {
 		const mob_word *w = option_word(pw, P_PART);
 
 		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
-				    "%s: %s has no parts at order=exact (%s); use part=total or order=1",
+				    "%s: %s has no parts at order=exact with model=unsteady (%s); use part=total, model=steady or order=1",
 				    w->text, qd->name, qd->no_exact_parts);
 	}
 	return qd && option_word(pw, P_REF)

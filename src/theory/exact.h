@@ -272,6 +272,11 @@ typedef struct mob_exact_table {
 } mob_exact_table;
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t);
+/* The same for one part of parts.h alone (its kernels, the others
+ * dropped: mobility's part columns at order=exact); NULL: the whole
+ * membrane.  GSL_EDOM also for a part the solver does not know. */
+int mob_exact_table_build_part(const mob_params *p, mob_dir dir,
+			       const char *part, mob_exact_table *t);
 
 /* The slowest and fastest kernel rates of the set that the table spans
  * (1/T_s, 1/T_l, 1/T_b, 1/T_t; the viscous 1/T_vs, 1/T_va widen lo
@@ -321,5 +326,10 @@ int mob_exact_table_vacf_e(const mob_exact_table *t, double time, double tol,
 int mob_exact_cache_table(mob_exact_cache *c, const mob_params *p,
 			  mob_dir dir, mob_exact_table *own,
 			  const mob_exact_table **t);
+/* The same for one part alone (mob_exact_table_build_part; part one of
+ * parts.h's names, compared by content). */
+int mob_exact_cache_part_table(mob_exact_cache *c, const mob_params *p,
+			       mob_dir dir, const char *part,
+			       mob_exact_table *own, const mob_exact_table **t);
 
 #endif

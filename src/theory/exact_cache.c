@@ -2,6 +2,7 @@
  * command (mob_exact_cache): one context per (direction, h, L), built at
  * first use and shared read-only by the threads that evaluate rows. */
 #include <stdlib.h>
+#include <string.h>
 #include <threads.h>
 #include <gsl/gsl_errno.h>
 #include "exact.h"
@@ -22,6 +23,7 @@ struct mob_exact_cache {
 	int nt;
 	struct table_slot {
 		int inertia;
+		const char *part;	/* steady: one part alone, or NULL */
 		mob_params p;
 		mob_dir dir;
 		mob_exact_table steady;
@@ -113,14 +115,21 @@ static int slot_build(struct table_slot *s)
 {
 	return s->inertia
 		? mob_exact_inertia_table_build(&s->p, s->dir, &s->with_inertia)
-		: mob_exact_table_build(&s->p, s->dir, &s->steady);
+		: mob_exact_table_build_part(&s->p, s->dir, s->part,
+					     &s->steady);
 }
 
-/* The slot of (inertia, p, dir) in c, built when there is none (NULL,
- * status 0, when the slots are full).  A table depends on every
+static int same_part(const char *a, const char *b)
+{
+	return a == b || (a && b && !strcmp(a, b));
+}
+
+/* The slot of (inertia, part, p, dir) in c, built when there is none
+ * (NULL, status 0, when the slots are full).  A table depends on every
  * parameter that enters the kernels, so the key is the whole set. */
-static int cached_table(mob_exact_cache *c, int inertia, const mob_params *p,
-			mob_dir dir, const struct table_slot **t)
+static int cached_table(mob_exact_cache *c, int inertia, const char *part,
+			const mob_params *p, mob_dir dir,
+			const struct table_slot **t)
 {
 	int i = -1, status = GSL_SUCCESS;
 
@@ -128,12 +137,14 @@ static int cached_table(mob_exact_cache *c, int inertia, const mob_params *p,
 	mtx_lock(&c->lock);
 	for (int k = 0; k < c->nt && i < 0; k++)
 		if (c->table[k].inertia == inertia && c->table[k].dir == dir &&
+		    same_part(c->table[k].part, part) &&
 		    mob_params_equal(&c->table[k].p, p))
 			i = k;
 	if (i < 0 && c->nt < SLOTS) {
 		struct table_slot *s = &c->table[c->nt];
 
 		s->inertia = inertia;
+		s->part = part;
 		s->p = *p;
 		s->dir = dir;
 		status = slot_build(s);
@@ -146,22 +157,29 @@ static int cached_table(mob_exact_cache *c, int inertia, const mob_params *p,
 	return status;
 }
 
-int mob_exact_cache_table(mob_exact_cache *c, const mob_params *p,
-			  mob_dir dir, mob_exact_table *own,
-			  const mob_exact_table **t)
+int mob_exact_cache_part_table(mob_exact_cache *c, const mob_params *p,
+			       mob_dir dir, const char *part,
+			       mob_exact_table *own, const mob_exact_table **t)
 {
 	const struct table_slot *s;
 	int status;
 
 	if (c) {
-		status = cached_table(c, 0, p, dir, &s);
+		status = cached_table(c, 0, part, p, dir, &s);
 		*t = s ? &s->steady : NULL;
 		if (status || *t)
 			return status;
 	}
-	status = mob_exact_table_build(p, dir, own);
+	status = mob_exact_table_build_part(p, dir, part, own);
 	*t = status ? NULL : own;
 	return status;
+}
+
+int mob_exact_cache_table(mob_exact_cache *c, const mob_params *p,
+			  mob_dir dir, mob_exact_table *own,
+			  const mob_exact_table **t)
+{
+	return mob_exact_cache_part_table(c, p, dir, NULL, own, t);
 }
 
 int mob_exact_cache_inertia_table(mob_exact_cache *c, const mob_params *p,
@@ -172,7 +190,7 @@ int mob_exact_cache_inertia_table(mob_exact_cache *c, const mob_params *p,
 	int status;
 
 	if (c) {
-		status = cached_table(c, 1, p, dir, &s);
+		status = cached_table(c, 1, NULL, p, dir, &s);
 		*t = s ? &s->with_inertia : NULL;
 		if (status || *t)
 			return status;

@@ -40,16 +40,37 @@ void mob_exact_rates(const mob_params *p, double *lo, double *hi)
 	add_slow_rate(mob_T_va(p), lo);
 }
 
-/* Re Delta mu/mu0 of the solver at omega. */
-static int re_delta(const mob_params *p, const mob_exact_ctx *c, double omega,
-		    double *re, double *err)
+/* Keeps in k only the kernels of part (parts.h; NULL: all of them). */
+static int select_part(const mob_params *p, const char *part,
+		       mob_exact_kernels *k)
+{
+	mob_groups g;
+	mob_exact_kernels kp;
+	int status;
+
+	if (!part)
+		return GSL_SUCCESS;
+	mob_groups_at(p, 1, 0, &g);
+	status = mob_exact_kernels_of_part(&g, part, &kp);
+	k->area = kp.area;
+	k->shear = kp.shear;
+	k->bend = kp.bend;
+	return status;
+}
+
+/* Re Delta mu/mu0 of the solver at omega, with part's kernels. */
+static int re_delta(const mob_params *p, const char *part,
+		    const mob_exact_ctx *c, double omega, double *re,
+		    double *err)
 {
 	mob_exact_kernels k;
 	mob_cresult r;
 	int status;
 
 	mob_exact_kernels_at(p, omega, &k);
-	status = mob_exact_delta_e(c, &k, &r);
+	status = select_part(p, part, &k);
+	if (!status)
+		status = mob_exact_delta_e(c, &k, &r);
 	*re = creal(r.val);
 	*err = r.err_re;
 	return status;
@@ -58,8 +79,8 @@ static int re_delta(const mob_params *p, const mob_exact_ctx *c, double omega,
 /* Re Delta mu/mu0 as omega -> inf (mob_exact_kernels_high_frequency):
  * 0 when every kernel vanishes there (an elastic membrane), else the
  * solver's value with the hard parts and viscous plateaus left. */
-static int re_high_frequency(const mob_params *p, const mob_exact_ctx *c,
-			     double *re)
+static int re_high_frequency(const mob_params *p, const char *part,
+			     const mob_exact_ctx *c, double *re)
 {
 	mob_groups g;
 	mob_exact_kernels k;
@@ -72,7 +93,9 @@ static int re_high_frequency(const mob_params *p, const mob_exact_ctx *c,
 	if (status || (isinf(creal(k.beta)) && isinf(creal(k.beta_t)) &&
 		       isinf(k.beta_b)))
 		return status;
-	status = mob_exact_delta_e(c, &k, &r);
+	status = select_part(p, part, &k);
+	if (!status)
+		status = mob_exact_delta_e(c, &k, &r);
 	*re = creal(r.val);
 	return status;
 }
@@ -260,6 +283,7 @@ int mob_exact_table_fill(mob_exact_table *t, mob_exact_table_value f,
 /* The set and the solver's projections: what steady_value reads. */
 struct steady_ctx {
 	const mob_params *p;
+	const char *part;
 	mob_exact_ctx c;
 };
 
@@ -269,10 +293,16 @@ static int steady_value(double omega, const void *ctx, double *re,
 {
 	const struct steady_ctx *s = ctx;
 
-	return re_delta(s->p, &s->c, omega, re, err);
+	return re_delta(s->p, s->part, &s->c, omega, re, err);
 }
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
+{
+	return mob_exact_table_build_part(p, dir, NULL, t);
+}
+
+int mob_exact_table_build_part(const mob_params *p, mob_dir dir,
+			       const char *part, mob_exact_table *t)
 {
 	struct steady_ctx s;
 	double lo, hi, h = p->z0 / p->R, e;
@@ -289,16 +319,17 @@ int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
 	t->npieces = (int)(t->u_hi - t->u_lo);
 	t->nc = NC;
 	s.p = p;
+	s.part = part;
 	status = mob_exact_ctx_init(&s.c, dir, h);
 	if (status)
 		return status;
-	status = re_delta(p, &s.c, 0, &t->re_zero, &e);
+	status = re_delta(p, part, &s.c, 0, &t->re_zero, &e);
 	if (!status)
 		status = mob_exact_table_fill(t, steady_value, &s);
 	if (!status)
-		status = re_delta(p, &s.c, pow(10, t->u_hi), &t->re_hi, &e);
+		status = re_delta(p, part, &s.c, pow(10, t->u_hi), &t->re_hi, &e);
 	if (!status)
-		status = re_high_frequency(p, &s.c, &t->re_inf);
+		status = re_high_frequency(p, part, &s.c, &t->re_inf);
 	mob_exact_ctx_free(&s.c);
 	if (status)
 		mob_exact_table_free(t);

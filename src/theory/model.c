@@ -842,15 +842,17 @@ int mob_model_vacf_order(const mob_params *p, mob_dir dir, double t,
 }
 
 /* order=exact, steady: phi/D0 through the FDT of the tabulated exact Re
- * Delta mu's slope (exact_table.c); a set without time scales (the wall
- * preset) has a constant mu, whose VACF at t > 0 is 0 (all of it in the
- * delta at 0). */
-static int exact_steady_vacf(const mob_params *p, mob_dir dir, double t,
+ * Delta mu's slope (exact_table.c) of the whole membrane (part NULL) or
+ * one part alone; a set without time scales (the wall preset) has a
+ * constant mu, whose VACF at t > 0 is 0 (all of it in the delta at 0). */
+static int exact_steady_vacf(const mob_params *p, mob_dir dir,
+			     const char *part, double t,
 			     mob_exact_cache *cache, mob_result *phi)
 {
 	mob_exact_table own;
 	const mob_exact_table *table;
-	int status = mob_exact_cache_table(cache, p, dir, &own, &table);
+	int status = mob_exact_cache_part_table(cache, p, dir, part, &own,
+						&table);
 
 	*phi = (mob_result){ 0, 0 };
 	if (status == GSL_EDOM && p->z0 / p->R >= MOB_EXACT_H_MIN)
@@ -886,27 +888,51 @@ static int exact_inertia_vacf(const mob_params *p, mob_dir dir, double t,
 	return status;
 }
 
+/* The parts' scaled columns at order=exact: each part's own exact VACF
+ * (that part's kernels alone, as mobility's part columns), a steady
+ * table each (~50-150 ms at 1.53R); with fluid inertia NaN, where each
+ * table would cost ~3-5 s of solves. */
+static int exact_vacf_parts(const mob_params *p, mob_dir dir, double t,
+			    mob_model_kind model, mob_exact_cache *cache,
+			    double scale, mob_vacf *out)
+{
+	int n, status = GSL_SUCCESS;
+	const mob_part *parts = mob_parts(dir, &n);
+
+	out->nparts = n;
+	for (int i = 0; i < n; i++) {
+		mob_result phi = { NAN, 0 };
+
+		if (!mob_model_has_inertia(model)) {
+			status = exact_steady_vacf(p, dir, parts[i].name, t,
+						   cache, &phi);
+			if (status && status != GSL_ETOL)
+				return status;
+		}
+		out->scaled_part[i] = -phi.val * scale;
+	}
+	return GSL_SUCCESS;
+}
+
 /* order=exact: phi = D0 times the exact VACF per D0, err the FDT's with
- * the table's (GSL_ETOL leaves the value and its honest err).  The parts'
- * columns are NaN: each part's own exact solution would cost a table of
- * its own. */
+ * the table's (GSL_ETOL leaves the value and its honest err), and the
+ * parts' columns (exact_vacf_parts). */
 static int vacf_exact(const mob_params *p, mob_dir dir, double t,
 		      mob_model_kind model, mob_exact_cache *cache,
 		      mob_vacf *out)
 {
 	double D0 = mob_D0(p), scale = vacf_scale(p);
 	mob_result phi;
-	int n, status;
+	int status;
 
-	mob_parts(dir, &n);
 	status = mob_model_has_inertia(model)
 			 ? exact_inertia_vacf(p, dir, t, cache, &phi)
-			 : exact_steady_vacf(p, dir, t, cache, &phi);
+			 : exact_steady_vacf(p, dir, NULL, t, cache, &phi);
 	if (status && status != GSL_ETOL)
 		return status;
-	out->nparts = n;
-	for (int i = 0; i < n; i++)
-		out->scaled_part[i] = NAN;
+	status = exact_vacf_parts(p, dir, t, model, cache, scale, out);
+	if (status)
+		return status;
 	out->phi.val = D0 * phi.val;
 	out->phi.err = subnormal_floor(out->phi.val,
 				       D0 * phi.err + D0T_ROUNDING *

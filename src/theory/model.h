@@ -225,8 +225,9 @@ int mob_model_vacf_of(const mob_params *p, mob_dir dir, double t,
  * of the slope of the exact Re Delta mu(omega) tabulated once per set in
  * cache (exact.h; NULL: per call), steady or with fluid inertia
  * (exact_unsteady.h's table, the bulk's VACF in closed form added): err
- * the FDT's (1e-8 relative) with the table's; scaled_part NaN (no part's
- * own exact VACF); the steady wall preset's phi is 0 at t > 0. */
+ * the FDT's (1e-8 relative) with the table's; scaled_part each part's own
+ * exact VACF (a steady table each; NaN with fluid inertia); the steady
+ * wall preset's phi is 0 at t > 0. */
 int mob_model_vacf_cached(const mob_params *p, mob_dir dir, double t,
 			  mob_bending_kind bending, mob_model_kind model,
 			  mob_exact_cache *cache, mob_vacf *out);
