@@ -6,7 +6,9 @@
  *   over 12 decades of t/tau;
  * - the exact bulk with fluid and particle inertia against Hinch's
  *   closed form (bulk.h, mob_bulk_time_e: good to 1e-11, ~1e-14 at short
- *   and long times) from 1e-3 to 1e6 tau_m.
+ *   and long times) from 1e-3 to 1e6 tau_m;
+ * - the VACF's cosine route against Debye's exponential, with a hard
+ *   part's constant left out (test_vacf_debye states its tolerance).
  * Tolerance: the route's own err, which must bound the observed error
  * (honest), and 1e-12 relative for m = 1 and Debye (the panels are
  * analytic-integrand Gauss rules, ~1e-15; the asymptotic tail's next term
@@ -104,6 +106,50 @@ START_TEST(test_bulk_closed_form)
 }
 END_TEST
 
+/* The VACF of a Debye mobility m = 1 - b - a/(1 + i omega tau) is
+ * phi/D0 = -(a/tau) e^{-t/tau} at t > 0; 1 - b (m_inf) is the delta at 0
+ * (b = 0.3: a hard part's constant).  From 1e-6 to 10 tau: 1e-10 of
+ * a/tau (the Gauss rules on an analytic integrand are ~1e-15 and the
+ * tail's next term ~1e-14, but Re m - m_inf keeps Re m's rounding, ~1e-16
+ * where the true G is ~0, and at t << tau the integral is small, ~t/tau:
+ * 3.8e-11 observed at 1e-6 tau, 3e-10 estimated), and the route's err
+ * honest there. */
+typedef struct debye_hard {
+	double a, b, tau;
+} debye_hard;
+
+static int mob_debye_hard(double w, void *vctx, double complex *m,
+			  double *err)
+{
+	const debye_hard *d = vctx;
+
+	*m = 1 - d->b - d->a / (1 + I * w * d->tau);
+	*err = 0;
+	return GSL_SUCCESS;
+}
+
+START_TEST(test_vacf_debye)
+{
+	debye_hard d = { 0.4, 0.3, 2.0 };
+	int bad = 0;
+
+	for (double y = 1e-6; y <= 20; y *= 10) {	/* to 10 tau */
+		double t = y * d.tau, want = -(d.a / d.tau) * exp(-y);
+		mob_result phi;
+		char what[64];
+
+		ck_assert_int_eq(mob_fdt_panels_vacf_e(mob_debye_hard, &d, t,
+						       1 - d.b, &phi),
+				 GSL_SUCCESS);
+		snprintf(what, sizeof what, "debye vacf at t/tau %g", y);
+		bad += !tol_check(what, phi.val, want, phi.err, 0,
+				  1e-10 * d.a / d.tau);
+		bad += !tol_err_honest(what, phi.val, want, phi.err);
+	}
+	ck_assert_int_eq(bad, 0);
+}
+END_TEST
+
 START_TEST(test_refusals)
 {
 	debye d = { 0, 1 };
@@ -113,6 +159,10 @@ START_TEST(test_refusals)
 	ck_assert_int_eq(mob_fdt_panels_e(mob_debye, &d, INFINITY, &r, NULL),
 			 GSL_EDOM);
 	ck_assert_int_eq(mob_fdt_panels_e(NULL, &d, 1, &r, NULL), GSL_EDOM);
+	ck_assert_int_eq(mob_fdt_panels_vacf_e(mob_debye, &d, 0, 1, &r),
+			 GSL_EDOM);
+	ck_assert_int_eq(mob_fdt_panels_vacf_e(mob_debye, &d, 1, NAN, &r),
+			 GSL_EDOM);
 }
 END_TEST
 
@@ -124,6 +174,7 @@ static Suite *panels_suite(void)
 	tcase_set_timeout(tc, 120);
 	tcase_add_test(tc, test_debye);
 	tcase_add_test(tc, test_bulk_closed_form);
+	tcase_add_test(tc, test_vacf_debye);
 	tcase_add_test(tc, test_refusals);
 	suite_add_tcase(s, tc);
 	return s;

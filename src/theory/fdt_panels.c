@@ -205,20 +205,138 @@ static int run(route *r, mob_result *ratio, mob_result *alpha)
 	return GSL_SUCCESS;
 }
 
+/* ---- the VACF: a cosine transform ----------------------------------------- */
+
+/* The cosine integral of G = F - m_inf and what bounds its error. */
+typedef struct cosine_sum {
+	double v;	/* the integral */
+	double err;	/* rule, callback and tail errors */
+	double abs;	/* sum of |terms|, for the rounding */
+} cosine_sum;
+
+/* int_a^b G cos u du by one rule (in v = ln u when in_log); the
+ * callback's err under |cos u| into *err, the sum of |terms| into *abs. */
+static double cosine_rule(route *r, const gsl_integration_glfixed_table *tab,
+			  double m_inf, double a, double b, int in_log,
+			  double *err, double *abs)
+{
+	double sum = 0;
+
+	*err = *abs = 0;
+	for (size_t i = 0; i < tab->n; i++) {
+		double v, w, e, u, G;
+
+		gsl_integration_glfixed_point(a, b, i, &v, &w, tab);
+		u = in_log ? exp(v) : v;
+		if (in_log)
+			w *= u;
+		G = F_at(r, u, &e) - m_inf;
+		sum += w * G * cos(u);
+		*err += w * e * fabs(cos(u));
+		*abs += fabs(w * G * cos(u));
+	}
+	return sum;
+}
+
+/* Adds one panel: the 12-node value, the 10-node difference as its bound. */
+static void cosine_panel(route *r, cosine_sum *s, double m_inf, double a,
+			 double b, int in_log)
+{
+	double e10, a10, e12, a12;
+	double v10 = cosine_rule(r, r->lo, m_inf, a, b, in_log, &e10, &a10);
+	double v12 = cosine_rule(r, r->hi, m_inf, a, b, in_log, &e12, &a12);
+
+	s->v += v12;
+	s->err += fabs(v12 - v10) + e12;
+	s->abs += a12;
+}
+
+/* int_A^inf G cos u du = -G'(A) + G'''(A) - ... (sin A = 0, cos A = 1),
+ * the derivatives by the seven-point differences of oscillatory_tail. */
+static void cosine_tail(route *r, cosine_sum *s, double m_inf, double A)
+{
+	static const double d1[7] = { -1, 9, -45, 0, 45, -9, 1 };	/* /60 */
+	static const double d3[7] = { 1, -8, 13, 0, -13, 8, -1 };	/* /8 */
+	double h = A / 100, g1 = 0, g3 = 0, emax = 0;
+
+	for (int k = 0; k < 7; k++) {
+		double e, G = F_at(r, A + (k - 3) * h, &e) - m_inf;
+
+		g1 += d1[k] * G;
+		g3 += d3[k] * G;
+		emax = fmax(emax, e);
+	}
+	g1 /= 60 * h;
+	g3 /= 8 * h * h * h;
+	s->v += -g1 + g3;
+	/* the next term, G^(5) ~ (n+3)(n+4)/A^2 times G''' for G ~ u^-n
+	 * (n = 2 beyond the kernels: 30/A^2), the differences' own error, and
+	 * the callback's err (smooth on the scale of A: its slope ~ err/A) */
+	s->err += fabs(g3) * (42 / (A * A) + 1e-2) + 2 * emax / A;
+	s->abs += fabs(g1) + fabs(g3);
+}
+
+static int run_cosine(route *r, double m_inf, mob_result *phi)
+{
+	cosine_sum s = { 0 };
+	double A = 2 * M_PI * K_PERIODS, e0, G0, Glo;
+
+	/* [0, U0]: cos u = 1 to O(U0^2); G's change below U0 bounded by its
+	 * change over three decades, as in run */
+	G0 = F_at(r, U0, &e0) - m_inf;
+	Glo = F_at(r, U0 * 1e-3, &e0) - m_inf;
+	s.v = G0 * U0;
+	s.err = (fabs(G0 - Glo) + e0) * U0;
+	s.abs = fabs(s.v);
+	for (double v = log(U0); v < log(M_PI) && !r->status; v += 1)
+		cosine_panel(r, &s, m_inf, v, fmin(v + 1, log(M_PI)), 1);
+	for (int k = 1; k < 2 * K_PERIODS && !r->status; k++)
+		cosine_panel(r, &s, m_inf, k * M_PI, (k + 1) * M_PI, 0);
+	cosine_tail(r, &s, m_inf, A);
+	if (r->status)
+		return r->status;
+	phi->val = 2 / (M_PI * r->t) * s.v;
+	phi->err = 2 / (M_PI * r->t) * (s.err + 8 * MOB_EPS * s.abs) +
+		   MOB_EPS * fabs(phi->val);
+	return GSL_SUCCESS;
+}
+
+/* Runs the MSD's integrals (cosine 0) or the VACF's between the
+ * allocation and the release of the two Gauss-Legendre tables. */
+static int with_tables(route *r, int cosine, double m_inf, mob_result *a,
+		       mob_result *b)
+{
+	int st;
+
+	r->lo = gsl_integration_glfixed_table_alloc(10);
+	r->hi = gsl_integration_glfixed_table_alloc(12);
+	if (!r->lo || !r->hi)
+		st = GSL_ENOMEM;
+	else
+		st = cosine ? run_cosine(r, m_inf, a) : run(r, a, b);
+	if (r->lo)
+		gsl_integration_glfixed_table_free(r->lo);
+	if (r->hi)
+		gsl_integration_glfixed_table_free(r->hi);
+	return st;
+}
+
+int mob_fdt_panels_vacf_e(mob_fdt_mobility f, void *ctx, double t,
+			  double m_inf, mob_result *phi)
+{
+	route r = { f, ctx, t, 0, NULL, NULL };
+
+	if (!f || !phi || !(t > 0) || !isfinite(t) || !isfinite(m_inf))
+		return GSL_EDOM;
+	return with_tables(&r, 1, m_inf, phi, NULL);
+}
+
 int mob_fdt_panels_e(mob_fdt_mobility f, void *ctx, double t,
 		     mob_result *ratio, mob_result *alpha)
 {
 	route r = { f, ctx, t, 0, NULL, NULL };
-	int st;
 
 	if (!f || !ratio || !(t > 0) || !isfinite(t))
 		return GSL_EDOM;
-	r.lo = gsl_integration_glfixed_table_alloc(10);
-	r.hi = gsl_integration_glfixed_table_alloc(12);
-	st = r.lo && r.hi ? run(&r, ratio, alpha) : GSL_ENOMEM;
-	if (r.lo)
-		gsl_integration_glfixed_table_free(r.lo);
-	if (r.hi)
-		gsl_integration_glfixed_table_free(r.hi);
-	return st;
+	return with_tables(&r, 0, 0, ratio, alpha);
 }

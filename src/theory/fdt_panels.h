@@ -1,5 +1,5 @@
 /* fdt_panels.h - a second route to the FDT integrals of fdt.h, for
- * `verify msd model=unsteady`: the same two integrals (u = omega t,
+ * `verify msd model=unsteady` and order=exact: the same two integrals (u = omega t,
  * F(u) = Re m(u/t))
  *
  *   C = int_0^inf F (1 - cos u)/u^2 du,  S = int_0^inf F sin u/u du,
@@ -37,5 +37,24 @@
 
 int mob_fdt_panels_e(mob_fdt_mobility f, void *ctx, double t,
 		     mob_result *ratio, mob_result *alpha);
+
+/* The VACF per D0 for `verify vacf order=exact`, the cosine transform of
+ * the mobility itself (not fdt.c's sine transform of its slope):
+ *
+ *   phi(t)/D0 = (2/pi) int_0^inf (Re m(omega) - m_inf) cos(omega t) domega
+ *             = (2/(pi t)) int_0^inf G cos u du,  G(u) = F(u) - m_inf,
+ *
+ * m_inf the limit of Re m at high frequency, whose delta at t = 0 is not
+ * phi(t > 0) (the bulk's 1 and a hard part's constant).  The same panels
+ * as above on [0, 64 pi]; beyond, -G'(A) + G'''(A), which needs G -> 0
+ * smoothly (G ~ omega^-2 beyond a membrane's kernels).  err: the rules'
+ * differences, the callback's err under |cos u|, the tail's next term,
+ * and the rounding of the sum of |terms| (the oscillating panels cancel
+ * where G is flat over them, at t beyond the slowest time scale).
+ * ~2000 callback evaluations.  GSL_EDOM for t not positive or not
+ * finite, m_inf not finite, f or phi NULL; the callback's status;
+ * GSL_ERANGE for a non-finite Re m. */
+int mob_fdt_panels_vacf_e(mob_fdt_mobility f, void *ctx, double t,
+			  double m_inf, mob_result *phi);
 
 #endif
