@@ -13,6 +13,7 @@
 #include "refrows.h"
 #include "exact.h"
 #include "exact_unsteady.h"
+#include "fdt_panels.h"
 #include "rotation_td.h"
 #include "timedomain.h"
 #include "wall_exact.h"
@@ -961,6 +962,122 @@ static int ref_vacf_parts(arb_ptr out, const mob_ref_part *parts, int n,
 	return status;
 }
 
+/* ---- order=exact in the time domain -------------------------------------- */
+
+/* What the reference FDT integrates: base + Delta mu/mu0 (R/z0 included)
+ * of exact.h's reference route (degree L + 8, other q and cos theta rules:
+ * mob_exact_ctx_init_reference) at every frequency it asks for, with no
+ * table; base 1 for the MSD's mu/mu0, 0 for the VACF's correction. */
+typedef struct exact_fdt_ref {
+	const mob_params *p;
+	mob_exact_ctx ctx;
+	double base;
+} exact_fdt_ref;
+
+static int exact_ref_delta(const exact_fdt_ref *r, const mob_exact_kernels *k,
+			   double complex *m, double *err)
+{
+	mob_cresult d;
+	int status = mob_exact_delta_e(&r->ctx, k, &d);
+
+	*m = r->base + d.val;
+	*err = d.err_re;
+	return status;
+}
+
+static int exact_ref_mobility(double omega, void *vctx, double complex *m,
+			      double *err)
+{
+	const exact_fdt_ref *r = vctx;
+	mob_exact_kernels k;
+
+	mob_exact_kernels_at(r->p, omega, &k);
+	return exact_ref_delta(r, &k, m, err);
+}
+
+/* Re Delta mu/mu0 as omega -> inf: the reference route at the kernels'
+ * limit (exact.h; 0 for an elastic membrane, whose kernels all vanish
+ * there, a hard part's or a viscous plateau's value otherwise): the
+ * delta at t = 0 that phi(t > 0) leaves out. */
+static int exact_ref_high_frequency(const exact_fdt_ref *r, double *re_inf)
+{
+	mob_groups g;
+	mob_exact_kernels k;
+	double complex m;
+	double err;
+	int status;
+
+	mob_groups_at(r->p, 1, 0, &g);
+	status = mob_exact_kernels_high_frequency(&g, &k);
+	if (!status)
+		status = exact_ref_delta(r, &k, &m, &err);
+	*re_inf = creal(m);
+	return status;
+}
+
+/* The fast path's exact wall (its {val, err}) and the Arb twins' value. */
+static int exact_wall_pair(const mob_params *p, mob_dir dir, mob_result *fast,
+			   double *ref)
+{
+	double h = p->z0 / p->R;
+	int status = mob_wall_exact_mobility_e(dir, h, fast);
+
+	return status ? status : ref_wall_exact_mu(dir, h, ref);
+}
+
+/* order=exact, steady: the msd row from the reference route's Re mu (no
+ * table) through fdt_panels.h's fixed panels (not fdt.c's adaptive ones):
+ * msd, delta and alpha (S/C: no differencing), each bounded by the fast
+ * row's err plus the second route's own; msd_bulk, 2 D0 t, in Arb;
+ * msd_wall 2 D0 t times the Arb twins of the exact wall (as
+ * mob_refrow_wall's), bounded by the fast wall's err and the roundings. */
+static int refrow_msd_exact(const mob_params *p, const mob_request *rq,
+			    double t, double *ref, double *est)
+{
+	exact_fdt_ref c = { p, { 0 }, 1 };
+	mob_result ratio, alpha, wall;
+	mob_msd m;
+	ref_times r;
+	arb_t x;
+	double mu_wall;
+	int status = mob_model_msd_cached(p, rq->dir, t, rq->bending,
+					  rq->model, rq->exact, &m);
+
+	if (!status)
+		status = exact_wall_pair(p, rq->dir, &wall, &mu_wall);
+	if (!status)
+		status = mob_exact_ctx_init_reference(&c.ctx, rq->dir,
+						      p->z0 / p->R);
+	if (status)
+		return status;
+	status = mob_fdt_panels_e(exact_ref_mobility, &c, t, &ratio, &alpha);
+	mob_exact_ctx_free(&c.ctx);
+	if (status)
+		return status;
+	times_init(&r, p, t);
+	arb_init(x);
+	two_d0t(x, &r, t);
+	ref[0] = t;
+	ref[4] = mid_d(x);
+	ref[1] = ref[4] * ratio.val;
+	ref[2] = 1 - ratio.val;
+	ref[3] = alpha.val;
+	ref[5] = ref[4] * mu_wall;
+	ref[6] = 0;
+	est[0] = MOB_REF_EXACT;
+	est[1] = m.err + ref[4] * ratio.err + MOB_EPS * fabs(ref[1]);
+	est[2] = m.delta.err + ratio.err + MOB_EPS;
+	est[3] = m.alpha.err + alpha.err;
+	est[4] = TWO_D0T_ROUNDINGS * MOB_EPS * fabs(ref[4]);
+	/* the fast 2 D0 t times w, and this row's product: two roundings */
+	est[5] = ref[4] * wall.err +
+		 (TWO_D0T_ROUNDINGS + 2) * MOB_EPS * fabs(ref[5]);
+	est[6] = MOB_REF_SKIP;
+	arb_clear(x);
+	times_clear(&r);
+	return GSL_SUCCESS;
+}
+
 int mob_refrow_msd(const mob_params *p, const mob_request *rq, double t,
 		   double *ref, double *est)
 {
@@ -968,9 +1085,11 @@ int mob_refrow_msd(const mob_params *p, const mob_request *rq, double t,
 	arb_t d1, d2, q1, q2, one_minus, x;
 	mob_msd m;
 	double cr = mob_wall_coefficient(rq->dir) * mob_ratio(p);
-	int status = mob_model_msd(p, rq->dir, t, MOB_BEND_EXACT, MOB_STEADY,
-				   &m);
+	int status;
 
+	if (mob_model_is_exact(rq->model))
+		return refrow_msd_exact(p, rq, t, ref, est);
+	status = mob_model_msd(p, rq->dir, t, MOB_BEND_EXACT, MOB_STEADY, &m);
 	if (status)
 		return status;
 	times_init(&r, p, t);
@@ -1064,6 +1183,67 @@ static void vacf_parts_put(const mob_ref_part *parts, int n, arb_srcptr v,
 	arb_clear(x);
 }
 
+/* order=exact, steady: the vacf row from the reference route's Re Delta mu
+ * (no table) by fdt_panels.h's cosine transform, phi/D0 = (2/pi) int
+ * (Re Delta mu - re_inf) cos(omega t) domega (the fast path takes the
+ * sine transform of the table's slope); vacf and scaled bounded by the
+ * fast row's err plus the second route's own.  The parts' NAME.scaled
+ * are nan at this order (model.c: a part's exact VACF would need a table
+ * of its own) and not compared. */
+static int refrow_vacf_exact(const mob_params *p, const mob_request *rq,
+			     double t, double *ref, double *est)
+{
+	int cv = col_of(MOB_Q_VACF, "vacf"), cs = col_of(MOB_Q_VACF, "scaled");
+	exact_fdt_ref c = { p, { 0 }, 0 };
+	const mob_quantity_desc *qd = mob_quantity_of(MOB_Q_VACF);
+	mob_vacf fast;
+	mob_result phi;
+	ref_times r;
+	arb_t T, x;
+	double re_inf, Td, D0;
+	int status = mob_model_vacf_cached(p, rq->dir, t, rq->bending,
+					   rq->model, rq->exact, &fast);
+
+	if (!status)
+		status = mob_exact_ctx_init_reference(&c.ctx, rq->dir,
+						      p->z0 / p->R);
+	if (status)
+		return status;
+	status = exact_ref_high_frequency(&c, &re_inf);
+	if (!status)
+		status = mob_fdt_panels_vacf_e(exact_ref_mobility, &c, t,
+					       re_inf, &phi);
+	mob_exact_ctx_free(&c.ctx);
+	if (status)
+		return status;
+	times_init(&r, p, t);
+	arb_init(T);
+	arb_init(x);
+	vacf_scale_ball(T, &r);
+	Td = mid_d(T);
+	D0 = mid_d(r.D0);
+	for (int k = 0; qd->cols[k].name; k++) {	/* the parts' columns */
+		ref[k] = NAN;
+		est[k] = MOB_REF_SKIP;
+	}
+	ref[col_of(MOB_Q_VACF, "t")] = t;
+	est[col_of(MOB_Q_VACF, "t")] = MOB_REF_EXACT;
+	arb_set_d(x, phi.val);
+	arb_mul(x, x, r.D0, REF_PREC);
+	ref[cv] = mid_d(x);                        /* phi */
+	est[cv] = fast.phi.err + D0 * phi.err + MOB_EPS * fabs(ref[cv]);
+	arb_set_d(x, phi.val);
+	arb_mul(x, x, T, REF_PREC);
+	arb_neg(x, x);
+	ref[cs] = mid_d(x);                        /* -phi T/D0 */
+	est[cs] = (fast.phi.err / mob_D0(p) + phi.err) * Td +
+		  4 * MOB_EPS * fabs(ref[cs]);
+	arb_clear(T);
+	arb_clear(x);
+	times_clear(&r);
+	return GSL_SUCCESS;
+}
+
 int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
 		    double *ref, double *est)
 {
@@ -1074,8 +1254,11 @@ int mob_refrow_vacf(const mob_params *p, const mob_request *rq, double t,
 	arb_t sum, T, x;
 	mob_vacf fast;
 	double err[MOB_MAX_PARTS], Td;
-	int status = mob_model_vacf(p, rq->dir, t, MOB_BEND_EXACT, &fast);
+	int status;
 
+	if (mob_model_is_exact(rq->model))
+		return refrow_vacf_exact(p, rq, t, ref, est);
+	status = mob_model_vacf(p, rq->dir, t, MOB_BEND_EXACT, &fast);
 	if (!status)
 		status = vacf_part_errs(p, rq->dir, t, err);
 	if (status)

@@ -277,6 +277,26 @@ static int ref_row_msd_unsteady(const mob_params *p, const mob_request *rq,
 	return GSL_SUCCESS;
 }
 
+static int is_time_domain(mob_quantity q)
+{
+	return q == MOB_Q_MSD || q == MOB_Q_VACF;
+}
+
+/* Whether the request's order has a reference: first order everywhere;
+ * orders 3 and 5 for mobility and psd (their time domain is checked by
+ * tests/test_order.c); order=exact also for the steady msd and vacf. */
+static int order_has_reference(const mob_request *rq)
+{
+	return mob_model_order(rq->model) <= 1 || rq->q == MOB_Q_MOBILITY ||
+	       rq->q == MOB_Q_PSD ||
+	       (mob_model_is_exact(rq->model) && is_time_domain(rq->q));
+}
+
+long mob_verify_default_points(const mob_request *rq)
+{
+	return mob_model_is_exact(rq->model) && is_time_domain(rq->q) ? 3 : 21;
+}
+
 int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 		   mob_table_fmt fmt, int precision, int first_table,
 		   volatile sig_atomic_t *cancel, mob_verify_summary *sum)
@@ -284,6 +304,14 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
 
 	memset(sum, 0, sizeof *sum);
+	if (mob_model_is_exact(rq->model) && mob_model_has_inertia(rq->model) &&
+	    is_time_domain(rq->q)) {
+		sum->status = GSL_EINVAL;
+		snprintf(sum->message, sizeof sum->message,
+			 "%s with model=unsteady order=exact has no reference yet (order=exact is checked with model=steady)",
+			 qd->name);
+		return -1;
+	}
 	if (rq->bending == MOB_BEND_FIT ||
 	    (mob_model_has_inertia(rq->model) && rq->q != MOB_Q_MOBILITY &&
 	     rq->q != MOB_Q_PSD && rq->q != MOB_Q_MSD)) {
@@ -296,12 +324,15 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 		return mob_verify_run_with(p, rq, qd->row, ref_row_msd_unsteady,
 					   out, fmt, precision, first_table,
 					   cancel, sum);
-	if (mob_model_order(rq->model) > 1 && rq->q != MOB_Q_MOBILITY &&
-	    rq->q != MOB_Q_PSD) {
+	if (!order_has_reference(rq)) {
 		sum->status = GSL_EINVAL;
-		snprintf(sum->message, sizeof sum->message,
-			 "order=%s has a reference for mobility and psd only (the time domain's are checked by tests/test_order.c, test_exact.c and test_exact_quantities.c)",
-			 mob_model_order_name(rq->model));
+		if (mob_model_is_exact(rq->model))	/* none takes it today */
+			snprintf(sum->message, sizeof sum->message,
+				 "order=exact has a reference for mobility, psd, msd and vacf only");
+		else
+			snprintf(sum->message, sizeof sum->message,
+				 "order=%s has a reference for mobility and psd only (its time domain is checked by tests/test_order.c; order=exact has one for msd and vacf)",
+				 mob_model_order_name(rq->model));
 		return -1;
 	}
 	if (mob_series_check_viscous(p, rq, sum->message,

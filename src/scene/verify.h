@@ -35,6 +35,12 @@ int mob_verify_run_with(const mob_params *p, const mob_request *rq,
 			mob_table_fmt fmt, int precision, int first_table,
 			volatile sig_atomic_t *cancel, mob_verify_summary *sum);
 
+/* How many points verify takes from rq's range when the user gives no
+ * n=: a reference row costs seconds at order=exact in the time domain
+ * (the solver's reference route at ~2000 frequencies a point), 3 there,
+ * else 21. */
+long mob_verify_default_points(const mob_request *rq);
+
 /* Relative error of got against want (absolute when want is 0). */
 double mob_verify_relerr(double got, double want);
 

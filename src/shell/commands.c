@@ -196,8 +196,10 @@ static int cmd_verify(mob_session *s, mob_command_line *cl, mob_error *e)
 				    "verify cannot check '%s' (allowed: %s)", e);
 	if (!qd || mob_args_parse_quantity(s, cl, 2, qd, 0, &qp, e))
 		return -1;
-	if (!qp.n_given && !qp.at_word && qp.rq.range.n > 21)
-		qp.rq.range.n = 21; /* Arb is slow: a sample unless asked */
+	/* Arb is slow: a sample unless asked */
+	if (!qp.n_given && !qp.at_word &&
+	    qp.rq.range.n > mob_verify_default_points(&qp.rq))
+		qp.rq.range.n = mob_verify_default_points(&qp.rq);
 	mob_session_warn_once(s, mob_session_set(s));
 	status = mob_verify_run(&mob_session_set(s)->p, &qp.rq, s->out,
 				s->table_format, s->precision, s->tables++ == 0,
