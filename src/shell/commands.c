@@ -1059,7 +1059,7 @@ static const mob_command commands[] = {
 	  "weighted nonlinear least squares of the theory to data from the current set (GSL trust region, positive keys in log), or with traj the Whittle likelihood of a trajectory's periodogram: a table param value stderr lo95 hi95 unit, then chi2, dof, support, correlations and warnings as # lines",
 	  mob_fit_cmd_specs, "fit psd perp data=spec.dat free=ks,kb,K as=fitted", 1 },
 	{ "verify", cmd_verify, "verify QUANTITY DIR [range and options as the quantity]",
-	  "recompute every column of a table from the raw parameters in Arb ball arithmetic and print each one's observed error next to its estimate (DIR is par or perp, coupling takes none)",
+	  "recompute every column of a table from the raw parameters in Arb ball arithmetic and print each one's observed error next to its estimate (DIR is par or perp, coupling takes none); without n= a sample of 21 points of the range, 3 for msd and vacf at order=exact (the solver's reference route at ~2000 frequencies a point)",
 	  NULL, "verify mobility perp f=1..1e9 n=10", 1 },
 	{ "bench", cmd_bench, "bench [scale=S]",
 	  "time each method and measure its error against Arb in the same run",
