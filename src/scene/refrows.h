@@ -5,7 +5,12 @@
  * e^{-R lambda sqrt(i)} and the PSD are formed here at 256 bits and handed
  * to the Arb references (reference.h); nothing of the fast path's own
  * groups, bulk or PSD formula is reused, so verify sees their rounding and
- * any error in them.
+ * any error in them.  The order=exact rows are the exception: exact.h's
+ * reference route (degree L + 8, other quadratures) has no Arb twin and
+ * takes the fast double groups (a few eps off, far below the solver's
+ * err); in the time domain (msd, vacf) it is integrated at every
+ * frequency by fdt_panels.h, where the fast path integrates a table of
+ * it by fdt.c, and each bound is the fast err plus the reference's own.
  *
  * A reference row has the layout of the quantity's row.  Beside it, est[c]
  * says how verify holds the fast row's column c:
