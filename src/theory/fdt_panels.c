@@ -131,14 +131,17 @@ static void flat_tail(route *r, sums *s, double A)
 	}
 }
 
+/* Seven-point central differences: the first and third derivatives
+ * (the tails' asymptotic series of both routes). */
+static const double d1[7] = { -1, 9, -45, 0, 45, -9, 1 };	/* /60 */
+static const double d3[7] = { 1, -8, 13, 0, -13, 8, -1 };	/* /8 */
+
 /* The oscillatory tails from A = 2 pi K by their asymptotic series, with
  * f^(n) by seven-point central differences of step A/100 (the
  * stencils err by ~(h/A)^6 n!-ish factors: 1e-9 of f' at A/100). */
 static void oscillatory_tail(route *r, sums *s, double A)
 {
-	static const double d1[7] = { -1, 9, -45, 0, 45, -9, 1 };	 /* /60 */
 	static const double d2[7] = { 2, -27, 270, -490, 270, -27, 2 }; /* /180 */
-	static const double d3[7] = { 1, -8, 13, 0, -13, 8, -1 };	 /* /8 */
 	static const double d4[7] = { -1, 12, -39, 56, -39, 12, -1 };	 /* /6 */
 	double h = A / 100, fc[7], fs[7], e[7];
 	double c1 = 0, c3 = 0, s0, s2 = 0, s4 = 0, emax = 0;
@@ -255,8 +258,6 @@ static void cosine_panel(route *r, cosine_sum *s, double m_inf, double a,
  * the derivatives by the seven-point differences of oscillatory_tail. */
 static void cosine_tail(route *r, cosine_sum *s, double m_inf, double A)
 {
-	static const double d1[7] = { -1, 9, -45, 0, 45, -9, 1 };	/* /60 */
-	static const double d3[7] = { 1, -8, 13, 0, -13, 8, -1 };	/* /8 */
 	double h = A / 100, g1 = 0, g3 = 0, emax = 0;
 
 	for (int k = 0; k < 7; k++) {
