@@ -996,9 +996,9 @@ static int exact_ref_mobility(double omega, void *vctx, double complex *m,
 }
 
 /* Re Delta mu/mu0 as omega -> inf: the reference route at the kernels'
- * limit (exact.h; 0 for an elastic membrane, whose kernels all vanish
- * there, a hard part's or a viscous plateau's value otherwise): the
- * delta at t = 0 that phi(t > 0) leaves out. */
+ * limit (exact.h; 0 to rounding for an elastic membrane, whose kernels
+ * vanish there, a hard part's or a viscous plateau's value otherwise):
+ * the delta at t = 0 that phi(t > 0) leaves out. */
 static int exact_ref_high_frequency(const exact_fdt_ref *r, double *re_inf)
 {
 	mob_groups g;
