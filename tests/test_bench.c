@@ -21,7 +21,7 @@ typedef struct bench_line {
 
 /* Runs bench with few points and one reference sample per line (the
  * numbers are not timed here, only listed) and reads its TSV table back. */
-static int bench_lines(bench_line *lines, int max)
+static int run_bench(bench_line *lines, int max)
 {
 	mob_bench_opts opts = { 1e-4, 1 };
 	FILE *f = tmpfile();
@@ -56,6 +56,24 @@ static const bench_line *find_line(const bench_line *lines, int n,
 			(*count)++;
 		}
 	return found;
+}
+
+/* The one bench run every test reads: made once, before the tests fork
+ * (an unchecked fixture runs in the parent), since a run costs seconds
+ * (order=exact's lines) and each test would repeat it. */
+static bench_line shared_lines[MAX_LINES];
+static int shared_n;
+
+static void bench_once(void)
+{
+	shared_n = run_bench(shared_lines, MAX_LINES);
+}
+
+static int bench_lines(bench_line *lines, int max)
+{
+	for (int i = 0; i < shared_n && i < max; i++)
+		lines[i] = shared_lines[i];
+	return shared_n < max ? shared_n : max;
 }
 
 /* Every entry of the quantity table is benched once, with a reference
@@ -187,6 +205,7 @@ int main(void)
 	TCase *tc = tcase_create("lines");
 
 	tcase_set_timeout(tc, 120);
+	tcase_add_unchecked_fixture(tc, bench_once, NULL);
 	tcase_add_test(tc, test_bench_lists_every_entry);
 	tcase_add_test(tc, test_bench_error_from_reference);
 	tcase_add_test(tc, test_bench_simulate_line);

@@ -534,10 +534,15 @@ static const mob_bench_entry msd_bench[] = {
 	{ "msd_par", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
 	{ "msd_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
 	{ "msd_perp_fit", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_FIT, 1e-9, 1e2, 200000, 30 },
+	/* order=exact: the FDT of the set's table (built before the clock
+	 * with the cache), against the reference route at every frequency
+	 * (~0.8 s a sample) */
+	{ "msd_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-7, 1, 400, 2 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry vacf_bench[] = {
 	{ "vacf_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
+	{ "vacf_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-7, 1, 400, 2 },
 	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
 };
 /* z0 in metres for the default set's R = 100 nm: z0/R from 1.0001 to 1e6 */
