@@ -264,18 +264,10 @@ static int inertia_slope(double omega, void *ctx, double complex *m,
 	return GSL_SUCCESS;
 }
 
-/* phi/D0 = -(1/t) times the rate integral of the slope (exact_table.c's
- * mob_exact_table_vacf_e, vacf_unsteady.c's derivation). */
+/* phi/D0 through the slope's rate integral (fdt.h), plain route. */
 int mob_exact_inertia_vacf_e(const mob_exact_inertia_table *t, double time,
 			     double tol, mob_result *phi)
 {
-	mob_result ratio, rate;
-	int status = mob_fdt_msd_rate_e(inertia_slope, (void *)t, time, tol, 0,
-					&ratio, &rate);
-
-	if (status && status != GSL_ETOL)
-		return status;
-	phi->val = -rate.val / time;
-	phi->err = rate.err / time + MOB_EPS * fabs(phi->val);
-	return status;
+	return mob_fdt_vacf_of_slope_e(inertia_slope, (void *)t, time, tol, 0,
+				       phi);
 }

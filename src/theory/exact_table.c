@@ -378,13 +378,6 @@ static int table_slope(double omega, void *ctx, double complex *m,
 int mob_exact_table_vacf_e(const mob_exact_table *t, double time, double tol,
 			   mob_result *phi)
 {
-	mob_result ratio, rate;
-	int status = mob_fdt_msd_rate_e(table_slope, (void *)t, time, tol, 0,
-					&ratio, &rate);
-
-	if (status && status != GSL_ETOL)
-		return status;
-	phi->val = -rate.val / time;
-	phi->err = rate.err / time + MOB_EPS * fabs(phi->val);
-	return status;
+	return mob_fdt_vacf_of_slope_e(table_slope, (void *)t, time, tol, 0,
+				       phi);
 }

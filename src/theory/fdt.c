@@ -829,3 +829,17 @@ int mob_fdt_msd_rate_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 	}
 	return GSL_ETOL;
 }
+
+int mob_fdt_vacf_of_slope_e(mob_fdt_mobility slope, void *ctx, double t,
+			    double tol, int no_jump, mob_result *phi)
+{
+	mob_result ratio, rate;
+	int status = mob_fdt_msd_rate_e(slope, ctx, t, tol, no_jump, &ratio,
+					&rate);
+
+	if (status && status != GSL_ETOL)
+		return status;
+	phi->val = -rate.val / t;
+	phi->err = rate.err / t + MOB_EPS * fabs(phi->val);
+	return status;
+}

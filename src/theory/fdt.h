@@ -52,4 +52,12 @@ int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 int mob_fdt_msd_rate_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 		       int no_jump, mob_result *ratio, mob_result *rate);
 
+/* phi(t)/D0 = -(1/t) (2/pi) int_0^inf G(omega) sin(omega t)/omega domega,
+ * the rate integral above with the callback's G = d Re m/d ln omega in
+ * place of Re m (vacf_unsteady.c derives it: no finite differences in
+ * t); no_jump as above, for G.  mob_fdt_msd_rate_e's statuses (GSL_ETOL
+ * with the value and an honest err filled). */
+int mob_fdt_vacf_of_slope_e(mob_fdt_mobility slope, void *ctx, double t,
+			    double tol, int no_jump, mob_result *phi);
+
 #endif

@@ -109,16 +109,10 @@ static int part_vacf(const mob_params *p, const mob_part *part, double t,
 		     mob_result *v)
 {
 	part_ctx c = { p, part };
-	mob_result ratio, rate;
-	int status = mob_fdt_msd_rate_e(part_log_slope, &c, t,
-					VACF_FDT_WORK_TOL,
-					softens(p), &ratio, &rate);
+	int status = mob_fdt_vacf_of_slope_e(part_log_slope, &c, t,
+					     VACF_FDT_WORK_TOL, softens(p), v);
 
-	if (status && status != GSL_ETOL)
-		return status;
-	v->val = -rate.val / t;
-	v->err = rate.err / t + MOB_EPS * fabs(v->val);
-	return GSL_SUCCESS;
+	return status == GSL_ETOL ? GSL_SUCCESS : status;
 }
 
 /* The exact bulk's VACF at long times, tau = t/tau_m >= BULK_LONG (where
