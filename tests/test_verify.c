@@ -394,13 +394,14 @@ START_TEST(test_ref_rows_cover_every_part)
 }
 END_TEST
 
-/* The time domain at model=unsteady order=exact has no reference yet:
- * verify refuses it with a message naming the model and order, before
- * any row (before, it took the first-order unsteady msd's route, whose
- * fast row then failed with a bare "input domain error"). */
+/* The vacf at model=unsteady order=exact has no reference yet (its msd
+ * has: case exact_unsteady_msd_verify): verify refuses it with a message
+ * naming the model and order, before any row (before, it took the
+ * first-order unsteady msd's route, whose fast row then failed with a
+ * bare "input domain error"). */
 START_TEST(test_exact_unsteady_time_domain_refused)
 {
-	static const mob_quantity qs[] = { MOB_Q_MSD, MOB_Q_VACF };
+	static const mob_quantity qs[] = { MOB_Q_VACF };
 	mob_params p = mob_params_default();
 	mob_model_kind m = (mob_model_kind)(MOB_UNSTEADY | MOB_STEADY_EXACT);
 

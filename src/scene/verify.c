@@ -6,6 +6,7 @@
 #include "refrows.h"
 #include "table.h"
 #include "verify.h"
+#include "exact_unsteady.h"
 
 double mob_verify_relerr(double got, double want)
 {
@@ -211,29 +212,63 @@ int mob_verify_run_with(const mob_params *p, const mob_request *rq,
 
 /* What the second FDT route integrates: the request's mobility mu/mu0 as
  * the fast path computes it (verify mobility model=unsteady checks that
- * against Arb), in total or its bulk alone. */
+ * against Arb), in total or its bulk alone; at order=exact (exact holds a
+ * reference table, exact_unsteady.h) the bulk plus the steady solver's
+ * reference route (ref_ctx, at every frequency) plus the reference
+ * table's inertial difference, and the table's tail beyond sigma = 10. */
 typedef struct fdt_ref_ctx {
 	const mob_params *p;
 	mob_dir dir;
 	mob_model_kind model;
 	int bulk;
+	const mob_exact_inertia_table *exact;
+	const mob_exact_ctx *ref_ctx;
 } fdt_ref_ctx;
+
+/* The membrane's Re Delta mu/mu0 of the exact route (fdt_ref_ctx). */
+static int exact_membrane(const fdt_ref_ctx *c, double omega, double *re,
+			  double *err)
+{
+	mob_exact_kernels k;
+	mob_cresult s;
+	double e;
+	int status;
+
+	if (omega > c->exact->omega_hi) {
+		*re = mob_exact_inertia_re(c->exact, omega, err);
+		return GSL_SUCCESS;
+	}
+	mob_exact_kernels_at(c->p, omega, &k);
+	status = mob_exact_delta_e(c->ref_ctx, &k, &s);
+	*re = creal(s.val) + mob_exact_inertia_difference(c->exact, omega, &e);
+	*err = s.err_re + e;
+	return status;
+}
 
 static int ref_mobility(double omega, void *vctx, double complex *m,
 			double *err)
 {
 	const fdt_ref_ctx *c = vctx;
 	mob_mobility mob;
-	int status = mob_model_mobility(c->p, c->dir, omega, c->model, &mob);
+	mob_cresult b = mob_model_bulk_ratio(c->p, omega, c->model);
+	double re, e;
+	int status;
 
+	if (c->bulk) {
+		*m = b.val;
+		*err = b.err_re;
+		return GSL_SUCCESS;
+	}
+	if (c->exact) {
+		status = exact_membrane(c, omega, &re, &e);
+		*m = creal(b.val) + re;
+		*err = b.err_re + e;
+		return status;
+	}
+	status = mob_model_mobility(c->p, c->dir, omega, c->model, &mob);
 	if (status)
 		return status;
-	if (c->bulk) {
-		*m = mob.bulk_ratio.val;
-		*err = mob.bulk_ratio.err_re;
-	} else {
-		*m = mob_model_mobility_ratio(&mob, err);
-	}
+	*m = mob_model_mobility_ratio(&mob, err);
 	return GSL_SUCCESS;
 }
 
@@ -241,20 +276,39 @@ static int ref_mobility(double omega, void *vctx, double complex *m,
  * row): the FDT integrals by fdt_panels.h's fixed panels and asymptotic
  * tail instead of fdt.c's adaptive ones, of the total for msd, delta and
  * alpha, of the bulk for msd_bulk (the fast path's closed form, bulk.h,
- * good to 1e-11).  Each bound is the fast row's err plus the second
- * route's own, so that a value within it agrees with both; msd_wall (the
- * wall's FDT, wall_unsteady.h) and err are not compared. */
+ * good to 1e-11).  At order=exact the total is fdt_ref_ctx's exact
+ * route: the reference table (other nodes, degree L + 8) from rq's cache
+ * and the steady reference route at every frequency.  Each bound is the
+ * fast row's err plus the second route's own, so that a value within it
+ * agrees with both; msd_wall (the wall's FDT, wall_unsteady.h) and err
+ * are not compared. */
 static int ref_row_msd_unsteady(const mob_params *p, const mob_request *rq,
 				double t, double *ref, double *est)
 {
-	fdt_ref_ctx c = { p, rq->dir, rq->model, 0 };
+	fdt_ref_ctx c = { p, rq->dir, rq->model, 0, NULL, NULL };
 	double scale = 2 * mob_D0(p) * t;
 	mob_result ratio, alpha, bulk;
+	mob_exact_inertia_table own;
+	mob_exact_ctx ctx;
 	mob_msd m;
-	int status = mob_model_msd(p, rq->dir, t, rq->bending, rq->model, &m);
+	int status = mob_model_msd_cached(p, rq->dir, t, rq->bending,
+					  rq->model, rq->exact, &m), exact;
 
+	exact = mob_model_is_exact(rq->model);
+	if (!status && exact)
+		status = mob_exact_cache_inertia_reference_table(
+			rq->exact, p, rq->dir, &own, &c.exact);
+	if (!status && exact) {
+		status = mob_exact_ctx_init_reference(&ctx, rq->dir,
+						      p->z0 / p->R);
+		c.ref_ctx = &ctx;
+	}
 	if (!status)
 		status = mob_fdt_panels_e(ref_mobility, &c, t, &ratio, &alpha);
+	if (exact && c.ref_ctx)
+		mob_exact_ctx_free(&ctx);
+	if (exact && c.exact == &own)
+		mob_exact_inertia_table_free(&own);
 	c.bulk = 1;
 	if (!status)
 		status = mob_fdt_panels_e(ref_mobility, &c, t, &bulk, NULL);
@@ -297,6 +351,32 @@ long mob_verify_default_points(const mob_request *rq)
 	return mob_model_is_exact(rq->model) && is_time_domain(rq->q) ? 3 : 21;
 }
 
+/* verify msd model=unsteady; at order=exact with one cache for the run,
+ * so that the fast table and the reference table are built once. */
+static int verify_msd_unsteady(const mob_params *p, const mob_request *rq,
+			       FILE *out, mob_table_fmt fmt, int precision,
+			       int first_table, volatile sig_atomic_t *cancel,
+			       mob_verify_summary *sum)
+{
+	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
+	mob_request r = *rq;
+	int status;
+
+	if (!mob_model_is_exact(rq->model) || rq->exact)
+		return mob_verify_run_with(p, rq, qd->row, ref_row_msd_unsteady,
+					   out, fmt, precision, first_table,
+					   cancel, sum);
+	if (mob_exact_cache_new(&r.exact)) {
+		sum->status = GSL_ENOMEM;
+		snprintf(sum->message, sizeof sum->message, "out of memory");
+		return -1;
+	}
+	status = mob_verify_run_with(p, &r, qd->row, ref_row_msd_unsteady, out,
+				     fmt, precision, first_table, cancel, sum);
+	mob_exact_cache_free(r.exact);
+	return status;
+}
+
 int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 		   mob_table_fmt fmt, int precision, int first_table,
 		   volatile sig_atomic_t *cancel, mob_verify_summary *sum)
@@ -305,10 +385,10 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 
 	memset(sum, 0, sizeof *sum);
 	if (mob_model_is_exact(rq->model) && mob_model_has_inertia(rq->model) &&
-	    is_time_domain(rq->q)) {
+	    rq->q == MOB_Q_VACF) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,
-			 "%s with model=unsteady order=exact has no reference yet (order=exact is checked with model=steady)",
+			 "%s with model=unsteady order=exact has no reference yet (its msd has one; vacf order=exact is checked with model=steady)",
 			 qd->name);
 		return -1;
 	}
@@ -321,9 +401,8 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 		return -1;
 	}
 	if (mob_model_has_inertia(rq->model) && rq->q == MOB_Q_MSD)
-		return mob_verify_run_with(p, rq, qd->row, ref_row_msd_unsteady,
-					   out, fmt, precision, first_table,
-					   cancel, sum);
+		return verify_msd_unsteady(p, rq, out, fmt, precision,
+					   first_table, cancel, sum);
 	if (!order_has_reference(rq)) {
 		sum->status = GSL_EINVAL;
 		if (mob_model_is_exact(rq->model))	/* none takes it today */

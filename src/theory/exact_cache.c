@@ -22,7 +22,7 @@ struct mob_exact_cache {
 	 * (exact_table.c) and with fluid inertia (exact_inertia.c) */
 	int nt;
 	struct table_slot {
-		int inertia;
+		int inertia;	/* 0 steady, 1 with inertia, 2 its reference */
 		const char *part;	/* steady: one part alone, or NULL */
 		mob_params p;
 		mob_dir dir;
@@ -53,7 +53,7 @@ void mob_exact_cache_free(mob_exact_cache *c)
 	for (int i = 0; i < c->n; i++)
 		mob_exact_ctx_free(&c->ctx[i]);
 	for (int i = 0; i < c->nt; i++)
-		if (c->table[i].inertia)
+		if (c->table[i].inertia)	/* 1 or 2 */
 			mob_exact_inertia_table_free(&c->table[i].with_inertia);
 		else
 			mob_exact_table_free(&c->table[i].steady);
@@ -113,6 +113,9 @@ int mob_exact_cache_get(mob_exact_cache *c, mob_dir dir, double h,
 /* Builds the table of slot s (its kind, set and direction filled). */
 static int slot_build(struct table_slot *s)
 {
+	if (s->inertia == 2)
+		return mob_exact_inertia_table_build_reference(&s->p, s->dir,
+							       &s->with_inertia);
 	return s->inertia
 		? mob_exact_inertia_table_build(&s->p, s->dir, &s->with_inertia)
 		: mob_exact_table_build_part(&s->p, s->dir, s->part,
@@ -182,20 +185,37 @@ int mob_exact_cache_table(mob_exact_cache *c, const mob_params *p,
 	return mob_exact_cache_part_table(c, p, dir, NULL, own, t);
 }
 
-int mob_exact_cache_inertia_table(mob_exact_cache *c, const mob_params *p,
-				  mob_dir dir, mob_exact_inertia_table *own,
-				  const mob_exact_inertia_table **t)
+/* The inertial table of kind 1 (fast) or 2 (reference). */
+static int cache_inertia(mob_exact_cache *c, int kind, const mob_params *p,
+			 mob_dir dir, mob_exact_inertia_table *own,
+			 const mob_exact_inertia_table **t)
 {
 	const struct table_slot *s;
 	int status;
 
 	if (c) {
-		status = cached_table(c, 1, NULL, p, dir, &s);
+		status = cached_table(c, kind, NULL, p, dir, &s);
 		*t = s ? &s->with_inertia : NULL;
 		if (status || *t)
 			return status;
 	}
-	status = mob_exact_inertia_table_build(p, dir, own);
+	status = kind == 2
+		? mob_exact_inertia_table_build_reference(p, dir, own)
+		: mob_exact_inertia_table_build(p, dir, own);
 	*t = status ? NULL : own;
 	return status;
+}
+
+int mob_exact_cache_inertia_table(mob_exact_cache *c, const mob_params *p,
+				  mob_dir dir, mob_exact_inertia_table *own,
+				  const mob_exact_inertia_table **t)
+{
+	return cache_inertia(c, 1, p, dir, own, t);
+}
+
+int mob_exact_cache_inertia_reference_table(
+	mob_exact_cache *c, const mob_params *p, mob_dir dir,
+	mob_exact_inertia_table *own, const mob_exact_inertia_table **t)
+{
+	return cache_inertia(c, 2, p, dir, own, t);
 }

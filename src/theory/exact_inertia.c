@@ -10,6 +10,9 @@
  * viscous rate sigma ~ 1) and each node costs a solve of 40-70 ms; 12
  * leave tail coefficients of ~1e-11 (the table's err). */
 #define NC_INERTIA 12
+/* verify's reference table: other nodes (and the solvers' reference
+ * routes) */
+#define NC_INERTIA_REFERENCE 16
 /* Below the slowest membrane rate d approaches 0 as a power of omega;
  * the table reaches this many decades below it, and at least
  * SIGMA_DECADES decades of omega below sigma = 10. */
@@ -26,6 +29,7 @@ typedef struct inertia_ctx {
 	const mob_params *p;
 	mob_dir dir;
 	double h, rp;
+	int reference;		/* both solvers' reference routes (L + 8) */
 	mob_exact_ctx c;
 } inertia_ctx;
 
@@ -41,8 +45,11 @@ static int inertia_value(double omega, const void *vctx, double *re,
 	int status;
 
 	mob_exact_kernels_at(c->p, omega, &k);
-	status = mob_exact_unsteady_delta_e(c->dir, c->h, lambda, c->rp, &k,
-					    &u);
+	status = c->reference
+		? mob_exact_unsteady_delta_reference_e(c->dir, c->h, lambda,
+						       c->rp, &k, &u)
+		: mob_exact_unsteady_delta_e(c->dir, c->h, lambda, c->rp, &k,
+					     &u);
 	if (!status)
 		status = mob_exact_delta_e(&c->c, &k, &s);
 	if (status)
@@ -134,10 +141,13 @@ static double below_rel(const mob_exact_inertia_table *t, double omega,
 	return fmin(1, 0.5 * a * L * L);
 }
 
-int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
-				  mob_exact_inertia_table *t)
+/* The table with nc nodes a decade, from the solvers' fast or reference
+ * routes. */
+static int build(const mob_params *p, mob_dir dir, int reference, int nc,
+		 mob_exact_inertia_table *t)
 {
-	inertia_ctx c = { .p = p, .dir = dir, .h = p->z0 / p->R };
+	inertia_ctx c = { .p = p, .dir = dir, .h = p->z0 / p->R,
+			  .reference = reference };
 	mob_exact_kernels k;
 	double lo, hi, u_want, e;
 	int status;
@@ -151,7 +161,8 @@ int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
 	    cimag(k.beta_t) != 0)
 		return GSL_EDOM;	/* what the unsteady reflection refuses */
 	c.rp = mob_rhop(p) / p->rho;
-	status = mob_exact_ctx_init(&c.c, dir, c.h);
+	status = reference ? mob_exact_ctx_init_reference(&c.c, dir, c.h)
+			   : mob_exact_ctx_init(&c.c, dir, c.h);
 	if (status)
 		return status;
 	status = build_steady(p, &c, t);
@@ -169,7 +180,7 @@ int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
 		u_want = fmin(u_want, log10(lo) - DECADES_BELOW_RATES);
 	t->d.npieces = (int)ceil(t->d.u_hi - u_want);
 	t->d.u_lo = t->d.u_hi - t->d.npieces;
-	t->d.nc = NC_INERTIA;
+	t->d.nc = nc;
 	t->d.re_zero = 0;
 	t->d.re_inf = 0;
 	status = mob_exact_table_fill(&t->d, inertia_value, &c);
@@ -183,6 +194,18 @@ int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
 	if (status)
 		mob_exact_inertia_table_free(t);
 	return status;
+}
+
+int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
+				  mob_exact_inertia_table *t)
+{
+	return build(p, dir, 0, NC_INERTIA, t);
+}
+
+int mob_exact_inertia_table_build_reference(const mob_params *p, mob_dir dir,
+					    mob_exact_inertia_table *t)
+{
+	return build(p, dir, 1, NC_INERTIA_REFERENCE, t);
 }
 
 void mob_exact_inertia_table_free(mob_exact_inertia_table *t)
@@ -212,13 +235,21 @@ double mob_exact_inertia_re(const mob_exact_inertia_table *t, double omega,
 		*err = t->tail * x;
 		return t->re_hi * x * x;
 	}
-	d = mob_exact_table_re(&t->d, omega);
-	mob_exact_table_local_err(&t->d, omega, err, &x);
-	if (omega < pow(10, t->d.u_lo))
-		*err += fabs(d) * below_rel(t, omega, &x);
+	d = mob_exact_inertia_difference(t, omega, err);
 	s = steady_re(t, omega, &es);
 	*err += es;
 	return s + d;
+}
+
+double mob_exact_inertia_difference(const mob_exact_inertia_table *t,
+				    double omega, double *err)
+{
+	double d = mob_exact_table_re(&t->d, omega), x;
+
+	mob_exact_table_local_err(&t->d, omega, err, &x);
+	if (omega < pow(10, t->d.u_lo))
+		*err += fabs(d) * below_rel(t, omega, &x);
+	return d;
 }
 
 double mob_exact_inertia_slope(const mob_exact_inertia_table *t,

@@ -211,6 +211,11 @@ typedef struct mob_exact_inertia_table {
  * modulus; the solvers' statuses. */
 int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
 				  mob_exact_inertia_table *t);
+/* verify's reference: the same table from both solvers' reference routes
+ * (degree L + 8) at 16 nodes a decade (its steady part, used only for
+ * the tail's bound, is the fast table). */
+int mob_exact_inertia_table_build_reference(const mob_params *p, mob_dir dir,
+					    mob_exact_inertia_table *t);
 void mob_exact_inertia_table_free(mob_exact_inertia_table *t);
 
 /* Re Delta mu_u/mu0 at omega and its slope d/d ln omega, each with a
@@ -219,6 +224,9 @@ double mob_exact_inertia_re(const mob_exact_inertia_table *t, double omega,
 			    double *err);
 double mob_exact_inertia_slope(const mob_exact_inertia_table *t,
 			       double omega, double *err);
+/* The inertial difference d alone (omega <= omega_hi), with its err. */
+double mob_exact_inertia_difference(const mob_exact_inertia_table *t,
+				    double omega, double *err);
 
 /* The membrane's MSD/(2 D0 t) and (dMSD/dt)/(2 D0) at time t (fdt.h's
  * mob_fdt_msd_rate_e, plain route), and phi(t)/D0 through the rate
@@ -235,5 +243,9 @@ int mob_exact_inertia_vacf_e(const mob_exact_inertia_table *t, double time,
 int mob_exact_cache_inertia_table(mob_exact_cache *c, const mob_params *p,
 				  mob_dir dir, mob_exact_inertia_table *own,
 				  const mob_exact_inertia_table **t);
+/* The same for the reference table. */
+int mob_exact_cache_inertia_reference_table(
+	mob_exact_cache *c, const mob_params *p, mob_dir dir,
+	mob_exact_inertia_table *own, const mob_exact_inertia_table **t);
 
 #endif
