@@ -286,9 +286,11 @@ START_TEST(test_msd_far_field)
 }
 END_TEST
 
-/* The power law has no rational tails: the table refuses it (the shell
- * says so first); a purely viscous membrane without bending has no time
- * scale and a constant MSD/(2 D0 t), its Delta mu at any frequency. */
+/* The power law's table refuses a = 1 (a viscosity, no power-law tail)
+ * and a span over MOB_EXACT_TABLE_MAX_PIECES decades (a = 0.99: |beta_t|
+ * ~ omega^0.01, ~450 decades); a purely viscous membrane without bending
+ * has no time scale and a constant MSD/(2 D0 t), its Delta mu at any
+ * frequency. */
 START_TEST(test_table_limits)
 {
 	mob_params pl = membrane(S_POWER_LAW, 1.53), pv = membrane(S_PURE_VISCOUS, 1.53);
@@ -297,6 +299,9 @@ START_TEST(test_table_limits)
 	mob_cresult r;
 	mob_msd m;
 
+	pl.ksexp = 1;
+	ck_assert_int_eq(mob_exact_table_build(&pl, MOB_PERP, &t), GSL_EUNIMPL);
+	pl.ksexp = 0.99;
 	ck_assert_int_eq(mob_exact_table_build(&pl, MOB_PERP, &t), GSL_EUNIMPL);
 	pv.kb = 0;
 	ck_assert_int_eq(mob_exact_table_build(&pv, MOB_PERP, &t), GSL_EDOM);
@@ -307,6 +312,155 @@ START_TEST(test_table_limits)
 	ck_assert(creal(r.val) < -0.01);
 	ck_assert(fabs(m.delta.val + creal(r.val)) <= 1e-14);
 	ck_assert(m.alpha.val == 1);
+}
+END_TEST
+
+/* ---- the power law in the time domain (exact_table.c) ---------------- */
+
+/* The sanitizer and valgrind passes (MOBSH_SKIP_HEAVY) look for memory
+ * errors, which the cheap cases reach as well. */
+static int skip_heavy(void)
+{
+	const char *heavy = getenv("MOBSH_SKIP_HEAVY");
+
+	return heavy && *heavy;
+}
+
+/* The power-law table against the solver off its nodes (0.37 of the way
+ * into every piece) and beyond both ends, where its tails extrapolate
+ * (above: omega^(a-1) derived; below: the measured power with its drift
+ * bound): |table - solver| within the table's err there
+ * (mob_exact_table_err) plus the solver's; observed at most 0.32 of it.
+ * A tail with the elastic omega^-2 above misses by 7 times err (a = 0.7,
+ * h = 100, half a decade up).  Below, 8/(1 - a) decades under the
+ * slowest rate, the drift bound stays under the table's err here (the
+ * drift term is not what this test sees).
+ * rbc (h = 1.53) par, where the shear's approach to the wall has a log,
+ * and perp; the far field (h = 100) costs 0.08 s a table, the rbc tables
+ * 0.3-0.5 s (left to the native run). */
+START_TEST(test_power_law_table_off_nodes)
+{
+	static const struct { double a, h; mob_dir dir; } cases[] = {
+		{ 0.7, 100, MOB_PAR }, { 0.3, 100, MOB_PERP },
+		{ 0.3, 1.53, MOB_PAR }, { 0.7, 1.53, MOB_PERP },
+		{ 0.7, 1.53, MOB_PAR },
+	};
+	static const double beyond[] = { 0.5, 2, 6 };
+	size_t n = skip_heavy() ? 2 : sizeof cases / sizeof cases[0];
+	double worst = 0;
+
+	for (size_t s = 0; s < n; s++) {
+		mob_params p = membrane(S_POWER_LAW, cases[s].h);
+		mob_exact_table t;
+		mob_exact_ctx c;
+		int npts;
+
+		p.ksexp = cases[s].a;
+		ck_assert_int_eq(mob_exact_table_build(&p, cases[s].dir, &t), 0);
+		ck_assert_int_eq(mob_exact_ctx_init(&c, cases[s].dir, cases[s].h), 0);
+		npts = t.npieces + 6;
+		for (int j = 0; j < npts; j++) {
+			double u = j < t.npieces ? t.u_lo + j + 0.37
+				: j < t.npieces + 3 ? t.u_hi + beyond[j - t.npieces]
+				: t.u_lo - beyond[j - t.npieces - 3];
+			double w = pow(10, u), got = mob_exact_table_re(&t, w);
+			mob_exact_kernels k;
+			mob_cresult r;
+			double bound;
+
+			mob_exact_kernels_at(&p, w, &k);
+			ck_assert_int_eq(mob_exact_delta_e(&c, &k, &r), 0);
+			bound = mob_exact_table_err(&t, w) + r.err_re;
+			worst = fmax(worst, fabs(got - creal(r.val)) / bound);
+			ck_assert_msg(fabs(got - creal(r.val)) <= bound,
+				      "a %g h %g dir %d u %g: table %.12g solver %.12g err %g",
+				      cases[s].a, cases[s].h, cases[s].dir, u,
+				      got, creal(r.val), bound);
+		}
+		mob_exact_ctx_free(&c);
+		mob_exact_table_free(&t);
+	}
+	printf("power-law table off nodes: largest |table - solver|/err %.3g\n",
+	       worst);
+}
+END_TEST
+
+/* Far away (z0 = 100 R, eps = 0.01) the exact MSD's membrane part Delta
+ * = 1 - MSD/(2 D0 t) of a power-law membrane equals first order's (the
+ * FDT of its steady shear part, parts.c) within 3 eps^2 of it: the
+ * finite size adds O(eps^3) to Delta ~ eps (test_msd_far_field's eps^3 =
+ * 1e-6 absolute is the same statement), from 1 us to 1 s, a = 0.3 and
+ * 0.7, both directions (a = 0.3 perp alone under MOBSH_SKIP_HEAVY). */
+START_TEST(test_power_law_msd_far_field)
+{
+	static const struct { double a; mob_dir dir; } cases[] = {
+		{ 0.3, MOB_PERP }, { 0.3, MOB_PAR }, { 0.7, MOB_PERP },
+		{ 0.7, MOB_PAR },
+	};
+	size_t n = skip_heavy() ? 1 : sizeof cases / sizeof cases[0];
+	mob_exact_cache *cache;
+
+	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
+	for (size_t s = 0; s < n; s++) {
+		mob_params p = membrane(S_POWER_LAW, 100);
+
+		p.ksexp = cases[s].a;
+		for (double t = 1e-6; t < 2; t *= 10) {
+			mob_msd e, m;
+
+			ck_assert_int_eq(mob_model_msd_cached(&p, cases[s].dir, t,
+				MOB_BEND_EXACT, MOB_STEADY_EXACT, cache, &e), 0);
+			ck_assert_int_eq(mob_model_msd(&p, cases[s].dir, t,
+				MOB_BEND_EXACT, MOB_STEADY, &m), 0);
+			ck_assert_msg(fabs(e.delta.val - m.delta.val) <=
+				      3e-4 * fabs(m.delta.val),
+				      "a %g dir %d t %g: exact %.10g first %.10g",
+				      cases[s].a, cases[s].dir, t, e.delta.val,
+				      m.delta.val);
+		}
+	}
+	mob_exact_cache_free(cache);
+}
+END_TEST
+
+/* As a -> 0 the power law is the elastic membrane: ks (i omega/w0)^a =
+ * ks (1 + a (l + i pi/2) + O(a^2)), l = ln(omega/w0), so ln beta_t and
+ * ln beta move by at most a |l + i pi/2|; a tangential kernel K moves by
+ * beta dK/dbeta = -K (1 - K) times that, |K (1 - K)| <= 1/2 (K on the
+ * circle |K - 1/2| = 1/2 for a real beta), so Re Delta mu by at most
+ * a |l + i pi/2|/2 of the shear part's wall value, which |re_zero| (all
+ * parts of one sign) bounds; MSD/(2 D0 t) is an average of Re mu with
+ * positive weights (fdt.h), so Delta moves by no more, l taken at the
+ * table's farther end (beyond it the kernels' K (1 - K) -> 0).  a =
+ * 1e-6, rbc perp: the bound is ~1e-5 |Delta|, rounding and the tables'
+ * err 1e-9. */
+START_TEST(test_power_law_elastic_limit)
+{
+	mob_params p = membrane(-1, 1.53), pa = membrane(S_POWER_LAW, 1.53);
+	mob_exact_cache *cache;
+	mob_exact_table own;
+	const mob_exact_table *ta;
+	double l, move;
+
+	pa.ksexp = 1e-6;
+	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
+	ck_assert_int_eq(mob_exact_cache_table(cache, &pa, MOB_PERP, &own, &ta), 0);
+	ck_assert(ta != &own);
+	l = M_LN10 * fmax(fabs(ta->u_lo), fabs(ta->u_hi)) + fabs(log(pa.ksw0));
+	move = 0.5 * pa.ksexp * hypot(l, M_PI_2) * fabs(ta->re_zero);
+	for (double t = 1e-7; t < 2; t *= 10) {
+		mob_msd e, a;
+
+		ck_assert_int_eq(mob_model_msd_cached(&p, MOB_PERP, t,
+			MOB_BEND_EXACT, MOB_STEADY_EXACT, cache, &e), 0);
+		ck_assert_int_eq(mob_model_msd_cached(&pa, MOB_PERP, t,
+			MOB_BEND_EXACT, MOB_STEADY_EXACT, cache, &a), 0);
+		ck_assert_msg(fabs(a.delta.val - e.delta.val) <=
+			      move + e.delta.err + a.delta.err,
+			      "t %g: a = 1e-6 %.12g elastic %.12g", t,
+			      a.delta.val, e.delta.val);
+	}
+	mob_exact_cache_free(cache);
 }
 END_TEST
 
@@ -330,6 +484,9 @@ static Suite *exact_membrane_suite(void)
 	add_case(s, "hard_limits", test_hard_limits);
 	add_case(s, "msd_far_field", test_msd_far_field);
 	add_case(s, "table_limits", test_table_limits);
+	add_case(s, "power_law_table_off_nodes", test_power_law_table_off_nodes);
+	add_case(s, "power_law_msd_far_field", test_power_law_msd_far_field);
+	add_case(s, "power_law_elastic_limit", test_power_law_elastic_limit);
 	return s;
 }
 

@@ -96,6 +96,31 @@ int mob_series_check_tension(const mob_params *p, const mob_request *rq,
 	return GSL_SUCCESS;
 }
 
+/* A power law's VACF is refused at every order: its time domain is the
+ * FDT of Re mu, and the VACF's of its slope is not derived. */
+static const char power_law_vacf[] =
+	"vacf of a power-law modulus is not derived (its time domain is the FDT of the MSD); use msd, td or minalpha";
+
+/* What order=exact's time domain refuses of a power law (NULL: none):
+ * the vacf, a >= 1 (a viscosity) and a table wider than the theory
+ * takes (exact.h, mob_exact_table_span). */
+static const char *exact_power_law_refusal(const mob_params *p,
+					   const mob_request *rq, char *why,
+					   size_t n)
+{
+	double lo, hi;
+
+	if (rq->q == MOB_Q_VACF)
+		return power_law_vacf;
+	if (p->ksexp >= 1)
+		return "order=exact's time domain takes 0 < ksexp < 1 (ksexp = 1 is the viscosity etas = ks/ksw0: use ks=0 and that etas)";
+	if (mob_exact_table_span(p, &lo, &hi) != GSL_EUNIMPL)
+		return NULL;
+	snprintf(why, n, "order=exact's time domain would tabulate omega over %g decades for it (1e%g..1e%g rad/s), at most %d; use a smaller ksexp or order=1",
+		 hi - lo, lo, hi, MOB_EXACT_TABLE_MAX_PIECES);
+	return why;
+}
+
 /* Surface viscosity (viscous.h) enters the steady first-order shear
  * parts of translation only: the unsteady kernels, the terms of
  * order=3|5, tension's normal part (which shares no kernel, but whose
@@ -121,9 +146,9 @@ int mob_series_check_viscous(const mob_params *p, const mob_request *rq,
 		what = "model=unsteady has no surface viscosity (its kernels with fluid inertia are not derived); use model=steady";
 	else if (mob_model_is_exact(rq->model)) {
 		/* its kernels take viscosity, tension and the power law
-		 * (exact.h); the time domain's table has rational tails */
+		 * (exact.h), its time domain's table a power law's tails */
 		if (p->ksexp > 0 && mob_quantity_of(rq->q)->options & MOB_QOPT_BENDING)
-			what = "order=exact takes a power-law modulus in mobility and friction only (the msd table's tails are rational, the power law's go like omega^(ksexp-1)); use order=1";
+			what = exact_power_law_refusal(p, rq, why, sizeof why);
 	}
 	else if (mob_model_order(rq->model) > 1)
 		what = "order=3|5 have no surface viscosity (their eps^3 and eps^5 terms are elastic); use order=1";
@@ -136,7 +161,7 @@ int mob_series_check_viscous(const mob_params *p, const mob_request *rq,
 		what = why;
 	}
 	else if (p->ksexp > 0 && rq->q == MOB_Q_VACF)
-		what = "vacf of a power-law modulus is not derived (its time domain is the FDT of the MSD); use msd, td or minalpha";
+		what = power_law_vacf;
 	if (!what)
 		return GSL_SUCCESS;
 	if (p->ksexp > 0)

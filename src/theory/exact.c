@@ -339,7 +339,7 @@ static double complex high_frequency_group(double beta, double v)
 int mob_exact_kernels_high_frequency(const mob_groups *g,
 				     mob_exact_kernels *k)
 {
-	if (mob_groups_power_law(g))
+	if (mob_groups_power_law(g) && g->ks_exp >= 1)
 		return GSL_EUNIMPL;
 	k->beta = high_frequency_group(g->beta, g->inv_beta_va);
 	k->beta_t = high_frequency_group(g->beta_t, g->inv_beta_vs);

@@ -157,8 +157,10 @@ void mob_exact_kernels_at(const mob_params *p, double omega,
 /* Their limit omega -> inf for g's set (g at any omega > 0): an infinite
  * modulus (beta = 0, beta_b = 0, an infinite tension) stays hard, surface
  * viscosity leaves its plateau beta = -i beta_v (viscous.h), the rest is
- * absent.  GSL_EUNIMPL for a power-law modulus (no plateau: its kernels
- * move like omega^(a-1)). */
+ * absent.  A power-law modulus with 0 < a < 1 the same (its part of
+ * 1/beta, k_s (i omega/w0)^a/omega, vanishes like omega^(a-1));
+ * GSL_EUNIMPL for a >= 1 (a viscosity ks/w0 that would join the
+ * plateau: not needed, the table refuses a >= 1). */
 int mob_exact_kernels_high_frequency(const mob_groups *g,
 				     mob_exact_kernels *k);
 
@@ -251,8 +253,14 @@ int mob_exact_mobility_e(mob_dir dir, double h, const mob_exact_kernels *k,
  * elastic or tension rate (above: re_inf, the limit omega -> inf of
  * mob_exact_kernels_high_frequency, approached like omega^-2, as each
  * kernel's real part is; re_inf is 0 for an elastic membrane, the hard
- * parts' and viscous plateaus' value otherwise).  GSL_EUNIMPL for a
- * power-law modulus (its tails go like omega^(a-1)).  err: the solver's
+ * parts' and viscous plateaus' value otherwise).  A power-law modulus,
+ * 0 < a < 1 (exact_table.c, power_law_ends): the shear and area rates
+ * are where |beta_t| = 2 and |beta| = 1 (1/T_s and 1/T_l at a = 0), the
+ * table reaches 4/(1 - a) decades above the fastest rate (|beta_t| ~
+ * omega^(1-a)), and above it Re Delta mu - re_inf ~ omega^(a-1); its
+ * two extrapolations carry their own error (mob_exact_table_err).
+ * GSL_EUNIMPL for a >= 1 (a viscosity) or a power-law table over
+ * MOB_EXACT_TABLE_MAX_PIECES decades.  err: the solver's
  * largest err plus each piece's last two
  * Chebyshev coefficients.  For the FDT (fdt.h): MSD, alpha at order=exact
  * (mob_model_msd_cached; td and minalpha through it) and, through the
@@ -269,7 +277,23 @@ typedef struct mob_exact_table {
 	double re_zero, p_lo;	/* below u_lo: re_zero + (re_lo - re_zero)
 				 * (omega/omega_lo)^p_lo */
 	double *piece_err;	/* per piece: err, slope_err (2 npieces) */
+	/* the tail above: exponent p_hi (-2; a - 1 for a power law) and its
+	 * relative error; below: the drift of p_lo (0: not counted) */
+	double p_hi, hi_rel, lo_drift;
 } mob_exact_table;
+
+/* The widest power-law table, in decades (pieces: 24 solver values a
+ * decade, ~1 s at the rbc set's par). */
+#define MOB_EXACT_TABLE_MAX_PIECES 200
+
+/* The table's span [u_lo, u_hi] (log10 omega) for p; mob_exact_table_build's
+ * GSL_EDOM and GSL_EUNIMPL (then the span is still filled where it is
+ * defined: NaN for a >= 1). */
+int mob_exact_table_span(const mob_params *p, double *u_lo, double *u_hi);
+
+/* A bound on the table's error at omega: err, plus beyond the ends the
+ * extrapolation's own where it is bounded (a power law; 0 elastic). */
+double mob_exact_table_err(const mob_exact_table *t, double omega);
 
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t);
 /* The same for one part of parts.h alone (its kernels, the others

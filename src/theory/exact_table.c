@@ -28,10 +28,88 @@ static void add_slow_rate(double T, double *lo)
 		*lo = fmin(*lo, 1 / T);
 }
 
+/* ln |k_s (i omega/w0)^a + k_a| - ln omega - ln target at x = ln omega:
+ * the log of a power-law kernel's inverse group (viscous.h, without
+ * viscosity) over target; its slope in x lies in [-1, a - 1]. */
+static double power_gap(double x, double k_s, double k_a, double a,
+			double w0, double target)
+{
+	double m = k_s > 0 ? k_s * exp(a * (x - log(w0))) : 0;
+
+	return log(hypot(m * cos(M_PI_2 * a) + k_a, m * sin(M_PI_2 * a))) -
+	       x - log(target);
+}
+
+/* The rate of a power-law kernel: the omega > 0 where |k_s (i omega/w0)^a
+ * + k_a|/omega = target, 0 < a < 1 (the quotient falls strictly).  At
+ * w1 = max(k_a/target, (k_s w0^-a/target)^(1/(1-a))) it is >= target
+ * (either term alone is), at w1 2^(1/(1-a)) <= target (each term is at
+ * most half of it there): bisection in ln omega on that bracket. */
+static double power_rate(double k_s, double k_a, double a, double w0,
+			 double target)
+{
+	double x0 = fmax(log(k_a / target),
+			 (log(k_s) - a * log(w0) - log(target)) / (1 - a));
+	double x1 = x0 + M_LN2 / (1 - a);
+
+	for (int i = 0; i < 64; i++) {
+		double x = 0.5 * (x0 + x1);
+
+		if (power_gap(x, k_s, k_a, a, w0, target) > 0)
+			x0 = x;
+		else
+			x1 = x;
+	}
+	return exp(0.5 * (x0 + x1));
+}
+
+/* Widens [*lo, *hi] by the rate omega (or only *lo when slow) when it
+ * is finite and > 0. */
+static void add_omega(double omega, int slow, double *lo, double *hi)
+{
+	if (omega > 0 && isfinite(omega)) {
+		*lo = fmin(*lo, omega);
+		if (!slow)
+			*hi = fmax(*hi, omega);
+	}
+}
+
+/* The shear and area rates of a power-law modulus (0 < a < 1), the
+ * elastic 1/T_s and 1/T_l at a = 0: the transverse |beta_t| = 2 (beta_t =
+ * 2 omega T_s when elastic), the longitudinal |beta| = 1, and the
+ * viscous crossovers, where the power law's part of an inverse group
+ * meets its viscous part 1/beta_v (T_vs, T_va when elastic: slow rates,
+ * as add_slow_rate's). */
+static void add_power_law_rates(const mob_params *p, double *lo, double *hi)
+{
+	mob_groups g;
+	double a = p->ksexp, w0 = p->ksw0;
+
+	mob_groups_at(p, 1, 0, &g);
+	if (g.k_s > 0 && isfinite(g.k_s)) {
+		add_omega(power_rate(g.k_s, 0, a, w0, 0.5), 0, lo, hi);
+		if (g.inv_beta_vs > 0 && isfinite(g.inv_beta_vs))
+			add_omega(power_rate(g.k_s, 0, a, w0, g.inv_beta_vs),
+				  1, lo, hi);
+	}
+	if (g.k_s + g.k_a > 0 && isfinite(g.k_s + g.k_a)) {
+		add_omega(power_rate(g.k_s, g.k_a, a, w0, 1), 0, lo, hi);
+		if (g.inv_beta_va > 0 && isfinite(g.inv_beta_va))
+			add_omega(power_rate(g.k_s, g.k_a, a, w0, g.inv_beta_va),
+				  1, lo, hi);
+	}
+}
+
 void mob_exact_rates(const mob_params *p, double *lo, double *hi)
 {
 	*lo = INFINITY;
 	*hi = 0;
+	if (p->ksexp > 0 && p->ksexp < 1) {
+		add_power_law_rates(p, lo, hi);
+		add_rate(mob_T_b(p), lo, hi);
+		add_rate(mob_T_t(p), lo, hi);
+		return;
+	}
 	add_rate(mob_T_s(p), lo, hi);
 	add_rate(mob_T_l(p), lo, hi);
 	add_rate(mob_T_b(p), lo, hi);
@@ -168,10 +246,10 @@ double mob_exact_table_re(const mob_exact_table *t, double omega)
 	if (u <= t->u_lo)	/* the power law to the wall's value */
 		return t->re_zero + (t->re_lo - t->re_zero) *
 				    pow(10, t->p_lo * (u - t->u_lo));
-	if (u > t->u_hi)	/* Re Delta mu - its limit ~ omega^-2 beyond
+	if (u > t->u_hi)	/* Re Delta mu - its limit ~ omega^p_hi beyond
 				   every kernel */
 		return t->re_inf + (t->re_hi - t->re_inf) *
-		       pow(10, 2 * (t->u_hi - u));
+		       pow(10, t->p_hi * (u - t->u_hi));
 	a = piece_of(t, u, &x);
 	return cheb_eval(t->nc, a, x);
 }
@@ -191,7 +269,7 @@ void mob_exact_table_local_err(const mob_exact_table *t, double omega,
 }
 
 /* d/d ln omega = (2/ln 10) d/dx on a piece; the power law's below the
- * table, -2 (Re Delta mu - re_inf) on the omega^-2 tail above. */
+ * table, p_hi (Re Delta mu - re_inf) on the omega^p_hi tail above. */
 double mob_exact_table_slope(const mob_exact_table *t, double omega)
 {
 	double u = log10(omega), x;
@@ -200,7 +278,7 @@ double mob_exact_table_slope(const mob_exact_table *t, double omega)
 	if (u <= t->u_lo)
 		return t->p_lo * (mob_exact_table_re(t, omega) - t->re_zero);
 	if (u > t->u_hi)
-		return -2 * (mob_exact_table_re(t, omega) - t->re_inf);
+		return t->p_hi * (mob_exact_table_re(t, omega) - t->re_inf);
 	a = piece_of(t, u, &x);
 	return 2 / M_LN10 * cheb_slope(t->nc, a, x);
 }
@@ -259,6 +337,8 @@ int mob_exact_table_fill(mob_exact_table *t, mob_exact_table_value f,
 	for (int j = 0; j < n; j++)
 		verr = fmax(verr, e[j]);
 	t->err = t->slope_err = verr;
+	t->p_hi = -2;		/* the elastic tail; a power law's: its caller's */
+	t->hi_rel = t->lo_drift = 0;
 	for (int i = 0; i < t->npieces && !status; i++) {
 		double *a = t->coef + (size_t)i * t->nc, ve = 0, tail, stail;
 
@@ -301,21 +381,123 @@ int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t)
 	return mob_exact_table_build_part(p, dir, NULL, t);
 }
 
+/* Whether the power law moves a kernel: 0 < a < 1 and a finite ks > 0
+ * (ks = 0 or inf leave the modulus absent or hard at every omega). */
+static int power_law_live(const mob_params *p)
+{
+	return p->ksexp > 0 && p->ksexp < 1 && p->ks > 0 && isfinite(p->ks);
+}
+
+int mob_exact_table_span(const mob_params *p, double *u_lo, double *u_hi)
+{
+	double lo, hi, h = p->z0 / p->R, a = p->ksexp;
+
+	*u_lo = *u_hi = NAN;
+	if (a >= 1)
+		return GSL_EUNIMPL;	/* a viscosity: no power-law tail */
+	mob_exact_rates(p, &lo, &hi);
+	if (!(hi > 0))
+		return GSL_EDOM;	/* a wall or nothing: no frequency dependence */
+	if (!power_law_live(p)) {
+		*u_lo = floor(log10(lo) - 8);
+		*u_hi = ceil(log10(hi * pow(h / (h - 1), 3)) + 4);
+	} else {	/* |beta_t| ~ omega^(1-a): 1/(1-a) decades per elastic one */
+		*u_lo = floor(log10(lo) - 8 / (1 - a));
+		*u_hi = ceil(log10(hi) + fmax(3, 1 / (1 - a)) *
+			     log10(h / (h - 1)) + 4 / (1 - a));
+	}
+	if (power_law_live(p) && !(*u_hi - *u_lo <= MOB_EXACT_TABLE_MAX_PIECES))
+		return GSL_EUNIMPL;
+	return GSL_SUCCESS;
+}
+
+/* The power law's ends (0 < a < 1).  Above u_hi Re Delta mu - re_inf ~
+ * omega^(a-1): each tangential kernel there is K = w - w^2 + ..., w =
+ * 2x/(i beta), and Re w = 2x Im(1/beta) = 2x k_s (omega/w0)^a sin(pi
+ * a/2)/omega (viscous.h's inverse groups; viscosity and k_a/omega add to
+ * Im and Re of 1/beta only a constant and omega^-1); the next terms,
+ * Re w^2 ~ omega^(2a-2), omega^(a-2), omega^-2 (and bending's omega^-2),
+ * are at least omega^(a-1) smaller.  If one term of relative size r
+ * omega^-g, g >= 1 - a, is left, the local exponent at u_hi is off by
+ * g r/(1 + r) and the tail matched there is off by at most r/(1 + r) of
+ * itself: hi_rel is twice the measured offset over 1 - a (twice: the
+ * terms left may be several), at most 1 (the tail stays below its value
+ * at u_hi).  Below u_lo the approach to re_zero mixes powers and a log
+ * (par's shear: |beta_t| ln(1/|beta_t|), its weight finite at x = 0,
+ * omega^(1-a) ln omega; perp's bending omega^(1/3)), so the measured
+ * p_lo drifts: lo_drift is its drift dp/d ln omega from u_lo to half a
+ * decade up (exact_inertia.c's below_rel takes the same bound). */
+static void power_law_ends(mob_exact_table *t, double a)
+{
+	double d = t->re_hi - t->re_inf, x, p_end;
+	const double *last = piece_of(t, t->u_hi, &x);
+	double w0 = pow(10, t->u_lo), w1 = pow(10, t->u_lo + 0.5), p0, p1;
+
+	t->p_hi = a - 1;
+	p_end = 2 / M_LN10 * cheb_slope(t->nc, last, x) / d;
+	t->hi_rel = d != 0 ? fmin(1, 2 * fabs(p_end - t->p_hi) / (1 - a)) : 0;
+	if (!(t->hi_rel >= 0))
+		t->hi_rel = 1;
+	p0 = mob_exact_table_slope(t, w0) / (mob_exact_table_re(t, w0) - t->re_zero);
+	p1 = mob_exact_table_slope(t, w1) / (mob_exact_table_re(t, w1) - t->re_zero);
+	t->lo_drift = isfinite(p1 - p0) ? fabs(p1 - p0) / (0.5 * M_LN10)
+					: INFINITY;
+}
+
+/* The extrapolation's relative error below u_lo at L = ln(omega_lo/omega)
+ * (the value's; *slope_rel the slope's): a drift dp of the local power
+ * puts the law off by ~dp L^2/2 (its slope by dp L more); twice that (a
+ * log's drift slows as omega falls, a crossover of two powers' may
+ * not: observed up to 0.99 of dp L^2/2 at a = 0.9), at most 1. */
+static double below_rel(const mob_exact_table *t, double omega,
+			double *slope_rel)
+{
+	double L = M_LN10 * t->u_lo - log(omega), dp = t->lo_drift;
+
+	*slope_rel = fmin(1, 2 * dp * L + dp * L * L);
+	return fmin(1, dp * L * L);
+}
+
+double mob_exact_table_err(const mob_exact_table *t, double omega)
+{
+	double u = log10(omega), x;
+
+	if (u > t->u_hi && t->hi_rel > 0)
+		return t->err + t->hi_rel *
+		       fabs(mob_exact_table_re(t, omega) - t->re_inf);
+	if (u <= t->u_lo && t->lo_drift > 0)
+		return t->err + below_rel(t, omega, &x) *
+		       fabs(mob_exact_table_re(t, omega) - t->re_zero);
+	return t->err;
+}
+
+/* The same for the slope: on the tail above, p_hi times the value's
+ * error plus the slope's own offset (hi_rel of it again). */
+static double table_slope_err(const mob_exact_table *t, double omega)
+{
+	double u = log10(omega), s;
+
+	if (u > t->u_hi && t->hi_rel > 0)
+		return t->slope_err + 2 * t->hi_rel *
+		       fabs(mob_exact_table_slope(t, omega));
+	if (u <= t->u_lo && t->lo_drift > 0) {
+		below_rel(t, omega, &s);
+		return t->slope_err + s * fabs(mob_exact_table_slope(t, omega));
+	}
+	return t->slope_err;
+}
+
 int mob_exact_table_build_part(const mob_params *p, mob_dir dir,
 			       const char *part, mob_exact_table *t)
 {
 	struct steady_ctx s;
-	double lo, hi, h = p->z0 / p->R, e;
+	double h = p->z0 / p->R, e;
 	int status;
 
 	t->coef = t->piece_err = NULL;
-	if (p->ksexp > 0)
-		return GSL_EUNIMPL;	/* tails like omega^(a-1), not rational */
-	mob_exact_rates(p, &lo, &hi);
-	if (!(hi > 0))
-		return GSL_EDOM;	/* a wall or nothing: no frequency dependence */
-	t->u_lo = floor(log10(lo) - 8);
-	t->u_hi = ceil(log10(hi * pow(h / (h - 1), 3)) + 4);
+	status = mob_exact_table_span(p, &t->u_lo, &t->u_hi);
+	if (status)
+		return status;
 	t->npieces = (int)(t->u_hi - t->u_lo);
 	t->nc = NC;
 	s.p = p;
@@ -330,6 +512,8 @@ int mob_exact_table_build_part(const mob_params *p, mob_dir dir,
 		status = re_delta(p, part, &s.c, pow(10, t->u_hi), &t->re_hi, &e);
 	if (!status)
 		status = re_high_frequency(p, part, &s.c, &t->re_inf);
+	if (!status && power_law_live(p))
+		power_law_ends(t, p->ksexp);
 	mob_exact_ctx_free(&s.c);
 	if (status)
 		mob_exact_table_free(t);
@@ -350,7 +534,7 @@ static int table_mobility(double omega, void *ctx, double complex *m,
 	const mob_exact_table *t = ctx;
 
 	*m = 1 + mob_exact_table_re(t, omega);
-	*err = t->err;
+	*err = mob_exact_table_err(t, omega);
 	return GSL_SUCCESS;
 }
 
@@ -367,7 +551,7 @@ static int table_slope(double omega, void *ctx, double complex *m,
 	const mob_exact_table *t = ctx;
 
 	*m = mob_exact_table_slope(t, omega);
-	*err = t->slope_err;
+	*err = table_slope_err(t, omega);
 	return GSL_SUCCESS;
 }
 
