@@ -113,7 +113,7 @@ static const char *exact_power_law_refusal(const mob_params *p,
 	if (rq->q == MOB_Q_VACF)
 		return power_law_vacf;
 	if (p->ksexp >= 1)
-		return "order=exact's time domain takes 0 < ksexp < 1 (ksexp = 1 is the viscosity etas = ks/ksw0: use ks=0 and that etas)";
+		return "order=exact's time domain takes 0 < ksexp < 1 (ksexp = 1 is the surface viscosity ks/ksw0: use ks=0 with ka kept and add ks/ksw0 to etas)";
 	if (mob_exact_table_span(p, &lo, &hi) != GSL_EUNIMPL)
 		return NULL;
 	snprintf(why, n, "order=exact's time domain would tabulate omega over %g decades for it (1e%g..1e%g rad/s), at most %d; use a smaller ksexp or order=1",
