@@ -3,8 +3,11 @@
  * and the power-law modulus in the tangential ones.  Checked against
  * first order far away (parts.h: tension.h, viscous.h), against the
  * elastic solver they must leave alone, and by passivity and the hard
- * limits.  Every case builds its own small contexts: each test runs in
- * well under 0.3 s natively. */
+ * limits; the power law's time domain against first order far away, its
+ * table against the solver and its elastic limit.  Every case builds its
+ * own small contexts: each test runs in well under 0.3 s natively, or
+ * leaves its dearer cases to the native run (MOBSH_SKIP_HEAVY: the power
+ * law's rbc tables, 0.5 s together). */
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>

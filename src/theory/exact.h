@@ -304,7 +304,9 @@ int mob_exact_table_build_part(const mob_params *p, mob_dir dir,
 
 /* The slowest and fastest kernel rates of the set that the table spans
  * (1/T_s, 1/T_l, 1/T_b, 1/T_t; the viscous 1/T_vs, 1/T_va widen lo
- * only); lo = inf, hi = 0 without any. */
+ * only; with a power law 0 < a < 1, where |beta_t| = 2 and |beta| = 1,
+ * and where its part of 1/beta_t, 1/beta meets the viscous one); lo =
+ * inf, hi = 0 without any. */
 void mob_exact_rates(const mob_params *p, double *lo, double *hi);
 
 /* err and slope_err of the piece that holds omega (the first or last

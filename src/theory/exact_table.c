@@ -426,18 +426,23 @@ int mob_exact_table_span(const mob_params *p, double *u_lo, double *u_hi)
  * (par's shear: |beta_t| ln(1/|beta_t|), its weight finite at x = 0,
  * omega^(1-a) ln omega; perp's bending omega^(1/3)), so the measured
  * p_lo drifts: lo_drift is its drift dp/d ln omega from u_lo to half a
- * decade up (exact_inertia.c's below_rel takes the same bound). */
+ * decade up (as exact_inertia.c's low_end_drift; below_rel's bound
+ * here is twice that file's). */
 static void power_law_ends(mob_exact_table *t, double a)
 {
-	double d = t->re_hi - t->re_inf, x, p_end;
+	double d = t->re_hi - t->re_inf, x;
 	const double *last = piece_of(t, t->u_hi, &x);
 	double w0 = pow(10, t->u_lo), w1 = pow(10, t->u_lo + 0.5), p0, p1;
 
 	t->p_hi = a - 1;
-	p_end = 2 / M_LN10 * cheb_slope(t->nc, last, x) / d;
-	t->hi_rel = d != 0 ? fmin(1, 2 * fabs(p_end - t->p_hi) / (1 - a)) : 0;
-	if (!(t->hi_rel >= 0))
-		t->hi_rel = 1;
+	t->hi_rel = 0;
+	if (d != 0) {	/* the measured exponent at u_hi */
+		double p_end = 2 / M_LN10 * cheb_slope(t->nc, last, x) / d;
+
+		t->hi_rel = fmin(1, 2 * fabs(p_end - t->p_hi) / (1 - a));
+		if (!(t->hi_rel >= 0))
+			t->hi_rel = 1;
+	}
 	p0 = mob_exact_table_slope(t, w0) / (mob_exact_table_re(t, w0) - t->re_zero);
 	p1 = mob_exact_table_slope(t, w1) / (mob_exact_table_re(t, w1) - t->re_zero);
 	t->lo_drift = isfinite(p1 - p0) ? fabs(p1 - p0) / (0.5 * M_LN10)
