@@ -340,10 +340,11 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 		sum->status = GSL_EINVAL;	/* what has no viscosity */
 		return -1;
 	}
-	if (p->ksexp > 0 && rq->q != MOB_Q_MOBILITY && rq->q != MOB_Q_PSD) {
+	if (p->ksexp > 0 && rq->q != MOB_Q_MOBILITY && rq->q != MOB_Q_PSD &&
+	    !(rq->q == MOB_Q_MSD && mob_model_is_exact(rq->model))) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,
-			 "a power-law modulus (ksexp > 0) has a reference for mobility and psd only (its FDT time domain is checked by tests/test_viscous.c)");
+			 "a power-law modulus (ksexp > 0) has a reference for mobility and psd only, and msd at order=exact (test_viscous.c checks its first-order FDT)");
 		return -1;
 	}
 	if (!qd->ref_row) {
