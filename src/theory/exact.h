@@ -295,6 +295,14 @@ int mob_exact_table_span(const mob_params *p, double *u_lo, double *u_hi);
  * extrapolation's own where it is bounded (a power law; 0 elastic). */
 double mob_exact_table_err(const mob_exact_table *t, double omega);
 
+/* lo_drift: the drift dp/d ln omega of the local power p of Re Delta mu -
+ * re_zero from u_lo to half a decade up; and, below u_lo, the power
+ * law's relative error that drift implies at omega (*slope_rel its
+ * slope's), at most 1. */
+void mob_exact_table_set_lo_drift(mob_exact_table *t);
+double mob_exact_table_below_rel(const mob_exact_table *t, double omega,
+				 double *slope_rel);
+
 int mob_exact_table_build(const mob_params *p, mob_dir dir, mob_exact_table *t);
 /* The same for one part of parts.h alone (its kernels, the others
  * dropped: mobility's part columns at order=exact); NULL: the whole

@@ -117,30 +117,6 @@ static double tail_bound(const mob_exact_inertia_table *t)
 	return m;
 }
 
-/* The drift dp/d ln omega of the local power p = d ln d/d ln omega at
- * the table's low end, from p there and half a decade up. */
-static double low_end_drift(const mob_exact_table *d)
-{
-	double w0 = pow(10, d->u_lo), w1 = pow(10, d->u_lo + 0.5);
-	double p0 = mob_exact_table_slope(d, w0) / mob_exact_table_re(d, w0);
-	double p1 = mob_exact_table_slope(d, w1) / mob_exact_table_re(d, w1);
-
-	return isfinite(p1 - p0) ? (p1 - p0) / (0.5 * M_LN10) : INFINITY;
-}
-
-/* Below the table d is the power law d_lo (omega/omega_lo)^p_lo; if p
- * drifts at the rate dp_lo seen at the end, the law is off by ~dp_lo
- * L^2/2 relative at L = ln(omega_lo/omega) (its slope by dp_lo L more):
- * that, at most the whole value, is its err. */
-static double below_rel(const mob_exact_inertia_table *t, double omega,
-			double *slope_rel)
-{
-	double L = log(pow(10, t->d.u_lo) / omega), a = fabs(t->dp_lo);
-
-	*slope_rel = fmin(1, a * L + 0.5 * a * L * L);
-	return fmin(1, 0.5 * a * L * L);
-}
-
 /* The table with nc nodes a decade, from the solvers' fast or reference
  * routes. */
 static int build(const mob_params *p, mob_dir dir, int reference, int nc,
@@ -185,7 +161,7 @@ static int build(const mob_params *p, mob_dir dir, int reference, int nc,
 	t->d.re_inf = 0;
 	status = mob_exact_table_fill(&t->d, inertia_value, &c);
 	if (!status) {
-		t->dp_lo = low_end_drift(&t->d);
+		mob_exact_table_set_lo_drift(&t->d);
 		t->d.re_hi = mob_exact_table_re(&t->d, t->omega_hi);
 		t->re_hi = steady_re(t, t->omega_hi, &e) + t->d.re_hi;
 		t->tail = tail_bound(t);
@@ -248,7 +224,7 @@ double mob_exact_inertia_difference(const mob_exact_inertia_table *t,
 
 	mob_exact_table_local_err(&t->d, omega, err, &x);
 	if (omega < pow(10, t->d.u_lo))
-		*err += fabs(d) * below_rel(t, omega, &x);
+		*err += fabs(d) * mob_exact_table_below_rel(&t->d, omega, &x);
 	return d;
 }
 
@@ -265,7 +241,7 @@ double mob_exact_inertia_slope(const mob_exact_inertia_table *t,
 	g = mob_exact_table_slope(&t->d, omega);
 	mob_exact_table_local_err(&t->d, omega, &x, err);
 	if (omega < pow(10, t->d.u_lo)) {
-		below_rel(t, omega, &x);
+		mob_exact_table_below_rel(&t->d, omega, &x);
 		*err += fabs(g) * x;
 	}
 	g += steady_slope(t, omega, &es);

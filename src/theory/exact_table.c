@@ -426,13 +426,12 @@ int mob_exact_table_span(const mob_params *p, double *u_lo, double *u_hi)
  * (par's shear: |beta_t| ln(1/|beta_t|), its weight finite at x = 0,
  * omega^(1-a) ln omega; perp's bending omega^(1/3)), so the measured
  * p_lo drifts: lo_drift is its drift dp/d ln omega from u_lo to half a
- * decade up (as exact_inertia.c's low_end_drift; below_rel's bound
- * here is twice that file's). */
+ * decade up (mob_exact_table_set_lo_drift, which exact_inertia.c's
+ * table of the inertial difference shares). */
 static void power_law_ends(mob_exact_table *t, double a)
 {
 	double d = t->re_hi - t->re_inf, x;
 	const double *last = piece_of(t, t->u_hi, &x);
-	double w0 = pow(10, t->u_lo), w1 = pow(10, t->u_lo + 0.5), p0, p1;
 
 	t->p_hi = a - 1;
 	t->hi_rel = 0;
@@ -443,6 +442,13 @@ static void power_law_ends(mob_exact_table *t, double a)
 		if (!(t->hi_rel >= 0))
 			t->hi_rel = 1;
 	}
+	mob_exact_table_set_lo_drift(t);
+}
+
+void mob_exact_table_set_lo_drift(mob_exact_table *t)
+{
+	double w0 = pow(10, t->u_lo), w1 = pow(10, t->u_lo + 0.5), p0, p1;
+
 	p0 = mob_exact_table_slope(t, w0) / (mob_exact_table_re(t, w0) - t->re_zero);
 	p1 = mob_exact_table_slope(t, w1) / (mob_exact_table_re(t, w1) - t->re_zero);
 	t->lo_drift = isfinite(p1 - p0) ? fabs(p1 - p0) / (0.5 * M_LN10)
@@ -454,8 +460,8 @@ static void power_law_ends(mob_exact_table *t, double a)
  * puts the law off by ~dp L^2/2 (its slope by dp L more); twice that (a
  * log's drift slows as omega falls, a crossover of two powers' may
  * not: observed up to 0.99 of dp L^2/2 at a = 0.9), at most 1. */
-static double below_rel(const mob_exact_table *t, double omega,
-			double *slope_rel)
+double mob_exact_table_below_rel(const mob_exact_table *t, double omega,
+				 double *slope_rel)
 {
 	double L = M_LN10 * t->u_lo - log(omega), dp = t->lo_drift;
 
@@ -471,7 +477,7 @@ double mob_exact_table_err(const mob_exact_table *t, double omega)
 		return t->err + t->hi_rel *
 		       fabs(mob_exact_table_re(t, omega) - t->re_inf);
 	if (u <= t->u_lo && t->lo_drift > 0)
-		return t->err + below_rel(t, omega, &x) *
+		return t->err + mob_exact_table_below_rel(t, omega, &x) *
 		       fabs(mob_exact_table_re(t, omega) - t->re_zero);
 	return t->err;
 }
@@ -486,7 +492,7 @@ static double table_slope_err(const mob_exact_table *t, double omega)
 		return t->slope_err + 2 * t->hi_rel *
 		       fabs(mob_exact_table_slope(t, omega));
 	if (u <= t->u_lo && t->lo_drift > 0) {
-		below_rel(t, omega, &s);
+		mob_exact_table_below_rel(t, omega, &s);
 		return t->slope_err + s * fabs(mob_exact_table_slope(t, omega));
 	}
 	return t->slope_err;

@@ -188,7 +188,8 @@ int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
  * parallel) from sigma = 10 down to 5 decades below the slowest membrane
  * rate and at least 10 decades (d -> 0 there as a power of omega, 2/3
  * perp, ~1/2 par; below, that power law, its err from the drift of the
- * power seen at the end, at most its whole size).  The bulk (Stokes' sphere with mass) is
+ * power seen at the end, exact.h's mob_exact_table_below_rel, at most its
+ * whole size).  The bulk (Stokes' sphere with mass) is
  * not in it: its time domain is in closed form (bulk.h).  Above sigma =
  * 10 the solver stops: there the value falls like omega^-2 and err is
  * tail omega_hi/omega, tail the largest |Re Delta mu_u| over the last
@@ -203,7 +204,6 @@ typedef struct mob_exact_inertia_table {
 	double omega_hi;	/* sigma = MOB_EXACT_UNSTEADY_SIGMA_MAX */
 	double re_hi;		/* Re Delta mu_u at omega_hi */
 	double tail;		/* max |Re Delta mu_u|, last quarter decade */
-	double dp_lo;		/* the drift of d's power law at u_lo */
 } mob_exact_inertia_table;
 
 /* GSL_EDOM without fluid density or for what the unsteady reflection
