@@ -204,10 +204,12 @@ tests_test_order_SOURCES = tests/test_order.c tests/tol.h tests/check_run.h
 tests_test_order_LDADD = $(TEST_LIBS)
 tests_test_order_CFLAGS = $(TEST_CFLAGS)
 
-tests_test_exact_SOURCES = tests/test_exact.c tests/tol.h tests/check_run.h
+tests_test_exact_SOURCES = tests/test_exact.c tests/tol.h tests/check_run.h \
+	tests/physics_checks.c tests/physics_checks.h
 tests_test_exact_LDADD = $(TEST_LIBS)
 tests_test_exact_CFLAGS = $(TEST_CFLAGS)
-tests_test_exact_membrane_SOURCES = tests/test_exact_membrane.c tests/tol.h tests/check_run.h
+tests_test_exact_membrane_SOURCES = tests/test_exact_membrane.c tests/tol.h tests/check_run.h \
+	tests/physics_checks.c tests/physics_checks.h
 tests_test_exact_membrane_LDADD = $(TEST_LIBS)
 tests_test_exact_membrane_CFLAGS = $(TEST_CFLAGS)
 tests_test_exact_quantities_SOURCES = tests/test_exact_quantities.c tests/tol.h tests/check_run.h

@@ -94,3 +94,26 @@ int physics_equipartition(const char *what, const mob_params *p,
 	physics_psd_integral(p, dir, &val, &err);
 	return tol_check(what, val, MOB_KB * p->T / p->K, err, tol, 0);
 }
+
+int physics_exact_bounded(const char *what, const mob_exact_ctx *c,
+			  const mob_params *p, double f, double wall)
+{
+	mob_exact_kernels k;
+	mob_cresult r;
+	double mu;
+
+	mob_exact_kernels_at(p, 2 * M_PI * f, &k);
+	if (mob_exact_delta_e(c, &k, &r)) {
+		fprintf(stderr, "FAIL %s f %g: the solver failed\n", what, f);
+		return 0;
+	}
+	mu = 1 + creal(r.val);
+	if (mu > 0 && mu <= 1 + 1e-12 && mu >= wall * (1 - 1e-8) &&
+	    cimag(r.val) >= -1e-12 && r.err_re < 1e-8 * mu &&
+	    r.err_im < 1e-8 * mu)
+		return 1;
+	fprintf(stderr,
+		"FAIL %s f %g: mu/mu0 %.17g (wall %.17g), Im Delta mu %g, err %g %g\n",
+		what, f, mu, wall, cimag(r.val), r.err_re, r.err_im);
+	return 0;
+}

@@ -1,12 +1,15 @@
 /* physics_checks.h - identities that every membrane model keeps, shared
- * by the suites of the membrane's parts (test_tension.c, test_viscous.c):
- * the steady mobility is passive over a sweep of frequencies, and the
- * trapped bead's PSD keeps equipartition.  Each check prints what failed
+ * by the suites of the membrane's parts (test_tension.c, test_viscous.c)
+ * and of the exact solver (test_exact.c, test_exact_membrane.c): the
+ * steady mobility is passive over a sweep of frequencies, the trapped
+ * bead's PSD keeps equipartition, and the exact solver stays between
+ * the free sphere and the hard wall.  Each check prints what failed
  * (tol.h's report for numbers) and returns 1 when it holds, 0 otherwise,
  * so a suite can run all its sets before it asserts. */
 #ifndef MOB_TEST_PHYSICS_CHECKS_H
 #define MOB_TEST_PHYSICS_CHECKS_H
 
+#include "exact.h"
 #include "model.h"
 #include "params.h"
 
@@ -35,5 +38,13 @@ int physics_psd_integral(const mob_params *p, mob_dir dir, double *val,
 /* Equipartition: that integral is kB T/K within the relative tol. */
 int physics_equipartition(const char *what, const mob_params *p,
 			  mob_dir dir, double tol);
+
+/* The exact solver (context c) for set p at f (Hz) keeps the bounds of a
+ * passive membrane between nothing and the hard wall: 0 < mu/mu0 <= 1
+ * (to 1e-12), mu/mu0 >= wall (the hard wall's, to 1e-8 relative), Im
+ * Delta mu >= 0 (to 1e-12), and err below 1e-8 of mu on both parts.
+ * Names `what` and f when it fails. */
+int physics_exact_bounded(const char *what, const mob_exact_ctx *c,
+			  const mob_params *p, double f, double wall);
 
 #endif

@@ -11,6 +11,7 @@
 #include "wall_exact.h"
 #include "tol.h"
 #include "check_run.h"
+#include "physics_checks.h"
 
 static const mob_exact_kernels WALL = { 0, 0, 0, 1, 1, 1, 0 };
 static const mob_exact_kernels INVISIBLE = { INFINITY, INFINITY, INFINITY,
@@ -233,17 +234,10 @@ START_TEST(test_passive_everywhere)
 			for (int which = 0; which < 2; which++)
 				for (double f = 1e-7; f <= 1.1e9; f *= 10) {
 					mob_params p = preset(which, hs[i]);
-					mob_exact_kernels k;
-					mob_cresult r;
-					double mu;
 
-					kernels_at_f(&p, f, &k);
-					ck_assert_int_eq(mob_exact_delta_e(&c, &k, &r), 0);
-					mu = 1 + creal(r.val);
-					ck_assert(mu > 0);
-					ck_assert(mu >= w.val * (1 - 1e-8) && mu <= 1 + 1e-12);
-					ck_assert(cimag(r.val) >= -1e-12);
-					ck_assert(r.err_re < 1e-8 * mu && r.err_im < 1e-8 * mu);
+					ck_assert(physics_exact_bounded(
+						which ? "guv" : "rbc", &c, &p, f,
+						w.val));
 				}
 			mob_exact_ctx_free(&c);
 		}

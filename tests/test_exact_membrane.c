@@ -17,6 +17,7 @@
 #include "parts.h"
 #include "tol.h"
 #include "check_run.h"
+#include "physics_checks.h"
 
 /* The membranes beyond the elastic one: index 0..NSETS-1. */
 enum { S_TENSION, S_GUV_TENSION, S_PURE_TENSION, S_VISCOUS, S_PURE_VISCOUS,
@@ -185,20 +186,13 @@ START_TEST(test_passive)
 			for (int s = 0; s < NSETS; s++)
 				for (double f = 1e-6; f <= 1.1e9; f *= 1e3) {
 					mob_params p = membrane(s, hs[i]);
-					mob_exact_kernels k;
-					mob_cresult r;
-					double mu;
+					char what[48];
 
-					kernels_at_f(&p, f, &k);
-					ck_assert_int_eq(mob_exact_delta_e(&c, &k, &r), 0);
-					mu = 1 + creal(r.val);
-					ck_assert_msg(mu > 0 && mu <= 1 + 1e-12 &&
-						      mu >= (1 + creal(w.val)) * (1 - 1e-8),
-						      "set %d h %g f %g: mu %g", s,
-						      hs[i], f, mu);
-					ck_assert(cimag(r.val) >= -1e-12);
-					ck_assert(r.err_re < 1e-8 * mu &&
-						  r.err_im < 1e-8 * mu);
+					snprintf(what, sizeof what, "set %d h %g",
+						 s, hs[i]);
+					ck_assert(physics_exact_bounded(
+						what, &c, &p, f,
+						1 + creal(w.val)));
 				}
 			mob_exact_ctx_free(&c);
 		}
