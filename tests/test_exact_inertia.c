@@ -2,8 +2,9 @@
  * inertia (exact_unsteady.h, stage 4): the table against the solvers it
  * tabulates, its inertial part against first order far from the
  * membrane, the hard wall's long-time tail, and the VACF against the
- * derivative of the MSD's rate.  Each table costs 3-6 s of solves: all
- * but the refusals are heavy (MOBSH_SKIP_HEAVY leaves them out). */
+ * derivative of the MSD's rate.  Each table costs 3-6 s of solves at
+ * the rbc set: all but the refusals and the wall at 10R are heavy
+ * (MOBSH_SKIP_HEAVY leaves them out). */
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>
@@ -126,9 +127,11 @@ END_TEST
 
 /* Near a hard wall the bulk's sqrt(omega) term cancels (Felderhof 2005):
  * the MSD ratio approaches the wall's steady mobility like 1/t, not like
- * the free sphere's t^(-1/2).  The wall preset's deviation falls by ~100
- * over two decades of t (t^(-1/2) would give 10): between 30 and 300 is
- * asked, and the deviation at the longer time must exceed its err. */
+ * the free sphere's t^(-1/2).  The deviation falls by ~100 over two
+ * decades of t (t^(-1/2) would give 10): between 30 and 300 is asked,
+ * and the deviation at the longer time must exceed its err.  At z0 = 10R
+ * (the cheapest table, ~2 s natively: small degree L) it is the one test
+ * of the table's build that the sanitizer pass runs. */
 START_TEST(test_wall_tail_cancels)
 {
 	mob_params p = mob_params_default();
@@ -136,7 +139,8 @@ START_TEST(test_wall_tail_cancels)
 	mob_exact_cache *cache;
 	double dev[2], t0 = 1e-4;
 
-	p.ks = p.ka = p.kb = INFINITY;	/* a hard wall, rbc's z0 */
+	p.ks = p.ka = p.kb = INFINITY;	/* a hard wall */
+	p.z0 = 10 * p.R;
 	ck_assert_int_eq(mob_exact_cache_new(&cache), GSL_SUCCESS);
 	for (int i = 0; i < 2; i++) {
 		double tt = t0 * pow(100, i), w = mob_model_wall_mobility(
@@ -194,7 +198,9 @@ static Suite *suite(void)
 	TCase *tc = tcase_create("exact_inertia");
 	const char *skip = getenv("MOBSH_SKIP_HEAVY");
 
+	tcase_set_timeout(tc, 600);
 	tcase_add_test(tc, test_refuses);
+	tcase_add_test(tc, test_wall_tail_cancels);
 	suite_add_tcase(s, tc);
 	if (!(skip && *skip)) {
 		TCase *hv = tcase_create("heavy");
@@ -202,7 +208,6 @@ static Suite *suite(void)
 		tcase_set_timeout(hv, 600);
 		tcase_add_test(hv, test_table_is_the_solver);
 		tcase_add_test(hv, test_inertial_part_is_first_order_far);
-		tcase_add_test(hv, test_wall_tail_cancels);
 		tcase_add_test(hv, test_vacf_is_rate_derivative);
 		suite_add_tcase(s, hv);
 	}
