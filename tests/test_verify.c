@@ -394,33 +394,6 @@ START_TEST(test_ref_rows_cover_every_part)
 }
 END_TEST
 
-/* The vacf at model=unsteady order=exact has no reference yet (its msd
- * has: case exact_unsteady_msd_verify): verify refuses it with a message
- * naming the model and order, before any row (before, it took the
- * first-order unsteady msd's route, whose fast row then failed with a
- * bare "input domain error"). */
-START_TEST(test_exact_unsteady_time_domain_refused)
-{
-	static const mob_quantity qs[] = { MOB_Q_VACF };
-	mob_params p = mob_params_default();
-	mob_model_kind m = (mob_model_kind)(MOB_UNSTEADY | MOB_STEADY_EXACT);
-
-	for (size_t i = 0; i < sizeof qs / sizeof qs[0]; i++) {
-		mob_request rq = request(qs[i], MOB_PERP, m, 1e-5, 1e-5, 1);
-		mob_verify_summary sum;
-		FILE *out = tmpfile();
-
-		ck_assert_ptr_nonnull(out);
-		ck_assert_int_eq(mob_verify_run(&p, &rq, out, MOB_FMT_TSV, 10, 1,
-						NULL, &sum), -1);
-		fclose(out);
-		ck_assert_int_eq(sum.status, GSL_EINVAL);
-		ck_assert_msg(strstr(sum.message, "model=unsteady order=exact"),
-			      "message: %s", sum.message);
-	}
-}
-END_TEST
-
 /* The guard's frequency grid (guard.h) finds where Re mu turns negative:
  * the paper's bulk exp(-R lambda sqrt(i)) has Re < 0 for R lambda
  * sqrt(2)/2 in (pi/2, 3 pi/2), about f = 3e7..3e8 Hz for the rbc set
@@ -462,7 +435,6 @@ static Suite *verify_suite(void)
 	tcase_add_test(tc, test_part_columns_named_by_parts);
 	tcase_add_test(tc, test_ref_rows_cover_every_part);
 	tcase_add_test(tc, test_guard_least);
-	tcase_add_test(tc, test_exact_unsteady_time_domain_refused);
 	suite_add_tcase(s, tc);
 	return s;
 }

@@ -7,6 +7,7 @@
 #include "table.h"
 #include "verify.h"
 #include "exact_unsteady.h"
+#include "model.h"
 
 double mob_verify_relerr(double got, double want)
 {
@@ -220,7 +221,7 @@ typedef struct fdt_ref_ctx {
 	const mob_params *p;
 	mob_dir dir;
 	mob_model_kind model;
-	int bulk;
+	int bulk;		/* 0 the total, 1 the bulk, 2 the membrane alone */
 	const mob_exact_inertia_table *exact;
 	const mob_exact_ctx *ref_ctx;
 } fdt_ref_ctx;
@@ -254,11 +255,13 @@ static int ref_mobility(double omega, void *vctx, double complex *m,
 	double re, e;
 	int status;
 
-	if (c->bulk) {
+	if (c->bulk == 1) {
 		*m = b.val;
 		*err = b.err_re;
 		return GSL_SUCCESS;
 	}
+	if (c->bulk == 2)	/* the membrane alone */
+		b = (mob_cresult){ 0, 0, 0 };
 	if (c->exact) {
 		status = exact_membrane(c, omega, &re, &e);
 		*m = creal(b.val) + re;
@@ -268,6 +271,11 @@ static int ref_mobility(double omega, void *vctx, double complex *m,
 	status = mob_model_mobility(c->p, c->dir, omega, c->model, &mob);
 	if (status)
 		return status;
+	if (c->bulk == 2) {
+		*m = creal(mob.total.val);
+		*err = mob.total.err_re;
+		return GSL_SUCCESS;
+	}
 	*m = mob_model_mobility_ratio(&mob, err);
 	return GSL_SUCCESS;
 }
@@ -282,6 +290,32 @@ static int ref_mobility(double omega, void *vctx, double complex *m,
  * fast row's err plus the second route's own, so that a value within it
  * agrees with both; msd_wall (the wall's FDT, wall_unsteady.h) and err
  * are not compared. */
+/* At order=exact: the reference table from rq's cache (built into *own
+ * when the cache has no room) and the steady reference route, into c. */
+static int exact_route_init(fdt_ref_ctx *c, const mob_params *p,
+			    const mob_request *rq, mob_exact_inertia_table *own,
+			    mob_exact_ctx *ctx)
+{
+	int status = mob_exact_cache_inertia_reference_table(rq->exact, p,
+							      rq->dir, own,
+							      &c->exact);
+
+	if (!status)
+		status = mob_exact_ctx_init_reference(ctx, rq->dir,
+						      p->z0 / p->R);
+	c->ref_ctx = status ? NULL : ctx;
+	return status;
+}
+
+static void exact_route_free(fdt_ref_ctx *c, mob_exact_inertia_table *own,
+			     mob_exact_ctx *ctx)
+{
+	if (c->ref_ctx)
+		mob_exact_ctx_free(ctx);
+	if (c->exact == own)
+		mob_exact_inertia_table_free(own);
+}
+
 static int ref_row_msd_unsteady(const mob_params *p, const mob_request *rq,
 				double t, double *ref, double *est)
 {
@@ -296,19 +330,11 @@ static int ref_row_msd_unsteady(const mob_params *p, const mob_request *rq,
 
 	exact = mob_model_is_exact(rq->model);
 	if (!status && exact)
-		status = mob_exact_cache_inertia_reference_table(
-			rq->exact, p, rq->dir, &own, &c.exact);
-	if (!status && exact) {
-		status = mob_exact_ctx_init_reference(&ctx, rq->dir,
-						      p->z0 / p->R);
-		c.ref_ctx = &ctx;
-	}
+		status = exact_route_init(&c, p, rq, &own, &ctx);
 	if (!status)
 		status = mob_fdt_panels_e(ref_mobility, &c, t, &ratio, &alpha);
-	if (exact && c.ref_ctx)
-		mob_exact_ctx_free(&ctx);
-	if (exact && c.exact == &own)
-		mob_exact_inertia_table_free(&own);
+	if (exact)
+		exact_route_free(&c, &own, &ctx);
 	c.bulk = 1;
 	if (!status)
 		status = mob_fdt_panels_e(ref_mobility, &c, t, &bulk, NULL);
@@ -328,6 +354,53 @@ static int ref_row_msd_unsteady(const mob_params *p, const mob_request *rq,
 	est[5] = MOB_REF_SKIP;
 	ref[6] = 0;
 	est[6] = MOB_REF_SKIP;
+	return GSL_SUCCESS;
+}
+
+/* The reference row of `verify vacf model=unsteady`: the bulk's VACF in
+ * closed form (bulk.h, as the fast path: shared) plus the membrane's by
+ * fdt_panels.h's cosine transform of Re Delta mu (the fast path takes
+ * the sine transform of its slope, adaptively), its limit at high
+ * frequency 0 (with fluid inertia every part's Delta mu vanishes there);
+ * at order=exact Re Delta mu is fdt_ref_ctx's exact route.  vacf is
+ * compared (bound: the fast err plus the reference's own); scaled, the
+ * parts and err are not. */
+static int ref_row_vacf_unsteady(const mob_params *p, const mob_request *rq,
+				 double t, double *ref, double *est)
+{
+	fdt_ref_ctx c = { p, rq->dir, rq->model, 2, NULL, NULL };
+	const mob_quantity_desc *qd = mob_quantity_of(MOB_Q_VACF);
+	mob_exact_inertia_table own;
+	mob_exact_ctx ctx;
+	mob_result phi, b;
+	mob_vacf fast;
+	double D0 = mob_D0(p);
+	int exact = mob_model_is_exact(rq->model);
+	int status = mob_model_vacf_cached(p, rq->dir, t, rq->bending,
+					   rq->model, rq->exact, &fast);
+
+	if (!status)
+		status = mob_model_bulk_vacf(p, rq->model, t, &b);
+	if (!status && exact)
+		status = exact_route_init(&c, p, rq, &own, &ctx);
+	if (!status)
+		status = mob_fdt_panels_vacf_e(ref_mobility, &c, t, 0, &phi);
+	if (exact)
+		exact_route_free(&c, &own, &ctx);
+	if (status)
+		return status;
+	for (int k = 0; qd->cols[k].name; k++) {
+		ref[k] = NAN;
+		est[k] = MOB_REF_SKIP;
+		if (!strcmp(qd->cols[k].name, "t")) {
+			ref[k] = t;
+			est[k] = MOB_REF_EXACT;
+		} else if (!strcmp(qd->cols[k].name, "vacf")) {
+			ref[k] = D0 * (b.val + phi.val);
+			est[k] = fast.phi.err + D0 * (b.err + phi.err) +
+				 2 * MOB_EPS * fabs(ref[k]);
+		}
+	}
 	return GSL_SUCCESS;
 }
 
@@ -351,28 +424,31 @@ long mob_verify_default_points(const mob_request *rq)
 	return mob_model_is_exact(rq->model) && is_time_domain(rq->q) ? 3 : 21;
 }
 
-/* verify msd model=unsteady; at order=exact with one cache for the run,
- * so that the fast table and the reference table are built once. */
-static int verify_msd_unsteady(const mob_params *p, const mob_request *rq,
-			       FILE *out, mob_table_fmt fmt, int precision,
-			       int first_table, volatile sig_atomic_t *cancel,
-			       mob_verify_summary *sum)
+/* verify msd|vacf model=unsteady; at order=exact with one cache for the
+ * run, so that the fast table and the reference table are built once. */
+static int verify_time_domain_unsteady(const mob_params *p,
+				       const mob_request *rq, FILE *out,
+				       mob_table_fmt fmt, int precision,
+				       int first_table,
+				       volatile sig_atomic_t *cancel,
+				       mob_verify_summary *sum)
 {
 	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
+	mob_ref_row_fn ref_row = rq->q == MOB_Q_MSD ? ref_row_msd_unsteady
+						    : ref_row_vacf_unsteady;
 	mob_request r = *rq;
 	int status;
 
 	if (!mob_model_is_exact(rq->model) || rq->exact)
-		return mob_verify_run_with(p, rq, qd->row, ref_row_msd_unsteady,
-					   out, fmt, precision, first_table,
-					   cancel, sum);
+		return mob_verify_run_with(p, rq, qd->row, ref_row, out, fmt,
+					   precision, first_table, cancel, sum);
 	if (mob_exact_cache_new(&r.exact)) {
 		sum->status = GSL_ENOMEM;
 		snprintf(sum->message, sizeof sum->message, "out of memory");
 		return -1;
 	}
-	status = mob_verify_run_with(p, &r, qd->row, ref_row_msd_unsteady, out,
-				     fmt, precision, first_table, cancel, sum);
+	status = mob_verify_run_with(p, &r, qd->row, ref_row, out, fmt,
+				     precision, first_table, cancel, sum);
 	mob_exact_cache_free(r.exact);
 	return status;
 }
@@ -384,25 +460,17 @@ int mob_verify_run(const mob_params *p, const mob_request *rq, FILE *out,
 	const mob_quantity_desc *qd = mob_quantity_of(rq->q);
 
 	memset(sum, 0, sizeof *sum);
-	if (mob_model_is_exact(rq->model) && mob_model_has_inertia(rq->model) &&
-	    rq->q == MOB_Q_VACF) {
-		sum->status = GSL_EINVAL;
-		snprintf(sum->message, sizeof sum->message,
-			 "%s with model=unsteady order=exact has no reference yet (its msd has one; vacf order=exact is checked with model=steady)",
-			 qd->name);
-		return -1;
-	}
 	if (rq->bending == MOB_BEND_FIT ||
 	    (mob_model_has_inertia(rq->model) && rq->q != MOB_Q_MOBILITY &&
-	     rq->q != MOB_Q_PSD && rq->q != MOB_Q_MSD)) {
+	     rq->q != MOB_Q_PSD && !is_time_domain(rq->q))) {
 		sum->status = GSL_EINVAL;
 		snprintf(sum->message, sizeof sum->message,
-			 "only the exact steady time domain has a reference, and with model=unsteady the msd (drop bending=fit, or model=unsteady for other quantities)");
+			 "only the exact steady time domain has a reference, and with model=unsteady the msd and vacf (drop bending=fit, or model=unsteady for other quantities)");
 		return -1;
 	}
-	if (mob_model_has_inertia(rq->model) && rq->q == MOB_Q_MSD)
-		return verify_msd_unsteady(p, rq, out, fmt, precision,
-					   first_table, cancel, sum);
+	if (mob_model_has_inertia(rq->model) && is_time_domain(rq->q))
+		return verify_time_domain_unsteady(p, rq, out, fmt, precision,
+						   first_table, cancel, sum);
 	if (!order_has_reference(rq)) {
 		sum->status = GSL_EINVAL;
 		if (mob_model_is_exact(rq->model))	/* none takes it today */
