@@ -117,3 +117,26 @@ int physics_exact_bounded(const char *what, const mob_exact_ctx *c,
 		what, f, mu, wall, cimag(r.val), r.err_re, r.err_im);
 	return 0;
 }
+
+int physics_exact_msd_is_first_order(const char *what, const mob_params *p,
+				     mob_dir dir, double t,
+				     mob_exact_cache *cache, double tol,
+				     mob_msd *exact)
+{
+	mob_msd m;
+
+	if (mob_model_msd_cached(p, dir, t, MOB_BEND_EXACT, MOB_STEADY_EXACT,
+				 cache, exact) ||
+	    mob_model_msd(p, dir, t, MOB_BEND_EXACT, MOB_STEADY, &m)) {
+		fprintf(stderr, "FAIL %s t %g: an msd failed\n", what, t);
+		return 0;
+	}
+	if (fabs(exact->delta.val - m.delta.val) <= tol &&
+	    fabs(exact->alpha.val - m.alpha.val) <= tol)
+		return 1;
+	fprintf(stderr,
+		"FAIL %s t %g: delta exact %.10g first %.10g, alpha exact %.10g first %.10g\n",
+		what, t, exact->delta.val, m.delta.val, exact->alpha.val,
+		m.alpha.val);
+	return 0;
+}

@@ -47,4 +47,13 @@ int physics_equipartition(const char *what, const mob_params *p,
 int physics_exact_bounded(const char *what, const mob_exact_ctx *c,
 			  const mob_params *p, double f, double wall);
 
+/* The exact MSD (mob_model_msd_cached, steady order=exact, tables kept in
+ * cache) of set p at time t into *exact, and its delta and alpha within
+ * the absolute tol of first order's (far from the membrane, or where the
+ * finite size does not enter).  Names `what` and t when it fails. */
+int physics_exact_msd_is_first_order(const char *what, const mob_params *p,
+				     mob_dir dir, double t,
+				     mob_exact_cache *cache, double tol,
+				     mob_msd *exact);
+
 #endif

@@ -375,14 +375,10 @@ START_TEST(test_model_msd_far_field)
 	ck_assert_int_eq(mob_exact_cache_new(&cache), 0);
 	for (int dir = 0; dir < 2; dir++)
 		for (double time = 1e-7; time < 10; time *= 10) {
-			mob_msd e, m;
+			mob_msd e;
 
-			ck_assert_int_eq(mob_model_msd_cached(&p, dir, time,
-				MOB_BEND_EXACT, MOB_STEADY_EXACT, cache, &e), 0);
-			ck_assert_int_eq(mob_model_msd(&p, dir, time, MOB_BEND_EXACT,
-						       MOB_STEADY, &m), 0);
-			ck_assert(fabs(e.delta.val - m.delta.val) <= 1e-6);
-			ck_assert(fabs(e.alpha.val - m.alpha.val) <= 1e-6);
+			ck_assert(physics_exact_msd_is_first_order(
+				"far field", &p, dir, time, cache, 1e-6, &e));
 			ck_assert(e.delta.err < 1e-7 && e.alpha.err < 1e-7);
 			ck_assert(fabs(e.msd / e.msd_bulk - (1 - e.delta.val)) <
 				  1e-15);

@@ -267,16 +267,12 @@ START_TEST(test_msd_far_field)
 		if (cases[s].set == -2)	/* elastic shear, hard normal part */
 			p.kb = INFINITY;
 		for (double t = 1e-9; t < 20; t *= 100) {
-			mob_msd e, m;
+			mob_msd e;
+			char what[32];
 
-			ck_assert_int_eq(mob_model_msd_cached(&p, dir, t,
-				MOB_BEND_EXACT, MOB_STEADY_EXACT, cache, &e), 0);
-			ck_assert_int_eq(mob_model_msd(&p, dir, t, MOB_BEND_EXACT,
-						       MOB_STEADY, &m), 0);
-			ck_assert_msg(fabs(e.delta.val - m.delta.val) <= 1e-6,
-				      "case %zu t %g: exact %.10g first %.10g",
-				      s, t, e.delta.val, m.delta.val);
-			ck_assert(fabs(e.alpha.val - m.alpha.val) <= 1e-6);
+			snprintf(what, sizeof what, "case %zu", s);
+			ck_assert(physics_exact_msd_is_first_order(
+				what, &p, dir, t, cache, 1e-6, &e));
 		}
 	}
 	mob_exact_cache_free(cache);
