@@ -166,7 +166,7 @@ TEST_UNITS = tests/test_expint tests/test_steady tests/test_closed tests/test_un
 	tests/test_exact_membrane \
 	tests/test_exact_quantities \
 	tests/test_exact_unsteady \
-	tests/test_exact_inertia
+	tests/test_exact_inertia tests/test_quad
 else
 TEST_UNITS =
 endif
@@ -179,6 +179,9 @@ TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_test_expint_SOURCES = tests/test_expint.c tests/tol.h tests/check_run.h
 tests_test_expint_LDADD = $(TEST_LIBS)
 tests_test_expint_CFLAGS = $(TEST_CFLAGS)
+tests_test_quad_SOURCES = tests/test_quad.c tests/tol.h tests/check_run.h
+tests_test_quad_LDADD = $(TEST_LIBS)
+tests_test_quad_CFLAGS = $(TEST_CFLAGS)
 tests_test_steady_SOURCES = tests/test_steady.c tests/tol.h tests/check_run.h
 tests_test_steady_LDADD = $(TEST_LIBS)
 tests_test_steady_CFLAGS = $(TEST_CFLAGS)

@@ -66,3 +66,65 @@ int mob_quad_logtrap_e(mob_quad_vfn f, void *ctx, int nf, double x_lo,
 	}
 	return GSL_SUCCESS;
 }
+
+/* P_n(x) and P_{n-1}(x) by the three-term recurrence (n >= 1). */
+static void legendre_pair(int n, double x, double *pn, double *pn1)
+{
+	double p0 = 1, p1 = x;
+
+	for (int k = 1; k < n; k++) {
+		double p2 = ((2 * k + 1) * x * p1 - k * p0) / (k + 1);
+
+		p0 = p1;
+		p1 = p2;
+	}
+	*pn = p1;
+	*pn1 = p0;
+}
+
+/* Newton's step for a root of P_n(cos(theta)), in theta: near x = +-1
+ * the weight 2/((1 - x^2) P_n'^2) needs 1 - x^2 = sin^2(theta) to full
+ * relative accuracy, which x itself would lose (2e-12 at n = 1024).
+ * With (1 - x^2) P_n' = n (P_{n-1} - x P_n), d P_n/d theta =
+ * -n (P_{n-1} - x P_n)/sin(theta). */
+static double newton_step(int n, double th)
+{
+	double c = cos(th), p, p1;
+
+	legendre_pair(n, c, &p, &p1);
+	return p * sin(th) / (n * (p1 - c * p));
+}
+
+int mob_quad_gauss_legendre(int n, double *x, double *w)
+{
+	if (n < 1 || n > MOB_QUAD_GL_MAX)
+		return GSL_EINVAL;
+	for (int k = 0; k < (n + 1) / 2; k++) {
+		/* the k-th smallest theta, from Tricomi's first term; the
+		 * middle root of odd n exactly */
+		double th = 2 * k + 1 == n ? M_PI / 2
+					   : M_PI * (k + 0.75) / (n + 0.5);
+		double c, s, p, p1;
+
+		/* quadratic convergence (the error after a step ~ n d^2):
+		 * one more step after one below 1e-8 leaves theta as good
+		 * as the recurrence (waiting for a step at the rounding
+		 * level may never end) */
+		for (int it = 0; it < 100 && 2 * k + 1 != n; it++) {
+			double d = newton_step(n, th);
+
+			th += d;
+			if (fabs(d) < 1e-8 * th) {
+				th += newton_step(n, th);
+				break;
+			}
+		}
+		c = 2 * k + 1 == n ? 0 : cos(th);
+		s = sin(th);
+		legendre_pair(n, c, &p, &p1);
+		x[n - 1 - k] = c;
+		x[k] = -c;
+		w[k] = w[n - 1 - k] = 2 * s * s / (n * n * (p1 - c * p) * (p1 - c * p));
+	}
+	return GSL_SUCCESS;
+}

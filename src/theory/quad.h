@@ -29,4 +29,14 @@ typedef void (*mob_quad_vfn)(double x, void *ctx, double *out);
 int mob_quad_logtrap_e(mob_quad_vfn f, void *ctx, int nf, double x_lo,
 		       double x_hi, double h, mob_result *res);
 
+/* The n-point Gauss-Legendre rule on [-1, 1], nodes x ascending and
+ * weights w, to a few ulp (Newton's iteration on P_n from the asymptotic
+ * guess, run to convergence; n from 1 to MOB_QUAD_GL_MAX, else
+ * GSL_EINVAL).  GSL's gsl_integration_glfixed_table_alloc computes the
+ * sizes it does not store (all but 2-20, 32, 64, 96, 100, 128, ...)
+ * to ~1e-11 only (its weights' sum is 2 - 7.7e-11 at n = 136), which
+ * put a floor of that size under every projection of exact.c. */
+#define MOB_QUAD_GL_MAX 4096
+int mob_quad_gauss_legendre(int n, double *x, double *w);
+
 #endif
