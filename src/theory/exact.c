@@ -5,9 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_bessel.h>
 #include "exact.h"
+#include "quad.h"
 
 #define NKERN 3			/* area, bending, shear (transverse) */
 enum { K_AREA, K_BEND, K_SHEAR };
@@ -117,27 +117,65 @@ static void basis_amp(int m, int l, int type, double c, double s,
 	}
 }
 
-/* Gauss-Legendre tables, allocated on first use per size. */
+/* Gauss-Legendre rules (quad.h: GSL's computed tables are good to 1e-11
+ * only), computed on first use per size.  The sizes step by GL_STEP up
+ * to GL_LADDER, then by a tenth each (a rule costs O(n^2) to compute, and
+ * near contact a geometry takes sizes up to ~800: all multiples of 8
+ * cost 0.3 s, the ladder a sixth). */
+#define GL_LADDER 80
+#define GL_SIZES 64
+
+typedef struct gl_rule {
+	int n;
+	double *x, *w;
+} gl_rule;
+
 typedef struct gl_cache {
-	gsl_integration_glfixed_table *t[GL_MAX / GL_STEP + 1];
+	gl_rule t[GL_SIZES];
 } gl_cache;
 
-static const gsl_integration_glfixed_table *gl_table(gl_cache *c, int n)
+/* The i-th size of the ladder (GL_MAX from the last on). */
+static int gl_size(int i)
 {
-	int i = (n + GL_STEP - 1) / GL_STEP;
+	int n = GL_STEP;
 
-	if (i > GL_MAX / GL_STEP)
-		i = GL_MAX / GL_STEP;
-	if (!c->t[i])
-		c->t[i] = gsl_integration_glfixed_table_alloc(i * GL_STEP);
-	return c->t[i];
+	for (int j = 0; j < i && n < GL_MAX; j++) {
+		int up = n < GL_LADDER ? n + GL_STEP : n + n / 10;
+
+		n = (up + GL_STEP - 1) / GL_STEP * GL_STEP;
+	}
+	return n < GL_MAX ? n : GL_MAX;
+}
+
+/* The smallest rule of at least n nodes (GL_MAX's for more). */
+static const gl_rule *gl_table(gl_cache *c, int n)
+{
+	int i = 0;
+	gl_rule *r;
+
+	while (i < GL_SIZES - 1 && gl_size(i) < n && gl_size(i) < GL_MAX)
+		i++;
+	r = &c->t[i];
+	if (!r->x) {
+		r->n = gl_size(i);
+		r->x = malloc(sizeof(double) * r->n);
+		r->w = malloc(sizeof(double) * r->n);
+		if (!r->x || !r->w || mob_quad_gauss_legendre(r->n, r->x, r->w)) {
+			free(r->x);
+			free(r->w);
+			r->x = r->w = NULL;
+			return NULL;
+		}
+	}
+	return r;
 }
 
 static void gl_cache_free(gl_cache *c)
 {
-	for (int i = 0; i <= GL_MAX / GL_STEP; i++)
-		if (c->t[i])
-			gsl_integration_glfixed_table_free(c->t[i]);
+	for (int i = 0; i < GL_SIZES; i++) {
+		free(c->t[i].x);
+		free(c->t[i].w);
+	}
 }
 
 /* The products below are of finite numbers: without C's checks for
@@ -156,7 +194,7 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 	double q = g->q[n], h = g->h;
 	int nc = g->refined ? g->L + (int)ceil(1.8 * q) + 40
 			    : g->L + (int)ceil(1.2 * q) + 24;
-	const gsl_integration_glfixed_table *t = gl_table(gc, nc);
+	const gl_rule *t = gl_table(gc, nc);
 	double complex *out[NKERN];
 	int T = types(g->m);
 
@@ -166,11 +204,12 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 		out[k] = buf + (size_t)k * g->nb;
 		memset(out[k], 0, sizeof(double complex) * g->nb);
 	}
-	for (size_t i = 0; i < t->n; i++) {
+	for (int i = 0; i < t->n; i++) {
 		double c, w, s, z, e, qs, J0, J1, J2;
 		double complex I0, Ic, Is;
 
-		gsl_integration_glfixed_point(-1, 1, i, &c, &w, t);
+		c = t->x[i];
+		w = t->w[i];
 		/* e^{-q(1 + c)} below 1e-19 of the sphere's bottom: nothing */
 		if (q * (1 + c) > 44)
 			continue;
@@ -235,7 +274,7 @@ static int geom_build(double h, mob_dir dir, int L, int refined,
 		      mob_exact_geom **out)
 {
 	mob_exact_geom *g;
-	gl_cache gc = { { 0 } };
+	gl_cache gc = { 0 };
 	double q0, qmax, *P, *dP;
 	double complex *buf;
 	int status = GSL_SUCCESS;
@@ -705,12 +744,23 @@ static void rigid_modes(const mob_exact_geom *g, int nb, double complex *uT,
 		uR[2] = -sqrt(2.0) / N;
 }
 
-/* mu/mu0 from the tractions x[a] of the rigid modes u[a] (first nsub
- * coefficients): the resistance Z, torque-free for par. */
-static int mobility_of(const mob_exact_geom *g, double complex *const u[2],
-		       double complex *const x[2], int nsub, double complex *mu)
+/* The rigid modes are eigenvectors of the free-space single layer D of
+ * degree 1 (a uniform traction moves the sphere rigidly):
+ * D^-1 u_a = c_a u_a, c = 3/2 for translation and 3 for rotation. */
+static const double rigid_inverse[2] = { 1.5, 3 };
+
+/* The Galerkin's resistance is Z_ac = kappa u_a^H x_c with (D + E) x_c =
+ * u_c, that is Z0_ac - kappa c_a u_a^H E x_c: Stokes' Z0 = diag(6 pi,
+ * 8 pi) exactly, and the membrane's part from the rows eu_a = u_a^H E.
+ * Delta mu/mu0 = -Delta z/z (z = 6 pi + Delta z, torque-free for par)
+ * then keeps its relative accuracy when it is tiny (high frequency: Re
+ * Delta mu ~ 1e-13), where mu - 1 would leave only mu's rounding. */
+static int delta_mobility_of(const mob_exact_geom *g,
+			     double complex *const eu[2],
+			     double complex *const x[2], int nsub,
+			     double complex *delta)
 {
-	double complex Z[2][2];
+	double complex dZ[2][2], dz;
 	double kappa = g->m == 0 ? 1 : 0.5;	/* F = F_c (x^ + i y^) */
 	int nmodes = g->m == 0 ? 1 : 2;
 
@@ -718,36 +768,55 @@ static int mobility_of(const mob_exact_geom *g, double complex *const u[2],
 		for (int c = 0; c < nmodes; c++) {
 			double complex sum = 0;
 
-			for (int i = 0; i < nsub; i++)
-				sum += conj(u[a][i]) * x[c][i];
-			Z[a][c] = kappa * sum;
+			for (int j = 0; j < nsub; j++)
+				sum += eu[a][j] * x[c][j];
+			dZ[a][c] = -kappa * rigid_inverse[a] * sum;
 		}
-	double complex z = g->m == 0 ? Z[0][0]
-		: Z[0][0] - Z[0][1] * Z[1][0] / Z[1][1];
-
-	*mu = 6 * M_PI / z;
-	return isfinite(creal(*mu)) && isfinite(cimag(*mu)) ? GSL_SUCCESS
-							     : GSL_ESING;
+	dz = g->m == 0 ? dZ[0][0]
+		: dZ[0][0] - dZ[0][1] * dZ[1][0] / (8 * M_PI + dZ[1][1]);
+	*delta = -dz / (6 * M_PI + dz);
+	return isfinite(creal(*delta)) && isfinite(cimag(*delta)) ? GSL_SUCCESS
+								   : GSL_ESING;
 }
 
-/* mu/mu0 at the truncations nlo (mu[0]) and g->nb (mu[1]) from one
- * factorisation of D + E; M holds E (g->nb square) on entry and is
- * overwritten. */
-static int solve_truncations(const mob_exact_geom *g, double complex *M,
-			     int nlo, double complex mu[2])
+/* eu_a = u_a^H E (u_a lives on degree 1: E's first rows). */
+static void rigid_rows(const mob_exact_geom *g, const double complex *E,
+		       double complex *const u[2], double complex *const eu[2])
 {
-	int nb = g->nb, sizes[2] = { nlo, nb }, status;
-	int *piv = malloc(sizeof(int) * nb);
-	double complex *u[2], *x[2];
+	int nb = g->nb, T = types(g->m);
 
-	u[0] = malloc(sizeof(double complex) * nb);
-	u[1] = malloc(sizeof(double complex) * nb);
-	x[0] = malloc(sizeof(double complex) * nb);
-	x[1] = malloc(sizeof(double complex) * nb);
-	status = piv && u[0] && u[1] && x[0] && x[1] ? GSL_SUCCESS : GSL_ENOMEM;
+	for (int a = 0; a < 2; a++) {
+		memset(eu[a], 0, sizeof(double complex) * nb);
+		for (int i = 0; i < T; i++)
+			if (u[a][i] != 0)
+				add_scaled_row(eu[a], conj(u[a][i]),
+					       E + (size_t)i * nb, nb);
+	}
+}
+
+/* Delta mu/mu0 at the truncations nlo (delta[0]) and g->nb (delta[1])
+ * from one factorisation of D + E; M holds E (g->nb square) on entry and
+ * is overwritten. */
+static int solve_truncations(const mob_exact_geom *g, double complex *M,
+			     int nlo, double complex delta[2])
+{
+	int nb = g->nb, sizes[2] = { nlo, nb }, status = GSL_SUCCESS;
+	int *piv = malloc(sizeof(int) * nb);
+	double complex *u[2], *x[2], *eu[2];
+
+	for (int a = 0; a < 2; a++) {
+		u[a] = malloc(sizeof(double complex) * nb);
+		x[a] = malloc(sizeof(double complex) * nb);
+		eu[a] = malloc(sizeof(double complex) * nb);
+		if (!u[a] || !x[a] || !eu[a])
+			status = GSL_ENOMEM;
+	}
+	if (!piv)
+		status = GSL_ENOMEM;
 	if (!status) {
-		add_free_space(g, nb, M);
 		rigid_modes(g, nb, u[0], u[1]);
+		rigid_rows(g, M, u, eu);
+		add_free_space(g, nb, M);
 		status = lu_two_blocks(M, nb, nlo, piv);
 	}
 	for (int t = 0; t < 2 && !status; t++) {
@@ -755,12 +824,13 @@ static int solve_truncations(const mob_exact_geom *g, double complex *M,
 			memcpy(x[a], u[a], sizeof(double complex) * sizes[t]);
 			lu_solve_leading(M, nb, piv, sizes[t], x[a]);
 		}
-		status = mobility_of(g, u, x, sizes[t], &mu[t]);
+		status = delta_mobility_of(g, eu, x, sizes[t], &delta[t]);
 	}
 	free(piv);
 	for (int a = 0; a < 2; a++) {
 		free(u[a]);
 		free(x[a]);
+		free(eu[a]);
 	}
 	return status;
 }
@@ -785,13 +855,13 @@ static int reflection_matrix(const mob_exact_geom *g,
 int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,
 		    double complex *mu)
 {
-	double complex *E = calloc((size_t)g->nb * g->nb, sizeof *E), m[2];
+	double complex *E = calloc((size_t)g->nb * g->nb, sizeof *E), d[2];
 	int status = E ? reflection_matrix(g, k, E) : GSL_ENOMEM;
 
 	if (!status)
-		status = solve_truncations(g, E, g->nb, m);
+		status = solve_truncations(g, E, g->nb, d);
 	if (!status)
-		*mu = m[1];
+		*mu = 1 + d[1];
 	free(E);
 	return status;
 }
@@ -866,21 +936,23 @@ void mob_exact_ctx_free(mob_exact_ctx *c)
  * overwritten). */
 static int delta_of(const mob_exact_ctx *c, double complex *E, mob_cresult *r)
 {
-	double complex mu[2], lo, hi;
-	int status = solve_truncations(c->g, E, types(c->g->m) * c->L_lo, mu);
+	double complex d[2], lo, hi;
+	int status = solve_truncations(c->g, E, types(c->g->m) * c->L_lo, d);
 
 	if (status)
 		return status;
-	lo = mu[0];
-	hi = mu[1];
+	lo = d[0];
+	hi = d[1];
 	/* beyond the truncation, a floor for the quadratures, which err in
 	 * the reflection and so in proportion to Delta mu: doubling the
-	 * Gauss-Legendre nodes moves the wall's mu by up to 6e-11 near
-	 * contact (h = 1.1, L = 50; Delta mu = -0.91), 2e-11 from h = 1.5 on */
-	double floor = (c->h < 1.5 ? 1.5e-10 : 1e-10) * cabs(hi - 1) +
+	 * Gauss-Legendre nodes moves the wall's mu by up to 5e-13 near
+	 * contact (h = 1.05), the reference's q rule by up to 6e-13 (par:
+	 * the geometry frozen below q_0; 2.5e-12 of Delta mu at h = 20); the
+	 * floor keeps the margin it had when GSL's tables put 6e-11 there */
+	double floor = (c->h < 1.5 ? 1.5e-10 : 1e-10) * cabs(hi) +
 		       16 * c->g->nb * MOB_EPS;
 
-	r->val = hi - 1;
+	r->val = hi;
 	r->err_re = fabs(creal(hi - lo)) + floor;
 	r->err_im = fabs(cimag(hi - lo)) + floor;
 	return GSL_SUCCESS;
