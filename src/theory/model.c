@@ -538,8 +538,13 @@ static int ballistic_membrane(fdt_ctx *ctx, double t, double t_a,
 }
 
 /* The FDT's relative tolerance at order=exact: the table's own error is
- * ~1e-10 (exact.h), so a tighter one would buy nothing. */
+ * ~1e-10 (exact.h), so a tighter one would buy nothing.  alpha = S/C
+ * carries the table's error amplified (near contact, h = 1.05, the
+ * solver's truncation err is 3e-9 of Delta mu and alpha's 4e-8 at
+ * t = 100 s), and it has no err column: it is held to 1e-6, below what
+ * any plot or fit resolves. */
 #define EXACT_FDT_TOL 1e-8
+#define EXACT_ALPHA_TOL 1e-6
 
 /* order=exact with fluid inertia: the membrane's ratio and rate through
  * the FDT of the exact Re Delta mu_u (exact_unsteady.h's table, kept in
@@ -698,6 +703,9 @@ static int exact_ratio(const mob_params *p, mob_dir dir, double t,
 	if (status)
 		return status;
 	status = mob_exact_table_msd_e(table, t, EXACT_FDT_TOL, ratio, alpha);
+	if (status == GSL_ETOL && ratio->err <= EXACT_FDT_TOL * fabs(ratio->val) &&
+	    alpha->err <= EXACT_ALPHA_TOL * fabs(alpha->val))
+		status = GSL_SUCCESS;
 	if (table == &own)
 		mob_exact_table_free(&own);
 	return status;
