@@ -25,7 +25,9 @@ struct mob_exact_geom {
 	double ht;		/* step in ln q */
 	double *q;		/* nodes */
 	double *a[NKERN];	/* A_kj = a_kj or i a_kj (imag_part): a[k][n * nb + j] */
-	double *amax[NKERN];	/* max_j |A_kj|^2 at node n */
+	/* tail[k][n * nb + j] = max_{i >= j} |A_ki| at node n: how far into
+	 * the basis a node's outer product matters (sum_kernel) */
+	double *tail[NKERN];
 	int refined;		/* the reference's quadratures (exact.h) */
 };
 
@@ -251,14 +253,14 @@ static int project(mob_exact_geom *g, gl_cache *gc, int n, double *P,
 			}
 	}
 	for (int k = 0; k < NKERN; k++) {
-		double *a = g->a[k] + (size_t)n * g->nb, amax = 0;
+		double *a = g->a[k] + (size_t)n * g->nb;
+		double *tail = g->tail[k] + (size_t)n * g->nb, top = 0;
 
 		/* the other part is zero by imag_part's phases */
-		for (int j = 0; j < g->nb; j++) {
+		for (int j = 0; j < g->nb; j++)
 			a[j] = is_imag(g, k, j) ? cimag(out[k][j]) : creal(out[k][j]);
-			amax = fmax(amax, a[j] * a[j]);
-		}
-		g->amax[k][n] = amax;
+		for (int j = g->nb - 1; j >= 0; j--)
+			tail[j] = top = fmax(top, fabs(a[j]));
 	}
 	return GSL_SUCCESS;
 }
@@ -301,8 +303,8 @@ static int geom_build(double h, mob_dir dir, int L, int refined,
 	buf = malloc(sizeof(double complex) * NKERN * g->nb);
 	for (int k = 0; k < NKERN; k++) {
 		g->a[k] = malloc(sizeof(double) * g->nq * g->nb);
-		g->amax[k] = malloc(sizeof(double) * g->nq);
-		if (!g->a[k] || !g->amax[k])
+		g->tail[k] = malloc(sizeof(double) * g->nq * g->nb);
+		if (!g->a[k] || !g->tail[k])
 			status = GSL_ENOMEM;
 	}
 	if (!g->q || !P || !dP || !buf)
@@ -335,7 +337,7 @@ void mob_exact_geom_free(mob_exact_geom *g)
 	free(g->q);
 	for (int k = 0; k < NKERN; k++) {
 		free(g->a[k]);
-		free(g->amax[k]);
+		free(g->tail[k]);
 	}
 	free(g);
 }
@@ -509,31 +511,64 @@ static size_t tri_row(int nb, int i)
 	return (size_t)i * (2 * nb - i + 1) / 2;
 }
 
-/* GCC vectorizes these loops at -O3 only; they are three quarters of
- * the time of a frequency. */
+/* GCC vectorizes these loops at -O3 only; they are most of the time of
+ * a frequency (the q-sums and the factorisation).  Where the toolchain
+ * can pick a function's variant at load time (ifunc), an AVX2 one as
+ * well: twice the width. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+	defined(__linux__)
+#define MOB_HOT_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define MOB_HOT_LOOP
+#endif
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC push_options
 #pragma GCC optimize("O3")
 #endif
 
-/* re, im += w a a^T (upper triangles), for two nodes at once (the
- * triangle is read and written once per pair: half the memory traffic). */
-static void add_outer2(int nb, double complex w1, const double *restrict a1,
-		       double complex w2, const double *restrict a2,
-		       double *restrict re, double *restrict im)
-{
-	double w1r = creal(w1), w1i = cimag(w1), w2r = creal(w2), w2i = cimag(w2);
+/* re, im += sum_b w_b a_b a_b^T over a batch of BATCH nodes (upper
+ * triangles of order nb, the leading len rows and columns): the triangle
+ * (~170 kB a kernel near contact, beyond the first cache) is read and
+ * written once per batch. */
+#define BATCH 4
 
-	for (int i = 0; i < nb; i++) {
-		double r1 = w1r * a1[i], i1 = w1i * a1[i];
-		double r2 = w2r * a2[i], i2 = w2i * a2[i];
+MOB_HOT_LOOP static void add_outer_batch(int nb, int len,
+					 const double complex w[BATCH],
+					 const double *const a[BATCH],
+					 double *restrict re, double *restrict im)
+{
+	const double *restrict a0 = a[0], *restrict a1 = a[1];
+	const double *restrict a2 = a[2], *restrict a3 = a[3];
+
+	for (int i = 0; i < len; i++) {
+		double r0 = creal(w[0]) * a0[i], i0 = cimag(w[0]) * a0[i];
+		double r1 = creal(w[1]) * a1[i], i1 = cimag(w[1]) * a1[i];
+		double r2 = creal(w[2]) * a2[i], i2 = cimag(w[2]) * a2[i];
+		double r3 = creal(w[3]) * a3[i], i3 = cimag(w[3]) * a3[i];
 		double *restrict r = re + tri_row(nb, i) - i;
 		double *restrict m = im + tri_row(nb, i) - i;
 
-		for (int j = i; j < nb; j++) {
-			r[j] += r1 * a1[j] + r2 * a2[j];
-			m[j] += i1 * a1[j] + i2 * a2[j];
+		for (int j = i; j < len; j++) {
+			r[j] += r0 * a0[j] + r1 * a1[j] + r2 * a2[j] + r3 * a3[j];
+			m[j] += i0 * a0[j] + i1 * a1[j] + i2 * a2[j] + i3 * a3[j];
 		}
+	}
+}
+
+/* row += a x, in real arithmetic: a complex product in C checks for
+ * infinities (__muldc3) and would cost most of the solve. */
+MOB_HOT_LOOP static void add_scaled_row(double complex *restrict row, double complex a,
+			   const double complex *restrict x, int n)
+{
+	double ar = creal(a), ai = cimag(a);
+	double *restrict r = (double *)row;
+	const double *restrict v = (const double *)x;
+
+	for (int j = 0; j < n; j++) {
+		double xr = v[2 * j], xi = v[2 * j + 1];
+
+		r[2 * j] += ar * xr - ai * xi;
+		r[2 * j + 1] += ar * xi + ai * xr;
 	}
 }
 
@@ -541,29 +576,63 @@ static void add_outer2(int nb, double complex w1, const double *restrict a1,
 #pragma GCC pop_options
 #endif
 
-/* S_k of one kernel, leaving out the nodes whose whole contribution is
- * below 1e-18 (the entries of M are of order 0.1: D's). */
+/* Each entry a node adds below DROP is left out (the entries of M are of
+ * order 0.1 down to 1/(4L): D's; a few hundred nodes leave out 1e-15 at
+ * most). */
+#define DROP 1e-18
+
+/* How many leading basis functions node n of kernel k brings at weight
+ * |w| = wabs: the entries (i, j) with i or j >= len add at most
+ * wabs tail_len tail_0 < DROP each.  At small q the degrees beyond a few
+ * are far below that (the projection of degree l grows like q^(l-1)),
+ * so most nodes cost a small triangle; 0 skips the node. */
+static int node_length(const mob_exact_geom *g, int k, int n, double wabs)
+{
+	const double *t = g->tail[k] + (size_t)n * g->nb;
+	int lo = 0, hi = g->nb;	/* t[hi] < lim (t[nb] = 0); t[lo - 1] >= lim */
+
+	if (!(wabs * t[0] * t[0] >= DROP))
+		return 0;
+	double lim = DROP / (wabs * t[0]);
+
+	while (lo < hi) {	/* t is non-increasing */
+		int mid = (lo + hi) / 2;
+
+		if (t[mid] < lim)
+			hi = mid;
+		else
+			lo = mid + 1;
+	}
+	return lo;
+}
+
+/* S_k of one kernel over the nodes, each to its node_length, in
+ * batches (the last one filled with zero weights). */
 static void sum_kernel(const mob_exact_geom *g, const double complex *w,
 		       int k, double *re, double *im)
 {
-	int nb = g->nb, pend = -1;
+	int nb = g->nb, nbatch = 0, len_max = 0;
+	double complex wb[BATCH];
+	const double *ab[BATCH];
 
-	for (int n = 0; n < g->nq; n++) {
-		double complex wn = w[n * NKERN + k];
+	for (int n = 0; n <= g->nq; n++) {
+		int len = n < g->nq ? node_length(g, k, n, cabs(w[n * NKERN + k]))
+				    : 0;
 
-		if (cabs(wn) * g->amax[k][n] < 1e-18)
-			continue;
-		if (pend < 0) {
-			pend = n;
-			continue;
+		if (len > 0) {
+			wb[nbatch] = w[n * NKERN + k];
+			ab[nbatch++] = g->a[k] + (size_t)n * nb;
+			len_max = len > len_max ? len : len_max;
 		}
-		add_outer2(nb, w[pend * NKERN + k], g->a[k] + (size_t)pend * nb,
-			   wn, g->a[k] + (size_t)n * nb, re, im);
-		pend = -1;
+		if (nbatch == BATCH || (n == g->nq && nbatch > 0)) {
+			for (int b = nbatch; b < BATCH; b++) {
+				wb[b] = 0;
+				ab[b] = ab[0];
+			}
+			add_outer_batch(nb, len_max, wb, ab, re, im);
+			nbatch = len_max = 0;
+		}
 	}
-	if (pend >= 0)	/* the odd one, paired with a zero weight */
-		add_outer2(nb, w[pend * NKERN + k], g->a[k] + (size_t)pend * nb,
-			   0, g->a[k] + (size_t)pend * nb, re, im);
 }
 
 /* The sums of the kernels flagged in need[] (the node weights computed
@@ -635,23 +704,6 @@ static void kernels_used(const mob_exact_kernels *sel, int use[NKERN])
 	use[K_AREA] = sel->area;
 	use[K_BEND] = sel->bend;
 	use[K_SHEAR] = sel->shear;
-}
-
-/* row += a x, in real arithmetic: a complex product in C checks for
- * infinities (__muldc3) and would cost most of the solve. */
-static void add_scaled_row(double complex *row, double complex a,
-			   const double complex *x, int n)
-{
-	double ar = creal(a), ai = cimag(a);
-	double *r = (double *)row;
-	const double *v = (const double *)x;
-
-	for (int j = 0; j < n; j++) {
-		double xr = v[2 * j], xi = v[2 * j + 1];
-
-		r[2 * j] += ar * xr - ai * xi;
-		r[2 * j + 1] += ar * xi + ai * xr;
-	}
 }
 
 static double abs1(double complex z)
@@ -727,6 +779,69 @@ static void lu_solve_leading(const double complex *M, int n, const int *piv,
 	}
 }
 
+/* The fast path's factorisation.  With the toroidal columns negated
+ * (S = diag(1, 1, -1) per degree for m = 1; nothing for m = 0), A = M S
+ * is complex symmetric: the single layer is block diagonal per degree,
+ * and conj(A_ki) A_kj i^(p_j - p_i) of each kernel (add_reflection) is
+ * symmetric up to the toroidal-against-others sign, the mirror y -> -y
+ * taking m = 1 to m = -1 (checked to the last bit when this was written).
+ * A = L diag(d) L^T without pivoting, half the work of the pivoted LU:
+ * for m = 0, Re A = Re M is positive definite (passivity: the power
+ * Re(c^H M c) > 0 of every traction c, and real basis functions), for
+ * m = 1 quasi-definite (the negated toroidal block), and elimination
+ * without pivoting is stable for both; the leading nlo x nlo factors are
+ * those of the truncation L - DL, as lu_two_blocks' are.  The reference
+ * route keeps the pivoted LU, a check of this one (verify, bench). */
+static double column_sign(const mob_exact_geom *g, int j)
+{
+	return types(g->m) == 3 && j % 3 == 2 ? -1 : 1;
+}
+
+/* L D L^T of A in the upper triangle of M (n x n, row major, in place;
+ * the strict lower triangle is not read): d on the diagonal, L_ij in
+ * M[j][i] (i > j).  A_ij = M_ij s_j on entry. */
+static int ldl_symmetric(const mob_exact_geom *g, double complex *M, int n)
+{
+	for (int i = 0; i < n; i++)
+		for (int j = i; j < n; j++)
+			M[(size_t)i * n + j] *= column_sign(g, j);
+	for (int j = 0; j < n; j++) {
+		double complex *rj = M + (size_t)j * n, inv;
+
+		if (!(abs1(rj[j]) > 0) || !isfinite(abs1(rj[j])))
+			return GSL_ESING;
+		inv = 1 / rj[j];
+		for (int i = j + 1; i < n; i++)
+			add_scaled_row(M + (size_t)i * n + i, -rj[i] * inv, rj + i,
+				       n - i);
+		for (int i = j + 1; i < n; i++)
+			rj[i] *= inv;
+	}
+	return GSL_SUCCESS;
+}
+
+/* b = M^-1 b for the leading nsub x nsub block of ldl_symmetric's
+ * factors (b of length nsub): A y = b, then x = S y. */
+static void ldl_solve_leading(const mob_exact_geom *g, const double complex *M,
+			      int n, int nsub, double complex *b)
+{
+	for (int j = 0; j < nsub; j++) {	/* L y = b, by columns */
+		const double complex *rj = M + (size_t)j * n;
+
+		add_scaled_row(b + j + 1, -b[j], rj + j + 1, nsub - j - 1);
+	}
+	for (int i = nsub - 1; i >= 0; i--) {	/* D L^T x = y */
+		const double complex *ri = M + (size_t)i * n;
+		double complex sum = b[i] / ri[i];
+
+		for (int j = i + 1; j < nsub; j++)
+			sum -= ri[j] * b[j];
+		b[i] = sum;
+	}
+	for (int j = 0; j < nsub; j++)
+		b[j] *= column_sign(g, j);
+}
+
 /* The rigid modes' coefficients: translation U = x^ + i y^ (par) or z^
  * (perp), Y r^ + r grad Y of Y = P_1^m e^{i m phi}; rotation
  * Omega = x^ + i y^, -r^ x r grad Y. */
@@ -795,8 +910,9 @@ static void rigid_rows(const mob_exact_geom *g, const double complex *E,
 }
 
 /* Delta mu/mu0 at the truncations nlo (delta[0]) and g->nb (delta[1])
- * from one factorisation of D + E; M holds E (g->nb square) on entry and
- * is overwritten. */
+ * from one factorisation of D + E (the reference's pivoted LU, the fast
+ * path's L D L^T); M holds E (g->nb square) on entry and is
+ * overwritten. */
 static int solve_truncations(const mob_exact_geom *g, double complex *M,
 			     int nlo, double complex delta[2])
 {
@@ -817,12 +933,16 @@ static int solve_truncations(const mob_exact_geom *g, double complex *M,
 		rigid_modes(g, nb, u[0], u[1]);
 		rigid_rows(g, M, u, eu);
 		add_free_space(g, nb, M);
-		status = lu_two_blocks(M, nb, nlo, piv);
+		status = g->refined ? lu_two_blocks(M, nb, nlo, piv)
+				    : ldl_symmetric(g, M, nb);
 	}
 	for (int t = 0; t < 2 && !status; t++) {
 		for (int a = 0; a < (g->m == 0 ? 1 : 2); a++) {
 			memcpy(x[a], u[a], sizeof(double complex) * sizes[t]);
-			lu_solve_leading(M, nb, piv, sizes[t], x[a]);
+			if (g->refined)
+				lu_solve_leading(M, nb, piv, sizes[t], x[a]);
+			else
+				ldl_solve_leading(g, M, nb, sizes[t], x[a]);
 		}
 		status = delta_mobility_of(g, eu, x, sizes[t], &delta[t]);
 	}

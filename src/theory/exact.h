@@ -45,22 +45,34 @@
  *   solve.  Each A_kj is real or i times real (exact.c, imag_part), so
  *   the q-sum is one of real symmetric matrices.  A_kj: the azimuthal integral in Bessel J_{m-1}, J_m, J_{m+1}
  *   of q sin(theta), the polar one by Gauss-Legendre in cos(theta) with
- *   L + 1.2 q + 24 nodes (the integrand is entire in cos(theta)).
+ *   at least L + 1.2 q + 24 nodes (the integrand is entire in
+ *   cos(theta); quad.h's rules, good to rounding: GSL's computed tables
+ *   erred by 1e-11 and put that floor under every projection).
  *   At a hard wall (K = 1) c_k p_k sums to Blake's image; first order
  *   (uniform traction) gives -9/16 and -9/8 per R/z0.
  * - q-quadrature: the trapezoidal rule in ln q, step 2 pi d/34 with d
  *   the analytic half-width of the strip (pi/6 for the bending pole,
  *   less near contact, where the projections grow off the real axis:
  *   0.8 acos(1/h)), from q_0 = 1e-6/(h + 1) to q_max = 30/(h - 1)
- *   (the projections decay as e^{-q(h-1)}); nodes whose whole
- *   contribution is below 1e-18 are skipped.  Below q_0 the geometry is
+ *   (the projections decay as e^{-q(h-1)}); each node's outer product
+ *   stops at the basis function beyond which every entry it adds is
+ *   below 1e-18 (the projection of degree l grows like q^(l-1) at small
+ *   q: most nodes cost a small triangle), and a node below that
+ *   everywhere is skipped.  Below q_0 the geometry is
  *   frozen at its q_0 value and the kernels summed alone (a scalar sum,
  *   per omega): error O(q_0^2), so a kernel feature at any small x (beta
  *   down to 0) costs nothing.
  * - Par: the torque-free sphere.  The m = 1 solves for translation
  *   (U = x^ + i y^) and rotation (Omega = x^ + i y^) give the complex
  *   2x2 resistance Z (force and torque per mode, as wall_exact.h does for
- *   the wall), mu = 1/(Z11 - Z12 Z21/Z22).  Perp: mu = 1/Z11.
+ *   the wall), mu = 1/(Z11 - Z12 Z21/Z22).  Perp: mu = 1/Z11.  Z is
+ *   Stokes' plus the membrane's part, computed apart (exact.c,
+ *   delta_mobility_of), so Delta mu keeps its relative accuracy when it
+ *   is tiny.
+ * - Solve: L D L^T without pivoting of the Galerkin matrix with its
+ *   toroidal columns negated, which makes it complex symmetric (exact.c,
+ *   ldl_symmetric: why it is stable); the reference route keeps the
+ *   pivoted LU.
  * - Truncation: err is the difference between L - 4 and L plus a floor
  *   for the quadratures (exact.c); L is chosen from h (mob_exact_degree)
  *   so that err is below 1e-8 for the steady wall (measured,
@@ -68,8 +80,11 @@
  *   omega > 0 is softer); the value returned is that of L.
  *
  * Accuracy and reach (tests/test_exact.c): Brenner and O'Neill within
- * 1e-8 relative from h = MOB_EXACT_H_MIN = 1.05 (L = 49) to 20, observed
- * 1e-11 at 1.54 and 1e-10 near contact; below 1.05, GSL_EDOM (the degree
+ * 1e-8 relative from h = MOB_EXACT_H_MIN = 1.05 (L = 49) to 20; observed
+ * perp 4e-15 at 1.53, 1e-13 at 1.2, 1.5e-11 at 1.05 (the truncation's
+ * err states 2e-10 to 3e-9 there), par 5e-13 at 1.53 and 1.8e-12 at 1.05
+ * (the geometry frozen below q_0: 4e-13 at h = 2 to 20, the finer q rule
+ * says); below 1.05, GSL_EDOM (the degree
  * needed grows like 1/sqrt(h - 1)).  Invisible membrane: Delta mu = 0
  * exactly.  Far field: the eps^3 and eps^4 coefficients of the wall
  * (1/8, 1/2; -45/256, -135/256), and first order and order 3 of an
@@ -82,28 +97,32 @@
  * hard parts bit for bit.
  * A reference route (mob_exact_ctx_init_reference) for verify and bench.
  *
- * Cost (CPU time with the machine shared, load ~9 on 2 cores; a /tmp
- * driver timing mob_exact_delta_sets_e with the total, shear and bending
- * selections, as mobility's columns need them).  At the rbc set's
- * h = 1.53 (L = 18, 196 q nodes) the projections take ~10 ms (perp) and
- * ~15 ms (par), once per (h, dir); then each frequency 0.14 ms (perp)
- * and 0.44 ms (par), both truncations and all three columns included
- * (before the real-symmetric q-sum: 0.50 and 2.1 ms in the same driver).
- * Per frequency, the q-sums of the three kernels (add_outer2) are ~60 %
- * and one LU per column, which serves both truncations (lu_two_blocks),
- * ~20 %.  At h = 5 (L = 9): 0.04 and 0.11 ms; near contact, h = 1.05
- * (L = 49, 458 nodes): 3.4 and 7.9 ms, projections 0.12 and 0.17 s.
- * bench's lines mobility_exact_perp and mobility_exact_par time it
- * through mobility's row on the wall clock (`bench scale=0.3` at that
- * load: 0.48 and 1.28 ms, the load's threefold; error 1.7e-11 and
- * 9.7e-10 against the reference route).  A table, a figure's series
- * and bench keep the projections across their points (mob_exact_cache):
- * `time mobsh -q -c 'mobility par f=1..1e8 n=200 order=exact'` takes
- * 0.13 s of user time (perp 0.09 s).  A table of Re Delta mu
- * (exact_table.c, ~390 solver values) costs 50 ms (perp) and 135 ms
- * (par) at h = 1.53, 16 and 39 ms at h = 5, 1.1 and 2.4 s at 1.05; a
- * scan's row builds its own once (`scan minalpha perp z0=1.5R..20R n=8
- * order=exact`: 0.28 s).
+ * Cost (CPU time on one thread, the machine shared, load 2 to 4 on 2
+ * cores; a /tmp driver timing mob_exact_delta_sets_e with the total
+ * alone, as psd and the tables need it, and with the total, shear and
+ * bending selections, as mobility's columns do).  Near contact, h = 1.05
+ * (L = 49, 458 q nodes): the total alone 0.33 ms (perp) and 0.93 ms
+ * (par) a frequency, the three columns 0.8 and 1.7 ms (`OMP_NUM_THREADS=1
+ * time mobsh -q -c 'set z0=1.05R; mobility par f=1..1e8 n=400
+ * order=exact'` less the same at n=2: 1.66 ms a frequency); the
+ * projections 0.12 s and 0.18 s once per (h, dir).  Before the route's
+ * changes (the per-node triangle, four nodes a pass through the
+ * triangle, the symmetric factorisation, with AVX2 variants of the two
+ * loops where the toolchain picks them at load time) the total alone
+ * took 2.4 and 5.2 ms, the three columns 3.4 and 7.9 ms.  At the rbc set's
+ * h = 1.53 (L = 18, 196 nodes): 0.05 and 0.10 ms alone, 0.08 and
+ * 0.20 ms for the three, projections 10 and 15 ms; at h = 5 (L = 9)
+ * 0.03 and 0.06 ms.  Per frequency near contact the q-sums are ~60 % and
+ * the factorisation ~25 %.  bench's lines mobility_exact_perp,
+ * mobility_exact_par (the rbc set) and mobility_exact_contact_perp,
+ * mobility_exact_contact_par (z0 = 1.05 R) time it through mobility's
+ * row, three columns, on the wall clock, against the reference route.
+ * A table, a figure's series and bench keep the projections across
+ * their points (mob_exact_cache).  A table of Re Delta mu (exact_table.c,
+ * ~390 solver values) costs 50 ms (perp) and 135 ms (par) at h = 1.53
+ * (measured before the changes above: less now), 16 and 39 ms at h = 5;
+ * a scan's row builds its own once (`scan minalpha perp z0=1.5R..20R
+ * n=8 order=exact`: 0.28 s).
  */
 #ifndef MOB_EXACT_H
 #define MOB_EXACT_H
