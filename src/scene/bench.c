@@ -484,12 +484,14 @@ typedef struct bench_out {
 	volatile sig_atomic_t *cancel;
 } bench_out;
 
-static int bench_line(bench_out *b, const bench_method *m)
+/* A line of m on set p (b->p, or a line's own). */
+static int bench_line_on(bench_out *b, const bench_method *m,
+			 const mob_params *p)
 {
 	char buf[3][64];
 	const char *cells[4] = { m->name, buf[0], buf[1], buf[2] };
 	double row[3];
-	int status = bench_one(m, &b->p, b->opts, b->cancel, row);
+	int status = bench_one(m, p, b->opts, b->cancel, row);
 
 	if (status)
 		return status;
@@ -499,6 +501,11 @@ static int bench_line(bench_out *b, const bench_method *m)
 	mob_table_row_cells(&b->t, cells, 4);
 	fflush(b->out);
 	return 0;
+}
+
+static int bench_line(bench_out *b, const bench_method *m)
+{
+	return bench_line_on(b, m, &b->p);
 }
 
 /* A line per bench entry of the quantity table, in its order. */
@@ -513,12 +520,15 @@ static int bench_quantities(bench_out *b)
 			bench_method m = { e->name, e->lo, e->hi, e->points,
 					   e->samples, run_quantity,
 					   error_quantity, &l };
+			mob_params p = b->p;
 			int status;
 
-			quantity_line_init(&l, &qt[q], e, &b->p);
-			status = quantity_line_cache(&l, &b->p);
+			if (e->z0_over_R > 0)
+				p.z0 = e->z0_over_R * p.R;
+			quantity_line_init(&l, &qt[q], e, &p);
+			status = quantity_line_cache(&l, &p);
 			if (!status)
-				status = bench_line(b, &m);
+				status = bench_line_on(b, &m, &p);
 			mob_exact_cache_free(l.rq[0].exact);
 			if (status)
 				return status;

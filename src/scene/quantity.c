@@ -513,65 +513,69 @@ static const mob_axis_key z0_axes[] = {
  * points enough for a stable time (a few tenths of a second each). */
 #define BOTH_DIRS (MOB_BENCH_PAR | MOB_BENCH_PERP)
 static const mob_bench_entry mobility_bench[] = {
-	{ "mobility", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-2, 1e10, 200000, 60 },
-	{ "unsteady", MOB_BENCH_PERP, MOB_UNSTEADY, MOB_BEND_EXACT, 1, 1e8, 400, 6 },
+	{ "mobility", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-2, 1e10, 200000, 60, 0 },
+	{ "unsteady", MOB_BENCH_PERP, MOB_UNSTEADY, MOB_BEND_EXACT, 1, 1e8, 400, 6, 0 },
 	/* order=3, order=5 (order.h): the quadrature of the new terms */
-	{ "mobility_order3", BOTH_DIRS, MOB_STEADY_ORDER3, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20 },
-	{ "mobility_order5", BOTH_DIRS, MOB_STEADY_ORDER5, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20 },
+	{ "mobility_order3", BOTH_DIRS, MOB_STEADY_ORDER3, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20, 0 },
+	{ "mobility_order5", BOTH_DIRS, MOB_STEADY_ORDER5, MOB_BEND_EXACT, 1e-2, 1e10, 4000, 20, 0 },
 	/* order=exact (exact.h): per frequency the assembly and the Galerkin
 	 * solves, the projections built once before the clock (bench.c, as a
 	 * table keeps them: series.c), against its reference route; one line
 	 * per direction, each against the target of 1 ms per frequency */
-	{ "mobility_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 1000, 4 },
-	{ "mobility_exact_par", MOB_BENCH_PAR, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 400, 4 },
+	{ "mobility_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 1000, 4, 0 },
+	{ "mobility_exact_par", MOB_BENCH_PAR, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 400, 4, 0 },
+	/* the same near contact, z0 = 1.05 R (degree 49, 458 q nodes), the
+	 * slowest set the solver takes at 1e-8 */
+	{ "mobility_exact_contact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 200, 2, 1.05 },
+	{ "mobility_exact_contact_par", MOB_BENCH_PAR, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-2, 1e10, 100, 2, 1.05 },
 	/* with fluid inertia (exact_unsteady.h): the projections depend on
 	 * omega, rebuilt per frequency, up to sigma ~ 8 at the default set;
 	 * perp only: par costs 2-3 times more and would double test_bench */
-	{ "mobility_exact_unsteady_perp", MOB_BENCH_PERP, MOB_UNSTEADY_EXACT, MOB_BEND_EXACT, 1e2, 5e8, 12, 2 },
-	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+	{ "mobility_exact_unsteady_perp", MOB_BENCH_PERP, MOB_UNSTEADY_EXACT, MOB_BEND_EXACT, 1e2, 5e8, 12, 2, 0 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry msd_bench[] = {
-	{ "msd_par", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
-	{ "msd_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
-	{ "msd_perp_fit", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_FIT, 1e-9, 1e2, 200000, 30 },
+	{ "msd_par", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30, 0 },
+	{ "msd_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30, 0 },
+	{ "msd_perp_fit", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_FIT, 1e-9, 1e2, 200000, 30, 0 },
 	/* order=exact: the FDT of the set's table (built before the clock
 	 * with the cache), against the reference route at every frequency
 	 * (~0.8 s a sample) */
-	{ "msd_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-7, 1, 400, 2 },
-	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+	{ "msd_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-7, 1, 400, 2, 0 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry vacf_bench[] = {
-	{ "vacf_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
-	{ "vacf_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-7, 1, 400, 2 },
-	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+	{ "vacf_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30, 0 },
+	{ "vacf_exact_perp", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-7, 1, 400, 2, 0 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0, 0 }
 };
 /* z0 in metres for the default set's R = 100 nm: z0/R from 1.0001 to 1e6 */
 static const mob_bench_entry wall_bench[] = {
-	{ "wall_exact_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1.0001e-7, 1e-1, 4000, 10 },
-	{ "wall_exact_par", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1.0001e-7, 1e-1, 2000, 10 },
-	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+	{ "wall_exact_perp", MOB_BENCH_PERP, MOB_STEADY, MOB_BEND_EXACT, 1.0001e-7, 1e-1, 4000, 10, 0 },
+	{ "wall_exact_par", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1.0001e-7, 1e-1, 2000, 10, 0 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry rotation_bench[] = {
-	{ "rotation", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-2, 1e10, 100000, 30 },
-	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+	{ "rotation", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-2, 1e10, 100000, 30, 0 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry coupling_bench[] = {
-	{ "coupling", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-2, 1e10, 100000, 30 },
-	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+	{ "coupling", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-2, 1e10, 100000, 30, 0 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry msad_bench[] = {
-	{ "msad", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
-	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+	{ "msad", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30, 0 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry rvacf_bench[] = {
-	{ "rvacf", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30 },
-	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+	{ "rvacf", BOTH_DIRS, MOB_STEADY, MOB_BEND_EXACT, 1e-9, 1e2, 20000, 30, 0 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0, 0 }
 };
 static const mob_bench_entry psd_bench[] = {
-	{ "psd", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-1, 1e7, 200000, 30 },
+	{ "psd", MOB_BENCH_PAR, MOB_STEADY, MOB_BEND_EXACT, 1e-1, 1e7, 200000, 30, 0 },
 	/* order=exact: the solver per frequency, as mobility_exact */
-	{ "psd_exact", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-1, 1e7, 400, 3 },
-	{ NULL, 0, 0, 0, 0, 0, 0, 0 }
+	{ "psd_exact", MOB_BENCH_PERP, MOB_STEADY_EXACT, MOB_BEND_EXACT, 1e-1, 1e7, 400, 3, 0 },
+	{ NULL, 0, 0, 0, 0, 0, 0, 0, 0 }
 };
 
 #define PAR_MU "\\Delta\\mu_\\parallel/\\mu_0"

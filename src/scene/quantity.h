@@ -80,6 +80,7 @@ typedef struct mob_bench_entry {
 	double lo, hi;        /* the range, in the first axis key's unit */
 	long points;          /* timed points at scale 1 */
 	long samples;         /* points compared with ref_row */
+	double z0_over_R;     /* the line's z0/R; 0: the default set's */
 } mob_bench_entry;
 
 typedef struct mob_quantity_desc {
