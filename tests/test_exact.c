@@ -4,6 +4,7 @@
  * order and order 3, parts.h and order.h), and membrane limits. */
 #include <check.h>
 #include <math.h>
+#include <stdlib.h>
 #include <gsl/gsl_errno.h>
 #include "exact.h"
 #include "model.h"
@@ -244,6 +245,59 @@ START_TEST(test_passive_everywhere)
 }
 END_TEST
 
+/* The fast route (L D L^T without pivoting, each node's triangle cut at
+ * 1e-18) against the reference route (degree L + 8, finer quadratures,
+ * the pivoted LU) over the kernels' whole range, beta and beta_b from
+ * 1e-6 to 1e6 and two viscous (complex) groups: the two agree within
+ * the sum of their errs, so the factorisation without pivoting holds
+ * where the real part of the matrix is least dominant (a soft membrane
+ * near contact) as where the membrane is hard.  At h = 1.1 and 3, both
+ * directions (~0.6 s; under MOBSH_SKIP_HEAVY h = 3 alone). */
+START_TEST(test_fast_matches_reference)
+{
+	static const double hs[] = { 3, 1.1 };
+	static const double scale[] = { 1e-6, 1e-2, 1, 1e2, 1e6 };
+	static const double complex viscous[][2] = {
+		{ 1 - 2 * I, 0.5 - 0.1 * I }, { 1e-3 - 10 * I, 20 - 1e3 * I }
+	};
+	int nh = getenv("MOBSH_SKIP_HEAVY") ? 1 : 2;
+
+	for (int ih = 0; ih < nh; ih++)
+		for (int dir = 0; dir < 2; dir++) {
+			mob_exact_ctx fast, ref;
+
+			ck_assert_int_eq(mob_exact_ctx_init(&fast, dir, hs[ih]), 0);
+			ck_assert_int_eq(mob_exact_ctx_init_reference(&ref, dir, hs[ih]), 0);
+			for (int i = 0; i < 5 * 5 + 2; i++) {
+				mob_exact_kernels k = WALL;
+				mob_cresult a, b;
+				char what[96];
+
+				if (i < 25) {
+					k.beta = k.beta_t = scale[i / 5];
+					k.beta_b = scale[i % 5];
+				} else {
+					k.beta = viscous[i - 25][0];
+					k.beta_t = viscous[i - 25][1];
+					k.beta_b = 3;
+				}
+				ck_assert_int_eq(mob_exact_delta_e(&fast, &k, &a), 0);
+				ck_assert_int_eq(mob_exact_delta_e(&ref, &k, &b), 0);
+				snprintf(what, sizeof what, "%s h=%g kernels %d: re",
+					 dir ? "perp" : "par", hs[ih], i);
+				ck_assert(tol_check(what, creal(a.val), creal(b.val), a.err_re,
+						    0, a.err_re + b.err_re));
+				snprintf(what, sizeof what, "%s h=%g kernels %d: im",
+					 dir ? "perp" : "par", hs[ih], i);
+				ck_assert(tol_check(what, cimag(a.val), cimag(b.val), a.err_im,
+						    0, a.err_im + b.err_im));
+			}
+			mob_exact_ctx_free(&fast);
+			mob_exact_ctx_free(&ref);
+		}
+}
+END_TEST
+
 /* omega -> 0: every membrane is a hard wall (each kernel tends to 1,
  * parts.h); omega -> inf: it is invisible.  With beta and beta_b at most
  * 1e-8 the first-order distance to the wall is ~ beta ln beta, with both
@@ -432,6 +486,7 @@ static Suite *exact_suite(void)
 	tcase_add_test(tc, test_far_field_membrane);
 	tcase_add_test(tc, test_first_reflection_is_order5);
 	tcase_add_test(tc, test_passive_everywhere);
+	tcase_add_test(tc, test_fast_matches_reference);
 	tcase_add_test(tc, test_frequency_limits);
 	tcase_add_test(tc, test_table_interpolates);
 	tcase_add_test(tc, test_table_msd_far_field);
