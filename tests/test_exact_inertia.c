@@ -1,12 +1,15 @@
 /* test_exact_inertia.c - the time domain of the exact solver with fluid
  * inertia (exact_unsteady.h, stage 4): the table against the solvers it
  * tabulates, its inertial part against first order far from the
- * membrane, the hard wall's long-time tail, and the VACF against the
- * derivative of the MSD's rate.  Each table costs 3-6 s of solves at
+ * membrane, the hard wall's long-time tail, the VACF against the
+ * derivative of the MSD's rate, and each membrane part's own table (the
+ * vacf's part columns) against first order far away and against the set
+ * that has that part alone.  Each table costs 3-6 s of solves at
  * the rbc set: all but the refusals and the wall at 10R are heavy
  * (MOBSH_SKIP_HEAVY leaves them out). */
 #include <check.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <gsl/gsl_errno.h>
 #include "exact_unsteady.h"
@@ -52,6 +55,12 @@ START_TEST(test_refuses)
 	p.ksexp = 0.3;
 	ck_assert_int_eq(mob_exact_inertia_table_build(&p, MOB_PAR, &t),
 			 GSL_EUNIMPL);
+	/* a part the solver does not know (else the steady table's EDOM
+	 * would read as a wall's and the whole membrane's constant come) */
+	p = mob_params_default();
+	ck_assert_int_eq(mob_exact_inertia_table_build_part(&p, MOB_PERP,
+							    "tension", &t),
+			 GSL_EDOM);
 }
 END_TEST
 
@@ -122,6 +131,129 @@ START_TEST(test_inertial_part_is_first_order_far)
 	}
 	mob_exact_inertia_table_free(&t);
 	mob_exact_table_free(&s);
+}
+END_TEST
+
+/* Each part's own VACF with inertia (its kernels alone in the steady
+ * table and in both solvers of d: the vacf's part columns) far from the
+ * membrane (z0 = 30R, eps = 1/30) is first order's unsteady part (the
+ * point force's closed forms through the FDT of their slopes: another
+ * route) up to the finite size's next order: a part is an eps-sized
+ * correction whose next terms are eps^3, relative eps^2 (measured 0.8
+ * eps^2 for both parts, perp); 3 eps^2 bounds it, as
+ * test_vacf_far_field does for the steady parts.  Inertia moves the
+ * shear part 6-fold at 1 us here (0.90 steady, 0.14 with it), so a part
+ * without its own inertial difference misses by O(1); the values stay
+ * of one sign over 1 us to 1 s (no zero crossing to make the relative
+ * bound vacuous). */
+START_TEST(test_parts_are_first_order_far)
+{
+	mob_params p = mob_params_default();
+	mob_exact_inertia_table t[MOB_MAX_PARTS];
+	double eps, T_s;
+	int n, ok = 1;
+	const mob_part *parts = mob_parts(MOB_PERP, &n);
+
+	p.z0 = 30 * p.R;
+	eps = p.R / p.z0;
+	T_s = mob_T_s(&p);	/* first order's scaled = -phi T_s/D0 */
+	for (int i = 0; i < n; i++)
+		ck_assert_int_eq(mob_exact_inertia_table_build_part(
+					 &p, MOB_PERP, parts[i].name, &t[i]),
+				 GSL_SUCCESS);
+	for (double tt = 1e-6; tt < 1.1; tt *= 100) {
+		mob_vacf f;
+
+		ck_assert_int_eq(mob_model_vacf_of(&p, MOB_PERP, tt,
+						   MOB_BEND_EXACT,
+						   MOB_UNSTEADY, &f),
+				 GSL_SUCCESS);
+		for (int i = 0; i < n; i++) {
+			double first = -f.scaled_part[i] / T_s;
+			mob_result phi;
+
+			mob_exact_inertia_vacf_e(&t[i], tt, 1e-8, &phi);
+			if (!(fabs(phi.val - first) <=
+			      3 * eps * eps * fabs(first) + phi.err)) {
+				printf("t %g %s: exact %.9g, first order %.9g (%.2g eps^2)\n",
+				       tt, parts[i].name, phi.val, first,
+				       fabs(phi.val / first - 1) / (eps * eps));
+				fflush(stdout);
+				ok = 0;
+			}
+		}
+	}
+	for (int i = 0; i < n; i++)
+		mob_exact_inertia_table_free(&t[i]);
+	ck_assert_msg(ok, "a part's VACF with inertia is not first order's far away");
+}
+END_TEST
+
+/* A part alone is the whole membrane of a set that has only it: the
+ * bending part of the rbc set is the membrane of the set with ks = ka =
+ * 0, its shear part that of the set with kb = 0 (an absent modulus is a
+ * kernel of 0, as a dropped one).  The tables differ (the reduced set's
+ * span and nodes follow its own rates), so they agree within their errs
+ * and no closer: the value at omega within the two tables' err, the
+ * VACF within the two FDTs' err.  At z0 = 1.53R, where the parts interact
+ * most (the total is not their sum), a part that kept the other kernels
+ * in either solver, or the whole membrane's inertial difference, misses
+ * by O(1). */
+START_TEST(test_part_alone_is_a_set_of_it)
+{
+	static const struct {
+		const char *part;
+		double ks, ka, kb;	/* NAN: the rbc value */
+	} cases[] = {
+		{ "bending", 0, 0, NAN },
+		{ "shear", NAN, NAN, 0 },
+	};
+	int ok = 1;
+
+	for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+		mob_params p = mob_params_default(), q = p;
+		mob_exact_inertia_table tp, tq;
+
+		if (!isnan(cases[c].ks)) {
+			q.ks = cases[c].ks;
+			q.ka = cases[c].ka;
+		}
+		if (!isnan(cases[c].kb))
+			q.kb = cases[c].kb;
+		ck_assert_int_eq(mob_exact_inertia_table_build_part(
+					 &p, MOB_PERP, cases[c].part, &tp),
+				 GSL_SUCCESS);
+		ck_assert_int_eq(mob_exact_inertia_table_build(&q, MOB_PERP, &tq),
+				 GSL_SUCCESS);
+		for (double u = -1.37; u < tp.d.u_hi; u += 1.9) {
+			double w = pow(10, u), ep, eq;
+			double a = mob_exact_inertia_re(&tp, w, &ep);
+			double b = mob_exact_inertia_re(&tq, w, &eq);
+
+			if (!(fabs(a - b) <= ep + eq)) {
+				printf("%s omega %g: part %.12g, set of it %.12g (err %g)\n",
+				       cases[c].part, w, a, b, ep + eq);
+				fflush(stdout);
+				ok = 0;
+			}
+		}
+		for (double tt = 1e-6; tt < 1.1e-2; tt *= 100) {
+			mob_result a, b;
+
+			mob_exact_inertia_vacf_e(&tp, tt, 1e-8, &a);
+			mob_exact_inertia_vacf_e(&tq, tt, 1e-8, &b);
+			if (!(fabs(a.val - b.val) <= a.err + b.err)) {
+				printf("%s t %g: part %.12g, set of it %.12g (err %g)\n",
+				       cases[c].part, tt, a.val, b.val,
+				       a.err + b.err);
+				fflush(stdout);
+				ok = 0;
+			}
+		}
+		mob_exact_inertia_table_free(&tp);
+		mob_exact_inertia_table_free(&tq);
+	}
+	ck_assert_msg(ok, "a part alone is not the set of it alone");
 }
 END_TEST
 
@@ -209,6 +341,8 @@ static Suite *suite(void)
 		tcase_add_test(hv, test_table_is_the_solver);
 		tcase_add_test(hv, test_inertial_part_is_first_order_far);
 		tcase_add_test(hv, test_vacf_is_rate_derivative);
+		tcase_add_test(hv, test_parts_are_first_order_far);
+		tcase_add_test(hv, test_part_alone_is_a_set_of_it);
 		suite_add_tcase(s, hv);
 	}
 	return s;

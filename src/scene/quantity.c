@@ -153,8 +153,9 @@ static int vacf_row(const mob_params *p, const mob_request *rq, double t,
 		    double *row)
 {
 	mob_vacf v;
-	int status = mob_model_vacf_cached(p, rq->dir, t, rq->bending,
-					   rq->model, rq->exact, &v);
+	int status = mob_model_vacf_cached_with(p, rq->dir, t, rq->bending,
+						rq->model, rq->exact,
+						!rq->no_parts, &v);
 
 	if (status)
 		return status;
@@ -162,8 +163,9 @@ static int vacf_row(const mob_params *p, const mob_request *rq, double t,
 	row[1] = v.phi.val;
 	row[2] = v.scaled;
 	row[3] = v.phi.err;
+	/* 0 for a part the direction lacks; NaN for parts left out */
 	for (int k = 0; k < built.n; k++)
-		row[built.vacf_first + k] = 0;
+		row[built.vacf_first + k] = v.nparts ? 0 : NAN;
 	for (int i = 0; i < v.nparts; i++)	/* NAME.scaled */
 		row[built.vacf_first + built.slot[rq->dir][i]] =
 			v.scaled_part[i];
@@ -850,8 +852,7 @@ static const mob_quantity_desc quantities[MOB_Q_COUNT_] = {
 			MOB_QOPT_EXACT_UNSTEADY,
 		MOB_QUSE_TABLE | MOB_QUSE_PLOT | MOB_QUSE_VERIFY, 1,
 		"scaled", SCALED_VACF, SCALED_VACF, 1, NULL, NULL,
-		mob_refrow_vacf, NULL, 0, 0, vacf_bench,
-		.no_exact_parts = "with fluid inertia each part's own exact VACF would cost a table of its own, ~3-5 s of solves" },
+		mob_refrow_vacf, NULL, 0, 0, vacf_bench },
 	[MOB_Q_PSD] = {
 		MOB_Q_PSD, "psd",
 		"power spectral density of a trapped bead, with bulk and hard-wall references",
@@ -1000,6 +1001,18 @@ const mob_column *mob_quantity_column(const mob_quantity_desc *qd,
 		if (strlen(c->name) == len && !strncmp(c->name, name, len))
 			return c;
 	return NULL;
+}
+
+int mob_quantity_is_part_column(const char *name)
+{
+	parts_columns_ready();
+	for (int k = 0; k < built.n; k++) {
+		size_t len = strlen(built.part[k]->name);
+
+		if (!strncmp(name, built.part[k]->name, len) && name[len] == '.')
+			return 1;
+	}
+	return 0;
 }
 
 void mob_quantity_column_names(const mob_quantity_desc *qd, const char *sep,

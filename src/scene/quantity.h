@@ -122,9 +122,6 @@ typedef struct mob_quantity_desc {
 	/* why it has no surface viscosity (viscous.h), for the refusal
 	 * (NULL: it has) */
 	const char *no_viscosity;
-	/* why its part columns are nan at order=exact with model=unsteady,
-	 * for the refusal of part= there (NULL: it has them) */
-	const char *no_exact_parts;
 } mob_quantity_desc;
 
 /* The rows (n of them, in the order of mob_quantity). */
@@ -137,6 +134,9 @@ void mob_quantity_names(unsigned use, char *buf, size_t n);
 /* The column of qd named name[0..len), or NULL. */
 const mob_column *mob_quantity_column(const mob_quantity_desc *qd,
 				      const char *name, size_t len);
+/* Whether a column called name is a membrane part's (NAME.re, NAME.im,
+ * NAME.scaled of a part of parts.h). */
+int mob_quantity_is_part_column(const char *name);
 /* qd's column names joined by sep into buf. */
 void mob_quantity_column_names(const mob_quantity_desc *qd, const char *sep,
 			       char *buf, size_t n);

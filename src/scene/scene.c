@@ -46,7 +46,8 @@ static int same_request(const mob_request *a, const mob_request *b)
 	       a->range.lo == b->range.lo && a->range.hi == b->range.hi &&
 	       a->range.n == b->range.n && a->range.lin == b->range.lin &&
 	       a->range.x == b->range.x &&
-	       a->K == b->K && a->scan == b->scan;
+	       a->K == b->K && a->scan == b->scan &&
+	       a->no_parts == b->no_parts;
 }
 
 typedef struct fill_ctx {
@@ -614,6 +615,15 @@ static void alpha_inset(const mob_plot_spec *ps, mob_panel *pn,
  * area); the user's n when that is smaller.  A table keeps its n. */
 #define POINTS_PER_PIXEL 4
 
+/* Whether a panel draws a membrane part's column (part=shear|bending,
+ * or y= a part's column): else its requests leave the parts out. */
+static int panel_reads_parts(const mob_plot_spec *ps)
+{
+	if (ps->ycol[0])
+		return mob_quantity_is_part_column(ps->ycol);
+	return (ps->show & (MOB_SHOW_SHEAR | MOB_SHOW_BENDING)) != 0;
+}
+
 /* The direction/model/bending variants of a panel: one request each
  * (at most MAX_VARIANTS), with at most cap points. */
 #define MAX_VARIANTS 8
@@ -629,6 +639,7 @@ static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 	for (int m = 0; m < (ps->nmodels ? ps->nmodels : 1); m++) {
 		for (int b = 0; b < (ps->nbendings ? ps->nbendings : 1); b++) {
 			rq[n] = ps->rq;
+			rq[n].no_parts = !panel_reads_parts(ps);
 			if (ps->ndirs)
 				rq[n].dir = (mob_dir)ps->dirs[d];
 			if (rq[n].range.n > cap && !rq[n].range.x)

@@ -47,6 +47,11 @@ typedef struct mob_request {
 	mob_range range;
 	double K;                   /* psd: trap stiffness */
 	const mob_param_desc *scan; /* non-NULL: scan this parameter over range */
+	/* a figure that reads no part's column (part=total; y= not a
+	 * part's): the rows leave the part columns NaN where each part costs
+	 * work of its own (vacf at order=exact: a table per part).  0 in a
+	 * table, which keeps its columns. */
+	int no_parts;
 	/* order=exact: the solver's projections kept across the rows, set
 	 * by mob_series_run (or bench) for the run and freed after it; not
 	 * part of what the request asks (NULL elsewhere) */

@@ -955,15 +955,6 @@ static int check_applies(const mob_quantity_desc *qd, int scan,
 			return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
 					    "%s %s", w->text, why);
 	}
-	if (qd && qd->no_exact_parts && mob_model_is_exact(ps->rq.model) &&
-	    mob_model_has_inertia(ps->rq.model) && option_word(pw, P_PART) &&
-	    (ps->show & (MOB_SHOW_SHEAR | MOB_SHOW_BENDING))) {
-		const mob_word *w = option_word(pw, P_PART);
-
-		return mob_error_at(e, MOB_ERR_COMMAND, w->off, w->len,
-				    "%s: %s has no parts at order=exact with model=unsteady (%s); use part=total, model=steady or order=1",
-				    w->text, qd->name, qd->no_exact_parts);
-	}
 	return qd && option_word(pw, P_REF)
 		       ? check_refs(qd, scan, option_word(pw, P_REF), e) : 0;
 }

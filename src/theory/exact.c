@@ -373,6 +373,23 @@ int mob_exact_kernels_of_part(const mob_groups *g, const char *part,
 	return GSL_EDOM;
 }
 
+int mob_exact_kernels_select_part(const mob_params *p, const char *part,
+				  mob_exact_kernels *k)
+{
+	mob_groups g;
+	mob_exact_kernels kp;
+	int status;
+
+	if (!part)
+		return GSL_SUCCESS;
+	mob_groups_at(p, 1, 0, &g);
+	status = mob_exact_kernels_of_part(&g, part, &kp);
+	k->area = kp.area;
+	k->shear = kp.shear;
+	k->bend = kp.bend;
+	return status;
+}
+
 /* A tangential kernel 2x/(2x + i beta) (K_A, K_T); 0 for an absent one
  * (beta infinite). */
 static double complex tangential_kernel(double x, double complex beta)

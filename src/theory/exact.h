@@ -168,6 +168,12 @@ int mob_exact_kernels_high_frequency(const mob_groups *g,
  * "bending"), the others dropped; GSL_EDOM for a part it does not know. */
 int mob_exact_kernels_of_part(const mob_groups *g, const char *part,
 			      mob_exact_kernels *k);
+/* Keeps in k (any set of kernels of p: at some omega, its high-frequency
+ * limit) only the kernels of part (NULL: all of them); GSL_EDOM for a
+ * part it does not know.  A part's own exact solution at every order=exact
+ * table (exact_table.c, exact_inertia.c). */
+int mob_exact_kernels_select_part(const mob_params *p, const char *part,
+				  mob_exact_kernels *k);
 
 /* mu/mu0 at truncation L of g (no error estimate: one truncation). */
 int mob_exact_solve(const mob_exact_geom *g, const mob_exact_kernels *k,

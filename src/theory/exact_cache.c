@@ -23,7 +23,7 @@ struct mob_exact_cache {
 	int nt;
 	struct table_slot {
 		int inertia;	/* 0 steady, 1 with inertia, 2 its reference */
-		const char *part;	/* steady: one part alone, or NULL */
+		const char *part;	/* one part alone, or NULL */
 		mob_params p;
 		mob_dir dir;
 		mob_exact_table steady;
@@ -117,7 +117,8 @@ static int slot_build(struct table_slot *s)
 		return mob_exact_inertia_table_build_reference(&s->p, s->dir,
 							       &s->with_inertia);
 	return s->inertia
-		? mob_exact_inertia_table_build(&s->p, s->dir, &s->with_inertia)
+		? mob_exact_inertia_table_build_part(&s->p, s->dir, s->part,
+						     &s->with_inertia)
 		: mob_exact_table_build_part(&s->p, s->dir, s->part,
 					     &s->steady);
 }
@@ -185,23 +186,25 @@ int mob_exact_cache_table(mob_exact_cache *c, const mob_params *p,
 	return mob_exact_cache_part_table(c, p, dir, NULL, own, t);
 }
 
-/* The inertial table of kind 1 (fast) or 2 (reference). */
-static int cache_inertia(mob_exact_cache *c, int kind, const mob_params *p,
-			 mob_dir dir, mob_exact_inertia_table *own,
+/* The inertial table of kind 1 (fast, of part or the whole: NULL) or 2
+ * (reference, the whole membrane's). */
+static int cache_inertia(mob_exact_cache *c, int kind, const char *part,
+			 const mob_params *p, mob_dir dir,
+			 mob_exact_inertia_table *own,
 			 const mob_exact_inertia_table **t)
 {
 	const struct table_slot *s;
 	int status;
 
 	if (c) {
-		status = cached_table(c, kind, NULL, p, dir, &s);
+		status = cached_table(c, kind, part, p, dir, &s);
 		*t = s ? &s->with_inertia : NULL;
 		if (status || *t)
 			return status;
 	}
 	status = kind == 2
 		? mob_exact_inertia_table_build_reference(p, dir, own)
-		: mob_exact_inertia_table_build(p, dir, own);
+		: mob_exact_inertia_table_build_part(p, dir, part, own);
 	*t = status ? NULL : own;
 	return status;
 }
@@ -210,12 +213,21 @@ int mob_exact_cache_inertia_table(mob_exact_cache *c, const mob_params *p,
 				  mob_dir dir, mob_exact_inertia_table *own,
 				  const mob_exact_inertia_table **t)
 {
-	return cache_inertia(c, 1, p, dir, own, t);
+	return cache_inertia(c, 1, NULL, p, dir, own, t);
+}
+
+int mob_exact_cache_inertia_part_table(mob_exact_cache *c,
+				       const mob_params *p, mob_dir dir,
+				       const char *part,
+				       mob_exact_inertia_table *own,
+				       const mob_exact_inertia_table **t)
+{
+	return cache_inertia(c, 1, part, p, dir, own, t);
 }
 
 int mob_exact_cache_inertia_reference_table(
 	mob_exact_cache *c, const mob_params *p, mob_dir dir,
 	mob_exact_inertia_table *own, const mob_exact_inertia_table **t)
 {
-	return cache_inertia(c, 2, p, dir, own, t);
+	return cache_inertia(c, 2, NULL, p, dir, own, t);
 }

@@ -23,11 +23,13 @@
 #define TAIL_DECADES 0.25
 #define TAIL_SAMPLES 16
 
-/* What inertia_value reads: the set, its direction and the steady
+/* What inertia_value reads: the set, its direction, the part whose
+ * kernels alone are kept (NULL: the whole membrane) and the steady
  * solver's projections. */
 typedef struct inertia_ctx {
 	const mob_params *p;
 	mob_dir dir;
+	const char *part;
 	double h, rp;
 	int reference;		/* both solvers' reference routes (L + 8) */
 	mob_exact_ctx c;
@@ -45,6 +47,9 @@ static int inertia_value(double omega, const void *vctx, double *re,
 	int status;
 
 	mob_exact_kernels_at(c->p, omega, &k);
+	status = mob_exact_kernels_select_part(c->p, c->part, &k);
+	if (status)
+		return status;
 	status = c->reference
 		? mob_exact_unsteady_delta_reference_e(c->dir, c->h, lambda,
 						       c->rp, &k, &u)
@@ -83,20 +88,23 @@ static double steady_slope(const mob_exact_inertia_table *t, double omega,
 	return mob_exact_table_slope(&t->steady, omega);
 }
 
-/* The steady table, or for a set without time scales (a wall: GSL_EDOM
- * from the table) its constant Delta mu. */
+/* The steady table of c's part, or for a set without time scales (a
+ * wall: GSL_EDOM from the table) its constant Delta mu. */
 static int build_steady(const mob_params *p, const inertia_ctx *c,
 			mob_exact_inertia_table *t)
 {
 	mob_exact_kernels k;
 	mob_cresult s;
-	int status = mob_exact_table_build(p, c->dir, &t->steady);
+	int status = mob_exact_table_build_part(p, c->dir, c->part,
+						&t->steady);
 
 	if (status != GSL_EDOM)
 		return status;
 	t->steady.coef = t->steady.piece_err = NULL;
 	mob_exact_kernels_at(p, 1, &k);
-	status = mob_exact_delta_e(&c->c, &k, &s);
+	status = mob_exact_kernels_select_part(p, c->part, &k);
+	if (!status)
+		status = mob_exact_delta_e(&c->c, &k, &s);
 	t->steady_re = creal(s.val);
 	t->steady_err = s.err_re;
 	return status;
@@ -117,13 +125,13 @@ static double tail_bound(const mob_exact_inertia_table *t)
 	return m;
 }
 
-/* The table with nc nodes a decade, from the solvers' fast or reference
- * routes. */
-static int build(const mob_params *p, mob_dir dir, int reference, int nc,
-		 mob_exact_inertia_table *t)
+/* The table of part (NULL: the whole membrane) with nc nodes a decade,
+ * from the solvers' fast or reference routes. */
+static int build(const mob_params *p, mob_dir dir, const char *part,
+		 int reference, int nc, mob_exact_inertia_table *t)
 {
-	inertia_ctx c = { .p = p, .dir = dir, .h = p->z0 / p->R,
-			  .reference = reference };
+	inertia_ctx c = { .p = p, .dir = dir, .part = part,
+			  .h = p->z0 / p->R, .reference = reference };
 	mob_exact_kernels k;
 	double lo, hi, u_want, e;
 	int status;
@@ -136,6 +144,8 @@ static int build(const mob_params *p, mob_dir dir, int reference, int nc,
 	if (!(p->rho > 0) || k.inv_beta_n != 0 || cimag(k.beta) != 0 ||
 	    cimag(k.beta_t) != 0)
 		return GSL_EDOM;	/* what the unsteady reflection refuses */
+	if (mob_exact_kernels_select_part(p, part, &k))
+		return GSL_EDOM;	/* before build_steady's EDOM means a wall */
 	c.rp = mob_rhop(p) / p->rho;
 	status = reference ? mob_exact_ctx_init_reference(&c.c, dir, c.h)
 			   : mob_exact_ctx_init(&c.c, dir, c.h);
@@ -175,13 +185,20 @@ static int build(const mob_params *p, mob_dir dir, int reference, int nc,
 int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
 				  mob_exact_inertia_table *t)
 {
-	return build(p, dir, 0, NC_INERTIA, t);
+	return build(p, dir, NULL, 0, NC_INERTIA, t);
+}
+
+int mob_exact_inertia_table_build_part(const mob_params *p, mob_dir dir,
+				       const char *part,
+				       mob_exact_inertia_table *t)
+{
+	return build(p, dir, part, 0, NC_INERTIA, t);
 }
 
 int mob_exact_inertia_table_build_reference(const mob_params *p, mob_dir dir,
 					    mob_exact_inertia_table *t)
 {
-	return build(p, dir, 1, NC_INERTIA_REFERENCE, t);
+	return build(p, dir, NULL, 1, NC_INERTIA_REFERENCE, t);
 }
 
 void mob_exact_inertia_table_free(mob_exact_inertia_table *t)

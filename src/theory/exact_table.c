@@ -118,24 +118,6 @@ void mob_exact_rates(const mob_params *p, double *lo, double *hi)
 	add_slow_rate(mob_T_va(p), lo);
 }
 
-/* Keeps in k only the kernels of part (parts.h; NULL: all of them). */
-static int select_part(const mob_params *p, const char *part,
-		       mob_exact_kernels *k)
-{
-	mob_groups g;
-	mob_exact_kernels kp;
-	int status;
-
-	if (!part)
-		return GSL_SUCCESS;
-	mob_groups_at(p, 1, 0, &g);
-	status = mob_exact_kernels_of_part(&g, part, &kp);
-	k->area = kp.area;
-	k->shear = kp.shear;
-	k->bend = kp.bend;
-	return status;
-}
-
 /* Re Delta mu/mu0 of the solver at omega, with part's kernels. */
 static int re_delta(const mob_params *p, const char *part,
 		    const mob_exact_ctx *c, double omega, double *re,
@@ -146,7 +128,7 @@ static int re_delta(const mob_params *p, const char *part,
 	int status;
 
 	mob_exact_kernels_at(p, omega, &k);
-	status = select_part(p, part, &k);
+	status = mob_exact_kernels_select_part(p, part, &k);
 	if (!status)
 		status = mob_exact_delta_e(c, &k, &r);
 	*re = creal(r.val);
@@ -171,7 +153,7 @@ static int re_high_frequency(const mob_params *p, const char *part,
 	if (status || (isinf(creal(k.beta)) && isinf(creal(k.beta_t)) &&
 		       isinf(k.beta_b)))
 		return status;
-	status = select_part(p, part, &k);
+	status = mob_exact_kernels_select_part(p, part, &k);
 	if (!status)
 		status = mob_exact_delta_e(c, &k, &r);
 	*re = creal(r.val);

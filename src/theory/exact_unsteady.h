@@ -211,6 +211,14 @@ typedef struct mob_exact_inertia_table {
  * modulus; the solvers' statuses. */
 int mob_exact_inertia_table_build(const mob_params *p, mob_dir dir,
 				  mob_exact_inertia_table *t);
+/* The same for one part of parts.h alone (its kernels kept, the others
+ * dropped, in the steady table and in both solvers of d: the vacf's part
+ * columns with inertia, as exact.h's mob_exact_table_build_part); NULL:
+ * the whole membrane.  GSL_EDOM also for a part the solver does not
+ * know (before any solve).  It costs what the whole membrane's does. */
+int mob_exact_inertia_table_build_part(const mob_params *p, mob_dir dir,
+				       const char *part,
+				       mob_exact_inertia_table *t);
 /* verify's reference: the same table from both solvers' reference routes
  * (degree L + 8) at 16 nodes a decade (its steady part, used only for
  * the tail's bound, is the fast table). */
@@ -243,6 +251,13 @@ int mob_exact_inertia_vacf_e(const mob_exact_inertia_table *t, double time,
 int mob_exact_cache_inertia_table(mob_exact_cache *c, const mob_params *p,
 				  mob_dir dir, mob_exact_inertia_table *own,
 				  const mob_exact_inertia_table **t);
+/* The same for one part alone (mob_exact_inertia_table_build_part; part
+ * one of parts.h's names, compared by content; NULL: the whole). */
+int mob_exact_cache_inertia_part_table(mob_exact_cache *c,
+				       const mob_params *p, mob_dir dir,
+				       const char *part,
+				       mob_exact_inertia_table *own,
+				       const mob_exact_inertia_table **t);
 /* The same for the reference table. */
 int mob_exact_cache_inertia_reference_table(
 	mob_exact_cache *c, const mob_params *p, mob_dir dir,

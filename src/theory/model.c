@@ -721,27 +721,47 @@ static int msd_exact(const mob_params *p, mob_dir dir, double t,
 	return GSL_SUCCESS;
 }
 
-int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
-			    mob_model_kind model, mob_exact_cache *cache)
+/* Builds into cache the table of part (NULL: the whole membrane) that
+ * order=exact's time domain of model reads. */
+static int prepare_table(const mob_params *p, mob_dir dir, const char *part,
+			 mob_model_kind model, mob_exact_cache *cache)
 {
 	const mob_exact_inertia_table *ti;
 	const mob_exact_table *ts;
 	mob_exact_inertia_table own_i;
 	mob_exact_table own_s;
-
 	int status;
 
 	if (!cache || !mob_model_is_exact(model))
 		return GSL_EINVAL;
 	if (!mob_model_has_inertia(model)) {
-		status = mob_exact_cache_table(cache, p, dir, &own_s, &ts);
+		status = mob_exact_cache_part_table(cache, p, dir, part, &own_s,
+						    &ts);
 		if (!status && ts == &own_s)	/* the cache was full */
 			mob_exact_table_free(&own_s);
 		return status;
 	}
-	status = mob_exact_cache_inertia_table(cache, p, dir, &own_i, &ti);
+	status = mob_exact_cache_inertia_part_table(cache, p, dir, part,
+						    &own_i, &ti);
 	if (!status && ti == &own_i)
 		mob_exact_inertia_table_free(&own_i);
+	return status;
+}
+
+int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
+			    mob_model_kind model, mob_exact_cache *cache)
+{
+	return prepare_table(p, dir, NULL, model, cache);
+}
+
+int mob_model_exact_prepare_parts(const mob_params *p, mob_dir dir,
+				  mob_model_kind model, mob_exact_cache *cache)
+{
+	int n, status = GSL_SUCCESS;
+	const mob_part *parts = mob_parts(dir, &n);
+
+	for (int i = 0; i < n && !status; i++)
+		status = prepare_table(p, dir, parts[i].name, model, cache);
 	return status;
 }
 
@@ -865,50 +885,69 @@ static int exact_steady_vacf(const mob_params *p, mob_dir dir,
 	return status;
 }
 
-/* With fluid inertia: the bulk's phi/D0 in closed form plus the FDT of
- * the slope of the exact Re Delta mu_u (exact_unsteady.h's table). */
-static int exact_inertia_vacf(const mob_params *p, mob_dir dir, double t,
-			      mob_exact_cache *cache, mob_result *phi)
+/* With fluid inertia: the membrane's phi/D0 alone, the FDT of the slope
+ * of the exact Re Delta mu_u (exact_unsteady.h's table) of the whole
+ * membrane (part NULL) or one part alone. */
+static int exact_inertia_membrane_vacf(const mob_params *p, mob_dir dir,
+				       const char *part, double t,
+				       mob_exact_cache *cache,
+				       mob_result *phi)
 {
 	mob_exact_inertia_table own;
 	const mob_exact_inertia_table *table;
+	int status = mob_exact_cache_inertia_part_table(cache, p, dir, part,
+							&own, &table);
+
+	if (status)
+		return status;
+	status = mob_exact_inertia_vacf_e(table, t, EXACT_FDT_TOL, phi);
+	if (table == &own)
+		mob_exact_inertia_table_free(&own);
+	return status;
+}
+
+/* With fluid inertia: the bulk's phi/D0 in closed form plus the whole
+ * membrane's. */
+static int exact_inertia_vacf(const mob_params *p, mob_dir dir, double t,
+			      mob_exact_cache *cache, mob_result *phi)
+{
 	mob_result b, m;
 	int status = mob_model_bulk_vacf(p, MOB_UNSTEADY, t, &b);
 
 	if (!status)
-		status = mob_exact_cache_inertia_table(cache, p, dir, &own,
-						       &table);
-	if (status)
+		status = exact_inertia_membrane_vacf(p, dir, NULL, t, cache,
+						     &m);
+	if (status && status != GSL_ETOL)
 		return status;
-	status = mob_exact_inertia_vacf_e(table, t, EXACT_FDT_TOL, &m);
-	if (table == &own)
-		mob_exact_inertia_table_free(&own);
 	phi->val = b.val + m.val;
 	phi->err = b.err + m.err + MOB_EPS * fabs(phi->val);
 	return status;
 }
 
 /* The parts' scaled columns at order=exact: each part's own exact VACF
- * (that part's kernels alone, as mobility's part columns), a steady
- * table each (~50-150 ms at 1.53R); with fluid inertia NaN, where each
- * table would cost ~3-5 s of solves. */
+ * (that part's kernels alone, as mobility's part columns), a table each:
+ * steady ~50-150 ms at 1.53R; with fluid inertia the membrane part's
+ * alone (as first order's unsteady parts: the bulk is in no part), its
+ * steady table plus its own inertial difference, ~3-5 s of solves each.
+ * Without with_parts none is built (nparts 0). */
 static int exact_vacf_parts(const mob_params *p, mob_dir dir, double t,
 			    mob_model_kind model, mob_exact_cache *cache,
-			    double scale, mob_vacf *out)
+			    double scale, int with_parts, mob_vacf *out)
 {
 	int n, status = GSL_SUCCESS;
 	const mob_part *parts = mob_parts(dir, &n);
 
-	out->nparts = n;
-	for (int i = 0; i < n; i++) {
-		mob_result phi = { NAN, 0 };
+	out->nparts = with_parts ? n : 0;
+	for (int i = 0; i < out->nparts; i++) {
+		mob_result phi;
 
-		if (!mob_model_has_inertia(model)) {
-			status = exact_steady_vacf(p, dir, parts[i].name, t,
-						   cache, &phi);
-			if (status && status != GSL_ETOL)
-				return status;
-		}
+		status = mob_model_has_inertia(model)
+			? exact_inertia_membrane_vacf(p, dir, parts[i].name, t,
+						      cache, &phi)
+			: exact_steady_vacf(p, dir, parts[i].name, t, cache,
+					    &phi);
+		if (status && status != GSL_ETOL)
+			return status;
 		out->scaled_part[i] = -phi.val * scale;
 	}
 	return GSL_SUCCESS;
@@ -919,7 +958,7 @@ static int exact_vacf_parts(const mob_params *p, mob_dir dir, double t,
  * parts' columns (exact_vacf_parts). */
 static int vacf_exact(const mob_params *p, mob_dir dir, double t,
 		      mob_model_kind model, mob_exact_cache *cache,
-		      mob_vacf *out)
+		      int with_parts, mob_vacf *out)
 {
 	double D0 = mob_D0(p), scale = vacf_scale(p);
 	mob_result phi;
@@ -930,7 +969,8 @@ static int vacf_exact(const mob_params *p, mob_dir dir, double t,
 			 : exact_steady_vacf(p, dir, NULL, t, cache, &phi);
 	if (status && status != GSL_ETOL)
 		return status;
-	status = exact_vacf_parts(p, dir, t, model, cache, scale, out);
+	status = exact_vacf_parts(p, dir, t, model, cache, scale, with_parts,
+				  out);
 	if (status)
 		return status;
 	out->phi.val = D0 * phi.val;
@@ -945,12 +985,21 @@ int mob_model_vacf_cached(const mob_params *p, mob_dir dir, double t,
 			  mob_bending_kind bending, mob_model_kind model,
 			  mob_exact_cache *cache, mob_vacf *out)
 {
+	return mob_model_vacf_cached_with(p, dir, t, bending, model, cache, 1,
+					  out);
+}
+
+int mob_model_vacf_cached_with(const mob_params *p, mob_dir dir, double t,
+			       mob_bending_kind bending, mob_model_kind model,
+			       mob_exact_cache *cache, int with_parts,
+			       mob_vacf *out)
+{
 	if (!mob_model_is_exact(model))
 		return mob_model_vacf_of(p, dir, t, bending, model, out);
 	if (!(t > 0) || isinf(t) || mob_model_paper_bulk(model) ||
 	    bending != MOB_BEND_EXACT)
 		return GSL_EDOM;
-	return vacf_exact(p, dir, t, model, cache, out);
+	return vacf_exact(p, dir, t, model, cache, with_parts, out);
 }
 
 int mob_model_vacf_of(const mob_params *p, mob_dir dir, double t,

@@ -152,6 +152,10 @@ int mob_model_msd(const mob_params *p, mob_dir dir, double t,
  * not exact; the table's build statuses. */
 int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
 			    mob_model_kind model, mob_exact_cache *cache);
+/* The same for each membrane part's own table (what the vacf's part
+ * columns read: steady, or with fluid inertia ~3-5 s of solves each). */
+int mob_model_exact_prepare_parts(const mob_params *p, mob_dir dir,
+				  mob_model_kind model, mob_exact_cache *cache);
 
 int mob_model_msd_cached(const mob_params *p, mob_dir dir, double t,
 			 mob_bending_kind bending, mob_model_kind model,
@@ -226,11 +230,19 @@ int mob_model_vacf_of(const mob_params *p, mob_dir dir, double t,
  * cache (exact.h; NULL: per call), steady or with fluid inertia
  * (exact_unsteady.h's table, the bulk's VACF in closed form added): err
  * the FDT's (1e-8 relative) with the table's; scaled_part each part's own
- * exact VACF (a steady table each; NaN with fluid inertia); the steady
+ * exact VACF (a table each: steady, or with fluid inertia the part's
+ * membrane VACF alone, its steady table plus its own inertial
+ * difference, as first order's unsteady parts have no bulk); the steady
  * wall preset's phi is 0 at t > 0. */
 int mob_model_vacf_cached(const mob_params *p, mob_dir dir, double t,
 			  mob_bending_kind bending, mob_model_kind model,
 			  mob_exact_cache *cache, mob_vacf *out);
+/* The same; with_parts 0 leaves the parts out at order=exact (nparts 0,
+ * no part's table built: a figure of the total alone). */
+int mob_model_vacf_cached_with(const mob_params *p, mob_dir dir, double t,
+			       mob_bending_kind bending, mob_model_kind model,
+			       mob_exact_cache *cache, int with_parts,
+			       mob_vacf *out);
 /* The bulk's phi(t)/D0 with fluid inertia: exact (bulk.h, Stokes' sphere
  * with the particle's mass) or bulk=paper's (vacf_unsteady.c). */
 int mob_model_bulk_vacf(const mob_params *p, mob_model_kind model, double t,
