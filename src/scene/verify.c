@@ -376,8 +376,9 @@ static int ref_row_vacf_unsteady(const mob_params *p, const mob_request *rq,
 	mob_vacf fast;
 	double D0 = mob_D0(p);
 	int exact = mob_model_is_exact(rq->model);
-	int status = mob_model_vacf_cached(p, rq->dir, t, rq->bending,
-					   rq->model, rq->exact, &fast);
+	int status = mob_model_vacf_cached_with(p, rq->dir, t, rq->bending,
+						rq->model, rq->exact,
+						!rq->no_parts, &fast);
 
 	if (!status)
 		status = mob_model_bulk_vacf(p, rq->model, t, &b);
@@ -442,6 +443,7 @@ static int verify_time_domain_unsteady(const mob_params *p,
 	if (!mob_model_is_exact(rq->model) || rq->exact)
 		return mob_verify_run_with(p, rq, qd->row, ref_row, out, fmt,
 					   precision, first_table, cancel, sum);
+	r.no_parts = 1;	/* not compared: no part's table (~3-5 s each) */
 	if (mob_exact_cache_new(&r.exact)) {
 		sum->status = GSL_ENOMEM;
 		snprintf(sum->message, sizeof sum->message, "out of memory");
