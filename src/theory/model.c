@@ -914,9 +914,9 @@ static int exact_inertia_vacf(const mob_params *p, mob_dir dir, double t,
 	mob_result b, m;
 	int status = mob_model_bulk_vacf(p, MOB_UNSTEADY, t, &b);
 
-	if (!status)
-		status = exact_inertia_membrane_vacf(p, dir, NULL, t, cache,
-						     &m);
+	if (status)
+		return status;
+	status = exact_inertia_membrane_vacf(p, dir, NULL, t, cache, &m);
 	if (status && status != GSL_ETOL)
 		return status;
 	phi->val = b.val + m.val;
