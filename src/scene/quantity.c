@@ -143,7 +143,15 @@ static int msd_row(const mob_params *p, const mob_request *rq, double t,
 	row[4] = m.msd_bulk;
 	row[5] = m.msd_wall;
 	row[6] = m.err;
-	if (mob_model_has_inertia(rq->model)) /* the wall with inertia */
+	/* the wall with inertia: first order's (wall_unsteady.h); at
+	 * order=exact the wall's own exact MSD (a table of its own; NaN when
+	 * the request does not read it) */
+	if (mob_model_has_inertia(rq->model) && mob_model_is_exact(rq->model))
+		row[5] = rq->no_wall ? NAN
+				     : mob_model_exact_wall_msd(p, rq->dir, t,
+								rq->model,
+								rq->exact);
+	else if (mob_model_has_inertia(rq->model))
 		return mob_wall_unsteady_msd(p, rq->dir, t, m.msd_bulk,
 					     &row[5], &(double){ 0 });
 	return GSL_SUCCESS;

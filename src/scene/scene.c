@@ -47,7 +47,7 @@ static int same_request(const mob_request *a, const mob_request *b)
 	       a->range.n == b->range.n && a->range.lin == b->range.lin &&
 	       a->range.x == b->range.x &&
 	       a->K == b->K && a->scan == b->scan &&
-	       a->no_parts == b->no_parts;
+	       a->no_parts == b->no_parts && a->no_wall == b->no_wall;
 }
 
 typedef struct fill_ctx {
@@ -624,6 +624,17 @@ static int panel_reads_parts(const mob_plot_spec *ps)
 	return (ps->show & (MOB_SHOW_SHEAR | MOB_SHOW_BENDING)) != 0;
 }
 
+/* Whether the panel draws the quantity's wall column (ref=wall, or y=
+ * it). */
+static int panel_reads_wall(const mob_plot_spec *ps)
+{
+	const char *col = mob_quantity_of(ps->rq.q)->wall_col;
+
+	if (ps->ref_wall)
+		return 1;
+	return col && ps->ycol[0] && !strcmp(ps->ycol, col);
+}
+
 /* The direction/model/bending variants of a panel: one request each
  * (at most MAX_VARIANTS), with at most cap points. */
 #define MAX_VARIANTS 8
@@ -640,6 +651,7 @@ static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 		for (int b = 0; b < (ps->nbendings ? ps->nbendings : 1); b++) {
 			rq[n] = ps->rq;
 			rq[n].no_parts = !panel_reads_parts(ps);
+			rq[n].no_wall = !panel_reads_wall(ps);
 			if (ps->ndirs)
 				rq[n].dir = (mob_dir)ps->dirs[d];
 			if (rq[n].range.n > cap && !rq[n].range.x)

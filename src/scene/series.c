@@ -244,6 +244,10 @@ int mob_series_run(const mob_params *p, const mob_request *rq,
 	 * failure is left to the rows, which report it) */
 	if (!status && rq->axis == MOB_AX_T && !rq->scan)
 		mob_model_exact_prepare(p, rq->dir, rq->model, r.exact);
+	/* the wall's own (msd_wall at order=exact with inertia) when read */
+	if (!status && rq->axis == MOB_AX_T && !rq->scan && !rq->no_wall &&
+	    mob_model_has_inertia(rq->model) && mob_quantity_of(rq->q)->wall_col)
+		mob_model_exact_prepare_wall(p, rq->dir, rq->model, r.exact);
 	/* and the tables of the part columns (vacf's) when they are read */
 	if (!status && rq->axis == MOB_AX_T && !rq->scan && !rq->no_parts &&
 	    (mob_quantity_of(rq->q)->options & MOB_QOPT_PARTS))

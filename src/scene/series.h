@@ -52,6 +52,10 @@ typedef struct mob_request {
 	 * work of its own (vacf at order=exact: a table per part).  0 in a
 	 * table, which keeps its columns. */
 	int no_parts;
+	/* the same for the wall column (a figure without ref=wall, verify):
+	 * msd_wall at order=exact with inertia stays NaN instead of the
+	 * wall's own table */
+	int no_wall;
 	/* order=exact: the solver's projections kept across the rows, set
 	 * by mob_series_run (or bench) for the run and freed after it; not
 	 * part of what the request asks (NULL elsewhere) */

@@ -154,6 +154,17 @@ int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
 			    mob_model_kind model, mob_exact_cache *cache);
 /* The same for each membrane part's own table (what the vacf's part
  * columns read: steady, or with fluid inertia ~3-5 s of solves each). */
+/* msd_wall at order=exact with fluid inertia: the hard wall's own MSD
+ * at p's distance (its table: exact_inertia.c with every modulus
+ * infinite, which mob_model_exact_prepare_wall builds before the rows),
+ * NAN where its FDT misses the tolerance: at short times (below ~1 us at
+ * the rbc set) a hard wall's Re Delta mu_u falls slowly past sigma = 10,
+ * where the table's tail is only bounded (a membrane's fades).  NAN for
+ * any other model. */
+double mob_model_exact_wall_msd(const mob_params *p, mob_dir dir, double t,
+				mob_model_kind model, mob_exact_cache *cache);
+int mob_model_exact_prepare_wall(const mob_params *p, mob_dir dir,
+				 mob_model_kind model, mob_exact_cache *cache);
 int mob_model_exact_prepare_parts(const mob_params *p, mob_dir dir,
 				  mob_model_kind model, mob_exact_cache *cache);
 
