@@ -451,6 +451,75 @@ START_TEST(test_err_honest)
 }
 END_TEST
 
+/* The per-node truncation in degree (exact_unsteady.c, NODE_TOL) against
+ * the whole sum: each node leaves out entries bounded by 1e-20, below
+ * the rounding of the entries kept, so the two agree bit for bit
+ * (observed at h = 1.2, 1.53, 5, sigma = 0.01..10, both sets and
+ * directions).  1e-15 allows a few ulp of mu/mu0 ~ 1; one degree too
+ * few at every node moves Delta mu by 2e-15 to 4e-14 at these h (seen:
+ * both tests fail then). */
+static void check_truncation(int dir, double h, double sigma)
+{
+	const mob_exact_kernels *ks[] = { &MEMBRANE, &HARD };
+
+	for (int n = 0; n < 2; n++) {
+		mob_cresult u, v;
+		char what[80];
+
+		ck_assert_int_eq(mob_exact_unsteady_delta_e(dir, h, sigma / h, 1,
+							    ks[n], &u), 0);
+		ck_assert_int_eq(mob_exact_unsteady_delta_whole_e(dir, h, sigma / h,
+								  1, ks[n], &v), 0);
+		snprintf(what, sizeof what, "%s truncation h=%g sigma=%g set %d",
+			 dir ? "perp" : "par", h, sigma, n);
+		ck_assert(tol_check(what, creal(u.val), creal(v.val), 0, 0, 1e-15));
+		ck_assert(tol_check(what, cimag(u.val), cimag(v.val), 0, 0, 1e-15));
+	}
+}
+
+/* One corner cheap enough for the sanitizers: the rbc set's h, perp,
+ * sigma = 4 (the vortical waves' projections reach high degrees). */
+START_TEST(test_truncation_rbc)
+{
+	check_truncation(MOB_PERP, 1.53, 4);
+}
+END_TEST
+
+/* Near contact and at the rbc set's h, quasi-steady to the reach. */
+START_TEST(test_truncation)
+{
+	static const double hs[] = { 1.2, 1.53 }, sig[] = { 0.01, 1, 10 };
+
+	for (int i = 0; i < 2; i++)
+		for (int j = 0; j < 3; j++)
+			for (int dir = 0; dir < 2; dir++)
+				check_truncation(dir, hs[i], sig[j]);
+}
+END_TEST
+
+/* The selections of one call (mobility's total and parts) share the
+ * projections but keep their own halving levels: each is its single
+ * solve bit for bit (the same sums in the same order), here with
+ * selections that stop at different levels (a membrane at sigma = 4
+ * halves further than the wall). */
+START_TEST(test_sets_are_single_solves)
+{
+	mob_exact_kernels sel[3] = { MEMBRANE, HARD, MEMBRANE };
+	mob_cresult r[3], one;
+	double h = 5, lam = 4 / h;
+
+	sel[2].bend = 0;
+	ck_assert_int_eq(mob_exact_unsteady_delta_sets_e(MOB_PAR, h, lam, 1, 3, sel,
+							  r), 0);
+	for (int i = 0; i < 3; i++) {
+		ck_assert_int_eq(mob_exact_unsteady_delta_e(MOB_PAR, h, lam, 1, &sel[i],
+							    &one), 0);
+		ck_assert(r[i].val == one.val);
+		ck_assert(r[i].err_re == one.err_re && r[i].err_im == one.err_im);
+	}
+}
+END_TEST
+
 /* Outside the reach: a clear refusal. */
 START_TEST(test_solver_refuses)
 {
@@ -485,6 +554,8 @@ static Suite *suite(void)
 	tcase_add_test(tc, test_refuses_inelastic);
 	tcase_add_test(tc, test_wall_far_field);
 	tcase_add_test(tc, test_solver_refuses);
+	tcase_add_test(tc, test_truncation_rbc);
+	tcase_add_test(tc, test_sets_are_single_solves);
 	suite_add_tcase(s, tc);
 	if (!(skip && *skip)) {
 		TCase *hv = tcase_create("heavy");
@@ -495,6 +566,7 @@ static Suite *suite(void)
 		tcase_add_test(hv, test_membrane_far_field);
 		tcase_add_test(hv, test_passive);
 		tcase_add_test(hv, test_err_honest);
+		tcase_add_test(hv, test_truncation);
 		suite_add_tcase(s, hv);
 	}
 	return s;

@@ -348,82 +348,261 @@ void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
 
 #define DL 4			/* the first truncation is L - DL, as exact.c */
 #define Q0 1e-6			/* exact.c's lowest node times (h + 1) */
+#define GL_STEP 8		/* Gauss-Legendre sizes: multiples of 8 */
+/* A node's outer product is summed only over the degrees where some
+ * entry's bound (sum |K| times the two largest projections) exceeds
+ * NODE_TOL; each node then leaves out at most NODE_TOL per entry of E,
+ * whose diagonal (D) is ~1/(2l+1) >= 1/(2 L + 3): with a few thousand
+ * nodes at most, the Galerkin matrix moves by < 1e-16 relative. */
+#define NODE_TOL 1e-20
 enum { FAM_E, FAM_W, FAM_WC, NFAM };	/* E, W and conj(W) at the sphere */
-enum { C_Z, C_X, C_Y };			/* normal, along q, transverse */
+enum { C_Z, C_X, C_Y, NCOMP };		/* normal, along q, transverse */
 
-/* One frequency's geometry: h, m, L and the q rule of exact.c. */
+/* Which wave components of a basis function are imaginary, per m and
+ * basis type (the argument of exact.c's imag_part): m = 0: the
+ * horizontal part X imaginary (Ic is), Z real, Y zero; m = 1: X real, Y
+ * and Z imaginary for the radial and gradient types, the toroidal one
+ * turned by i.  So each projection is (family value) x (real) summed,
+ * times a fixed phase, and conj W's is W's conjugate up to its sign. */
+static const unsigned char comp_imag[2][3][NCOMP] = {
+	{ { 0, 1, 0 }, { 0, 1, 0 } },
+	{ { 1, 0, 1 }, { 1, 0, 1 }, { 0, 1, 0 } },
+};
+
+/* One Gauss-Legendre rule in cos(theta) with the basis evaluated at its
+ * points (it depends on m and L only, not on q or omega): per point i
+ * and basis function j the real coefficients of the azimuthal integrals
+ * (ic, is, i0; azimuthal_real) in the wave components' real amplitudes,
+ * x = xc ic + xs is, y = ys is + yc ic, z = zz i0.  Only the points with
+ * q_lo (1 + c) <= 44 are kept (project skips the rest at q >= q_lo). */
+enum { K_XC, K_XS, K_YS, K_YC, K_ZZ, NCOEF };
+typedef struct polar_rule {
+	int n;			/* points kept; -1: not built */
+	double *c, *w, *sn;
+	double *coef;		/* [(i * nb + j) * NCOEF + k] */
+} polar_rule;
+
+/* One kernel selection's q-sum across the levels of step halving. */
+typedef struct unsteady_sel {
+	const mob_exact_kernels *k;
+	double complex *acc;	/* sum of its weighted nodes so far */
+	double complex mu, lo;	/* at L and L - DL */
+	double qerr;		/* the last two levels' difference */
+	int done;
+} unsteady_sel;
+
+/* One frequency's geometry: h, m, L, the q rule of exact.c and the
+ * selections solved together (they share every projection). */
 typedef struct unsteady_sys {
 	double h;
 	int m, T, L, nb;
 	double complex alpha;
-	double complex *E;	/* the reflection, nb x nb */
+	double complex *E;	/* the Galerkin's reflection, nb x nb */
 	double complex *P;	/* projections at one node, NFAM * 3 * nb */
+	double complex *v;	/* add_node's scratch, 6 * nb */
+	double *pm;		/* per basis function: its largest projection */
 	double *Pl, *dPl;
+	int nrules;
+	polar_rule *rules;	/* by Gauss-Legendre size / GL_STEP */
+	int nsel;
+	unsteady_sel *sel;
+	int whole;		/* every node's whole outer product (the test's) */
 } unsteady_sys;
 
-/* The azimuthal integrals of e^{-i qs cos phi} e^{i m phi} {1, cos, sin}
- * (exact.c's project). */
-static void azimuthal(int m, double qs, double complex *I0, double complex *Ic,
-		      double complex *Is)
+/* The real azimuthal integrals of e^{-i qs cos phi} e^{i m phi} {1, cos,
+ * sin} (exact.c's project): I0, Ic, Is are i0, ic, is times the phases
+ * of rule_phases. */
+static void azimuthal_real(int m, double qs, double *i0, double *ic,
+			   double *is)
 {
 	double J0 = gsl_sf_bessel_J0(qs), J1 = gsl_sf_bessel_J1(qs);
 	double J2 = qs > 1 ? 2 * J1 / qs - J0 : gsl_sf_bessel_Jn(2, qs);
 
 	if (m == 0) {
-		*I0 = 2 * M_PI * J0;
-		*Ic = -2 * M_PI * I * J1;
-		*Is = 0;
+		*i0 = 2 * M_PI * J0;
+		*ic = -2 * M_PI * J1;
+		*is = 0;
 	} else {
-		*I0 = -2 * M_PI * I * J1;
-		*Ic = M_PI * (J0 - J2);
-		*Is = I * M_PI * (J0 + J2);
+		*i0 = -2 * M_PI * J1;
+		*ic = M_PI * (J0 - J2);
+		*is = M_PI * (J0 + J2);
 	}
 }
 
-/* P[f][c][j] = int_S e^{-i q x} f(z) e_c . e_j dS for f = E, W, conj W:
- * Gauss-Legendre in cos(theta) with exact.c's node count. */
-static int project_unsteady(unsteady_sys *s, const mob_exact_unsteady_wave *w,
-			    gsl_integration_glfixed_table *t)
+/* The phases of I0, Ic, Is: m = 0 (1, i, -), m = 1 (i, 1, i). */
+static void rule_phases(int m, double complex *u0, double complex *uc,
+			double complex *us)
 {
-	double q = w->q;
-	size_t n3 = (size_t)3 * s->nb;
+	*u0 = m == 0 ? 1 : I;
+	*uc = m == 0 ? I : 1;
+	*us = m == 0 ? 1 : I;
+}
 
-	memset(s->P, 0, sizeof(double complex) * NFAM * n3);
+static double complex_part(double complex z, int imag)
+{
+	return imag ? cimag(z) : creal(z);
+}
+
+/* The rules and projections are products of finite numbers: without C's checks
+ * for infinities in complex products (__muldc3), as exact.c. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC push_options
+#pragma GCC optimize("cx-limited-range")
+#endif
+
+/* The coefficients of basis function (l, ty) at one point. */
+static void rule_coefs(const unsteady_sys *s, int l, int ty, double c,
+		       double sn, double *cf)
+{
+	const unsigned char *im = comp_imag[s->m][ty];
+	double complex a, b, ff, hor, ver, u0, uc, us;
+
+	rule_phases(s->m, &u0, &uc, &us);
+	mob_exact_basis_at(s->m, l, ty, c, sn, s->Pl, s->dPl, &a, &b, &ff);
+	hor = a * sn + b * c;
+	ver = a * c - b * sn;
+	cf[K_XC] = complex_part(hor * uc, im[C_X]);
+	cf[K_XS] = complex_part(-ff * us, im[C_X]);
+	cf[K_YS] = complex_part(hor * us, im[C_Y]);
+	cf[K_YC] = complex_part(ff * uc, im[C_Y]);
+	cf[K_ZZ] = complex_part(ver * u0, im[C_Z]);
+}
+
+/* The rule of `size` points for the nodes q >= q_lo. */
+static int rule_build(unsteady_sys *s, polar_rule *r, int size, double q_lo)
+{
+	gsl_integration_glfixed_table *t =
+		gsl_integration_glfixed_table_alloc(size);
+	int nb = s->nb;
+
+	if (!t)
+		return GSL_ENOMEM;
+	r->c = malloc(sizeof(double) * 3 * t->n);
+	r->coef = malloc(sizeof(double) * NCOEF * nb * t->n);
+	if (!r->c || !r->coef) {
+		gsl_integration_glfixed_table_free(t);
+		return GSL_ENOMEM;
+	}
+	r->w = r->c + t->n;
+	r->sn = r->w + t->n;
+	r->n = 0;
 	for (size_t i = 0; i < t->n; i++) {
-		double c, wt, sn, z;
-		double complex I0, Ic, Is, f[2], df[2], fam[NFAM];
+		double c, wt, sn;
 
 		gsl_integration_glfixed_point(-1, 1, i, &c, &wt, t);
-		if (q * (1 + c) > 44)
+		if (q_lo * (1 + c) > 44)
 			continue;
 		sn = sqrt((1 - c) * (1 + c));
-		z = s->h + c;
-		mob_exact_unsteady_basis(w, z, f, df);
-		fam[FAM_E] = wt * f[0];
-		fam[FAM_W] = wt * f[1];
-		fam[FAM_WC] = wt * conj(f[1]);
-		azimuthal(s->m, q * sn, &I0, &Ic, &Is);
+		r->c[r->n] = c;
+		r->w[r->n] = wt;
+		r->sn[r->n] = sn;
 		mob_exact_legendre(s->L, c, s->Pl, s->dPl);
 		for (int l = 1; l <= s->L; l++)
 			for (int ty = 0; ty < s->T; ty++) {
 				int j = s->T * (l - 1) + ty;
-				double complex a, b, ff, hor, X, Y, Z;
 
-				mob_exact_basis_at(s->m, l, ty, c, sn, s->Pl, s->dPl,
-						   &a, &b, &ff);
-				hor = a * sn + b * c;
-				X = hor * Ic - ff * Is;
-				Y = hor * Is + ff * Ic;
-				Z = (a * c - b * sn) * I0;
-				for (int F = 0; F < NFAM; F++) {
-					double complex *p = s->P + F * n3;
-
-					p[C_Z * s->nb + j] += fam[F] * Z;
-					p[C_X * s->nb + j] += fam[F] * X;
-					p[C_Y * s->nb + j] += fam[F] * Y;
-				}
+				rule_coefs(s, l, ty, c, sn, r->coef +
+					   ((size_t)r->n * nb + j) * NCOEF);
 			}
+		r->n++;
 	}
+	gsl_integration_glfixed_table_free(t);
+	return GSL_SUCCESS;
+}
+
+/* The rule a node at q uses (exact.c's L + 1.2 q + 24 points, up to a
+ * multiple of GL_STEP), built on first use; NULL without memory. */
+static const polar_rule *rule_for(unsteady_sys *s, double q)
+{
+	int nc = s->L + (int)ceil(1.2 * q) + 24, i = (nc + GL_STEP - 1) / GL_STEP;
+	polar_rule *r;
+
+	if (i >= s->nrules)
+		return NULL;
+	r = &s->rules[i];
+	/* the lowest q with this size: all of its nodes lie above */
+	if (r->n < 0 && rule_build(s, r, i * GL_STEP,
+				   fmax(0, (i * GL_STEP - GL_STEP - s->L - 24)
+					    / 1.2)))
+		return NULL;
+	return r;
+}
+
+
+/* The real-coefficient sums of E and W at one node (the phases of
+ * comp_imag still to apply). */
+static void project_sums(unsteady_sys *s, const polar_rule *r,
+			 const mob_exact_unsteady_wave *w, double complex *pe,
+			 double complex *pw)
+{
+	double q = w->q;
+	int nb = s->nb;
+
+	memset(pe, 0, sizeof(double complex) * NCOMP * nb);
+	memset(pw, 0, sizeof(double complex) * NCOMP * nb);
+	for (int i = 0; i < r->n; i++) {
+		double c = r->c[i], i0, ic, is;
+		double complex f[2], df[2], fe, fw;
+		const double *cf = r->coef + (size_t)i * nb * NCOEF;
+
+		if (q * (1 + c) > 44)
+			continue;
+		mob_exact_unsteady_basis(w, s->h + c, f, df);
+		fe = r->w[i] * f[0];
+		fw = r->w[i] * f[1];
+		azimuthal_real(s->m, q * r->sn[i], &i0, &ic, &is);
+		for (int j = 0; j < nb; j++, cf += NCOEF) {
+			double x = cf[K_XC] * ic + cf[K_XS] * is;
+			double y = cf[K_YS] * is + cf[K_YC] * ic;
+			double z = cf[K_ZZ] * i0;
+
+			pe[C_Z * nb + j] += fe * z;
+			pe[C_X * nb + j] += fe * x;
+			pe[C_Y * nb + j] += fe * y;
+			pw[C_Z * nb + j] += fw * z;
+			pw[C_X * nb + j] += fw * x;
+			pw[C_Y * nb + j] += fw * y;
+		}
+	}
+}
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC pop_options
+#endif
+
+static double abs1(double complex z)
+{
+	return fabs(creal(z)) + fabs(cimag(z));
+}
+
+/* P[f][c][j] = int_S e^{-i q x} f(z) e_c . e_j dS for f = E, W, conj W
+ * (Gauss-Legendre in cos(theta), exact.c's node count), and s->pm[j],
+ * a bound on |P[f][c][j]| over f and c. */
+static int project_unsteady(unsteady_sys *s, const mob_exact_unsteady_wave *w)
+{
+	const polar_rule *r = rule_for(s, w->q);
+	size_t n3 = (size_t)NCOMP * s->nb;
+	double complex *pe = s->P + FAM_E * n3, *pw = s->P + FAM_W * n3;
+	double complex *pc = s->P + FAM_WC * n3;
+
+	if (!r)
+		return GSL_ENOMEM;
+	project_sums(s, r, w, pe, pw);
+	for (int j = 0; j < s->nb; j++)
+		s->pm[j] = 0;
+	for (int C = 0; C < NCOMP; C++)
+		for (int j = 0; j < s->nb; j++) {
+			size_t e = (size_t)C * s->nb + j;
+
+			if (comp_imag[s->m][j % s->T][C]) {
+				pe[e] *= I;
+				pc[e] = I * conj(pw[e]);
+				pw[e] *= I;
+			} else {
+				pc[e] = conj(pw[e]);
+			}
+			s->pm[j] = fmax(s->pm[j], fmax(abs1(pe[e]), abs1(pw[e])));
+		}
 	return GSL_SUCCESS;
 }
 
@@ -458,18 +637,38 @@ static void wave_matrix(const mob_exact_unsteady_wave *w, double complex K[6][6]
 	K[3 * FAM_W + C_Y][3 * FAM_W + C_Y] = w->tt * d * d;
 }
 
-/* E += sum_ab K[a][b] T_a,i P_b,j with the field side T_(E,c),i =
- * conj P[E][c][i], T_(W,c),i = conj P[conj W][c][i]. */
-static void add_node(unsteady_sys *s, double complex K[6][6])
+/* The number of basis functions (whole degrees) outside of which every
+ * entry of the node's outer product with K is below NODE_TOL. */
+static int node_extent(const unsteady_sys *s, double complex K[6][6])
 {
-	int nb = s->nb;
-	size_t n3 = (size_t)3 * nb;
-	double complex *v = malloc(sizeof *v * 6 * nb);
+	double ksum = 0, pmax = 0;
+	int n = 0;
 
-	if (!v)
-		return;
+	if (s->whole)
+		return s->nb;
 	for (int a = 0; a < 6; a++)
-		for (int j = 0; j < nb; j++) {
+		for (int b = 0; b < 6; b++)
+			ksum += abs1(K[a][b]);
+	for (int j = 0; j < s->nb; j++)
+		pmax = fmax(pmax, s->pm[j]);
+	for (int j = 0; j < s->nb; j++)
+		if (ksum * pmax * s->pm[j] > NODE_TOL)
+			n = j + 1;
+	return (n + s->T - 1) / s->T * s->T;
+}
+
+/* E += sum_ab K[a][b] T_a,i P_b,j with the field side T_(E,c),i =
+ * conj P[E][c][i], T_(W,c),i = conj P[conj W][c][i], over the node's
+ * extent. */
+static void add_node(unsteady_sys *s, double complex K[6][6],
+		     double complex *E)
+{
+	int nb = s->nb, n = node_extent(s, K);
+	size_t n3 = (size_t)3 * nb;
+	double complex *v = s->v;
+
+	for (int a = 0; a < 6; a++)
+		for (int j = 0; j < n; j++) {
 			double complex sum = 0;
 
 			for (int b = 0; b < 6; b++)
@@ -481,16 +680,15 @@ static void add_node(unsteady_sys *s, double complex K[6][6])
 		int F = a / 3 == 0 ? FAM_E : FAM_WC;
 		const double complex *T = s->P + F * n3 + (a % 3) * nb;
 
-		for (int i = 0; i < nb; i++) {
+		for (int i = 0; i < n; i++) {
 			double complex ti = conj(T[i]);
 
 			if (ti == 0)
 				continue;
-			for (int j = 0; j < nb; j++)
-				s->E[(size_t)i * nb + j] += ti * v[a * nb + j];
+			for (int j = 0; j < n; j++)
+				E[(size_t)i * nb + j] += ti * v[a * nb + j];
 		}
 	}
-	free(v);
 }
 
 /* The weighted wave matrix at q: ht q^2/(2 pi) K (ln q trapezoid). */
@@ -517,44 +715,56 @@ static double base_step(double h)
 	return 2 * M_PI * fmin(M_PI / 6, 0.8 * acos(1 / h)) / 34;
 }
 
+/* The selection's weighted wave matrix at node n = 0 or more of
+ * exact.c's q range (node 0 also carries the sum of the waves below it,
+ * with the projections frozen there). */
+static int node_matrix(const unsteady_sys *s, const mob_exact_kernels *k,
+		       double q, double q0, double ht, int n,
+		       double complex K[6][6])
+{
+	mob_exact_unsteady_wave w;
+	int status = weighted_wave(s, k, q, ht, &w, K);
+
+	for (int j = -1; n == 0 && !status; j--) {
+		double qj = q0 * exp(j * ht);
+		mob_exact_unsteady_wave wj;
+		double complex Kj[6][6];
+
+		status = weighted_wave(s, k, qj, ht, &wj, Kj);
+		for (int a = 0; a < 6 && !status; a++)
+			for (int b = 0; b < 6; b++)
+				K[a][b] += Kj[a][b];
+		if (qj < 1e-18 * q0)
+			break;
+	}
+	return status;
+}
+
 /* The reflection over the nodes q0 e^{(n + offset) ht} of exact.c's q
- * range, each weighted with the whole step ht, added into s->E; node 0
- * carries the sum of the waves below it with the projections frozen
- * there. */
-static int assemble(unsteady_sys *s, const mob_exact_kernels *k, double ht,
-		    double offset)
+ * range, each weighted with the whole step ht, added into every
+ * unconverged selection's acc: one projection per node serves them all. */
+static int assemble(unsteady_sys *s, double ht, double offset)
 {
 	double q0 = Q0 / (s->h + 1) * exp(offset * ht), qmax = 30 / (s->h - 1);
 	int nq = (int)ceil(log(qmax / q0) / ht) + 1, status = GSL_SUCCESS;
 
 	for (int n = 0; n < nq && !status; n++) {
 		double q = q0 * exp(n * ht);
-		int nc = s->L + (int)ceil(1.2 * q) + 24;
-		gsl_integration_glfixed_table *t =
-			gsl_integration_glfixed_table_alloc(((nc + 7) / 8) * 8);
 		mob_exact_unsteady_wave w;
-		double complex K[6][6];
 
-		if (!t)
-			return GSL_ENOMEM;
-		status = weighted_wave(s, k, q, ht, &w, K);
-		for (int j = -1; n == 0 && !status; j--) {
-			double qj = q0 * exp(j * ht);
-			mob_exact_unsteady_wave wj;
-			double complex Kj[6][6];
+		/* the wave's q and r, which the projections read */
+		w.q = q;
+		w.r = csqrt(q * q + s->alpha * s->alpha);
+		status = project_unsteady(s, &w);
+		for (int i = 0; i < s->nsel && !status; i++) {
+			double complex K[6][6];
 
-			status = weighted_wave(s, k, qj, ht, &wj, Kj);
-			for (int a = 0; a < 6 && !status; a++)
-				for (int b = 0; b < 6; b++)
-					K[a][b] += Kj[a][b];
-			if (qj < 1e-18 * q0)
-				break;
+			if (s->sel[i].done)
+				continue;
+			status = node_matrix(s, s->sel[i].k, q, q0, ht, n, K);
+			if (!status)
+				add_node(s, K, s->sel[i].acc);
 		}
-		if (!status)
-			status = project_unsteady(s, &w, t);
-		if (!status)
-			add_node(s, K);
-		gsl_integration_glfixed_table_free(t);
 	}
 	return status;
 }
@@ -657,105 +867,187 @@ out:
 #define MAX_LEVEL 4
 #define LEVEL_TOL 1e-11
 
-/* mu/mu0 at L with the trapezoid halved until converged; *qerr the last
- * two levels' difference. */
-static int solve_converged(unsteady_sys *s, const mob_exact_kernels *k,
-			   const mob_exact_unsteady_block *D,
-			   double complex rot_in, double rp, double complex *acc,
-			   double complex *mu, double *qerr)
+/* E = acc/parts, then mu at L (and, when the selection is done, at
+ * L - DL). */
+static int solve_level(unsteady_sys *s, unsteady_sel *x, int parts,
+		       const mob_exact_unsteady_block *D, double complex rot_in,
+		       double rp, double complex *mu)
 {
 	size_t nn = (size_t)s->nb * s->nb;
-	double ht = base_step(s->h);
-	double complex prev = 0;
-	int status = GSL_SUCCESS;
 
-	*qerr = INFINITY;
-	for (int lev = 0; lev <= MAX_LEVEL && !status; lev++) {
+	for (size_t e = 0; e < nn; e++)
+		s->E[e] = x->acc[e] / parts;
+	return solve_unsteady(s, D, rot_in, rp, s->nb, mu);
+}
+
+/* Every selection's mu/mu0 at L with the trapezoid halved until it
+ * converges (its own level: the selections share each level's nodes),
+ * x->qerr the last two levels' difference, x->lo at L - DL of the
+ * same sum. */
+static int solve_converged(unsteady_sys *s, const mob_exact_unsteady_block *D,
+			   double complex rot_in, double rp)
+{
+	double ht = base_step(s->h);
+	int status = GSL_SUCCESS, left = s->nsel;
+
+	for (int i = 0; i < s->nsel; i++)
+		s->sel[i].qerr = INFINITY;
+	for (int lev = 0; lev <= MAX_LEVEL && left && !status; lev++) {
 		int n = lev == 0 ? 1 : 1 << (lev - 1), parts = 1 << lev;
 
-		memcpy(s->E, acc, sizeof(double complex) * nn);
 		for (int i = 0; i < n && !status; i++)
-			status = assemble(s, k, ht, lev == 0 ? 0
+			status = assemble(s, ht, lev == 0 ? 0
 					  : (2 * i + 1.0) / parts);
-		if (status)
-			break;
-		memcpy(acc, s->E, sizeof(double complex) * nn);
-		for (size_t e = 0; e < nn; e++)
-			s->E[e] = acc[e] / parts;
-		status = solve_unsteady(s, D, rot_in, rp, s->nb, mu);
-		if (lev > 0 && !status) {
-			*qerr = cabs(*mu - prev);
-			if (*qerr <= LEVEL_TOL * cabs(*mu))
+		for (int i = 0; i < s->nsel && !status; i++) {
+			unsteady_sel *x = &s->sel[i];
+			double complex mu;
+
+			if (x->done)
+				continue;
+			status = solve_level(s, x, parts, D, rot_in, rp, &mu);
+			if (status)
 				break;
+			if (lev > 0) {
+				x->qerr = cabs(mu - x->mu);
+				x->done = x->qerr <= LEVEL_TOL * cabs(mu);
+			}
+			x->mu = mu;
+			if (lev == MAX_LEVEL)
+				x->done = 1;
+			if (x->done) {
+				left--;
+				status = solve_unsteady(s, D, rot_in, rp,
+							s->T * (s->L - DL), &x->lo);
+			}
 		}
-		prev = *mu;
 	}
 	return status;
 }
 
-/* Delta mu/mu0 at degree L (and L - DL). */
-static int delta_at(mob_dir dir, double h, double lambda, double rhop_over_rho,
-		    const mob_exact_kernels *k, int L, mob_cresult *r)
+static void sys_free(unsteady_sys *s)
 {
-	unsteady_sys s = { 0 };
+	for (int i = 0; s->rules && i < s->nrules; i++)
+		if (s->rules[i].n >= 0) {
+			free(s->rules[i].c);
+			free(s->rules[i].coef);
+		}
+	for (int i = 0; s->sel && i < s->nsel; i++)
+		free(s->sel[i].acc);
+	free(s->rules);
+	free(s->sel);
+	free(s->E);
+	free(s->P);
+	free(s->v);
+	free(s->pm);
+	free(s->Pl);
+	free(s->dPl);
+}
+
+/* The geometry of (dir, h, L) at alpha with n selections. */
+static int sys_init(unsteady_sys *s, mob_dir dir, double h, double complex alpha,
+		    int L, int n, const mob_exact_kernels *sel)
+{
+	/* the largest node: qmax times a step and an offset */
+	double qtop = 30 / (h - 1) * exp(2 * base_step(h));
+	int ok;
+
+	memset(s, 0, sizeof *s);
+	s->h = h;
+	s->m = dir == MOB_PAR ? 1 : 0;
+	s->T = s->m == 0 ? 2 : 3;
+	s->L = L;
+	s->nb = s->T * s->L;
+	s->alpha = alpha;
+	s->nrules = (L + (int)ceil(1.2 * qtop) + 24) / GL_STEP + 2;
+	s->nsel = n;
+	s->rules = malloc(sizeof *s->rules * s->nrules);
+	s->sel = calloc(n, sizeof *s->sel);
+	s->E = malloc(sizeof *s->E * s->nb * s->nb);
+	s->P = malloc(sizeof *s->P * NFAM * 3 * s->nb);
+	s->v = malloc(sizeof *s->v * 6 * s->nb);
+	s->pm = malloc(sizeof *s->pm * s->nb);
+	s->Pl = malloc(sizeof(double) * (s->L + 1));
+	s->dPl = malloc(sizeof(double) * (s->L + 1));
+	ok = s->rules && s->sel && s->E && s->P && s->v && s->pm && s->Pl &&
+	     s->dPl;
+	for (int i = 0; s->rules && i < s->nrules; i++)
+		s->rules[i].n = -1;
+	for (int i = 0; ok && i < n; i++) {
+		s->sel[i].k = &sel[i];
+		s->sel[i].acc = calloc((size_t)s->nb * s->nb, sizeof(double complex));
+		ok = s->sel[i].acc != NULL;
+	}
+	if (!s->sel)
+		s->nsel = 0;
+	return ok ? GSL_SUCCESS : GSL_ENOMEM;
+}
+
+/* Delta mu/mu0 of each selection at degree L (and L - DL); whole: no
+ * node truncated. */
+static int delta_at(mob_dir dir, double h, double lambda, double rhop_over_rho,
+		    int n, const mob_exact_kernels *sel, int L, int whole,
+		    mob_cresult *r)
+{
+	unsteady_sys s;
 	mob_exact_unsteady_block *D = NULL;
-	double complex rot_in, lo, hi, bulk, *acc = NULL;
-	double qerr = 0;
+	double complex rot_in, bulk;
 	int status;
 
 	if (!(h >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS) && h <= MOB_EXACT_H_MAX) ||
 	    !(lambda >= 0) || !(lambda * h <= MOB_EXACT_UNSTEADY_SIGMA_MAX) ||
-	    !(rhop_over_rho >= 0))
+	    !(rhop_over_rho >= 0) || n < 1)
 		return GSL_EDOM;
-	s.h = h;
-	s.m = dir == MOB_PAR ? 1 : 0;
-	s.T = s.m == 0 ? 2 : 3;
-	s.L = L;
-	s.nb = s.T * s.L;
-	s.alpha = mob_exact_unsteady_alpha(lambda);
-	s.E = calloc((size_t)s.nb * s.nb, sizeof *s.E);
-	acc = calloc((size_t)s.nb * s.nb, sizeof *acc);
-	s.P = malloc(sizeof *s.P * NFAM * 3 * s.nb);
-	s.Pl = malloc(sizeof(double) * (s.L + 1));
-	s.dPl = malloc(sizeof(double) * (s.L + 1));
-	D = malloc(sizeof *D * s.L);
-	status = !s.E || !acc || !s.P || !s.Pl || !s.dPl || !D ? GSL_ENOMEM
-							      : GSL_SUCCESS;
+	status = sys_init(&s, dir, h, mob_exact_unsteady_alpha(lambda), L, n, sel);
+	s.whole = whole;
+	D = malloc(sizeof *D * L);
+	if (!status && !D)
+		status = GSL_ENOMEM;
 	if (!status)
 		status = mob_exact_unsteady_blocks(s.alpha, s.L, D, &rot_in);
 	if (!status)
-		status = solve_converged(&s, k, D, rot_in, rhop_over_rho, acc,
-					 &hi, &qerr);
-	if (!status)
-		status = solve_unsteady(&s, D, rot_in, rhop_over_rho,
-					s.T * (s.L - DL), &lo);
+		status = solve_converged(&s, D, rot_in, rhop_over_rho);
 	if (!status)
 		/* the free sphere of the same Galerkin (Stokes exactly) */
 		status = mob_exact_unsteady_free_mobility(s.alpha, rhop_over_rho,
 							  &bulk);
-	if (!status) {
+	for (int i = 0; i < n && !status; i++) {
+		const unsteady_sel *x = &s.sel[i];
 		/* exact.c's quadrature floor, relative to the correction */
-		double floor = 1.5e-10 * cabs(hi - bulk) + 16 * s.nb * MOB_EPS +
-			       qerr;
+		double floor = 1.5e-10 * cabs(x->mu - bulk) + 16 * s.nb * MOB_EPS +
+			       x->qerr;
 
-		r->val = hi - bulk;
-		r->err_re = fabs(creal(hi - lo)) + floor;
-		r->err_im = fabs(cimag(hi - lo)) + floor;
+		r[i].val = x->mu - bulk;
+		r[i].err_re = fabs(creal(x->mu - x->lo)) + floor;
+		r[i].err_im = fabs(cimag(x->mu - x->lo)) + floor;
 	}
-	free(s.E);
-	free(acc);
-	free(s.P);
-	free(s.Pl);
-	free(s.dPl);
+	sys_free(&s);
 	free(D);
 	return status;
+}
+
+int mob_exact_unsteady_delta_sets_e(mob_dir dir, double h, double lambda,
+				    double rhop_over_rho, int n,
+				    const mob_exact_kernels *sel,
+				    mob_cresult *out)
+{
+	return delta_at(dir, h, lambda, rhop_over_rho, n, sel,
+			mob_exact_degree(h), 0, out);
 }
 
 int mob_exact_unsteady_delta_e(mob_dir dir, double h, double lambda,
 			       double rhop_over_rho, const mob_exact_kernels *k,
 			       mob_cresult *r)
 {
-	return delta_at(dir, h, lambda, rhop_over_rho, k, mob_exact_degree(h), r);
+	return delta_at(dir, h, lambda, rhop_over_rho, 1, k, mob_exact_degree(h),
+			0, r);
+}
+
+int mob_exact_unsteady_delta_whole_e(mob_dir dir, double h, double lambda,
+				     double rhop_over_rho,
+				     const mob_exact_kernels *k, mob_cresult *r)
+{
+	return delta_at(dir, h, lambda, rhop_over_rho, 1, k, mob_exact_degree(h),
+			1, r);
 }
 
 int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
@@ -763,6 +1055,6 @@ int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
 					 const mob_exact_kernels *k,
 					 mob_cresult *r)
 {
-	return delta_at(dir, h, lambda, rhop_over_rho, k,
-			mob_exact_degree(h) + 8, r);
+	return delta_at(dir, h, lambda, rhop_over_rho, 1, k,
+			mob_exact_degree(h) + 8, 0, r);
 }

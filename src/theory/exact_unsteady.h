@@ -173,12 +173,28 @@ int mob_exact_unsteady_delta_e(mob_dir dir, double h, double lambda,
 			       double rhop_over_rho, const mob_exact_kernels *k,
 			       mob_cresult *r);
 
+/* Several selections of k's kernels at once (mob_exact_delta_sets_e's
+ * contract: mobility's total and part columns): they share every
+ * projection and each keeps its own halving level, so each out[i] is
+ * what mob_exact_unsteady_delta_e gives for sel[i]. */
+int mob_exact_unsteady_delta_sets_e(mob_dir dir, double h, double lambda,
+				    double rhop_over_rho, int n,
+				    const mob_exact_kernels *sel,
+				    mob_cresult *out);
+
 /* The same at degree L + 8 (a different basis size and so a different
  * truncation pair): the fast path must meet it within its err. */
 int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
 					 double rhop_over_rho,
 					 const mob_exact_kernels *k,
 					 mob_cresult *r);
+
+/* The same sum with every node's whole outer product (no degree left
+ * out: NODE_TOL of exact_unsteady.c at 0), slower: the oracle of
+ * tests/test_exact_unsteady.c for the truncation. */
+int mob_exact_unsteady_delta_whole_e(mob_dir dir, double h, double lambda,
+				     double rhop_over_rho,
+				     const mob_exact_kernels *k, mob_cresult *r);
 
 /* Stage 4, the time domain (msd, alpha, vacf, td, minalpha with
  * model=unsteady order=exact): the FDT (fdt.h) of Re Delta mu_u(omega)/mu0

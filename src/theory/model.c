@@ -192,20 +192,18 @@ static int exact_steady_sets(const mob_params *p, mob_dir dir,
 	return status;
 }
 
-/* With fluid inertia (exact_unsteady.h): one solve per selection, the
- * correction relative to the exact bulk (bulk.h, the particle's mass
- * included), lambda = sigma/h in units of R. */
+/* With fluid inertia (exact_unsteady.h): the selections solved together
+ * (they share the projections), the correction relative to the exact
+ * bulk (bulk.h, the particle's mass included), lambda = sigma/h in
+ * units of R. */
 static int exact_unsteady_sets(const mob_params *p, mob_dir dir,
 			       const mob_groups *g, int n,
 			       const mob_exact_kernels *sel, mob_cresult *r)
 {
 	double h = p->z0 / p->R, rp = p->rho > 0 ? mob_rhop(p) / p->rho : 0;
-	int status = GSL_SUCCESS;
 
-	for (int i = 0; i < n && !status; i++)
-		status = mob_exact_unsteady_delta_e(dir, h, g->sigma / h, rp,
-						    &sel[i], &r[i]);
-	return status;
+	return mob_exact_unsteady_delta_sets_e(dir, h, g->sigma / h, rp, n,
+					       sel, r);
 }
 
 /* The one place where order=exact's Delta mu comes from: the steady
