@@ -520,6 +520,40 @@ START_TEST(test_sets_are_single_solves)
 }
 END_TEST
 
+/* One geometry (the polar rules) serves every frequency: solves on a
+ * geometry built once and reused are the per-call solves bit for bit,
+ * for the fast degree; at the reference's degree L + 8, the reference. */
+START_TEST(test_geometry_is_reused)
+{
+	static const double sig[] = { 0.3, 4 };
+	mob_exact_unsteady_geom *g, *gr;
+	double h = 5;
+
+	ck_assert_int_eq(mob_exact_unsteady_geom_new(MOB_PERP, h, mob_exact_degree(h),
+						     &g), 0);
+	ck_assert_int_eq(mob_exact_unsteady_geom_new(MOB_PERP, h,
+						     mob_exact_degree(h) + 8, &gr), 0);
+	for (int i = 0; i < 2; i++) {
+		mob_cresult a, b, ar, br;
+
+		ck_assert_int_eq(mob_exact_unsteady_delta_geom_e(g, sig[i] / h, 1, 1,
+								 &MEMBRANE, &a), 0);
+		ck_assert_int_eq(mob_exact_unsteady_delta_e(MOB_PERP, h, sig[i] / h, 1,
+							    &MEMBRANE, &b), 0);
+		ck_assert(a.val == b.val && a.err_re == b.err_re);
+		ck_assert_int_eq(mob_exact_unsteady_delta_geom_e(gr, sig[i] / h, 1, 1,
+								 &MEMBRANE, &ar), 0);
+		ck_assert_int_eq(mob_exact_unsteady_delta_reference_e(MOB_PERP, h,
+			sig[i] / h, 1, &MEMBRANE, &br), 0);
+		ck_assert(ar.val == br.val && ar.err_re == br.err_re);
+	}
+	mob_exact_unsteady_geom_free(g);
+	mob_exact_unsteady_geom_free(gr);
+	ck_assert_int_eq(mob_exact_unsteady_geom_new(MOB_PERP, 1.04, 20, &g), GSL_EDOM);
+	ck_assert(g == NULL);
+}
+END_TEST
+
 /* Outside the reach: a clear refusal. */
 START_TEST(test_solver_refuses)
 {
@@ -556,6 +590,7 @@ static Suite *suite(void)
 	tcase_add_test(tc, test_solver_refuses);
 	tcase_add_test(tc, test_truncation_rbc);
 	tcase_add_test(tc, test_sets_are_single_solves);
+	tcase_add_test(tc, test_geometry_is_reused);
 	suite_add_tcase(s, tc);
 	if (!(skip && *skip)) {
 		TCase *hv = tcase_create("heavy");

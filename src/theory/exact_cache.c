@@ -12,6 +12,9 @@
  * has a new h at every point, which is not worth keeping: beyond the
  * slots, contexts are built per call as before. */
 #define SLOTS 8
+/* The unsteady solver's rules are large near contact (46 MB at h =
+ * 1.05): the cache keeps them up to this much in all. */
+#define UGEOM_BYTES ((size_t)64 << 20)
 
 struct mob_exact_cache {
 	mtx_t lock;
@@ -29,6 +32,14 @@ struct mob_exact_cache {
 		mob_exact_table steady;
 		mob_exact_inertia_table with_inertia;
 	} table[SLOTS];
+	/* the unsteady solver's polar rules per (direction, h) */
+	int nu;
+	size_t ubytes;
+	struct ugeom_slot {
+		mob_dir dir;
+		double h;
+		mob_exact_unsteady_geom *g;
+	} ugeom[SLOTS];
 };
 
 int mob_exact_cache_new(mob_exact_cache **out)
@@ -52,6 +63,8 @@ void mob_exact_cache_free(mob_exact_cache *c)
 		return;
 	for (int i = 0; i < c->n; i++)
 		mob_exact_ctx_free(&c->ctx[i]);
+	for (int i = 0; i < c->nu; i++)
+		mob_exact_unsteady_geom_free(c->ugeom[i].g);
 	for (int i = 0; i < c->nt; i++)
 		if (c->table[i].inertia)	/* 1 or 2 */
 			mob_exact_inertia_table_free(&c->table[i].with_inertia);
@@ -107,6 +120,52 @@ int mob_exact_cache_get(mob_exact_cache *c, mob_dir dir, double h,
 	}
 	status = mob_exact_ctx_init(own, dir, h);
 	*ctx = status ? NULL : own;
+	return status;
+}
+
+/* The cached unsteady geometry of (dir, h), built into a new slot when
+ * there is none (under the lock, as cached()); NULL when the slots are
+ * full. */
+static int cached_ugeom(mob_exact_cache *c, mob_dir dir, double h,
+			const mob_exact_unsteady_geom **g)
+{
+	int status = GSL_SUCCESS, i;
+
+	*g = NULL;
+	mtx_lock(&c->lock);
+	for (i = 0; i < c->nu; i++)
+		if (c->ugeom[i].dir == dir && c->ugeom[i].h == h)
+			break;
+	if (i == c->nu && c->nu < SLOTS && c->ubytes < UGEOM_BYTES) {
+		status = mob_exact_unsteady_geom_new(dir, h, mob_exact_degree(h),
+						     &c->ugeom[i].g);
+		if (!status) {
+			c->ugeom[i].dir = dir;
+			c->ugeom[i].h = h;
+			c->ubytes += mob_exact_unsteady_geom_bytes(c->ugeom[i].g);
+			c->nu++;
+		}
+	}
+	if (i < c->nu)
+		*g = c->ugeom[i].g;
+	mtx_unlock(&c->lock);
+	return status;
+}
+
+int mob_exact_cache_unsteady_geom(mob_exact_cache *c, mob_dir dir, double h,
+				  mob_exact_unsteady_geom **own,
+				  const mob_exact_unsteady_geom **g)
+{
+	int status;
+
+	*own = NULL;
+	if (c) {
+		status = cached_ugeom(c, dir, h, g);
+		if (status || *g)
+			return status;
+	}
+	status = mob_exact_unsteady_geom_new(dir, h, mob_exact_degree(h), own);
+	*g = *own;
 	return status;
 }
 

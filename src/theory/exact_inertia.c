@@ -23,14 +23,15 @@
 #define TAIL_DECADES 0.25
 #define TAIL_SAMPLES 16
 
-/* What inertia_value reads: the set, its direction and the steady
- * solver's projections. */
+/* What inertia_value reads: the set, its direction, the steady
+ * solver's projections and the unsteady solver's polar rules. */
 typedef struct inertia_ctx {
 	const mob_params *p;
 	mob_dir dir;
 	double h, rp;
 	int reference;		/* both solvers' reference routes (L + 8) */
 	mob_exact_ctx c;
+	mob_exact_unsteady_geom *ug;
 } inertia_ctx;
 
 /* Re d = Re (Delta mu_u - Delta mu_s)/mu0 at omega, err the two solvers'
@@ -45,11 +46,7 @@ static int inertia_value(double omega, const void *vctx, double *re,
 	int status;
 
 	mob_exact_kernels_at(c->p, omega, &k);
-	status = c->reference
-		? mob_exact_unsteady_delta_reference_e(c->dir, c->h, lambda,
-						       c->rp, &k, &u)
-		: mob_exact_unsteady_delta_e(c->dir, c->h, lambda, c->rp, &k,
-					     &u);
+	status = mob_exact_unsteady_delta_geom_e(c->ug, lambda, c->rp, 1, &k, &u);
 	if (!status)
 		status = mob_exact_delta_e(&c->c, &k, &s);
 	if (status)
@@ -141,8 +138,13 @@ static int build(const mob_params *p, mob_dir dir, int reference, int nc,
 			   : mob_exact_ctx_init(&c.c, dir, c.h);
 	if (status)
 		return status;
-	status = build_steady(p, &c, t);
+	/* the unsteady reference route is degree L + 8 */
+	status = mob_exact_unsteady_geom_new(dir, c.h, mob_exact_degree(c.h) +
+					     (reference ? 8 : 0), &c.ug);
+	if (!status)
+		status = build_steady(p, &c, t);
 	if (status) {
+		mob_exact_unsteady_geom_free(c.ug);
 		mob_exact_ctx_free(&c.c);
 		return status;
 	}
@@ -166,6 +168,7 @@ static int build(const mob_params *p, mob_dir dir, int reference, int nc,
 		t->re_hi = steady_re(t, t->omega_hi, &e) + t->d.re_hi;
 		t->tail = tail_bound(t);
 	}
+	mob_exact_unsteady_geom_free(c.ug);
 	mob_exact_ctx_free(&c.c);
 	if (status)
 		mob_exact_inertia_table_free(t);

@@ -6,7 +6,6 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_linalg.h>
-#include <gsl/gsl_sf_bessel.h>
 #include "exact_unsteady.h"
 
 double complex mob_exact_unsteady_alpha(double lambda)
@@ -391,7 +390,17 @@ typedef struct unsteady_sel {
 	int done;
 } unsteady_sel;
 
-/* One frequency's geometry: h, m, L, the q rule of exact.c and the
+/* The polar rules of one (direction, h, L) for every node of exact.c's
+ * q range (exact_unsteady.h), built at once and then only read. */
+struct mob_exact_unsteady_geom {
+	double h;
+	int m, T, L, nb;
+	int nrules;
+	polar_rule *rules;	/* by Gauss-Legendre size / GL_STEP */
+	size_t bytes;		/* the rules' memory */
+};
+
+/* One frequency's solve: the geometry, the q rule of exact.c and the
  * selections solved together (they share every projection). */
 typedef struct unsteady_sys {
 	double h;
@@ -401,9 +410,7 @@ typedef struct unsteady_sys {
 	double complex *P;	/* projections at one node, NFAM * 3 * nb */
 	double complex *v;	/* add_node's scratch, 6 * nb */
 	double *pm;		/* per basis function: its largest projection */
-	double *Pl, *dPl;
-	int nrules;
-	polar_rule *rules;	/* by Gauss-Legendre size / GL_STEP */
+	const mob_exact_unsteady_geom *g;	/* the polar rules */
 	int nsel;
 	unsteady_sel *sel;
 	int whole;		/* every node's whole outer product (the test's) */
@@ -411,12 +418,14 @@ typedef struct unsteady_sys {
 
 /* The real azimuthal integrals of e^{-i qs cos phi} e^{i m phi} {1, cos,
  * sin} (exact.c's project): I0, Ic, Is are i0, ic, is times the phases
- * of rule_phases. */
+ * of rule_phases.  The C library's Bessel functions (POSIX), a sixth of
+ * the solve faster than GSL's, which also estimate their error: the
+ * solve's values stay within 6e-16 of GSL's route. */
 static void azimuthal_real(int m, double qs, double *i0, double *ic,
 			   double *is)
 {
-	double J0 = gsl_sf_bessel_J0(qs), J1 = gsl_sf_bessel_J1(qs);
-	double J2 = qs > 1 ? 2 * J1 / qs - J0 : gsl_sf_bessel_Jn(2, qs);
+	double J0 = j0(qs), J1 = j1(qs);
+	double J2 = qs > 1 ? 2 * J1 / qs - J0 : jn(2, qs);
 
 	if (m == 0) {
 		*i0 = 2 * M_PI * J0;
@@ -451,14 +460,15 @@ static double complex_part(double complex z, int imag)
 #endif
 
 /* The coefficients of basis function (l, ty) at one point. */
-static void rule_coefs(const unsteady_sys *s, int l, int ty, double c,
-		       double sn, double *cf)
+static void rule_coefs(const mob_exact_unsteady_geom *g, int l, int ty,
+		       double c, double sn, const double *Pl, const double *dPl,
+		       double *cf)
 {
-	const unsigned char *im = comp_imag[s->m][ty];
+	const unsigned char *im = comp_imag[g->m][ty];
 	double complex a, b, ff, hor, ver, u0, uc, us;
 
-	rule_phases(s->m, &u0, &uc, &us);
-	mob_exact_basis_at(s->m, l, ty, c, sn, s->Pl, s->dPl, &a, &b, &ff);
+	rule_phases(g->m, &u0, &uc, &us);
+	mob_exact_basis_at(g->m, l, ty, c, sn, Pl, dPl, &a, &b, &ff);
 	hor = a * sn + b * c;
 	ver = a * c - b * sn;
 	cf[K_XC] = complex_part(hor * uc, im[C_X]);
@@ -468,26 +478,33 @@ static void rule_coefs(const unsteady_sys *s, int l, int ty, double c,
 	cf[K_ZZ] = complex_part(ver * u0, im[C_Z]);
 }
 
-/* The rule of `size` points for the nodes q >= q_lo. */
-static int rule_build(unsteady_sys *s, polar_rule *r, int size, double q_lo)
+/* The rule of `size` points for the nodes q >= q_lo (Pl, dPl: room for
+ * degrees 0..L). */
+static int rule_build(const mob_exact_unsteady_geom *g, polar_rule *r,
+		      int size, double q_lo, double *Pl, double *dPl)
 {
 	gsl_integration_glfixed_table *t =
 		gsl_integration_glfixed_table_alloc(size);
-	int nb = s->nb;
+	int nb = g->nb, kept = 0;
+	double c, wt;
 
 	if (!t)
 		return GSL_ENOMEM;
-	r->c = malloc(sizeof(double) * 3 * t->n);
-	r->coef = malloc(sizeof(double) * NCOEF * nb * t->n);
+	for (size_t i = 0; i < t->n; i++) {
+		gsl_integration_glfixed_point(-1, 1, i, &c, &wt, t);
+		kept += !(q_lo * (1 + c) > 44);
+	}
+	r->n = 0;
+	r->c = malloc(sizeof(double) * 3 * (kept + 1));
+	r->coef = malloc(sizeof(double) * NCOEF * nb * (kept + 1));
 	if (!r->c || !r->coef) {
 		gsl_integration_glfixed_table_free(t);
 		return GSL_ENOMEM;
 	}
-	r->w = r->c + t->n;
-	r->sn = r->w + t->n;
-	r->n = 0;
+	r->w = r->c + kept;
+	r->sn = r->w + kept;
 	for (size_t i = 0; i < t->n; i++) {
-		double c, wt, sn;
+		double sn;
 
 		gsl_integration_glfixed_point(-1, 1, i, &c, &wt, t);
 		if (q_lo * (1 + c) > 44)
@@ -496,12 +513,12 @@ static int rule_build(unsteady_sys *s, polar_rule *r, int size, double q_lo)
 		r->c[r->n] = c;
 		r->w[r->n] = wt;
 		r->sn[r->n] = sn;
-		mob_exact_legendre(s->L, c, s->Pl, s->dPl);
-		for (int l = 1; l <= s->L; l++)
-			for (int ty = 0; ty < s->T; ty++) {
-				int j = s->T * (l - 1) + ty;
+		mob_exact_legendre(g->L, c, Pl, dPl);
+		for (int l = 1; l <= g->L; l++)
+			for (int ty = 0; ty < g->T; ty++) {
+				int j = g->T * (l - 1) + ty;
 
-				rule_coefs(s, l, ty, c, sn, r->coef +
+				rule_coefs(g, l, ty, c, sn, Pl, dPl, r->coef +
 					   ((size_t)r->n * nb + j) * NCOEF);
 			}
 		r->n++;
@@ -510,24 +527,20 @@ static int rule_build(unsteady_sys *s, polar_rule *r, int size, double q_lo)
 	return GSL_SUCCESS;
 }
 
-/* The rule a node at q uses (exact.c's L + 1.2 q + 24 points, up to a
- * multiple of GL_STEP), built on first use; NULL without memory. */
-static const polar_rule *rule_for(unsteady_sys *s, double q)
+/* The index of the rule a node at q uses (exact.c's L + 1.2 q + 24
+ * points, up to a multiple of GL_STEP). */
+static int rule_index(int L, double q)
 {
-	int nc = s->L + (int)ceil(1.2 * q) + 24, i = (nc + GL_STEP - 1) / GL_STEP;
-	polar_rule *r;
-
-	if (i >= s->nrules)
-		return NULL;
-	r = &s->rules[i];
-	/* the lowest q with this size: all of its nodes lie above */
-	if (r->n < 0 && rule_build(s, r, i * GL_STEP,
-				   fmax(0, (i * GL_STEP - GL_STEP - s->L - 24)
-					    / 1.2)))
-		return NULL;
-	return r;
+	return (L + (int)ceil(1.2 * q) + 24 + GL_STEP - 1) / GL_STEP;
 }
 
+static const polar_rule *rule_for(const unsteady_sys *s, double q)
+{
+	int i = rule_index(s->L, q);
+
+	return i < s->g->nrules && s->g->rules[i].n >= 0 ? &s->g->rules[i]
+							  : NULL;
+}
 
 /* The real-coefficient sums of E and W at one node (the phases of
  * comp_imag still to apply). */
@@ -586,7 +599,7 @@ static int project_unsteady(unsteady_sys *s, const mob_exact_unsteady_wave *w)
 	double complex *pc = s->P + FAM_WC * n3;
 
 	if (!r)
-		return GSL_ENOMEM;
+		return GSL_EFAILED;	/* beyond geom_new's q_top: not reached */
 	project_sums(s, r, w, pe, pw);
 	for (int j = 0; j < s->nb; j++)
 		s->pm[j] = 0;
@@ -926,52 +939,36 @@ static int solve_converged(unsteady_sys *s, const mob_exact_unsteady_block *D,
 
 static void sys_free(unsteady_sys *s)
 {
-	for (int i = 0; s->rules && i < s->nrules; i++)
-		if (s->rules[i].n >= 0) {
-			free(s->rules[i].c);
-			free(s->rules[i].coef);
-		}
 	for (int i = 0; s->sel && i < s->nsel; i++)
 		free(s->sel[i].acc);
-	free(s->rules);
 	free(s->sel);
 	free(s->E);
 	free(s->P);
 	free(s->v);
 	free(s->pm);
-	free(s->Pl);
-	free(s->dPl);
 }
 
-/* The geometry of (dir, h, L) at alpha with n selections. */
-static int sys_init(unsteady_sys *s, mob_dir dir, double h, double complex alpha,
-		    int L, int n, const mob_exact_kernels *sel)
+/* The solve of geometry g at alpha with n selections. */
+static int sys_init(unsteady_sys *s, const mob_exact_unsteady_geom *g,
+		    double complex alpha, int n, const mob_exact_kernels *sel)
 {
-	/* the largest node: qmax times a step and an offset */
-	double qtop = 30 / (h - 1) * exp(2 * base_step(h));
 	int ok;
 
 	memset(s, 0, sizeof *s);
-	s->h = h;
-	s->m = dir == MOB_PAR ? 1 : 0;
-	s->T = s->m == 0 ? 2 : 3;
-	s->L = L;
-	s->nb = s->T * s->L;
+	s->g = g;
+	s->h = g->h;
+	s->m = g->m;
+	s->T = g->T;
+	s->L = g->L;
+	s->nb = g->nb;
 	s->alpha = alpha;
-	s->nrules = (L + (int)ceil(1.2 * qtop) + 24) / GL_STEP + 2;
 	s->nsel = n;
-	s->rules = malloc(sizeof *s->rules * s->nrules);
 	s->sel = calloc(n, sizeof *s->sel);
 	s->E = malloc(sizeof *s->E * s->nb * s->nb);
 	s->P = malloc(sizeof *s->P * NFAM * 3 * s->nb);
 	s->v = malloc(sizeof *s->v * 6 * s->nb);
 	s->pm = malloc(sizeof *s->pm * s->nb);
-	s->Pl = malloc(sizeof(double) * (s->L + 1));
-	s->dPl = malloc(sizeof(double) * (s->L + 1));
-	ok = s->rules && s->sel && s->E && s->P && s->v && s->pm && s->Pl &&
-	     s->dPl;
-	for (int i = 0; s->rules && i < s->nrules; i++)
-		s->rules[i].n = -1;
+	ok = s->sel && s->E && s->P && s->v && s->pm;
 	for (int i = 0; ok && i < n; i++) {
 		s->sel[i].k = &sel[i];
 		s->sel[i].acc = calloc((size_t)s->nb * s->nb, sizeof(double complex));
@@ -982,24 +979,92 @@ static int sys_init(unsteady_sys *s, mob_dir dir, double h, double complex alpha
 	return ok ? GSL_SUCCESS : GSL_ENOMEM;
 }
 
+static int h_in_reach(double h)
+{
+	return h >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS) && h <= MOB_EXACT_H_MAX;
+}
+
+int mob_exact_unsteady_geom_new(mob_dir dir, double h, int L,
+				mob_exact_unsteady_geom **out)
+{
+	/* the largest node of any level lies below qmax e^{ht} (assemble) */
+	double qtop = 30 / (h - 1) * exp(1.01 * base_step(h));
+	mob_exact_unsteady_geom *g;
+	double *Pl, *dPl;
+	int status = GSL_SUCCESS;
+
+	*out = NULL;
+	if (!h_in_reach(h) || L < DL + 1)
+		return GSL_EDOM;
+	g = calloc(1, sizeof *g);
+	if (!g)
+		return GSL_ENOMEM;
+	g->h = h;
+	g->m = dir == MOB_PAR ? 1 : 0;
+	g->T = g->m == 0 ? 2 : 3;
+	g->L = L;
+	g->nb = g->T * L;
+	g->nrules = rule_index(L, qtop) + 1;
+	g->rules = malloc(sizeof *g->rules * g->nrules);
+	Pl = malloc(sizeof(double) * (L + 1));
+	dPl = malloc(sizeof(double) * (L + 1));
+	if (!g->rules || !Pl || !dPl)
+		status = GSL_ENOMEM;
+	for (int i = 0; g->rules && i < g->nrules; i++)
+		g->rules[i].n = -1;
+	/* from the size of the lowest q on; the lowest q of size i GL_STEP
+	 * has ceil(1.2 q) = i GL_STEP - GL_STEP - L - 23 */
+	for (int i = rule_index(L, 0); i < g->nrules && !status; i++) {
+		status = rule_build(g, &g->rules[i], i * GL_STEP,
+				    fmax(0, (i * GL_STEP - GL_STEP - L - 24) / 1.2),
+				    Pl, dPl);
+		g->bytes += sizeof(double) * (3 + NCOEF * g->nb) *
+			    (g->rules[i].n + 1);
+	}
+	free(Pl);
+	free(dPl);
+	if (status)
+		mob_exact_unsteady_geom_free(g);
+	else
+		*out = g;
+	return status;
+}
+
+size_t mob_exact_unsteady_geom_bytes(const mob_exact_unsteady_geom *g)
+{
+	return g->bytes;
+}
+
+void mob_exact_unsteady_geom_free(mob_exact_unsteady_geom *g)
+{
+	if (!g)
+		return;
+	for (int i = 0; g->rules && i < g->nrules; i++)
+		if (g->rules[i].n >= 0) {
+			free(g->rules[i].c);
+			free(g->rules[i].coef);
+		}
+	free(g->rules);
+	free(g);
+}
+
 /* Delta mu/mu0 of each selection at degree L (and L - DL); whole: no
  * node truncated. */
-static int delta_at(mob_dir dir, double h, double lambda, double rhop_over_rho,
-		    int n, const mob_exact_kernels *sel, int L, int whole,
-		    mob_cresult *r)
+static int delta_on(const mob_exact_unsteady_geom *g, double lambda,
+		    double rhop_over_rho, int n, const mob_exact_kernels *sel,
+		    int whole, mob_cresult *r)
 {
 	unsteady_sys s;
 	mob_exact_unsteady_block *D = NULL;
 	double complex rot_in, bulk;
 	int status;
 
-	if (!(h >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS) && h <= MOB_EXACT_H_MAX) ||
-	    !(lambda >= 0) || !(lambda * h <= MOB_EXACT_UNSTEADY_SIGMA_MAX) ||
+	if (!(lambda >= 0) || !(lambda * g->h <= MOB_EXACT_UNSTEADY_SIGMA_MAX) ||
 	    !(rhop_over_rho >= 0) || n < 1)
 		return GSL_EDOM;
-	status = sys_init(&s, dir, h, mob_exact_unsteady_alpha(lambda), L, n, sel);
+	status = sys_init(&s, g, mob_exact_unsteady_alpha(lambda), n, sel);
 	s.whole = whole;
-	D = malloc(sizeof *D * L);
+	D = malloc(sizeof *D * g->L);
 	if (!status && !D)
 		status = GSL_ENOMEM;
 	if (!status)
@@ -1022,6 +1087,32 @@ static int delta_at(mob_dir dir, double h, double lambda, double rhop_over_rho,
 	}
 	sys_free(&s);
 	free(D);
+	return status;
+}
+
+int mob_exact_unsteady_delta_geom_e(const mob_exact_unsteady_geom *g,
+				    double lambda, double rhop_over_rho, int n,
+				    const mob_exact_kernels *sel,
+				    mob_cresult *out)
+{
+	return delta_on(g, lambda, rhop_over_rho, n, sel, 0, out);
+}
+
+/* The same with a geometry of its own. */
+static int delta_at(mob_dir dir, double h, double lambda, double rhop_over_rho,
+		    int n, const mob_exact_kernels *sel, int L, int whole,
+		    mob_cresult *r)
+{
+	mob_exact_unsteady_geom *g;
+	int status;
+
+	if (!h_in_reach(h) || !(lambda >= 0) ||
+	    !(lambda * h <= MOB_EXACT_UNSTEADY_SIGMA_MAX))
+		return GSL_EDOM;
+	status = mob_exact_unsteady_geom_new(dir, h, L, &g);
+	if (!status)
+		status = delta_on(g, lambda, rhop_over_rho, n, sel, whole, r);
+	mob_exact_unsteady_geom_free(g);
 	return status;
 }
 

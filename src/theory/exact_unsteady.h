@@ -173,6 +173,36 @@ int mob_exact_unsteady_delta_e(mob_dir dir, double h, double lambda,
 			       double rhop_over_rho, const mob_exact_kernels *k,
 			       mob_cresult *r);
 
+/* What every frequency's solve at one (direction, h, L) shares: the
+ * basis at the points of each Gauss-Legendre size the q nodes use (the
+ * projections of E, W themselves depend on omega).  Built at once, then
+ * only read (the parallel table fill shares one); L is
+ * mob_exact_degree(h) for the fast route, 8 more for the reference.
+ * GSL_EDOM for h outside the solver's reach or L < 5, GSL_ENOMEM. */
+typedef struct mob_exact_unsteady_geom mob_exact_unsteady_geom;
+
+int mob_exact_unsteady_geom_new(mob_dir dir, double h, int L,
+				mob_exact_unsteady_geom **out);
+void mob_exact_unsteady_geom_free(mob_exact_unsteady_geom *g); /* NULL: nothing */
+/* Its memory: ~1 MB at the rbc set's h = 1.53, 5-15 MB at h = 1.1-1.2,
+ * 46 MB (par) at h = 1.05, 0.1 MB from h = 5 on. */
+size_t mob_exact_unsteady_geom_bytes(const mob_exact_unsteady_geom *g);
+
+/* The fast route's geometry of (dir, h) kept in the cache c (exact.h's
+ * mob_exact_cache; c may be NULL; it stops adding them once they take
+ * 64 MB), or,
+ * when it has no room, built into *own (else NULL), which the caller
+ * frees. */
+int mob_exact_cache_unsteady_geom(mob_exact_cache *c, mob_dir dir, double h,
+				  mob_exact_unsteady_geom **own,
+				  const mob_exact_unsteady_geom **g);
+
+/* mob_exact_unsteady_delta_sets_e (below) on g's direction, h and L. */
+int mob_exact_unsteady_delta_geom_e(const mob_exact_unsteady_geom *g,
+				    double lambda, double rhop_over_rho, int n,
+				    const mob_exact_kernels *sel,
+				    mob_cresult *out);
+
 /* Several selections of k's kernels at once (mob_exact_delta_sets_e's
  * contract: mobility's total and part columns): they share every
  * projection and each keeps its own halving level, so each out[i] is

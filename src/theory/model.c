@@ -193,17 +193,29 @@ static int exact_steady_sets(const mob_params *p, mob_dir dir,
 }
 
 /* With fluid inertia (exact_unsteady.h): the selections solved together
- * (they share the projections), the correction relative to the exact
- * bulk (bulk.h, the particle's mass included), lambda = sigma/h in
- * units of R. */
+ * (they share the projections) on the cache's polar rules, the
+ * correction relative to the exact bulk (bulk.h, the particle's mass
+ * included), lambda = sigma/h in units of R. */
 static int exact_unsteady_sets(const mob_params *p, mob_dir dir,
-			       const mob_groups *g, int n,
-			       const mob_exact_kernels *sel, mob_cresult *r)
+			       const mob_groups *g, mob_exact_cache *cache,
+			       int n, const mob_exact_kernels *sel,
+			       mob_cresult *r)
 {
 	double h = p->z0 / p->R, rp = p->rho > 0 ? mob_rhop(p) / p->rho : 0;
+	double lambda = g->sigma / h;
+	mob_exact_unsteady_geom *own;
+	const mob_exact_unsteady_geom *geom;
+	int status;
 
-	return mob_exact_unsteady_delta_sets_e(dir, h, g->sigma / h, rp, n,
-					       sel, r);
+	/* the solver's own refusal, before the rules are built */
+	if (!(lambda >= 0) || !(lambda * h <= MOB_EXACT_UNSTEADY_SIGMA_MAX))
+		return GSL_EDOM;
+	status = mob_exact_cache_unsteady_geom(cache, dir, h, &own, &geom);
+	if (!status)
+		status = mob_exact_unsteady_delta_geom_e(geom, lambda, rp, n,
+							 sel, r);
+	mob_exact_unsteady_geom_free(own);
+	return status;
 }
 
 /* The one place where order=exact's Delta mu comes from: the steady
@@ -215,7 +227,7 @@ static int exact_sets(const mob_params *p, mob_dir dir, const mob_groups *g,
 		      const mob_exact_kernels *sel, mob_cresult *r)
 {
 	if (unsteady)
-		return exact_unsteady_sets(p, dir, g, n, sel, r);
+		return exact_unsteady_sets(p, dir, g, cache, n, sel, r);
 	return exact_steady_sets(p, dir, cache, n, sel, r);
 }
 
