@@ -7,7 +7,7 @@
 
 /* Chebyshev nodes per decade of the inertial difference: d is smooth on
  * the scale of a decade (its features are the membrane's rates and the
- * viscous rate sigma ~ 1) and each node costs a solve of 40-70 ms; 12
+ * viscous rate sigma ~ 1) and each node costs a solve of 5-70 ms; 12
  * leave tail coefficients of ~1e-11 (the table's err). */
 #define NC_INERTIA 12
 /* verify's reference table: other nodes (and the solvers' reference

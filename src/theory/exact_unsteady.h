@@ -132,8 +132,10 @@ void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
 /* Stage 3, the solver: the Galerkin system of exact.h with the blocks of
  * stage 1 and the reflection of stage 2 summed over exact.c's q rule
  * (trapezoid in ln q; node 0 carries the waves below it), the
- * projections of E, W and conj W computed per frequency (r depends on
- * omega); perp mu = 1/Z11, par the torque-free 2 x 2.  Delta mu/mu0 =
+ * projections of E and W computed per frequency (r depends on omega) on
+ * polar rules that do not (mob_exact_unsteady_geom: the basis at each
+ * Gauss-Legendre size's points; conj W's projection is W's conjugate up
+ * to its phase's sign); perp mu = 1/Z11, par the torque-free 2 x 2.  Delta mu/mu0 =
  * mu/mu0 - mu_bulk/mu0 (the whole correction; mu_bulk of bulk.h, here
  * the same Galerkin's free sphere, which is Stokes' exactly), lambda =
  * R (rho omega/eta)^(1/2) (sigma = h lambda), the particle's density
@@ -162,11 +164,27 @@ void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
  * as such.  For physical sets sigma = 10 comes with large groups (rbc:
  * beta ~ 2e4), where the membrane is nearly invisible.
  *
- * Cost per frequency (CPU, the projections of E, W, conj W rebuilt per
- * frequency): wall at h = 1.54 ~70 ms (par), ~45 ms (perp); membrane
- * 0.05-0.1 s at sigma <= 1, 0.3-0.6 s at sigma 3-10 (the halvings),
- * up to 2.5 s at h = 1.1; h = 100: 10-200 ms.  Steady order=exact is
- * 0.5-2 ms (its projections are kept across frequencies). */
+ * Degree cut: a node's outer product is summed only over the degrees
+ * where an entry's bound exceeds 1e-20 (at small q the projection of
+ * degree l falls like q^(l-1)/(2l+1)!!; on average 57 % of the basis
+ * at the rbc set), which is the whole sum bit for bit at every tested
+ * point (test_truncation).
+ *
+ * Cost per frequency and direction (CPU of a /tmp driver, machine
+ * shared; per call, a geometry of its own included; before these
+ * changes in brackets): wall at h = 1.54, sigma = 1: 12 ms par, 7 ms
+ * perp (61, 39); membrane with groups ~1 at h = 1.54: 6-19 ms at sigma
+ * <= 1 (39-119), 35-70 ms at sigma 3-10 (the halvings; 230-450); h =
+ * 1.1: 70-320 ms (250-2000); h = 100: 5-24 ms (28-160).  On a shared
+ * geometry (a table, a command's rows) 5-40 % less, most near contact.
+ * Profile at the rbc set (perf): the projections' sums ~25 %, the
+ * outer products ~25 %, the basis functions E, W and the Bessel
+ * functions at each point ~20 %, the 4 x 4 reflections ~5 %.  A request
+ * for several selections (mobility's total and parts) shares every
+ * projection (mob_exact_unsteady_delta_sets_e): bench's
+ * mobility_exact_unsteady_perp 11 ms a frequency (was 118-161 ms).
+ * Steady order=exact is 0.1-0.5 ms (its projections do not depend on
+ * omega and are kept across frequencies). */
 #define MOB_EXACT_UNSTEADY_SIGMA_MAX 10
 
 int mob_exact_unsteady_delta_e(mob_dir dir, double h, double lambda,
@@ -241,8 +259,11 @@ int mob_exact_unsteady_delta_whole_e(mob_dir dir, double h, double lambda,
  * tail omega_hi/omega, tail the largest |Re Delta mu_u| over the last
  * quarter decade (sigma 7.5 to 10), which is the whole of what is
  * assumed (rbc perp: tail 7e-8, Re Delta mu_u 8e-10 at sigma = 10: the
- * vortical waves' e^{-2 sigma}; the membrane fades as 1/beta).  Cost: the table's ~140 solves,
- * ~3 s (perp) to ~6 s (par) on two cores at the rbc set. */
+ * vortical waves' e^{-2 sigma}; the membrane fades as 1/beta).  Cost: the
+ * table's ~140 solves on one shared geometry: `time mobsh -q -c 'msd
+ * perp t=1e-6..1 n=10 model=unsteady order=exact'` 1.9-2.1 s of CPU,
+ * par 2.9 s (6.3 and 10.2 s before), of which the solves are ~60 % and
+ * the FDT's integrand ~30 %. */
 typedef struct mob_exact_inertia_table {
 	mob_exact_table steady;	/* coef NULL for a set without time scales: */
 	double steady_re, steady_err;	/* then its constant Delta mu_s */
