@@ -130,7 +130,8 @@ static double complex phi1(double complex w)
 {
 	double complex s = 1, t = 1;
 
-	if (cabs(w) > 0.5)
+	/* |w| > 0.5 without cabs's hypot (a tenth of a solve) */
+	if (creal(w) * creal(w) + cimag(w) * cimag(w) > 0.25)
 		return (cexp(w) - 1) / w;
 	for (int n = 2; n < 20; n++) {
 		t *= w / n;
