@@ -140,14 +140,19 @@ static double complex phi1(double complex w)
 	return s;
 }
 
+/* W(z) of d = r - q from E(z) = e0. */
+static double complex basis_w(double z, double e0, double complex d)
+{
+	return -z * e0 * phi1(-d * z);
+}
+
 void mob_exact_unsteady_basis(const mob_exact_unsteady_wave *w, double z,
 			      double complex f[2], double complex df[2])
 {
-	double q = w->q;
-	double complex d = w->r - q;
+	double q = w->q, e0 = exp(-q * z);
 
-	f[0] = exp(-q * z);
-	f[1] = -z * f[0] * phi1(-d * z);
+	f[0] = e0;
+	f[1] = basis_w(z, e0, w->r - q);
 	df[0] = -q * f[0];
 	df[1] = -w->r * f[1] - f[0];
 }
@@ -393,12 +398,27 @@ typedef struct unsteady_sel {
 
 /* The polar rules of one (direction, h, L) for every node of exact.c's
  * q range (exact_unsteady.h), built at once and then only read. */
+/* What a node of the first two levels (which every solve sums) keeps
+ * across frequencies, as it depends on q alone: E's projections (phases
+ * applied) with their largest entry per basis function, and per point
+ * of its rule e^{-qz} and the azimuthal integrals. */
+enum { PT_E, PT_I0, PT_IC, PT_IS, NPT };
+typedef struct node_keep {
+	double complex *pe;	/* NCOMP * nb */
+	double *pme;		/* nb */
+	double *pt;		/* [i * NPT + k], i a point of the node's rule */
+} node_keep;
+
+#define KEPT_LEVELS 2
+
 struct mob_exact_unsteady_geom {
 	double h;
 	int m, T, L, nb;
 	int nrules;
 	polar_rule *rules;	/* by Gauss-Legendre size / GL_STEP */
-	size_t bytes;		/* the rules' memory */
+	int nkeep[KEPT_LEVELS];
+	node_keep *keep[KEPT_LEVELS];	/* levels 0 and 1, by node */
+	size_t bytes;		/* the rules' and nodes' memory */
 };
 
 /* One frequency's solve: the geometry, the q rule of exact.c and the
@@ -535,22 +555,21 @@ static int rule_index(int L, double q)
 	return (L + (int)ceil(1.2 * q) + 24 + GL_STEP - 1) / GL_STEP;
 }
 
-static const polar_rule *rule_for(const unsteady_sys *s, double q)
+static const polar_rule *rule_for(const mob_exact_unsteady_geom *g, double q)
 {
-	int i = rule_index(s->L, q);
+	int i = rule_index(g->L, q);
 
-	return i < s->g->nrules && s->g->rules[i].n >= 0 ? &s->g->rules[i]
-							  : NULL;
+	return i < g->nrules && g->rules[i].n >= 0 ? &g->rules[i] : NULL;
 }
 
 /* The real-coefficient sums of E and W at one node (the phases of
  * comp_imag still to apply). */
-static void project_sums(unsteady_sys *s, const polar_rule *r,
+static void project_sums(const mob_exact_unsteady_geom *g, const polar_rule *r,
 			 const mob_exact_unsteady_wave *w, double complex *pe,
 			 double complex *pw)
 {
 	double q = w->q;
-	int nb = s->nb;
+	int nb = g->nb;
 
 	memset(pe, 0, sizeof(double complex) * NCOMP * nb);
 	memset(pw, 0, sizeof(double complex) * NCOMP * nb);
@@ -561,10 +580,10 @@ static void project_sums(unsteady_sys *s, const polar_rule *r,
 
 		if (q * (1 + c) > 44)
 			continue;
-		mob_exact_unsteady_basis(w, s->h + c, f, df);
+		mob_exact_unsteady_basis(w, g->h + c, f, df);
 		fe = r->w[i] * f[0];
 		fw = r->w[i] * f[1];
-		azimuthal_real(s->m, q * r->sn[i], &i0, &ic, &is);
+		azimuthal_real(g->m, q * r->sn[i], &i0, &ic, &is);
 		for (int j = 0; j < nb; j++, cf += NCOEF) {
 			double x = cf[K_XC] * ic + cf[K_XS] * is;
 			double y = cf[K_YS] * is + cf[K_YC] * ic;
@@ -573,6 +592,37 @@ static void project_sums(unsteady_sys *s, const polar_rule *r,
 			pe[C_Z * nb + j] += fe * z;
 			pe[C_X * nb + j] += fe * x;
 			pe[C_Y * nb + j] += fe * y;
+			pw[C_Z * nb + j] += fw * z;
+			pw[C_X * nb + j] += fw * x;
+			pw[C_Y * nb + j] += fw * y;
+		}
+	}
+}
+
+/* W's sums alone at a kept node: the same terms in the same order. */
+static void project_sums_kept(const mob_exact_unsteady_geom *g,
+			      const polar_rule *r, const node_keep *k,
+			      const mob_exact_unsteady_wave *w, double complex *pw)
+{
+	double q = w->q;
+	double complex d = w->r - q;
+	int nb = g->nb;
+
+	memset(pw, 0, sizeof(double complex) * NCOMP * nb);
+	for (int i = 0; i < r->n; i++) {
+		const double *pt = k->pt + (size_t)i * NPT;
+		const double *cf = r->coef + (size_t)i * nb * NCOEF;
+		double c = r->c[i];
+		double complex fw;
+
+		if (q * (1 + c) > 44)
+			continue;
+		fw = r->w[i] * basis_w(g->h + c, pt[PT_E], d);
+		for (int j = 0; j < nb; j++, cf += NCOEF) {
+			double x = cf[K_XC] * pt[PT_IC] + cf[K_XS] * pt[PT_IS];
+			double y = cf[K_YS] * pt[PT_IS] + cf[K_YC] * pt[PT_IC];
+			double z = cf[K_ZZ] * pt[PT_I0];
+
 			pw[C_Z * nb + j] += fw * z;
 			pw[C_X * nb + j] += fw * x;
 			pw[C_Y * nb + j] += fw * y;
@@ -589,33 +639,56 @@ static double abs1(double complex z)
 	return fabs(creal(z)) + fabs(cimag(z));
 }
 
+/* E's projections with their phases applied, and pm[j] = max over the
+ * components of |P[E][c][j]| (as abs1). */
+static void phase_e(const mob_exact_unsteady_geom *g, double complex *pe,
+		    double *pm)
+{
+	for (int j = 0; j < g->nb; j++)
+		pm[j] = 0;
+	for (int C = 0; C < NCOMP; C++)
+		for (int j = 0; j < g->nb; j++) {
+			size_t e = (size_t)C * g->nb + j;
+
+			if (comp_imag[g->m][j % g->T][C])
+				pe[e] *= I;
+			pm[j] = fmax(pm[j], abs1(pe[e]));
+		}
+}
+
 /* P[f][c][j] = int_S e^{-i q x} f(z) e_c . e_j dS for f = E, W, conj W
  * (Gauss-Legendre in cos(theta), exact.c's node count), and s->pm[j],
- * a bound on |P[f][c][j]| over f and c. */
-static int project_unsteady(unsteady_sys *s, const mob_exact_unsteady_wave *w)
+ * a bound on |P[f][c][j]| over f and c; keep: the node's E part, kept
+ * in the geometry (NULL: computed here). */
+static int project_unsteady(unsteady_sys *s, const mob_exact_unsteady_wave *w,
+			    const node_keep *keep)
 {
-	const polar_rule *r = rule_for(s, w->q);
+	const polar_rule *r = rule_for(s->g, w->q);
 	size_t n3 = (size_t)NCOMP * s->nb;
 	double complex *pe = s->P + FAM_E * n3, *pw = s->P + FAM_W * n3;
 	double complex *pc = s->P + FAM_WC * n3;
 
 	if (!r)
 		return GSL_EFAILED;	/* beyond geom_new's q_top: not reached */
-	project_sums(s, r, w, pe, pw);
-	for (int j = 0; j < s->nb; j++)
-		s->pm[j] = 0;
+	if (keep) {
+		project_sums_kept(s->g, r, keep, w, pw);
+		memcpy(pe, keep->pe, sizeof(double complex) * n3);
+		memcpy(s->pm, keep->pme, sizeof(double) * s->nb);
+	} else {
+		project_sums(s->g, r, w, pe, pw);
+		phase_e(s->g, pe, s->pm);
+	}
 	for (int C = 0; C < NCOMP; C++)
 		for (int j = 0; j < s->nb; j++) {
 			size_t e = (size_t)C * s->nb + j;
 
 			if (comp_imag[s->m][j % s->T][C]) {
-				pe[e] *= I;
 				pc[e] = I * conj(pw[e]);
 				pw[e] *= I;
 			} else {
 				pc[e] = conj(pw[e]);
 			}
-			s->pm[j] = fmax(s->pm[j], fmax(abs1(pe[e]), abs1(pw[e])));
+			s->pm[j] = fmax(s->pm[j], abs1(pw[e]));
 		}
 	return GSL_SUCCESS;
 }
@@ -729,6 +802,16 @@ static double base_step(double h)
 	return 2 * M_PI * fmin(M_PI / 6, 0.8 * acos(1 / h)) / 34;
 }
 
+/* The q range of exact.c at offset (in steps ht): its nodes q0 e^{n ht},
+ * n < the count returned. */
+static int q_nodes(double h, double ht, double offset, double *q0)
+{
+	double qmax = 30 / (h - 1);
+
+	*q0 = Q0 / (h + 1) * exp(offset * ht);
+	return (int)ceil(log(qmax / *q0) / ht) + 1;
+}
+
 /* The selection's weighted wave matrix at node n = 0 or more of
  * exact.c's q range (node 0 also carries the sum of the waves below it,
  * with the projections frozen there). */
@@ -757,10 +840,11 @@ static int node_matrix(const unsteady_sys *s, const mob_exact_kernels *k,
 /* The reflection over the nodes q0 e^{(n + offset) ht} of exact.c's q
  * range, each weighted with the whole step ht, added into every
  * unconverged selection's acc: one projection per node serves them all. */
-static int assemble(unsteady_sys *s, double ht, double offset)
+static int assemble(unsteady_sys *s, double ht, double offset,
+		    const node_keep *keep, int nkeep)
 {
-	double q0 = Q0 / (s->h + 1) * exp(offset * ht), qmax = 30 / (s->h - 1);
-	int nq = (int)ceil(log(qmax / q0) / ht) + 1, status = GSL_SUCCESS;
+	double q0;
+	int nq = q_nodes(s->h, ht, offset, &q0), status = GSL_SUCCESS;
 
 	for (int n = 0; n < nq && !status; n++) {
 		double q = q0 * exp(n * ht);
@@ -769,7 +853,7 @@ static int assemble(unsteady_sys *s, double ht, double offset)
 		/* the wave's q and r, which the projections read */
 		w.q = q;
 		w.r = csqrt(q * q + s->alpha * s->alpha);
-		status = project_unsteady(s, &w);
+		status = project_unsteady(s, &w, n < nkeep ? &keep[n] : NULL);
 		for (int i = 0; i < s->nsel && !status; i++) {
 			double complex K[6][6];
 
@@ -911,7 +995,9 @@ static int solve_converged(unsteady_sys *s, const mob_exact_unsteady_block *D,
 
 		for (int i = 0; i < n && !status; i++)
 			status = assemble(s, ht, lev == 0 ? 0
-					  : (2 * i + 1.0) / parts);
+					  : (2 * i + 1.0) / parts,
+					  lev < KEPT_LEVELS ? s->g->keep[lev] : NULL,
+					  lev < KEPT_LEVELS ? s->g->nkeep[lev] : 0);
 		for (int i = 0; i < s->nsel && !status; i++) {
 			unsteady_sel *x = &s->sel[i];
 			double complex mu;
@@ -985,8 +1071,62 @@ static int h_in_reach(double h)
 	return h >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS) && h <= MOB_EXACT_H_MAX;
 }
 
-int mob_exact_unsteady_geom_new(mob_dir dir, double h, int L,
-				mob_exact_unsteady_geom **out)
+/* Node n of a kept level at q: E's projections and the point values. */
+static int keep_node(mob_exact_unsteady_geom *g, double q, node_keep *k,
+		     double complex *pw)
+{
+	const polar_rule *r = rule_for(g, q);
+	mob_exact_unsteady_wave w = { .q = q, .r = q };	/* E needs no r */
+
+	if (!r)
+		return GSL_EFAILED;
+	k->pe = malloc(sizeof(double complex) * NCOMP * g->nb);
+	k->pme = malloc(sizeof(double) * g->nb);
+	k->pt = malloc(sizeof(double) * NPT * (r->n + 1));
+	if (!k->pe || !k->pme || !k->pt)
+		return GSL_ENOMEM;
+	project_sums(g, r, &w, k->pe, pw);
+	phase_e(g, k->pe, k->pme);
+	for (int i = 0; i < r->n; i++) {
+		double *pt = k->pt + (size_t)i * NPT, z = g->h + r->c[i];
+
+		pt[PT_E] = exp(-q * z);
+		azimuthal_real(g->m, q * r->sn[i], &pt[PT_I0], &pt[PT_IC],
+			       &pt[PT_IS]);
+	}
+	g->bytes += sizeof(double) * (3 * NCOMP * g->nb + NPT * (r->n + 1));
+	return GSL_SUCCESS;
+}
+
+/* The nodes of levels 0 and 1 (offsets 0 and 1/2 of solve_converged). */
+static int keep_levels(mob_exact_unsteady_geom *g)
+{
+	double ht = base_step(g->h), q0;
+	double complex *pw = malloc(sizeof *pw * NCOMP * g->nb);
+	int status = pw ? GSL_SUCCESS : GSL_ENOMEM;
+
+	for (int lev = 0; lev < KEPT_LEVELS && !status; lev++) {
+		int nq = q_nodes(g->h, ht, lev == 0 ? 0 : 0.5, &q0);
+
+		g->keep[lev] = calloc(nq, sizeof *g->keep[lev]);
+		if (!g->keep[lev]) {
+			status = GSL_ENOMEM;
+			break;
+		}
+		g->nkeep[lev] = nq;
+		for (int n = 0; n < nq && !status; n++)
+			status = keep_node(g, q0 * exp(n * ht), &g->keep[lev][n],
+					   pw);
+	}
+	free(pw);
+	return status;
+}
+
+/* The geometry; keep: with the kept levels, which pay off only when
+ * several frequencies share it (a solve of its own computes them once
+ * anyway, and its W sums beside them). */
+static int geom_build(mob_dir dir, double h, int L, int keep,
+		      mob_exact_unsteady_geom **out)
 {
 	/* the largest node of any level lies below qmax e^{ht} (assemble) */
 	double qtop = 30 / (h - 1) * exp(1.01 * base_step(h));
@@ -1024,11 +1164,19 @@ int mob_exact_unsteady_geom_new(mob_dir dir, double h, int L,
 	}
 	free(Pl);
 	free(dPl);
+	if (!status && keep)
+		status = keep_levels(g);
 	if (status)
 		mob_exact_unsteady_geom_free(g);
 	else
 		*out = g;
 	return status;
+}
+
+int mob_exact_unsteady_geom_new(mob_dir dir, double h, int L,
+				mob_exact_unsteady_geom **out)
+{
+	return geom_build(dir, h, L, 1, out);
 }
 
 size_t mob_exact_unsteady_geom_bytes(const mob_exact_unsteady_geom *g)
@@ -1045,6 +1193,14 @@ void mob_exact_unsteady_geom_free(mob_exact_unsteady_geom *g)
 			free(g->rules[i].c);
 			free(g->rules[i].coef);
 		}
+	for (int lev = 0; lev < KEPT_LEVELS; lev++) {
+		for (int n = 0; g->keep[lev] && n < g->nkeep[lev]; n++) {
+			free(g->keep[lev][n].pe);
+			free(g->keep[lev][n].pme);
+			free(g->keep[lev][n].pt);
+		}
+		free(g->keep[lev]);
+	}
 	free(g->rules);
 	free(g);
 }
@@ -1110,7 +1266,7 @@ static int delta_at(mob_dir dir, double h, double lambda, double rhop_over_rho,
 	if (!h_in_reach(h) || !(lambda >= 0) ||
 	    !(lambda * h <= MOB_EXACT_UNSTEADY_SIGMA_MAX))
 		return GSL_EDOM;
-	status = mob_exact_unsteady_geom_new(dir, h, L, &g);
+	status = geom_build(dir, h, L, 0, &g);
 	if (!status)
 		status = delta_on(g, lambda, rhop_over_rho, n, sel, whole, r);
 	mob_exact_unsteady_geom_free(g);
