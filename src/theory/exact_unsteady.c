@@ -778,6 +778,45 @@ static void add_node(unsteady_sys *s, double complex K[6][6],
 	}
 }
 
+/* E += the node's outer product in factored form, weight wt: the rows of
+ * wave_matrix's K for u_z and u_l are combinations of the two reflected
+ * kinds (K = A C, A 4 x 2), the transverse block is tt (1, d)^T (1, d),
+ * so T^H K P is three rank-one terms (two for m = 0, where the
+ * transverse projections vanish) in place of six. */
+static void add_node_factored(unsteady_sys *s, const mob_exact_unsteady_wave *w,
+			      double wt, int n, double complex *E)
+{
+	size_t n3 = (size_t)NCOMP * s->nb;
+	const double complex *pe = s->P + FAM_E * n3, *pw = s->P + FAM_W * n3;
+	const double complex *pc = s->P + FAM_WC * n3;
+	const int Z = C_Z * s->nb, X = C_X * s->nb, Y = C_Y * s->nb;
+	double q = w->q;
+	double complex d = w->r - q, *R0 = s->v, *R1 = s->v + s->nb;
+	double complex *RY = s->v + 2 * s->nb;
+
+	for (int j = 0; j < n; j++) {
+		R0[j] = wt * (w->zz[0][0] * pe[Z + j] + w->zz[0][1] * pw[Z + j] +
+			      w->zl[0][0] * pe[X + j] + w->zl[0][1] * pw[X + j]);
+		R1[j] = wt * (w->zz[1][0] * pe[Z + j] + w->zz[1][1] * pw[Z + j] +
+			      w->zl[1][0] * pe[X + j] + w->zl[1][1] * pw[X + j]);
+		RY[j] = wt * w->tt * (pe[Y + j] + d * pw[Y + j]);
+	}
+	for (int i = 0; i < n; i++) {
+		double complex *row = E + (size_t)i * s->nb;
+		double complex L0 = conj(pe[Z + i]) - I * conj(pe[X + i]);
+		double complex L1 = conj(pc[Z + i]) - I / q * conj(pe[X + i]) -
+				    I * w->r / q * conj(pc[X + i]);
+		double complex LY = conj(pe[Y + i]) + d * conj(pc[Y + i]);
+
+		if (s->m == 0)
+			for (int j = 0; j < n; j++)
+				row[j] += L0 * R0[j] + L1 * R1[j];
+		else
+			for (int j = 0; j < n; j++)
+				row[j] += L0 * R0[j] + L1 * R1[j] + LY * RY[j];
+	}
+}
+
 /* The weighted wave matrix at q: ht q^2/(2 pi) K (ln q trapezoid). */
 static int weighted_wave(const unsteady_sys *s, const mob_exact_kernels *k,
 			 double q, double ht, mob_exact_unsteady_wave *w,
@@ -817,10 +856,9 @@ static int q_nodes(double h, double ht, double offset, double *q0)
  * with the projections frozen there). */
 static int node_matrix(const unsteady_sys *s, const mob_exact_kernels *k,
 		       double q, double q0, double ht, int n,
-		       double complex K[6][6])
+		       mob_exact_unsteady_wave *w, double complex K[6][6])
 {
-	mob_exact_unsteady_wave w;
-	int status = weighted_wave(s, k, q, ht, &w, K);
+	int status = weighted_wave(s, k, q, ht, w, K);
 
 	for (int j = -1; n == 0 && !status; j--) {
 		double qj = q0 * exp(j * ht);
@@ -859,9 +897,16 @@ static int assemble(unsteady_sys *s, double ht, double offset,
 
 			if (s->sel[i].done)
 				continue;
-			status = node_matrix(s, s->sel[i].k, q, q0, ht, n, K);
-			if (!status)
+			status = node_matrix(s, s->sel[i].k, q, q0, ht, n, &w, K);
+			if (status)
+				break;
+			/* node 0's K also holds the waves below it: not of
+			 * the factored form */
+			if (n == 0)
 				add_node(s, K, s->sel[i].acc);
+			else
+				add_node_factored(s, &w, ht * q * q / (2 * M_PI),
+						  node_extent(s, K), s->sel[i].acc);
 		}
 	}
 	return status;
