@@ -12,8 +12,8 @@
  * has a new h at every point, which is not worth keeping: beyond the
  * slots, contexts are built per call as before. */
 #define SLOTS 8
-/* The unsteady solver's rules are large near contact (46 MB at h =
- * 1.05): the cache keeps them up to this much in all. */
+/* The unsteady solver's geometries are large near contact (56 MB at h
+ * = 1.05 par): the cache stops adding them once they take this much. */
 #define UGEOM_BYTES ((size_t)64 << 20)
 
 struct mob_exact_cache {

@@ -171,18 +171,28 @@ void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
  * point (test_truncation).
  *
  * Cost per frequency and direction (CPU of a /tmp driver, machine
- * shared; per call, a geometry of its own included; before these
- * changes in brackets): wall at h = 1.54, sigma = 1: 12 ms par, 7 ms
- * perp (61, 39); membrane with groups ~1 at h = 1.54: 6-19 ms at sigma
- * <= 1 (39-119), 35-70 ms at sigma 3-10 (the halvings; 230-450); h =
- * 1.1: 70-320 ms (250-2000); h = 100: 5-24 ms (28-160).  On a shared
- * geometry (a table, a command's rows) 5-40 % less, most near contact.
- * Profile at the rbc set (perf): the projections' sums ~25 %, the
- * outer products ~25 %, the basis functions E, W and the Bessel
- * functions at each point ~20 %, the 4 x 4 reflections ~5 %.  A request
- * for several selections (mobility's total and parts) shares every
- * projection (mob_exact_unsteady_delta_sets_e): bench's
- * mobility_exact_unsteady_perp 11 ms a frequency (was 118-161 ms).
+ * shared; per call, a geometry of its own included; on a shared
+ * geometry; before these changes in brackets): wall at h = 1.54, sigma
+ * = 1: 10 and 6 ms par, 6 and 3.5 ms perp (61, 39); membrane with
+ * groups ~1 at h = 1.54: 5-14 ms at sigma <= 1 (39-119), 25-60 ms at
+ * sigma 3-10 (the halvings, levels 2-4 not kept; 230-450); h = 1.1:
+ * 26-85 ms at sigma = 1 (250-290), 130-260 ms at sigma = 10
+ * (1150-2000); h = 100: 4-22 ms (28-160).  Where the time went before
+ * (perf at the rbc set): the projections' complex sums 38 %, exact.c's
+ * basis at every point of every node 23 %, a Gauss-Legendre table per
+ * node 11 %, the outer products 12 %.  Now: the W sums and outer
+ * products (three rank-one terms in place of six: wave_matrix's K is
+ * A C plus the transverse rank one) about half, E, W and the Bessel
+ * functions at the points a fifth, the 4 x 4 reflections ~5 %.  A
+ * shared geometry (mob_exact_unsteady_geom_new: a table, a command's
+ * rows through mob_exact_cache) also keeps the nodes of levels 0 and 1.
+ * A request for several selections (mobility's total and parts) shares
+ * every projection (mob_exact_unsteady_delta_sets_e): bench's
+ * mobility_exact_unsteady_perp 6.8 ms a frequency (161 ms in the same
+ * run of the old code); `mobility perp f=1e3..1e8 n=20 model=unsteady
+ * order=exact` 0.15 s of CPU (2.5 s).  The values agree with the old
+ * code's within 7.8e-16 (160 solves: h = 1.1..20, sigma = 0..10, wall,
+ * soft, stiff and groups ~1, both directions), 1 % of err at most.
  * Steady order=exact is 0.1-0.5 ms (its projections do not depend on
  * omega and are kept across frequencies). */
 #define MOB_EXACT_UNSTEADY_SIGMA_MAX 10
@@ -192,9 +202,11 @@ int mob_exact_unsteady_delta_e(mob_dir dir, double h, double lambda,
 			       mob_cresult *r);
 
 /* What every frequency's solve at one (direction, h, L) shares: the
- * basis at the points of each Gauss-Legendre size the q nodes use (the
- * projections of E, W themselves depend on omega).  Built at once, then
- * only read (the parallel table fill shares one); L is
+ * basis at the points of each Gauss-Legendre size the q nodes use, and
+ * at the nodes of the first two levels (which every solve sums) E's
+ * projections, e^{-qz} and the azimuthal integrals (W's projections
+ * depend on omega).  Built at once, then only read (the parallel table
+ * fill shares one); L is
  * mob_exact_degree(h) for the fast route, 8 more for the reference.
  * GSL_EDOM for h outside the solver's reach or L < 5, GSL_ENOMEM. */
 typedef struct mob_exact_unsteady_geom mob_exact_unsteady_geom;
@@ -202,8 +214,8 @@ typedef struct mob_exact_unsteady_geom mob_exact_unsteady_geom;
 int mob_exact_unsteady_geom_new(mob_dir dir, double h, int L,
 				mob_exact_unsteady_geom **out);
 void mob_exact_unsteady_geom_free(mob_exact_unsteady_geom *g); /* NULL: nothing */
-/* Its memory: ~1 MB at the rbc set's h = 1.53, 5-15 MB at h = 1.1-1.2,
- * 46 MB (par) at h = 1.05, 0.1 MB from h = 5 on. */
+/* Its memory: ~3 MB at the rbc set's h = 1.53, 20 MB at h = 1.1, 56
+ * MB (par) at h = 1.05, ~1 MB from h = 5 on. */
 size_t mob_exact_unsteady_geom_bytes(const mob_exact_unsteady_geom *g);
 
 /* The fast route's geometry of (dir, h) kept in the cache c (exact.h's
@@ -261,9 +273,9 @@ int mob_exact_unsteady_delta_whole_e(mob_dir dir, double h, double lambda,
  * assumed (rbc perp: tail 7e-8, Re Delta mu_u 8e-10 at sigma = 10: the
  * vortical waves' e^{-2 sigma}; the membrane fades as 1/beta).  Cost: the
  * table's ~140 solves on one shared geometry: `time mobsh -q -c 'msd
- * perp t=1e-6..1 n=10 model=unsteady order=exact'` 1.9-2.1 s of CPU,
- * par 2.9 s (6.3 and 10.2 s before), of which the solves are ~60 % and
- * the FDT's integrand ~30 %. */
+ * perp t=1e-6..1 n=10 model=unsteady order=exact'` 1.5 s of CPU, par
+ * 2.0 s (7.0 and 10.5 s for the old code in the same session), of which
+ * the FDT's integrals of the table are now a third. */
 typedef struct mob_exact_inertia_table {
 	mob_exact_table steady;	/* coef NULL for a set without time scales: */
 	double steady_re, steady_err;	/* then its constant Delta mu_s */

@@ -901,7 +901,7 @@ static int exact_inertia_vacf(const mob_params *p, mob_dir dir, double t,
 /* The parts' scaled columns at order=exact: each part's own exact VACF
  * (that part's kernels alone, as mobility's part columns), a steady
  * table each (~50-150 ms at 1.53R); with fluid inertia NaN, where each
- * table would cost ~1-2 s of solves. */
+ * table would cost ~1-2 s of CPU. */
 static int exact_vacf_parts(const mob_params *p, mob_dir dir, double t,
 			    mob_model_kind model, mob_exact_cache *cache,
 			    double scale, mob_vacf *out)
