@@ -355,10 +355,11 @@ void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
 #define Q0 1e-6			/* exact.c's lowest node times (h + 1) */
 #define GL_STEP 8		/* Gauss-Legendre sizes: multiples of 8 */
 /* A node's outer product is summed only over the degrees where some
- * entry's bound (sum |K| times the two largest projections) exceeds
- * NODE_TOL; each node then leaves out at most NODE_TOL per entry of E,
- * whose diagonal (D) is ~1/(2l+1) >= 1/(2 L + 3): with a few thousand
- * nodes at most, the Galerkin matrix moves by < 1e-16 relative. */
+ * entry's bound (sum |K| times the largest projection and the entry's
+ * own) exceeds NODE_TOL; each node then leaves out at most NODE_TOL per
+ * entry of E, whose diagonal (D) is ~1/(2l+1) >= 1/(2 L + 3): with a few
+ * thousand nodes at most, the Galerkin matrix moves by < 1e-16
+ * relative. */
 #define NODE_TOL 1e-20
 enum { FAM_E, FAM_W, FAM_WC, NFAM };	/* E, W and conj(W) at the sphere */
 enum { C_Z, C_X, C_Y, NCOMP };		/* normal, along q, transverse */
@@ -396,8 +397,6 @@ typedef struct unsteady_sel {
 	int done;
 } unsteady_sel;
 
-/* The polar rules of one (direction, h, L) for every node of exact.c's
- * q range (exact_unsteady.h), built at once and then only read. */
 /* What a node of the first two levels (which every solve sums) keeps
  * across frequencies, as it depends on q alone: E's projections (phases
  * applied) with their largest entry per basis function, and per point
@@ -411,6 +410,9 @@ typedef struct node_keep {
 
 #define KEPT_LEVELS 2
 
+/* The polar rules of one (direction, h, L) for every node of exact.c's
+ * q range and the kept nodes (exact_unsteady.h), built at once and then
+ * only read. */
 struct mob_exact_unsteady_geom {
 	double h;
 	int m, T, L, nb;
