@@ -7,7 +7,7 @@
 
 /* Chebyshev nodes per decade of the inertial difference: d is smooth on
  * the scale of a decade (its features are the membrane's rates and the
- * viscous rate sigma ~ 1) and each node costs a solve of 40-70 ms; 12
+ * viscous rate sigma ~ 1) and each node costs a solve of 5-70 ms; 12
  * leave tail coefficients of ~1e-11 (the table's err). */
 #define NC_INERTIA 12
 /* verify's reference table: other nodes (and the solvers' reference
@@ -24,8 +24,8 @@
 #define TAIL_SAMPLES 16
 
 /* What inertia_value reads: the set, its direction, the part whose
- * kernels alone are kept (NULL: the whole membrane) and the steady
- * solver's projections. */
+ * kernels alone are kept (NULL: the whole membrane), the steady
+ * solver's projections and the unsteady solver's polar rules. */
 typedef struct inertia_ctx {
 	const mob_params *p;
 	mob_dir dir;
@@ -33,6 +33,7 @@ typedef struct inertia_ctx {
 	double h, rp;
 	int reference;		/* both solvers' reference routes (L + 8) */
 	mob_exact_ctx c;
+	mob_exact_unsteady_geom *ug;
 } inertia_ctx;
 
 /* Re d = Re (Delta mu_u - Delta mu_s)/mu0 at omega, err the two solvers'
@@ -50,11 +51,7 @@ static int inertia_value(double omega, const void *vctx, double *re,
 	status = mob_exact_kernels_select_part(c->p, c->part, &k);
 	if (status)
 		return status;
-	status = c->reference
-		? mob_exact_unsteady_delta_reference_e(c->dir, c->h, lambda,
-						       c->rp, &k, &u)
-		: mob_exact_unsteady_delta_e(c->dir, c->h, lambda, c->rp, &k,
-					     &u);
+	status = mob_exact_unsteady_delta_geom_e(c->ug, lambda, c->rp, 1, &k, &u);
 	if (!status)
 		status = mob_exact_delta_e(&c->c, &k, &s);
 	if (status)
@@ -151,8 +148,13 @@ static int build(const mob_params *p, mob_dir dir, const char *part,
 			   : mob_exact_ctx_init(&c.c, dir, c.h);
 	if (status)
 		return status;
-	status = build_steady(p, &c, t);
+	/* the unsteady reference route is degree L + 8 */
+	status = mob_exact_unsteady_geom_new(dir, c.h, mob_exact_degree(c.h) +
+					     (reference ? 8 : 0), &c.ug);
+	if (!status)
+		status = build_steady(p, &c, t);
 	if (status) {
+		mob_exact_unsteady_geom_free(c.ug);
 		mob_exact_ctx_free(&c.c);
 		return status;
 	}
@@ -176,6 +178,7 @@ static int build(const mob_params *p, mob_dir dir, const char *part,
 		t->re_hi = steady_re(t, t->omega_hi, &e) + t->d.re_hi;
 		t->tail = tail_bound(t);
 	}
+	mob_exact_unsteady_geom_free(c.ug);
 	mob_exact_ctx_free(&c.c);
 	if (status)
 		mob_exact_inertia_table_free(t);

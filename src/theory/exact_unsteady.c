@@ -6,7 +6,6 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_linalg.h>
-#include <gsl/gsl_sf_bessel.h>
 #include "exact_unsteady.h"
 
 double complex mob_exact_unsteady_alpha(double lambda)
@@ -131,7 +130,8 @@ static double complex phi1(double complex w)
 {
 	double complex s = 1, t = 1;
 
-	if (cabs(w) > 0.5)
+	/* |w| > 0.5 without cabs's hypot (a tenth of a solve) */
+	if (creal(w) * creal(w) + cimag(w) * cimag(w) > 0.25)
 		return (cexp(w) - 1) / w;
 	for (int n = 2; n < 20; n++) {
 		t *= w / n;
@@ -140,14 +140,19 @@ static double complex phi1(double complex w)
 	return s;
 }
 
+/* W(z) of d = r - q from E(z) = e0. */
+static double complex basis_w(double z, double e0, double complex d)
+{
+	return -z * e0 * phi1(-d * z);
+}
+
 void mob_exact_unsteady_basis(const mob_exact_unsteady_wave *w, double z,
 			      double complex f[2], double complex df[2])
 {
-	double q = w->q;
-	double complex d = w->r - q;
+	double q = w->q, e0 = exp(-q * z);
 
-	f[0] = exp(-q * z);
-	f[1] = -z * f[0] * phi1(-d * z);
+	f[0] = e0;
+	f[1] = basis_w(z, e0, w->r - q);
 	df[0] = -q * f[0];
 	df[1] = -w->r * f[1] - f[0];
 }
@@ -348,82 +353,345 @@ void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
 
 #define DL 4			/* the first truncation is L - DL, as exact.c */
 #define Q0 1e-6			/* exact.c's lowest node times (h + 1) */
+#define GL_STEP 8		/* Gauss-Legendre sizes: multiples of 8 */
+/* A node's outer product is summed only over the degrees where some
+ * entry's bound (sum |K| times the largest projection and the entry's
+ * own) exceeds NODE_TOL; each node then leaves out at most NODE_TOL per
+ * entry of E, whose diagonal (D) is ~1/(2l+1) >= 1/(2 L + 3): with a few
+ * thousand nodes at most, the Galerkin matrix moves by < 1e-16
+ * relative. */
+#define NODE_TOL 1e-20
 enum { FAM_E, FAM_W, FAM_WC, NFAM };	/* E, W and conj(W) at the sphere */
-enum { C_Z, C_X, C_Y };			/* normal, along q, transverse */
+enum { C_Z, C_X, C_Y, NCOMP };		/* normal, along q, transverse */
 
-/* One frequency's geometry: h, m, L and the q rule of exact.c. */
+/* Which wave components of a basis function are imaginary, per m and
+ * basis type (the argument of exact.c's imag_part): m = 0: the
+ * horizontal part X imaginary (Ic is), Z real, Y zero; m = 1: X real, Y
+ * and Z imaginary for the radial and gradient types, the toroidal one
+ * turned by i.  So each projection is (family value) x (real) summed,
+ * times a fixed phase, and conj W's is W's conjugate up to its sign. */
+static const unsigned char comp_imag[2][3][NCOMP] = {
+	{ { 0, 1, 0 }, { 0, 1, 0 } },
+	{ { 1, 0, 1 }, { 1, 0, 1 }, { 0, 1, 0 } },
+};
+
+/* One Gauss-Legendre rule in cos(theta) with the basis evaluated at its
+ * points (it depends on m and L only, not on q or omega): per point i
+ * and basis function j the real coefficients of the azimuthal integrals
+ * (ic, is, i0; azimuthal_real) in the wave components' real amplitudes,
+ * x = xc ic + xs is, y = ys is + yc ic, z = zz i0.  Only the points with
+ * q_lo (1 + c) <= 44 are kept (project skips the rest at q >= q_lo). */
+enum { K_XC, K_XS, K_YS, K_YC, K_ZZ, NCOEF };
+typedef struct polar_rule {
+	int n;			/* points kept; -1: not built */
+	double *c, *w, *sn;
+	double *coef;		/* [(i * nb + j) * NCOEF + k] */
+} polar_rule;
+
+/* One kernel selection's q-sum across the levels of step halving. */
+typedef struct unsteady_sel {
+	const mob_exact_kernels *k;
+	double complex *acc;	/* sum of its weighted nodes so far */
+	double complex mu, lo;	/* at L and L - DL */
+	double qerr;		/* the last two levels' difference */
+	int done;
+} unsteady_sel;
+
+/* What a node of the first two levels (which every solve sums) keeps
+ * across frequencies, as it depends on q alone: E's projections (phases
+ * applied) with their largest entry per basis function, and per point
+ * of its rule e^{-qz} and the azimuthal integrals. */
+enum { PT_E, PT_I0, PT_IC, PT_IS, NPT };
+typedef struct node_keep {
+	double complex *pe;	/* NCOMP * nb */
+	double *pme;		/* nb */
+	double *pt;		/* [i * NPT + k], i a point of the node's rule */
+} node_keep;
+
+#define KEPT_LEVELS 2
+
+/* The polar rules of one (direction, h, L) for every node of exact.c's
+ * q range and the kept nodes (exact_unsteady.h), built at once and then
+ * only read. */
+struct mob_exact_unsteady_geom {
+	double h;
+	int m, T, L, nb;
+	int nrules;
+	polar_rule *rules;	/* by Gauss-Legendre size / GL_STEP */
+	int nkeep[KEPT_LEVELS];
+	node_keep *keep[KEPT_LEVELS];	/* levels 0 and 1, by node */
+	size_t bytes;		/* the rules' and nodes' memory */
+};
+
+/* One frequency's solve: the geometry, the q rule of exact.c and the
+ * selections solved together (they share every projection). */
 typedef struct unsteady_sys {
 	double h;
 	int m, T, L, nb;
 	double complex alpha;
-	double complex *E;	/* the reflection, nb x nb */
+	double complex *E;	/* the Galerkin's reflection, nb x nb */
 	double complex *P;	/* projections at one node, NFAM * 3 * nb */
-	double *Pl, *dPl;
+	double complex *v;	/* add_node's scratch, 6 * nb */
+	double *pm;		/* per basis function: its largest projection */
+	const mob_exact_unsteady_geom *g;	/* the polar rules */
+	int nsel;
+	unsteady_sel *sel;
+	int whole;		/* every node's whole outer product (the test's) */
 } unsteady_sys;
 
-/* The azimuthal integrals of e^{-i qs cos phi} e^{i m phi} {1, cos, sin}
- * (exact.c's project). */
-static void azimuthal(int m, double qs, double complex *I0, double complex *Ic,
-		      double complex *Is)
+/* The real azimuthal integrals of e^{-i qs cos phi} e^{i m phi} {1, cos,
+ * sin} (exact.c's project): I0, Ic, Is are i0, ic, is times the phases
+ * of rule_phases.  The C library's Bessel functions (POSIX), a sixth of
+ * the solve faster than GSL's, which also estimate their error: the
+ * solve's values stay within 6e-16 of GSL's route. */
+static void azimuthal_real(int m, double qs, double *i0, double *ic,
+			   double *is)
 {
-	double J0 = gsl_sf_bessel_J0(qs), J1 = gsl_sf_bessel_J1(qs);
-	double J2 = qs > 1 ? 2 * J1 / qs - J0 : gsl_sf_bessel_Jn(2, qs);
+	double J0 = j0(qs), J1 = j1(qs);
+	double J2 = qs > 1 ? 2 * J1 / qs - J0 : jn(2, qs);
 
 	if (m == 0) {
-		*I0 = 2 * M_PI * J0;
-		*Ic = -2 * M_PI * I * J1;
-		*Is = 0;
+		*i0 = 2 * M_PI * J0;
+		*ic = -2 * M_PI * J1;
+		*is = 0;
 	} else {
-		*I0 = -2 * M_PI * I * J1;
-		*Ic = M_PI * (J0 - J2);
-		*Is = I * M_PI * (J0 + J2);
+		*i0 = -2 * M_PI * J1;
+		*ic = M_PI * (J0 - J2);
+		*is = M_PI * (J0 + J2);
 	}
 }
 
-/* P[f][c][j] = int_S e^{-i q x} f(z) e_c . e_j dS for f = E, W, conj W:
- * Gauss-Legendre in cos(theta) with exact.c's node count. */
-static int project_unsteady(unsteady_sys *s, const mob_exact_unsteady_wave *w,
-			    gsl_integration_glfixed_table *t)
+/* The phases of I0, Ic, Is: m = 0 (1, i, -), m = 1 (i, 1, i). */
+static void rule_phases(int m, double complex *u0, double complex *uc,
+			double complex *us)
 {
-	double q = w->q;
-	size_t n3 = (size_t)3 * s->nb;
+	*u0 = m == 0 ? 1 : I;
+	*uc = m == 0 ? I : 1;
+	*us = m == 0 ? 1 : I;
+}
 
-	memset(s->P, 0, sizeof(double complex) * NFAM * n3);
+static double complex_part(double complex z, int imag)
+{
+	return imag ? cimag(z) : creal(z);
+}
+
+/* The rules and projections are products of finite numbers: without C's checks
+ * for infinities in complex products (__muldc3), as exact.c. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC push_options
+#pragma GCC optimize("cx-limited-range")
+#endif
+
+/* The coefficients of basis function (l, ty) at one point. */
+static void rule_coefs(const mob_exact_unsteady_geom *g, int l, int ty,
+		       double c, double sn, const double *Pl, const double *dPl,
+		       double *cf)
+{
+	const unsigned char *im = comp_imag[g->m][ty];
+	double complex a, b, ff, hor, ver, u0, uc, us;
+
+	rule_phases(g->m, &u0, &uc, &us);
+	mob_exact_basis_at(g->m, l, ty, c, sn, Pl, dPl, &a, &b, &ff);
+	hor = a * sn + b * c;
+	ver = a * c - b * sn;
+	cf[K_XC] = complex_part(hor * uc, im[C_X]);
+	cf[K_XS] = complex_part(-ff * us, im[C_X]);
+	cf[K_YS] = complex_part(hor * us, im[C_Y]);
+	cf[K_YC] = complex_part(ff * uc, im[C_Y]);
+	cf[K_ZZ] = complex_part(ver * u0, im[C_Z]);
+}
+
+/* The rule of `size` points for the nodes q >= q_lo (Pl, dPl: room for
+ * degrees 0..L). */
+static int rule_build(const mob_exact_unsteady_geom *g, polar_rule *r,
+		      int size, double q_lo, double *Pl, double *dPl)
+{
+	gsl_integration_glfixed_table *t =
+		gsl_integration_glfixed_table_alloc(size);
+	int nb = g->nb, kept = 0;
+	double c, wt;
+
+	if (!t)
+		return GSL_ENOMEM;
 	for (size_t i = 0; i < t->n; i++) {
-		double c, wt, sn, z;
-		double complex I0, Ic, Is, f[2], df[2], fam[NFAM];
+		gsl_integration_glfixed_point(-1, 1, i, &c, &wt, t);
+		kept += !(q_lo * (1 + c) > 44);
+	}
+	r->n = 0;
+	r->c = malloc(sizeof(double) * 3 * (kept + 1));
+	r->coef = malloc(sizeof(double) * NCOEF * nb * (kept + 1));
+	if (!r->c || !r->coef) {
+		gsl_integration_glfixed_table_free(t);
+		return GSL_ENOMEM;
+	}
+	r->w = r->c + kept;
+	r->sn = r->w + kept;
+	for (size_t i = 0; i < t->n; i++) {
+		double sn;
 
 		gsl_integration_glfixed_point(-1, 1, i, &c, &wt, t);
-		if (q * (1 + c) > 44)
+		if (q_lo * (1 + c) > 44)
 			continue;
 		sn = sqrt((1 - c) * (1 + c));
-		z = s->h + c;
-		mob_exact_unsteady_basis(w, z, f, df);
-		fam[FAM_E] = wt * f[0];
-		fam[FAM_W] = wt * f[1];
-		fam[FAM_WC] = wt * conj(f[1]);
-		azimuthal(s->m, q * sn, &I0, &Ic, &Is);
-		mob_exact_legendre(s->L, c, s->Pl, s->dPl);
-		for (int l = 1; l <= s->L; l++)
-			for (int ty = 0; ty < s->T; ty++) {
-				int j = s->T * (l - 1) + ty;
-				double complex a, b, ff, hor, X, Y, Z;
+		r->c[r->n] = c;
+		r->w[r->n] = wt;
+		r->sn[r->n] = sn;
+		mob_exact_legendre(g->L, c, Pl, dPl);
+		for (int l = 1; l <= g->L; l++)
+			for (int ty = 0; ty < g->T; ty++) {
+				int j = g->T * (l - 1) + ty;
 
-				mob_exact_basis_at(s->m, l, ty, c, sn, s->Pl, s->dPl,
-						   &a, &b, &ff);
-				hor = a * sn + b * c;
-				X = hor * Ic - ff * Is;
-				Y = hor * Is + ff * Ic;
-				Z = (a * c - b * sn) * I0;
-				for (int F = 0; F < NFAM; F++) {
-					double complex *p = s->P + F * n3;
-
-					p[C_Z * s->nb + j] += fam[F] * Z;
-					p[C_X * s->nb + j] += fam[F] * X;
-					p[C_Y * s->nb + j] += fam[F] * Y;
-				}
+				rule_coefs(g, l, ty, c, sn, Pl, dPl, r->coef +
+					   ((size_t)r->n * nb + j) * NCOEF);
 			}
+		r->n++;
 	}
+	gsl_integration_glfixed_table_free(t);
+	return GSL_SUCCESS;
+}
+
+/* The index of the rule a node at q uses (exact.c's L + 1.2 q + 24
+ * points, up to a multiple of GL_STEP). */
+static int rule_index(int L, double q)
+{
+	return (L + (int)ceil(1.2 * q) + 24 + GL_STEP - 1) / GL_STEP;
+}
+
+static const polar_rule *rule_for(const mob_exact_unsteady_geom *g, double q)
+{
+	int i = rule_index(g->L, q);
+
+	return i < g->nrules && g->rules[i].n >= 0 ? &g->rules[i] : NULL;
+}
+
+/* The real-coefficient sums of E and W at one node (the phases of
+ * comp_imag still to apply). */
+static void project_sums(const mob_exact_unsteady_geom *g, const polar_rule *r,
+			 const mob_exact_unsteady_wave *w, double complex *pe,
+			 double complex *pw)
+{
+	double q = w->q;
+	int nb = g->nb;
+
+	memset(pe, 0, sizeof(double complex) * NCOMP * nb);
+	memset(pw, 0, sizeof(double complex) * NCOMP * nb);
+	for (int i = 0; i < r->n; i++) {
+		double c = r->c[i], i0, ic, is;
+		double complex f[2], df[2], fe, fw;
+		const double *cf = r->coef + (size_t)i * nb * NCOEF;
+
+		if (q * (1 + c) > 44)
+			continue;
+		mob_exact_unsteady_basis(w, g->h + c, f, df);
+		fe = r->w[i] * f[0];
+		fw = r->w[i] * f[1];
+		azimuthal_real(g->m, q * r->sn[i], &i0, &ic, &is);
+		for (int j = 0; j < nb; j++, cf += NCOEF) {
+			double x = cf[K_XC] * ic + cf[K_XS] * is;
+			double y = cf[K_YS] * is + cf[K_YC] * ic;
+			double z = cf[K_ZZ] * i0;
+
+			pe[C_Z * nb + j] += fe * z;
+			pe[C_X * nb + j] += fe * x;
+			pe[C_Y * nb + j] += fe * y;
+			pw[C_Z * nb + j] += fw * z;
+			pw[C_X * nb + j] += fw * x;
+			pw[C_Y * nb + j] += fw * y;
+		}
+	}
+}
+
+/* W's sums alone at a kept node: the same terms in the same order. */
+static void project_sums_kept(const mob_exact_unsteady_geom *g,
+			      const polar_rule *r, const node_keep *k,
+			      const mob_exact_unsteady_wave *w, double complex *pw)
+{
+	double q = w->q;
+	double complex d = w->r - q;
+	int nb = g->nb;
+
+	memset(pw, 0, sizeof(double complex) * NCOMP * nb);
+	for (int i = 0; i < r->n; i++) {
+		const double *pt = k->pt + (size_t)i * NPT;
+		const double *cf = r->coef + (size_t)i * nb * NCOEF;
+		double c = r->c[i];
+		double complex fw;
+
+		if (q * (1 + c) > 44)
+			continue;
+		fw = r->w[i] * basis_w(g->h + c, pt[PT_E], d);
+		for (int j = 0; j < nb; j++, cf += NCOEF) {
+			double x = cf[K_XC] * pt[PT_IC] + cf[K_XS] * pt[PT_IS];
+			double y = cf[K_YS] * pt[PT_IS] + cf[K_YC] * pt[PT_IC];
+			double z = cf[K_ZZ] * pt[PT_I0];
+
+			pw[C_Z * nb + j] += fw * z;
+			pw[C_X * nb + j] += fw * x;
+			pw[C_Y * nb + j] += fw * y;
+		}
+	}
+}
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC pop_options
+#endif
+
+static double abs1(double complex z)
+{
+	return fabs(creal(z)) + fabs(cimag(z));
+}
+
+/* E's projections with their phases applied, and pm[j] = max over the
+ * components of |P[E][c][j]| (as abs1). */
+static void phase_e(const mob_exact_unsteady_geom *g, double complex *pe,
+		    double *pm)
+{
+	for (int j = 0; j < g->nb; j++)
+		pm[j] = 0;
+	for (int C = 0; C < NCOMP; C++)
+		for (int j = 0; j < g->nb; j++) {
+			size_t e = (size_t)C * g->nb + j;
+
+			if (comp_imag[g->m][j % g->T][C])
+				pe[e] *= I;
+			pm[j] = fmax(pm[j], abs1(pe[e]));
+		}
+}
+
+/* P[f][c][j] = int_S e^{-i q x} f(z) e_c . e_j dS for f = E, W, conj W
+ * (Gauss-Legendre in cos(theta), exact.c's node count), and s->pm[j],
+ * a bound on |P[f][c][j]| over f and c; keep: the node's E part, kept
+ * in the geometry (NULL: computed here). */
+static int project_unsteady(unsteady_sys *s, const mob_exact_unsteady_wave *w,
+			    const node_keep *keep)
+{
+	const polar_rule *r = rule_for(s->g, w->q);
+	size_t n3 = (size_t)NCOMP * s->nb;
+	double complex *pe = s->P + FAM_E * n3, *pw = s->P + FAM_W * n3;
+	double complex *pc = s->P + FAM_WC * n3;
+
+	if (!r)
+		return GSL_EFAILED;	/* beyond geom_new's q_top: not reached */
+	if (keep) {
+		project_sums_kept(s->g, r, keep, w, pw);
+		memcpy(pe, keep->pe, sizeof(double complex) * n3);
+		memcpy(s->pm, keep->pme, sizeof(double) * s->nb);
+	} else {
+		project_sums(s->g, r, w, pe, pw);
+		phase_e(s->g, pe, s->pm);
+	}
+	for (int C = 0; C < NCOMP; C++)
+		for (int j = 0; j < s->nb; j++) {
+			size_t e = (size_t)C * s->nb + j;
+
+			if (comp_imag[s->m][j % s->T][C]) {
+				pc[e] = I * conj(pw[e]);
+				pw[e] *= I;
+			} else {
+				pc[e] = conj(pw[e]);
+			}
+			s->pm[j] = fmax(s->pm[j], abs1(pw[e]));
+		}
 	return GSL_SUCCESS;
 }
 
@@ -458,18 +726,38 @@ static void wave_matrix(const mob_exact_unsteady_wave *w, double complex K[6][6]
 	K[3 * FAM_W + C_Y][3 * FAM_W + C_Y] = w->tt * d * d;
 }
 
-/* E += sum_ab K[a][b] T_a,i P_b,j with the field side T_(E,c),i =
- * conj P[E][c][i], T_(W,c),i = conj P[conj W][c][i]. */
-static void add_node(unsteady_sys *s, double complex K[6][6])
+/* The number of basis functions (whole degrees) outside of which every
+ * entry of the node's outer product with K is below NODE_TOL. */
+static int node_extent(const unsteady_sys *s, double complex K[6][6])
 {
-	int nb = s->nb;
-	size_t n3 = (size_t)3 * nb;
-	double complex *v = malloc(sizeof *v * 6 * nb);
+	double ksum = 0, pmax = 0;
+	int n = 0;
 
-	if (!v)
-		return;
+	if (s->whole)
+		return s->nb;
 	for (int a = 0; a < 6; a++)
-		for (int j = 0; j < nb; j++) {
+		for (int b = 0; b < 6; b++)
+			ksum += abs1(K[a][b]);
+	for (int j = 0; j < s->nb; j++)
+		pmax = fmax(pmax, s->pm[j]);
+	for (int j = 0; j < s->nb; j++)
+		if (ksum * pmax * s->pm[j] > NODE_TOL)
+			n = j + 1;
+	return (n + s->T - 1) / s->T * s->T;
+}
+
+/* E += sum_ab K[a][b] T_a,i P_b,j with the field side T_(E,c),i =
+ * conj P[E][c][i], T_(W,c),i = conj P[conj W][c][i], over the node's
+ * extent. */
+static void add_node(unsteady_sys *s, double complex K[6][6],
+		     double complex *E)
+{
+	int nb = s->nb, n = node_extent(s, K);
+	size_t n3 = (size_t)3 * nb;
+	double complex *v = s->v;
+
+	for (int a = 0; a < 6; a++)
+		for (int j = 0; j < n; j++) {
 			double complex sum = 0;
 
 			for (int b = 0; b < 6; b++)
@@ -481,16 +769,54 @@ static void add_node(unsteady_sys *s, double complex K[6][6])
 		int F = a / 3 == 0 ? FAM_E : FAM_WC;
 		const double complex *T = s->P + F * n3 + (a % 3) * nb;
 
-		for (int i = 0; i < nb; i++) {
+		for (int i = 0; i < n; i++) {
 			double complex ti = conj(T[i]);
 
 			if (ti == 0)
 				continue;
-			for (int j = 0; j < nb; j++)
-				s->E[(size_t)i * nb + j] += ti * v[a * nb + j];
+			for (int j = 0; j < n; j++)
+				E[(size_t)i * nb + j] += ti * v[a * nb + j];
 		}
 	}
-	free(v);
+}
+
+/* E += the node's outer product in factored form, weight wt: the rows of
+ * wave_matrix's K for u_z and u_l are combinations of the two reflected
+ * kinds (K = A C, A 4 x 2), the transverse block is tt (1, d)^T (1, d),
+ * so T^H K P is three rank-one terms (two for m = 0, where the
+ * transverse projections vanish) in place of six. */
+static void add_node_factored(unsteady_sys *s, const mob_exact_unsteady_wave *w,
+			      double wt, int n, double complex *E)
+{
+	size_t n3 = (size_t)NCOMP * s->nb;
+	const double complex *pe = s->P + FAM_E * n3, *pw = s->P + FAM_W * n3;
+	const double complex *pc = s->P + FAM_WC * n3;
+	const int Z = C_Z * s->nb, X = C_X * s->nb, Y = C_Y * s->nb;
+	double q = w->q;
+	double complex d = w->r - q, *R0 = s->v, *R1 = s->v + s->nb;
+	double complex *RY = s->v + 2 * s->nb;
+
+	for (int j = 0; j < n; j++) {
+		R0[j] = wt * (w->zz[0][0] * pe[Z + j] + w->zz[0][1] * pw[Z + j] +
+			      w->zl[0][0] * pe[X + j] + w->zl[0][1] * pw[X + j]);
+		R1[j] = wt * (w->zz[1][0] * pe[Z + j] + w->zz[1][1] * pw[Z + j] +
+			      w->zl[1][0] * pe[X + j] + w->zl[1][1] * pw[X + j]);
+		RY[j] = wt * w->tt * (pe[Y + j] + d * pw[Y + j]);
+	}
+	for (int i = 0; i < n; i++) {
+		double complex *row = E + (size_t)i * s->nb;
+		double complex L0 = conj(pe[Z + i]) - I * conj(pe[X + i]);
+		double complex L1 = conj(pc[Z + i]) - I / q * conj(pe[X + i]) -
+				    I * w->r / q * conj(pc[X + i]);
+		double complex LY = conj(pe[Y + i]) + d * conj(pc[Y + i]);
+
+		if (s->m == 0)
+			for (int j = 0; j < n; j++)
+				row[j] += L0 * R0[j] + L1 * R1[j];
+		else
+			for (int j = 0; j < n; j++)
+				row[j] += L0 * R0[j] + L1 * R1[j] + LY * RY[j];
+	}
 }
 
 /* The weighted wave matrix at q: ht q^2/(2 pi) K (ln q trapezoid). */
@@ -517,44 +843,73 @@ static double base_step(double h)
 	return 2 * M_PI * fmin(M_PI / 6, 0.8 * acos(1 / h)) / 34;
 }
 
-/* The reflection over the nodes q0 e^{(n + offset) ht} of exact.c's q
- * range, each weighted with the whole step ht, added into s->E; node 0
- * carries the sum of the waves below it with the projections frozen
- * there. */
-static int assemble(unsteady_sys *s, const mob_exact_kernels *k, double ht,
-		    double offset)
+/* The q range of exact.c at offset (in steps ht): its nodes q0 e^{n ht},
+ * n < the count returned. */
+static int q_nodes(double h, double ht, double offset, double *q0)
 {
-	double q0 = Q0 / (s->h + 1) * exp(offset * ht), qmax = 30 / (s->h - 1);
-	int nq = (int)ceil(log(qmax / q0) / ht) + 1, status = GSL_SUCCESS;
+	double qmax = 30 / (h - 1);
+
+	*q0 = Q0 / (h + 1) * exp(offset * ht);
+	return (int)ceil(log(qmax / *q0) / ht) + 1;
+}
+
+/* The selection's weighted wave matrix at node n = 0 or more of
+ * exact.c's q range (node 0 also carries the sum of the waves below it,
+ * with the projections frozen there). */
+static int node_matrix(const unsteady_sys *s, const mob_exact_kernels *k,
+		       double q, double q0, double ht, int n,
+		       mob_exact_unsteady_wave *w, double complex K[6][6])
+{
+	int status = weighted_wave(s, k, q, ht, w, K);
+
+	for (int j = -1; n == 0 && !status; j--) {
+		double qj = q0 * exp(j * ht);
+		mob_exact_unsteady_wave wj;
+		double complex Kj[6][6];
+
+		status = weighted_wave(s, k, qj, ht, &wj, Kj);
+		for (int a = 0; a < 6 && !status; a++)
+			for (int b = 0; b < 6; b++)
+				K[a][b] += Kj[a][b];
+		if (qj < 1e-18 * q0)
+			break;
+	}
+	return status;
+}
+
+/* The reflection over the nodes q0 e^{(n + offset) ht} of exact.c's q
+ * range, each weighted with the whole step ht, added into every
+ * unconverged selection's acc: one projection per node serves them all. */
+static int assemble(unsteady_sys *s, double ht, double offset,
+		    const node_keep *keep, int nkeep)
+{
+	double q0;
+	int nq = q_nodes(s->h, ht, offset, &q0), status = GSL_SUCCESS;
 
 	for (int n = 0; n < nq && !status; n++) {
 		double q = q0 * exp(n * ht);
-		int nc = s->L + (int)ceil(1.2 * q) + 24;
-		gsl_integration_glfixed_table *t =
-			gsl_integration_glfixed_table_alloc(((nc + 7) / 8) * 8);
 		mob_exact_unsteady_wave w;
-		double complex K[6][6];
 
-		if (!t)
-			return GSL_ENOMEM;
-		status = weighted_wave(s, k, q, ht, &w, K);
-		for (int j = -1; n == 0 && !status; j--) {
-			double qj = q0 * exp(j * ht);
-			mob_exact_unsteady_wave wj;
-			double complex Kj[6][6];
+		/* the wave's q and r, which the projections read */
+		w.q = q;
+		w.r = csqrt(q * q + s->alpha * s->alpha);
+		status = project_unsteady(s, &w, n < nkeep ? &keep[n] : NULL);
+		for (int i = 0; i < s->nsel && !status; i++) {
+			double complex K[6][6];
 
-			status = weighted_wave(s, k, qj, ht, &wj, Kj);
-			for (int a = 0; a < 6 && !status; a++)
-				for (int b = 0; b < 6; b++)
-					K[a][b] += Kj[a][b];
-			if (qj < 1e-18 * q0)
+			if (s->sel[i].done)
+				continue;
+			status = node_matrix(s, s->sel[i].k, q, q0, ht, n, &w, K);
+			if (status)
 				break;
+			/* node 0's K also holds the waves below it: not of
+			 * the factored form */
+			if (n == 0)
+				add_node(s, K, s->sel[i].acc);
+			else
+				add_node_factored(s, &w, ht * q * q / (2 * M_PI),
+						  node_extent(s, K), s->sel[i].acc);
 		}
-		if (!status)
-			status = project_unsteady(s, &w, t);
-		if (!status)
-			add_node(s, K);
-		gsl_integration_glfixed_table_free(t);
 	}
 	return status;
 }
@@ -657,105 +1012,337 @@ out:
 #define MAX_LEVEL 4
 #define LEVEL_TOL 1e-11
 
-/* mu/mu0 at L with the trapezoid halved until converged; *qerr the last
- * two levels' difference. */
-static int solve_converged(unsteady_sys *s, const mob_exact_kernels *k,
-			   const mob_exact_unsteady_block *D,
-			   double complex rot_in, double rp, double complex *acc,
-			   double complex *mu, double *qerr)
+/* E = acc/parts, then mu at L (and, when the selection is done, at
+ * L - DL). */
+static int solve_level(unsteady_sys *s, unsteady_sel *x, int parts,
+		       const mob_exact_unsteady_block *D, double complex rot_in,
+		       double rp, double complex *mu)
 {
 	size_t nn = (size_t)s->nb * s->nb;
-	double ht = base_step(s->h);
-	double complex prev = 0;
-	int status = GSL_SUCCESS;
 
-	*qerr = INFINITY;
-	for (int lev = 0; lev <= MAX_LEVEL && !status; lev++) {
+	for (size_t e = 0; e < nn; e++)
+		s->E[e] = x->acc[e] / parts;
+	return solve_unsteady(s, D, rot_in, rp, s->nb, mu);
+}
+
+/* Every selection's mu/mu0 at L with the trapezoid halved until it
+ * converges (its own level: the selections share each level's nodes),
+ * x->qerr the last two levels' difference, x->lo at L - DL of the
+ * same sum. */
+static int solve_converged(unsteady_sys *s, const mob_exact_unsteady_block *D,
+			   double complex rot_in, double rp)
+{
+	double ht = base_step(s->h);
+	int status = GSL_SUCCESS, left = s->nsel;
+
+	for (int i = 0; i < s->nsel; i++)
+		s->sel[i].qerr = INFINITY;
+	for (int lev = 0; lev <= MAX_LEVEL && left && !status; lev++) {
 		int n = lev == 0 ? 1 : 1 << (lev - 1), parts = 1 << lev;
 
-		memcpy(s->E, acc, sizeof(double complex) * nn);
 		for (int i = 0; i < n && !status; i++)
-			status = assemble(s, k, ht, lev == 0 ? 0
-					  : (2 * i + 1.0) / parts);
-		if (status)
-			break;
-		memcpy(acc, s->E, sizeof(double complex) * nn);
-		for (size_t e = 0; e < nn; e++)
-			s->E[e] = acc[e] / parts;
-		status = solve_unsteady(s, D, rot_in, rp, s->nb, mu);
-		if (lev > 0 && !status) {
-			*qerr = cabs(*mu - prev);
-			if (*qerr <= LEVEL_TOL * cabs(*mu))
+			status = assemble(s, ht, lev == 0 ? 0
+					  : (2 * i + 1.0) / parts,
+					  lev < KEPT_LEVELS ? s->g->keep[lev] : NULL,
+					  lev < KEPT_LEVELS ? s->g->nkeep[lev] : 0);
+		for (int i = 0; i < s->nsel && !status; i++) {
+			unsteady_sel *x = &s->sel[i];
+			double complex mu;
+
+			if (x->done)
+				continue;
+			status = solve_level(s, x, parts, D, rot_in, rp, &mu);
+			if (status)
 				break;
+			if (lev > 0) {
+				x->qerr = cabs(mu - x->mu);
+				x->done = x->qerr <= LEVEL_TOL * cabs(mu);
+			}
+			x->mu = mu;
+			if (lev == MAX_LEVEL)
+				x->done = 1;
+			if (x->done) {
+				left--;
+				status = solve_unsteady(s, D, rot_in, rp,
+							s->T * (s->L - DL), &x->lo);
+			}
 		}
-		prev = *mu;
 	}
 	return status;
 }
 
-/* Delta mu/mu0 at degree L (and L - DL). */
-static int delta_at(mob_dir dir, double h, double lambda, double rhop_over_rho,
-		    const mob_exact_kernels *k, int L, mob_cresult *r)
+static void sys_free(unsteady_sys *s)
 {
-	unsteady_sys s = { 0 };
+	for (int i = 0; s->sel && i < s->nsel; i++)
+		free(s->sel[i].acc);
+	free(s->sel);
+	free(s->E);
+	free(s->P);
+	free(s->v);
+	free(s->pm);
+}
+
+/* The solve of geometry g at alpha with n selections. */
+static int sys_init(unsteady_sys *s, const mob_exact_unsteady_geom *g,
+		    double complex alpha, int n, const mob_exact_kernels *sel)
+{
+	int ok;
+
+	memset(s, 0, sizeof *s);
+	s->g = g;
+	s->h = g->h;
+	s->m = g->m;
+	s->T = g->T;
+	s->L = g->L;
+	s->nb = g->nb;
+	s->alpha = alpha;
+	s->nsel = n;
+	s->sel = calloc(n, sizeof *s->sel);
+	s->E = malloc(sizeof *s->E * s->nb * s->nb);
+	s->P = malloc(sizeof *s->P * NFAM * 3 * s->nb);
+	s->v = malloc(sizeof *s->v * 6 * s->nb);
+	s->pm = malloc(sizeof *s->pm * s->nb);
+	ok = s->sel && s->E && s->P && s->v && s->pm;
+	for (int i = 0; ok && i < n; i++) {
+		s->sel[i].k = &sel[i];
+		s->sel[i].acc = calloc((size_t)s->nb * s->nb, sizeof(double complex));
+		ok = s->sel[i].acc != NULL;
+	}
+	if (!s->sel)
+		s->nsel = 0;
+	return ok ? GSL_SUCCESS : GSL_ENOMEM;
+}
+
+static int h_in_reach(double h)
+{
+	return h >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS) && h <= MOB_EXACT_H_MAX;
+}
+
+/* Node n of a kept level at q: E's projections and the point values. */
+static int keep_node(mob_exact_unsteady_geom *g, double q, node_keep *k,
+		     double complex *pw)
+{
+	const polar_rule *r = rule_for(g, q);
+	mob_exact_unsteady_wave w = { .q = q, .r = q };	/* E needs no r */
+
+	if (!r)
+		return GSL_EFAILED;
+	k->pe = malloc(sizeof(double complex) * NCOMP * g->nb);
+	k->pme = malloc(sizeof(double) * g->nb);
+	k->pt = malloc(sizeof(double) * NPT * (r->n + 1));
+	if (!k->pe || !k->pme || !k->pt)
+		return GSL_ENOMEM;
+	project_sums(g, r, &w, k->pe, pw);
+	phase_e(g, k->pe, k->pme);
+	for (int i = 0; i < r->n; i++) {
+		double *pt = k->pt + (size_t)i * NPT, z = g->h + r->c[i];
+
+		pt[PT_E] = exp(-q * z);
+		azimuthal_real(g->m, q * r->sn[i], &pt[PT_I0], &pt[PT_IC],
+			       &pt[PT_IS]);
+	}
+	g->bytes += sizeof(double) * (3 * NCOMP * g->nb + NPT * (r->n + 1));
+	return GSL_SUCCESS;
+}
+
+/* The nodes of levels 0 and 1 (offsets 0 and 1/2 of solve_converged). */
+static int keep_levels(mob_exact_unsteady_geom *g)
+{
+	double ht = base_step(g->h), q0;
+	double complex *pw = malloc(sizeof *pw * NCOMP * g->nb);
+	int status = pw ? GSL_SUCCESS : GSL_ENOMEM;
+
+	for (int lev = 0; lev < KEPT_LEVELS && !status; lev++) {
+		int nq = q_nodes(g->h, ht, lev == 0 ? 0 : 0.5, &q0);
+
+		g->keep[lev] = calloc(nq, sizeof *g->keep[lev]);
+		if (!g->keep[lev]) {
+			status = GSL_ENOMEM;
+			break;
+		}
+		g->nkeep[lev] = nq;
+		for (int n = 0; n < nq && !status; n++)
+			status = keep_node(g, q0 * exp(n * ht), &g->keep[lev][n],
+					   pw);
+	}
+	free(pw);
+	return status;
+}
+
+/* The geometry; keep: with the kept levels, which pay off only when
+ * several frequencies share it (a solve of its own computes them once
+ * anyway, and its W sums beside them). */
+static int geom_build(mob_dir dir, double h, int L, int keep,
+		      mob_exact_unsteady_geom **out)
+{
+	/* the largest node of any level lies below qmax e^{ht} (assemble) */
+	double qtop = 30 / (h - 1) * exp(1.01 * base_step(h));
+	mob_exact_unsteady_geom *g;
+	double *Pl, *dPl;
+	int status = GSL_SUCCESS;
+
+	*out = NULL;
+	if (!h_in_reach(h) || L < DL + 1)
+		return GSL_EDOM;
+	g = calloc(1, sizeof *g);
+	if (!g)
+		return GSL_ENOMEM;
+	g->h = h;
+	g->m = dir == MOB_PAR ? 1 : 0;
+	g->T = g->m == 0 ? 2 : 3;
+	g->L = L;
+	g->nb = g->T * L;
+	g->nrules = rule_index(L, qtop) + 1;
+	g->rules = malloc(sizeof *g->rules * g->nrules);
+	Pl = malloc(sizeof(double) * (L + 1));
+	dPl = malloc(sizeof(double) * (L + 1));
+	if (!g->rules || !Pl || !dPl)
+		status = GSL_ENOMEM;
+	for (int i = 0; g->rules && i < g->nrules; i++)
+		g->rules[i].n = -1;
+	/* from the size of the lowest q on; the lowest q of size i GL_STEP
+	 * has ceil(1.2 q) = i GL_STEP - GL_STEP - L - 23 */
+	for (int i = rule_index(L, 0); i < g->nrules && !status; i++) {
+		status = rule_build(g, &g->rules[i], i * GL_STEP,
+				    fmax(0, (i * GL_STEP - GL_STEP - L - 24) / 1.2),
+				    Pl, dPl);
+		g->bytes += sizeof(double) * (3 + NCOEF * g->nb) *
+			    (g->rules[i].n + 1);
+	}
+	free(Pl);
+	free(dPl);
+	if (!status && keep)
+		status = keep_levels(g);
+	if (status)
+		mob_exact_unsteady_geom_free(g);
+	else
+		*out = g;
+	return status;
+}
+
+int mob_exact_unsteady_geom_new(mob_dir dir, double h, int L,
+				mob_exact_unsteady_geom **out)
+{
+	return geom_build(dir, h, L, 1, out);
+}
+
+size_t mob_exact_unsteady_geom_bytes(const mob_exact_unsteady_geom *g)
+{
+	return g->bytes;
+}
+
+void mob_exact_unsteady_geom_free(mob_exact_unsteady_geom *g)
+{
+	if (!g)
+		return;
+	for (int i = 0; g->rules && i < g->nrules; i++)
+		if (g->rules[i].n >= 0) {
+			free(g->rules[i].c);
+			free(g->rules[i].coef);
+		}
+	for (int lev = 0; lev < KEPT_LEVELS; lev++) {
+		for (int n = 0; g->keep[lev] && n < g->nkeep[lev]; n++) {
+			free(g->keep[lev][n].pe);
+			free(g->keep[lev][n].pme);
+			free(g->keep[lev][n].pt);
+		}
+		free(g->keep[lev]);
+	}
+	free(g->rules);
+	free(g);
+}
+
+/* Delta mu/mu0 of each selection at degree L (and L - DL); whole: no
+ * node truncated. */
+static int delta_on(const mob_exact_unsteady_geom *g, double lambda,
+		    double rhop_over_rho, int n, const mob_exact_kernels *sel,
+		    int whole, mob_cresult *r)
+{
+	unsteady_sys s;
 	mob_exact_unsteady_block *D = NULL;
-	double complex rot_in, lo, hi, bulk, *acc = NULL;
-	double qerr = 0;
+	double complex rot_in, bulk;
 	int status;
 
-	if (!(h >= MOB_EXACT_H_MIN * (1 - 4 * MOB_EPS) && h <= MOB_EXACT_H_MAX) ||
-	    !(lambda >= 0) || !(lambda * h <= MOB_EXACT_UNSTEADY_SIGMA_MAX) ||
-	    !(rhop_over_rho >= 0))
+	if (!(lambda >= 0) || !(lambda * g->h <= MOB_EXACT_UNSTEADY_SIGMA_MAX) ||
+	    !(rhop_over_rho >= 0) || n < 1)
 		return GSL_EDOM;
-	s.h = h;
-	s.m = dir == MOB_PAR ? 1 : 0;
-	s.T = s.m == 0 ? 2 : 3;
-	s.L = L;
-	s.nb = s.T * s.L;
-	s.alpha = mob_exact_unsteady_alpha(lambda);
-	s.E = calloc((size_t)s.nb * s.nb, sizeof *s.E);
-	acc = calloc((size_t)s.nb * s.nb, sizeof *acc);
-	s.P = malloc(sizeof *s.P * NFAM * 3 * s.nb);
-	s.Pl = malloc(sizeof(double) * (s.L + 1));
-	s.dPl = malloc(sizeof(double) * (s.L + 1));
-	D = malloc(sizeof *D * s.L);
-	status = !s.E || !acc || !s.P || !s.Pl || !s.dPl || !D ? GSL_ENOMEM
-							      : GSL_SUCCESS;
+	status = sys_init(&s, g, mob_exact_unsteady_alpha(lambda), n, sel);
+	s.whole = whole;
+	D = malloc(sizeof *D * g->L);
+	if (!status && !D)
+		status = GSL_ENOMEM;
 	if (!status)
 		status = mob_exact_unsteady_blocks(s.alpha, s.L, D, &rot_in);
 	if (!status)
-		status = solve_converged(&s, k, D, rot_in, rhop_over_rho, acc,
-					 &hi, &qerr);
-	if (!status)
-		status = solve_unsteady(&s, D, rot_in, rhop_over_rho,
-					s.T * (s.L - DL), &lo);
+		status = solve_converged(&s, D, rot_in, rhop_over_rho);
 	if (!status)
 		/* the free sphere of the same Galerkin (Stokes exactly) */
 		status = mob_exact_unsteady_free_mobility(s.alpha, rhop_over_rho,
 							  &bulk);
-	if (!status) {
+	for (int i = 0; i < n && !status; i++) {
+		const unsteady_sel *x = &s.sel[i];
 		/* exact.c's quadrature floor, relative to the correction */
-		double floor = 1.5e-10 * cabs(hi - bulk) + 16 * s.nb * MOB_EPS +
-			       qerr;
+		double floor = 1.5e-10 * cabs(x->mu - bulk) + 16 * s.nb * MOB_EPS +
+			       x->qerr;
 
-		r->val = hi - bulk;
-		r->err_re = fabs(creal(hi - lo)) + floor;
-		r->err_im = fabs(cimag(hi - lo)) + floor;
+		r[i].val = x->mu - bulk;
+		r[i].err_re = fabs(creal(x->mu - x->lo)) + floor;
+		r[i].err_im = fabs(cimag(x->mu - x->lo)) + floor;
 	}
-	free(s.E);
-	free(acc);
-	free(s.P);
-	free(s.Pl);
-	free(s.dPl);
+	sys_free(&s);
 	free(D);
 	return status;
+}
+
+int mob_exact_unsteady_delta_geom_e(const mob_exact_unsteady_geom *g,
+				    double lambda, double rhop_over_rho, int n,
+				    const mob_exact_kernels *sel,
+				    mob_cresult *out)
+{
+	return delta_on(g, lambda, rhop_over_rho, n, sel, 0, out);
+}
+
+/* The same with a geometry of its own. */
+static int delta_at(mob_dir dir, double h, double lambda, double rhop_over_rho,
+		    int n, const mob_exact_kernels *sel, int L, int whole,
+		    mob_cresult *r)
+{
+	mob_exact_unsteady_geom *g;
+	int status;
+
+	if (!h_in_reach(h) || !(lambda >= 0) ||
+	    !(lambda * h <= MOB_EXACT_UNSTEADY_SIGMA_MAX))
+		return GSL_EDOM;
+	status = geom_build(dir, h, L, 0, &g);
+	if (!status)
+		status = delta_on(g, lambda, rhop_over_rho, n, sel, whole, r);
+	mob_exact_unsteady_geom_free(g);
+	return status;
+}
+
+int mob_exact_unsteady_delta_sets_e(mob_dir dir, double h, double lambda,
+				    double rhop_over_rho, int n,
+				    const mob_exact_kernels *sel,
+				    mob_cresult *out)
+{
+	return delta_at(dir, h, lambda, rhop_over_rho, n, sel,
+			mob_exact_degree(h), 0, out);
 }
 
 int mob_exact_unsteady_delta_e(mob_dir dir, double h, double lambda,
 			       double rhop_over_rho, const mob_exact_kernels *k,
 			       mob_cresult *r)
 {
-	return delta_at(dir, h, lambda, rhop_over_rho, k, mob_exact_degree(h), r);
+	return delta_at(dir, h, lambda, rhop_over_rho, 1, k, mob_exact_degree(h),
+			0, r);
+}
+
+int mob_exact_unsteady_delta_whole_e(mob_dir dir, double h, double lambda,
+				     double rhop_over_rho,
+				     const mob_exact_kernels *k, mob_cresult *r)
+{
+	return delta_at(dir, h, lambda, rhop_over_rho, 1, k, mob_exact_degree(h),
+			1, r);
 }
 
 int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
@@ -763,6 +1350,6 @@ int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
 					 const mob_exact_kernels *k,
 					 mob_cresult *r)
 {
-	return delta_at(dir, h, lambda, rhop_over_rho, k,
-			mob_exact_degree(h) + 8, r);
+	return delta_at(dir, h, lambda, rhop_over_rho, 1, k,
+			mob_exact_degree(h) + 8, 0, r);
 }

@@ -132,8 +132,10 @@ void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
 /* Stage 3, the solver: the Galerkin system of exact.h with the blocks of
  * stage 1 and the reflection of stage 2 summed over exact.c's q rule
  * (trapezoid in ln q; node 0 carries the waves below it), the
- * projections of E, W and conj W computed per frequency (r depends on
- * omega); perp mu = 1/Z11, par the torque-free 2 x 2.  Delta mu/mu0 =
+ * projections of E and W computed per frequency (r depends on omega) on
+ * polar rules that do not (mob_exact_unsteady_geom: the basis at each
+ * Gauss-Legendre size's points; conj W's projection is W's conjugate up
+ * to its phase's sign); perp mu = 1/Z11, par the torque-free 2 x 2.  Delta mu/mu0 =
  * mu/mu0 - mu_bulk/mu0 (the whole correction; mu_bulk of bulk.h, here
  * the same Galerkin's free sphere, which is Stokes' exactly), lambda =
  * R (rho omega/eta)^(1/2) (sigma = h lambda), the particle's density
@@ -162,16 +164,83 @@ void mob_exact_unsteady_green(const mob_exact_unsteady_wave *w, double z,
  * as such.  For physical sets sigma = 10 comes with large groups (rbc:
  * beta ~ 2e4), where the membrane is nearly invisible.
  *
- * Cost per frequency (CPU, the projections of E, W, conj W rebuilt per
- * frequency): wall at h = 1.54 ~70 ms (par), ~45 ms (perp); membrane
- * 0.05-0.1 s at sigma <= 1, 0.3-0.6 s at sigma 3-10 (the halvings),
- * up to 2.5 s at h = 1.1; h = 100: 10-200 ms.  Steady order=exact is
- * 0.5-2 ms (its projections are kept across frequencies). */
+ * Degree cut: a node's outer product is summed only over the degrees
+ * where an entry's bound exceeds 1e-20 (at small q the projection of
+ * degree l falls like q^(l-1)/(2l+1)!!; on average 57 % of the basis
+ * at the rbc set), which is the whole sum bit for bit at every tested
+ * point (test_truncation).
+ *
+ * Cost per frequency and direction (CPU of a /tmp driver, machine
+ * shared; per call, a geometry of its own included; on a shared
+ * geometry; before these changes in brackets): wall at h = 1.54, sigma
+ * = 1: 10 and 6 ms par, 6 and 3.5 ms perp (61, 39); membrane with
+ * groups ~1 at h = 1.54: 5-14 ms at sigma <= 1 (39-119), 25-60 ms at
+ * sigma 3-10 (the halvings, levels 2-4 not kept; 230-450); h = 1.1:
+ * 26-85 ms at sigma = 1 (250-290), 130-260 ms at sigma = 10
+ * (1150-2000); h = 100: 4-22 ms (28-160).  Where the time went before
+ * (perf at the rbc set): the projections' complex sums 38 %, exact.c's
+ * basis at every point of every node 23 %, a Gauss-Legendre table per
+ * node 11 %, the outer products 12 %.  Now: the W sums and outer
+ * products (three rank-one terms in place of six: wave_matrix's K is
+ * A C plus the transverse rank one) about half, E, W and the Bessel
+ * functions at the points a fifth, the 4 x 4 reflections ~5 %.  A
+ * shared geometry (mob_exact_unsteady_geom_new: a table, a command's
+ * rows through mob_exact_cache) also keeps the nodes of levels 0 and 1.
+ * A request for several selections (mobility's total and parts) shares
+ * every projection (mob_exact_unsteady_delta_sets_e): bench's
+ * mobility_exact_unsteady_perp 6.8 ms a frequency (161 ms in the same
+ * run of the old code); `mobility perp f=1e3..1e8 n=20 model=unsteady
+ * order=exact` 0.15 s of CPU (2.5 s).  The values agree with the old
+ * code's within 7.8e-16 (160 solves: h = 1.1..20, sigma = 0..10, wall,
+ * soft, stiff and groups ~1, both directions), 1 % of err at most.
+ * Steady order=exact is 0.1-0.5 ms (its projections do not depend on
+ * omega and are kept across frequencies). */
 #define MOB_EXACT_UNSTEADY_SIGMA_MAX 10
 
 int mob_exact_unsteady_delta_e(mob_dir dir, double h, double lambda,
 			       double rhop_over_rho, const mob_exact_kernels *k,
 			       mob_cresult *r);
+
+/* What every frequency's solve at one (direction, h, L) shares: the
+ * basis at the points of each Gauss-Legendre size the q nodes use, and
+ * at the nodes of the first two levels (which every solve sums) E's
+ * projections, e^{-qz} and the azimuthal integrals (W's projections
+ * depend on omega).  Built at once, then only read (the parallel table
+ * fill shares one); L is
+ * mob_exact_degree(h) for the fast route, 8 more for the reference.
+ * GSL_EDOM for h outside the solver's reach or L < 5, GSL_ENOMEM. */
+typedef struct mob_exact_unsteady_geom mob_exact_unsteady_geom;
+
+int mob_exact_unsteady_geom_new(mob_dir dir, double h, int L,
+				mob_exact_unsteady_geom **out);
+void mob_exact_unsteady_geom_free(mob_exact_unsteady_geom *g); /* NULL: nothing */
+/* Its memory: ~3 MB at the rbc set's h = 1.53, 20 MB at h = 1.1, 56
+ * MB (par) at h = 1.05, ~1 MB from h = 5 on. */
+size_t mob_exact_unsteady_geom_bytes(const mob_exact_unsteady_geom *g);
+
+/* The fast route's geometry of (dir, h) kept in the cache c (exact.h's
+ * mob_exact_cache; c may be NULL; it stops adding them once they take
+ * 64 MB), or,
+ * when it has no room, built into *own (else NULL), which the caller
+ * frees. */
+int mob_exact_cache_unsteady_geom(mob_exact_cache *c, mob_dir dir, double h,
+				  mob_exact_unsteady_geom **own,
+				  const mob_exact_unsteady_geom **g);
+
+/* mob_exact_unsteady_delta_sets_e (below) on g's direction, h and L. */
+int mob_exact_unsteady_delta_geom_e(const mob_exact_unsteady_geom *g,
+				    double lambda, double rhop_over_rho, int n,
+				    const mob_exact_kernels *sel,
+				    mob_cresult *out);
+
+/* Several selections of k's kernels at once (mob_exact_delta_sets_e's
+ * contract: mobility's total and part columns): they share every
+ * projection and each keeps its own halving level, so each out[i] is
+ * what mob_exact_unsteady_delta_e gives for sel[i]. */
+int mob_exact_unsteady_delta_sets_e(mob_dir dir, double h, double lambda,
+				    double rhop_over_rho, int n,
+				    const mob_exact_kernels *sel,
+				    mob_cresult *out);
 
 /* The same at degree L + 8 (a different basis size and so a different
  * truncation pair): the fast path must meet it within its err. */
@@ -179,6 +248,13 @@ int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
 					 double rhop_over_rho,
 					 const mob_exact_kernels *k,
 					 mob_cresult *r);
+
+/* The same sum with every node's whole outer product (no degree left
+ * out: NODE_TOL of exact_unsteady.c at 0), slower: the oracle of
+ * tests/test_exact_unsteady.c for the truncation. */
+int mob_exact_unsteady_delta_whole_e(mob_dir dir, double h, double lambda,
+				     double rhop_over_rho,
+				     const mob_exact_kernels *k, mob_cresult *r);
 
 /* Stage 4, the time domain (msd, alpha, vacf, td, minalpha with
  * model=unsteady order=exact): the FDT (fdt.h) of Re Delta mu_u(omega)/mu0
@@ -195,8 +271,11 @@ int mob_exact_unsteady_delta_reference_e(mob_dir dir, double h, double lambda,
  * tail omega_hi/omega, tail the largest |Re Delta mu_u| over the last
  * quarter decade (sigma 7.5 to 10), which is the whole of what is
  * assumed (rbc perp: tail 7e-8, Re Delta mu_u 8e-10 at sigma = 10: the
- * vortical waves' e^{-2 sigma}; the membrane fades as 1/beta).  Cost: the table's ~140 solves,
- * ~3 s (perp) to ~6 s (par) on two cores at the rbc set. */
+ * vortical waves' e^{-2 sigma}; the membrane fades as 1/beta).  Cost: the
+ * table's ~140 solves on one shared geometry: `time mobsh -q -c 'msd
+ * perp t=1e-6..1 n=10 model=unsteady order=exact'` 1.5 s of CPU, par
+ * 2.0 s (7.0 and 10.5 s for the old code in the same session), of which
+ * the FDT's integrals of the table are now a third. */
 typedef struct mob_exact_inertia_table {
 	mob_exact_table steady;	/* coef NULL for a set without time scales: */
 	double steady_re, steady_err;	/* then its constant Delta mu_s */

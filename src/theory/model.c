@@ -192,19 +192,29 @@ static int exact_steady_sets(const mob_params *p, mob_dir dir,
 	return status;
 }
 
-/* With fluid inertia (exact_unsteady.h): one solve per selection, the
+/* With fluid inertia (exact_unsteady.h): the selections solved together
+ * (they share the projections) on the cache's polar rules, the
  * correction relative to the exact bulk (bulk.h, the particle's mass
  * included), lambda = sigma/h in units of R. */
 static int exact_unsteady_sets(const mob_params *p, mob_dir dir,
-			       const mob_groups *g, int n,
-			       const mob_exact_kernels *sel, mob_cresult *r)
+			       const mob_groups *g, mob_exact_cache *cache,
+			       int n, const mob_exact_kernels *sel,
+			       mob_cresult *r)
 {
 	double h = p->z0 / p->R, rp = p->rho > 0 ? mob_rhop(p) / p->rho : 0;
-	int status = GSL_SUCCESS;
+	double lambda = g->sigma / h;
+	mob_exact_unsteady_geom *own;
+	const mob_exact_unsteady_geom *geom;
+	int status;
 
-	for (int i = 0; i < n && !status; i++)
-		status = mob_exact_unsteady_delta_e(dir, h, g->sigma / h, rp,
-						    &sel[i], &r[i]);
+	/* the solver's own refusal, before the rules are built */
+	if (!(lambda >= 0) || !(lambda * h <= MOB_EXACT_UNSTEADY_SIGMA_MAX))
+		return GSL_EDOM;
+	status = mob_exact_cache_unsteady_geom(cache, dir, h, &own, &geom);
+	if (!status)
+		status = mob_exact_unsteady_delta_geom_e(geom, lambda, rp, n,
+							 sel, r);
+	mob_exact_unsteady_geom_free(own);
 	return status;
 }
 
@@ -217,7 +227,7 @@ static int exact_sets(const mob_params *p, mob_dir dir, const mob_groups *g,
 		      const mob_exact_kernels *sel, mob_cresult *r)
 {
 	if (unsteady)
-		return exact_unsteady_sets(p, dir, g, n, sel, r);
+		return exact_unsteady_sets(p, dir, g, cache, n, sel, r);
 	return exact_steady_sets(p, dir, cache, n, sel, r);
 }
 
@@ -966,7 +976,7 @@ static int exact_inertia_vacf(const mob_params *p, mob_dir dir, double t,
  * (that part's kernels alone, as mobility's part columns), a table each:
  * steady ~50-150 ms at 1.53R; with fluid inertia the membrane part's
  * alone (as first order's unsteady parts: the bulk is in no part), its
- * steady table plus its own inertial difference, ~3-5 s of solves each.
+ * steady table plus its own inertial difference, ~1-2 s of CPU each.
  * Without with_parts none is built (nparts 0). */
 static int exact_vacf_parts(const mob_params *p, mob_dir dir, double t,
 			    mob_model_kind model, mob_exact_cache *cache,
