@@ -4,9 +4,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <gsl/gsl_linalg.h>
 #include "exact_unsteady.h"
+#include "quad.h"
 
 double complex mob_exact_unsteady_alpha(double lambda)
 {
@@ -502,39 +502,37 @@ static void rule_coefs(const mob_exact_unsteady_geom *g, int l, int ty,
 }
 
 /* The rule of `size` points for the nodes q >= q_lo (Pl, dPl: room for
- * degrees 0..L). */
+ * degrees 0..L): quad.h's Gauss-Legendre (GSL's computed tables err by
+ * 1e-11, exact.c). */
 static int rule_build(const mob_exact_unsteady_geom *g, polar_rule *r,
 		      int size, double q_lo, double *Pl, double *dPl)
 {
-	gsl_integration_glfixed_table *t =
-		gsl_integration_glfixed_table_alloc(size);
+	double *x = malloc(sizeof(double) * 2 * size), *w = x + size;
 	int nb = g->nb, kept = 0;
-	double c, wt;
 
-	if (!t)
+	if (!x || mob_quad_gauss_legendre(size, x, w)) {
+		free(x);
 		return GSL_ENOMEM;
-	for (size_t i = 0; i < t->n; i++) {
-		gsl_integration_glfixed_point(-1, 1, i, &c, &wt, t);
-		kept += !(q_lo * (1 + c) > 44);
 	}
+	for (int i = 0; i < size; i++)
+		kept += !(q_lo * (1 + x[i]) > 44);
 	r->n = 0;
 	r->c = malloc(sizeof(double) * 3 * (kept + 1));
 	r->coef = malloc(sizeof(double) * NCOEF * nb * (kept + 1));
 	if (!r->c || !r->coef) {
-		gsl_integration_glfixed_table_free(t);
+		free(x);
 		return GSL_ENOMEM;
 	}
 	r->w = r->c + kept;
 	r->sn = r->w + kept;
-	for (size_t i = 0; i < t->n; i++) {
-		double sn;
+	for (int i = 0; i < size; i++) {
+		double c = x[i], sn;
 
-		gsl_integration_glfixed_point(-1, 1, i, &c, &wt, t);
 		if (q_lo * (1 + c) > 44)
 			continue;
 		sn = sqrt((1 - c) * (1 + c));
 		r->c[r->n] = c;
-		r->w[r->n] = wt;
+		r->w[r->n] = w[i];
 		r->sn[r->n] = sn;
 		mob_exact_legendre(g->L, c, Pl, dPl);
 		for (int l = 1; l <= g->L; l++)
@@ -546,7 +544,7 @@ static int rule_build(const mob_exact_unsteady_geom *g, polar_rule *r,
 			}
 		r->n++;
 	}
-	gsl_integration_glfixed_table_free(t);
+	free(x);
 	return GSL_SUCCESS;
 }
 
