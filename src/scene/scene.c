@@ -11,7 +11,6 @@
 #include "quantity.h"
 #include "scene.h"
 #include "wall_exact.h"
-#include "wall_unsteady.h"
 
 #define MAX_SERIES (MOB_SCENE_MAX_PANELS * MOB_SCENE_MAX_SETS)
 #define MAX_CURVES MOB_SCENE_MAX_DATA /* a panel: its data groups or curves */
@@ -422,10 +421,11 @@ static int wall_exact_y(const mob_plot_spec *ps, const series_data *s,
 	return constant_y(a, s, v, y);
 }
 
-/* ref=wall of a mobility series with fluid inertia: the first-order hard
- * wall's Delta mu/mu0 at each row's omega (wall_unsteady.h), in the
- * component the panel draws (Re when it draws Re, else Im).  -2 (msg
- * set) when the theory cannot compute a point. */
+/* ref=wall of a mobility series with fluid inertia: the hard wall's
+ * Delta mu/mu0 of the curve's order at each row's omega (first order's,
+ * wall_unsteady.h; at order=exact the solver's with every kernel hard),
+ * in the component the panel draws (Re when it draws Re, else Im).  -2
+ * (msg set) when the theory cannot compute a point. */
 static int unsteady_wall_y(const mob_plot_spec *ps, const series_data *s,
 			   arrays *a, const double **y, char *msg,
 			   size_t msglen)
@@ -433,21 +433,22 @@ static int unsteady_wall_y(const mob_plot_spec *ps, const series_data *s,
 	int im = ps->ycol[0] ? strstr(ps->ycol, ".im") != NULL
 			     : !(ps->show & MOB_SHOW_RE);
 	const double *omega = s->rows + column(s, "omega");
-	double *c = column_copy(a, s, 0, 1), ratio = mob_ratio(&s->p);
+	double *c = column_copy(a, s, 0, 1);
 
 	if (!c)
 		return -1;
 	for (long i = 0; i < s->n; i++) {
 		mob_cresult w;
 
-		if (mob_wall_unsteady_e(ps->rq.dir,
-					mob_sigma(&s->p, omega[i * s->ncol]), &w)) {
+		if (mob_model_unsteady_wall_delta(&s->p, ps->rq.dir,
+						  omega[i * s->ncol],
+						  s->rq.model, &w)) {
 			snprintf(msg, msglen,
 				 "ref=wall: the unsteady hard wall failed at omega = %g rad/s",
 				 omega[i * s->ncol]);
 			return -2;
 		}
-		c[i] = ratio * (im ? cimag(w.val) : creal(w.val));
+		c[i] = im ? cimag(w.val) : creal(w.val);
 	}
 	*y = c;
 	return 0;

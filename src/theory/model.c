@@ -1245,6 +1245,26 @@ static int psd_wall_mobility(const mob_params *p, mob_dir dir, double omega,
 	return status;
 }
 
+int mob_model_unsteady_wall_delta(const mob_params *p, mob_dir dir,
+				  double omega, mob_model_kind model,
+				  mob_cresult *d)
+{
+	mob_exact_kernels hard;
+	mob_groups g;
+	int status;
+
+	if (!mob_model_is_exact(model)) {
+		status = mob_wall_unsteady_e(dir, mob_sigma(p, omega), d);
+		d->val *= mob_ratio(p);
+		d->err_re *= mob_ratio(p);
+		d->err_im *= mob_ratio(p);
+		return status;
+	}
+	mob_groups_at(p, omega, 1, &g);
+	mob_exact_kernels_hard_wall(&hard);
+	return exact_sets(p, dir, &g, 1, NULL, 1, &hard, d);
+}
+
 int mob_model_psd_cached(const mob_params *p, mob_dir dir, double omega,
 			 double K, mob_model_kind model,
 			 mob_exact_cache *cache, mob_psd *out)

@@ -154,6 +154,14 @@ int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
 			    mob_model_kind model, mob_exact_cache *cache);
 /* The same for each membrane part's own table (what the vacf's part
  * columns read: steady, or with fluid inertia ~3-5 s of solves each). */
+/* The hard wall's Delta mu/mu0 at omega with fluid inertia, of the
+ * model's order: first order's (wall_unsteady.h, R/z0 times
+ * mob_wall_unsteady_e) or, at order=exact, the unsteady solver's with
+ * every kernel hard (one solve). */
+int mob_model_unsteady_wall_delta(const mob_params *p, mob_dir dir,
+				  double omega, mob_model_kind model,
+				  mob_cresult *d);
+
 /* msd_wall at order=exact with fluid inertia: the hard wall's own MSD
  * at p's distance (its table: exact_inertia.c with every modulus
  * infinite, which mob_model_exact_prepare_wall builds before the rows),
