@@ -1240,7 +1240,7 @@ static int psd_wall_mobility(const mob_params *p, mob_dir dir, double omega,
 		*wall = mob_model_mobility_ratio_e(mob);
 		return GSL_SUCCESS;
 	}
-	status = exact_sets(p, dir, &g, 1, NULL, 1, &hard, &d);
+	status = mob_model_unsteady_wall_delta(p, dir, omega, model, &d);
 	*wall = add_cresult(mob->bulk_ratio, d);
 	return status;
 }
