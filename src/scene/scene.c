@@ -652,7 +652,11 @@ static int variants(const mob_plot_spec *ps, long cap, mob_request *rq,
 		for (int b = 0; b < (ps->nbendings ? ps->nbendings : 1); b++) {
 			rq[n] = ps->rq;
 			rq[n].no_parts = !panel_reads_parts(ps);
-			rq[n].no_wall = !panel_reads_wall(ps);
+			/* only where it saves work: equal requests share a
+			 * series */
+			rq[n].no_wall = mob_model_is_exact(ps->rq.model) &&
+					mob_model_has_inertia(ps->rq.model) &&
+					!panel_reads_wall(ps);
 			if (ps->ndirs)
 				rq[n].dir = (mob_dir)ps->dirs[d];
 			if (rq[n].range.n > cap && !rq[n].range.x)
