@@ -805,8 +805,12 @@ static void lu_solve_leading(const double complex *M, int n, const int *piv,
  * A = L diag(d) L^T without pivoting, half the work of the pivoted LU:
  * for m = 0, Re A = Re M is positive definite (passivity: the power
  * Re(c^H M c) > 0 of every traction c, and real basis functions), for
- * m = 1 quasi-definite (the negated toroidal block), and elimination
- * without pivoting is stable for both; the leading nlo x nlo factors are
+ * m = 1 quasi-definite (the negated toroidal block): elimination
+ * without pivoting has bounded growth for the first, and for the second
+ * while its diagonal blocks are well conditioned (the single layer's
+ * are), which test_exact's test_fast_matches_reference checks against
+ * the pivoted LU over the kernels' range (beta, beta_b from 1e-6 to 1e6,
+ * viscous groups, h = 1.1 and 3).  The leading nlo x nlo factors are
  * those of the truncation L - DL, as lu_two_blocks' are.  The reference
  * route keeps the pivoted LU, a check of this one (verify, bench). */
 static double column_sign(const mob_exact_geom *g, int j)
