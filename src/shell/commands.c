@@ -636,7 +636,7 @@ static const show_model show_models[] = {
 	{ "order=5", MOB_STEADY_ORDER5,
 	  "right to (R/z0)^5 (second reflection); ~0.1 ms per frequency, ~10 to 25 ms per time (its double integrals)" },
 	{ "order=exact", MOB_STEADY_EXACT,
-	  "~15 ms at 1.53R (0.2 s at 1.05R) for the sphere's projections, then ~0.05 ms (perp) to 0.2 ms (par) per frequency (0.3 to 1.7 ms at 1.05R); a time-domain table ~0.05 to 0.15 s (with model=unsteady ~3 to 5 s on two cores); from z0 = 1.05R" },
+	  "~15 ms at 1.53R (0.2 s at 1.05R) for the sphere's projections, then ~0.05 ms (perp) to 0.2 ms (par) per frequency (0.3 to 1.7 ms at 1.05R); a time-domain table ~0.05 to 0.15 s (with model=unsteady ~0.5 to 1.5 s of CPU); from z0 = 1.05R" },
 };
 
 /* Whether the set has what the model is not derived for (tension or
