@@ -443,7 +443,7 @@ static int verify_time_domain_unsteady(const mob_params *p,
 	if (!mob_model_is_exact(rq->model) || rq->exact)
 		return mob_verify_run_with(p, rq, qd->row, ref_row, out, fmt,
 					   precision, first_table, cancel, sum);
-	r.no_parts = 1;	/* not compared: no part's table (~3-5 s each) */
+	r.no_parts = 1;	/* not compared: no part's table (~0.5 s each) */
 	r.no_wall = 1;	/* nor the wall's */
 	if (mob_exact_cache_new(&r.exact)) {
 		sum->status = GSL_ENOMEM;

@@ -153,7 +153,10 @@ int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
 			    mob_model_kind model, mob_exact_cache *cache);
 /* The same for each membrane part's own table (what the vacf's part
- * columns read: steady, or with fluid inertia ~3-5 s of solves each). */
+ * columns read: steady, or with fluid inertia ~0.5 s of CPU each). */
+int mob_model_exact_prepare_parts(const mob_params *p, mob_dir dir,
+				  mob_model_kind model, mob_exact_cache *cache);
+
 /* The hard wall's Delta mu/mu0 at omega with fluid inertia, of the
  * model's order: first order's (wall_unsteady.h, R/z0 times
  * mob_wall_unsteady_e) or, at order=exact, the unsteady solver's with
@@ -173,8 +176,6 @@ double mob_model_exact_wall_msd(const mob_params *p, mob_dir dir, double t,
 				mob_model_kind model, mob_exact_cache *cache);
 int mob_model_exact_prepare_wall(const mob_params *p, mob_dir dir,
 				 mob_model_kind model, mob_exact_cache *cache);
-int mob_model_exact_prepare_parts(const mob_params *p, mob_dir dir,
-				  mob_model_kind model, mob_exact_cache *cache);
 
 int mob_model_msd_cached(const mob_params *p, mob_dir dir, double t,
 			 mob_bending_kind bending, mob_model_kind model,
