@@ -168,7 +168,7 @@ int mob_model_unsteady_wall_delta(const mob_params *p, mob_dir dir,
 /* msd_wall at order=exact with fluid inertia: the hard wall's own MSD
  * at p's distance (its table: exact_inertia.c with every modulus
  * infinite, which mob_model_exact_prepare_wall builds before the rows),
- * NAN where its FDT misses the tolerance: at short times (below ~1 us at
+ * NAN where its FDT misses the tolerance: at short times (up to ~1.5 us at
  * the rbc set) a hard wall's Re Delta mu_u falls slowly past sigma = 10,
  * where the table's tail is only bounded (a membrane's fades).  NAN for
  * any other model. */
