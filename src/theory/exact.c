@@ -136,30 +136,28 @@ typedef struct gl_cache {
 	gl_rule t[GL_SIZES];
 } gl_cache;
 
-/* The i-th size of the ladder (GL_MAX from the last on). */
-static int gl_size(int i)
+/* The size after n on the ladder. */
+static int gl_next_size(int n)
 {
-	int n = GL_STEP;
+	int up = n < GL_LADDER ? n + GL_STEP : n + n / 10;
 
-	for (int j = 0; j < i && n < GL_MAX; j++) {
-		int up = n < GL_LADDER ? n + GL_STEP : n + n / 10;
-
-		n = (up + GL_STEP - 1) / GL_STEP * GL_STEP;
-	}
-	return n < GL_MAX ? n : GL_MAX;
+	up = (up + GL_STEP - 1) / GL_STEP * GL_STEP;
+	return up < GL_MAX ? up : GL_MAX;
 }
 
 /* The smallest rule of at least n nodes (GL_MAX's for more). */
 static const gl_rule *gl_table(gl_cache *c, int n)
 {
-	int i = 0;
+	int i = 0, size = GL_STEP;
 	gl_rule *r;
 
-	while (i < GL_SIZES - 1 && gl_size(i) < n && gl_size(i) < GL_MAX)
+	while (size < n && size < GL_MAX && i < GL_SIZES - 1) {
+		size = gl_next_size(size);
 		i++;
+	}
 	r = &c->t[i];
 	if (!r->x) {
-		r->n = gl_size(i);
+		r->n = size;
 		r->x = malloc(sizeof(double) * r->n);
 		r->w = malloc(sizeof(double) * r->n);
 		if (!r->x || !r->w || mob_quad_gauss_legendre(r->n, r->x, r->w)) {
