@@ -374,8 +374,9 @@ START_TEST(test_table_msd_far_field)
 			mob_result ratio, alpha;
 			mob_msd m;
 
-			ck_assert_int_eq(mob_exact_table_msd_e(&t, time, 1e-9, &ratio,
-								&alpha), 0);
+			ck_assert_int_eq(mob_exact_table_msd_e(&t, time, 1e-9,
+							       1e-9, &ratio,
+							       &alpha), 0);
 			ck_assert_int_eq(mob_model_msd(&p, dir, time, MOB_BEND_EXACT,
 						       MOB_STEADY, &m), 0);
 			ck_assert(fabs((1 - ratio.val) - m.delta.val) <= 1e-6);

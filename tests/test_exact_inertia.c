@@ -116,7 +116,7 @@ START_TEST(test_inertial_part_is_first_order_far)
 		double rb, exact, first;
 
 		mob_exact_inertia_msd_rate_e(&t, tt, 1e-8, &ru, &qu);
-		mob_exact_table_msd_e(&s, tt, 1e-8, &rs, &as);
+		mob_exact_table_msd_e(&s, tt, 1e-8, 1e-8, &rs, &as);
 		mob_model_msd(&p, MOB_PERP, tt, MOB_BEND_EXACT, MOB_UNSTEADY,
 			      &mu);
 		mob_model_msd(&p, MOB_PERP, tt, MOB_BEND_EXACT, MOB_STEADY, &ms);

@@ -363,9 +363,11 @@ int mob_exact_table_fill(mob_exact_table *t, mob_exact_table_value f,
 void mob_exact_table_free(mob_exact_table *t);
 double mob_exact_table_re(const mob_exact_table *t, double omega);
 
-/* MSD/(2 D0 t) and alpha at time t through mob_fdt_msd_e. */
+/* MSD/(2 D0 t) and alpha at time t through mob_fdt_msd_tols_e, the
+ * ratio to tol, alpha to alpha_tol. */
 int mob_exact_table_msd_e(const mob_exact_table *t, double time, double tol,
-			  mob_result *ratio, mob_result *alpha);
+			  double alpha_tol, mob_result *ratio,
+			  mob_result *alpha);
 
 /* d Re Delta mu/mu0/d ln omega of the table (its pieces differentiated;
  * err slope_err: the solver's err and each piece's tail). */

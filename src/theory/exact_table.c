@@ -532,9 +532,11 @@ static int table_mobility(double omega, void *ctx, double complex *m,
 }
 
 int mob_exact_table_msd_e(const mob_exact_table *t, double time, double tol,
-			  mob_result *ratio, mob_result *alpha)
+			  double alpha_tol, mob_result *ratio,
+			  mob_result *alpha)
 {
-	return mob_fdt_msd_e(table_mobility, (void *)t, time, tol, ratio, alpha);
+	return mob_fdt_msd_tols_e(table_mobility, (void *)t, time, tol,
+				  alpha_tol, ratio, alpha);
 }
 
 /* The FDT callback of the VACF: G = d Re m/d ln omega, with its err. */

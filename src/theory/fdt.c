@@ -752,6 +752,12 @@ static int check_args(mob_fdt_mobility f, double t, double tol,
 int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 		  mob_result *ratio, mob_result *alpha)
 {
+	return mob_fdt_msd_tols_e(f, ctx, t, tol, tol, ratio, alpha);
+}
+
+int mob_fdt_msd_tols_e(mob_fdt_mobility f, void *ctx, double t, double tol,
+		       double alpha_tol, mob_result *ratio, mob_result *alpha)
+{
 	mob_result c, s;
 	double tol_int;
 	int status = check_args(f, t, tol, ratio, &tol_int);
@@ -772,7 +778,7 @@ int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 	alpha->err = c.err < fabs(c.val) ?
 		(s.err + fabs(alpha->val) * c.err) / (fabs(c.val) - c.err) +
 		2 * DBL_EPSILON * fabs(alpha->val) : INFINITY;
-	if (!(alpha->err <= tol * fabs(alpha->val)))
+	if (!(alpha->err <= alpha_tol * fabs(alpha->val)))
 		status = GSL_ETOL;
 	return status;
 }

@@ -35,6 +35,11 @@ typedef int (*mob_fdt_mobility)(double omega, void *ctx, double complex *m,
  * report through the GSL error handler: switch it off first. */
 int mob_fdt_msd_e(mob_fdt_mobility f, void *ctx, double t, double tol,
 		  mob_result *ratio, mob_result *alpha);
+/* The same with alpha held to alpha_tol (its err is the ratio's and the
+ * rate's amplified by S/C: a tabulated mobility with a tolerance of its
+ * own for alpha, exact.h). */
+int mob_fdt_msd_tols_e(mob_fdt_mobility f, void *ctx, double t, double tol,
+		       double alpha_tol, mob_result *ratio, mob_result *alpha);
 
 /* ratio = MSD(t)/(2 D0 t) and rate = (dMSD/dt)/(2 D0) (alpha =
  * rate/ratio; rates of two parts add where alphas do not), each with an

@@ -712,10 +712,8 @@ static int exact_ratio(const mob_params *p, mob_dir dir, double t,
 		return exact_ratio_constant(p, dir, cache, ratio, alpha);
 	if (status)
 		return status;
-	status = mob_exact_table_msd_e(table, t, EXACT_FDT_TOL, ratio, alpha);
-	if (status == GSL_ETOL && ratio->err <= EXACT_FDT_TOL * fabs(ratio->val) &&
-	    alpha->err <= EXACT_ALPHA_TOL * fabs(alpha->val))
-		status = GSL_SUCCESS;
+	status = mob_exact_table_msd_e(table, t, EXACT_FDT_TOL, EXACT_ALPHA_TOL,
+				       ratio, alpha);
 	if (table == &own)
 		mob_exact_table_free(&own);
 	return status;
