@@ -845,8 +845,9 @@ int mob_model_msd_cached(const mob_params *p, mob_dir dir, double t,
 				 ? msd_unsteady(p, dir, t, model, cache, out)
 				 : msd_steady(p, dir, t, bending,
 					      mob_model_order(model), out);
-	out->msd_wall = 2 * mob_D0(p) * t *
-			mob_model_wall_mobility(p, dir, model);
+	out->msd_wall = mob_model_is_exact(model) && mob_model_has_inertia(model)
+		? NAN	/* the wall's own table, read where it is shown */
+		: 2 * mob_D0(p) * t * mob_model_wall_mobility(p, dir, model);
 	out->err = subnormal_floor(out->msd, out->err);
 	return status;
 }

@@ -134,7 +134,10 @@ mob_cresult mob_model_mobility_ratio_e(const mob_mobility *m);
 /* MSD and its local exponent at time t (s).  delta = 1 - MSD/(2 D0 t). */
 typedef struct mob_msd {
 	mob_result delta, alpha;
-	double msd, msd_bulk, msd_wall;  /* m^2 */
+	/* m^2; msd_wall the hard wall of the model's order, NaN at
+	 * order=exact with inertia (its own table:
+	 * mob_model_exact_wall_msd) */
+	double msd, msd_bulk, msd_wall;
 	double err;                      /* bound on the error of msd, m^2 */
 } mob_msd;
 
