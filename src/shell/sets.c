@@ -150,8 +150,9 @@ static void fill_guv(mob_set *s)
 
 static void fill_wall(mob_set *s)
 {
-	s->p = mob_params_default();
-	s->p.ks = s->p.ka = s->p.kb = INFINITY;
+	mob_params d = mob_params_default();
+
+	s->p = mob_params_hard_wall(&d);
 	s->C = NAN;
 }
 

@@ -764,16 +764,6 @@ static int prepare_table(const mob_params *p, mob_dir dir, const char *part,
 	return status;
 }
 
-/* The hard wall at p's distance: every modulus infinite, as the wall
- * preset (and nothing else of the membrane). */
-static mob_params hard_wall_of(const mob_params *p)
-{
-	mob_params w = *p;
-
-	w.ks = w.ka = w.kb = INFINITY;
-	w.tension = w.etas = w.etaa = w.ksexp = 0;
-	return w;
-}
 
 int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
 			    mob_model_kind model, mob_exact_cache *cache)
@@ -784,7 +774,7 @@ int mob_model_exact_prepare(const mob_params *p, mob_dir dir,
 int mob_model_exact_prepare_wall(const mob_params *p, mob_dir dir,
 				 mob_model_kind model, mob_exact_cache *cache)
 {
-	mob_params w = hard_wall_of(p);
+	mob_params w = mob_params_hard_wall(p);
 
 	return prepare_table(&w, dir, NULL, model, cache);
 }
@@ -815,7 +805,7 @@ int mob_model_msd(const mob_params *p, mob_dir dir, double t,
 double mob_model_exact_wall_msd(const mob_params *p, mob_dir dir, double t,
 				mob_model_kind model, mob_exact_cache *cache)
 {
-	mob_params w = hard_wall_of(p);
+	mob_params w = mob_params_hard_wall(p);
 	mob_msd m;
 
 	if (!mob_model_is_exact(model) || !mob_model_has_inertia(model))

@@ -204,6 +204,15 @@ mob_params mob_params_default(void)
 	return p;
 }
 
+mob_params mob_params_hard_wall(const mob_params *p)
+{
+	mob_params w = *p;
+
+	w.ks = w.ka = w.kb = INFINITY;
+	w.tension = w.etas = w.etaa = w.ksexp = 0;
+	return w;
+}
+
 /* In the order of the table: R before z0, whose rule needs it. */
 int mob_params_check(const mob_params *p, mob_param_id *bad)
 {

@@ -110,6 +110,11 @@ int mob_params_equal(const mob_params *a, const mob_params *b);
 /* The paper's red-blood-cell set (R = 100 nm, z0 = 153 nm, ...). */
 mob_params mob_params_default(void);
 
+/* The hard wall at p's distance (the wall preset, and the wall columns
+ * of order=exact with inertia): p with every modulus infinite and no
+ * tension, surface viscosity or power law. */
+mob_params mob_params_hard_wall(const mob_params *p);
+
 /* GSL_SUCCESS, or GSL_EDOM with *bad naming the offending parameter. */
 int mob_params_check(const mob_params *p, mob_param_id *bad);
 
